@@ -1,0 +1,66 @@
+cmake_minimum_required(VERSION 3.16)
+project(fcregions VERSION 0.1.0 LANGUAGES CXX)
+
+option(FCREGIONS_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(FCREGIONS_BUILD_BENCH "Build the Google Benchmark programs" OFF)
+option(FCREGIONS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(cmake/Dependencies.cmake)
+
+# Settings every target of this project shares.
+function(fcregions_target_settings target)
+  target_compile_features(${target} PUBLIC cxx_std_17)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+  if(FCREGIONS_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()
+
+add_library(fcregions
+  src/polygon.cpp
+  src/problem.cpp
+  src/wrench.cpp
+  src/closure.cpp
+  src/dependent_sets.cpp
+  src/result.cpp
+  src/result_io.cpp
+)
+add_library(fcregions::fcregions ALIAS fcregions)
+fcregions_target_settings(fcregions)
+target_include_directories(fcregions PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(fcregions
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE ${GLPK_LIBRARY})
+target_include_directories(fcregions PRIVATE ${GLPK_INCLUDE_DIR})
+
+add_executable(fcregions_cli
+  src/cli/main.cpp
+  src/cli/cmd_fc.cpp
+  src/cli/cmd_check.cpp
+)
+set_target_properties(fcregions_cli PROPERTIES OUTPUT_NAME fcregions)
+fcregions_target_settings(fcregions_cli)
+target_link_libraries(fcregions_cli PRIVATE fcregions::fcregions CLI11::CLI11)
+
+if(FCREGIONS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FCREGIONS_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+include(GNUInstallDirs)
+install(TARGETS fcregions EXPORT fcregionsTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS fcregions_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT fcregionsTargets NAMESPACE fcregions:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fcregions)

@@ -1,0 +1,32 @@
+# Every dependency comes from a Debian package; a missing one stops the
+# configure step with the name of the package to install.
+macro(fcregions_require found package)
+  if(NOT ${found})
+    message(FATAL_ERROR "fcregions needs the Debian package '${package}': apt-get install ${package}")
+  endif()
+endmacro()
+
+find_package(Eigen3 3.3 QUIET NO_MODULE)
+fcregions_require(Eigen3_FOUND libeigen3-dev)
+find_package(nlohmann_json 3 QUIET)
+fcregions_require(nlohmann_json_FOUND nlohmann-json3-dev)
+find_package(CLI11 QUIET)
+fcregions_require(CLI11_FOUND libcli11-dev)
+find_package(NLopt QUIET PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx NO_DEFAULT_PATH)
+if(NOT NLopt_FOUND)
+  find_package(NLopt QUIET)
+endif()
+fcregions_require(NLopt_FOUND libnlopt-cxx-dev)
+
+# GLPK ships neither a CMake config nor a pkg-config file on Debian.
+find_path(GLPK_INCLUDE_DIR glpk.h)
+find_library(GLPK_LIBRARY glpk)
+if(GLPK_INCLUDE_DIR AND GLPK_LIBRARY)
+  set(GLPK_FOUND TRUE)
+endif()
+fcregions_require(GLPK_FOUND libglpk-dev)
+
+if(FCREGIONS_BUILD_TESTS)
+  find_package(Catch2 2 QUIET)
+  fcregions_require(Catch2_FOUND catch2)
+endif()

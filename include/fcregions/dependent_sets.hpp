@@ -1,0 +1,41 @@
+#pragma once
+// Minimal positively dependent sets of force directions (THEORY.md item 2).
+//
+// A set v of primitive forces is minimal positively dependent when some
+// weights lambda > 0 give sum lambda_j f_j = 0 and no proper subset does:
+// an antiparallel pair, or a triple whose directions have the origin strictly
+// inside their triangle. The weights are fixed by the directions alone; we
+// normalise them to sum to 1. The combined torque
+//   T_v(t) = sum_{j in v} lambda_j tau_j(t)
+// is then the pure torque that the forces of v make together, affine in the
+// arc lengths; T_v = 0 exactly when their lines of action are concurrent
+// (collinear for a pair): a critical grasp.
+//
+// Tolerance: a pair counts as antiparallel when |f_a x f_b| <= tol::kAngle;
+// a triple counts only when each of its weights, before normalising, exceeds
+// tol::kAngle (a smaller weight is the limit of an antiparallel pair, which
+// the pair already covers).
+
+#include <vector>
+
+#include "fcregions/affine.hpp"
+#include "fcregions/wrench.hpp"
+
+namespace fcregions {
+
+struct DependentSet {
+  std::vector<std::size_t> members;  // indices into GraspModel::primitives, increasing
+  std::vector<double> weights;       // lambda, same order, positive, summing to 1
+  AffineForm torque;                 // T_v as a function of the arc lengths
+};
+
+// The weights of a minimal positively dependent pair or triple of unit
+// vectors (normalised to sum to 1), or an empty vector when the vectors are
+// not one under the tolerance above.
+std::vector<double> dependence_weights(const std::vector<Vec2>& forces);
+
+// Every minimal positively dependent set of the model's primitive forces, in
+// lexicographic order of members (pairs and triples interleaved).
+std::vector<DependentSet> dependent_sets(const GraspModel& model);
+
+}  // namespace fcregions

@@ -1,0 +1,79 @@
+#pragma once
+// The problem of SPEC.md: a polygon, its centre of mass, friction, and the
+// fingers with their kinematic limits. Validated once, on load; the rest of
+// the library trusts a Problem it is given.
+
+#include <nlohmann/json_fwd.hpp>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "fcregions/polygon.hpp"
+
+namespace fcregions {
+
+// Bad input: `field` is the JSON path of the offending value
+// (e.g. "fingers[2].edge"), empty for a file that is not JSON at all.
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string field, const std::string& message)
+      : std::runtime_error(field.empty() ? message : field + ": " + message),
+        field_(std::move(field)) {}
+  const std::string& field() const { return field_; }
+
+ private:
+  std::string field_;
+};
+
+// A closed interval of arc length on an edge.
+struct Interval {
+  double lo = 0.0;
+  double hi = 0.0;
+  double length() const { return hi - lo; }
+};
+
+struct Disk {
+  Vec2 center = Vec2::Zero();
+  double radius = 0.0;
+};
+
+struct Finger {
+  std::size_t edge = 0;
+  std::optional<Interval> reach;    // kinematic limit on the edge, clipped onto it
+  std::optional<Disk> workspace;    // the contact must lie in this disk
+  std::optional<double> friction;   // overrides Problem::friction
+};
+
+struct Problem {
+  std::string name;
+  Polygon polygon;
+  Vec2 center_of_mass;
+  double friction = 0.0;
+  std::vector<Finger> fingers;
+  double min_gap = 0.0;
+
+  double friction_of(std::size_t finger) const {
+    return fingers[finger].friction.value_or(friction);
+  }
+  // Where finger i may touch its edge: the edge, cut by `reach` and by the
+  // workspace disk. Nothing when the disk misses the (reach of the) edge.
+  std::optional<Interval> allowed(std::size_t finger) const;
+  // Largest distance from the centre of mass to a vertex: the scale of every
+  // length tolerance (see tolerance.hpp).
+  double length_scale() const;
+};
+
+// Reads and validates a problem. `default_name` is used when the file has no
+// "name". Throws InputError naming the field.
+Problem parse_problem(const nlohmann::json& j, const std::string& default_name);
+// Reads a file: throws InputError for unreadable files and invalid JSON too.
+Problem load_problem(const std::string& path);
+// Reads a whole JSON file; throws InputError (empty field) when it cannot.
+nlohmann::json read_json_file(const std::string& path);
+
+// The problem as JSON, in the format parse_problem reads (for reproducing
+// failing random cases and for writing generated problems).
+nlohmann::json to_json(const Problem& p);
+
+}  // namespace fcregions

@@ -1,0 +1,34 @@
+#pragma once
+// Every tolerance of the library, named once, with the reason for its value.
+//
+// Lengths are compared relative to the problem's length scale L (the largest
+// distance from the centre of mass to a vertex, see Problem::length_scale):
+// a tolerance `k` below means `k * L` in the problem's units. Torques of unit
+// forces are lengths too, so the same rule applies to them.
+
+namespace fcregions::tol {
+
+// Band around zero in which an LP margin (a torque of unit forces, relative
+// to L) counts as zero: the grasp is critical, neither FC nor clearly not FC.
+// GLPK is run with primal/dual tolerances of 1e-11 on data of order one, so
+// its optimum is off by far less; 1e-9 of the object's size is also far below
+// any finger-placement accuracy a robot has.
+inline constexpr double kMargin = 1e-9;
+
+// Angle (radians) under which two force directions count as parallel or
+// antiparallel, and a gap between consecutive force directions counts as
+// exactly pi. Directions come from atan2/sin/cos of data of order one, so
+// they carry errors around 1e-15; 1e-12 leaves three orders of room.
+inline constexpr double kAngle = 1e-12;
+
+// Relative length by which an input interval end may stick out of its edge
+// and still be clipped onto it (SPEC.md: 1e-9 * |edge|).
+inline constexpr double kClip = 1e-9;
+
+// Relative length by which a region may exceed its finger's allowed interval,
+// or two regions on one edge may come closer than min_gap, and still count as
+// within the constraints. Results are written with 17 significant digits,
+// so anything above a few ulps of L would do; 1e-9 matches kMargin.
+inline constexpr double kConstraint = 1e-9;
+
+}  // namespace fcregions::tol

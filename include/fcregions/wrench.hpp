@@ -1,0 +1,51 @@
+#pragma once
+// Wrenches of point contacts (paper section 2).
+//
+// A frictionless finger pushes along its edge's inward normal (primitive
+// `n`). With Coulomb friction mu > 0 it pushes anywhere in the friction cone,
+// spanned by two primitive forces at +-atan(mu) from the normal: `l` turned
+// counter-clockwise (theta + phi) and `r` turned clockwise (theta - phi).
+// Forces are unit vectors. The torque about the centre of mass c of a force f
+// applied at p is (p - c) x f (counter-clockwise positive). On edge k the
+// contact is p(s) = v_k + s * d_k, so the torque is affine in the arc length:
+//   tau(s) = tau0 + kappa * s,  tau0 = (v_k - c) x f,  kappa = d_k x f,
+// and both primitives of one finger share the finger's s, which is eq. (7).
+// kappa = orientation * cos(phi) for every primitive (THEORY.md item 3).
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "fcregions/problem.hpp"
+
+namespace fcregions {
+
+enum class PrimitiveKind { normal, left, right };
+
+struct Primitive {
+  std::size_t finger = 0;
+  PrimitiveKind kind = PrimitiveKind::normal;
+  Vec2 force;         // unit vector
+  double tau0 = 0.0;  // torque at s = 0
+  double kappa = 0.0; // d tau / d s
+
+  double torque(double s) const { return tau0 + kappa * s; }
+  Eigen::Vector3d wrench(double s) const { return {force.x(), force.y(), torque(s)}; }
+};
+
+// "2n", "3l", "3r": finger index and primitive kind, as the CLI prints them.
+std::string label(const Primitive& p);
+
+struct GraspModel {
+  std::size_t finger_count = 0;
+  std::vector<Primitive> primitives;  // grouped by finger, in finger order
+  double length_scale = 1.0;          // Problem::length_scale()
+  int orientation = 1;                // of the polygon
+
+  // The primitive wrenches of the grasp with finger i at arc length s[i].
+  std::vector<Eigen::Vector3d> wrenches(const std::vector<double>& s) const;
+};
+
+GraspModel build_grasp_model(const Problem& problem);
+
+}  // namespace fcregions

@@ -1,0 +1,47 @@
+#include <cstdio>
+#include <iostream>
+
+#include "commands.hpp"
+#include "fcregions/closure.hpp"
+#include "fcregions/tolerance.hpp"
+#include "format.hpp"
+
+namespace fcregions::cli {
+
+namespace {
+
+double parse_position(const std::string& text, const std::string& name, double edge_length) {
+  std::size_t used = 0;
+  double s = 0;
+  try {
+    s = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(s)) throw InputError(name, "'" + text + "' is not a number");
+  const double slack = tol::kClip * edge_length;
+  if (s < -slack || s > edge_length + slack)
+    throw InputError(name, text + " is off the edge, whose length is " + format_number(edge_length));
+  return std::clamp(s, 0.0, edge_length);
+}
+
+}  // namespace
+
+int run_fc(const std::string& problem_file, const std::vector<std::string>& positions) {
+  const Problem problem = with_file(problem_file, load_problem);
+  if (positions.size() != problem.fingers.size())
+    throw InputError("S", "got " + std::to_string(positions.size()) + " positions, " + problem_file + " has " +
+                              std::to_string(problem.fingers.size()) + " fingers");
+  std::vector<double> s;
+  for (std::size_t i = 0; i < positions.size(); ++i)
+    s.push_back(parse_position(positions[i], "S_" + std::to_string(i),
+                               problem.polygon.edge(problem.fingers[i].edge).length));
+  const ClosureVerdict v = test_grasp(build_grasp_model(problem), s);
+  std::cout << (v.closure == Closure::fc ? "FC" : v.closure == Closure::critical ? "critical (not FC)" : "not FC");
+  if (v.margin) std::cout << "  margin " << format_number(*v.margin);
+  if (!v.reason.empty()) std::cout << "  (" << v.reason << ")";
+  std::cout << "\n";
+  return v.closure == Closure::fc ? 0 : 1;
+}
+
+}  // namespace fcregions::cli

@@ -1,0 +1,44 @@
+// fcregions: the command line (SPEC.md "Command line"). A thin layer over
+// the library: parse arguments, call, print, choose the exit status.
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  using namespace fcregions::cli;
+  CLI::App app{"fcregions: force-closure independent regions on planar polygons"};
+  app.require_subcommand(1);
+
+  std::string problem, result;
+  std::vector<std::string> positions;
+
+  CLI::App* fc = app.add_subcommand("fc", "Test one grasp exactly: is it force-closure, and its margin");
+  fc->add_option("PROBLEM", problem, "problem JSON file")->required();
+  fc->add_option("S", positions, "arc length of each finger on its edge, in finger order")->required();
+
+  CLI::App* check = app.add_subcommand("check", "Certify that a result's regions are independent");
+  check->add_option("PROBLEM", problem, "problem JSON file")->required();
+  check->add_option("RESULT", result, "result JSON file")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "error: " << e.what() << " (see fcregions --help)\n";
+    return 2;
+  }
+  try {
+    if (fc->parsed()) return run_fc(problem, positions);
+    if (check->parsed()) return run_check(problem, result);
+  } catch (const FileError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const fcregions::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  return 2;
+}

@@ -1,0 +1,189 @@
+#include "fcregions/problem.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "fcregions/tolerance.hpp"
+
+namespace fcregions {
+namespace {
+
+using nlohmann::json;
+
+std::string index_path(const std::string& path, std::size_t i) {
+  return path + "[" + std::to_string(i) + "]";
+}
+
+std::string show(double x) {
+  std::ostringstream os;
+  os.precision(17);
+  os << x;
+  return os.str();
+}
+
+double number(const json& j, const std::string& path) {
+  if (!j.is_number()) throw InputError(path, "must be a number, got " + std::string(j.type_name()));
+  const double x = j.get<double>();
+  if (!std::isfinite(x)) throw InputError(path, "must be finite, got " + show(x));
+  return x;
+}
+
+double non_negative(const json& j, const std::string& path) {
+  const double x = number(j, path);
+  if (x < 0) throw InputError(path, "must be >= 0, got " + show(x));
+  return x;
+}
+
+Vec2 point(const json& j, const std::string& path) {
+  if (!j.is_array() || j.size() != 2)
+    throw InputError(path, "must be a point [x, y]");
+  return {number(j[0], index_path(path, 0)), number(j[1], index_path(path, 1))};
+}
+
+const json* optional_field(const json& obj, const char* key) {
+  auto it = obj.find(key);
+  return it == obj.end() || it->is_null() ? nullptr : &*it;
+}
+
+const json& required_field(const json& obj, const char* key, const std::string& path) {
+  const json* j = optional_field(obj, key);
+  if (!j) throw InputError(path.empty() ? key : path + "." + key, "is required");
+  return *j;
+}
+
+std::string child(const std::string& path, const char* key) {
+  return path.empty() ? key : path + "." + key;
+}
+
+Polygon polygon(const json& j) {
+  if (!j.is_array()) throw InputError("polygon", "must be an array of points [x, y]");
+  std::vector<Vec2> vertices;
+  for (std::size_t i = 0; i < j.size(); ++i) vertices.push_back(point(j[i], index_path("polygon", i)));
+  if (auto why = simplicity_error(vertices)) throw InputError("polygon", *why);
+  return Polygon(std::move(vertices));
+}
+
+Interval reach(const json& j, const std::string& path, const Edge& edge) {
+  if (!j.is_array() || j.size() != 2) throw InputError(path, "must be an interval [a, b]");
+  double a = number(j[0], index_path(path, 0)), b = number(j[1], index_path(path, 1));
+  const double slack = tol::kClip * edge.length;
+  if (a < -slack || b > edge.length + slack)
+    throw InputError(path, "[" + show(a) + ", " + show(b) + "] leaves the edge, whose length is " +
+                               show(edge.length));
+  a = std::max(a, 0.0);
+  b = std::min(b, edge.length);
+  if (!(a < b)) throw InputError(path, "[" + show(a) + ", " + show(b) + "] is empty (need a < b)");
+  return {a, b};
+}
+
+Finger finger(const json& j, const std::string& path, const Polygon& poly) {
+  if (!j.is_object()) throw InputError(path, "must be an object");
+  Finger f;
+  const std::string edge_path = child(path, "edge");
+  const json& e = required_field(j, "edge", path);
+  if (!e.is_number_integer()) throw InputError(edge_path, "must be an integer edge index");
+  const long long k = e.get<long long>();
+  if (k < 0 || static_cast<std::size_t>(k) >= poly.size())
+    throw InputError(edge_path, std::to_string(k) + " is out of range (the polygon has " +
+                                    std::to_string(poly.size()) + " edges)");
+  f.edge = static_cast<std::size_t>(k);
+  if (const json* r = optional_field(j, "reach")) f.reach = reach(*r, child(path, "reach"), poly.edge(f.edge));
+  if (const json* w = optional_field(j, "workspace")) {
+    const std::string wpath = child(path, "workspace");
+    if (!w->is_object()) throw InputError(wpath, "must be an object {center, radius}");
+    f.workspace = Disk{point(required_field(*w, "center", wpath), child(wpath, "center")),
+                       non_negative(required_field(*w, "radius", wpath), child(wpath, "radius"))};
+  }
+  if (const json* mu = optional_field(j, "friction")) f.friction = non_negative(*mu, child(path, "friction"));
+  return f;
+}
+
+}  // namespace
+
+std::optional<Interval> Problem::allowed(std::size_t i) const {
+  const Finger& f = fingers[i];
+  const Edge& e = polygon.edge(f.edge);
+  Interval iv = f.reach.value_or(Interval{0.0, e.length});
+  if (f.workspace) {
+    // |start + s*direction - center|^2 <= r^2  <=>  s^2 + 2 b s + c <= 0
+    const Vec2 d = e.start - f.workspace->center;
+    const double b = d.dot(e.direction);
+    const double c = d.squaredNorm() - f.workspace->radius * f.workspace->radius;
+    const double disc = b * b - c;
+    if (disc < 0) return std::nullopt;
+    const double root = std::sqrt(disc);
+    iv.lo = std::max(iv.lo, -b - root);
+    iv.hi = std::min(iv.hi, -b + root);
+  }
+  if (iv.lo > iv.hi) return std::nullopt;
+  return iv;
+}
+
+double Problem::length_scale() const {
+  double r = 0;
+  for (const Vec2& v : polygon.vertices()) r = std::max(r, (v - center_of_mass).norm());
+  return r;
+}
+
+Problem parse_problem(const json& j, const std::string& default_name) {
+  if (!j.is_object()) throw InputError("", "the problem must be a JSON object");
+  std::string name = default_name;
+  if (const json* n = optional_field(j, "name")) {
+    if (!n->is_string()) throw InputError("name", "must be a string");
+    name = n->get<std::string>();
+  }
+  Polygon poly = polygon(required_field(j, "polygon", ""));
+  Vec2 com = poly.centroid();
+  if (const json* c = optional_field(j, "center_of_mass")) com = point(*c, "center_of_mass");
+  double mu = 0;
+  if (const json* f = optional_field(j, "friction")) mu = non_negative(*f, "friction");
+  const json& fs = required_field(j, "fingers", "");
+  if (!fs.is_array()) throw InputError("fingers", "must be an array of fingers");
+  if (fs.empty()) throw InputError("fingers", "must list at least one finger");
+  std::vector<Finger> fingers;
+  for (std::size_t i = 0; i < fs.size(); ++i) fingers.push_back(finger(fs[i], index_path("fingers", i), poly));
+  double gap = 0;
+  if (const json* g = optional_field(j, "min_gap")) gap = non_negative(*g, "min_gap");
+  return Problem{std::move(name), std::move(poly), com, mu, std::move(fingers), gap};
+}
+
+json read_json_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("", "cannot be read");
+  try {
+    return json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw InputError("", std::string("is not valid JSON: ") + e.what());
+  }
+}
+
+Problem load_problem(const std::string& path) {
+  std::string stem = path.substr(path.find_last_of('/') + 1);
+  stem = stem.substr(0, stem.find_last_of('.'));
+  return parse_problem(read_json_file(path), stem);
+}
+
+json to_json(const Problem& p) {
+  json poly = json::array();
+  for (const Vec2& v : p.polygon.vertices()) poly.push_back({v.x(), v.y()});
+  json fingers = json::array();
+  for (const Finger& f : p.fingers) {
+    json jf = {{"edge", f.edge}};
+    if (f.reach) jf["reach"] = {f.reach->lo, f.reach->hi};
+    if (f.workspace)
+      jf["workspace"] = {{"center", {f.workspace->center.x(), f.workspace->center.y()}},
+                         {"radius", f.workspace->radius}};
+    if (f.friction) jf["friction"] = *f.friction;
+    fingers.push_back(jf);
+  }
+  return {{"name", p.name},
+          {"polygon", poly},
+          {"center_of_mass", {p.center_of_mass.x(), p.center_of_mass.y()}},
+          {"friction", p.friction},
+          {"fingers", fingers},
+          {"min_gap", p.min_gap}};
+}
+
+}  // namespace fcregions

@@ -1,0 +1,78 @@
+#include "fcregions/result_io.hpp"
+
+#include <cmath>
+
+#include "fcregions/tolerance.hpp"
+
+namespace fcregions {
+
+using nlohmann::json;
+
+json to_json(const Result& result, const Problem& problem) {
+  json regions = json::array();
+  for (const Region& r : result.regions) {
+    const Edge& e = problem.polygon.edge(problem.fingers[r.finger].edge);
+    const Vec2 from = e.point_at(r.s.lo), to = e.point_at(r.s.hi);
+    regions.push_back({{"finger", r.finger},
+                       {"edge", problem.fingers[r.finger].edge},
+                       {"s", {r.s.lo, r.s.hi}},
+                       {"from", {from.x(), from.y()}},
+                       {"to", {to.x(), to.y()}},
+                       {"length", r.s.length()}});
+  }
+  json j = {{"problem", result.problem},
+            {"method", result.method},
+            {"status", to_string(result.status)}};
+  if (result.status == Status::none) j["reason"] = result.reason;
+  j["min_length"] = result.min_length();
+  j["regions"] = regions;
+  j["certified"] = result.certified;
+  j["seconds"] = result.seconds;
+  for (auto it = result.details.begin(); it != result.details.end(); ++it) j[it.key()] = it.value();
+  return j;
+}
+
+Result parse_result(const json& j, const Problem& problem) {
+  if (!j.is_object()) throw InputError("", "the result must be a JSON object");
+  Result r;
+  r.problem = j.value("problem", std::string());
+  r.method = j.value("method", std::string());
+  const auto status = j.find("status");
+  if (status == j.end() || !status->is_string() || (*status != "found" && *status != "none"))
+    throw InputError("status", "must be \"found\" or \"none\"");
+  r.status = *status == "found" ? Status::found : Status::none;
+  if (r.status == Status::none) return r;
+  const auto regions = j.find("regions");
+  if (regions == j.end() || !regions->is_array()) throw InputError("regions", "must be an array");
+  const std::size_t n = problem.fingers.size();
+  if (regions->size() != n)
+    throw InputError("regions", "has " + std::to_string(regions->size()) + " entries, the problem has " +
+                                    std::to_string(n) + " fingers");
+  r.regions.resize(n);
+  std::vector<bool> seen(n, false);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::string path = "regions[" + std::to_string(k) + "]";
+    const json& jr = (*regions)[k];
+    if (!jr.is_object()) throw InputError(path, "must be an object");
+    const auto finger = jr.find("finger");
+    if (finger == jr.end() || !finger->is_number_integer() || finger->get<long long>() < 0 ||
+        finger->get<long long>() >= static_cast<long long>(n))
+      throw InputError(path + ".finger", "must be a finger index 0 ... " + std::to_string(n - 1));
+    const auto i = finger->get<std::size_t>();
+    if (seen[i]) throw InputError(path + ".finger", "finger " + std::to_string(i) + " appears twice");
+    seen[i] = true;
+    const auto s = jr.find("s");
+    if (s == jr.end() || !s->is_array() || s->size() != 2 || !(*s)[0].is_number() || !(*s)[1].is_number())
+      throw InputError(path + ".s", "must be an interval [s0, s1] of numbers");
+    const double lo = (*s)[0].get<double>(), hi = (*s)[1].get<double>();
+    const double length = problem.polygon.edge(problem.fingers[i].edge).length;
+    const double slack = tol::kClip * length;
+    if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi || lo < -slack || hi > length + slack)
+      throw InputError(path + ".s", "must be an interval [s0 <= s1] on the edge, whose length is " +
+                                        std::to_string(length));
+    r.regions[i] = Region{i, {std::max(lo, 0.0), std::min(hi, length)}};
+  }
+  return r;
+}
+
+}  // namespace fcregions
