@@ -27,6 +27,9 @@ add_library(fcregions
   src/wrench.cpp
   src/closure.cpp
   src/dependent_sets.cpp
+  src/fast_closure.cpp
+  src/grow.cpp
+  src/solve.cpp
   src/result.cpp
   src/result_io.cpp
 )
@@ -44,6 +47,7 @@ add_executable(fcregions_cli
   src/cli/main.cpp
   src/cli/cmd_fc.cpp
   src/cli/cmd_check.cpp
+  src/cli/cmd_solve.cpp
 )
 set_target_properties(fcregions_cli PROPERTIES OUTPUT_NAME fcregions)
 fcregions_target_settings(fcregions_cli)

@@ -30,5 +30,6 @@ auto with_file(const std::string& file, F load) {
 
 int run_fc(const std::string& problem_file, const std::vector<std::string>& positions);
 int run_check(const std::string& problem_file, const std::string& result_file);
+int run_solve(const std::string& problem_file, const std::string& method, const std::string& out_file);
 
 }  // namespace fcregions::cli

@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
   CLI::App app{"fcregions: force-closure independent regions on planar polygons"};
   app.require_subcommand(1);
 
-  std::string problem, result;
+  std::string problem, result, method = "global", out;
   std::vector<std::string> positions;
 
   CLI::App* fc = app.add_subcommand("fc", "Test one grasp exactly: is it force-closure, and its margin");
@@ -21,6 +21,11 @@ int main(int argc, char** argv) {
   CLI::App* check = app.add_subcommand("check", "Certify that a result's regions are independent");
   check->add_option("PROBLEM", problem, "problem JSON file")->required();
   check->add_option("RESULT", result, "result JSON file")->required();
+
+  CLI::App* solve = app.add_subcommand("solve", "Compute independent regions");
+  solve->add_option("PROBLEM", problem, "problem JSON file")->required();
+  solve->add_option("--method", method, "heuristic, optimize, lp, global (default) or all");
+  solve->add_option("--out", out, "write the result JSON here");
 
   try {
     app.parse(argc, argv);
@@ -33,6 +38,7 @@ int main(int argc, char** argv) {
   try {
     if (fc->parsed()) return run_fc(problem, positions);
     if (check->parsed()) return run_check(problem, result);
+    if (solve->parsed()) return run_solve(problem, method, out);
   } catch (const FileError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

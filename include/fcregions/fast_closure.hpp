@@ -1,0 +1,55 @@
+#pragma once
+// The fast exact force-closure test and the two-corner box certificate
+// (THEORY.md items 1-6; proof in docs/theory.md).
+//
+// A grasp t is FC iff (i) the force directions positively span the plane,
+// (ii) max_v T_v(t) > 0 and (iii) min_w T_w(t) < 0, over the minimal
+// positively dependent sets v, w. Every T_v is affine in t with coefficients
+// lambda_j * kappa_j = lambda_j * orientation * cos(phi): all of one sign,
+// so T_v is monotone in every t_i in the same direction. Hence over a box,
+// min_box T_v and max_box T_w are reached at two fixed opposite corners, and
+// a box is independent iff (i), max_v min_box T_v >= 0 and
+// min_w max_box T_w <= 0: two corner grasps decide the box.
+//
+// Both tests compare torques with tol::kMargin * L: within that band of zero
+// the answer is `critical`.
+
+#include <vector>
+
+#include "fcregions/closure.hpp"
+#include "fcregions/dependent_sets.hpp"
+
+namespace fcregions {
+
+class FastClosure {
+ public:
+  explicit FastClosure(const GraspModel& model);
+
+  // Exact three-state test of the grasp with finger i at arc length t[i].
+  Closure test(const std::vector<double>& t) const;
+  // Two-corner certificate of a box; a counter-example (a corner) when not_fc.
+  ClosureVerdict certify(const std::vector<Interval>& box) const;
+
+  // The corner of `box` where every T_v is smallest (lower ends when the
+  // polygon is counter-clockwise) and the opposite one.
+  std::vector<double> low_corner(const std::vector<Interval>& box) const;
+  std::vector<double> high_corner(const std::vector<Interval>& box) const;
+
+  // max_v T_v(t) (a pure counter-clockwise torque is available iff > 0) and
+  // min_w T_w(t) (a clockwise one iff < 0); -inf / +inf without any set.
+  double best_ccw(const std::vector<double>& t) const;
+  double best_cw(const std::vector<double>& t) const;
+
+  const GraspModel& model() const { return model_; }
+  const std::vector<DependentSet>& sets() const { return sets_; }
+  Closure forces_span() const { return span_; }
+  double tolerance() const { return tolerance_; }  // tol::kMargin * L
+
+ private:
+  GraspModel model_;
+  std::vector<DependentSet> sets_;
+  Closure span_;
+  double tolerance_;
+};
+
+}  // namespace fcregions

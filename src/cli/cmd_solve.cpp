@@ -1,0 +1,73 @@
+#include <fstream>
+#include <iostream>
+
+#include "commands.hpp"
+#include "fcregions/result_io.hpp"
+#include "fcregions/solve.hpp"
+#include "format.hpp"
+
+namespace fcregions::cli {
+namespace {
+
+void print_summary(const Result& r, const Problem& problem) {
+  std::cout << r.problem << "  " << r.method << ": " << to_string(r.status);
+  if (r.status == Status::found)
+    std::cout << "  min length " << format_number(r.min_length()) << (r.certified ? "  certified" : "  NOT CERTIFIED");
+  std::cout << "  (" << format_number(r.seconds * 1e3, 3) << " ms)\n";
+  if (r.status == Status::none) std::cout << "  " << r.reason << "\n";
+  for (const Region& g : r.regions)
+    std::cout << "  finger " << g.finger << "  edge " << problem.fingers[g.finger].edge << "  s ["
+              << format_number(g.s.lo) << ", " << format_number(g.s.hi) << "]  length "
+              << format_number(g.s.length()) << "\n";
+}
+
+void print_comparison(const std::vector<Result>& results) {
+  std::cout << "method       status  min length     ms  certified\n";
+  for (const Result& r : results) {
+    std::string name = r.method;
+    name.resize(11, ' ');
+    std::cout << name << "  " << (r.status == Status::found ? "found " : "none  ") << "  "
+              << format_number(r.min_length(), 8) << "  " << format_number(r.seconds * 1e3, 3) << "  "
+              << (r.status == Status::none ? "-" : r.certified ? "yes" : "NO") << "\n";
+  }
+}
+
+}  // namespace
+
+int run_solve(const std::string& problem_file, const std::string& method_name, const std::string& out_file) {
+  const Problem problem = with_file(problem_file, load_problem);
+  std::vector<Method> methods;
+  if (method_name == "all") {
+    methods.assign(std::begin(kAllMethods), std::end(kAllMethods));
+  } else if (auto m = method_from_string(method_name)) {
+    methods.push_back(*m);
+  } else {
+    throw InputError("--method", "'" + method_name + "' is not one of heuristic, optimize, lp, global, all");
+  }
+  std::vector<Result> results;
+  for (Method m : methods) results.push_back(solve(problem, m));
+  for (const Result& r : results) print_summary(r, problem);
+  if (results.size() > 1) print_comparison(results);
+  if (!out_file.empty()) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const Result& r : results) out.push_back(to_json(r, problem));
+    std::ofstream f(out_file);
+    f << (results.size() == 1 ? out[0] : out).dump(2) << "\n";
+    if (!f) {
+      std::cerr << "error: " << out_file << ": cannot be written\n";
+      return 2;
+    }
+  }
+  bool any_found = false;
+  for (const Result& r : results) {
+    if (r.status == Status::found && !r.certified) {
+      std::cerr << "BUG: the " << r.method << " result failed its certificate; please report it with "
+                << problem_file << "\n";
+      return 3;
+    }
+    any_found = any_found || r.status == Status::found;
+  }
+  return any_found ? 0 : 1;
+}
+
+}  // namespace fcregions::cli
