@@ -51,6 +51,8 @@ std::optional<std::string> simplicity_error(const std::vector<Vec2>& v) {
     }
   double twice_area = 0;
   for (std::size_t i = 0; i < n; ++i) twice_area += cross(v[i], v[(i + 1) % n]);
+  // Only reachable through underflow (a simple polygon has a positive area),
+  // but every later step divides by the area.
   if (twice_area == 0) return "the polygon has zero area";
   return std::nullopt;
 }

@@ -2,6 +2,14 @@ include(Catch)
 add_executable(fcregions_tests
   main.cpp
   support/random_problems.cpp
+  support/reference_closure.cpp
+  support/closed_forms.cpp
+  support/transforms.cpp
+  test_polygon.cpp
+  test_problem.cpp
+  test_closure.cpp
+  test_problem_files.cpp
+  test_cli.cpp
 )
 fcregions_target_settings(fcregions_tests)
 target_include_directories(fcregions_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,24 @@
+#pragma once
+// Problems whose answers are known in closed form.
+
+#include "fcregions/problem.hpp"
+
+namespace fcregions::test {
+
+// Square [0, w]^2 (counter-clockwise), two fingers with friction mu on the
+// right edge (edge 1, s = y) and the left edge (edge 3, s = w - y). Two
+// friction fingers are FC iff the segment between them lies strictly inside
+// both friction cones: |y_1 - y_2| < mu * w. Centred regions of length L
+// are therefore independent iff L <= min(mu, 1) * w.
+Problem square_opposite_fingers(double w, double mu);
+
+// [-1, 1]^2, one frictionless finger per edge, in the order right (edge 1),
+// left (edge 3), top (edge 2), bottom (edge 0). The pinwheel regions - the
+// upper half of the right edge, the lower half of the left edge, the right
+// half of the top edge, the left half of the bottom edge - are independent,
+// and so is their mirror image; the best equal regions have length 1.
+Problem square_pinwheel();
+std::vector<Interval> pinwheel_regions();
+std::vector<Interval> mirror_pinwheel_regions();
+
+}  // namespace fcregions::test

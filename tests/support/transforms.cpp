@@ -1,0 +1,57 @@
+#include "support/transforms.hpp"
+
+#include <cmath>
+
+namespace fcregions::test {
+
+Vec2 Similarity::apply(const Vec2& p) const {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return scale * Vec2(c * p.x() - s * p.y(), s * p.x() + c * p.y()) + shift;
+}
+
+Problem transformed(const Problem& p, const Similarity& t) {
+  std::vector<Vec2> v;
+  for (const Vec2& x : p.polygon.vertices()) v.push_back(t.apply(x));
+  std::vector<Finger> fingers = p.fingers;
+  for (Finger& f : fingers) {
+    if (f.reach) f.reach = Interval{t.scale * f.reach->lo, t.scale * f.reach->hi};
+    if (f.workspace) f.workspace = Disk{t.apply(f.workspace->center), t.scale * f.workspace->radius};
+  }
+  return Problem{p.name, Polygon(std::move(v)), t.apply(p.center_of_mass), p.friction, fingers,
+                 t.scale * p.min_gap};
+}
+
+std::vector<double> transformed(const std::vector<double>& s, const Similarity& t) {
+  std::vector<double> out;
+  for (double x : s) out.push_back(t.scale * x);
+  return out;
+}
+
+Problem reversed(const Problem& p) {
+  const std::size_t n = p.polygon.size();
+  std::vector<Vec2> v(p.polygon.vertices().rbegin(), p.polygon.vertices().rend());
+  std::vector<Finger> fingers = p.fingers;
+  for (Finger& f : fingers) {
+    const double length = p.polygon.edge(f.edge).length;
+    if (f.reach) f.reach = Interval{length - f.reach->hi, length - f.reach->lo};
+    f.edge = (2 * n - 2 - f.edge) % n;
+  }
+  return Problem{p.name, Polygon(std::move(v)), p.center_of_mass, p.friction, fingers, p.min_gap};
+}
+
+std::vector<double> reversed_grasp(const Problem& original, const std::vector<double>& s) {
+  std::vector<double> out;
+  for (std::size_t i = 0; i < s.size(); ++i) out.push_back(original.polygon.edge(original.fingers[i].edge).length - s[i]);
+  return out;
+}
+
+std::vector<Interval> reversed_box(const Problem& original, const std::vector<Interval>& box) {
+  std::vector<Interval> out;
+  for (std::size_t i = 0; i < box.size(); ++i) {
+    const double length = original.polygon.edge(original.fingers[i].edge).length;
+    out.push_back({length - box[i].hi, length - box[i].lo});
+  }
+  return out;
+}
+
+}  // namespace fcregions::test

@@ -1,0 +1,27 @@
+#pragma once
+// Problem transformations that must not change any verdict: similarity
+// transforms of the plane, and reversing the vertex order (which renumbers
+// the edges and flips arc lengths).
+
+#include "fcregions/problem.hpp"
+
+namespace fcregions::test {
+
+struct Similarity {
+  double scale = 1.0;
+  double angle = 0.0;  // radians, counter-clockwise
+  Vec2 shift = Vec2::Zero();
+  Vec2 apply(const Vec2& p) const;
+};
+
+Problem transformed(const Problem& p, const Similarity& t);
+// Arc lengths (and intervals of arc length) scale with the transform.
+std::vector<double> transformed(const std::vector<double>& s, const Similarity& t);
+
+// The same problem with its vertices listed in the opposite order. Edge k
+// becomes edge n-2-k (mod n), arc length s becomes |edge| - s.
+Problem reversed(const Problem& p);
+std::vector<double> reversed_grasp(const Problem& original, const std::vector<double>& s);
+std::vector<Interval> reversed_box(const Problem& original, const std::vector<Interval>& box);
+
+}  // namespace fcregions::test

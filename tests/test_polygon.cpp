@@ -1,0 +1,43 @@
+#include <catch2/catch.hpp>
+
+#include "fcregions/polygon.hpp"
+
+using namespace fcregions;
+
+TEST_CASE("a counter-clockwise square has inward normals to the left of its edges") {
+  const Polygon p({{0, 0}, {2, 0}, {2, 2}, {0, 2}});
+  CHECK(p.orientation() == 1);
+  CHECK(p.signed_area() == Approx(4));
+  CHECK(p.edge(0).inward.isApprox(Vec2(0, 1)));
+  CHECK(p.edge(1).inward.isApprox(Vec2(-1, 0)));
+  CHECK(p.edge(1).point_at(0.5).isApprox(Vec2(2, 0.5)));
+  CHECK(p.centroid().isApprox(Vec2(1, 1)));
+}
+
+TEST_CASE("a clockwise polygon keeps its edge numbering and still gets inward normals") {
+  const Polygon p({{0, 0}, {0, 2}, {2, 2}, {2, 0}});
+  CHECK(p.orientation() == -1);
+  CHECK(p.edge(0).inward.isApprox(Vec2(1, 0)));  // edge 0 is the left side, going up
+  CHECK(p.edge(3).inward.isApprox(Vec2(0, 1)));  // edge 3 is the bottom, going left
+}
+
+TEST_CASE("the centroid of a non-convex L shape is the area centroid, not the vertex mean") {
+  const Polygon p({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
+  CHECK(p.signed_area() == Approx(3));
+  CHECK(p.centroid().isApprox(Vec2(5.0 / 6, 5.0 / 6)));
+}
+
+TEST_CASE("polygons that are not simple are named for what is wrong with them") {
+  using V = std::vector<Vec2>;
+  CHECK_THAT(*simplicity_error(V{{0, 0}, {1, 0}}), Catch::Contains("at least 3 vertices"));
+  CHECK_THAT(*simplicity_error(V{{0, 0}, {1, 0}, {1, 0}, {0, 1}}), Catch::Contains("zero length"));
+  CHECK_THAT(*simplicity_error(V{{0, 0}, {2, 0}, {1, 1}, {2, 2}, {0, 2}, {1, 1}}), Catch::Contains("repeated"));
+  CHECK_THAT(*simplicity_error(V{{0, 0}, {2, 2}, {2, 0}, {0, 2}}), Catch::Contains("intersect"));
+  CHECK_THAT(*simplicity_error(V{{0, 0}, {1, 0}, {2, 0}}), Catch::Contains("fold back"));
+  // Simple in exact arithmetic, but its area underflows to zero.
+  CHECK_THAT(*simplicity_error(V{{0, 0}, {1e-170, 0}, {0, 1e-170}}), Catch::Contains("zero area"));
+  CHECK_THAT(*simplicity_error(V{{0, 0}, {2, 0}, {1, 0}, {1, 1}}), Catch::Contains("fold back"));
+  // A vertex touching a non-adjacent edge.
+  CHECK_THAT(*simplicity_error(V{{0, 0}, {2, 0}, {2, 2}, {1, 0}, {0, 2}}), Catch::Contains("intersect"));
+  CHECK_FALSE(simplicity_error(V{{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}));
+}

@@ -1,0 +1,146 @@
+// Loading and validating problem files (SPEC.md "Problem file").
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "fcregions/problem.hpp"
+
+using namespace fcregions;
+using nlohmann::json;
+
+namespace {
+
+json square() {
+  return json::parse(R"({"polygon": [[-1, -1], [1, -1], [1, 1], [-1, 1]],
+                         "fingers": [{"edge": 1}, {"edge": 3}]})");
+}
+
+// The field path and message of the InputError that `j` raises.
+std::pair<std::string, std::string> rejection(const json& j) {
+  try {
+    parse_problem(j, "t");
+  } catch (const InputError& e) {
+    return {e.field(), e.what()};
+  }
+  FAIL("accepted: " << j.dump());
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("a minimal problem gets the documented defaults") {
+  const Problem p = parse_problem(square(), "file-stem");
+  CHECK(p.name == "file-stem");
+  CHECK(p.center_of_mass.isApprox(Vec2(0, 0)));
+  CHECK(p.friction == 0);
+  CHECK(p.min_gap == 0);
+  REQUIRE(p.fingers.size() == 2);
+  CHECK(p.allowed(0)->lo == 0);
+  CHECK(p.allowed(0)->hi == Approx(2));
+}
+
+TEST_CASE("per-finger friction overrides the global one") {
+  json j = square();
+  j["friction"] = 0.5;
+  j["fingers"][1]["friction"] = 0.0;
+  const Problem p = parse_problem(j, "t");
+  CHECK(p.friction_of(0) == 0.5);
+  CHECK(p.friction_of(1) == 0.0);
+}
+
+TEST_CASE("reach and workspace cut the allowed interval of a finger") {
+  json j = square();
+  j["fingers"][0]["reach"] = {0.2, 1.8};
+  // Edge 1 is x = 1, s = y + 1. A disk of radius 0.5 around (1.3, 0.5) cuts
+  // it where (y - 0.5)^2 <= 0.25 - 0.09, i.e. |y - 0.5| <= 0.4.
+  j["fingers"][0]["workspace"] = {{"center", {1.3, 0.5}}, {"radius", 0.5}};
+  const Problem p = parse_problem(j, "t");
+  CHECK(p.allowed(0)->lo == Approx(1.1));
+  CHECK(p.allowed(0)->hi == Approx(1.8));
+}
+
+TEST_CASE("a workspace disk that misses its edge is valid and leaves no allowed position") {
+  json j = square();
+  j["fingers"][1]["workspace"] = {{"center", {5, 5}}, {"radius", 1}};
+  const Problem p = parse_problem(j, "t");
+  CHECK_FALSE(p.allowed(1));
+}
+
+TEST_CASE("a reach end within 1e-9 of the edge length outside it is clipped onto the edge") {
+  json j = square();
+  j["fingers"][0]["reach"] = {-1e-10, 2 + 1e-10};
+  const Problem p = parse_problem(j, "t");
+  CHECK(p.allowed(0)->lo == 0);
+  CHECK(p.allowed(0)->hi == 2);
+}
+
+TEST_CASE("every class of bad input is rejected with the path of the offending field") {
+  struct Case {
+    const char* what;
+    std::function<void(json&)> spoil;
+    std::string field;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {"not an object", [](json& j) { j = json::array(); }, "", "JSON object"},
+      {"no polygon", [](json& j) { j.erase("polygon"); }, "polygon", "required"},
+      {"polygon of the wrong type", [](json& j) { j["polygon"] = "square"; }, "polygon", "array"},
+      {"a vertex of the wrong type", [](json& j) { j["polygon"][2] = {1, "1"}; }, "polygon[2][1]", "number"},
+      {"an infinite coordinate", [](json& j) { j["polygon"][1][0] = std::numeric_limits<double>::infinity(); },
+       "polygon[1][0]", "finite"},
+      {"a NaN coordinate", [](json& j) { j["polygon"][1][0] = std::nan(""); }, "polygon[1][0]", "finite"},
+      {"two vertices", [](json& j) { j["polygon"] = {{0, 0}, {1, 0}}; }, "polygon", "at least 3"},
+      {"a repeated vertex", [](json& j) { j["polygon"] = {{0, 0}, {2, 0}, {1, 1}, {2, 2}, {0, 2}, {1, 1}}; },
+       "polygon", "repeated"},
+      {"a zero-length edge", [](json& j) { j["polygon"] = {{0, 0}, {1, 0}, {1, 0}, {0, 1}}; }, "polygon",
+       "zero length"},
+      {"a self-intersecting polygon", [](json& j) { j["polygon"] = {{0, 0}, {2, 2}, {2, 0}, {0, 2}}; },
+       "polygon", "intersect"},
+      {"no fingers", [](json& j) { j.erase("fingers"); }, "fingers", "required"},
+      {"an empty finger list", [](json& j) { j["fingers"] = json::array(); }, "fingers", "at least one"},
+      {"a finger without an edge", [](json& j) { j["fingers"][1] = json::object(); }, "fingers[1].edge",
+       "required"},
+      {"an edge index of the wrong type", [](json& j) { j["fingers"][0]["edge"] = "1"; }, "fingers[0].edge",
+       "integer"},
+      {"an edge index out of range", [](json& j) { j["fingers"][1]["edge"] = 7; }, "fingers[1].edge",
+       "7 is out of range (the polygon has 4 edges)"},
+      {"a negative edge index", [](json& j) { j["fingers"][1]["edge"] = -1; }, "fingers[1].edge", "out of range"},
+      {"negative friction", [](json& j) { j["friction"] = -0.1; }, "friction", ">= 0"},
+      {"negative finger friction", [](json& j) { j["fingers"][0]["friction"] = -1; }, "fingers[0].friction",
+       ">= 0"},
+      {"an empty reach", [](json& j) { j["fingers"][0]["reach"] = {1, 1}; }, "fingers[0].reach", "empty"},
+      {"a reversed reach", [](json& j) { j["fingers"][0]["reach"] = {1.5, 0.5}; }, "fingers[0].reach", "empty"},
+      {"a reach off the edge", [](json& j) { j["fingers"][0]["reach"] = {0, 3}; }, "fingers[0].reach",
+       "leaves the edge"},
+      {"a reach that is not an interval", [](json& j) { j["fingers"][0]["reach"] = 1; }, "fingers[0].reach",
+       "interval"},
+      {"a negative workspace radius",
+       [](json& j) { j["fingers"][0]["workspace"] = {{"center", {0, 0}}, {"radius", -1}}; },
+       "fingers[0].workspace.radius", ">= 0"},
+      {"a workspace without a centre", [](json& j) { j["fingers"][0]["workspace"] = {{"radius", 1}}; },
+       "fingers[0].workspace.center", "required"},
+      {"a negative min_gap", [](json& j) { j["min_gap"] = -1; }, "min_gap", ">= 0"},
+      {"a name that is not a string", [](json& j) { j["name"] = 3; }, "name", "string"},
+      {"a centre of mass that is not a point", [](json& j) { j["center_of_mass"] = {1}; }, "center_of_mass",
+       "point"},
+  };
+  for (const Case& c : cases) {
+    json j = square();
+    c.spoil(j);
+    INFO(c.what << ": " << j.dump());
+    const auto [field, message] = rejection(j);
+    CHECK(field == c.field);
+    CHECK_THAT(message, Catch::Contains(c.message));
+  }
+}
+
+TEST_CASE("a problem survives a round trip through its JSON form") {
+  json j = square();
+  j["friction"] = 0.3;
+  j["fingers"][0]["reach"] = {0.2, 1.8};
+  j["fingers"][1]["workspace"] = {{"center", {-1.5, 0}}, {"radius", 1}};
+  j["min_gap"] = 0.1;
+  const Problem p = parse_problem(j, "t");
+  const Problem q = parse_problem(to_json(p), "other");
+  CHECK(to_json(q) == to_json(p));
+}

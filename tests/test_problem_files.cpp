@@ -1,0 +1,67 @@
+// Every shipped problem in problems/ against the answers it carries in its
+// "expected" block:
+//   independent / not_independent: boxes (one [s0, s1] per finger) that the
+//     certificate must accept / reject (with a counter-example that is not FC);
+//   <method>: {"min_length": x}: the optimum that method must reproduce
+//     (relative 1e-9), certified;
+//   status / reason_mentions: for problems whose answer is `none`.
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "fcregions/closure.hpp"
+#include "fcregions/solve.hpp"
+
+using namespace fcregions;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<fs::path> shipped_problems() {
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(fs::path(FCREGIONS_SOURCE_DIR) / "problems"))
+    if (entry.path().extension() == ".json") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::vector<Interval> box_from(const nlohmann::json& j) {
+  std::vector<Interval> box;
+  for (const auto& iv : j) box.push_back({iv[0].get<double>(), iv[1].get<double>()});
+  return box;
+}
+
+}  // namespace
+
+TEST_CASE("every shipped problem loads and meets the expectations it carries") {
+  const std::vector<fs::path> files = shipped_problems();
+  REQUIRE(files.size() >= 3);
+  for (const fs::path& file : files) {
+    INFO(file.filename().string());
+    const nlohmann::json j = read_json_file(file.string());
+    const Problem problem = parse_problem(j, file.stem().string());
+    const GraspModel model = build_grasp_model(problem);
+    const nlohmann::json expected = j.value("expected", nlohmann::json::object());
+    for (const auto& box : expected.value("independent", nlohmann::json::array()))
+      CHECK(certify_box(model, box_from(box)).closure != Closure::not_fc);
+    for (const auto& box : expected.value("not_independent", nlohmann::json::array())) {
+      const ClosureVerdict v = certify_box(model, box_from(box));
+      CHECK(v.closure == Closure::not_fc);
+      CHECK(test_grasp(model, v.counter_example).closure != Closure::fc);
+    }
+    for (Method m : kAllMethods) {
+      const Result r = solve(problem, m);
+      INFO("method " << to_string(m) << ": " << r.reason);
+      if (expected.value("status", "found") == "none") {
+        CHECK(r.status == Status::none);
+        CHECK_THAT(r.reason, Catch::Contains(expected.value("reason_mentions", "")));
+      }
+      if (!expected.contains(to_string(m))) continue;
+      REQUIRE(r.status == Status::found);
+      CHECK(r.certified);
+      const double want = expected[to_string(m)]["min_length"].get<double>();
+      CHECK(r.min_length() == Approx(want).epsilon(1e-9));
+    }
+  }
+}
