@@ -68,3 +68,10 @@ install(TARGETS fcregions EXPORT fcregionsTargets
 install(TARGETS fcregions_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT fcregionsTargets NAMESPACE fcregions:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fcregions)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/fcregionsConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/fcregionsConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fcregions)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/fcregionsConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fcregionsConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/fcregionsConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fcregions)
