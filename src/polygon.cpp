@@ -1,6 +1,7 @@
 #include "fcregions/polygon.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace fcregions {
@@ -50,7 +51,12 @@ std::optional<std::string> simplicity_error(const std::vector<Vec2>& v) {
                " intersect (the polygon is not simple)";
     }
   double twice_area = 0;
-  for (std::size_t i = 0; i < n; ++i) twice_area += cross(v[i], v[(i + 1) % n]);
+  for (std::size_t i = 0; i < n; ++i) {
+    twice_area += cross(v[i], v[(i + 1) % n]);
+    if (!std::isfinite((v[(i + 1) % n] - v[i]).norm()))
+      return "coordinates are too large: the length of edge " + std::to_string(i) + " overflows";
+  }
+  if (!std::isfinite(twice_area)) return "coordinates are too large: the polygon's area overflows";
   // Only reachable through underflow (a simple polygon has a positive area),
   // but every later step divides by the area.
   if (twice_area == 0) return "the polygon has zero area";

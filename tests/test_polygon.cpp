@@ -37,6 +37,7 @@ TEST_CASE("polygons that are not simple are named for what is wrong with them") 
   // Simple in exact arithmetic, but its area underflows to zero.
   CHECK_THAT(*simplicity_error(V{{0, 0}, {1e-170, 0}, {0, 1e-170}}), Catch::Contains("zero area"));
   CHECK_THAT(*simplicity_error(V{{0, 0}, {2, 0}, {1, 0}, {1, 1}}), Catch::Contains("fold back"));
+  CHECK_THAT(*simplicity_error(V{{0, 0}, {1e300, 0}, {0, 1e300}}), Catch::Contains("too large"));
   // A vertex touching a non-adjacent edge.
   CHECK_THAT(*simplicity_error(V{{0, 0}, {2, 0}, {2, 2}, {1, 0}, {0, 2}}), Catch::Contains("intersect"));
   CHECK_FALSE(simplicity_error(V{{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}));
