@@ -4,6 +4,7 @@ project(fcregions VERSION 0.1.0 LANGUAGES CXX)
 option(FCREGIONS_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(FCREGIONS_BUILD_BENCH "Build the Google Benchmark programs" OFF)
 option(FCREGIONS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FCREGIONS_FUZZ "Build the libFuzzer target (needs clang)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -16,8 +17,12 @@ function(fcregions_target_settings target)
   target_compile_features(${target} PUBLIC cxx_std_17)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
   if(FCREGIONS_SANITIZE)
-    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=undefined
+                                              -fno-omit-frame-pointer)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+  if(FCREGIONS_FUZZ)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
   endif()
 endfunction()
 
@@ -27,11 +32,22 @@ add_library(fcregions
   src/wrench.cpp
   src/closure.cpp
   src/dependent_sets.cpp
+  src/subspaces.cpp
+  src/box_lp.cpp
+  src/algorithm2.cpp
+  src/lp.cpp
+  src/heuristic.cpp
+  src/optimize.cpp
   src/fast_closure.cpp
   src/grow.cpp
+  src/simplex.cpp
+  src/pair_lp.cpp
+  src/global.cpp
   src/solve.cpp
   src/result.cpp
   src/result_io.cpp
+  src/library.cpp
+  src/figure.cpp
 )
 add_library(fcregions::fcregions ALIAS fcregions)
 fcregions_target_settings(fcregions)
@@ -40,14 +56,16 @@ target_include_directories(fcregions PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(fcregions
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE ${GLPK_LIBRARY})
-target_include_directories(fcregions PRIVATE ${GLPK_INCLUDE_DIR})
+  PRIVATE ${GLPK_LIBRARY} ${CAIRO_LIBRARY} NLopt::nlopt_cxx)
+target_include_directories(fcregions PRIVATE ${GLPK_INCLUDE_DIR} ${CAIRO_INCLUDE_DIR})
 
 add_executable(fcregions_cli
   src/cli/main.cpp
   src/cli/cmd_fc.cpp
   src/cli/cmd_check.cpp
+  src/cli/cmd_subspaces.cpp
   src/cli/cmd_solve.cpp
+  src/cli/cmd_library.cpp
 )
 set_target_properties(fcregions_cli PROPERTIES OUTPUT_NAME fcregions)
 fcregions_target_settings(fcregions_cli)
@@ -56,6 +74,13 @@ target_link_libraries(fcregions_cli PRIVATE fcregions::fcregions CLI11::CLI11)
 if(FCREGIONS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(FCREGIONS_FUZZ)
+  add_executable(fcregions_fuzz tests/fuzz/fuzz_problem.cpp)
+  fcregions_target_settings(fcregions_fuzz)
+  target_compile_options(fcregions_fuzz PRIVATE -fsanitize=fuzzer)
+  target_link_options(fcregions_fuzz PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fcregions_fuzz PRIVATE fcregions::fcregions)
 endif()
 if(FCREGIONS_BUILD_BENCH)
   add_subdirectory(bench)
