@@ -50,9 +50,10 @@ std::optional<std::string> simplicity_error(const std::vector<Vec2>& v) {
         return "edges " + std::to_string(i) + " and " + std::to_string(j) +
                " intersect (the polygon is not simple)";
     }
+  // Shoelace about vertex 0, as in Polygon: well conditioned far from the origin.
   double twice_area = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    twice_area += cross(v[i], v[(i + 1) % n]);
+    twice_area += cross(v[i] - v[0], v[(i + 1) % n] - v[0]);
     if (!std::isfinite((v[(i + 1) % n] - v[i]).norm()))
       return "coordinates are too large: the length of edge " + std::to_string(i) + " overflows";
   }

@@ -42,3 +42,10 @@ TEST_CASE("polygons that are not simple are named for what is wrong with them") 
   CHECK_THAT(*simplicity_error(V{{0, 0}, {2, 0}, {2, 2}, {1, 0}, {0, 2}}), Catch::Contains("intersect"));
   CHECK_FALSE(simplicity_error(V{{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}));
 }
+
+TEST_CASE("a small polygon far from the origin is still simple and keeps its area") {
+  const std::vector<Vec2> v = {{1e6, -1e6}, {1e6 + 1e-4, -1e6}, {1e6, -1e6 + 1e-4}};
+  CHECK_FALSE(simplicity_error(v));
+  // Coordinates near 1e6 are stored to 1.2e-10, i.e. 1.2e-6 of the 1e-4 sides.
+  CHECK(Polygon(v).signed_area() == Approx(0.5e-8).epsilon(5e-6));
+}
