@@ -1,0 +1,130 @@
+// Algorithm 1 (docs/subspaces.md) against the enumeration of every 4-subset
+// of primitive forces, for N = 4, 8, 16, 32, 64 fingers, frictionless and
+// with friction. Runs Google Benchmark (5 repetitions of each, medians),
+// then prints one table: median CPU time (steadier than wall time on a
+// shared machine), number of subspaces, and the scaling
+// exponents fitted by least squares to log(time) and log(count) against
+// log(N) over N = 16..64 (smaller N is dominated by fixed costs).
+//
+//   bench_subspaces [--benchmark_... options]
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <random>
+#include <string>
+
+#include "fcregions/subspaces.hpp"
+
+using namespace fcregions;
+
+namespace {
+
+const std::size_t kFingers[] = {4, 8, 16, 32, 64};
+constexpr std::size_t kFitFrom = 16;
+constexpr double kFriction = 0.3;
+
+// A fixed irregular convex 12-gon (points on an ellipse at jittered angles)
+// with finger i on edge (5 i) mod 12: several fingers per edge from N = 16.
+Problem bench_problem(std::size_t fingers, double mu) {
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  const std::size_t n = 12;
+  std::vector<Vec2> v;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double a = (k + 0.5 + jitter(rng)) * 2 * 3.14159265358979323846 / n;
+    v.emplace_back(1.3 * std::cos(a), 0.8 * std::sin(a));
+  }
+  Polygon poly(v);
+  std::vector<Finger> f(fingers);
+  for (std::size_t i = 0; i < fingers; ++i) f[i].edge = 5 * i % n;
+  const Vec2 com = poly.centroid();
+  return Problem{"bench", std::move(poly), com, mu, std::move(f), 0.0};
+}
+
+struct Key {
+  std::string method;
+  bool friction;
+  std::size_t fingers;
+  bool operator<(const Key& o) const {
+    return std::tie(method, friction, fingers) < std::tie(o.method, o.friction, o.fingers);
+  }
+};
+
+struct Median {
+  double ms = 0;
+  double subspaces = 0;
+};
+
+std::map<std::string, Key> keys;  // benchmark name -> what it measures
+std::map<Key, Median> medians;
+
+// Captures the median aggregates while printing the usual report.
+class Collector : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs)
+      if (r.aggregate_name == "median")
+        medians[keys.at(r.run_name.function_name)] = {r.GetAdjustedCPUTime(), r.counters.at("subspaces").value};
+    ConsoleReporter::ReportRuns(runs);
+  }
+};
+
+// Least-squares slope of log(y) against log(N) over N >= kFitFrom.
+double exponent(const std::string& method, bool friction, double Median::*field) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, n = 0;
+  for (std::size_t N : kFingers) {
+    if (N < kFitFrom) continue;
+    const double x = std::log(double(N)), y = std::log(medians[{method, friction, N}].*field);
+    sx += x, sy += y, sxx += x * x, sxy += x * y, n += 1;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+void print_table() {
+  std::printf("\nmedian CPU time\n%-13s %4s %6s %12s %16s %16s %8s\n", "", "N", "forces", "subspaces", "algorithm1 [ms]",
+              "enumeration [ms]", "speedup");
+  for (bool friction : {false, true}) {
+    for (std::size_t N : kFingers) {
+      const Median a = medians[{"algorithm1", friction, N}], e = medians[{"enumeration", friction, N}];
+      std::printf("%-13s %4zu %6zu %12.0f %16.3f %16.3f %8.1f\n", friction ? "friction 0.3" : "frictionless", N,
+                  friction ? 2 * N : N, a.subspaces, a.ms, e.ms, e.ms / a.ms);
+    }
+    std::printf("%-13s fitted exponent over N = %zu..64: subspaces N^%.2f, algorithm1 N^%.2f, enumeration N^%.2f\n",
+                friction ? "friction 0.3" : "frictionless", kFitFrom, exponent("algorithm1", friction, &Median::subspaces),
+                exponent("algorithm1", friction, &Median::ms), exponent("enumeration", friction, &Median::ms));
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  for (const auto& [method, search] :
+       {std::pair{"algorithm1", SubspaceSearch::algorithm1}, std::pair{"enumeration", SubspaceSearch::enumeration}})
+    for (bool friction : {false, true})
+      for (std::size_t N : kFingers) {
+        const std::string name =
+            std::string(method) + (friction ? "/friction" : "/frictionless") + "/N=" + std::to_string(N);
+        keys[name] = {method, friction, N};
+        const GraspModel model = build_grasp_model(bench_problem(N, friction ? kFriction : 0.0));
+        benchmark::RegisterBenchmark(name.c_str(), [model, search = search](benchmark::State& state) {
+          std::size_t count = 0;
+          for (auto _ : state) {
+            count = 0;
+            for_each_fc_subspace(model, [&](const Subspace&) { ++count; }, search);
+            benchmark::DoNotOptimize(count);
+          }
+          state.counters["subspaces"] = static_cast<double>(count);
+        })
+            ->Unit(benchmark::kMillisecond)
+            ->Repetitions(5)
+            ->ReportAggregatesOnly(true);
+      }
+  benchmark::Initialize(&argc, argv);
+  Collector collector;
+  benchmark::RunSpecifiedBenchmarks(&collector);
+  if (medians.size() == keys.size()) print_table();
+  benchmark::Shutdown();
+}
