@@ -31,4 +31,17 @@ inline constexpr double kClip = 1e-9;
 // so anything above a few ulps of L would do; 1e-9 matches kMargin.
 inline constexpr double kConstraint = 1e-9;
 
+// Shortest region a method reports, relative to L: a box whose minimum
+// length is at most kRegion * L holds no region worth the name (its open
+// intervals are within the resolution kConstraint of every check), so the
+// method answers `none` rather than a region of zero length.
+inline constexpr double kRegion = 1e-9;
+
+// Feasibility tolerance handed to the solvers of the region methods (GLPK's
+// primal and dual tolerances in the box LP, NLopt's constraint tolerance), on
+// problems scaled by L so that every coefficient is of order one. As in the
+// certifying LP (closure.cpp), 1e-11 leaves two orders of magnitude below
+// kMargin and kConstraint, so a solver's slack never decides a certificate.
+inline constexpr double kSolver = 1e-11;
+
 }  // namespace fcregions::tol

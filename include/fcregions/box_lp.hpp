@@ -1,0 +1,81 @@
+#pragma once
+// The contact-space box LP (GLPK): the largest box of contact positions, by
+// its shortest side, on which one affine form stays >= 0 and another <= 0.
+//
+// Variables: a_i <= b_i, the region [a_i, b_i] of each finger, and z, the
+// shortest region length. Maximise z subject to
+//   b_i - a_i >= z                                  (every finger)
+//   allowed[i].lo <= a_i,  b_i <= allowed[i].hi      (reach and workspace)
+//   min over the box of `ccw` >= 0                   (one linear constraint)
+//   max over the box of `cw`  <= 0                   (one linear constraint)
+//   b_p + min_gap <= a_q                             (p just before q on a shared edge)
+// An affine form c0 + sum c_i t_i takes its minimum over the box at the
+// corner t_i = a_i where c_i > 0 and t_i = b_i where c_i < 0, so "ccw >= 0 on
+// the whole box" is the single constraint c0 + sum_{c>0} c_i a_i +
+// sum_{c<0} c_i b_i >= 0; likewise for `cw` at the opposite corner. With
+// ccw = sign * sigma and cw = sign * epsilon this is the LP of one convex
+// FC-subspace (lp.hpp); with ccw = T_v and cw = T_w of THEORY.md item 5 it
+// is one pair of the global method.
+//
+// The gap constraints need the order of the fingers along each shared edge;
+// `same_edge_orders` lists every order and the second `solve_box_lp` takes
+// the best of them. Lengths are scaled by the length scale L inside, so
+// every coefficient GLPK sees is of order one.
+
+#include <optional>
+#include <vector>
+
+#include "fcregions/affine.hpp"
+#include "fcregions/problem.hpp"
+
+namespace fcregions {
+
+// For every edge that carries several fingers, those fingers by increasing
+// arc length: the order the gap constraints follow.
+using EdgeOrder = std::vector<std::vector<std::size_t>>;
+
+// The fingers of each edge that carries several, in increasing finger index
+// (an EdgeOrder in which every edge keeps the finger order).
+EdgeOrder same_edge_groups(const std::vector<std::size_t>& edges);
+// Every EdgeOrder: the product over shared edges of all orders of their
+// fingers. One empty order when no edge is shared.
+std::vector<EdgeOrder> same_edge_orders(const std::vector<std::size_t>& edges);
+
+struct BoxLp {
+  std::vector<Interval> allowed;   // per finger
+  std::vector<std::size_t> edges;  // per finger: the edge it touches
+  double min_gap = 0.0;
+  double length_scale = 1.0;       // L
+  std::optional<AffineForm> ccw;   // must be >= 0 at its minimum over the box
+  std::optional<AffineForm> cw;    // must be <= 0 at its maximum over the box
+};
+
+// The box LP of a problem, without the two forms.
+BoxLp box_lp_of(const Problem& problem, std::vector<Interval> allowed);
+
+// pruned: the LP without gap constraints showed that no order can beat the
+// bound it was asked to beat (min_length is that relaxed optimum, no box).
+enum class LpStatus { optimal, infeasible, pruned, failed };
+std::string to_string(LpStatus s);
+
+struct BoxLpSolution {
+  LpStatus status = LpStatus::infeasible;
+  double min_length = 0.0;    // z, when optimal
+  std::vector<Interval> box;  // when optimal: within `allowed`, each side >= z
+  EdgeOrder order;            // the order it was solved with
+  int simplex_code = 0;       // glp_simplex's return code (0: solved)
+  int glpk_status = 0;        // glp_get_status (GLP_OPT, GLP_NOFEAS, ...)
+  std::size_t lps_solved = 0; // GLPK runs behind this answer
+};
+
+// The LP for one order of the fingers on shared edges.
+BoxLpSolution solve_box_lp(const BoxLp& lp, const EdgeOrder& order);
+
+// The best over every order of `same_edge_orders(lp.edges)` (the first best
+// one on ties). The LP without gap constraints bounds them all and is solved
+// first when an edge is shared: when its optimum is not above `to_beat`, the
+// answer is `pruned` and no order is tried. An order is also skipped when the
+// allowed intervals of two consecutive fingers cannot even hold the gap.
+BoxLpSolution solve_box_lp(const BoxLp& lp, double to_beat = -1.0);
+
+}  // namespace fcregions

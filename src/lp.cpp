@@ -1,0 +1,61 @@
+#include "fcregions/lp.hpp"
+
+#include "fcregions/algorithm2.hpp"
+#include "fcregions/box_lp.hpp"
+#include "fcregions/subspaces.hpp"
+#include "fcregions/tolerance.hpp"
+
+namespace fcregions {
+namespace {
+
+AffineForm times(int sign, AffineForm f) {
+  f.constant *= sign;
+  for (double& c : f.coef) c *= sign;
+  return f;
+}
+
+nlohmann::json order_json(const EdgeOrder& order) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const std::vector<std::size_t>& chain : order) j.push_back(chain);
+  return j;
+}
+
+}  // namespace
+
+MethodOutcome run_lp(const SolveContext& context) {
+  const GraspModel& model = context.closure.model();
+  BoxLp lp = box_lp_of(context.problem, context.allowed);
+  const double floor = tol::kRegion * lp.length_scale;
+  std::optional<Subspace> best_subspace;
+  BoxLpSolution best;
+  std::size_t subspaces = 0, lps = 0, failures = 0;
+  for_each_fc_subspace(model, [&](const Subspace& s) {
+    ++subspaces;
+    lp.ccw = times(s.sign, s.sigma);
+    lp.cw = times(s.sign, s.epsilon);
+    const double to_beat = best_subspace ? best.min_length : floor;
+    BoxLpSolution solution = solve_box_lp(lp, to_beat);
+    lps += solution.lps_solved;
+    failures += solution.status == LpStatus::failed;
+    if (solution.status == LpStatus::optimal && solution.min_length > to_beat) {
+      best_subspace = s;
+      best = std::move(solution);
+    }
+  });
+  MethodOutcome out;
+  out.details = {{"subspaces", subspaces}, {"lps_solved", lps}, {"lp_failures", failures}};
+  if (!best_subspace) {
+    out.reason = subspaces == 0 ? "no convex FC-subspace: no four primitive forces positively span the plane"
+                                : "no convex FC-subspace holds a box of positive size within the allowed intervals (" +
+                                      std::to_string(subspaces) + " subspaces, " + std::to_string(lps) + " LPs)";
+    return out;
+  }
+  out.box = best.box;
+  out.details["subspace"] = subspace_details(model, *best_subspace);
+  out.details["subspace_min_length"] = best.min_length;
+  out.details["order"] = order_json(best.order);
+  out.details["glpk"] = {{"simplex", best.simplex_code}, {"status", best.glpk_status}};
+  return out;
+}
+
+}  // namespace fcregions

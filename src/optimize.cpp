@@ -1,0 +1,332 @@
+#include "fcregions/optimize.hpp"
+
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "fcregions/algorithm2.hpp"
+#include "fcregions/subspaces.hpp"
+#include "fcregions/tolerance.hpp"
+
+namespace fcregions {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Local starts per subspace and order: the best two of the global stage.
+constexpr std::size_t kStarts = 2;
+// SLSQP stops when a step changes every variable by less than this,
+// relative; the variables are of order one (lengths / L). Well below
+// tol::kSolver, so the optimum is as exact as its constraints.
+constexpr double kStepTolerance = 1e-14;
+constexpr int kMaxEvaluations = 500;
+
+// An affine function of the NLopt variables: coef . x + constant (<= 0 as a
+// constraint).
+struct Row {
+  std::vector<double> coef;
+  double constant = 0.0;
+};
+
+// One subspace and one order, as NLopt sees it. Variables, all lengths / L:
+// x = [q: the step-1 arc lengths, then Y - centre of mass (or Y's arc
+//      length on its edge); a_f, b_f of each finger on a shared edge; z].
+class Program {
+ public:
+  Program(const Algorithm2& algorithm, const Problem& problem, const std::vector<Interval>& allowed,
+          const EdgeOrder& order)
+      : algorithm_(algorithm), problem_(problem), L_(problem.length_scale()), order_(order) {
+    m1_ = algorithm.step1_fingers().size();
+    m_ = m1_ + algorithm.step5_size();
+    std::vector<std::size_t> shared;
+    for (const std::vector<std::size_t>& chain : order) shared.insert(shared.end(), chain.begin(), chain.end());
+    slot_.assign(allowed.size(), -1);
+    for (std::size_t s = 0; s < shared.size(); ++s) slot_[shared[s]] = static_cast<int>(m_ + 2 * s);
+    n_ = m_ + 2 * shared.size() + 1;
+    bounds(allowed);
+    rows(allowed);
+  }
+
+  std::size_t size() const { return n_; }
+  const std::vector<Row>& constraints() const { return rows_; }
+  const std::vector<double>& lower() const { return lower_; }
+  const std::vector<double>& upper() const { return upper_; }
+
+  // The step-1 arc lengths and Y of the variables.
+  std::vector<double> step1(const std::vector<double>& x) const {
+    std::vector<double> s;
+    for (std::size_t a = 0; a < m1_; ++a) s.push_back(x[a] * L_);
+    return s;
+  }
+  Vec2 y_of(const std::vector<double>& x) const {
+    if (m_ - m1_ == 1) return algorithm_.point_y({x[m1_] * L_});
+    return problem_.center_of_mass + L_ * Vec2(x[m1_], x[m1_ + 1]);
+  }
+
+  // The start of a run: its parameters, its regions for the shared fingers
+  // and z at its shortest region, which satisfies every constraint.
+  std::vector<double> start(const Algorithm2::Run& run) const {
+    std::vector<double> x(n_, 0.0);
+    for (std::size_t a = 0; a < m1_; ++a) x[a] = run.step1[a] / L_;
+    if (m_ - m1_ == 1) {
+      x[m1_] = algorithm_.step5_of(run.y)[0] / L_;
+    } else {
+      x[m1_] = (run.y.x() - problem_.center_of_mass.x()) / L_;
+      x[m1_ + 1] = (run.y.y() - problem_.center_of_mass.y()) / L_;
+    }
+    for (std::size_t f = 0; f < slot_.size(); ++f)
+      if (slot_[f] >= 0) {
+        x[slot_[f]] = run.placement.box[f].lo / L_;
+        x[slot_[f] + 1] = run.placement.box[f].hi / L_;
+      }
+    x[n_ - 1] = run.placement.min_length / L_;
+    for (std::size_t v = 0; v < n_; ++v) x[v] = std::clamp(x[v], lower_[v], upper_[v]);
+    return x;
+  }
+
+ private:
+  // The directional regions (in units of L) at the parameters q.
+  std::vector<Interval> regions_at(const std::vector<double>& q) const {
+    std::vector<double> x(n_, 0.0);
+    std::copy(q.begin(), q.end(), x.begin());
+    std::vector<Interval> r = algorithm_.directional_regions(*algorithm_.point_x(step1(x)), y_of(x));
+    for (Interval& iv : r) iv = {iv.lo / L_, iv.hi / L_};
+    return r;
+  }
+
+  void bounds(const std::vector<Interval>& allowed) {
+    lower_.assign(n_, -HUGE_VAL);
+    upper_.assign(n_, HUGE_VAL);
+    for (std::size_t a = 0; a < m1_; ++a) {
+      const Interval& iv = allowed[algorithm_.step1_fingers()[a]];
+      lower_[a] = iv.lo / L_;
+      upper_[a] = iv.hi / L_;
+    }
+    for (std::size_t f = 0; f < slot_.size(); ++f)
+      if (slot_[f] >= 0)
+        for (int e : {0, 1}) {
+          lower_[slot_[f] + e] = allowed[f].lo / L_;
+          upper_[slot_[f] + e] = allowed[f].hi / L_;
+        }
+  }
+
+  void rows(const std::vector<Interval>& allowed) {
+    // The pinned ends as affine functions of q, from the construction's
+    // values at q = 0 and at the unit points.
+    const std::vector<Interval> base = regions_at(std::vector<double>(m_, 0.0));
+    std::vector<std::vector<Interval>> unit;
+    for (std::size_t k = 0; k < m_; ++k) {
+      std::vector<double> q(m_, 0.0);
+      q[k] = 1.0;
+      unit.push_back(regions_at(q));
+    }
+    // sign * (the pinned end of finger f) as a row.
+    auto end_row = [&](std::size_t f, bool upper, double sign) {
+      const double at_zero = upper ? base[f].hi : base[f].lo;
+      Row r{std::vector<double>(n_, 0.0), sign * at_zero};
+      for (std::size_t k = 0; k < m_; ++k) r.coef[k] = sign * ((upper ? unit[k][f].hi : unit[k][f].lo) - at_zero);
+      return r;
+    };
+    auto constant_row = [&](double c) { return Row{std::vector<double>(n_, 0.0), c}; };
+    const std::size_t z = n_ - 1;
+    for (std::size_t f = 0; f < allowed.size(); ++f) {
+      const bool lo_pinned = std::isfinite(base[f].lo), hi_pinned = std::isfinite(base[f].hi);
+      if (slot_[f] >= 0) {
+        const std::size_t a = slot_[f], b = slot_[f] + 1;
+        Row length = constant_row(0.0);  // z - b + a <= 0
+        length.coef[z] = 1, length.coef[b] = -1, length.coef[a] = 1;
+        rows_.push_back(length);
+        if (lo_pinned) {  // lo(q) - a <= 0
+          Row r = end_row(f, false, 1.0);
+          r.coef[a] -= 1;
+          rows_.push_back(r);
+        }
+        if (hi_pinned) {  // b - hi(q) <= 0
+          Row r = end_row(f, true, -1.0);
+          r.coef[b] += 1;
+          rows_.push_back(r);
+        }
+        continue;
+      }
+      // z - upper + lower <= 0 for every pair of candidate ends.
+      std::vector<Row> uppers{constant_row(-allowed[f].hi / L_)}, lowers{constant_row(allowed[f].lo / L_)};
+      if (hi_pinned) uppers.push_back(end_row(f, true, -1.0));
+      if (lo_pinned) lowers.push_back(end_row(f, false, 1.0));
+      for (const Row& u : uppers)
+        for (const Row& l : lowers) {
+          Row r{std::vector<double>(n_, 0.0), u.constant + l.constant};
+          for (std::size_t v = 0; v < n_; ++v) r.coef[v] = u.coef[v] + l.coef[v];
+          r.coef[z] += 1;
+          rows_.push_back(r);
+        }
+    }
+    for (const std::vector<std::size_t>& chain : order_)
+      for (std::size_t k = 0; k + 1 < chain.size(); ++k) {  // b_p + gap - a_q <= 0
+        Row r = constant_row(problem_.min_gap / L_);
+        r.coef[slot_[chain[k]] + 1] = 1;
+        r.coef[slot_[chain[k + 1]]] = -1;
+        rows_.push_back(r);
+      }
+  }
+
+  const Algorithm2& algorithm_;
+  const Problem& problem_;
+  double L_;
+  EdgeOrder order_;
+  std::size_t m1_ = 0, m_ = 0, n_ = 0;
+  std::vector<int> slot_;  // per finger: index of a_f (b_f follows), -1 when alone on its edge
+  std::vector<Row> rows_;
+  std::vector<double> lower_, upper_;
+};
+
+double objective(const std::vector<double>& x, std::vector<double>& grad, void*) {
+  if (!grad.empty()) {
+    std::fill(grad.begin(), grad.end(), 0.0);
+    grad.back() = 1.0;
+  }
+  return x.back();
+}
+
+void constraints(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
+  const std::vector<Row>& rows = static_cast<const Program*>(data)->constraints();
+  for (unsigned r = 0; r < m; ++r) {
+    double v = rows[r].constant;
+    for (unsigned c = 0; c < n; ++c) v += rows[r].coef[c] * x[c];
+    result[r] = v;
+    if (grad)
+      for (unsigned c = 0; c < n; ++c) grad[r * n + c] = rows[r].coef[c];
+  }
+}
+
+struct LocalResult {
+  std::vector<double> x;
+  int code = 0;  // nlopt::result
+  int evaluations = 0;
+};
+
+LocalResult refine(const Program& program, std::vector<double> x) {
+  nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(program.size()));
+  opt.set_lower_bounds(program.lower());
+  opt.set_upper_bounds(program.upper());
+  opt.set_max_objective(objective, nullptr);
+  opt.add_inequality_mconstraint(constraints, const_cast<Program*>(&program),
+                                 std::vector<double>(program.constraints().size(), tol::kSolver));
+  opt.set_xtol_rel(kStepTolerance);
+  opt.set_maxeval(kMaxEvaluations);
+  LocalResult out;
+  double value = 0;
+  try {
+    opt.optimize(x, value);
+  } catch (const std::exception&) {
+    // Roundoff-limited and failed runs keep their last point; the caller
+    // rebuilds the box from it and keeps it only if it is better.
+  }
+  out.code = opt.last_optimize_result();
+  out.evaluations = opt.get_numevals();
+  out.x = std::move(x);
+  return out;
+}
+
+struct Candidate {
+  Placement placement;
+  nlohmann::json choices;
+  nlohmann::json nlopt;
+};
+
+}  // namespace
+
+MethodOutcome run_optimize(const SolveContext& context) {
+  const Problem& problem = context.problem;
+  const GraspModel& model = context.closure.model();
+  std::vector<std::size_t> edges;
+  for (const Finger& f : problem.fingers) edges.push_back(f.edge);
+  const std::vector<EdgeOrder> orders = same_edge_orders(edges);
+  const double floor = tol::kRegion * problem.length_scale();
+  std::optional<Subspace> best_subspace;
+  Candidate best;
+  auto consider = [&](const Subspace& s, Candidate c) {
+    if (c.placement.min_length > (best_subspace ? best.placement.min_length : floor)) {
+      best_subspace = s;
+      best = std::move(c);
+    }
+  };
+  // Branch and bound over (subspace, order): by decreasing upper bound
+  // (Algorithm2::length_bound, and the regions laid in Algorithm2::reach in
+  // that order); the rest is skipped once the bound cannot beat the best.
+  std::vector<Algorithm2> algorithms;
+  struct Item {
+    double bound;
+    std::size_t algorithm, order;
+  };
+  std::vector<Item> queue;
+  for (const Subspace& s : fc_subspaces(model)) {
+    algorithms.emplace_back(problem, model, s, context.allowed);
+    const double bound = algorithms.back().length_bound();
+    const std::vector<Interval> reach = algorithms.back().reach();
+    for (std::size_t o = 0; o < orders.size(); ++o)
+      queue.push_back({std::min(bound, place_regions(reach, orders[o], problem.min_gap).min_length),
+                       algorithms.size() - 1, o});
+  }
+  std::stable_sort(queue.begin(), queue.end(), [](const Item& a, const Item& b) { return a.bound > b.bound; });
+  const std::size_t subspaces = algorithms.size();
+  std::size_t explored = 0, local_runs = 0;
+  int evaluations = 0;
+  for (const Item& item : queue) {
+    if (item.bound <= (best_subspace ? best.placement.min_length : floor)) break;
+    ++explored;
+    const Algorithm2& algorithm = algorithms[item.algorithm];
+    const Subspace& s = algorithm.subspace();
+    const EdgeOrder& order = orders[item.order];
+    // Global stage: the heuristic's choices, best first.
+    std::vector<Algorithm2::Run> runs;
+    for (const std::vector<double>& choice : algorithm.step1_choices()) {
+      Algorithm2::Run run = algorithm.run(choice, &order);
+      if (run.x) runs.push_back(std::move(run));
+    }
+    if (runs.empty()) continue;
+    std::stable_sort(runs.begin(), runs.end(), [](const Algorithm2::Run& a, const Algorithm2::Run& b) {
+      return a.placement.min_length > b.placement.min_length;
+    });
+    if (runs.front().failed_step == 0)
+      consider(s, {runs.front().placement, algorithm.choices_json(runs.front()), {{"start", "global stage"}}});
+    // Local stage.
+    const Program program(algorithm, problem, context.allowed, order);
+    for (std::size_t r = 0; r < std::min(kStarts, runs.size()); ++r) {
+      const LocalResult local = refine(program, program.start(runs[r]));
+      ++local_runs;
+      evaluations += local.evaluations;
+      const std::optional<Vec2> x = algorithm.point_x(program.step1(local.x));
+      if (!x) continue;
+      Algorithm2::Run refined;
+      refined.step1 = program.step1(local.x);
+      refined.x = x;
+      refined.y = program.y_of(local.x);
+      refined.candidates = algorithm.candidates(algorithm.directional_regions(*x, refined.y));
+      refined.placement = place_regions(refined.candidates, order, problem.min_gap);
+      consider(s, {refined.placement, algorithm.choices_json(refined),
+                   {{"algorithm", "LD_SLSQP"}, {"result", local.code}, {"evaluations", local.evaluations},
+                    {"start", r}}});
+    }
+  }
+  MethodOutcome out;
+  out.details = {{"subspaces", subspaces},
+                 {"subspaces_and_orders", queue.size()},
+                 {"explored", explored},
+                 {"local_runs", local_runs},
+                 {"evaluations", evaluations}};
+  if (!best_subspace) {
+    out.reason = subspaces == 0 ? "no convex FC-subspace: no four primitive forces positively span the plane"
+                                : "NLopt found no box of positive size in any of the " + std::to_string(subspaces) +
+                                      " subspaces";
+    return out;
+  }
+  out.box = best.placement.box;
+  out.details["subspace"] = subspace_details(model, *best_subspace);
+  out.details["subspace_min_length"] = best.placement.min_length;
+  out.details["choices"] = best.choices;
+  out.details["nlopt"] = best.nlopt;
+  return out;
+}
+
+}  // namespace fcregions

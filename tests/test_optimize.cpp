@@ -1,0 +1,63 @@
+// The `optimize` method: NLopt over Algorithm 2's free choices.
+
+#include <catch2/catch.hpp>
+
+#include "fcregions/solve.hpp"
+#include "support/closed_forms.hpp"
+#include "support/random_problems.hpp"
+
+using namespace fcregions;
+using namespace fcregions::test;
+
+TEST_CASE("optimize gives the same regions and details every time it runs") {
+  Rng rng(5);
+  for (int c = 0; c < cases(10); ++c) {
+    RandomProblemOptions o;
+    o.fingers = 3 + c % 3;
+    o.friction = 0.4;
+    o.kinematic_limits = c % 2 == 0;
+    const Problem p = random_problem(rng, o);
+    const Result a = solve(p, Method::optimize), b = solve(p, Method::optimize);
+    INFO(describe(p, {}));
+    REQUIRE(a.status == b.status);
+    CHECK(a.details == b.details);
+    for (std::size_t i = 0; i < a.regions.size(); ++i) {
+      CHECK(a.regions[i].s.lo == b.regions[i].s.lo);
+      CHECK(a.regions[i].s.hi == b.regions[i].s.hi);
+    }
+  }
+}
+
+TEST_CASE("optimize reports its choices of X, Y and the step-1 points and SLSQP's result code") {
+  const Result r = solve(square_opposite_fingers(2.0, 0.5), Method::optimize);
+  REQUIRE(r.status == Status::found);
+  const nlohmann::json& d = r.details;
+  CHECK(d.at("choices").contains("X"));
+  CHECK(d.at("choices").contains("Y"));
+  CHECK_FALSE(d.at("choices").at("step1").empty());
+  // Here the heuristic's best start is not optimal, so SLSQP improved it.
+  REQUIRE(d.at("nlopt").contains("algorithm"));
+  CHECK(d.at("nlopt").at("algorithm") == "LD_SLSQP");
+  CHECK(d.at("nlopt").at("result").get<int>() > 0);
+  CHECK(d.at("subspace_min_length").get<double>() == Approx(1.0).epsilon(1e-9));
+}
+
+TEST_CASE("optimize's branch and bound skips subspaces but not the best one") {
+  // With many subspaces the bound prunes some; the optimum still equals lp's.
+  Rng rng(8);
+  RandomProblemOptions o;
+  o.fingers = 6;
+  o.friction = 0.5;
+  int pruned = 0;
+  for (int c = 0; c < cases(6); ++c) {
+    const Problem p = random_problem(rng, o);
+    const Result r = solve(p, Method::optimize), l = solve(p, Method::lp);
+    INFO(describe(p, {}));
+    REQUIRE(r.status == l.status);
+    if (r.status != Status::found) continue;
+    pruned += r.details.at("explored").get<int>() < r.details.at("subspaces_and_orders").get<int>();
+    CHECK(r.details.at("subspace_min_length").get<double>() ==
+          Approx(l.details.at("subspace_min_length").get<double>()).epsilon(1e-6));
+  }
+  CHECK(pruned > 0);
+}

@@ -1,0 +1,155 @@
+// The paper's three methods against each other on seeded random problems:
+// optimize (NLopt over Algorithm 2's choices in the object plane) and lp
+// (GLPK on sigma and epsilon in the contact space) find the same optimum in
+// the best subspace; the heuristic never beats them; every region set is
+// certified. They are compared on "subspace_min_length", the shortest region
+// before growing: growing may leave the subspace and lengthen the shortest
+// region of a non-optimal box, so the grown lengths need not be ordered.
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "fcregions/solve.hpp"
+#include "fcregions/tolerance.hpp"
+#include "support/closed_forms.hpp"
+#include "support/random_problems.hpp"
+
+using namespace fcregions;
+using namespace fcregions::test;
+
+namespace {
+
+// Agreement demanded of two solvers of the same LP: far looser than their
+// accuracy (tol::kSolver, about 1e-11), far tighter than any real difference.
+constexpr double kAgreement = 1e-6;
+
+struct Family {
+  const char* name;
+  std::size_t min_fingers, max_fingers;
+  bool friction;
+  int cases;
+};
+
+double objective(const Result& r) { return r.details.at("subspace_min_length").get<double>(); }
+
+// Whether lp found regions.
+bool check_methods_agree(const Problem& problem) {
+  const Result heuristic = solve(problem, Method::heuristic);
+  const Result optimize = solve(problem, Method::optimize);
+  const Result lp = solve(problem, Method::lp);
+  INFO(describe(problem, {}));
+  INFO("heuristic: " << heuristic.reason << "  optimize: " << optimize.reason << "  lp: " << lp.reason);
+  CHECK(optimize.status == lp.status);
+  for (const Result* r : {&heuristic, &optimize, &lp}) {
+    INFO(r->method);
+    if (r->status == Status::found) CHECK(r->certified);
+    if (r->status == Status::found) CHECK(r->min_length() >= objective(*r) - tol::kConstraint * problem.length_scale());
+  }
+  if (heuristic.status == Status::found) CHECK(lp.status == Status::found);
+  if (lp.status != Status::found || optimize.status != Status::found) return false;
+  CHECK(objective(optimize) == Approx(objective(lp)).epsilon(kAgreement));
+  if (heuristic.status == Status::found)
+    CHECK(objective(heuristic) <= objective(optimize) + tol::kConstraint * problem.length_scale());
+  return true;
+}
+
+void check_closed_form(const Problem& problem, double optimum) {
+  for (Method m : {Method::optimize, Method::lp}) {
+    const Result r = solve(problem, m);
+    INFO(to_string(m) << " on " << describe(problem, {}) << ": " << r.reason);
+    REQUIRE(r.status == Status::found);
+    CHECK(r.certified);
+    CHECK(objective(r) == Approx(optimum).epsilon(1e-9));
+    CHECK(r.min_length() == Approx(optimum).epsilon(1e-9));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("two friction fingers on opposite edges of a square get min(mu, 1) w from optimize and lp") {
+  const double w = 2.5;
+  for (double mu : {0.2, 0.5, 1.0, 2.0}) check_closed_form(square_opposite_fingers(w, mu), std::min(mu, 1.0) * w);
+}
+
+TEST_CASE("the frictionless pinwheel on [-1, 1]^2 gets 1 from optimize and lp") {
+  check_closed_form(square_pinwheel(), 1.0);
+}
+
+TEST_CASE("reach intervals that keep opposite fingers apart by d leave (mu w - d) / 2") {
+  // Square w = 3, mu = 0.5; finger 0 (right edge, s = y) reaches y in
+  // [0, 1], finger 1 (left edge, s = 3 - y) y in [1.3, 3]. Every grasp has
+  // y2 > y1, so the box needs only b2 - a1 <= mu w, hence
+  // l1 + l2 <= mu w - (1.3 - 1) and the optimum is 0.6.
+  Problem p = square_opposite_fingers(3.0, 0.5);
+  p.fingers[0].reach = Interval{0.0, 1.0};
+  p.fingers[1].reach = Interval{0.0, 1.7};
+  check_closed_form(p, 0.6);
+}
+
+TEST_CASE("workspace disks that keep opposite fingers apart leave the same closed form") {
+  // Disks of radius 0.5 centred 0.3 and 0.2 outside the right and left
+  // edges allow y1 in [0.1, 0.9] and y2 in [2 - sqrt(0.21), 2 + sqrt(0.21)].
+  Problem p = square_opposite_fingers(3.0, 0.5);
+  p.fingers[0].workspace = Disk{Vec2(3.3, 0.5), 0.5};
+  p.fingers[1].workspace = Disk{Vec2(-0.2, 2.0), 0.5};
+  check_closed_form(p, (1.5 - (2 - std::sqrt(0.21) - 0.9)) / 2);
+}
+
+TEST_CASE("two fingers sharing an edge min_gap apart split it, the facing finger keeps them FC") {
+  // Fingers 0 and 2 on the right edge of length 3, 0.6 apart: at most 1.2
+  // each; finger 1 facing finger 0 makes the pair FC on such regions, since
+  // 1.2 < mu w = 1.5, whatever finger 2 does.
+  Problem p = square_opposite_fingers(3.0, 0.5);
+  p.fingers.push_back(p.fingers[0]);
+  p.min_gap = 0.6;
+  check_closed_form(p, 1.2);
+}
+
+TEST_CASE("two friction fingers on a 45 degree wedge with mu = 1 get 4 - 2 sqrt 2 (Fig. 5d)") {
+  // sigma = 4 sqrt2 - sqrt2 s0 - s1 >= 0 at the upper ends, epsilon =
+  // 4 - s0 - sqrt2 s1 <= 0 at the lower ends: with a0 = 4 - sqrt2 a1 tight,
+  // z <= a1 / (1 + sqrt2), largest at a0 = 0: z = 2 sqrt2 / (1 + sqrt2).
+  std::vector<Finger> f(2);
+  f[1].edge = 1;
+  const Problem p{"wedge", Polygon({{0, 0}, {4, 0}, {1, 3}}), Vec2(5.0 / 3, 1.0), 1.0, f, 0.0};
+  check_closed_form(p, 4 - 2 * std::sqrt(2.0));
+}
+
+TEST_CASE("optimize and lp agree and the heuristic never beats them on random problems") {
+  const Family families[] = {
+      {"friction, 2-6 fingers", 2, 6, true, 300},
+      {"frictionless, 4-8 fingers", 4, 8, false, 250},
+  };
+  Rng rng(20240504);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int solved = 0, found = 0;
+  for (const Family& family : families) {
+    INFO(family.name);
+    for (int c = 0; c < cases(family.cases); ++c) {
+      RandomProblemOptions o;
+      o.fingers = family.min_fingers + c % (family.max_fingers - family.min_fingers + 1);
+      o.friction = family.friction ? 0.1 + 0.9 * unit(rng) : 0.0;
+      o.convex = c % 2 == 0;
+      o.kinematic_limits = c % 3 != 0;
+      o.shared_edges = c % 5 == 0;
+      o.min_vertices = 3;
+      o.max_vertices = family.friction ? 6 : 8;
+      Problem problem = random_problem(rng, o);
+      if (o.shared_edges && unit(rng) < 0.5) problem.min_gap = 0.05 * unit(rng) * problem.length_scale();
+      found += check_methods_agree(problem);
+      ++solved;
+    }
+  }
+  // Enough of them have regions for the comparison to mean something.
+  CHECK(found >= solved / 3);
+}
+
+TEST_CASE("optimize and lp agree on problems with parallel edges and shared edges") {
+  Rng rng(77);
+  for (int c = 0; c < cases(80); ++c) {
+    Problem problem = degenerate_problem(rng, 2 + c % 5, c % 2 == 0);
+    if (c % 4 == 0) problem.min_gap = 0.05 * problem.length_scale();
+    check_methods_agree(problem);
+  }
+}
