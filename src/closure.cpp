@@ -52,8 +52,8 @@ TorqueLpResult torque_lp(const GraspModel& model, const std::vector<Interval>& b
   glp_smcp parm;
   glp_init_smcp(&parm);
   parm.msg_lev = GLP_MSG_OFF;
-  parm.tol_bnd = 1e-11;  // see tol::kMargin
-  parm.tol_dj = 1e-11;
+  parm.tol_bnd = tol::kSolver;
+  parm.tol_dj = tol::kSolver;
   glp_simplex(lp.get(), &parm);
   TorqueLpResult out;
   if (glp_get_status(lp.get()) == GLP_UNBND) {
