@@ -26,7 +26,17 @@ if(GLPK_INCLUDE_DIR AND GLPK_LIBRARY)
 endif()
 fcregions_require(GLPK_FOUND libglpk-dev)
 
+# Cairo draws the figures (SVG, PNG, PDF); found like GLPK, without pkg-config.
+find_path(CAIRO_INCLUDE_DIR cairo.h PATH_SUFFIXES cairo)
+find_library(CAIRO_LIBRARY cairo)
+if(CAIRO_INCLUDE_DIR AND CAIRO_LIBRARY)
+  set(CAIRO_FOUND TRUE)
+endif()
+fcregions_require(CAIRO_FOUND libcairo2-dev)
+
 if(FCREGIONS_BUILD_TESTS)
   find_package(Catch2 2 QUIET)
   fcregions_require(Catch2_FOUND catch2)
+  find_package(EXPAT QUIET)  # comes with libcairo2-dev (via libfontconfig-dev)
+  fcregions_require(EXPAT_FOUND libexpat1-dev)
 endif()

@@ -8,45 +8,91 @@
 namespace fcregions {
 namespace {
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
 Closure classify(double ccw, double cw, double tol) {
   if (ccw > tol && cw < -tol) return Closure::fc;
   if (ccw < -tol || cw > tol) return Closure::not_fc;
   return Closure::critical;
 }
 
+TorqueRow flat(const AffineForm& form) {
+  TorqueRow row;
+  row.constant = form.constant;
+  std::size_t slot = 0;
+  for (std::size_t i = 0; i < form.coef.size(); ++i) {
+    if (form.coef[i] == 0) continue;
+    // A set has at most three forces, hence at most three fingers.
+    row.coef[slot] = form.coef[i];
+    row.finger[slot] = static_cast<std::uint32_t>(i);
+    ++slot;
+  }
+  return row;
+}
+
 }  // namespace
+
+double TorqueRow::coefficient(std::size_t i) const {
+  double c = 0;
+  for (std::size_t k = 0; k < 3; ++k)
+    if (finger[k] == i) c += coef[k];
+  return c;
+}
 
 FastClosure::FastClosure(const GraspModel& model)
     : model_(model),
       sets_(dependent_sets(model)),
       span_(forces_span_plane(model)),
-      tolerance_(tol::kMargin * model.length_scale) {}
+      tolerance_(tol::kMargin * model.length_scale) {
+  rows_.reserve(sets_.size());
+  for (const DependentSet& v : sets_) rows_.push_back(flat(v.torque));
+}
 
 double FastClosure::best_ccw(const std::vector<double>& t) const {
-  double best = -std::numeric_limits<double>::infinity();
-  for (const DependentSet& v : sets_) best = std::max(best, v.torque.at(t));
+  double best = -kInf;
+  for (const TorqueRow& r : rows_) best = std::max(best, r.at(t.data()));
   return best;
 }
 
 double FastClosure::best_cw(const std::vector<double>& t) const {
-  double best = std::numeric_limits<double>::infinity();
-  for (const DependentSet& w : sets_) best = std::min(best, w.torque.at(t));
+  double best = kInf;
+  for (const TorqueRow& r : rows_) best = std::min(best, r.at(t.data()));
   return best;
+}
+
+double FastClosure::margin(const std::vector<double>& t) const {
+  double ccw = -kInf, cw = kInf;
+  for (const TorqueRow& r : rows_) {
+    const double v = r.at(t.data());
+    ccw = std::max(ccw, v);
+    cw = std::min(cw, v);
+  }
+  return std::min(ccw, -cw);
 }
 
 Closure FastClosure::test(const std::vector<double>& t) const {
   if (span_ != Closure::fc) return span_;
-  return classify(best_ccw(t), best_cw(t), tolerance_);
+  const double* x = t.data();
+  double ccw = -kInf, cw = kInf;
+  for (const TorqueRow& r : rows_) {
+    const double v = r.at(x);
+    ccw = std::max(ccw, v);
+    cw = std::min(cw, v);
+    if (ccw > tolerance_ && cw < -tolerance_) return Closure::fc;  // nothing later can change it
+  }
+  return classify(ccw, cw, tolerance_);
 }
 
 std::vector<double> FastClosure::low_corner(const std::vector<Interval>& box) const {
   std::vector<double> t;
+  t.reserve(box.size());
   for (const Interval& iv : box) t.push_back(model_.orientation > 0 ? iv.lo : iv.hi);
   return t;
 }
 
 std::vector<double> FastClosure::high_corner(const std::vector<Interval>& box) const {
   std::vector<double> t;
+  t.reserve(box.size());
   for (const Interval& iv : box) t.push_back(model_.orientation > 0 ? iv.hi : iv.lo);
   return t;
 }
@@ -62,6 +108,7 @@ ClosureVerdict FastClosure::certify(const std::vector<Interval>& box) const {
   v.forces_span = true;
   const std::vector<double> low = low_corner(box), high = high_corner(box);
   const double ccw = best_ccw(low), cw = best_cw(high);
+  v.margin = std::min(ccw, -cw);
   v.closure = classify(ccw, cw, tolerance_);
   if (v.closure == Closure::not_fc) {
     const bool ccw_fails = ccw < -tolerance_;

@@ -17,21 +17,27 @@ double room(const Problem& problem, const std::vector<Interval>& box, std::size_
   double limit = direction < 0 ? box[i].lo - allowed.lo : allowed.hi - box[i].hi;
   for (std::size_t j = 0; j < box.size(); ++j) {
     if (j == i || problem.fingers[j].edge != problem.fingers[i].edge) continue;
-    if (direction < 0 && box[j].hi <= box[i].lo) limit = std::min(limit, box[i].lo - box[j].hi - problem.min_gap);
-    if (direction > 0 && box[j].lo >= box[i].hi) limit = std::min(limit, box[j].lo - box[i].hi - problem.min_gap);
+    // Which side j is on, by midpoints: regions that touch may overlap by
+    // rounding, and must still block each other.
+    const bool below = box[j].lo + box[j].hi < box[i].lo + box[i].hi;
+    if (direction < 0 && below) limit = std::min(limit, box[i].lo - box[j].hi - problem.min_gap);
+    if (direction > 0 && !below) limit = std::min(limit, box[j].lo - box[i].hi - problem.min_gap);
   }
   return std::max(limit, 0.0);
 }
 
 // Largest move of finger i's coordinate in `corner` keeping
-// max_v T_v >= 0 (need = +1) or min_w T_w <= 0 (need = -1).
+// max_v T_v >= 0 (need = +1) or min_w T_w <= 0 (need = -1). A set within
+// the critical band counts as exactly 0 there: at an optimum the binding
+// set sits at 0 up to rounding, and a set that does not involve finger i
+// must still let it move.
 double torque_room(const FastClosure& closure, const std::vector<double>& corner, std::size_t i, int need) {
   double best = 0;
-  for (const DependentSet& v : closure.sets()) {
-    const double value = need * v.torque.at(corner);
-    if (value < 0) continue;
-    const double slope = std::abs(v.torque.coef[i]);
-    best = std::max(best, slope == 0 ? kInf : value / slope);
+  for (const TorqueRow& v : closure.torques()) {
+    const double value = need * v.at(corner);
+    if (value < -closure.tolerance()) continue;
+    const double slope = std::abs(v.coefficient(i));
+    best = std::max(best, slope == 0 ? kInf : std::max(value, 0.0) / slope);
   }
   return best;
 }

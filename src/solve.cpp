@@ -3,18 +3,21 @@
 #include <chrono>
 
 #include "fcregions/closure.hpp"
+#include "fcregions/global.hpp"
 #include "fcregions/grow.hpp"
+#include "fcregions/heuristic.hpp"
+#include "fcregions/lp.hpp"
+#include "fcregions/optimize.hpp"
 
 namespace fcregions {
 namespace {
 
 MethodOutcome run_method(Method method, const SolveContext& context) {
   switch (method) {
-    case Method::heuristic:
-    case Method::optimize:
-    case Method::lp:
-    case Method::global:
-      break;
+    case Method::heuristic: return run_heuristic(context);
+    case Method::optimize: return run_optimize(context);
+    case Method::lp: return run_lp(context);
+    case Method::global: return solve_global(context);
   }
   (void)context;
   return {std::nullopt, "method " + to_string(method) + " is not available in this build", {}};

@@ -11,9 +11,15 @@
 // a box is independent iff (i), max_v min_box T_v >= 0 and
 // min_w max_box T_w <= 0: two corner grasps decide the box.
 //
-// Both tests compare torques with tol::kMargin * L: within that band of zero
-// the answer is `critical`.
+// Margin: min(max_v T_v(t), -min_w T_w(t)) with the weights of each set
+// summing to 1. This is exactly the LP margin of closure.hpp (the LP's dual
+// is the maximum of sum lambda_j tau_j over the normalised dependent weights,
+// whose vertices are the sets), so the two tests share one scale, and both
+// compare it with tol::kMargin * L: within that band of zero the answer is
+// `critical`.
 
+#include <array>
+#include <cstdint>
 #include <vector>
 
 #include "fcregions/closure.hpp"
@@ -21,13 +27,33 @@
 
 namespace fcregions {
 
+// T_v of one dependent set, stored flat: a set has at most three forces, so
+// at most three fingers. Unused slots have coefficient 0 and finger 0.
+struct TorqueRow {
+  double constant = 0.0;
+  std::array<double, 3> coef{};
+  std::array<std::uint32_t, 3> finger{};
+
+  double at(const double* t) const {
+    return constant + coef[0] * t[finger[0]] + coef[1] * t[finger[1]] + coef[2] * t[finger[2]];
+  }
+  double at(const std::vector<double>& t) const { return at(t.data()); }
+  // d T_v / d t_i.
+  double coefficient(std::size_t i) const;
+};
+
 class FastClosure {
  public:
   explicit FastClosure(const GraspModel& model);
 
   // Exact three-state test of the grasp with finger i at arc length t[i].
   Closure test(const std::vector<double>& t) const;
-  // Two-corner certificate of a box; a counter-example (a corner) when not_fc.
+  // The grasp's margin (see above); -inf when no set is dependent. Only
+  // meaningful when forces_span() is fc.
+  double margin(const std::vector<double>& t) const;
+  // Two-corner certificate of a box, with its margin (the smaller corner
+  // margin, equal to the LP certificate's); a counter-example corner when
+  // not_fc.
   ClosureVerdict certify(const std::vector<Interval>& box) const;
 
   // The corner of `box` where every T_v is smallest (lower ends when the
@@ -42,12 +68,14 @@ class FastClosure {
 
   const GraspModel& model() const { return model_; }
   const std::vector<DependentSet>& sets() const { return sets_; }
+  const std::vector<TorqueRow>& torques() const { return rows_; }  // rows_[k] is sets()[k].torque
   Closure forces_span() const { return span_; }
   double tolerance() const { return tolerance_; }  // tol::kMargin * L
 
  private:
   GraspModel model_;
   std::vector<DependentSet> sets_;
+  std::vector<TorqueRow> rows_;
   Closure span_;
   double tolerance_;
 };

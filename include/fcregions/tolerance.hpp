@@ -10,7 +10,7 @@ namespace fcregions::tol {
 
 // Band around zero in which an LP margin (a torque of unit forces, relative
 // to L) counts as zero: the grasp is critical, neither FC nor clearly not FC.
-// GLPK is run with primal/dual tolerances of 1e-11 on data of order one, so
+// GLPK is run with primal/dual tolerances of kSolver = 1e-11 on data of order one, so
 // its optimum is off by far less; 1e-9 of the object's size is also far below
 // any finger-placement accuracy a robot has.
 inline constexpr double kMargin = 1e-9;

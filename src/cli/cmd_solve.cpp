@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "fcregions/figure.hpp"
 #include "fcregions/result_io.hpp"
 #include "fcregions/solve.hpp"
 #include "format.hpp"
@@ -34,8 +35,11 @@ void print_comparison(const std::vector<Result>& results) {
 
 }  // namespace
 
-int run_solve(const std::string& problem_file, const std::string& method_name, const std::string& out_file) {
+int run_solve(const std::string& problem_file, const std::string& method_name, const std::string& out_file,
+              const std::string& svg_file) {
   const Problem problem = with_file(problem_file, load_problem);
+  if (!svg_file.empty() && !figure_format(svg_file))
+    throw InputError("--svg", "'" + svg_file + "' does not end in .svg, .png or .pdf");
   std::vector<Method> methods;
   if (method_name == "all") {
     methods.assign(std::begin(kAllMethods), std::end(kAllMethods));
@@ -55,6 +59,18 @@ int run_solve(const std::string& problem_file, const std::string& method_name, c
     f << (results.size() == 1 ? out[0] : out).dump(2) << "\n";
     if (!f) {
       std::cerr << "error: " << out_file << ": cannot be written\n";
+      return 2;
+    }
+  }
+  if (!svg_file.empty()) {
+    // With several methods, the figure shows the best result (the first on ties).
+    const Result* best = &results.front();
+    for (const Result& r : results)
+      if (r.min_length() > best->min_length()) best = &r;
+    try {
+      write_figure(problem, *best, svg_file);
+    } catch (const std::runtime_error& e) {
+      std::cerr << "error: " << e.what() << "\n";
       return 2;
     }
   }

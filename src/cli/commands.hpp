@@ -4,6 +4,7 @@
 // Bad input is thrown as FileError (or InputError for the command line) and
 // turned into one line on stderr by main().
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -30,6 +31,19 @@ auto with_file(const std::string& file, F load) {
 
 int run_fc(const std::string& problem_file, const std::vector<std::string>& positions);
 int run_check(const std::string& problem_file, const std::string& result_file);
-int run_solve(const std::string& problem_file, const std::string& method, const std::string& out_file);
+int run_solve(const std::string& problem_file, const std::string& method, const std::string& out_file,
+              const std::string& svg_file);
+int run_subspaces(const std::string& problem_file, bool json);
+
+struct LibraryArgs {
+  std::string object_file;
+  std::size_t fingers = 0;
+  std::optional<double> friction;
+  std::string method = "global";
+  std::string out;    // empty: JSON Lines on stdout
+  unsigned jobs = 0;  // 0: one per core
+  std::string shard = "1/1";
+};
+int run_library(const LibraryArgs& args);
 
 }  // namespace fcregions::cli

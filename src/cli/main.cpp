@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
   CLI::App app{"fcregions: force-closure independent regions on planar polygons"};
   app.require_subcommand(1);
 
-  std::string problem, result, method = "global", out;
+  std::string problem, result, method = "global", out, svg;
   std::vector<std::string> positions;
 
   CLI::App* fc = app.add_subcommand("fc", "Test one grasp exactly: is it force-closure, and its margin");
@@ -26,6 +26,24 @@ int main(int argc, char** argv) {
   solve->add_option("PROBLEM", problem, "problem JSON file")->required();
   solve->add_option("--method", method, "heuristic, optimize, lp, global (default) or all");
   solve->add_option("--out", out, "write the result JSON here");
+  solve->add_option("--svg", svg, "draw the regions (Fig. 5 of the paper); .svg, .png or .pdf by extension");
+
+  bool json = false;
+  CLI::App* subspaces = app.add_subcommand("subspaces", "List the convex FC-subspaces (paper's Algorithm 1)");
+  subspaces->add_option("PROBLEM", problem, "problem JSON file")->required();
+  subspaces->add_flag("--json", json, "print {\"subspaces\": [...]} instead of a table");
+
+  LibraryArgs lib;
+  double mu = 0;
+  CLI::App* library = app.add_subcommand("library", "Solve every assignment of N fingers to the object's edges");
+  library->add_option("OBJECT", lib.object_file, "object JSON file (a problem file; its fingers are ignored)")
+      ->required();
+  library->add_option("--fingers", lib.fingers, "number of fingers N")->required();
+  CLI::Option* friction = library->add_option("--friction", mu, "friction mu of every finger (default: the object's)");
+  library->add_option("--method", lib.method, "heuristic, optimize, lp or global (default)");
+  library->add_option("--out", lib.out, "JSON Lines file, resumed when it exists (default: stdout)");
+  library->add_option("--jobs", lib.jobs, "worker threads (default 0: one per core)");
+  library->add_option("--shard", lib.shard, "take slice I of K (1-based), e.g. 2/3");
 
   try {
     app.parse(argc, argv);
@@ -38,7 +56,12 @@ int main(int argc, char** argv) {
   try {
     if (fc->parsed()) return run_fc(problem, positions);
     if (check->parsed()) return run_check(problem, result);
-    if (solve->parsed()) return run_solve(problem, method, out);
+    if (solve->parsed()) return run_solve(problem, method, out, svg);
+    if (library->parsed()) {
+      if (friction->count()) lib.friction = mu;
+      return run_library(lib);
+    }
+    if (subspaces->parsed()) return run_subspaces(problem, json);
   } catch (const FileError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

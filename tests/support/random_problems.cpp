@@ -4,6 +4,9 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "fcregions/dependent_sets.hpp"
+#include "fcregions/result.hpp"
+
 namespace fcregions::test {
 namespace {
 constexpr double kTwoPi = 6.283185307179586;
@@ -83,6 +86,117 @@ std::vector<double> random_grasp(Rng& rng, const Problem& problem) {
     s.push_back(iv.lo + unit(rng) * iv.length());
   }
   return s;
+}
+
+Problem degenerate_problem(Rng& rng, std::size_t fingers, bool friction) {
+  const std::size_t sides[] = {4, 6, 8};
+  const std::size_t n = sides[std::uniform_int_distribution<int>(0, 2)(rng)];
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::uniform_int_distribution<std::size_t> edge(0, n - 1);
+  Polygon poly(regular_polygon(n, unit(rng)));
+  std::vector<Finger> f(fingers);
+  for (Finger& finger : f) finger.edge = edge(rng);
+  const double mu = !friction ? 0.0 : unit(rng) < 0.5 ? std::tan(kTwoPi / (2 * n)) : 0.1 + unit(rng);
+  const Vec2 com = unit(rng) < 0.5 ? poly.centroid() : poly.centroid() + 0.1 * Vec2(unit(rng), unit(rng));
+  return Problem{"degenerate", std::move(poly), com, mu, std::move(f), 0.0};
+}
+
+std::vector<double> grasp_on_concurrency(Rng& rng, const Problem& problem, const GraspModel& model) {
+  std::vector<double> s = random_grasp(rng, problem);
+  const std::vector<DependentSet> sets = dependent_sets(model);
+  if (sets.empty()) return s;
+  const DependentSet& v = sets[std::uniform_int_distribution<std::size_t>(0, sets.size() - 1)(rng)];
+  const std::size_t finger = model.primitives[v.members[0]].finger;
+  // T_v is affine in s[finger] with a non-zero coefficient (THEORY.md item 3).
+  const double moved = s[finger] - v.torque.at(s) / v.torque.coef[finger];
+  const Interval iv = problem.allowed(finger).value_or(
+      Interval{0.0, problem.polygon.edge(problem.fingers[finger].edge).length});
+  if (moved >= iv.lo && moved <= iv.hi) s[finger] = moved;
+  return s;
+}
+
+Problem sweep_problem(Rng& rng, int k) {
+  RandomProblemOptions o;
+  o.friction = k % 2 == 0 ? 0.0 : std::uniform_real_distribution<double>(0.05, 2.0)(rng);
+  o.fingers = o.friction == 0 ? 3 + (k / 2) % 6 : 2 + (k / 2) % 5;
+  o.convex = (k / 3) % 3 != 0;
+  o.kinematic_limits = (k / 5) % 2 == 1;
+  o.shared_edges = (k / 7) % 3 == 0;
+  return random_problem(rng, o);
+}
+
+Problem near_regular_problem(Rng& rng, std::size_t fingers, double friction, double jitter) {
+  const std::size_t n = std::uniform_int_distribution<std::size_t>(std::max<std::size_t>(fingers, 3), 8)(rng);
+  std::uniform_real_distribution<double> unit(0.0, 1.0), shake(-jitter, jitter);
+  std::vector<Vec2> v = regular_polygon(n, kTwoPi * unit(rng));
+  for (Vec2& p : v) p += Vec2(shake(rng), shake(rng));
+  Polygon poly(v);
+  std::vector<std::size_t> edges(n);
+  for (std::size_t k = 0; k < n; ++k) edges[k] = k;
+  std::shuffle(edges.begin(), edges.end(), rng);
+  std::vector<Finger> f(fingers);
+  for (std::size_t i = 0; i < fingers; ++i) f[i].edge = edges[i];
+  const Vec2 com = poly.centroid();
+  return Problem{"near-regular", std::move(poly), com, friction, std::move(f), 0.0};
+}
+
+std::vector<double> grasp_near_critical(Rng& rng, const Problem& problem, const GraspModel& model, double margin) {
+  std::vector<double> s = random_grasp(rng, problem);
+  const std::vector<DependentSet> sets = dependent_sets(model);
+  if (sets.empty()) return s;
+  for (int round = 0; round < 4; ++round) {
+    std::size_t ccw = 0, cw = 0;
+    for (std::size_t k = 1; k < sets.size(); ++k) {
+      if (sets[k].torque.at(s) > sets[ccw].torque.at(s)) ccw = k;
+      if (sets[k].torque.at(s) < sets[cw].torque.at(s)) cw = k;
+    }
+    const bool ccw_binds = sets[ccw].torque.at(s) < -sets[cw].torque.at(s);
+    const DependentSet& v = sets[ccw_binds ? ccw : cw];
+    const double target = ccw_binds ? margin : -margin;
+    const std::size_t m = std::uniform_int_distribution<std::size_t>(0, v.members.size() - 1)(rng);
+    const std::size_t finger = model.primitives[v.members[m]].finger;
+    const double moved = s[finger] - (v.torque.at(s) - target) / v.torque.coef[finger];
+    const Interval iv = problem.allowed(finger).value_or(
+        Interval{0.0, problem.polygon.edge(problem.fingers[finger].edge).length});
+    s[finger] = std::clamp(moved, iv.lo, iv.hi);
+  }
+  return s;
+}
+
+std::optional<std::vector<Interval>> longer_box_near(Rng& rng, const Problem& problem,
+                                                     const std::vector<Interval>& box, double min_length) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Interval> out, allowed;
+  for (std::size_t i = 0; i < box.size(); ++i) {
+    const std::optional<Interval> a = problem.allowed(i);
+    if (!a) return std::nullopt;
+    const double length = std::min(a->length(), std::max(box[i].length(), min_length * (1 + 0.01 * unit(rng) * unit(rng))));
+    if (length < min_length) return std::nullopt;
+    const double centre = (box[i].lo + box[i].hi) / 2 + 0.05 * min_length * (unit(rng) - 0.5);
+    const double lo = std::clamp(centre - length / 2, a->lo, a->hi - length);
+    out.push_back({lo, lo + length});
+    allowed.push_back(*a);
+  }
+  // Fingers sharing an edge keep their order in `box`, pushed min_gap apart
+  // upwards, then pulled back under their upper limits.
+  for (std::size_t e = 0; e < problem.polygon.size(); ++e) {
+    std::vector<std::size_t> chain;
+    for (std::size_t i = 0; i < box.size(); ++i)
+      if (problem.fingers[i].edge == e) chain.push_back(i);
+    std::sort(chain.begin(), chain.end(), [&](std::size_t a, std::size_t b) {
+      return box[a].lo + box[a].hi < box[b].lo + box[b].hi;
+    });
+    auto shift = [&](std::size_t i, double by) { out[i] = {out[i].lo + by, out[i].hi + by}; };
+    for (std::size_t k = 1; k < chain.size(); ++k)
+      shift(chain[k], std::max(0.0, out[chain[k - 1]].hi + problem.min_gap - out[chain[k]].lo));
+    for (std::size_t k = chain.size(); k-- > 0;) {
+      const double ceiling = k + 1 < chain.size() ? std::min(allowed[chain[k]].hi, out[chain[k + 1]].lo - problem.min_gap)
+                                                  : allowed[chain[k]].hi;
+      shift(chain[k], std::min(0.0, ceiling - out[chain[k]].hi));
+    }
+  }
+  if (constraint_violation(problem, out)) return std::nullopt;
+  return out;
 }
 
 std::string describe(const Problem& problem, const std::vector<double>& grasp) {

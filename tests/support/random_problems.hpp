@@ -3,10 +3,12 @@
 // random engine; a failing case prints its problem as JSON (to_json) and
 // grasp, which pastes back into a problem file.
 
+#include <optional>
 #include <random>
 #include <vector>
 
 #include "fcregions/problem.hpp"
+#include "fcregions/wrench.hpp"
 
 namespace fcregions::test {
 
@@ -39,6 +41,47 @@ Problem random_problem(Rng& rng, const RandomProblemOptions& options);
 
 // A random grasp: finger i uniformly on its allowed interval (or its edge).
 std::vector<double> random_grasp(Rng& rng, const Problem& problem);
+
+// Degenerate force directions on purpose: a regular polygon with 4, 6 or 8
+// vertices (parallel edges, so antiparallel normals), fingers on random
+// edges with repeats (several fingers per edge) and, with friction, mu
+// either random or tan(pi/n) (then primitives of neighbouring and of
+// opposite edges are parallel or antiparallel as well).
+Problem degenerate_problem(Rng& rng, std::size_t fingers, bool friction);
+
+// A grasp on a critical hyperplane, non-generic on purpose: a random grasp,
+// then one finger of a random minimal positively dependent set moved so that
+// the set's lines of action are concurrent (T_v = 0), when that position is
+// allowed; otherwise the random grasp itself.
+std::vector<double> grasp_on_concurrency(Rng& rng, const Problem& problem, const GraspModel& model);
+
+// The k-th problem of a property sweep: as k runs, every combination of
+// frictionless (N = 3..8) or friction (N = 2..6, mu in [0.05, 2]) fingers,
+// convex or star-shaped polygons, with or without kinematic limits and
+// shared edges recurs.
+Problem sweep_problem(Rng& rng, int k);
+
+// Fingers on distinct edges of a regular polygon (n = fingers..8 vertices,
+// at least 3), its vertices jittered by up to `jitter` (relative), centre of
+// mass at the centroid: where the whole FC-space most often beats one
+// subspace.
+Problem near_regular_problem(Rng& rng, std::size_t fingers, double friction, double jitter);
+
+// A grasp near the boundary of the FC-space, non-generic on purpose: a random
+// grasp, then a few times the binding dependent set (the one that decides
+// the margin min(max_v T_v, -min_w T_w)) moved, one of its fingers at a time,
+// so that its torque makes the margin `margin` (its lines of action are then
+// concurrent within |margin|), as far as the allowed intervals permit.
+std::vector<double> grasp_near_critical(Rng& rng, const Problem& problem, const GraspModel& model, double margin);
+
+// A random box near `box` whose every region is at least `min_length` long:
+// each shorter region lengthened (to 1 - 1.01 times min_length) about a
+// jittered centre, then shifted into its allowed interval, fingers sharing
+// an edge kept in their order and min_gap apart. Nothing when that breaks the problem's constraints
+// (a region longer than its allowed interval, regions on one edge closer
+// than min_gap).
+std::optional<std::vector<Interval>> longer_box_near(Rng& rng, const Problem& problem,
+                                                     const std::vector<Interval>& box, double min_length);
 
 // "problem JSON + grasp" on one line, for CAPTURE/INFO on failure.
 std::string describe(const Problem& problem, const std::vector<double>& grasp);

@@ -55,3 +55,22 @@ std::vector<Interval> reversed_box(const Problem& original, const std::vector<In
 }
 
 }  // namespace fcregions::test
+
+namespace fcregions::test {
+
+Problem relabelled(const Problem& p, std::size_t shift) {
+  const std::size_t n = p.polygon.size();
+  std::vector<Vec2> v;
+  for (std::size_t k = 0; k < n; ++k) v.push_back(p.polygon.vertices()[(k + shift) % n]);
+  std::vector<Finger> fingers = p.fingers;
+  for (Finger& f : fingers) f.edge = (f.edge + n - shift % n) % n;
+  return Problem{p.name, Polygon(std::move(v)), p.center_of_mass, p.friction, fingers, p.min_gap};
+}
+
+Problem permuted(const Problem& p, const std::vector<std::size_t>& order) {
+  std::vector<Finger> fingers;
+  for (std::size_t i : order) fingers.push_back(p.fingers[i]);
+  return Problem{p.name, p.polygon, p.center_of_mass, p.friction, fingers, p.min_gap};
+}
+
+}  // namespace fcregions::test

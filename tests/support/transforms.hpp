@@ -25,3 +25,15 @@ std::vector<double> reversed_grasp(const Problem& original, const std::vector<do
 std::vector<Interval> reversed_box(const Problem& original, const std::vector<Interval>& box);
 
 }  // namespace fcregions::test
+
+namespace fcregions::test {
+
+// The same polygon with its vertex list rotated by `shift` places: edge k
+// becomes edge (k - shift) mod n; arc lengths are unchanged.
+Problem relabelled(const Problem& p, std::size_t shift);
+
+// The fingers listed in another order: finger i of the result is finger
+// order[i] of `p`.
+Problem permuted(const Problem& p, const std::vector<std::size_t>& order);
+
+}  // namespace fcregions::test
