@@ -44,6 +44,7 @@ add_library(fcregions
   src/pair_lp.cpp
   src/global.cpp
   src/solve.cpp
+  src/limits.cpp
   src/result.cpp
   src/result_io.cpp
   src/library.cpp

@@ -59,6 +59,9 @@ std::string child(const std::string& path, const char* key) {
 
 Polygon polygon(const json& j) {
   if (!j.is_array()) throw InputError("polygon", "must be an array of points [x, y]");
+  if (j.size() > kMaxVertices)
+    throw InputError("polygon", "has " + std::to_string(j.size()) + " vertices; at most " +
+                                    std::to_string(kMaxVertices) + " are accepted");
   std::vector<Vec2> vertices;
   for (std::size_t i = 0; i < j.size(); ++i) vertices.push_back(point(j[i], index_path("polygon", i)));
   if (auto why = simplicity_error(vertices)) throw InputError("polygon", *why);

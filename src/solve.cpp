@@ -1,11 +1,13 @@
 #include "fcregions/solve.hpp"
 
 #include <chrono>
+#include <stdexcept>
 
 #include "fcregions/closure.hpp"
 #include "fcregions/global.hpp"
 #include "fcregions/grow.hpp"
 #include "fcregions/heuristic.hpp"
+#include "fcregions/limits.hpp"
 #include "fcregions/lp.hpp"
 #include "fcregions/optimize.hpp"
 
@@ -19,8 +21,7 @@ MethodOutcome run_method(Method method, const SolveContext& context) {
     case Method::lp: return run_lp(context);
     case Method::global: return solve_global(context);
   }
-  (void)context;
-  return {std::nullopt, "method " + to_string(method) + " is not available in this build", {}};
+  throw std::logic_error("unknown method");
 }
 
 }  // namespace
@@ -42,6 +43,7 @@ std::optional<Method> method_from_string(const std::string& name) {
 }
 
 Result solve(const Problem& problem, Method method) {
+  if (auto why = limits::refusal(problem, method)) throw InputError("fingers", *why);
   const auto start = std::chrono::steady_clock::now();
   Result result;
   result.problem = problem.name;

@@ -24,6 +24,7 @@ add_executable(fcregions_tests
   test_cli.cpp
   test_metamorphic.cpp
   test_stress.cpp
+  test_limits.cpp
 )
 fcregions_target_settings(fcregions_tests)
 target_include_directories(fcregions_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -64,6 +64,10 @@ struct Problem {
   double length_scale() const;
 };
 
+// Vertices a problem may have: the simplicity check costs n^2 / 2 segment
+// tests, about a second at this size.
+inline constexpr std::size_t kMaxVertices = 20000;
+
 // Reads and validates a problem. `default_name` is used when the file has no
 // "name". Throws InputError naming the field.
 Problem parse_problem(const nlohmann::json& j, const std::string& default_name);

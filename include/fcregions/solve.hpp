@@ -38,7 +38,9 @@ struct SolveContext {
 
 // Runs `method`, grows the regions it found, certifies them with both the
 // two-corner certificate and the LP certificate, and times it all. A result
-// whose certificate fails has `certified == false`: that is a bug.
+// whose certificate fails has `certified == false`: that is a bug. Throws
+// InputError (field "fingers") for a problem beyond the method's size limits
+// (limits.hpp).
 Result solve(const Problem& problem, Method method);
 
 }  // namespace fcregions

@@ -49,7 +49,8 @@ int run_solve(const std::string& problem_file, const std::string& method_name, c
     throw InputError("--method", "'" + method_name + "' is not one of heuristic, optimize, lp, global, all");
   }
   std::vector<Result> results;
-  for (Method m : methods) results.push_back(solve(problem, m));
+  for (Method m : methods)
+    results.push_back(with_file(problem_file, [&](const std::string&) { return solve(problem, m); }));
   for (const Result& r : results) print_summary(r, problem);
   if (results.size() > 1) print_comparison(results);
   if (!out_file.empty()) {
