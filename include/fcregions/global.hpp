@@ -1,0 +1,63 @@
+#pragma once
+// The exact max-min optimum over the whole FC-space (`--method global`;
+// THEORY.md, proof in docs/theory.md).
+//
+// A box is independent iff some dependent set v has T_v >= 0 at its low
+// corner and some w has T_w <= 0 at its high corner (fast_closure.hpp). So
+// the best box is the best, over the pairs (v, w) and over the orders of the
+// fingers that share an edge, of the pair LP (pair_lp.hpp). The enumeration
+// is pruned without losing the optimum:
+//  - bounds before solving: a set alone bounds every pair it is in
+//    (PairLp::ccw_bound / cw_bound); sets whose bound cannot beat the
+//    incumbent are dropped, the rest visited in decreasing order of it, and
+//    both loops stop as soon as the bound cannot beat the incumbent;
+//  - dominated sets: for a given v, once a w using none of v's fingers is met
+//    (its pair optimum then equals the bound), every later w is dominated;
+//  - each remaining pair costs one closed form; the simplex runs (fingers
+//    sharing an edge) only when the closed form, an upper bound there, beats
+//    the incumbent.
+
+#include <optional>
+#include <vector>
+
+#include "fcregions/pair_lp.hpp"
+#include "fcregions/solve.hpp"
+
+namespace fcregions {
+
+// single_subspace keeps only the pairs within one subspace (below). Its
+// optimum is the best box inside a single subspace, for comparisons.
+enum class GlobalScope { whole_fc_space, single_subspace };
+
+// Whether v and w together hold at most four primitive forces, and four that
+// positively span the plane: both sets of one convex FC-subspace of the
+// paper (Proposition 2's particular cases included; two antiparallel pairs
+// along one line are four forces too, but no subspace).
+bool within_one_subspace(const GraspModel& model, const DependentSet& v, const DependentSet& w);
+
+struct GlobalStats {
+  std::size_t sets = 0;            // minimal positively dependent sets
+  std::size_t edge_orders = 0;     // orders of the shared-edge fingers tried
+  std::size_t pairs_solved = 0;    // pairs whose closed form was evaluated
+  std::size_t simplex_solves = 0;  // of which solved by the simplex too
+};
+
+struct GlobalOptimum {
+  PairBox best;                    // regions of equal length, before growing
+  std::size_t ccw_set = 0;         // v: T_v >= 0 at the low corner (index into FastClosure::sets())
+  std::size_t cw_set = 0;          // w: T_w <= 0 at the high corner
+  GlobalStats stats;
+};
+
+// The optimum over boxes of positive length (longer than tol::kRegion * L,
+// below which a region is a point); nothing when there is none.
+std::optional<GlobalOptimum> global_optimum(const Problem& problem, const FastClosure& closure,
+                                            const std::vector<Interval>& allowed,
+                                            GlobalScope scope = GlobalScope::whole_fc_space);
+
+// The `global` method for solve(): the optimum, plus in `details` the two
+// bounding sets with their concurrency points at the optimum's corners (for
+// the figure) and the search statistics.
+MethodOutcome solve_global(const SolveContext& context);
+
+}  // namespace fcregions

@@ -1,0 +1,176 @@
+#include "fcregions/global.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "fcregions/tolerance.hpp"
+
+namespace fcregions {
+namespace {
+
+using nlohmann::json;
+
+// Fingers i and j on one edge are interchangeable when they have the same
+// primitive forces and the same allowed interval: swapping their positions
+// maps every box to a box with the same lengths and the same verdict, so only
+// the orders listing them by index are needed.
+bool interchangeable(const Problem& problem, const std::vector<Interval>& allowed, std::size_t i, std::size_t j) {
+  return problem.friction_of(i) == problem.friction_of(j) && allowed[i].lo == allowed[j].lo &&
+         allowed[i].hi == allowed[j].hi;
+}
+
+// Every order of the fingers sharing each edge, up to swaps of
+// interchangeable fingers.
+std::vector<EdgeOrder> edge_orders(const Problem& problem, const std::vector<Interval>& allowed) {
+  const std::vector<Finger>& f = problem.fingers;
+  bool shared = false;
+  for (std::size_t i = 0; i < f.size() && !shared; ++i)
+    for (std::size_t j = i + 1; j < f.size() && !shared; ++j) shared = f[i].edge == f[j].edge;
+  if (!shared) return {{}};
+  std::vector<std::size_t> edges;
+  for (const Finger& finger : f) edges.push_back(finger.edge);
+  std::vector<EdgeOrder> orders = same_edge_orders(edges);
+  auto redundant = [&](const EdgeOrder& order) {
+    for (const std::vector<std::size_t>& chain : order)
+      for (std::size_t a = 0; a < chain.size(); ++a)
+        for (std::size_t b = a + 1; b < chain.size(); ++b)
+          if (chain[a] > chain[b] && interchangeable(problem, allowed, chain[a], chain[b])) return true;
+    return false;
+  };
+  orders.erase(std::remove_if(orders.begin(), orders.end(), redundant), orders.end());
+  return orders;
+}
+
+struct Candidate {
+  std::size_t set;
+  double bound;
+};
+
+// Sets whose bound beats `floor`, best first.
+std::vector<Candidate> candidates(const PairLp& lp, std::size_t count, bool ccw, double floor) {
+  std::vector<Candidate> out;
+  for (std::size_t k = 0; k < count; ++k) {
+    const double bound = ccw ? lp.ccw_bound(k) : lp.cw_bound(k);
+    if (bound > floor) out.push_back({k, bound});
+  }
+  std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.bound > b.bound; });
+  return out;
+}
+
+// One bounding set at a corner grasp: its forces, its torque there, and
+// where its lines of action meet (exactly when the torque is 0): a point for
+// a triple (the two most transversal lines meet there), the common line
+// (through both contacts) for an antiparallel pair.
+json bounding_set(const Problem& problem, const FastClosure& closure, std::size_t set,
+                  const std::vector<double>& grasp, const char* role) {
+  const DependentSet& v = closure.sets()[set];
+  json forces = json::array();
+  std::vector<Vec2> contacts, directions;
+  for (std::size_t m : v.members) {
+    const Primitive& p = closure.model().primitives[m];
+    forces.push_back(label(p));
+    contacts.push_back(problem.polygon.edge(problem.fingers[p.finger].edge).point_at(grasp[p.finger]));
+    directions.push_back(p.force);
+  }
+  json j = json::object();
+  j["role"] = role;
+  j["forces"] = std::move(forces);
+  j["grasp"] = grasp;
+  j["torque"] = closure.torques()[set].at(grasp);
+  if (contacts.size() == 2) {
+    j["line"] = {{contacts[0].x(), contacts[0].y()}, {contacts[1].x(), contacts[1].y()}};
+    return j;
+  }
+  std::size_t a = 0, b = 1;
+  for (std::size_t x = 0; x < 3; ++x)
+    for (std::size_t y = x + 1; y < 3; ++y)
+      if (std::abs(cross(directions[x], directions[y])) > std::abs(cross(directions[a], directions[b]))) a = x, b = y;
+  const double s = cross(contacts[b] - contacts[a], directions[b]) / cross(directions[a], directions[b]);
+  const Vec2 point = contacts[a] + s * directions[a];
+  j["point"] = {point.x(), point.y()};
+  return j;
+}
+
+}  // namespace
+
+bool within_one_subspace(const GraspModel& model, const DependentSet& v, const DependentSet& w) {
+  std::vector<std::size_t> forces = v.members;
+  for (std::size_t m : w.members)
+    if (std::find(forces.begin(), forces.end(), m) == forces.end()) forces.push_back(m);
+  if (forces.size() > 4) return false;
+  GraspModel four = model;
+  four.primitives.clear();
+  for (std::size_t m : forces) four.primitives.push_back(model.primitives[m]);
+  return forces_span_plane(four) == Closure::fc;
+}
+
+std::optional<GlobalOptimum> global_optimum(const Problem& problem, const FastClosure& closure,
+                                            const std::vector<Interval>& allowed, GlobalScope scope) {
+  const std::vector<DependentSet>& sets = closure.sets();
+  std::optional<GlobalOptimum> best;
+  GlobalStats stats;
+  stats.sets = sets.size();
+  double incumbent = tol::kRegion * closure.model().length_scale;
+  for (EdgeOrder& order : edge_orders(problem, allowed)) {
+    ++stats.edge_orders;
+    const PairLp lp(closure, allowed, std::move(order), problem.min_gap);
+    if (lp.length_cap() <= incumbent) continue;
+    const std::vector<Candidate> ccw = candidates(lp, sets.size(), true, incumbent);
+    const std::vector<Candidate> cw = candidates(lp, sets.size(), false, incumbent);
+    std::optional<std::pair<std::size_t, std::size_t>> improved;  // (v, w) of this order's best
+    for (const Candidate& v : ccw) {
+      if (v.bound <= incumbent) break;
+      for (const Candidate& w : cw) {
+        if (w.bound <= incumbent) break;
+        if (w.set == v.set) continue;
+        if (scope == GlobalScope::single_subspace && !within_one_subspace(closure.model(), sets[v.set], sets[w.set]))
+          continue;
+        ++stats.pairs_solved;
+        // Without order constraints the closed form is the pair's optimum;
+        // with them, an upper bound worth refining only if it beats the
+        // incumbent.
+        double z = lp.closed_form(v.set, w.set);
+        if (z > incumbent && lp.has_order_constraints()) {
+          ++stats.simplex_solves;
+          const std::optional<PairBox> exact = lp.solve_by_simplex(v.set, w.set);
+          z = exact ? exact->length : -1.0;
+        }
+        if (z > incumbent) {
+          incumbent = z;
+          improved = {v.set, w.set};
+        }
+        // Without order constraints and without a common finger, the pair's
+        // optimum is min(v.bound, w.bound), which no later w can beat.
+        if (!lp.has_order_constraints() && lp.disjoint(v.set, w.set)) break;
+      }
+    }
+    if (improved) best = GlobalOptimum{*lp.solve(improved->first, improved->second), improved->first, improved->second, {}};
+  }
+  if (best) best->stats = stats;
+  return best;
+}
+
+MethodOutcome solve_global(const SolveContext& context) {
+  MethodOutcome out;
+  const std::optional<GlobalOptimum> optimum = global_optimum(context.problem, context.closure, context.allowed);
+  if (!optimum) {
+    out.reason = "no independent regions of positive length: no pair of dependent force sets certifies a box "
+                 "within the constraints";
+    return out;
+  }
+  const FastClosure& closure = context.closure;
+  const std::vector<Interval>& box = optimum->best.box;
+  out.box = box;
+  out.details["bounding_sets"] = {
+      bounding_set(context.problem, closure, optimum->ccw_set, closure.low_corner(box), "ccw"),
+      bounding_set(context.problem, closure, optimum->cw_set, closure.high_corner(box), "cw")};
+  const GlobalStats& s = optimum->stats;
+  out.details["search"] = {{"sets", s.sets},
+                           {"pairs", s.sets * s.sets},
+                           {"pairs_solved", s.pairs_solved},
+                           {"simplex_solves", s.simplex_solves},
+                           {"edge_orders", s.edge_orders}};
+  return out;
+}
+
+}  // namespace fcregions

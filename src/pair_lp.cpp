@@ -1,0 +1,169 @@
+#include "fcregions/pair_lp.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "fcregions/simplex.hpp"
+
+namespace fcregions {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The largest z with num - den * z >= 0, for den >= 0.
+double largest_root(double num, double den) {
+  if (den > 0) return num / den;
+  return num >= 0 ? kInf : -kInf;
+}
+
+}  // namespace
+
+PairLp::PairLp(const FastClosure& closure, const std::vector<Interval>& allowed, EdgeOrder order, double min_gap)
+    : closure_(&closure),
+      orientation_(closure.model().orientation),
+      scale_(closure.model().length_scale),
+      gap_(min_gap),
+      cap_(kInf) {
+  for (const Interval& iv : allowed) {
+    lo_.push_back(orientation_ > 0 ? iv.lo : -iv.hi);
+    hi_.push_back(orientation_ > 0 ? iv.hi : -iv.lo);
+    cap_ = std::min(cap_, iv.length());
+  }
+  for (std::vector<std::size_t>& chain : order) {
+    if (orientation_ < 0) std::reverse(chain.begin(), chain.end());
+    // Fingers chain[a..b] fit, each with length z and min_gap between them,
+    // between the lower end of chain[a] and the upper end of chain[b]; these
+    // are the only conditions of a chain of difference constraints.
+    for (std::size_t a = 0; a < chain.size(); ++a)
+      for (std::size_t b = a + 1; b < chain.size(); ++b)
+        cap_ = std::min(cap_, (hi_[chain[b]] - lo_[chain[a]] - static_cast<double>(b - a) * gap_) /
+                                  static_cast<double>(b - a + 1));
+    chains_.push_back(std::move(chain));
+  }
+  for (const TorqueRow& r : closure.torques()) {
+    FrameRow f{r, 0.0, 0.0};
+    for (double& c : f.row.coef) {
+      c = frame(c);
+      f.slope += c;
+    }
+    f.at_lo = f.row.at(lo_);
+    ccw_bound_.push_back(std::min(cap_, largest_root(f.row.at(hi_), f.slope)));
+    cw_bound_.push_back(std::min(cap_, largest_root(-f.at_lo, f.slope)));
+    rows_.push_back(f);
+  }
+}
+
+bool PairLp::disjoint(std::size_t v, std::size_t w) const {
+  const TorqueRow& V = rows_[v].row;
+  for (std::size_t k = 0; k < 3; ++k)
+    if (V.coef[k] > 0 && coefficient(w, V.finger[k]) > 0) return false;
+  return true;
+}
+
+double PairLp::closed_form(std::size_t v, std::size_t w) const {
+  const FrameRow& V = rows_[v];
+  const FrameRow& W = rows_[w];
+  double z = std::min(ccw_bound_[v], cw_bound_[w]);  // theta = 0, and theta -> infinity
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double c = V.row.coef[k], d = c > 0 ? coefficient(w, V.row.finger[k]) : 0.0;
+    if (d == 0) continue;
+    const double theta = c / d;
+    double num = V.at_lo - theta * W.at_lo, den = theta * W.slope;
+    for (std::size_t j = 0; j < 3; ++j) {
+      const std::size_t i = V.row.finger[j];
+      const double e = V.row.coef[j] - theta * coefficient(w, i);
+      if (e <= 0) continue;
+      num += e * (hi_[i] - lo_[i]);
+      den += e;
+    }
+    z = std::min(z, largest_root(num, den));
+  }
+  return z;
+}
+
+PairBox PairLp::to_arc_length(const std::vector<double>& low_ends, double z) const {
+  PairBox out{z, {}};
+  for (double a : low_ends)
+    out.box.push_back(orientation_ > 0 ? Interval{a, a + z} : Interval{-(a + z), -a});
+  return out;
+}
+
+// A box of length z certified by (v, w), z at most the closed form: fingers
+// only v uses go to their upper ends, all others start at their lower ends,
+// and the fingers both use rise, best ratio c_i / d_i first, while T_w at the
+// high corner stays <= 0 (the greedy fractional knapsack maximising T_v).
+PairBox PairLp::closed_form_box(std::size_t v, std::size_t w, double z) const {
+  const TorqueRow& V = rows_[v].row;
+  const FrameRow& W = rows_[w];
+  std::vector<double> a = lo_;
+  struct Shared {
+    std::size_t finger;
+    double c, d;
+  };
+  std::vector<Shared> shared;
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (V.coef[k] == 0) continue;
+    const std::size_t i = V.finger[k];
+    const double d = coefficient(w, i);
+    if (d == 0)
+      a[i] = hi_[i] - z;
+    else
+      shared.push_back({i, V.coef[k], d});
+  }
+  std::sort(shared.begin(), shared.end(), [](const Shared& x, const Shared& y) { return x.c * y.d > y.c * x.d; });
+  double budget = -(W.row.at(a) + z * W.slope);  // -T_w(a + z)
+  for (const Shared& s : shared) {
+    const double step = std::clamp(budget / s.d, 0.0, hi_[s.finger] - z - lo_[s.finger]);
+    a[s.finger] += step;
+    budget -= s.d * step;
+  }
+  return to_arc_length(a, z);
+}
+
+std::optional<PairBox> PairLp::solve(std::size_t v, std::size_t w) const {
+  if (has_order_constraints()) return solve_by_simplex(v, w);
+  const double z = closed_form(v, w);
+  if (!(z >= 0)) return std::nullopt;
+  return closed_form_box(v, w, z);
+}
+
+std::optional<PairBox> PairLp::solve_by_simplex(std::size_t v, std::size_t w) const {
+  // Variables beta_i = (a_i - lo_i) / L >= 0 and z / L >= 0, in the frame.
+  const auto n = static_cast<Eigen::Index>(lo_.size());
+  Eigen::Index links = 0;
+  for (const auto& chain : chains_) links += static_cast<Eigen::Index>(chain.size()) - 1;
+  const double L = scale_;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n + links + 2, n + 1);
+  Eigen::VectorXd b(n + links + 2), c = Eigen::VectorXd::Zero(n + 1);
+  c(n) = 1.0;
+  Eigen::Index r = 0;
+  for (Eigen::Index i = 0; i < n; ++i, ++r) {  // a_i + z <= hi_i
+    A(r, i) = 1.0;
+    A(r, n) = 1.0;
+    b(r) = (hi_[i] - lo_[i]) / L;
+  }
+  for (const auto& chain : chains_)
+    for (std::size_t k = 0; k + 1 < chain.size(); ++k, ++r) {  // a_p + z + gap <= a_q
+      const auto p = static_cast<Eigen::Index>(chain[k]), q = static_cast<Eigen::Index>(chain[k + 1]);
+      A(r, p) = 1.0;
+      A(r, q) = -1.0;
+      A(r, n) = 1.0;
+      b(r) = (lo_[q] - lo_[p] - gap_) / L;
+    }
+  const FrameRow& V = rows_[v];
+  const FrameRow& W = rows_[w];
+  for (std::size_t k = 0; k < 3; ++k) {
+    A(r, V.row.finger[k]) -= V.row.coef[k];      // T_v(a) >= 0
+    A(r + 1, W.row.finger[k]) += W.row.coef[k];  // T_w(a + z) <= 0
+  }
+  b(r) = V.at_lo / L;
+  A(r + 1, n) = W.slope;
+  b(r + 1) = -W.at_lo / L;
+  const SimplexResult lp = simplex_maximize(A, b, c);
+  if (lp.status != SimplexStatus::optimal) return std::nullopt;
+  std::vector<double> a(lo_.size());
+  for (Eigen::Index i = 0; i < n; ++i) a[i] = lo_[i] + lp.x(i) * L;
+  return to_arc_length(a, lp.x(n) * L);
+}
+
+}  // namespace fcregions

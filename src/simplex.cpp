@@ -1,0 +1,131 @@
+#include "fcregions/simplex.hpp"
+
+#include <limits>
+#include <vector>
+
+namespace fcregions {
+namespace {
+
+constexpr double kPivot = 1e-12;
+
+// Tableau of m rows over columns [x (n) | slacks (m) | artificials (m) | rhs];
+// row m is the objective row, holding reduced costs (maximise: an entering
+// column has a positive entry).
+class Tableau {
+ public:
+  Tableau(const Eigen::MatrixXd& A, const Eigen::VectorXd& b)
+      : m_(A.rows()), n_(A.cols()), t_(Eigen::MatrixXd::Zero(m_ + 1, n_ + 2 * m_ + 1)), basis_(m_) {
+    for (Eigen::Index i = 0; i < m_; ++i) {
+      // Row i: A_i x + s_i = b_i; negated when b_i < 0 so that the right-hand
+      // side is >= 0, with an artificial variable as its first basic one.
+      const double sign = b(i) < 0 ? -1.0 : 1.0;
+      t_.row(i).head(n_) = sign * A.row(i);
+      t_(i, n_ + i) = sign;
+      t_(i, rhs()) = sign * b(i);
+      if (sign > 0) {
+        basis_[i] = n_ + i;
+      } else {
+        t_(i, n_ + m_ + i) = 1.0;
+        basis_[i] = n_ + m_ + i;
+      }
+    }
+  }
+
+  // Phase 1: minimise the sum of artificials. False when infeasible.
+  bool phase_one() {
+    Eigen::VectorXd cost = Eigen::VectorXd::Zero(n_ + 2 * m_);
+    for (Eigen::Index i = 0; i < m_; ++i) cost(n_ + m_ + i) = -1.0;
+    set_objective(cost);
+    iterate(n_ + 2 * m_);
+    // The objective row's right-hand side is minus the objective: here the
+    // sum of the artificials.
+    if (t_(m_, rhs()) > kPivot) return false;
+    // Drive artificials at zero out of the basis where a pivot exists.
+    for (Eigen::Index i = 0; i < m_; ++i) {
+      if (basis_[i] < n_ + m_) continue;
+      for (Eigen::Index j = 0; j < n_ + m_; ++j)
+        if (std::abs(t_(i, j)) > kPivot) {
+          pivot(i, j);
+          break;
+        }
+    }
+    return true;
+  }
+
+  // Phase 2 over the original columns; false when unbounded.
+  bool phase_two(const Eigen::VectorXd& c) {
+    Eigen::VectorXd cost = Eigen::VectorXd::Zero(n_ + 2 * m_);
+    cost.head(n_) = c;
+    set_objective(cost);
+    return iterate(n_ + m_);
+  }
+
+  Eigen::VectorXd solution() const {
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(n_);
+    for (Eigen::Index i = 0; i < m_; ++i)
+      if (basis_[i] < n_) x(basis_[i]) = t_(i, rhs());
+    return x;
+  }
+
+ private:
+  Eigen::Index rhs() const { return n_ + 2 * m_; }
+
+  // Objective row = cost expressed in the non-basic variables (value in rhs).
+  void set_objective(const Eigen::VectorXd& cost) {
+    t_.row(m_).setZero();
+    t_.row(m_).head(n_ + 2 * m_) = cost.transpose();
+    for (Eigen::Index i = 0; i < m_; ++i)
+      if (cost(basis_[i]) != 0) t_.row(m_) -= cost(basis_[i]) * t_.row(i);
+  }
+
+  void pivot(Eigen::Index r, Eigen::Index c) {
+    t_.row(r) /= t_(r, c);
+    for (Eigen::Index i = 0; i <= m_; ++i)
+      if (i != r && t_(i, c) != 0) t_.row(i) -= t_(i, c) * t_.row(r);
+    basis_[r] = c;
+  }
+
+  // Bland's rule over columns [0, columns). False when unbounded.
+  bool iterate(Eigen::Index columns) {
+    for (;;) {
+      Eigen::Index enter = -1;
+      for (Eigen::Index j = 0; j < columns && enter < 0; ++j)
+        if (t_(m_, j) > kPivot) enter = j;
+      if (enter < 0) return true;
+      Eigen::Index leave = -1;
+      double best = std::numeric_limits<double>::infinity();
+      for (Eigen::Index i = 0; i < m_; ++i) {
+        if (t_(i, enter) <= kPivot) continue;
+        const double ratio = t_(i, rhs()) / t_(i, enter);
+        if (ratio < best - kPivot || (ratio <= best + kPivot && leave >= 0 && basis_[i] < basis_[leave])) {
+          best = std::min(best, ratio);
+          leave = i;
+        }
+      }
+      if (leave < 0) return false;
+      pivot(leave, enter);
+    }
+  }
+
+  Eigen::Index m_, n_;
+  Eigen::MatrixXd t_;
+  std::vector<Eigen::Index> basis_;
+};
+
+}  // namespace
+
+SimplexResult simplex_maximize(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& c) {
+  SimplexResult result;
+  Tableau tableau(A, b);
+  if (!tableau.phase_one()) return result;
+  if (!tableau.phase_two(c)) {
+    result.status = SimplexStatus::unbounded;
+    return result;
+  }
+  result.status = SimplexStatus::optimal;
+  result.x = tableau.solution();
+  result.value = c.dot(result.x);
+  return result;
+}
+
+}  // namespace fcregions

@@ -1,0 +1,232 @@
+// The fast FC test and the two-corner certificate (fast_closure.hpp) against
+// the LP test and certificate (closure.hpp), which share no code with them
+// but the wrench model: on random grasps and boxes, near-critical ones on
+// purpose, and on the degenerate geometry the problem lives on.
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "fcregions/closure.hpp"
+#include "fcregions/fast_closure.hpp"
+#include "fcregions/tolerance.hpp"
+#include "support/random_problems.hpp"
+#include "support/transforms.hpp"
+
+using namespace fcregions;
+using namespace fcregions::test;
+
+namespace {
+
+// The LP margin is recomputed at GLPK's optimal vertex, solved with primal
+// and dual tolerances of 1e-11 on data scaled by L; the fast margin is the
+// same quantity (fast_closure.hpp) in closed form. So they agree within
+// 1e-11 * L, and their verdicts agree unless the margin is that close to the
+// edge of the critical band (+-kMargin * L), where rounding decides.
+constexpr double kAgree = 1e-11;
+
+bool near_band_edge(double margin, double L) {
+  return std::abs(std::abs(margin) - tol::kMargin * L) <= kAgree * L;
+}
+
+// The k-th problem of the grasp sweeps: the general sweep, and every third
+// one a degenerate one (parallel edges, shared edges, friction tan(pi/n)) or
+// a near-regular one.
+Problem grasp_sweep_problem(Rng& rng, int k) {
+  if (k % 3 != 2) return sweep_problem(rng, k);
+  if (k % 2 == 0) return degenerate_problem(rng, 2 + k % 5, k % 4 == 0);
+  const double mu = k % 4 == 1 ? 0.0 : 0.05 + std::uniform_real_distribution<double>(0.0, 1.5)(rng);
+  return near_regular_problem(rng, mu == 0 ? 4 + k % 4 : 2 + k % 4, mu, k % 8 == 1 ? 0.0 : 0.02);
+}
+
+struct Agreement {
+  int compared = 0, near_critical = 0, fc = 0, not_fc = 0;
+};
+
+// One grasp through both tests; counts what it saw.
+void check_grasp(const GraspModel& model, const FastClosure& fast, const Problem& p, const std::vector<double>& s,
+                 Agreement& a) {
+  const ClosureVerdict lp = test_grasp(model, s);
+  const Closure quick = fast.test(s);
+  INFO(describe(p, s) << "  lp " << to_string(lp.closure) << "  fast " << to_string(quick));
+  ++a.compared;
+  if (fast.forces_span() != Closure::fc) {
+    CHECK(quick == lp.closure);
+    return;
+  }
+  REQUIRE(lp.margin);
+  const double L = model.length_scale;
+  CHECK(fast.margin(s) == Approx(*lp.margin).margin(kAgree * L));
+  if (!near_band_edge(*lp.margin, L)) CHECK(quick == lp.closure);
+  a.near_critical += std::abs(*lp.margin) <= 2 * tol::kMargin * L;
+  a.fc += lp.closure == Closure::fc;
+  a.not_fc += lp.closure == Closure::not_fc;
+}
+
+}  // namespace
+
+TEST_CASE("the fast test and its margin agree with the LP test on random and near-critical grasps") {
+  Rng rng(5150);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Agreement a;
+  for (int k = 0; k < cases(2000); ++k) {
+    const Problem p = grasp_sweep_problem(rng, k);
+    const GraspModel model = build_grasp_model(p);
+    const FastClosure fast(model);
+    const double L = model.length_scale;
+    for (int g = 0; g < 20; ++g) check_grasp(model, fast, p, random_grasp(rng, p), a);
+    for (int g = 0; g < 25; ++g)
+      check_grasp(model, fast, p, grasp_near_critical(rng, p, model, 2 * tol::kMargin * L * unit(rng)), a);
+    for (int g = 0; g < 5; ++g) check_grasp(model, fast, p, grasp_on_concurrency(rng, p, model), a);
+  }
+  CHECK(a.compared >= cases(2000) * 50);
+  // The sample holds plenty of every answer, and of grasps within 2e-9 * L
+  // of the boundary (concurrent lines of action within 1e-9 of each other).
+  CHECK(a.fc > a.compared / 10);
+  CHECK(a.not_fc > a.compared / 10);
+  CHECK(a.near_critical > a.compared / 10);
+}
+
+TEST_CASE("the two-corner certificate agrees with the LP certificate on random boxes, margins included") {
+  Rng rng(6160);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int fc = 0, not_fc = 0, compared = 0;
+  for (int k = 0; k < cases(3000); ++k) {
+    const Problem p = grasp_sweep_problem(rng, k);
+    const GraspModel model = build_grasp_model(p);
+    const FastClosure fast(model);
+    const double L = model.length_scale;
+    const std::vector<double> s = k % 2 == 0 ? random_grasp(rng, p) : grasp_near_critical(rng, p, model, 0.0);
+    const double fraction = std::pow(10.0, -3 * unit(rng));  // 1e-3 .. 1 of the allowed interval
+    std::vector<Interval> box;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      const Interval allowed = p.allowed(i).value_or(Interval{0.0, p.polygon.edge(p.fingers[i].edge).length});
+      const double half = fraction * allowed.length() * unit(rng);
+      box.push_back({std::max(allowed.lo, s[i] - half), std::min(allowed.hi, s[i] + half)});
+    }
+    const ClosureVerdict lp = certify_box(model, box), quick = fast.certify(box);
+    INFO(describe(p, s) << "  box fraction " << fraction << "  lp " << to_string(lp.closure) << "  fast "
+                        << to_string(quick.closure));
+    ++compared;
+    if (fast.forces_span() != Closure::fc) {
+      CHECK(quick.closure == Closure::not_fc);
+      CHECK(lp.closure == Closure::not_fc);
+      continue;
+    }
+    REQUIRE(lp.margin);
+    REQUIRE(quick.margin);
+    CHECK(*quick.margin == Approx(*lp.margin).margin(kAgree * L));
+    if (near_band_edge(*lp.margin, L)) continue;
+    CHECK(quick.closure == lp.closure);
+    if (quick.closure == Closure::not_fc) {
+      // The counter-example is a corner of the box, and really not FC.
+      REQUIRE(quick.counter_example.size() == box.size());
+      for (std::size_t i = 0; i < box.size(); ++i)
+        CHECK((quick.counter_example[i] == box[i].lo || quick.counter_example[i] == box[i].hi));
+      CHECK(test_grasp(model, quick.counter_example).closure == Closure::not_fc);
+    }
+    fc += quick.closure == Closure::fc;
+    not_fc += quick.closure == Closure::not_fc;
+  }
+  CHECK(fc > compared / 10);
+  CHECK(not_fc > compared / 10);
+}
+
+TEST_CASE("on a square with friction, antiparallel pairs decide a large share of grasps") {
+  // Opposite edges of a square have antiparallel friction-cone edges. Without
+  // the pairs, the triples alone would misjudge many grasps; with them, the
+  // fast test agrees with the LP.
+  Rng rng(88);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int compared = 0, wrong_without_pairs = 0;
+  for (int k = 0; k < cases(60); ++k) {
+    std::vector<Finger> fingers(3 + k % 2);
+    for (std::size_t i = 0; i < fingers.size(); ++i) fingers[i].edge = i;
+    const Problem p{"square", Polygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}}), Vec2(0.5, 0.5), 0.1 + unit(rng),
+                    fingers, 0.0};
+    const GraspModel model = build_grasp_model(p);
+    const FastClosure fast(model);
+    for (int g = 0; g < 50; ++g) {
+      const std::vector<double> s = random_grasp(rng, p);
+      const ClosureVerdict lp = test_grasp(model, s);
+      INFO(describe(p, s));
+      REQUIRE(lp.margin);
+      if (near_band_edge(*lp.margin, model.length_scale)) continue;
+      CHECK(fast.test(s) == lp.closure);
+      double ccw = -INFINITY, cw = INFINITY;
+      for (const DependentSet& v : fast.sets()) {
+        if (v.members.size() == 2) continue;
+        ccw = std::max(ccw, v.torque.at(s));
+        cw = std::min(cw, v.torque.at(s));
+      }
+      const bool triples_say_fc = ccw > fast.tolerance() && cw < -fast.tolerance();
+      wrong_without_pairs += triples_say_fc != (lp.closure == Closure::fc);
+      ++compared;
+    }
+  }
+  CHECK(wrong_without_pairs > compared / 5);
+}
+
+TEST_CASE("nearly antiparallel forces decide like their limit on either side of the angle tolerance") {
+  // One side of a unit square turned by eps: its friction-cone edges and the
+  // opposite side's are antiparallel within eps. Below tol::kAngle they count
+  // as a pair, above it as triples with a tiny weight; either way the fast
+  // test must agree with the LP.
+  Rng rng(99);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (double eps : {0.0, 1e-14, 3e-13, 1e-12, 3e-12, 1e-10, 1e-8}) {
+    CAPTURE(eps);
+    const Problem p{"tilted-square",
+                    Polygon({{0, 0}, {1, 0}, {1 + eps, 1}, {0, 1}}),
+                    Vec2(0.5, 0.5),
+                    0.5,
+                    {Finger{1, {}, {}, {}}, Finger{3, {}, {}, {}}, Finger{0, {}, {}, {}}},
+                    0.0};
+    const GraspModel model = build_grasp_model(p);
+    const FastClosure fast(model);
+    Agreement a;
+    for (int g = 0; g < cases(400); ++g) check_grasp(model, fast, p, random_grasp(rng, p), a);
+    for (int g = 0; g < cases(400); ++g) check_grasp(model, fast, p, grasp_near_critical(rng, p, model, 0.0), a);
+    CHECK(a.fc > 0);
+    CHECK(a.not_fc > 0);
+  }
+}
+
+TEST_CASE("huge friction coefficients keep the fast test exact") {
+  Rng rng(1000000);
+  for (double mu : {10.0, 1e3, 1e6}) {
+    CAPTURE(mu);
+    for (int k = 0; k < cases(20); ++k) {
+      RandomProblemOptions o;
+      o.fingers = 2 + k % 3;
+      o.friction = mu;
+      o.convex = k % 2 == 0;
+      const Problem p = random_problem(rng, o);
+      const GraspModel model = build_grasp_model(p);
+      const FastClosure fast(model);
+      Agreement a;
+      for (int g = 0; g < 40; ++g) check_grasp(model, fast, p, random_grasp(rng, p), a);
+      for (int g = 0; g < 20; ++g) check_grasp(model, fast, p, grasp_near_critical(rng, p, model, 0.0), a);
+    }
+  }
+}
+
+TEST_CASE("reversing the vertex order swaps the corners and changes no certificate") {
+  Rng rng(4242);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int k = 0; k < cases(300); ++k) {
+    const Problem p = sweep_problem(rng, k);
+    const FastClosure fast(build_grasp_model(p)), mirror(build_grasp_model(reversed(p)));
+    const std::vector<double> s = random_grasp(rng, p);
+    std::vector<Interval> box;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      const double half = 0.05 * unit(rng) * p.polygon.edge(p.fingers[i].edge).length;
+      box.push_back({std::max(0.0, s[i] - half), std::min(p.polygon.edge(p.fingers[i].edge).length, s[i] + half)});
+    }
+    INFO(describe(p, s));
+    const ClosureVerdict here = fast.certify(box), there = mirror.certify(reversed_box(p, box));
+    CHECK(there.closure == here.closure);
+    CHECK(mirror.test(reversed_grasp(p, s)) == fast.test(s));
+    if (here.margin && there.margin)
+      CHECK(*there.margin == Approx(*here.margin).margin(1e-12 * fast.model().length_scale));
+  }
+}

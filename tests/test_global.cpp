@@ -1,0 +1,393 @@
+// The global method (global.hpp) and its pair LP (pair_lp.hpp): closed
+// forms; never below the best single subspace (the `lp` method, GLPK);
+// optimality shown by counter-examples to every longer box; the pair LP
+// three ways (closed form, simplex, GLPK's box LP); pruning that loses
+// nothing; regions grown until no end can move.
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "fcregions/box_lp.hpp"
+#include "fcregions/closure.hpp"
+#include "fcregions/global.hpp"
+#include "fcregions/limits.hpp"
+#include "fcregions/tolerance.hpp"
+#include "support/closed_forms.hpp"
+#include "support/random_problems.hpp"
+#include "support/shipped_problems.hpp"
+#include "support/transforms.hpp"
+
+using namespace fcregions;
+using namespace fcregions::test;
+
+namespace {
+
+// Two computations of one optimum length (closed forms, the dense simplex,
+// GLPK with tolerances of 1e-11 on data scaled by L) agree within
+// kConstraint * L / cos(phi_max): each is exact in torque up to rounding or
+// solver tolerance far below kConstraint * L, and torques move with arc
+// length at the rate cos(phi) (THEORY.md item 3), so with huge friction a
+// torque tolerance buys 1 / cos(phi) times more length.
+double same_length(const Problem& p) {
+  double mu = 0;
+  for (std::size_t i = 0; i < p.fingers.size(); ++i) mu = std::max(mu, p.friction_of(i));
+  return tol::kConstraint * p.length_scale() / std::cos(std::atan(mu));
+}
+
+std::optional<std::vector<Interval>> allowed_intervals(const Problem& p) {
+  std::vector<Interval> allowed;
+  for (std::size_t i = 0; i < p.fingers.size(); ++i) {
+    const std::optional<Interval> a = p.allowed(i);
+    if (!a) return std::nullopt;
+    allowed.push_back(*a);
+  }
+  return allowed;
+}
+
+// The k-th random problem of the method sweeps: the general sweep, every
+// fifth one degenerate (parallel edges, shared edges, mu = tan(pi/n)), and
+// every third fingers on distinct edges of a near-regular polygon; redrawn
+// until every method accepts it (limits.hpp: not too many orders of the
+// fingers sharing an edge).
+Problem method_sweep_problem(Rng& rng, int k) {
+  for (;;) {
+    Problem p = [&] {
+      if (k % 5 == 4) return degenerate_problem(rng, 2 + k % 5, k % 2 == 1);
+      if (k % 3 != 2) return sweep_problem(rng, k);
+      const double mu = k % 4 == 1 ? 0.0 : std::uniform_real_distribution<double>(0.1, 1.0)(rng);
+      return near_regular_problem(rng, mu == 0 ? 4 + k % 4 : 2 + k % 4, mu, k % 8 == 1 ? 0.0 : 0.03);
+    }();
+    bool accepted = true;
+    for (Method m : kAllMethods) accepted = accepted && !limits::refusal(p, m);
+    if (accepted) return p;
+  }
+}
+
+// The single-subspace optimum reported by the lp method, before growing.
+double lp_subspace_optimum(const Result& lp) { return lp.details.value("subspace_min_length", 0.0); }
+
+// Solves `p` with global and lp and checks every claim that relates them.
+struct Compared {
+  int found = 0, beats_lp = 0;
+};
+void check_global_against_lp(const Problem& p, Compared& c) {
+  INFO(describe(p, {}));
+  const Result global = solve(p, Method::global), lp = solve(p, Method::lp);
+  INFO("global: " << global.reason << "  lp: " << lp.reason);
+  if (lp.status == Status::found) REQUIRE(global.status == Status::found);
+  if (global.status == Status::none) return;
+  ++c.found;
+  CHECK(global.certified);
+  // Both certificates, independently of solve()'s own check.
+  const GraspModel model = build_grasp_model(p);
+  const std::vector<Interval> box = box_of(global.regions);
+  CHECK(certify_box(model, box).closure != Closure::not_fc);
+  CHECK(FastClosure(model).certify(box).closure != Closure::not_fc);
+  CHECK_FALSE(constraint_violation(p, box));
+  // Growing never lengthens the shortest region beyond the optimum.
+  const std::vector<Interval> allowed = *allowed_intervals(p);
+  const FastClosure closure(model);
+  const std::optional<GlobalOptimum> optimum = global_optimum(p, closure, allowed);
+  REQUIRE(optimum);
+  CHECK(global.min_length() == Approx(optimum->best.length).margin(same_length(p)));
+  // The single-subspace scope is the best box of one paper subspace, which
+  // the lp method finds by GLPK: two computations of one number.
+  const std::optional<GlobalOptimum> one = global_optimum(p, closure, allowed, GlobalScope::single_subspace);
+  CHECK((one ? one->best.length : 0.0) == Approx(lp_subspace_optimum(lp)).margin(same_length(p)));
+  if (lp.status == Status::none) return;
+  CHECK(global.min_length() >= lp.min_length() - same_length(p));
+  CHECK(global.min_length() >= lp_subspace_optimum(lp) - same_length(p));
+  c.beats_lp += global.min_length() > 1.01 * lp.min_length();
+}
+
+}  // namespace
+
+TEST_CASE("two friction fingers on opposite edges of a square get min(mu, 1) * w, as lp does") {
+  for (double w : {0.01, 1.0, 30.0})
+    for (double mu : {0.2, 0.5, 1.0, 2.0}) {
+      CAPTURE(w, mu);
+      const Problem p = square_opposite_fingers(w, mu);
+      for (Method m : {Method::global, Method::lp}) {
+        const Result r = solve(p, m);
+        REQUIRE(r.status == Status::found);
+        CHECK(r.certified);
+        CHECK(r.min_length() == Approx(std::min(mu, 1.0) * w).epsilon(1e-12));
+      }
+    }
+}
+
+TEST_CASE("the frictionless pinwheel on [-1, 1]^2 gets regions of length 1, as lp does") {
+  for (Method m : {Method::global, Method::lp}) {
+    const Result r = solve(square_pinwheel(), m);
+    REQUIRE(r.status == Status::found);
+    CHECK(r.certified);
+    CHECK(r.min_length() == Approx(1.0).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("global never falls below lp on shipped and random problems, and both certificates accept it") {
+  Compared shipped, random;
+  for (const std::string& file : shipped_problem_files()) {
+    INFO(file);
+    check_global_against_lp(load_problem(file), shipped);
+  }
+  Rng rng(31337);
+  for (int k = 0; k < cases(700); ++k) check_global_against_lp(method_sweep_problem(rng, k), random);
+  CHECK(random.found >= cases(500));
+  // The whole FC-space pays: a good share of the random problems gain > 1 %.
+  CHECK(random.beats_lp > random.found / 20);
+}
+
+TEST_CASE("at least three shipped problems beat lp by more than 5 % and carry both values") {
+  int count = 0;
+  for (const std::string& file : shipped_problem_files()) {
+    const nlohmann::json j = read_json_file(file);
+    if (!j.contains("expected") || !j["expected"].contains("global") || !j["expected"].contains("lp")) continue;
+    const double global = j["expected"]["global"]["min_length"], lp = j["expected"]["lp"]["min_length"];
+    INFO(file << "  global " << global << "  lp " << lp);
+    if (global <= 1.05 * lp) continue;
+    const Problem p = parse_problem(j, "");
+    CHECK(solve(p, Method::global).min_length() == Approx(global).epsilon(1e-9));
+    CHECK(solve(p, Method::lp).min_length() == Approx(lp).epsilon(1e-9));
+    ++count;
+  }
+  CHECK(count >= 3);
+}
+
+TEST_CASE("every box 0.1 % longer than the optimum near it fails the LP certificate with a counter-example") {
+  std::vector<Problem> problems;
+  for (const std::string& file : shipped_problem_files()) problems.push_back(load_problem(file));
+  Rng rng(2718);
+  for (int k = 0; problems.size() < shipped_problem_files().size() + cases(300); ++k) {
+    Problem p = method_sweep_problem(rng, k);
+    if (solve(p, Method::global).status == Status::found) problems.push_back(std::move(p));
+  }
+  int tested = 0;
+  for (const Problem& p : problems) {
+    INFO(describe(p, {}));
+    const Result r = solve(p, Method::global);
+    if (r.status == Status::none) continue;
+    const double z = r.min_length();
+    // The constraints alone (GLPK's box LP without forms) may leave no room;
+    // when they do, it may be in another order of the fingers sharing an
+    // edge, so boxes are drawn near the optimum and near that box in turn.
+    const BoxLpSolution roomiest = solve_box_lp(box_lp_of(p, *allowed_intervals(p)));
+    CAPTURE(z, roomiest.min_length);
+    CHECK(z <= roomiest.min_length + same_length(p));
+    if (1.001 * z > roomiest.min_length) {
+      CHECK(z == Approx(roomiest.min_length).epsilon(1e-3));
+      continue;
+    }
+    const GraspModel model = build_grasp_model(p);
+    const FastClosure fast(model);
+    int boxes = 0;
+    for (int attempt = 0; attempt < 50000 && boxes < 1000; ++attempt) {
+      const std::vector<Interval>& near = attempt % 2 == 0 ? box_of(r.regions) : roomiest.box;
+      const std::optional<std::vector<Interval>> box = longer_box_near(rng, p, near, 1.001 * z);
+      if (!box) continue;
+      ++boxes;
+      const ClosureVerdict v = certify_box(model, *box);
+      REQUIRE(v.closure == Closure::not_fc);
+      REQUIRE(v.counter_example.size() == box->size());
+      for (std::size_t i = 0; i < box->size(); ++i) {
+        CHECK(v.counter_example[i] >= (*box)[i].lo);
+        CHECK(v.counter_example[i] <= (*box)[i].hi);
+      }
+      CHECK(test_grasp(model, v.counter_example).closure != Closure::fc);
+      CHECK(fast.test(v.counter_example) != Closure::fc);
+    }
+    CHECK(boxes >= 1000);
+    ++tested;
+  }
+  CHECK(tested >= cases(300) / 3);
+}
+
+TEST_CASE("the pair LP's closed form, its simplex and GLPK's box LP agree on random pairs") {
+  Rng rng(161803);
+  int compared = 0, feasible = 0, ordered = 0;
+  for (int k = 0; k < cases(300); ++k) {
+    const Problem p = method_sweep_problem(rng, k);
+    const std::optional<std::vector<Interval>> allowed = allowed_intervals(p);
+    if (!allowed) continue;
+    const GraspModel model = build_grasp_model(p);
+    const FastClosure closure(model);
+    if (closure.sets().size() < 2 || closure.forces_span() != Closure::fc) continue;
+    const double L = p.length_scale();
+    std::vector<std::size_t> edges;
+    for (const Finger& f : p.fingers) edges.push_back(f.edge);
+    std::uniform_int_distribution<std::size_t> pick(0, closure.sets().size() - 1);
+    const std::vector<EdgeOrder> orders = same_edge_orders(edges);
+    for (const EdgeOrder& order : orders) {
+      const PairLp lp(closure, *allowed, order, p.min_gap);
+      BoxLp glpk = box_lp_of(p, *allowed);
+      for (std::size_t pair = 0; pair < std::max<std::size_t>(4, 40 / orders.size()); ++pair) {
+        const std::size_t v = pick(rng), w = pick(rng);
+        INFO(describe(p, {}) << "  v " << v << "  w " << w);
+        glpk.ccw = closure.sets()[v].torque;
+        glpk.cw = closure.sets()[w].torque;
+        const BoxLpSolution reference = solve_box_lp(glpk, order);
+        const std::optional<PairBox> simplex = lp.solve_by_simplex(v, w);
+        const double bound = lp.closed_form(v, w);
+        ++compared;
+        ordered += lp.has_order_constraints();
+        REQUIRE(reference.status != LpStatus::failed);
+        if (!lp.has_order_constraints() && std::abs(bound) > same_length(p)) {
+          CHECK((bound > 0) == (reference.status == LpStatus::optimal));
+          CHECK((bound > 0) == simplex.has_value());
+        }
+        if (reference.status != LpStatus::optimal || !simplex || simplex->length <= same_length(p)) continue;
+        ++feasible;
+        CHECK(simplex->length == Approx(reference.min_length).margin(same_length(p)));
+        if (lp.has_order_constraints())
+          CHECK(bound >= simplex->length - same_length(p));  // the closed form bounds it
+        else
+          CHECK(bound == Approx(simplex->length).margin(same_length(p)));
+        // The box attains it: within the constraints, certified by (v, w).
+        const std::optional<PairBox> box = lp.solve(v, w);
+        REQUIRE(box);
+        CHECK(box->length == Approx(simplex->length).margin(same_length(p)));
+        CHECK_FALSE(constraint_violation(p, box->box));
+        for (const Interval& iv : box->box) CHECK(iv.length() == Approx(box->length).margin(1e-12 * L));
+        CHECK(closure.torques()[v].at(closure.low_corner(box->box)) >= -closure.tolerance());
+        CHECK(closure.torques()[w].at(closure.high_corner(box->box)) <= closure.tolerance());
+      }
+    }
+  }
+  CHECK(feasible > compared / 10);
+  CHECK(ordered > compared / 20);
+}
+
+TEST_CASE("pruning loses nothing: the optimum equals the best of every pair under every order") {
+  Rng rng(4669);
+  int compared = 0;
+  for (int k = 0; k < cases(250); ++k) {
+    const Problem p = method_sweep_problem(rng, k);
+    const std::optional<std::vector<Interval>> allowed = allowed_intervals(p);
+    if (!allowed) continue;
+    const FastClosure closure(build_grasp_model(p));
+    if (closure.forces_span() != Closure::fc) continue;
+    INFO(describe(p, {}));
+    std::vector<std::size_t> edges;
+    for (const Finger& f : p.fingers) edges.push_back(f.edge);
+    for (GlobalScope scope : {GlobalScope::whole_fc_space, GlobalScope::single_subspace}) {
+      double best = tol::kRegion * p.length_scale();
+      for (const EdgeOrder& order : same_edge_orders(edges)) {
+        const PairLp lp(closure, *allowed, order, p.min_gap);
+        for (std::size_t v = 0; v < closure.sets().size(); ++v)
+          for (std::size_t w = 0; w < closure.sets().size(); ++w) {
+            if (v == w) continue;
+            if (scope == GlobalScope::single_subspace &&
+                !within_one_subspace(closure.model(), closure.sets()[v], closure.sets()[w]))
+              continue;
+            if (const std::optional<PairBox> box = lp.solve(v, w)) best = std::max(best, box->length);
+          }
+      }
+      const std::optional<GlobalOptimum> pruned = global_optimum(p, closure, *allowed, scope);
+      CHECK((pruned ? pruned->best.length : tol::kRegion * p.length_scale()) == Approx(best).margin(1e-15));
+      ++compared;
+    }
+  }
+  CHECK(compared > cases(250));
+}
+
+TEST_CASE("pruning solves a small share of the pairs on regular polygons with friction") {
+  for (std::size_t n : {5, 8, 12}) {
+    std::vector<Finger> fingers(n);
+    for (std::size_t i = 0; i < n; ++i) fingers[i].edge = i;
+    const Problem p{"regular", Polygon(regular_polygon(n, 0.1)), Vec2(0.01, 0.02), 0.4, fingers, 0.0};
+    const Result r = solve(p, Method::global);
+    CAPTURE(n, r.details.dump());
+    REQUIRE(r.status == Status::found);
+    const double pairs = r.details["search"]["pairs"], solved = r.details["search"]["pairs_solved"];
+    CHECK(solved < pairs / 20);
+  }
+}
+
+TEST_CASE("the bounding sets are certificates and their lines of action meet where reported") {
+  Rng rng(5772);
+  int concurrent = 0;
+  for (int k = 0; k < cases(200); ++k) {
+    const Problem p = method_sweep_problem(rng, k);
+    const Result r = solve(p, Method::global);
+    if (r.status == Status::none) continue;
+    INFO(describe(p, {}) << "  " << r.details.dump());
+    const GraspModel model = build_grasp_model(p);
+    const double tolerance = tol::kMargin * model.length_scale;
+    const nlohmann::json& sets = r.details["bounding_sets"];
+    REQUIRE(sets.size() == 2);
+    CHECK(sets[0]["torque"].get<double>() >= -tolerance);  // ccw: T_v >= 0 at the low corner
+    CHECK(sets[1]["torque"].get<double>() <= tolerance);   // cw: T_w <= 0 at the high corner
+    for (const nlohmann::json& set : sets) {
+      if (std::abs(set["torque"].get<double>()) > tolerance || !set.contains("point")) continue;
+      const Vec2 point(set["point"][0].get<double>(), set["point"][1].get<double>());
+      const std::vector<double> grasp = set["grasp"];
+      for (const auto& label_json : set["forces"]) {
+        const std::string name = label_json;
+        for (const Primitive& f : model.primitives) {
+          if (label(f) != name) continue;
+          const Vec2 contact = p.polygon.edge(p.fingers[f.finger].edge).point_at(grasp[f.finger]);
+          CHECK(std::abs(cross(point - contact, f.force)) <= 1e-7 * model.length_scale);
+        }
+      }
+      ++concurrent;
+    }
+  }
+  CHECK(concurrent > cases(200) / 10);
+}
+
+TEST_CASE("regions are grown until no end can move out without breaking a constraint or independence") {
+  Rng rng(1414);
+  int ends = 0;
+  for (int k = 0; k < cases(150); ++k) {
+    const Problem p = method_sweep_problem(rng, k);
+    const Result r = solve(p, Method::global);
+    if (r.status == Status::none) continue;
+    INFO(describe(p, {}));
+    const GraspModel model = build_grasp_model(p);
+    // Far beyond the critical band for every set whose weight on the finger
+    // is not tiny (the band is 1e-9 * L).
+    const double step = 1e-4 * model.length_scale;
+    for (std::size_t i = 0; i < r.regions.size(); ++i)
+      for (int direction : {-1, +1}) {
+        std::vector<Interval> box = box_of(r.regions);
+        (direction < 0 ? box[i].lo : box[i].hi) += direction * step;
+        CAPTURE(i, direction);
+        CHECK((constraint_violation(p, box) || certify_box(model, box).closure == Closure::not_fc));
+        ++ends;
+      }
+  }
+  CHECK(ends > cases(150));
+}
+
+TEST_CASE("a clockwise polygon gets the same optimum as its counter-clockwise twin") {
+  // The pair LP works in the frame x = o * s; reversing the vertex order
+  // flips o, the arc lengths and the order of fingers sharing an edge.
+  Rng rng(6626);
+  int found = 0;
+  for (int k = 0; k < cases(200); ++k) {
+    const Problem p = method_sweep_problem(rng, k), q = reversed(p);
+    INFO(describe(p, {}));
+    const Result a = solve(p, Method::global), b = solve(q, Method::global);
+    REQUIRE(a.status == b.status);
+    if (a.status == Status::none) continue;
+    CHECK(b.certified);
+    CHECK(b.min_length() == Approx(a.min_length()).margin(same_length(p)));
+    ++found;
+  }
+  CHECK(found > cases(200) / 2);
+}
+
+TEST_CASE("huge friction coefficients keep global certified and never below lp") {
+  Rng rng(6022);
+  Compared c;
+  for (double mu : {10.0, 1e3, 1e6})
+    for (int k = 0; k < cases(30); ++k) {
+      RandomProblemOptions o;
+      o.fingers = 2 + k % 3;
+      o.friction = mu;
+      o.convex = k % 2 == 0;
+      o.kinematic_limits = k % 3 == 0;
+      check_global_against_lp(random_problem(rng, o), c);
+    }
+  CHECK(c.found > cases(30));
+}
