@@ -1,0 +1,79 @@
+// Metamorphic tests of solve: moving, turning, scaling, mirroring the vertex
+// order, relabelling the edges or reordering the fingers of a problem must
+// not change its optimum (lengths scale with the problem).
+
+#include <catch2/catch.hpp>
+#include <numeric>
+
+#include "fcregions/solve.hpp"
+#include "support/random_problems.hpp"
+#include "support/transforms.hpp"
+
+using namespace fcregions;
+using namespace fcregions::test;
+
+namespace {
+
+// Optima of the same problem computed in two frames agree to this relative
+// accuracy: the solvers work on data scaled by L and are exact up to
+// rounding, so 1e-7 leaves ample room for rounding in the transforms.
+constexpr double kSameOptimum = 1e-7;
+
+Problem random_case(Rng& rng, int k) {
+  RandomProblemOptions o;
+  o.friction = k % 2 == 0 ? 0.0 : std::uniform_real_distribution<double>(0.1, 1.5)(rng);
+  o.fingers = o.friction == 0 ? 4 + k % 2 : 2 + k % 3;
+  o.convex = k % 3 != 0;
+  o.kinematic_limits = k % 4 == 0;
+  o.shared_edges = k % 5 == 0;
+  return random_problem(rng, o);
+}
+
+void check_same_optimum(const Problem& a, const Problem& b, double scale, Method m) {
+  const Result ra = solve(a, m), rb = solve(b, m);
+  INFO("method " << to_string(m) << "  original: " << to_json(a).dump() << "  transformed: " << to_json(b).dump());
+  REQUIRE(ra.status == rb.status);
+  if (ra.status == Status::none) return;
+  CHECK(ra.certified);
+  CHECK(rb.certified);
+  CHECK(rb.min_length() == Approx(scale * ra.min_length()).epsilon(kSameOptimum).margin(1e-12 * scale));
+}
+
+}  // namespace
+
+TEST_CASE("moving, turning and scaling a problem scales its optimum and changes nothing else") {
+  Rng rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int k = 0; k < cases(60); ++k) {
+    const Problem p = random_case(rng, k);
+    // Shifted by up to 1000 times its size: far enough to lose three digits.
+    const double scale = std::pow(10.0, -6 + 12 * unit(rng));
+    const Similarity t{scale, 6.3 * unit(rng), 1e3 * scale * Vec2(unit(rng), -unit(rng))};
+    CAPTURE(k, t.scale, t.angle);
+    for (Method m : {Method::lp, Method::global}) check_same_optimum(p, transformed(p, t), t.scale, m);
+  }
+}
+
+TEST_CASE("reversing the vertex order or relabelling the edges changes no optimum") {
+  Rng rng(12);
+  for (int k = 0; k < cases(60); ++k) {
+    const Problem p = random_case(rng, k);
+    CAPTURE(k);
+    for (Method m : {Method::lp, Method::global}) {
+      check_same_optimum(p, reversed(p), 1.0, m);
+      check_same_optimum(p, relabelled(p, 1 + k % 3), 1.0, m);
+    }
+  }
+}
+
+TEST_CASE("listing the fingers in another order changes no optimum") {
+  Rng rng(13);
+  for (int k = 0; k < cases(60); ++k) {
+    const Problem p = random_case(rng, k);
+    std::vector<std::size_t> order(p.fingers.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), rng);
+    CAPTURE(k);
+    for (Method m : {Method::lp, Method::global}) check_same_optimum(p, permuted(p, order), 1.0, m);
+  }
+}

@@ -1,0 +1,131 @@
+// Numerical stress: tiny and huge objects, far from the origin, nearly
+// parallel edges, nearly collinear vertices, extreme friction, needle-thin
+// polygons, crowded edges. Each answer is a certified result consistent with
+// its unperturbed twin, or `none` - never an uncertified region, a NaN, or
+// a region outside the constraints.
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "fcregions/result_io.hpp"
+#include "fcregions/solve.hpp"
+#include "support/closed_forms.hpp"
+#include "support/transforms.hpp"
+
+using namespace fcregions;
+using namespace fcregions::test;
+
+namespace {
+
+// Every method on `p`: found results certified, finite and within the
+// constraints. Returns the results in kAllMethods order.
+std::vector<Result> solve_all_soundly(const Problem& p) {
+  std::vector<Result> results;
+  for (Method m : kAllMethods) {
+    const Result r = solve(p, m);
+    INFO("method " << to_string(m) << "  problem " << to_json(p).dump() << "  result " << to_json(r, p).dump());
+    if (r.status == Status::found) {
+      CHECK(r.certified);
+      CHECK(std::isfinite(r.min_length()));
+      CHECK_FALSE(constraint_violation(p, box_of(r.regions)));
+    } else {
+      CHECK_FALSE(r.reason.empty());
+    }
+    results.push_back(r);
+  }
+  return results;
+}
+
+// Methods that reach the optimum of their search space: their answers on a
+// perturbed problem must stay near the unperturbed one's.
+bool is_exact(Method m) { return m == Method::lp || m == Method::global; }
+
+void check_near(const Problem& twin, const Problem& perturbed, double relative) {
+  const std::vector<Result> a = solve_all_soundly(twin), b = solve_all_soundly(perturbed);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (!is_exact(kAllMethods[k])) continue;
+    INFO("method " << to_string(kAllMethods[k]));
+    REQUIRE(a[k].status == b[k].status);
+    CHECK(b[k].min_length() == Approx(a[k].min_length()).epsilon(relative));
+  }
+}
+
+Problem with_polygon(const Problem& p, std::vector<Vec2> vertices) {
+  return Problem{p.name, Polygon(std::move(vertices)), p.center_of_mass, p.friction, p.fingers, p.min_gap};
+}
+
+}  // namespace
+
+TEST_CASE("objects of 1e-6 and 1e6 units, or 1e6 from the origin, get the same regions to scale") {
+  for (double mu : {0.0, 0.5}) {
+    const Problem base = mu == 0 ? square_pinwheel() : square_opposite_fingers(2.0, mu);
+    for (const Similarity& t : {Similarity{1e-6, 0.3, Vec2::Zero()}, Similarity{1e6, -1.1, Vec2::Zero()},
+                                Similarity{1.0, 0.0, Vec2(1e6, -1e6)}}) {
+      CAPTURE(mu, t.scale, t.shift.x());
+      const std::vector<Result> a = solve_all_soundly(base), b = solve_all_soundly(transformed(base, t));
+      for (std::size_t k = 0; k < a.size(); ++k) {
+        if (!is_exact(kAllMethods[k])) continue;
+        // Far from the origin, coordinates lose 1e6 * 2^-52 ~ 2e-10 absolute.
+        CHECK(b[k].min_length() == Approx(t.scale * a[k].min_length()).epsilon(1e-8));
+      }
+    }
+  }
+}
+
+TEST_CASE("edges 1e-9 rad from parallel behave like parallel ones") {
+  // Friction fingers on the left and right edges of a square whose right edge
+  // leans by 1e-9 rad.
+  const Problem square = square_opposite_fingers(2.0, 0.5);
+  const Problem leaning = with_polygon(square, {{0, 0}, {2, 0}, {2 - 2e-9, 2}, {0, 2}});
+  check_near(square, leaning, 1e-6);
+}
+
+TEST_CASE("a vertex 1e-12 off a straight edge changes no optimum") {
+  // The pinwheel square with its bottom edge split at a vertex 1e-12 off the line.
+  Problem pinwheel = square_pinwheel();
+  Problem split = with_polygon(pinwheel, {{-1, -1}, {0, -1 - 1e-12}, {1, -1}, {1, 1}, {-1, 1}});
+  // Edges 1, 2, 3 of the square are edges 2, 3, 4 of the split polygon;
+  // the bottom finger keeps the left half, edge 0.
+  for (Finger& f : split.fingers)
+    if (f.edge != 0) ++f.edge;
+  const std::vector<Result> results = solve_all_soundly(split);
+  for (std::size_t k = 0; k < results.size(); ++k)
+    if (is_exact(kAllMethods[k])) CHECK(results[k].min_length() == Approx(1.0).epsilon(1e-6));
+}
+
+TEST_CASE("friction from 1e-6 to 1e3 keeps the square's closed form min(mu, 1) * w") {
+  for (double mu : {1e-6, 1e-3, 0.1, 1.0, 10.0, 1e3}) {
+    CAPTURE(mu);
+    const std::vector<Result> results = solve_all_soundly(square_opposite_fingers(2.0, mu));
+    for (std::size_t k = 0; k < results.size(); ++k)
+      if (is_exact(kAllMethods[k])) CHECK(results[k].min_length() == Approx(2.0 * std::min(mu, 1.0)).epsilon(1e-7));
+  }
+}
+
+TEST_CASE("needle-thin polygons give sound answers") {
+  for (double thickness : {1e-3, 1e-6, 1e-9}) {
+    CAPTURE(thickness);
+    std::vector<Finger> fingers(3);
+    fingers[0].edge = 0;
+    fingers[1].edge = 1;
+    fingers[2].edge = 2;
+    const Polygon needle({{0, 0}, {1, 0}, {1, thickness}, {0, thickness}});
+    solve_all_soundly(Problem{"needle", needle, needle.centroid(), 0.3, fingers, 0.0});
+    fingers.push_back(Finger{3, {}, {}, {}});
+    solve_all_soundly(Problem{"needle", needle, needle.centroid(), 0.0, fingers, 0.0});
+  }
+}
+
+TEST_CASE("fingers sharing an edge with min_gap close to the edge length give sound answers") {
+  for (double gap : {1.9, 1.99, 1.999999, 2.0}) {
+    CAPTURE(gap);
+    std::vector<Finger> fingers(3);
+    fingers[0].edge = 1;
+    fingers[1].edge = 1;
+    fingers[2].edge = 3;
+    const Polygon square({{0, 0}, {2, 0}, {2, 2}, {0, 2}});
+    const std::vector<Result> results = solve_all_soundly(Problem{"crowded", square, Vec2(1, 1), 0.8, fingers, gap});
+    for (const Result& r : results)
+      if (r.status == Status::found) CHECK(r.min_length() <= (2.0 - gap) / 2 * (1 + 1e-9));
+  }
+}
