@@ -67,10 +67,10 @@ Result solve(const Problem& problem, Method method) {
     result.reason = "no grasp on these edges is FC: the finger forces cannot positively span the plane";
     return finish(result);
   }
-  const MethodOutcome outcome = run_method(method, SolveContext{problem, closure, allowed});
-  result.details = outcome.details;
+  MethodOutcome outcome = run_method(method, SolveContext{problem, closure, allowed});
+  result.details = std::move(outcome.details);
   if (!outcome.box) {
-    result.reason = outcome.reason;
+    result.reason = std::move(outcome.reason);
     return finish(result);
   }
   const std::vector<Interval> box = grow_regions(problem, closure, *outcome.box);

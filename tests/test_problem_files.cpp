@@ -12,19 +12,12 @@
 
 #include "fcregions/closure.hpp"
 #include "fcregions/solve.hpp"
+#include "support/shipped_problems.hpp"
 
 using namespace fcregions;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::vector<fs::path> shipped_problems() {
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(fs::path(FCREGIONS_SOURCE_DIR) / "problems"))
-    if (entry.path().extension() == ".json") files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
-  return files;
-}
 
 std::vector<Interval> box_from(const nlohmann::json& j) {
   std::vector<Interval> box;
@@ -35,9 +28,9 @@ std::vector<Interval> box_from(const nlohmann::json& j) {
 }  // namespace
 
 TEST_CASE("every shipped problem loads and meets the expectations it carries") {
-  const std::vector<fs::path> files = shipped_problems();
+  const std::vector<std::string> files = test::shipped_problem_files();
   REQUIRE(files.size() >= 3);
-  for (const fs::path& file : files) {
+  for (const fs::path file : files) {
     INFO(file.filename().string());
     const nlohmann::json j = read_json_file(file.string());
     const Problem problem = parse_problem(j, file.stem().string());

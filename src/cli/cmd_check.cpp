@@ -1,7 +1,7 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "fcregions/closure.hpp"
+#include "fcregions/fast_closure.hpp"
 #include "fcregions/result_io.hpp"
 #include "format.hpp"
 
@@ -20,7 +20,15 @@ int run_check(const std::string& problem_file, const std::string& result_file) {
     std::cout << "not within the constraints: " << *why << "\n";
     return 1;
   }
-  const ClosureVerdict v = certify_box(build_grasp_model(problem), box);
+  // The two-corner certificate decides; the LP certificate is a second,
+  // independent opinion, and a disagreement between them is a bug.
+  const GraspModel model = build_grasp_model(problem);
+  const ClosureVerdict v = FastClosure(model).certify(box);
+  if ((certify_box(model, box).closure == Closure::not_fc) != (v.closure == Closure::not_fc)) {
+    std::cerr << "BUG: the two-corner and LP certificates disagree on " << result_file << "; please report it with "
+              << problem_file << "\n";
+    return 3;
+  }
   if (v.closure == Closure::not_fc) {
     std::cout << "not independent: the grasp s = " << format_list(v.counter_example)
               << " is not FC (" << v.reason << ")\n";

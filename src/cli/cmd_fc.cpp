@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "fcregions/closure.hpp"
+#include "fcregions/fast_closure.hpp"
 #include "fcregions/tolerance.hpp"
 #include "format.hpp"
 
@@ -36,7 +36,9 @@ int run_fc(const std::string& problem_file, const std::vector<std::string>& posi
   for (std::size_t i = 0; i < positions.size(); ++i)
     s.push_back(parse_position(positions[i], "S_" + std::to_string(i),
                                problem.polygon.edge(problem.fingers[i].edge).length));
-  const ClosureVerdict v = test_grasp(build_grasp_model(problem), s);
+  std::vector<Interval> point;
+  for (double x : s) point.push_back({x, x});
+  const ClosureVerdict v = FastClosure(build_grasp_model(problem)).certify(point);
   std::cout << (v.closure == Closure::fc ? "FC" : v.closure == Closure::critical ? "critical (not FC)" : "not FC");
   if (v.margin) std::cout << "  margin " << format_number(*v.margin);
   if (!v.reason.empty()) std::cout << "  (" << v.reason << ")";
