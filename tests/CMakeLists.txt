@@ -34,4 +34,4 @@ target_include_directories(fcregions_tests PRIVATE ${CAIRO_INCLUDE_DIR})
 target_compile_definitions(fcregions_tests PRIVATE
   FCREGIONS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FCREGIONS_CLI="$<TARGET_FILE:fcregions_cli>")
-catch_discover_tests(fcregions_tests)
+catch_discover_tests(fcregions_tests PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")

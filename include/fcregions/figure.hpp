@@ -1,0 +1,58 @@
+#pragma once
+// The figure of a result, as the paper's Fig. 5 draws it: the polygon and
+// its centre of mass, each finger's region as a thick coloured segment
+// labelled with its finger, the friction cones (or normals) at the region
+// ends, the lines of action of the construction with their concurrency
+// points X and Y, the step-4 region shaded, and a legend.
+//
+// Widths, marks and labels are sized in device units and the object is
+// fitted to the canvas, so a 1 mm part and a 10 m one look alike; a scale
+// bar gives the size. One code path (cairo) writes SVG, PNG and PDF.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fcregions/problem.hpp"
+#include "fcregions/result.hpp"
+
+namespace fcregions {
+
+enum class FigureFormat { svg, png, pdf };
+// By the file's extension (case-insensitive); nothing for any other.
+std::optional<FigureFormat> figure_format(const std::string& path);
+
+struct FigureOptions {
+  int width = 960;   // pixels (points for SVG and PDF)
+  int height = 720;
+};
+
+// The construction a method reports in Result::details, in object
+// coordinates: Algorithm 2's X and Y with the lines of action of f_h, f_k, f_i
+// and f_h, f_k, f_j (heuristic, optimize: "subspace" and "choices"), or
+// global's two bounding sets at the low and high corner grasps
+// ("bounding_sets", drawn as X and Y). figure.cpp lists the fields read.
+// What a method does not report (lp reports none) is not drawn.
+struct LineOfAction {
+  std::string force;  // primitive label, e.g. "2l" (wrench.hpp)
+  Vec2 point;         // where it is applied
+  Vec2 direction;     // unit
+};
+struct ConcurrencyPoint {
+  std::string name;  // "X" or "Y"
+  std::optional<Vec2> point;
+  std::vector<LineOfAction> lines;
+};
+struct Construction {
+  std::vector<ConcurrencyPoint> points;
+  std::vector<Vec2> step4_region;  // polygon, possibly empty
+};
+Construction construction_of(const Problem& problem, const Result& result);
+
+// Draws `result` for `problem` into `path`, in the format of its extension.
+// Throws InputError (field "path") for an unknown extension, and
+// std::runtime_error when the file cannot be written.
+void write_figure(const Problem& problem, const Result& result, const std::string& path,
+                  const FigureOptions& options = {});
+
+}  // namespace fcregions

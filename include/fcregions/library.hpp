@@ -1,0 +1,108 @@
+#pragma once
+// A grasp library: every way of putting N interchangeable fingers on the
+// edges of one object, each solved (SPEC.md "library"; formats and resume
+// semantics: docs/library.md).
+//
+// Fingers are interchangeable, so an assignment is a multiset of N edges,
+// written as its sorted edge list; several fingers may share an edge. There
+// are C(n + N - 1, N) of them on an n-gon. They are enumerated in
+// lexicographic order of the sorted lists; assignment number a (0-based, in
+// that order) belongs to shard a mod K, so K shards cover them all, each once.
+//
+// Assignments whose force directions cannot positively span the plane admit
+// no FC grasp anywhere on their edges (THEORY.md item 1, part (i) does not
+// depend on the positions); they are pruned before any solving and reported
+// as `status: none`.
+
+#include <cstdint>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fcregions/problem.hpp"
+#include "fcregions/result.hpp"
+#include "fcregions/solve.hpp"
+
+namespace fcregions {
+
+// Sorted (non-decreasing) edge indices, one per finger.
+using Assignment = std::vector<std::size_t>;
+
+// C(edge_count + fingers - 1, fingers), saturated at UINT64_MAX.
+std::uint64_t assignment_count(std::size_t edge_count, std::size_t fingers);
+
+// Every assignment of `fingers` fingers to `edge_count` edges, in
+// lexicographic order.
+std::vector<Assignment> edge_assignments(std::size_t edge_count, std::size_t fingers);
+
+// Slice `index` (0-based) of `count`.
+struct Shard {
+  std::size_t index = 0;
+  std::size_t count = 1;
+};
+// "I/K" with 1 <= I <= K, as the command line writes it (I is 1-based).
+std::optional<Shard> shard_from_string(const std::string& text);
+std::string to_string(const Shard& shard);
+
+// The assignments of `shard`, in their original order.
+std::vector<Assignment> shard_of(const std::vector<Assignment>& all, const Shard& shard);
+
+// An object file: a problem file whose `fingers` are ignored (and may be
+// absent). Throws InputError naming the field for anything else that is bad.
+Problem parse_object(nlohmann::json j, const std::string& default_name);
+Problem load_object(const std::string& path);
+
+// The object with one plain finger (no reach, no workspace) on each edge of
+// `edges`, in that order; `friction` replaces the object's friction when set.
+Problem assignment_problem(const Problem& object, const Assignment& edges, std::optional<double> friction);
+
+struct LibraryOptions {
+  Method method = Method::global;
+  std::optional<double> friction;  // overrides the object's
+  unsigned jobs = 0;               // worker threads; 0: one per core
+};
+
+struct LibraryEntry {
+  Assignment edges;
+  double friction = 0.0;  // the mu every finger had
+  bool pruned = false;    // forces cannot span the plane: not solved
+  Result result;
+};
+
+// Prunes or solves one assignment. One that the method refuses as too large
+// (limits.hpp) is `none` too, with the refusal as its reason.
+LibraryEntry solve_assignment(const Problem& object, const Assignment& edges, const LibraryOptions& options);
+
+// Solves every assignment with `options.jobs` threads and returns the
+// entries ranked (see `ranks_before`). Each entry is handed to `on_done` as
+// it completes, one at a time (calls never overlap), in completion order.
+// The result does not depend on the number of threads, except `seconds`.
+//
+// Threads: GLPK keeps its environment in thread-local storage when built
+// with it (Debian's is: glp_config("TLS") names the specifier), so
+// independent problems may be solved in parallel; each worker frees its
+// environment before it ends. Without TLS the work runs on one thread.
+std::vector<LibraryEntry> solve_library(const Problem& object, const std::vector<Assignment>& assignments,
+                                        const LibraryOptions& options,
+                                        const std::function<void(const LibraryEntry&)>& on_done = {});
+
+// One line of the library file: the SPEC.md result, plus "edges", "friction"
+// and "pruned".
+nlohmann::json to_json(const LibraryEntry& entry, const Problem& object);
+
+// What a library file is ranked by: entries with regions first, then larger
+// min_length, then the edge list (unique, so the order is total).
+struct RankKey {
+  bool found = false;
+  double min_length = 0.0;
+  Assignment edges;
+};
+RankKey rank_key(const LibraryEntry& entry);
+// Of a line written by to_json; throws InputError naming the field when it
+// is not one.
+RankKey rank_key(const nlohmann::json& line);
+bool ranks_before(const RankKey& a, const RankKey& b);
+
+}  // namespace fcregions

@@ -1,0 +1,632 @@
+#include "fcregions/figure.hpp"
+
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "fcregions/tolerance.hpp"
+#include "fcregions/wrench.hpp"
+
+namespace fcregions {
+namespace {
+
+using nlohmann::json;
+
+// ---------------------------------------------------------------------------
+// Reading the construction from Result::details, in the two forms the
+// methods write (anything missing or malformed is left out, never made up):
+//
+// * Algorithm 2 (heuristic, optimize):
+//     "subspace": {"forces": [h, k, i, j], ...}    primitive labels
+//     "choices":  {"X": [x, y], "Y": [x, y], "step4_region": [[x, y], ...]}
+//   The lines of action of f_h, f_k, f_i meet at X and those of f_h, f_k,
+//   f_j at Y, by construction (steps 2 and 5), so they are drawn through X
+//   and Y.
+// * global:
+//     "bounding_sets": [{"role": "ccw" | "cw", "forces": [...],
+//                        "grasp": [t_0, ...], "torque": T, "point": [x, y]}]
+//   The set whose pure torque bounds the box at its low corner (ccw, drawn
+//   as X) and at its high corner (cw, Y). Its lines are drawn through the
+//   contacts of that corner grasp; `point` is where they meet, shown only
+//   when they do (T = 0 within tol::kMargin * L: otherwise the box is held
+//   by the constraints, not by this set).
+
+// j[key], or nothing when j is not an object or has no such key.
+const json* field(const json* j, const char* key) {
+  if (!j || !j->is_object()) return nullptr;
+  const auto it = j->find(key);
+  return it == j->end() ? nullptr : &*it;
+}
+
+std::optional<Vec2> point_of(const json* j) {
+  if (!j || !j->is_array() || j->size() != 2 || !(*j)[0].is_number() || !(*j)[1].is_number()) return std::nullopt;
+  const Vec2 p((*j)[0].get<double>(), (*j)[1].get<double>());
+  if (!std::isfinite(p.x()) || !std::isfinite(p.y())) return std::nullopt;
+  return p;
+}
+
+const Primitive* primitive_named(const GraspModel& model, const json& label_json) {
+  if (!label_json.is_string()) return nullptr;
+  for (const Primitive& p : model.primitives)
+    if (label(p) == label_json.get<std::string>()) return &p;
+  return nullptr;
+}
+
+// Through X and Y of Algorithm 2.
+std::vector<ConcurrencyPoint> algorithm2_points(const json& details, const GraspModel& model) {
+  std::vector<ConcurrencyPoint> points;
+  const json* forces = field(field(&details, "subspace"), "forces");
+  const json* choices = field(&details, "choices");
+  if (!forces || !forces->is_array() || forces->size() != 4) return points;
+  for (const auto& [name, last] : {std::pair<const char*, std::size_t>{"X", 2}, {"Y", 3}}) {
+    const std::optional<Vec2> at = point_of(field(choices, name));
+    if (!at) continue;
+    ConcurrencyPoint c{name, at, {}};
+    for (std::size_t role : {std::size_t{0}, std::size_t{1}, last})
+      if (const Primitive* p = primitive_named(model, (*forces)[role]))
+        c.lines.push_back({label(*p), *at, p->force});
+    points.push_back(std::move(c));
+  }
+  return points;
+}
+
+// Through the contacts of global's two corner grasps.
+std::vector<ConcurrencyPoint> bounding_set_points(const json& details, const Problem& problem,
+                                                  const GraspModel& model) {
+  std::vector<ConcurrencyPoint> points;
+  const json* sets = field(&details, "bounding_sets");
+  if (!sets || !sets->is_array()) return points;
+  for (const json& set : *sets) {
+    const json *forces = field(&set, "forces"), *grasp = field(&set, "grasp"), *role = field(&set, "role"),
+               *torque = field(&set, "torque");
+    if (!forces || !forces->is_array() || !grasp || !grasp->is_array() || grasp->size() != model.finger_count ||
+        !role || (*role != "ccw" && *role != "cw"))
+      continue;
+    ConcurrencyPoint c{*role == "ccw" ? "X" : "Y", std::nullopt, {}};
+    for (const json& f : *forces) {
+      const Primitive* p = primitive_named(model, f);
+      if (!p || !(*grasp)[p->finger].is_number()) continue;
+      const Edge& e = problem.polygon.edge(problem.fingers[p->finger].edge);
+      c.lines.push_back({label(*p), e.point_at((*grasp)[p->finger].get<double>()), p->force});
+    }
+    if (torque && torque->is_number() && std::abs(torque->get<double>()) <= tol::kMargin * model.length_scale)
+      c.point = point_of(field(&set, "point"));
+    if (!c.lines.empty()) points.push_back(std::move(c));
+  }
+  return points;
+}
+
+// ---------------------------------------------------------------------------
+// Drawing.
+
+struct Rgb {
+  double r, g, b;
+};
+// Tableau 10: ten colours distinct at a glance; finger i takes colour i mod 10.
+constexpr Rgb kPalette[] = {{0.122, 0.467, 0.706}, {1.000, 0.498, 0.055}, {0.173, 0.627, 0.173},
+                            {0.839, 0.153, 0.157}, {0.580, 0.404, 0.741}, {0.549, 0.337, 0.294},
+                            {0.890, 0.467, 0.761}, {0.498, 0.498, 0.498}, {0.737, 0.741, 0.133},
+                            {0.090, 0.745, 0.812}};
+Rgb finger_colour(std::size_t i) { return kPalette[i % std::size(kPalette)]; }
+constexpr double kPi = 3.14159265358979323846;
+constexpr Rgb kInk{0.15, 0.15, 0.15};
+constexpr Rgb kMuted{0.45, 0.45, 0.45};
+constexpr Rgb kStep4{1.0, 0.78, 0.30};
+
+std::string number(double x, int digits = 4) {
+  std::ostringstream os;
+  os.precision(digits);
+  os << x;
+  return os.str();
+}
+
+// Object coordinates to device coordinates: uniform scale, y up, the box
+// [lo, hi] centred in the rectangle (x0, y0, w, h).
+class View {
+ public:
+  View(const Vec2& lo, const Vec2& hi, double x0, double y0, double w, double h) {
+    const Vec2 size = (hi - lo).cwiseMax(Vec2::Constant(1e-300));
+    k_ = std::min(w / size.x(), h / size.y());
+    world_ = (lo + hi) / 2;
+    device_ = Vec2(x0 + w / 2, y0 + h / 2);
+  }
+  Vec2 operator()(const Vec2& p) const {
+    return {device_.x() + (p.x() - world_.x()) * k_, device_.y() - (p.y() - world_.y()) * k_};
+  }
+  static Vec2 direction(const Vec2& d) { return {d.x(), -d.y()}; }
+  double scale() const { return k_; }  // device units per object unit
+
+ private:
+  double k_ = 1;
+  Vec2 world_, device_;
+};
+
+class Painter {
+ public:
+  Painter(cairo_t* cr, double unit) : cr_(cr), u_(unit) {}
+  double u() const { return u_; }
+  cairo_t* cr() const { return cr_; }
+
+  void colour(const Rgb& c, double alpha = 1.0) const { cairo_set_source_rgba(cr_, c.r, c.g, c.b, alpha); }
+  void width(double w) const { cairo_set_line_width(cr_, w * u_); }
+  void dash(std::initializer_list<double> pattern) const {
+    std::vector<double> d;
+    for (double x : pattern) d.push_back(x * u_);
+    cairo_set_dash(cr_, d.data(), static_cast<int>(d.size()), 0);
+  }
+  void solid() const { cairo_set_dash(cr_, nullptr, 0, 0); }
+  void segment(const Vec2& a, const Vec2& b) const {
+    cairo_move_to(cr_, a.x(), a.y());
+    cairo_line_to(cr_, b.x(), b.y());
+    cairo_stroke(cr_);
+  }
+  void path(const std::vector<Vec2>& points) const {
+    cairo_new_path(cr_);
+    for (const Vec2& p : points) cairo_line_to(cr_, p.x(), p.y());
+    cairo_close_path(cr_);
+  }
+  void dot(const Vec2& c, double radius) const {
+    cairo_new_path(cr_);
+    cairo_arc(cr_, c.x(), c.y(), radius * u_, 0, 2 * kPi);
+  }
+  // Text whose box is placed by (ax, ay) in [0, 1]: 0 left/top, 1 right/bottom.
+  void text(const std::string& s, const Vec2& at, double size, bool bold = false, double ax = 0,
+            double ay = 0.5) const {
+    const cairo_text_extents_t e = extents(s, size, bold);
+    cairo_move_to(cr_, at.x() - e.x_bearing - ax * e.width, at.y() - e.y_bearing - ay * e.height);
+    cairo_show_text(cr_, s.c_str());
+  }
+  // Text just beyond `at` in the unit direction `away`: the side of its box
+  // that faces back towards `at` sits `gap` from it.
+  void text_beyond(const std::string& s, const Vec2& at, const Vec2& away, double gap, double size,
+                   bool bold = false) const {
+    text(s, at + gap * u_ * away, size, bold, 0.5 - 0.5 * away.x(), 0.5 - 0.5 * away.y());
+  }
+  double text_width(const std::string& s, double size, bool bold = false) const {
+    return extents(s, size, bold).x_advance;
+  }
+
+ private:
+  // Selects the font (size in units) and measures `s` in it.
+  cairo_text_extents_t extents(const std::string& s, double size, bool bold) const {
+    cairo_select_font_face(cr_, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
+                           bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr_, size * u_);
+    cairo_text_extents_t e;
+    cairo_text_extents(cr_, s.c_str(), &e);
+    return e;
+  }
+
+  cairo_t* cr_;
+  double u_;
+};
+
+// The largest 1, 2 or 5 times a power of ten not above x (x > 0).
+double round_down_nicely(double x) {
+  const double decade = std::pow(10.0, std::floor(std::log10(x)));
+  for (double m : {5.0, 2.0})
+    if (m * decade <= x) return m * decade;
+  return decade;
+}
+
+// Words of `s` broken into lines no wider than `width` device units.
+std::vector<std::string> wrap(const Painter& p, const std::string& s, double size, double width) {
+  std::vector<std::string> lines;
+  std::istringstream words(s);
+  std::string word, line;
+  while (words >> word) {
+    const std::string longer = line.empty() ? word : line + " " + word;
+    if (!line.empty() && p.text_width(longer, size) > width) {
+      lines.push_back(line);
+      line = word;
+    } else {
+      line = longer;
+    }
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+struct Layout {
+  double width, height;  // canvas
+  double legend_x;       // the legend column starts here
+  double margin;         // around the object, room for labels
+};
+
+class Figure {
+ public:
+  Figure(const Problem& problem, const Result& result, cairo_t* cr, const FigureOptions& options)
+      : problem_(problem),
+        result_(result),
+        model_(build_grasp_model(problem)),
+        construction_(construction_of(problem, result)),
+        paint_(cr, std::min(options.width, options.height) / 720.0),
+        layout_{double(options.width), double(options.height),
+                options.width - std::clamp(0.3 * options.width, 180.0, 340.0), 56 * paint_.u()},
+        view_(fit()) {}
+
+  void draw() const {
+    cairo_t* cr = paint_.cr();
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    cairo_save(cr);
+    cairo_rectangle(cr, 0, 0, layout_.legend_x, layout_.height);
+    cairo_clip(cr);
+    draw_polygon();
+    draw_workspaces();
+    draw_lines_of_action();
+    draw_cones();
+    draw_regions();
+    draw_centre_of_mass();
+    draw_concurrency_points();
+    draw_scale_bar();
+    cairo_restore(cr);
+    draw_legend();
+  }
+
+ private:
+  // Polygon, centre of mass, workspace disks and the construction points
+  // near the object.
+  View fit() const {
+    Vec2 lo = problem_.center_of_mass, hi = lo;
+    for (const Vec2& v : problem_.polygon.vertices()) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+    const Vec2 centre = (lo + hi) / 2;
+    const double reach = 1.5 * (hi - lo).norm();  // farther points stay out of view
+    auto include = [&](const Vec2& p) {
+      if ((p - centre).norm() <= reach) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    };
+    for (const ConcurrencyPoint& c : construction_.points)
+      if (c.point) include(*c.point);
+    for (const Vec2& p : construction_.step4_region) include(p);
+    for (const Finger& f : problem_.fingers)  // workspaces are inputs: always in full
+      if (f.workspace) {
+        lo = lo.cwiseMin(f.workspace->center - Vec2::Constant(f.workspace->radius));
+        hi = hi.cwiseMax(f.workspace->center + Vec2::Constant(f.workspace->radius));
+      }
+    const double m = layout_.margin;
+    return View(lo, hi, m, m, layout_.legend_x - 2 * m, layout_.height - 2 * m - 24 * paint_.u());
+  }
+
+  Vec2 at(std::size_t finger, double s) const {
+    return view_(problem_.polygon.edge(problem_.fingers[finger].edge).point_at(s));
+  }
+  Vec2 outward(std::size_t finger) const {
+    return -View::direction(problem_.polygon.edge(problem_.fingers[finger].edge).inward);
+  }
+  double far() const { return 4 * (layout_.width + layout_.height); }
+
+  // The polygon, the step-4 region over its fill, then its outline and
+  // edge numbers (just outside each edge's midpoint).
+  void draw_polygon() const {
+    cairo_t* cr = paint_.cr();
+    std::vector<Vec2> pts;
+    for (const Vec2& v : problem_.polygon.vertices()) pts.push_back(view_(v));
+    paint_.path(pts);
+    paint_.colour({0.93, 0.93, 0.93});
+    cairo_fill(cr);
+    if (construction_.step4_region.size() >= 3) {
+      std::vector<Vec2> region;
+      for (const Vec2& p : construction_.step4_region) region.push_back(view_(p));
+      paint_.path(region);
+      paint_.colour(kStep4, 0.55);
+      cairo_fill_preserve(cr);
+      paint_.colour(kStep4);
+      paint_.width(1);
+      cairo_stroke(cr);
+    }
+    paint_.path(pts);
+    paint_.colour(kInk);
+    paint_.width(1.5);
+    cairo_stroke(cr);
+    for (std::size_t k = 0; k < problem_.polygon.size(); ++k) {
+      const Edge& e = problem_.polygon.edge(k);
+      paint_.colour(kMuted);
+      paint_.text_beyond("e" + std::to_string(k), view_(e.point_at(e.length / 2)), -View::direction(e.inward), 4, 9);
+    }
+  }
+
+  // Each finger's workspace disk (SPEC.md), dashed in its colour.
+  void draw_workspaces() const {
+    for (std::size_t i = 0; i < problem_.fingers.size(); ++i) {
+      const std::optional<Disk>& disk = problem_.fingers[i].workspace;
+      if (!disk) continue;
+      const Vec2 c = view_(disk->center);
+      cairo_new_path(paint_.cr());
+      cairo_arc(paint_.cr(), c.x(), c.y(), disk->radius * view_.scale(), 0, 2 * kPi);
+      paint_.colour(finger_colour(i), 0.8);
+      paint_.width(1.2);
+      paint_.dash({3, 3});
+      cairo_stroke(paint_.cr());
+      paint_.solid();
+    }
+  }
+
+  void dash_for(const std::string& point) const {
+    if (point == "Y")
+      paint_.dash({7, 3, 1.5, 3});
+    else
+      paint_.dash({6, 4});
+  }
+
+  void draw_lines_of_action() const {
+    for (const ConcurrencyPoint& c : construction_.points) {
+      for (const LineOfAction& l : c.lines) {
+        const Vec2 p = view_(l.point), d = View::direction(l.direction);
+        paint_.colour(kInk, 0.75);
+        paint_.width(1);
+        dash_for(c.name);
+        paint_.segment(p - far() * d, p + far() * d);
+        paint_.solid();
+        paint_.dot(p, 2.5);
+        cairo_fill(paint_.cr());
+      }
+    }
+  }
+
+  // The friction cone (or the normal, without friction) at both ends of every
+  // region, drawn inwards the way the finger pushes.
+  void draw_cones() const {
+    const double length = 46 * paint_.u();
+    for (const Region& r : result_.regions) {
+      std::vector<Vec2> forces;
+      for (const Primitive& p : model_.primitives)
+        if (p.finger == r.finger) forces.push_back(View::direction(p.force));
+      for (double s : {r.s.lo, r.s.hi}) {
+        const Vec2 p = at(r.finger, s);
+        const Rgb c = finger_colour(r.finger);
+        if (forces.size() == 2) {
+          paint_.path({p, p + length * forces[0], p + length * forces[1]});
+          paint_.colour(c, 0.16);
+          cairo_fill(paint_.cr());
+        }
+        paint_.colour(c, 0.9);
+        paint_.width(1.2);
+        for (const Vec2& f : forces) paint_.segment(p, p + length * f);
+        if (forces.size() == 1) {  // an arrow head on the normal
+          const Vec2 tip = p + length * forces[0], side(-forces[0].y(), forces[0].x());
+          paint_.path({tip, tip - 7 * paint_.u() * forces[0] + 3.5 * paint_.u() * side,
+                       tip - 7 * paint_.u() * forces[0] - 3.5 * paint_.u() * side});
+          cairo_fill(paint_.cr());
+        }
+      }
+    }
+  }
+
+  void draw_regions() const {
+    cairo_t* cr = paint_.cr();
+    if (result_.regions.empty()) {  // no regions: show which edges the fingers are on
+      for (std::size_t i = 0; i < problem_.fingers.size(); ++i) {
+        const double length = problem_.polygon.edge(problem_.fingers[i].edge).length;
+        paint_.colour(finger_colour(i), 0.35);
+        paint_.width(4);
+        paint_.segment(at(i, 0), at(i, length));
+        finger_label(i, at(i, length / 2), 0.5);
+      }
+      return;
+    }
+    for (const Region& r : result_.regions) {
+      const Vec2 a = at(r.finger, r.s.lo), b = at(r.finger, r.s.hi), out = outward(r.finger);
+      const Rgb c = finger_colour(r.finger);
+      paint_.colour(c);
+      paint_.width(7);
+      cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+      paint_.segment(a, b);
+      paint_.width(1.5);
+      for (const Vec2& end : {a, b}) paint_.segment(end - 6 * paint_.u() * out, end + 6 * paint_.u() * out);
+      finger_label(r.finger, (a + b) / 2, 1.0);
+    }
+  }
+
+  void finger_label(std::size_t i, const Vec2& where, double alpha) const {
+    paint_.colour(finger_colour(i), alpha);
+    paint_.text_beyond("F" + std::to_string(i), where, outward(i), 19, 13, true);
+  }
+
+  void draw_centre_of_mass() const {
+    const Vec2 c = view_(problem_.center_of_mass);
+    const double r = 5 * paint_.u();
+    paint_.colour(kInk);
+    paint_.width(1.3);
+    paint_.dot(c, 5);
+    cairo_stroke(paint_.cr());
+    paint_.segment(c - Vec2(r * 1.6, 0), c + Vec2(r * 1.6, 0));
+    paint_.segment(c - Vec2(0, r * 1.6), c + Vec2(0, r * 1.6));
+    paint_.text("CM", c + Vec2(r * 1.4, r * 1.4), 11, false, 0, 0);  // below right: X and Y label above right
+  }
+
+  void draw_concurrency_points() const {
+    for (const ConcurrencyPoint& c : construction_.points) {
+      if (!c.point) continue;
+      const Vec2 p = view_(*c.point);
+      paint_.colour({1, 1, 1});
+      paint_.dot(p, 5.5);
+      cairo_fill(paint_.cr());
+      paint_.colour(kInk);
+      paint_.dot(p, 4);
+      cairo_fill(paint_.cr());
+      paint_.text(c.name, p + Vec2(7, -7) * paint_.u(), 14, true, 0, 1);
+    }
+  }
+
+  void draw_scale_bar() const {
+    const double u = paint_.u();
+    const double length = round_down_nicely(0.2 * layout_.legend_x / view_.scale());
+    const Vec2 a(layout_.margin, layout_.height - 22 * u), b = a + Vec2(length * view_.scale(), 0);
+    paint_.colour(kInk);
+    paint_.width(2);
+    paint_.segment(a, b);
+    paint_.width(1);
+    for (const Vec2& end : {a, b}) paint_.segment(end - Vec2(0, 4 * u), end + Vec2(0, 4 * u));
+    paint_.text(number(length), (a + b) / 2 - Vec2(0, 6 * u), 10, false, 0.5, 1);
+  }
+
+  void draw_legend() const {
+    cairo_t* cr = paint_.cr();
+    const double u = paint_.u(), x = layout_.legend_x + 14 * u, width = layout_.width - x - 10 * u;
+    paint_.colour({0.975, 0.975, 0.975});
+    cairo_rectangle(cr, layout_.legend_x, 0, layout_.width - layout_.legend_x, layout_.height);
+    cairo_fill(cr);
+    paint_.colour({0.8, 0.8, 0.8});
+    paint_.width(1);
+    paint_.segment({layout_.legend_x, 0}, {layout_.legend_x, layout_.height});
+
+    double y = 26 * u;
+    auto row = [&](const std::string& s, double size = 12, bool bold = false, const Rgb& c = kInk) {
+      paint_.colour(c);
+      paint_.text(s, {x, y}, size, bold);
+      y += (size + 7) * u;
+    };
+    for (const std::string& l : wrap(paint_, result_.problem.empty() ? problem_.name : result_.problem, 15, width))
+      row(l, 15, true);
+    y += 4 * u;
+    row("method: " + result_.method);
+    if (result_.status == Status::found) {
+      row("min length: " + number(result_.min_length(), 6));
+      row(std::string("certified: ") + (result_.certified ? "yes" : "NO"), 12, !result_.certified);
+    } else {
+      row("no regions:", 12, true);
+      for (const std::string& l : wrap(paint_, result_.reason, 11, width)) row(l, 11);
+    }
+    y += 10 * u;
+
+    const double bottom = layout_.height - 100 * u;  // keep room for the key
+    for (std::size_t i = 0; i < problem_.fingers.size(); ++i) {
+      if (y > bottom) {
+        row("... and " + std::to_string(problem_.fingers.size() - i) + " more fingers", 11, false, kMuted);
+        break;
+      }
+      paint_.colour(finger_colour(i));
+      paint_.width(6);
+      paint_.segment({x, y}, {x + 18 * u, y});
+      std::string s = "F" + std::to_string(i) + "  edge " + std::to_string(problem_.fingers[i].edge);
+      if (i < result_.regions.size())
+        s += "  [" + number(result_.regions[i].s.lo) + ", " + number(result_.regions[i].s.hi) + "]";
+      paint_.colour(kInk);
+      paint_.text(s, {x + 26 * u, y}, 11);
+      y += 18 * u;
+    }
+
+    // The key to the marks, at the bottom.
+    y = std::max(y + 8 * u, bottom + 8 * u);
+    auto key = [&](const std::string& s, auto&& mark) {
+      mark(Vec2(x, y), Vec2(x + 18 * u, y));
+      paint_.colour(kInk);
+      paint_.text(s, {x + 26 * u, y}, 10);
+      y += 16 * u;
+    };
+    const bool friction = std::any_of(model_.primitives.begin(), model_.primitives.end(),
+                                      [](const Primitive& p) { return p.kind != PrimitiveKind::normal; });
+    if (!result_.regions.empty())
+      key(friction ? "friction cones at region ends" : "normal forces at region ends", [&](Vec2 a, Vec2 b) {
+        paint_.colour(kMuted);
+        paint_.width(1.2);
+        paint_.segment(a, b + Vec2(0, -4 * u));
+        paint_.segment(a, b + Vec2(0, 4 * u));
+      });
+    bool points = false;
+    for (const ConcurrencyPoint& c : construction_.points) {
+      points |= c.point.has_value();
+      std::string forces;
+      for (const LineOfAction& l : c.lines) forces += (forces.empty() ? "" : ", ") + l.force;
+      key(c.name + ": lines of action of " + forces, [&](Vec2 a, Vec2 b) {
+        paint_.colour(kInk, 0.75);
+        paint_.width(1);
+        dash_for(c.name);
+        paint_.segment(a, b);
+        paint_.solid();
+      });
+    }
+    if (points) key("X, Y: where they meet", [&](Vec2 a, Vec2 b) {
+      paint_.colour(kInk);
+      paint_.dot((a + b) / 2, 4);
+      cairo_fill(cr);
+    });
+    if (std::any_of(problem_.fingers.begin(), problem_.fingers.end(), [](const Finger& f) { return f.workspace; }))
+      key("workspace disks", [&](Vec2 a, Vec2 b) {
+        paint_.colour(kMuted);
+        paint_.width(1.2);
+        paint_.dash({3, 3});
+        paint_.segment(a, b);
+        paint_.solid();
+      });
+    if (construction_.step4_region.size() >= 3) key("step-4 region", [&](Vec2 a, Vec2 b) {
+      paint_.colour(kStep4, 0.6);
+      cairo_rectangle(cr, a.x(), a.y() - 5 * u, b.x() - a.x(), 10 * u);
+      cairo_fill(cr);
+    });
+  }
+
+  const Problem& problem_;
+  const Result& result_;
+  GraspModel model_;
+  Construction construction_;
+  Painter paint_;
+  Layout layout_;
+  View view_;
+};
+
+using Surface = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
+using Context = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
+
+void check(cairo_status_t status, const std::string& path) {
+  if (status != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error(path + ": cannot be written (" + cairo_status_to_string(status) + ")");
+}
+
+}  // namespace
+
+std::optional<FigureFormat> figure_format(const std::string& path) {
+  const std::size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || path.find('/', dot) != std::string::npos) return std::nullopt;
+  std::string ext = path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext == "svg") return FigureFormat::svg;
+  if (ext == "png") return FigureFormat::png;
+  if (ext == "pdf") return FigureFormat::pdf;
+  return std::nullopt;
+}
+
+Construction construction_of(const Problem& problem, const Result& result) {
+  Construction c;
+  const json& details = result.details;
+  if (!details.is_object() || result.regions.empty()) return c;
+  const GraspModel model = build_grasp_model(problem);
+  c.points = algorithm2_points(details, model);
+  for (ConcurrencyPoint& p : bounding_set_points(details, problem, model)) c.points.push_back(std::move(p));
+  if (const json* region = field(field(&details, "choices"), "step4_region"); region && region->is_array())
+    for (const json& v : *region)
+      if (auto p = point_of(&v)) c.step4_region.push_back(*p);
+  return c;
+}
+
+void write_figure(const Problem& problem, const Result& result, const std::string& path,
+                  const FigureOptions& options) {
+  const std::optional<FigureFormat> format = figure_format(path);
+  if (!format) throw InputError("path", path + " does not end in .svg, .png or .pdf");
+  const double w = options.width, h = options.height;
+  Surface surface(*format == FigureFormat::svg   ? cairo_svg_surface_create(path.c_str(), w, h)
+                  : *format == FigureFormat::pdf ? cairo_pdf_surface_create(path.c_str(), w, h)
+                                                 : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, options.width,
+                                                                              options.height),
+                  cairo_surface_destroy);
+  check(cairo_surface_status(surface.get()), path);
+  if (*format == FigureFormat::svg) cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PX);
+  {
+    Context cr(cairo_create(surface.get()), cairo_destroy);
+    Figure(problem, result, cr.get(), options).draw();
+    check(cairo_status(cr.get()), path);
+  }
+  if (*format == FigureFormat::png) check(cairo_surface_write_to_png(surface.get(), path.c_str()), path);
+  cairo_surface_finish(surface.get());
+  check(cairo_surface_status(surface.get()), path);
+}
+
+}  // namespace fcregions

@@ -1,0 +1,201 @@
+#include "fcregions/library.hpp"
+
+#include <glpk.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+#include "fcregions/closure.hpp"
+#include "fcregions/limits.hpp"
+#include "fcregions/result_io.hpp"
+#include "fcregions/wrench.hpp"
+
+namespace fcregions {
+
+using nlohmann::json;
+
+std::uint64_t assignment_count(std::size_t edge_count, std::size_t fingers) {
+  // C(n + N - 1, N) = prod_{k=1..N} (n - 1 + k) / k; every partial product
+  // is itself a binomial coefficient, so the division is exact.
+  constexpr std::uint64_t kMax = std::numeric_limits<std::uint64_t>::max();
+  if (edge_count == 0) return fingers == 0 ? 1 : 0;
+  std::uint64_t c = 1;
+  for (std::uint64_t k = 1; k <= fingers; ++k) {
+    const std::uint64_t factor = edge_count - 1 + k;
+    if (c > kMax / factor) return kMax;
+    c = c * factor / k;
+  }
+  return c;
+}
+
+std::vector<Assignment> edge_assignments(std::size_t edge_count, std::size_t fingers) {
+  std::vector<Assignment> all;
+  if (edge_count == 0) return all;
+  Assignment a(fingers, 0);
+  while (true) {
+    all.push_back(a);
+    // The next non-decreasing list: raise the last entry that can rise and
+    // level everything after it with it.
+    std::size_t i = fingers;
+    while (i > 0 && a[i - 1] == edge_count - 1) --i;
+    if (i == 0) return all;
+    const std::size_t raised = a[i - 1] + 1;
+    std::fill(a.begin() + static_cast<std::ptrdiff_t>(i - 1), a.end(), raised);
+  }
+}
+
+std::optional<Shard> shard_from_string(const std::string& text) {
+  const std::size_t slash = text.find('/');
+  if (slash == std::string::npos) return std::nullopt;
+  auto number = [](const std::string& s) -> std::optional<std::size_t> {
+    if (s.empty() || s.size() > 9 || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; }))
+      return std::nullopt;
+    return std::stoul(s);
+  };
+  const auto i = number(text.substr(0, slash)), k = number(text.substr(slash + 1));
+  if (!i || !k || *i < 1 || *i > *k) return std::nullopt;
+  return Shard{*i - 1, *k};
+}
+
+std::string to_string(const Shard& shard) {
+  return std::to_string(shard.index + 1) + "/" + std::to_string(shard.count);
+}
+
+std::vector<Assignment> shard_of(const std::vector<Assignment>& all, const Shard& shard) {
+  std::vector<Assignment> mine;
+  for (std::size_t a = shard.index; a < all.size(); a += shard.count) mine.push_back(all[a]);
+  return mine;
+}
+
+Problem parse_object(json j, const std::string& default_name) {
+  if (!j.is_object()) throw InputError("", "the object must be a JSON object");
+  // The loader wants at least one valid finger; the object's own are ignored.
+  j["fingers"] = json::array({{{"edge", 0}}});
+  Problem object = parse_problem(j, default_name);
+  object.fingers.clear();
+  return object;
+}
+
+Problem load_object(const std::string& path) {
+  std::string stem = path.substr(path.find_last_of('/') + 1);
+  stem = stem.substr(0, stem.find_last_of('.'));
+  return parse_object(read_json_file(path), stem);
+}
+
+Problem assignment_problem(const Problem& object, const Assignment& edges, std::optional<double> friction) {
+  Problem p = object;
+  p.fingers.clear();
+  for (std::size_t e : edges) p.fingers.push_back(Finger{e, std::nullopt, std::nullopt, std::nullopt});
+  if (friction) p.friction = *friction;
+  return p;
+}
+
+LibraryEntry solve_assignment(const Problem& object, const Assignment& edges, const LibraryOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const Problem problem = assignment_problem(object, edges, options.friction);
+  LibraryEntry entry{edges, problem.friction, false, {}};
+  auto unsolved = [&](const std::string& reason) {
+    entry.result.problem = problem.name;
+    entry.result.method = to_string(options.method);
+    entry.result.reason = reason;
+    entry.result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return entry;
+  };
+  if (forces_span_plane(build_grasp_model(problem)) != Closure::fc) {
+    entry.pruned = true;
+    return unsolved("pruned: the finger forces on these edges cannot positively span the plane");
+  }
+  // What solve() would refuse as too large (it throws) is a line like any other.
+  if (const std::optional<std::string> why = limits::refusal(problem, options.method))
+    return unsolved("refused: " + *why);
+  entry.result = solve(problem, options.method);
+  return entry;
+}
+
+std::vector<LibraryEntry> solve_library(const Problem& object, const std::vector<Assignment>& assignments,
+                                        const LibraryOptions& options,
+                                        const std::function<void(const LibraryEntry&)>& on_done) {
+  std::vector<LibraryEntry> entries(assignments.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex mutex;  // guards on_done and failure
+  std::exception_ptr failure;
+  auto work = [&] {
+    for (std::size_t k = next++; k < assignments.size(); k = next++) {
+      try {
+        entries[k] = solve_assignment(object, assignments[k], options);
+        if (on_done) {
+          const std::lock_guard<std::mutex> lock(mutex);
+          on_done(entries[k]);
+        }
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) failure = std::current_exception();
+        next = assignments.size();
+      }
+    }
+  };
+  const bool glpk_reentrant = glp_config("TLS") != nullptr;
+  unsigned jobs = options.jobs ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
+  if (!glpk_reentrant) jobs = 1;
+  jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, assignments.size()));
+  if (jobs <= 1) {
+    work();
+  } else {
+    std::vector<std::thread> workers;
+    for (unsigned w = 0; w < jobs; ++w)
+      workers.emplace_back([&] {
+        work();
+        glp_free_env();  // this thread's GLPK environment (thread-local)
+      });
+    for (std::thread& t : workers) t.join();
+  }
+  if (failure) std::rethrow_exception(failure);
+  std::sort(entries.begin(), entries.end(), [](const LibraryEntry& a, const LibraryEntry& b) {
+    return ranks_before(rank_key(a), rank_key(b));
+  });
+  return entries;
+}
+
+json to_json(const LibraryEntry& entry, const Problem& object) {
+  json line = to_json(entry.result, assignment_problem(object, entry.edges, std::nullopt));
+  line["edges"] = entry.edges;
+  line["friction"] = entry.friction;
+  line["pruned"] = entry.pruned;
+  return line;
+}
+
+RankKey rank_key(const LibraryEntry& entry) {
+  return {entry.result.status == Status::found, entry.result.min_length(), entry.edges};
+}
+
+RankKey rank_key(const json& line) {
+  if (!line.is_object()) throw InputError("", "must be a JSON object");
+  const auto status = line.find("status");
+  if (status == line.end() || !status->is_string() || (*status != "found" && *status != "none"))
+    throw InputError("status", "must be \"found\" or \"none\"");
+  const auto min_length = line.find("min_length");
+  if (min_length == line.end() || !min_length->is_number()) throw InputError("min_length", "must be a number");
+  const auto edges = line.find("edges");
+  if (edges == line.end() || !edges->is_array() || edges->empty())
+    throw InputError("edges", "must be a non-empty array of edge indices");
+  RankKey key{*status == "found", min_length->get<double>(), {}};
+  for (const json& e : *edges) {
+    if (!e.is_number_unsigned()) throw InputError("edges", "must be a non-empty array of edge indices");
+    key.edges.push_back(e.get<std::size_t>());
+  }
+  if (!std::is_sorted(key.edges.begin(), key.edges.end())) throw InputError("edges", "must be sorted");
+  return key;
+}
+
+bool ranks_before(const RankKey& a, const RankKey& b) {
+  if (a.found != b.found) return a.found;
+  if (a.min_length != b.min_length) return a.min_length > b.min_length;
+  return a.edges < b.edges;
+}
+
+}  // namespace fcregions

@@ -1,0 +1,236 @@
+// Figures (figure.hpp, `solve --svg`): valid files in every format, the same
+// look at every object size, the construction drawn from the details.
+
+#include <cairo.h>
+#include <expat.h>
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <memory>
+
+#include "fcregions/figure.hpp"
+#include "fcregions/solve.hpp"
+#include "support/closed_forms.hpp"
+#include "support/run_cli.hpp"
+#include "support/shipped_problems.hpp"
+#include "support/transforms.hpp"
+
+using namespace fcregions;
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+struct SvgCheck {
+  bool parsed = false;
+  std::string root;
+  std::string width, height;
+  int elements = 0;
+};
+
+// Parses the whole file with expat: well-formed XML, and what its root says.
+SvgCheck check_svg(const fs::path& file) {
+  const std::string text = test::slurp(file);
+  SvgCheck c;
+  std::unique_ptr<XML_ParserStruct, decltype(&XML_ParserFree)> parser(XML_ParserCreate(nullptr), XML_ParserFree);
+  XML_SetUserData(parser.get(), &c);
+  XML_SetStartElementHandler(parser.get(), [](void* data, const XML_Char* name, const XML_Char** attributes) {
+    auto& check = *static_cast<SvgCheck*>(data);
+    if (check.elements++ > 0) return;
+    check.root = name;
+    for (const XML_Char** a = attributes; *a; a += 2) {
+      if (std::string(a[0]) == "width") check.width = a[1];
+      if (std::string(a[0]) == "height") check.height = a[1];
+    }
+  });
+  c.parsed = XML_Parse(parser.get(), text.data(), static_cast<int>(text.size()), 1) == XML_STATUS_OK;
+  return c;
+}
+
+using Image = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
+
+Image read_png(const fs::path& file) {
+  Image image(cairo_image_surface_create_from_png(file.c_str()), cairo_surface_destroy);
+  REQUIRE(cairo_surface_status(image.get()) == CAIRO_STATUS_SUCCESS);
+  return image;
+}
+
+std::uint32_t pixel(cairo_surface_t* image, int x, int y) {
+  const unsigned char* row = cairo_image_surface_get_data(image) + y * cairo_image_surface_get_stride(image);
+  return reinterpret_cast<const std::uint32_t*>(row)[x];
+}
+
+// Share of the pixels that are not white.
+double ink(cairo_surface_t* image) {
+  const int w = cairo_image_surface_get_width(image), h = cairo_image_surface_get_height(image);
+  std::size_t inked = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) inked += (pixel(image, x, y) & 0xffffff) != 0xffffff;
+  return double(inked) / (double(w) * h);
+}
+
+// Share of the pixels where the two images differ by more than a faint
+// anti-aliasing step in some channel.
+double difference(cairo_surface_t* a, cairo_surface_t* b) {
+  const int w = cairo_image_surface_get_width(a), h = cairo_image_surface_get_height(a);
+  REQUIRE(cairo_image_surface_get_width(b) == w);
+  REQUIRE(cairo_image_surface_get_height(b) == h);
+  std::size_t differ = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::uint32_t p = pixel(a, x, y), q = pixel(b, x, y);
+      for (int shift : {0, 8, 16})
+        if (std::abs(int((p >> shift) & 0xff) - int((q >> shift) & 0xff)) > 48) {
+          ++differ;
+          break;
+        }
+    }
+  return double(differ) / (double(w) * h);
+}
+
+void check_pdf(const fs::path& file) {
+  const std::string text = test::slurp(file);
+  CHECK(text.rfind("%PDF-", 0) == 0);
+  CHECK(text.find("%%EOF", text.size() > 64 ? text.size() - 64 : 0) != std::string::npos);
+}
+
+// The pinwheel with its known regions (closed_forms.hpp), as a method would
+// report them.
+Result pinwheel_result(const std::vector<Interval>& box) {
+  Result r;
+  r.problem = "square-pinwheel";
+  r.method = "known";
+  r.status = Status::found;
+  r.certified = true;
+  for (std::size_t i = 0; i < box.size(); ++i) r.regions.push_back({i, box[i]});
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("every shipped problem is drawn as a valid SVG, PNG and PDF of the asked size") {
+  const fs::path dir = test::scratch_dir("figures");
+  const FigureOptions options{800, 600};
+  const std::vector<std::string> files = test::shipped_problem_files();
+  REQUIRE(files.size() >= 4);
+  for (const fs::path file : files) {
+    INFO(file.filename().string());
+    const Problem problem = load_problem(file.string());
+    for (Method m : kAllMethods) {
+      const Result result = solve(problem, m);
+      INFO(to_string(m) << ": " << to_string(result.status) << " " << result.reason);
+      const fs::path stem = dir / (file.stem().string() + "-" + to_string(m));
+      write_figure(problem, result, stem.string() + ".svg", options);
+      write_figure(problem, result, stem.string() + ".png", options);
+      write_figure(problem, result, stem.string() + ".pdf", options);
+
+      const SvgCheck svg = check_svg(stem.string() + ".svg");
+      CHECK(svg.parsed);
+      CHECK(svg.root == "svg");
+      CHECK(svg.width == "800px");
+      CHECK(svg.height == "600px");
+      CHECK(svg.elements > 20);
+
+      const Image png = read_png(stem.string() + ".png");
+      CHECK(cairo_image_surface_get_width(png.get()) == 800);
+      CHECK(cairo_image_surface_get_height(png.get()) == 600);
+      CHECK(ink(png.get()) > 0.1);  // the polygon's fill alone covers more
+
+      check_pdf(stem.string() + ".pdf");
+    }
+  }
+}
+
+TEST_CASE("a figure looks the same for a 1 mm object as for a 10 m one") {
+  // The pinwheel square is 2 units wide: scaled to 1 mm and to 10 m. Only
+  // the numbers in the legend and on the scale bar may differ.
+  const fs::path dir = test::scratch_dir("figure-scale");
+  const Problem unit = test::square_pinwheel();
+  const std::vector<Interval> box = test::pinwheel_regions();
+  write_figure(unit, pinwheel_result(box), (dir / "unit.png").string());
+  const Image reference = read_png(dir / "unit.png");
+  CHECK(ink(reference.get()) > 0.1);
+  for (double scale : {0.0005, 5.0}) {
+    INFO("scale " << scale);
+    const test::Similarity t{scale, 0.0, Vec2(3 * scale, -7 * scale)};
+    std::vector<Interval> scaled;
+    for (const Interval& iv : box) scaled.push_back({iv.lo * scale, iv.hi * scale});
+    const fs::path file = dir / ("scaled-" + std::to_string(scale) + ".png");
+    write_figure(test::transformed(unit, t), pinwheel_result(scaled), file.string());
+    CHECK(difference(read_png(file).get(), reference.get()) < 0.01);
+  }
+}
+
+TEST_CASE("the construction a method reports is read and drawn, and nothing malformed is made up") {
+  const Problem problem = test::square_pinwheel();  // fingers on edges 1, 3, 2, 0: x = 1, x = -1, y = 1, y = -1
+  const Result plain = pinwheel_result(test::pinwheel_regions());
+
+  SECTION("Algorithm 2: the lines of f_h, f_k, f_i through X and of f_h, f_k, f_j through Y") {
+    Result r = plain;
+    r.details = json::parse(R"({"subspace": {"forces": ["0n", "2n", "1n", "3n"]},
+        "choices": {"X": [1, 1], "Y": [-1, "a"], "step4_region": [[-0.5, -0.5], [0, -0.8], [0.3, -0.2], [1]]}})");
+    const Construction c = construction_of(problem, r);
+    REQUIRE(c.points.size() == 1);  // Y is not a point
+    CHECK(c.points[0].name == "X");
+    REQUIRE(c.points[0].point);
+    CHECK(c.points[0].point->isApprox(Vec2(1, 1)));
+    REQUIRE(c.points[0].lines.size() == 3);
+    CHECK(c.points[0].lines[2].force == "1n");
+    CHECK(c.points[0].lines[2].point.isApprox(Vec2(1, 1)));
+    CHECK(c.points[0].lines[2].direction.isApprox(Vec2(1, 0)));  // inward normal of x = -1
+    CHECK(c.step4_region.size() == 3);
+    const fs::path dir = test::scratch_dir("figure-algorithm2");
+    write_figure(problem, r, (dir / "with.png").string());
+    write_figure(problem, plain, (dir / "without.png").string());
+    CHECK(difference(read_png(dir / "with.png").get(), read_png(dir / "without.png").get()) > 0.005);
+  }
+
+  SECTION("global: the bounding sets' lines through the corner grasps, and X only where they meet") {
+    Result r = plain;
+    r.details = json::parse(R"({"bounding_sets": [
+        {"role": "ccw", "forces": ["0n", "2n", "9n"], "grasp": [1, 1, 0, 0], "torque": 0, "point": [1, 0]},
+        {"role": "cw", "forces": ["1n", "3n"], "grasp": [2, 2, 1, 1], "torque": 0.25, "point": [0, 0]},
+        {"role": "sideways", "forces": ["1n"], "grasp": [0, 0, 0, 0], "torque": 0}]})");
+    const Construction c = construction_of(problem, r);
+    REQUIRE(c.points.size() == 2);
+    CHECK(c.points[0].name == "X");
+    REQUIRE(c.points[0].point);
+    REQUIRE(c.points[0].lines.size() == 2);  // "9n" names no force
+    // Finger 0 at s = 1 on edge 1 (x = 1, from y = -1 up): the contact (1, 0).
+    CHECK(c.points[0].lines[0].point.isApprox(Vec2(1, 0)));
+    CHECK(c.points[0].lines[0].direction.isApprox(Vec2(-1, 0)));
+    CHECK(c.points[1].name == "Y");
+    CHECK_FALSE(c.points[1].point);  // a torque of 0.25: these lines do not meet
+    CHECK(c.points[1].lines.size() == 2);
+    CHECK(c.step4_region.empty());
+  }
+
+  SECTION("no details, or no regions: nothing") {
+    CHECK(construction_of(problem, plain).points.empty());
+    Result none;
+    none.details = json::parse(R"({"subspace": {"forces": ["0n", "2n", "1n", "3n"]}, "choices": {"X": [1, 1]}})");
+    CHECK(construction_of(problem, none).points.empty());
+  }
+}
+
+TEST_CASE("solve --svg writes the figure in the format of its extension, and refuses other extensions") {
+  const fs::path dir = test::scratch_dir("figure-cli");
+  const std::string pinwheel = test::shipped_problem("square-pinwheel.json");
+  const test::CliRun ok = test::run_cli("solve " + pinwheel + " --svg " + (dir / "FIG.SVG").string());
+  CHECK(ok.status <= 1);
+  CHECK(check_svg(dir / "FIG.SVG").parsed);
+  const test::CliRun png = test::run_cli("solve " + pinwheel + " --method all --svg " + (dir / "f.png").string());
+  CHECK(png.status <= 1);
+  CHECK(cairo_image_surface_get_width(read_png(dir / "f.png").get()) == FigureOptions{}.width);
+
+  for (const char* name : {"f.txt", "f", "f.svg.gz"}) {
+    const test::CliRun bad = test::run_cli("solve " + pinwheel + " --svg " + (dir / name).string() + " --out " +
+                                           (dir / "r.json").string());
+    INFO(name << ": " << bad.err);
+    CHECK(bad.status == 2);
+    CHECK(std::count(bad.err.begin(), bad.err.end(), '\n') == 1);
+    CHECK_THAT(bad.err, Catch::StartsWith("error: --svg: "));
+    CHECK_FALSE(fs::exists(dir / name));
+    CHECK_FALSE(fs::exists(dir / "r.json"));
+  }
+}

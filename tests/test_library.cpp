@@ -1,0 +1,308 @@
+// The grasp library (library.hpp, `fcregions library`): enumeration, pruning,
+// sharding, parallel runs and resume.
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include "fcregions/closure.hpp"
+#include "fcregions/library.hpp"
+#include "support/run_cli.hpp"
+
+using namespace fcregions;
+using fcregions::test::run_cli;
+using fcregions::test::shipped_problem;
+using fcregions::test::slurp;
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+// Method of the library runs that check files, shards, threads and resume:
+// all methods share that machinery, and the heuristic builds the 12-gon
+// library in under a second (optimize takes 25 s).
+const std::string kMethod = "heuristic";
+
+// Binomial coefficients by Pascal's triangle: independent of the product
+// formula in library.cpp.
+std::uint64_t binomial(std::size_t n, std::size_t k) {
+  std::vector<std::vector<std::uint64_t>> c(n + 1, std::vector<std::uint64_t>(n + 1, 0));
+  for (std::size_t i = 0; i <= n; ++i) {
+    c[i][0] = 1;
+    for (std::size_t j = 1; j <= i; ++j) c[i][j] = c[i - 1][j - 1] + c[i - 1][j];
+  }
+  return c[n][k];
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::size_t begin = 0;
+  for (std::size_t end; (end = text.find('\n', begin)) != std::string::npos; begin = end + 1)
+    lines.push_back(text.substr(begin, end - begin));
+  return lines;
+}
+
+// The lines with "seconds" (wall time, the one field that may differ) removed.
+std::vector<std::string> without_seconds(const std::string& text) {
+  std::vector<std::string> out;
+  for (const std::string& line : lines_of(text)) {
+    json j = json::parse(line);
+    j.erase("seconds");
+    out.push_back(j.dump());
+  }
+  return out;
+}
+
+// Whether unit directions at these angles (radians) positively span the
+// plane: no angular gap between consecutive directions of pi or more.
+bool directions_span(std::vector<double> angles) {
+  constexpr double kTwoPi = 6.283185307179586;
+  for (double& a : angles) a = std::fmod(std::fmod(a, kTwoPi) + kTwoPi, kTwoPi);
+  std::sort(angles.begin(), angles.end());
+  double gap = angles.front() + kTwoPi - angles.back();
+  for (std::size_t i = 1; i < angles.size(); ++i) gap = std::max(gap, angles[i] - angles[i - 1]);
+  return gap < kTwoPi / 2 - 1e-9;
+}
+
+const std::string k12gon = shipped_problem("regular-12gon.json");
+
+std::string library_command(const std::string& extra) {
+  return "library " + k12gon + " --fingers 4 --method " + kMethod + " " + extra;
+}
+
+}  // namespace
+
+TEST_CASE("assignments are the multisets of edges, in lexicographic order, as many as the closed form says") {
+  for (std::size_t n = 1; n <= 7; ++n)
+    for (std::size_t fingers = 1; fingers <= 5; ++fingers) {
+      INFO(n << " edges, " << fingers << " fingers");
+      const std::vector<Assignment> all = edge_assignments(n, fingers);
+      CHECK(all.size() == binomial(n + fingers - 1, fingers));
+      CHECK(assignment_count(n, fingers) == all.size());
+      for (const Assignment& a : all) {
+        CHECK(a.size() == fingers);
+        CHECK(std::is_sorted(a.begin(), a.end()));
+        CHECK(a.back() < n);
+      }
+      CHECK(std::adjacent_find(all.begin(), all.end(), std::greater_equal<>()) == all.end());
+    }
+  CHECK(assignment_count(12, 4) == 1365);
+  CHECK(assignment_count(64, 64) == std::numeric_limits<std::uint64_t>::max());
+}
+
+TEST_CASE("K shards cover every assignment exactly once") {
+  const std::vector<Assignment> all = edge_assignments(6, 3);
+  for (std::size_t k = 1; k <= 7; ++k) {
+    std::multiset<Assignment> covered;
+    for (std::size_t i = 0; i < k; ++i)
+      for (const Assignment& a : shard_of(all, Shard{i, k})) covered.insert(a);
+    CHECK(covered == std::multiset<Assignment>(all.begin(), all.end()));
+  }
+}
+
+TEST_CASE("a shard is written I/K with 1 <= I <= K") {
+  const auto s = shard_from_string("2/3");
+  REQUIRE(s);
+  CHECK(s->index == 1);
+  CHECK(s->count == 3);
+  CHECK(to_string(*s) == "2/3");
+  for (const char* bad : {"0/3", "4/3", "3", "/3", "1/", "a/b", "1/0", "-1/2", "1/2/3", " 1/2"}) {
+    INFO(bad);
+    CHECK_FALSE(shard_from_string(bad));
+  }
+}
+
+TEST_CASE("an object file's fingers are ignored, even when they are bad or absent") {
+  json j = read_json_file(k12gon);
+  j["fingers"] = json::array({{{"edge", 99}}});
+  CHECK(parse_object(j, "x").fingers.empty());
+  j.erase("fingers");
+  CHECK(parse_object(j, "x").polygon.size() == 12);
+  j["polygon"] = json::array({{0, 0}, {1, 0}});
+  CHECK_THROWS_AS(parse_object(j, "x"), InputError);
+}
+
+TEST_CASE("exactly the assignments whose forces cannot span the plane are pruned, before solving") {
+  const Problem object = load_object(k12gon);
+  const double phi = std::atan(object.friction), kDegree = std::acos(-1.0) / 180;
+  for (const Assignment& edges : edge_assignments(12, 3)) {
+    // The inward normal of edge k of this counter-clockwise 12-gon points at
+    // 30k + 15 + 180 degrees; the primitive forces are at +-phi from it.
+    std::vector<double> angles;
+    for (std::size_t e : edges)
+      for (double side : {-1.0, 1.0}) angles.push_back((30.0 * e + 195.0) * kDegree + side * phi);
+    const LibraryEntry entry = solve_assignment(object, edges, LibraryOptions{Method::global, std::nullopt, 1});
+    INFO(json(edges).dump());
+    CHECK(entry.pruned == !directions_span(angles));
+    if (entry.pruned) {
+      CHECK(entry.result.status == Status::none);
+      CHECK_THAT(entry.result.reason, Catch::Contains("pruned"));
+      CHECK(entry.result.details.empty());  // nothing was solved
+    }
+  }
+}
+
+TEST_CASE("an assignment too large for the method is a line without regions, not a failed run") {
+  const Problem object = load_object(k12gon);
+  // Eight fingers on edge 0 can be ordered in 8! ways; with one on the
+  // opposite edge the forces span the plane, so it is not pruned.
+  const LibraryEntry entry =
+      solve_assignment(object, {0, 0, 0, 0, 0, 0, 0, 0, 6}, LibraryOptions{Method::global, std::nullopt, 1});
+  CHECK_FALSE(entry.pruned);
+  CHECK(entry.result.status == Status::none);
+  CHECK_THAT(entry.result.reason, Catch::StartsWith("refused: ") && Catch::Contains("ordered in 40320 ways"));
+}
+
+TEST_CASE("a given friction replaces the object's for every finger") {
+  const Problem object = load_object(k12gon);
+  const Problem p = assignment_problem(object, {0, 0, 5}, 0.0);
+  REQUIRE(p.fingers.size() == 3);
+  CHECK(p.fingers[1].edge == 0);
+  CHECK(p.friction_of(2) == 0.0);
+  CHECK(assignment_problem(object, {1}, std::nullopt).friction_of(0) == object.friction);
+  // Frictionless, three fingers cannot be FC: everything is pruned or none.
+  for (const Assignment& edges : edge_assignments(12, 3))
+    CHECK(solve_assignment(object, edges, LibraryOptions{Method::global, 0.0, 1}).result.status == Status::none);
+}
+
+TEST_CASE("the 12-gon library of four friction fingers: every assignment once, ranked, found ones certified") {
+  // One plain run, shared by the sections (Catch2 enters the case once per section).
+  static const fs::path dir = test::scratch_dir("library");
+  static const test::CliRun run = run_cli(library_command("--jobs 1 --out " + (dir / "all.jsonl").string()));
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  const std::vector<std::string> lines = lines_of(slurp(dir / "all.jsonl"));
+  REQUIRE(lines.size() == binomial(12 + 4 - 1, 4));
+  std::set<Assignment> seen;
+  std::size_t pruned = 0, found = 0;
+  RankKey previous;
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    const json j = json::parse(lines[k]);
+    INFO(lines[k]);
+    const RankKey key = rank_key(j);
+    CHECK(seen.insert(key.edges).second);
+    if (k > 0) CHECK(ranks_before(previous, key));
+    previous = key;
+    CHECK(j["method"] == kMethod);
+    CHECK(j["friction"] == 0.3);
+    if (j["status"] == "found") {
+      ++found;
+      CHECK(j["certified"] == true);
+      for (std::size_t i = 0; i < 4; ++i) CHECK(j["regions"][i]["edge"] == key.edges[i]);
+    } else {
+      CHECK(j["reason"].get<std::string>().size() > 0);
+    }
+    pruned += j["pruned"].get<bool>();
+  }
+  CHECK(found > 0);
+  CHECK(pruned > 0);
+  // One summary line, and no progress bar: stderr is not a terminal here.
+  CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
+  CHECK_THAT(run.err, Catch::Contains("1365 assignments") && Catch::Contains(std::to_string(pruned) + " pruned") &&
+                          Catch::Contains(std::to_string(found) + " with regions"));
+
+  SECTION("two threads write the same file as one") {
+    const test::CliRun two = run_cli(library_command("--jobs 2 --out " + (dir / "two.jsonl").string()));
+    REQUIRE(two.status == 0);
+    CHECK(without_seconds(slurp(dir / "two.jsonl")) == without_seconds(slurp(dir / "all.jsonl")));
+  }
+
+  SECTION("shards 1/3, 2/3, 3/3 are disjoint, and merged they are the unsharded run") {
+    std::string merged;
+    std::size_t total = 0;
+    for (int i = 1; i <= 3; ++i) {
+      const fs::path shard = dir / ("shard" + std::to_string(i) + ".jsonl");
+      const std::string flag = "--shard " + std::to_string(i) + "/3 --out " + shard.string();
+      REQUIRE(run_cli(library_command(flag)).status == 0);
+      const std::string text = slurp(shard);
+      total += lines_of(text).size();
+      merged += text;
+    }
+    CHECK(total == lines.size());
+    // The merge docs/library.md shows: concatenate, then let a run over the
+    // whole space re-rank it (everything is already there: nothing is solved).
+    std::ofstream(dir / "merged.jsonl") << merged;
+    const test::CliRun merge = run_cli(library_command("--out " + (dir / "merged.jsonl").string()));
+    REQUIRE(merge.status == 0);
+    CHECK_THAT(merge.err, Catch::Contains("1365 resumed, 0 solved"));
+    CHECK(without_seconds(slurp(dir / "merged.jsonl")) == without_seconds(slurp(dir / "all.jsonl")));
+  }
+
+  SECTION("an interrupted run resumes without recomputing what is written") {
+    // What an interruption leaves: complete lines, then a torn one.
+    const std::string text = slurp(dir / "all.jsonl");
+    std::string cut;
+    for (std::size_t k = 0; k < 500; ++k) cut += lines[k] + "\n";
+    cut += lines[500].substr(0, lines[500].size() / 2);
+    std::ofstream(dir / "resumed.jsonl") << cut;
+    const test::CliRun resumed = run_cli(library_command("--jobs 2 --out " + (dir / "resumed.jsonl").string()));
+    REQUIRE(resumed.status == 0);
+    CHECK_THAT(resumed.err, Catch::Contains("500 resumed, 865 solved"));
+    const std::string after = slurp(dir / "resumed.jsonl");
+    CHECK(without_seconds(after) == without_seconds(text));
+    // The resumed lines are the old ones, byte for byte, times included.
+    const std::vector<std::string> after_lines = lines_of(after);
+    const std::set<std::string> now(after_lines.begin(), after_lines.end());
+    for (std::size_t k = 0; k < 500; ++k) CHECK(now.count(lines[k]));
+    CHECK_FALSE(fs::exists(dir / "resumed.jsonl.tmp"));
+  }
+
+  SECTION("a file of another run is refused and left alone") {
+    const std::string file = (dir / "all.jsonl").string(), before = slurp(file);
+    for (const std::string& cmd : {library_command("--shard 2/3 --out " + file),
+                                   library_command("--friction 0.5 --out " + file),
+                                   "library " + k12gon + " --fingers 3 --method " + kMethod + " --out " + file}) {
+      INFO(cmd);
+      const test::CliRun refused = run_cli(cmd);
+      CHECK(refused.status == 2);
+      CHECK(std::count(refused.err.begin(), refused.err.end(), '\n') == 1);
+      CHECK_THAT(refused.err, Catch::StartsWith("error: " + file + ": line "));
+      CHECK(slurp(file) == before);
+    }
+    // A broken line that is not the last is not an interruption's doing.
+    const std::string corrupt = (dir / "corrupt.jsonl").string();
+    std::ofstream(corrupt) << lines[0] << "\n{\"edges\": [0, 0\n" << lines[1] << "\n";
+    const std::string corrupt_before = slurp(corrupt);
+    const test::CliRun refused = run_cli(library_command("--out " + corrupt));
+    CHECK(refused.status == 2);
+    CHECK(refused.err == "error: " + corrupt + ": line 2: is not JSON\n");
+    CHECK(slurp(corrupt) == corrupt_before);
+  }
+}
+
+TEST_CASE("the 12-gon library is certified line by line with lp and with global, the default method") {
+  for (const char* method : {"lp", "global"}) {
+    INFO(method);
+    const test::CliRun run = run_cli("library " + k12gon + " --fingers 4 --method " + method);
+    INFO(run.err);
+    CHECK(run.status == 0);
+    const std::vector<std::string> lines = lines_of(run.out);
+    CHECK(lines.size() == 1365);
+    std::size_t uncertified = 0;
+    for (const std::string& line : lines) {
+      const json j = json::parse(line);
+      if (j["status"] == "found" && j["certified"] != true) {
+        if (++uncertified <= 3) UNSCOPED_INFO("not certified: " << j["edges"].dump());
+      }
+    }
+    CHECK(uncertified == 0);
+  }
+}
+
+TEST_CASE("library options that make no sense are bad input, and nothing is written") {
+  const fs::path dir = test::scratch_dir("library-bad");
+  const std::string out = (dir / "never.jsonl").string();
+  for (const char* flags : {"--fingers 0", "--fingers 4 --shard 4/3", "--fingers 4 --shard x",
+                                   "--fingers 4 --friction -1", "--fingers 4 --method fastest",
+                                   "--fingers 40"}) {
+    INFO(flags);
+    const test::CliRun r = run_cli("library " + k12gon + " " + std::string(flags) + " --out " + out);
+    CHECK(r.status == 2);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_THAT(r.err, Catch::StartsWith("error: "));
+    CHECK_FALSE(fs::exists(out));
+  }
+}
