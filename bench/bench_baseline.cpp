@@ -33,6 +33,8 @@
 #include "fcregions/solve.hpp"
 #include "fcregions/subspaces.hpp"
 
+#include "bench_problems.hpp"
+
 using namespace fcregions;
 
 namespace {
@@ -40,21 +42,6 @@ namespace {
 constexpr double kFriction = 0.3;
 constexpr int kGrid = 16;  // positions per finger of the baseline
 
-Problem bench_problem(std::size_t fingers) {
-  std::mt19937_64 rng(12);
-  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
-  const std::size_t n = std::max<std::size_t>(12, fingers);
-  std::vector<Vec2> v;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double a = (k + 0.5 + jitter(rng)) * 2 * 3.14159265358979323846 / n;
-    v.emplace_back(1.3 * std::cos(a), 0.8 * std::sin(a));
-  }
-  Polygon poly(v);
-  std::vector<Finger> f(fingers);
-  for (std::size_t i = 0; i < fingers; ++i) f[i].edge = 5 * i % n;  // distinct: gcd(5, n) = 1 for these n
-  const Vec2 com = poly.centroid();
-  return Problem{"bench", std::move(poly), com, kFriction, std::move(f), 0.0};
-}
 
 // The regions the global method finds: an independent box to certify.
 std::vector<Interval> bench_box(const Problem& problem) {
@@ -144,7 +131,7 @@ constexpr std::size_t kPaperMethods = 16, kBaseline = 4;
 void register_benchmarks() {
   const auto name = [](const std::string& op, std::size_t n) { return op + "/N=" + std::to_string(n); };
   for (std::size_t n : kSizes) {
-    const Problem problem = bench_problem(n);
+    const Problem problem = bench::irregular_problem(n, kFriction, std::max<std::size_t>(12, n));
     const GraspModel model = build_grasp_model(problem);
     const std::vector<std::vector<double>> grasps = bench_grasps(problem);
     // One grasp per iteration, cycling through them: the mean over the grasps.

@@ -23,6 +23,8 @@
 #include "fcregions/fast_closure.hpp"
 #include "fcregions/solve.hpp"
 
+#include "bench_problems.hpp"
+
 using namespace fcregions;
 
 namespace {
@@ -31,18 +33,6 @@ const std::size_t kFingers[] = {3, 4, 5, 6, 8, 12};
 const double kFrictions[] = {0.0, 0.5};
 const char* const kWhat[] = {"fast_test", "lp_test", "global", "lp"};
 
-// Regular N-gon of circumradius 1, one finger per edge, centre of mass at the
-// centre.
-Problem regular_problem(std::size_t n, double mu) {
-  std::vector<Vec2> v;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double a = 0.1 + 2 * 3.14159265358979323846 * k / n;
-    v.emplace_back(std::cos(a), std::sin(a));
-  }
-  std::vector<Finger> f(n);
-  for (std::size_t i = 0; i < n; ++i) f[i].edge = i;
-  return Problem{"regular", Polygon(v), Vec2(0, 0), mu, std::move(f), 0.0};
-}
 
 std::vector<std::vector<double>> random_grasps(const Problem& p) {
   std::mt19937_64 rng(7);
@@ -77,7 +67,7 @@ class Collector : public benchmark::ConsoleReporter {
 void register_benchmark(const std::string& what, double mu, std::size_t n) {
   const std::string name = what + (mu == 0 ? "/frictionless" : "/friction") + "/N=" + std::to_string(n);
   keys[name] = {what, mu, n};
-  const Problem p = regular_problem(n, mu);
+  const Problem p = bench::regular_problem(n, mu);
   benchmark::internal::Benchmark* b = nullptr;
   if (what == "fast_test" || what == "lp_test") {
     const bool fast = what == "fast_test";

@@ -20,6 +20,8 @@
 
 #include "fcregions/solve.hpp"
 
+#include "bench_problems.hpp"
+
 using namespace fcregions;
 namespace fs = std::filesystem;
 
@@ -27,16 +29,6 @@ namespace {
 
 const Method kMethods[] = {Method::heuristic, Method::optimize, Method::lp};
 
-Problem regular_problem(std::size_t n, double mu) {
-  std::vector<Vec2> v;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double a = 0.1 + 2 * 3.14159265358979323846 * k / n;
-    v.emplace_back(std::cos(a), std::sin(a));
-  }
-  std::vector<Finger> f(n);
-  for (std::size_t i = 0; i < n; ++i) f[i].edge = i;
-  return Problem{"regular", Polygon(v), Vec2(0, 0), mu, std::move(f), 0.0};
-}
 
 struct Case {
   std::string name;
@@ -51,8 +43,8 @@ std::vector<Case> cases() {
   std::sort(files.begin(), files.end());
   for (const fs::path& f : files) out.push_back({f.stem().string(), load_problem(f.string())});
   for (std::size_t n : {3, 4, 6, 8}) {
-    out.push_back({"regular N=" + std::to_string(n) + " mu=0.5", regular_problem(n, 0.5)});
-    if (n >= 4) out.push_back({"regular N=" + std::to_string(n) + " frictionless", regular_problem(n, 0.0)});
+    out.push_back({"regular N=" + std::to_string(n) + " mu=0.5", bench::regular_problem(n, 0.5)});
+    if (n >= 4) out.push_back({"regular N=" + std::to_string(n) + " frictionless", bench::regular_problem(n, 0.0)});
   }
   return out;
 }

@@ -18,6 +18,8 @@
 
 #include "fcregions/subspaces.hpp"
 
+#include "bench_problems.hpp"
+
 using namespace fcregions;
 
 namespace {
@@ -26,23 +28,6 @@ const std::size_t kFingers[] = {4, 8, 16, 32, 64};
 constexpr std::size_t kFitFrom = 16;
 constexpr double kFriction = 0.3;
 
-// A fixed irregular convex 12-gon (points on an ellipse at jittered angles)
-// with finger i on edge (5 i) mod 12: several fingers per edge from N = 16.
-Problem bench_problem(std::size_t fingers, double mu) {
-  std::mt19937_64 rng(12);
-  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
-  const std::size_t n = 12;
-  std::vector<Vec2> v;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double a = (k + 0.5 + jitter(rng)) * 2 * 3.14159265358979323846 / n;
-    v.emplace_back(1.3 * std::cos(a), 0.8 * std::sin(a));
-  }
-  Polygon poly(v);
-  std::vector<Finger> f(fingers);
-  for (std::size_t i = 0; i < fingers; ++i) f[i].edge = 5 * i % n;
-  const Vec2 com = poly.centroid();
-  return Problem{"bench", std::move(poly), com, mu, std::move(f), 0.0};
-}
 
 struct Key {
   std::string method;
@@ -108,7 +93,7 @@ int main(int argc, char** argv) {
         const std::string name =
             std::string(method) + (friction ? "/friction" : "/frictionless") + "/N=" + std::to_string(N);
         keys[name] = {method, friction, N};
-        const GraspModel model = build_grasp_model(bench_problem(N, friction ? kFriction : 0.0));
+        const GraspModel model = build_grasp_model(bench::irregular_problem(N, friction ? kFriction : 0.0, 12));
         benchmark::RegisterBenchmark(name.c_str(), [model, search = search](benchmark::State& state) {
           std::size_t count = 0;
           for (auto _ : state) {
