@@ -42,7 +42,6 @@ namespace {
 constexpr double kFriction = 0.3;
 constexpr int kGrid = 16;  // positions per finger of the baseline
 
-
 // The regions the global method finds: an independent box to certify.
 std::vector<Interval> bench_box(const Problem& problem) {
   const Result r = solve(problem, Method::global);

@@ -33,7 +33,6 @@ const std::size_t kFingers[] = {3, 4, 5, 6, 8, 12};
 const double kFrictions[] = {0.0, 0.5};
 const char* const kWhat[] = {"fast_test", "lp_test", "global", "lp"};
 
-
 std::vector<std::vector<double>> random_grasps(const Problem& p) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> unit(0.0, 1.0);

@@ -29,7 +29,6 @@ namespace {
 
 const Method kMethods[] = {Method::heuristic, Method::optimize, Method::lp};
 
-
 struct Case {
   std::string name;
   Problem problem;

@@ -28,7 +28,6 @@ const std::size_t kFingers[] = {4, 8, 16, 32, 64};
 constexpr std::size_t kFitFrom = 16;
 constexpr double kFriction = 0.3;
 
-
 struct Key {
   std::string method;
   bool friction;
