@@ -492,7 +492,12 @@ nlohmann::json Algorithm2::choices_json(const Run& r) const {
   nlohmann::json step1 = nlohmann::json::array();
   for (std::size_t a = 0; a < r.step1.size(); ++a) step1.push_back({{"finger", step1_fingers_[a]}, {"s", r.step1[a]}});
   nlohmann::json j = {{"step1", step1}, {"Y", {r.y.x(), r.y.y()}}};
-  if (r.x) j["X"] = {r.x->x(), r.x->y()};
+  if (r.x) {
+    j["X"] = {r.x->x(), r.x->y()};
+    nlohmann::json region = nlohmann::json::array();
+    for (const Vec2& v : step4_region(*r.x).vertices) region.push_back({v.x(), v.y()});
+    j["step4_region"] = region;
+  }
   if (!step5_fingers_.empty()) j["Y_on_edge_of_finger"] = step5_fingers_[0];
   return j;
 }

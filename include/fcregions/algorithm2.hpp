@@ -167,7 +167,8 @@ class Algorithm2 {
   // allowed intervals first, then the quarter points (3 per arc length).
   std::vector<std::vector<double>> step1_choices() const;
 
-  // Run's choices as JSON: step-1 arc lengths with their fingers, X, Y.
+  // Run's choices as JSON: step-1 arc lengths with their fingers, X, Y, and
+  // the step-4 region for that X (its vertices).
   nlohmann::json choices_json(const Run& r) const;
 
  private:
