@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <numeric>
 
+#include "fcregions/closure.hpp"
 #include "fcregions/solve.hpp"
 #include "support/random_problems.hpp"
 #include "support/transforms.hpp"
@@ -29,14 +30,15 @@ Problem random_case(Rng& rng, int k) {
   return random_problem(rng, o);
 }
 
-void check_same_optimum(const Problem& a, const Problem& b, double scale, Method m) {
+Result check_same_optimum(const Problem& a, const Problem& b, double scale, Method m) {
   const Result ra = solve(a, m), rb = solve(b, m);
   INFO("method " << to_string(m) << "  original: " << to_json(a).dump() << "  transformed: " << to_json(b).dump());
   REQUIRE(ra.status == rb.status);
-  if (ra.status == Status::none) return;
+  if (ra.status == Status::none) return rb;
   CHECK(ra.certified);
   CHECK(rb.certified);
   CHECK(rb.min_length() == Approx(scale * ra.min_length()).epsilon(kSameOptimum).margin(1e-12 * scale));
+  return rb;
 }
 
 }  // namespace
@@ -50,7 +52,19 @@ TEST_CASE("moving, turning and scaling a problem scales its optimum and changes 
     const double scale = std::pow(10.0, -6 + 12 * unit(rng));
     const Similarity t{scale, 6.3 * unit(rng), 1e3 * scale * Vec2(unit(rng), -unit(rng))};
     CAPTURE(k, t.scale, t.angle);
-    for (Method m : {Method::lp, Method::global}) check_same_optimum(p, transformed(p, t), t.scale, m);
+    for (Method m : {Method::lp, Method::global}) {
+      // The original's regions, mapped, are an answer to the moved problem
+      // too: independent, within its constraints. (The moved problem may
+      // pick another box of the same minimum where the optimum is not unique.)
+      const Result original = check_same_optimum(p, p, 1.0, m);
+      const Problem moved = transformed(p, t);
+      check_same_optimum(p, moved, t.scale, m);
+      if (original.status == Status::none) continue;
+      std::vector<Interval> mapped;
+      for (const Region& r : original.regions) mapped.push_back({t.scale * r.s.lo, t.scale * r.s.hi});
+      CHECK(certify_box(build_grasp_model(moved), mapped).closure != Closure::not_fc);
+      CHECK_FALSE(constraint_violation(moved, mapped));
+    }
   }
 }
 
