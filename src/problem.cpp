@@ -87,11 +87,11 @@ Finger finger(const json& j, const std::string& path, const Polygon& poly) {
   const std::string edge_path = child(path, "edge");
   const json& e = required_field(j, "edge", path);
   if (!e.is_number_integer()) throw InputError(edge_path, "must be an integer edge index");
-  const long long k = e.get<long long>();
-  if (k < 0 || static_cast<std::size_t>(k) >= poly.size())
-    throw InputError(edge_path, std::to_string(k) + " is out of range (the polygon has " +
-                                    std::to_string(poly.size()) + " edges)");
-  f.edge = static_cast<std::size_t>(k);
+  const bool negative = e.is_number_integer() && !e.is_number_unsigned() && e.get<long long>() < 0;
+  if (negative || e.get<unsigned long long>() >= poly.size())
+    throw InputError(edge_path, e.dump() + " is out of range (the polygon has " + std::to_string(poly.size()) +
+                                    " edges)");
+  f.edge = e.get<std::size_t>();
   if (const json* r = optional_field(j, "reach")) f.reach = reach(*r, child(path, "reach"), poly.edge(f.edge));
   if (const json* w = optional_field(j, "workspace")) {
     const std::string wpath = child(path, "workspace");
@@ -142,6 +142,8 @@ Problem parse_problem(const json& j, const std::string& default_name) {
   if (const json* c = optional_field(j, "center_of_mass")) com = point(*c, "center_of_mass");
   double mu = 0;
   if (const json* f = optional_field(j, "friction")) mu = non_negative(*f, "friction");
+  for (const Vec2& v : poly.vertices())
+    if (!std::isfinite((v - com).norm())) throw InputError("center_of_mass", "is too far from the polygon: distances overflow");
   const json& fs = required_field(j, "fingers", "");
   if (!fs.is_array()) throw InputError("fingers", "must be an array of fingers");
   if (fs.empty()) throw InputError("fingers", "must list at least one finger");
@@ -157,7 +159,7 @@ json read_json_file(const std::string& path) {
   if (!in) throw InputError("", "cannot be read");
   try {
     return json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors, and numbers out of a double's range
     throw InputError("", std::string("is not valid JSON: ") + e.what());
   }
 }

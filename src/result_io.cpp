@@ -67,9 +67,13 @@ Result parse_result(const json& j, const Problem& problem) {
     const double lo = (*s)[0].get<double>(), hi = (*s)[1].get<double>();
     const double length = problem.polygon.edge(problem.fingers[i].edge).length;
     const double slack = tol::kClip * length;
-    if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi || lo < -slack || hi > length + slack)
-      throw InputError(path + ".s", "must be an interval [s0 <= s1] on the edge, whose length is " +
+    if (!std::isfinite(lo) || !std::isfinite(hi) || lo >= hi || lo < -slack || hi > length + slack)
+      throw InputError(path + ".s", "must be an interval [s0 < s1] on the edge, whose length is " +
                                         std::to_string(length));
+    const auto edge = jr.find("edge");
+    if (edge != jr.end() && (!edge->is_number_unsigned() || edge->get<std::size_t>() != problem.fingers[i].edge))
+      throw InputError(path + ".edge", edge->dump() + " is not the edge of finger " + std::to_string(i) +
+                                           " in the problem (" + std::to_string(problem.fingers[i].edge) + ")");
     r.regions[i] = Region{i, {std::max(lo, 0.0), std::min(hi, length)}};
   }
   return r;

@@ -46,11 +46,13 @@ TEST_CASE("bad input gives exit status 2 and one line naming the file and the fi
 
 TEST_CASE("unreadable files, invalid JSON and bad arguments are bad input too") {
   const fs::path garbage = write("garbage.json", "{\"polygon\": [[0,0],");
+  const fs::path overflow = write("overflow.json", R"({"polygon": [[0,0],[1,0],[1,1e400]], "fingers": [{"edge": 0}]})");
   const std::string pinwheel = shipped_problem("square-pinwheel.json");
   for (const std::string& cmd : std::vector<std::string>
        {"fc " + garbage.string() + " 1", "fc /nonexistent/problem.json 1", "fc " + pinwheel + " 1 1 1",
         "fc " + pinwheel + " 1 1 1 x", "fc " + pinwheel + " 1 1 1 2.5", std::string("frobnicate"), std::string(),
-        "solve " + pinwheel + " --method fastest", "check " + pinwheel + " " + garbage.string()}) {
+        "solve " + pinwheel + " --method fastest", "check " + pinwheel + " " + garbage.string(),
+        "fc " + overflow.string() + " 0"}) {
     INFO(cmd);
     const CliRun r = run_cli(cmd);
     CHECK(r.status == 2);
@@ -89,4 +91,18 @@ TEST_CASE("check certifies independent regions and prints a counter-example for 
   const CliRun wrong = run_cli("check " + pinwheel + " " + misfit.string());
   CHECK(wrong.status == 2);
   CHECK(wrong.err == "error: " + misfit.string() + ": regions[1].finger: finger 0 appears twice\n");
+}
+
+TEST_CASE("check reads the array that solve --method all writes and rejects a result for other edges") {
+  const std::string pinwheel = shipped_problem("square-pinwheel.json");
+  const fs::path all = write("all.json", "");
+  REQUIRE(run_cli("solve " + pinwheel + " --method all --out " + all.string()).status == 0);
+  const CliRun ok = run_cli("check " + pinwheel + " " + all.string());
+  CHECK(ok.status == 0);
+  CHECK(std::count(ok.out.begin(), ok.out.end(), '\n') == 4);
+  const fs::path other = write("other.json", R"({"status": "found", "regions": [
+      {"finger": 0, "edge": 2, "s": [1, 2]}, {"finger": 1, "s": [1, 2]}, {"finger": 2, "s": [0, 1]}, {"finger": 3, "s": [0, 1]}]})");
+  const CliRun wrong = run_cli("check " + pinwheel + " " + other.string());
+  CHECK(wrong.status == 2);
+  CHECK_THAT(wrong.err, Catch::Contains("regions[0].edge"));
 }

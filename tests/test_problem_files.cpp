@@ -30,18 +30,22 @@ std::vector<Interval> box_from(const nlohmann::json& j) {
 TEST_CASE("every shipped problem loads and meets the expectations it carries") {
   const std::vector<std::string> files = test::shipped_problem_files();
   REQUIRE(files.size() >= 3);
+  int boxes = 0, optima = 0;  // the expectations really met, counted
   for (const fs::path file : files) {
     INFO(file.filename().string());
     const nlohmann::json j = read_json_file(file.string());
     const Problem problem = parse_problem(j, file.stem().string());
     const GraspModel model = build_grasp_model(problem);
     const nlohmann::json expected = j.value("expected", nlohmann::json::object());
-    for (const auto& box : expected.value("independent", nlohmann::json::array()))
+    for (const auto& box : expected.value("independent", nlohmann::json::array())) {
       CHECK(certify_box(model, box_from(box)).closure != Closure::not_fc);
+      ++boxes;
+    }
     for (const auto& box : expected.value("not_independent", nlohmann::json::array())) {
       const ClosureVerdict v = certify_box(model, box_from(box));
       CHECK(v.closure == Closure::not_fc);
       CHECK(test_grasp(model, v.counter_example).closure != Closure::fc);
+      ++boxes;
     }
     for (Method m : kAllMethods) {
       const Result r = solve(problem, m);
@@ -55,6 +59,9 @@ TEST_CASE("every shipped problem loads and meets the expectations it carries") {
       CHECK(r.certified);
       const double want = expected[to_string(m)]["min_length"].get<double>();
       CHECK(r.min_length() == Approx(want).epsilon(1e-9));
+      ++optima;
     }
   }
+  CHECK(boxes >= 4);
+  CHECK(optima >= 20);
 }

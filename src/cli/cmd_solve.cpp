@@ -1,3 +1,4 @@
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 
@@ -53,16 +54,6 @@ int run_solve(const std::string& problem_file, const std::string& method_name, c
     results.push_back(with_file(problem_file, [&](const std::string&) { return solve(problem, m); }));
   for (const Result& r : results) print_summary(r, problem);
   if (results.size() > 1) print_comparison(results);
-  if (!out_file.empty()) {
-    nlohmann::json out = nlohmann::json::array();
-    for (const Result& r : results) out.push_back(to_json(r, problem));
-    std::ofstream f(out_file);
-    f << (results.size() == 1 ? out[0] : out).dump(2) << "\n";
-    if (!f) {
-      std::cerr << "error: " << out_file << ": cannot be written\n";
-      return 2;
-    }
-  }
   if (!svg_file.empty()) {
     // With several methods, the figure shows the best result (the first on ties).
     const Result* best = &results.front();
@@ -72,6 +63,23 @@ int run_solve(const std::string& problem_file, const std::string& method_name, c
       write_figure(problem, *best, svg_file);
     } catch (const std::runtime_error& e) {
       std::cerr << "error: " << e.what() << "\n";
+      return 2;
+    }
+  }
+  if (!out_file.empty()) {
+    // Written last and whole (a temporary file renamed into place), so a
+    // failure leaves no half-written result behind.
+    nlohmann::json out = nlohmann::json::array();
+    for (const Result& r : results) out.push_back(to_json(r, problem));
+    const std::string text =
+        (results.size() == 1 ? out[0] : out).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+    const std::string temporary = out_file + ".tmp";
+    std::ofstream f(temporary);
+    f << text;
+    f.close();
+    if (!f || std::rename(temporary.c_str(), out_file.c_str()) != 0) {
+      std::remove(temporary.c_str());
+      std::cerr << "error: " << out_file << ": cannot be written\n";
       return 2;
     }
   }

@@ -68,6 +68,9 @@ int main(int argc, char** argv) {
   } catch (const fcregions::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "BUG: " << e.what() << " (please report it with the input files)\n";
+    return 3;
   }
   return 2;
 }
