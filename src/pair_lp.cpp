@@ -124,7 +124,15 @@ std::optional<PairBox> PairLp::solve(std::size_t v, std::size_t w) const {
   if (has_order_constraints()) return solve_by_simplex(v, w);
   const double z = closed_form(v, w);
   if (!(z >= 0)) return std::nullopt;
-  return closed_form_box(v, w, z);
+  PairBox box = closed_form_box(v, w, z);
+  // The closed form's box must meet both coupling constraints. Where it
+  // misses one beyond the tolerance (seen on a degenerate polygon found by
+  // the fuzzer, tests/fuzz/regressions), the simplex decides the pair exactly.
+  const double tol = closure_->tolerance();
+  if (closure_->torques()[v].at(closure_->low_corner(box.box)) < -tol ||
+      closure_->torques()[w].at(closure_->high_corner(box.box)) > tol)
+    return solve_by_simplex(v, w);
+  return box;
 }
 
 std::optional<PairBox> PairLp::solve_by_simplex(std::size_t v, std::size_t w) const {

@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
 
 #include "fcregions/result_io.hpp"
 #include "fcregions/solve.hpp"
@@ -128,4 +129,19 @@ TEST_CASE("fingers sharing an edge with min_gap close to the edge length give so
     for (const Result& r : results)
       if (r.status == Status::found) CHECK(r.min_length() <= (2.0 - gap) / 2 * (1 + 1e-9));
   }
+}
+
+TEST_CASE("every input the fuzzer ever broke something with is answered soundly") {
+  int replayed = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(FCREGIONS_SOURCE_DIR) / "tests" /
+                                                                "fuzz" / "regressions")) {
+    INFO(entry.path().string());
+    try {
+      solve_all_soundly(load_problem(entry.path().string()));
+      ++replayed;
+    } catch (const InputError&) {
+      ++replayed;  // bad input, rejected as such: sound too
+    }
+  }
+  CHECK(replayed >= 1);
 }
