@@ -76,7 +76,7 @@ Result solve(const Problem& problem, Method method) {
   const std::vector<Interval> box = grow_regions(problem, closure, *outcome.box);
   result.status = Status::found;
   for (std::size_t i = 0; i < box.size(); ++i) result.regions.push_back({i, box[i]});
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  finish(result);
   // Certification is not part of the method's time.
   const bool fast_ok = closure.certify(box).closure != Closure::not_fc;
   const bool lp_ok = certify_box(model, box).closure != Closure::not_fc;
