@@ -30,15 +30,32 @@ Problem random_case(Rng& rng, int k) {
   return random_problem(rng, o);
 }
 
-Result check_same_optimum(const Problem& a, const Problem& b, double scale, Method m) {
+// Cases where both frames found regions; a sweep whose cases mostly end in
+// `none` would compare nothing, so each test requires most to be found.
+struct Compared {
+  int found = 0, total = 0;
+};
+
+// Solves `a` and `b` (the same problem in two frames, lengths scaled by
+// `scale`) with `m`: both give the same status and, when found, certified
+// regions whose minimum lengths agree.
+Result check_same_optimum(const Problem& a, const Problem& b, double scale, Method m, Compared& compared) {
   const Result ra = solve(a, m), rb = solve(b, m);
   INFO("method " << to_string(m) << "  original: " << to_json(a).dump() << "  transformed: " << to_json(b).dump());
   REQUIRE(ra.status == rb.status);
-  if (ra.status == Status::none) return rb;
+  ++compared.total;
+  if (ra.status != Status::found) return ra;
+  ++compared.found;
   CHECK(ra.certified);
   CHECK(rb.certified);
-  CHECK(rb.min_length() == Approx(scale * ra.min_length()).epsilon(kSameOptimum).margin(1e-12 * scale));
-  return rb;
+  CHECK_THAT(rb.min_length(), Catch::Matchers::WithinAbs(scale * ra.min_length(), kSameOptimum * scale * ra.min_length() + 1e-12 * scale));
+  return ra;
+}
+
+// At least half of the random cases have regions (about 80 % do).
+void require_mostly_found(const Compared& c) {
+  INFO(c.found << " of " << c.total << " comparisons had regions");
+  REQUIRE(2 * c.found >= c.total);
 }
 
 }  // namespace
@@ -46,48 +63,54 @@ Result check_same_optimum(const Problem& a, const Problem& b, double scale, Meth
 TEST_CASE("moving, turning and scaling a problem scales its optimum and changes nothing else") {
   Rng rng(11);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Compared compared;
   for (int k = 0; k < cases(60); ++k) {
     const Problem p = random_case(rng, k);
     // Shifted by up to 1000 times its size: far enough to lose three digits.
     const double scale = std::pow(10.0, -6 + 12 * unit(rng));
     const Similarity t{scale, 6.3 * unit(rng), 1e3 * scale * Vec2(unit(rng), -unit(rng))};
     CAPTURE(k, t.scale, t.angle);
-    for (Method m : {Method::lp, Method::global}) {
+    const Problem moved = transformed(p, t);
+    for (Method m : kAllMethods) {
       // The original's regions, mapped, are an answer to the moved problem
       // too: independent, within its constraints. (The moved problem may
       // pick another box of the same minimum where the optimum is not unique.)
-      const Result original = check_same_optimum(p, p, 1.0, m);
-      const Problem moved = transformed(p, t);
-      check_same_optimum(p, moved, t.scale, m);
-      if (original.status == Status::none) continue;
+      const Result original = check_same_optimum(p, moved, t.scale, m, compared);
+      if (original.status != Status::found) continue;
       std::vector<Interval> mapped;
       for (const Region& r : original.regions) mapped.push_back({t.scale * r.s.lo, t.scale * r.s.hi});
       CHECK(certify_box(build_grasp_model(moved), mapped).closure != Closure::not_fc);
       CHECK_FALSE(constraint_violation(moved, mapped));
     }
   }
+  require_mostly_found(compared);
 }
 
 TEST_CASE("reversing the vertex order or relabelling the edges changes no optimum") {
   Rng rng(12);
+  Compared compared;
   for (int k = 0; k < cases(60); ++k) {
     const Problem p = random_case(rng, k);
     CAPTURE(k);
-    for (Method m : {Method::lp, Method::global}) {
-      check_same_optimum(p, reversed(p), 1.0, m);
-      check_same_optimum(p, relabelled(p, 1 + k % 3), 1.0, m);
+    for (Method m : {Method::optimize, Method::lp, Method::global}) {
+      check_same_optimum(p, reversed(p), 1.0, m, compared);
+      check_same_optimum(p, relabelled(p, 1 + k % 3), 1.0, m, compared);
     }
   }
+  require_mostly_found(compared);
 }
 
 TEST_CASE("listing the fingers in another order changes no optimum") {
   Rng rng(13);
+  Compared compared;
   for (int k = 0; k < cases(60); ++k) {
     const Problem p = random_case(rng, k);
     std::vector<std::size_t> order(p.fingers.size());
     std::iota(order.begin(), order.end(), 0);
     std::shuffle(order.begin(), order.end(), rng);
     CAPTURE(k);
-    for (Method m : {Method::lp, Method::global}) check_same_optimum(p, permuted(p, order), 1.0, m);
+    for (Method m : {Method::optimize, Method::lp, Method::global})
+      check_same_optimum(p, permuted(p, order), 1.0, m, compared);
   }
+  require_mostly_found(compared);
 }

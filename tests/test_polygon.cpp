@@ -3,11 +3,16 @@
 #include "fcregions/polygon.hpp"
 
 using namespace fcregions;
+using Catch::Matchers::WithinAbs;
+
+// Areas of polygons with small integer coordinates: a few exact products,
+// at most a rounding of the final sum.
+constexpr double kExact = 1e-14;
 
 TEST_CASE("a counter-clockwise square has inward normals to the left of its edges") {
   const Polygon p({{0, 0}, {2, 0}, {2, 2}, {0, 2}});
   CHECK(p.orientation() == 1);
-  CHECK(p.signed_area() == Approx(4));
+  CHECK_THAT(p.signed_area(), WithinAbs(4, kExact));
   CHECK(p.edge(0).inward.isApprox(Vec2(0, 1)));
   CHECK(p.edge(1).inward.isApprox(Vec2(-1, 0)));
   CHECK(p.edge(1).point_at(0.5).isApprox(Vec2(2, 0.5)));
@@ -23,7 +28,7 @@ TEST_CASE("a clockwise polygon keeps its edge numbering and still gets inward no
 
 TEST_CASE("the centroid of a non-convex L shape is the area centroid, not the vertex mean") {
   const Polygon p({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
-  CHECK(p.signed_area() == Approx(3));
+  CHECK_THAT(p.signed_area(), WithinAbs(3, kExact));
   CHECK(p.centroid().isApprox(Vec2(5.0 / 6, 5.0 / 6)));
 }
 

@@ -19,13 +19,14 @@
 
 using namespace fcregions;
 using namespace fcregions::test;
+using Catch::Matchers::WithinAbs;
 
 namespace {
 
 // Two computations of one quantity (sines against weights, a form against
 // the primitives' torques) agree to rounding: a few products of numbers of
-// order one (L is about 1 in these problems), errors near 1e-15. Approx
-// adds its own relative epsilon for larger values (large betas).
+// order one (L is about 1 in these problems), errors near 1e-15. Large
+// betas (near-antiparallel forces) are compared relative to their size.
 constexpr double kRounding = 1e-12;
 
 Vec2 unit_at(double degrees) {
@@ -160,8 +161,8 @@ TEST_CASE("beta expresses one force through two others as in eqs. 10-11") {
     const std::optional<Beta> b = beta(fi, fj, fk);
     REQUIRE(b);
     const Vec2 back = b->jk * fj + b->kj * fk;
-    CHECK(back.x() == Approx(fi.x()).margin(kRounding));
-    CHECK(back.y() == Approx(fi.y()).margin(kRounding));
+    CHECK_THAT(back.x(), WithinAbs(fi.x(), kRounding));
+    CHECK_THAT(back.y(), WithinAbs(fi.y(), kRounding));
   }
   CHECK_FALSE(beta(unit_at(10), unit_at(30), unit_at(210)));
   CHECK_FALSE(beta(unit_at(10), unit_at(30), unit_at(30)));
@@ -222,13 +223,13 @@ TEST_CASE("the square pinwheel has two subspaces with all four ranges Infinite t
                                                RangeType::infinite});
     // The right and left normals are antiparallel: sigma = -tau_h - tau_i
     // with tau = s - 1 on both edges; likewise epsilon for top and bottom.
-    CHECK(s.beta_i.jk == Approx(-1));
+    CHECK_THAT(s.beta_i.jk, WithinAbs(-1, kRounding));
     CHECK(s.beta_i.kj == 0);
     CHECK(s.beta_j.jk == 0);
-    CHECK(s.beta_j.kj == Approx(-1));
-    CHECK(s.sigma.constant == Approx(2));
+    CHECK_THAT(s.beta_j.kj, WithinAbs(-1, kRounding));
+    CHECK_THAT(s.sigma.constant, WithinAbs(2, kRounding));
     CHECK(s.sigma.coef == std::vector<double>{-1, -1, 0, 0});
-    CHECK(s.epsilon.constant == Approx(2));
+    CHECK_THAT(s.epsilon.constant, WithinAbs(2, kRounding));
     CHECK(s.epsilon.coef == std::vector<double>{0, 0, -1, -1});
     CHECK(s.infinite_toward == std::array<int, 4>{-s.sign, s.sign, -s.sign, s.sign});  // Lemma 1
   }
@@ -236,7 +237,7 @@ TEST_CASE("the square pinwheel has two subspaces with all four ranges Infinite t
   CHECK(subspaces[1].sign == -1);
   // The pinwheel (sigma < 0 < epsilon) and its mirror fill one subspace each.
   for (const auto& [regions, inside] : {std::pair{pinwheel_regions(), 1}, std::pair{mirror_pinwheel_regions(), 0}}) {
-    CHECK(subspaces[inside].max_margin(regions) == Approx(1));
+    CHECK_THAT(subspaces[inside].max_margin(regions), WithinAbs(1, kRounding));
     CHECK(subspaces[1 - inside].max_margin(regions) <= 0);  // touches it at a corner
     std::vector<double> mid;
     for (const Interval& iv : regions) mid.push_back((iv.lo + iv.hi) / 2);
@@ -304,8 +305,8 @@ TEST_CASE("sigma and epsilon are eqs. 21-22 and equal -T_v / lambda for the depe
       const std::vector<double> t = random_grasp(rng, problem);
       INFO(describe(problem, t) << " subspace " << labels(model, s)[0] << labels(model, s)[1]
                                 << labels(model, s)[2] << labels(model, s)[3]);
-      CHECK(s.sigma.at(t) == Approx(paper_form(model, s, s.beta_i, s.forces[2], t)).margin(kRounding));
-      CHECK(s.epsilon.at(t) == Approx(paper_form(model, s, s.beta_j, s.forces[3], t)).margin(kRounding));
+      CHECK_THAT(s.sigma.at(t), WithinAbs(paper_form(model, s, s.beta_i, s.forces[2], t), kRounding));
+      CHECK_THAT(s.epsilon.at(t), WithinAbs(paper_form(model, s, s.beta_j, s.forces[3], t), kRounding));
       for (const auto& [form, lambda, last, b] :
            {std::tuple{&s.sigma, s.lambda_i, s.forces[2], s.beta_i}, {&s.epsilon, s.lambda_j, s.forces[3], s.beta_j}}) {
         CHECK(b.jk <= 0);
@@ -315,13 +316,13 @@ TEST_CASE("sigma and epsilon are eqs. 21-22 and equal -T_v / lambda for the depe
         if (b.kj != 0) members.push_back(s.forces[1]);
         std::sort(members.begin(), members.end());
         REQUIRE(by_members.count(members));
-        CHECK(-lambda * form->at(t) == Approx(by_members[members]->torque.at(t)).margin(kRounding));
+        CHECK_THAT(-lambda * form->at(t), WithinAbs(by_members[members]->torque.at(t), kRounding));
         if (members.size() == 3) {  // a triple: the paper's sines give the same betas
           const auto paper = beta(model.primitives[last].force, model.primitives[s.forces[0]].force,
                                   model.primitives[s.forces[1]].force);
           REQUIRE(paper);
-          CHECK(paper->jk == Approx(b.jk));
-          CHECK(paper->kj == Approx(b.kj));
+          CHECK_THAT(paper->jk, WithinAbs(b.jk, kRounding * std::max(1.0, std::abs(b.jk))));
+          CHECK_THAT(paper->kj, WithinAbs(b.kj, kRounding * std::max(1.0, std::abs(b.kj))));
         }
       }
     }
@@ -349,8 +350,8 @@ TEST_CASE("Algorithm 1 finds exactly the subspaces of the enumeration of all fou
       REQUIRE(reference.count(key(s)));
       const Subspace& r = *reference[key(s)];
       CHECK(s.ranges == r.ranges);
-      CHECK(s.sigma.constant == Approx(r.sigma.constant));
-      CHECK(s.epsilon.constant == Approx(r.epsilon.constant));
+      CHECK_THAT(s.sigma.constant, WithinAbs(r.sigma.constant, kRounding * std::max(1.0, std::abs(r.sigma.constant))));
+      CHECK_THAT(s.epsilon.constant, WithinAbs(r.epsilon.constant, kRounding * std::max(1.0, std::abs(r.epsilon.constant))));
     }
     total += static_cast<int>(found.size());
   }
@@ -369,8 +370,8 @@ TEST_CASE("several fingers on one edge give subspaces whose two Infinite forces 
   CHECK(subspaces[0].ranges == std::array<RangeType, 4>{RangeType::limited, RangeType::limited,
                                                         RangeType::infinite, RangeType::infinite});
   // Same direction, so the same betas: sigma - epsilon = tau_1 - tau_0 = s1 - s0.
-  CHECK(subspaces[0].beta_i.jk == Approx(subspaces[0].beta_j.jk));
-  CHECK(subspaces[0].beta_i.kj == Approx(subspaces[0].beta_j.kj));
+  CHECK_THAT(subspaces[0].beta_i.jk, WithinAbs(subspaces[0].beta_j.jk, kRounding * std::max(1.0, std::abs(subspaces[0].beta_j.jk))));
+  CHECK_THAT(subspaces[0].beta_i.kj, WithinAbs(subspaces[0].beta_j.kj, kRounding * std::max(1.0, std::abs(subspaces[0].beta_j.kj))));
 }
 
 TEST_CASE("both primitives of one friction finger can be the two Infinite forces or split between roles") {
@@ -394,8 +395,8 @@ TEST_CASE("both primitives of one friction finger can be the two Infinite forces
     // Eq. (7) ties the finger's two torques through its one arc length: the
     // forms are eqs. 25-26 evaluated at that one s, and grasps inside are FC.
     const std::vector<double> t = random_grasp(rng, problem);
-    CHECK(s.sigma.at(t) == Approx(paper_form(model, s, s.beta_i, s.forces[2], t)).margin(kRounding));
-    CHECK(s.epsilon.at(t) == Approx(paper_form(model, s, s.beta_j, s.forces[3], t)).margin(kRounding));
+    CHECK_THAT(s.sigma.at(t), WithinAbs(paper_form(model, s, s.beta_i, s.forces[2], t), kRounding));
+    CHECK_THAT(s.epsilon.at(t), WithinAbs(paper_form(model, s, s.beta_j, s.forces[3], t), kRounding));
     for (int g = 0; g < 200; ++g) {
       const std::vector<double> u = random_grasp(rng, problem);
       if (s.contains(u, model.length_scale) == Closure::fc) CHECK(test_grasp(model, u).closure == Closure::fc);
@@ -438,7 +439,7 @@ TEST_CASE("the largest margin over a box is reached at a corner or where the two
           best = std::max(best, s.margin(m));
         }
       }
-      CHECK(s.max_margin(box) == Approx(best).margin(kRounding));
+      CHECK_THAT(s.max_margin(box), WithinAbs(best, kRounding));
       ++checked;
     }
   }

@@ -19,6 +19,17 @@ std::vector<double> sorted_angles(Rng& rng, std::size_t n) {
   std::sort(a.begin(), a.end());
   return a;
 }
+
+// In a third of the problems, a min_gap of 2 % to 20 % of the shortest edge
+// (so that two or three fingers still fit on any edge); 0 otherwise. It
+// binds only where fingers share an edge.
+double random_min_gap(Rng& rng, const Polygon& poly) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  if (unit(rng) >= 1.0 / 3) return 0.0;
+  double shortest = poly.edge(0).length;
+  for (std::size_t k = 1; k < poly.size(); ++k) shortest = std::min(shortest, poly.edge(k).length);
+  return (0.02 + 0.18 * unit(rng)) * shortest;
+}
 }  // namespace
 
 std::vector<Vec2> random_convex_polygon(Rng& rng, std::size_t n) {
@@ -74,7 +85,8 @@ Problem random_problem(Rng& rng, const RandomProblemOptions& o) {
     }
     fingers.push_back(f);
   }
-  return Problem{"random", std::move(poly), com, o.friction, std::move(fingers), 0.0};
+  const double gap = random_min_gap(rng, poly);
+  return Problem{"random", std::move(poly), com, o.friction, std::move(fingers), gap};
 }
 
 std::vector<double> random_grasp(Rng& rng, const Problem& problem) {
@@ -98,7 +110,8 @@ Problem degenerate_problem(Rng& rng, std::size_t fingers, bool friction) {
   for (Finger& finger : f) finger.edge = edge(rng);
   const double mu = !friction ? 0.0 : unit(rng) < 0.5 ? std::tan(kTwoPi / (2 * n)) : 0.1 + unit(rng);
   const Vec2 com = unit(rng) < 0.5 ? poly.centroid() : poly.centroid() + 0.1 * Vec2(unit(rng), unit(rng));
-  return Problem{"degenerate", std::move(poly), com, mu, std::move(f), 0.0};
+  const double gap = random_min_gap(rng, poly);
+  return Problem{"degenerate", std::move(poly), com, mu, std::move(f), gap};
 }
 
 std::vector<double> grasp_on_concurrency(Rng& rng, const Problem& problem, const GraspModel& model) {
@@ -137,7 +150,8 @@ Problem near_regular_problem(Rng& rng, std::size_t fingers, double friction, dou
   std::vector<Finger> f(fingers);
   for (std::size_t i = 0; i < fingers; ++i) f[i].edge = edges[i];
   const Vec2 com = poly.centroid();
-  return Problem{"near-regular", std::move(poly), com, friction, std::move(f), 0.0};
+  const double gap = random_min_gap(rng, poly);
+  return Problem{"near-regular", std::move(poly), com, friction, std::move(f), gap};
 }
 
 std::vector<double> grasp_near_critical(Rng& rng, const Problem& problem, const GraspModel& model, double margin) {
