@@ -11,7 +11,6 @@
 #include <thread>
 
 #include "fcregions/closure.hpp"
-#include "fcregions/limits.hpp"
 #include "fcregions/result_io.hpp"
 #include "fcregions/wrench.hpp"
 
@@ -99,21 +98,15 @@ LibraryEntry solve_assignment(const Problem& object, const Assignment& edges, co
   const auto start = std::chrono::steady_clock::now();
   const Problem problem = assignment_problem(object, edges, options.friction);
   LibraryEntry entry{edges, problem.friction, false, {}};
-  auto unsolved = [&](const std::string& reason) {
-    entry.result.problem = problem.name;
-    entry.result.method = to_string(options.method);
-    entry.result.reason = reason;
-    entry.result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return entry;
-  };
   if (forces_span_plane(build_grasp_model(problem)) != Closure::fc) {
     entry.pruned = true;
-    return unsolved("pruned: the finger forces on these edges cannot positively span the plane");
+    entry.result.problem = problem.name;
+    entry.result.method = to_string(options.method);
+    entry.result.reason = "pruned: the finger forces on these edges cannot positively span the plane";
+    entry.result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return entry;
   }
-  // What solve() would refuse as too large (it throws) is a line like any other.
-  if (const std::optional<std::string> why = limits::refusal(problem, options.method))
-    return unsolved("refused: " + *why);
-  entry.result = solve(problem, options.method);
+  entry.result = solve(problem, options.method);  // refused when too large for the method
   return entry;
 }
 
@@ -170,20 +163,23 @@ json to_json(const LibraryEntry& entry, const Problem& object) {
 }
 
 RankKey rank_key(const LibraryEntry& entry) {
-  return {entry.result.status == Status::found, entry.result.min_length(), entry.edges};
+  return {entry.result.status == Status::found && entry.result.certified, entry.result.min_length(), entry.edges};
+}
+
+bool failed_certificate(const json& line) {
+  const auto status = line.find("status"), certified = line.find("certified");
+  return status != line.end() && *status == "found" && (certified == line.end() || *certified != true);
 }
 
 RankKey rank_key(const json& line) {
   if (!line.is_object()) throw InputError("", "must be a JSON object");
-  const auto status = line.find("status");
-  if (status == line.end() || !status->is_string() || (*status != "found" && *status != "none"))
-    throw InputError("status", "must be \"found\" or \"none\"");
+  const Status status = parse_status(line);
   const auto min_length = line.find("min_length");
   if (min_length == line.end() || !min_length->is_number()) throw InputError("min_length", "must be a number");
   const auto edges = line.find("edges");
   if (edges == line.end() || !edges->is_array() || edges->empty())
     throw InputError("edges", "must be a non-empty array of edge indices");
-  RankKey key{*status == "found", min_length->get<double>(), {}};
+  RankKey key{status == Status::found && !failed_certificate(line), min_length->get<double>(), {}};
   for (const json& e : *edges) {
     if (!e.is_number_unsigned()) throw InputError("edges", "must be a non-empty array of edge indices");
     key.edges.push_back(e.get<std::size_t>());

@@ -1,7 +1,9 @@
 #include "fcregions/limits.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <map>
+#include <utility>
 
 namespace fcregions::limits {
 namespace {
@@ -13,40 +15,85 @@ double choose(double n, int k) {
 }
 
 std::string count(double x) {
+  if (!std::isfinite(x)) return "more than 1e308";
   if (x < 1e15) return std::to_string(static_cast<long long>(x));
   char text[32];
   std::snprintf(text, sizeof text, "%.3g", x);
   return text;
 }
 
+double primitive_forces(const Problem& problem) {
+  double p = 0;
+  for (std::size_t i = 0; i < problem.fingers.size(); ++i) p += problem.friction_of(i) > 0 ? 2 : 1;
+  return p;
+}
+
+// Orders of the fingers on shared edges: all of them (the product over edges
+// of k!), and the distinguishable ones (k! over the product of m! for each
+// class of m interchangeable fingers on the edge: same friction and the same
+// allowed interval, as global.cpp swaps them).
+struct Orders {
+  double all = 1, distinguishable = 1;
+};
+
+Orders orders(const Problem& problem) {
+  using Ends = std::optional<std::pair<double, double>>;  // the allowed interval, if any
+  std::map<std::size_t, std::map<std::pair<double, Ends>, int>> per_edge;
+  for (std::size_t i = 0; i < problem.fingers.size(); ++i) {
+    const std::optional<Interval> allowed = problem.allowed(i);
+    const Ends ends = allowed ? Ends{{allowed->lo, allowed->hi}} : std::nullopt;
+    ++per_edge[problem.fingers[i].edge][{problem.friction_of(i), ends}];
+  }
+  Orders o;
+  for (const auto& [edge, classes] : per_edge) {
+    int k = 0;
+    for (const auto& [c, m] : classes)
+      for (int j = 1; j <= m; ++j) {
+        ++k;
+        o.all *= k;
+        o.distinguishable *= static_cast<double>(k) / j;
+      }
+  }
+  return o;
+}
+
+std::optional<Refusal> too_many_orders(double value, double limit, const std::string& kind, Method method) {
+  if (value <= limit) return std::nullopt;
+  return Refusal{"finger_orders", value, limit,
+                 "the fingers sharing edges can be ordered in " + count(value) + kind + " ways; " + to_string(method) +
+                     " accepts at most " + count(limit)};
+}
+
+std::optional<Refusal> too_many_sets(const Problem& problem, const std::string& who) {
+  const double primitives = primitive_forces(problem);
+  const double sets = choose(primitives, 2) + choose(primitives, 3);
+  if (sets <= kMaxDependentSets) return std::nullopt;
+  return Refusal{"dependent_sets", sets, kMaxDependentSets,
+                 "up to " + count(sets) + " dependent force sets from " + count(primitives) + " primitive forces; " +
+                     who + " accepts at most " + count(kMaxDependentSets)};
+}
+
 }  // namespace
 
-std::optional<std::string> refusal(const Problem& problem, Method method) {
-  double primitives = 0;
-  std::map<std::size_t, int> per_edge;
-  for (std::size_t i = 0; i < problem.fingers.size(); ++i) {
-    primitives += problem.friction_of(i) > 0 ? 2 : 1;
-    ++per_edge[problem.fingers[i].edge];
-  }
-  double orders = 1;
-  for (const auto& [edge, k] : per_edge)
-    for (int j = 2; j <= k; ++j) orders *= j;
-  if (orders > kMaxOrders)
-    return "the fingers sharing edges can be ordered in " + count(orders) + " ways; every method accepts at most " +
-           count(kMaxOrders);
+std::optional<Refusal> closure_refusal(const Problem& problem) { return too_many_sets(problem, "the exact test"); }
+
+std::optional<Refusal> refusal(const Problem& problem, Method method) {
+  const Orders o = orders(problem);
   if (method == Method::global) {
-    const double sets = choose(primitives, 2) + choose(primitives, 3);
-    if (sets > kMaxDependentSets)
-      return "up to " + count(sets) + " dependent force sets from " + count(primitives) +
-             " primitive forces; global accepts at most " + count(kMaxDependentSets);
-    return std::nullopt;
+    if (auto why = too_many_orders(o.all, kMaxListedOrders, "", method)) return why;
+    if (auto why = too_many_orders(o.distinguishable, kMaxDistinguishableOrders, " distinguishable", method))
+      return why;
+    return too_many_sets(problem, to_string(method));
   }
-  const double visits = 2 * choose(primitives, 4) * orders;
+  if (auto why = too_many_orders(o.all, kMaxOrders, "", method)) return why;
+  const double primitives = primitive_forces(problem);
+  const double visits = 2 * choose(primitives, 4) * o.all;
   if (visits > kMaxSubspaceVisits)
-    return "up to " + count(visits) + " subspace-and-order pairs from " + count(primitives) +
-           " primitive forces and " + count(orders) + " finger orders; " + to_string(method) +
-           " accepts at most " + count(kMaxSubspaceVisits) + " (global takes larger problems)";
-  return std::nullopt;
+    return Refusal{"subspace_visits", visits, kMaxSubspaceVisits,
+                   "up to " + count(visits) + " subspace-and-order pairs from " + count(primitives) +
+                       " primitive forces and " + count(o.all) + " finger orders; " + to_string(method) +
+                       " accepts at most " + count(kMaxSubspaceVisits) + " (global takes larger problems)"};
+  return too_many_sets(problem, to_string(method));
 }
 
 }  // namespace fcregions::limits

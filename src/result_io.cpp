@@ -23,7 +23,9 @@ json to_json(const Result& result, const Problem& problem) {
   json j = {{"problem", result.problem},
             {"method", result.method},
             {"status", to_string(result.status)}};
-  if (result.status == Status::none) j["reason"] = result.reason;
+  if (result.status != Status::found) j["reason"] = result.reason;
+  if (result.refusal)
+    j["refusal"] = {{"count", result.refusal->count}, {"value", result.refusal->value}, {"limit", result.refusal->limit}};
   j["min_length"] = result.min_length();
   j["regions"] = regions;
   j["certified"] = result.certified;
@@ -32,16 +34,33 @@ json to_json(const Result& result, const Problem& problem) {
   return j;
 }
 
+Status parse_status(const json& j) {
+  const auto status = j.find("status");
+  const std::optional<Status> s =
+      status != j.end() && status->is_string() ? status_from_string(status->get<std::string>()) : std::nullopt;
+  if (!s) throw InputError("status", "must be \"found\", \"none\" or \"refused\"");
+  return *s;
+}
+
+std::optional<std::string> result_file_text(const std::vector<Result>& results, const Problem& problem) {
+  json out = json::array();
+  for (const Result& r : results) {
+    if (r.failed_certificate()) return std::nullopt;
+    out.push_back(to_json(r, problem));
+  }
+  return (results.size() == 1 ? out[0] : out).dump(2, ' ', false, json::error_handler_t::replace) + "\n";
+}
+
 Result parse_result(const json& j, const Problem& problem) {
   if (!j.is_object()) throw InputError("", "the result must be a JSON object");
   Result r;
   r.problem = j.value("problem", std::string());
   r.method = j.value("method", std::string());
-  const auto status = j.find("status");
-  if (status == j.end() || !status->is_string() || (*status != "found" && *status != "none"))
-    throw InputError("status", "must be \"found\" or \"none\"");
-  r.status = *status == "found" ? Status::found : Status::none;
-  if (r.status == Status::none) return r;
+  r.status = parse_status(j);
+  if (r.status != Status::found) {
+    r.reason = j.value("reason", std::string());
+    return r;
+  }
   const auto regions = j.find("regions");
   if (regions == j.end() || !regions->is_array()) throw InputError("regions", "must be an array");
   const std::size_t n = problem.fingers.size();

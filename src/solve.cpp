@@ -43,7 +43,6 @@ std::optional<Method> method_from_string(const std::string& name) {
 }
 
 Result solve(const Problem& problem, Method method) {
-  if (auto why = limits::refusal(problem, method)) throw InputError("fingers", *why);
   const auto start = std::chrono::steady_clock::now();
   Result result;
   result.problem = problem.name;
@@ -62,26 +61,42 @@ Result solve(const Problem& problem, Method method) {
     allowed.push_back(*a);
   }
   const GraspModel model = build_grasp_model(problem);
-  const FastClosure closure(model);
-  if (closure.forces_span() != Closure::fc) {
+  if (forces_span_plane(model) != Closure::fc) {
     result.reason = "no grasp on these edges is FC: the finger forces cannot positively span the plane";
     return finish(result);
   }
+  // The size limits come after the answers that need no method, so only a
+  // problem the method would really have to work on is refused.
+  if (std::optional<Refusal> why = limits::refusal(problem, method)) {
+    result.status = Status::refused;
+    result.reason = why->reason;
+    result.refusal = std::move(why);
+    return finish(result);
+  }
+  const FastClosure closure(model);
   MethodOutcome outcome = run_method(method, SolveContext{problem, closure, allowed});
   result.details = std::move(outcome.details);
   if (!outcome.box) {
     result.reason = std::move(outcome.reason);
     return finish(result);
   }
-  const std::vector<Interval> box = grow_regions(problem, closure, *outcome.box);
   result.status = Status::found;
+  // A box outside the constraints, or with an end that is not a finite
+  // number, is the method's bug: it is neither grown nor certified (NaN
+  // would pass the comparisons that should stop it).
+  const std::vector<Interval> box =
+      constraint_violation(problem, *outcome.box) ? *outcome.box : grow_regions(problem, closure, *outcome.box);
   for (std::size_t i = 0; i < box.size(); ++i) result.regions.push_back({i, box[i]});
   finish(result);
-  // Certification is not part of the method's time.
-  const bool fast_ok = closure.certify(box).closure != Closure::not_fc;
-  const bool lp_ok = certify_box(model, box).closure != Closure::not_fc;
-  result.certified = fast_ok && lp_ok && !constraint_violation(problem, box);
+  result.certified = passes_certificates(problem, closure, box);  // not part of the method's time
   return result;
+}
+
+bool passes_certificates(const Problem& problem, const FastClosure& closure, const std::vector<Interval>& box) {
+  // The certificates only see boxes within the constraints (one finite,
+  // ordered, allowed interval per finger), so no NaN reaches them.
+  return !constraint_violation(problem, box) && closure.certify(box).closure != Closure::not_fc &&
+         certify_box(closure.model(), box).closure != Closure::not_fc;
 }
 
 }  // namespace fcregions

@@ -1,10 +1,18 @@
 // The fcregions command: exit statuses, one-line errors, nothing written on
-// bad input (SPEC.md "Command line").
+// bad input (README.md "Commands").
 
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
 
+#include "fcregions/result_io.hpp"
+#include "fcregions/solve.hpp"
+#include "fcregions/tolerance.hpp"
+#include "support/closed_forms.hpp"
 #include "support/run_cli.hpp"
 
 namespace fs = std::filesystem;
@@ -25,6 +33,18 @@ fs::path write(const std::string& name, const std::string& text) {
 std::size_t lines(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }
 
 const char* kSquare = R"({"polygon": [[-1,-1],[1,-1],[1,1],[-1,1]], "fingers": [{"edge": 1}, {"edge": 7}]})";
+
+// Eight fingers on the bottom edge of a square of side 3 and one on the top,
+// friction 0.5. The paper's methods would solve 8! = 40320 orders of the
+// eight; the global method takes them as one (they are interchangeable).
+// The answer is 3/8: eight regions share an edge of length 3, and any
+// position of the top finger lies within 3/8 < 0.5 * 3 of every point of the
+// bottom region under it, an antipodal FC pair (so every grasp is FC).
+const char* kEightOnOneEdge = R"({"polygon": [[0,0],[3,0],[3,3],[0,3]], "friction": 0.5, "fingers": [
+    {"edge": 0}, {"edge": 0}, {"edge": 0}, {"edge": 0}, {"edge": 0}, {"edge": 0}, {"edge": 0}, {"edge": 0},
+    {"edge": 2}]})";
+
+nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(fcregions::test::slurp(p)); }
 
 }  // namespace
 
@@ -105,4 +125,113 @@ TEST_CASE("check reads the array that solve --method all writes and rejects a re
   const CliRun wrong = run_cli("check " + pinwheel + " " + other.string());
   CHECK(wrong.status == 2);
   CHECK_THAT(wrong.err, Catch::Contains("regions[0].edge"));
+}
+
+TEST_CASE("a method that refuses a problem as too large is a row of solve --method all, not bad input") {
+  const fs::path problem = write("eight-on-one-edge.json", kEightOnOneEdge);
+  const fs::path out = problem.parent_path() / "eight-all.json";
+  const CliRun all = run_cli("solve " + problem.string() + " --method all --out " + out.string());
+  INFO(all.out << all.err);
+  CHECK(all.status == 0);  // global found certified regions
+  CHECK(all.err.empty());
+  for (const char* method : {"heuristic", "optimize", "lp"}) {
+    CHECK_THAT(all.out, Catch::Contains(std::string("eight-on-one-edge  ") + method + ": refused"));
+    CHECK_THAT(all.out, Catch::Contains(std::string("\n") + method + std::string(11 - std::strlen(method), ' ') +
+                                        "  refused  -  "));
+  }
+  CHECK_THAT(all.out, Catch::Contains("ordered in 40320 ways; lp accepts at most 5040"));
+  CHECK_THAT(all.out, Catch::Contains("\nglobal       found   0.375  "));
+  const nlohmann::json results = read_json(out);
+  REQUIRE(results.size() == 4);
+  for (std::size_t k = 0; k < 3; ++k) {
+    INFO(results[k].dump());
+    CHECK(results[k]["status"] == "refused");
+    CHECK(results[k]["refusal"] == nlohmann::json({{"count", "finger_orders"}, {"value", 40320}, {"limit", 5040}}));
+    CHECK_THAT(results[k]["reason"].get<std::string>(), Catch::Contains("40320 ways"));
+    CHECK(results[k]["regions"].empty());
+    CHECK(results[k]["certified"] == false);
+  }
+  CHECK(results[3]["status"] == "found");
+  CHECK(results[3]["certified"] == true);
+  // 3/8 up to the slack regions sharing an edge may have (tol::kConstraint * L).
+  const double L = std::hypot(1.5, 1.5);
+  CHECK_THAT(results[3]["min_length"].get<double>(), Catch::Matchers::WithinAbs(3.0 / 8, fcregions::tol::kConstraint * L));
+
+  // check certifies global's regions and has nothing to certify in the others.
+  const CliRun check = run_cli("check " + problem.string() + " " + out.string());
+  CHECK(check.status == 0);
+  CHECK_THAT(check.out, Catch::Contains("lp: nothing to certify: the result has status refused (the fingers sharing"));
+  CHECK_THAT(check.out, Catch::Contains("global: certified"));
+  CHECK(lines(check.out) == 4);
+}
+
+TEST_CASE("a refused single method exits 4 and writes its refusal") {
+  const fs::path problem = write("eight-on-one-edge.json", kEightOnOneEdge);
+  const fs::path out = problem.parent_path() / "eight-lp.json";
+  const CliRun lp = run_cli("solve " + problem.string() + " --method lp --out " + out.string());
+  CHECK(lp.status == 4);
+  CHECK(lp.err.empty());
+  CHECK_THAT(lp.out, Catch::StartsWith("eight-on-one-edge  lp: refused  ("));
+  const nlohmann::json result = read_json(out);
+  CHECK(result["status"] == "refused");
+  CHECK(result["refusal"]["count"] == "finger_orders");
+  // A file of refusals only has nothing to certify.
+  const CliRun check = run_cli("check " + problem.string() + " " + out.string());
+  CHECK(check.status == 1);
+  CHECK_THAT(check.out, Catch::StartsWith("nothing to certify: the result has status refused"));
+}
+
+TEST_CASE("nothing uncertified is written: the result file is empty of it, whatever else there is") {
+  const fcregions::Problem problem = fcregions::test::square_pinwheel();
+  fcregions::Result good;
+  good.method = "global";
+  good.status = fcregions::Status::found;
+  good.certified = true;
+  const std::vector<fcregions::Interval> box = fcregions::test::pinwheel_regions();
+  for (std::size_t i = 0; i < box.size(); ++i) good.regions.push_back({i, box[i]});
+  fcregions::Result refused;
+  refused.method = "lp";
+  refused.status = fcregions::Status::refused;
+  refused.reason = "too large";
+  refused.refusal = fcregions::Refusal{"finger_orders", 40320, 5040, "too large"};
+  fcregions::Result bad = good;
+  bad.method = "heuristic";
+  bad.certified = false;
+  REQUIRE(fcregions::result_file_text({good}, problem));
+  const std::optional<std::string> both = fcregions::result_file_text({good, refused}, problem);
+  REQUIRE(both);
+  const nlohmann::json j = nlohmann::json::parse(*both);
+  REQUIRE(j.size() == 2);
+  CHECK(j[1]["status"] == "refused");
+  CHECK(j[1]["reason"] == "too large");
+  CHECK(j[1]["refusal"]["limit"] == 5040);
+  CHECK_FALSE(fcregions::result_file_text({bad}, problem));
+  CHECK_FALSE(fcregions::result_file_text({good, refused, bad}, problem));
+}
+
+TEST_CASE("a box with an end that is not a finite number is never within the constraints or certified") {
+  const fcregions::Problem problem = fcregions::test::square_pinwheel();
+  const fcregions::FastClosure closure(fcregions::build_grasp_model(problem));
+  const std::vector<fcregions::Interval> good = fcregions::test::pinwheel_regions();
+  REQUIRE_FALSE(fcregions::constraint_violation(problem, good));
+  REQUIRE(fcregions::passes_certificates(problem, closure, good));
+  for (double x : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                   -std::numeric_limits<double>::infinity()})
+    for (std::size_t i = 0; i < good.size(); ++i)
+      for (bool lo : {true, false}) {
+        std::vector<fcregions::Interval> box = good;
+        (lo ? box[i].lo : box[i].hi) = x;
+        INFO("finger " << i << (lo ? " lo " : " hi ") << x);
+        const std::optional<std::string> why = fcregions::constraint_violation(problem, box);
+        REQUIRE(why);
+        CHECK_THAT(*why, Catch::Contains("not a finite number"));
+        CHECK_FALSE(fcregions::passes_certificates(problem, closure, box));
+      }
+  std::vector<fcregions::Interval> reversed = good;
+  std::swap(reversed[0].lo, reversed[0].hi);
+  CHECK_THAT(*fcregions::constraint_violation(problem, reversed), Catch::Contains("reversed"));
+  CHECK_FALSE(fcregions::passes_certificates(problem, closure, reversed));
+  const std::vector<fcregions::Interval> short_box{good[0], good[1], good[2]};
+  CHECK_THAT(*fcregions::constraint_violation(problem, short_box), Catch::Contains("3 regions for 4 fingers"));
+  CHECK_FALSE(fcregions::passes_certificates(problem, closure, short_box));
 }

@@ -145,15 +145,26 @@ TEST_CASE("exactly the assignments whose forces cannot span the plane are pruned
   }
 }
 
-TEST_CASE("an assignment too large for the method is a line without regions, not a failed run") {
+TEST_CASE("an assignment too large for the method is a refused line, not a failed run") {
   const Problem object = load_object(k12gon);
   // Eight fingers on edge 0 can be ordered in 8! ways; with one on the
   // opposite edge the forces span the plane, so it is not pruned.
-  const LibraryEntry entry =
-      solve_assignment(object, {0, 0, 0, 0, 0, 0, 0, 0, 6}, LibraryOptions{Method::global, std::nullopt, 1});
+  const Assignment edges{0, 0, 0, 0, 0, 0, 0, 0, 6};
+  const LibraryEntry entry = solve_assignment(object, edges, LibraryOptions{Method::lp, std::nullopt, 1});
   CHECK_FALSE(entry.pruned);
-  CHECK(entry.result.status == Status::none);
-  CHECK_THAT(entry.result.reason, Catch::StartsWith("refused: ") && Catch::Contains("ordered in 40320 ways"));
+  CHECK(entry.result.status == Status::refused);
+  CHECK_THAT(entry.result.reason, Catch::Contains("ordered in 40320 ways"));
+  const json line = to_json(entry, object);
+  CHECK(line["status"] == "refused");
+  CHECK(line["refusal"] == json({{"count", "finger_orders"}, {"value", 40320}, {"limit", 5040}}));
+  CHECK(line["edges"] == json(edges));
+  const RankKey key = rank_key(line);  // a refused line reads back, ranked with those without regions
+  CHECK_FALSE(key.found);
+  CHECK(key.edges == edges);
+  // The global method takes the eight as one order: they are interchangeable.
+  const LibraryEntry global = solve_assignment(object, edges, LibraryOptions{Method::global, std::nullopt, 1});
+  CHECK(global.result.status != Status::refused);
+  CHECK_FALSE(global.result.failed_certificate());
 }
 
 TEST_CASE("a given friction replaces the object's for every finger") {
@@ -304,5 +315,41 @@ TEST_CASE("library options that make no sense are bad input, and nothing is writ
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
     CHECK_THAT(r.err, Catch::StartsWith("error: "));
     CHECK_FALSE(fs::exists(out));
+  }
+}
+
+TEST_CASE("a resumed line whose regions failed their certificate is solved again, reported, and exits 3") {
+  const fs::path dir = test::scratch_dir("library-uncertified");
+  const std::string file = (dir / "pairs.jsonl").string();
+  const std::string command = "library " + k12gon + " --fingers 2 --out " + file;
+  REQUIRE(run_cli(command).status == 0);
+  const std::string original = slurp(file);
+  const std::vector<std::string> lines = lines_of(original);
+  REQUIRE(lines.size() == binomial(12 + 2 - 1, 2));
+  // Hand-write what a buggy run would have left: the best line, found but
+  // not certified (certified false, or no certified field at all).
+  for (const bool field : {true, false}) {
+    INFO("certified field present: " << field);
+    json bad = json::parse(lines[0]);
+    REQUIRE(bad["status"] == "found");
+    if (field)
+      bad["certified"] = false;
+    else
+      bad.erase("certified");
+    CHECK(failed_certificate(bad));
+    CHECK_FALSE(rank_key(bad).found);
+    std::string text = bad.dump() + "\n";
+    for (std::size_t k = 1; k < lines.size(); ++k) text += lines[k] + "\n";
+    std::ofstream(file) << text;
+    const test::CliRun resumed = run_cli(command);
+    CHECK(resumed.status == 3);
+    CHECK_THAT(resumed.err, Catch::Contains("77 resumed, 1 solved"));
+    CHECK_THAT(resumed.err, Catch::Contains("BUG: ") &&
+                                Catch::Contains("dropped and solved again (line 1 " + bad["edges"].dump() + ")"));
+    // Solved again, the line is the certified one of the first run.
+    CHECK(without_seconds(slurp(file)) == without_seconds(original));
+    const test::CliRun again = run_cli(command);
+    CHECK(again.status == 0);
+    CHECK_THAT(again.err, Catch::Contains("78 resumed, 0 solved"));
   }
 }

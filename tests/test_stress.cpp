@@ -10,13 +10,21 @@
 
 #include "fcregions/result_io.hpp"
 #include "fcregions/solve.hpp"
+#include "fcregions/tolerance.hpp"
 #include "support/closed_forms.hpp"
 #include "support/transforms.hpp"
 
 using namespace fcregions;
 using namespace fcregions::test;
+using Catch::Matchers::WithinAbs;
 
 namespace {
+
+// Rounding in the exact methods' optimum, relative to L: region ends come
+// from torques of order L in double precision, a few ulps of L (about
+// 1e-16 L on the needles below); 1e-12 leaves room for conditioning and is
+// still 1e-4 of the smallest optimum it is compared with (5e-9 L).
+constexpr double kRounding = 1e-12;
 
 // Every method on `p`: found results certified, finite and within the
 // constraints. Returns the results in kAllMethods order.
@@ -47,7 +55,7 @@ void check_near(const Problem& twin, const Problem& perturbed, double relative) 
     if (!is_exact(kAllMethods[k])) continue;
     INFO("method " << to_string(kAllMethods[k]));
     REQUIRE(a[k].status == b[k].status);
-    CHECK(b[k].min_length() == Approx(a[k].min_length()).epsilon(relative));
+    CHECK_THAT(b[k].min_length(), WithinAbs(a[k].min_length(), relative * a[k].min_length()));
   }
 }
 
@@ -67,7 +75,7 @@ TEST_CASE("objects of 1e-6 and 1e6 units, or 1e6 from the origin, get the same r
       for (std::size_t k = 0; k < a.size(); ++k) {
         if (!is_exact(kAllMethods[k])) continue;
         // Far from the origin, coordinates lose 1e6 * 2^-52 ~ 2e-10 absolute.
-        CHECK(b[k].min_length() == Approx(t.scale * a[k].min_length()).epsilon(1e-8));
+        CHECK_THAT(b[k].min_length(), WithinAbs(t.scale * a[k].min_length(), 1e-8 * t.scale * a[k].min_length()));
       }
     }
   }
@@ -91,7 +99,7 @@ TEST_CASE("a vertex 1e-12 off a straight edge changes no optimum") {
     if (f.edge != 0) ++f.edge;
   const std::vector<Result> results = solve_all_soundly(split);
   for (std::size_t k = 0; k < results.size(); ++k)
-    if (is_exact(kAllMethods[k])) CHECK(results[k].min_length() == Approx(1.0).epsilon(1e-6));
+    if (is_exact(kAllMethods[k])) CHECK_THAT(results[k].min_length(), WithinAbs(1.0, 1e-6));
 }
 
 TEST_CASE("friction from 1e-6 to 1e3 keeps the square's closed form min(mu, 1) * w") {
@@ -99,21 +107,49 @@ TEST_CASE("friction from 1e-6 to 1e3 keeps the square's closed form min(mu, 1) *
     CAPTURE(mu);
     const std::vector<Result> results = solve_all_soundly(square_opposite_fingers(2.0, mu));
     for (std::size_t k = 0; k < results.size(); ++k)
-      if (is_exact(kAllMethods[k])) CHECK(results[k].min_length() == Approx(2.0 * std::min(mu, 1.0)).epsilon(1e-7));
+      if (is_exact(kAllMethods[k]))
+        CHECK_THAT(results[k].min_length(), WithinAbs(2.0 * std::min(mu, 1.0), 1e-7 * 2.0 * std::min(mu, 1.0)));
   }
 }
 
-TEST_CASE("needle-thin polygons give sound answers") {
-  for (double thickness : {1e-3, 1e-6, 1e-9}) {
-    CAPTURE(thickness);
-    std::vector<Finger> fingers(3);
-    fingers[0].edge = 0;
-    fingers[1].edge = 1;
-    fingers[2].edge = 2;
+TEST_CASE("needle-thin polygons get their closed-form optimum, or none below the shortest region") {
+  // The rectangle [0, 1] x [0, t]: edge 0 bottom, 1 right, 2 top, 3 left.
+  // - Frictionless, one finger per edge: the four wrenches are FC iff the
+  //   left and right heights and the bottom and top abscissae are ordered
+  //   oppositely (torque balance: (y_r - y_l) and (x_b - x_t) of opposite
+  //   signs, neither zero). So in a box the left and right regions do not
+  //   overlap: at most t/2 each, which (0, t/2) and (t/2, t) reach.
+  // - Friction mu = 0.3 (phi = atan mu), fingers on the bottom, right and
+  //   top: the right region is at most the edge, t. The whole right edge
+  //   with the bottom and top regions over abscissae (0, l) is independent
+  //   for l < 2 sin^2 phi - mu t (about 0.165): the triples {bottom r,
+  //   top l, right l} and {bottom r, top l, right r} have pure torques of
+  //   opposite signs on all of it (docs/theory.md Lemma 1). So the optimum
+  //   is t.
+  // An optimum below tol::kRegion * L leaves every method nothing to find.
+  for (double thickness : {1e-3, 1e-6, 1e-8, 1e-10}) {
     const Polygon needle({{0, 0}, {1, 0}, {1, thickness}, {0, thickness}});
-    solve_all_soundly(Problem{"needle", needle, needle.centroid(), 0.3, fingers, 0.0});
-    fingers.push_back(Finger{3, {}, {}, {}});
-    solve_all_soundly(Problem{"needle", needle, needle.centroid(), 0.0, fingers, 0.0});
+    for (const bool friction : {true, false}) {
+      std::vector<Finger> fingers(friction ? 3 : 4);
+      for (std::size_t i = 0; i < fingers.size(); ++i) fingers[i].edge = i;
+      const Problem p{"needle", needle, needle.centroid(), friction ? 0.3 : 0.0, fingers, 0.0};
+      const double optimum = friction ? thickness : thickness / 2, shortest = tol::kRegion * p.length_scale();
+      CAPTURE(thickness, friction, optimum, to_json(p).dump());
+      // No thickness is near the threshold, where rounding would decide.
+      REQUIRE((optimum > 2 * shortest || optimum < shortest / 2));
+      const std::vector<Result> results = solve_all_soundly(p);
+      for (std::size_t k = 0; k < results.size(); ++k) {
+        INFO("method " << to_string(kAllMethods[k]));
+        if (optimum < shortest) {
+          CHECK(results[k].status == Status::none);
+          continue;
+        }
+        CHECK(results[k].status == Status::found);
+        CHECK(results[k].min_length() <= optimum + kRounding * p.length_scale());
+        if (is_exact(kAllMethods[k]))
+          CHECK_THAT(results[k].min_length(), WithinAbs(optimum, kRounding * p.length_scale()));
+      }
+    }
   }
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // A grasp library: every way of putting N interchangeable fingers on the
-// edges of one object, each solved (SPEC.md "library"; formats and resume
+// edges of one object, each solved (formats and resume
 // semantics: docs/library.md).
 //
 // Fingers are interchangeable, so an assignment is a multiset of N edges,
@@ -10,7 +10,7 @@
 // that order) belongs to shard a mod K, so K shards cover them all, each once.
 //
 // Assignments whose force directions cannot positively span the plane admit
-// no FC grasp anywhere on their edges (THEORY.md item 1, part (i) does not
+// no FC grasp anywhere on their edges (docs/theory.md Lemma 1: part (i) does not
 // depend on the positions); they are pruned before any solving and reported
 // as `status: none`.
 
@@ -72,7 +72,7 @@ struct LibraryEntry {
 };
 
 // Prunes or solves one assignment. One that the method refuses as too large
-// (limits.hpp) is `none` too, with the refusal as its reason.
+// (limits.hpp) has status `refused`, as solve() returns it.
 LibraryEntry solve_assignment(const Problem& object, const Assignment& edges, const LibraryOptions& options);
 
 // Solves every assignment with `options.jobs` threads and returns the
@@ -88,12 +88,16 @@ std::vector<LibraryEntry> solve_library(const Problem& object, const std::vector
                                         const LibraryOptions& options,
                                         const std::function<void(const LibraryEntry&)>& on_done = {});
 
-// One line of the library file: the SPEC.md result, plus "edges", "friction"
-// and "pruned".
+// One line of the library file: the result file's JSON, plus "edges", "friction"
+// and "pruned". An entry whose regions failed their certificate
+// (Result::failed_certificate) is a bug's output: it is never written.
 nlohmann::json to_json(const LibraryEntry& entry, const Problem& object);
 
-// What a library file is ranked by: entries with regions first, then larger
-// min_length, then the edge list (unique, so the order is total).
+// Whether a line says `found` without `"certified": true`.
+bool failed_certificate(const nlohmann::json& line);
+
+// What a library file is ranked by: entries with certified regions first,
+// then larger min_length, then the edge list (unique, so the order is total).
 struct RankKey {
   bool found = false;
   double min_length = 0.0;

@@ -1,35 +1,54 @@
 #pragma once
 // How large a problem each method accepts. Beyond these sizes a method would
-// run for minutes or hours, or exhaust memory; solve() refuses instead, with
-// a message that says which count is too large.
+// run for minutes or hours, or exhaust memory; solve() then answers with
+// status `refused`, naming the count that is too large and its limit, and
+// does not run the method. Each method is refused only on the counts that
+// drive its own work.
 //
 // The counts: P primitive forces (one per frictionless finger, two per
-// friction finger), and O orders of the fingers on shared edges (the product
-// over edges of k! for k fingers on an edge), each of which is a separate
-// linear program for the region methods.
+// friction finger), and the orders of the fingers on shared edges: all O of
+// them (the product over edges of k! for k fingers on an edge), or the
+// distinguishable ones (orders that differ only by swapping interchangeable
+// fingers, same friction and same allowed interval, count once).
 
 #include <optional>
 #include <string>
 
 #include "fcregions/problem.hpp"
+#include "fcregions/result.hpp"
 #include "fcregions/solve.hpp"
 
 namespace fcregions::limits {
 
-// Orders of fingers on shared edges any method takes (8! = 40320 would be
-// one edge with 8 fingers; 5040 keeps every method under a minute).
+// The paper's methods solve one problem per order of the fingers on shared
+// edges (the heuristic places its regions in every order of each Algorithm 2
+// run): 5040 = 7! keeps each of them under a minute.
 inline constexpr double kMaxOrders = 5040;
+
+// The global method solves its pair LPs once per distinguishable order; it
+// takes as many of those as the paper's methods take orders.
+inline constexpr double kMaxDistinguishableOrders = kMaxOrders;
+
+// The global method lists all O orders before it drops those that only swap
+// interchangeable fingers (global.cpp): 9! = 362880 orders (nine fingers on
+// one edge) take about 0.4 s and 55 MB here; 10! would take ten times that.
+inline constexpr double kMaxListedOrders = 362880;
 
 // The paper's methods visit every convex FC-subspace, up to 2 C(P, 4) of
 // them, once per order: at 3e5 such visits lp takes about 20 s here and
 // optimize holds about 0.6 GB of subspaces.
 inline constexpr double kMaxSubspaceVisits = 3e5;
 
-// The global method holds the minimal dependent sets, up to C(P, 2) + C(P, 3),
-// each with one coefficient per finger: 4e5 sets of 64 fingers are 0.2 GB.
+// The fast exact test (FastClosure, which every method and `fc`, `check`
+// build) holds the minimal dependent sets, up to C(P, 2) + C(P, 3), each with
+// one coefficient per finger: 4e5 sets of 64 fingers are 0.2 GB.
 inline constexpr double kMaxDependentSets = 4e5;
 
 // Why `method` refuses `problem`, or nothing when it takes it.
-std::optional<std::string> refusal(const Problem& problem, Method method);
+std::optional<Refusal> refusal(const Problem& problem, Method method);
+
+// Why the fast exact test refuses `problem` (too many dependent sets), or
+// nothing when it takes it.
+std::optional<Refusal> closure_refusal(const Problem& problem);
 
 }  // namespace fcregions::limits

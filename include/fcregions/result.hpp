@@ -2,6 +2,7 @@
 // What a solver returns: one region per finger, plus what produced it.
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,29 +15,46 @@ struct Region {
   Interval s;  // arc-length interval on the finger's edge
 };
 
-enum class Status { found, none };
+// found: regions, certified or not (see Result::certified); none: the
+// method answered that it has no regions; refused: the problem is too large
+// for the method (limits.hpp), which did not run.
+enum class Status { found, none, refused };
 std::string to_string(Status s);
+std::optional<Status> status_from_string(const std::string& name);
+
+// The count that made a method refuse a problem, and the method's limit on it
+// (limits.hpp).
+struct Refusal {
+  std::string count;  // "finger_orders", "subspace_visits" or "dependent_sets"
+  double value = 0.0;
+  double limit = 0.0;
+  std::string reason;  // in words, naming the count
+};
 
 struct Result {
   std::string problem;
   std::string method;
   Status status = Status::none;
-  std::string reason;           // why `none`
-  std::vector<Region> regions;  // one per finger, in finger order, when found
+  std::string reason;              // why `none` or `refused`
+  std::optional<Refusal> refusal;  // when `refused`; its reason is `reason`
+  std::vector<Region> regions;     // one per finger, in finger order, when found
   double seconds = 0.0;
   bool certified = false;
   nlohmann::json details = nlohmann::json::object();  // method-specific extras
 
   double min_length() const;
+  // Regions that failed their certificate: a bug. Nothing uncertified is
+  // written or counted as found.
+  bool failed_certificate() const { return status == Status::found && !certified; }
 };
 
 // The box of contact positions that the regions span, in finger order.
 std::vector<Interval> box_of(const std::vector<Region>& regions);
 
-// Why `box` breaks the problem's kinematic constraints (outside a finger's
-// allowed interval, or two fingers on one edge overlapping or closer than
-// min_gap), or nothing when it keeps them. Lengths are compared with
-// tol::kConstraint * L of slack.
+// Why `box` breaks the problem's kinematic constraints (not one interval per
+// finger, an end that is not a finite number or ends reversed, outside a
+// finger's allowed interval, or two fingers on one edge overlapping or closer
+// than min_gap), or nothing when it keeps them. Lengths are compared with tol::kConstraint * L of slack.
 std::optional<std::string> constraint_violation(const Problem& problem, const std::vector<Interval>& box);
 
 }  // namespace fcregions

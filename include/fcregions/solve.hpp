@@ -36,11 +36,19 @@ struct SolveContext {
   std::vector<Interval> allowed;
 };
 
-// Runs `method`, grows the regions it found, certifies them with both the
-// two-corner certificate and the LP certificate, and times it all. A result
-// whose certificate fails has `certified == false`: that is a bug. Throws
-// InputError (field "fingers") for a problem beyond the method's size limits
-// (limits.hpp).
+// Answers what needs no method (a finger that cannot reach its edge, forces
+// that cannot span the plane: `none`), refuses a problem beyond the method's
+// size limits (limits.hpp: status `refused`, with the count and its limit),
+// otherwise runs `method`, grows the regions it found, certifies them with
+// both the two-corner certificate and the LP certificate, and times it all.
+// A found result whose certificate fails, or whose regions are outside the
+// constraints or not finite, has `certified == false`: that is a bug.
 Result solve(const Problem& problem, Method method);
+
+// What solve() sets `certified` from: `box` is within the constraints (one
+// finite interval per finger, see constraint_violation), and neither the
+// two-corner certificate nor the LP certificate finds a grasp in it that is
+// not FC (critical grasps on its boundary are allowed).
+bool passes_certificates(const Problem& problem, const FastClosure& closure, const std::vector<Interval>& box);
 
 }  // namespace fcregions

@@ -10,17 +10,23 @@
 namespace fcregions::cli {
 namespace {
 
+// What checking one result says: its regions are certified, are not, or it
+// has none (status none or refused); or the certificates disagree (a bug).
+enum class Checked { certified, rejected, nothing, bug };
+
 // Certifies one result; `label` prefixes its lines when the file holds several.
-int check_one(const Problem& problem, const GraspModel& model, const FastClosure& closure, const Result& result,
-              const std::string& label, const std::string& result_file) {
-  if (result.status == Status::none) {
-    std::cout << label << "nothing to certify: the result has status none\n";
-    return 1;
+Checked check_one(const Problem& problem, const GraspModel& model, const FastClosure& closure,
+                  const Result& result, const std::string& label, const std::string& result_file) {
+  if (result.status != Status::found) {
+    std::cout << label << "nothing to certify: the result has status " << to_string(result.status);
+    if (result.status == Status::refused) std::cout << " (" << result.reason << ")";
+    std::cout << "\n";
+    return Checked::nothing;
   }
   const std::vector<Interval> box = box_of(result.regions);
   if (auto why = constraint_violation(problem, box)) {
     std::cout << label << "not within the constraints: " << *why << "\n";
-    return 1;
+    return Checked::rejected;
   }
   // The two-corner certificate decides; the LP certificate is a second,
   // independent opinion (and finds a counter-example inside the open
@@ -28,26 +34,27 @@ int check_one(const Problem& problem, const GraspModel& model, const FastClosure
   const ClosureVerdict v = closure.certify(box), lp = certify_box(model, box);
   if ((lp.closure == Closure::not_fc) != (v.closure == Closure::not_fc)) {
     std::cerr << "BUG: the two-corner and LP certificates disagree on " << result_file << "\n";
-    return 3;
+    return Checked::bug;
   }
   if (v.closure == Closure::not_fc) {
     std::cout << label << "not independent: the grasp s = " << format_list(lp.counter_example) << " is not FC ("
               << lp.reason << ")\n";
-    return 1;
+    return Checked::rejected;
   }
   std::cout << label << "certified: every grasp in the regions is FC";
   if (v.closure == Closure::critical) std::cout << " (the region ends touch critical grasps)";
   std::cout << "  min length " << format_number(result.min_length());
   if (v.margin) std::cout << "  margin " << format_number(*v.margin);
   std::cout << "\n";
-  return 0;
+  return Checked::certified;
 }
 
 }  // namespace
 
 int run_check(const std::string& problem_file, const std::string& result_file) {
   const Problem problem = with_file(problem_file, load_problem);
-  if (auto why = limits::refusal(problem, Method::global)) throw FileError(problem_file, InputError("fingers", *why));
+  if (auto why = limits::closure_refusal(problem))
+    throw FileError(problem_file, InputError("fingers", why->reason));
   // A result file holds one result, or an array of them (solve --method all).
   const std::vector<Result> results = with_file(result_file, [&](const std::string& f) {
     const nlohmann::json j = read_json_file(f);
@@ -65,11 +72,14 @@ int run_check(const std::string& problem_file, const std::string& result_file) {
   });
   const GraspModel model = build_grasp_model(problem);
   const FastClosure closure(model);
-  int status = 0;
+  // 0 when some result has regions and all that have are certified; results
+  // without regions (none, refused) have nothing to certify.
+  std::vector<Checked> checked;
   for (const Result& r : results)
-    status = std::max(status, check_one(problem, model, closure, r, results.size() > 1 ? r.method + ": " : "",
-                                        result_file));
-  return status;
+    checked.push_back(check_one(problem, model, closure, r, results.size() > 1 ? r.method + ": " : "", result_file));
+  auto any = [&](Checked c) { return std::find(checked.begin(), checked.end(), c) != checked.end(); };
+  if (any(Checked::bug)) return 3;
+  return any(Checked::rejected) || !any(Checked::certified) ? 1 : 0;
 }
 
 }  // namespace fcregions::cli

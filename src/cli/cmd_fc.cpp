@@ -30,7 +30,8 @@ double parse_position(const std::string& text, const std::string& name, double e
 
 int run_fc(const std::string& problem_file, const std::vector<std::string>& positions) {
   const Problem problem = with_file(problem_file, load_problem);
-  if (auto why = limits::refusal(problem, Method::global)) throw FileError(problem_file, InputError("fingers", *why));
+  if (auto why = limits::closure_refusal(problem))
+    throw FileError(problem_file, InputError("fingers", why->reason));
   if (positions.size() != problem.fingers.size())
     throw InputError("S", "got " + std::to_string(positions.size()) + " positions, " + problem_file + " has " +
                               std::to_string(problem.fingers.size()) + " fingers");

@@ -53,11 +53,14 @@ Options parse_options(const LibraryArgs& args, const Problem& object) {
 
 // The lines already in `path` that belong to this run, checked one by one.
 // A last line without its newline was cut short by an interruption and is
-// dropped (`torn`); anything else that does not fit is bad input.
+// dropped (`torn`); so is a line whose regions failed their certificate
+// (`uncertified`, their line numbers), whose assignment is solved again;
+// anything else that does not fit is bad input.
 struct Existing {
   std::vector<json> lines;
   std::set<Assignment> done;
   bool torn = false;
+  std::vector<std::string> uncertified;
 };
 
 Existing read_existing(const std::string& path, const std::set<Assignment>& wanted, const std::string& method,
@@ -99,6 +102,11 @@ Existing read_existing(const std::string& path, const std::set<Assignment>& want
       throw InputError(where + ".edges",
                        json(key.edges).dump() + " is not an assignment of this run (check --fingers and --shard)");
     if (!e.done.insert(key.edges).second) throw InputError(where + ".edges", json(key.edges).dump() + " appears twice");
+    if (failed_certificate(line)) {
+      e.done.erase(key.edges);
+      e.uncertified.push_back(where + " " + json(key.edges).dump());
+      continue;
+    }
     e.lines.push_back(std::move(line));
   }
   return e;
@@ -165,23 +173,27 @@ int run_library(const LibraryArgs& args) {
     existing = with_file(args.out, [&](const std::string& path) {
       return read_existing(path, std::set<Assignment>(mine.begin(), mine.end()), args.method, friction, object.name);
     });
-    if (existing.torn) write_atomically(args.out, jsonl(existing.lines));
+    // Dropped lines leave the file before new ones are appended to it.
+    if (existing.torn || !existing.uncertified.empty()) write_atomically(args.out, jsonl(existing.lines));
   }
   std::vector<Assignment> todo;
   for (const Assignment& a : mine)
     if (!existing.done.count(a)) todo.push_back(a);
 
   std::vector<json> lines = existing.lines;
-  bool uncertified = false;
+  std::vector<std::string> uncertified;  // fresh results that failed their certificate: never written
   {
     std::optional<Appender> appender;
     if (!args.out.empty()) appender.emplace(args.out);
     Progress progress(todo.size());
     solve_library(object, todo, options.library, [&](const LibraryEntry& entry) {
+      progress.step();
+      if (entry.result.failed_certificate()) {
+        uncertified.push_back(json(entry.edges).dump());
+        return;
+      }
       lines.push_back(to_json(entry, object));
       if (appender) appender->append(lines.back());
-      uncertified = uncertified || (entry.result.status == Status::found && !entry.result.certified);
-      progress.step();
     });
   }
   sort_ranked(lines);
@@ -190,23 +202,34 @@ int run_library(const LibraryArgs& args) {
   else
     write_atomically(args.out, jsonl(lines));
 
-  std::size_t pruned = 0, found = 0;
+  std::size_t pruned = 0, found = 0, refused = 0;
   for (const json& line : lines) {
     pruned += line.value("pruned", false);
     found += line.value("status", "") == "found";
+    refused += line.value("status", "") == "refused";
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cerr << "library: " << lines.size() << " assignments";
+  std::cerr << "library: " << mine.size() << " assignments";
   if (options.shard.count > 1) std::cerr << " (shard " << to_string(options.shard) << " of " << all.size() << ")";
-  std::cerr << ", " << pruned << " pruned, " << found << " with regions, " << lines.size() - pruned - found
-            << " without; " << existing.lines.size() << " resumed, " << todo.size() << " solved in "
+  std::cerr << ", " << pruned << " pruned, " << found << " with regions, " << lines.size() - pruned - found - refused
+            << " without";
+  if (refused > 0) std::cerr << ", " << refused << " refused";
+  std::cerr << "; " << existing.lines.size() << " resumed, " << todo.size() << " solved in "
             << format_number(seconds, 3) << " s (" << args.method << ")\n";
-  if (uncertified) {
-    std::cerr << "BUG: some " << args.method << " results failed their certificate; please report it with "
-              << args.object_file << "\n";
-    return 3;
-  }
-  return found > 0 ? 0 : 1;
+  auto listed = [](const std::vector<std::string>& items) {
+    std::string text;
+    for (const std::string& item : items) text += (text.empty() ? "" : ", ") + item;
+    return text;
+  };
+  if (!existing.uncertified.empty())
+    std::cerr << "BUG: " << args.out << ": lines whose regions failed their certificate were dropped and solved "
+              << "again (" << listed(existing.uncertified) << "); please report it with " << args.object_file << "\n";
+  if (!uncertified.empty())
+    std::cerr << "BUG: " << args.method << " results failed their certificate and were not written (edges "
+              << listed(uncertified) << "); please report it with " << args.object_file << "\n";
+  if (!existing.uncertified.empty() || !uncertified.empty()) return 3;
+  if (found > 0) return 0;
+  return !lines.empty() && refused == lines.size() ? 4 : 1;
 }
 
 }  // namespace fcregions::cli

@@ -1,6 +1,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "commands.hpp"
 #include "fcregions/figure.hpp"
@@ -16,7 +17,7 @@ void print_summary(const Result& r, const Problem& problem) {
   if (r.status == Status::found)
     std::cout << "  min length " << format_number(r.min_length()) << (r.certified ? "  certified" : "  NOT CERTIFIED");
   std::cout << "  (" << format_number(r.seconds * 1e3, 3) << " ms)\n";
-  if (r.status == Status::none) std::cout << "  " << r.reason << "\n";
+  if (r.status != Status::found) std::cout << "  " << r.reason << "\n";
   for (const Region& g : r.regions)
     std::cout << "  finger " << g.finger << "  edge " << problem.fingers[g.finger].edge << "  s ["
               << format_number(g.s.lo) << ", " << format_number(g.s.hi) << "]  length "
@@ -28,10 +29,23 @@ void print_comparison(const std::vector<Result>& results) {
   for (const Result& r : results) {
     std::string name = r.method;
     name.resize(11, ' ');
-    std::cout << name << "  " << (r.status == Status::found ? "found " : "none  ") << "  "
-              << format_number(r.min_length(), 8) << "  " << format_number(r.seconds * 1e3, 3) << "  "
-              << (r.status == Status::none ? "-" : r.certified ? "yes" : "NO") << "\n";
+    std::string status = to_string(r.status);
+    if (status.size() < 6) status.resize(6, ' ');
+    const std::string length = r.status == Status::refused ? "-" : format_number(r.min_length(), 8);
+    std::cout << name << "  " << status << "  " << length << "  " << format_number(r.seconds * 1e3, 3) << "  "
+              << (r.status != Status::found ? "-" : r.certified ? "yes" : "NO") << "\n";
   }
+}
+
+// 0 when some method found (certified) regions, 1 when none did and some
+// answered `none`, 4 when every method refused the problem as too large.
+int exit_status(const std::vector<Result>& results) {
+  bool answered = false;
+  for (const Result& r : results) {
+    if (r.status == Status::found) return 0;
+    answered = answered || r.status == Status::none;
+  }
+  return answered ? 1 : 4;
 }
 
 }  // namespace
@@ -54,6 +68,15 @@ int run_solve(const std::string& problem_file, const std::string& method_name, c
     results.push_back(with_file(problem_file, [&](const std::string&) { return solve(problem, m); }));
   for (const Result& r : results) print_summary(r, problem);
   if (results.size() > 1) print_comparison(results);
+  // Nothing uncertified is written: not the result file, not the figure.
+  const std::optional<std::string> text = result_file_text(results, problem);
+  if (!text) {
+    for (const Result& r : results)
+      if (r.failed_certificate())
+        std::cerr << "BUG: the " << r.method << " result failed its certificate; please report it with "
+                  << problem_file << "\n";
+    return 3;
+  }
   if (!svg_file.empty()) {
     // With several methods, the figure shows the best result (the first on ties).
     const Result* best = &results.front();
@@ -69,13 +92,9 @@ int run_solve(const std::string& problem_file, const std::string& method_name, c
   if (!out_file.empty()) {
     // Written last and whole (a temporary file renamed into place), so a
     // failure leaves no half-written result behind.
-    nlohmann::json out = nlohmann::json::array();
-    for (const Result& r : results) out.push_back(to_json(r, problem));
-    const std::string text =
-        (results.size() == 1 ? out[0] : out).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
     const std::string temporary = out_file + ".tmp";
     std::ofstream f(temporary);
-    f << text;
+    f << *text;
     f.close();
     if (!f || std::rename(temporary.c_str(), out_file.c_str()) != 0) {
       std::remove(temporary.c_str());
@@ -83,16 +102,7 @@ int run_solve(const std::string& problem_file, const std::string& method_name, c
       return 2;
     }
   }
-  bool any_found = false;
-  for (const Result& r : results) {
-    if (r.status == Status::found && !r.certified) {
-      std::cerr << "BUG: the " << r.method << " result failed its certificate; please report it with "
-                << problem_file << "\n";
-      return 3;
-    }
-    any_found = any_found || r.status == Status::found;
-  }
-  return any_found ? 0 : 1;
+  return exit_status(results);
 }
 
 }  // namespace fcregions::cli

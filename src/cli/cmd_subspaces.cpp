@@ -69,7 +69,8 @@ void print_table(const std::vector<Subspace>& shown, const std::vector<double>& 
 int run_subspaces(const std::string& problem_file, bool json) {
   const Problem problem = with_file(problem_file, load_problem);
   // Listing the subspaces costs what the paper's methods cost to visit them.
-  if (auto why = limits::refusal(problem, Method::lp)) throw FileError(problem_file, InputError("fingers", *why));
+  if (auto why = limits::refusal(problem, Method::lp))
+    throw FileError(problem_file, InputError("fingers", why->reason));
   const GraspModel model = build_grasp_model(problem);
   std::vector<Interval> box;
   std::string unreachable;

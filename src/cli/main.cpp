@@ -1,4 +1,4 @@
-// fcregions: the command line (SPEC.md "Command line"). A thin layer over
+// fcregions: the command line (README.md "Commands"). A thin layer over
 // the library: parse arguments, call, print, choose the exit status.
 
 #include <CLI/CLI.hpp>
