@@ -1,0 +1,186 @@
+"""Force-closure independent regions on planar polygons.
+
+The C++ library fcregions, from Python: numpy arrays in and out, results
+equal to the command line's files, solves that release the GIL. See
+docs/python.md.
+
+>>> import fcregions
+>>> result = fcregions.solve("problems/square-friction-mu0.5.json")
+>>> result.status, round(result.min_length, 12), result.regions.shape
+('found', 1.5, (2, 2))
+"""
+
+from __future__ import annotations
+
+import enum
+import json
+import os
+import warnings
+from typing import Any, List, Optional, Sequence, Tuple, Union
+
+import numpy as np
+
+from . import _core
+from ._core import InputError, Problem, Result
+
+__version__: str = _core.__version__
+
+for _public in (InputError, Problem, Result):
+    _public.__module__ = __name__  # fcregions.Problem, not fcregions._core.Problem
+
+__all__ = [
+    "METHODS",
+    "Closure",
+    "InputError",
+    "Problem",
+    "Result",
+    "fc",
+    "fc_many",
+    "library",
+    "plot",
+    "solve",
+]
+
+#: The methods of solve(), as the CLI names them; "all" runs each in this order.
+METHODS: Tuple[str, ...] = tuple(_core.METHODS)
+
+PathLike = Union[str, "os.PathLike[str]"]
+
+
+class Closure(enum.IntEnum):
+    """The exact verdict on one grasp.
+
+    CRITICAL grasps lie on the boundary of the FC-space (some lines of action
+    are concurrent within tolerance): not FC, but allowed at region ends.
+    """
+
+    NOT_FC = 0
+    CRITICAL = 1
+    FC = 2
+
+
+def _problem(problem: Union[Problem, PathLike]) -> Problem:
+    if isinstance(problem, Problem):
+        return problem
+    if isinstance(problem, (str, os.PathLike)):
+        return Problem.load(problem)
+    raise TypeError(f"expected a fcregions.Problem or a path, got {type(problem).__name__}")
+
+
+def _object(problem: Union[Problem, PathLike, dict]) -> Problem:
+    if isinstance(problem, Problem):
+        return problem
+    if isinstance(problem, (str, os.PathLike)):
+        return _core.load_object(problem)
+    if isinstance(problem, dict):
+        return _core.object_from_dict(problem)
+    raise TypeError(f"expected a fcregions.Problem, a path or a dict, got {type(problem).__name__}")
+
+
+def _write_atomically(path: PathLike, text: str) -> None:
+    temporary = os.fspath(path) + ".tmp"
+    with open(temporary, "w", encoding="utf-8") as f:
+        f.write(text)
+    os.replace(temporary, path)
+
+
+def _bug(what: str, name: str) -> str:
+    return f"BUG: {what}; please report it with the problem ({name})"
+
+
+def _warn_uncertified(uncertified: List[List[int]], method: str, name: str) -> None:
+    if uncertified:
+        warnings.warn(_bug(f"{method} regions on edges {uncertified} failed their certificate and were left out", name),
+                      RuntimeWarning, stacklevel=3)
+
+
+def solve(
+    problem: Union[Problem, PathLike], method: str = "global", *, out: Optional[PathLike] = None
+) -> Union[Result, List[Result]]:
+    """Computes independent regions, as ``fcregions solve`` does.
+
+    problem: a Problem or the path of a problem file. method: "heuristic",
+    "optimize", "lp", "global" (the default) or "all", which returns a list
+    of the four results. out: also write the result file there, as
+    ``--out`` does (the array of results with "all").
+
+    A problem beyond the method's size limits gets status "refused" (see
+    Result.refusal). Found regions that fail their certificate are a bug:
+    result.certified is False, and with `out` nothing is written and
+    RuntimeError is raised (the CLI exits 3). Raises InputError (a
+    ValueError) for bad input. Releases the GIL while it solves, so threads
+    solve in parallel.
+    """
+    p = _problem(problem)
+    results = [_core.solve(p, m) for m in METHODS] if method == "all" else [_core.solve(p, method)]
+    if out is not None:
+        text = _core.result_file_text(results)
+        if text is None:
+            raise RuntimeError(_bug(f"the {' and '.join(r.method for r in results if r.status == 'found' and not r.certified)} "
+                                    f"result failed its certificate, so {os.fspath(out)} was not written", p.name))
+        _write_atomically(out, text)
+    return results if method == "all" else results[0]
+
+
+def fc(problem: Union[Problem, PathLike], s: Sequence[float]) -> Tuple[Closure, Optional[float]]:
+    """Tests one grasp exactly, as ``fcregions fc`` does.
+
+    s[i] is finger i's arc length on its edge, from 0 to the edge's length
+    (a value off it by at most 1e-9 of that length is clipped onto it;
+    farther is bad input). Returns the verdict and the
+    margin (a length: positive for FC grasps, within 1e-9 L of zero for
+    critical ones), or None for the margin when the finger forces cannot
+    positively span the plane.
+    """
+    verdict, margin = _core.fc(_problem(problem), s)
+    return Closure(verdict), (None if np.isnan(margin) else margin)
+
+
+def fc_many(problem: Union[Problem, PathLike], S: Any) -> Tuple[np.ndarray, np.ndarray]:
+    """Tests many grasps exactly: row k of the (M, N) array S is one grasp.
+
+    Returns (verdicts, margins): an int8 array of Closure values (compare
+    with Closure.FC) and a float array of margins (NaN where fc() returns
+    None). Row k equals fc(problem, S[k]). Builds the problem's dependent
+    force sets once and releases the GIL.
+    """
+    return _core.fc_many(_problem(problem), S)
+
+
+def library(
+    problem: Union[Problem, PathLike, dict],
+    fingers: int,
+    friction: Optional[float] = None,
+    method: str = "global",
+    jobs: int = 0,
+    *,
+    shard: str = "1/1",
+) -> List[dict]:
+    """Solves every assignment of `fingers` interchangeable fingers to the
+    object's edges, as ``fcregions library`` does (docs/library.md).
+
+    problem: the object (a Problem, an object or problem file, or its dict;
+    its fingers are ignored). friction: the mu of every finger (default: the
+    object's). jobs: threads (0: one per core). shard: "I/K", slice I of K.
+    Returns the library's lines, ranked best first, as dicts equal to the
+    CLI's lines. Like the CLI, it leaves out regions that failed their
+    certificate (a bug), with a RuntimeWarning.
+    """
+    obj = _object(problem)
+    lines, uncertified = _core.library_lines(obj, fingers, friction, method, jobs, shard)
+    _warn_uncertified(uncertified, method, obj.name)
+    return [json.loads(line) for line in lines]
+
+
+def plot(result: Result, problem: Problem, ax: Any = None, *, cones: bool = True) -> Any:
+    """Draws the problem and the result's regions on a matplotlib axis
+    (a new figure's when ax is None) and returns the axis.
+
+    Shows the polygon with its edge numbers, the centre of mass, each
+    finger's region labelled F0, F1, ..., and, with cones=True, the friction
+    cones (or inward normals) at both ends of every region. Needs matplotlib,
+    imported only here.
+    """
+    from ._plot import plot as draw
+
+    return draw(result, problem, ax, cones=cones)

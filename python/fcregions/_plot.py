@@ -1,0 +1,82 @@
+"""fcregions.plot: a problem and its regions on a matplotlib axis."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+# Cone and label sizes, as fractions of the problem's size L.
+_CONE = 0.18
+_LABEL = 0.09
+
+
+def _inward_normals(vertices: np.ndarray) -> np.ndarray:
+    """Unit inward normal of each edge: its direction turned by +90 degrees
+    times the polygon's orientation."""
+    edges = np.roll(vertices, -1, axis=0) - vertices
+    x, y = vertices[:, 0], vertices[:, 1]
+    orientation = np.sign(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
+    directions = edges / np.linalg.norm(edges, axis=1)[:, None]
+    return orientation * np.column_stack([-directions[:, 1], directions[:, 0]])
+
+
+def _rotate(v: np.ndarray, angle: float) -> np.ndarray:
+    c, s = math.cos(angle), math.sin(angle)
+    return np.array([c * v[0] - s * v[1], s * v[0] + c * v[1]])
+
+
+def plot(result: Any, problem: Any, ax: Any = None, *, cones: bool = True) -> Any:
+    if ax is None:
+        _, ax = plt.subplots()
+    vertices = problem.vertices
+    normals = _inward_normals(vertices)
+    scale = problem.length_scale
+    spec = problem.to_dict()
+
+    labels = []  # where the text goes, so that the view takes it in
+
+    closed = np.vstack([vertices, vertices[:1]])
+    ax.fill(closed[:, 0], closed[:, 1], color="0.93", zorder=0)
+    ax.plot(closed[:, 0], closed[:, 1], color="0.2", linewidth=1, zorder=1)
+    for k, (a, b) in enumerate(zip(vertices, np.roll(vertices, -1, axis=0))):
+        at = a + 0.3 * (b - a) - _LABEL * scale * normals[k]
+        ax.text(at[0], at[1], f"e{k}", color="0.4", ha="center", va="center", fontsize=8)
+        labels.append(at)
+    com = problem.center_of_mass
+    ax.plot(com[0], com[1], "+", color="0.2", markersize=10)
+    ax.annotate("CM", com, textcoords="offset points", xytext=(4, 4), fontsize=8, color="0.2")
+
+    regions = result.to_dict()["regions"]
+    for i, finger in enumerate(spec["fingers"]):
+        color = f"C{i % 10}"
+        edge = finger["edge"]
+        normal = normals[edge]
+        if not regions:  # no regions: the fingers' edges, lightly
+            a, b = vertices[edge], vertices[(edge + 1) % len(vertices)]
+            ax.plot([a[0], b[0]], [a[1], b[1]], color=color, alpha=0.35, linewidth=4, zorder=2)
+            continue
+        region = regions[i]
+        ends = np.array([region["from"], region["to"]])
+        ax.plot(ends[:, 0], ends[:, 1], color=color, linewidth=5, solid_capstyle="butt", zorder=3)
+        middle = ends.mean(axis=0) - 1.8 * _LABEL * scale * normal
+        ax.text(middle[0], middle[1], f"F{i}", color=color, ha="center", va="center", fontsize=10, weight="bold")
+        labels.append(middle)
+        if cones:
+            half_angle = math.atan(finger.get("friction", spec["friction"]))
+            for end in ends:
+                for angle in {-half_angle, half_angle}:
+                    tip = end + _CONE * scale * _rotate(normal, angle)
+                    ax.plot([end[0], tip[0]], [end[1], tip[1]], color=color, linewidth=0.8, zorder=2)
+
+    title = f"{result.problem}  {result.method}: {result.status}"
+    if result.status == "found":
+        title += f", min length {result.min_length:.4g}" + ("" if result.certified else " (NOT CERTIFIED)")
+    ax.set_title(title, fontsize=10)
+    ax.update_datalim(labels)
+    ax.set_aspect("equal")
+    ax.margins(0.08)
+    ax.autoscale_view()
+    return ax

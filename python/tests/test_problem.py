@@ -1,0 +1,154 @@
+"""fcregions.Problem: every way in, to_dict, and bad input with the CLI's text."""
+
+import json
+import pickle
+
+import numpy as np
+import pytest
+
+import fcregions
+from conftest import PROBLEM_FILES, ROOT, run_cli
+
+SQUARE = [[0, 0], [3, 0], [3, 3], [0, 3]]
+
+
+@pytest.mark.parametrize("path", PROBLEM_FILES, ids=lambda p: p.stem)
+def test_every_way_in_gives_the_same_problem(path):
+    loaded = fcregions.Problem.load(path)
+    spec = json.loads(path.read_text())
+    assert loaded.name == spec.get("name", path.stem)
+    as_dict = fcregions.Problem.from_dict(spec, name=path.stem)
+    as_text = fcregions.Problem.from_json(path.read_text(), name=path.stem)
+    as_array = fcregions.Problem(
+        np.array(spec["polygon"], dtype=float),
+        fingers=spec["fingers"],
+        friction=spec.get("friction", 0.0),
+        min_gap=spec.get("min_gap", 0.0),
+        center_of_mass=spec.get("center_of_mass"),
+        name=spec.get("name", path.stem),
+    )
+    unpickled = pickle.loads(pickle.dumps(loaded))
+    for other in (as_dict, as_text, as_array, unpickled, fcregions.Problem.from_dict(loaded.to_dict())):
+        assert other.to_dict() == loaded.to_dict()
+    assert json.loads(loaded.to_json()) == loaded.to_dict()
+
+
+def test_to_dict_is_the_file_format():
+    p = fcregions.Problem(
+        np.array(SQUARE),
+        fingers=[1, {"edge": 3, "reach": [0.5, 2.5], "friction": 0.25, "workspace": {"center": [0, 1.5], "radius": 2}}],
+        friction=0.5,
+        min_gap=0.1,
+        name="square",
+    )
+    assert p.to_dict() == {
+        "name": "square",
+        "polygon": SQUARE,
+        "center_of_mass": [1.5, 1.5],  # the area centroid
+        "friction": 0.5,
+        "fingers": [
+            {"edge": 1},
+            {"edge": 3, "reach": [0.5, 2.5], "friction": 0.25, "workspace": {"center": [0, 1.5], "radius": 2}},
+        ],
+        "min_gap": 0.1,
+    }
+
+
+def test_properties():
+    vertices = np.array([[0.0, 0.0], [4.0, 0.0], [4.0, 3.0]])
+    p = fcregions.Problem(vertices, fingers=[2, 0, 0], friction=0.3, center_of_mass=[3, 1])
+    assert np.array_equal(p.vertices, vertices)
+    assert np.array_equal(p.edge_lengths, [4.0, 3.0, 5.0])
+    assert np.array_equal(p.center_of_mass, [3.0, 1.0])
+    assert np.array_equal(p.finger_edges, [2, 0, 0])
+    assert p.finger_edges.dtype == np.int64
+    assert (p.friction, p.min_gap, len(p), p.name) == (0.3, 0.0, 3, "problem")
+    assert p.length_scale == pytest.approx(np.hypot(3, 1), rel=1e-15)  # to vertex (0, 0)
+    with pytest.raises(AttributeError):
+        p.friction = 1.0
+
+
+def test_a_problem_without_fingers_is_an_object():
+    obj = fcregions.Problem(np.array(SQUARE), friction=0.5)
+    assert len(obj) == 0 and obj.to_dict()["fingers"] == []
+    assert pickle.loads(pickle.dumps(obj)).to_dict() == obj.to_dict()
+    with pytest.raises(fcregions.InputError, match=r"^fingers: must list at least one finger$"):
+        fcregions.solve(obj)
+
+
+# Bad problems and the field the error names. The CLI's text is the reference.
+BAD = [
+    ({"polygon": [[0, 0], [1, 0], [1, 1]], "fingers": [{"edge": 5}]}, "fingers[0].edge"),
+    ({"polygon": [[0, 0], [1, 0], [1, 1], [0, 1]], "friction": -1, "fingers": [{"edge": 0}]}, "friction"),
+    ({"polygon": [[0, 0], [1, 0], [1, 1], [0, 1]], "fingers": [{"edge": 0, "reach": [0.7, 0.2]}]}, "fingers[0].reach"),
+    ({"polygon": [[0, 0], [2, 2], [2, 0], [0, 2]], "fingers": [{"edge": 0}]}, "polygon"),
+    ({"polygon": [[0, 0], [1, 0], [1, 1], [0, 1]], "fingers": [{"edge": 1, "workspace": {"center": [0.5, 0.5], "radius": -2}}]},
+     "fingers[0].workspace.radius"),
+    ({"polygon": [[0, 0], [1, 0], [1, "x"]], "fingers": [{"edge": 0}]}, "polygon[2][1]"),
+    ({"polygon": [[0, 0], [1, 0], [1, 1]], "fingers": []}, "fingers"),
+    ({"polygon": [[0, 0], [1, 0], [1, 1]]}, "fingers"),
+    ({"fingers": [{"edge": 0}]}, "polygon"),
+    ({"polygon": [[0, 0], [1, 0], [1, 1]], "fingers": [{"edge": 0.5}]}, "fingers[0].edge"),
+    ({"polygon": [[0, 0], [1, 0], [1, 1]], "fingers": [{"edge": 0}], "min_gap": -0.1}, "min_gap"),
+    ({"polygon": [[0, 0], [1, 0], [1, 1]], "fingers": [{"edge": 0}], "center_of_mass": [0]}, "center_of_mass"),
+]
+
+
+@pytest.mark.parametrize("spec,field", BAD, ids=[field for _, field in BAD])
+def test_bad_input_raises_the_cli_text(tmp_path, spec, field):
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps(spec))
+    done = run_cli("solve", path, check=False)
+    assert done.returncode == 2
+    cli_text = done.stderr.strip()
+    assert cli_text.startswith(f"error: {path}: {field}: ")
+
+    with pytest.raises(fcregions.InputError) as loaded:
+        fcregions.Problem.load(path)
+    assert f"error: {loaded.value}" == cli_text
+    assert loaded.value.field == field
+    with pytest.raises(ValueError) as from_dict:  # InputError is a ValueError
+        fcregions.Problem.from_dict(spec)
+    assert f"error: {path}: {from_dict.value}" == cli_text
+    assert from_dict.value.field == field
+
+
+def test_not_finite_numbers_name_their_field():
+    with pytest.raises(fcregions.InputError, match=r"^polygon\[1\]\[0\]: must be finite, got nan$"):
+        fcregions.Problem(np.array([[0, 0], [np.nan, 0], [1, 1]]), fingers=[0])
+    with pytest.raises(fcregions.InputError, match=r"^friction: must be finite, got inf$"):
+        fcregions.Problem(np.array(SQUARE), fingers=[0], friction=float("inf"))
+
+
+def test_files_that_cannot_be_read(tmp_path):
+    missing = tmp_path / "missing.json"
+    with pytest.raises(fcregions.InputError) as e:
+        fcregions.Problem.load(missing)
+    assert f"error: {e.value}" == run_cli("solve", missing, check=False).stderr.strip()
+    broken = ROOT / "tests" / "fuzz" / "seeds" / "invalid-json.json"
+    with pytest.raises(fcregions.InputError) as e:
+        fcregions.Problem.load(broken)
+    assert f"error: {e.value}" == run_cli("solve", broken, check=False).stderr.strip()
+    assert e.value.field == ""
+    with pytest.raises(fcregions.InputError, match="^is not valid JSON: "):
+        fcregions.Problem.from_json("{")
+
+
+def test_values_that_are_not_json():
+    with pytest.raises(TypeError):
+        fcregions.Problem.from_dict({"polygon": [[0, 0], [1, 0], [1, 1]], "fingers": [{"edge": object()}]})
+    with pytest.raises(TypeError):
+        fcregions.Problem.from_dict({1: 2})
+
+
+def test_the_stub_declares_what_the_package_has():
+    import ast
+
+    tree = ast.parse((ROOT / "python" / "fcregions" / "__init__.pyi").read_text())
+    declared = {n.name for n in tree.body if isinstance(n, (ast.FunctionDef, ast.ClassDef))}
+    declared |= {n.target.id for n in tree.body if isinstance(n, ast.AnnAssign)}
+    assert set(fcregions.__all__) <= declared <= set(dir(fcregions))
+    for cls in (fcregions.Problem, fcregions.Result):
+        body = next(n for n in tree.body if isinstance(n, ast.ClassDef) and n.name == cls.__name__).body
+        methods = {n.name for n in body if isinstance(n, ast.FunctionDef)} - {"__init__", "__len__"}
+        assert methods == {name for name in dir(cls) if not name.startswith("_")}, cls.__name__
