@@ -48,8 +48,15 @@ add_library(fcregions
   src/result.cpp
   src/result_io.cpp
   src/library.cpp
-  src/figure.cpp
+  src/construction.cpp
 )
+if(FCREGIONS_FIGURES)
+  target_sources(fcregions PRIVATE src/figure.cpp)
+  target_include_directories(fcregions PRIVATE ${CAIRO_INCLUDE_DIR})
+  target_link_libraries(fcregions PRIVATE ${CAIRO_LIBRARY})
+else()
+  target_sources(fcregions PRIVATE src/figure_unavailable.cpp)
+endif()
 add_library(fcregions::fcregions ALIAS fcregions)
 fcregions_target_settings(fcregions)
 target_include_directories(fcregions PUBLIC
@@ -57,8 +64,8 @@ target_include_directories(fcregions PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(fcregions
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE ${GLPK_LIBRARY} ${CAIRO_LIBRARY} NLopt::nlopt_cxx)
-target_include_directories(fcregions PRIVATE ${GLPK_INCLUDE_DIR} ${CAIRO_INCLUDE_DIR})
+  PRIVATE ${GLPK_LIBRARY} NLopt::nlopt_cxx)
+target_include_directories(fcregions PRIVATE ${GLPK_INCLUDE_DIR})
 
 add_executable(fcregions_cli
   src/cli/main.cpp
@@ -86,6 +93,7 @@ endif()
 if(FCREGIONS_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+add_subdirectory(python)  # the Python package, when FCREGIONS_PYTHON (defined there) is ON
 
 include(GNUInstallDirs)
 install(TARGETS fcregions EXPORT fcregionsTargets

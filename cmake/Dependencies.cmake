@@ -27,16 +27,24 @@ endif()
 fcregions_require(GLPK_FOUND libglpk-dev)
 
 # Cairo draws the figures (SVG, PNG, PDF); found like GLPK, without pkg-config.
+# Figures are optional: FCREGIONS_FIGURES defaults to ON where cairo is found.
 find_path(CAIRO_INCLUDE_DIR cairo.h PATH_SUFFIXES cairo)
 find_library(CAIRO_LIBRARY cairo)
 if(CAIRO_INCLUDE_DIR AND CAIRO_LIBRARY)
   set(CAIRO_FOUND TRUE)
+else()
+  set(CAIRO_FOUND FALSE)
 endif()
-fcregions_require(CAIRO_FOUND libcairo2-dev)
+option(FCREGIONS_FIGURES "Build the figure output (needs cairo)" ${CAIRO_FOUND})
+if(FCREGIONS_FIGURES)
+  fcregions_require(CAIRO_FOUND libcairo2-dev)
+endif()
 
 if(FCREGIONS_BUILD_TESTS)
   find_package(Catch2 2 QUIET)
   fcregions_require(Catch2_FOUND catch2)
-  find_package(EXPAT QUIET)  # comes with libcairo2-dev (via libfontconfig-dev)
-  fcregions_require(EXPAT_FOUND libexpat1-dev)
+  if(FCREGIONS_FIGURES)
+    find_package(EXPAT QUIET)  # comes with libcairo2-dev (via libfontconfig-dev); tests read SVGs back
+    fcregions_require(EXPAT_FOUND libexpat1-dev)
+  endif()
 endif()

@@ -14,24 +14,48 @@ add_executable(fcregions_tests
   support/transforms.cpp
   support/run_cli.cpp
   test_library.cpp
-  test_figure.cpp
   test_polygon.cpp
   test_problem.cpp
   test_closure.cpp
   test_fast_closure.cpp
   test_global.cpp
+  support/independent_search.cpp
+  test_global_search.cpp
   test_problem_files.cpp
   test_cli.cpp
   test_metamorphic.cpp
   test_stress.cpp
   test_limits.cpp
+  test_translation.cpp
 )
 fcregions_target_settings(fcregions_tests)
 target_include_directories(fcregions_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fcregions_tests PRIVATE fcregions::fcregions Catch2::Catch2)
-target_link_libraries(fcregions_tests PRIVATE EXPAT::EXPAT ${CAIRO_LIBRARY})  # test_figure reads SVG and PNG back
-target_include_directories(fcregions_tests PRIVATE ${CAIRO_INCLUDE_DIR})
+if(FCREGIONS_FIGURES)
+  target_sources(fcregions_tests PRIVATE test_figure.cpp)
+  target_link_libraries(fcregions_tests PRIVATE EXPAT::EXPAT ${CAIRO_LIBRARY})  # test_figure reads SVG and PNG back
+  target_include_directories(fcregions_tests PRIVATE ${CAIRO_INCLUDE_DIR})
+endif()
 target_compile_definitions(fcregions_tests PRIVATE
   FCREGIONS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FCREGIONS_CLI="$<TARGET_FILE:fcregions_cli>")
 catch_discover_tests(fcregions_tests PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+
+# Shipped problems and every file the CLI writes against schema/ (docs/formats.md), with Debian's
+# python3-jsonschema: /usr/bin/python3 explicitly, since a python3 earlier on PATH may lack it.
+find_program(FCREGIONS_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+set(FCREGIONS_JSONSCHEMA 1)
+if(FCREGIONS_SYSTEM_PYTHON)
+  execute_process(COMMAND ${FCREGIONS_SYSTEM_PYTHON} -c "import jsonschema"
+                  RESULT_VARIABLE FCREGIONS_JSONSCHEMA OUTPUT_QUIET ERROR_QUIET)
+endif()
+if(FCREGIONS_JSONSCHEMA EQUAL 0)
+  add_test(NAME schema_validate_outputs
+           COMMAND ${FCREGIONS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_outputs.py
+                   --cli $<TARGET_FILE:fcregions_cli> --source ${PROJECT_SOURCE_DIR})
+  set_tests_properties(schema_validate_outputs PROPERTIES
+                       ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+else()
+  message(STATUS "schema_validate_outputs skipped: /usr/bin/python3 cannot import jsonschema "
+                 "(Debian package python3-jsonschema)")
+endif()

@@ -55,6 +55,8 @@ int run_solve(const std::string& problem_file, const std::string& method_name, c
   const Problem problem = with_file(problem_file, load_problem);
   if (!svg_file.empty() && !figure_format(svg_file))
     throw InputError("--svg", "'" + svg_file + "' does not end in .svg, .png or .pdf");
+  if (!svg_file.empty() && !figures_available())
+    throw InputError("--svg", "this fcregions was built without figures (FCREGIONS_FIGURES=OFF; they need cairo)");
   std::vector<Method> methods;
   if (method_name == "all") {
     methods.assign(std::begin(kAllMethods), std::end(kAllMethods));

@@ -1,0 +1,14 @@
+// write_figure in a build without figures (FCREGIONS_FIGURES=OFF, no cairo).
+#include <stdexcept>
+
+#include "fcregions/figure.hpp"
+
+namespace fcregions {
+
+bool figures_available() { return false; }
+
+void write_figure(const Problem&, const Result&, const std::string& path, const FigureOptions&) {
+  throw std::runtime_error(path + ": this fcregions was built without figures (FCREGIONS_FIGURES=OFF; they need cairo)");
+}
+
+}  // namespace fcregions
