@@ -167,17 +167,15 @@ TEST_CASE("fingers sharing an edge with min_gap close to the edge length give so
   }
 }
 
-TEST_CASE("every input the fuzzer ever broke something with is answered soundly") {
+TEST_CASE("every input the fuzzer ever broke something with is a valid problem, answered soundly") {
+  // A regression that became bad input would test the loader, not the bug
+  // it was kept for: those belong in tests/fuzz/seeds.
   int replayed = 0;
   for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(FCREGIONS_SOURCE_DIR) / "tests" /
                                                                 "fuzz" / "regressions")) {
     INFO(entry.path().string());
-    try {
-      solve_all_soundly(load_problem(entry.path().string()));
-      ++replayed;
-    } catch (const InputError&) {
-      ++replayed;  // bad input, rejected as such: sound too
-    }
+    solve_all_soundly(load_problem(entry.path().string()));
+    ++replayed;
   }
-  CHECK(replayed >= 1);
+  CHECK(replayed >= 6);
 }
