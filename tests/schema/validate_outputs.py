@@ -1,0 +1,368 @@
+#!/usr/bin/python3
+"""Validates every shipped file and every file the fcregions CLI writes against schema/.
+
+    /usr/bin/python3 tests/schema/validate_outputs.py --cli build/fcregions --source .
+
+Needs Debian's python3-jsonschema (draft 2020-12). What it checks (docs/formats.md):
+
+- the four schemas are valid draft 2020-12 schemas, and each rejects a few
+  broken copies of real outputs (so a schema that accepts anything fails);
+- every problems/*.json and tests/schema/*.json problem validates;
+- fuzz inputs (tests/fuzz/seeds, regressions, and the corpus inputs that are
+  JSON): every one that the schema rejects is bad input to `solve` too (exit 2;
+  the schema is never stricter than the loader); every seed is bad input; and
+  bad input means one `error: FILE: ...` line on stderr and no file written;
+- for every problem above and every regression the CLI accepts: the file of
+  `solve P --method all --out R` and of each single method validates against
+  result.schema.json, and the exit status matches the statuses (0 some found,
+  1 none found but some answered, 4 all refused);
+- every line of `fcregions library` runs on problems/regular-12gon.json
+  (--fingers 2 with each method; --fingers 3 in two shards, merged by
+  concatenation and a rerun) and on problems/fig5c-triangle-friction.json
+  (--fingers 8 --method heuristic: found, pruned and refused lines) validates
+  against library-line.schema.json, and the files are complete and ranked;
+- `fcregions subspaces P --json` for every problem validates against
+  subspaces.schema.json.
+
+Prints one line per failure and a summary; exits 1 on any failure.
+"""
+
+import argparse
+import copy
+import glob
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+import jsonschema
+
+METHODS = ["heuristic", "optimize", "lp", "global"]
+TIMEOUT = 120  # seconds per CLI run; every run here takes well under one
+
+
+class Checker:
+    def __init__(self):
+        self.failures = []
+        self.checks = 0
+
+    def check(self, ok, what):
+        self.checks += 1
+        if not ok:
+            self.failures.append(what)
+            print("FAIL: " + what)
+        return ok
+
+
+def reject_constant(name):
+    raise ValueError("%s is not JSON" % name)
+
+
+def finite_float(text):
+    x = float(text)
+    if not math.isfinite(x):
+        raise ValueError("%s is out of a double's range" % text)
+    return x
+
+
+def parse_json(text):
+    """JSON as the program reads it: no NaN/Infinity, no numbers beyond a double."""
+    return json.loads(text, parse_constant=reject_constant, parse_float=finite_float)
+
+
+def load_json(path):
+    with open(path, encoding="utf-8") as f:
+        return parse_json(f.read())
+
+
+class Schemas:
+    def __init__(self, schema_dir):
+        self.schemas = {}
+        store = {}
+        base = "file://" + os.path.abspath(schema_dir) + "/"
+        for name in ["problem", "result", "library-line", "subspaces"]:
+            schema = load_json(os.path.join(schema_dir, name + ".schema.json"))
+            jsonschema.Draft202012Validator.check_schema(schema)
+            self.schemas[name] = schema
+            store[base + name + ".schema.json"] = schema
+        self.validators = {
+            name: jsonschema.Draft202012Validator(
+                schema,
+                resolver=jsonschema.RefResolver(base + name + ".schema.json", schema, store=store))
+            for name, schema in self.schemas.items()
+        }
+        # Object files for `fcregions library`: problems whose fingers are ignored.
+        self.validators["object"] = jsonschema.Draft202012Validator(
+            {"$ref": base + "problem.schema.json#/$defs/object"}, resolver=jsonschema.RefResolver(base, {}, store=store))
+
+    def errors(self, name, instance):
+        """The first few validation errors, as text ("" when valid)."""
+        found = sorted(self.validators[name].iter_errors(instance), key=lambda e: list(e.absolute_path))
+        return "; ".join("%s: %s" % ("/".join(map(str, e.absolute_path)) or "(root)", e.message[:300])
+                         for e in found[:3])
+
+
+def fresh(path):
+    """`path`, removed if it exists: a library run would resume an old file."""
+    if os.path.exists(path):
+        os.remove(path)
+    return path
+
+
+def output_name(path):
+    """A name for the outputs of one input: its directory's name and its own (problems_x)."""
+    directory, file = os.path.split(os.path.abspath(path))
+    return os.path.basename(directory) + "_" + os.path.splitext(file)[0]
+
+
+def run(cli, args):
+    p = subprocess.run([cli] + args, capture_output=True, text=True, errors="replace", timeout=TIMEOUT)
+    return p.returncode, p.stdout, p.stderr
+
+
+def expected_solve_status(results):
+    statuses = [r.get("status") for r in results]
+    if "found" in statuses:
+        return 0
+    return 4 if all(s == "refused" for s in statuses) else 1
+
+
+def check_results(c, schemas, cli, problem_path, problem, work):
+    """Checks the files of `solve --method all` and of each method; returns each method's status."""
+    statuses = {}
+    stem = os.path.splitext(os.path.basename(problem_path))[0]
+    name = problem.get("name") or stem
+    files = output_name(problem_path)
+    for method in ["all"] + METHODS:
+        out = fresh(os.path.join(work, "%s.%s.json" % (files, method)))
+        rc, _, err = run(cli, ["solve", problem_path, "--method", method, "--out", out])
+        where = "solve %s --method %s" % (problem_path, method)
+        if not c.check(rc in (0, 1, 4) and os.path.exists(out), "%s: exit %d, %s" % (where, rc, err.strip())):
+            continue
+        written = load_json(out)
+        errors = schemas.errors("result", written)
+        c.check(not errors, "%s: result file does not match result.schema.json: %s" % (where, errors))
+        results = written if isinstance(written, list) else [written]
+        c.check((method == "all") == isinstance(written, list), "%s: wrong shape" % where)
+        c.check(rc == expected_solve_status(results), "%s: exit %d for statuses %s" %
+                (where, rc, [r.get("status") for r in results]))
+        for r in results:
+            statuses[r.get("method")] = r.get("status")
+            c.check(r.get("problem") == name, "%s: problem %r, want %r" % (where, r.get("problem"), name))
+            regions = r.get("regions", [])
+            if r.get("status") == "found":
+                c.check([g.get("finger") for g in regions] == list(range(len(problem["fingers"]))) and
+                        [g.get("edge") for g in regions] == [f["edge"] for f in problem["fingers"]],
+                        "%s: regions do not name the problem's fingers and edges" % where)
+    return statuses
+
+
+def check_problems(c, schemas, cli, source, work):
+    files = sorted(glob.glob(os.path.join(source, "problems", "*.json")) +
+                   glob.glob(os.path.join(source, "tests", "schema", "*.json")))
+    c.check(len(files) >= 10, "only %d problem files found under %s" % (len(files), source))
+    for path in files:
+        problem = load_json(path)
+        errors = schemas.errors("problem", problem)
+        c.check(not errors, "%s does not match problem.schema.json: %s" % (path, errors))
+        statuses = check_results(c, schemas, cli, path, problem, work)
+        rc, out, err = run(cli, ["subspaces", path, "--json"])
+        if statuses.get("lp") == "refused":  # listing them costs what lp costs: refused as bad input
+            c.check(rc == 2 and out == "" and ": fingers: " in err,
+                    "subspaces %s --json: want exit 2 (too large, as for lp), got %d, %s" % (path, rc, err.strip()))
+        elif c.check(rc in (0, 1), "subspaces %s --json: exit %d, %s" % (path, rc, err.strip())):
+            listed = parse_json(out)
+            errors = schemas.errors("subspaces", listed)
+            c.check(not errors, "subspaces %s --json does not match subspaces.schema.json: %s" % (path, errors))
+            c.check(rc == (0 if listed.get("subspaces") else 1), "subspaces %s --json: exit %d" % (path, rc))
+    return files
+
+
+def check_fuzz_inputs(c, schemas, cli, source, work):
+    """Fuzz inputs: bad input is refused cleanly, and never accepted when the schema rejects it.
+
+    The seeds are bad inputs (.ci/fuzz): each must be refused. The regressions the
+    command accepts must validate, and so must their result files. Of the minimised
+    corpus, only the inputs that are JSON but that the schema rejects are run.
+    """
+    fuzz = os.path.join(source, "tests", "fuzz")
+    seeds = sorted(glob.glob(os.path.join(fuzz, "seeds", "*")))
+    regressions = sorted(glob.glob(os.path.join(fuzz, "regressions", "*.json")))
+    corpus = sorted(glob.glob(os.path.join(fuzz, "corpus", "*")))
+    c.check(seeds and regressions, "no fuzz seeds or regressions under %s" % fuzz)
+    bad_seeds = caught_by_schema = 0
+    for path in seeds + regressions + corpus:
+        try:
+            problem = load_json(path)
+            errors = schemas.errors("problem", problem)
+        except ValueError as e:  # not JSON as the program reads it (nor UTF-8)
+            if path in corpus:
+                continue
+            problem, errors = None, "not JSON: %s" % e
+        if path in corpus and not errors:
+            continue
+        out = fresh(os.path.join(work, "fuzz.out.json"))
+        rc, _, err = run(cli, ["solve", path, "--method", "global", "--out", out])
+        if errors:
+            c.check(rc == 2, "%s: the schema rejects it (%s) but solve exits %d" % (path, errors, rc))
+        if path in seeds:
+            c.check(rc == 2, "seed %s is not bad input: solve exits %d" % (path, rc))
+        if rc == 2:
+            lines = err.splitlines()
+            c.check(len(lines) == 1 and lines[0].startswith("error: " + path + ": ") and not os.path.exists(out),
+                    "%s: bad input, but not one error line and no file: stderr %r" % (path, err))
+            bad_seeds += path in seeds
+            caught_by_schema += path in seeds and bool(errors)
+        elif path in regressions:
+            check_results(c, schemas, cli, path, problem, work)
+    print("fuzz seeds: %d of %d are bad input, %d of them rejected by the schema too" %
+          (bad_seeds, len(seeds), caught_by_schema))
+
+
+def ranks_before(a, b):
+    """The library file's order: certified regions first, longer min_length, then edges."""
+    fa, fb = a["status"] == "found", b["status"] == "found"
+    if fa != fb:
+        return fa
+    if a["min_length"] != b["min_length"]:
+        return a["min_length"] > b["min_length"]
+    return a["edges"] < b["edges"]
+
+
+def check_object(c, schemas, path):
+    problem = load_json(path)
+    objects = [problem, {k: v for k, v in problem.items() if k != "fingers"}, dict(problem, fingers="ignored")]
+    for o in objects:
+        errors = schemas.errors("object", o)
+        c.check(not errors, "%s as an object file does not match problem.schema.json#/$defs/object: %s" % (path, errors))
+
+
+def check_library_file(c, schemas, path, what, count=None, object_name=None, method=None):
+    with open(path, encoding="utf-8") as f:
+        text = f.read()
+    c.check(text.endswith("\n"), "%s: the file does not end with a newline" % what)
+    lines = [parse_json(row) for row in text.splitlines()]
+    for k, line in enumerate(lines):
+        errors = schemas.errors("library-line", line)
+        c.check(not errors, "%s: line %d does not match library-line.schema.json: %s" % (what, k + 1, errors))
+        c.check(line.get("edges") == sorted(line.get("edges", [])), "%s: line %d: edges not sorted" % (what, k + 1))
+        c.check([g.get("edge") for g in line.get("regions", [])] in ([], line.get("edges")),
+                "%s: line %d: regions do not name the edges" % (what, k + 1))
+        c.check(object_name is None or line.get("problem") == object_name, "%s: line %d: problem" % (what, k + 1))
+        c.check(method is None or line.get("method") == method, "%s: line %d: method" % (what, k + 1))
+    if count is not None:
+        c.check(len(lines) == count and len({tuple(l["edges"]) for l in lines}) == count,
+                "%s: %d lines, want %d distinct assignments" % (what, len(lines), count))
+    c.check(all(not ranks_before(later, earlier) for earlier, later in zip(lines, lines[1:])),
+            "%s: lines are not ranked best first" % what)
+    return lines
+
+
+def check_library(c, schemas, cli, source, work):
+    twelve = os.path.join(source, "problems", "regular-12gon.json")
+    triangle = os.path.join(source, "problems", "fig5c-triangle-friction.json")
+    for path in (twelve, triangle):
+        check_object(c, schemas, path)
+    # C(12 + N - 1, N) assignments of N fingers on 12 edges.
+    for method in METHODS:
+        out = fresh(os.path.join(work, "lib2-%s.jsonl" % method))
+        rc, _, err = run(cli, ["library", twelve, "--fingers", "2", "--method", method, "--out", out])
+        if c.check(rc == 0, "library --fingers 2 --method %s: exit %d, %s" % (method, rc, err.strip())):
+            check_library_file(c, schemas, out, "library --fingers 2 --method " + method, 78, "regular-12gon", method)
+    rc, out, err = run(cli, ["library", twelve, "--fingers", "2"])
+    if c.check(rc == 0, "library --fingers 2 (stdout): exit %d, %s" % (rc, err.strip())):
+        stdout_file = os.path.join(work, "lib2-stdout.jsonl")
+        with open(stdout_file, "w", encoding="utf-8") as f:
+            f.write(out)
+        check_library_file(c, schemas, stdout_file, "library --fingers 2 (stdout)", 78, "regular-12gon", "global")
+    shards = []
+    for i in (1, 2):
+        shard = fresh(os.path.join(work, "lib3-%d-of-2.jsonl" % i))
+        rc, _, err = run(cli, ["library", twelve, "--fingers", "3", "--shard", "%d/2" % i, "--out", shard])
+        if c.check(rc == 0, "library --fingers 3 --shard %d/2: exit %d, %s" % (i, rc, err.strip())):
+            shards.append(check_library_file(c, schemas, shard, "library --fingers 3 --shard %d/2" % i, 182))
+    merged = os.path.join(work, "lib3.jsonl")
+    with open(merged, "w", encoding="utf-8") as f:
+        for i in (1, 2):
+            with open(os.path.join(work, "lib3-%d-of-2.jsonl" % i), encoding="utf-8") as shard:
+                f.write(shard.read())
+    rc, _, err = run(cli, ["library", twelve, "--fingers", "3", "--out", merged])
+    if c.check(rc == 0 and "364 resumed, 0 solved" in err, "library merge: exit %d, %s" % (rc, err.strip())):
+        lines = check_library_file(c, schemas, merged, "library --fingers 3 (merged shards)", 364)
+        c.check(sorted(map(json.dumps, lines)) == sorted(json.dumps(l) for s in shards for l in s),
+                "library merge: the merged file is not the shards' lines")
+    out = fresh(os.path.join(work, "lib8-heuristic.jsonl"))
+    rc, _, err = run(cli, ["library", triangle, "--fingers", "8", "--method", "heuristic", "--out", out])
+    if c.check(rc == 0, "library triangle --fingers 8: exit %d, %s" % (rc, err.strip())):
+        lines = check_library_file(c, schemas, out, "library triangle --fingers 8 --method heuristic", 45)
+        kinds = {(l["status"], l["pruned"]) for l in lines}
+        c.check(kinds == {("found", False), ("none", True), ("refused", False)},
+                "library triangle --fingers 8: line kinds %s, want found, pruned and refused" % sorted(kinds))
+
+
+def check_schemas_reject(c, schemas, work):
+    """Broken copies of real outputs must be rejected: the schemas are not vacuous."""
+    def rejects(name, instance, what):
+        c.check(bool(schemas.errors(name, instance)), "%s accepts %s" % (name, what))
+
+    square = load_json(os.path.join(work, output_name("problems/square-friction-min-gap.json") + ".all.json"))
+    by_method = {r["method"]: r for r in square}
+    for method, r in by_method.items():
+        rejects("result", dict(r, unknown=1), "a %s result with an unknown field" % method)
+        rejects("result", {k: v for k, v in r.items() if k != "regions"}, "a %s result without regions" % method)
+        rejects("result", dict(r, certified=False), "an uncertified found %s result" % method)
+        rejects("result", dict(r, status="none"), "a %s result with status none and regions" % method)
+    rejects("result", {k: v for k, v in by_method["heuristic"].items() if k != "choices"},
+            "a found heuristic result without choices")
+    rejects("result", dict(by_method["global"], glpk=by_method["lp"]["glpk"]), "a global result with lp's details")
+    rejects("result", dict(by_method["lp"], lp_failures=1), "an lp result with failures but no lp_failure")
+    rejects("result", square[::-1], "the --method all array in the wrong order")
+    broken = copy.deepcopy(by_method["global"])
+    broken["regions"][0]["s"] = [0.1]
+    rejects("result", broken, "a region whose s is not an interval")
+    refused = load_json(os.path.join(work, output_name("tests/schema/eight-fingers-one-edge.json") + ".lp.json"))
+    rejects("result", {k: v for k, v in refused.items() if k != "refusal"}, "a refused result without refusal")
+    line = load_json_line(os.path.join(work, "lib3.jsonl"))
+    rejects("library-line", {k: v for k, v in line.items() if k != "edges"}, "a line without edges")
+    rejects("library-line", dict(line, pruned=True), "a found line that says pruned")
+    rejects("problem", {"polygon": [[0, 0], [1, 0], [0, 1]], "fingers": []}, "a problem without fingers")
+    rejects("problem", {"polygon": [[0, 0], [1, 0], [0, 1]], "fingers": [{"edge": -1}]}, "a negative edge")
+    rejects("problem", {"polygon": [[0, 0], [1, 0], [0, 1]], "fingers": [{"edge": 0, "friction": 2e4}]},
+            "a friction above the maximum")
+    rejects("problem", {"polygon": [[0, 0], [1, 0], [0, 1]], "fingers": [{"edge": 0}], "expected": {"lpp": {}}},
+            "a misspelt expected key")
+    rejects("subspaces", {"subspaces": [], "more": 1}, "an unknown field")
+    rejects("object", {"name": "no polygon"}, "an object file without a polygon")
+
+
+def load_json_line(path):
+    with open(path, encoding="utf-8") as f:
+        return parse_json(f.readline())
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--cli", required=True, help="the fcregions executable")
+    parser.add_argument("--source", required=True, help="the repository's root")
+    parser.add_argument("--keep", help="write the outputs here and keep them (default: a temporary directory)")
+    args = parser.parse_args()
+    schemas = Schemas(os.path.join(args.source, "schema"))
+    c = Checker()
+    with tempfile.TemporaryDirectory(prefix="fcregions-schema-") as temporary:
+        work = args.keep or temporary
+        os.makedirs(work, exist_ok=True)
+        files = check_problems(c, schemas, args.cli, args.source, work)
+        check_fuzz_inputs(c, schemas, args.cli, args.source, work)
+        check_library(c, schemas, args.cli, args.source, work)
+        try:  # the broken copies are made from outputs of the runs above
+            check_schemas_reject(c, schemas, work)
+        except OSError as e:
+            c.check(False, "cannot make broken copies of the outputs: %s" % e)
+    print("%d problem files, %d checks, %d failures" % (len(files), c.checks, len(c.failures)))
+    return 1 if c.failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
