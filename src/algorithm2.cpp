@@ -11,6 +11,7 @@ namespace fcregions {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr std::array<std::size_t, 3> kSigmaRoles{0, 1, 2};    // h, k, i
 constexpr std::array<std::size_t, 3> kEpsilonRoles{0, 1, 3};  // h, k, j
 
@@ -104,6 +105,10 @@ Placement place_regions(const std::vector<Interval>& candidates, const EdgeOrder
   }
   for (std::size_t f = 0; f < candidates.size(); ++f)
     if (!chained[f]) out.min_length = std::min(out.min_length, candidates[f].length());
+  // std::min drops a NaN operand; a candidate that is not a number must not
+  // vanish into a finite length.
+  for (const Interval& c : candidates)
+    if (std::isnan(c.lo) || std::isnan(c.hi)) out.min_length = kNaN;
   return out;
 }
 
@@ -168,26 +173,44 @@ std::vector<std::size_t> Algorithm2::epsilon_fingers() const {
 }
 
 Vec2 Algorithm2::edge_point(std::size_t finger, double s) const {
-  return problem_.polygon.edge(problem_.fingers[finger].edge).point_at(s);
+  const Edge& e = problem_.polygon.edge(problem_.fingers[finger].edge);
+  return ((e.start - origin_) + s * e.direction) / scale_;
 }
 
 Algorithm2::Algorithm2(const Problem& problem, const GraspModel& model, const Subspace& subspace,
                        std::vector<Interval> allowed)
-    : problem_(problem), subspace_(subspace), allowed_(std::move(allowed)) {
+    : problem_(problem),
+      subspace_(subspace),
+      allowed_(std::move(allowed)),
+      origin_(problem.center_of_mass),
+      scale_(problem.length_scale()) {
   for (const Finger& f : problem.fingers) edges_.push_back(f.edge);
   side_ = subspace.sign * model.orientation;
+  std::array<PlaneForm, 4> projection, along;
   for (std::size_t r = 0; r < 4; ++r) {
     const Primitive& p = model.primitives[subspace.forces[r]];
     finger_[r] = p.finger;
     force_[r] = p.force;
     const Edge& e = problem.polygon.edge(problem.fingers[p.finger].edge);
-    // s(y) = cross(y - start, f) / cross(direction, f); the denominator is
-    // kappa = orientation * cos(phi), never zero.
-    const double kappa = cross(e.direction, p.force);
-    projection_[r] = {Vec2(p.force.y(), -p.force.x()) / kappa, -cross(e.start, p.force) / kappa};
+    const Vec2 start = (e.start - origin_) / scale_;
+    // s(y) = L ((y - start) . d - ((y - start) . n) tan(phi)), in plane
+    // coordinates; tan(phi) = (f . d) / (f . n) with f . n = o * kappa.
+    const double tangent = model.orientation * p.force.dot(e.direction) / p.kappa;
+    const Vec2 grad = scale_ * (e.direction - tangent * e.inward);
+    projection[r] = {grad, -grad.dot(start)};
+    along[r] = {scale_ * e.direction, -scale_ * e.direction.dot(start)};
   }
   x_finger_ = shared_finger(finger_, kSigmaRoles);
   y_finger_ = shared_finger(finger_, kEpsilonRoles);
+  // A point on the role's own edge is its own cut: (y - start) . n is zero
+  // there but for rounding, which tan(phi) would blow up at large friction.
+  auto cut = [&](std::size_t r, const std::optional<std::size_t>& on_edge_of) {
+    const PlaneForm& f = on_edge_of == finger_[r] ? along[r] : projection[r];
+    degenerate_ = degenerate_ || !(f.grad.allFinite() && std::isfinite(f.constant));
+    return f;
+  };
+  for (std::size_t r : kSigmaRoles) sigma_cut_[r] = cut(r, x_finger_);
+  for (std::size_t r : kEpsilonRoles) epsilon_cut_[r] = cut(r, y_finger_);
   step1_fingers_ = x_finger_ ? std::vector<std::size_t>{*x_finger_} : std::vector<std::size_t>{finger_[0], finger_[1]};
   if (y_finger_) step5_fingers_ = {*y_finger_};
 }
@@ -198,13 +221,17 @@ double Algorithm2::epsilon_limit(std::size_t f) const { return side_ > 0 ? allow
 std::optional<Vec2> Algorithm2::meet_hk(double sh, double sk) const {
   const Vec2 ph = edge_point(finger_[0], sh), pk = edge_point(finger_[1], sk);
   const double c = cross(force_[0], force_[1]);
-  if (std::abs(c) <= tol::kAngle) return std::nullopt;
-  return ph + (cross(pk - ph, force_[1]) / c) * force_[0];
+  if (!(std::abs(c) > tol::kAngle)) return std::nullopt;
+  const Vec2 x = ph + (cross(pk - ph, force_[1]) / c) * force_[0];
+  if (!x.allFinite()) return std::nullopt;
+  return x;
 }
 
 std::optional<Vec2> Algorithm2::point_x(const std::vector<double>& step1) const {
-  if (x_finger_) return edge_point(*x_finger_, step1[0]);
-  return meet_hk(step1[0], step1[1]);
+  if (!x_finger_) return meet_hk(step1[0], step1[1]);
+  const Vec2 x = edge_point(*x_finger_, step1[0]);
+  if (!x.allFinite()) return std::nullopt;
+  return x;
 }
 
 Vec2 Algorithm2::point_y(const std::vector<double>& step5) const {
@@ -215,13 +242,13 @@ Vec2 Algorithm2::point_y(const std::vector<double>& step5) const {
 std::vector<double> Algorithm2::step5_of(const Vec2& y) const {
   if (!y_finger_) return {y.x(), y.y()};
   const Edge& e = problem_.polygon.edge(problem_.fingers[*y_finger_].edge);
-  return {(y - e.start).dot(e.direction)};
+  return {scale_ * (y - (e.start - origin_) / scale_).dot(e.direction)};
 }
 
 std::vector<Interval> Algorithm2::directional_regions(const Vec2& x, const Vec2& y) const {
   std::vector<Interval> regions(allowed_.size(), Interval{-kInf, kInf});
-  for (std::size_t r : kSigmaRoles) (side_ > 0 ? regions[finger_[r]].hi : regions[finger_[r]].lo) = projection_[r].at(x);
-  for (std::size_t r : kEpsilonRoles) (side_ > 0 ? regions[finger_[r]].lo : regions[finger_[r]].hi) = projection_[r].at(y);
+  for (std::size_t r : kSigmaRoles) (side_ > 0 ? regions[finger_[r]].hi : regions[finger_[r]].lo) = sigma_cut_[r].at(x);
+  for (std::size_t r : kEpsilonRoles) (side_ > 0 ? regions[finger_[r]].lo : regions[finger_[r]].hi) = epsilon_cut_[r].at(y);
   return regions;
 }
 
@@ -235,7 +262,7 @@ std::vector<Interval> Algorithm2::candidates(const std::vector<Interval>& direct
 double Algorithm2::sigma_end(std::size_t f, const Vec2& x) const {
   for (std::size_t r : kSigmaRoles)
     if (finger_[r] == f) {
-      const double s = projection_[r].at(x);
+      const double s = sigma_cut_[r].at(x);
       return side_ > 0 ? std::min(s, allowed_[f].hi) : std::max(s, allowed_[f].lo);
     }
   return sigma_limit(f);
@@ -243,25 +270,24 @@ double Algorithm2::sigma_end(std::size_t f, const Vec2& x) const {
 
 std::optional<std::size_t> Algorithm2::step3_failure(const Vec2& x) const {
   for (std::size_t r : kSigmaRoles)
-    if (side_ * (sigma_end(finger_[r], x) - epsilon_limit(finger_[r])) <= 0) return finger_[r];
+    if (!(side_ * (sigma_end(finger_[r], x) - epsilon_limit(finger_[r])) > 0)) return finger_[r];
   return std::nullopt;
 }
 
 ConvexPolygon Algorithm2::step4_region(const Vec2& x) const {
   // side * (s_r(Y) - sigma end) <= 0: the epsilon end before the sigma end.
   auto before_sigma_end = [&](std::size_t r) {
-    return PlaneForm{side_ * projection_[r].grad, side_ * (projection_[r].constant - sigma_end(finger_[r], x))};
+    return PlaneForm{side_ * epsilon_cut_[r].grad, side_ * (epsilon_cut_[r].constant - sigma_end(finger_[r], x))};
   };
   // side * (epsilon limit - s_r(Y)) <= 0: the epsilon end inside the allowed interval.
   auto inside_limit = [&](std::size_t r) {
-    return PlaneForm{-side_ * projection_[r].grad, side_ * (epsilon_limit(finger_[r]) - projection_[r].constant)};
+    return PlaneForm{-side_ * epsilon_cut_[r].grad, side_ * (epsilon_limit(finger_[r]) - epsilon_cut_[r].constant)};
   };
   ConvexPolygon region;
   std::vector<PlaneForm> cuts;
   if (y_finger_) {
     const std::size_t g = *y_finger_;
-    const Edge& e = problem_.polygon.edge(problem_.fingers[g].edge);
-    region.vertices = {e.point_at(epsilon_limit(g)), e.point_at(sigma_end(g, x))};
+    region.vertices = {edge_point(g, epsilon_limit(g)), edge_point(g, sigma_end(g, x))};
     for (std::size_t r : kEpsilonRoles) {
       if (finger_[r] == g) continue;
       cuts.push_back(before_sigma_end(r));
@@ -355,6 +381,7 @@ double max_min(const std::vector<Affine>& forms, std::size_t dims, const std::ar
 
 std::vector<Interval> Algorithm2::reach() const {
   std::vector<Interval> out = allowed_;
+  if (degenerate_) return out;
   std::vector<Interval> hull(allowed_.size(), Interval{kInf, -kInf});
   auto widen = [&](std::size_t f, double s) {
     hull[f].lo = std::min(hull[f].lo, s);
@@ -363,14 +390,14 @@ std::vector<Interval> Algorithm2::reach() const {
   for (const std::vector<double>& c : corners(step1_fingers_)) {
     const std::optional<Vec2> x = point_x(c);
     if (!x) return out;
-    for (std::size_t r : kSigmaRoles) widen(finger_[r], projection_[r].at(*x));
+    for (std::size_t r : kSigmaRoles) widen(finger_[r], sigma_cut_[r].at(*x));
   }
   std::vector<Interval> sigma_hull = hull;
   hull.assign(allowed_.size(), Interval{kInf, -kInf});
   for (const std::vector<double>& c : corners(epsilon_fingers())) {
     const std::optional<Vec2> y = y_finger_ ? std::optional<Vec2>(edge_point(*y_finger_, c[0])) : meet_hk(c[0], c[1]);
     if (!y) return out;
-    for (std::size_t r : kEpsilonRoles) widen(finger_[r], projection_[r].at(*y));
+    for (std::size_t r : kEpsilonRoles) widen(finger_[r], epsilon_cut_[r].at(*y));
   }
   for (std::size_t f = 0; f < out.size(); ++f) {
     // A hull that stayed empty (the end is free) leaves the allowed limit.
@@ -412,11 +439,14 @@ double Algorithm2::length_bound() const {
       // Length of f's region, as far as this side's end decides it.
       const double towards = sigma ? side_ : -side_;
       const double other_limit = sigma ? epsilon_limit(f) : sigma_limit(f);
-      Affine form{towards * (projection_[r].at(*p0) - other_limit), {0.0, 0.0}};
+      const PlaneForm& cut = sigma ? sigma_cut_[r] : epsilon_cut_[r];
+      Affine form{towards * (cut.at(*p0) - other_limit), {0.0, 0.0}};
       for (std::size_t d = 0; d < dims; ++d) {
         std::array<double, 2> q = origin;
         q[d] += 1.0;
-        form.g[d] = towards * (projection_[r].at(*point(q)) - projection_[r].at(*p0));
+        const std::optional<Vec2> p = point(q);
+        if (!p) return -kInf;
+        form.g[d] = towards * (cut.at(*p) - cut.at(*p0));
       }
       form.c -= form.g[0] * origin[0] + form.g[1] * origin[1];
       forms.push_back(form);
@@ -424,21 +454,45 @@ double Algorithm2::length_bound() const {
     }
     return max_min(forms, dims, box);
   };
+  if (degenerate_) return -kInf;
   double bound = std::min(side_bound(true), side_bound(false));
   for (const Interval& iv : reach()) bound = std::min(bound, iv.length());
-  return bound;
+  return std::isnan(bound) ? -kInf : bound;
+}
+
+void Algorithm2::place(Run& r, const EdgeOrder* order) const {
+  r.candidates = candidates(directional_regions(*r.x, r.y));
+  r.placement = order ? place_regions(r.candidates, *order, problem_.min_gap)
+                      : place_regions(r.candidates, edges_, problem_.min_gap);
+  // Pinned ends that overflowed would be cut to the allowed limits as if
+  // they were free: no number from such a run may count.
+  bool finite = r.y.allFinite();
+  for (std::size_t role : kSigmaRoles) finite = finite && std::isfinite(sigma_cut_[role].at(*r.x));
+  for (std::size_t role : kEpsilonRoles) finite = finite && std::isfinite(epsilon_cut_[role].at(r.y));
+  if (!finite) r.placement.min_length = kNaN;
+  if (r.failed_step == 0 && !(r.placement.min_length > tol::kRegion * scale_)) {
+    r.failed_step = 6;
+    r.reason = "step 6: cut to the allowed intervals and kept min_gap apart, the shortest region has length " +
+               show(r.placement.min_length);
+  }
+}
+
+Algorithm2::Run Algorithm2::start(const std::vector<double>& step1) const {
+  Run r;
+  r.step1 = step1;
+  if (!degenerate_) r.x = point_x(step1);
+  if (!r.x) {
+    r.failed_step = 2;
+    r.reason = degenerate_ ? "step 2: a line of action cuts its edge at no finite point (its force is parallel "
+                             "to the edge to working precision)"
+                           : "step 2: the lines of action of f_h and f_k are parallel, or X is not finite";
+  }
+  return r;
 }
 
 Algorithm2::Run Algorithm2::run(const std::vector<double>& step1, const EdgeOrder* order) const {
-  Run r;
-  r.step1 = step1;
-  r.x = point_x(step1);
-  if (!r.x) {
-    r.failed_step = 2;
-    r.reason = "step 2: the lines of action of f_h and f_k are parallel";
-    return r;
-  }
-  const double L = problem_.length_scale();
+  Run r = start(step1);
+  if (!r.x) return r;
   if (const std::optional<std::size_t> f = step3_failure(*r.x)) {
     r.failed_step = 3;
     r.reason = "step 3: the lines of action through X leave finger " + std::to_string(*f) +
@@ -446,9 +500,10 @@ Algorithm2::Run Algorithm2::run(const std::vector<double>& step1, const EdgeOrde
     r.y = widest_y(*r.x);
   } else {
     const ConvexPolygon region = step4_region(*r.x);
-    const bool empty = y_finger_ ? region.vertices.size() < 2 ||
-                                       (region.vertices.front() - region.vertices.back()).norm() <= tol::kRegion * L
-                                 : area(region) <= std::pow(tol::kRegion * L, 2);
+    // In plane coordinates: lengths relative to L.
+    const bool empty = y_finger_ ? !(region.vertices.size() >= 2 &&
+                                     (region.vertices.front() - region.vertices.back()).norm() > tol::kRegion)
+                                 : !(area(region) > tol::kRegion * tol::kRegion);
     if (empty) {
       r.failed_step = 4;
       r.reason = "step 4: the conditions on Y are incompatible (its region is empty)";
@@ -457,13 +512,30 @@ Algorithm2::Run Algorithm2::run(const std::vector<double>& step1, const EdgeOrde
       r.y = centre(region);
     }
   }
-  r.candidates = candidates(directional_regions(*r.x, r.y));
-  r.placement = order ? place_regions(r.candidates, *order, problem_.min_gap)
-                      : place_regions(r.candidates, edges_, problem_.min_gap);
-  if (r.failed_step == 0 && r.placement.min_length <= tol::kRegion * L) {
-    r.failed_step = 6;
-    r.reason = "step 6: cut to the allowed intervals and kept min_gap apart, the shortest region has length " +
-               show(r.placement.min_length);
+  place(r, order);
+  return r;
+}
+
+Algorithm2::Run Algorithm2::run_at(const std::vector<double>& step1, const Vec2& y, const EdgeOrder* order) const {
+  Run r = start(step1);
+  if (!r.x) return r;
+  r.y = y;
+  place(r, order);
+  return r;
+}
+
+Algorithm2::Run Algorithm2::run_from_box(const std::vector<Interval>& box, const EdgeOrder& order) const {
+  auto sigma_end_of = [&](std::size_t f) { return side_ > 0 ? box[f].hi : box[f].lo; };
+  auto epsilon_end_of = [&](std::size_t f) { return side_ > 0 ? box[f].lo : box[f].hi; };
+  std::vector<double> step1;
+  for (std::size_t f : step1_fingers_) step1.push_back(sigma_end_of(f));
+  const std::optional<Vec2> y = y_finger_ ? std::optional<Vec2>(edge_point(*y_finger_, epsilon_end_of(*y_finger_)))
+                                          : meet_hk(epsilon_end_of(finger_[0]), epsilon_end_of(finger_[1]));
+  if (y) return run_at(step1, *y, &order);
+  Run r = start(step1);
+  if (r.x) {
+    r.failed_step = 5;
+    r.reason = "step 5: the lines through the box's epsilon-side ends meet at no finite point";
   }
   return r;
 }
@@ -491,11 +563,15 @@ std::vector<std::vector<double>> Algorithm2::step1_choices() const {
 nlohmann::json Algorithm2::choices_json(const Run& r) const {
   nlohmann::json step1 = nlohmann::json::array();
   for (std::size_t a = 0; a < r.step1.size(); ++a) step1.push_back({{"finger", step1_fingers_[a]}, {"s", r.step1[a]}});
-  nlohmann::json j = {{"step1", step1}, {"Y", {r.y.x(), r.y.y()}}};
+  auto world = [&](const Vec2& p) {
+    const Vec2 w = to_world(p);
+    return nlohmann::json{w.x(), w.y()};
+  };
+  nlohmann::json j = {{"step1", step1}, {"Y", world(r.y)}};
   if (r.x) {
-    j["X"] = {r.x->x(), r.x->y()};
+    j["X"] = world(*r.x);
     nlohmann::json region = nlohmann::json::array();
-    for (const Vec2& v : step4_region(*r.x).vertices) region.push_back({v.x(), v.y()});
+    for (const Vec2& v : step4_region(*r.x).vertices) region.push_back(world(v));
     j["step4_region"] = region;
   }
   if (!step5_fingers_.empty()) j["Y_on_edge_of_finger"] = step5_fingers_[0];

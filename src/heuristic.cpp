@@ -3,44 +3,76 @@
 #include <map>
 
 #include "fcregions/algorithm2.hpp"
+#include "fcregions/box_lp.hpp"
 #include "fcregions/subspaces.hpp"
 #include "fcregions/tolerance.hpp"
 
 namespace fcregions {
+namespace {
+
+AffineForm times(int sign, AffineForm f) {
+  f.constant *= sign;
+  for (double& c : f.coef) c *= sign;
+  return f;
+}
+
+}  // namespace
 
 MethodOutcome run_heuristic(const SolveContext& context) {
   const GraspModel& model = context.closure.model();
-  const double floor = tol::kRegion * context.problem.length_scale();
+  const double L = context.problem.length_scale();
+  const double floor = tol::kRegion * L;
+  BoxLp lp = box_lp_of(context.problem, context.allowed);
   std::optional<Subspace> best_subspace;
   Algorithm2::Run best;
   nlohmann::json best_choices;
-  std::size_t best_alternative = 0, subspaces = 0;
+  std::size_t best_alternative = 0, subspaces = 0, lps = 0;
+  bool best_from_lp = false;
   std::map<int, std::size_t> failed_steps;  // of each subspace's default choice
   std::string first_reason;
+  // What a subspace's box must beat: the floor, or the best box by more than
+  // the resolution of every length check (tol::kConstraint), so that
+  // rounding never decides between equally long boxes of two subspaces (the
+  // first one found stays, whatever frame the problem is given in).
+  auto to_beat = [&] { return best_subspace ? best.placement.min_length + tol::kConstraint * L : floor; };
+  auto consider = [&](const Subspace& s, const Algorithm2& algorithm, Algorithm2::Run run, std::size_t alternative,
+                      bool from_lp) {
+    if (run.placement.min_length > to_beat()) {
+      best_subspace = s;
+      best_choices = algorithm.choices_json(run);
+      best = std::move(run);
+      best_alternative = alternative;
+      best_from_lp = from_lp;
+    }
+  };
   for_each_fc_subspace(model, [&](const Subspace& s) {
     ++subspaces;
     const Algorithm2 algorithm(context.problem, model, s, context.allowed);
     const std::vector<std::vector<double>> choices = algorithm.step1_choices();
     for (std::size_t c = 0; c < choices.size(); ++c) {
       Algorithm2::Run run = algorithm.run(choices[c]);
-      if (run.failed_step != 0) {
-        if (c == 0) {
-          ++failed_steps[run.failed_step];
-          if (first_reason.empty()) first_reason = run.reason;
-        }
-        continue;
+      if (run.failed_step == 0) return consider(s, algorithm, std::move(run), c, false);
+      if (c == 0) {
+        ++failed_steps[run.failed_step];
+        if (first_reason.empty()) first_reason = run.reason;
       }
-      if (run.placement.min_length > (best_subspace ? best.placement.min_length : floor)) {
-        best_subspace = s;
-        best_choices = algorithm.choices_json(run);
-        best = std::move(run);
-        best_alternative = c;
-      }
-      break;
     }
+    // Every choice failed. The step-1 choices that work are the sigma-side
+    // ends of the boxes in this subspace's closure: take those of the
+    // subspace's LP box, when it has one that could beat the best so far
+    // (length_bound bounds every choice's result, so below it no LP runs).
+    const double bar = to_beat();
+    if (!(algorithm.length_bound() > bar)) return;
+    lp.ccw = times(s.sign, s.sigma);
+    lp.cw = times(s.sign, s.epsilon);
+    const BoxLpSolution box = solve_box_lp(lp, bar);
+    lps += box.lps_solved;
+    if (box.status != LpStatus::optimal) return;
+    Algorithm2::Run run = algorithm.run_from_box(box.box, box.order);
+    if (run.failed_step == 0) consider(s, algorithm, std::move(run), choices.size(), true);
   });
   MethodOutcome out;
-  out.details = {{"subspaces", subspaces}};
+  out.details = {{"subspaces", subspaces}, {"lps_solved", lps}};
   if (!best_subspace) {
     if (subspaces == 0) {
       out.reason = "no convex FC-subspace: no four primitive forces positively span the plane";
@@ -50,7 +82,8 @@ MethodOutcome run_heuristic(const SolveContext& context) {
     for (const auto& [step, n] : failed_steps)
       counts += (counts.empty() ? "" : ", ") + std::string("step ") + std::to_string(step) + " in " + std::to_string(n);
     out.reason = "Algorithm 2 found no regions in any of the " + std::to_string(subspaces) +
-                 " subspaces, with the default choices or their alternatives; the default choice failed at " +
+                 " subspaces, with the default choices, their alternatives or the subspace's LP box; the default "
+                 "choice failed at " +
                  counts + " (first: " + first_reason + ")";
     return out;
   }
@@ -59,6 +92,7 @@ MethodOutcome run_heuristic(const SolveContext& context) {
   out.details["subspace_min_length"] = best.placement.min_length;
   out.details["choices"] = best_choices;
   out.details["alternative"] = best_alternative;
+  out.details["from_lp_box"] = best_from_lp;
   return out;
 }
 

@@ -20,7 +20,17 @@ constexpr std::size_t kStarts = 2;
 // relative; the variables are of order one (lengths / L). Well below
 // tol::kSolver, so the optimum is as exact as its constraints.
 constexpr double kStepTolerance = 1e-14;
+// No NLopt run goes unbounded. SLSQP on these programs (at most a few dozen
+// variables, affine constraints) takes 7 evaluations on average, and at
+// most 28 on average over one problem's runs (600 random problems); 500
+// stops only a run that cycles (NLOPT_MAXEVAL_REACHED, result code 5).
 constexpr int kMaxEvaluations = 500;
+// A second stop, in wall-clock time, for a run whose time is not in its
+// evaluations (SLSQP's own linear algebra, a stalled line search). A whole
+// solve takes under 10 ms per local run; 1 s never binds in a normal run,
+// and must not: a run it stops depends on the machine's speed (result code
+// 6, NLOPT_MAXTIME_REACHED, in details.nlopt).
+constexpr double kMaxSeconds = 1.0;
 
 // An affine function of the NLopt variables: coef . x + constant (<= 0 as a
 // constraint).
@@ -30,8 +40,9 @@ struct Row {
 };
 
 // One subspace and one order, as NLopt sees it. Variables, all lengths / L:
-// x = [q: the step-1 arc lengths, then Y - centre of mass (or Y's arc
-//      length on its edge); a_f, b_f of each finger on a shared edge; z].
+// x = [q: the step-1 arc lengths, then Y in plane coordinates ((Y - centre
+//      of mass) / L, algorithm2.hpp) or Y's arc length on its edge; a_f, b_f
+//      of each finger on a shared edge; z].
 class Program {
  public:
   Program(const Algorithm2& algorithm, const Problem& problem, const std::vector<Interval>& allowed,
@@ -49,6 +60,16 @@ class Program {
   }
 
   std::size_t size() const { return n_; }
+  // Whether every coefficient is a finite number (not so when the
+  // construction overflows): NLopt runs only on programs that are.
+  bool finite() const {
+    for (const Row& r : rows_) {
+      if (!std::isfinite(r.constant)) return false;
+      for (double c : r.coef)
+        if (!std::isfinite(c)) return false;
+    }
+    return true;
+  }
   const std::vector<Row>& constraints() const { return rows_; }
   const std::vector<double>& lower() const { return lower_; }
   const std::vector<double>& upper() const { return upper_; }
@@ -61,7 +82,7 @@ class Program {
   }
   Vec2 y_of(const std::vector<double>& x) const {
     if (m_ - m1_ == 1) return algorithm_.point_y({x[m1_] * L_});
-    return problem_.center_of_mass + L_ * Vec2(x[m1_], x[m1_ + 1]);
+    return {x[m1_], x[m1_ + 1]};
   }
 
   // The start of a run: its parameters, its regions for the shared fingers
@@ -72,8 +93,8 @@ class Program {
     if (m_ - m1_ == 1) {
       x[m1_] = algorithm_.step5_of(run.y)[0] / L_;
     } else {
-      x[m1_] = (run.y.x() - problem_.center_of_mass.x()) / L_;
-      x[m1_ + 1] = (run.y.y() - problem_.center_of_mass.y()) / L_;
+      x[m1_] = run.y.x();
+      x[m1_ + 1] = run.y.y();
     }
     for (std::size_t f = 0; f < slot_.size(); ++f)
       if (slot_[f] >= 0) {
@@ -86,11 +107,13 @@ class Program {
   }
 
  private:
-  // The directional regions (in units of L) at the parameters q.
+  // The directional regions (in units of L) at the parameters q; NaN when
+  // X does not exist there.
   std::vector<Interval> regions_at(const std::vector<double>& q) const {
     std::vector<double> x(n_, 0.0);
     std::copy(q.begin(), q.end(), x.begin());
-    std::vector<Interval> r = algorithm_.directional_regions(*algorithm_.point_x(step1(x)), y_of(x));
+    const Vec2 nowhere = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+    std::vector<Interval> r = algorithm_.directional_regions(algorithm_.point_x(step1(x)).value_or(nowhere), y_of(x));
     for (Interval& iv : r) iv = {iv.lo / L_, iv.hi / L_};
     return r;
   }
@@ -214,6 +237,7 @@ LocalResult refine(const Program& program, std::vector<double> x) {
                                  std::vector<double>(program.constraints().size(), tol::kSolver));
   opt.set_xtol_rel(kStepTolerance);
   opt.set_maxeval(kMaxEvaluations);
+  opt.set_maxtime(kMaxSeconds);
   LocalResult out;
   double value = 0;
   try {
@@ -242,11 +266,16 @@ MethodOutcome run_optimize(const SolveContext& context) {
   std::vector<std::size_t> edges;
   for (const Finger& f : problem.fingers) edges.push_back(f.edge);
   const std::vector<EdgeOrder> orders = same_edge_orders(edges);
-  const double floor = tol::kRegion * problem.length_scale();
+  const double L = problem.length_scale();
+  const double floor = tol::kRegion * L;
   std::optional<Subspace> best_subspace;
   Candidate best;
+  // The floor, or the best box by more than the resolution of every length
+  // check (tol::kConstraint): rounding never decides between equally long
+  // boxes (the first one found stays, whatever frame the problem is in).
+  auto to_beat = [&] { return best_subspace ? best.placement.min_length + tol::kConstraint * L : floor; };
   auto consider = [&](const Subspace& s, Candidate c) {
-    if (c.placement.min_length > (best_subspace ? best.placement.min_length : floor)) {
+    if (c.placement.min_length > to_beat()) {
       best_subspace = s;
       best = std::move(c);
     }
@@ -264,16 +293,18 @@ MethodOutcome run_optimize(const SolveContext& context) {
     algorithms.emplace_back(problem, model, s, context.allowed);
     const double bound = algorithms.back().length_bound();
     const std::vector<Interval> reach = algorithms.back().reach();
-    for (std::size_t o = 0; o < orders.size(); ++o)
-      queue.push_back({std::min(bound, place_regions(reach, orders[o], problem.min_gap).min_length),
-                       algorithms.size() - 1, o});
+    for (std::size_t o = 0; o < orders.size(); ++o) {
+      // NaN would break the sort's ordering; no regions are known there.
+      const double b = std::min(bound, place_regions(reach, orders[o], problem.min_gap).min_length);
+      queue.push_back({std::isnan(b) ? -kInf : b, algorithms.size() - 1, o});
+    }
   }
   std::stable_sort(queue.begin(), queue.end(), [](const Item& a, const Item& b) { return a.bound > b.bound; });
   const std::size_t subspaces = algorithms.size();
   std::size_t explored = 0, local_runs = 0;
   int evaluations = 0;
   for (const Item& item : queue) {
-    if (item.bound <= (best_subspace ? best.placement.min_length : floor)) break;
+    if (item.bound <= to_beat()) break;
     ++explored;
     const Algorithm2& algorithm = algorithms[item.algorithm];
     const Subspace& s = algorithm.subspace();
@@ -282,7 +313,7 @@ MethodOutcome run_optimize(const SolveContext& context) {
     std::vector<Algorithm2::Run> runs;
     for (const std::vector<double>& choice : algorithm.step1_choices()) {
       Algorithm2::Run run = algorithm.run(choice, &order);
-      if (run.x) runs.push_back(std::move(run));
+      if (run.x && std::isfinite(run.placement.min_length)) runs.push_back(std::move(run));
     }
     if (runs.empty()) continue;
     std::stable_sort(runs.begin(), runs.end(), [](const Algorithm2::Run& a, const Algorithm2::Run& b) {
@@ -292,18 +323,13 @@ MethodOutcome run_optimize(const SolveContext& context) {
       consider(s, {runs.front().placement, algorithm.choices_json(runs.front()), {{"start", "global stage"}}});
     // Local stage.
     const Program program(algorithm, problem, context.allowed, order);
+    if (!program.finite()) continue;
     for (std::size_t r = 0; r < std::min(kStarts, runs.size()); ++r) {
       const LocalResult local = refine(program, program.start(runs[r]));
       ++local_runs;
       evaluations += local.evaluations;
-      const std::optional<Vec2> x = algorithm.point_x(program.step1(local.x));
-      if (!x) continue;
-      Algorithm2::Run refined;
-      refined.step1 = program.step1(local.x);
-      refined.x = x;
-      refined.y = program.y_of(local.x);
-      refined.candidates = algorithm.candidates(algorithm.directional_regions(*x, refined.y));
-      refined.placement = place_regions(refined.candidates, order, problem.min_gap);
+      const Algorithm2::Run refined = algorithm.run_at(program.step1(local.x), program.y_of(local.x), &order);
+      if (refined.failed_step != 0) continue;
       consider(s, {refined.placement, algorithm.choices_json(refined),
                    {{"algorithm", "LD_SLSQP"}, {"result", local.code}, {"evaluations", local.evaluations},
                     {"start", r}}});

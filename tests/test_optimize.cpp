@@ -3,11 +3,13 @@
 #include <catch2/catch.hpp>
 
 #include "fcregions/solve.hpp"
+#include "fcregions/tolerance.hpp"
 #include "support/closed_forms.hpp"
 #include "support/random_problems.hpp"
 
 using namespace fcregions;
 using namespace fcregions::test;
+using Catch::Matchers::WithinAbs;
 
 TEST_CASE("optimize gives the same regions and details every time it runs") {
   Rng rng(5);
@@ -16,7 +18,9 @@ TEST_CASE("optimize gives the same regions and details every time it runs") {
     o.fingers = 3 + c % 3;
     o.friction = 0.4;
     o.kinematic_limits = c % 2 == 0;
-    const Problem p = random_problem(rng, o);
+    o.shared_edges = c % 3 == 0;
+    Problem p = random_problem(rng, o);
+    p.min_gap = o.shared_edges ? 0.05 * p.length_scale() : 0.0;  // a third, where it binds
     const Result a = solve(p, Method::optimize), b = solve(p, Method::optimize);
     INFO(describe(p, {}));
     REQUIRE(a.status == b.status);
@@ -39,7 +43,14 @@ TEST_CASE("optimize reports its choices of X, Y and the step-1 points and SLSQP'
   REQUIRE(d.at("nlopt").contains("algorithm"));
   CHECK(d.at("nlopt").at("algorithm") == "LD_SLSQP");
   CHECK(d.at("nlopt").at("result").get<int>() > 0);
-  CHECK(d.at("subspace_min_length").get<double>() == Approx(1.0).epsilon(1e-9));
+  // Square of side 2 and mu = 0.5: min(mu, 1) w = 1, to within the solver's
+  // accuracy (tol::kSolver L), bounded by tol::kConstraint L.
+  CHECK_THAT(d.at("subspace_min_length").get<double>(), WithinAbs(1.0, tol::kConstraint * 2.0));
+  // Every NLopt run is bounded: SLSQP stopped for one of its own reasons,
+  // not at the evaluation or time limit (NLOPT_MAXEVAL_REACHED = 5,
+  // NLOPT_MAXTIME_REACHED = 6).
+  CHECK(d.at("nlopt").at("result").get<int>() != 5);
+  CHECK(d.at("nlopt").at("result").get<int>() != 6);
 }
 
 TEST_CASE("optimize's branch and bound skips subspaces but not the best one") {
@@ -50,14 +61,17 @@ TEST_CASE("optimize's branch and bound skips subspaces but not the best one") {
   o.friction = 0.5;
   int pruned = 0;
   for (int c = 0; c < cases(6); ++c) {
-    const Problem p = random_problem(rng, o);
+    o.shared_edges = c % 3 == 0;
+    Problem p = random_problem(rng, o);
+    p.min_gap = o.shared_edges ? 0.05 * p.length_scale() : 0.0;  // a third, where it binds
     const Result r = solve(p, Method::optimize), l = solve(p, Method::lp);
     INFO(describe(p, {}));
     REQUIRE(r.status == l.status);
     if (r.status != Status::found) continue;
     pruned += r.details.at("explored").get<int>() < r.details.at("subspaces_and_orders").get<int>();
-    CHECK(r.details.at("subspace_min_length").get<double>() ==
-          Approx(l.details.at("subspace_min_length").get<double>()).epsilon(1e-6));
+    // Two solvers of one LP: the agreement of test_paper_methods.cpp.
+    CHECK_THAT(r.details.at("subspace_min_length").get<double>(),
+               WithinAbs(l.details.at("subspace_min_length").get<double>(), 1e-6 * p.length_scale()));
   }
   CHECK(pruned > 0);
 }

@@ -17,11 +17,13 @@
 
 using namespace fcregions;
 using namespace fcregions::test;
+using Catch::Matchers::WithinAbs;
 
 namespace {
 
-// Agreement demanded of two solvers of the same LP: far looser than their
-// accuracy (tol::kSolver, about 1e-11), far tighter than any real difference.
+// Agreement demanded of two solvers of the same LP, relative to L: far
+// looser than their accuracy (tol::kSolver, about 1e-11), far tighter than
+// any real difference.
 constexpr double kAgreement = 1e-6;
 
 struct Family {
@@ -38,30 +40,35 @@ bool check_methods_agree(const Problem& problem) {
   const Result heuristic = solve(problem, Method::heuristic);
   const Result optimize = solve(problem, Method::optimize);
   const Result lp = solve(problem, Method::lp);
+  const double L = problem.length_scale();
   INFO(describe(problem, {}));
   INFO("heuristic: " << heuristic.reason << "  optimize: " << optimize.reason << "  lp: " << lp.reason);
   CHECK(optimize.status == lp.status);
+  // The heuristic finds regions exactly when some subspace holds them.
+  CHECK(heuristic.status == lp.status);
   for (const Result* r : {&heuristic, &optimize, &lp}) {
     INFO(r->method);
     if (r->status == Status::found) CHECK(r->certified);
-    if (r->status == Status::found) CHECK(r->min_length() >= objective(*r) - tol::kConstraint * problem.length_scale());
+    if (r->status == Status::found) CHECK(r->min_length() >= objective(*r) - tol::kConstraint * L);
   }
-  if (heuristic.status == Status::found) CHECK(lp.status == Status::found);
   if (lp.status != Status::found || optimize.status != Status::found) return false;
-  CHECK(objective(optimize) == Approx(objective(lp)).epsilon(kAgreement));
-  if (heuristic.status == Status::found)
-    CHECK(objective(heuristic) <= objective(optimize) + tol::kConstraint * problem.length_scale());
+  CHECK_THAT(objective(optimize), WithinAbs(objective(lp), kAgreement * L));
+  if (heuristic.status == Status::found) CHECK(objective(heuristic) <= objective(optimize) + tol::kConstraint * L);
   return true;
 }
 
+// Both solvers reach the optimum to within their accuracy (tol::kSolver,
+// about 1e-11 L); tol::kConstraint, the resolution of every length check,
+// bounds that with two orders to spare.
 void check_closed_form(const Problem& problem, double optimum) {
+  const double margin = tol::kConstraint * problem.length_scale();
   for (Method m : {Method::optimize, Method::lp}) {
     const Result r = solve(problem, m);
     INFO(to_string(m) << " on " << describe(problem, {}) << ": " << r.reason);
     REQUIRE(r.status == Status::found);
     CHECK(r.certified);
-    CHECK(objective(r) == Approx(optimum).epsilon(1e-9));
-    CHECK(r.min_length() == Approx(optimum).epsilon(1e-9));
+    CHECK_THAT(objective(r), WithinAbs(optimum, margin));
+    CHECK_THAT(r.min_length(), WithinAbs(optimum, margin));
   }
 }
 
@@ -131,12 +138,13 @@ TEST_CASE("optimize and lp agree and the heuristic never beats them on random pr
       o.fingers = family.min_fingers + c % (family.max_fingers - family.min_fingers + 1);
       o.friction = family.friction ? 0.1 + 0.9 * unit(rng) : 0.0;
       o.convex = c % 2 == 0;
-      o.kinematic_limits = c % 3 != 0;
-      o.shared_edges = c % 5 == 0;
+      o.kinematic_limits = c % 4 < 2;
+      o.shared_edges = c % 3 == 0;
       o.min_vertices = 3;
       o.max_vertices = family.friction ? 6 : 8;
       Problem problem = random_problem(rng, o);
-      if (o.shared_edges && unit(rng) < 0.5) problem.min_gap = 0.05 * unit(rng) * problem.length_scale();
+      // In a third, where it binds.
+      problem.min_gap = o.shared_edges ? 0.05 * (0.05 + unit(rng)) * problem.length_scale() : 0.0;
       found += check_methods_agree(problem);
       ++solved;
     }
@@ -149,7 +157,7 @@ TEST_CASE("optimize and lp agree on problems with parallel edges and shared edge
   Rng rng(77);
   for (int c = 0; c < cases(80); ++c) {
     Problem problem = degenerate_problem(rng, 2 + c % 5, c % 2 == 0);
-    if (c % 4 == 0) problem.min_gap = 0.05 * problem.length_scale();
+    problem.min_gap = c % 3 == 0 ? 0.05 * problem.length_scale() : 0.0;  // a third
     check_methods_agree(problem);
   }
 }

@@ -39,6 +39,27 @@
 // Keeping f_h's and f_k's epsilon ends inside the allowed intervals loses
 // nothing (moving one back towards its limit moves f_j's end outwards), and
 // neither does choosing the step-1 points inside them.
+//
+// Plane coordinates. Every point of the plane that this class takes or
+// returns (X, Y, the step-4 polygon, point_x, point_y) is in the frame of
+// the centre of mass c scaled by the length scale L: y = (p - c) / L. Torques
+// are taken about c already, and |v - c| <= L for every vertex v, so the
+// construction works on numbers of order one wherever the object lies: in
+// world coordinates 1e6 from the origin, the lines' constants lose ten
+// digits to cancellation. Arc lengths stay in the problem's units.
+// choices_json writes points back in world coordinates, for figures.
+//
+// Degeneracies. The line of a force through y cuts its edge at
+// s(y) = (y - start) . d - ((y - start) . n) tan(phi), n the inward normal,
+// with tan(phi) = (f . d) / (f . n) and f . n = o * kappa, o the polygon's
+// orientation and kappa the torque's slope of the grasp model (exact, never
+// the cross product of two nearly parallel unit vectors). A point on the
+// force's own edge (X or Y at a finger's contact point) is cut at its own
+// arc length, without tan(phi), which would multiply the rounding of
+// (y - start) . n. When a form that is used is not finite (kappa zero or
+// subnormal), every run fails at step 2; when f_h and f_k are parallel
+// (within tol::kAngle) X does not exist. No run returns a region with an
+// end that is not finite.
 
 #include <array>
 #include <nlohmann/json.hpp>
@@ -105,6 +126,11 @@ class Algorithm2 {
 
   int side() const { return side_; }
   const Subspace& subspace() const { return subspace_; }
+  // Whether some role's line of action cuts its edge at no finite point:
+  // then no choice gives regions (every run fails at step 2).
+  bool degenerate() const { return degenerate_; }
+  // Plane coordinates (see above) back to the world.
+  Vec2 to_world(const Vec2& y) const { return origin_ + scale_ * y; }
 
   // Whose arc lengths steps 1 and 5 choose: the fingers of f_h and f_k (or
   // the one finger on whose edge X lies); for step 5, empty when Y is free
@@ -114,9 +140,10 @@ class Algorithm2 {
   std::size_t step5_size() const { return step5_fingers_.empty() ? 2 : 1; }
 
   // Step 2: X from the step-1 arc lengths; nothing when f_h and f_k are
-  // parallel (no subspace has them so).
+  // parallel (no subspace has them so) or X is not finite.
   std::optional<Vec2> point_x(const std::vector<double>& step1) const;
-  // Y from the step-5 parameters, and back.
+  // Y from the step-5 parameters (its plane coordinates, or its arc length
+  // on the edge of step5_fingers()[0]), and back.
   Vec2 point_y(const std::vector<double>& step5) const;
   std::vector<double> step5_of(const Vec2& y) const;
 
@@ -148,10 +175,12 @@ class Algorithm2 {
   std::vector<Interval> reach() const;
 
   // One run of the algorithm with the given step-1 arc lengths and Y at the
-  // centre of the step-4 region. `failed_step` is 0 on success; otherwise
-  // the step that failed, with the reason. When X exists, `y`, `candidates`
-  // and `placement` are filled in even on failure (with widest_y when step 4
-  // fails), so that optimize can start from the least bad run.
+  // centre of the step-4 region. `failed_step` is 0 on success (every region
+  // longer than tol::kRegion * L); otherwise the step that failed, with the
+  // reason. When X exists, `y`, `candidates` and `placement` are filled in
+  // even on failure (with widest_y when step 4 fails), so that optimize can
+  // start from the least bad run. `order` is the order of the fingers on
+  // shared edges; without one, each edge's best.
   struct Run {
     int failed_step = 0;
     std::string reason;
@@ -162,19 +191,37 @@ class Algorithm2 {
     Placement placement;
   };
   Run run(const std::vector<double>& step1, const EdgeOrder* order = nullptr) const;
+  // Steps 2, 5 and 6 for a Y chosen by the caller (optimize's), without the
+  // checks of steps 3 and 4: the placement alone decides success (step 6).
+  Run run_at(const std::vector<double>& step1, const Vec2& y, const EdgeOrder* order = nullptr) const;
+  // The choices that reproduce a box in the subspace's closure: step 1 at
+  // its sigma-side ends of f_h and f_k (or of the finger on whose edge X
+  // lies), Y where the lines through its epsilon-side ends of f_h and f_k
+  // meet (or at that end of the finger on whose edge Y lies). The lines
+  // through X and Y then pin f_i's and f_j's ends at or beyond the box's
+  // (sigma and epsilon are monotone), so the run's candidates contain the
+  // box and its shortest region is at least the box's, up to rounding.
+  Run run_from_box(const std::vector<Interval>& box, const EdgeOrder& order) const;
 
   // The step-1 choices the heuristic tries in order: the middle of the
   // allowed intervals first, then the quarter points (3 per arc length).
   std::vector<std::vector<double>> step1_choices() const;
 
   // Run's choices as JSON: step-1 arc lengths with their fingers, X, Y, and
-  // the step-4 region for that X (its vertices).
+  // the step-4 region for that X (its vertices), points in world
+  // coordinates.
   nlohmann::json choices_json(const Run& r) const;
 
  private:
   // Where the lines of action of f_h and f_k meet when applied at arc
-  // lengths sh and sk of their edges.
+  // lengths sh and sk of their edges; nothing when they are parallel or the
+  // point is not finite.
   std::optional<Vec2> meet_hk(double sh, double sk) const;
+  // A run with its step-1 choice and X, or failed at step 2.
+  Run start(const std::vector<double>& step1) const;
+  // Steps 5 and 6 for X and Y: the candidates and their placement, and
+  // whether every region is longer than tol::kRegion * L.
+  void place(Run& r, const EdgeOrder* order) const;
   Vec2 edge_point(std::size_t finger, double s) const;
   // The fingers whose epsilon ends parametrise Y: f_h's and f_k's, or the
   // one on whose edge Y lies.
@@ -191,12 +238,18 @@ class Algorithm2 {
   Subspace subspace_;
   std::vector<Interval> allowed_;
   std::vector<std::size_t> edges_;
+  Vec2 origin_ = Vec2::Zero();  // the centre of mass
+  double scale_ = 1.0;          // the length scale L
   int side_ = 1;
+  bool degenerate_ = false;
   std::array<std::size_t, 4> finger_{};  // finger of each role h, k, i, j
   std::array<Vec2, 4> force_{};
-  // Per role r: the arc length on f_r's edge where f_r's line through a
-  // point y cuts it.
-  std::array<PlaneForm, 4> projection_{};
+  // Per role r: the arc length on f_r's edge where f_r's line through X
+  // (sigma roles) or Y (epsilon roles), in plane coordinates, cuts it; when
+  // X or Y lies on that edge (the finger shares two roles), the point's own
+  // arc length.
+  std::array<PlaneForm, 4> sigma_cut_{};
+  std::array<PlaneForm, 4> epsilon_cut_{};
   std::optional<std::size_t> x_finger_;  // the finger on whose edge X lies
   std::optional<std::size_t> y_finger_;  // the finger on whose edge Y lies
   std::vector<std::size_t> step1_fingers_;

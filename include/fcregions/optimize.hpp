@@ -16,9 +16,16 @@
 // Global stage: every step-1 choice of the heuristic (with Y at the centre
 // of its step-4 polygon, or at widest_y when that is empty) is evaluated;
 // local stage: LD_SLSQP from the best two, started feasible (z at the
-// start's shortest region). Deterministic: SLSQP draws no random numbers.
+// start's shortest region), each run stopped after 500 evaluations or 1 s
+// at the latest. Deterministic: SLSQP draws no random numbers (and the
+// time limit never binds in a normal run). Unlike the heuristic, optimize
+// never starts from the LP box (heuristic.hpp), so that its agreement with
+// lp stays a check of two independent solvers.
 // The box returned is rebuilt from the optimal X and Y by the construction
 // itself, so it lies in the subspace whatever the solver's accuracy.
+//
+// A box replaces the best only when longer by more than tol::kConstraint * L
+// (as in the heuristic): rounding never decides between equal optima.
 //
 // Branch and bound over (subspace, order), by decreasing upper bound
 // (Algorithm2::length_bound and the regions laid in Algorithm2::reach): the
