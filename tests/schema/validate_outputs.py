@@ -93,6 +93,9 @@ class Schemas:
                 resolver=jsonschema.RefResolver(base + name + ".schema.json", schema, store=store))
             for name, schema in self.schemas.items()
         }
+        # Shipped problems: their `note` and `expected` blocks are checked too.
+        self.validators["shipped-problem"] = jsonschema.Draft202012Validator(
+            {"$ref": base + "problem.schema.json#/$defs/shipped"}, resolver=jsonschema.RefResolver(base, {}, store=store))
         # Object files for `fcregions library`: problems whose fingers are ignored.
         self.validators["object"] = jsonschema.Draft202012Validator(
             {"$ref": base + "problem.schema.json#/$defs/object"}, resolver=jsonschema.RefResolver(base, {}, store=store))
@@ -165,8 +168,8 @@ def check_problems(c, schemas, cli, source, work):
     c.check(len(files) >= 10, "only %d problem files found under %s" % (len(files), source))
     for path in files:
         problem = load_json(path)
-        errors = schemas.errors("problem", problem)
-        c.check(not errors, "%s does not match problem.schema.json: %s" % (path, errors))
+        errors = schemas.errors("shipped-problem", problem)
+        c.check(not errors, "%s does not match problem.schema.json#/$defs/shipped: %s" % (path, errors))
         statuses = check_results(c, schemas, cli, path, problem, work)
         rc, out, err = run(cli, ["subspaces", path, "--json"])
         if statuses.get("lp") == "refused":  # listing them costs what lp costs: refused as bad input
@@ -197,8 +200,8 @@ def check_fuzz_inputs(c, schemas, cli, source, work):
         try:
             problem = load_json(path)
             errors = schemas.errors("problem", problem)
-        except ValueError as e:  # not JSON as the program reads it (nor UTF-8)
-            if path in corpus:
+        except (ValueError, RecursionError) as e:  # not JSON as the program reads it (nor UTF-8),
+            if path in corpus:                      # or nested deeper than Python's parser goes
                 continue
             problem, errors = None, "not JSON: %s" % e
         if path in corpus and not errors:
@@ -331,7 +334,7 @@ def check_schemas_reject(c, schemas, work):
     rejects("problem", {"polygon": [[0, 0], [1, 0], [0, 1]], "fingers": [{"edge": -1}]}, "a negative edge")
     rejects("problem", {"polygon": [[0, 0], [1, 0], [0, 1]], "fingers": [{"edge": 0, "friction": 2e4}]},
             "a friction above the maximum")
-    rejects("problem", {"polygon": [[0, 0], [1, 0], [0, 1]], "fingers": [{"edge": 0}], "expected": {"lpp": {}}},
+    rejects("shipped-problem", {"polygon": [[0, 0], [1, 0], [0, 1]], "fingers": [{"edge": 0}], "expected": {"lpp": {}}},
             "a misspelt expected key")
     rejects("subspaces", {"subspaces": [], "more": 1}, "an unknown field")
     rejects("object", {"name": "no polygon"}, "an object file without a polygon")
