@@ -117,7 +117,6 @@ std::optional<GlobalOptimum> global_optimum(const Problem& problem, const FastCl
     if (lp.length_cap() <= incumbent) continue;
     const std::vector<Candidate> ccw = candidates(lp, sets.size(), true, incumbent);
     const std::vector<Candidate> cw = candidates(lp, sets.size(), false, incumbent);
-    std::optional<std::pair<std::size_t, std::size_t>> improved;  // (v, w) of this order's best
     for (const Candidate& v : ccw) {
       if (v.bound <= incumbent) break;
       for (const Candidate& w : cw) {
@@ -126,25 +125,23 @@ std::optional<GlobalOptimum> global_optimum(const Problem& problem, const FastCl
         if (scope == GlobalScope::single_subspace && !within_one_subspace(closure.model(), sets[v.set], sets[w.set]))
           continue;
         ++stats.pairs_solved;
-        // Without order constraints the closed form is the pair's optimum;
-        // with them, an upper bound worth refining only if it beats the
-        // incumbent.
-        double z = lp.closed_form(v.set, w.set);
-        if (z > incumbent && lp.has_order_constraints()) {
-          ++stats.simplex_solves;
-          const std::optional<PairBox> exact = lp.solve_by_simplex(v.set, w.set);
-          z = exact ? exact->length : -1.0;
-        }
-        if (z > incumbent) {
-          incumbent = z;
-          improved = {v.set, w.set};
+        // The closed form bounds the pair's optimum (it is the optimum
+        // without order constraints); only a pair whose bound beats the
+        // incumbent is solved, and the incumbent rises only to a length
+        // that a box attains.
+        if (lp.closed_form(v.set, w.set) > incumbent) {
+          stats.simplex_solves += lp.has_order_constraints();
+          std::optional<PairBox> box = lp.solve(v.set, w.set);
+          if (box && box->length > incumbent) {
+            incumbent = box->length;
+            best = GlobalOptimum{std::move(*box), v.set, w.set, {}};
+          }
         }
         // Without order constraints and without a common finger, the pair's
         // optimum is min(v.bound, w.bound), which no later w can beat.
         if (!lp.has_order_constraints() && lp.disjoint(v.set, w.set)) break;
       }
     }
-    if (improved) best = GlobalOptimum{*lp.solve(improved->first, improved->second), improved->first, improved->second, {}};
   }
   if (best) best->stats = stats;
   return best;

@@ -90,10 +90,15 @@ PairBox PairLp::to_arc_length(const std::vector<double>& low_ends, double z) con
 
 // A box of length z certified by (v, w), z at most the closed form: fingers
 // only v uses go to their upper ends, all others start at their lower ends,
-// and the fingers both use rise, best ratio c_i / d_i first, while T_w at the
-// high corner stays <= 0 (the greedy fractional knapsack maximising T_v).
+// and the fingers both use rise, best ratio c_i / d_i first (the greedy
+// fractional knapsack maximising T_v under T_w(a + z) <= 0) until T_v(a) >= 0.
+// A rising finger is placed by the constraint in which it has the larger
+// coefficient: T_v(a) = 0 when c_i >= d_i, T_w(a + z) = 0 otherwise. An
+// error e in `need` or `room` then moves the other constraint by at most e,
+// where placing by T_w alone would move T_v by e * c_i / d_i (docs/theory.md
+// section 6).
 PairBox PairLp::closed_form_box(std::size_t v, std::size_t w, double z) const {
-  const TorqueRow& V = rows_[v].row;
+  const FrameRow& V = rows_[v];
   const FrameRow& W = rows_[w];
   std::vector<double> a = lo_;
   struct Shared {
@@ -102,35 +107,43 @@ PairBox PairLp::closed_form_box(std::size_t v, std::size_t w, double z) const {
   };
   std::vector<Shared> shared;
   for (std::size_t k = 0; k < 3; ++k) {
-    if (V.coef[k] == 0) continue;
-    const std::size_t i = V.finger[k];
+    if (V.row.coef[k] == 0) continue;
+    const std::size_t i = V.row.finger[k];
     const double d = coefficient(w, i);
     if (d == 0)
       a[i] = hi_[i] - z;
     else
-      shared.push_back({i, V.coef[k], d});
+      shared.push_back({i, V.row.coef[k], d});
   }
   std::sort(shared.begin(), shared.end(), [](const Shared& x, const Shared& y) { return x.c * y.d > y.c * x.d; });
-  double budget = -(W.row.at(a) + z * W.slope);  // -T_w(a + z)
+  double need = -V.row.at(a);                 // how far T_v(a) is below 0
+  double room = -(W.row.at(a) + z * W.slope);  // how far T_w(a + z) is below 0
   for (const Shared& s : shared) {
-    const double step = std::clamp(budget / s.d, 0.0, hi_[s.finger] - z - lo_[s.finger]);
+    if (need <= 0) break;
+    const double step =
+        std::clamp(s.c >= s.d ? need / s.c : room / s.d, 0.0, std::max(0.0, hi_[s.finger] - z - lo_[s.finger]));
     a[s.finger] += step;
-    budget -= s.d * step;
+    need -= s.c * step;
+    room -= s.d * step;
   }
   return to_arc_length(a, z);
 }
 
-std::optional<PairBox> PairLp::solve(std::size_t v, std::size_t w) const {
-  if (has_order_constraints()) return solve_by_simplex(v, w);
+std::optional<PairBox> PairLp::solve_by_closed_form(std::size_t v, std::size_t w) const {
   const double z = closed_form(v, w);
   if (!(z >= 0)) return std::nullopt;
-  PairBox box = closed_form_box(v, w, z);
-  // The closed form's box must meet both coupling constraints. Where it
-  // misses one beyond the tolerance (seen on a degenerate polygon found by
-  // the fuzzer, tests/fuzz/regressions), the simplex decides the pair exactly.
+  return closed_form_box(v, w, z);
+}
+
+std::optional<PairBox> PairLp::solve(std::size_t v, std::size_t w) const {
+  if (has_order_constraints()) return solve_by_simplex(v, w);
+  std::optional<PairBox> box = solve_by_closed_form(v, w);
+  // A guard, not a path any known input takes: should rounding ever leave
+  // the closed form's box outside a coupling constraint beyond the
+  // certificate's tolerance, the simplex decides the pair.
   const double tol = closure_->tolerance();
-  if (closure_->torques()[v].at(closure_->low_corner(box.box)) < -tol ||
-      closure_->torques()[w].at(closure_->high_corner(box.box)) > tol)
+  if (box && (closure_->torques()[v].at(closure_->low_corner(box->box)) < -tol ||
+              closure_->torques()[w].at(closure_->high_corner(box->box)) > tol))
     return solve_by_simplex(v, w);
   return box;
 }

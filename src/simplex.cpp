@@ -1,12 +1,17 @@
 #include "fcregions/simplex.hpp"
 
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 namespace fcregions {
 namespace {
 
 constexpr double kPivot = 1e-12;
+
+// Pivots per row and column after which a solve counts as cycling, a bug:
+// the pair LPs take a few dozen at most.
+constexpr Eigen::Index kMaxPivots = 50;
 
 // Tableau of m rows over columns [x (n) | slacks (m) | artificials (m) | rhs];
 // row m is the objective row, holding reduced costs (maximise: an entering
@@ -85,26 +90,43 @@ class Tableau {
     basis_[r] = c;
   }
 
-  // Bland's rule over columns [0, columns). False when unbounded.
+  // Over columns [0, columns): the entering column by Bland's rule (the
+  // first with a positive reduced cost), the leaving row by Harris' ratio
+  // test. False when unbounded.
   bool iterate(Eigen::Index columns) {
-    for (;;) {
+    for (Eigen::Index pivots = 0;; ++pivots) {
+      if (pivots > kMaxPivots * (m_ + n_)) throw std::logic_error("simplex: no optimum after many pivots");
       Eigen::Index enter = -1;
       for (Eigen::Index j = 0; j < columns && enter < 0; ++j)
         if (t_(m_, j) > kPivot) enter = j;
       if (enter < 0) return true;
-      Eigen::Index leave = -1;
-      double best = std::numeric_limits<double>::infinity();
-      for (Eigen::Index i = 0; i < m_; ++i) {
-        if (t_(i, enter) <= kPivot) continue;
-        const double ratio = t_(i, rhs()) / t_(i, enter);
-        if (ratio < best - kPivot || (ratio <= best + kPivot && leave >= 0 && basis_[i] < basis_[leave])) {
-          best = std::min(best, ratio);
-          leave = i;
-        }
-      }
+      const Eigen::Index leave = leaving_row(enter);
       if (leave < 0) return false;
       pivot(leave, enter);
     }
+  }
+
+  // Harris' two-pass ratio test. The plain test (the row of the smallest
+  // ratio) can be forced onto a tiny pivot: a row whose right-hand side is 0
+  // up to rounding and whose entry is a few 1e-12 (a near-degenerate
+  // triple's weight) wins with ratio 0, and pivoting on it multiplies
+  // entries of the tableau, and their rounding, by the inverse of that entry
+  // (1e11 on the fuzzer's 12-gon, whose optimum came out 5.3e-10 * L short). Pass 1 finds the largest step that leaves every
+  // row feasible within kPivot; pass 2 takes, among the rows whose ratio is
+  // within that step, the one with the largest entry (then the lowest basic
+  // variable). A right-hand side below 0 (rounding, within kPivot) counts as 0.
+  Eigen::Index leaving_row(Eigen::Index enter) const {
+    double step = std::numeric_limits<double>::infinity();
+    for (Eigen::Index i = 0; i < m_; ++i)
+      if (t_(i, enter) > kPivot) step = std::min(step, (std::max(t_(i, rhs()), 0.0) + kPivot) / t_(i, enter));
+    Eigen::Index leave = -1;
+    for (Eigen::Index i = 0; i < m_; ++i) {
+      if (t_(i, enter) <= kPivot || std::max(t_(i, rhs()), 0.0) / t_(i, enter) > step) continue;
+      if (leave < 0 || t_(i, enter) > t_(leave, enter) ||
+          (t_(i, enter) == t_(leave, enter) && basis_[i] < basis_[leave]))
+        leave = i;
+    }
+    return leave;
   }
 
   Eigen::Index m_, n_;

@@ -55,7 +55,7 @@ void check_grasp(const GraspModel& model, const FastClosure& fast, const Problem
   }
   REQUIRE(lp.margin);
   const double L = model.length_scale;
-  CHECK(fast.margin(s) == Approx(*lp.margin).margin(kAgree * L));
+  CHECK_THAT(fast.margin(s), Catch::Matchers::WithinAbs(*lp.margin, kAgree * L));
   if (!near_band_edge(*lp.margin, L)) CHECK(quick == lp.closure);
   a.near_critical += std::abs(*lp.margin) <= 2 * tol::kMargin * L;
   a.fc += lp.closure == Closure::fc;
@@ -114,7 +114,7 @@ TEST_CASE("the two-corner certificate agrees with the LP certificate on random b
     }
     REQUIRE(lp.margin);
     REQUIRE(quick.margin);
-    CHECK(*quick.margin == Approx(*lp.margin).margin(kAgree * L));
+    CHECK_THAT(*quick.margin, Catch::Matchers::WithinAbs(*lp.margin, kAgree * L));
     if (near_band_edge(*lp.margin, L)) continue;
     CHECK(quick.closure == lp.closure);
     if (quick.closure == Closure::not_fc) {
@@ -227,6 +227,6 @@ TEST_CASE("reversing the vertex order swaps the corners and changes no certifica
     CHECK(there.closure == here.closure);
     CHECK(mirror.test(reversed_grasp(p, s)) == fast.test(s));
     if (here.margin && there.margin)
-      CHECK(*there.margin == Approx(*here.margin).margin(1e-12 * fast.model().length_scale));
+      CHECK_THAT(*there.margin, Catch::Matchers::WithinAbs(*here.margin, 1e-12 * fast.model().length_scale));
   }
 }

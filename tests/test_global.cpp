@@ -1,8 +1,10 @@
 // The global method (global.hpp) and its pair LP (pair_lp.hpp): closed
 // forms; never below the best single subspace (the `lp` method, GLPK);
 // optimality shown by counter-examples to every longer box; the pair LP
-// three ways (closed form, simplex, GLPK's box LP); pruning that loses
-// nothing; regions grown until no end can move.
+// three ways (the closed form and its box called directly, the simplex,
+// GLPK's box LP), on random pairs and on near-degenerate triples; pruning
+// that loses nothing; regions grown until no end can move. Against an
+// independent certified search: test_global_search.cpp.
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -19,6 +21,7 @@
 
 using namespace fcregions;
 using namespace fcregions::test;
+using Catch::Matchers::WithinAbs;
 
 namespace {
 
@@ -26,13 +29,28 @@ namespace {
 // GLPK with tolerances of 1e-11 on data scaled by L) agree within
 // kConstraint * L / cos(phi_max): each is exact in torque up to rounding or
 // solver tolerance far below kConstraint * L, and torques move with arc
-// length at the rate cos(phi) (THEORY.md item 3), so with huge friction a
+// length at the rate cos(phi) (docs/theory.md section 3), so with huge friction a
 // torque tolerance buys 1 / cos(phi) times more length.
-double same_length(const Problem& p) {
+double length_for_torque(const Problem& p, double torque) {
   double mu = 0;
   for (std::size_t i = 0; i < p.fingers.size(); ++i) mu = std::max(mu, p.friction_of(i));
-  return tol::kConstraint * p.length_scale() / std::cos(std::atan(mu));
+  return torque * p.length_scale() / std::cos(std::atan(mu));
 }
+double same_length(const Problem& p) { return length_for_torque(p, tol::kConstraint); }
+
+// The closed form and the simplex, both exact up to rounding, on one pair
+// without order constraints: the simplex may step past a constraint by its
+// pivot tolerance, 1e-12 of scaled torque (simplex.hpp), so they agree
+// within a few times that (7.7e-13 * L measured on the sweeps below).
+constexpr double kSimplexAgree = 1e-11;
+
+// A closed-form optimum and the method's, relative: a handful of roundings
+// of data of order one.
+constexpr double kClosedForm = 1e-12;
+
+// Two simplex solves of one LP whose rows come in another order, relative to
+// L: a few dozen pivots on data of order one round by about 1e-15.
+constexpr double kSimplexRounding = 1e-14;
 
 std::optional<std::vector<Interval>> allowed_intervals(const Problem& p) {
   std::vector<Interval> allowed;
@@ -89,15 +107,113 @@ void check_global_against_lp(const Problem& p, Compared& c) {
   const FastClosure closure(model);
   const std::optional<GlobalOptimum> optimum = global_optimum(p, closure, allowed);
   REQUIRE(optimum);
-  CHECK(global.min_length() == Approx(optimum->best.length).margin(same_length(p)));
+  CHECK_THAT(global.min_length(), WithinAbs(optimum->best.length, same_length(p)));
   // The single-subspace scope is the best box of one paper subspace, which
   // the lp method finds by GLPK: two computations of one number.
   const std::optional<GlobalOptimum> one = global_optimum(p, closure, allowed, GlobalScope::single_subspace);
-  CHECK((one ? one->best.length : 0.0) == Approx(lp_subspace_optimum(lp)).margin(same_length(p)));
+  CHECK_THAT(one ? one->best.length : 0.0, WithinAbs(lp_subspace_optimum(lp), same_length(p)));
   if (lp.status == Status::none) return;
   CHECK(global.min_length() >= lp.min_length() - same_length(p));
   CHECK(global.min_length() >= lp_subspace_optimum(lp) - same_length(p));
   c.beats_lp += global.min_length() > 1.01 * lp.min_length();
+}
+
+// Several fingers on the edges of a centrally symmetric polygon (opposite
+// edges parallel, so opposite fingers have antiparallel forces) with one
+// vertex moved by delta * L, delta log-uniform in [1e-12, 1e-7]: the two
+// edges at that vertex turn by about delta rad from their opposite ones, and
+// the triples they make have one weight of about delta. Frictionless in
+// half of the cases.
+Problem near_degenerate_problem(Rng& rng, int k) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const std::size_t half = 2 + k % 3, n = 2 * half;
+  std::vector<double> angles;
+  for (std::size_t i = 0; i < half; ++i) angles.push_back(3.14159 * (i + 0.2 + 0.6 * unit(rng)) / half);
+  std::vector<Vec2> v(n);
+  for (std::size_t i = 0; i < half; ++i) {
+    const double r = 0.5 + unit(rng);
+    v[i] = r * Vec2(std::cos(angles[i]), std::sin(angles[i]));
+    v[i + half] = -v[i];
+  }
+  const std::size_t moved = k % n;
+  const double delta = std::pow(10.0, -12 + 5 * unit(rng)), turn = 6.28318 * unit(rng);
+  v[moved] += delta * 1.5 * Vec2(std::cos(turn), std::sin(turn));
+  // Fingers on the two edges at the moved vertex and on their opposites.
+  std::vector<Finger> fingers;
+  for (std::size_t e : {moved + n - 1, moved, moved + half - 1, moved + half}) fingers.push_back(Finger{e % n, {}, {}, {}});
+  const double mu = k % 2 == 0 ? 0.0 : 0.1 + unit(rng);
+  Polygon poly(v);
+  const Vec2 com = poly.centroid() + 0.05 * Vec2(unit(rng) - 0.5, unit(rng) - 0.5);
+  return Problem{"near-degenerate", std::move(poly), com, mu, std::move(fingers), 0.0};
+}
+
+// What check_pair saw.
+struct PairCounts {
+  int compared = 0, feasible = 0, ordered = 0;
+  int amplified = 0;  // feasible pairs with a shared finger where c_i / d_i or d_i / c_i > 1e6
+};
+
+// How far a pair's box may miss a coupling constraint, relative to L: the
+// closed form and the simplex build it exactly up to the rounding of a few
+// dozen operations on data of size L (about 1e-15 * L; the sweeps below
+// measure at most 1e-15 * L), three orders below the certificate's band
+// tol::kMargin * L. A construction that amplifies rounding, as placing a
+// finger with d_i << c_i by T_w did, misses by far more.
+constexpr double kCoupling = 1e-12;
+
+// A box of a pair: within the constraints, every region of its length, and
+// both coupling constraints met: T_v >= 0 at the low corner, T_w <= 0 at the
+// high corner.
+void check_pair_box(const Problem& p, const FastClosure& closure, std::size_t v, std::size_t w, const PairBox& box) {
+  const double L = p.length_scale();
+  CHECK_FALSE(constraint_violation(p, box.box));
+  for (const Interval& iv : box.box) CHECK_THAT(iv.length(), WithinAbs(box.length, 1e-12 * L));
+  CHECK(closure.torques()[v].at(closure.low_corner(box.box)) >= -kCoupling * L);
+  CHECK(closure.torques()[w].at(closure.high_corner(box.box)) <= kCoupling * L);
+}
+
+// The pair (v, w) under `order` three ways: the closed form (its value and
+// the box it builds, called directly, never through the simplex fallback of
+// PairLp::solve), the dense simplex, and GLPK's box LP (box_lp.hpp, written
+// for the lp method).
+void check_pair(const Problem& p, const FastClosure& closure, const std::vector<Interval>& allowed,
+                const EdgeOrder& order, const PairLp& lp, std::size_t v, std::size_t w, PairCounts& n) {
+  INFO(describe(p, {}) << "  v " << v << "  w " << w);
+  BoxLp glpk = box_lp_of(p, allowed);
+  glpk.ccw = closure.sets()[v].torque;
+  glpk.cw = closure.sets()[w].torque;
+  const BoxLpSolution reference = solve_box_lp(glpk, order);
+  const std::optional<PairBox> simplex = lp.solve_by_simplex(v, w);
+  const double bound = lp.closed_form(v, w), tolerance = same_length(p);
+  ++n.compared;
+  n.ordered += lp.has_order_constraints();
+  REQUIRE(reference.status != LpStatus::failed);
+  if (!lp.has_order_constraints() && std::abs(bound) > tolerance) {
+    CHECK((bound > 0) == (reference.status == LpStatus::optimal));
+    CHECK((bound > 0) == simplex.has_value());
+  }
+  if (reference.status != LpStatus::optimal || !simplex || simplex->length <= tolerance) return;
+  ++n.feasible;
+  CHECK_THAT(simplex->length, WithinAbs(reference.min_length, tolerance));
+  check_pair_box(p, closure, v, w, *simplex);
+  if (lp.has_order_constraints()) {
+    CHECK(bound >= simplex->length - tolerance);  // the closed form bounds it
+    return;
+  }
+  CHECK_THAT(bound, WithinAbs(simplex->length, length_for_torque(p, kSimplexAgree)));
+  CHECK_THAT(bound, WithinAbs(reference.min_length, tolerance));
+  const std::optional<PairBox> box = lp.solve_by_closed_form(v, w);
+  REQUIRE(box);
+  CHECK(box->length == bound);
+  check_pair_box(p, closure, v, w, *box);
+  const TorqueRow &V = closure.torques()[v], &W = closure.torques()[w];
+  for (std::size_t i = 0; i < p.fingers.size(); ++i) {
+    const double c = std::abs(V.coefficient(i)), d = std::abs(W.coefficient(i));
+    if (c > 0 && d > 0 && std::max(c / d, d / c) > 1e6) {
+      ++n.amplified;
+      break;
+    }
+  }
 }
 
 }  // namespace
@@ -111,7 +227,7 @@ TEST_CASE("two friction fingers on opposite edges of a square get min(mu, 1) * w
         const Result r = solve(p, m);
         REQUIRE(r.status == Status::found);
         CHECK(r.certified);
-        CHECK(r.min_length() == Approx(std::min(mu, 1.0) * w).epsilon(1e-12));
+        CHECK_THAT(r.min_length(), WithinAbs(std::min(mu, 1.0) * w, kClosedForm * w));
       }
     }
 }
@@ -121,7 +237,7 @@ TEST_CASE("the frictionless pinwheel on [-1, 1]^2 gets regions of length 1, as l
     const Result r = solve(square_pinwheel(), m);
     REQUIRE(r.status == Status::found);
     CHECK(r.certified);
-    CHECK(r.min_length() == Approx(1.0).epsilon(1e-12));
+    CHECK_THAT(r.min_length(), WithinAbs(1.0, kClosedForm));
   }
 }
 
@@ -147,8 +263,8 @@ TEST_CASE("at least three shipped problems beat lp by more than 5 % and carry bo
     INFO(file << "  global " << global << "  lp " << lp);
     if (global <= 1.05 * lp) continue;
     const Problem p = parse_problem(j, "");
-    CHECK(solve(p, Method::global).min_length() == Approx(global).epsilon(1e-9));
-    CHECK(solve(p, Method::lp).min_length() == Approx(lp).epsilon(1e-9));
+    CHECK_THAT(solve(p, Method::global).min_length(), WithinAbs(global, 1e-9 * global));
+    CHECK_THAT(solve(p, Method::lp).min_length(), WithinAbs(lp, 1e-9 * lp));
     ++count;
   }
   CHECK(count >= 3);
@@ -175,7 +291,7 @@ TEST_CASE("every box 0.1 % longer than the optimum near it fails the LP certific
     CAPTURE(z, roomiest.min_length);
     CHECK(z <= roomiest.min_length + same_length(p));
     if (1.001 * z > roomiest.min_length) {
-      CHECK(z == Approx(roomiest.min_length).epsilon(1e-3));
+      CHECK(z >= 0.999 * roomiest.min_length);
       continue;
     }
     const GraspModel model = build_grasp_model(p);
@@ -204,57 +320,70 @@ TEST_CASE("every box 0.1 % longer than the optimum near it fails the LP certific
 
 TEST_CASE("the pair LP's closed form, its simplex and GLPK's box LP agree on random pairs") {
   Rng rng(161803);
-  int compared = 0, feasible = 0, ordered = 0;
+  PairCounts n;
   for (int k = 0; k < cases(300); ++k) {
     const Problem p = method_sweep_problem(rng, k);
     const std::optional<std::vector<Interval>> allowed = allowed_intervals(p);
     if (!allowed) continue;
-    const GraspModel model = build_grasp_model(p);
-    const FastClosure closure(model);
+    const FastClosure closure(build_grasp_model(p));
     if (closure.sets().size() < 2 || closure.forces_span() != Closure::fc) continue;
-    const double L = p.length_scale();
     std::vector<std::size_t> edges;
     for (const Finger& f : p.fingers) edges.push_back(f.edge);
     std::uniform_int_distribution<std::size_t> pick(0, closure.sets().size() - 1);
     const std::vector<EdgeOrder> orders = same_edge_orders(edges);
     for (const EdgeOrder& order : orders) {
       const PairLp lp(closure, *allowed, order, p.min_gap);
-      BoxLp glpk = box_lp_of(p, *allowed);
-      for (std::size_t pair = 0; pair < std::max<std::size_t>(4, 40 / orders.size()); ++pair) {
-        const std::size_t v = pick(rng), w = pick(rng);
-        INFO(describe(p, {}) << "  v " << v << "  w " << w);
-        glpk.ccw = closure.sets()[v].torque;
-        glpk.cw = closure.sets()[w].torque;
-        const BoxLpSolution reference = solve_box_lp(glpk, order);
-        const std::optional<PairBox> simplex = lp.solve_by_simplex(v, w);
-        const double bound = lp.closed_form(v, w);
-        ++compared;
-        ordered += lp.has_order_constraints();
-        REQUIRE(reference.status != LpStatus::failed);
-        if (!lp.has_order_constraints() && std::abs(bound) > same_length(p)) {
-          CHECK((bound > 0) == (reference.status == LpStatus::optimal));
-          CHECK((bound > 0) == simplex.has_value());
-        }
-        if (reference.status != LpStatus::optimal || !simplex || simplex->length <= same_length(p)) continue;
-        ++feasible;
-        CHECK(simplex->length == Approx(reference.min_length).margin(same_length(p)));
-        if (lp.has_order_constraints())
-          CHECK(bound >= simplex->length - same_length(p));  // the closed form bounds it
-        else
-          CHECK(bound == Approx(simplex->length).margin(same_length(p)));
-        // The box attains it: within the constraints, certified by (v, w).
-        const std::optional<PairBox> box = lp.solve(v, w);
-        REQUIRE(box);
-        CHECK(box->length == Approx(simplex->length).margin(same_length(p)));
-        CHECK_FALSE(constraint_violation(p, box->box));
-        for (const Interval& iv : box->box) CHECK(iv.length() == Approx(box->length).margin(1e-12 * L));
-        CHECK(closure.torques()[v].at(closure.low_corner(box->box)) >= -closure.tolerance());
-        CHECK(closure.torques()[w].at(closure.high_corner(box->box)) <= closure.tolerance());
-      }
+      for (std::size_t pair = 0; pair < std::max<std::size_t>(4, 40 / orders.size()); ++pair)
+        check_pair(p, closure, *allowed, order, lp, pick(rng), pick(rng), n);
     }
   }
-  CHECK(feasible > compared / 10);
-  CHECK(ordered > compared / 20);
+  CHECK(n.feasible > n.compared / 10);
+  CHECK(n.ordered > n.compared / 20);
+}
+
+TEST_CASE("the closed-form box meets both coupling constraints on near-degenerate triples, without the simplex") {
+  // The quadrilateral's edges 1 and 3 (and 0 and 2) are 2.5e-11 rad from
+  // antiparallel: each triple has one weight of about 1e-11, so a finger
+  // both sets use has d_i / c_i around 1e-11 (or c_i / d_i). The first is
+  // the smallest input of the issue, the second one where the closed-form
+  // box placed by T_w alone missed T_v >= 0 by 2.8e-7 (tolerance 1e-9 * L),
+  // the third the fuzzer's 12-gon, where it missed by 4.1e-7.
+  const std::vector<std::string> inputs = {
+      R"({"polygon": [[1,0],[0,1],[-0.99999999995,0],[0,-1]], "fingers": [{"edge":0},{"edge":1},{"edge":2},{"edge":3}]})",
+      R"({"polygon": [[1,0],[0,1],[-0.9999999999,0],[0,-1]], "fingers": [{"edge":0},{"edge":1},{"edge":2},{"edge":3}]})",
+      read_json_file(std::string(FCREGIONS_SOURCE_DIR) + "/tests/fuzz/regressions/global-closed-form-uncertified.json")
+          .dump()};
+  for (const std::string& text : inputs) {
+    const Problem p = parse_problem(nlohmann::json::parse(text), "near-degenerate");
+    const std::vector<Interval> allowed = *allowed_intervals(p);
+    const FastClosure closure(build_grasp_model(p));
+    const PairLp lp(closure, allowed, {}, p.min_gap);
+    PairCounts n;
+    for (std::size_t v = 0; v < closure.sets().size(); ++v)
+      for (std::size_t w = 0; w < closure.sets().size(); ++w)
+        if (v != w) check_pair(p, closure, allowed, {}, lp, v, w, n);
+    CHECK(n.feasible >= 2);
+    CHECK(n.amplified >= 2);
+  }
+}
+
+TEST_CASE("the closed form agrees with the simplex and GLPK on random near-degenerate triples") {
+  Rng rng(141421);
+  PairCounts n;
+  for (int k = 0; k < cases(200); ++k) {
+    const Problem p = near_degenerate_problem(rng, k);
+    const std::vector<Interval> allowed = *allowed_intervals(p);
+    const FastClosure closure(build_grasp_model(p));
+    if (closure.sets().size() < 2 || closure.forces_span() != Closure::fc) continue;
+    const PairLp lp(closure, allowed, {}, p.min_gap);
+    std::uniform_int_distribution<std::size_t> pick(0, closure.sets().size() - 1);
+    for (int pair = 0; pair < 30; ++pair) check_pair(p, closure, allowed, {}, lp, pick(rng), pick(rng), n);
+  }
+  CAPTURE(n.compared, n.feasible, n.amplified);
+  CHECK(n.feasible > n.compared / 10);
+  // A good share of the pairs has a shared finger with c_i / d_i or d_i / c_i
+  // beyond 1e6: the amplification the closed-form box must avoid.
+  CHECK(n.amplified > n.feasible / 10);
 }
 
 TEST_CASE("pruning loses nothing: the optimum equals the best of every pair under every order") {
@@ -283,7 +412,15 @@ TEST_CASE("pruning loses nothing: the optimum equals the best of every pair unde
           }
       }
       const std::optional<GlobalOptimum> pruned = global_optimum(p, closure, *allowed, scope);
-      CHECK((pruned ? pruned->best.length : tol::kRegion * p.length_scale()) == Approx(best).margin(1e-15));
+      const double found = pruned ? pruned->best.length : tol::kRegion * p.length_scale();
+      // The same pair solved by the same code: equal. With fingers sharing an
+      // edge the brute force also solves the orders that only swap
+      // interchangeable fingers, which global skips; the simplex rounds those
+      // differently, by up to 3.6e-16 * L in this sweep.
+      if (same_edge_orders(edges).front().empty())
+        CHECK(found == best);
+      else
+        CHECK_THAT(found, WithinAbs(best, kSimplexRounding * p.length_scale()));
       ++compared;
     }
   }
@@ -371,7 +508,7 @@ TEST_CASE("a clockwise polygon gets the same optimum as its counter-clockwise tw
     REQUIRE(a.status == b.status);
     if (a.status == Status::none) continue;
     CHECK(b.certified);
-    CHECK(b.min_length() == Approx(a.min_length()).margin(same_length(p)));
+    CHECK_THAT(b.min_length(), WithinAbs(a.min_length(), same_length(p)));
     ++found;
   }
   CHECK(found > cases(200) / 2);

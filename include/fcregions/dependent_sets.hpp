@@ -1,5 +1,5 @@
 #pragma once
-// Minimal positively dependent sets of force directions (THEORY.md item 2).
+// Minimal positively dependent sets of force directions (docs/theory.md section 2).
 //
 // A set v of primitive forces is minimal positively dependent when some
 // weights lambda > 0 give sum lambda_j f_j = 0 and no proper subset does:

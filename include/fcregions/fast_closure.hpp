@@ -1,6 +1,6 @@
 #pragma once
 // The fast exact force-closure test and the two-corner box certificate
-// (THEORY.md items 1-6; proof in docs/theory.md).
+// (proof in docs/theory.md, sections 1-4).
 //
 // A grasp t is FC iff (i) the force directions positively span the plane,
 // (ii) max_v T_v(t) > 0 and (iii) min_w T_w(t) < 0, over the minimal

@@ -1,6 +1,6 @@
 #pragma once
 // The exact max-min optimum over the whole FC-space (`--method global`;
-// THEORY.md, proof in docs/theory.md).
+// the proof is in docs/theory.md).
 //
 // A box is independent iff some dependent set v has T_v >= 0 at its low
 // corner and some w has T_w <= 0 at its high corner (fast_closure.hpp). So
@@ -13,9 +13,10 @@
 //    both loops stop as soon as the bound cannot beat the incumbent;
 //  - dominated sets: for a given v, once a w using none of v's fingers is met
 //    (its pair optimum then equals the bound), every later w is dominated;
-//  - each remaining pair costs one closed form; the simplex runs (fingers
-//    sharing an edge) only when the closed form, an upper bound there, beats
-//    the incumbent.
+//  - each remaining pair costs one closed form, an upper bound on its
+//    optimum; only when it beats the incumbent is the pair solved (the
+//    closed form's box, or the simplex when fingers share an edge), and the
+//    incumbent becomes the length of the box found.
 
 #include <optional>
 #include <vector>
@@ -39,7 +40,7 @@ struct GlobalStats {
   std::size_t sets = 0;            // minimal positively dependent sets
   std::size_t edge_orders = 0;     // orders of the shared-edge fingers tried
   std::size_t pairs_solved = 0;    // pairs whose closed form was evaluated
-  std::size_t simplex_solves = 0;  // of which solved by the simplex too
+  std::size_t simplex_solves = 0;  // of which solved by the simplex (fingers sharing an edge)
 };
 
 struct GlobalOptimum {

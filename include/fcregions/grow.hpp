@@ -1,7 +1,7 @@
 #pragma once
 // Growing an independent box: once the minimum region length is maximal,
 // every region is pushed out as far as the set stays independent and within
-// the kinematic constraints (SPEC.md), so fingers that do not limit the
+// the kinematic constraints (docs/formats.md), so fingers that do not limit the
 // minimum get all the room they can.
 //
 // By the two-corner certificate (fast_closure.hpp), moving one finger's

@@ -1,6 +1,6 @@
 #pragma once
-// The max-min LP of one pair of dependent sets (THEORY.md item 5; the proof
-// is in docs/theory.md).
+// The max-min LP of one pair of dependent sets (docs/theory.md sections 5
+// and 6 hold the proofs).
 //
 // For a set v that is to make the counter-clockwise pure torque and a set w
 // that is to make the clockwise one, the best box whose regions all have one
@@ -59,8 +59,12 @@ class PairLp {
   // The closed form above: the exact optimum of the pair without order
   // constraints, an upper bound with them. Negative when no box exists.
   double closed_form(std::size_t v, std::size_t w) const;
-  // The exact optimum with a box attaining it; nothing when no box of
-  // length >= 0 exists.
+  // That optimum with a box of its length, built in closed form (order
+  // constraints ignored); nothing when it is negative.
+  std::optional<PairBox> solve_by_closed_form(std::size_t v, std::size_t w) const;
+  // The exact optimum with a box attaining it: the simplex with order
+  // constraints, the closed form without; nothing when no box of length
+  // >= 0 exists.
   std::optional<PairBox> solve(std::size_t v, std::size_t w) const;
   // The same by the dense simplex alone, order constraints or not.
   std::optional<PairBox> solve_by_simplex(std::size_t v, std::size_t w) const;
@@ -72,7 +76,7 @@ class PairLp {
     double slope = 0.0;     // sum of coef
     double at_lo = 0.0;     // T(lo)
   };
-  // d T / d x_i in the frame, >= 0 by THEORY.md item 3 (kappa = o cos phi);
+  // d T / d x_i in the frame, >= 0 by docs/theory.md section 3 (kappa = o cos phi);
   // max() only guards the rounding of cos phi for enormous friction. Looked
   // up in the sets' dense forms: the closed form does it by finger.
   double frame(double coefficient) const { return std::max(0.0, orientation_ * coefficient); }

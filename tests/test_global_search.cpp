@@ -1,0 +1,173 @@
+// The global method against computations that share none of its code: the
+// closed form of the hexagon with fingers on alternate edges, and a
+// certified independent search (support/independent_search.hpp: boxes of
+// one length judged by the LP certificate alone). The search's boxes are
+// strict lower bounds that global must reach; boxes 0.1 % longer than the
+// optimum near the search's box and near global's must fail the LP
+// certificate. This derives the expected values of problems/global-*.json
+// (problems/README.md) and checks global's shared-edge path (the simplex)
+// on random problems with fingers sharing edges and min_gap > 0.
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "fcregions/closure.hpp"
+#include "fcregions/solve.hpp"
+#include "fcregions/tolerance.hpp"
+#include "support/independent_search.hpp"
+#include "support/random_problems.hpp"
+#include "support/shipped_problems.hpp"
+
+using namespace fcregions;
+using namespace fcregions::test;
+using Catch::Matchers::WithinAbs;
+
+namespace {
+
+// How far below the expected optimum the search may stop, relative. Over
+// ten seeds it stopped within 6e-7 of it on the shipped problems (the
+// hexagon: 8e-9); its boxes are strictly FC, so it cannot reach the optimum,
+// whose box touches critical grasps.
+constexpr double kShippedReach = 1e-5;
+
+// Every box near `near` whose regions are all at least 1.001 * z long fails
+// the LP certificate, with a counter-example grasp inside it that is not FC.
+// Returns how many such boxes were drawn.
+int check_longer_boxes_fail(Rng& rng, const Problem& p, const std::vector<Interval>& near, double z, int boxes) {
+  const GraspModel model = build_grasp_model(p);
+  int drawn = 0;
+  for (int attempt = 0; attempt < 50 * boxes && drawn < boxes; ++attempt) {
+    const std::optional<std::vector<Interval>> box = longer_box_near(rng, p, near, 1.001 * z);
+    if (!box) continue;
+    ++drawn;
+    const ClosureVerdict v = certify_box(model, *box);
+    REQUIRE(v.closure == Closure::not_fc);
+    REQUIRE(v.counter_example.size() == box->size());
+    for (std::size_t i = 0; i < box->size(); ++i) {
+      CHECK(v.counter_example[i] >= (*box)[i].lo);
+      CHECK(v.counter_example[i] <= (*box)[i].hi);
+    }
+    CHECK(test_grasp(model, v.counter_example).closure != Closure::fc);
+  }
+  return drawn;
+}
+
+// Fingers sharing edges on purpose (at least one edge carries two or more),
+// min_gap > 0 in two cases out of three (2 % to 22 % of the shortest shared
+// edge), friction in every other case, kinematic limits in every fourth.
+Problem shared_edge_problem(Rng& rng, int k) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (;;) {
+    RandomProblemOptions o;
+    o.friction = k % 2 == 1 ? 0.1 + unit(rng) : 0.0;
+    o.fingers = (o.friction > 0 ? 3 : 4) + k % 2;
+    o.convex = k % 3 != 0;
+    o.shared_edges = true;
+    o.kinematic_limits = k % 4 == 0;
+    Problem p = random_problem(rng, o);
+    double shortest = 0;
+    for (std::size_t i = 0; i < p.fingers.size(); ++i)
+      for (std::size_t j = i + 1; j < p.fingers.size(); ++j)
+        if (p.fingers[i].edge == p.fingers[j].edge) {
+          const double length = p.polygon.edge(p.fingers[i].edge).length;
+          shortest = shortest == 0 ? length : std::min(shortest, length);
+        }
+    if (shortest == 0) continue;
+    p.min_gap = k % 3 == 2 ? 0.0 : (0.02 + 0.2 * unit(rng)) * shortest;
+    return p;
+  }
+}
+
+}  // namespace
+
+TEST_CASE("the hexagon with fingers on alternate edges has the closed-form optimum sqrt(3) * mu") {
+  // problems/README.md: with apothem h = sqrt(3) / 2 and unit edges, the
+  // triples of the three fingers' forces turned the same way bound all the
+  // others on the whole edge cube, so z* = 2 h mu, attained by the regions
+  // [1/2 - h mu, 1/2 + h mu], critical at both corners.
+  const nlohmann::json j =
+      read_json_file(std::string(FCREGIONS_SOURCE_DIR) + "/problems/global-hexagon-alternate-edges.json");
+  const Problem p = parse_problem(j, "");
+  const double h = std::sqrt(3.0) / 2, mu = p.friction, closed = 2 * h * mu;
+  CHECK_THAT(j["expected"]["global"]["min_length"].get<double>(), WithinAbs(closed, 1e-15));
+  const std::vector<Interval> box(3, Interval{0.5 - h * mu, 0.5 + h * mu});
+  CHECK_FALSE(constraint_violation(p, box));
+  const ClosureVerdict v = certify_box(build_grasp_model(p), box);
+  CHECK(v.closure == Closure::critical);
+  const Result r = solve(p, Method::global);
+  REQUIRE(r.status == Status::found);
+  CHECK(r.certified);
+  CHECK_THAT(r.min_length(), WithinAbs(closed, 1e-12 * closed));
+}
+
+TEST_CASE("a certified independent search confirms the expected optimum of every problems/global-*.json") {
+  int checked = 0;
+  for (const std::string& file : shipped_problem_files()) {
+    if (file.find("/global-") == std::string::npos) continue;
+    INFO(file);
+    const nlohmann::json j = read_json_file(file);
+    const Problem p = parse_problem(j, "");
+    const double expected = j["expected"]["global"]["min_length"];
+    Rng rng(2024);
+    const std::optional<CertifiedBox> search = certified_search(p, rng);
+    REQUIRE(search);
+    CAPTURE(expected, search->length);
+    // The search's box: within the constraints, every grasp of it FC.
+    CHECK_FALSE(constraint_violation(p, search->box));
+    CHECK(certify_box(build_grasp_model(p), search->box).closure == Closure::fc);
+    // A strict lower bound, within kShippedReach of the expected value.
+    CHECK(search->length < expected);
+    CHECK(search->length >= (1 - kShippedReach) * expected);
+    // Global reaches it, and reports the expected value.
+    const Result r = solve(p, Method::global);
+    REQUIRE(r.status == Status::found);
+    CHECK(r.certified);
+    CHECK(r.min_length() >= search->length);
+    CHECK_THAT(r.min_length(), WithinAbs(expected, 1e-12 * expected));
+    // Nothing 0.1 % longer near either box.
+    CHECK(check_longer_boxes_fail(rng, p, search->box, expected, 300) == 300);
+    CHECK(check_longer_boxes_fail(rng, p, box_of(r.regions), expected, 300) == 300);
+    ++checked;
+  }
+  CHECK(checked == 3);
+}
+
+TEST_CASE("global reaches the certified search on random problems with fingers sharing edges and min_gap > 0") {
+  Rng rng(8128);
+  // The search stops short of the optimum by this much or less, relative, in
+  // most cases (it can stall at a local maximum or miss an order of the
+  // fingers on an edge); global must reach it in every case.
+  constexpr double kReach = 1e-4;
+  SearchOptions options;
+  options.starts = 12;
+  int found = 0, with_gap = 0, reached = 0;
+  const int total = cases(80);
+  for (int k = 0; k < total; ++k) {
+    const Problem p = shared_edge_problem(rng, k);
+    INFO("case " << k << "  " << to_json(p).dump());
+    const Result r = solve(p, Method::global);
+    Rng search_rng(k);  // the search's own seed: the problems do not depend on its draws
+    const std::optional<CertifiedBox> search = certified_search(p, search_rng, options);
+    CAPTURE(r.reason, search ? search->length : -1.0);
+    if (r.status != Status::found) {
+      CHECK(r.status == Status::none);
+      CHECK((!search || search->length <= tol::kRegion * p.length_scale()));
+      continue;
+    }
+    ++found;
+    with_gap += p.min_gap > 0;
+    CHECK(r.certified);
+    const std::vector<Interval> box = box_of(r.regions);
+    CHECK_FALSE(constraint_violation(p, box));
+    CHECK(certify_box(build_grasp_model(p), box).closure != Closure::not_fc);
+    if (search) {
+      CHECK(r.min_length() >= search->length);
+      reached += search->length >= (1 - kReach) * r.min_length();
+    }
+    check_longer_boxes_fail(search_rng, p, box, r.min_length(), 200);
+  }
+  CAPTURE(total, found, with_gap, reached);
+  CHECK(found >= total / 4);
+  CHECK(with_gap >= found / 3);
+  CHECK(reached >= found * 3 / 4);
+}
