@@ -3,10 +3,12 @@
 #include <glpk.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <memory>
+#include <string>
 
-#include "fcregions/tolerance.hpp"
+#include "glpk_simplex.hpp"
 
 namespace fcregions {
 namespace {
@@ -21,19 +23,28 @@ struct Row {
 };
 
 // The row "min over the box of f >= 0" (sense = +1) or "max over the box of
-// f <= 0" (sense = -1), in columns a_i = 1 + i, b_i = 1 + n + i, scaled by L.
+// f <= 0" (sense = -1), in columns a_i = 1 + i, b_i = 1 + n + i, scaled by L
+// and divided by its largest coefficient. A torque moves with arc length at
+// the rate cos(phi) (wrench.hpp), so at high friction these rows are tiny
+// next to the length rows (1e-4 at mu = 1e4), and GLPK cycles on such
+// degenerate LPs (it pivoted forever on one at mu = 1e4); divided, the row
+// is a length like every other row, and GLPK's tolerance bounds a length
+// error (kSolver * L) rather than a torque error.
 Row corner_row(const AffineForm& f, int sense, double L) {
   const int n = static_cast<int>(f.coef.size());
+  double largest = 0;
+  for (double c : f.coef) largest = std::max(largest, std::abs(c));
+  const double unit = largest > 0 ? largest : 1.0;
   Row row;
   for (int i = 0; i < n; ++i) {
     const double c = f.coef[i];
     if (c == 0) continue;
     // The minimum takes a_i where c > 0, the maximum takes b_i there.
     const bool lower_end = (c > 0) == (sense > 0);
-    row.terms.push_back({lower_end ? 1 + i : 1 + n + i, c});
+    row.terms.push_back({lower_end ? 1 + i : 1 + n + i, c / unit});
   }
   row.type = sense > 0 ? GLP_LO : GLP_UP;
-  row.lo = row.hi = -f.constant / L;
+  row.lo = row.hi = -f.constant / L / unit;
   return row;
 }
 
@@ -118,26 +129,21 @@ BoxLpSolution solve_box_lp(const BoxLp& lp, const EdgeOrder& order) {
   }
   glp_load_matrix(p.get(), static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
 
-  glp_smcp parm;
-  glp_init_smcp(&parm);
-  parm.msg_lev = GLP_MSG_OFF;
-  parm.tol_bnd = tol::kSolver;
-  parm.tol_dj = tol::kSolver;
   BoxLpSolution s;
   s.order = order;
   s.lps_solved = 1;
-  s.simplex_code = glp_simplex(p.get(), &parm);
-  s.glpk_status = glp_get_status(p.get());
-  if (s.simplex_code != 0) {
-    s.status = LpStatus::failed;
-    return s;
-  }
-  if (s.glpk_status == GLP_NOFEAS || s.glpk_status == GLP_INFEAS) {
+  const glpk::Run run = glpk::simplex(p.get());
+  s.simplex_code = run.simplex_code;
+  s.glpk_status = run.status;
+  if (run.outcome == glpk::Outcome::infeasible) {
     s.status = LpStatus::infeasible;
     return s;
   }
-  if (s.glpk_status != GLP_OPT) {
+  // The LP is bounded (z is at most the shortest allowed interval), so an
+  // unbounded answer is as much a failure as a stopped run.
+  if (run.outcome != glpk::Outcome::optimal) {
     s.status = LpStatus::failed;
+    s.reason = "GLPK failed: " + glpk::describe(run);
     return s;
   }
   s.status = LpStatus::optimal;

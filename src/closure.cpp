@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "fcregions/tolerance.hpp"
+#include "glpk_simplex.hpp"
 
 namespace fcregions {
 namespace {
@@ -15,9 +16,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 struct TorqueLpResult {
+  glpk::Run run;               // proves an optimum or unboundedness, or nothing
   double m = 0.0;              // optimum, relative to the length scale
   std::vector<double> t;       // optimal contact positions (problem units)
-  bool unbounded = false;
 };
 
 // Case (B) (sign = +1) or (C) (sign = -1) of closure.hpp, in coordinates
@@ -49,17 +50,9 @@ TorqueLpResult torque_lp(const GraspModel& model, const std::vector<Interval>& b
     glp_set_row_bnds(lp.get(), r, GLP_UP, 0, -sign * p.tau0 / L);
   }
   glp_load_matrix(lp.get(), static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
-  glp_smcp parm;
-  glp_init_smcp(&parm);
-  parm.msg_lev = GLP_MSG_OFF;
-  parm.tol_bnd = tol::kSolver;
-  parm.tol_dj = tol::kSolver;
-  glp_simplex(lp.get(), &parm);
   TorqueLpResult out;
-  if (glp_get_status(lp.get()) == GLP_UNBND) {
-    out.unbounded = true;
-    return out;
-  }
+  out.run = glpk::simplex(lp.get());
+  if (out.run.outcome != glpk::Outcome::optimal) return out;
   const double yx = glp_get_col_prim(lp.get(), 1), yy = glp_get_col_prim(lp.get(), 2);
   out.t.resize(n);
   for (int i = 0; i < n; ++i)
@@ -97,7 +90,8 @@ std::vector<double> pull_inside(const GraspModel& model, const std::vector<Inter
   for (double lambda : {1e-3, 1e-6}) {
     std::vector<double> inner(t.size());
     for (std::size_t i = 0; i < t.size(); ++i) inner[i] = t[i] + lambda * (mid[i] - t[i]);
-    if (test_grasp(model, inner).closure == Closure::not_fc) return inner;
+    const ClosureVerdict verdict = test_grasp(model, inner);
+    if (verdict.closure == Closure::not_fc && !verdict.solver_failed) return inner;
   }
   return t;
 }
@@ -138,9 +132,18 @@ ClosureVerdict certify_box(const GraspModel& model, const std::vector<Interval>&
   std::vector<double> worst_t;
   for (int sign : {+1, -1}) {
     const TorqueLpResult r = torque_lp(model, box, sign);
-    if (r.unbounded || r.m > worst) {
-      worst = r.unbounded ? std::numeric_limits<double>::infinity() : r.m;
-      worst_t = r.unbounded ? midpoint(box) : r.t;
+    // The LP is always feasible (y = 0 and m very negative), so anything but
+    // an optimum or unboundedness is a run that proved nothing: no verdict.
+    if (r.run.outcome == glpk::Outcome::failed || r.run.outcome == glpk::Outcome::infeasible) {
+      v.closure = Closure::not_fc;
+      v.solver_failed = true;
+      v.reason = "unknown: the certifying LP proved nothing (" + glpk::describe(r.run) + ")";
+      return v;
+    }
+    const bool unbounded = r.run.outcome == glpk::Outcome::unbounded;
+    if (unbounded || r.m > worst) {
+      worst = unbounded ? std::numeric_limits<double>::infinity() : r.m;
+      worst_t = unbounded ? midpoint(box) : r.t;
       v.reason = std::string("no combination of the finger forces makes a pure ") +
                  (sign > 0 ? "counter-clockwise" : "clockwise") + " torque";
     }

@@ -29,6 +29,7 @@ MethodOutcome run_lp(const SolveContext& context) {
   std::optional<Subspace> best_subspace;
   BoxLpSolution best;
   std::size_t subspaces = 0, lps = 0, failures = 0;
+  std::string first_failure;
   for_each_fc_subspace(model, [&](const Subspace& s) {
     ++subspaces;
     lp.ccw = times(s.sign, s.sigma);
@@ -36,7 +37,7 @@ MethodOutcome run_lp(const SolveContext& context) {
     const double to_beat = best_subspace ? best.min_length : floor;
     BoxLpSolution solution = solve_box_lp(lp, to_beat);
     lps += solution.lps_solved;
-    failures += solution.status == LpStatus::failed;
+    if (solution.status == LpStatus::failed && failures++ == 0) first_failure = solution.reason;
     if (solution.status == LpStatus::optimal && solution.min_length > to_beat) {
       best_subspace = s;
       best = std::move(solution);
@@ -44,10 +45,19 @@ MethodOutcome run_lp(const SolveContext& context) {
   });
   MethodOutcome out;
   out.details = {{"subspaces", subspaces}, {"lps_solved", lps}, {"lp_failures", failures}};
+  if (failures > 0) out.details["lp_failure"] = first_failure;
   if (!best_subspace) {
-    out.reason = subspaces == 0 ? "no convex FC-subspace: no four primitive forces positively span the plane"
-                                : "no convex FC-subspace holds a box of positive size within the allowed intervals (" +
-                                      std::to_string(subspaces) + " subspaces, " + std::to_string(lps) + " LPs)";
+    if (subspaces == 0) {
+      out.reason = "no convex FC-subspace: no four primitive forces positively span the plane";
+    } else if (failures == 0) {
+      out.reason = "no convex FC-subspace holds a box of positive size within the allowed intervals (" +
+                   std::to_string(subspaces) + " subspaces, " + std::to_string(lps) + " LPs)";
+    } else {
+      // A failed LP proves nothing: no claim that no box exists.
+      out.reason = "GLPK failed on " + std::to_string(failures) + " of " + std::to_string(lps) +
+                   " LPs (first: " + first_failure + "), and the other LPs of the " + std::to_string(subspaces) +
+                   " subspaces found no box of positive size";
+    }
     return out;
   }
   out.box = best.box;

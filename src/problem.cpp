@@ -36,6 +36,15 @@ double non_negative(const json& j, const std::string& path) {
   return x;
 }
 
+double friction(const json& j, const std::string& path) {
+  const double mu = non_negative(j, path);
+  if (mu > kMaxFriction)
+    throw InputError(path, "is " + show(mu) + "; at most " + show(kMaxFriction) +
+                               " is accepted (physical coefficients are below about 10, and above the maximum "
+                               "the friction cones are too close to half-planes for accurate lengths)");
+  return mu;
+}
+
 Vec2 point(const json& j, const std::string& path) {
   if (!j.is_array() || j.size() != 2)
     throw InputError(path, "must be a point [x, y]");
@@ -99,7 +108,7 @@ Finger finger(const json& j, const std::string& path, const Polygon& poly) {
     f.workspace = Disk{point(required_field(*w, "center", wpath), child(wpath, "center")),
                        non_negative(required_field(*w, "radius", wpath), child(wpath, "radius"))};
   }
-  if (const json* mu = optional_field(j, "friction")) f.friction = non_negative(*mu, child(path, "friction"));
+  if (const json* mu = optional_field(j, "friction")) f.friction = friction(*mu, child(path, "friction"));
   return f;
 }
 
@@ -110,15 +119,23 @@ std::optional<Interval> Problem::allowed(std::size_t i) const {
   const Edge& e = polygon.edge(f.edge);
   Interval iv = f.reach.value_or(Interval{0.0, e.length});
   if (f.workspace) {
-    // |start + s*direction - center|^2 <= r^2  <=>  s^2 + 2 b s + c <= 0
-    const Vec2 d = e.start - f.workspace->center;
-    const double b = d.dot(e.direction);
-    const double c = d.squaredNorm() - f.workspace->radius * f.workspace->radius;
-    const double disc = b * b - c;
-    if (disc < 0) return std::nullopt;
-    const double root = std::sqrt(disc);
-    iv.lo = std::max(iv.lo, -b - root);
-    iv.hi = std::min(iv.hi, -b + root);
+    // The chord of the disk (centre c, radius r) on the edge's line: about
+    // the foot s0 = (c - start) . d of the perpendicular from c, half-length
+    // sqrt(r^2 - h^2) with h = |(c - start) x d| the distance from c to the
+    // line. Both come straight from c - start, and r^2 - h^2 is formed as
+    // (r - h)(r + h), so nothing cancels: the only error is h's own rounding
+    // (a few ulps of |c - start|, inherent in where c lies), which a
+    // centre on the line turns into an error of its square over 2r. Solving
+    // |start + s d - c|^2 = r^2 instead subtracts the squares of |c - start|
+    // and s0 and keeps only the square root of their rounding. A line that
+    // misses the disk by no more than tol::kClip * |edge| touches it: the
+    // chord is the point s0.
+    const Vec2 w = f.workspace->center - e.start;
+    const double r = f.workspace->radius, s0 = w.dot(e.direction), h = std::abs(cross(w, e.direction));
+    if (h > r + tol::kClip * e.length) return std::nullopt;
+    const double half = h < r ? std::sqrt((r - h) * (r + h)) : 0.0;
+    iv.lo = std::max(iv.lo, s0 - half);
+    iv.hi = std::min(iv.hi, s0 + half);
   }
   if (iv.lo > iv.hi) return std::nullopt;
   return iv;
@@ -141,7 +158,7 @@ Problem parse_problem(const json& j, const std::string& default_name) {
   Vec2 com = poly.centroid();
   if (const json* c = optional_field(j, "center_of_mass")) com = point(*c, "center_of_mass");
   double mu = 0;
-  if (const json* f = optional_field(j, "friction")) mu = non_negative(*f, "friction");
+  if (const json* f = optional_field(j, "friction")) mu = friction(*f, "friction");
   for (const Vec2& v : poly.vertices())
     if (!std::isfinite((v - com).norm())) throw InputError("center_of_mass", "is too far from the polygon: distances overflow");
   const json& fs = required_field(j, "fingers", "");

@@ -21,21 +21,26 @@ GraspModel build_grasp_model(const Problem& problem) {
   model.finger_count = problem.fingers.size();
   model.length_scale = problem.length_scale();
   model.orientation = problem.polygon.orientation();
+  const int o = model.orientation;
   for (std::size_t i = 0; i < problem.fingers.size(); ++i) {
     const Edge& e = problem.polygon.edge(problem.fingers[i].edge);
     const Vec2 arm = e.start - problem.center_of_mass;
-    auto add = [&](PrimitiveKind kind, double angle) {
-      const double c = std::cos(angle), s = std::sin(angle);
-      const Vec2 f(c * e.inward.x() - s * e.inward.y(), s * e.inward.x() + c * e.inward.y());
-      model.primitives.push_back({i, kind, f, cross(arm, f), cross(e.direction, f)});
-    };
+    const double arm_n = cross(arm, e.inward), arm_d = cross(arm, e.direction);
     const double mu = problem.friction_of(i);
+    // cos(phi) and sin(phi) of phi = atan(mu), without atan: both to an ulp
+    // at every mu (cos(atan(mu)) loses 1/mu once mu exceeds 1/epsilon).
+    const double h = std::hypot(1.0, mu), c = 1 / h, s = mu / h;
+    // `side` = -1 turns the normal counter-clockwise (l), +1 clockwise (r):
+    // f = c n + side * o * s d, because n turned by +90 degrees is -o d.
+    auto add = [&](PrimitiveKind kind, double side) {
+      const Vec2 f = c * e.inward + side * o * s * e.direction;
+      model.primitives.push_back({i, kind, f, c * arm_n + side * o * s * arm_d, o * c});
+    };
     if (mu == 0) {
       add(PrimitiveKind::normal, 0.0);
     } else {
-      const double phi = std::atan(mu);
-      add(PrimitiveKind::left, phi);
-      add(PrimitiveKind::right, -phi);
+      add(PrimitiveKind::left, -1.0);
+      add(PrimitiveKind::right, +1.0);
     }
   }
   return model;

@@ -27,9 +27,13 @@ add_executable(fcregions_tests
   test_stress.cpp
   test_limits.cpp
   test_translation.cpp
+  test_extreme_input.cpp
 )
 fcregions_target_settings(fcregions_tests)
 target_include_directories(fcregions_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# src/glpk_simplex.hpp, the library's private way of running GLPK, is tested directly.
+target_include_directories(fcregions_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${GLPK_INCLUDE_DIR})
+target_link_libraries(fcregions_tests PRIVATE ${GLPK_LIBRARY})
 target_link_libraries(fcregions_tests PRIVATE fcregions::fcregions Catch2::Catch2)
 if(FCREGIONS_FIGURES)
   target_sources(fcregions_tests PRIVATE test_figure.cpp)

@@ -2,12 +2,20 @@
 // by hand.
 
 #include <catch2/catch.hpp>
+#include <cfloat>
+#include <cmath>
 
 #include "fcregions/box_lp.hpp"
 
 using namespace fcregions;
 
 namespace {
+
+// An LP optimum is a vertex, exact to a few roundings of the data (of order
+// one, or scaled by L to it).
+Catch::Matchers::Floating::WithinAbsMatcher optimum(double x) {
+  return Catch::Matchers::WithinAbs(x, 8 * DBL_EPSILON * std::max(1.0, std::abs(x)));
+}
 
 BoxLp two_fingers(Interval a, Interval b) { return BoxLp{{a, b}, {0, 1}, 0.0, 1.0, std::nullopt, std::nullopt}; }
 
@@ -16,9 +24,9 @@ BoxLp two_fingers(Interval a, Interval b) { return BoxLp{{a, b}, {0, 1}, 0.0, 1.
 TEST_CASE("without forms every finger keeps its allowed interval and z is the shortest one") {
   const BoxLpSolution s = solve_box_lp(two_fingers({0, 3}, {1, 1.5}));
   REQUIRE(s.status == LpStatus::optimal);
-  CHECK(s.min_length == Approx(0.5).epsilon(1e-12));
-  CHECK(s.box[1].lo == Approx(1.0));
-  CHECK(s.box[1].hi == Approx(1.5));
+  CHECK_THAT(s.min_length, optimum(0.5));
+  CHECK(s.box[1].lo == 1.0);  // clamped onto the allowed interval
+  CHECK(s.box[1].hi == 1.5);
 }
 
 TEST_CASE("a ccw form is required at its minimum corner: a0 + a1 >= 1 on [0, 1]^2 gives regions [1/2, 1]") {
@@ -26,7 +34,7 @@ TEST_CASE("a ccw form is required at its minimum corner: a0 + a1 >= 1 on [0, 1]^
   lp.ccw = AffineForm{-1.0, {1.0, 1.0}};
   const BoxLpSolution s = solve_box_lp(lp);
   REQUIRE(s.status == LpStatus::optimal);
-  CHECK(s.min_length == Approx(0.5).epsilon(1e-12));
+  CHECK_THAT(s.min_length, optimum(0.5));
   CHECK(lp.ccw->min_over(s.box) >= -1e-12);
 }
 
@@ -37,7 +45,7 @@ TEST_CASE("a cw form with mixed signs is required at its maximum corner") {
   lp.cw = AffineForm{-0.25, {1.0, -1.0}};
   const BoxLpSolution s = solve_box_lp(lp);
   REQUIRE(s.status == LpStatus::optimal);
-  CHECK(s.min_length == Approx(0.625).epsilon(1e-12));
+  CHECK_THAT(s.min_length, optimum(0.625));
   CHECK(lp.cw->max_over(s.box) <= 1e-12);
 }
 
@@ -53,7 +61,7 @@ TEST_CASE("two fingers on one edge share it min_gap apart, in either order") {
   BoxLp lp{{{0, 1}, {0, 1}}, {4, 4}, 0.2, 1.0, std::nullopt, std::nullopt};
   const BoxLpSolution s = solve_box_lp(lp);
   REQUIRE(s.status == LpStatus::optimal);
-  CHECK(s.min_length == Approx(0.4).epsilon(1e-12));
+  CHECK_THAT(s.min_length, optimum(0.4));
   CHECK(s.lps_solved == 3);  // the relaxation and two orders
   REQUIRE(s.order.size() == 1);
   const std::size_t first = s.order[0][0], second = s.order[0][1];
@@ -64,7 +72,7 @@ TEST_CASE("the relaxation without gaps prunes every order that cannot beat the b
   BoxLp lp{{{0, 1}, {0, 1}}, {4, 4}, 0.2, 1.0, std::nullopt, std::nullopt};
   const BoxLpSolution s = solve_box_lp(lp, 1.0);
   CHECK(s.status == LpStatus::pruned);
-  CHECK(s.min_length == Approx(1.0));
+  CHECK_THAT(s.min_length, optimum(1.0));
   CHECK(s.box.empty());
   CHECK(s.lps_solved == 1);
 }
@@ -73,7 +81,7 @@ TEST_CASE("lengths are scaled by L inside and come back in problem units") {
   BoxLp lp{{{0, 1000}, {0, 1000}}, {0, 1}, 0.0, 1000.0, AffineForm{-1000.0, {1.0, 1.0}}, std::nullopt};
   const BoxLpSolution s = solve_box_lp(lp);
   REQUIRE(s.status == LpStatus::optimal);
-  CHECK(s.min_length == Approx(500.0).epsilon(1e-12));
+  CHECK_THAT(s.min_length, optimum(500.0));
 }
 
 TEST_CASE("same-edge orders are the product of the permutations of each shared edge") {
@@ -85,4 +93,28 @@ TEST_CASE("same-edge orders are the product of the permutations of each shared e
   REQUIRE(groups.size() == 2);
   CHECK(groups[0] == std::vector<std::size_t>{0, 2});
   CHECK(groups[1] == std::vector<std::size_t>{1, 3, 4});
+}
+
+TEST_CASE("torque rows of size cos(phi) are solved like rows of order one") {
+  // A subspace's LP of a random problem at mu = 1e4 (the subspace's forms as
+  // GLPK received them, L = 1), on which GLPK's primal simplex cycled before
+  // the torque rows were divided by their largest coefficient. The cw form
+  // bounds b_2 and b_4 from above and nothing else binds (every allowed
+  // interval is far longer), so z* = -c0 / (c_4 + c_2), at b_2 = b_4 = z.
+  const double c0 = -9.83659330662404e-09, c2 = 2.02113003535457e-08, c4 = 2.00002911905484e-4;
+  BoxLp lp;
+  lp.allowed = {{0.703768517474527, 1.00278046029917},
+                {0, 1.44195264594462},
+                {0, 0.486687800933395},
+                {0.333944422209617, 0.772096431707856},
+                {0, 0.663986946218494}};
+  lp.edges = {0, 1, 2, 3, 4};
+  lp.ccw = AffineForm{c0, {0, 9.99999995e-05, c2, 0, 1.00002912405484e-4}};
+  lp.cw = AffineForm{c0, {0, 0, c2, 0, c4}};
+  const BoxLpSolution s = solve_box_lp(lp);
+  REQUIRE(s.status == LpStatus::optimal);
+  CHECK_THAT(s.min_length, optimum(-c0 / (c4 + c2)));
+  // Both forms hold on the box to rounding of the torques (of size c0).
+  CHECK(lp.ccw->min_over(s.box) >= -8 * DBL_EPSILON * -c0);
+  CHECK(lp.cw->max_over(s.box) <= 8 * DBL_EPSILON * -c0);
 }

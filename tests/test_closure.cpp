@@ -147,7 +147,8 @@ TEST_CASE("translating, rotating, scaling or reversing a problem changes no verd
     CHECK(certify_box(moved, moved_box).closure == region.closure);
     const ClosureVerdict moved_grasp = test_grasp(moved, transformed(s, t));
     REQUIRE(moved_grasp.margin.has_value() == grasp.margin.has_value());
-    if (grasp.margin) CHECK(*moved_grasp.margin == Approx(t.scale * *grasp.margin).margin(1e-9 * t.scale));
+    if (grasp.margin)
+      CHECK_THAT(*moved_grasp.margin, Catch::Matchers::WithinAbs(t.scale * *grasp.margin, 1e-9 * t.scale));
     const GraspModel mirror = build_grasp_model(reversed(p));
     CHECK(test_grasp(mirror, reversed_grasp(p, s)).closure == grasp.closure);
     CHECK(certify_box(mirror, reversed_box(p, box)).closure == region.closure);

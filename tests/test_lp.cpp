@@ -1,6 +1,7 @@
 // The `lp` method: the box LP of every convex FC-subspace.
 
 #include <catch2/catch.hpp>
+#include <cfloat>
 
 #include "fcregions/solve.hpp"
 #include "support/closed_forms.hpp"
@@ -32,9 +33,11 @@ TEST_CASE("a finger outside the subspace's four forces keeps its whole allowed i
   const Result r = solve(p, Method::lp);
   REQUIRE(r.status == Status::found);
   CHECK(r.certified);
-  CHECK(r.details.at("subspace_min_length").get<double>() == Approx(1.5).epsilon(1e-9));
-  CHECK(r.regions[2].s.lo == Approx(0.0).margin(1e-12));
-  CHECK(r.regions[2].s.hi == Approx(3.0));
+  // GLPK's optimum is a vertex, exact to rounding; the bottom finger's region
+  // is its allowed interval, [0, 3] exactly.
+  CHECK_THAT(r.details.at("subspace_min_length").get<double>(), Catch::Matchers::WithinAbs(1.5, 8 * DBL_EPSILON * 1.5));
+  CHECK(r.regions[2].s.lo == 0.0);
+  CHECK(r.regions[2].s.hi == 3.0);
 }
 
 TEST_CASE("lp names the missing subspaces when no four primitive forces positively span the plane") {

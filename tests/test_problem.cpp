@@ -1,6 +1,7 @@
-// Loading and validating problem files (SPEC.md "Problem file").
+// Loading and validating problem files (docs/formats.md "Problem files").
 
 #include <catch2/catch.hpp>
+#include <cfloat>
 #include <nlohmann/json.hpp>
 
 #include "fcregions/problem.hpp"
@@ -31,12 +32,12 @@ std::pair<std::string, std::string> rejection(const json& j) {
 TEST_CASE("a minimal problem gets the documented defaults") {
   const Problem p = parse_problem(square(), "file-stem");
   CHECK(p.name == "file-stem");
-  CHECK(p.center_of_mass.isApprox(Vec2(0, 0)));
+  CHECK(p.center_of_mass == Vec2(0, 0));  // the centroid of the square, exact in binary
   CHECK(p.friction == 0);
   CHECK(p.min_gap == 0);
   REQUIRE(p.fingers.size() == 2);
   CHECK(p.allowed(0)->lo == 0);
-  CHECK(p.allowed(0)->hi == Approx(2));
+  CHECK(p.allowed(0)->hi == 2);
 }
 
 TEST_CASE("per-finger friction overrides the global one") {
@@ -55,8 +56,9 @@ TEST_CASE("reach and workspace cut the allowed interval of a finger") {
   // it where (y - 0.5)^2 <= 0.25 - 0.09, i.e. |y - 0.5| <= 0.4.
   j["fingers"][0]["workspace"] = {{"center", {1.3, 0.5}}, {"radius", 0.5}};
   const Problem p = parse_problem(j, "t");
-  CHECK(p.allowed(0)->lo == Approx(1.1));
-  CHECK(p.allowed(0)->hi == Approx(1.8));
+  // The chord's end 1.5 - 0.4 to rounding (1.3 - 1 is not exact), the reach end exactly.
+  CHECK_THAT(p.allowed(0)->lo, Catch::Matchers::WithinAbs(1.1, 8 * DBL_EPSILON));
+  CHECK(p.allowed(0)->hi == 1.8);
 }
 
 TEST_CASE("a workspace disk that misses its edge is valid and leaves no allowed position") {

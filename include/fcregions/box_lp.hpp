@@ -23,6 +23,7 @@
 // every coefficient GLPK sees is of order one.
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "fcregions/affine.hpp"
@@ -55,6 +56,8 @@ BoxLp box_lp_of(const Problem& problem, std::vector<Interval> allowed);
 
 // pruned: the LP without gap constraints showed that no order can beat the
 // bound it was asked to beat (min_length is that relaxed optimum, no box).
+// failed: GLPK proved nothing (a pivot or time limit, a numerical failure;
+// see `reason`): no box, and no claim that none exists.
 enum class LpStatus { optimal, infeasible, pruned, failed };
 std::string to_string(LpStatus s);
 
@@ -66,6 +69,7 @@ struct BoxLpSolution {
   int simplex_code = 0;       // glp_simplex's return code (0: solved)
   int glpk_status = 0;        // glp_get_status (GLP_OPT, GLP_NOFEAS, ...)
   std::size_t lps_solved = 0; // GLPK runs behind this answer
+  std::string reason;         // when failed: what GLPK returned
 };
 
 // The LP for one order of the fingers on shared edges.

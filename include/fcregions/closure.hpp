@@ -44,6 +44,10 @@ struct ClosureVerdict {
   // For a box that is not independent: a grasp in it that is not FC.
   std::vector<double> counter_example;
   std::string reason;         // human-readable, why not FC (empty otherwise)
+  // GLPK proved nothing (a pivot or time limit, a numerical failure): the
+  // verdict is unknown, reported as not_fc with no margin and no
+  // counter-example, so that a failure never counts as a certificate.
+  bool solver_failed = false;
 };
 
 // Exact test of the grasp with finger i at arc length s[i].
@@ -52,7 +56,8 @@ ClosureVerdict test_grasp(const GraspModel& model, const std::vector<double>& s)
 // Certificate of the box prod [box[i].lo, box[i].hi]: closure is `fc` when
 // every grasp of the closed box is FC, `critical` when every grasp is FC or
 // critical (the box's open interior is then independent: its boundary may
-// touch critical grasps), and `not_fc` with a counter-example otherwise.
+// touch critical grasps), and `not_fc` with a counter-example otherwise, or
+// `not_fc` with solver_failed when GLPK proved nothing.
 ClosureVerdict certify_box(const GraspModel& model, const std::vector<Interval>& box);
 
 }  // namespace fcregions

@@ -1,5 +1,5 @@
 #pragma once
-// The problem of SPEC.md: a polygon, its centre of mass, friction, and the
+// The problem (docs/formats.md): a polygon, its centre of mass, friction, and the
 // fingers with their kinematic limits. Validated once, on load; the rest of
 // the library trusts a Problem it is given.
 
@@ -67,6 +67,22 @@ struct Problem {
 // Vertices a problem may have: the simplicity check costs n^2 / 2 segment
 // tests, about a second at this size.
 inline constexpr std::size_t kMaxVertices = 20000;
+
+// Largest friction coefficient accepted (`friction`, `fingers[i].friction`).
+// Physical coefficients are below about 10, and a friction cone of
+// mu = 1e4 is within 1e-4 rad of the half-plane it tends to, so nothing
+// real is lost. Above it the problem is ill-conditioned: torques move with
+// arc length at the rate cos(phi) = 1 / hypot(1, mu), so lengths computed
+// from torques lose digits as mu grows, GLPK starts to cycle on box LPs
+// from mu = 1e5, and the two edges of a cone are 2 / mu from antiparallel,
+// so from mu = 2 / tol::kAngle = 2e12 they count as antiparallel and no
+// grasp is FC. Measured with every method: the shipped square-friction
+// problems reach their mu -> infinity limit, certified, up to mu = 1e12
+// (but for the heuristic on the min-gap square, not optimal at any mu);
+// 1800 random problems at mu = 1e4 and 900 at 1e5 gave no uncertified
+// answer, while at 1e6 one in 900 did (a global region 1e-6 L outside its
+// allowed interval). 1e4 keeps a factor of 100 below that first failure.
+inline constexpr double kMaxFriction = 1e4;
 
 // Reads and validates a problem. `default_name` is used when the file has no
 // "name". Throws InputError naming the field.

@@ -1,16 +1,26 @@
 #pragma once
 // Wrenches of point contacts (paper section 2).
 //
-// A frictionless finger pushes along its edge's inward normal (primitive
+// A frictionless finger pushes along its edge's inward normal n (primitive
 // `n`). With Coulomb friction mu > 0 it pushes anywhere in the friction cone,
-// spanned by two primitive forces at +-atan(mu) from the normal: `l` turned
-// counter-clockwise (theta + phi) and `r` turned clockwise (theta - phi).
-// Forces are unit vectors. The torque about the centre of mass c of a force f
-// applied at p is (p - c) x f (counter-clockwise positive). On edge k the
-// contact is p(s) = v_k + s * d_k, so the torque is affine in the arc length:
+// spanned by two primitive forces at +-phi = +-atan(mu) from the normal: `l`
+// turned counter-clockwise (theta + phi) and `r` turned clockwise
+// (theta - phi). Forces are unit vectors. The torque about the centre of mass
+// c of a force f applied at p is (p - c) x f (counter-clockwise positive). On
+// edge k the contact is p(s) = v_k + s * d_k, so the torque is affine in the
+// arc length:
 //   tau(s) = tau0 + kappa * s,  tau0 = (v_k - c) x f,  kappa = d_k x f,
 // and both primitives of one finger share the finger's s, which is eq. (7).
-// kappa = orientation * cos(phi) for every primitive (THEORY.md item 3).
+//
+// Computed without atan, so that nothing cancels at any friction: with
+// cos phi = 1 / hypot(1, mu) and sin phi = mu / hypot(1, mu), and n = o J d
+// (J the turn by +90 degrees, o the polygon's orientation, so J n = -o d),
+//   f_l = cos phi n - o sin phi d,   f_r = cos phi n + o sin phi d,
+//   kappa = d x f = cos phi (d x n) = o cos phi   (d x d = 0, d x J d = 1),
+//   tau0 = cos phi (arm x n) -+ o sin phi (arm x d),  arm = v_k - c.
+// kappa is set to o cos phi exactly rather than computed as a cross product:
+// at large mu, d x f would be the difference of two products of order one
+// and lose cos phi entirely (docs/theory.md section 3).
 
 #include <Eigen/Core>
 #include <string>
