@@ -318,8 +318,9 @@ LibraryRun library_run(const Problem& object, std::size_t fingers, std::optional
   const std::optional<Method> m = method_from_string(method);
   if (!m) throw InputError("method", "'" + method + "' is not one of heuristic, optimize, lp, global");
   run.options.method = *m;
-  if (friction && (!std::isfinite(*friction) || *friction < 0))
-    throw InputError("friction", "must be a finite number >= 0");
+  if (friction && (!std::isfinite(*friction) || *friction < 0 || *friction > kMaxFriction))
+    throw InputError("friction", "must be a number from 0 to " + std::to_string(static_cast<int>(kMaxFriction)) +
+                                     " (the largest friction a problem accepts)");
   run.options.friction = friction;
   run.options.jobs = jobs;
   const std::optional<Shard> s = shard_from_string(shard);

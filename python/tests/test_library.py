@@ -57,7 +57,7 @@ def test_bad_options_are_bad_input():
         (dict(fingers=0), "fingers: must be at least 1", ["--fingers", "0"]),
         (dict(fingers=2, method="all"), "method: 'all' is not one of heuristic, optimize, lp, global",
          ["--fingers", "2", "--method", "all"]),
-        (dict(fingers=2, friction=-1.0), "friction: must be a finite number >= 0", ["--fingers", "2", "--friction", "-1"]),
+        (dict(fingers=2, friction=-1.0), "friction: must be a number from 0 to 10000 (the largest friction a problem accepts)", ["--fingers", "2", "--friction", "-1"]),
         (dict(fingers=2, shard="4/3"), "shard: '4/3' is not I/K with 1 <= I <= K", ["--fingers", "2", "--shard", "4/3"]),
         (dict(fingers=30), "fingers: 30 fingers on 12 edges make more than 10000000 assignments", ["--fingers", "30"]),
     ]

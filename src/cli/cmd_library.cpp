@@ -41,8 +41,9 @@ Options parse_options(const LibraryArgs& args, const Problem& object) {
   const auto method = method_from_string(args.method);
   if (!method) throw InputError("--method", "'" + args.method + "' is not one of heuristic, optimize, lp, global");
   o.library.method = *method;
-  if (args.friction && (!std::isfinite(*args.friction) || *args.friction < 0))
-    throw InputError("--friction", "must be a finite number >= 0");
+  if (args.friction && (!std::isfinite(*args.friction) || *args.friction < 0 || *args.friction > kMaxFriction))
+    throw InputError("--friction", "must be a number from 0 to " + std::to_string(static_cast<int>(kMaxFriction)) +
+                                       " (the largest friction a problem accepts)");
   o.library.friction = args.friction;
   o.library.jobs = args.jobs;
   const auto shard = shard_from_string(args.shard);
