@@ -14,8 +14,8 @@
 // the whole box" is the single constraint c0 + sum_{c>0} c_i a_i +
 // sum_{c<0} c_i b_i >= 0; likewise for `cw` at the opposite corner. With
 // ccw = sign * sigma and cw = sign * epsilon this is the LP of one convex
-// FC-subspace (lp.hpp); with ccw = T_v and cw = T_w of THEORY.md item 5 it
-// is one pair of the global method.
+// FC-subspace (lp.hpp); with ccw = T_v and cw = T_w of docs/theory.md
+// section 5 it is one pair of the global method.
 //
 // The gap constraints need the order of the fingers along each shared edge;
 // `same_edge_orders` lists every order and the second `solve_box_lp` takes
