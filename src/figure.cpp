@@ -244,7 +244,7 @@ class Figure {
     }
   }
 
-  // Each finger's workspace disk (SPEC.md), dashed in its colour.
+  // Each finger's workspace disk, dashed in its colour.
   void draw_workspaces() const {
     for (std::size_t i = 0; i < problem_.fingers.size(); ++i) {
       const std::optional<Disk>& disk = problem_.fingers[i].workspace;

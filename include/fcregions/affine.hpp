@@ -1,7 +1,7 @@
 #pragma once
 // Affine functions of the fingers' arc lengths: c0 + sum_i c_i t_i.
 // Torques of primitive forces, and every combination of them (sigma and
-// epsilon of the paper, T_v of THEORY.md), are of this form.
+// epsilon of the paper, T_v of docs/theory.md), are of this form.
 
 #include <vector>
 

@@ -71,7 +71,7 @@ struct Subspace {
   std::array<int, 4> infinite_toward{};
   // Weights of f_i in {h,k,i} and of f_j in {h,k,j}, normalised to sum 1
   // within each set, so that T_{hki} = -lambda_i * sigma and
-  // T_{hkj} = -lambda_j * epsilon (THEORY.md item 2).
+  // T_{hkj} = -lambda_j * epsilon (docs/theory.md section 2).
   double lambda_i = 1.0;
   double lambda_j = 1.0;
 

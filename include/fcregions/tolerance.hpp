@@ -22,7 +22,7 @@ inline constexpr double kMargin = 1e-9;
 inline constexpr double kAngle = 1e-12;
 
 // Relative length by which an input interval end may stick out of its edge
-// and still be clipped onto it (SPEC.md: 1e-9 * |edge|).
+// and still be clipped onto it (docs/formats.md: 1e-9 * |edge|).
 inline constexpr double kClip = 1e-9;
 
 // Relative length by which a region may exceed its finger's allowed interval,

@@ -120,7 +120,7 @@ std::vector<double> grasp_on_concurrency(Rng& rng, const Problem& problem, const
   if (sets.empty()) return s;
   const DependentSet& v = sets[std::uniform_int_distribution<std::size_t>(0, sets.size() - 1)(rng)];
   const std::size_t finger = model.primitives[v.members[0]].finger;
-  // T_v is affine in s[finger] with a non-zero coefficient (THEORY.md item 3).
+  // T_v is affine in s[finger] with a non-zero coefficient (docs/theory.md section 3).
   const double moved = s[finger] - v.torque.at(s) / v.torque.coef[finger];
   const Interval iv = problem.allowed(finger).value_or(
       Interval{0.0, problem.polygon.edge(problem.fingers[finger].edge).length});
