@@ -1,8 +1,14 @@
 #include "fcregions/simplex.hpp"
 
+#include <glpk.h>
+
+#include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <vector>
+
+#include "glpk_simplex.hpp"
 
 namespace fcregions {
 namespace {
@@ -12,6 +18,13 @@ constexpr double kPivot = 1e-12;
 // Pivots per row and column after which a solve counts as cycling, a bug:
 // the pair LPs take a few dozen at most.
 constexpr Eigen::Index kMaxPivots = 50;
+
+// Relative slack of the optimality check (primal rows, dual rows, duality
+// gap), each relative to the sizes of the terms it sums: a hundred times
+// kPivot, the rounding a few dozen pivots of order-one data leave. A
+// tableau that pivoted on an entry e ~ 1e-11 carries errors ~ u / e ~ 1e-5
+// and fails it.
+constexpr double kCheck = 1e-10;
 
 // Tableau of m rows over columns [x (n) | slacks (m) | artificials (m) | rhs];
 // row m is the objective row, holding reduced costs (maximise: an entering
@@ -72,6 +85,10 @@ class Tableau {
     return x;
   }
 
+  // The row duals y of the final basis, read off the slacks' reduced costs
+  // (-y_i, whichever sign row i was stored with).
+  Eigen::VectorXd duals() const { return -t_.row(m_).segment(n_, m_).transpose(); }
+
  private:
   Eigen::Index rhs() const { return n_ + 2 * m_; }
 
@@ -102,6 +119,12 @@ class Tableau {
       if (enter < 0) return true;
       const Eigen::Index leave = leaving_row(enter);
       if (leave < 0) return false;
+      // The step is max(0, ratio): a right-hand side below 0 is rounding
+      // (within kPivot, or Harris' test would not pick the row) and counts
+      // as 0. Pivoting on it as it is would set the entering variable to
+      // rhs / entry, which for a tiny entry is far below 0 (-0.0028 * L
+      // from -9.6e-14 / 3.4e-11 on the fuzzer's shared-edge square).
+      if (t_(leave, rhs()) < 0) t_(leave, rhs()) = 0.0;
       pivot(leave, enter);
     }
   }
@@ -134,6 +157,55 @@ class Tableau {
   std::vector<Eigen::Index> basis_;
 };
 
+
+// Whether x and y prove each other optimal for max c.x, A x <= b, x >= 0
+// (primal and dual feasible, no gap), within kCheck of the terms' sizes.
+bool proves_optimum(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& c,
+                    const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
+  const Eigen::MatrixXd absA = A.cwiseAbs();
+  const Eigen::VectorXd row_size = (absA * x.cwiseAbs()).array() + b.cwiseAbs().array() + 1.0;
+  const Eigen::VectorXd column_size = (absA.transpose() * y.cwiseAbs()).array() + c.cwiseAbs().array() + 1.0;
+  const double gap_size = 1.0 + c.cwiseAbs().dot(x.cwiseAbs()) + b.cwiseAbs().dot(y.cwiseAbs());
+  return x.minCoeff() >= -kCheck && y.minCoeff() >= -kCheck &&
+         ((A * x - b).array() <= kCheck * row_size.array()).all() &&
+         ((A.transpose() * y - c).array() >= -kCheck * column_size.array()).all() &&
+         std::abs(c.dot(x) - b.dot(y)) <= kCheck * gap_size;
+}
+
+// The same LP by GLPK, whose LU factorisation of the basis does not carry a
+// tableau's rounding from pivot to pivot.
+SimplexResult glpk_maximize(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& c) {
+  std::unique_ptr<glp_prob, decltype(&glp_delete_prob)> lp(glp_create_prob(), glp_delete_prob);
+  glp_set_obj_dir(lp.get(), GLP_MAX);
+  const int m = static_cast<int>(A.rows()), n = static_cast<int>(A.cols());
+  glp_add_rows(lp.get(), m);
+  glp_add_cols(lp.get(), n);
+  for (int j = 1; j <= n; ++j) {
+    glp_set_col_bnds(lp.get(), j, GLP_LO, 0.0, 0.0);
+    glp_set_obj_coef(lp.get(), j, c(j - 1));
+  }
+  std::vector<int> ia{0}, ja{0};
+  std::vector<double> ar{0.0};
+  for (int i = 1; i <= m; ++i) {
+    glp_set_row_bnds(lp.get(), i, GLP_UP, 0.0, b(i - 1));
+    for (int j = 1; j <= n; ++j)
+      if (A(i - 1, j - 1) != 0) ia.push_back(i), ja.push_back(j), ar.push_back(A(i - 1, j - 1));
+  }
+  glp_load_matrix(lp.get(), static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
+  SimplexResult result;
+  switch (glpk::simplex(lp.get()).outcome) {
+    case glpk::Outcome::optimal: result.status = SimplexStatus::optimal; break;
+    case glpk::Outcome::infeasible: result.status = SimplexStatus::infeasible; return result;
+    case glpk::Outcome::unbounded: result.status = SimplexStatus::unbounded; return result;
+    case glpk::Outcome::failed: result.status = SimplexStatus::failed; return result;
+  }
+  result.x.resize(n);
+  for (int j = 1; j <= n; ++j) result.x(j - 1) = glp_get_col_prim(lp.get(), j);
+  result.value = c.dot(result.x);
+  result.by_glpk = true;
+  return result;
+}
+
 }  // namespace
 
 SimplexResult simplex_maximize(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& c) {
@@ -144,8 +216,9 @@ SimplexResult simplex_maximize(const Eigen::MatrixXd& A, const Eigen::VectorXd& 
     result.status = SimplexStatus::unbounded;
     return result;
   }
-  result.status = SimplexStatus::optimal;
   result.x = tableau.solution();
+  if (!proves_optimum(A, b, c, result.x, tableau.duals())) return glpk_maximize(A, b, c);
+  result.status = SimplexStatus::optimal;
   result.value = c.dot(result.x);
   return result;
 }

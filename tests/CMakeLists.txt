@@ -28,6 +28,7 @@ add_executable(fcregions_tests
   test_limits.cpp
   test_translation.cpp
   test_extreme_input.cpp
+  test_simplex.cpp
 )
 fcregions_target_settings(fcregions_tests)
 target_include_directories(fcregions_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -3,29 +3,36 @@
 // x >= 0, by the two-phase tableau simplex method: the entering column by
 // Bland's rule, the leaving row by Harris' ratio test (the largest pivot
 // among the rows that a step keeps feasible within kPivot), so that a
-// near-degenerate row with a tiny entry is not pivoted on. Meant for the
-// few-variable pair LPs of global.cpp when fingers share an edge; data
-// should be of order one (scale lengths by L). A solve that has not ended
-// after 50 pivots per row and column (the pair LPs take a few dozen) throws
-// std::logic_error rather than run on.
+// near-degenerate row with a tiny entry is not pivoted on when another row
+// can be. Meant for the few-variable pair LPs of global.cpp when fingers
+// share an edge; data should be of order one (scale lengths by L). A solve
+// that has not ended after 50 pivots per row and column (the pair LPs take
+// a few dozen) throws std::logic_error rather than run on.
 //
 // Pivots, reduced costs and phase-1 infeasibility are compared with
 // kPivot = 1e-12: entries of order one carry rounding errors around 1e-15
 // after a few dozen pivots, so 1e-12 separates them from genuine nonzeros by
-// three orders. A solution may break a constraint by up to about kPivot (in
-// the scaled data): for a pair LP, 1e-12 * L of torque, three orders below
-// the certificate's band.
+// three orders. Sometimes a tiny entry is the only pivot there is (a
+// coupling row of a near-degenerate triple, weights ~1e-11), and a tableau
+// then carries errors of u / entry ~ 1e-5. So an optimum is returned only
+// with its proof: the final basis' x and row duals y are checked against
+// the original data (x, y >= 0, A x <= b, A^T y >= c, c.x = b.y, each within
+// 1e-10 of the sizes of its terms); when the check fails the LP is solved
+// again by GLPK (`by_glpk`), whose LU factorisation does not accumulate
+// rounding, and GLPK's optimum is returned (or `failed` when GLPK proves
+// nothing). A phase 1 that ends above kPivot is taken as infeasibility.
 
 #include <Eigen/Core>
 
 namespace fcregions {
 
-enum class SimplexStatus { optimal, infeasible, unbounded };
+enum class SimplexStatus { optimal, infeasible, unbounded, failed };
 
 struct SimplexResult {
   SimplexStatus status = SimplexStatus::infeasible;
   Eigen::VectorXd x;  // an optimal vertex when optimal
   double value = 0.0;
+  bool by_glpk = false;  // the tableau's optimum failed its check
 };
 
 SimplexResult simplex_maximize(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& c);
