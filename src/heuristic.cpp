@@ -1,9 +1,13 @@
 #include "fcregions/heuristic.hpp"
 
+#include <algorithm>
+#include <limits>
 #include <map>
 
 #include "fcregions/algorithm2.hpp"
 #include "fcregions/box_lp.hpp"
+#include "fcregions/grow.hpp"
+#include "fcregions/result.hpp"
 #include "fcregions/subspaces.hpp"
 #include "fcregions/tolerance.hpp"
 
@@ -30,14 +34,25 @@ MethodOutcome run_heuristic(const SolveContext& context) {
   bool best_from_lp = false;
   std::map<int, std::size_t> failed_steps;  // of each subspace's default choice
   std::string first_reason;
-  // What a subspace's box must beat: the floor, or the best box by more than
-  // the resolution of every length check (tol::kConstraint), so that
-  // rounding never decides between equally long boxes of two subspaces (the
-  // first one found stays, whatever frame the problem is given in).
+  // Subspaces are ranked by the shortest region of their box grown
+  // (grow.hpp), the answer the user gets: two boxes of equal length may grow
+  // to different ones. A box must beat the best by more than the resolution
+  // of every length check (tol::kConstraint), so that rounding never decides
+  // between equally long boxes of two subspaces (the first one found stays,
+  // whatever frame the problem is given in).
+  double best_grown = 0.0;
   auto to_beat = [&] { return best_subspace ? best.placement.min_length + tol::kConstraint * L : floor; };
   auto consider = [&](const Subspace& s, const Algorithm2& algorithm, Algorithm2::Run run, std::size_t alternative,
                       bool from_lp) {
-    if (run.placement.min_length > to_beat()) {
+    if (!(run.placement.min_length > floor)) return;
+    double grown = run.placement.min_length;
+    if (!constraint_violation(context.problem, run.placement.box)) {  // as solve() grows it
+      grown = std::numeric_limits<double>::infinity();
+      for (const Interval& region : grow_regions(context.problem, context.closure, run.placement.box))
+        grown = std::min(grown, region.length());
+    }
+    if (!best_subspace || grown > best_grown + tol::kConstraint * L) {
+      best_grown = grown;
       best_subspace = s;
       best_choices = algorithm.choices_json(run);
       best = std::move(run);

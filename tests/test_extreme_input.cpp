@@ -144,18 +144,9 @@ TEST_CASE("as friction grows every method tends to the half-plane limit, or the 
         REQUIRE(r.status == Status::found);
         CHECK(r.certified);
         REQUIRE(finite(r));
-        if (m == Method::heuristic && c.name == "square-friction-min-gap") {
-          // Algorithm 2's default choices are not optimal here at any
-          // friction: in the subspace of fingers 0 and 1 the step-1 point at
-          // the middle of finger 0's edge leaves finger 2 w - 1.5 - 0.6 =
-          // 0.9 (its answer at mu = 0.5 too); a subspace with finger 2
-          // reaches the limit. Which one wins is a tie before growing.
-          const double defaults = 3 - 1.5 - 0.6;
-          CHECK((std::abs(r.min_length() - defaults) <= kNearLimit * defaults ||
-                 std::abs(r.min_length() - c.limit) <= kNearLimit * c.limit));
-        } else {
-          CHECK_THAT(r.min_length(), Catch::Matchers::WithinAbs(c.limit, kNearLimit * c.limit));
-        }
+        // The heuristic too: on square-friction-min-gap two subspaces tie
+        // at 0.75 before growing, and it keeps the one that grows to the limit.
+        CHECK_THAT(r.min_length(), Catch::Matchers::WithinAbs(c.limit, kNearLimit * c.limit));
       }
     }
 }
