@@ -130,8 +130,9 @@ std::optional<GlobalOptimum> global_optimum(const Problem& problem, const FastCl
         // incumbent is solved, and the incumbent rises only to a length
         // that a box attains.
         if (lp.closed_form(v.set, w.set) > incumbent) {
-          stats.simplex_solves += lp.has_order_constraints();
           std::optional<PairBox> box = lp.solve(v.set, w.set);
+          // Without a box, the pair ran the simplex exactly when it has order constraints.
+          stats.simplex_solves += box ? box->by_simplex : lp.has_order_constraints();
           if (box && box->length > incumbent) {
             incumbent = box->length;
             best = GlobalOptimum{std::move(*box), v.set, w.set, {}};

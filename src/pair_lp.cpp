@@ -135,9 +135,21 @@ std::optional<PairBox> PairLp::solve_by_closed_form(std::size_t v, std::size_t w
   return closed_form_box(v, w, z);
 }
 
+bool PairLp::keeps_order(const PairBox& box) const {
+  for (const std::vector<std::size_t>& chain : chains_)
+    for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
+      const Interval &p = box.box[chain[k]], &q = box.box[chain[k + 1]];
+      // In the frame, chain[k]'s region ends min_gap or more before chain[k + 1]'s begins.
+      if (orientation_ > 0 ? !(p.hi + gap_ <= q.lo) : !(q.hi + gap_ <= p.lo)) return false;
+    }
+  return true;
+}
+
 std::optional<PairBox> PairLp::solve(std::size_t v, std::size_t w) const {
-  if (has_order_constraints()) return solve_by_simplex(v, w);
   std::optional<PairBox> box = solve_by_closed_form(v, w);
+  // With order constraints the closed form solves the relaxation without
+  // them; a box of it that keeps the order anyway is optimal for the pair.
+  if (has_order_constraints() && !(box && keeps_order(*box))) return solve_by_simplex(v, w);
   // A guard, not a path any known input takes: should rounding ever leave
   // the closed form's box outside a coupling constraint beyond the
   // certificate's tolerance, the simplex decides the pair.
@@ -184,7 +196,9 @@ std::optional<PairBox> PairLp::solve_by_simplex(std::size_t v, std::size_t w) co
   if (lp.status != SimplexStatus::optimal) return std::nullopt;
   std::vector<double> a(lo_.size());
   for (Eigen::Index i = 0; i < n; ++i) a[i] = lo_[i] + lp.x(i) * L;
-  return to_arc_length(a, lp.x(n) * L);
+  PairBox out = to_arc_length(a, lp.x(n) * L);
+  out.by_simplex = true;
+  return out;
 }
 
 }  // namespace fcregions

@@ -21,8 +21,9 @@
 //             / [theta S_w + sum_{e_i > 0} e_i],     e_i = c_i - theta d_i,
 // over theta in {0} and the ratios c_i / d_i of the fingers both sets use
 // (theta = 0 gives T_v(hi) / S_v). With shared edges this value, which
-// ignores the order constraints, is an upper bound, and the exact optimum
-// comes from a small simplex (simplex.hpp).
+// ignores the order constraints, is an upper bound; when the box the closed
+// form builds keeps the order it is the optimum, otherwise the exact
+// optimum comes from a small simplex (simplex.hpp).
 
 #include <algorithm>
 #include <optional>
@@ -37,6 +38,7 @@ namespace fcregions {
 struct PairBox {
   double length = 0.0;        // z
   std::vector<Interval> box;  // one region per finger, each of length z
+  bool by_simplex = false;    // solved by the simplex, not in closed form
 };
 
 class PairLp {
@@ -62,9 +64,10 @@ class PairLp {
   // That optimum with a box of its length, built in closed form (order
   // constraints ignored); nothing when it is negative.
   std::optional<PairBox> solve_by_closed_form(std::size_t v, std::size_t w) const;
-  // The exact optimum with a box attaining it: the simplex with order
-  // constraints, the closed form without; nothing when no box of length
-  // >= 0 exists.
+  // The exact optimum with a box attaining it: the closed form without
+  // order constraints; with them the closed form when its box keeps them
+  // (the relaxation's optimum is then feasible), the simplex otherwise;
+  // nothing when no box of length >= 0 exists.
   std::optional<PairBox> solve(std::size_t v, std::size_t w) const;
   // The same by the dense simplex alone, order constraints or not.
   std::optional<PairBox> solve_by_simplex(std::size_t v, std::size_t w) const;
@@ -83,6 +86,8 @@ class PairLp {
   double coefficient(std::size_t set, std::size_t finger) const {
     return frame(closure_->sets()[set].torque.coef[finger]);
   }
+  // Whether a box keeps every chain's order, min_gap apart.
+  bool keeps_order(const PairBox& box) const;
   PairBox to_arc_length(const std::vector<double>& low_ends, double z) const;
   PairBox closed_form_box(std::size_t v, std::size_t w, double z) const;
 
