@@ -1,14 +1,20 @@
 find_package(benchmark QUIET)
 fcregions_require(benchmark_FOUND libbenchmark-dev)
-# One benchmark program per source file: fcregions_add_bench(NAME FILE).
-function(fcregions_add_bench name file)
-  add_executable(${name} ${file})
+find_package(Qhull QUIET)
+fcregions_require(Qhull_FOUND libqhull-dev)
+
+# What users would pick instead of fcregions, written here from their
+# published descriptions: qhull's hull test of GraspIt! and Dex-Net, and the
+# search-zone method of icrcpp.
+add_library(fcregions_bench_alternatives STATIC wrench_hull.cpp search_zones.cpp)
+fcregions_target_settings(fcregions_bench_alternatives)
+target_link_libraries(fcregions_bench_alternatives PUBLIC fcregions::fcregions Qhull::qhull_r)
+
+# One benchmark program per source file bench_NAME.cpp; all read the
+# instances in problems/bench/ (bench_instances.hpp).
+foreach(name bench_global bench_closure bench_baseline bench_subspaces bench_methods bench_library)
+  add_executable(${name} ${name}.cpp)
   fcregions_target_settings(${name})
-  target_link_libraries(${name} PRIVATE fcregions::fcregions benchmark::benchmark)
-endfunction()
-fcregions_add_bench(bench_subspaces bench_subspaces.cpp)
-fcregions_add_bench(bench_baseline bench_baseline.cpp)
-target_compile_definitions(bench_baseline PRIVATE FCREGIONS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # the 12-gon object
-fcregions_add_bench(bench_global bench_global.cpp)
-fcregions_add_bench(bench_methods bench_methods.cpp)
-target_compile_definitions(bench_methods PRIVATE FCREGIONS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(${name} PRIVATE fcregions_bench_alternatives benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE FCREGIONS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

@@ -1,78 +1,88 @@
-// The operations of the pipeline, the four methods, the naive contact-space
-// baseline and the grasp library, timed in one run so that their ratios are
-// comparable (bench/bench_report.sh turns the JSON into bench/RESULTS.md).
+// What a user would pick instead of the global method, on the binding
+// instances (bench_instances.hpp), timed and scored by the regions' minimum
+// length and by certify_box (GLPK over the whole box). bench_global times
+// global on the same instances in the same report run.
 //
-// Problems: a fixed irregular convex polygon of n = max(12, N) vertices
-// (points on an ellipse at jittered angles, as in bench_subspaces.cpp, which
-// it equals for N <= 12) with finger i on edge 5i mod n, so each finger on an
-// edge of its own, friction 0.3, N = 4 ... 64. Each operation runs up to the
-// N where one call stays around a second: the paper's methods enumerate
-// O(N^4) subspaces, and at N = 32 a heuristic solve takes 20 s and an lp
-// solve 50 s here.
-//
-// Baseline: the approach the paper improves on samples the contact space,
-// here on a grid of 16 positions per finger (cell centres), tests every
-// grid grasp (with the fast exact test, the cheapest one this library has),
-// and returns the box of grid cells with the largest minimum length whose
-// grasps are all FC. It costs 16^N tests, so it runs for N = 4 only.
-//
-// Benchmark names are OPERATION/N=<fingers>; bench_report.sh relies on it.
+//   search_zones/centre/<family>/N=<n>  the search-zone method of Roa and
+//       Suárez as icrcpp implements it (search_zones.hpp), from the
+//       prototype grasp at the centre of global's regions (a prototype no
+//       user has without global: the method's best case);
+//   search_zones/random/<family>/N=<n>  the same from each of kPrototypes
+//       random FC grasps (every finger uniform on its allowed interval,
+//       fingers sharing an edge at least min_gap apart, FC by the hull
+//       test), keeping the regions with the longest minimum: what a user
+//       without a good prototype does. The time includes the drawing;
+//       counters: prototypes (FC grasps found), draws (grasps drawn),
+//       per_prototype (CPU seconds per search-zone run), certified_share
+//       (of all the prototypes' regions, the share certify_box accepts);
+//   grid/<family>/N=<n>  the naive contact-space baseline the paper improves
+//       on: 16 positions per finger (cell centres), every grid grasp tested
+//       with the fast exact test, the box of grid cells with the largest
+//       minimum length whose grasps are all FC. 16^N tests: N = 4 only.
+//   Counters of all: min_length, certified (1 when certify_box finds no
+//   grasp in the regions that is not FC and they are within the
+//   constraints), global_min_length (global's optimum on the instance).
 //
 //   bench_baseline [--benchmark_... options]
 
-#include <benchmark/benchmark.h>
-
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <exception>
+#include <limits>
+#include <memory>
 #include <random>
-#include <string>
+#include <time.h>
 
 #include "fcregions/closure.hpp"
 #include "fcregions/fast_closure.hpp"
-#include "fcregions/library.hpp"
 #include "fcregions/solve.hpp"
-#include "fcregions/subspaces.hpp"
 
-#include "bench_problems.hpp"
+#include "bench_instances.hpp"
+#include "bench_run.hpp"
+#include "search_zones.hpp"
+#include "wrench_hull.hpp"
 
 using namespace fcregions;
+using bench::Instance;
 
 namespace {
 
-constexpr double kFriction = 0.3;
-constexpr int kGrid = 16;  // positions per finger of the baseline
+constexpr int kGrid = 16;                  // positions per finger of the grid baseline
+constexpr std::size_t kGridFingers = 4;    // the only N it runs at
+constexpr std::size_t kPrototypes = 200;   // random FC prototypes per search-zone run
+constexpr std::size_t kMaxDraws = 20000;   // random grasps drawn to find them, at most
+const bench::SearchZoneOptions kZones{};
+// z / h_i is a whole number of cells when z = k h_i, up to rounding, which
+// must not add a cell.
+constexpr double kCellRounding = 1e-9;
 
-// The regions the global method finds: an independent box to certify.
-std::vector<Interval> bench_box(const Problem& problem) {
-  const Result r = solve(problem, Method::global);
-  return r.status == Status::found ? box_of(r.regions) : std::vector<Interval>{};
+double min_length(const std::vector<Interval>& box) {
+  double z = std::numeric_limits<double>::infinity();
+  for (const Interval& iv : box) z = std::min(z, iv.length());
+  return z;
 }
 
-// Seeded random grasps, every finger uniform on its edge: FC or not, as they
-// come (the fast test stops early on FC grasps, so one grasp would not do).
-std::vector<std::vector<double>> bench_grasps(const Problem& problem) {
-  std::mt19937_64 rng(7);
-  std::vector<std::vector<double>> grasps(64);
-  for (std::vector<double>& t : grasps)
-    for (const Finger& f : problem.fingers)
-      t.push_back(std::uniform_real_distribution<double>(0, problem.polygon.edge(f.edge).length)(rng));
-  return grasps;
+bool certified(const Problem& p, const GraspModel& model, const std::vector<Interval>& box) {
+  return !constraint_violation(p, box) && certify_box(model, box).closure != Closure::not_fc;
 }
 
-// The baseline. Returns the minimum region length of the best all-FC box of
-// grid cells (0 when there is none).
-double grid_baseline(const Problem& problem) {
-  const FastClosure closure(build_grasp_model(problem));
+// The grid baseline's box (empty when no grid cell box is all FC).
+std::vector<Interval> grid_baseline(const Problem& problem, const FastClosure& closure) {
   const std::size_t n = problem.fingers.size();
+  std::vector<Interval> allowed(n);
   std::vector<double> h(n);
-  for (std::size_t i = 0; i < n; ++i) h[i] = problem.polygon.edge(problem.fingers[i].edge).length / kGrid;
+  for (std::size_t i = 0; i < n; ++i) {
+    allowed[i] = *problem.allowed(i);
+    h[i] = allowed[i].length() / kGrid;
+  }
   // bad[c] = 1 when grid grasp c (mixed radix kGrid, finger 0 fastest) is not FC.
   std::size_t cells = 1;
   for (std::size_t i = 0; i < n; ++i) cells *= kGrid;
   std::vector<int> bad(cells);
   std::vector<double> t(n);
   for (std::size_t c = 0; c < cells; ++c) {
-    for (std::size_t i = 0, r = c; i < n; ++i, r /= kGrid) t[i] = (r % kGrid + 0.5) * h[i];
+    for (std::size_t i = 0, r = c; i < n; ++i, r /= kGrid) t[i] = allowed[i].lo + (r % kGrid + 0.5) * h[i];
     bad[c] = closure.test(t) != Closure::fc;
   }
   // Prefix sums over the N-dimensional grid, one axis at a time, so that the
@@ -104,111 +114,124 @@ double grid_baseline(const Problem& problem) {
     return total;
   };
   // Candidate minimum lengths, longest first: for each, the fewest cells per
-  // finger that reach it, then every placement of such a box.
+  // finger that reach it, then every placement of such a box (min_gap and
+  // the order of fingers on shared edges are checked on the box found).
   std::vector<double> lengths;
   for (std::size_t i = 0; i < n; ++i)
     for (int k = 1; k <= kGrid; ++k) lengths.push_back(k * h[i]);
   std::sort(lengths.rbegin(), lengths.rend());
   for (double z : lengths) {
     std::vector<int> count(n), lo(n, 0);
-    for (std::size_t i = 0; i < n; ++i) count[i] = static_cast<int>(std::ceil(z / h[i] - 1e-9));
+    for (std::size_t i = 0; i < n; ++i) count[i] = static_cast<int>(std::ceil(z / h[i] - kCellRounding));
     if (std::any_of(count.begin(), count.end(), [](int c) { return c > kGrid; })) continue;
     while (true) {
-      if (bad_in(lo, count) == 0) return z;
+      if (bad_in(lo, count) == 0) {
+        std::vector<Interval> box(n);
+        for (std::size_t i = 0; i < n; ++i)
+          box[i] = {allowed[i].lo + lo[i] * h[i], allowed[i].lo + (lo[i] + count[i]) * h[i]};
+        if (!constraint_violation(problem, box)) return box;
+      }
       std::size_t i = 0;
       while (i < n && ++lo[i] > kGrid - count[i]) lo[i++] = 0;
       if (i == n) break;
     }
   }
-  return 0.0;
+  return {};
 }
 
-// The sizes, and the largest N the slow operations run at (see the top).
-constexpr std::size_t kSizes[] = {4, 8, 16, 32, 64};
-constexpr std::size_t kPaperMethods = 16, kBaseline = 4;
+// CPU time of this thread, in seconds (what the benchmarks report too).
+double cpu_seconds() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// The search-zone method from random FC prototypes, best minimum length.
+struct RandomRun {
+  std::vector<Interval> best;
+  std::size_t prototypes = 0, draws = 0, certified = 0;
+  double seconds_per_prototype = 0;  // CPU time of the search-zone runs alone
+  double seconds = 0;                // of everything
+};
+
+RandomRun search_zones_random(const Problem& p, const GraspModel& model, bool certify) {
+  const double begin = cpu_seconds();
+  std::mt19937_64 rng(11);
+  RandomRun run;
+  double seconds = 0;
+  while (run.prototypes < kPrototypes && run.draws < kMaxDraws) {
+    ++run.draws;
+    std::vector<double> t;
+    for (std::size_t i = 0; i < p.fingers.size(); ++i)
+      t.push_back(std::uniform_real_distribution<double>(p.allowed(i)->lo, p.allowed(i)->hi)(rng));
+    if (!bench::respects_min_gap(p, t) || !bench::hull_force_closure(model, t)) continue;
+    const double start = cpu_seconds();
+    // FC by the same hull and within min_gap: the method has regions for it.
+    const std::vector<Interval> box = bench::search_zone_regions(p, model, t, kZones).value();
+    seconds += cpu_seconds() - start;
+    ++run.prototypes;
+    if (certify) run.certified += certified(p, model, box);
+    if (run.best.empty() || min_length(box) > min_length(run.best)) run.best = box;
+  }
+  run.seconds_per_prototype = seconds / static_cast<double>(std::max<std::size_t>(run.prototypes, 1));
+  run.seconds = cpu_seconds() - begin;
+  return run;
+}
 
 void register_benchmarks() {
-  const auto name = [](const std::string& op, std::size_t n) { return op + "/N=" + std::to_string(n); };
-  for (std::size_t n : kSizes) {
-    const Problem problem = bench::irregular_problem(n, kFriction, std::max<std::size_t>(12, n));
-    const GraspModel model = build_grasp_model(problem);
-    const std::vector<std::vector<double>> grasps = bench_grasps(problem);
-    // One grasp per iteration, cycling through them: the mean over the grasps.
-    benchmark::RegisterBenchmark(name("fc_test_lp", n).c_str(), [model, grasps](benchmark::State& s) {
-      std::size_t k = 0;
-      for (auto _ : s) benchmark::DoNotOptimize(test_grasp(model, grasps[k++ % grasps.size()]).closure);
-    });
-    benchmark::RegisterBenchmark(name("fc_test_fast", n).c_str(), [model, grasps](benchmark::State& s) {
-      const FastClosure closure(model);
-      std::size_t k = 0, fc = 0;
-      for (auto _ : s) fc += closure.test(grasps[k++ % grasps.size()]) == Closure::fc;
-      s.counters["fc_share"] = double(fc) / double(std::max<std::size_t>(k, 1));
-    });
-    const std::vector<Interval> box = bench_box(problem);
-    if (!box.empty()) {
-      benchmark::RegisterBenchmark(name("certificate_lp", n).c_str(), [model, box](benchmark::State& s) {
-        for (auto _ : s) benchmark::DoNotOptimize(certify_box(model, box).closure);
-      });
-      benchmark::RegisterBenchmark(name("certificate_fast", n).c_str(), [model, box](benchmark::State& s) {
-        const FastClosure closure(model);
-        for (auto _ : s) benchmark::DoNotOptimize(closure.certify(box).closure);
-      });
-    }
-    benchmark::RegisterBenchmark(name("dependent_sets", n).c_str(), [model](benchmark::State& s) {
-      for (auto _ : s) benchmark::DoNotOptimize(FastClosure(model).sets().size());
-    });
-    benchmark::RegisterBenchmark(name("algorithm1", n).c_str(), [model](benchmark::State& s) {
-      std::size_t count = 0;
-      for (auto _ : s) {
-        count = 0;
-        for_each_fc_subspace(model, [&](const Subspace&) { ++count; });
-        benchmark::DoNotOptimize(count);
-      }
-      s.counters["subspaces"] = static_cast<double>(count);
-    });
-    for (Method m : kAllMethods) {
-      if (m != Method::global && n > kPaperMethods) continue;
-      // Timed by the result's own `seconds` (SPEC.md: the computation, not
-      // the certificates that solve() adds for every method alike).
-      benchmark::RegisterBenchmark(name(to_string(m), n).c_str(), [problem, m](benchmark::State& s) {
-        Result r;
-        for (auto _ : s) {
-          r = solve(problem, m);
-          s.SetIterationTime(r.seconds);
-        }
-        s.counters["min_length"] = r.min_length();
-        s.counters["certified"] = r.certified;
-      })->UseManualTime();
-    }
-    if (n <= kBaseline)
-      benchmark::RegisterBenchmark(name("grid_baseline", n).c_str(), [problem](benchmark::State& s) {
-        double z = 0;
-        for (auto _ : s) z = grid_baseline(problem);
-        s.counters["min_length"] = z;
-      });
+  for (const Instance& in : bench::binding_instances()) {
+    const Problem& p = in.problem;
+    const Result global = solve(p, Method::global);
+    bench::require_binding(in, global);
+    const auto model = std::make_shared<const GraspModel>(build_grasp_model(p));
+    const double optimum = global.min_length();
+    auto scored = [p, model, optimum](benchmark::State& s, const std::vector<Interval>& box) {
+      s.counters["min_length"] = box.empty() ? 0.0 : min_length(box);
+      s.counters["certified"] = !box.empty() && certified(p, *model, box);
+      s.counters["global_min_length"] = optimum;
+    };
+    std::vector<double> centre;
+    for (const Region& r : global.regions) centre.push_back((r.s.lo + r.s.hi) / 2);
+    bench::repeat(benchmark::RegisterBenchmark(("search_zones/centre/" + in.tag()).c_str(),
+                                               [p, model, centre, scored](benchmark::State& s) {
+                                                 std::optional<std::vector<Interval>> box;
+                                                 for (auto _ : s) box = bench::search_zone_regions(p, *model, centre, kZones);
+                                                 scored(s, box.value_or(std::vector<Interval>{}));
+                                               }),
+                  0);
+    const RandomRun first = search_zones_random(p, *model, true);
+    bench::repeat(benchmark::RegisterBenchmark(("search_zones/random/" + in.tag()).c_str(),
+                                               [p, model, first, scored](benchmark::State& s) {
+                                                 for (auto _ : s) benchmark::DoNotOptimize(search_zones_random(p, *model, false));
+                                                 scored(s, first.best);
+                                                 s.counters["prototypes"] = static_cast<double>(first.prototypes);
+                                                 s.counters["draws"] = static_cast<double>(first.draws);
+                                                 s.counters["per_prototype"] = first.seconds_per_prototype;
+                                                 s.counters["certified_share"] =
+                                                     static_cast<double>(first.certified) /
+                                                     static_cast<double>(std::max<std::size_t>(first.prototypes, 1));
+                                               }),
+                  first.seconds);
+    if (in.fingers == kGridFingers)
+      bench::repeat(benchmark::RegisterBenchmark(("grid/" + in.tag()).c_str(),
+                                                 [p, model, scored](benchmark::State& s) {
+                                                   const FastClosure closure(*model);
+                                                   std::vector<Interval> box;
+                                                   for (auto _ : s) box = grid_baseline(p, closure);
+                                                   scored(s, box);
+                                                 }),
+                    0);
   }
-  // The 12-gon library of SPEC.md's example: every assignment of 4 friction
-  // fingers, default method, one thread per core.
-  benchmark::RegisterBenchmark("library_12gon/N=4", [](benchmark::State& s) {
-    const Problem object = load_object(std::string(FCREGIONS_SOURCE_DIR) + "/problems/regular-12gon.json");
-    const std::vector<Assignment> all = edge_assignments(object.polygon.size(), 4);
-    std::size_t found = 0;
-    for (auto _ : s) {
-      found = 0;
-      for (const LibraryEntry& e : solve_library(object, all, LibraryOptions{}))
-        found += e.result.status == Status::found;
-    }
-    s.counters["assignments"] = static_cast<double>(all.size());
-    s.counters["with_regions"] = static_cast<double>(found);
-  })->UseRealTime();  // several threads: their CPU time is not the caller's
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  register_benchmarks();
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
+  try {
+    register_benchmarks();
+    return bench::run_benchmarks(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_baseline: %s\n", e.what());
+    return 1;
+  }
 }

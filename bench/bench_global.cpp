@@ -1,116 +1,134 @@
-// The fast FC test against the LP test, and the global method against lp,
-// on fingers on distinct edges of a regular N-gon (N = 3, 4, 5, 6, 8, 12),
-// frictionless and with friction 0.5. Runs Google Benchmark (5 repetitions
-// of each, medians), then prints one table of the medians side by side.
+// The global method against lp on the binding instances (bench_instances.hpp),
+// and where global's time goes.
 //
-//   fast / lp test: one grasp of a fixed set of 1024 random grasps, the
-//     dependent sets precomputed (FastClosure built once);
-//   global / lp:    solve() as a user calls it, timed by the result's own
-//     `seconds` (model, dependent sets, method, growing; the two
-//     certificates solve() runs afterwards are not part of it).
+//   global/<family>/N=<n>  solve(problem, global) as a user calls it, timed
+//       by the result's own `seconds` (model, dependent sets, method,
+//       growing; not the two certificates solve() runs afterwards). Asserts
+//       that the instance binds; counters: min_length, shortest_allowed
+//       (the shortest allowed interval), the search summary
+//       of details.search (sets, pairs_solved, simplex_solves, edge_orders).
+//   lp/<family>/N=<n>      the same for lp, at N = 4, 8, 12, 16, 32 where
+//       lp does not refuse the problem (limits.hpp); counter min_length.
+//   phase_<step>/<family>/N=<n>  the steps of a global solve one by one,
+//       through the public functions, at N = 16 and 32 and on the easy
+//       instance (whole edges independent): model (build_grasp_model),
+//       sets (the FastClosure constructor: every minimal dependent set),
+//       bounds (one PairLp: frame rows and per-set bounds), optimum
+//       (global_optimum: bounds, their sorting and the pairs), grow
+//       (grow_regions on the optimum's box).
 //
 //   bench_global [--benchmark_... options]
 
-#include <benchmark/benchmark.h>
-
-#include <cmath>
+#include <algorithm>
 #include <cstdio>
-#include <map>
-#include <random>
-#include <string>
+#include <exception>
+#include <limits>
+#include <memory>
 
-#include "fcregions/closure.hpp"
-#include "fcregions/fast_closure.hpp"
+#include "fcregions/global.hpp"
+#include "fcregions/grow.hpp"
+#include "fcregions/limits.hpp"
 #include "fcregions/solve.hpp"
 
-#include "bench_problems.hpp"
+#include "bench_instances.hpp"
+#include "bench_run.hpp"
 
 using namespace fcregions;
+using bench::Instance;
 
 namespace {
 
-const std::size_t kFingers[] = {3, 4, 5, 6, 8, 12};
-const double kFrictions[] = {0.0, 0.5};
-const char* const kWhat[] = {"fast_test", "lp_test", "global", "lp"};
+const std::vector<std::size_t> kLpSizes = {4, 8, 12, 16, 32};
+const std::vector<std::size_t> kPhaseSizes = {16, 32};
 
-std::vector<std::vector<double>> random_grasps(const Problem& p) {
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::vector<std::vector<double>> grasps(1024);
-  for (auto& s : grasps)
-    for (const Finger& f : p.fingers) s.push_back(unit(rng) * p.polygon.edge(f.edge).length);
-  return grasps;
+double shortest_allowed(const Problem& p) {
+  double shortest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p.fingers.size(); ++i) shortest = std::min(shortest, p.allowed(i)->length());
+  return shortest;
 }
 
-struct Key {
-  std::string what;
-  double friction;
-  std::size_t fingers;
-  bool operator<(const Key& o) const {
-    return std::tie(what, friction, fingers) < std::tie(o.what, o.friction, o.fingers);
-  }
-};
-std::map<std::string, Key> keys;  // benchmark name -> what it measures
-std::map<Key, double> medians;    // seconds
-
-class Collector : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs)
-      if (r.aggregate_name == "median")
-        medians[keys.at(r.run_name.function_name)] = r.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(r.time_unit);
-    ConsoleReporter::ReportRuns(runs);
-  }
-};
-
-void register_benchmark(const std::string& what, double mu, std::size_t n) {
-  const std::string name = what + (mu == 0 ? "/frictionless" : "/friction") + "/N=" + std::to_string(n);
-  keys[name] = {what, mu, n};
-  const Problem p = bench::regular_problem(n, mu);
-  benchmark::internal::Benchmark* b = nullptr;
-  if (what == "fast_test" || what == "lp_test") {
-    const bool fast = what == "fast_test";
-    b = benchmark::RegisterBenchmark(name.c_str(), [p, fast](benchmark::State& state) {
-      const GraspModel model = build_grasp_model(p);
-      const FastClosure closure(model);
-      const std::vector<std::vector<double>> grasps = random_grasps(p);
-      std::size_t k = 0;
-      for (auto _ : state) {
-        const std::vector<double>& s = grasps[k++ % grasps.size()];
-        benchmark::DoNotOptimize(fast ? closure.test(s) : test_grasp(model, s).closure);
-      }
-    });
-  } else {
-    const Method method = what == "global" ? Method::global : Method::lp;
-    b = benchmark::RegisterBenchmark(name.c_str(), [p, method](benchmark::State& state) {
-      for (auto _ : state) state.SetIterationTime(solve(p, method).seconds);
-    });
-    b->UseManualTime();
-  }
-  b->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.2);
+void register_solve(const Instance& in, Method method, const Result& first) {
+  const std::string name = to_string(method) + "/" + in.tag();
+  bench::repeat(benchmark::RegisterBenchmark(name.c_str(),
+                                             [p = in.problem, method, first](benchmark::State& s) {
+                                               for (auto _ : s) s.SetIterationTime(solve(p, method).seconds);
+                                               s.counters["min_length"] = first.min_length();
+                                               s.counters["shortest_allowed"] = shortest_allowed(p);
+                                               for (const char* key :
+                                                    {"sets", "pairs_solved", "simplex_solves", "edge_orders"})
+                                                 if (first.details.contains("search"))
+                                                   s.counters[key] = first.details["search"][key].get<double>();
+                                             })
+                    ->UseManualTime(),
+                first.seconds);
 }
 
-void print_table() {
-  std::printf("\nmedians, fingers on distinct edges of a regular N-gon\n%-13s %4s %14s %12s %9s %12s %12s %9s\n", "",
-              "N", "fast test [ns]", "LP test [us]", "speedup", "global [us]", "lp [us]", "speedup");
-  for (double mu : kFrictions)
-    for (std::size_t n : kFingers) {
-      const double fast = medians[{"fast_test", mu, n}], test = medians[{"lp_test", mu, n}];
-      const double global = medians[{"global", mu, n}], lp = medians[{"lp", mu, n}];
-      std::printf("%-13s %4zu %14.1f %12.1f %9.0f %12.1f %12.1f %9.0f\n", mu == 0 ? "frictionless" : "friction 0.5", n,
-                  fast * 1e9, test * 1e6, test / fast, global * 1e6, lp * 1e6, lp / global);
-    }
+std::vector<Interval> allowed_intervals(const Problem& p) {
+  std::vector<Interval> out;
+  for (std::size_t i = 0; i < p.fingers.size(); ++i) out.push_back(*p.allowed(i));
+  return out;
+}
+
+// The order global solves first (interchangeable fingers on one edge need
+// no other): the first of same_edge_orders, none without shared edges.
+EdgeOrder first_order(const Problem& p) {
+  std::vector<std::size_t> edges;
+  for (const Finger& f : p.fingers) edges.push_back(f.edge);
+  return same_edge_orders(edges).front();
+}
+
+void register_phases(const Instance& in, const Result& global) {
+  const Problem& p = in.problem;
+  const GraspModel model = build_grasp_model(p);
+  const std::vector<Interval> allowed = allowed_intervals(p);
+  const std::vector<Interval> box = box_of(global.regions);
+  auto add = [&](const std::string& step, auto body) {
+    const std::string name = "phase_" + step + "/" + in.tag();
+    bench::repeat(benchmark::RegisterBenchmark(name.c_str(), body), global.seconds);
+  };
+  add("model", [p](benchmark::State& s) {
+    for (auto _ : s) benchmark::DoNotOptimize(build_grasp_model(p).primitives.data());
+  });
+  add("sets", [model](benchmark::State& s) {
+    for (auto _ : s) benchmark::DoNotOptimize(FastClosure(model).sets().data());
+  });
+  const auto closure = std::make_shared<const FastClosure>(model);
+  add("bounds", [closure, allowed, order = first_order(p), gap = p.min_gap](benchmark::State& s) {
+    for (auto _ : s) benchmark::DoNotOptimize(PairLp(*closure, allowed, order, gap).length_cap());
+  });
+  add("optimum", [closure, allowed, p](benchmark::State& s) {
+    for (auto _ : s) benchmark::DoNotOptimize(global_optimum(p, *closure, allowed)->best.length);
+  });
+  add("grow", [closure, box, p](benchmark::State& s) {
+    for (auto _ : s) benchmark::DoNotOptimize(grow_regions(p, *closure, box).data());
+  });
+}
+
+void register_benchmarks() {
+  for (const Instance& in : bench::binding_instances()) {
+    const Result global = solve(in.problem, Method::global);
+    bench::require_binding(in, global);
+    register_solve(in, Method::global, global);
+    if (std::find(kLpSizes.begin(), kLpSizes.end(), in.fingers) != kLpSizes.end() &&
+        !limits::refusal(in.problem, Method::lp))
+      register_solve(in, Method::lp, solve(in.problem, Method::lp));
+    if (std::find(kPhaseSizes.begin(), kPhaseSizes.end(), in.fingers) != kPhaseSizes.end())
+      register_phases(in, global);
+  }
+  const Instance easy{"easy-alternate-mu0.1", 64, load_problem(bench::bench_problem_path("easy-alternate-mu0.1-N64"))};
+  const Result global = solve(easy.problem, Method::global);
+  register_solve(easy, Method::global, global);
+  register_phases(easy, global);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  for (const char* what : kWhat)
-    for (double mu : kFrictions)
-      for (std::size_t n : kFingers) register_benchmark(what, mu, n);
-  benchmark::Initialize(&argc, argv);
-  Collector collector;
-  benchmark::RunSpecifiedBenchmarks(&collector);
-  if (medians.size() == keys.size()) print_table();
-  benchmark::Shutdown();
+  try {
+    register_benchmarks();
+    return bench::run_benchmarks(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_global: %s\n", e.what());
+    return 1;
+  }
 }

@@ -1,114 +1,61 @@
 // Algorithm 1 (docs/subspaces.md) against the enumeration of every 4-subset
-// of primitive forces, for N = 4, 8, 16, 32, 64 fingers, frictionless and
-// with friction. Runs Google Benchmark (5 repetitions of each, medians),
-// then prints one table: median CPU time (steadier than wall time on a
-// shared machine), number of subspaces, and the scaling
-// exponents fitted by least squares to log(time) and log(count) against
-// log(N) over N = 16..64 (smaller N is dominated by fixed costs).
+// of primitive forces, on the binding instances (bench_instances.hpp).
+//
+//   algorithm1/<family>/N=<n>   for_each_fc_subspace, SubspaceSearch::algorithm1
+//   enumeration/<family>/N=<n>  the same by SubspaceSearch::enumeration, up to
+//       N = 32 (at 64 friction fingers one enumeration takes 5 s and more)
+//   (CPU time; counter subspaces, the number visited).
 //
 //   bench_subspaces [--benchmark_... options]
 
-#include <benchmark/benchmark.h>
-
-#include <cmath>
+#include <chrono>
 #include <cstdio>
-#include <map>
-#include <random>
-#include <string>
+#include <exception>
+#include <memory>
 
 #include "fcregions/subspaces.hpp"
 
-#include "bench_problems.hpp"
+#include "bench_instances.hpp"
+#include "bench_run.hpp"
 
 using namespace fcregions;
 
 namespace {
 
-const std::size_t kFingers[] = {4, 8, 16, 32, 64};
-constexpr std::size_t kFitFrom = 16;
-constexpr double kFriction = 0.3;
+constexpr std::size_t kMaxEnumerated = 32;  // fingers
 
-struct Key {
-  std::string method;
-  bool friction;
-  std::size_t fingers;
-  bool operator<(const Key& o) const {
-    return std::tie(method, friction, fingers) < std::tie(o.method, o.friction, o.fingers);
-  }
-};
-
-struct Median {
-  double ms = 0;
-  double subspaces = 0;
-};
-
-std::map<std::string, Key> keys;  // benchmark name -> what it measures
-std::map<Key, Median> medians;
-
-// Captures the median aggregates while printing the usual report.
-class Collector : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs)
-      if (r.aggregate_name == "median")
-        medians[keys.at(r.run_name.function_name)] = {r.GetAdjustedCPUTime(), r.counters.at("subspaces").value};
-    ConsoleReporter::ReportRuns(runs);
-  }
-};
-
-// Least-squares slope of log(y) against log(N) over N >= kFitFrom.
-double exponent(const std::string& method, bool friction, double Median::*field) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0, n = 0;
-  for (std::size_t N : kFingers) {
-    if (N < kFitFrom) continue;
-    const double x = std::log(double(N)), y = std::log(medians[{method, friction, N}].*field);
-    sx += x, sy += y, sxx += x * x, sxy += x * y, n += 1;
-  }
-  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+std::size_t count_subspaces(const GraspModel& model, SubspaceSearch search) {
+  std::size_t count = 0;
+  for_each_fc_subspace(model, [&](const Subspace&) { ++count; }, search);
+  return count;
 }
 
-void print_table() {
-  std::printf("\nmedian CPU time\n%-13s %4s %6s %12s %16s %16s %8s\n", "", "N", "forces", "subspaces", "algorithm1 [ms]",
-              "enumeration [ms]", "speedup");
-  for (bool friction : {false, true}) {
-    for (std::size_t N : kFingers) {
-      const Median a = medians[{"algorithm1", friction, N}], e = medians[{"enumeration", friction, N}];
-      std::printf("%-13s %4zu %6zu %12.0f %16.3f %16.3f %8.1f\n", friction ? "friction 0.3" : "frictionless", N,
-                  friction ? 2 * N : N, a.subspaces, a.ms, e.ms, e.ms / a.ms);
+void register_benchmarks() {
+  for (const bench::Instance& in : bench::binding_instances())
+    for (const auto& [name, search] :
+         {std::pair{"algorithm1", SubspaceSearch::algorithm1}, std::pair{"enumeration", SubspaceSearch::enumeration}}) {
+      if (search == SubspaceSearch::enumeration && in.fingers > kMaxEnumerated) continue;
+      const auto model = std::make_shared<const GraspModel>(build_grasp_model(in.problem));
+      const auto start = std::chrono::steady_clock::now();
+      const double count = static_cast<double>(count_subspaces(*model, search));
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      bench::repeat(benchmark::RegisterBenchmark((std::string(name) + "/" + in.tag()).c_str(),
+                                                 [model, search = search, count](benchmark::State& s) {
+                                                   for (auto _ : s) benchmark::DoNotOptimize(count_subspaces(*model, search));
+                                                   s.counters["subspaces"] = count;
+                                                 }),
+                    seconds);
     }
-    std::printf("%-13s fitted exponent over N = %zu..64: subspaces N^%.2f, algorithm1 N^%.2f, enumeration N^%.2f\n",
-                friction ? "friction 0.3" : "frictionless", kFitFrom, exponent("algorithm1", friction, &Median::subspaces),
-                exponent("algorithm1", friction, &Median::ms), exponent("enumeration", friction, &Median::ms));
-  }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  for (const auto& [method, search] :
-       {std::pair{"algorithm1", SubspaceSearch::algorithm1}, std::pair{"enumeration", SubspaceSearch::enumeration}})
-    for (bool friction : {false, true})
-      for (std::size_t N : kFingers) {
-        const std::string name =
-            std::string(method) + (friction ? "/friction" : "/frictionless") + "/N=" + std::to_string(N);
-        keys[name] = {method, friction, N};
-        const GraspModel model = build_grasp_model(bench::irregular_problem(N, friction ? kFriction : 0.0, 12));
-        benchmark::RegisterBenchmark(name.c_str(), [model, search = search](benchmark::State& state) {
-          std::size_t count = 0;
-          for (auto _ : state) {
-            count = 0;
-            for_each_fc_subspace(model, [&](const Subspace&) { ++count; }, search);
-            benchmark::DoNotOptimize(count);
-          }
-          state.counters["subspaces"] = static_cast<double>(count);
-        })
-            ->Unit(benchmark::kMillisecond)
-            ->Repetitions(5)
-            ->ReportAggregatesOnly(true);
-      }
-  benchmark::Initialize(&argc, argv);
-  Collector collector;
-  benchmark::RunSpecifiedBenchmarks(&collector);
-  if (medians.size() == keys.size()) print_table();
-  benchmark::Shutdown();
+  try {
+    register_benchmarks();
+    return bench::run_benchmarks(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_subspaces: %s\n", e.what());
+    return 1;
+  }
 }

@@ -7,7 +7,7 @@ Needs Debian's python3-jsonschema (draft 2020-12). What it checks (docs/formats.
 
 - the four schemas are valid draft 2020-12 schemas, and each rejects a few
   broken copies of real outputs (so a schema that accepts anything fails);
-- every problems/*.json and tests/schema/*.json problem validates;
+- every problems/*.json, problems/bench/*.json and tests/schema/*.json problem validates;
 - fuzz inputs (tests/fuzz/seeds, regressions, and the corpus inputs that are
   JSON): every one that the schema rejects is bad input to `solve` too (exit 2;
   the schema is never stricter than the loader); every seed is bad input; and
@@ -180,6 +180,13 @@ def check_problems(c, schemas, cli, source, work):
             errors = schemas.errors("subspaces", listed)
             c.check(not errors, "subspaces %s --json does not match subspaces.schema.json: %s" % (path, errors))
             c.check(rc == (0 if listed.get("subspaces") else 1), "subspaces %s --json: exit %d" % (path, rc))
+    # The benchmark instances (bench/make_instances.py) are validated, not
+    # solved: the largest take lp minutes.
+    for path in sorted(glob.glob(os.path.join(source, "problems", "bench", "*.json"))):
+        problem = load_json(path)
+        kind = "shipped-problem" if "fingers" in problem else "object"
+        errors = schemas.errors(kind, problem)
+        c.check(not errors, "%s does not match problem.schema.json (%s): %s" % (path, kind, errors))
     return files
 
 
