@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 #include <map>
+#include <optional>
 
 #include "fcregions/algorithm2.hpp"
 #include "fcregions/box_lp.hpp"
@@ -13,6 +14,12 @@
 
 namespace fcregions {
 namespace {
+
+double min_length_of(const std::vector<Interval>& box) {
+  double z = std::numeric_limits<double>::infinity();
+  for (const Interval& region : box) z = std::min(z, region.length());
+  return z;
+}
 
 AffineForm times(int sign, AffineForm f) {
   f.constant *= sign;
@@ -34,31 +41,39 @@ MethodOutcome run_heuristic(const SolveContext& context) {
   bool best_from_lp = false;
   std::map<int, std::size_t> failed_steps;  // of each subspace's default choice
   std::string first_reason;
-  // Subspaces are ranked by the shortest region of their box grown
-  // (grow.hpp), the answer the user gets: two boxes of equal length may grow
-  // to different ones. A box must beat the best by more than the resolution
-  // of every length check (tol::kConstraint), so that rounding never decides
-  // between equally long boxes of two subspaces (the first one found stays,
-  // whatever frame the problem is given in).
-  double best_grown = 0.0;
-  auto to_beat = [&] { return best_subspace ? best.placement.min_length + tol::kConstraint * L : floor; };
+  // Boxes are ranked by their shortest region, and must beat the best by
+  // more than the resolution of every length check (tol::kConstraint), so
+  // that rounding never decides between equally long boxes of two subspaces
+  // (the first one found stays). Such a tie is broken by the shortest region
+  // of the boxes grown (grow.hpp), the answer the user gets: two boxes of
+  // one length may grow to different ones. Growth runs on ties only (it
+  // scans every dependent set per finger end), and the LP fallback below is
+  // pruned by the un-grown length.
+  const double margin = tol::kConstraint * L;
+  std::optional<double> best_grown;  // of the best box, once a tie asked for it
+  auto grown_length = [&](const std::vector<Interval>& box) {
+    if (constraint_violation(context.problem, box)) return min_length_of(box);  // solve() does not grow it
+    return min_length_of(grow_regions(context.problem, context.closure, box));
+  };
+  auto to_beat = [&] { return best_subspace ? best.placement.min_length + margin : floor; };
   auto consider = [&](const Subspace& s, const Algorithm2& algorithm, Algorithm2::Run run, std::size_t alternative,
                       bool from_lp) {
-    if (!(run.placement.min_length > floor)) return;
-    double grown = run.placement.min_length;
-    if (!constraint_violation(context.problem, run.placement.box)) {  // as solve() grows it
-      grown = std::numeric_limits<double>::infinity();
-      for (const Interval& region : grow_regions(context.problem, context.closure, run.placement.box))
-        grown = std::min(grown, region.length());
+    const double z = run.placement.min_length;
+    std::optional<double> grown;
+    if (!best_subspace) {
+      if (!(z > floor)) return;
+    } else if (!(z > best.placement.min_length + margin)) {
+      if (!(z >= best.placement.min_length - margin)) return;
+      if (!best_grown) best_grown = grown_length(best.placement.box);
+      grown = grown_length(run.placement.box);
+      if (!(*grown > *best_grown + margin)) return;
     }
-    if (!best_subspace || grown > best_grown + tol::kConstraint * L) {
-      best_grown = grown;
-      best_subspace = s;
-      best_choices = algorithm.choices_json(run);
-      best = std::move(run);
-      best_alternative = alternative;
-      best_from_lp = from_lp;
-    }
+    best_grown = grown;
+    best_subspace = s;
+    best_choices = algorithm.choices_json(run);
+    best = std::move(run);
+    best_alternative = alternative;
+    best_from_lp = from_lp;
   };
   for_each_fc_subspace(model, [&](const Subspace& s) {
     ++subspaces;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 
 #include "fcregions/simplex.hpp"
 
@@ -193,6 +194,11 @@ std::optional<PairBox> PairLp::solve_by_simplex(std::size_t v, std::size_t w) co
   A(r + 1, n) = W.slope;
   b(r + 1) = -W.at_lo / L;
   const SimplexResult lp = simplex_maximize(A, b, c);
+  // A pair nobody could solve would make global's optimum unproven: say so
+  // loudly (no known input does this; GLPK failing on a pair LP of a few
+  // dozen rows would be a bug).
+  if (lp.status == SimplexStatus::failed)
+    throw std::runtime_error("pair LP: neither the small simplex nor GLPK proved an answer");
   if (lp.status != SimplexStatus::optimal) return std::nullopt;
   std::vector<double> a(lo_.size());
   for (Eigen::Index i = 0; i < n; ++i) a[i] = lo_[i] + lp.x(i) * L;

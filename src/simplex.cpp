@@ -26,6 +26,11 @@ constexpr Eigen::Index kMaxPivots = 50;
 // and fails it.
 constexpr double kCheck = 1e-10;
 
+// A phase 1 that ends with artificials summing to more than kPivot but not
+// more than this may be rounding of that same size (u / entry, 1e-5 at
+// entries ~1e-11): GLPK decides. Beyond it the LP is infeasible.
+constexpr double kDoubtful = 1e-4;
+
 // Tableau of m rows over columns [x (n) | slacks (m) | artificials (m) | rhs];
 // row m is the objective row, holding reduced costs (maximise: an entering
 // column has a positive entry).
@@ -49,25 +54,29 @@ class Tableau {
     }
   }
 
-  // Phase 1: minimise the sum of artificials. False when infeasible.
-  bool phase_one() {
+  // Phase 1: minimise the sum of artificials; returns that sum (0 up to
+  // kPivot when the LP is feasible, and the basis is then feasible).
+  double phase_one() {
     Eigen::VectorXd cost = Eigen::VectorXd::Zero(n_ + 2 * m_);
     for (Eigen::Index i = 0; i < m_; ++i) cost(n_ + m_ + i) = -1.0;
     set_objective(cost);
     iterate(n_ + 2 * m_);
     // The objective row's right-hand side is minus the objective: here the
     // sum of the artificials.
-    if (t_(m_, rhs()) > kPivot) return false;
-    // Drive artificials at zero out of the basis where a pivot exists.
+    const double residual = t_(m_, rhs());
+    if (residual > kPivot) return residual;
+    // Drive artificials at zero out of the basis where a pivot exists: on
+    // the row's largest entry, with its right-hand side (0 up to kPivot) set
+    // to 0, so that no variable moves.
     for (Eigen::Index i = 0; i < m_; ++i) {
       if (basis_[i] < n_ + m_) continue;
-      for (Eigen::Index j = 0; j < n_ + m_; ++j)
-        if (std::abs(t_(i, j)) > kPivot) {
-          pivot(i, j);
-          break;
-        }
+      Eigen::Index j = 0;
+      const double largest = t_.row(i).head(n_ + m_).cwiseAbs().maxCoeff(&j);
+      if (largest <= kPivot) continue;
+      t_(i, rhs()) = 0.0;
+      pivot(i, j);
     }
-    return true;
+    return residual;
   }
 
   // Phase 2 over the original columns; false when unbounded.
@@ -157,23 +166,30 @@ class Tableau {
   std::vector<Eigen::Index> basis_;
 };
 
+// Whether x >= 0 and A x <= b, within kCheck of the terms' sizes.
+bool primal_feasible(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& x) {
+  const Eigen::VectorXd row_size = (A.cwiseAbs() * x.cwiseAbs()).array() + b.cwiseAbs().array() + 1.0;
+  return (x.array() >= -kCheck).all() && ((A * x - b).array() <= kCheck * row_size.array()).all();
+}
 
-// Whether x and y prove each other optimal for max c.x, A x <= b, x >= 0
-// (primal and dual feasible, no gap), within kCheck of the terms' sizes.
+// Whether x and y prove each other optimal for max c.x, A x <= b, x >= 0:
+// primal and dual feasible within kCheck of the terms' sizes, and no gap
+// within kCheck of the objective's size (not of b.y's terms, which large
+// duals on an ill-conditioned basis would make loose).
 bool proves_optimum(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& c,
                     const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
   const Eigen::MatrixXd absA = A.cwiseAbs();
-  const Eigen::VectorXd row_size = (absA * x.cwiseAbs()).array() + b.cwiseAbs().array() + 1.0;
   const Eigen::VectorXd column_size = (absA.transpose() * y.cwiseAbs()).array() + c.cwiseAbs().array() + 1.0;
-  const double gap_size = 1.0 + c.cwiseAbs().dot(x.cwiseAbs()) + b.cwiseAbs().dot(y.cwiseAbs());
-  return x.minCoeff() >= -kCheck && y.minCoeff() >= -kCheck &&
-         ((A * x - b).array() <= kCheck * row_size.array()).all() &&
+  const double gap_size = 1.0 + c.cwiseAbs().dot(x.cwiseAbs());
+  return primal_feasible(A, b, x) && (y.array() >= -kCheck).all() &&
          ((A.transpose() * y - c).array() >= -kCheck * column_size.array()).all() &&
          std::abs(c.dot(x) - b.dot(y)) <= kCheck * gap_size;
 }
 
 // The same LP by GLPK, whose LU factorisation of the basis does not carry a
-// tableau's rounding from pivot to pivot.
+// tableau's rounding from pivot to pivot. Its optimum is checked for
+// feasibility on the data as the tableau's is (GLPK's own tolerances are
+// tighter), and is `failed` should it not pass.
 SimplexResult glpk_maximize(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& c) {
   std::unique_ptr<glp_prob, decltype(&glp_delete_prob)> lp(glp_create_prob(), glp_delete_prob);
   glp_set_obj_dir(lp.get(), GLP_MAX);
@@ -193,6 +209,7 @@ SimplexResult glpk_maximize(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, 
   }
   glp_load_matrix(lp.get(), static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
   SimplexResult result;
+  result.by_glpk = true;
   switch (glpk::simplex(lp.get()).outcome) {
     case glpk::Outcome::optimal: result.status = SimplexStatus::optimal; break;
     case glpk::Outcome::infeasible: result.status = SimplexStatus::infeasible; return result;
@@ -202,7 +219,7 @@ SimplexResult glpk_maximize(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, 
   result.x.resize(n);
   for (int j = 1; j <= n; ++j) result.x(j - 1) = glp_get_col_prim(lp.get(), j);
   result.value = c.dot(result.x);
-  result.by_glpk = true;
+  if (!primal_feasible(A, b, result.x)) result.status = SimplexStatus::failed;
   return result;
 }
 
@@ -211,11 +228,11 @@ SimplexResult glpk_maximize(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, 
 SimplexResult simplex_maximize(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& c) {
   SimplexResult result;
   Tableau tableau(A, b);
-  if (!tableau.phase_one()) return result;
-  if (!tableau.phase_two(c)) {
-    result.status = SimplexStatus::unbounded;
-    return result;
-  }
+  const double residual = tableau.phase_one();
+  if (residual > kDoubtful) return result;  // infeasible
+  // Near-infeasible, or unbounded (which no LP with box rows is): not
+  // proven by the tableau.
+  if (residual > kPivot || !tableau.phase_two(c)) return glpk_maximize(A, b, c);
   result.x = tableau.solution();
   if (!proves_optimum(A, b, c, result.x, tableau.duals())) return glpk_maximize(A, b, c);
   result.status = SimplexStatus::optimal;

@@ -1,4 +1,4 @@
-// The small dense simplex (simplex.hpp) against GLPK on the LPs it is meant
+// The small dense simplex (simplex.hpp) against GLPK's exact simplex on the LPs it is meant
 // for: pair LPs with box rows, order rows and two coupling rows whose
 // coefficients may be tiny (near-degenerate triples) and whose right-hand
 // sides may be 0 up to rounding.
@@ -16,8 +16,8 @@
 namespace fcregions {
 namespace {
 
-// Feasibility slack allowed to the small simplex, in the data of order one
-// these LPs have: the 1e-10 its optimality check promises (simplex.hpp).
+// Feasibility slack allowed to the small simplex: the 1e-10 of the sizes of
+// the terms that its optimality check promises (simplex.hpp).
 constexpr double kFeasible = 1e-10;
 
 struct Reference {
@@ -25,7 +25,9 @@ struct Reference {
   double value = 0.0;
 };
 
-// maximise c.x s.t. A x <= b, x >= 0 by GLPK, independently of simplex.cpp.
+// maximise c.x s.t. A x <= b, x >= 0 by GLPK's exact (rational) simplex,
+// glp_exact: the exact optimum of the data as given, by other code than the
+// tableau and than its floating-point GLPK fallback.
 Reference glpk_maximize(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& c) {
   std::unique_ptr<glp_prob, decltype(&glp_delete_prob)> lp(glp_create_prob(), glp_delete_prob);
   glp_set_obj_dir(lp.get(), GLP_MAX);
@@ -44,8 +46,11 @@ Reference glpk_maximize(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, cons
       if (A(i - 1, j - 1) != 0) ia.push_back(i), ja.push_back(j), ar.push_back(A(i - 1, j - 1));
   }
   glp_load_matrix(lp.get(), static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
-  const glpk::Run run = glpk::simplex(lp.get());
-  return {run.outcome, glp_get_obj_val(lp.get())};
+  glp_smcp parm;
+  glp_init_smcp(&parm);
+  parm.msg_lev = GLP_MSG_OFF;
+  const int code = glp_exact(lp.get(), &parm);
+  return {glpk::outcome(code, glp_get_status(lp.get())), glp_get_obj_val(lp.get())};
 }
 
 std::string describe(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) {
@@ -55,17 +60,23 @@ std::string describe(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) {
   return out.str();
 }
 
-// x is feasible within kFeasible and attains GLPK's optimum within kFeasible.
-void check_against_glpk(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& c) {
+// Whether x >= 0 and A x <= b within kFeasible of the terms' sizes.
+bool feasible(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& x) {
+  const Eigen::VectorXd size = (A.cwiseAbs() * x.cwiseAbs()).array() + b.cwiseAbs().array() + 1.0;
+  return (x.array() >= -kFeasible).all() && ((A * x - b).array() <= kFeasible * size.array()).all();
+}
+
+// x is feasible and attains the exact optimum, both within kFeasible.
+SimplexResult check_against_glpk(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& c) {
   INFO(describe(A, b));
   const Reference reference = glpk_maximize(A, b, c);
   REQUIRE(reference.outcome == glpk::Outcome::optimal);
   const SimplexResult result = simplex_maximize(A, b, c);
   REQUIRE(result.status == SimplexStatus::optimal);
   INFO("x = " << result.x.transpose());
-  CHECK(result.x.minCoeff() >= -kFeasible);
-  CHECK((A * result.x - b).maxCoeff() <= kFeasible);
+  CHECK(feasible(A, b, result.x));
   CHECK(std::abs(result.value - reference.value) <= kFeasible);
+  return result;
 }
 
 TEST_CASE("a degenerate row with a tiny entry and a rounding-negative right-hand side leaves x >= 0") {
@@ -86,7 +97,9 @@ TEST_CASE("a degenerate row with a tiny entry and a rounding-negative right-hand
       0.99831698890708476;
   Eigen::VectorXd c = Eigen::VectorXd::Zero(5);
   c(4) = 1.0;
-  check_against_glpk(A, b, c);
+  // The tableau itself gets it right (without the clamp it gave x_3 = -0.0028
+  // and only the GLPK fallback saved the answer).
+  CHECK_FALSE(check_against_glpk(A, b, c).by_glpk);
 }
 
 TEST_CASE("the small simplex equals GLPK on random pair LPs with tiny coefficients and degenerate rows") {
@@ -99,7 +112,7 @@ TEST_CASE("the small simplex equals GLPK on random pair LPs with tiny coefficien
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   auto coefficient = [&] { return unit(rng) < 1.0 / 3 ? std::pow(10.0, -13 + 4 * unit(rng)) : 0.1 + unit(rng); };
   auto near_zero = [&](double value) { return unit(rng) < 0.5 ? (unit(rng) - 0.5) * 2e-13 : value; };
-  // GLPK's bracket: a hundred times its feasibility tolerance.
+  // The bracket: ten times the simplex's feasibility slack.
   constexpr double kBracket = 1e-9;
   int optimal = 0, infeasible = 0, by_glpk = 0;
   for (int trial = 0; trial < 3000; ++trial) {
@@ -119,19 +132,17 @@ TEST_CASE("the small simplex equals GLPK on random pair LPs with tiny coefficien
     A(r + 1, n) = slope;
     b(r) = near_zero(-0.5 * unit(rng));
     b(r + 1) = near_zero(unit(rng));
-    // Feasibility within rounding is not decided alike by two solvers (GLPK
-    // has called a feasible LP whose row is all 1e-10 coefficients
-    // infeasible): GLPK's optima of b tightened and loosened by kBracket
-    // bracket the true one, and a claimed optimum is checked for
-    // feasibility on the data itself.
+    // A solver with tolerances may call an LP that is infeasible by less
+    // than them feasible: the exact optima of b tightened and loosened by
+    // kBracket bracket what it may answer, and a claimed optimum is checked
+    // for feasibility on the data itself.
     const Reference tight = glpk_maximize(A, (b.array() - kBracket).matrix(), c);
     const Reference loose = glpk_maximize(A, (b.array() + kBracket).matrix(), c);
     INFO("trial " << trial << "\n" << describe(A, b));
     const SimplexResult result = simplex_maximize(A, b, c);
     if (result.status == SimplexStatus::optimal) {
       INFO("x = " << result.x.transpose());
-      CHECK(result.x.minCoeff() >= -kFeasible);
-      CHECK((A * result.x - b).maxCoeff() <= kFeasible);
+      CHECK(feasible(A, b, result.x));
       if (tight.outcome == glpk::Outcome::optimal) CHECK(result.value >= tight.value - kFeasible);
       if (loose.outcome == glpk::Outcome::optimal) CHECK(result.value <= loose.value + kFeasible);
       ++optimal;

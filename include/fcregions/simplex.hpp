@@ -14,13 +14,16 @@
 // after a few dozen pivots, so 1e-12 separates them from genuine nonzeros by
 // three orders. Sometimes a tiny entry is the only pivot there is (a
 // coupling row of a near-degenerate triple, weights ~1e-11), and a tableau
-// then carries errors of u / entry ~ 1e-5. So an optimum is returned only
-// with its proof: the final basis' x and row duals y are checked against
-// the original data (x, y >= 0, A x <= b, A^T y >= c, c.x = b.y, each within
-// 1e-10 of the sizes of its terms); when the check fails the LP is solved
-// again by GLPK (`by_glpk`), whose LU factorisation does not accumulate
-// rounding, and GLPK's optimum is returned (or `failed` when GLPK proves
-// nothing). A phase 1 that ends above kPivot is taken as infeasibility.
+// then carries errors of u / entry ~ 1e-5. So the tableau's answer stands
+// only when it is clear or proven: an optimum with its proof (the final
+// basis' x and row duals y checked on the original data: x, y >= -1e-10,
+// A x <= b and A^T y >= c within 1e-10 of the sizes of their terms, and
+// c.x = b.y within 1e-10 of the objective's size), infeasibility when
+// phase 1 ends above 1e-4. Everything else (a failed proof, a phase 1
+// ending between kPivot and 1e-4, unboundedness, which LPs with box rows
+// cannot have) is solved again by GLPK (`by_glpk`), whose LU factorisation
+// does not accumulate rounding; GLPK's optimum must pass the same primal
+// check, and is `failed` when it does not or when GLPK proves nothing.
 
 #include <Eigen/Core>
 
@@ -32,7 +35,7 @@ struct SimplexResult {
   SimplexStatus status = SimplexStatus::infeasible;
   Eigen::VectorXd x;  // an optimal vertex when optimal
   double value = 0.0;
-  bool by_glpk = false;  // the tableau's optimum failed its check
+  bool by_glpk = false;  // GLPK answered: the tableau's answer was not clear or proven
 };
 
 SimplexResult simplex_maximize(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& c);
