@@ -23,26 +23,38 @@ std::string show(double x) {
   return os.str();
 }
 
+// The value checks of validate(), each naming its field.
+void require_finite(double x, const std::string& path) {
+  if (!std::isfinite(x)) throw InputError(path, "must be finite, got " + show(x));
+}
+
+void require_finite(const Vec2& v, const std::string& path) {
+  require_finite(v.x(), index_path(path, 0));
+  require_finite(v.y(), index_path(path, 1));
+}
+
 double number(const json& j, const std::string& path) {
   if (!j.is_number()) throw InputError(path, "must be a number, got " + std::string(j.type_name()));
   const double x = j.get<double>();
-  if (!std::isfinite(x)) throw InputError(path, "must be finite, got " + show(x));
+  require_finite(x, path);
   return x;
 }
 
-double non_negative(const json& j, const std::string& path) {
-  const double x = number(j, path);
+void require_non_negative(double x, const std::string& path) {
+  require_finite(x, path);
   if (x < 0) throw InputError(path, "must be >= 0, got " + show(x));
-  return x;
 }
 
-double friction(const json& j, const std::string& path) {
-  const double mu = non_negative(j, path);
+void require_friction(double mu, const std::string& path) {
+  require_non_negative(mu, path);
   if (mu > kMaxFriction)
     throw InputError(path, "is " + show(mu) + "; at most " + show(kMaxFriction) +
                                " is accepted (physical coefficients are below about 10, and above the maximum "
                                "the friction cones are too close to half-planes for accurate lengths)");
-  return mu;
+}
+
+std::string out_of_range(const std::string& edge, std::size_t edges) {
+  return edge + " is out of range (the polygon has " + std::to_string(edges) + " edges)";
 }
 
 Vec2 point(const json& j, const std::string& path) {
@@ -66,50 +78,57 @@ std::string child(const std::string& path, const char* key) {
   return path.empty() ? key : path + "." + key;
 }
 
-Polygon polygon(const json& j) {
+// The vertices, unchecked beyond their type (validate() checks them).
+std::vector<Vec2> vertices(const json& j) {
   if (!j.is_array()) throw InputError("polygon", "must be an array of points [x, y]");
-  if (j.size() > kMaxVertices)
+  if (j.size() > kMaxVertices)  // before reading them all
     throw InputError("polygon", "has " + std::to_string(j.size()) + " vertices; at most " +
                                     std::to_string(kMaxVertices) + " are accepted");
-  std::vector<Vec2> vertices;
-  for (std::size_t i = 0; i < j.size(); ++i) vertices.push_back(point(j[i], index_path("polygon", i)));
-  if (auto why = simplicity_error(vertices)) throw InputError("polygon", *why);
-  return Polygon(std::move(vertices));
+  std::vector<Vec2> out;
+  for (std::size_t i = 0; i < j.size(); ++i) out.push_back(point(j[i], index_path("polygon", i)));
+  return out;
 }
 
-Interval reach(const json& j, const std::string& path, const Edge& edge) {
+Polygon polygon(const json& j) {
+  try {
+    return Polygon(vertices(j));
+  } catch (const std::invalid_argument& e) {  // not simple
+    throw InputError("polygon", e.what());
+  }
+}
+
+Interval reach(const json& j, const std::string& path) {
   if (!j.is_array() || j.size() != 2) throw InputError(path, "must be an interval [a, b]");
-  double a = number(j[0], index_path(path, 0)), b = number(j[1], index_path(path, 1));
-  const double slack = tol::kClip * edge.length;
-  if (a < -slack || b > edge.length + slack)
-    throw InputError(path, "[" + show(a) + ", " + show(b) + "] leaves the edge, whose length is " +
-                               show(edge.length));
-  a = std::max(a, 0.0);
-  b = std::min(b, edge.length);
-  if (!(a < b)) throw InputError(path, "[" + show(a) + ", " + show(b) + "] is empty (need a < b)");
-  return {a, b};
+  return {number(j[0], index_path(path, 0)), number(j[1], index_path(path, 1))};
 }
 
-Finger finger(const json& j, const std::string& path, const Polygon& poly) {
+Finger finger(const json& j, const std::string& path, std::size_t edges) {
   if (!j.is_object()) throw InputError(path, "must be an object");
   Finger f;
   const std::string edge_path = child(path, "edge");
   const json& e = required_field(j, "edge", path);
   if (!e.is_number_integer()) throw InputError(edge_path, "must be an integer edge index");
-  const bool negative = e.is_number_integer() && !e.is_number_unsigned() && e.get<long long>() < 0;
-  if (negative || e.get<unsigned long long>() >= poly.size())
-    throw InputError(edge_path, e.dump() + " is out of range (the polygon has " + std::to_string(poly.size()) +
-                                    " edges)");
+  if ((!e.is_number_unsigned() && e.get<long long>() < 0) || e.get<unsigned long long>() >= edges)
+    throw InputError(edge_path, out_of_range(e.dump(), edges));  // before the edge is looked up
   f.edge = e.get<std::size_t>();
-  if (const json* r = optional_field(j, "reach")) f.reach = reach(*r, child(path, "reach"), poly.edge(f.edge));
+  if (const json* r = optional_field(j, "reach")) f.reach = reach(*r, child(path, "reach"));
   if (const json* w = optional_field(j, "workspace")) {
     const std::string wpath = child(path, "workspace");
     if (!w->is_object()) throw InputError(wpath, "must be an object {center, radius}");
     f.workspace = Disk{point(required_field(*w, "center", wpath), child(wpath, "center")),
-                       non_negative(required_field(*w, "radius", wpath), child(wpath, "radius"))};
+                       number(required_field(*w, "radius", wpath), child(wpath, "radius"))};
   }
-  if (const json* mu = optional_field(j, "friction")) f.friction = friction(*mu, child(path, "friction"));
+  if (const json* mu = optional_field(j, "friction")) f.friction = number(*mu, child(path, "friction"));
   return f;
+}
+
+// A reach that leaves its edge by rounding only (within tol::kClip of the
+// edge's length) is cut onto it.
+void clip_reach(Finger& f, const Polygon& polygon) {
+  if (!f.reach || f.edge >= polygon.size()) return;
+  const double length = polygon.edge(f.edge).length, slack = tol::kClip * length;
+  if (f.reach->lo < 0 && f.reach->lo >= -slack) f.reach->lo = 0.0;
+  if (f.reach->hi > length && f.reach->hi <= length + slack) f.reach->hi = length;
 }
 
 }  // namespace
@@ -147,6 +166,41 @@ double Problem::length_scale() const {
   return r;
 }
 
+void validate(const Problem& p) {
+  const std::vector<Vec2>& vertices = p.polygon.vertices();
+  if (vertices.size() > kMaxVertices)
+    throw InputError("polygon", "has " + std::to_string(vertices.size()) + " vertices; at most " +
+                                    std::to_string(kMaxVertices) + " are accepted");
+  // Simple by construction: Polygon's constructor refuses anything else.
+  for (std::size_t i = 0; i < vertices.size(); ++i) require_finite(vertices[i], index_path("polygon", i));
+  require_finite(p.center_of_mass, "center_of_mass");
+  require_friction(p.friction, "friction");
+  for (const Vec2& v : vertices)
+    if (!std::isfinite((v - p.center_of_mass).norm()))
+      throw InputError("center_of_mass", "is too far from the polygon: distances overflow");
+  if (p.fingers.empty()) throw InputError("fingers", "must list at least one finger");
+  for (std::size_t i = 0; i < p.fingers.size(); ++i) {
+    const Finger& f = p.fingers[i];
+    const std::string path = index_path("fingers", i);
+    if (f.edge >= p.polygon.size()) throw InputError(path + ".edge", out_of_range(std::to_string(f.edge), p.polygon.size()));
+    if (f.reach) {
+      const double a = f.reach->lo, b = f.reach->hi, length = p.polygon.edge(f.edge).length;
+      require_finite(a, path + ".reach[0]");
+      require_finite(b, path + ".reach[1]");
+      if (a < 0 || b > length)
+        throw InputError(path + ".reach", "[" + show(a) + ", " + show(b) + "] leaves the edge, whose length is " +
+                                              show(length));
+      if (!(a < b)) throw InputError(path + ".reach", "[" + show(a) + ", " + show(b) + "] is empty (need a < b)");
+    }
+    if (f.workspace) {
+      require_finite(f.workspace->center, path + ".workspace.center");
+      require_non_negative(f.workspace->radius, path + ".workspace.radius");
+    }
+    if (f.friction) require_friction(*f.friction, path + ".friction");
+  }
+  require_non_negative(p.min_gap, "min_gap");
+}
+
 Problem parse_problem(const json& j, const std::string& default_name) {
   if (!j.is_object()) throw InputError("", "the problem must be a JSON object");
   std::string name = default_name;
@@ -158,17 +212,19 @@ Problem parse_problem(const json& j, const std::string& default_name) {
   Vec2 com = poly.centroid();
   if (const json* c = optional_field(j, "center_of_mass")) com = point(*c, "center_of_mass");
   double mu = 0;
-  if (const json* f = optional_field(j, "friction")) mu = friction(*f, "friction");
-  for (const Vec2& v : poly.vertices())
-    if (!std::isfinite((v - com).norm())) throw InputError("center_of_mass", "is too far from the polygon: distances overflow");
+  if (const json* f = optional_field(j, "friction")) mu = number(*f, "friction");
   const json& fs = required_field(j, "fingers", "");
   if (!fs.is_array()) throw InputError("fingers", "must be an array of fingers");
-  if (fs.empty()) throw InputError("fingers", "must list at least one finger");
   std::vector<Finger> fingers;
-  for (std::size_t i = 0; i < fs.size(); ++i) fingers.push_back(finger(fs[i], index_path("fingers", i), poly));
+  for (std::size_t i = 0; i < fs.size(); ++i) {
+    fingers.push_back(finger(fs[i], index_path("fingers", i), poly.size()));
+    clip_reach(fingers.back(), poly);
+  }
   double gap = 0;
-  if (const json* g = optional_field(j, "min_gap")) gap = non_negative(*g, "min_gap");
-  return Problem{std::move(name), std::move(poly), com, mu, std::move(fingers), gap};
+  if (const json* g = optional_field(j, "min_gap")) gap = number(*g, "min_gap");
+  Problem p{std::move(name), std::move(poly), com, mu, std::move(fingers), gap};
+  validate(p);
+  return p;
 }
 
 json read_json_file(const std::string& path) {

@@ -43,6 +43,7 @@ std::optional<Method> method_from_string(const std::string& name) {
 }
 
 Result solve(const Problem& problem, Method method) {
+  validate(problem);  // a problem built in code gets the loader's checks
   const auto start = std::chrono::steady_clock::now();
   Result result;
   result.problem = problem.name;

@@ -517,7 +517,7 @@ TEST_CASE("a clockwise polygon gets the same optimum as its counter-clockwise tw
 TEST_CASE("huge friction coefficients keep global certified and never below lp") {
   Rng rng(6022);
   Compared c;
-  for (double mu : {10.0, 1e3, 1e6})
+  for (double mu : {10.0, 1e3, kMaxFriction})  // solve() refuses more (validate)
     for (int k = 0; k < cases(30); ++k) {
       RandomProblemOptions o;
       o.fingers = 2 + k % 3;

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fcregions/problem.hpp"
+#include "fcregions/solve.hpp"
 
 using namespace fcregions;
 using nlohmann::json;
@@ -149,4 +150,62 @@ TEST_CASE("a problem survives a round trip through its JSON form") {
   const Problem p = parse_problem(j, "t");
   const Problem q = parse_problem(to_json(p), "other");
   CHECK(to_json(q) == to_json(p));
+}
+
+TEST_CASE("a problem built in code is validated as its file would be, and solve refuses it") {
+  // Each spoiled value, set on the Problem and in the equivalent JSON: both
+  // are refused with the same field and message (the loader's), and solve()
+  // throws before reading anything out of range.
+  struct Case {
+    const char* what;
+    std::function<void(Problem&)> spoil_problem;
+    std::function<void(json&)> spoil_json;
+  };
+  const double nan = std::nan("");
+  const std::vector<Case> cases = {
+      {"an edge index out of range", [](Problem& p) { p.fingers[1].edge = 7; },
+       [](json& j) { j["fingers"][1]["edge"] = 7; }},
+      {"no fingers", [](Problem& p) { p.fingers.clear(); }, [](json& j) { j["fingers"] = json::array(); }},
+      {"friction above the maximum", [](Problem& p) { p.friction = 2 * kMaxFriction; },
+       [](json& j) { j["friction"] = 2 * kMaxFriction; }},
+      {"negative finger friction", [](Problem& p) { p.fingers[0].friction = -1; },
+       [](json& j) { j["fingers"][0]["friction"] = -1; }},
+      {"a reach off the edge", [](Problem& p) { p.fingers[0].reach = Interval{0, 3}; },
+       [](json& j) { j["fingers"][0]["reach"] = {0, 3}; }},
+      {"a reversed reach", [](Problem& p) { p.fingers[0].reach = Interval{1.5, 0.5}; },
+       [](json& j) { j["fingers"][0]["reach"] = {1.5, 0.5}; }},
+      {"a negative workspace radius", [](Problem& p) { p.fingers[0].workspace = Disk{Vec2(0, 0), -1}; },
+       [](json& j) { j["fingers"][0]["workspace"] = {{"center", {0, 0}}, {"radius", -1}}; }},
+      {"a negative min_gap", [](Problem& p) { p.min_gap = -1; }, [](json& j) { j["min_gap"] = -1; }},
+      {"a centre of mass too far away", [](Problem& p) { p.center_of_mass = Vec2(1e308, -1e308); },
+       [](json& j) { j["center_of_mass"] = {1e308, -1e308}; }},
+  };
+  for (const Case& c : cases) {
+    Problem p = parse_problem(square(), "t");
+    c.spoil_problem(p);
+    json j = square();
+    c.spoil_json(j);
+    INFO(c.what << ": " << j.dump());
+    const auto [field, message] = rejection(j);
+    try {
+      validate(p);
+      FAIL("validate accepted it");
+    } catch (const InputError& e) {
+      CHECK(e.field() == field);
+      CHECK(std::string(e.what()) == message);
+    }
+    CHECK_THROWS_AS(solve(p, Method::global), InputError);
+  }
+  // Values JSON cannot carry are refused too.
+  Problem p = parse_problem(square(), "t");
+  p.min_gap = nan;
+  CHECK_THROWS_WITH(validate(p), Catch::Contains("min_gap: must be finite"));
+  p = parse_problem(square(), "t");
+  p.fingers[0].workspace = Disk{Vec2(nan, 0), 1};
+  CHECK_THROWS_WITH(validate(p), Catch::Contains("fingers[0].workspace.center[0]: must be finite"));
+  p = parse_problem(square(), "t");
+  p.center_of_mass = Vec2(0, nan);
+  CHECK_THROWS_WITH(validate(p), Catch::Contains("center_of_mass[1]: must be finite"));
+  // And a valid one passes, as loaded.
+  CHECK_NOTHROW(validate(parse_problem(square(), "t")));
 }

@@ -1,7 +1,7 @@
 #pragma once
 // The problem (docs/formats.md): a polygon, its centre of mass, friction, and the
-// fingers with their kinematic limits. Validated once, on load; the rest of
-// the library trusts a Problem it is given.
+// fingers with their kinematic limits. Validated on load and by solve()
+// (validate()); the rest of the library trusts a Problem it is given.
 
 #include <nlohmann/json_fwd.hpp>
 #include <optional>
@@ -84,8 +84,20 @@ inline constexpr std::size_t kMaxVertices = 20000;
 // allowed interval). 1e4 keeps a factor of 100 below that first failure.
 inline constexpr double kMaxFriction = 1e4;
 
+// Checks every value of a problem, for problems built in code as for files
+// (parse_problem calls it): the polygon (at most kMaxVertices finite
+// vertices; Polygon is simple by construction), a finite centre of mass at a finite distance from it,
+// friction in [0, kMaxFriction], at least one finger, each on an existing
+// edge with its reach inside that edge (0 <= a < b <= length) and its
+// workspace disk finite, and min_gap >= 0. Throws InputError naming the
+// field as the file would ("fingers[2].edge"), with the loader's message.
+// solve() calls it.
+void validate(const Problem& problem);
+
 // Reads and validates a problem. `default_name` is used when the file has no
-// "name". Throws InputError naming the field.
+// "name". A reach that leaves its edge by no more than tol::kClip of the
+// edge's length (rounding in the file) is cut onto it. Throws InputError
+// naming the field.
 Problem parse_problem(const nlohmann::json& j, const std::string& default_name);
 // Reads a file: throws InputError for unreadable files and invalid JSON too.
 Problem load_problem(const std::string& path);

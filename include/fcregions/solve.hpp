@@ -43,6 +43,8 @@ struct SolveContext {
 // both the two-corner certificate and the LP certificate, and times it all.
 // A found result whose certificate fails, or whose regions are outside the
 // constraints or not finite, has `certified == false`: that is a bug.
+// Throws InputError naming the field when `problem` is not valid
+// (validate(), problem.hpp).
 Result solve(const Problem& problem, Method method);
 
 // What solve() sets `certified` from: `box` is within the constraints (one
