@@ -66,6 +66,13 @@ target_link_libraries(fcregions
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE ${GLPK_LIBRARY} NLopt::nlopt_cxx)
 target_include_directories(fcregions PRIVATE ${GLPK_INCLUDE_DIR})
+# The internal headers (src/fcregions/: the methods, their LPs, the size
+# limits) are not installed; the library and the programs built with it in
+# this tree (CLI, tests, Python module, benchmarks, fuzzer) see them through
+# fcregions_internal.
+add_library(fcregions_internal INTERFACE)
+target_include_directories(fcregions_internal INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>)
+target_include_directories(fcregions PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
 add_executable(fcregions_cli
   src/cli/main.cpp
@@ -74,10 +81,15 @@ add_executable(fcregions_cli
   src/cli/cmd_subspaces.cpp
   src/cli/cmd_solve.cpp
   src/cli/cmd_library.cpp
+  src/cli/library_jsonl.cpp
+  src/cli/library_sqlite.cpp
+  src/cli/cmd_query.cpp
+  src/cli/cmd_library_merge.cpp
 )
 set_target_properties(fcregions_cli PROPERTIES OUTPUT_NAME fcregions)
 fcregions_target_settings(fcregions_cli)
-target_link_libraries(fcregions_cli PRIVATE fcregions::fcregions CLI11::CLI11)
+find_package(SQLite3 REQUIRED)  # Debian's libsqlite3-dev: SQLite libraries (docs/library.md)
+target_link_libraries(fcregions_cli PRIVATE fcregions::fcregions fcregions_internal CLI11::CLI11 SQLite::SQLite3)
 
 if(FCREGIONS_BUILD_TESTS)
   enable_testing()
@@ -88,7 +100,7 @@ if(FCREGIONS_FUZZ)
   fcregions_target_settings(fcregions_fuzz)
   target_compile_options(fcregions_fuzz PRIVATE -fsanitize=fuzzer)
   target_link_options(fcregions_fuzz PRIVATE -fsanitize=fuzzer)
-  target_link_libraries(fcregions_fuzz PRIVATE fcregions::fcregions)
+  target_link_libraries(fcregions_fuzz PRIVATE fcregions::fcregions fcregions_internal)
 endif()
 if(FCREGIONS_BUILD_BENCH)
   add_subdirectory(bench)

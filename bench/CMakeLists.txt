@@ -8,7 +8,7 @@ fcregions_require(Qhull_FOUND libqhull-dev)
 # search-zone method of icrcpp.
 add_library(fcregions_bench_alternatives STATIC wrench_hull.cpp search_zones.cpp)
 fcregions_target_settings(fcregions_bench_alternatives)
-target_link_libraries(fcregions_bench_alternatives PUBLIC fcregions::fcregions Qhull::qhull_r)
+target_link_libraries(fcregions_bench_alternatives PUBLIC fcregions::fcregions fcregions_internal Qhull::qhull_r)
 
 # One benchmark program per source file bench_NAME.cpp; all read the
 # instances in problems/bench/ (bench_instances.hpp).

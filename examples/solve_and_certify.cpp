@@ -1,8 +1,7 @@
 // Solve a problem file with the global method and certify the regions again
 // with the library's exact LP certificate.
 //   solve_and_certify PROBLEM.json
-#include <fcregions/closure.hpp>
-#include <fcregions/solve.hpp>
+#include <fcregions/fcregions.hpp>
 #include <iostream>
 
 int main(int argc, char** argv) {

@@ -57,7 +57,7 @@ fcregions_target_settings(fcregions_python)
 target_compile_definitions(fcregions_python PRIVATE FCREGIONS_VERSION="${PROJECT_VERSION}")
 # glp_free_env() for the threads Python starts (see _core.cpp).
 target_include_directories(fcregions_python PRIVATE ${GLPK_INCLUDE_DIR})
-target_link_libraries(fcregions_python PRIVATE fcregions::fcregions ${GLPK_LIBRARY})
+target_link_libraries(fcregions_python PRIVATE fcregions::fcregions fcregions_internal ${GLPK_LIBRARY})
 
 set(package_files __init__.py __init__.pyi _plot.py dask.py py.typed)
 foreach(file IN LISTS package_files)

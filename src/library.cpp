@@ -48,6 +48,54 @@ std::vector<Assignment> edge_assignments(std::size_t edge_count, std::size_t fin
   }
 }
 
+std::uint64_t assignment_index(const Assignment& edges, std::size_t edge_count) {
+  // Those before `edges` are, for each position i, the lists that agree
+  // with it before i and hold there a value v from edges[i-1] (0 at i = 0)
+  // up to edges[i] - 1, followed by any non-decreasing tail of m = N-i-1
+  // values in [v, n): C(n - v + m - 1, m) of them. Summed over v, the
+  // hockey-stick identity leaves assignment_count(n - low, m + 1) -
+  // assignment_count(n - edges[i], m + 1).
+  const std::size_t fingers = edges.size();
+  std::uint64_t index = 0;
+  std::size_t low = 0;
+  for (std::size_t i = 0; i < fingers; ++i) {
+    index += assignment_count(edge_count - low, fingers - i) - assignment_count(edge_count - edges[i], fingers - i);
+    low = edges[i];
+  }
+  return index;
+}
+
+Assignment assignment_at(std::uint64_t index, std::size_t edge_count, std::size_t fingers) {
+  // Precondition: index < assignment_count(edge_count, fingers).
+  Assignment edges(fingers, 0);
+  std::size_t v = 0;
+  for (std::size_t i = 0; i < fingers; ++i) {
+    // Skip the values at position i whose tails all come before `index`.
+    for (std::uint64_t tails; index >= (tails = assignment_count(edge_count - v, fingers - i - 1)); ++v)
+      index -= tails;
+    edges[i] = v;
+  }
+  return edges;
+}
+
+std::optional<Details> details_from_string(const std::string& text) {
+  for (Details d : {Details::full, Details::summary, Details::none})
+    if (text == to_string(d)) return d;
+  return std::nullopt;
+}
+
+std::string to_string(Details details) {
+  switch (details) {
+    case Details::full:
+      return "full";
+    case Details::summary:
+      return "summary";
+    case Details::none:
+      return "none";
+  }
+  return "full";
+}
+
 std::optional<Shard> shard_from_string(const std::string& text) {
   const std::size_t slash = text.find('/');
   if (slash == std::string::npos) return std::nullopt;
@@ -110,32 +158,28 @@ LibraryEntry solve_assignment(const Problem& object, const Assignment& edges, co
   return entry;
 }
 
-std::vector<LibraryEntry> solve_library(const Problem& object, const std::vector<Assignment>& assignments,
-                                        const LibraryOptions& options,
-                                        const std::function<void(const LibraryEntry&)>& on_done) {
-  std::vector<LibraryEntry> entries(assignments.size());
+void solve_each(const Problem& object, std::size_t count, const std::function<Assignment(std::size_t)>& assignment,
+                const LibraryOptions& options, const std::function<void(std::size_t, LibraryEntry&&)>& on_done) {
   std::atomic<std::size_t> next{0};
   std::mutex mutex;  // guards on_done and failure
   std::exception_ptr failure;
   auto work = [&] {
-    for (std::size_t k = next++; k < assignments.size(); k = next++) {
+    for (std::size_t k = next++; k < count; k = next++) {
       try {
-        entries[k] = solve_assignment(object, assignments[k], options);
-        if (on_done) {
-          const std::lock_guard<std::mutex> lock(mutex);
-          on_done(entries[k]);
-        }
+        LibraryEntry entry = solve_assignment(object, assignment(k), options);
+        const std::lock_guard<std::mutex> lock(mutex);
+        on_done(k, std::move(entry));
       } catch (...) {
         const std::lock_guard<std::mutex> lock(mutex);
         if (!failure) failure = std::current_exception();
-        next = assignments.size();
+        next = count;
       }
     }
   };
   const bool glpk_reentrant = glp_config("TLS") != nullptr;
   unsigned jobs = options.jobs ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
   if (!glpk_reentrant) jobs = 1;
-  jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, assignments.size()));
+  jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, count));
   if (jobs <= 1) {
     work();
   } else {
@@ -148,14 +192,41 @@ std::vector<LibraryEntry> solve_library(const Problem& object, const std::vector
     for (std::thread& t : workers) t.join();
   }
   if (failure) std::rethrow_exception(failure);
+}
+
+std::vector<LibraryEntry> solve_library(const Problem& object, const std::vector<Assignment>& assignments,
+                                        const LibraryOptions& options,
+                                        const std::function<void(const LibraryEntry&)>& on_done) {
+  std::vector<LibraryEntry> entries(assignments.size());
+  solve_each(
+      object, assignments.size(), [&](std::size_t k) { return assignments[k]; }, options,
+      [&](std::size_t k, LibraryEntry&& entry) {
+        entries[k] = std::move(entry);
+        if (on_done) on_done(entries[k]);
+      });
   std::sort(entries.begin(), entries.end(), [](const LibraryEntry& a, const LibraryEntry& b) {
     return ranks_before(rank_key(a), rank_key(b));
   });
   return entries;
 }
 
-json to_json(const LibraryEntry& entry, const Problem& object) {
+namespace {
+
+// Whether a detail is a counter, kept by Details::summary: a number, string
+// or boolean, or an object whose members all are.
+bool is_counter(const json& value) {
+  auto scalar = [](const json& v) { return v.is_number() || v.is_string() || v.is_boolean(); };
+  return scalar(value) || (value.is_object() && std::all_of(value.begin(), value.end(), scalar));
+}
+
+}  // namespace
+
+json to_json(const LibraryEntry& entry, const Problem& object, Details details) {
   json line = to_json(entry.result, assignment_problem(object, entry.edges, std::nullopt));
+  if (details != Details::full)
+    for (auto it = entry.result.details.begin(); it != entry.result.details.end(); ++it)
+      if (details == Details::none || !is_counter(it.value())) line.erase(it.key());
+  if (details != Details::full) line["details"] = to_string(details);
   line["edges"] = entry.edges;
   line["friction"] = entry.friction;
   line["pruned"] = entry.pruned;

@@ -14,6 +14,7 @@ add_executable(fcregions_tests
   support/transforms.cpp
   support/run_cli.cpp
   test_library.cpp
+  test_library_scale.cpp
   test_polygon.cpp
   test_problem.cpp
   test_closure.cpp
@@ -35,7 +36,7 @@ target_include_directories(fcregions_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # src/glpk_simplex.hpp, the library's private way of running GLPK, is tested directly.
 target_include_directories(fcregions_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${GLPK_INCLUDE_DIR})
 target_link_libraries(fcregions_tests PRIVATE ${GLPK_LIBRARY})
-target_link_libraries(fcregions_tests PRIVATE fcregions::fcregions Catch2::Catch2)
+target_link_libraries(fcregions_tests PRIVATE fcregions::fcregions fcregions_internal Catch2::Catch2)
 if(FCREGIONS_FIGURES)
   target_sources(fcregions_tests PRIVATE test_figure.cpp)
   target_link_libraries(fcregions_tests PRIVATE EXPAT::EXPAT ${CAIRO_LIBRARY})  # test_figure reads SVG and PNG back

@@ -308,7 +308,7 @@ TEST_CASE("library options that make no sense are bad input, and nothing is writ
   const std::string out = (dir / "never.jsonl").string();
   for (const char* flags : {"--fingers 0", "--fingers 4 --shard 4/3", "--fingers 4 --shard x",
                                    "--fingers 4 --friction -1", "--fingers 4 --method fastest",
-                                   "--fingers 40"}) {
+                                   "--fingers 40", "--fingers 4 --details most"}) {
     INFO(flags);
     const test::CliRun r = run_cli("library " + k12gon + " " + std::string(flags) + " --out " + out);
     CHECK(r.status == 2);

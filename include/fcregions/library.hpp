@@ -37,6 +37,13 @@ std::uint64_t assignment_count(std::size_t edge_count, std::size_t fingers);
 // lexicographic order.
 std::vector<Assignment> edge_assignments(std::size_t edge_count, std::size_t fingers);
 
+// The position of `edges` (sorted, every entry < edge_count) in that order,
+// and its inverse: assignment_at(assignment_index(a, n), n, a.size()) == a.
+// Both take O(fingers^2) or O(fingers * edge_count) steps and no memory, so
+// a large library need not enumerate its assignments.
+std::uint64_t assignment_index(const Assignment& edges, std::size_t edge_count);
+Assignment assignment_at(std::uint64_t index, std::size_t edge_count, std::size_t fingers);
+
 // Slice `index` (0-based) of `count`.
 struct Shard {
   std::size_t index = 0;
@@ -64,6 +71,13 @@ struct LibraryOptions {
   unsigned jobs = 0;               // worker threads; 0: one per core
 };
 
+// How much of each method's details a library line keeps (docs/formats.md,
+// "Library files"): all of them; only the counters (every detail that is a
+// number, string or boolean, or an object of those); or none.
+enum class Details { full, summary, none };
+std::optional<Details> details_from_string(const std::string& text);
+std::string to_string(Details details);
+
 struct LibraryEntry {
   Assignment edges;
   double friction = 0.0;  // the mu every finger had
@@ -88,10 +102,20 @@ std::vector<LibraryEntry> solve_library(const Problem& object, const std::vector
                                         const LibraryOptions& options,
                                         const std::function<void(const LibraryEntry&)>& on_done = {});
 
+// The streaming form that solve_library is built on, for libraries too
+// large to hold: solves assignment(k) for every k < count, in that order of
+// starting, and hands each entry with its k to `on_done`, one at a time
+// (calls never overlap), in completion order; nothing is kept. `assignment`
+// may be called from any worker thread, one call at a time per k.
+void solve_each(const Problem& object, std::size_t count, const std::function<Assignment(std::size_t)>& assignment,
+                const LibraryOptions& options, const std::function<void(std::size_t, LibraryEntry&&)>& on_done);
+
 // One line of the library file: the result file's JSON, plus "edges", "friction"
-// and "pruned". An entry whose regions failed their certificate
-// (Result::failed_certificate) is a bug's output: it is never written.
-nlohmann::json to_json(const LibraryEntry& entry, const Problem& object);
+// and "pruned", with the method's details as `details` says (and, unless
+// full, "details" naming the level, so a file says what it holds). An entry whose
+// regions failed their certificate (Result::failed_certificate) is a bug's
+// output: it is never written.
+nlohmann::json to_json(const LibraryEntry& entry, const Problem& object, Details details = Details::full);
 
 // Whether a line says `found` without `"certified": true`.
 bool failed_certificate(const nlohmann::json& line);

@@ -1,8 +1,8 @@
 #pragma once
 // Solving a problem: one entry point over every method, and the pipeline
-// they share (kinematic feasibility, growing, certification, timing).
+// they share (kinematic feasibility, growing, certification, timing). The
+// methods themselves are internal (src/fcregions/).
 
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,24 +17,6 @@ enum class Method { heuristic, optimize, lp, global };
 std::string to_string(Method m);
 std::optional<Method> method_from_string(const std::string& name);
 inline constexpr Method kAllMethods[] = {Method::heuristic, Method::optimize, Method::lp, Method::global};
-
-// What one method found before the shared pipeline: its best box (one
-// interval per finger, within the constraints and independent), or nothing
-// and why; plus what produced it (subspace, choices, solver codes).
-struct MethodOutcome {
-  std::optional<std::vector<Interval>> box;
-  std::string reason;
-  nlohmann::json details = nlohmann::json::object();
-};
-
-// What every method may assume: each finger has an allowed interval
-// (`allowed[i]`, already cut by reach and workspace) and the force
-// directions positively span the plane.
-struct SolveContext {
-  const Problem& problem;
-  const FastClosure& closure;
-  std::vector<Interval> allowed;
-};
 
 // Answers what needs no method (a finger that cannot reach its edge, forces
 // that cannot span the plane: `none`), refuses a problem beyond the method's

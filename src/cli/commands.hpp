@@ -4,6 +4,7 @@
 // Bad input is thrown as FileError (or InputError for the command line) and
 // turned into one line on stderr by main().
 
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -43,7 +44,21 @@ struct LibraryArgs {
   std::string out;    // empty: JSON Lines on stdout
   unsigned jobs = 0;  // 0: one per core
   std::string shard = "1/1";
+  std::uint64_t top = 0;          // keep the best `top` lines; 0: all
+  std::string details = "full";   // none, summary or full
 };
 int run_library(const LibraryArgs& args);
+
+struct QueryArgs {
+  std::string library;             // an SQLite library
+  std::vector<std::size_t> edges;  // each one a finger on that edge (repeated: as many fingers)
+  std::optional<double> min_length;
+  std::uint64_t top = 10;  // 0: every match
+  bool json = false;       // the matching lines, as JSON Lines
+};
+int run_query(const QueryArgs& args);
+
+// Merges SQLite shards of one run into a new library `out`.
+int run_library_merge(const std::string& out, const std::vector<std::string>& shards);
 
 }  // namespace fcregions::cli

@@ -44,6 +44,24 @@ int main(int argc, char** argv) {
   library->add_option("--out", lib.out, "JSON Lines file, resumed when it exists (default: stdout)");
   library->add_option("--jobs", lib.jobs, "worker threads (default 0: one per core)");
   library->add_option("--shard", lib.shard, "take slice I of K (1-based), e.g. 2/3");
+  library->add_option("--top", lib.top, "keep only the K best lines (default 0: all)");
+  library->add_option("--details", lib.details, "method details in each line: none, summary or full (default)");
+
+  QueryArgs query_args;
+  double min_length = 0;
+  CLI::App* query = app.add_subcommand("query", "Print the best assignments of an SQLite library");
+  query->add_option("LIBRARY", query_args.library, "SQLite library (library --out LIB.sqlite)")->required();
+  query->add_option("--edge", query_args.edges, "a finger on this edge; repeat for more fingers or edges");
+  CLI::Option* min_length_option =
+      query->add_option("--min-length", min_length, "only assignments whose shortest region is this long");
+  query->add_option("--top", query_args.top, "print the K best matches (default 10; 0: all)");
+  query->add_flag("--json", query_args.json, "print the matching library lines (JSON Lines)");
+
+  std::string merged;
+  std::vector<std::string> shards;
+  CLI::App* merge = app.add_subcommand("library-merge", "Merge SQLite library shards of one run");
+  merge->add_option("OUT", merged, "the merged SQLite library (must not exist)")->required();
+  merge->add_option("SHARD", shards, "SQLite libraries of shards of one run")->required();
 
   try {
     app.parse(argc, argv);
@@ -62,6 +80,11 @@ int main(int argc, char** argv) {
       return run_library(lib);
     }
     if (subspaces->parsed()) return run_subspaces(problem, json);
+    if (query->parsed()) {
+      if (min_length_option->count()) query_args.min_length = min_length;
+      return run_query(query_args);
+    }
+    if (merge->parsed()) return run_library_merge(merged, shards);
   } catch (const FileError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "fcregions/pair_lp.hpp"
-#include "fcregions/solve.hpp"
+#include "fcregions/method.hpp"
 
 namespace fcregions {
 

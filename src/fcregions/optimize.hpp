@@ -32,7 +32,7 @@
 // rest is skipped once the bound cannot beat the best found. The bound is
 // geometric, not the LP's, so optimize stays independent of lp.
 
-#include "fcregions/solve.hpp"
+#include "fcregions/method.hpp"
 
 namespace fcregions {
 

@@ -24,7 +24,7 @@
 // by more than tol::kConstraint * L, so that rounding never decides between
 // equally long boxes (the first one found stays, in any frame).
 
-#include "fcregions/solve.hpp"
+#include "fcregions/method.hpp"
 
 namespace fcregions {
 

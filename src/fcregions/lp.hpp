@@ -5,7 +5,7 @@
 // box over subspaces and orders. Fingers outside the subspace's four forces
 // keep their whole allowed interval, bounded only by min_gap and z.
 
-#include "fcregions/solve.hpp"
+#include "fcregions/method.hpp"
 
 namespace fcregions {
 

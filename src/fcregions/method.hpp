@@ -1,0 +1,33 @@
+#pragma once
+// What the solve() pipeline hands a method and what a method hands back
+// (internal: the methods' headers and solve.cpp).
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fcregions/fast_closure.hpp"
+#include "fcregions/problem.hpp"
+
+namespace fcregions {
+
+// What one method found before the shared pipeline: its best box (one
+// interval per finger, within the constraints and independent), or nothing
+// and why; plus what produced it (subspace, choices, solver codes).
+struct MethodOutcome {
+  std::optional<std::vector<Interval>> box;
+  std::string reason;
+  nlohmann::json details = nlohmann::json::object();
+};
+
+// What every method may assume: each finger has an allowed interval
+// (`allowed[i]`, already cut by reach and workspace) and the force
+// directions positively span the plane.
+struct SolveContext {
+  const Problem& problem;
+  const FastClosure& closure;
+  std::vector<Interval> allowed;
+};
+
+}  // namespace fcregions
