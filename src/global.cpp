@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "fcregions/tolerance.hpp"
 
@@ -127,9 +128,12 @@ std::optional<GlobalOptimum> global_optimum(const Problem& problem, const FastCl
         ++stats.pairs_solved;
         // The closed form bounds the pair's optimum (it is the optimum
         // without order constraints); only a pair whose bound beats the
-        // incumbent is solved, and the incumbent rises only to a length
-        // that a box attains.
-        if (lp.closed_form(v.set, w.set) > incumbent) {
+        // incumbent (by more than kPairTieUlps with order constraints) is
+        // solved, and the incumbent rises only to a length that a box attains.
+        const double tie = lp.has_order_constraints()
+                               ? kPairTieUlps * std::numeric_limits<double>::epsilon() / 2 * incumbent
+                               : 0.0;
+        if (lp.closed_form(v.set, w.set) > incumbent + tie) {
           std::optional<PairBox> box = lp.solve(v.set, w.set);
           // Without a box, the pair ran the simplex exactly when it has order constraints.
           stats.simplex_solves += box ? box->by_simplex : lp.has_order_constraints();

@@ -528,3 +528,36 @@ TEST_CASE("huge friction coefficients keep global certified and never below lp")
     }
   CHECK(c.found > cases(30));
 }
+
+TEST_CASE("pairs that tie with the incumbent are not solved again: one simplex run on a star-shaped 16-gon") {
+  // Shared edges, min_gap: many pairs attain the optimum, each with a
+  // closed-form bound an ulp above it (docs/theory.md section 6). Without
+  // the tie rule every one of them ran the simplex; the brute force below
+  // still does, and global must give its optimum up to kPairTieUlps.
+  const Problem p = load_problem(std::string(FCREGIONS_SOURCE_DIR) + "/problems/bench/star-mu0.02-N16.json");
+  const std::optional<std::vector<Interval>> allowed = allowed_intervals(p);
+  REQUIRE(allowed);
+  const FastClosure closure(build_grasp_model(p));
+  const std::optional<GlobalOptimum> optimum = global_optimum(p, closure, *allowed);
+  REQUIRE(optimum);
+  CHECK(optimum->stats.simplex_solves <= 2);
+  std::vector<std::size_t> edges;
+  for (const Finger& f : p.fingers) edges.push_back(f.edge);
+  double best = tol::kRegion * p.length_scale();
+  std::size_t simplex_runs = 0;
+  for (const EdgeOrder& order : same_edge_orders(edges)) {
+    const PairLp lp(closure, *allowed, order, p.min_gap);
+    for (std::size_t v = 0; v < closure.sets().size(); ++v) {
+      if (!(lp.ccw_bound(v) > best)) continue;
+      for (std::size_t w = 0; w < closure.sets().size(); ++w) {
+        if (v == w || !(lp.cw_bound(w) > best) || !(lp.closed_form(v, w) > best)) continue;
+        const std::optional<PairBox> box = lp.solve(v, w);
+        simplex_runs += box && box->by_simplex;
+        if (box) best = std::max(best, box->length);
+      }
+    }
+  }
+  CHECK(simplex_runs > 1000);  // what the rule saves
+  CHECK(optimum->best.length <= best);
+  CHECK(optimum->best.length >= best - kPairTieUlps * std::numeric_limits<double>::epsilon() / 2 * best);
+}

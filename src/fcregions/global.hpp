@@ -50,6 +50,14 @@ struct GlobalOptimum {
   GlobalStats stats;
 };
 
+// With fingers sharing an edge, a pair whose closed-form bound beats the
+// incumbent by no more than this many ulps of it is not solved: its bound is
+// then tight up to rounding, and the simplex (a run per pair) would return
+// the incumbent again, an ulp or so below the bound (3 562 such pairs on a
+// star-shaped 16-gon, bench/, each 1 ulp above). The optimum is exact up to
+// that: within 4 ulps of the incumbent, far below the simplex's own rounding.
+inline constexpr double kPairTieUlps = 4;
+
 // The optimum over boxes of positive length (longer than tol::kRegion * L,
 // below which a region is a point); nothing when there is none.
 std::optional<GlobalOptimum> global_optimum(const Problem& problem, const FastClosure& closure,
