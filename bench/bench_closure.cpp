@@ -23,7 +23,6 @@
 //   bench_closure [--benchmark_... options]
 
 #include <algorithm>
-#include <cstdio>
 #include <exception>
 #include <random>
 
@@ -138,12 +137,4 @@ void register_benchmarks() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    register_benchmarks();
-    return bench::run_benchmarks(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench_closure: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return bench::run_benchmarks(argc, argv, register_benchmarks); }

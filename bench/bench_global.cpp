@@ -20,7 +20,6 @@
 //   bench_global [--benchmark_... options]
 
 #include <algorithm>
-#include <cstdio>
 #include <exception>
 #include <limits>
 #include <memory>
@@ -123,12 +122,4 @@ void register_benchmarks() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    register_benchmarks();
-    return bench::run_benchmarks(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench_global: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return bench::run_benchmarks(argc, argv, register_benchmarks); }

@@ -7,7 +7,6 @@
 //
 //   bench_library [--benchmark_... options]
 
-#include <cstdio>
 #include <exception>
 
 #include "fcregions/library.hpp"
@@ -46,12 +45,4 @@ void register_benchmarks() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    register_benchmarks();
-    return bench::run_benchmarks(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench_library: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return bench::run_benchmarks(argc, argv, register_benchmarks); }

@@ -9,7 +9,6 @@
 //   bench_methods [--benchmark_... options]
 
 #include <algorithm>
-#include <cstdio>
 #include <exception>
 #include <filesystem>
 
@@ -49,12 +48,4 @@ void register_benchmarks() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    register_benchmarks();
-    return bench::run_benchmarks(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench_methods: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return bench::run_benchmarks(argc, argv, register_benchmarks); }

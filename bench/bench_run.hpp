@@ -4,6 +4,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <exception>
+
 namespace fcregions::bench {
 
 // Repetitions of a benchmark whose single call takes about `seconds`:
@@ -16,13 +19,21 @@ inline benchmark::internal::Benchmark* repeat(benchmark::internal::Benchmark* b,
   return b->ReportAggregatesOnly(true);
 }
 
-// main() of every bench program, after it registered its benchmarks.
-inline int run_benchmarks(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+// main() of every bench program: registers its benchmarks (which may throw,
+// e.g. when an instance does not bind) and runs them; an exception is one
+// line on stderr and exit status 1.
+inline int run_benchmarks(int argc, char** argv, void (*register_benchmarks)()) {
+  try {
+    register_benchmarks();
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
+    return 1;
+  }
 }
 
 }  // namespace fcregions::bench

@@ -9,7 +9,6 @@
 //   bench_subspaces [--benchmark_... options]
 
 #include <chrono>
-#include <cstdio>
 #include <exception>
 #include <memory>
 
@@ -50,12 +49,4 @@ void register_benchmarks() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    register_benchmarks();
-    return bench::run_benchmarks(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench_subspaces: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return bench::run_benchmarks(argc, argv, register_benchmarks); }

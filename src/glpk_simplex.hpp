@@ -8,7 +8,10 @@
 
 #include <glpk.h>
 
+#include <Eigen/Core>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "fcregions/tolerance.hpp"
 
@@ -91,6 +94,31 @@ inline Run simplex(glp_prob* lp, int pivot_limit = 0) {
     glp_term_out(terminal);
     glp_std_basis(lp);
   }
+}
+
+using ProblemPtr = std::unique_ptr<glp_prob, decltype(&glp_delete_prob)>;
+
+// maximise c.x subject to A x <= b, x >= 0, as a GLPK problem (the small
+// simplex's LPs, simplex.hpp, when its own answer is not proven).
+inline ProblemPtr dense_lp(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& c) {
+  ProblemPtr lp(glp_create_prob(), glp_delete_prob);
+  glp_set_obj_dir(lp.get(), GLP_MAX);
+  const int m = static_cast<int>(A.rows()), n = static_cast<int>(A.cols());
+  glp_add_rows(lp.get(), m);
+  glp_add_cols(lp.get(), n);
+  for (int j = 1; j <= n; ++j) {
+    glp_set_col_bnds(lp.get(), j, GLP_LO, 0.0, 0.0);
+    glp_set_obj_coef(lp.get(), j, c(j - 1));
+  }
+  std::vector<int> ia{0}, ja{0};
+  std::vector<double> ar{0.0};
+  for (int i = 1; i <= m; ++i) {
+    glp_set_row_bnds(lp.get(), i, GLP_UP, 0.0, b(i - 1));
+    for (int j = 1; j <= n; ++j)
+      if (A(i - 1, j - 1) != 0) ia.push_back(i), ja.push_back(j), ar.push_back(A(i - 1, j - 1));
+  }
+  glp_load_matrix(lp.get(), static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
+  return lp;
 }
 
 }  // namespace fcregions::glpk

@@ -1,10 +1,7 @@
 #include "fcregions/simplex.hpp"
 
-#include <glpk.h>
-
 #include <cmath>
 #include <limits>
-#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -191,23 +188,8 @@ bool proves_optimum(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Ei
 // feasibility on the data as the tableau's is (GLPK's own tolerances are
 // tighter), and is `failed` should it not pass.
 SimplexResult glpk_maximize(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& c) {
-  std::unique_ptr<glp_prob, decltype(&glp_delete_prob)> lp(glp_create_prob(), glp_delete_prob);
-  glp_set_obj_dir(lp.get(), GLP_MAX);
-  const int m = static_cast<int>(A.rows()), n = static_cast<int>(A.cols());
-  glp_add_rows(lp.get(), m);
-  glp_add_cols(lp.get(), n);
-  for (int j = 1; j <= n; ++j) {
-    glp_set_col_bnds(lp.get(), j, GLP_LO, 0.0, 0.0);
-    glp_set_obj_coef(lp.get(), j, c(j - 1));
-  }
-  std::vector<int> ia{0}, ja{0};
-  std::vector<double> ar{0.0};
-  for (int i = 1; i <= m; ++i) {
-    glp_set_row_bnds(lp.get(), i, GLP_UP, 0.0, b(i - 1));
-    for (int j = 1; j <= n; ++j)
-      if (A(i - 1, j - 1) != 0) ia.push_back(i), ja.push_back(j), ar.push_back(A(i - 1, j - 1));
-  }
-  glp_load_matrix(lp.get(), static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
+  const glpk::ProblemPtr lp = glpk::dense_lp(A, b, c);
+  const int n = static_cast<int>(A.cols());
   SimplexResult result;
   result.by_glpk = true;
   switch (glpk::simplex(lp.get()).outcome) {

@@ -6,7 +6,6 @@
 #include <glpk.h>
 
 #include <catch2/catch.hpp>
-#include <memory>
 #include <random>
 #include <sstream>
 
@@ -27,25 +26,10 @@ struct Reference {
 
 // maximise c.x s.t. A x <= b, x >= 0 by GLPK's exact (rational) simplex,
 // glp_exact: the exact optimum of the data as given, by other code than the
-// tableau and than its floating-point GLPK fallback.
+// tableau and than its floating-point GLPK fallback (the two share only
+// glpk::dense_lp, which loads the data).
 Reference glpk_maximize(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& c) {
-  std::unique_ptr<glp_prob, decltype(&glp_delete_prob)> lp(glp_create_prob(), glp_delete_prob);
-  glp_set_obj_dir(lp.get(), GLP_MAX);
-  const int m = static_cast<int>(A.rows()), n = static_cast<int>(A.cols());
-  glp_add_rows(lp.get(), m);
-  glp_add_cols(lp.get(), n);
-  for (int j = 1; j <= n; ++j) {
-    glp_set_col_bnds(lp.get(), j, GLP_LO, 0.0, 0.0);
-    glp_set_obj_coef(lp.get(), j, c(j - 1));
-  }
-  std::vector<int> ia{0}, ja{0};
-  std::vector<double> ar{0.0};
-  for (int i = 1; i <= m; ++i) {
-    glp_set_row_bnds(lp.get(), i, GLP_UP, 0.0, b(i - 1));
-    for (int j = 1; j <= n; ++j)
-      if (A(i - 1, j - 1) != 0) ia.push_back(i), ja.push_back(j), ar.push_back(A(i - 1, j - 1));
-  }
-  glp_load_matrix(lp.get(), static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
+  const glpk::ProblemPtr lp = glpk::dense_lp(A, b, c);
   glp_smcp parm;
   glp_init_smcp(&parm);
   parm.msg_lev = GLP_MSG_OFF;
