@@ -51,7 +51,7 @@ add_library(fcregions
   src/construction.cpp
 )
 if(FCREGIONS_FIGURES)
-  target_sources(fcregions PRIVATE src/figure.cpp)
+  target_sources(fcregions PRIVATE src/figure.cpp src/figure_paint.cpp)
   target_include_directories(fcregions PRIVATE ${CAIRO_INCLUDE_DIR})
   target_link_libraries(fcregions PRIVATE ${CAIRO_LIBRARY})
 else()

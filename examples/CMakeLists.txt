@@ -9,3 +9,9 @@ find_package(fcregions REQUIRED)
 
 add_executable(solve_and_certify solve_and_certify.cpp)
 target_link_libraries(solve_and_certify PRIVATE fcregions::fcregions)
+
+add_executable(best_assignment best_assignment.cpp)
+target_link_libraries(best_assignment PRIVATE fcregions::fcregions)
+
+add_executable(draw_figure draw_figure.cpp)
+target_link_libraries(draw_figure PRIVATE fcregions::fcregions)

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
+#include "fcregions/number_text.hpp"
 #include "fcregions/tolerance.hpp"
 
 namespace fcregions {
@@ -22,23 +22,6 @@ std::optional<std::size_t> shared_finger(const std::array<std::size_t, 4>& finge
     for (std::size_t b = a + 1; b < 3; ++b)
       if (finger[roles[a]] == finger[roles[b]]) return finger[roles[a]];
   return std::nullopt;
-}
-
-// The largest common length of regions laid along one edge in `chain` order.
-double chain_capacity(const std::vector<Interval>& c, const std::vector<std::size_t>& chain, double gap) {
-  double best = kInf;
-  for (std::size_t p = 0; p < chain.size(); ++p)
-    for (std::size_t q = p; q < chain.size(); ++q) {
-      const double count = static_cast<double>(q - p + 1);
-      best = std::min(best, (c[chain[q]].hi - c[chain[p]].lo - (count - 1) * gap) / count);
-    }
-  return best;
-}
-
-std::string show(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
 }
 
 }  // namespace
@@ -473,7 +456,7 @@ void Algorithm2::place(Run& r, const EdgeOrder* order) const {
   if (r.failed_step == 0 && !(r.placement.min_length > tol::kRegion * scale_)) {
     r.failed_step = 6;
     r.reason = "step 6: cut to the allowed intervals and kept min_gap apart, the shortest region has length " +
-               show(r.placement.min_length);
+               format_number(r.placement.min_length);
   }
 }
 

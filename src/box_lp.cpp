@@ -84,6 +84,16 @@ std::vector<EdgeOrder> same_edge_orders(const std::vector<std::size_t>& edges) {
   return orders;
 }
 
+double chain_capacity(const std::vector<Interval>& within, const std::vector<std::size_t>& chain, double gap) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t p = 0; p < chain.size(); ++p)
+    for (std::size_t q = p; q < chain.size(); ++q) {
+      const double count = static_cast<double>(q - p + 1);
+      best = std::min(best, (within[chain[q]].hi - within[chain[p]].lo - (count - 1) * gap) / count);
+    }
+  return best;
+}
+
 BoxLp box_lp_of(const Problem& problem, std::vector<Interval> allowed) {
   BoxLp lp;
   lp.allowed = std::move(allowed);
@@ -93,7 +103,11 @@ BoxLp box_lp_of(const Problem& problem, std::vector<Interval> allowed) {
   return lp;
 }
 
-BoxLpSolution solve_box_lp(const BoxLp& lp, const EdgeOrder& order) {
+namespace {
+
+// The LP of docs/methods.md ("lp") in GLPK, every length divided by L. Columns:
+// a_i (1..n), b_i (n+1..2n), z (2n+1).
+GlpProblem glpk_problem(const BoxLp& lp, const EdgeOrder& order) {
   const double L = lp.length_scale;
   const int n = static_cast<int>(lp.allowed.size());
   const int z = 2 * n + 1;
@@ -128,7 +142,34 @@ BoxLpSolution solve_box_lp(const BoxLp& lp, const EdgeOrder& order) {
     glp_set_row_bnds(p.get(), static_cast<int>(r) + 1, rows[r].type, rows[r].lo, rows[r].hi);
   }
   glp_load_matrix(p.get(), static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
+  return p;
+}
 
+// The optimal box, clamped into the allowed intervals, with the gap rows
+// made exact: GLPK meets them only up to its tolerance, and regions on one
+// edge must never overlap by a rounding error.
+std::vector<Interval> optimal_box(glp_prob* p, const BoxLp& lp, const EdgeOrder& order) {
+  const double L = lp.length_scale;
+  const int n = static_cast<int>(lp.allowed.size());
+  std::vector<Interval> box;
+  for (int i = 0; i < n; ++i) {
+    const Interval& allowed = lp.allowed[i];
+    const double a = std::clamp(glp_get_col_prim(p, 1 + i) * L, allowed.lo, allowed.hi);
+    const double b = std::clamp(glp_get_col_prim(p, 1 + n + i) * L, a, allowed.hi);
+    box.push_back({a, b});
+  }
+  for (const std::vector<std::size_t>& chain : order)
+    for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
+      Interval& next = box[chain[k + 1]];
+      next.lo = std::min(std::max(next.lo, box[chain[k]].hi + lp.min_gap), next.hi);
+    }
+  return box;
+}
+
+}  // namespace
+
+BoxLpSolution solve_box_lp(const BoxLp& lp, const EdgeOrder& order) {
+  const GlpProblem p = glpk_problem(lp, order);
   BoxLpSolution s;
   s.order = order;
   s.lps_solved = 1;
@@ -147,20 +188,8 @@ BoxLpSolution solve_box_lp(const BoxLp& lp, const EdgeOrder& order) {
     return s;
   }
   s.status = LpStatus::optimal;
-  s.min_length = glp_get_obj_val(p.get()) * L;
-  for (int i = 0; i < n; ++i) {
-    const Interval& allowed = lp.allowed[i];
-    const double a = std::clamp(glp_get_col_prim(p.get(), 1 + i) * L, allowed.lo, allowed.hi);
-    const double b = std::clamp(glp_get_col_prim(p.get(), 1 + n + i) * L, a, allowed.hi);
-    s.box.push_back({a, b});
-  }
-  // GLPK meets the gap rows only up to its tolerance; make them exact, so that
-  // regions on one edge never overlap by a rounding error.
-  for (const std::vector<std::size_t>& chain : order)
-    for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
-      Interval& next = s.box[chain[k + 1]];
-      next.lo = std::min(std::max(next.lo, s.box[chain[k]].hi + lp.min_gap), next.hi);
-    }
+  s.min_length = glp_get_obj_val(p.get()) * lp.length_scale;
+  s.box = optimal_box(p.get(), lp, order);
   return s;
 }
 

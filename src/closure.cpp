@@ -65,12 +65,6 @@ TorqueLpResult torque_lp(const GraspModel& model, const std::vector<Interval>& b
   return out;
 }
 
-Closure classify(double margin_relative) {
-  if (margin_relative > tol::kMargin) return Closure::fc;
-  if (margin_relative >= -tol::kMargin) return Closure::critical;
-  return Closure::not_fc;
-}
-
 bool box_is_point(const std::vector<Interval>& box) {
   return std::all_of(box.begin(), box.end(), [](const Interval& iv) { return iv.lo == iv.hi; });
 }
@@ -105,6 +99,12 @@ std::string to_string(Closure c) {
     case Closure::not_fc: break;
   }
   return "not_fc";
+}
+
+Closure classify(double margin, double tolerance) {
+  if (margin > tolerance) return Closure::fc;
+  if (margin >= -tolerance) return Closure::critical;
+  return Closure::not_fc;
 }
 
 Closure forces_span_plane(const GraspModel& model) {
@@ -149,7 +149,7 @@ ClosureVerdict certify_box(const GraspModel& model, const std::vector<Interval>&
     }
   }
   v.margin = -worst * model.length_scale;
-  v.closure = classify(-worst);
+  v.closure = classify(-worst, tol::kMargin);
   if (v.closure == Closure::fc) {
     v.reason.clear();
   } else if (v.closure == Closure::not_fc) {

@@ -10,12 +10,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-Closure classify(double ccw, double cw, double tol) {
-  if (ccw > tol && cw < -tol) return Closure::fc;
-  if (ccw < -tol || cw > tol) return Closure::not_fc;
-  return Closure::critical;
-}
-
 TorqueRow flat(const AffineForm& form) {
   TorqueRow row;
   row.constant = form.constant;
@@ -80,7 +74,7 @@ Closure FastClosure::test(const std::vector<double>& t) const {
     cw = std::min(cw, v);
     if (ccw > tolerance_ && cw < -tolerance_) return Closure::fc;  // nothing later can change it
   }
-  return classify(ccw, cw, tolerance_);
+  return classify(std::min(ccw, -cw), tolerance_);
 }
 
 std::vector<double> FastClosure::low_corner(const std::vector<Interval>& box) const {
@@ -109,7 +103,7 @@ ClosureVerdict FastClosure::certify(const std::vector<Interval>& box) const {
   const std::vector<double> low = low_corner(box), high = high_corner(box);
   const double ccw = best_ccw(low), cw = best_cw(high);
   v.margin = std::min(ccw, -cw);
-  v.closure = classify(ccw, cw, tolerance_);
+  v.closure = classify(*v.margin, tolerance_);
   if (v.closure == Closure::not_fc) {
     const bool ccw_fails = ccw < -tolerance_;
     v.counter_example = ccw_fails ? low : high;

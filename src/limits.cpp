@@ -1,9 +1,10 @@
 #include "fcregions/limits.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <utility>
+
+#include "fcregions/number_text.hpp"
 
 namespace fcregions::limits {
 namespace {
@@ -17,9 +18,7 @@ double choose(double n, int k) {
 std::string count(double x) {
   if (!std::isfinite(x)) return "more than 1e308";
   if (x < 1e15) return std::to_string(static_cast<long long>(x));
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", x);
-  return text;
+  return format_number(x, 3);
 }
 
 double primitive_forces(const Problem& problem) {

@@ -258,97 +258,127 @@ struct Candidate {
   nlohmann::json nlopt;
 };
 
+// The best box so far. A candidate replaces it only when longer by more than
+// the resolution of every length check (tol::kConstraint * L), and the first
+// must beat the shortest region a method reports (tol::kRegion * L): rounding
+// never decides between equally long boxes (the first one found stays,
+// whatever frame the problem is in).
+class Incumbent {
+ public:
+  explicit Incumbent(double length_scale) : L_(length_scale) {}
+  double to_beat() const { return subspace_ ? best_.placement.min_length + tol::kConstraint * L_ : tol::kRegion * L_; }
+  void consider(const Subspace& s, Candidate c) {
+    if (c.placement.min_length > to_beat()) {
+      subspace_ = s;
+      best_ = std::move(c);
+    }
+  }
+  const std::optional<Subspace>& subspace() const { return subspace_; }
+  const Candidate& best() const { return best_; }
+
+ private:
+  double L_;
+  std::optional<Subspace> subspace_;
+  Candidate best_;
+};
+
+// One (subspace, order) of the branch and bound, with its upper bound on the
+// min length (Algorithm2::length_bound, and the regions laid in
+// Algorithm2::reach in that order).
+struct Item {
+  double bound;
+  std::size_t algorithm, order;
+};
+
+// Every (subspace, order), by decreasing bound.
+std::vector<Item> by_bound(const std::vector<Algorithm2>& algorithms, const std::vector<EdgeOrder>& orders,
+                           double min_gap) {
+  std::vector<Item> queue;
+  for (std::size_t a = 0; a < algorithms.size(); ++a) {
+    const double bound = algorithms[a].length_bound();
+    const std::vector<Interval> reach = algorithms[a].reach();
+    for (std::size_t o = 0; o < orders.size(); ++o) {
+      // NaN would break the sort's ordering; no regions are known there.
+      const double b = std::min(bound, place_regions(reach, orders[o], min_gap).min_length);
+      queue.push_back({std::isnan(b) ? -kInf : b, a, o});
+    }
+  }
+  std::stable_sort(queue.begin(), queue.end(), [](const Item& a, const Item& b) { return a.bound > b.bound; });
+  return queue;
+}
+
+struct Effort {
+  std::size_t local_runs = 0;
+  int evaluations = 0;
+};
+
+// One (subspace, order): the global stage runs the heuristic's choices, best
+// first; the local stage refines the best kStarts of them with SLSQP.
+void explore(const Algorithm2& algorithm, const EdgeOrder& order, const Problem& problem,
+             const std::vector<Interval>& allowed, Incumbent& incumbent, Effort& effort) {
+  const Subspace& s = algorithm.subspace();
+  std::vector<Algorithm2::Run> runs;
+  for (const std::vector<double>& choice : algorithm.step1_choices()) {
+    Algorithm2::Run run = algorithm.run(choice, &order);
+    if (run.x && std::isfinite(run.placement.min_length)) runs.push_back(std::move(run));
+  }
+  if (runs.empty()) return;
+  std::stable_sort(runs.begin(), runs.end(), [](const Algorithm2::Run& a, const Algorithm2::Run& b) {
+    return a.placement.min_length > b.placement.min_length;
+  });
+  if (runs.front().failed_step == 0)
+    incumbent.consider(s, {runs.front().placement, algorithm.choices_json(runs.front()), {{"start", "global stage"}}});
+  const Program program(algorithm, problem, allowed, order);
+  if (!program.finite()) return;
+  for (std::size_t r = 0; r < std::min(kStarts, runs.size()); ++r) {
+    const LocalResult local = refine(program, program.start(runs[r]));
+    ++effort.local_runs;
+    effort.evaluations += local.evaluations;
+    const Algorithm2::Run refined = algorithm.run_at(program.step1(local.x), program.y_of(local.x), &order);
+    if (refined.failed_step != 0) continue;
+    incumbent.consider(s, {refined.placement, algorithm.choices_json(refined),
+                           {{"algorithm", "LD_SLSQP"}, {"result", local.code}, {"evaluations", local.evaluations},
+                            {"start", r}}});
+  }
+}
+
 }  // namespace
 
+// Branch and bound over (subspace, order), by decreasing upper bound; the
+// rest is skipped once the bound cannot beat the best.
 MethodOutcome run_optimize(const SolveContext& context) {
   const Problem& problem = context.problem;
   const GraspModel& model = context.closure.model();
   std::vector<std::size_t> edges;
   for (const Finger& f : problem.fingers) edges.push_back(f.edge);
   const std::vector<EdgeOrder> orders = same_edge_orders(edges);
-  const double L = problem.length_scale();
-  const double floor = tol::kRegion * L;
-  std::optional<Subspace> best_subspace;
-  Candidate best;
-  // The floor, or the best box by more than the resolution of every length
-  // check (tol::kConstraint): rounding never decides between equally long
-  // boxes (the first one found stays, whatever frame the problem is in).
-  auto to_beat = [&] { return best_subspace ? best.placement.min_length + tol::kConstraint * L : floor; };
-  auto consider = [&](const Subspace& s, Candidate c) {
-    if (c.placement.min_length > to_beat()) {
-      best_subspace = s;
-      best = std::move(c);
-    }
-  };
-  // Branch and bound over (subspace, order): by decreasing upper bound
-  // (Algorithm2::length_bound, and the regions laid in Algorithm2::reach in
-  // that order); the rest is skipped once the bound cannot beat the best.
   std::vector<Algorithm2> algorithms;
-  struct Item {
-    double bound;
-    std::size_t algorithm, order;
-  };
-  std::vector<Item> queue;
-  for (const Subspace& s : fc_subspaces(model)) {
-    algorithms.emplace_back(problem, model, s, context.allowed);
-    const double bound = algorithms.back().length_bound();
-    const std::vector<Interval> reach = algorithms.back().reach();
-    for (std::size_t o = 0; o < orders.size(); ++o) {
-      // NaN would break the sort's ordering; no regions are known there.
-      const double b = std::min(bound, place_regions(reach, orders[o], problem.min_gap).min_length);
-      queue.push_back({std::isnan(b) ? -kInf : b, algorithms.size() - 1, o});
-    }
-  }
-  std::stable_sort(queue.begin(), queue.end(), [](const Item& a, const Item& b) { return a.bound > b.bound; });
-  const std::size_t subspaces = algorithms.size();
-  std::size_t explored = 0, local_runs = 0;
-  int evaluations = 0;
+  for (const Subspace& s : fc_subspaces(model)) algorithms.emplace_back(problem, model, s, context.allowed);
+  const std::vector<Item> queue = by_bound(algorithms, orders, problem.min_gap);
+  Incumbent incumbent(problem.length_scale());
+  Effort effort;
+  std::size_t explored = 0;
   for (const Item& item : queue) {
-    if (item.bound <= to_beat()) break;
+    if (item.bound <= incumbent.to_beat()) break;
     ++explored;
-    const Algorithm2& algorithm = algorithms[item.algorithm];
-    const Subspace& s = algorithm.subspace();
-    const EdgeOrder& order = orders[item.order];
-    // Global stage: the heuristic's choices, best first.
-    std::vector<Algorithm2::Run> runs;
-    for (const std::vector<double>& choice : algorithm.step1_choices()) {
-      Algorithm2::Run run = algorithm.run(choice, &order);
-      if (run.x && std::isfinite(run.placement.min_length)) runs.push_back(std::move(run));
-    }
-    if (runs.empty()) continue;
-    std::stable_sort(runs.begin(), runs.end(), [](const Algorithm2::Run& a, const Algorithm2::Run& b) {
-      return a.placement.min_length > b.placement.min_length;
-    });
-    if (runs.front().failed_step == 0)
-      consider(s, {runs.front().placement, algorithm.choices_json(runs.front()), {{"start", "global stage"}}});
-    // Local stage.
-    const Program program(algorithm, problem, context.allowed, order);
-    if (!program.finite()) continue;
-    for (std::size_t r = 0; r < std::min(kStarts, runs.size()); ++r) {
-      const LocalResult local = refine(program, program.start(runs[r]));
-      ++local_runs;
-      evaluations += local.evaluations;
-      const Algorithm2::Run refined = algorithm.run_at(program.step1(local.x), program.y_of(local.x), &order);
-      if (refined.failed_step != 0) continue;
-      consider(s, {refined.placement, algorithm.choices_json(refined),
-                   {{"algorithm", "LD_SLSQP"}, {"result", local.code}, {"evaluations", local.evaluations},
-                    {"start", r}}});
-    }
+    explore(algorithms[item.algorithm], orders[item.order], problem, context.allowed, incumbent, effort);
   }
+  const std::size_t subspaces = algorithms.size();
   MethodOutcome out;
   out.details = {{"subspaces", subspaces},
                  {"subspaces_and_orders", queue.size()},
                  {"explored", explored},
-                 {"local_runs", local_runs},
-                 {"evaluations", evaluations}};
-  if (!best_subspace) {
+                 {"local_runs", effort.local_runs},
+                 {"evaluations", effort.evaluations}};
+  if (!incumbent.subspace()) {
     out.reason = subspaces == 0 ? "no convex FC-subspace: no four primitive forces positively span the plane"
                                 : "NLopt found no box of positive size in any of the " + std::to_string(subspaces) +
                                       " subspaces";
     return out;
   }
+  const Candidate& best = incumbent.best();
   out.box = best.placement.box;
-  out.details["subspace"] = subspace_details(model, *best_subspace);
+  out.details["subspace"] = subspace_details(model, *incumbent.subspace());
   out.details["subspace_min_length"] = best.placement.min_length;
   out.details["choices"] = best.choices;
   out.details["nlopt"] = best.nlopt;

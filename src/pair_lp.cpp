@@ -25,20 +25,16 @@ PairLp::PairLp(const FastClosure& closure, const std::vector<Interval>& allowed,
       scale_(closure.model().length_scale),
       gap_(min_gap),
       cap_(kInf) {
+  std::vector<Interval> in_frame;
   for (const Interval& iv : allowed) {
-    lo_.push_back(orientation_ > 0 ? iv.lo : -iv.hi);
-    hi_.push_back(orientation_ > 0 ? iv.hi : -iv.lo);
+    in_frame.push_back(orientation_ > 0 ? iv : Interval{-iv.hi, -iv.lo});
+    lo_.push_back(in_frame.back().lo);
+    hi_.push_back(in_frame.back().hi);
     cap_ = std::min(cap_, iv.length());
   }
   for (std::vector<std::size_t>& chain : order) {
     if (orientation_ < 0) std::reverse(chain.begin(), chain.end());
-    // Fingers chain[a..b] fit, each with length z and min_gap between them,
-    // between the lower end of chain[a] and the upper end of chain[b]; these
-    // are the only conditions of a chain of difference constraints.
-    for (std::size_t a = 0; a < chain.size(); ++a)
-      for (std::size_t b = a + 1; b < chain.size(); ++b)
-        cap_ = std::min(cap_, (hi_[chain[b]] - lo_[chain[a]] - static_cast<double>(b - a) * gap_) /
-                                  static_cast<double>(b - a + 1));
+    cap_ = std::min(cap_, chain_capacity(in_frame, chain, gap_));
     chains_.push_back(std::move(chain));
   }
   for (const TorqueRow& r : closure.torques()) {

@@ -142,12 +142,6 @@ void emit(const GraspModel& model, const Quad& q, const std::function<void(const
   visit(make_subspace(model, q, -1));
 }
 
-Closure classify(double margin, double length_scale) {
-  if (margin > tol::kMargin * length_scale) return Closure::fc;
-  if (margin >= -tol::kMargin * length_scale) return Closure::critical;
-  return Closure::not_fc;
-}
-
 // The paper's Algorithm 1 with closed cones (docs/subspaces.md).
 void algorithm1(const GraspModel& model, const std::function<void(const Subspace&)>& visit) {
   const auto& prims = model.primitives;
@@ -248,7 +242,7 @@ double Subspace::max_margin(const std::vector<Interval>& box) const {
 }
 
 Closure Subspace::contains(const std::vector<double>& t, double length_scale) const {
-  return classify(margin(t), length_scale);
+  return classify(margin(t), tol::kMargin * length_scale);
 }
 
 void for_each_fc_subspace(const GraspModel& model, const std::function<void(const Subspace&)>& visit,
@@ -270,7 +264,7 @@ double best_margin(const std::vector<Subspace>& subspaces, const std::vector<dou
 }
 
 Closure in_fc_space(const std::vector<Subspace>& subspaces, const std::vector<double>& t, double length_scale) {
-  return classify(best_margin(subspaces, t), length_scale);
+  return classify(best_margin(subspaces, t), tol::kMargin * length_scale);
 }
 
 }  // namespace fcregions

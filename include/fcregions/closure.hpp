@@ -32,6 +32,12 @@ namespace fcregions {
 enum class Closure { not_fc, critical, fc };
 std::string to_string(Closure c);
 
+// The state of a grasp (or of the worst grasp of a box) from its margin, in
+// the units of `tolerance` (tol::kMargin relative to L, or tol::kMargin * L
+// in the problem's units): fc above the tolerance, critical within it of
+// zero, not_fc below. Every test of the library classifies this one way.
+Closure classify(double margin, double tolerance);
+
 // Whether the force directions positively span the plane: `critical` when the
 // largest angular gap between consecutive directions is pi within tol::kAngle.
 Closure forces_span_plane(const GraspModel& model);

@@ -1,18 +1,12 @@
 #pragma once
 // Number formatting shared by the commands' human-readable output.
 
-#include <sstream>
 #include <string>
 #include <vector>
 
-namespace fcregions::cli {
+#include "fcregions/number_text.hpp"
 
-inline std::string format_number(double x, int digits = 6) {
-  std::ostringstream os;
-  os.precision(digits);
-  os << x;
-  return os.str();
-}
+namespace fcregions::cli {
 
 inline std::string format_list(const std::vector<double>& xs) {
   std::string out;

@@ -42,6 +42,14 @@ EdgeOrder same_edge_groups(const std::vector<std::size_t>& edges);
 // fingers. One empty order when no edge is shared.
 std::vector<EdgeOrder> same_edge_orders(const std::vector<std::size_t>& edges);
 
+// The largest common length z of regions laid along one edge in `chain`
+// order, each inside its finger's interval of `within` (increasing along the
+// chain), with `gap` between consecutive ones: the smallest, over the runs
+// chain[p..q], of (within[chain[q]].hi - within[chain[p]].lo - (q - p) gap) /
+// (q - p + 1). These are the only conditions of a chain of difference
+// constraints, so z fits iff z <= the capacity.
+double chain_capacity(const std::vector<Interval>& within, const std::vector<std::size_t>& chain, double gap);
+
 struct BoxLp {
   std::vector<Interval> allowed;   // per finger
   std::vector<std::size_t> edges;  // per finger: the edge it touches

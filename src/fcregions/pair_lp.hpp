@@ -29,7 +29,7 @@
 #include <optional>
 #include <vector>
 
-#include "fcregions/box_lp.hpp"  // EdgeOrder
+#include "fcregions/box_lp.hpp"  // EdgeOrder, chain_capacity
 #include "fcregions/fast_closure.hpp"
 #include "fcregions/problem.hpp"
 
