@@ -39,6 +39,7 @@ add_library(fcregions
   src/heuristic.cpp
   src/optimize.cpp
   src/fast_closure.cpp
+  src/quality.cpp
   src/grow.cpp
   src/simplex.cpp
   src/pair_lp.cpp

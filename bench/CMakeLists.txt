@@ -4,15 +4,17 @@ find_package(Qhull QUIET)
 fcregions_require(Qhull_FOUND libqhull-dev)
 
 # What users would pick instead of fcregions, written here from their
-# published descriptions: qhull's hull test of GraspIt! and Dex-Net, and the
-# search-zone method of icrcpp.
-add_library(fcregions_bench_alternatives STATIC wrench_hull.cpp search_zones.cpp)
+# published descriptions: qhull's hull test of GraspIt! and Dex-Net (shared
+# with the tests, tests/support/wrench_hull.hpp), and the search-zone method
+# of icrcpp.
+add_library(fcregions_bench_alternatives STATIC ${PROJECT_SOURCE_DIR}/tests/support/wrench_hull.cpp search_zones.cpp)
 fcregions_target_settings(fcregions_bench_alternatives)
+target_include_directories(fcregions_bench_alternatives PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(fcregions_bench_alternatives PUBLIC fcregions::fcregions fcregions_internal Qhull::qhull_r)
 
 # One benchmark program per source file bench_NAME.cpp; all read the
 # instances in problems/bench/ (bench_instances.hpp).
-foreach(name bench_global bench_closure bench_baseline bench_subspaces bench_methods bench_library)
+foreach(name bench_global bench_closure bench_baseline bench_subspaces bench_methods bench_library bench_quality)
   add_executable(${name} ${name}.cpp)
   fcregions_target_settings(${name})
   target_link_libraries(${name} PRIVATE fcregions_bench_alternatives benchmark::benchmark)

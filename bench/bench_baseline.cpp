@@ -40,7 +40,7 @@
 #include "bench_instances.hpp"
 #include "bench_run.hpp"
 #include "search_zones.hpp"
-#include "wrench_hull.hpp"
+#include "support/wrench_hull.hpp"
 
 using namespace fcregions;
 using bench::Instance;
@@ -163,7 +163,7 @@ RandomRun search_zones_random(const Problem& p, const GraspModel& model, bool ce
     std::vector<double> t;
     for (std::size_t i = 0; i < p.fingers.size(); ++i)
       t.push_back(std::uniform_real_distribution<double>(p.allowed(i)->lo, p.allowed(i)->hi)(rng));
-    if (!bench::respects_min_gap(p, t) || !bench::hull_force_closure(model, t)) continue;
+    if (!bench::respects_min_gap(p, t) || !test::hull_force_closure(model, t)) continue;
     const double start = cpu_seconds();
     // FC by the same hull and within min_gap: the method has regions for it.
     const std::vector<Interval> box = bench::search_zone_regions(p, model, t, kZones).value();

@@ -7,7 +7,7 @@
 //       the sets: its worst case);
 //   lp_test/<class>/...                test_grasp, the LP test (GLPK);
 //   qhull_test/<class>/...             the hull test of GraspIt! and Dex-Net
-//       (wrench_hull.hpp: qhull, origin strictly inside); counter
+//       (tests/support/wrench_hull.hpp: qhull, origin strictly inside); counter
 //       agrees_with_lp, the share of the instance's grasps of both classes
 //       on which it gives the LP's answer;
 //   certificate_fast/<family>/N=<n>    FastClosure::certify (two corners) and
@@ -32,7 +32,7 @@
 
 #include "bench_instances.hpp"
 #include "bench_run.hpp"
-#include "wrench_hull.hpp"
+#include "support/wrench_hull.hpp"
 
 using namespace fcregions;
 using bench::Instance;
@@ -88,7 +88,7 @@ void register_benchmarks() {
     const Grasps grasps = classified_grasps(in, *model, *closure);
     double agree = 0;
     for (const auto* set : {&grasps.fc, &grasps.not_fc})
-      for (const Grasp& t : *set) agree += bench::hull_force_closure(*model, t) == (set == &grasps.fc);
+      for (const Grasp& t : *set) agree += test::hull_force_closure(*model, t) == (set == &grasps.fc);
     agree /= static_cast<double>(grasps.fc.size() + grasps.not_fc.size());
     const double sets = static_cast<double>(closure->sets().size());
     for (const auto& [cls, list] : {std::pair{"fc", grasps.fc}, std::pair{"not_fc", grasps.not_fc}}) {
@@ -116,7 +116,7 @@ void register_benchmarks() {
                                                    std::size_t k = 0;
                                                    for (auto _ : s)
                                                      benchmark::DoNotOptimize(
-                                                         bench::hull_force_closure(*model, list[k++ % list.size()]));
+                                                         test::hull_force_closure(*model, list[k++ % list.size()]));
                                                    s.counters["agrees_with_lp"] = agree;
                                                  }),
                     0);

@@ -216,7 +216,7 @@ def closure_section(runs):
     return ("Force-closure tests of one grasp (CPU time, mean over seeded grasps of each class: FC, and not FC, "
             "where the fast test makes a full pass over the dependent sets, its worst case) and the two "
             "certificates of a box (on global's regions, where force closure binds). qhull: the hull test of "
-            "GraspIt! and Dex-Net (`bench/wrench_hull.hpp`), scored by how often it gives the LP test's "
+            "GraspIt! and Dex-Net (`tests/support/wrench_hull.hpp`), scored by how often it gives the LP test's "
             "answer; the ratios divide by the fast test's worst class:\n\n" +
             table(["instance", "N", "sets", "fast, FC", "fast, not FC", "LP, FC", "LP, not FC", "qhull, FC",
                    "qhull, not FC", "qhull / fast", "LP / fast", "qhull agrees", "two corners", "LP certificate",

@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "fcregions/tolerance.hpp"
-#include "wrench_hull.hpp"
+#include "support/wrench_hull.hpp"
 
 namespace fcregions::bench {
 namespace {
@@ -33,11 +33,11 @@ std::optional<std::vector<Interval>> search_zone_regions(const Problem& problem,
                                                          const SearchZoneOptions& options) {
   const std::size_t n = problem.fingers.size();
   if (!respects_min_gap(problem, prototype)) return std::nullopt;
-  const std::vector<Eigen::Vector3d> wrenches = scaled_wrenches(model, prototype);
-  const std::optional<std::vector<HullFacet>> hull = wrench_hull(wrenches);
+  const std::vector<Eigen::Vector3d> wrenches = test::scaled_wrenches(model, prototype);
+  const std::optional<std::vector<test::HullFacet>> hull = test::wrench_hull(wrenches);
   if (!hull) return std::nullopt;
   double quality = std::numeric_limits<double>::infinity();
-  for (const HullFacet& f : *hull) quality = std::min(quality, -f.offset);
+  for (const test::HullFacet& f : *hull) quality = std::min(quality, -f.offset);
   if (!(quality > tol::kMargin)) return std::nullopt;
   const double rho = options.quality_fraction * quality;
   // The zones of each hull vertex, by finger.
@@ -45,7 +45,7 @@ std::optional<std::vector<Interval>> search_zone_regions(const Problem& problem,
   {
     std::vector<Zone> of_point(wrenches.size());
     std::vector<bool> vertex(wrenches.size(), false);
-    for (const HullFacet& f : *hull)
+    for (const test::HullFacet& f : *hull)
       for (int p : f.points) {
         of_point[p].normals.push_back(f.normal);
         vertex[p] = true;

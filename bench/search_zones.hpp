@@ -4,7 +4,7 @@
 // description; what users of that library would get on our instances.
 //
 // From a force-closure prototype grasp: the convex hull of its primitive
-// wrenches (wrench_hull.hpp) contains a ball about the origin of radius r,
+// wrenches (tests/support/wrench_hull.hpp) contains a ball about the origin of radius r,
 // its quality. Each facet's plane, moved parallel to itself to touch the
 // ball of radius rho = quality_fraction * r, bounds a half-space beyond it;
 // a vertex of the hull (a primitive wrench of some finger) has one

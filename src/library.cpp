@@ -223,6 +223,7 @@ bool is_counter(const json& value) {
 
 json to_json(const LibraryEntry& entry, const Problem& object, Details details) {
   json line = to_json(entry.result, assignment_problem(object, entry.edges, std::nullopt));
+  line.erase("quality");  // library lines carry no quality yet (issue 11, phase 2)
   if (details != Details::full)
     for (auto it = entry.result.details.begin(); it != entry.result.details.end(); ++it)
       if (details == Details::none || !is_counter(it.value())) line.erase(it.key());

@@ -199,6 +199,10 @@ void validate(const Problem& p) {
     if (f.friction) require_friction(*f.friction, path + ".friction");
   }
   require_non_negative(p.min_gap, "min_gap");
+  if (p.torque_scale) {
+    require_finite(*p.torque_scale, "torque_scale");
+    if (!(*p.torque_scale > 0)) throw InputError("torque_scale", "must be > 0, got " + show(*p.torque_scale));
+  }
 }
 
 Problem parse_problem(const json& j, const std::string& default_name) {
@@ -222,7 +226,8 @@ Problem parse_problem(const json& j, const std::string& default_name) {
   }
   double gap = 0;
   if (const json* g = optional_field(j, "min_gap")) gap = number(*g, "min_gap");
-  Problem p{std::move(name), std::move(poly), com, mu, std::move(fingers), gap};
+  Problem p{std::move(name), std::move(poly), com, mu, std::move(fingers), gap, std::nullopt};
+  if (const json* rho = optional_field(j, "torque_scale")) p.torque_scale = number(*rho, "torque_scale");
   validate(p);
   return p;
 }
@@ -256,12 +261,14 @@ json to_json(const Problem& p) {
     if (f.friction) jf["friction"] = *f.friction;
     fingers.push_back(jf);
   }
-  return {{"name", p.name},
-          {"polygon", poly},
-          {"center_of_mass", {p.center_of_mass.x(), p.center_of_mass.y()}},
-          {"friction", p.friction},
-          {"fingers", fingers},
-          {"min_gap", p.min_gap}};
+  json j = {{"name", p.name},
+            {"polygon", poly},
+            {"center_of_mass", {p.center_of_mass.x(), p.center_of_mass.y()}},
+            {"friction", p.friction},
+            {"fingers", fingers},
+            {"min_gap", p.min_gap}};
+  if (p.torque_scale) j["torque_scale"] = *p.torque_scale;
+  return j;
 }
 
 }  // namespace fcregions

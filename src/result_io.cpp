@@ -29,10 +29,56 @@ json to_json(const Result& result, const Problem& problem) {
   j["min_length"] = result.min_length();
   j["regions"] = regions;
   j["certified"] = result.certified;
+  if (result.quality) {
+    const BoxQuality& q = *result.quality;
+    j["quality"] = {{"epsilon", q.epsilon},
+                    {"grasp", q.grasp},
+                    {"direction", {q.direction.x(), q.direction.y(), q.direction.z()}},
+                    {"torque_scale", q.torque_scale}};
+  }
   j["seconds"] = result.seconds;
   for (auto it = result.details.begin(); it != result.details.end(); ++it) j[it.key()] = it.value();
   return j;
 }
+
+namespace {
+
+// n finite numbers at `field` of `j`.
+std::vector<double> numbers(const json& j, const std::string& field, std::size_t n) {
+  if (!j.is_array() || j.size() != n)
+    throw InputError(field, "must be an array of " + std::to_string(n) + " numbers");
+  std::vector<double> x;
+  for (const json& v : j) {
+    if (!v.is_number() || !std::isfinite(v.get<double>())) throw InputError(field, "must hold finite numbers");
+    x.push_back(v.get<double>());
+  }
+  return x;
+}
+
+double positive_number(const json& j, const std::string& field, bool zero_allowed) {
+  if (!j.is_number() || !std::isfinite(j.get<double>()) || j.get<double>() < 0 || (!zero_allowed && j.get<double>() == 0))
+    throw InputError(field, zero_allowed ? "must be a finite number >= 0" : "must be a finite number > 0");
+  return j.get<double>();
+}
+
+// The "quality" object that to_json writes, for a problem with n fingers.
+BoxQuality parse_quality(const json& j, std::size_t n) {
+  if (!j.is_object()) throw InputError("quality", "must be an object {epsilon, grasp, direction, torque_scale}");
+  auto field = [&](const char* key) -> const json& {
+    const auto it = j.find(key);
+    if (it == j.end()) throw InputError(std::string("quality.") + key, "is required");
+    return *it;
+  };
+  BoxQuality q;
+  q.epsilon = positive_number(field("epsilon"), "quality.epsilon", true);
+  q.grasp = numbers(field("grasp"), "quality.grasp", n);
+  const std::vector<double> u = numbers(field("direction"), "quality.direction", 3);
+  q.direction = {u[0], u[1], u[2]};
+  q.torque_scale = positive_number(field("torque_scale"), "quality.torque_scale", false);
+  return q;
+}
+
+}  // namespace
 
 Status parse_status(const json& j) {
   const auto status = j.find("status");
@@ -95,6 +141,7 @@ Result parse_result(const json& j, const Problem& problem) {
                                            " in the problem (" + std::to_string(problem.fingers[i].edge) + ")");
     r.regions[i] = Region{i, {std::max(lo, 0.0), std::min(hi, length)}};
   }
+  if (const auto q = j.find("quality"); q != j.end()) r.quality = parse_quality(*q, n);
   return r;
 }
 

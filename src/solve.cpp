@@ -10,6 +10,7 @@
 #include "fcregions/limits.hpp"
 #include "fcregions/lp.hpp"
 #include "fcregions/optimize.hpp"
+#include "fcregions/quality.hpp"
 
 namespace fcregions {
 namespace {
@@ -90,6 +91,7 @@ Result solve(const Problem& problem, Method method) {
   for (std::size_t i = 0; i < box.size(); ++i) result.regions.push_back({i, box[i]});
   finish(result);
   result.certified = passes_certificates(problem, closure, box);  // not part of the method's time
+  if (result.certified) result.quality = box_quality(closure, torque_scale(problem), box);
   return result;
 }
 

@@ -30,8 +30,14 @@ add_executable(fcregions_tests
   test_translation.cpp
   test_extreme_input.cpp
   test_simplex.cpp
+  support/wrench_hull.cpp
+  test_quality.cpp
 )
 fcregions_target_settings(fcregions_tests)
+# qhull (Debian's libqhull-dev, tests and benchmarks only): the independent hull of test_quality.cpp.
+find_package(Qhull QUIET)
+fcregions_require(Qhull_FOUND libqhull-dev)
+target_link_libraries(fcregions_tests PRIVATE Qhull::qhull_r)
 target_include_directories(fcregions_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # src/glpk_simplex.hpp, the library's private way of running GLPK, is tested directly.
 target_include_directories(fcregions_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${GLPK_INCLUDE_DIR})

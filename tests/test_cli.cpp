@@ -235,3 +235,47 @@ TEST_CASE("a box with an end that is not a finite number is never within the con
   CHECK_THAT(*fcregions::constraint_violation(problem, short_box), Catch::Contains("3 regions for 4 fingers"));
   CHECK_FALSE(fcregions::passes_certificates(problem, closure, short_box));
 }
+
+TEST_CASE("fc prints the grasp's Ferrari-Canny epsilon after its verdict and margin") {
+  // The pinwheel grasp at a = 0.5 (tests/test_quality.cpp): b = a / sqrt(2),
+  // epsilon = b / sqrt(1 + 4 b^2) = 1 / (2 sqrt(3)).
+  const std::string pinwheel = shipped_problem("square-pinwheel.json");
+  const CliRun yes = run_cli("fc " + pinwheel + " 1.5 1.5 0.5 0.5");
+  CHECK(yes.status == 0);
+  CHECK_THAT(yes.out, Catch::StartsWith("FC  margin ") && Catch::Contains("  epsilon 0.288675"));
+  const CliRun no = run_cli("fc " + pinwheel + " 0.2 1.5 0.5 0.5");
+  CHECK(no.status == 1);
+  CHECK_THAT(no.out, Catch::StartsWith("not FC") && Catch::Contains("  epsilon 0"));
+}
+
+TEST_CASE("check --min-quality certifies a quality threshold and prints the worst grasp below it") {
+  // The pinwheel box with a in [0.25, 1] per finger: worst epsilon
+  // 0.25 / sqrt(2 + 1.25^2) = 0.13245323570650439, at a corner.
+  const std::string pinwheel = shipped_problem("square-pinwheel.json");
+  const fs::path box = write("quality.json", R"({"status": "found", "regions": [
+      {"finger": 0, "s": [1.25, 2]}, {"finger": 1, "s": [1.25, 2]}, {"finger": 2, "s": [0, 0.75]}, {"finger": 3, "s": [0, 0.75]}]})");
+  const CliRun plain = run_cli("check " + pinwheel + " " + box.string());
+  CHECK(plain.status == 0);
+  CHECK_THAT(plain.out, Catch::StartsWith("certified") && Catch::Contains("  quality 0.132453"));
+  const CliRun above = run_cli("check " + pinwheel + " " + box.string() + " --min-quality 0.13");
+  CHECK(above.status == 0);
+  CHECK_THAT(above.out, Catch::Contains(">= 0.13"));
+  const CliRun below = run_cli("check " + pinwheel + " " + box.string() + " --min-quality 0.14");
+  CHECK(below.status == 1);
+  CHECK_THAT(below.out, Catch::StartsWith("below the quality threshold: the grasp s = ") &&
+                            Catch::Contains("has epsilon 0.132453 < 0.14") && Catch::Contains("< 0.14"));
+  const CliRun bad = run_cli("check " + pinwheel + " " + box.string() + " --min-quality -1");
+  CHECK(bad.status == 2);
+  CHECK_THAT(bad.err, Catch::Contains("--min-quality"));
+}
+
+TEST_CASE("solve --out writes the regions' worst quality, which check accepts") {
+  const std::string problem = shipped_problem("square-friction-mu0.5.json");
+  const fs::path out = write("solved-quality.json", "");
+  REQUIRE(run_cli("solve " + problem + " --out " + out.string()).status == 0);
+  const nlohmann::json j = read_json(out);
+  REQUIRE(j.contains("quality"));
+  CHECK(j["quality"]["grasp"].size() == 2);
+  CHECK(j["quality"]["direction"].size() == 3);
+  CHECK(run_cli("check " + problem + " " + out.string()).status == 0);
+}

@@ -142,7 +142,7 @@ TEST_CASE("on a square with friction, antiparallel pairs decide a large share of
     std::vector<Finger> fingers(3 + k % 2);
     for (std::size_t i = 0; i < fingers.size(); ++i) fingers[i].edge = i;
     const Problem p{"square", Polygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}}), Vec2(0.5, 0.5), 0.1 + unit(rng),
-                    fingers, 0.0};
+                    fingers, 0.0, std::nullopt};
     const GraspModel model = build_grasp_model(p);
     const FastClosure fast(model);
     for (int g = 0; g < 50; ++g) {
@@ -180,7 +180,8 @@ TEST_CASE("nearly antiparallel forces decide like their limit on either side of 
                     Vec2(0.5, 0.5),
                     0.5,
                     {Finger{1, {}, {}, {}}, Finger{3, {}, {}, {}}, Finger{0, {}, {}, {}}},
-                    0.0};
+                    0.0,
+                    std::nullopt};
     const GraspModel model = build_grasp_model(p);
     const FastClosure fast(model);
     Agreement a;
@@ -193,6 +194,8 @@ TEST_CASE("nearly antiparallel forces decide like their limit on either side of 
 
 TEST_CASE("huge friction coefficients keep the fast test exact") {
   Rng rng(1000000);
+  // 1e6 is beyond kMaxFriction (validate() refuses it) on purpose: the fast
+  // test does not rely on the limit to stay exact.
   for (double mu : {10.0, 1e3, 1e6}) {
     CAPTURE(mu);
     for (int k = 0; k < cases(20); ++k) {

@@ -144,7 +144,7 @@ Problem near_degenerate_problem(Rng& rng, int k) {
   const double mu = k % 2 == 0 ? 0.0 : 0.1 + unit(rng);
   Polygon poly(v);
   const Vec2 com = poly.centroid() + 0.05 * Vec2(unit(rng) - 0.5, unit(rng) - 0.5);
-  return Problem{"near-degenerate", std::move(poly), com, mu, std::move(fingers), 0.0};
+  return Problem{"near-degenerate", std::move(poly), com, mu, std::move(fingers), 0.0, std::nullopt};
 }
 
 // What check_pair saw.
@@ -431,7 +431,7 @@ TEST_CASE("pruning solves a small share of the pairs on regular polygons with fr
   for (std::size_t n : {5, 8, 12}) {
     std::vector<Finger> fingers(n);
     for (std::size_t i = 0; i < n; ++i) fingers[i].edge = i;
-    const Problem p{"regular", Polygon(regular_polygon(n, 0.1)), Vec2(0.01, 0.02), 0.4, fingers, 0.0};
+    const Problem p{"regular", Polygon(regular_polygon(n, 0.1)), Vec2(0.01, 0.02), 0.4, fingers, 0.0, std::nullopt};
     const Result r = solve(p, Method::global);
     CAPTURE(n, r.details.dump());
     REQUIRE(r.status == Status::found);

@@ -224,6 +224,8 @@ TEST_CASE("Algorithm 2 never returns a number that is not finite, at any frictio
   // Friction up to 1e300 (the lines of action all but parallel to their
   // edges) and step-1 choices that are not numbers or lie far off the edge:
   // each run either fails or has finite candidates and a finite placement.
+  // Beyond kMaxFriction on purpose: validate() refuses such problems, and
+  // Algorithm 2 must not rely on that to stay finite.
   const double nan = std::numeric_limits<double>::quiet_NaN();
   int runs = 0, failed = 0;
   for (double mu : {0.5, 1e6, 1e12, 1e15, 1e300}) {

@@ -15,7 +15,7 @@ namespace {
 Problem regular(std::size_t vertices, std::size_t fingers, double mu) {
   std::vector<Finger> f(fingers);
   for (std::size_t i = 0; i < fingers; ++i) f[i].edge = i * vertices / fingers;
-  return Problem{"regular", Polygon(test::regular_polygon(vertices)), Vec2(0, 0), mu, f, 0.0};
+  return Problem{"regular", Polygon(test::regular_polygon(vertices)), Vec2(0, 0), mu, f, 0.0, std::nullopt};
 }
 
 }  // namespace
@@ -71,7 +71,8 @@ Problem crowded_edge(const std::vector<std::optional<Interval>>& reaches) {
   std::vector<Finger> fingers;
   for (const std::optional<Interval>& reach : reaches) fingers.push_back(Finger{0, reach, std::nullopt, std::nullopt});
   fingers.push_back(Finger{2, std::nullopt, std::nullopt, std::nullopt});
-  return Problem{"crowded", Polygon({{0, 0}, {3, 0}, {3, 3}, {0, 3}}), Vec2(1.5, 1.5), 0.5, fingers, 0.0};
+  return Problem{"crowded", Polygon({{0, 0}, {3, 0}, {3, 3}, {0, 3}}), Vec2(1.5, 1.5), 0.5, fingers, 0.0,
+                 std::nullopt};
 }
 
 }  // namespace

@@ -46,7 +46,7 @@ TEST_CASE("lp names the missing subspaces when no four primitive forces positive
   std::vector<Finger> f(3);
   f[1].edge = 1;
   f[2].edge = 2;
-  const Problem p{"triangle", Polygon({{0, 0}, {4, 0}, {1, 3}}), Vec2(5.0 / 3, 1.0), 0.0, f, 0.0};
+  const Problem p{"triangle", Polygon({{0, 0}, {4, 0}, {1, 3}}), Vec2(5.0 / 3, 1.0), 0.0, f, 0.0, std::nullopt};
   const Result r = solve(p, Method::lp);
   CHECK(r.status == Status::none);
   CHECK_THAT(r.reason, Catch::Contains("no convex FC-subspace"));

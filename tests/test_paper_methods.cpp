@@ -119,7 +119,7 @@ TEST_CASE("two friction fingers on a 45 degree wedge with mu = 1 get 4 - 2 sqrt 
   // z <= a1 / (1 + sqrt2), largest at a0 = 0: z = 2 sqrt2 / (1 + sqrt2).
   std::vector<Finger> f(2);
   f[1].edge = 1;
-  const Problem p{"wedge", Polygon({{0, 0}, {4, 0}, {1, 3}}), Vec2(5.0 / 3, 1.0), 1.0, f, 0.0};
+  const Problem p{"wedge", Polygon({{0, 0}, {4, 0}, {1, 3}}), Vec2(5.0 / 3, 1.0), 1.0, f, 0.0, std::nullopt};
   check_closed_form(p, 4 - 2 * std::sqrt(2.0));
 }
 

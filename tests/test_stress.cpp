@@ -60,7 +60,9 @@ void check_near(const Problem& twin, const Problem& perturbed, double relative) 
 }
 
 Problem with_polygon(const Problem& p, std::vector<Vec2> vertices) {
-  return Problem{p.name, Polygon(std::move(vertices)), p.center_of_mass, p.friction, p.fingers, p.min_gap};
+  Problem out = p;
+  out.polygon = Polygon(std::move(vertices));
+  return out;
 }
 
 }  // namespace
@@ -132,7 +134,7 @@ TEST_CASE("needle-thin polygons get their closed-form optimum, or none below the
     for (const bool friction : {true, false}) {
       std::vector<Finger> fingers(friction ? 3 : 4);
       for (std::size_t i = 0; i < fingers.size(); ++i) fingers[i].edge = i;
-      const Problem p{"needle", needle, needle.centroid(), friction ? 0.3 : 0.0, fingers, 0.0};
+      const Problem p{"needle", needle, needle.centroid(), friction ? 0.3 : 0.0, fingers, 0.0, std::nullopt};
       const double optimum = friction ? thickness : thickness / 2, shortest = tol::kRegion * p.length_scale();
       CAPTURE(thickness, friction, optimum, to_json(p).dump());
       // No thickness is near the threshold, where rounding would decide.
@@ -161,7 +163,7 @@ TEST_CASE("fingers sharing an edge with min_gap close to the edge length give so
     fingers[1].edge = 1;
     fingers[2].edge = 3;
     const Polygon square({{0, 0}, {2, 0}, {2, 2}, {0, 2}});
-    const std::vector<Result> results = solve_all_soundly(Problem{"crowded", square, Vec2(1, 1), 0.8, fingers, gap});
+    const std::vector<Result> results = solve_all_soundly(Problem{"crowded", square, Vec2(1, 1), 0.8, fingers, gap, std::nullopt});
     for (const Result& r : results)
       if (r.status == Status::found) CHECK(r.min_length() <= (2.0 - gap) / 2 * (1 + 1e-9));
   }

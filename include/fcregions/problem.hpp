@@ -52,6 +52,9 @@ struct Problem {
   double friction = 0.0;
   std::vector<Finger> fingers;
   double min_gap = 0.0;
+  // The torque scale rho of the grasp quality (quality.hpp); default
+  // length_scale().
+  std::optional<double> torque_scale;
 
   double friction_of(std::size_t finger) const {
     return fingers[finger].friction.value_or(friction);
@@ -89,7 +92,8 @@ inline constexpr double kMaxFriction = 1e4;
 // vertices; Polygon is simple by construction), a finite centre of mass at a finite distance from it,
 // friction in [0, kMaxFriction], at least one finger, each on an existing
 // edge with its reach inside that edge (0 <= a < b <= length) and its
-// workspace disk finite, and min_gap >= 0. Throws InputError naming the
+// workspace disk finite, min_gap >= 0, and torque_scale, when given,
+// positive and finite. Throws InputError naming the
 // field as the file would ("fingers[2].edge"), with the loader's message.
 // solve() calls it.
 void validate(const Problem& problem);

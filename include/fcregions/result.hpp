@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fcregions/problem.hpp"
+#include "fcregions/quality.hpp"
 
 namespace fcregions {
 
@@ -40,6 +41,9 @@ struct Result {
   std::vector<Region> regions;     // one per finger, in finger order, when found
   double seconds = 0.0;
   bool certified = false;
+  // The worst Ferrari-Canny epsilon over the closed regions, with the corner
+  // grasp and the direction attaining it (quality.hpp); found results only.
+  std::optional<BoxQuality> quality;
   nlohmann::json details = nlohmann::json::object();  // method-specific extras
 
   double min_length() const;

@@ -44,4 +44,15 @@ inline constexpr double kRegion = 1e-9;
 // kMargin and kConstraint, so a solver's slack never decides a certificate.
 inline constexpr double kSolver = 1e-11;
 
+// Slack with which a plane through three primitive wrenches counts as a
+// supporting plane of their hull in the quality computation (quality.hpp),
+// relative to the largest wrench norm (at least 1: forces are unit vectors).
+// A true facet's wrenches lie on the plane computed from them up to a few
+// ulps of that norm, so 1e-12 accepts every facet with three orders of room;
+// a plane accepted with slack k bounds epsilon from below by its offset
+// minus k (docs/quality.md, section 3), so the slack is also the largest
+// error the quality can have, three orders below the 1e-9 to which the
+// tests compare it with qhull.
+inline constexpr double kHullPlane = 1e-12;
+
 }  // namespace fcregions::tol

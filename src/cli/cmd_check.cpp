@@ -1,9 +1,11 @@
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 
 #include "commands.hpp"
 #include "fcregions/fast_closure.hpp"
 #include "fcregions/limits.hpp"
+#include "fcregions/quality.hpp"
 #include "fcregions/result_io.hpp"
 #include "format.hpp"
 
@@ -14,9 +16,11 @@ namespace {
 // has none (status none or refused); or the certificates disagree (a bug).
 enum class Checked { certified, rejected, nothing, bug };
 
-// Certifies one result; `label` prefixes its lines when the file holds several.
+// Certifies one result, and that its worst quality reaches `min_quality`
+// when given; `label` prefixes its lines when the file holds several.
 Checked check_one(const Problem& problem, const GraspModel& model, const FastClosure& closure,
-                  const Result& result, const std::string& label, const std::string& result_file) {
+                  const Result& result, const std::string& label, const std::string& result_file,
+                  std::optional<double> min_quality) {
   if (result.status != Status::found) {
     std::cout << label << "nothing to certify: the result has status " << to_string(result.status);
     if (result.status == Status::refused) std::cout << " (" << result.reason << ")";
@@ -41,17 +45,29 @@ Checked check_one(const Problem& problem, const GraspModel& model, const FastClo
               << lp.reason << ")\n";
     return Checked::rejected;
   }
+  // The worst quality, computed from the regions (not read from the file).
+  const BoxQuality q = box_quality(closure, torque_scale(problem), box);
+  if (min_quality && !(q.epsilon >= *min_quality)) {
+    std::cout << label << "below the quality threshold: the grasp s = " << format_list(q.grasp) << " has epsilon "
+              << format_number(q.epsilon) << " < " << format_number(*min_quality) << " (direction u = "
+              << format_list({q.direction.x(), q.direction.y(), q.direction.z()}) << ")\n";
+    return Checked::rejected;
+  }
   std::cout << label << "certified: every grasp in the regions is FC";
   if (v.closure == Closure::critical) std::cout << " (the region ends touch critical grasps)";
   std::cout << "  min length " << format_number(result.min_length());
   if (v.margin) std::cout << "  margin " << format_number(*v.margin);
+  std::cout << "  quality " << format_number(q.epsilon);
+  if (min_quality) std::cout << " >= " << format_number(*min_quality);
   std::cout << "\n";
   return Checked::certified;
 }
 
 }  // namespace
 
-int run_check(const std::string& problem_file, const std::string& result_file) {
+int run_check(const std::string& problem_file, const std::string& result_file, std::optional<double> min_quality) {
+  if (min_quality && !(std::isfinite(*min_quality) && *min_quality >= 0))
+    throw InputError("--min-quality", "must be a finite number >= 0");
   const Problem problem = with_file(problem_file, load_problem);
   if (auto why = limits::closure_refusal(problem))
     throw FileError(problem_file, InputError("fingers", why->reason));
@@ -76,7 +92,8 @@ int run_check(const std::string& problem_file, const std::string& result_file) {
   // without regions (none, refused) have nothing to certify.
   std::vector<Checked> checked;
   for (const Result& r : results)
-    checked.push_back(check_one(problem, model, closure, r, results.size() > 1 ? r.method + ": " : "", result_file));
+    checked.push_back(check_one(problem, model, closure, r, results.size() > 1 ? r.method + ": " : "", result_file,
+                                min_quality));
   auto any = [&](Checked c) { return std::find(checked.begin(), checked.end(), c) != checked.end(); };
   if (any(Checked::bug)) return 3;
   return any(Checked::rejected) || !any(Checked::certified) ? 1 : 0;

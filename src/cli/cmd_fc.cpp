@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "fcregions/fast_closure.hpp"
 #include "fcregions/limits.hpp"
+#include "fcregions/quality.hpp"
 #include "fcregions/tolerance.hpp"
 #include "format.hpp"
 
@@ -41,9 +42,12 @@ int run_fc(const std::string& problem_file, const std::vector<std::string>& posi
                                problem.polygon.edge(problem.fingers[i].edge).length));
   std::vector<Interval> point;
   for (double x : s) point.push_back({x, x});
-  const ClosureVerdict v = FastClosure(build_grasp_model(problem)).certify(point);
+  const GraspModel model = build_grasp_model(problem);
+  const ClosureVerdict v = FastClosure(model).certify(point);
   std::cout << (v.closure == Closure::fc ? "FC" : v.closure == Closure::critical ? "critical (not FC)" : "not FC");
   if (v.margin) std::cout << "  margin " << format_number(*v.margin);
+  // The Ferrari-Canny quality (0 unless FC); the verdict above decides.
+  std::cout << "  epsilon " << format_number(grasp_quality(model, torque_scale(problem), s).epsilon);
   if (!v.reason.empty()) std::cout << "  (" << v.reason << ")";
   std::cout << "\n";
   return v.closure == Closure::fc ? 0 : 1;

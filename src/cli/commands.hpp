@@ -31,7 +31,8 @@ auto with_file(const std::string& file, F load) {
 }
 
 int run_fc(const std::string& problem_file, const std::vector<std::string>& positions);
-int run_check(const std::string& problem_file, const std::string& result_file);
+// min_quality: also require the regions' worst Ferrari-Canny epsilon to reach it.
+int run_check(const std::string& problem_file, const std::string& result_file, std::optional<double> min_quality);
 int run_solve(const std::string& problem_file, const std::string& method, const std::string& out_file,
               const std::string& svg_file);
 int run_subspaces(const std::string& problem_file, bool json);

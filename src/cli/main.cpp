@@ -14,13 +14,16 @@ int main(int argc, char** argv) {
   std::string problem, result, method = "global", out, svg;
   std::vector<std::string> positions;
 
-  CLI::App* fc = app.add_subcommand("fc", "Test one grasp exactly: is it force-closure, and its margin");
+  CLI::App* fc = app.add_subcommand("fc", "Test one grasp exactly: is it force-closure, its margin and quality");
   fc->add_option("PROBLEM", problem, "problem JSON file")->required();
   fc->add_option("S", positions, "arc length of each finger on its edge, in finger order")->required();
 
   CLI::App* check = app.add_subcommand("check", "Certify that a result's regions are independent");
   check->add_option("PROBLEM", problem, "problem JSON file")->required();
   check->add_option("RESULT", result, "result JSON file")->required();
+  double min_quality = 0;
+  CLI::Option* min_quality_option = check->add_option(
+      "--min-quality", min_quality, "also require every grasp's Ferrari-Canny epsilon to be at least this");
 
   CLI::App* solve = app.add_subcommand("solve", "Compute independent regions");
   solve->add_option("PROBLEM", problem, "problem JSON file")->required();
@@ -73,7 +76,8 @@ int main(int argc, char** argv) {
   }
   try {
     if (fc->parsed()) return run_fc(problem, positions);
-    if (check->parsed()) return run_check(problem, result);
+    if (check->parsed())
+      return run_check(problem, result, min_quality_option->count() ? std::optional<double>(min_quality) : std::nullopt);
     if (solve->parsed()) return run_solve(problem, method, out, svg);
     if (library->parsed()) {
       if (friction->count()) lib.friction = mu;

@@ -7,7 +7,7 @@ Problem square_opposite_fingers(double w, double mu) {
   right.edge = 1;
   left.edge = 3;
   return Problem{"square-opposite", Polygon({{0, 0}, {w, 0}, {w, w}, {0, w}}), Vec2(w / 2, w / 2), mu,
-                 {right, left}, 0.0};
+                 {right, left}, 0.0, std::nullopt};
 }
 
 Problem square_pinwheel() {
@@ -15,7 +15,7 @@ Problem square_pinwheel() {
   const std::size_t edges[] = {1, 3, 2, 0};
   for (std::size_t i = 0; i < 4; ++i) fingers[i].edge = edges[i];
   return Problem{"square-pinwheel", Polygon({{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}), Vec2(0, 0), 0.0,
-                 fingers, 0.0};
+                 fingers, 0.0, std::nullopt};
 }
 
 // Edge 1 runs up (s = y + 1), edge 3 down (s = 1 - y), edge 2 left

@@ -86,7 +86,7 @@ Problem random_problem(Rng& rng, const RandomProblemOptions& o) {
     fingers.push_back(f);
   }
   const double gap = random_min_gap(rng, poly);
-  return Problem{"random", std::move(poly), com, o.friction, std::move(fingers), gap};
+  return Problem{"random", std::move(poly), com, o.friction, std::move(fingers), gap, std::nullopt};
 }
 
 std::vector<double> random_grasp(Rng& rng, const Problem& problem) {
@@ -111,7 +111,7 @@ Problem degenerate_problem(Rng& rng, std::size_t fingers, bool friction) {
   const double mu = !friction ? 0.0 : unit(rng) < 0.5 ? std::tan(kTwoPi / (2 * n)) : 0.1 + unit(rng);
   const Vec2 com = unit(rng) < 0.5 ? poly.centroid() : poly.centroid() + 0.1 * Vec2(unit(rng), unit(rng));
   const double gap = random_min_gap(rng, poly);
-  return Problem{"degenerate", std::move(poly), com, mu, std::move(f), gap};
+  return Problem{"degenerate", std::move(poly), com, mu, std::move(f), gap, std::nullopt};
 }
 
 std::vector<double> grasp_on_concurrency(Rng& rng, const Problem& problem, const GraspModel& model) {
@@ -151,7 +151,7 @@ Problem near_regular_problem(Rng& rng, std::size_t fingers, double friction, dou
   for (std::size_t i = 0; i < fingers; ++i) f[i].edge = edges[i];
   const Vec2 com = poly.centroid();
   const double gap = random_min_gap(rng, poly);
-  return Problem{"near-regular", std::move(poly), com, friction, std::move(f), gap};
+  return Problem{"near-regular", std::move(poly), com, friction, std::move(f), gap, std::nullopt};
 }
 
 std::vector<double> grasp_near_critical(Rng& rng, const Problem& problem, const GraspModel& model, double margin) {

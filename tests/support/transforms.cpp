@@ -12,13 +12,16 @@ Vec2 Similarity::apply(const Vec2& p) const {
 Problem transformed(const Problem& p, const Similarity& t) {
   std::vector<Vec2> v;
   for (const Vec2& x : p.polygon.vertices()) v.push_back(t.apply(x));
-  std::vector<Finger> fingers = p.fingers;
-  for (Finger& f : fingers) {
+  Problem out = p;
+  out.polygon = Polygon(std::move(v));
+  out.center_of_mass = t.apply(p.center_of_mass);
+  for (Finger& f : out.fingers) {
     if (f.reach) f.reach = Interval{t.scale * f.reach->lo, t.scale * f.reach->hi};
     if (f.workspace) f.workspace = Disk{t.apply(f.workspace->center), t.scale * f.workspace->radius};
   }
-  return Problem{p.name, Polygon(std::move(v)), t.apply(p.center_of_mass), p.friction, fingers,
-                 t.scale * p.min_gap};
+  out.min_gap = t.scale * p.min_gap;
+  if (p.torque_scale) out.torque_scale = t.scale * *p.torque_scale;  // a length, like every other
+  return out;
 }
 
 std::vector<double> transformed(const std::vector<double>& s, const Similarity& t) {
@@ -30,13 +33,14 @@ std::vector<double> transformed(const std::vector<double>& s, const Similarity& 
 Problem reversed(const Problem& p) {
   const std::size_t n = p.polygon.size();
   std::vector<Vec2> v(p.polygon.vertices().rbegin(), p.polygon.vertices().rend());
-  std::vector<Finger> fingers = p.fingers;
-  for (Finger& f : fingers) {
+  Problem out = p;
+  out.polygon = Polygon(std::move(v));
+  for (Finger& f : out.fingers) {
     const double length = p.polygon.edge(f.edge).length;
     if (f.reach) f.reach = Interval{length - f.reach->hi, length - f.reach->lo};
     f.edge = (2 * n - 2 - f.edge) % n;
   }
-  return Problem{p.name, Polygon(std::move(v)), p.center_of_mass, p.friction, fingers, p.min_gap};
+  return out;
 }
 
 std::vector<double> reversed_grasp(const Problem& original, const std::vector<double>& s) {
@@ -62,15 +66,17 @@ Problem relabelled(const Problem& p, std::size_t shift) {
   const std::size_t n = p.polygon.size();
   std::vector<Vec2> v;
   for (std::size_t k = 0; k < n; ++k) v.push_back(p.polygon.vertices()[(k + shift) % n]);
-  std::vector<Finger> fingers = p.fingers;
-  for (Finger& f : fingers) f.edge = (f.edge + n - shift % n) % n;
-  return Problem{p.name, Polygon(std::move(v)), p.center_of_mass, p.friction, fingers, p.min_gap};
+  Problem out = p;
+  out.polygon = Polygon(std::move(v));
+  for (Finger& f : out.fingers) f.edge = (f.edge + n - shift % n) % n;
+  return out;
 }
 
 Problem permuted(const Problem& p, const std::vector<std::size_t>& order) {
-  std::vector<Finger> fingers;
-  for (std::size_t i : order) fingers.push_back(p.fingers[i]);
-  return Problem{p.name, p.polygon, p.center_of_mass, p.friction, fingers, p.min_gap};
+  Problem out = p;
+  out.fingers.clear();
+  for (std::size_t i : order) out.fingers.push_back(p.fingers[i]);
+  return out;
 }
 
 }  // namespace fcregions::test

@@ -16,7 +16,7 @@
 
 #include "fcregions/wrench.hpp"
 
-namespace fcregions::bench {
+namespace fcregions::test {
 
 // One facet of the hull: normal . w + offset = 0 on it and < 0 inside
 // (normal outwards, of unit length); points are indices into the wrenches.
@@ -42,4 +42,4 @@ double hull_quality(const std::vector<Eigen::Vector3d>& wrenches);
 // of closure.hpp's margin applies as it is).
 bool hull_force_closure(const GraspModel& model, const std::vector<double>& t);
 
-}  // namespace fcregions::bench
+}  // namespace fcregions::test

@@ -1,4 +1,4 @@
-#include "wrench_hull.hpp"
+#include "support/wrench_hull.hpp"
 
 #include <cstdio>
 #include <limits>
@@ -9,7 +9,7 @@ extern "C" {
 
 #include "fcregions/tolerance.hpp"
 
-namespace fcregions::bench {
+namespace fcregions::test {
 namespace {
 
 // Runs qhull on the wrenches and hands every facet to `visit`; false when
@@ -68,4 +68,4 @@ bool hull_force_closure(const GraspModel& model, const std::vector<double>& t) {
   return hull_quality(scaled_wrenches(model, t)) > tol::kMargin;
 }
 
-}  // namespace fcregions::bench
+}  // namespace fcregions::test

@@ -1,0 +1,82 @@
+// The Ferrari-Canny quality (quality.hpp) against qhull (the hull the grasp
+// planners build, tests/support/wrench_hull.hpp), on the binding instances
+// with N = 4, 8, 16:
+//   quality_grasp/fcregions/<instance>   epsilon of one FC grasp (the centre
+//                                        of global's regions)
+//   quality_grasp/qhull/<instance>       the same by qhull
+//   quality_box/fcregions/<instance>     the worst epsilon over a box (the
+//                                        middle halves of global's regions):
+//                                        two hemisphere minima
+//   quality_box/qhull/<instance>         the same as the minimum of qhull's
+//                                        epsilon over the box's 2^N corners
+// Counters: epsilon (both must agree), primitives P.
+
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+#include "bench_instances.hpp"
+#include "bench_run.hpp"
+#include "fcregions/fast_closure.hpp"
+#include "fcregions/quality.hpp"
+#include "fcregions/solve.hpp"
+#include "support/wrench_hull.hpp"
+
+using namespace fcregions;
+using bench::Instance;
+
+namespace {
+
+double qhull_epsilon(const GraspModel& model, double rho, const std::vector<double>& t) {
+  return std::max(0.0, test::hull_quality(quality_wrenches(model, rho, t)));
+}
+
+double qhull_box_epsilon(const GraspModel& model, double rho, const std::vector<Interval>& box) {
+  double e = INFINITY;
+  std::vector<double> t(box.size());
+  for (std::size_t mask = 0; mask < (std::size_t{1} << box.size()); ++mask) {
+    for (std::size_t i = 0; i < box.size(); ++i) t[i] = mask >> i & 1 ? box[i].hi : box[i].lo;
+    e = std::min(e, qhull_epsilon(model, rho, t));
+  }
+  return e;
+}
+
+void register_benchmarks() {
+  for (const Instance& in : bench::binding_instances({4, 8, 16})) {
+    const Result global = solve(in.problem, Method::global);
+    bench::require_binding(in, global);
+    const auto closure = std::make_shared<const FastClosure>(build_grasp_model(in.problem));
+    const GraspModel& model = closure->model();
+    const double rho = torque_scale(in.problem), primitives = static_cast<double>(model.primitives.size());
+    std::vector<Interval> box;
+    std::vector<double> centre;
+    for (const Region& r : global.regions) {
+      const double mid = (r.s.lo + r.s.hi) / 2, quarter = r.s.length() / 4;
+      box.push_back({mid - quarter, mid + quarter});
+      centre.push_back(mid);
+    }
+    const double grasp_eps = grasp_quality(model, rho, centre).epsilon, box_eps = box_quality(*closure, rho, box).epsilon;
+    auto add = [&](const std::string& name, double seconds, double epsilon, auto call) {
+      bench::repeat(benchmark::RegisterBenchmark((name + "/" + in.tag()).c_str(),
+                                                 [=](benchmark::State& s) {
+                                                   for (auto _ : s) benchmark::DoNotOptimize(call());
+                                                   s.counters["epsilon"] = epsilon;
+                                                   s.counters["P"] = primitives;
+                                                 }),
+                    seconds);
+    };
+    add("quality_grasp/fcregions", 0, grasp_eps, [closure, rho, centre] {
+      return grasp_quality(closure->model(), rho, centre).epsilon;
+    });
+    add("quality_grasp/qhull", 0, qhull_epsilon(model, rho, centre),
+        [closure, rho, centre] { return qhull_epsilon(closure->model(), rho, centre); });
+    add("quality_box/fcregions", 0, box_eps, [closure, rho, box] { return box_quality(*closure, rho, box).epsilon; });
+    // 2^N hulls: about a second per call at N = 16.
+    add("quality_box/qhull", in.fingers >= 16 ? 1.0 : 0, qhull_box_epsilon(model, rho, box),
+        [closure, rho, box] { return qhull_box_epsilon(closure->model(), rho, box); });
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return bench::run_benchmarks(argc, argv, register_benchmarks); }
