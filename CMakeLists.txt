@@ -84,6 +84,7 @@ add_executable(fcregions_cli
   src/cli/cmd_library.cpp
   src/cli/library_jsonl.cpp
   src/cli/library_sqlite.cpp
+  src/cli/library_query.cpp
   src/cli/cmd_query.cpp
   src/cli/cmd_library_merge.cpp
 )

@@ -51,13 +51,16 @@ set_target_properties(fcregions PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/fcregions)
 # NO_EXTRAS: no link-time optimisation (the work is in the static library, built without it).
-pybind11_add_module(fcregions_python MODULE NO_EXTRAS _core.cpp)
+# fcregions.query runs the CLI's own query of an SQLite library (src/cli/library_query.cpp,
+# with the schema's library_sqlite.cpp), compiled into the module.
+pybind11_add_module(fcregions_python MODULE NO_EXTRAS _core.cpp _query.cpp
+                    ${PROJECT_SOURCE_DIR}/src/cli/library_query.cpp ${PROJECT_SOURCE_DIR}/src/cli/library_sqlite.cpp)
 set_target_properties(fcregions_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 fcregions_target_settings(fcregions_python)
 target_compile_definitions(fcregions_python PRIVATE FCREGIONS_VERSION="${PROJECT_VERSION}")
 # glp_free_env() for the threads Python starts (see _core.cpp).
 target_include_directories(fcregions_python PRIVATE ${GLPK_INCLUDE_DIR})
-target_link_libraries(fcregions_python PRIVATE fcregions::fcregions fcregions_internal ${GLPK_LIBRARY})
+target_link_libraries(fcregions_python PRIVATE fcregions::fcregions fcregions_internal ${GLPK_LIBRARY} SQLite::SQLite3)
 
 set(package_files __init__.py __init__.pyi _plot.py dask.py py.typed)
 foreach(file IN LISTS package_files)
@@ -93,7 +96,7 @@ if(FCREGIONS_BUILD_TESTS)
     fcregions_require(found ${package})
   endforeach()
   # One ctest test per file, so they run in parallel and each has its own time limit.
-  foreach(name problem solve random fc library dask plot install)
+  foreach(name problem solve random fc library query dask plot install)
     add_test(NAME python_${name}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${name}.py)

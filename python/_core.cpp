@@ -335,7 +335,10 @@ LibraryRun library_run(const Problem& object, std::size_t fingers, std::optional
 using LibraryLines = std::pair<std::vector<std::string>, std::vector<Assignment>>;
 
 LibraryLines library_lines(const ProblemPtr& object, std::size_t fingers, std::optional<double> friction,
-                           const std::string& method, unsigned jobs, const std::string& shard) {
+                           const std::string& method, unsigned jobs, const std::string& shard,
+                           const std::string& details_name) {
+  const std::optional<Details> details = details_from_string(details_name);
+  if (!details) throw InputError("details", "'" + details_name + "' is not one of none, summary, full");
   const LibraryRun run = library_run(*object, fingers, friction, method, jobs, shard);
   py::gil_scoped_release release;
   free_glpk_at_thread_exit();  // when the work runs on this thread (one job)
@@ -346,7 +349,7 @@ LibraryLines library_lines(const ProblemPtr& object, std::size_t fingers, std::o
     if (entry.result.failed_certificate())
       uncertified.push_back(entry.edges);
     else
-      lines.push_back(dump(to_json(entry, *object)));
+      lines.push_back(dump(to_json(entry, *object, *details)));
   }
   return {lines, uncertified};
 }
@@ -362,6 +365,7 @@ std::vector<std::string> rank_lines(std::vector<std::string> lines) {
 }
 
 }  // namespace
+void bind_query(py::module_& m);  // python/_query.cpp
 }  // namespace fcregions
 
 PYBIND11_MODULE(_core, m) {
@@ -512,6 +516,16 @@ Its to_dict() is the CLI's result file (solve --out), to_json() its text.)")
           "which did not run): {'count': ..., 'value': ..., 'limit': ...}, as in the\n"
           "result file; None otherwise.")
       .def_property_readonly(
+          "quality",
+          [](const PyResult& r) -> py::object {
+            if (!r.result.quality) return py::none();
+            return loads(to_json(r.result, *r.problem)["quality"]);
+          },
+          "When found: the worst Ferrari-Canny epsilon over the regions, the corner\n"
+          "grasp and direction attaining it and the torque scale, {'epsilon': ...,\n"
+          "'grasp': [...], 'direction': [...], 'torque_scale': ...} as in the result\n"
+          "file (docs/quality.md); None otherwise.")
+      .def_property_readonly(
           "min_length", [](const PyResult& r) { return r.result.min_length(); },
           "The length of the shortest region (0 when none).")
       .def_property_readonly(
@@ -562,7 +576,7 @@ Its to_dict() is the CLI's result file (solve --out), to_json() its text.)")
   m.def("fc_many", &fc_many, py::arg("problem"), py::arg("S"));
   m.def("assignment_count", &assignment_count, py::arg("edge_count"), py::arg("fingers"));
   m.def("library_lines", &library_lines, py::arg("object"), py::arg("fingers"), py::arg("friction"), py::arg("method"),
-        py::arg("jobs"), py::arg("shard"));
+        py::arg("jobs"), py::arg("shard"), py::arg("details") = "full");
   m.def("rank_lines", &rank_lines, py::arg("lines"));
   m.def(
       "check_library_options",
@@ -578,4 +592,5 @@ Its to_dict() is the CLI's result file (solve --out), to_json() its text.)")
         return std::make_shared<Problem>(parse(to_json_value(d), name, Kind::object));
       },
       py::arg("d"), py::arg("name") = "object");
+  bind_query(m);
 }

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import enum
 import json
+import operator
 import os
 import warnings
 from typing import Any, List, Optional, Sequence, Tuple, Union
@@ -38,6 +39,7 @@ __all__ = [
     "fc_many",
     "library",
     "plot",
+    "query",
     "solve",
 ]
 
@@ -75,6 +77,20 @@ def _object(problem: Union[Problem, PathLike, dict]) -> Problem:
     if isinstance(problem, dict):
         return _core.object_from_dict(problem)
     raise TypeError(f"expected a fcregions.Problem, a path or a dict, got {type(problem).__name__}")
+
+
+def _input_error(field: str, message: str) -> InputError:
+    error = InputError(f"{field}: {message}")
+    error.field = field
+    return error
+
+
+def _count(value: Any, field: str) -> int:
+    """An integer argument that must be at least 0 (TypeError when not an integer)."""
+    n = operator.index(value)
+    if n < 0:
+        raise _input_error(field, f"must be at least 0, got {n}")
+    return n
 
 
 def _write_atomically(path: PathLike, text: str) -> None:
@@ -155,6 +171,8 @@ def library(
     jobs: int = 0,
     *,
     shard: str = "1/1",
+    top: int = 0,
+    details: str = "full",
 ) -> List[dict]:
     """Solves every assignment of `fingers` interchangeable fingers to the
     object's edges, as ``fcregions library`` does (docs/library.md).
@@ -162,14 +180,40 @@ def library(
     problem: the object (a Problem, an object or problem file, or its dict;
     its fingers are ignored). friction: the mu of every finger (default: the
     object's). jobs: threads (0: one per core). shard: "I/K", slice I of K.
+    top: keep only the `top` best lines (0, the default: all), as ``--top``
+    does; every assignment is still solved. details: how much of each
+    method's details a line keeps, "full" (the default), "summary" (only
+    the counters) or "none", as ``--details`` does.
     Returns the library's lines, ranked best first, as dicts equal to the
     CLI's lines. Like the CLI, it leaves out regions that failed their
     certificate (a bug), with a RuntimeWarning.
     """
     obj = _object(problem)
-    lines, uncertified = _core.library_lines(obj, fingers, friction, method, jobs, shard)
+    keep = _count(top, "top")
+    lines, uncertified = _core.library_lines(obj, fingers, friction, method, jobs, shard, details)
     _warn_uncertified(uncertified, method, obj.name)
-    return [json.loads(line) for line in lines]
+    return [json.loads(line) for line in (lines[:keep] if keep else lines)]
+
+
+def query(
+    library_path: PathLike, edges: Sequence[int] = (), min_length: Optional[float] = None, top: int = 0
+) -> List[dict]:
+    """The lines of an SQLite library (``fcregions library OBJECT --out
+    LIB.sqlite``) that match, best first, as dicts: the lines that
+    ``fcregions query LIB.sqlite --edge E... --min-length X --top K --json``
+    prints (docs/library.md, "Queries"), read by the same C++ code.
+
+    edges: a finger on each of these edges (repeat an edge for more fingers
+    on it: (3, 3) is at least two fingers on edge 3). min_length: only
+    lines whose shortest region is at least this long (so > 0 leaves only
+    lines with regions). top: the `top` best matches (0, the default: every
+    match; the CLI's default is 10). Raises InputError (a ValueError) with
+    the CLI's text for a file that is not an SQLite library (naming the
+    file) and for a min_length that is not finite. Releases the GIL while it
+    reads.
+    """
+    wanted = [_count(edge, f"edges[{k}]") for k, edge in enumerate(edges)]
+    return [json.loads(line) for line in _core.query_lines(library_path, wanted, min_length, _count(top, "top"))]
 
 
 def plot(result: Result, problem: Problem, ax: Any = None, *, cones: bool = True) -> Any:

@@ -16,7 +16,8 @@ import pytest
 import fcregions
 from conftest import PROBLEM_FILES, ROOT, cli_results, without_seconds
 
-STANDARD_FIELDS = {"problem", "method", "status", "reason", "refusal", "min_length", "regions", "certified", "seconds"}
+STANDARD_FIELDS = {"problem", "method", "status", "reason", "refusal", "quality", "min_length", "regions", "certified",
+                   "seconds"}
 
 
 @pytest.mark.parametrize("path", PROBLEM_FILES, ids=lambda p: p.stem)
@@ -36,6 +37,7 @@ def assert_fields_match_the_file(result, d):
     assert result.certified == d["certified"] and result.seconds == d["seconds"]
     assert result.reason == d.get("reason", "")
     assert result.refusal == d.get("refusal")
+    assert result.quality == d.get("quality")
     assert result.regions.shape == (len(d["regions"]), 2) and result.regions.dtype == np.float64
     assert result.regions.tolist() == [r["s"] for r in d["regions"]]
     assert result.edges.tolist() == [r["edge"] for r in d["regions"]]

@@ -1,0 +1,47 @@
+// fcregions._core.query_lines: fcregions.query, the query of an SQLite
+// library (docs/library.md, "Queries"), done by the CLI's own code
+// (src/cli/library_query.cpp). Bound from PYBIND11_MODULE in _core.cpp.
+
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "cli/library_query.hpp"
+
+namespace py = pybind11;
+
+namespace fcregions {
+namespace {
+
+// The matching lines (JSON text), best first.
+std::vector<std::string> query_lines(const std::filesystem::path& library, const std::vector<std::size_t>& edges,
+                                     std::optional<double> min_length, std::uint64_t top) {
+  py::gil_scoped_release release;
+  std::vector<std::string> lines;
+  try {
+    cli::query_library({library.string(), edges, min_length, top},
+                       [&](const cli::QueryRow& row) { lines.push_back(row.line); });
+  } catch (const cli::FileError& e) {
+    // The CLI's text: the file, then what is wrong with it (a FileError
+    // keeps no field, so the InputError's field is "").
+    throw InputError("", e.what());
+  }
+  return lines;
+}
+
+}  // namespace
+
+void bind_query(py::module_& m) {
+  m.def("query_lines", &query_lines, py::arg("library"), py::arg("edges"), py::arg("min_length"), py::arg("top"),
+        "The lines of an SQLite library that match, as JSON text, best first (see\n"
+        "fcregions.query). Releases the GIL while it reads.");
+}
+
+}  // namespace fcregions
