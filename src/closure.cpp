@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 
 #include "fcregions/tolerance.hpp"
 #include "glpk_simplex.hpp"
@@ -21,9 +22,53 @@ struct TorqueLpResult {
   std::vector<double> t;       // optimal contact positions (problem units)
 };
 
+// Coordinates of the force plane in which the forces' second moment is the
+// identity: principal axes e1, e2 of sum f f^T, each divided by the forces'
+// rms component along it. The LP's direction y enters only through y . f, so
+// the LP in y' = (s1 y . e1, s2 y . e2) with forces (f . e1 / s1, f . e2 / s2)
+// is the same LP. It matters when the forces are nearly collinear (a needle
+// whose edges are all within 1e-9 rad of one direction): the separating y
+// then has components of order 1 / angle, which the simplex's tolerances
+// cannot tell from unboundedness, while y' stays of order one.
+struct ForceFrame {
+  Vec2 e1, e2;
+  double s1 = 1.0, s2 = 1.0;
+  Vec2 force(const Vec2& f) const { return {f.dot(e1) / s1, f.dot(e2) / s2}; }
+  Vec2 direction(double y1, double y2) const { return e1 * (y1 / s1) + e2 * (y2 / s2); }
+};
+
+// Nothing when the forces have no spread across their principal axis (they
+// are collinear, which forces_span_plane has ruled out unless it underflows).
+std::optional<ForceFrame> whitened_frame(const GraspModel& model) {
+  double xx = 0, xy = 0, yy = 0;
+  for (const Primitive& p : model.primitives) {
+    xx += p.force.x() * p.force.x();
+    xy += p.force.x() * p.force.y();
+    yy += p.force.y() * p.force.y();
+  }
+  const double theta = std::atan2(2 * xy, xx - yy) / 2;
+  ForceFrame frame;
+  frame.e1 = Vec2(std::cos(theta), std::sin(theta));
+  frame.e2 = Vec2(-frame.e1.y(), frame.e1.x());
+  // The spread along each axis from the components themselves, not from the
+  // moment matrix's eigenvalues: no cancellation when one is tiny.
+  double m1 = 0, m2 = 0;
+  for (const Primitive& p : model.primitives) {
+    m1 += std::pow(p.force.dot(frame.e1), 2);
+    m2 += std::pow(p.force.dot(frame.e2), 2);
+  }
+  const double count = static_cast<double>(model.primitives.size());
+  frame.s1 = std::sqrt(m1 / count);
+  frame.s2 = std::sqrt(m2 / count);
+  if (!(frame.s1 > 0) || !(frame.s2 > 0)) return std::nullopt;
+  return frame;
+}
+
 // Case (B) (sign = +1) or (C) (sign = -1) of closure.hpp, in coordinates
-// scaled by the length scale L so that every coefficient is of order one.
-TorqueLpResult torque_lp(const GraspModel& model, const std::vector<Interval>& box, int sign) {
+// scaled by the length scale L and by `frame` so that every coefficient is of
+// order one.
+TorqueLpResult torque_lp(const GraspModel& model, const ForceFrame& frame, const std::vector<Interval>& box,
+                         int sign) {
   const double L = model.length_scale;
   const int n = static_cast<int>(model.finger_count);
   const int rows = static_cast<int>(model.primitives.size());
@@ -43,8 +88,9 @@ TorqueLpResult torque_lp(const GraspModel& model, const std::vector<Interval>& b
   auto put = [&](int r, int c, double v) { ia.push_back(r); ja.push_back(c); ar.push_back(v); };
   for (int r = 1; r <= rows; ++r) {
     const Primitive& p = model.primitives[r - 1];
-    put(r, 1, p.force.x());
-    put(r, 2, p.force.y());
+    const Vec2 f = frame.force(p.force);
+    put(r, 1, f.x());
+    put(r, 2, f.y());
     put(r, 3, 1.0);
     put(r, 4 + static_cast<int>(p.finger), sign * p.kappa);
     glp_set_row_bnds(lp.get(), r, GLP_UP, 0, -sign * p.tau0 / L);
@@ -53,7 +99,7 @@ TorqueLpResult torque_lp(const GraspModel& model, const std::vector<Interval>& b
   TorqueLpResult out;
   out.run = glpk::simplex(lp.get());
   if (out.run.outcome != glpk::Outcome::optimal) return out;
-  const double yx = glp_get_col_prim(lp.get(), 1), yy = glp_get_col_prim(lp.get(), 2);
+  const Vec2 y = frame.direction(glp_get_col_prim(lp.get(), 1), glp_get_col_prim(lp.get(), 2));
   out.t.resize(n);
   for (int i = 0; i < n; ++i)
     out.t[i] = std::clamp(glp_get_col_prim(lp.get(), 4 + i) * L, box[i].lo, box[i].hi);
@@ -61,7 +107,7 @@ TorqueLpResult torque_lp(const GraspModel& model, const std::vector<Interval>& b
   // separating direction, not an artefact of the solver's feasibility slack.
   out.m = std::numeric_limits<double>::infinity();
   for (const Primitive& p : model.primitives)
-    out.m = std::min(out.m, -(p.force.x() * yx + p.force.y() * yy + sign * p.torque(out.t[p.finger]) / L));
+    out.m = std::min(out.m, -(p.force.dot(y) + sign * p.torque(out.t[p.finger]) / L));
   return out;
 }
 
@@ -128,22 +174,28 @@ ClosureVerdict certify_box(const GraspModel& model, const std::vector<Interval>&
     return v;
   }
   v.forces_span = true;
+  const auto unknown = [&v](const std::string& why) {
+    v.closure = Closure::not_fc;
+    v.solver_failed = true;
+    v.reason = "unknown: the certifying LP proved nothing (" + why + ")";
+    return v;
+  };
+  const std::optional<ForceFrame> frame = whitened_frame(model);
+  if (!frame) return unknown("the force directions have no measurable spread");
   double worst = -std::numeric_limits<double>::infinity();
   std::vector<double> worst_t;
   for (int sign : {+1, -1}) {
-    const TorqueLpResult r = torque_lp(model, box, sign);
-    // The LP is always feasible (y = 0 and m very negative), so anything but
-    // an optimum or unboundedness is a run that proved nothing: no verdict.
-    if (r.run.outcome == glpk::Outcome::failed || r.run.outcome == glpk::Outcome::infeasible) {
-      v.closure = Closure::not_fc;
-      v.solver_failed = true;
-      v.reason = "unknown: the certifying LP proved nothing (" + glpk::describe(r.run) + ")";
-      return v;
-    }
-    const bool unbounded = r.run.outcome == glpk::Outcome::unbounded;
-    if (unbounded || r.m > worst) {
-      worst = unbounded ? std::numeric_limits<double>::infinity() : r.m;
-      worst_t = unbounded ? midpoint(box) : r.t;
+    const TorqueLpResult r = torque_lp(model, *frame, box, sign);
+    // The LP is feasible (y = 0 and m very negative) and, since the forces
+    // positively span the plane, bounded (a positive combination of them is
+    // zero, which bounds m). So anything but an optimum is a run that proved
+    // nothing: no verdict.
+    if (r.run.outcome == glpk::Outcome::unbounded)
+      return unknown("GLPK calls it unbounded, which it cannot be when the forces span the plane");
+    if (r.run.outcome != glpk::Outcome::optimal) return unknown(glpk::describe(r.run));
+    if (r.m > worst) {
+      worst = r.m;
+      worst_t = r.t;
       v.reason = std::string("no combination of the finger forces makes a pure ") +
                  (sign > 0 ? "counter-clockwise" : "clockwise") + " torque";
     }

@@ -12,6 +12,7 @@
 #include "fcregions/solve.hpp"
 #include "fcregions/tolerance.hpp"
 #include "support/closed_forms.hpp"
+#include "support/random_problems.hpp"
 #include "support/transforms.hpp"
 
 using namespace fcregions;
@@ -153,6 +154,46 @@ TEST_CASE("needle-thin polygons get their closed-form optimum, or none below the
       }
     }
   }
+}
+
+namespace {
+
+// p with y multiplied by `factor`: every edge within about 1/factor rad of
+// vertical unless it was horizontal. The fingers keep their edges, not their
+// limits.
+Problem stretched(const Problem& p, double factor) {
+  std::vector<Vec2> vertices;
+  for (const Vec2& v : p.polygon.vertices()) vertices.emplace_back(v.x(), factor * v.y());
+  Problem q = with_polygon(p, vertices);
+  q.center_of_mass = Vec2(p.center_of_mass.x(), factor * p.center_of_mass.y());
+  for (Finger& f : q.fingers) f = Finger{f.edge, std::nullopt, std::nullopt, std::nullopt};
+  q.min_gap *= factor;
+  q.torque_scale.reset();
+  return q;
+}
+
+}  // namespace
+
+TEST_CASE("random frictionless problems stretched into needles get certified regions from every method") {
+  // On a needle every force direction is within about 1/K rad of one line:
+  // the certifying LP's separating direction then has components of order
+  // K, which GLPK took for unboundedness until closure.cpp rescaled the
+  // force plane (tests/fuzz/regressions/lp-certificate-needle-quadrilateral.json).
+  // The regions' force closure is checked in exact rational arithmetic by
+  // python/tests/test_exact_needles.py.
+  Rng rng(20261218);
+  int found = 0;
+  for (int k = 0; k < cases(100); ++k) {
+    RandomProblemOptions options;
+    options.fingers = 4 + k % 3;
+    options.convex = k % 2 == 0;
+    const Problem p = random_problem(rng, options);
+    for (double factor : {1e3, 1e6, 1e9}) {
+      CAPTURE(k, factor);
+      for (const Result& r : solve_all_soundly(stretched(p, factor))) found += r.status == Status::found;
+    }
+  }
+  CHECK(found >= cases(100) * 3 * 4 / 2);
 }
 
 TEST_CASE("fingers sharing an edge with min_gap close to the edge length give sound answers") {

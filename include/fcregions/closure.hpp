@@ -13,6 +13,11 @@
 //                          a_i <= t_i <= b_i,
 //      is linear because each torque is affine in its finger's arc length;
 //      a non-FC grasp exists iff its optimum m* >= 0, and the optimal t is one.
+//      Once (A) has found the forces spanning, the LP is bounded; it is solved
+//      in a frame of the force plane in which the forces' second moment is
+//      the identity, so that nearly collinear forces (a needle's) do not need
+//      a separating (y_x, y_y) beyond the simplex's tolerances. A run that
+//      ends in anything but an optimum proves nothing (solver_failed).
 // The margin of a grasp is -max(m*_B, m*_C): positive for FC grasps, zero for
 // critical ones (lines of action concurrent, the paper's critical grasps),
 // negative otherwise. It is a length (a torque of unit forces) and is
