@@ -239,6 +239,8 @@ json read_json_file(const std::string& path) {
     return json::parse(in);
   } catch (const json::exception& e) {  // parse errors, and numbers out of a double's range
     throw InputError("", std::string("is not valid JSON: ") + e.what());
+  } catch (const std::ios_base::failure&) {  // opened but unreadable: a directory, say
+    throw InputError("", "cannot be read");
   }
 }
 

@@ -72,7 +72,7 @@ TEST_CASE("unreadable files, invalid JSON and bad arguments are bad input too") 
        {"fc " + garbage.string() + " 1", "fc /nonexistent/problem.json 1", "fc " + pinwheel + " 1 1 1",
         "fc " + pinwheel + " 1 1 1 x", "fc " + pinwheel + " 1 1 1 2.5", std::string("frobnicate"), std::string(),
         "solve " + pinwheel + " --method fastest", "check " + pinwheel + " " + garbage.string(),
-        "fc " + overflow.string() + " 0"}) {
+        "fc " + overflow.string() + " 0", "solve " + garbage.parent_path().string()}) {
     INFO(cmd);
     const CliRun r = run_cli(cmd);
     CHECK(r.status == 2);

@@ -36,6 +36,10 @@ Checked check_one(const Problem& problem, const GraspModel& model, const FastClo
   // independent opinion (and finds a counter-example inside the open
   // regions); a disagreement between them is a bug.
   const ClosureVerdict v = closure.certify(box), lp = certify_box(model, box);
+  if (lp.solver_failed) {
+    std::cerr << "BUG: the LP certificate proved nothing on " << result_file << ": " << lp.reason << "\n";
+    return Checked::bug;
+  }
   if ((lp.closure == Closure::not_fc) != (v.closure == Closure::not_fc)) {
     std::cerr << "BUG: the two-corner and LP certificates disagree on " << result_file << "\n";
     return Checked::bug;
