@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "fcregions/kinematics.hpp"
 #include "fcregions/tolerance.hpp"
 
 namespace fcregions {
@@ -138,23 +139,10 @@ std::optional<Interval> Problem::allowed(std::size_t i) const {
   const Edge& e = polygon.edge(f.edge);
   Interval iv = f.reach.value_or(Interval{0.0, e.length});
   if (f.workspace) {
-    // The chord of the disk (centre c, radius r) on the edge's line: about
-    // the foot s0 = (c - start) . d of the perpendicular from c, half-length
-    // sqrt(r^2 - h^2) with h = |(c - start) x d| the distance from c to the
-    // line. Both come straight from c - start, and r^2 - h^2 is formed as
-    // (r - h)(r + h), so nothing cancels: the only error is h's own rounding
-    // (a few ulps of |c - start|, inherent in where c lies), which a
-    // centre on the line turns into an error of its square over 2r. Solving
-    // |start + s d - c|^2 = r^2 instead subtracts the squares of |c - start|
-    // and s0 and keeps only the square root of their rounding. A line that
-    // misses the disk by no more than tol::kClip * |edge| touches it: the
-    // chord is the point s0.
-    const Vec2 w = f.workspace->center - e.start;
-    const double r = f.workspace->radius, s0 = w.dot(e.direction), h = std::abs(cross(w, e.direction));
-    if (h > r + tol::kClip * e.length) return std::nullopt;
-    const double half = h < r ? std::sqrt((r - h) * (r + h)) : 0.0;
-    iv.lo = std::max(iv.lo, s0 - half);
-    iv.hi = std::min(iv.hi, s0 + half);
+    const std::optional<Interval> chord = kinematics::disk_chord(e, f.workspace->center, f.workspace->radius);
+    if (!chord) return std::nullopt;
+    iv.lo = std::max(iv.lo, chord->lo);
+    iv.hi = std::min(iv.hi, chord->hi);
   }
   if (iv.lo > iv.hi) return std::nullopt;
   return iv;
