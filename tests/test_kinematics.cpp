@@ -458,3 +458,25 @@ TEST_CASE("two fingers across a square with a maximum opening D: min(mu w, sqrt(
   const Problem p = test::square_opposite_fingers(2.0, 0.5);
   CHECK(min_distance(p.polygon.edge(1), {0, 2}, p.polygon.edge(3), {0, 2}).distance == 2);
 }
+
+TEST_CASE("fingertip distances far from the origin: the kernels form offsets from the edges' starts", "[kinematics]") {
+  // The same pairs translated by (1e6, -1e6): only the inputs' own rounding
+  // (ulps of 1e6, about 1e-10) moves the distances; nothing cancels further.
+  Rng rng(1213);
+  const Vec2 shift(1e6, -1e6);
+  double worst = 0;
+  for (int k = 0; k < test::cases(2000); ++k) {
+    const Pair c = random_pair(rng, k % 8);
+    const Edge far_i = make_edge(c.e_i.start + shift, c.e_i.end + shift);
+    const Edge far_j = make_edge(c.e_j.start + shift, c.e_j.end + shift);
+    INFO("case " << k << ": " << describe(c.e_i, c.r_i, c.e_j, c.r_j));
+    for (const bool largest : {true, false}) {
+      auto extreme = largest ? max_distance : min_distance;
+      const double near = extreme(c.e_i, c.r_i, c.e_j, c.r_j).distance;
+      const double far = extreme(far_i, c.r_i, far_j, c.r_j).distance;
+      CHECK(std::abs(near - far) <= 1e-8);
+      worst = std::max(worst, std::abs(near - far));
+    }
+  }
+  WARN("largest change of a distance under a translation by 1e6: " << worst);
+}
