@@ -480,3 +480,44 @@ TEST_CASE("fingertip distances far from the origin: the kernels form offsets fro
   }
   WARN("largest change of a distance under a translation by 1e6: " << worst);
 }
+
+TEST_CASE("in the region ends, max-distance constraints are convex and min-distance constraints concave",
+          "[kinematics]") {
+  // docs/kinematics.md, section 4: each corner's |v|^2 is a convex quadratic
+  // and each side's phi a partial minimum of one, so the tangent planes of
+  // the corner constraints lie below them (valid cuts) and those of the side
+  // constraints above them (d^2 - phi <= its tangent: a conservative linear
+  // constraint). Checked on random pairs of end vectors of region pairs on
+  // polygon edges, with the midpoint inequalities.
+  Rng rng(1214);
+  const double tol = 1e-12;
+  for (int k = 0; k < test::cases(2000); ++k) {
+    const Polygon poly(test::random_star_polygon(rng, 3 + k % 6));
+    const std::size_t ei = rng() % poly.size(), ej = k % 4 == 0 ? ei : rng() % poly.size();
+    const Edge &e_i = poly.edge(ei), &e_j = poly.edge(ej);
+    const Interval x_i = random_region(rng, e_i), x_j = random_region(rng, e_j);
+    const Interval y_i = random_region(rng, e_i), y_j = random_region(rng, e_j);
+    const Interval m_i{(x_i.lo + y_i.lo) / 2, (x_i.hi + y_i.hi) / 2}, m_j{(x_j.lo + y_j.lo) / 2, (x_j.hi + y_j.hi) / 2};
+    INFO("case " << k << ": " << describe(e_i, x_i, e_j, x_j) << "; other ends " << show(y_i) << ", " << show(y_j));
+    const std::array<double, 4> step{y_i.lo - x_i.lo, y_i.hi - x_i.hi, y_j.lo - x_j.lo, y_j.hi - x_j.hi};
+    for (const bool upper : {true, false}) {
+      auto f = [&](const Interval& r_i, const Interval& r_j) {
+        return upper ? max_distance_constraints(e_i, r_i, e_j, r_j, 1.0) : min_distance_constraints(e_i, r_i, e_j, r_j, 1.0);
+      };
+      const std::array<Constraint, 4> at_x = f(x_i, x_j), at_y = f(y_i, y_j), at_m = f(m_i, m_j);
+      for (int q = 0; q < 4; ++q) {
+        double tangent = at_x[q].value;
+        for (int v = 0; v < 4; ++v) tangent += at_x[q].gradient[v] * step[v];
+        const double chord = (at_x[q].value + at_y[q].value) / 2;
+        CAPTURE(upper, q, at_y[q].value, tangent, at_m[q].value, chord);
+        if (upper) {
+          CHECK(at_y[q].value >= tangent - tol);
+          CHECK(at_m[q].value <= chord + tol);
+        } else {
+          CHECK(at_y[q].value <= tangent + tol);
+          CHECK(at_m[q].value >= chord - tol);
+        }
+      }
+    }
+  }
+}
