@@ -131,7 +131,8 @@ TEST_CASE("annulus pieces of a two-link finger: closed forms and every degenerat
 
 TEST_CASE("annulus pieces hold exactly the points at a distance in [r, R]", "[kinematics]") {
   // Seeded random edges and annuli, with the degenerate families on purpose:
-  // r = 0, r = R, centre on the line, inner and outer circle tangent. Each
+  // a line through the hole, r = 0, r = R, centre on the line, inner and
+  // outer circle tangent. Each
   // piece end inside `within` lies on one of the circles; every sampled
   // point clearly inside the annulus is in a piece, every point clearly
   // outside is in none (distances by direct evaluation |p(s) - c|).
@@ -144,6 +145,7 @@ TEST_CASE("annulus pieces hold exactly the points at a distance in [r, R]", "[ki
     const double foot = uniform(rng, -0.5, 1.5) * e.length;
     double h = uniform(rng, 0, 4), r = uniform(rng, 0, 4), big_r = r + uniform(rng, 0, 4);
     switch (k % 6) {
+      case 0: h = uniform(rng, 0, r); break;  // the line crosses the hole
       case 1: r = 0; break;
       case 2: big_r = r; break;
       case 3: h = 0; break;
@@ -178,7 +180,7 @@ TEST_CASE("annulus pieces hold exactly the points at a distance in [r, R]", "[ki
       if (d < a.inner_radius - slack || d > a.radius + slack) CHECK_FALSE(within(got, s));
     }
   }
-  CHECK(two_pieces > n / 50);
+  CHECK(two_pieces > n / 30);
   CHECK(points > 0);
   WARN(n << " random annuli: " << two_pieces << " with two pieces, " << points << " pieces that are points");
 }
