@@ -50,6 +50,7 @@ add_library(fcregions
   src/result_io.cpp
   src/library.cpp
   src/construction.cpp
+  src/method_details_io.cpp
 )
 if(FCREGIONS_FIGURES)
   target_sources(fcregions PRIVATE src/figure.cpp src/figure_paint.cpp)

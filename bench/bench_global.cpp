@@ -53,10 +53,14 @@ void register_solve(const Instance& in, Method method, const Result& first) {
                                                for (auto _ : s) s.SetIterationTime(solve(p, method).seconds);
                                                s.counters["min_length"] = first.min_length();
                                                s.counters["shortest_allowed"] = shortest_allowed(p);
-                                               for (const char* key :
-                                                    {"sets", "pairs_solved", "simplex_solves", "edge_orders"})
-                                                 if (first.details.contains("search"))
-                                                   s.counters[key] = first.details["search"][key].get<double>();
+                                               const auto* global = std::get_if<GlobalDetails>(&first.details);
+                                               if (global && global->search) {
+                                                 const GlobalSearch& search = *global->search;
+                                                 s.counters["sets"] = search.sets;
+                                                 s.counters["pairs_solved"] = search.pairs_solved;
+                                                 s.counters["simplex_solves"] = search.simplex_solves;
+                                                 s.counters["edge_orders"] = search.edge_orders;
+                                               }
                                              })
                     ->UseManualTime(),
                 first.seconds);

@@ -33,6 +33,7 @@
 #include "fcregions/fast_closure.hpp"
 #include "fcregions/library.hpp"
 #include "fcregions/limits.hpp"
+#include "fcregions/method_details_io.hpp"
 #include "fcregions/problem.hpp"
 #include "fcregions/result_io.hpp"
 #include "fcregions/solve.hpp"
@@ -552,7 +553,7 @@ Its to_dict() is the CLI's result file (solve --out), to_json() its text.)")
           "a bug (the CLI exits 3): please report it with the problem.")
       .def_property_readonly("seconds", [](const PyResult& r) { return r.result.seconds; })
       .def_property_readonly(
-          "details", [](const PyResult& r) { return loads(r.result.details); },
+          "details", [](const PyResult& r) { return loads(details_json(r.result.details)); },
           "What the method reports about how it found the regions (subspace,\n"
           "choices, bounding sets, solver codes), as in the result file.")
       .def(

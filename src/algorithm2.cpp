@@ -115,11 +115,11 @@ Placement place_regions(const std::vector<Interval>& candidates, const std::vect
 
 int proposition3_condition(const Subspace& s) { return s.sign > 0 ? 1 : 2; }
 
-nlohmann::json subspace_details(const GraspModel& model, const Subspace& s) {
-  nlohmann::json forces = nlohmann::json::array(), ranges = nlohmann::json::array();
+SubspaceSummary subspace_details(const GraspModel& model, const Subspace& s) {
+  SubspaceSummary out;
   for (std::size_t r = 0; r < 4; ++r) {
-    forces.push_back(label(model.primitives[s.forces[r]]));
-    ranges.push_back(to_string(s.ranges[r]));
+    out.forces[r] = label(model.primitives[s.forces[r]]);
+    out.ranges[r] = to_string(s.ranges[r]);
   }
   std::string type;
   for (std::size_t a = 0; a < 4 && type.empty(); ++a)
@@ -130,11 +130,10 @@ nlohmann::json subspace_details(const GraspModel& model, const Subspace& s) {
     const auto limited = std::count(s.ranges.begin(), s.ranges.end(), RangeType::limited);
     type = limited == 2 ? "a" : limited == 1 ? "b" : "four infinite";
   }
-  return {{"forces", forces},
-          {"ranges", ranges},
-          {"sign", s.sign},
-          {"condition", proposition3_condition(s)},
-          {"fig5", type}};
+  out.sign = s.sign;
+  out.condition = proposition3_condition(s);
+  out.fig5 = type;
+  return out;
 }
 
 std::vector<std::vector<double>> Algorithm2::corners(const std::vector<std::size_t>& fingers) const {
@@ -543,22 +542,17 @@ std::vector<std::vector<double>> Algorithm2::step1_choices() const {
   return choices;
 }
 
-nlohmann::json Algorithm2::choices_json(const Run& r) const {
-  nlohmann::json step1 = nlohmann::json::array();
-  for (std::size_t a = 0; a < r.step1.size(); ++a) step1.push_back({{"finger", step1_fingers_[a]}, {"s", r.step1[a]}});
-  auto world = [&](const Vec2& p) {
-    const Vec2 w = to_world(p);
-    return nlohmann::json{w.x(), w.y()};
-  };
-  nlohmann::json j = {{"step1", step1}, {"Y", world(r.y)}};
+Algorithm2Choices Algorithm2::choices(const Run& r) const {
+  Algorithm2Choices c;
+  for (std::size_t a = 0; a < r.step1.size(); ++a) c.step1.push_back({step1_fingers_[a], r.step1[a]});
+  c.y = to_world(r.y);
   if (r.x) {
-    j["X"] = world(*r.x);
-    nlohmann::json region = nlohmann::json::array();
-    for (const Vec2& v : step4_region(*r.x).vertices) region.push_back(world(v));
-    j["step4_region"] = region;
+    c.x = to_world(*r.x);
+    c.step4_region.emplace();
+    for (const Vec2& v : step4_region(*r.x).vertices) c.step4_region->push_back(to_world(v));
   }
-  if (!step5_fingers_.empty()) j["Y_on_edge_of_finger"] = step5_fingers_[0];
-  return j;
+  if (!step5_fingers_.empty()) c.y_on_edge_of_finger = step5_fingers_[0];
+  return c;
 }
 
 }  // namespace fcregions

@@ -9,8 +9,6 @@
 namespace fcregions {
 namespace {
 
-using nlohmann::json;
-
 // Fingers i and j on one edge are interchangeable when they have the same
 // primitive forces and the same allowed interval: swapping their positions
 // maps every box to a box with the same lengths and the same verdict, so only
@@ -62,25 +60,23 @@ std::vector<Candidate> candidates(const PairLp& lp, std::size_t count, bool ccw,
 // where its lines of action meet (exactly when the torque is 0): a point for
 // a triple (the two most transversal lines meet there), the common line
 // (through both contacts) for an antiparallel pair.
-json bounding_set(const Problem& problem, const FastClosure& closure, std::size_t set,
-                  const std::vector<double>& grasp, const char* role) {
+BoundingSet bounding_set(const Problem& problem, const FastClosure& closure, std::size_t set,
+                         const std::vector<double>& grasp, BoundingRole role) {
   const DependentSet& v = closure.sets()[set];
-  json forces = json::array();
+  BoundingSet out;
+  out.role = role;
   std::vector<Vec2> contacts, directions;
   for (std::size_t m : v.members) {
     const Primitive& p = closure.model().primitives[m];
-    forces.push_back(label(p));
+    out.forces.push_back(label(p));
     contacts.push_back(problem.polygon.edge(problem.fingers[p.finger].edge).point_at(grasp[p.finger]));
     directions.push_back(p.force);
   }
-  json j = json::object();
-  j["role"] = role;
-  j["forces"] = std::move(forces);
-  j["grasp"] = grasp;
-  j["torque"] = closure.torques()[set].at(grasp);
+  out.grasp = grasp;
+  out.torque = closure.torques()[set].at(grasp);
   if (contacts.size() == 2) {
-    j["line"] = {{contacts[0].x(), contacts[0].y()}, {contacts[1].x(), contacts[1].y()}};
-    return j;
+    out.line = std::array<Vec2, 2>{contacts[0], contacts[1]};
+    return out;
   }
   std::size_t a = 0, b = 1;
   for (std::size_t x = 0; x < 3; ++x)
@@ -88,8 +84,8 @@ json bounding_set(const Problem& problem, const FastClosure& closure, std::size_
       if (std::abs(cross(directions[x], directions[y])) > std::abs(cross(directions[a], directions[b]))) a = x, b = y;
   const double s = cross(contacts[b] - contacts[a], directions[b]) / cross(directions[a], directions[b]);
   const Vec2 point = contacts[a] + s * directions[a];
-  j["point"] = {point.x(), point.y()};
-  return j;
+  out.point = point;
+  return out;
 }
 
 }  // namespace
@@ -163,15 +159,12 @@ MethodOutcome solve_global(const SolveContext& context) {
   const FastClosure& closure = context.closure;
   const std::vector<Interval>& box = optimum->best.box;
   out.box = box;
-  out.details["bounding_sets"] = {
-      bounding_set(context.problem, closure, optimum->ccw_set, closure.low_corner(box), "ccw"),
-      bounding_set(context.problem, closure, optimum->cw_set, closure.high_corner(box), "cw")};
+  GlobalDetails& details = out.details.emplace<GlobalDetails>();
+  details.bounding_sets = std::vector<BoundingSet>{
+      bounding_set(context.problem, closure, optimum->ccw_set, closure.low_corner(box), BoundingRole::ccw),
+      bounding_set(context.problem, closure, optimum->cw_set, closure.high_corner(box), BoundingRole::cw)};
   const GlobalStats& s = optimum->stats;
-  out.details["search"] = {{"sets", s.sets},
-                           {"pairs", s.sets * s.sets},
-                           {"pairs_solved", s.pairs_solved},
-                           {"simplex_solves", s.simplex_solves},
-                           {"edge_orders", s.edge_orders}};
+  details.search = GlobalSearch{s.sets, s.sets * s.sets, s.pairs_solved, s.simplex_solves, s.edge_orders};
   return out;
 }
 

@@ -36,7 +36,7 @@ MethodOutcome run_heuristic(const SolveContext& context) {
   BoxLp lp = box_lp_of(context.problem, context.allowed);
   std::optional<Subspace> best_subspace;
   Algorithm2::Run best;
-  nlohmann::json best_choices;
+  Algorithm2Choices best_choices;
   std::size_t best_alternative = 0, subspaces = 0, lps = 0;
   bool best_from_lp = false;
   std::map<int, std::size_t> failed_steps;  // of each subspace's default choice
@@ -70,7 +70,7 @@ MethodOutcome run_heuristic(const SolveContext& context) {
     }
     best_grown = grown;
     best_subspace = s;
-    best_choices = algorithm.choices_json(run);
+    best_choices = algorithm.choices(run);
     best = std::move(run);
     best_alternative = alternative;
     best_from_lp = from_lp;
@@ -102,7 +102,9 @@ MethodOutcome run_heuristic(const SolveContext& context) {
     if (run.failed_step == 0) consider(s, algorithm, std::move(run), choices.size(), true);
   });
   MethodOutcome out;
-  out.details = {{"subspaces", subspaces}, {"lps_solved", lps}};
+  HeuristicDetails& details = out.details.emplace<HeuristicDetails>();
+  details.subspaces = subspaces;
+  details.lps_solved = lps;
   if (!best_subspace) {
     if (subspaces == 0) {
       out.reason = "no convex FC-subspace: no four primitive forces positively span the plane";
@@ -118,11 +120,11 @@ MethodOutcome run_heuristic(const SolveContext& context) {
     return out;
   }
   out.box = best.placement.box;
-  out.details["subspace"] = subspace_details(model, *best_subspace);
-  out.details["subspace_min_length"] = best.placement.min_length;
-  out.details["choices"] = best_choices;
-  out.details["alternative"] = best_alternative;
-  out.details["from_lp_box"] = best_from_lp;
+  details.subspace = subspace_details(model, *best_subspace);
+  details.subspace_min_length = best.placement.min_length;
+  details.choices = best_choices;
+  details.alternative = best_alternative;
+  details.from_lp_box = best_from_lp;
   return out;
 }
 

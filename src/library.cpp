@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "fcregions/closure.hpp"
+#include "fcregions/method_details_io.hpp"
 #include "fcregions/result_io.hpp"
 #include "fcregions/wrench.hpp"
 
@@ -224,8 +225,9 @@ bool is_counter(const json& value) {
 json to_json(const LibraryEntry& entry, const Problem& object, Details details) {
   json line = to_json(entry.result, assignment_problem(object, entry.edges, std::nullopt));
   line.erase("quality");  // library lines carry no quality yet (issue 11, phase 2)
+  const json method_details = details_json(entry.result.details);
   if (details != Details::full)
-    for (auto it = entry.result.details.begin(); it != entry.result.details.end(); ++it)
+    for (auto it = method_details.begin(); it != method_details.end(); ++it)
       if (details == Details::none || !is_counter(it.value())) line.erase(it.key());
   if (details != Details::full) line["details"] = to_string(details);
   line["edges"] = entry.edges;

@@ -14,12 +14,6 @@ AffineForm times(int sign, AffineForm f) {
   return f;
 }
 
-nlohmann::json order_json(const EdgeOrder& order) {
-  nlohmann::json j = nlohmann::json::array();
-  for (const std::vector<std::size_t>& chain : order) j.push_back(chain);
-  return j;
-}
-
 }  // namespace
 
 MethodOutcome run_lp(const SolveContext& context) {
@@ -44,8 +38,11 @@ MethodOutcome run_lp(const SolveContext& context) {
     }
   });
   MethodOutcome out;
-  out.details = {{"subspaces", subspaces}, {"lps_solved", lps}, {"lp_failures", failures}};
-  if (failures > 0) out.details["lp_failure"] = first_failure;
+  LpDetails& details = out.details.emplace<LpDetails>();
+  details.subspaces = subspaces;
+  details.lps_solved = lps;
+  details.lp_failures = failures;
+  if (failures > 0) details.lp_failure = first_failure;
   if (!best_subspace) {
     if (subspaces == 0) {
       out.reason = "no convex FC-subspace: no four primitive forces positively span the plane";
@@ -61,10 +58,10 @@ MethodOutcome run_lp(const SolveContext& context) {
     return out;
   }
   out.box = best.box;
-  out.details["subspace"] = subspace_details(model, *best_subspace);
-  out.details["subspace_min_length"] = best.min_length;
-  out.details["order"] = order_json(best.order);
-  out.details["glpk"] = {{"simplex", best.simplex_code}, {"status", best.glpk_status}};
+  details.subspace = subspace_details(model, *best_subspace);
+  details.subspace_min_length = best.min_length;
+  details.order = best.order;
+  details.glpk = GlpkCodes{best.simplex_code, best.glpk_status};
   return out;
 }
 

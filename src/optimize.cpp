@@ -254,8 +254,8 @@ LocalResult refine(const Program& program, std::vector<double> x) {
 
 struct Candidate {
   Placement placement;
-  nlohmann::json choices;
-  nlohmann::json nlopt;
+  Algorithm2Choices choices;
+  NloptSummary nlopt;
 };
 
 // The best box so far. A candidate replaces it only when longer by more than
@@ -327,7 +327,7 @@ void explore(const Algorithm2& algorithm, const EdgeOrder& order, const Problem&
     return a.placement.min_length > b.placement.min_length;
   });
   if (runs.front().failed_step == 0)
-    incumbent.consider(s, {runs.front().placement, algorithm.choices_json(runs.front()), {{"start", "global stage"}}});
+    incumbent.consider(s, {runs.front().placement, algorithm.choices(runs.front()), {}});
   const Program program(algorithm, problem, allowed, order);
   if (!program.finite()) return;
   for (std::size_t r = 0; r < std::min(kStarts, runs.size()); ++r) {
@@ -336,9 +336,8 @@ void explore(const Algorithm2& algorithm, const EdgeOrder& order, const Problem&
     effort.evaluations += local.evaluations;
     const Algorithm2::Run refined = algorithm.run_at(program.step1(local.x), program.y_of(local.x), &order);
     if (refined.failed_step != 0) continue;
-    incumbent.consider(s, {refined.placement, algorithm.choices_json(refined),
-                           {{"algorithm", "LD_SLSQP"}, {"result", local.code}, {"evaluations", local.evaluations},
-                            {"start", r}}});
+    incumbent.consider(s, {refined.placement, algorithm.choices(refined),
+                           {NloptRun{"LD_SLSQP", local.code, local.evaluations, r}}});
   }
 }
 
@@ -365,11 +364,12 @@ MethodOutcome run_optimize(const SolveContext& context) {
   }
   const std::size_t subspaces = algorithms.size();
   MethodOutcome out;
-  out.details = {{"subspaces", subspaces},
-                 {"subspaces_and_orders", queue.size()},
-                 {"explored", explored},
-                 {"local_runs", effort.local_runs},
-                 {"evaluations", effort.evaluations}};
+  OptimizeDetails& details = out.details.emplace<OptimizeDetails>();
+  details.subspaces = subspaces;
+  details.subspaces_and_orders = queue.size();
+  details.explored = explored;
+  details.local_runs = effort.local_runs;
+  details.evaluations = effort.evaluations;
   if (!incumbent.subspace()) {
     out.reason = subspaces == 0 ? "no convex FC-subspace: no four primitive forces positively span the plane"
                                 : "NLopt found no box of positive size in any of the " + std::to_string(subspaces) +
@@ -378,10 +378,10 @@ MethodOutcome run_optimize(const SolveContext& context) {
   }
   const Candidate& best = incumbent.best();
   out.box = best.placement.box;
-  out.details["subspace"] = subspace_details(model, *incumbent.subspace());
-  out.details["subspace_min_length"] = best.placement.min_length;
-  out.details["choices"] = best.choices;
-  out.details["nlopt"] = best.nlopt;
+  details.subspace = subspace_details(model, *incumbent.subspace());
+  details.subspace_min_length = best.placement.min_length;
+  details.choices = best.choices;
+  details.nlopt = best.nlopt;
   return out;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "fcregions/method_details_io.hpp"
 #include "fcregions/tolerance.hpp"
 
 namespace fcregions {
@@ -37,7 +38,8 @@ json to_json(const Result& result, const Problem& problem) {
                     {"torque_scale", q.torque_scale}};
   }
   j["seconds"] = result.seconds;
-  for (auto it = result.details.begin(); it != result.details.end(); ++it) j[it.key()] = it.value();
+  const json details = details_json(result.details);
+  for (auto it = details.begin(); it != details.end(); ++it) j[it.key()] = it.value();
   return j;
 }
 
@@ -103,6 +105,7 @@ Result parse_result(const json& j, const Problem& problem) {
   r.problem = j.value("problem", std::string());
   r.method = j.value("method", std::string());
   r.status = parse_status(j);
+  r.details = parse_details(j);
   if (r.status != Status::found) {
     r.reason = j.value("reason", std::string());
     return r;

@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <limits>
 #include <memory>
 
 #include "fcregions/figure.hpp"
@@ -17,7 +18,6 @@
 
 using namespace fcregions;
 namespace fs = std::filesystem;
-using nlohmann::json;
 
 namespace {
 
@@ -161,14 +161,22 @@ TEST_CASE("a figure looks the same for a 1 mm object as for a 10 m one") {
   }
 }
 
+// A subspace of the pinwheel's four normals, as the methods report it.
+SubspaceSummary pinwheel_subspace() {
+  return {{"0n", "2n", "1n", "3n"}, {"infinite", "infinite", "infinite", "infinite"}, 1, 1, "four infinite"};
+}
+
 TEST_CASE("the construction a method reports is read and drawn, and nothing malformed is made up") {
   const Problem problem = test::square_pinwheel();  // fingers on edges 1, 3, 2, 0: x = 1, x = -1, y = 1, y = -1
   const Result plain = pinwheel_result(test::pinwheel_regions());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
 
   SECTION("Algorithm 2: the lines of f_h, f_k, f_i through X and of f_h, f_k, f_j through Y") {
     Result r = plain;
-    r.details = json::parse(R"({"subspace": {"forces": ["0n", "2n", "1n", "3n"]},
-        "choices": {"X": [1, 1], "Y": [-1, "a"], "step4_region": [[-0.5, -0.5], [0, -0.8], [0.3, -0.2], [1]]}})");
+    HeuristicDetails& d = r.details.emplace<HeuristicDetails>();
+    d.subspace = pinwheel_subspace();
+    d.choices = Algorithm2Choices{{}, Vec2(1, 1), std::vector<Vec2>{{-0.5, -0.5}, {0, -0.8}, {0.3, -0.2}, {1, nan}},
+                                  Vec2(-1, nan), std::nullopt};
     const Construction c = construction_of(problem, r);
     REQUIRE(c.points.size() == 1);  // Y is not a point
     CHECK(c.points[0].name == "X");
@@ -187,10 +195,11 @@ TEST_CASE("the construction a method reports is read and drawn, and nothing malf
 
   SECTION("global: the bounding sets' lines through the corner grasps, and X only where they meet") {
     Result r = plain;
-    r.details = json::parse(R"({"bounding_sets": [
-        {"role": "ccw", "forces": ["0n", "2n", "9n"], "grasp": [1, 1, 0, 0], "torque": 0, "point": [1, 0]},
-        {"role": "cw", "forces": ["1n", "3n"], "grasp": [2, 2, 1, 1], "torque": 0.25, "point": [0, 0]},
-        {"role": "sideways", "forces": ["1n"], "grasp": [0, 0, 0, 0], "torque": 0}]})");
+    GlobalDetails& d = r.details.emplace<GlobalDetails>();
+    d.bounding_sets = std::vector<BoundingSet>{
+        {BoundingRole::ccw, {"0n", "2n", "9n"}, {1, 1, 0, 0}, 0, std::nullopt, Vec2(1, 0)},
+        {BoundingRole::cw, {"1n", "3n"}, {2, 2, 1, 1}, 0.25, std::nullopt, Vec2(0, 0)},
+        {BoundingRole::cw, {"1n"}, {0, 0, 0}, 0, std::nullopt, std::nullopt}};  // a grasp of 3 fingers
     const Construction c = construction_of(problem, r);
     REQUIRE(c.points.size() == 2);
     CHECK(c.points[0].name == "X");
@@ -208,7 +217,9 @@ TEST_CASE("the construction a method reports is read and drawn, and nothing malf
   SECTION("no details, or no regions: nothing") {
     CHECK(construction_of(problem, plain).points.empty());
     Result none;
-    none.details = json::parse(R"({"subspace": {"forces": ["0n", "2n", "1n", "3n"]}, "choices": {"X": [1, 1]}})");
+    HeuristicDetails& d = none.details.emplace<HeuristicDetails>();
+    d.subspace = pinwheel_subspace();
+    d.choices = Algorithm2Choices{{}, Vec2(1, 1), std::nullopt, Vec2(0, 0), std::nullopt};
     CHECK(construction_of(problem, none).points.empty());
   }
 }

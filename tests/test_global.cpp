@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "fcregions/method_details_io.hpp"
 #include "fcregions/box_lp.hpp"
 #include "fcregions/closure.hpp"
 #include "fcregions/global.hpp"
@@ -82,7 +83,7 @@ Problem method_sweep_problem(Rng& rng, int k) {
 }
 
 // The single-subspace optimum reported by the lp method, before growing.
-double lp_subspace_optimum(const Result& lp) { return lp.details.value("subspace_min_length", 0.0); }
+double lp_subspace_optimum(const Result& lp) { return details_json(lp.details).value("subspace_min_length", 0.0); }
 
 // Solves `p` with global and lp and checks every claim that relates them.
 struct Compared {
@@ -433,9 +434,10 @@ TEST_CASE("pruning solves a small share of the pairs on regular polygons with fr
     for (std::size_t i = 0; i < n; ++i) fingers[i].edge = i;
     const Problem p{"regular", Polygon(regular_polygon(n, 0.1)), Vec2(0.01, 0.02), 0.4, fingers, 0.0, std::nullopt};
     const Result r = solve(p, Method::global);
-    CAPTURE(n, r.details.dump());
+    CAPTURE(n, details_json(r.details).dump());
     REQUIRE(r.status == Status::found);
-    const double pairs = r.details["search"]["pairs"], solved = r.details["search"]["pairs_solved"];
+    const nlohmann::json search = details_json(r.details).at("search");
+    const double pairs = search.at("pairs"), solved = search.at("pairs_solved");
     CHECK(solved < pairs / 20);
   }
 }
@@ -447,10 +449,10 @@ TEST_CASE("the bounding sets are certificates and their lines of action meet whe
     const Problem p = method_sweep_problem(rng, k);
     const Result r = solve(p, Method::global);
     if (r.status == Status::none) continue;
-    INFO(describe(p, {}) << "  " << r.details.dump());
+    INFO(describe(p, {}) << "  " << details_json(r.details).dump());
     const GraspModel model = build_grasp_model(p);
     const double tolerance = tol::kMargin * model.length_scale;
-    const nlohmann::json& sets = r.details["bounding_sets"];
+    const nlohmann::json sets = details_json(r.details).at("bounding_sets");
     REQUIRE(sets.size() == 2);
     CHECK(sets[0]["torque"].get<double>() >= -tolerance);  // ccw: T_v >= 0 at the low corner
     CHECK(sets[1]["torque"].get<double>() <= tolerance);   // cw: T_w <= 0 at the high corner

@@ -10,6 +10,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "fcregions/closure.hpp"
 #include "fcregions/solve.hpp"

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "fcregions/method_details_io.hpp"
 #include "fcregions/algorithm2.hpp"
 #include "fcregions/box_lp.hpp"
 #include "fcregions/heuristic.hpp"
@@ -76,7 +77,7 @@ TEST_CASE("the lines through X and through Y make sigma and epsilon vanish at th
         step5 = {unit(rng) - 0.5, unit(rng) - 0.5};
       const Vec2 y = a.point_y(step5);
       const std::vector<Interval> regions = a.directional_regions(*x, y);
-      INFO(describe(problem, step1) << "  Y " << y.transpose() << "  " << subspace_details(model, s).dump());
+      INFO(describe(problem, step1) << "  Y " << y.transpose() << "  " << details_json(subspace_details(model, s)).dump());
       // Concurrent lines make the critical value to within the band that
       // counts as critical everywhere (tol::kMargin).
       CHECK_THAT(s.sigma.at(corner(regions, a.side(), true)), WithinAbs(0.0, tol::kMargin * L));
@@ -111,7 +112,7 @@ TEST_CASE("every successful run of Algorithm 2 gives a box inside its subspace's
       for (const std::vector<double>& choice : a.step1_choices()) {
         const Algorithm2::Run r = a.run(choice);
         if (r.failed_step != 0) continue;
-        INFO(describe(problem, choice) << "  " << subspace_details(model, s).dump());
+        INFO(describe(problem, choice) << "  " << details_json(subspace_details(model, s)).dump());
         const std::vector<Interval>& box = r.placement.box;
         CHECK(r.placement.min_length > 0);
         CHECK(s.sign * s.sigma.min_over(box) >= -1e-9 * L);
@@ -129,9 +130,9 @@ TEST_CASE("the heuristic's default choice puts the step-1 points at the middle o
   const Result r = solve(problem, Method::heuristic);
   REQUIRE(r.status == Status::found);
   CHECK(r.certified);
-  REQUIRE(r.details.at("alternative") == 0);
-  CHECK_FALSE(r.details.at("from_lp_box").get<bool>());
-  for (const auto& point : r.details.at("choices").at("step1")) {
+  REQUIRE(details_json(r.details).at("alternative") == 0);
+  CHECK_FALSE(details_json(r.details).at("from_lp_box").get<bool>());
+  for (const auto& point : details_json(r.details).at("choices").at("step1")) {
     const Interval allowed = *problem.allowed(point.at("finger").get<std::size_t>());
     CHECK_THAT(point.at("s").get<double>(), WithinAbs((allowed.lo + allowed.hi) / 2, kRoundoff * problem.length_scale()));
   }
@@ -204,7 +205,7 @@ TEST_CASE("Algorithm 2 fails every choice, with no NaN, when a line of action cu
   const std::vector<Interval> allowed = allowed_of(problem);
   for (double kappa : {0.0, 1e-320, std::numeric_limits<double>::quiet_NaN()}) {
     for (const Subspace& s : subspaces) {
-      INFO("kappa " << kappa << "  " << subspace_details(exact, s).dump());
+      INFO("kappa " << kappa << "  " << details_json(subspace_details(exact, s)).dump());
       GraspModel model = exact;
       model.primitives[s.forces[2]].kappa = kappa;
       const Algorithm2 a(problem, model, s, allowed);
@@ -239,7 +240,7 @@ TEST_CASE("Algorithm 2 never returns a number that is not finite, at any frictio
       choices.push_back(std::vector<double>(choices.front().size(), 1e300));
       for (const std::vector<double>& choice : choices) {
         const Algorithm2::Run r = a.run(choice);
-        INFO("mu " << mu << "  choice " << nlohmann::json(choice).dump() << "  " << subspace_details(model, s).dump()
+        INFO("mu " << mu << "  choice " << nlohmann::json(choice).dump() << "  " << details_json(subspace_details(model, s)).dump()
                    << "  " << r.reason);
         ++runs;
         if (r.failed_step != 0) {
@@ -265,8 +266,8 @@ TEST_CASE("the heuristic's choices are written in world coordinates") {
   const Problem problem = square_pinwheel();
   const Vec2 shift(1000.0, -2000.0);
   const Problem moved = transformed(problem, Similarity{1.0, 0.0, shift});
-  const nlohmann::json a = solve(problem, Method::heuristic).details.at("choices");
-  const nlohmann::json b = solve(moved, Method::heuristic).details.at("choices");
+  const nlohmann::json a = details_json(solve(problem, Method::heuristic).details).at("choices");
+  const nlohmann::json b = details_json(solve(moved, Method::heuristic).details).at("choices");
   // The shifted coordinates carry the rounding of numbers of order 2000.
   const double tolerance = kRoundoff * 2000;
   auto check_moved = [&](const nlohmann::json& p, const nlohmann::json& q) {
@@ -292,10 +293,10 @@ TEST_CASE("the heuristic finds the box of a subspace whose default choices all f
   REQUIRE(lp.status == Status::found);
   REQUIRE(h.status == Status::found);
   CHECK(h.certified);
-  CHECK(h.details.at("from_lp_box").get<bool>());
+  CHECK(details_json(h.details).at("from_lp_box").get<bool>());
   // The box rebuilt by the construction is as long as the LP's.
-  CHECK_THAT(h.details.at("subspace_min_length").get<double>(),
-             WithinAbs(lp.details.at("subspace_min_length").get<double>(), tol::kConstraint * problem.length_scale()));
+  CHECK_THAT(details_json(h.details).at("subspace_min_length").get<double>(),
+             WithinAbs(details_json(lp.details).at("subspace_min_length").get<double>(), tol::kConstraint * problem.length_scale()));
 }
 
 TEST_CASE("the heuristic finds regions on every random problem where lp does") {
@@ -323,10 +324,10 @@ TEST_CASE("the heuristic finds regions on every random problem where lp does") {
     ++with_regions;
     REQUIRE(h.status == Status::found);
     CHECK(h.certified);
-    from_lp_box += h.details.at("from_lp_box").get<bool>();
+    from_lp_box += details_json(h.details).at("from_lp_box").get<bool>();
     // lp is the best single subspace: the heuristic never beats it.
-    CHECK(h.details.at("subspace_min_length").get<double>() <=
-          lp.details.at("subspace_min_length").get<double>() + tol::kConstraint * problem.length_scale());
+    CHECK(details_json(h.details).at("subspace_min_length").get<double>() <=
+          details_json(lp.details).at("subspace_min_length").get<double>() + tol::kConstraint * problem.length_scale());
   }
   CHECK(with_regions >= count / 3);
   // The fallback is what this test is about: it must have been needed.

@@ -140,7 +140,7 @@ TEST_CASE("exactly the assignments whose forces cannot span the plane are pruned
     if (entry.pruned) {
       CHECK(entry.result.status == Status::none);
       CHECK_THAT(entry.result.reason, Catch::Contains("pruned"));
-      CHECK(entry.result.details.empty());  // nothing was solved
+      CHECK(std::holds_alternative<std::monostate>(entry.result.details));  // nothing was solved
     }
   }
 }

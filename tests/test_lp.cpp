@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cfloat>
 
+#include "fcregions/method_details_io.hpp"
 #include "fcregions/solve.hpp"
 #include "support/closed_forms.hpp"
 
@@ -12,7 +13,7 @@ using namespace fcregions::test;
 TEST_CASE("lp reports the subspace, the condition, the order and GLPK's codes of its optimum") {
   const Result r = solve(square_pinwheel(), Method::lp);
   REQUIRE(r.status == Status::found);
-  const nlohmann::json& d = r.details;
+  const nlohmann::json d = details_json(r.details);
   CHECK(d.at("subspace").at("forces").size() == 4);
   CHECK(d.at("subspace").at("fig5") == "four infinite");
   const int condition = d.at("subspace").at("condition");
@@ -35,7 +36,7 @@ TEST_CASE("a finger outside the subspace's four forces keeps its whole allowed i
   CHECK(r.certified);
   // GLPK's optimum is a vertex, exact to rounding; the bottom finger's region
   // is its allowed interval, [0, 3] exactly.
-  CHECK_THAT(r.details.at("subspace_min_length").get<double>(), Catch::Matchers::WithinAbs(1.5, 8 * DBL_EPSILON * 1.5));
+  CHECK_THAT(details_json(r.details).at("subspace_min_length").get<double>(), Catch::Matchers::WithinAbs(1.5, 8 * DBL_EPSILON * 1.5));
   CHECK(r.regions[2].s.lo == 0.0);
   CHECK(r.regions[2].s.hi == 3.0);
 }

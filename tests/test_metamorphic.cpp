@@ -3,6 +3,7 @@
 // not change its optimum (lengths scale with the problem).
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 #include <numeric>
 
 #include "fcregions/closure.hpp"

@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "fcregions/method_details_io.hpp"
 #include "fcregions/solve.hpp"
 #include "fcregions/tolerance.hpp"
 #include "support/closed_forms.hpp"
@@ -24,7 +25,7 @@ TEST_CASE("optimize gives the same regions and details every time it runs") {
     const Result a = solve(p, Method::optimize), b = solve(p, Method::optimize);
     INFO(describe(p, {}));
     REQUIRE(a.status == b.status);
-    CHECK(a.details == b.details);
+    CHECK(details_json(a.details) == details_json(b.details));
     for (std::size_t i = 0; i < a.regions.size(); ++i) {
       CHECK(a.regions[i].s.lo == b.regions[i].s.lo);
       CHECK(a.regions[i].s.hi == b.regions[i].s.hi);
@@ -35,7 +36,7 @@ TEST_CASE("optimize gives the same regions and details every time it runs") {
 TEST_CASE("optimize reports its choices of X, Y and the step-1 points and SLSQP's result code") {
   const Result r = solve(square_opposite_fingers(2.0, 0.5), Method::optimize);
   REQUIRE(r.status == Status::found);
-  const nlohmann::json& d = r.details;
+  const nlohmann::json d = details_json(r.details);
   CHECK(d.at("choices").contains("X"));
   CHECK(d.at("choices").contains("Y"));
   CHECK_FALSE(d.at("choices").at("step1").empty());
@@ -68,10 +69,10 @@ TEST_CASE("optimize's branch and bound skips subspaces but not the best one") {
     INFO(describe(p, {}));
     REQUIRE(r.status == l.status);
     if (r.status != Status::found) continue;
-    pruned += r.details.at("explored").get<int>() < r.details.at("subspaces_and_orders").get<int>();
+    pruned += details_json(r.details).at("explored").get<int>() < details_json(r.details).at("subspaces_and_orders").get<int>();
     // Two solvers of one LP: the agreement of test_paper_methods.cpp.
-    CHECK_THAT(r.details.at("subspace_min_length").get<double>(),
-               WithinAbs(l.details.at("subspace_min_length").get<double>(), 1e-6 * p.length_scale()));
+    CHECK_THAT(details_json(r.details).at("subspace_min_length").get<double>(),
+               WithinAbs(details_json(l.details).at("subspace_min_length").get<double>(), 1e-6 * p.length_scale()));
   }
   CHECK(pruned > 0);
 }

@@ -10,6 +10,7 @@
 
 #include <cmath>
 
+#include "fcregions/method_details_io.hpp"
 #include "fcregions/solve.hpp"
 #include "fcregions/tolerance.hpp"
 #include "support/closed_forms.hpp"
@@ -33,7 +34,7 @@ struct Family {
   int cases;
 };
 
-double objective(const Result& r) { return r.details.at("subspace_min_length").get<double>(); }
+double objective(const Result& r) { return details_json(r.details).at("subspace_min_length").get<double>(); }
 
 // Whether lp found regions.
 bool check_methods_agree(const Problem& problem) {

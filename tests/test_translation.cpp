@@ -38,6 +38,7 @@
 #include <cmath>
 #include <vector>
 
+#include "fcregions/method_details_io.hpp"
 #include "fcregions/solve.hpp"
 #include "support/random_problems.hpp"
 #include "support/transforms.hpp"
@@ -52,7 +53,7 @@ constexpr double kPi = 3.141592653589793;
 
 // The method's own optimum before growing (global's result is its optimum).
 double objective(const Result& r) {
-  return r.method == "global" ? r.min_length() : r.details.at("subspace_min_length").get<double>();
+  return r.method == "global" ? r.min_length() : details_json(r.details).at("subspace_min_length").get<double>();
 }
 
 // The points a problem is given by: vertices, centre of mass, disk centres.

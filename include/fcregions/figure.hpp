@@ -29,9 +29,9 @@ struct FigureOptions {
 
 // The construction a method reports in Result::details, in object
 // coordinates: Algorithm 2's X and Y with the lines of action of f_h, f_k, f_i
-// and f_h, f_k, f_j (heuristic, optimize: "subspace" and "choices"), or
-// global's two bounding sets at the low and high corner grasps
-// ("bounding_sets", drawn as X and Y). figure.cpp lists the fields read.
+// and f_h, f_k, f_j (heuristic, optimize: their subspace and choices), or
+// global's two bounding sets at the low and high corner grasps (drawn as X
+// and Y). construction.cpp lists the fields read.
 // What a method does not report (lp reports none) is not drawn.
 struct LineOfAction {
   std::string force;  // primitive label, e.g. "2l" (wrench.hpp)

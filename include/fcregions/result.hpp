@@ -1,11 +1,11 @@
 #pragma once
 // What a solver returns: one region per finger, plus what produced it.
 
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "fcregions/method_details.hpp"
 #include "fcregions/problem.hpp"
 #include "fcregions/quality.hpp"
 
@@ -44,7 +44,7 @@ struct Result {
   // The worst Ferrari-Canny epsilon over the closed regions, with the corner
   // grasp and the direction attaining it (quality.hpp); found results only.
   std::optional<BoxQuality> quality;
-  nlohmann::json details = nlohmann::json::object();  // method-specific extras
+  MethodDetails details;  // what produced the regions (method_details.hpp)
 
   double min_length() const;
   // Regions that failed their certificate: a bug. Nothing uncertified is

@@ -47,7 +47,7 @@
 // construction works on numbers of order one wherever the object lies: in
 // world coordinates 1e6 from the origin, the lines' constants lose ten
 // digits to cancellation. Arc lengths stay in the problem's units.
-// choices_json writes points back in world coordinates, for figures.
+// choices() gives points back in world coordinates, for figures.
 //
 // Degeneracies. The line of a force through y cuts its edge at
 // s(y) = (y - start) . d - ((y - start) . n) tan(phi), n the inward normal,
@@ -62,12 +62,12 @@
 // end that is not finite.
 
 #include <array>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "fcregions/box_lp.hpp"
+#include "fcregions/method_details.hpp"
 #include "fcregions/problem.hpp"
 #include "fcregions/subspaces.hpp"
 #include "fcregions/wrench.hpp"
@@ -117,7 +117,7 @@ int proposition3_condition(const Subspace& s);
 // Fig. 5 (a: two Limited ranges, b: one, c: a finger contributes both its
 // primitives, both Infinite; d: a finger contributes both, one Limited;
 // "four infinite": two antiparallel pairs, Fig. 2c).
-nlohmann::json subspace_details(const GraspModel& model, const Subspace& s);
+SubspaceSummary subspace_details(const GraspModel& model, const Subspace& s);
 
 class Algorithm2 {
  public:
@@ -207,10 +207,9 @@ class Algorithm2 {
   // allowed intervals first, then the quarter points (3 per arc length).
   std::vector<std::vector<double>> step1_choices() const;
 
-  // Run's choices as JSON: step-1 arc lengths with their fingers, X, Y, and
-  // the step-4 region for that X (its vertices), points in world
-  // coordinates.
-  nlohmann::json choices_json(const Run& r) const;
+  // Run's choices: step-1 arc lengths with their fingers, X, Y, and the
+  // step-4 region for that X (its vertices), points in world coordinates.
+  Algorithm2Choices choices(const Run& r) const;
 
  private:
   // Where the lines of action of f_h and f_k meet when applied at arc

@@ -2,12 +2,12 @@
 // What the solve() pipeline hands a method and what a method hands back
 // (internal: the methods' headers and solve.cpp).
 
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "fcregions/fast_closure.hpp"
+#include "fcregions/method_details.hpp"
 #include "fcregions/problem.hpp"
 
 namespace fcregions {
@@ -18,7 +18,7 @@ namespace fcregions {
 struct MethodOutcome {
   std::optional<std::vector<Interval>> box;
   std::string reason;
-  nlohmann::json details = nlohmann::json::object();
+  MethodDetails details;
 };
 
 // What every method may assume: each finger has an allowed interval

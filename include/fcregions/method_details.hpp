@@ -1,0 +1,132 @@
+#pragma once
+// What produced a result's regions, as each method reports it
+// (Result::details): its counters and, for a found result, its construction.
+// docs/formats.md "Details of each method" gives every field's meaning; a
+// result file holds these fields by the same names (result_io.hpp writes and
+// reads them). A field that is std::optional is in every found result a
+// method writes; a result file read back may lack it (missing or malformed
+// there, it is left out).
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "fcregions/polygon.hpp"
+
+namespace fcregions {
+
+// The convex FC-subspace whose box holds the regions ("subspace").
+struct SubspaceSummary {
+  std::array<std::string, 4> forces;  // f_h, f_k, f_i, f_j as primitive labels, e.g. "0l" (wrench.hpp)
+  std::array<std::string, 4> ranges;  // "limited" or "infinite", same order
+  int sign = 1;                       // 1: sigma > 0, epsilon < 0; -1: the opposite
+  int condition = 1;                  // Proposition 3's condition, 1 or 2
+  std::string fig5;                   // "a", "b", "c", "d" or "four infinite"
+};
+
+// One step-1 choice of Algorithm 2: an arc length on a finger's edge.
+struct Step1Choice {
+  std::size_t finger = 0;
+  double s = 0.0;
+};
+
+// Algorithm 2's free points ("choices"), in object coordinates.
+struct Algorithm2Choices {
+  std::vector<Step1Choice> step1;
+  std::optional<Vec2> x;                          // step 2
+  std::optional<std::vector<Vec2>> step4_region;  // step 4: the polygon for X, its vertices in order
+  Vec2 y = Vec2(0.0, 0.0);                        // step 5
+  std::optional<std::size_t> y_on_edge_of_finger;
+};
+
+// heuristic: Algorithm 2 with default choices, best over the subspaces.
+struct HeuristicDetails {
+  std::size_t subspaces = 0;
+  std::size_t lps_solved = 0;
+  std::optional<SubspaceSummary> subspace;
+  std::optional<double> subspace_min_length;
+  std::optional<Algorithm2Choices> choices;
+  std::optional<std::size_t> alternative;  // which step-1 choice succeeded
+  std::optional<bool> from_lp_box;
+};
+
+// The SLSQP run of optimize that produced the box ("nlopt").
+struct NloptRun {
+  std::string algorithm;  // "LD_SLSQP"
+  int result = 0;         // nlopt_result
+  int evaluations = 0;
+  std::size_t start = 0;  // 0: the best choice of the global stage, 1 the second...
+};
+struct NloptSummary {
+  std::optional<NloptRun> local_run;  // nothing: no local run improved on the global stage
+};
+
+// optimize: NLopt over Algorithm 2's free points.
+struct OptimizeDetails {
+  std::size_t subspaces = 0;
+  std::size_t subspaces_and_orders = 0;
+  std::size_t explored = 0;
+  std::size_t local_runs = 0;
+  int evaluations = 0;
+  std::optional<SubspaceSummary> subspace;
+  std::optional<double> subspace_min_length;
+  std::optional<Algorithm2Choices> choices;
+  std::optional<NloptSummary> nlopt;
+};
+
+// GLPK's codes for the LP that gave the regions ("glpk").
+struct GlpkCodes {
+  int simplex = 0;  // glp_simplex's return code
+  int status = 0;   // glp_get_status
+};
+
+// lp: the contact-space linear program per subspace and order.
+struct LpDetails {
+  std::size_t subspaces = 0;
+  std::size_t lps_solved = 0;
+  std::size_t lp_failures = 0;
+  std::optional<std::string> lp_failure;  // why the first failed run failed, when one did
+  std::optional<SubspaceSummary> subspace;
+  std::optional<double> subspace_min_length;
+  // The fingers along each shared edge, by increasing arc length.
+  std::optional<std::vector<std::vector<std::size_t>>> order;
+  std::optional<GlpkCodes> glpk;
+};
+
+// Which corner a bounding set of global bounds: the low one with a
+// counter-clockwise pure torque, the high one with a clockwise one.
+enum class BoundingRole { ccw, cw };
+
+// A minimal positively dependent force set bounding global's box.
+struct BoundingSet {
+  BoundingRole role = BoundingRole::ccw;
+  std::vector<std::string> forces;  // two labels (a pair) or three (a triple)
+  std::vector<double> grasp;        // the corner grasp, one arc length per finger
+  double torque = 0.0;              // the set's pure torque at that grasp
+  std::optional<std::array<Vec2, 2>> line;  // a pair: its common line, as the two contacts
+  std::optional<Vec2> point;                // a triple: where its lines of action meet
+};
+
+struct GlobalSearch {
+  std::size_t sets = 0;
+  std::size_t pairs = 0;
+  std::size_t pairs_solved = 0;
+  std::size_t simplex_solves = 0;
+  std::size_t edge_orders = 0;
+};
+
+// global: the exact optimum over the FC-space (found results only).
+struct GlobalDetails {
+  std::optional<std::vector<BoundingSet>> bounding_sets;  // ccw first, then cw
+  std::optional<GlobalSearch> search;
+};
+
+// Nothing (std::monostate) when the result was answered before its method
+// ran (a finger that cannot reach its edge, forces that cannot span the
+// plane), was refused, or was read from a file without its method's details.
+using MethodDetails = std::variant<std::monostate, HeuristicDetails, OptimizeDetails, LpDetails, GlobalDetails>;
+
+}  // namespace fcregions
