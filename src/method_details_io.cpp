@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <limits>
+#include <type_traits>
+#include <utility>
 
 namespace fcregions {
 namespace {
@@ -9,109 +11,166 @@ namespace {
 using nlohmann::json;
 
 // ---------------------------------------------------------------------------
-// Writing: one `write` per type, `put` for a field that may be absent.
+// The fields of each type, by their JSON names (docs/formats.md), listed once
+// for writing and reading: fields(s, f) calls f(name, member) for each. A
+// std::optional member is written when present and read when well formed; a
+// value without one of its other members is malformed.
+
+template <class S, class T>
+using If = std::enable_if_t<std::is_same_v<std::remove_const_t<S>, T>>;
+
+template <class S, class F>
+If<S, SubspaceSummary> fields(S& s, F&& f) {
+  f("forces", s.forces);
+  f("ranges", s.ranges);
+  f("sign", s.sign);
+  f("condition", s.condition);
+  f("fig5", s.fig5);
+}
+template <class S, class F>
+If<S, Step1Choice> fields(S& s, F&& f) {
+  f("finger", s.finger);
+  f("s", s.s);
+}
+template <class S, class F>
+If<S, Algorithm2Choices> fields(S& c, F&& f) {
+  f("step1", c.step1);
+  f("X", c.x);
+  f("step4_region", c.step4_region);
+  f("Y", c.y);
+  f("Y_on_edge_of_finger", c.y_on_edge_of_finger);
+}
+template <class S, class F>
+If<S, HeuristicDetails> fields(S& d, F&& f) {
+  f("subspaces", d.subspaces);
+  f("lps_solved", d.lps_solved);
+  f("subspace", d.subspace);
+  f("subspace_min_length", d.subspace_min_length);
+  f("choices", d.choices);
+  f("alternative", d.alternative);
+  f("from_lp_box", d.from_lp_box);
+}
+template <class S, class F>
+If<S, NloptRun> fields(S& r, F&& f) {
+  f("algorithm", r.algorithm);
+  f("result", r.result);
+  f("evaluations", r.evaluations);
+  f("start", r.start);
+}
+template <class S, class F>
+If<S, OptimizeDetails> fields(S& d, F&& f) {
+  f("subspaces", d.subspaces);
+  f("subspaces_and_orders", d.subspaces_and_orders);
+  f("explored", d.explored);
+  f("local_runs", d.local_runs);
+  f("evaluations", d.evaluations);
+  f("subspace", d.subspace);
+  f("subspace_min_length", d.subspace_min_length);
+  f("choices", d.choices);
+  f("nlopt", d.nlopt);
+}
+template <class S, class F>
+If<S, GlpkCodes> fields(S& g, F&& f) {
+  f("simplex", g.simplex);
+  f("status", g.status);
+}
+template <class S, class F>
+If<S, LpDetails> fields(S& d, F&& f) {
+  f("subspaces", d.subspaces);
+  f("lps_solved", d.lps_solved);
+  f("lp_failures", d.lp_failures);
+  f("lp_failure", d.lp_failure);
+  f("subspace", d.subspace);
+  f("subspace_min_length", d.subspace_min_length);
+  f("order", d.order);
+  f("glpk", d.glpk);
+}
+template <class S, class F>
+If<S, BoundingSet> fields(S& b, F&& f) {
+  f("role", b.role);
+  f("forces", b.forces);
+  f("grasp", b.grasp);
+  f("torque", b.torque);
+  f("line", b.line);
+  f("point", b.point);
+}
+template <class S, class F>
+If<S, GlobalSearch> fields(S& s, F&& f) {
+  f("sets", s.sets);
+  f("pairs", s.pairs);
+  f("pairs_solved", s.pairs_solved);
+  f("simplex_solves", s.simplex_solves);
+  f("edge_orders", s.edge_orders);
+}
+template <class S, class F>
+If<S, GlobalDetails> fields(S& d, F&& f) {
+  f("bounding_sets", d.bounding_sets);
+  f("search", d.search);
+}
+
+// Whether T's fields are listed above.
+struct AnyField {
+  template <class T>
+  void operator()(const char*, const T&) const {}
+};
+template <class T, class = void>
+struct HasFields : std::false_type {};
+template <class T>
+struct HasFields<T, std::void_t<decltype(fields(std::declval<const T&>(), AnyField{}))>> : std::true_type {};
+
+// ---------------------------------------------------------------------------
+// Writing.
 
 json write(const Vec2& p) { return {p.x(), p.y()}; }
-json write(const std::vector<Vec2>& polygon) {
-  json j = json::array();
-  for (const Vec2& p : polygon) j.push_back(write(p));
-  return j;
-}
-json write(const std::array<Vec2, 2>& line) { return {write(line[0]), write(line[1])}; }
-json write(const Algorithm2Choices& c);
-json write(const SubspaceSummary& s) { return details_json(s); }
-json write(const NloptSummary& n) {
-  if (!n.local_run) return {{"start", "global stage"}};
-  const NloptRun& r = *n.local_run;
-  return {{"algorithm", r.algorithm}, {"result", r.result}, {"evaluations", r.evaluations}, {"start", r.start}};
-}
-json write(const GlpkCodes& g) { return {{"simplex", g.simplex}, {"status", g.status}}; }
-json write(const BoundingSet& b);
-json write(const std::vector<BoundingSet>& sets) {
-  json j = json::array();
-  for (const BoundingSet& b : sets) j.push_back(write(b));
-  return j;
-}
-json write(const GlobalSearch& s) {
-  return {{"sets", s.sets},
-          {"pairs", s.pairs},
-          {"pairs_solved", s.pairs_solved},
-          {"simplex_solves", s.simplex_solves},
-          {"edge_orders", s.edge_orders}};
-}
-// Numbers, strings, flags and arrays of them.
+json write(BoundingRole role) { return role == BoundingRole::ccw ? "ccw" : "cw"; }
+json write(const NloptSummary& n);
+template <class T, std::size_t N>
+json write(const std::array<T, N>& a);
 template <class T>
-json write(const T& value) {
-  return json(value);
-}
+json write(const std::vector<T>& v);
+template <class T>
+json write(const T& value);
 
+template <class T>
+void put(json& j, const char* key, const T& value) {
+  j[key] = write(value);
+}
 template <class T>
 void put(json& j, const char* key, const std::optional<T>& value) {
   if (value) j[key] = write(*value);
 }
 
-json write(const Algorithm2Choices& c) {
-  json step1 = json::array();
-  for (const Step1Choice& s : c.step1) step1.push_back({{"finger", s.finger}, {"s", s.s}});
-  json j = {{"step1", step1}, {"Y", write(c.y)}};
-  put(j, "X", c.x);
-  put(j, "step4_region", c.step4_region);
-  put(j, "Y_on_edge_of_finger", c.y_on_edge_of_finger);
+template <class T>
+json write(const T& value) {
+  if constexpr (HasFields<T>::value) {
+    json j = json::object();
+    fields(value, [&](const char* key, const auto& member) { put(j, key, member); });
+    return j;
+  } else {
+    return json(value);  // numbers and strings
+  }
+}
+
+template <class T, std::size_t N>
+json write(const std::array<T, N>& a) {
+  json j = json::array();
+  for (const T& x : a) j.push_back(write(x));
+  return j;
+}
+template <class T>
+json write(const std::vector<T>& v) {
+  json j = json::array();
+  for (const T& x : v) j.push_back(write(x));
   return j;
 }
 
-json write(const BoundingSet& b) {
-  json j = {{"role", b.role == BoundingRole::ccw ? "ccw" : "cw"},
-            {"forces", b.forces},
-            {"grasp", b.grasp},
-            {"torque", b.torque}};
-  put(j, "line", b.line);
-  put(j, "point", b.point);
-  return j;
-}
-
-json write_method(const std::monostate&) { return json::object(); }
-json write_method(const HeuristicDetails& d) {
-  json j = {{"subspaces", d.subspaces}, {"lps_solved", d.lps_solved}};
-  put(j, "subspace", d.subspace);
-  put(j, "subspace_min_length", d.subspace_min_length);
-  put(j, "choices", d.choices);
-  put(j, "alternative", d.alternative);
-  put(j, "from_lp_box", d.from_lp_box);
-  return j;
-}
-json write_method(const OptimizeDetails& d) {
-  json j = {{"subspaces", d.subspaces},
-            {"subspaces_and_orders", d.subspaces_and_orders},
-            {"explored", d.explored},
-            {"local_runs", d.local_runs},
-            {"evaluations", d.evaluations}};
-  put(j, "subspace", d.subspace);
-  put(j, "subspace_min_length", d.subspace_min_length);
-  put(j, "choices", d.choices);
-  put(j, "nlopt", d.nlopt);
-  return j;
-}
-json write_method(const LpDetails& d) {
-  json j = {{"subspaces", d.subspaces}, {"lps_solved", d.lps_solved}, {"lp_failures", d.lp_failures}};
-  put(j, "lp_failure", d.lp_failure);
-  put(j, "subspace", d.subspace);
-  put(j, "subspace_min_length", d.subspace_min_length);
-  put(j, "order", d.order);
-  put(j, "glpk", d.glpk);
-  return j;
-}
-json write_method(const GlobalDetails& d) {
-  json j = json::object();
-  put(j, "bounding_sets", d.bounding_sets);
-  put(j, "search", d.search);
-  return j;
+json write(const NloptSummary& n) {
+  return n.local_run ? write(*n.local_run) : json{{"start", "global stage"}};
 }
 
 // ---------------------------------------------------------------------------
-// Reading: one `read` per type, true when `j` is a well-formed value of it;
-// `get` for a field (a required one: false when it is missing or malformed;
-// an optional one: left out then).
+// Reading: read(j, x) is true when `j` is a well-formed value of x's type,
+// then stored in x; get() reads a field.
 
 bool read(const json& j, double& x) {
   if (!j.is_number() || !std::isfinite(j.get<double>())) return false;
@@ -140,25 +199,42 @@ bool read(const json& j, std::string& s) {
   s = j.get<std::string>();
   return true;
 }
-bool read(const json& j, Vec2& p);
-bool read(const json& j, BoundingRole& role);
-bool read(const json& j, SubspaceSummary& s);
-bool read(const json& j, Step1Choice& c);
-bool read(const json& j, Algorithm2Choices& c);
-bool read(const json& j, NloptSummary& n);
-bool read(const json& j, GlpkCodes& g);
-bool read(const json& j, BoundingSet& b);
-bool read(const json& j, GlobalSearch& s);
-
-template <class T>
-bool read(const json& j, std::vector<T>& out) {
-  if (!j.is_array()) return false;
-  std::vector<T> v(j.size());
-  for (std::size_t k = 0; k < v.size(); ++k)
-    if (!read(j[k], v[k])) return false;
-  out = std::move(v);
+bool read(const json& j, BoundingRole& role) {
+  if (j != "ccw" && j != "cw") return false;
+  role = j == "ccw" ? BoundingRole::ccw : BoundingRole::cw;
   return true;
 }
+bool read(const json& j, Vec2& p);
+bool read(const json& j, NloptSummary& n);
+template <class T, std::size_t N>
+bool read(const json& j, std::array<T, N>& out);
+template <class T>
+bool read(const json& j, std::vector<T>& out);
+template <class T>
+std::enable_if_t<HasFields<T>::value, bool> read(const json& j, T& out);
+
+template <class T>
+bool get(const json& j, const char* key, T& out) {
+  const auto it = j.find(key);
+  return it != j.end() && read(*it, out);
+}
+template <class T>
+bool get(const json& j, const char* key, std::optional<T>& out) {
+  T value;
+  if (get(j, key, value)) out = std::move(value);
+  return true;  // an optional field is never missing
+}
+
+template <class T>
+std::enable_if_t<HasFields<T>::value, bool> read(const json& j, T& out) {
+  if (!j.is_object()) return false;
+  T value;
+  bool ok = true;
+  fields(value, [&](const char* key, auto& member) { ok = ok && get(j, key, member); });
+  if (ok) out = std::move(value);
+  return ok;
+}
+
 template <class T, std::size_t N>
 bool read(const json& j, std::array<T, N>& out) {
   if (!j.is_array() || j.size() != N) return false;
@@ -168,16 +244,14 @@ bool read(const json& j, std::array<T, N>& out) {
   out = std::move(a);
   return true;
 }
-
 template <class T>
-bool get(const json& j, const char* key, T& out) {
-  const auto it = j.find(key);
-  return it != j.end() && read(*it, out);
-}
-template <class T>
-void get(const json& j, const char* key, std::optional<T>& out) {
-  T value;
-  if (get(j, key, value)) out = std::move(value);
+bool read(const json& j, std::vector<T>& out) {
+  if (!j.is_array()) return false;
+  std::vector<T> v(j.size());
+  for (std::size_t k = 0; k < v.size(); ++k)
+    if (!read(j[k], v[k])) return false;
+  out = std::move(v);
+  return true;
 }
 
 bool read(const json& j, Vec2& p) {
@@ -187,120 +261,52 @@ bool read(const json& j, Vec2& p) {
   return true;
 }
 
-bool read(const json& j, BoundingRole& role) {
-  if (j == "ccw" || j == "cw") role = j == "ccw" ? BoundingRole::ccw : BoundingRole::cw;
-  return j == "ccw" || j == "cw";
-}
-
-bool read(const json& j, SubspaceSummary& s) {
-  return j.is_object() && get(j, "forces", s.forces) && get(j, "ranges", s.ranges) && get(j, "sign", s.sign) &&
-         get(j, "condition", s.condition) && get(j, "fig5", s.fig5);
-}
-
-bool read(const json& j, Step1Choice& c) { return j.is_object() && get(j, "finger", c.finger) && get(j, "s", c.s); }
-
-bool read(const json& j, Algorithm2Choices& c) {
-  if (!j.is_object() || !get(j, "step1", c.step1) || !get(j, "Y", c.y)) return false;
-  get(j, "X", c.x);
-  get(j, "step4_region", c.step4_region);
-  get(j, "Y_on_edge_of_finger", c.y_on_edge_of_finger);
-  return true;
-}
-
 bool read(const json& j, NloptSummary& n) {
-  if (!j.is_object()) return false;
-  if (const auto start = j.find("start"); start != j.end() && *start == "global stage" && j.size() == 1) {
+  if (j == json{{"start", "global stage"}}) {
     n.local_run.reset();
     return true;
   }
   NloptRun r;
-  if (!get(j, "algorithm", r.algorithm) || !get(j, "result", r.result) || !get(j, "evaluations", r.evaluations) ||
-      !get(j, "start", r.start))
-    return false;
+  if (!read(j, r)) return false;
   n.local_run = std::move(r);
   return true;
 }
 
-bool read(const json& j, GlpkCodes& g) {
-  return j.is_object() && get(j, "simplex", g.simplex) && get(j, "status", g.status);
-}
-
-bool read(const json& j, BoundingSet& b) {
-  if (!j.is_object() || !get(j, "role", b.role) || !get(j, "forces", b.forces) || !get(j, "grasp", b.grasp) ||
-      !get(j, "torque", b.torque))
-    return false;
-  get(j, "line", b.line);
-  get(j, "point", b.point);
-  return true;
-}
-
-bool read(const json& j, GlobalSearch& s) {
-  return j.is_object() && get(j, "sets", s.sets) && get(j, "pairs", s.pairs) &&
-         get(j, "pairs_solved", s.pairs_solved) && get(j, "simplex_solves", s.simplex_solves) &&
-         get(j, "edge_orders", s.edge_orders);
-}
-
-MethodDetails read_heuristic(const json& j) {
-  HeuristicDetails d;
-  if (!get(j, "subspaces", d.subspaces) || !get(j, "lps_solved", d.lps_solved)) return {};
-  get(j, "subspace", d.subspace);
-  get(j, "subspace_min_length", d.subspace_min_length);
-  get(j, "choices", d.choices);
-  get(j, "alternative", d.alternative);
-  get(j, "from_lp_box", d.from_lp_box);
-  return d;
-}
-
-MethodDetails read_optimize(const json& j) {
-  OptimizeDetails d;
-  if (!get(j, "subspaces", d.subspaces) || !get(j, "subspaces_and_orders", d.subspaces_and_orders) ||
-      !get(j, "explored", d.explored) || !get(j, "local_runs", d.local_runs) || !get(j, "evaluations", d.evaluations))
-    return {};
-  get(j, "subspace", d.subspace);
-  get(j, "subspace_min_length", d.subspace_min_length);
-  get(j, "choices", d.choices);
-  get(j, "nlopt", d.nlopt);
-  return d;
-}
-
-MethodDetails read_lp(const json& j) {
-  LpDetails d;
-  if (!get(j, "subspaces", d.subspaces) || !get(j, "lps_solved", d.lps_solved) ||
-      !get(j, "lp_failures", d.lp_failures))
-    return {};
-  get(j, "lp_failure", d.lp_failure);
-  get(j, "subspace", d.subspace);
-  get(j, "subspace_min_length", d.subspace_min_length);
-  get(j, "order", d.order);
-  get(j, "glpk", d.glpk);
-  return d;
-}
-
-MethodDetails read_global(const json& j) {
-  GlobalDetails d;
-  get(j, "bounding_sets", d.bounding_sets);
-  get(j, "search", d.search);
-  if (!d.bounding_sets && !d.search) return {};
+// The details of a method whose counters (the fields that are not optional)
+// are well formed.
+template <class D>
+MethodDetails read_method(const json& j) {
+  D d;
+  if (!read(j, d)) return {};
   return d;
 }
 
 }  // namespace
 
 json details_json(const MethodDetails& details) {
-  return std::visit([](const auto& d) { return write_method(d); }, details);
+  return std::visit(
+      [](const auto& d) -> json {
+        if constexpr (std::is_same_v<std::decay_t<decltype(d)>, std::monostate>)
+          return json::object();
+        else
+          return write(d);
+      },
+      details);
 }
 
-json details_json(const SubspaceSummary& s) {
-  return {{"forces", s.forces}, {"ranges", s.ranges}, {"sign", s.sign}, {"condition", s.condition}, {"fig5", s.fig5}};
-}
+json details_json(const SubspaceSummary& subspace) { return write(subspace); }
 
 MethodDetails parse_details(const json& result) {
   std::string method;
   if (!result.is_object() || !get(result, "method", method)) return {};
-  if (method == "heuristic") return read_heuristic(result);
-  if (method == "optimize") return read_optimize(result);
-  if (method == "lp") return read_lp(result);
-  if (method == "global") return read_global(result);
+  if (method == "heuristic") return read_method<HeuristicDetails>(result);
+  if (method == "optimize") return read_method<OptimizeDetails>(result);
+  if (method == "lp") return read_method<LpDetails>(result);
+  if (method == "global") {
+    const MethodDetails d = read_method<GlobalDetails>(result);
+    const GlobalDetails& g = std::get<GlobalDetails>(d);
+    return g.bounding_sets || g.search ? d : MethodDetails{};
+  }
   return {};
 }
 
