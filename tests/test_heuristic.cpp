@@ -130,11 +130,13 @@ TEST_CASE("the heuristic's default choice puts the step-1 points at the middle o
   const Result r = solve(problem, Method::heuristic);
   REQUIRE(r.status == Status::found);
   CHECK(r.certified);
-  REQUIRE(details_json(r.details).at("alternative") == 0);
-  CHECK_FALSE(details_json(r.details).at("from_lp_box").get<bool>());
-  for (const auto& point : details_json(r.details).at("choices").at("step1")) {
-    const Interval allowed = *problem.allowed(point.at("finger").get<std::size_t>());
-    CHECK_THAT(point.at("s").get<double>(), WithinAbs((allowed.lo + allowed.hi) / 2, kRoundoff * problem.length_scale()));
+  const HeuristicDetails& d = std::get<HeuristicDetails>(r.details);
+  REQUIRE(d.alternative == std::size_t{0});
+  CHECK(d.from_lp_box == false);
+  REQUIRE(d.choices);
+  for (const Step1Choice& point : d.choices->step1) {
+    const Interval allowed = *problem.allowed(point.finger);
+    CHECK_THAT(point.s, WithinAbs((allowed.lo + allowed.hi) / 2, kRoundoff * problem.length_scale()));
   }
 }
 

@@ -3,7 +3,6 @@
 #include <catch2/catch.hpp>
 #include <cfloat>
 
-#include "fcregions/method_details_io.hpp"
 #include "fcregions/solve.hpp"
 #include "support/closed_forms.hpp"
 
@@ -13,15 +12,16 @@ using namespace fcregions::test;
 TEST_CASE("lp reports the subspace, the condition, the order and GLPK's codes of its optimum") {
   const Result r = solve(square_pinwheel(), Method::lp);
   REQUIRE(r.status == Status::found);
-  const nlohmann::json d = details_json(r.details);
-  CHECK(d.at("subspace").at("forces").size() == 4);
-  CHECK(d.at("subspace").at("fig5") == "four infinite");
-  const int condition = d.at("subspace").at("condition");
-  CHECK(condition == (d.at("subspace").at("sign") == 1 ? 1 : 2));
-  CHECK(d.at("glpk").at("simplex") == 0);
-  CHECK(d.at("glpk").at("status") == 5);  // GLP_OPT
-  CHECK(d.at("order").empty());
-  CHECK(d.at("subspaces").get<int>() >= 2);
+  const LpDetails& d = std::get<LpDetails>(r.details);
+  REQUIRE(d.subspace);
+  CHECK(d.subspace->fig5 == "four infinite");
+  CHECK(d.subspace->condition == (d.subspace->sign == 1 ? 1 : 2));
+  REQUIRE(d.glpk);
+  CHECK(d.glpk->simplex == 0);
+  CHECK(d.glpk->status == 5);  // GLP_OPT
+  REQUIRE(d.order);
+  CHECK(d.order->empty());
+  CHECK(d.subspaces >= 2);
 }
 
 TEST_CASE("a finger outside the subspace's four forces keeps its whole allowed interval") {
@@ -36,7 +36,7 @@ TEST_CASE("a finger outside the subspace's four forces keeps its whole allowed i
   CHECK(r.certified);
   // GLPK's optimum is a vertex, exact to rounding; the bottom finger's region
   // is its allowed interval, [0, 3] exactly.
-  CHECK_THAT(details_json(r.details).at("subspace_min_length").get<double>(), Catch::Matchers::WithinAbs(1.5, 8 * DBL_EPSILON * 1.5));
+  CHECK_THAT(*std::get<LpDetails>(r.details).subspace_min_length, Catch::Matchers::WithinAbs(1.5, 8 * DBL_EPSILON * 1.5));
   CHECK(r.regions[2].s.lo == 0.0);
   CHECK(r.regions[2].s.hi == 3.0);
 }

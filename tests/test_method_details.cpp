@@ -79,14 +79,18 @@ TEST_CASE("every optional field of the details round-trips, present or absent", 
   global_stage.nlopt = NloptSummary{};
   LpDetails lp{6, 12, 1, "GLPK: the simplex failed", some_subspace(), 1.5,
                std::vector<std::vector<std::size_t>>{{1, 0}, {3, 2, 4}}, GlpkCodes{0, 5}};
-  LpDetails lp_none{6, 12, 0, std::nullopt, std::nullopt, std::nullopt, std::nullopt, std::nullopt};
+  LpDetails lp_none;  // counters only, as for status none
+  lp_none.subspaces = 6;
+  lp_none.lps_solved = 12;
+  HeuristicDetails heuristic_none;
+  heuristic_none.subspaces = 4;
   GlobalDetails g;
   g.bounding_sets = std::vector<BoundingSet>{
       {BoundingRole::ccw, {"0n", "1l", "2r"}, {0.5, 1, 2}, 0.0, std::nullopt, Vec2(0.5, -0.5)},
       {BoundingRole::cw, {"0r", "2l"}, {1, 2, 3}, -0.25, std::array<Vec2, 2>{Vec2(0, 1), Vec2(1, 0)}, std::nullopt}};
   g.search = GlobalSearch{10, 100, 7, 3, 2};
   const std::vector<std::pair<MethodDetails, std::string>> cases = {
-      {h, "heuristic"}, {HeuristicDetails{4, 0}, "heuristic"}, {local, "optimize"}, {global_stage, "optimize"},
+      {h, "heuristic"}, {heuristic_none, "heuristic"}, {local, "optimize"}, {global_stage, "optimize"},
       {lp, "lp"},       {lp_none, "lp"},                       {g, "global"}};
   for (const auto& [details, method] : cases) {
     const json written = details_json(details);

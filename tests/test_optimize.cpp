@@ -36,22 +36,25 @@ TEST_CASE("optimize gives the same regions and details every time it runs") {
 TEST_CASE("optimize reports its choices of X, Y and the step-1 points and SLSQP's result code") {
   const Result r = solve(square_opposite_fingers(2.0, 0.5), Method::optimize);
   REQUIRE(r.status == Status::found);
-  const nlohmann::json d = details_json(r.details);
-  CHECK(d.at("choices").contains("X"));
-  CHECK(d.at("choices").contains("Y"));
-  CHECK_FALSE(d.at("choices").at("step1").empty());
+  const OptimizeDetails& d = std::get<OptimizeDetails>(r.details);
+  REQUIRE(d.choices);
+  CHECK(d.choices->x);
+  CHECK_FALSE(d.choices->step1.empty());
   // Here the heuristic's best start is not optimal, so SLSQP improved it.
-  REQUIRE(d.at("nlopt").contains("algorithm"));
-  CHECK(d.at("nlopt").at("algorithm") == "LD_SLSQP");
-  CHECK(d.at("nlopt").at("result").get<int>() > 0);
+  REQUIRE(d.nlopt);
+  REQUIRE(d.nlopt->local_run);
+  const NloptRun& run = *d.nlopt->local_run;
+  CHECK(run.algorithm == "LD_SLSQP");
+  CHECK(run.result > 0);
   // Square of side 2 and mu = 0.5: min(mu, 1) w = 1, to within the solver's
   // accuracy (tol::kSolver L), bounded by tol::kConstraint L.
-  CHECK_THAT(d.at("subspace_min_length").get<double>(), WithinAbs(1.0, tol::kConstraint * 2.0));
+  REQUIRE(d.subspace_min_length);
+  CHECK_THAT(*d.subspace_min_length, WithinAbs(1.0, tol::kConstraint * 2.0));
   // Every NLopt run is bounded: SLSQP stopped for one of its own reasons,
   // not at the evaluation or time limit (NLOPT_MAXEVAL_REACHED = 5,
   // NLOPT_MAXTIME_REACHED = 6).
-  CHECK(d.at("nlopt").at("result").get<int>() != 5);
-  CHECK(d.at("nlopt").at("result").get<int>() != 6);
+  CHECK(run.result != 5);
+  CHECK(run.result != 6);
 }
 
 TEST_CASE("optimize's branch and bound skips subspaces but not the best one") {

@@ -3,9 +3,10 @@
 // (Result::details): its counters and, for a found result, its construction.
 // docs/formats.md "Details of each method" gives every field's meaning; a
 // result file holds these fields by the same names (result_io.hpp writes and
-// reads them). A field that is std::optional is in every found result a
-// method writes; a result file read back may lack it (missing or malformed
-// there, it is left out).
+// reads them). A plain member is always there (a method's counters: in
+// every result the method answered); a std::optional one is there in found
+// results, or where its comment says. A result read back from a file lacks
+// what was missing or malformed there: it is left out, never made up.
 
 #include <array>
 #include <cstddef>
@@ -36,10 +37,10 @@ struct Step1Choice {
 // Algorithm 2's free points ("choices"), in object coordinates.
 struct Algorithm2Choices {
   std::vector<Step1Choice> step1;
-  std::optional<Vec2> x;                          // step 2
-  std::optional<std::vector<Vec2>> step4_region;  // step 4: the polygon for X, its vertices in order
+  std::optional<Vec2> x;                          // step 2, when the run reached it
+  std::optional<std::vector<Vec2>> step4_region;  // step 4, with X: the polygon for X, its vertices in order
   Vec2 y = Vec2(0.0, 0.0);                        // step 5
-  std::optional<std::size_t> y_on_edge_of_finger;
+  std::optional<std::size_t> y_on_edge_of_finger;  // when Y lies on that finger's edge
 };
 
 // heuristic: Algorithm 2 with default choices, best over the subspaces.
