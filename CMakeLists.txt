@@ -51,6 +51,7 @@ add_library(fcregions
   src/library.cpp
   src/construction.cpp
   src/kinematics.cpp
+  src/method_details_io.cpp
 )
 if(FCREGIONS_FIGURES)
   target_sources(fcregions PRIVATE src/figure.cpp src/figure_paint.cpp)
