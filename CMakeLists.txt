@@ -63,16 +63,21 @@ fcregions_target_settings(fcregions)
 target_include_directories(fcregions PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(fcregions
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE ${GLPK_LIBRARY} NLopt::nlopt_cxx)
+# The public headers use none of Eigen, nlohmann-json, GLPK or NLopt: all
+# four are private. The static library's users still link GLPK and NLopt;
+# the header-only two are build-only, so the installed package does not
+# name them at all.
+target_link_libraries(fcregions PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+                                        ${GLPK_LIBRARY} NLopt::nlopt_cxx)
 target_include_directories(fcregions PRIVATE ${GLPK_INCLUDE_DIR})
 # The internal headers (src/fcregions/: the methods, their LPs, the size
-# limits) are not installed; the library and the programs built with it in
-# this tree (CLI, tests, Python module, benchmarks, fuzzer) see them through
-# fcregions_internal.
+# limits, the JSON forms of problems, results and library lines, the Eigen
+# forms of wrenches) are not installed; the library and the programs built
+# with it in this tree (CLI, tests, Python module, benchmarks, fuzzer) see
+# them, and Eigen and nlohmann-json, through fcregions_internal.
 add_library(fcregions_internal INTERFACE)
 target_include_directories(fcregions_internal INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>)
+target_link_libraries(fcregions_internal INTERFACE Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_include_directories(fcregions PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
 add_executable(fcregions_cli

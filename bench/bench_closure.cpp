@@ -27,6 +27,7 @@
 #include <random>
 
 #include "fcregions/closure.hpp"
+#include "fcregions/dependent_sets.hpp"
 #include "fcregions/fast_closure.hpp"
 #include "fcregions/solve.hpp"
 

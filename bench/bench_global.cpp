@@ -24,6 +24,7 @@
 #include <limits>
 #include <memory>
 
+#include "fcregions/dependent_sets.hpp"
 #include "fcregions/global.hpp"
 #include "fcregions/grow.hpp"
 #include "fcregions/limits.hpp"

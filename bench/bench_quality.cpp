@@ -19,6 +19,7 @@
 #include "bench_run.hpp"
 #include "fcregions/fast_closure.hpp"
 #include "fcregions/quality.hpp"
+#include "fcregions/quality_support.hpp"
 #include "fcregions/solve.hpp"
 #include "support/wrench_hull.hpp"
 

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "fcregions/tolerance.hpp"
+#include "fcregions/wrench_vectors.hpp"
 #include "support/wrench_hull.hpp"
 
 namespace fcregions::bench {
@@ -59,7 +60,7 @@ std::optional<std::vector<Interval>> search_zone_regions(const Problem& problem,
     for (const Zone& z : zones[i]) {
       bool held = false;
       for (std::size_t p : primitives[i]) {
-        Eigen::Vector3d w = model.primitives[p].wrench(s);
+        Eigen::Vector3d w = wrench(model.primitives[p], s);
         w.z() /= model.length_scale;
         if ((held = z.holds(w, rho))) break;
       }

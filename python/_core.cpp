@@ -25,16 +25,19 @@
 #include <functional>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "fcregions/fast_closure.hpp"
 #include "fcregions/library.hpp"
+#include "fcregions/library_json.hpp"
 #include "fcregions/limits.hpp"
+#include "fcregions/number_text.hpp"
 #include "fcregions/problem.hpp"
+#include "fcregions/problem_json.hpp"
 #include "fcregions/result_io.hpp"
+#include "fcregions/result_json.hpp"
 #include "fcregions/solve.hpp"
 #include "fcregions/tolerance.hpp"
 
@@ -143,14 +146,6 @@ ProblemPtr load(const std::filesystem::path& path, Kind kind) {
       path, [&](const std::string& file) { return parse(read_json_file(file), path.stem().string(), kind); }));
 }
 
-json parse_text(const std::string& text) {
-  try {
-    return json::parse(text);
-  } catch (const json::exception& e) {
-    throw InputError("", std::string("is not valid JSON: ") + e.what());
-  }
-}
-
 void require_fingers(const Problem& p) {
   if (p.fingers.empty()) throw InputError("fingers", "must list at least one finger");
 }
@@ -228,13 +223,6 @@ FastClosure closure_of(const Problem& problem) {
   return FastClosure(build_grasp_model(problem));
 }
 
-std::string show(double x) {
-  std::ostringstream os;
-  os.precision(17);
-  os << x;
-  return os.str();
-}
-
 // The CLI's check of a position on finger i's edge: within tol::kClip of
 // the edge's length it is clipped onto it. `name` names the grasp (its row).
 double position(const Problem& problem, std::size_t finger, double s, const std::function<std::string()>& name) {
@@ -242,8 +230,8 @@ double position(const Problem& problem, std::size_t finger, double s, const std:
   const double slack = tol::kClip * length;
   if (std::isfinite(s) && s >= -slack && s <= length + slack) return std::clamp(s, 0.0, length);
   const std::string field = name() + "[" + std::to_string(finger) + "]";
-  if (!std::isfinite(s)) throw InputError(field, show(s) + " is not a number");
-  throw InputError(field, show(s) + " is off the edge, whose length is " + show(length));
+  if (!std::isfinite(s)) throw InputError(field, exact_number(s) + " is not a number");
+  throw InputError(field, exact_number(s) + " is off the edge, whose length is " + exact_number(length));
 }
 
 // Verdict (0 not FC, 1 critical, 2 FC) and margin (NaN when the forces do
@@ -357,7 +345,7 @@ LibraryLines library_lines(const ProblemPtr& object, std::size_t fingers, std::o
 // Library lines from several runs (shards, chunks) in the library's rank order.
 std::vector<std::string> rank_lines(std::vector<std::string> lines) {
   std::vector<std::pair<RankKey, std::size_t>> keys;
-  for (std::size_t k = 0; k < lines.size(); ++k) keys.emplace_back(rank_key(parse_text(lines[k])), k);
+  for (std::size_t k = 0; k < lines.size(); ++k) keys.emplace_back(rank_key(parse_json_text(lines[k])), k);
   std::sort(keys.begin(), keys.end(), [](const auto& a, const auto& b) { return ranks_before(a.first, b.first); });
   std::vector<std::string> ranked;
   for (const auto& key : keys) ranked.push_back(std::move(lines[key.second]));
@@ -427,7 +415,7 @@ ValueError) naming the field.)")
       .def_static(
           "from_json",
           [](const std::string& text, const std::string& name) {
-            return std::make_shared<Problem>(parse(parse_text(text), name, Kind::problem));
+            return std::make_shared<Problem>(parse(parse_json_text(text), name, Kind::problem));
           },
           py::arg("text"), py::arg("name") = "problem",
           "Reads a problem from JSON text; `name` is used when it has none.")
@@ -490,7 +478,7 @@ ValueError) naming the field.)")
            })
       .def(py::pickle([](const Problem& p) { return dump(to_json(p)); },
                       [](const std::string& text) {
-                        const json j = parse_text(text);
+                        const json j = parse_json_text(text);
                         return std::make_shared<Problem>(
                             parse(j, j.value("name", "problem"), j["fingers"].empty() ? Kind::object : Kind::problem));
                       }));
@@ -566,7 +554,7 @@ Its to_dict() is the CLI's result file (solve --out), to_json() its text.)")
           py::arg("indent") = py::none(), "The result file as JSON text (solve --out writes indent=2).")
       .def("__repr__", [](const PyResult& r) {
         return "<fcregions.Result " + r.result.problem + " " + r.result.method + ": " + to_string(r.result.status) +
-               (r.result.status == Status::found ? ", min length " + show(r.result.min_length()) : "") + ">";
+               (r.result.status == Status::found ? ", min length " + exact_number(r.result.min_length()) : "") + ">";
       });
 
   m.def("solve", &solve_problem, py::arg("problem"), py::arg("method"));

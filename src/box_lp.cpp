@@ -1,4 +1,5 @@
 #include "fcregions/box_lp.hpp"
+#include "fcregions/dependent_sets.hpp"
 
 #include <glpk.h>
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "fcregions/dependent_sets.hpp"
 #include "fcregions/tolerance.hpp"
 
 namespace fcregions {
@@ -41,6 +42,12 @@ FastClosure::FastClosure(const GraspModel& model)
   rows_.reserve(sets_.size());
   for (const DependentSet& v : sets_) rows_.push_back(flat(v.torque));
 }
+
+FastClosure::FastClosure(const FastClosure&) = default;
+FastClosure::FastClosure(FastClosure&&) noexcept = default;
+FastClosure& FastClosure::operator=(const FastClosure&) = default;
+FastClosure& FastClosure::operator=(FastClosure&&) noexcept = default;
+FastClosure::~FastClosure() = default;
 
 double FastClosure::best_ccw(const std::vector<double>& t) const {
   double best = -kInf;

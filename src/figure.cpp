@@ -377,7 +377,7 @@ using Context = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
 
 void check(cairo_status_t status, const std::string& path) {
   if (status != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(path + ": cannot be written (" + cairo_status_to_string(status) + ")");
+    throw OutputError(path + ": cannot be written (" + cairo_status_to_string(status) + ")");
 }
 
 }  // namespace

@@ -1,5 +1,4 @@
 // write_figure in a build without figures (FCREGIONS_FIGURES=OFF, no cairo).
-#include <stdexcept>
 
 #include "fcregions/figure.hpp"
 
@@ -8,7 +7,7 @@ namespace fcregions {
 bool figures_available() { return false; }
 
 void write_figure(const Problem&, const Result&, const std::string& path, const FigureOptions&) {
-  throw std::runtime_error(path + ": this fcregions was built without figures (FCREGIONS_FIGURES=OFF; they need cairo)");
+  throw OutputError(path + ": this fcregions was built without figures (FCREGIONS_FIGURES=OFF; they need cairo)");
 }
 
 }  // namespace fcregions

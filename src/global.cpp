@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "fcregions/dependent_sets.hpp"
 #include "fcregions/tolerance.hpp"
 
 namespace fcregions {

@@ -1,4 +1,5 @@
 #include "fcregions/grow.hpp"
+#include "fcregions/dependent_sets.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,6 +7,7 @@
 
 #include "fcregions/algorithm2.hpp"
 #include "fcregions/box_lp.hpp"
+#include "fcregions/dependent_sets.hpp"
 #include "fcregions/grow.hpp"
 #include "fcregions/result.hpp"
 #include "fcregions/subspaces.hpp"

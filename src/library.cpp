@@ -11,7 +11,9 @@
 #include <thread>
 
 #include "fcregions/closure.hpp"
-#include "fcregions/result_io.hpp"
+#include "fcregions/library_json.hpp"
+#include "fcregions/problem_json.hpp"
+#include "fcregions/result_json.hpp"
 #include "fcregions/wrench.hpp"
 
 namespace fcregions {
@@ -128,11 +130,7 @@ Problem parse_object(json j, const std::string& default_name) {
   return object;
 }
 
-Problem load_object(const std::string& path) {
-  std::string stem = path.substr(path.find_last_of('/') + 1);
-  stem = stem.substr(0, stem.find_last_of('.'));
-  return parse_object(read_json_file(path), stem);
-}
+Problem load_object(const std::string& path) { return parse_object(read_json_file(path), file_stem(path)); }
 
 Problem assignment_problem(const Problem& object, const Assignment& edges, std::optional<double> friction) {
   Problem p = object;
@@ -232,6 +230,11 @@ json to_json(const LibraryEntry& entry, const Problem& object, Details details) 
   line["friction"] = entry.friction;
   line["pruned"] = entry.pruned;
   return line;
+}
+
+std::optional<std::string> library_line_text(const LibraryEntry& entry, const Problem& object, Details details) {
+  if (entry.result.failed_certificate()) return std::nullopt;
+  return to_json(entry, object, details).dump();
 }
 
 RankKey rank_key(const LibraryEntry& entry) {

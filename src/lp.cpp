@@ -2,6 +2,7 @@
 
 #include "fcregions/algorithm2.hpp"
 #include "fcregions/box_lp.hpp"
+#include "fcregions/dependent_sets.hpp"
 #include "fcregions/subspaces.hpp"
 #include "fcregions/tolerance.hpp"
 

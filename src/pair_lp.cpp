@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <limits>
-#include <stdexcept>
 
+#include "fcregions/dependent_sets.hpp"
+#include "fcregions/error.hpp"
 #include "fcregions/simplex.hpp"
 
 namespace fcregions {
@@ -194,7 +195,7 @@ std::optional<PairBox> PairLp::solve_by_simplex(std::size_t v, std::size_t w) co
   // loudly (no known input does this; GLPK failing on a pair LP of a few
   // dozen rows would be a bug).
   if (lp.status == SimplexStatus::failed)
-    throw std::runtime_error("pair LP: neither the small simplex nor GLPK proved an answer");
+    throw InternalError("pair LP: neither the small simplex nor GLPK proved an answer");
   if (lp.status != SimplexStatus::optimal) return std::nullopt;
   std::vector<double> a(lo_.size());
   for (Eigen::Index i = 0; i < n; ++i) a[i] = lo_[i] + lp.x(i) * L;

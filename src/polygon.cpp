@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 namespace fcregions {
 namespace {
@@ -65,7 +64,7 @@ std::optional<std::string> simplicity_error(const std::vector<Vec2>& v) {
 }
 
 Polygon::Polygon(std::vector<Vec2> vertices) : vertices_(std::move(vertices)) {
-  if (auto why = simplicity_error(vertices_)) throw std::invalid_argument(*why);
+  if (auto why = simplicity_error(vertices_)) throw InputError("polygon", *why);
   const std::size_t n = vertices_.size();
   // Shoelace about vertex 0 keeps the sum well conditioned far from the origin.
   double twice_area = 0;

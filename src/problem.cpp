@@ -3,8 +3,9 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "fcregions/number_text.hpp"
+#include "fcregions/problem_json.hpp"
 #include "fcregions/tolerance.hpp"
 
 namespace fcregions {
@@ -16,16 +17,9 @@ std::string index_path(const std::string& path, std::size_t i) {
   return path + "[" + std::to_string(i) + "]";
 }
 
-std::string show(double x) {
-  std::ostringstream os;
-  os.precision(17);
-  os << x;
-  return os.str();
-}
-
 // The value checks of validate(), each naming its field.
 void require_finite(double x, const std::string& path) {
-  if (!std::isfinite(x)) throw InputError(path, "must be finite, got " + show(x));
+  if (!std::isfinite(x)) throw InputError(path, "must be finite, got " + exact_number(x));
 }
 
 void require_finite(const Vec2& v, const std::string& path) {
@@ -42,13 +36,13 @@ double number(const json& j, const std::string& path) {
 
 void require_non_negative(double x, const std::string& path) {
   require_finite(x, path);
-  if (x < 0) throw InputError(path, "must be >= 0, got " + show(x));
+  if (x < 0) throw InputError(path, "must be >= 0, got " + exact_number(x));
 }
 
 void require_friction(double mu, const std::string& path) {
   require_non_negative(mu, path);
   if (mu > kMaxFriction)
-    throw InputError(path, "is " + show(mu) + "; at most " + show(kMaxFriction) +
+    throw InputError(path, "is " + exact_number(mu) + "; at most " + exact_number(kMaxFriction) +
                                " is accepted (physical coefficients are below about 10, and above the maximum "
                                "the friction cones are too close to half-planes for accurate lengths)");
 }
@@ -89,13 +83,6 @@ std::vector<Vec2> vertices(const json& j) {
   return out;
 }
 
-Polygon polygon(const json& j) {
-  try {
-    return Polygon(vertices(j));
-  } catch (const std::invalid_argument& e) {  // not simple
-    throw InputError("polygon", e.what());
-  }
-}
 
 Interval reach(const json& j, const std::string& path) {
   if (!j.is_array() || j.size() != 2) throw InputError(path, "must be an interval [a, b]");
@@ -188,9 +175,10 @@ void validate(const Problem& p) {
       require_finite(a, path + ".reach[0]");
       require_finite(b, path + ".reach[1]");
       if (a < 0 || b > length)
-        throw InputError(path + ".reach", "[" + show(a) + ", " + show(b) + "] leaves the edge, whose length is " +
-                                              show(length));
-      if (!(a < b)) throw InputError(path + ".reach", "[" + show(a) + ", " + show(b) + "] is empty (need a < b)");
+        throw InputError(path + ".reach", "[" + exact_number(a) + ", " + exact_number(b) +
+                                              "] leaves the edge, whose length is " + exact_number(length));
+      if (!(a < b))
+        throw InputError(path + ".reach", "[" + exact_number(a) + ", " + exact_number(b) + "] is empty (need a < b)");
     }
     if (f.workspace) {
       require_finite(f.workspace->center, path + ".workspace.center");
@@ -201,7 +189,7 @@ void validate(const Problem& p) {
   require_non_negative(p.min_gap, "min_gap");
   if (p.torque_scale) {
     require_finite(*p.torque_scale, "torque_scale");
-    if (!(*p.torque_scale > 0)) throw InputError("torque_scale", "must be > 0, got " + show(*p.torque_scale));
+    if (!(*p.torque_scale > 0)) throw InputError("torque_scale", "must be > 0, got " + exact_number(*p.torque_scale));
   }
 }
 
@@ -212,7 +200,7 @@ Problem parse_problem(const json& j, const std::string& default_name) {
     if (!n->is_string()) throw InputError("name", "must be a string");
     name = n->get<std::string>();
   }
-  Polygon poly = polygon(required_field(j, "polygon", ""));
+  Polygon poly(vertices(required_field(j, "polygon", "")));  // throws InputError("polygon") when not simple
   Vec2 com = poly.centroid();
   if (const json* c = optional_field(j, "center_of_mass")) com = point(*c, "center_of_mass");
   double mu = 0;
@@ -232,20 +220,36 @@ Problem parse_problem(const json& j, const std::string& default_name) {
   return p;
 }
 
-json read_json_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("", "cannot be read");
+namespace {
+
+template <class Input>
+json parse_json(Input&& in) {
   try {
-    return json::parse(in);
+    return json::parse(std::forward<Input>(in));
   } catch (const json::exception& e) {  // parse errors, and numbers out of a double's range
     throw InputError("", std::string("is not valid JSON: ") + e.what());
   }
 }
 
-Problem load_problem(const std::string& path) {
+}  // namespace
+
+json read_json_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("", "cannot be read");
+  return parse_json(in);
+}
+
+json parse_json_text(const std::string& text) { return parse_json(text); }
+
+std::string file_stem(const std::string& path) {
   std::string stem = path.substr(path.find_last_of('/') + 1);
-  stem = stem.substr(0, stem.find_last_of('.'));
-  return parse_problem(read_json_file(path), stem);
+  return stem.substr(0, stem.find_last_of('.'));
+}
+
+Problem load_problem(const std::string& path) { return parse_problem(read_json_file(path), file_stem(path)); }
+
+Problem parse_problem_text(const std::string& text, const std::string& default_name) {
+  return parse_problem(parse_json_text(text), default_name);
 }
 
 json to_json(const Problem& p) {
@@ -270,5 +274,7 @@ json to_json(const Problem& p) {
   if (p.torque_scale) j["torque_scale"] = *p.torque_scale;
   return j;
 }
+
+std::string problem_text(const Problem& p) { return to_json(p).dump(2) + "\n"; }
 
 }  // namespace fcregions

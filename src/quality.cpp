@@ -6,7 +6,9 @@
 #include <tuple>
 
 #include "fcregions/fast_closure.hpp"
+#include "fcregions/quality_support.hpp"
 #include "fcregions/tolerance.hpp"
+#include "fcregions/wrench_vectors.hpp"
 
 namespace fcregions {
 namespace {
@@ -59,7 +61,7 @@ double largest_norm(const std::vector<Eigen::Vector3d>& wrenches) {
 double torque_scale(const Problem& problem) { return problem.torque_scale.value_or(problem.length_scale()); }
 
 std::vector<Eigen::Vector3d> quality_wrenches(const GraspModel& model, double rho, const std::vector<double>& t) {
-  std::vector<Eigen::Vector3d> w = model.wrenches(t);
+  std::vector<Eigen::Vector3d> w = wrenches(model, t);
   for (Eigen::Vector3d& x : w) x.z() /= rho;
   return w;
 }
@@ -111,7 +113,7 @@ Support min_support(const std::vector<Eigen::Vector3d>& all, Hemisphere hemisphe
 
 GraspQuality grasp_quality(const GraspModel& model, double rho, const std::vector<double>& t) {
   const Support s = min_support(quality_wrenches(model, rho, t), Hemisphere::whole);
-  return {std::max(0.0, s.value), s.direction};
+  return {std::max(0.0, s.value), to_direction(s.direction)};
 }
 
 BoxQuality box_quality(const FastClosure& closure, double rho, const std::vector<Interval>& box) {
@@ -122,7 +124,7 @@ BoxQuality box_quality(const FastClosure& closure, double rho, const std::vector
   const Support down = min_support(quality_wrenches(closure.model(), rho, b), Hemisphere::down);
   const bool up_binds = up.value <= down.value;
   const Support& s = up_binds ? up : down;
-  return {std::max(0.0, s.value), up_binds ? a : b, s.direction, rho};
+  return {std::max(0.0, s.value), up_binds ? a : b, to_direction(s.direction), rho};
 }
 
 }  // namespace fcregions

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "fcregions/problem_json.hpp"
+#include "fcregions/result_json.hpp"
 #include "fcregions/tolerance.hpp"
 
 namespace fcregions {
@@ -33,7 +35,7 @@ json to_json(const Result& result, const Problem& problem) {
     const BoxQuality& q = *result.quality;
     j["quality"] = {{"epsilon", q.epsilon},
                     {"grasp", q.grasp},
-                    {"direction", {q.direction.x(), q.direction.y(), q.direction.z()}},
+                    {"direction", {q.direction[0], q.direction[1], q.direction[2]}},
                     {"torque_scale", q.torque_scale}};
   }
   j["seconds"] = result.seconds;
@@ -143,6 +145,34 @@ Result parse_result(const json& j, const Problem& problem) {
   }
   if (const auto q = j.find("quality"); q != j.end()) r.quality = parse_quality(*q, n);
   return r;
+}
+
+namespace {
+
+// One result, or a non-empty array of them; errors in an array are
+// prefixed with the entry's index.
+std::vector<Result> parse_result_file(const json& j, const Problem& problem) {
+  if (!j.is_array()) return {parse_result(j, problem)};
+  if (j.empty()) throw InputError("", "is an empty array: there is no result to check");
+  std::vector<Result> out;
+  for (std::size_t k = 0; k < j.size(); ++k) try {
+      out.push_back(parse_result(j[k], problem));
+    } catch (const InputError& e) {
+      const std::string where = "[" + std::to_string(k) + "]";
+      throw InputError(e.field().empty() ? where : where + "." + e.field(),
+                       std::string(e.what()).substr(e.field().empty() ? 0 : e.field().size() + 2));
+    }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Result> load_result_file(const std::string& path, const Problem& problem) {
+  return parse_result_file(read_json_file(path), problem);
+}
+
+std::vector<Result> parse_result_file_text(const std::string& text, const Problem& problem) {
+  return parse_result_file(parse_json_text(text), problem);
 }
 
 }  // namespace fcregions

@@ -2,9 +2,9 @@
 
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 #include <vector>
 
+#include "fcregions/error.hpp"
 #include "glpk_simplex.hpp"
 
 namespace fcregions {
@@ -118,7 +118,7 @@ class Tableau {
   // test. False when unbounded.
   bool iterate(Eigen::Index columns) {
     for (Eigen::Index pivots = 0;; ++pivots) {
-      if (pivots > kMaxPivots * (m_ + n_)) throw std::logic_error("simplex: no optimum after many pivots");
+      if (pivots > kMaxPivots * (m_ + n_)) throw InternalError("simplex: no optimum after many pivots");
       Eigen::Index enter = -1;
       for (Eigen::Index j = 0; j < columns && enter < 0; ++j)
         if (t_(m_, j) > kPivot) enter = j;

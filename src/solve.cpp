@@ -1,9 +1,9 @@
 #include "fcregions/solve.hpp"
 
 #include <chrono>
-#include <stdexcept>
 
 #include "fcregions/closure.hpp"
+#include "fcregions/error.hpp"
 #include "fcregions/global.hpp"
 #include "fcregions/grow.hpp"
 #include "fcregions/heuristic.hpp"
@@ -22,7 +22,7 @@ MethodOutcome run_method(Method method, const SolveContext& context) {
     case Method::lp: return run_lp(context);
     case Method::global: return solve_global(context);
   }
-  throw std::logic_error("unknown method");
+  throw InternalError("unknown method");
 }
 
 }  // namespace

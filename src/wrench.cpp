@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "fcregions/wrench_vectors.hpp"
+
 namespace fcregions {
 
 std::string label(const Primitive& p) {
@@ -9,10 +11,10 @@ std::string label(const Primitive& p) {
   return std::to_string(p.finger) + kind;
 }
 
-std::vector<Eigen::Vector3d> GraspModel::wrenches(const std::vector<double>& s) const {
+std::vector<Eigen::Vector3d> wrenches(const GraspModel& model, const std::vector<double>& s) {
   std::vector<Eigen::Vector3d> w;
-  w.reserve(primitives.size());
-  for (const Primitive& p : primitives) w.push_back(p.wrench(s[p.finger]));
+  w.reserve(model.primitives.size());
+  for (const Primitive& p : model.primitives) w.push_back(wrench(p, s[p.finger]));
   return w;
 }
 

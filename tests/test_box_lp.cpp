@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "fcregions/box_lp.hpp"
+#include "fcregions/dependent_sets.hpp"
 
 using namespace fcregions;
 

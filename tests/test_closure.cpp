@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "fcregions/closure.hpp"
+#include "fcregions/wrench_vectors.hpp"
 #include "support/closed_forms.hpp"
 #include "support/random_problems.hpp"
 #include "support/reference_closure.hpp"
@@ -22,7 +23,7 @@ std::vector<Interval> centred(double w, double length) {
 
 // The reference margin of a grasp, torques scaled by the length scale.
 double reference(const GraspModel& model, const std::vector<double>& s) {
-  std::vector<Eigen::Vector3d> w = model.wrenches(s);
+  std::vector<Eigen::Vector3d> w = wrenches(model, s);
   for (Eigen::Vector3d& x : w) x.z() /= model.length_scale;
   return reference_margin(w);
 }

@@ -12,6 +12,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "fcregions/problem_json.hpp"
 #include "fcregions/solve.hpp"
 #include "glpk_simplex.hpp"
 #include "support/random_problems.hpp"

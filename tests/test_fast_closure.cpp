@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "fcregions/closure.hpp"
+#include "fcregions/dependent_sets.hpp"
 #include "fcregions/fast_closure.hpp"
 #include "fcregions/tolerance.hpp"
 #include "support/random_problems.hpp"

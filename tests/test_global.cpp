@@ -11,8 +11,10 @@
 
 #include "fcregions/box_lp.hpp"
 #include "fcregions/closure.hpp"
+#include "fcregions/dependent_sets.hpp"
 #include "fcregions/global.hpp"
 #include "fcregions/limits.hpp"
+#include "fcregions/problem_json.hpp"
 #include "fcregions/tolerance.hpp"
 #include "support/closed_forms.hpp"
 #include "support/random_problems.hpp"

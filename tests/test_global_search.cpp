@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "fcregions/closure.hpp"
+#include "fcregions/problem_json.hpp"
 #include "fcregions/solve.hpp"
 #include "fcregions/tolerance.hpp"
 #include "support/independent_search.hpp"

@@ -10,6 +10,7 @@
 #include "fcregions/algorithm2.hpp"
 #include "fcregions/box_lp.hpp"
 #include "fcregions/heuristic.hpp"
+#include "fcregions/problem_json.hpp"
 #include "fcregions/solve.hpp"
 #include "fcregions/tolerance.hpp"
 #include "support/closed_forms.hpp"
@@ -76,7 +77,7 @@ TEST_CASE("the lines through X and through Y make sigma and epsilon vanish at th
         step5 = {unit(rng) - 0.5, unit(rng) - 0.5};
       const Vec2 y = a.point_y(step5);
       const std::vector<Interval> regions = a.directional_regions(*x, y);
-      INFO(describe(problem, step1) << "  Y " << y.transpose() << "  " << subspace_details(model, s).dump());
+      INFO(describe(problem, step1) << "  Y " << y << "  " << subspace_details(model, s).dump());
       // Concurrent lines make the critical value to within the band that
       // counts as critical everywhere (tol::kMargin).
       CHECK_THAT(s.sigma.at(corner(regions, a.side(), true)), WithinAbs(0.0, tol::kMargin * L));

@@ -10,6 +10,8 @@
 
 #include "fcregions/closure.hpp"
 #include "fcregions/library.hpp"
+#include "fcregions/library_json.hpp"
+#include "fcregions/problem_json.hpp"
 #include "support/run_cli.hpp"
 
 using namespace fcregions;

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "fcregions/library.hpp"
+#include "fcregions/library_json.hpp"
 #include "fcregions/result_io.hpp"
 #include "support/run_cli.hpp"
 

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fcregions/limits.hpp"
+#include "fcregions/problem_json.hpp"
 #include "fcregions/tolerance.hpp"
 #include "support/random_problems.hpp"
 

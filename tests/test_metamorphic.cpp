@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "fcregions/closure.hpp"
+#include "fcregions/problem_json.hpp"
 #include "fcregions/solve.hpp"
 #include "support/random_problems.hpp"
 #include "support/transforms.hpp"

@@ -10,9 +10,13 @@
 #include <sstream>
 
 #include "fcregions/fast_closure.hpp"
+#include "fcregions/problem_json.hpp"
 #include "fcregions/quality.hpp"
+#include "fcregions/quality_support.hpp"
 #include "fcregions/result_io.hpp"
+#include "fcregions/result_json.hpp"
 #include "fcregions/solve.hpp"
+#include "fcregions/wrench_vectors.hpp"
 #include "support/closed_forms.hpp"
 #include "support/random_problems.hpp"
 #include "support/transforms.hpp"
@@ -26,7 +30,7 @@ namespace {
 // qhull's epsilon of the grasp, wrenches scaled by rho: 0 when the origin
 // is not inside (flat hull, or a facet at or behind it).
 double qhull_epsilon(const GraspModel& model, double rho, const std::vector<double>& t) {
-  std::vector<Eigen::Vector3d> w = model.wrenches(t);
+  std::vector<Eigen::Vector3d> w = wrenches(model, t);
   for (Eigen::Vector3d& x : w) x.z() /= rho;
   return std::max(0.0, test::hull_quality(w));
 }
@@ -98,8 +102,8 @@ TEST_CASE("epsilon of a grasp equals qhull's on random grasps, FC or not", "[qua
       if (error > 1e-9) FAIL_CHECK("epsilon " << q.epsilon << " qhull " << reference << ": " << test::describe(p, t));
       // u is a unit vector attaining epsilon (h(u) = epsilon for FC grasps,
       // h(u) <= 0 otherwise).
-      const double h = support_at(model, rho, t, q.direction);
-      const double miss = std::abs(q.direction.norm() - 1) + (q.epsilon > 0 ? std::abs(h - q.epsilon) : std::max(0.0, h));
+      const double h = support_at(model, rho, t, to_eigen(q.direction));
+      const double miss = std::abs(to_eigen(q.direction).norm() - 1) + (q.epsilon > 0 ? std::abs(h - q.epsilon) : std::max(0.0, h));
       worst_direction = std::max(worst_direction, miss);
       if (miss > 1e-11) FAIL_CHECK("h(u) = " << h << " for epsilon " << q.epsilon << ": " << test::describe(p, t));
     }
@@ -159,7 +163,7 @@ TEST_CASE("epsilon matches closed forms: two friction fingers facing each other,
   // Not FC: 0, with a direction no wrench has a positive component along.
   const GraspQuality no = grasp_quality(model, rho, {0.2, 1.5, 0.5, 0.5});
   CHECK(no.epsilon == 0);
-  CHECK(support_at(model, rho, {0.2, 1.5, 0.5, 0.5}, no.direction) <= 1e-12);
+  CHECK(support_at(model, rho, {0.2, 1.5, 0.5, 0.5}, to_eigen(no.direction)) <= 1e-12);
   // The equator: forces along +-x and +-y leave gaps of pi/2.
   CHECK(std::abs(equator_support(quality_wrenches(model, rho, {1.5, 1.5, 0.5, 0.5})).value - std::sqrt(0.5)) <= 1e-15);
 }

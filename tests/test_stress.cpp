@@ -8,7 +8,9 @@
 #include <cmath>
 #include <filesystem>
 
+#include "fcregions/problem_json.hpp"
 #include "fcregions/result_io.hpp"
+#include "fcregions/result_json.hpp"
 #include "fcregions/solve.hpp"
 #include "fcregions/tolerance.hpp"
 #include "support/closed_forms.hpp"

@@ -3,6 +3,7 @@
 // membership in the union of the convex FC-subspaces against the exact LP
 // test of closure.hpp.
 
+#include "fcregions/problem_json.hpp"
 #include "fcregions/subspaces.hpp"
 
 #include <catch2/catch.hpp>
@@ -12,6 +13,7 @@
 
 #include "fcregions/dependent_sets.hpp"
 #include "fcregions/tolerance.hpp"
+#include "fcregions/wrench_vectors.hpp"
 #include "support/closed_forms.hpp"
 #include "support/random_problems.hpp"
 #include "support/reference_closure.hpp"
@@ -79,7 +81,7 @@ bool any_subset(std::size_t n, std::size_t size, const std::function<bool(const 
 // Whether some `size` of the grasp's wrenches positively span R^3, by the
 // facet-enumeration reference (independent of LPs and of subspaces).
 bool some_subset_spans(const GraspModel& model, const std::vector<double>& t, std::size_t size) {
-  std::vector<Eigen::Vector3d> w = model.wrenches(t);
+  std::vector<Eigen::Vector3d> w = wrenches(model, t);
   for (auto& x : w) x.z() /= model.length_scale;
   return any_subset(w.size(), size, [&](const std::vector<std::size_t>& c) {
     std::vector<Eigen::Vector3d> sub;

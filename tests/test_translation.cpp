@@ -38,6 +38,7 @@
 #include <cmath>
 #include <vector>
 
+#include "fcregions/problem_json.hpp"
 #include "fcregions/solve.hpp"
 #include "support/random_problems.hpp"
 #include "support/transforms.hpp"
@@ -107,7 +108,7 @@ TEST_CASE("problems translated 1e6 and 1e7 from the origin get the answers they 
       const Problem t = transformed(p, Similarity{1.0, 0.0, shift});
       const Problem back = transformed(t, Similarity{1.0, 0.0, -shift});
       const double rounding = half_ulp(t);
-      INFO("shift " << shift.transpose() << "  at the origin: " << describe(p, {})
+      INFO("shift " << shift << "  at the origin: " << describe(p, {})
                     << "  translated: " << to_json(t).dump());
       REQUIRE(largest_move(back, p) <= rounding);
       REQUIRE(largest_move(transformed(back, Similarity{1.0, 0.0, shift}), t) == 0);  // back is t, moved exactly

@@ -18,33 +18,26 @@
 // compare it with tol::kMargin * L: within that band of zero the answer is
 // `critical`.
 
-#include <array>
-#include <cstdint>
 #include <vector>
 
 #include "fcregions/closure.hpp"
-#include "fcregions/dependent_sets.hpp"
 
 namespace fcregions {
 
-// T_v of one dependent set, stored flat: a set has at most three forces, so
-// at most three fingers. Unused slots have coefficient 0 and finger 0.
-struct TorqueRow {
-  double constant = 0.0;
-  std::array<double, 3> coef{};
-  std::array<std::uint32_t, 3> finger{};
-
-  double at(const double* t) const {
-    return constant + coef[0] * t[finger[0]] + coef[1] * t[finger[1]] + coef[2] * t[finger[2]];
-  }
-  double at(const std::vector<double>& t) const { return at(t.data()); }
-  // d T_v / d t_i.
-  double coefficient(std::size_t i) const;
-};
+// The minimal positively dependent sets and their torques T_v, stored flat
+// (internal types: src/fcregions/dependent_sets.hpp).
+struct DependentSet;
+struct TorqueRow;
 
 class FastClosure {
  public:
   explicit FastClosure(const GraspModel& model);
+  // Out of line: the sets' types are internal.
+  FastClosure(const FastClosure&);
+  FastClosure(FastClosure&&) noexcept;
+  FastClosure& operator=(const FastClosure&);
+  FastClosure& operator=(FastClosure&&) noexcept;
+  ~FastClosure();
 
   // Exact three-state test of the grasp with finger i at arc length t[i].
   Closure test(const std::vector<double>& t) const;

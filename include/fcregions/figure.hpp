@@ -50,12 +50,12 @@ struct Construction {
 Construction construction_of(const Problem& problem, const Result& result);
 
 // Whether this build draws figures: the CMake option FCREGIONS_FIGURES,
-// which needs cairo. Without it, write_figure throws std::runtime_error.
+// which needs cairo. Without it, write_figure throws OutputError.
 bool figures_available();
 
 // Draws `result` for `problem` into `path`, in the format of its extension.
 // Throws InputError (field "path") for an unknown extension, and
-// std::runtime_error when the file cannot be written.
+// OutputError when the file cannot be written.
 void write_figure(const Problem& problem, const Result& result, const std::string& path,
                   const FigureOptions& options = {});
 

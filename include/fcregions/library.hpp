@@ -16,7 +16,6 @@
 
 #include <cstdint>
 #include <functional>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -58,7 +57,6 @@ std::vector<Assignment> shard_of(const std::vector<Assignment>& all, const Shard
 
 // An object file: a problem file whose `fingers` are ignored (and may be
 // absent). Throws InputError naming the field for anything else that is bad.
-Problem parse_object(nlohmann::json j, const std::string& default_name);
 Problem load_object(const std::string& path);
 
 // The object with one plain finger (no reach, no workspace) on each edge of
@@ -110,15 +108,14 @@ std::vector<LibraryEntry> solve_library(const Problem& object, const std::vector
 void solve_each(const Problem& object, std::size_t count, const std::function<Assignment(std::size_t)>& assignment,
                 const LibraryOptions& options, const std::function<void(std::size_t, LibraryEntry&&)>& on_done);
 
-// One line of the library file: the result file's JSON, plus "edges", "friction"
-// and "pruned", with the method's details as `details` says (and, unless
-// full, "details" naming the level, so a file says what it holds). An entry whose
-// regions failed their certificate (Result::failed_certificate) is a bug's
-// output: it is never written.
-nlohmann::json to_json(const LibraryEntry& entry, const Problem& object, Details details = Details::full);
-
-// Whether a line says `found` without `"certified": true`.
-bool failed_certificate(const nlohmann::json& line);
+// One line of the library file (JSON Lines, without the newline): the result
+// file's JSON, plus "edges", "friction" and "pruned", with the method's
+// details as `details` says (and, unless full, "details" naming the level,
+// so a file says what it holds). An entry whose regions failed their
+// certificate (Result::failed_certificate) is a bug's output: it is never
+// written, and its line is nothing.
+std::optional<std::string> library_line_text(const LibraryEntry& entry, const Problem& object,
+                                             Details details = Details::full);
 
 // What a library file is ranked by: entries with certified regions first,
 // then larger min_length, then the edge list (unique, so the order is total).
@@ -128,9 +125,6 @@ struct RankKey {
   Assignment edges;
 };
 RankKey rank_key(const LibraryEntry& entry);
-// Of a line written by to_json; throws InputError naming the field when it
-// is not one.
-RankKey rank_key(const nlohmann::json& line);
 bool ranks_before(const RankKey& a, const RankKey& b);
 
 }  // namespace fcregions

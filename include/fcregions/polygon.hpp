@@ -6,17 +6,14 @@
 // -1 for clockwise; the inward normal of an edge is its unit direction turned
 // by +90 degrees times the orientation (to the left of a CCW edge).
 
-#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "fcregions/error.hpp"
+#include "fcregions/vec2.hpp"
+
 namespace fcregions {
-
-using Vec2 = Eigen::Vector2d;
-
-// z-component of the cross product a x b.
-inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 struct Edge {
   Vec2 start;
@@ -30,8 +27,8 @@ struct Edge {
 
 class Polygon {
  public:
-  // Builds the polygon. Throws std::invalid_argument with a message that
-  // names the offending vertex or edge when it is not simple (fewer than 3
+  // Builds the polygon. Throws InputError (field "polygon") with a message
+  // that names the offending vertex or edge when it is not simple (fewer than 3
   // vertices, repeated vertex, zero-length edge, zero area, or two edges that
   // touch other than adjacent edges at their shared vertex).
   explicit Polygon(std::vector<Vec2> vertices);

@@ -3,28 +3,13 @@
 // fingers with their kinematic limits. Validated on load and by solve()
 // (validate()); the rest of the library trusts a Problem it is given.
 
-#include <nlohmann/json_fwd.hpp>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "fcregions/polygon.hpp"
 
 namespace fcregions {
-
-// Bad input: `field` is the JSON path of the offending value
-// (e.g. "fingers[2].edge"), empty for a file that is not JSON at all.
-class InputError : public std::runtime_error {
- public:
-  InputError(std::string field, const std::string& message)
-      : std::runtime_error(field.empty() ? message : field + ": " + message),
-        field_(std::move(field)) {}
-  const std::string& field() const { return field_; }
-
- private:
-  std::string field_;
-};
 
 // A closed interval of arc length on an edge.
 struct Interval {
@@ -88,7 +73,7 @@ inline constexpr std::size_t kMaxVertices = 20000;
 inline constexpr double kMaxFriction = 1e4;
 
 // Checks every value of a problem, for problems built in code as for files
-// (parse_problem calls it): the polygon (at most kMaxVertices finite
+// (the loaders call it): the polygon (at most kMaxVertices finite
 // vertices; Polygon is simple by construction), a finite centre of mass at a finite distance from it,
 // friction in [0, kMaxFriction], at least one finger, each on an existing
 // edge with its reach inside that edge (0 <= a < b <= length) and its
@@ -98,18 +83,18 @@ inline constexpr double kMaxFriction = 1e4;
 // solve() calls it.
 void validate(const Problem& problem);
 
-// Reads and validates a problem. `default_name` is used when the file has no
-// "name". A reach that leaves its edge by no more than tol::kClip of the
-// edge's length (rounding in the file) is cut onto it. Throws InputError
-// naming the field.
-Problem parse_problem(const nlohmann::json& j, const std::string& default_name);
-// Reads a file: throws InputError for unreadable files and invalid JSON too.
+// Reads and validates a problem file (docs/formats.md). Its name, when the
+// file has no "name", is the file's name without directory and extension. A
+// reach that leaves its edge by no more than tol::kClip of the edge's length
+// (rounding in the file) is cut onto it. Throws InputError naming the field,
+// and with an empty field for a file that cannot be read or is not JSON.
 Problem load_problem(const std::string& path);
-// Reads a whole JSON file; throws InputError (empty field) when it cannot.
-nlohmann::json read_json_file(const std::string& path);
+// The same from the file's text; `default_name` is used when it has no "name".
+Problem parse_problem_text(const std::string& text, const std::string& default_name);
 
-// The problem as JSON, in the format parse_problem reads (for reproducing
-// failing random cases and for writing generated problems).
-nlohmann::json to_json(const Problem& p);
+// The problem as a problem file's text (2-space indented JSON), which
+// load_problem reads back (for reproducing failing random cases and for
+// writing generated problems).
+std::string problem_text(const Problem& p);
 
 }  // namespace fcregions

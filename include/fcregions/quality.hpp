@@ -28,7 +28,7 @@
 // collinear and duplicate wrenches (frictionless fingers, parallel edges,
 // fingers sharing an edge) need no special case.
 
-#include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "fcregions/problem.hpp"
@@ -42,28 +42,8 @@ class FastClosure;
 // (the largest distance from the centre of mass to a vertex).
 double torque_scale(const Problem& problem);
 
-// The grasp's primitive wrenches (f_x, f_y, tau / rho), finger i at t[i].
-std::vector<Eigen::Vector3d> quality_wrenches(const GraspModel& model, double rho, const std::vector<double>& t);
-
-// Where u may point: every direction, or one closed hemisphere of the
-// torque axis.
-enum class Hemisphere { whole, up, down };  // up: u_tau >= 0, down: u_tau <= 0
-
-// min of h(u) = max_j u . w_j over unit u in the hemisphere, and a u
-// attaining it. Exact (to the rounding of a few planes) when positive;
-// otherwise `value` is <= 0 (not the signed distance from the origin to the
-// hull) and h(direction) <= value + tol::kHullPlane * max_j |w_j|.
-struct Support {
-  double value = 0.0;
-  Eigen::Vector3d direction = Eigen::Vector3d::Zero();
-};
-Support min_support(const std::vector<Eigen::Vector3d>& wrenches, Hemisphere hemisphere);
-
-// min of h over the equator u_tau = 0: the force-only support, cos(G / 2)
-// with G the widest angular gap between consecutive force directions (the
-// distance from the origin to the nearest edge of the hull of the forces
-// when G < pi); the same for every grasp on the same edges.
-Support equator_support(const std::vector<Eigen::Vector3d>& wrenches);
+// A direction u = (u_x, u_y, u_tau) of wrench space.
+using WrenchDirection = std::array<double, 3>;
 
 // epsilon of one grasp, and a unit u attaining it (in wrench coordinates
 // (f_x, f_y, tau / rho)). For a grasp that is not FC, epsilon is 0 and u is a
@@ -72,7 +52,7 @@ Support equator_support(const std::vector<Eigen::Vector3d>& wrenches);
 // along -u.
 struct GraspQuality {
   double epsilon = 0.0;
-  Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+  WrenchDirection direction{};
 };
 GraspQuality grasp_quality(const GraspModel& model, double rho, const std::vector<double>& t);
 
@@ -82,7 +62,7 @@ GraspQuality grasp_quality(const GraspModel& model, double rho, const std::vecto
 struct BoxQuality {
   double epsilon = 0.0;
   std::vector<double> grasp;
-  Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+  WrenchDirection direction{};
   double torque_scale = 1.0;  // the rho it was computed with
 };
 BoxQuality box_quality(const FastClosure& closure, double rho, const std::vector<Interval>& box);

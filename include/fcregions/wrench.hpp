@@ -22,7 +22,6 @@
 // at large mu, d x f would be the difference of two products of order one
 // and lose cos phi entirely (docs/theory.md section 3).
 
-#include <Eigen/Core>
 #include <string>
 #include <vector>
 
@@ -39,8 +38,7 @@ struct Primitive {
   double tau0 = 0.0;  // torque at s = 0
   double kappa = 0.0; // d tau / d s
 
-  double torque(double s) const { return tau0 + kappa * s; }
-  Eigen::Vector3d wrench(double s) const { return {force.x(), force.y(), torque(s)}; }
+  double torque(double s) const { return tau0 + kappa * s; }  // the wrench at s is (force, torque(s))
 };
 
 // "2n", "3l", "3r": finger index and primitive kind, as the CLI prints them.
@@ -51,9 +49,6 @@ struct GraspModel {
   std::vector<Primitive> primitives;  // grouped by finger, in finger order
   double length_scale = 1.0;          // Problem::length_scale()
   int orientation = 1;                // of the polygon
-
-  // The primitive wrenches of the grasp with finger i at arc length s[i].
-  std::vector<Eigen::Vector3d> wrenches(const std::vector<double>& s) const;
 };
 
 GraspModel build_grasp_model(const Problem& problem);

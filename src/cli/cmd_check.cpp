@@ -50,7 +50,7 @@ Checked check_one(const Problem& problem, const GraspModel& model, const FastClo
   if (min_quality && !(q.epsilon >= *min_quality)) {
     std::cout << label << "below the quality threshold: the grasp s = " << format_list(q.grasp) << " has epsilon "
               << format_number(q.epsilon) << " < " << format_number(*min_quality) << " (direction u = "
-              << format_list({q.direction.x(), q.direction.y(), q.direction.z()}) << ")\n";
+              << format_list({q.direction[0], q.direction[1], q.direction[2]}) << ")\n";
     return Checked::rejected;
   }
   std::cout << label << "certified: every grasp in the regions is FC";
@@ -72,20 +72,8 @@ int run_check(const std::string& problem_file, const std::string& result_file, s
   if (auto why = limits::closure_refusal(problem))
     throw FileError(problem_file, InputError("fingers", why->reason));
   // A result file holds one result, or an array of them (solve --method all).
-  const std::vector<Result> results = with_file(result_file, [&](const std::string& f) {
-    const nlohmann::json j = read_json_file(f);
-    std::vector<Result> out;
-    if (!j.is_array()) return std::vector<Result>{parse_result(j, problem)};
-    if (j.empty()) throw InputError("", "is an empty array: there is no result to check");
-    for (std::size_t k = 0; k < j.size(); ++k) try {
-        out.push_back(parse_result(j[k], problem));
-      } catch (const InputError& e) {
-        const std::string where = "[" + std::to_string(k) + "]";
-        throw InputError(e.field().empty() ? where : where + "." + e.field(),
-                         std::string(e.what()).substr(e.field().empty() ? 0 : e.field().size() + 2));
-      }
-    return out;
-  });
+  const std::vector<Result> results =
+      with_file(result_file, [&](const std::string& f) { return load_result_file(f, problem); });
   const GraspModel model = build_grasp_model(problem);
   const FastClosure closure(model);
   // 0 when some result has regions and all that have are certified; results

@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "fcregions/library.hpp"
+#include "fcregions/library_json.hpp"
 #include "format.hpp"
 #include "library_store.hpp"
 #include "progress.hpp"

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "fcregions/dependent_sets.hpp"
 #include "fcregions/limits.hpp"
 #include "fcregions/subspaces.hpp"
 #include "fcregions/tolerance.hpp"

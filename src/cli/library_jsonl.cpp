@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "fcregions/library_json.hpp"
 #include "commands.hpp"
 #include "library_store.hpp"
 

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <optional>
 
+#include "fcregions/problem_json.hpp"
 #include "library_sqlite.hpp"
 
 namespace fcregions::cli {

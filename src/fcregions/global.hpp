@@ -21,6 +21,7 @@
 #include <optional>
 #include <vector>
 
+#include "fcregions/dependent_sets.hpp"
 #include "fcregions/pair_lp.hpp"
 #include "fcregions/method.hpp"
 

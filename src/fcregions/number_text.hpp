@@ -15,4 +15,7 @@ inline std::string format_number(double x, int digits = 6) {
   return os.str();
 }
 
+// Every digit of the double (17 give it back): numbers in error messages.
+inline std::string exact_number(double x) { return format_number(x, 17); }
+
 }  // namespace fcregions

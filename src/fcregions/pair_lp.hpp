@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "fcregions/box_lp.hpp"  // EdgeOrder, chain_capacity
+#include "fcregions/dependent_sets.hpp"
 #include "fcregions/fast_closure.hpp"
 #include "fcregions/problem.hpp"
 

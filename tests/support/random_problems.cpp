@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fcregions/dependent_sets.hpp"
+#include "fcregions/problem_json.hpp"
 #include "fcregions/result.hpp"
 
 namespace fcregions::test {

@@ -8,6 +8,7 @@ extern "C" {
 }
 
 #include "fcregions/tolerance.hpp"
+#include "fcregions/wrench_vectors.hpp"
 
 namespace fcregions::test {
 namespace {
@@ -41,7 +42,7 @@ bool for_each_facet(const std::vector<Eigen::Vector3d>& wrenches, Visit visit) {
 }  // namespace
 
 std::vector<Eigen::Vector3d> scaled_wrenches(const GraspModel& model, const std::vector<double>& t) {
-  std::vector<Eigen::Vector3d> w = model.wrenches(t);
+  std::vector<Eigen::Vector3d> w = wrenches(model, t);
   for (Eigen::Vector3d& x : w) x.z() /= model.length_scale;
   return w;
 }

@@ -16,6 +16,8 @@
 // tol::kAngle (a smaller weight is the limit of an antiparallel pair, which
 // the pair already covers).
 
+#include <array>
+#include <cstdint>
 #include <vector>
 
 #include "fcregions/affine.hpp"
@@ -33,6 +35,21 @@ struct DependentSet {
 // vectors (normalised to sum to 1), or an empty vector when the vectors are
 // not one under the tolerance above.
 std::vector<double> dependence_weights(const std::vector<Vec2>& forces);
+
+// T_v of one dependent set, stored flat: a set has at most three forces, so
+// at most three fingers. Unused slots have coefficient 0 and finger 0.
+struct TorqueRow {
+  double constant = 0.0;
+  std::array<double, 3> coef{};
+  std::array<std::uint32_t, 3> finger{};
+
+  double at(const double* t) const {
+    return constant + coef[0] * t[finger[0]] + coef[1] * t[finger[1]] + coef[2] * t[finger[2]];
+  }
+  double at(const std::vector<double>& t) const { return at(t.data()); }
+  // d T_v / d t_i.
+  double coefficient(std::size_t i) const;
+};
 
 // Every minimal positively dependent set of the model's primitive forces, in
 // lexicographic order of members (pairs and triples interleaved).

@@ -1,0 +1,27 @@
+#pragma once
+// Objects and library lines as JSON values (internal: the public API reads
+// object files and writes line text, library.hpp). The CLI, the Python
+// module and the tests use these directly.
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "fcregions/library.hpp"
+
+namespace fcregions {
+
+// An object from its JSON value (see load_object).
+Problem parse_object(nlohmann::json j, const std::string& default_name);
+
+// A library line as JSON (see library_line_text), written whatever the
+// entry's certificate says: callers skip failed ones first.
+nlohmann::json to_json(const LibraryEntry& entry, const Problem& object, Details details = Details::full);
+
+// Whether a line says `found` without `"certified": true`.
+bool failed_certificate(const nlohmann::json& line);
+
+// The rank key of a line written by to_json; throws InputError naming the
+// field when it is not one.
+RankKey rank_key(const nlohmann::json& line);
+
+}  // namespace fcregions
