@@ -67,7 +67,7 @@ bool certified(const Problem& p, const GraspModel& model, const std::vector<Inte
 }
 
 // The grid baseline's box (empty when no grid cell box is all FC).
-std::vector<Interval> grid_baseline(const Problem& problem, const FastClosure& closure) {
+std::vector<Interval> grid_baseline(const Problem& problem, const ClosureModel& closure) {
   const std::size_t n = problem.fingers.size();
   std::vector<Interval> allowed(n);
   std::vector<double> h(n);
@@ -214,7 +214,7 @@ void register_benchmarks() {
     if (in.fingers == kGridFingers)
       bench::repeat(benchmark::RegisterBenchmark(("grid/" + in.tag()).c_str(),
                                                  [p, model, scored](benchmark::State& s) {
-                                                   const FastClosure closure(*model);
+                                                   const ClosureModel closure(*model);
                                                    std::vector<Interval> box;
                                                    for (auto _ : s) box = grid_baseline(p, closure);
                                                    scored(s, box);

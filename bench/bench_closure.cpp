@@ -1,23 +1,23 @@
 // The exact force-closure tests and the box certificates on the binding
 // instances (bench_instances.hpp), with the test grasp planners use instead.
 //
-//   fast_test/<class>/<family>/N=<n>   FastClosure::test (dependent sets built
+//   fast_test/<class>/<family>/N=<n>   ClosureModel::test (dependent sets built
 //       once), the mean over grasps of one class: `fc` grasps (it stops at
 //       the first two sets that show it) or `not_fc` grasps (a full pass over
 //       the sets: its worst case);
-//   lp_test/<class>/...                test_grasp, the LP test (GLPK);
+//   lp_test/<class>/...                grasp_verdict, the LP test (GLPK);
 //   qhull_test/<class>/...             the hull test of GraspIt! and Dex-Net
 //       (tests/support/wrench_hull.hpp: qhull, origin strictly inside); counter
 //       agrees_with_lp, the share of the instance's grasps of both classes
 //       on which it gives the LP's answer;
-//   certificate_fast/<family>/N=<n>    FastClosure::certify (two corners) and
+//   certificate_fast/<family>/N=<n>    ClosureModel::certify (two corners) and
 //   certificate_lp/<family>/N=<n>      certify_box (GLPK over the box), on
 //       global's regions, a box where force closure binds.
 //
 // Grasps: seeded, every finger uniform on its allowed interval, classified
 // by the LP test (critical ones left out), up to kKeep of each class; when
 // too few are not FC, more are drawn near the corner of the allowed box that
-// FastClosure::certify names as its counter-example (the allowed box is not
+// ClosureModel::certify names as its counter-example (the allowed box is not
 // independent on a binding instance).
 //
 //   bench_closure [--benchmark_... options]
@@ -50,7 +50,7 @@ struct Grasps {
   std::vector<Grasp> fc, not_fc;
 };
 
-Grasps classified_grasps(const Instance& in, const GraspModel& model, const FastClosure& closure) {
+Grasps classified_grasps(const Instance& in, const GraspModel& model, const ClosureModel& closure) {
   std::vector<Interval> allowed;
   for (std::size_t i = 0; i < in.problem.fingers.size(); ++i) allowed.push_back(*in.problem.allowed(i));
   std::mt19937_64 rng(7);
@@ -59,7 +59,7 @@ Grasps classified_grasps(const Instance& in, const GraspModel& model, const Fast
     for (std::size_t k = 0; k < kDraws; ++k) {
       Grasp t;
       for (const Interval& iv : box) t.push_back(std::uniform_real_distribution<double>(iv.lo, iv.hi)(rng));
-      const Closure c = test_grasp(model, t).closure;
+      const Closure c = grasp_verdict(model, t).closure;
       std::vector<Grasp>& into = c == Closure::fc ? out.fc : out.not_fc;
       if (c != Closure::critical && into.size() < kKeep) into.push_back(std::move(t));
     }
@@ -85,7 +85,7 @@ void register_benchmarks() {
     const Result global = solve(in.problem, Method::global);
     bench::require_binding(in, global);
     const auto model = std::make_shared<const GraspModel>(build_grasp_model(in.problem));
-    const auto closure = std::make_shared<const FastClosure>(*model);
+    const auto closure = std::make_shared<const ClosureModel>(*model);
     const Grasps grasps = classified_grasps(in, *model, *closure);
     double agree = 0;
     for (const auto* set : {&grasps.fc, &grasps.not_fc})
@@ -109,7 +109,7 @@ void register_benchmarks() {
                                                    std::size_t k = 0;
                                                    for (auto _ : s)
                                                      benchmark::DoNotOptimize(
-                                                         test_grasp(*model, list[k++ % list.size()]).closure);
+                                                         grasp_verdict(*model, list[k++ % list.size()]).closure);
                                                  }),
                     0);
       bench::repeat(benchmark::RegisterBenchmark(("qhull_test/" + tail).c_str(),

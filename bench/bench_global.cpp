@@ -12,7 +12,7 @@
 //   phase_<step>/<family>/N=<n>  the steps of a global solve one by one,
 //       through the public functions, at N = 16 and 32 and on the easy
 //       instance (whole edges independent): model (build_grasp_model),
-//       sets (the FastClosure constructor: every minimal dependent set),
+//       sets (the ClosureModel constructor: every minimal dependent set),
 //       bounds (one PairLp: frame rows and per-set bounds), optimum
 //       (global_optimum: bounds, their sorting and the pairs), grow
 //       (grow_regions on the optimum's box).
@@ -90,9 +90,9 @@ void register_phases(const Instance& in, const Result& global) {
     for (auto _ : s) benchmark::DoNotOptimize(build_grasp_model(p).primitives.data());
   });
   add("sets", [model](benchmark::State& s) {
-    for (auto _ : s) benchmark::DoNotOptimize(FastClosure(model).sets().data());
+    for (auto _ : s) benchmark::DoNotOptimize(ClosureModel(model).sets().data());
   });
-  const auto closure = std::make_shared<const FastClosure>(model);
+  const auto closure = std::make_shared<const ClosureModel>(model);
   add("bounds", [closure, allowed, order = first_order(p), gap = p.min_gap](benchmark::State& s) {
     for (auto _ : s) benchmark::DoNotOptimize(PairLp(*closure, allowed, order, gap).length_cap());
   });

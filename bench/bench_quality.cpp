@@ -46,7 +46,7 @@ void register_benchmarks() {
   for (const Instance& in : bench::binding_instances({4, 8, 16})) {
     const Result global = solve(in.problem, Method::global);
     bench::require_binding(in, global);
-    const auto closure = std::make_shared<const FastClosure>(build_grasp_model(in.problem));
+    const auto closure = std::make_shared<const ClosureModel>(build_grasp_model(in.problem));
     const GraspModel& model = closure->model();
     const double rho = torque_scale(in.problem), primitives = static_cast<double>(model.primitives.size());
     std::vector<Interval> box;

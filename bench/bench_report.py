@@ -191,7 +191,7 @@ def phases_section(runs):
                          f"{100 * t['sets'] / total:.0f} / {100 * t['optimum'] / total:.0f} / "
                          f"{100 * t['grow'] / total:.0f}"])
     return ("Where `global`'s time goes (CPU time of each step through the public functions: `build_grasp_model`, "
-            "the `FastClosure` constructor = every minimal dependent set, one `PairLp` = frame rows and per-set "
+            "the `ClosureModel` constructor = every minimal dependent set, one `PairLp` = frame rows and per-set "
             "bounds, `global_optimum` = bounds + sorting the candidates + the pairs, `grow_regions`):\n\n" +
             table(["instance", "N", "model", "sets", "bounds", "optimum", "grow", "optimum − bounds",
                    "sum", "solve() CPU", "sets / optimum / grow %"], rows))

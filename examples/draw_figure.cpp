@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   } catch (const fcregions::InputError& e) {
     std::cerr << "error: " << argv[1] << ": " << e.what() << "\n";
     return 2;
-  } catch (const std::runtime_error& e) {  // a figure that cannot be written
+  } catch (const fcregions::Error& e) {  // a figure that cannot be written (OutputError)
     std::cerr << "error: " << e.what() << "\n";
     return 1;
   }

@@ -217,10 +217,10 @@ std::optional<std::string> result_file(const std::vector<const PyResult*>& resul
 
 // What `fcregions fc` tests: the fast exact test, for problems within its
 // size limit (the dependent sets it holds).
-FastClosure closure_of(const Problem& problem) {
+ClosureModel closure_of(const Problem& problem) {
   require_fingers(problem);
   if (const std::optional<Refusal> why = limits::closure_refusal(problem)) throw InputError("fingers", why->reason);
-  return FastClosure(build_grasp_model(problem));
+  return ClosureModel(build_grasp_model(problem));
 }
 
 // The CLI's check of a position on finger i's edge: within tol::kClip of
@@ -236,7 +236,7 @@ double position(const Problem& problem, std::size_t finger, double s, const std:
 
 // Verdict (0 not FC, 1 critical, 2 FC) and margin (NaN when the forces do
 // not span the plane) of the grasp s[0 .. N-1].
-std::pair<std::int8_t, double> test_row(const Problem& problem, const FastClosure& closure, const double* s,
+std::pair<std::int8_t, double> test_row(const Problem& problem, const ClosureModel& closure, const double* s,
                                         const std::function<std::string()>& name) {
   std::vector<Interval> point;
   for (std::size_t i = 0; i < problem.fingers.size(); ++i) {
@@ -276,7 +276,7 @@ std::pair<py::array_t<std::int8_t>, py::array_t<double>> fc_many(const ProblemPt
   double* margin = margins.mutable_data();
   {
     py::gil_scoped_release release;
-    const FastClosure closure = closure_of(*problem);
+    const ClosureModel closure = closure_of(*problem);
     for (py::ssize_t r = 0; r < rows; ++r)
       std::tie(verdict[r], margin[r]) = test_row(*problem, closure, S.data() + r * static_cast<py::ssize_t>(n),
                                                  [r] { return "S[" + std::to_string(r) + "]"; });

@@ -124,8 +124,8 @@ GlpProblem glpk_problem(const BoxLp& lp, const EdgeOrder& order) {
 
   std::vector<Row> rows;
   for (int i = 0; i < n; ++i) rows.push_back({{{1 + n + i, 1.0}, {1 + i, -1.0}, {z, -1.0}}, GLP_LO, 0.0, 0.0});
-  if (lp.ccw) rows.push_back(corner_row(*lp.ccw, +1, L));
-  if (lp.cw) rows.push_back(corner_row(*lp.cw, -1, L));
+  if (lp.nonnegative) rows.push_back(corner_row(*lp.nonnegative, +1, L));
+  if (lp.nonpositive) rows.push_back(corner_row(*lp.nonpositive, -1, L));
   for (const std::vector<std::size_t>& chain : order)
     for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
       const int before = static_cast<int>(chain[k]), after = static_cast<int>(chain[k + 1]);

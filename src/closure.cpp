@@ -84,7 +84,7 @@ std::vector<double> pull_inside(const GraspModel& model, const std::vector<Inter
   for (double lambda : {1e-3, 1e-6}) {
     std::vector<double> inner(t.size());
     for (std::size_t i = 0; i < t.size(); ++i) inner[i] = t[i] + lambda * (mid[i] - t[i]);
-    const ClosureVerdict verdict = test_grasp(model, inner);
+    const ClosureVerdict verdict = grasp_verdict(model, inner);
     if (verdict.closure == Closure::not_fc && !verdict.solver_failed) return inner;
   }
   return t;
@@ -160,7 +160,7 @@ ClosureVerdict certify_box(const GraspModel& model, const std::vector<Interval>&
   return v;
 }
 
-ClosureVerdict test_grasp(const GraspModel& model, const std::vector<double>& s) {
+ClosureVerdict grasp_verdict(const GraspModel& model, const std::vector<double>& s) {
   std::vector<Interval> box;
   for (double x : s) box.push_back({x, x});
   return certify_box(model, box);

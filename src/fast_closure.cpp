@@ -34,7 +34,7 @@ double TorqueRow::coefficient(std::size_t i) const {
   return c;
 }
 
-FastClosure::FastClosure(const GraspModel& model)
+ClosureModel::ClosureModel(const GraspModel& model)
     : model_(model),
       sets_(dependent_sets(model)),
       span_(forces_span_plane(model)),
@@ -43,25 +43,25 @@ FastClosure::FastClosure(const GraspModel& model)
   for (const DependentSet& v : sets_) rows_.push_back(flat(v.torque));
 }
 
-FastClosure::FastClosure(const FastClosure&) = default;
-FastClosure::FastClosure(FastClosure&&) noexcept = default;
-FastClosure& FastClosure::operator=(const FastClosure&) = default;
-FastClosure& FastClosure::operator=(FastClosure&&) noexcept = default;
-FastClosure::~FastClosure() = default;
+ClosureModel::ClosureModel(const ClosureModel&) = default;
+ClosureModel::ClosureModel(ClosureModel&&) noexcept = default;
+ClosureModel& ClosureModel::operator=(const ClosureModel&) = default;
+ClosureModel& ClosureModel::operator=(ClosureModel&&) noexcept = default;
+ClosureModel::~ClosureModel() = default;
 
-double FastClosure::best_ccw(const std::vector<double>& t) const {
+double ClosureModel::best_ccw(const std::vector<double>& t) const {
   double best = -kInf;
   for (const TorqueRow& r : rows_) best = std::max(best, r.at(t.data()));
   return best;
 }
 
-double FastClosure::best_cw(const std::vector<double>& t) const {
+double ClosureModel::best_cw(const std::vector<double>& t) const {
   double best = kInf;
   for (const TorqueRow& r : rows_) best = std::min(best, r.at(t.data()));
   return best;
 }
 
-double FastClosure::margin(const std::vector<double>& t) const {
+double ClosureModel::margin(const std::vector<double>& t) const {
   double ccw = -kInf, cw = kInf;
   for (const TorqueRow& r : rows_) {
     const double v = r.at(t.data());
@@ -71,7 +71,7 @@ double FastClosure::margin(const std::vector<double>& t) const {
   return std::min(ccw, -cw);
 }
 
-Closure FastClosure::test(const std::vector<double>& t) const {
+Closure ClosureModel::test(const std::vector<double>& t) const {
   if (span_ != Closure::fc) return span_;
   const double* x = t.data();
   double ccw = -kInf, cw = kInf;
@@ -84,21 +84,21 @@ Closure FastClosure::test(const std::vector<double>& t) const {
   return classify(std::min(ccw, -cw), tolerance_);
 }
 
-std::vector<double> FastClosure::low_corner(const std::vector<Interval>& box) const {
+std::vector<double> ClosureModel::low_corner(const std::vector<Interval>& box) const {
   std::vector<double> t;
   t.reserve(box.size());
   for (const Interval& iv : box) t.push_back(model_.orientation > 0 ? iv.lo : iv.hi);
   return t;
 }
 
-std::vector<double> FastClosure::high_corner(const std::vector<Interval>& box) const {
+std::vector<double> ClosureModel::high_corner(const std::vector<Interval>& box) const {
   std::vector<double> t;
   t.reserve(box.size());
   for (const Interval& iv : box) t.push_back(model_.orientation > 0 ? iv.hi : iv.lo);
   return t;
 }
 
-ClosureVerdict FastClosure::certify(const std::vector<Interval>& box) const {
+ClosureVerdict ClosureModel::certify(const std::vector<Interval>& box) const {
   ClosureVerdict v;
   if (span_ != Closure::fc) {
     v.closure = Closure::not_fc;

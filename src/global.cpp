@@ -63,7 +63,7 @@ std::vector<Candidate> candidates(const PairLp& lp, std::size_t count, bool ccw,
 // where its lines of action meet (exactly when the torque is 0): a point for
 // a triple (the two most transversal lines meet there), the common line
 // (through both contacts) for an antiparallel pair.
-json bounding_set(const Problem& problem, const FastClosure& closure, std::size_t set,
+json bounding_set(const Problem& problem, const ClosureModel& closure, std::size_t set,
                   const std::vector<double>& grasp, const char* role) {
   const DependentSet& v = closure.sets()[set];
   json forces = json::array();
@@ -106,7 +106,7 @@ bool within_one_subspace(const GraspModel& model, const DependentSet& v, const D
   return forces_span_plane(four) == Closure::fc;
 }
 
-std::optional<GlobalOptimum> global_optimum(const Problem& problem, const FastClosure& closure,
+std::optional<GlobalOptimum> global_optimum(const Problem& problem, const ClosureModel& closure,
                                             const std::vector<Interval>& allowed, GlobalScope scope) {
   const std::vector<DependentSet>& sets = closure.sets();
   std::optional<GlobalOptimum> best;
@@ -161,7 +161,7 @@ MethodOutcome solve_global(const SolveContext& context) {
                  "within the constraints";
     return out;
   }
-  const FastClosure& closure = context.closure;
+  const ClosureModel& closure = context.closure;
   const std::vector<Interval>& box = optimum->best.box;
   out.box = box;
   out.details["bounding_sets"] = {

@@ -32,7 +32,7 @@ double room(const Problem& problem, const std::vector<Interval>& box, std::size_
 // the critical band counts as exactly 0 there: at an optimum the binding
 // set sits at 0 up to rounding, and a set that does not involve finger i
 // must still let it move.
-double torque_room(const FastClosure& closure, const std::vector<double>& corner, std::size_t i, int need) {
+double torque_room(const ClosureModel& closure, const std::vector<double>& corner, std::size_t i, int need) {
   double best = 0;
   for (const TorqueRow& v : closure.torques()) {
     const double value = need * v.at(corner);
@@ -45,7 +45,7 @@ double torque_room(const FastClosure& closure, const std::vector<double>& corner
 
 }  // namespace
 
-std::vector<Interval> grow_regions(const Problem& problem, const FastClosure& closure,
+std::vector<Interval> grow_regions(const Problem& problem, const ClosureModel& closure,
                                    std::vector<Interval> box) {
   if (closure.forces_span() != Closure::fc) return box;
   const int o = closure.model().orientation;

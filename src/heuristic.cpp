@@ -94,8 +94,8 @@ MethodOutcome run_heuristic(const SolveContext& context) {
     // (length_bound bounds every choice's result, so below it no LP runs).
     const double bar = to_beat();
     if (!(algorithm.length_bound() > bar)) return;
-    lp.ccw = times(s.sign, s.sigma);
-    lp.cw = times(s.sign, s.epsilon);
+    lp.nonnegative = times(s.sign, s.sigma);
+    lp.nonpositive = times(s.sign, s.epsilon);
     const BoxLpSolution box = solve_box_lp(lp, bar);
     lps += box.lps_solved;
     if (box.status != LpStatus::optimal) return;

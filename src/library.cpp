@@ -234,7 +234,7 @@ json to_json(const LibraryEntry& entry, const Problem& object, Details details) 
 
 std::optional<std::string> library_line_text(const LibraryEntry& entry, const Problem& object, Details details) {
   if (entry.result.failed_certificate()) return std::nullopt;
-  return to_json(entry, object, details).dump();
+  return to_json(entry, object, details).dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
 RankKey rank_key(const LibraryEntry& entry) {

@@ -33,8 +33,8 @@ MethodOutcome run_lp(const SolveContext& context) {
   std::string first_failure;
   for_each_fc_subspace(model, [&](const Subspace& s) {
     ++subspaces;
-    lp.ccw = times(s.sign, s.sigma);
-    lp.cw = times(s.sign, s.epsilon);
+    lp.nonnegative = times(s.sign, s.sigma);
+    lp.nonpositive = times(s.sign, s.epsilon);
     const double to_beat = best_subspace ? best.min_length : floor;
     BoxLpSolution solution = solve_box_lp(lp, to_beat);
     lps += solution.lps_solved;

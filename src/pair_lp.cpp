@@ -20,7 +20,7 @@ double largest_root(double num, double den) {
 
 }  // namespace
 
-PairLp::PairLp(const FastClosure& closure, const std::vector<Interval>& allowed, EdgeOrder order, double min_gap)
+PairLp::PairLp(const ClosureModel& closure, const std::vector<Interval>& allowed, EdgeOrder order, double min_gap)
     : closure_(&closure),
       orientation_(closure.model().orientation),
       scale_(closure.model().length_scale),

@@ -275,6 +275,8 @@ json to_json(const Problem& p) {
   return j;
 }
 
-std::string problem_text(const Problem& p) { return to_json(p).dump(2) + "\n"; }
+std::string problem_text(const Problem& p) {
+  return to_json(p).dump(2, ' ', false, json::error_handler_t::replace) + "\n";  // a name need not be UTF-8
+}
 
 }  // namespace fcregions

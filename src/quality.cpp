@@ -116,7 +116,7 @@ GraspQuality grasp_quality(const GraspModel& model, double rho, const std::vecto
   return {std::max(0.0, s.value), to_direction(s.direction)};
 }
 
-BoxQuality box_quality(const FastClosure& closure, double rho, const std::vector<Interval>& box) {
+BoxQuality box_quality(const ClosureModel& closure, double rho, const std::vector<Interval>& box) {
   // Every u . w_j(t) is nondecreasing along the box from A to B when
   // u_tau >= 0 and nonincreasing when u_tau <= 0 (docs/quality.md, Lemma 2).
   const std::vector<double> a = closure.low_corner(box), b = closure.high_corner(box);

@@ -75,7 +75,7 @@ Result solve(const Problem& problem, Method method) {
     result.refusal = std::move(why);
     return finish(result);
   }
-  const FastClosure closure(model);
+  const ClosureModel closure(model);
   MethodOutcome outcome = run_method(method, SolveContext{problem, closure, allowed});
   result.details = std::move(outcome.details);
   if (!outcome.box) {
@@ -95,7 +95,7 @@ Result solve(const Problem& problem, Method method) {
   return result;
 }
 
-bool passes_certificates(const Problem& problem, const FastClosure& closure, const std::vector<Interval>& box) {
+bool passes_certificates(const Problem& problem, const ClosureModel& closure, const std::vector<Interval>& box) {
   // The certificates only see boxes within the constraints (one finite,
   // ordered, allowed interval per finger), so no NaN reaches them.
   return !constraint_violation(problem, box) && closure.certify(box).closure != Closure::not_fc &&

@@ -32,6 +32,7 @@ add_executable(fcregions_tests
   test_simplex.cpp
   support/wrench_hull.cpp
   test_quality.cpp
+  test_result_io.cpp
 )
 fcregions_target_settings(fcregions_tests)
 # qhull (Debian's libqhull-dev, tests and benchmarks only): the independent hull of test_quality.cpp.

@@ -30,29 +30,29 @@ TEST_CASE("without forms every finger keeps its allowed interval and z is the sh
   CHECK(s.box[1].hi == 1.5);
 }
 
-TEST_CASE("a ccw form is required at its minimum corner: a0 + a1 >= 1 on [0, 1]^2 gives regions [1/2, 1]") {
+TEST_CASE("a nonnegative form is required at its minimum corner: a0 + a1 >= 1 on [0, 1]^2 gives regions [1/2, 1]") {
   BoxLp lp = two_fingers({0, 1}, {0, 1});
-  lp.ccw = AffineForm{-1.0, {1.0, 1.0}};
+  lp.nonnegative = AffineForm{-1.0, {1.0, 1.0}};
   const BoxLpSolution s = solve_box_lp(lp);
   REQUIRE(s.status == LpStatus::optimal);
   CHECK_THAT(s.min_length, optimum(0.5));
-  CHECK(lp.ccw->min_over(s.box) >= -1e-12);
+  CHECK(lp.nonnegative->min_over(s.box) >= -1e-12);
 }
 
-TEST_CASE("a cw form with mixed signs is required at its maximum corner") {
+TEST_CASE("a nonpositive form with mixed signs is required at its maximum corner") {
   // t0 - t1 <= 0.25 on the whole box: b0 - a1 <= 0.25, with [0, 1] each:
   // b0 - a0 + b1 - a1 <= 0.25 + (b1 - a0) <= 1.25, so z = 0.625.
   BoxLp lp = two_fingers({0, 1}, {0, 1});
-  lp.cw = AffineForm{-0.25, {1.0, -1.0}};
+  lp.nonpositive = AffineForm{-0.25, {1.0, -1.0}};
   const BoxLpSolution s = solve_box_lp(lp);
   REQUIRE(s.status == LpStatus::optimal);
   CHECK_THAT(s.min_length, optimum(0.625));
-  CHECK(lp.cw->max_over(s.box) <= 1e-12);
+  CHECK(lp.nonpositive->max_over(s.box) <= 1e-12);
 }
 
 TEST_CASE("a form that cannot hold anywhere in the allowed box makes the LP infeasible") {
   BoxLp lp = two_fingers({0, 1}, {0, 1});
-  lp.ccw = AffineForm{-3.0, {1.0, 1.0}};
+  lp.nonnegative = AffineForm{-3.0, {1.0, 1.0}};
   const BoxLpSolution s = solve_box_lp(lp);
   CHECK(s.status == LpStatus::infeasible);
   CHECK(s.glpk_status != 0);
@@ -99,7 +99,7 @@ TEST_CASE("same-edge orders are the product of the permutations of each shared e
 TEST_CASE("torque rows of size cos(phi) are solved like rows of order one") {
   // A subspace's LP of a random problem at mu = 1e4 (the subspace's forms as
   // GLPK received them, L = 1), on which GLPK's primal simplex cycled before
-  // the torque rows were divided by their largest coefficient. The cw form
+  // the torque rows were divided by their largest coefficient. The nonpositive form
   // bounds b_2 and b_4 from above and nothing else binds (every allowed
   // interval is far longer), so z* = -c0 / (c_4 + c_2), at b_2 = b_4 = z.
   const double c0 = -9.83659330662404e-09, c2 = 2.02113003535457e-08, c4 = 2.00002911905484e-4;
@@ -110,12 +110,12 @@ TEST_CASE("torque rows of size cos(phi) are solved like rows of order one") {
                 {0.333944422209617, 0.772096431707856},
                 {0, 0.663986946218494}};
   lp.edges = {0, 1, 2, 3, 4};
-  lp.ccw = AffineForm{c0, {0, 9.99999995e-05, c2, 0, 1.00002912405484e-4}};
-  lp.cw = AffineForm{c0, {0, 0, c2, 0, c4}};
+  lp.nonnegative = AffineForm{c0, {0, 9.99999995e-05, c2, 0, 1.00002912405484e-4}};
+  lp.nonpositive = AffineForm{c0, {0, 0, c2, 0, c4}};
   const BoxLpSolution s = solve_box_lp(lp);
   REQUIRE(s.status == LpStatus::optimal);
   CHECK_THAT(s.min_length, optimum(-c0 / (c4 + c2)));
   // Both forms hold on the box to rounding of the torques (of size c0).
-  CHECK(lp.ccw->min_over(s.box) >= -8 * DBL_EPSILON * -c0);
-  CHECK(lp.cw->max_over(s.box) <= 8 * DBL_EPSILON * -c0);
+  CHECK(lp.nonnegative->min_over(s.box) >= -8 * DBL_EPSILON * -c0);
+  CHECK(lp.nonpositive->max_over(s.box) <= 8 * DBL_EPSILON * -c0);
 }

@@ -211,7 +211,7 @@ TEST_CASE("nothing uncertified is written: the result file is empty of it, whate
 
 TEST_CASE("a box with an end that is not a finite number is never within the constraints or certified") {
   const fcregions::Problem problem = fcregions::test::square_pinwheel();
-  const fcregions::FastClosure closure(fcregions::build_grasp_model(problem));
+  const fcregions::ClosureModel closure(fcregions::build_grasp_model(problem));
   const std::vector<fcregions::Interval> good = fcregions::test::pinwheel_regions();
   REQUIRE_FALSE(fcregions::constraint_violation(problem, good));
   REQUIRE(fcregions::passes_certificates(problem, closure, good));

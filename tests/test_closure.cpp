@@ -46,7 +46,7 @@ TEST_CASE("two friction fingers on opposite square edges are independent exactly
         REQUIRE(v.counter_example.size() == 2);
         // The counter-example is inside the box and really not FC.
         for (double s : v.counter_example) CHECK(std::abs(s - w / 2) < 1.01 * mu * w / 2);
-        CHECK(test_grasp(model, v.counter_example).closure == Closure::not_fc);
+        CHECK(grasp_verdict(model, v.counter_example).closure == Closure::not_fc);
         CHECK(std::abs(v.counter_example[0] + v.counter_example[1] - w) > mu * w);
       }
     }
@@ -63,11 +63,11 @@ TEST_CASE("the square pinwheel and its mirror are independent and no region can 
       CAPTURE(i);
       const ClosureVerdict v = certify_box(model, longer);
       CHECK(v.closure == Closure::not_fc);
-      CHECK(test_grasp(model, v.counter_example).closure == Closure::not_fc);
+      CHECK(grasp_verdict(model, v.counter_example).closure == Closure::not_fc);
     }
   }
   // A point strictly inside the pinwheel is FC with a positive margin.
-  const ClosureVerdict inside = test_grasp(model, {1.5, 1.5, 0.5, 0.5});
+  const ClosureVerdict inside = grasp_verdict(model, {1.5, 1.5, 0.5, 0.5});
   CHECK(inside.closure == Closure::fc);
   CHECK(*inside.margin > 0.1);
 }
@@ -81,7 +81,7 @@ TEST_CASE("three frictionless fingers are never force-closure") {
     const Problem p = random_problem(rng, o);
     const std::vector<double> s = random_grasp(rng, p);
     INFO(describe(p, s));
-    CHECK(test_grasp(build_grasp_model(p), s).closure != Closure::fc);
+    CHECK(grasp_verdict(build_grasp_model(p), s).closure != Closure::fc);
   }
 }
 
@@ -98,7 +98,7 @@ TEST_CASE("the LP test agrees with the facet-enumeration reference on random gra
     const GraspModel model = build_grasp_model(p);
     const std::vector<double> s = random_grasp(rng, p);
     const double ref = reference(model, s);
-    const Closure lp = test_grasp(model, s).closure;
+    const Closure lp = grasp_verdict(model, s).closure;
     INFO(describe(p, s) << "  reference margin " << ref << "  lp " << to_string(lp));
     // The reference is 0 up to rounding for non-FC grasps; between 1e-12 and
     // 1e-7 a grasp is too close to the boundary for two tolerances to agree.
@@ -136,7 +136,7 @@ TEST_CASE("translating, rotating, scaling or reversing a problem changes no verd
       const double length = p.polygon.edge(p.fingers[i].edge).length;
       box.push_back({std::max(0.0, s[i] - 0.02 * length), std::min(length, s[i] + 0.02 * length)});
     }
-    const ClosureVerdict grasp = test_grasp(model, s), region = certify_box(model, box);
+    const ClosureVerdict grasp = grasp_verdict(model, s), region = certify_box(model, box);
     if (grasp.closure == Closure::critical || region.closure == Closure::critical) continue;
     INFO(describe(p, s));
     const Similarity t{0.001 + 1000 * unit(rng), 6.3 * unit(rng), Vec2(1e3 * unit(rng), -1e3 * unit(rng))};
@@ -144,14 +144,14 @@ TEST_CASE("translating, rotating, scaling or reversing a problem changes no verd
     const GraspModel moved = build_grasp_model(transformed(p, t));
     std::vector<Interval> moved_box;
     for (const Interval& iv : box) moved_box.push_back({t.scale * iv.lo, t.scale * iv.hi});
-    CHECK(test_grasp(moved, transformed(s, t)).closure == grasp.closure);
+    CHECK(grasp_verdict(moved, transformed(s, t)).closure == grasp.closure);
     CHECK(certify_box(moved, moved_box).closure == region.closure);
-    const ClosureVerdict moved_grasp = test_grasp(moved, transformed(s, t));
+    const ClosureVerdict moved_grasp = grasp_verdict(moved, transformed(s, t));
     REQUIRE(moved_grasp.margin.has_value() == grasp.margin.has_value());
     if (grasp.margin)
       CHECK_THAT(*moved_grasp.margin, Catch::Matchers::WithinAbs(t.scale * *grasp.margin, 1e-9 * t.scale));
     const GraspModel mirror = build_grasp_model(reversed(p));
-    CHECK(test_grasp(mirror, reversed_grasp(p, s)).closure == grasp.closure);
+    CHECK(grasp_verdict(mirror, reversed_grasp(p, s)).closure == grasp.closure);
     CHECK(certify_box(mirror, reversed_box(p, box)).closure == region.closure);
     ++checked;
   }

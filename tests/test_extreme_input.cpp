@@ -296,11 +296,11 @@ TEST_CASE("a simplex run stopped by its pivot limit proves nothing, and a run wi
 TEST_CASE("a box LP on which GLPK's primal simplex cycled ends with the optimum") {
   // The box LP of one subspace of a random problem at mu = 1e4, before its
   // torque rows were divided by their largest coefficient (box_lp.cpp):
-  // columns a_1..a_5, b_1..b_5, z; rows b_i - a_i - z >= 0, the ccw row
-  // on a_2, a_3, a_5 and the cw row on b_3, b_5. GLPK pivoted on it for
-  // ever. The cw row bounds b_3 and b_5 from above, and nothing else binds
-  // (every allowed interval is far longer), so z* = c0 / (c_5 + c_3) with
-  // b_3 = b_5 = z, a_3 = a_5 = 0.
+  // columns a_1..a_5, b_1..b_5, z; rows b_i - a_i - z >= 0, the nonnegative
+  // row on a_2, a_3, a_5 and the nonpositive row on b_3, b_5. GLPK pivoted on
+  // it for ever. The nonpositive row bounds b_3 and b_5 from above, and
+  // nothing else binds (every allowed interval is far longer), so
+  // z* = c0 / (c_5 + c_3) with b_3 = b_5 = z, a_3 = a_5 = 0.
   const double lo[] = {0.703768517474527, 0, 0, 0.333944422209617, 0};
   const double hi[] = {1.00278046029917, 1.44195264594462, 0.486687800933395, 0.772096431707856, 0.663986946218494};
   const double c0 = 9.83659330662404e-09, c3 = 2.02113003535457e-08, c5 = 2.00002911905484e-4;
@@ -326,6 +326,6 @@ TEST_CASE("a box LP on which GLPK's primal simplex cycled ends with the optimum"
   glp_load_matrix(p.get(), static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
   const glpk::Run run = glpk::simplex(p.get());
   REQUIRE(run.outcome == glpk::Outcome::optimal);
-  // GLPK may violate the cw row by kSolver, which moves z by kSolver / c5.
+  // GLPK may violate the nonpositive row by kSolver, which moves z by kSolver / c5.
   CHECK_THAT(glp_get_obj_val(p.get()), Catch::Matchers::WithinAbs(c0 / (c5 + c3), tol::kSolver / c5));
 }

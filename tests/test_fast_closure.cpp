@@ -44,9 +44,9 @@ struct Agreement {
 };
 
 // One grasp through both tests; counts what it saw.
-void check_grasp(const GraspModel& model, const FastClosure& fast, const Problem& p, const std::vector<double>& s,
+void check_grasp(const GraspModel& model, const ClosureModel& fast, const Problem& p, const std::vector<double>& s,
                  Agreement& a) {
-  const ClosureVerdict lp = test_grasp(model, s);
+  const ClosureVerdict lp = grasp_verdict(model, s);
   const Closure quick = fast.test(s);
   INFO(describe(p, s) << "  lp " << to_string(lp.closure) << "  fast " << to_string(quick));
   ++a.compared;
@@ -72,7 +72,7 @@ TEST_CASE("the fast test and its margin agree with the LP test on random and nea
   for (int k = 0; k < cases(2000); ++k) {
     const Problem p = grasp_sweep_problem(rng, k);
     const GraspModel model = build_grasp_model(p);
-    const FastClosure fast(model);
+    const ClosureModel fast(model);
     const double L = model.length_scale;
     for (int g = 0; g < 20; ++g) check_grasp(model, fast, p, random_grasp(rng, p), a);
     for (int g = 0; g < 25; ++g)
@@ -94,7 +94,7 @@ TEST_CASE("the two-corner certificate agrees with the LP certificate on random b
   for (int k = 0; k < cases(3000); ++k) {
     const Problem p = grasp_sweep_problem(rng, k);
     const GraspModel model = build_grasp_model(p);
-    const FastClosure fast(model);
+    const ClosureModel fast(model);
     const double L = model.length_scale;
     const std::vector<double> s = k % 2 == 0 ? random_grasp(rng, p) : grasp_near_critical(rng, p, model, 0.0);
     const double fraction = std::pow(10.0, -3 * unit(rng));  // 1e-3 .. 1 of the allowed interval
@@ -123,7 +123,7 @@ TEST_CASE("the two-corner certificate agrees with the LP certificate on random b
       REQUIRE(quick.counter_example.size() == box.size());
       for (std::size_t i = 0; i < box.size(); ++i)
         CHECK((quick.counter_example[i] == box[i].lo || quick.counter_example[i] == box[i].hi));
-      CHECK(test_grasp(model, quick.counter_example).closure == Closure::not_fc);
+      CHECK(grasp_verdict(model, quick.counter_example).closure == Closure::not_fc);
     }
     fc += quick.closure == Closure::fc;
     not_fc += quick.closure == Closure::not_fc;
@@ -145,10 +145,10 @@ TEST_CASE("on a square with friction, antiparallel pairs decide a large share of
     const Problem p{"square", Polygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}}), Vec2(0.5, 0.5), 0.1 + unit(rng),
                     fingers, 0.0, std::nullopt};
     const GraspModel model = build_grasp_model(p);
-    const FastClosure fast(model);
+    const ClosureModel fast(model);
     for (int g = 0; g < 50; ++g) {
       const std::vector<double> s = random_grasp(rng, p);
-      const ClosureVerdict lp = test_grasp(model, s);
+      const ClosureVerdict lp = grasp_verdict(model, s);
       INFO(describe(p, s));
       REQUIRE(lp.margin);
       if (near_band_edge(*lp.margin, model.length_scale)) continue;
@@ -184,7 +184,7 @@ TEST_CASE("nearly antiparallel forces decide like their limit on either side of 
                     0.0,
                     std::nullopt};
     const GraspModel model = build_grasp_model(p);
-    const FastClosure fast(model);
+    const ClosureModel fast(model);
     Agreement a;
     for (int g = 0; g < cases(400); ++g) check_grasp(model, fast, p, random_grasp(rng, p), a);
     for (int g = 0; g < cases(400); ++g) check_grasp(model, fast, p, grasp_near_critical(rng, p, model, 0.0), a);
@@ -206,7 +206,7 @@ TEST_CASE("huge friction coefficients keep the fast test exact") {
       o.convex = k % 2 == 0;
       const Problem p = random_problem(rng, o);
       const GraspModel model = build_grasp_model(p);
-      const FastClosure fast(model);
+      const ClosureModel fast(model);
       Agreement a;
       for (int g = 0; g < 40; ++g) check_grasp(model, fast, p, random_grasp(rng, p), a);
       for (int g = 0; g < 20; ++g) check_grasp(model, fast, p, grasp_near_critical(rng, p, model, 0.0), a);
@@ -219,7 +219,7 @@ TEST_CASE("reversing the vertex order swaps the corners and changes no certifica
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int k = 0; k < cases(300); ++k) {
     const Problem p = sweep_problem(rng, k);
-    const FastClosure fast(build_grasp_model(p)), mirror(build_grasp_model(reversed(p)));
+    const ClosureModel fast(build_grasp_model(p)), mirror(build_grasp_model(reversed(p)));
     const std::vector<double> s = random_grasp(rng, p);
     std::vector<Interval> box;
     for (std::size_t i = 0; i < s.size(); ++i) {

@@ -102,11 +102,11 @@ void check_global_against_lp(const Problem& p, Compared& c) {
   const GraspModel model = build_grasp_model(p);
   const std::vector<Interval> box = box_of(global.regions);
   CHECK(certify_box(model, box).closure != Closure::not_fc);
-  CHECK(FastClosure(model).certify(box).closure != Closure::not_fc);
+  CHECK(ClosureModel(model).certify(box).closure != Closure::not_fc);
   CHECK_FALSE(constraint_violation(p, box));
   // Growing never lengthens the shortest region beyond the optimum.
   const std::vector<Interval> allowed = *allowed_intervals(p);
-  const FastClosure closure(model);
+  const ClosureModel closure(model);
   const std::optional<GlobalOptimum> optimum = global_optimum(p, closure, allowed);
   REQUIRE(optimum);
   CHECK_THAT(global.min_length(), WithinAbs(optimum->best.length, same_length(p)));
@@ -166,7 +166,7 @@ constexpr double kCoupling = 1e-12;
 // A box of a pair: within the constraints, every region of its length, and
 // both coupling constraints met: T_v >= 0 at the low corner, T_w <= 0 at the
 // high corner.
-void check_pair_box(const Problem& p, const FastClosure& closure, std::size_t v, std::size_t w, const PairBox& box) {
+void check_pair_box(const Problem& p, const ClosureModel& closure, std::size_t v, std::size_t w, const PairBox& box) {
   const double L = p.length_scale();
   CHECK_FALSE(constraint_violation(p, box.box));
   for (const Interval& iv : box.box) CHECK_THAT(iv.length(), WithinAbs(box.length, 1e-12 * L));
@@ -178,12 +178,12 @@ void check_pair_box(const Problem& p, const FastClosure& closure, std::size_t v,
 // the box it builds, called directly, never through the simplex fallback of
 // PairLp::solve), the dense simplex, and GLPK's box LP (box_lp.hpp, written
 // for the lp method).
-void check_pair(const Problem& p, const FastClosure& closure, const std::vector<Interval>& allowed,
+void check_pair(const Problem& p, const ClosureModel& closure, const std::vector<Interval>& allowed,
                 const EdgeOrder& order, const PairLp& lp, std::size_t v, std::size_t w, PairCounts& n) {
   INFO(describe(p, {}) << "  v " << v << "  w " << w);
   BoxLp glpk = box_lp_of(p, allowed);
-  glpk.ccw = closure.sets()[v].torque;
-  glpk.cw = closure.sets()[w].torque;
+  glpk.nonnegative = closure.sets()[v].torque;
+  glpk.nonpositive = closure.sets()[w].torque;
   const BoxLpSolution reference = solve_box_lp(glpk, order);
   const std::optional<PairBox> simplex = lp.solve_by_simplex(v, w);
   const double bound = lp.closed_form(v, w), tolerance = same_length(p);
@@ -297,7 +297,7 @@ TEST_CASE("every box 0.1 % longer than the optimum near it fails the LP certific
       continue;
     }
     const GraspModel model = build_grasp_model(p);
-    const FastClosure fast(model);
+    const ClosureModel fast(model);
     int boxes = 0;
     for (int attempt = 0; attempt < 50000 && boxes < 1000; ++attempt) {
       const std::vector<Interval>& near = attempt % 2 == 0 ? box_of(r.regions) : roomiest.box;
@@ -311,7 +311,7 @@ TEST_CASE("every box 0.1 % longer than the optimum near it fails the LP certific
         CHECK(v.counter_example[i] >= (*box)[i].lo);
         CHECK(v.counter_example[i] <= (*box)[i].hi);
       }
-      CHECK(test_grasp(model, v.counter_example).closure != Closure::fc);
+      CHECK(grasp_verdict(model, v.counter_example).closure != Closure::fc);
       CHECK(fast.test(v.counter_example) != Closure::fc);
     }
     CHECK(boxes >= 1000);
@@ -327,7 +327,7 @@ TEST_CASE("the pair LP's closed form, its simplex and GLPK's box LP agree on ran
     const Problem p = method_sweep_problem(rng, k);
     const std::optional<std::vector<Interval>> allowed = allowed_intervals(p);
     if (!allowed) continue;
-    const FastClosure closure(build_grasp_model(p));
+    const ClosureModel closure(build_grasp_model(p));
     if (closure.sets().size() < 2 || closure.forces_span() != Closure::fc) continue;
     std::vector<std::size_t> edges;
     for (const Finger& f : p.fingers) edges.push_back(f.edge);
@@ -358,7 +358,7 @@ TEST_CASE("the closed-form box meets both coupling constraints on near-degenerat
   for (const std::string& text : inputs) {
     const Problem p = parse_problem(nlohmann::json::parse(text), "near-degenerate");
     const std::vector<Interval> allowed = *allowed_intervals(p);
-    const FastClosure closure(build_grasp_model(p));
+    const ClosureModel closure(build_grasp_model(p));
     const PairLp lp(closure, allowed, {}, p.min_gap);
     PairCounts n;
     for (std::size_t v = 0; v < closure.sets().size(); ++v)
@@ -375,7 +375,7 @@ TEST_CASE("the closed form agrees with the simplex and GLPK on random near-degen
   for (int k = 0; k < cases(200); ++k) {
     const Problem p = near_degenerate_problem(rng, k);
     const std::vector<Interval> allowed = *allowed_intervals(p);
-    const FastClosure closure(build_grasp_model(p));
+    const ClosureModel closure(build_grasp_model(p));
     if (closure.sets().size() < 2 || closure.forces_span() != Closure::fc) continue;
     const PairLp lp(closure, allowed, {}, p.min_gap);
     std::uniform_int_distribution<std::size_t> pick(0, closure.sets().size() - 1);
@@ -395,7 +395,7 @@ TEST_CASE("pruning loses nothing: the optimum equals the best of every pair unde
     const Problem p = method_sweep_problem(rng, k);
     const std::optional<std::vector<Interval>> allowed = allowed_intervals(p);
     if (!allowed) continue;
-    const FastClosure closure(build_grasp_model(p));
+    const ClosureModel closure(build_grasp_model(p));
     if (closure.forces_span() != Closure::fc) continue;
     INFO(describe(p, {}));
     std::vector<std::size_t> edges;
@@ -539,7 +539,7 @@ TEST_CASE("pairs that tie with the incumbent are not solved again: one simplex r
   const Problem p = load_problem(std::string(FCREGIONS_SOURCE_DIR) + "/problems/bench/star-mu0.02-N16.json");
   const std::optional<std::vector<Interval>> allowed = allowed_intervals(p);
   REQUIRE(allowed);
-  const FastClosure closure(build_grasp_model(p));
+  const ClosureModel closure(build_grasp_model(p));
   const std::optional<GlobalOptimum> optimum = global_optimum(p, closure, *allowed);
   REQUIRE(optimum);
   CHECK(optimum->stats.simplex_solves <= 2);

@@ -48,7 +48,7 @@ int check_longer_boxes_fail(Rng& rng, const Problem& p, const std::vector<Interv
       CHECK(v.counter_example[i] >= (*box)[i].lo);
       CHECK(v.counter_example[i] <= (*box)[i].hi);
     }
-    CHECK(test_grasp(model, v.counter_example).closure != Closure::fc);
+    CHECK(grasp_verdict(model, v.counter_example).closure != Closure::fc);
   }
   return drawn;
 }

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include "fcregions/error.hpp"
 #include "fcregions/polygon.hpp"
 
 using namespace fcregions;
@@ -8,6 +9,18 @@ using Catch::Matchers::WithinAbs;
 // Areas of polygons with small integer coordinates: a few exact products,
 // at most a rounding of the final sum.
 constexpr double kExact = 1e-14;
+
+TEST_CASE("a polygon that is not simple throws InputError naming the polygon, with the loader's message") {
+  try {
+    Polygon({{0, 0}, {2, 0}, {0, 2}, {2, 2}});  // two edges cross
+    FAIL("accepted a self-intersecting polygon");
+  } catch (const InputError& e) {
+    CHECK(e.field() == "polygon");
+    const std::optional<std::string> why = simplicity_error({{0, 0}, {2, 0}, {0, 2}, {2, 2}});
+    REQUIRE(why);
+    CHECK(std::string(e.what()) == "polygon: " + *why);
+  }
+}
 
 TEST_CASE("a counter-clockwise square has inward normals to the left of its edges") {
   const Polygon p({{0, 0}, {2, 0}, {2, 2}, {0, 2}});

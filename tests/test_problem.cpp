@@ -151,6 +151,21 @@ TEST_CASE("a problem survives a round trip through its JSON form") {
   const Problem p = parse_problem(j, "t");
   const Problem q = parse_problem(to_json(p), "other");
   CHECK(to_json(q) == to_json(p));
+  // The public text form is that JSON, and reads back the same way.
+  CHECK(json::parse(problem_text(p)) == to_json(p));
+  CHECK(to_json(parse_problem_text(problem_text(p), "other")) == to_json(p));
+}
+
+TEST_CASE("problem text that is not JSON, or not a problem, names what is wrong as a file would") {
+  CHECK_THROWS_WITH(parse_problem_text("{", "t"), Catch::StartsWith("is not valid JSON: "));
+  try {
+    parse_problem_text(R"({"polygon": [[0, 0], [1, 0], [0, 0]], "fingers": [{"edge": 0}]})", "t");
+    FAIL("accepted a polygon with a repeated vertex");
+  } catch (const Error& e) {  // every error of the library is one
+    const auto* input = dynamic_cast<const InputError*>(&e);
+    REQUIRE(input != nullptr);
+    CHECK(input->field() == "polygon");
+  }
 }
 
 TEST_CASE("a problem built in code is validated as its file would be, and solve refuses it") {

@@ -45,7 +45,7 @@ TEST_CASE("every shipped problem loads and meets the expectations it carries") {
     for (const auto& box : expected.value("not_independent", nlohmann::json::array())) {
       const ClosureVerdict v = certify_box(model, box_from(box));
       CHECK(v.closure == Closure::not_fc);
-      CHECK(test_grasp(model, v.counter_example).closure != Closure::fc);
+      CHECK(grasp_verdict(model, v.counter_example).closure != Closure::fc);
       ++boxes;
     }
     for (Method m : kAllMethods) {

@@ -144,7 +144,7 @@ TEST_CASE("epsilon matches closed forms: two friction fingers facing each other,
   // (docs/quality.md, section 5), at both corners.
   const Problem p = test::square_pinwheel();
   const GraspModel model = build_grasp_model(p);
-  const FastClosure closure(model);
+  const ClosureModel closure(model);
   const double rho = torque_scale(p);
   CHECK(rho == std::sqrt(2.0));
   for (const double a : {0.1, 0.5, 1.0}) {
@@ -183,7 +183,7 @@ TEST_CASE("box quality equals the minimum over its corners and is below every sa
     const std::optional<std::vector<Interval>> allowed = allowed_intervals(p);
     const std::vector<double> centre = test::random_grasp(rng, p);
     if (!allowed || grasp_quality(model, rho, centre).epsilon <= 0) continue;
-    const FastClosure closure(model);
+    const ClosureModel closure(model);
     std::vector<Interval> box;
     const double size = 0.2 * std::pow(unit(rng), 2);
     for (std::size_t i = 0; i < centre.size(); ++i) {
@@ -262,9 +262,9 @@ TEST_CASE("epsilon is invariant under rigid motions, scaling and vertex order re
       const Interval a = (*allowed)[i];
       box.push_back({std::max(a.lo, t[i] - 0.01 * a.length()), std::min(a.hi, t[i] + 0.01 * a.length())});
     }
-    const double b = box_quality(FastClosure(build_grasp_model(p)), torque_scale(p), box).epsilon;
+    const double b = box_quality(ClosureModel(build_grasp_model(p)), torque_scale(p), box).epsilon;
     const double b_flipped =
-        box_quality(FastClosure(build_grasp_model(flipped)), torque_scale(flipped), test::reversed_box(p, box)).epsilon;
+        box_quality(ClosureModel(build_grasp_model(flipped)), torque_scale(flipped), test::reversed_box(p, box)).epsilon;
     if (std::abs(b - b_flipped) > 1e-12) FAIL_CHECK("box " << b << " reversed " << b_flipped << ": " << test::describe(p, t));
   }
   WARN(compared << " FC grasps: max change under the transforms " << worst);
@@ -316,7 +316,7 @@ TEST_CASE("solve reports the worst quality of its regions, and the result file k
         continue;
       }
       REQUIRE(r.quality);
-      const BoxQuality expected = box_quality(FastClosure(build_grasp_model(p)), torque_scale(p), box_of(r.regions));
+      const BoxQuality expected = box_quality(ClosureModel(build_grasp_model(p)), torque_scale(p), box_of(r.regions));
       CHECK(r.quality->epsilon == expected.epsilon);
       CHECK(r.quality->grasp == expected.grasp);
       CHECK(r.quality->torque_scale == torque_scale(p));

@@ -116,7 +116,7 @@ struct Tally {
   long grasps = 0, fc = 0, lp_critical = 0, critical_directions = 0, steinitz = 0;
 };
 
-// Compares membership by subspaces with test_grasp on `grasps` grasps of one
+// Compares membership by subspaces with grasp_verdict on `grasps` grasps of one
 // problem; any unexplained disagreement fails with the input printed.
 void compare(const Problem& problem, int grasps, Rng& rng, bool on_concurrency, Tally& tally) {
   const GraspModel model = build_grasp_model(problem);
@@ -124,7 +124,7 @@ void compare(const Problem& problem, int grasps, Rng& rng, bool on_concurrency, 
   const std::vector<DependentSet> sets = dependent_sets(model);
   for (int g = 0; g < grasps; ++g) {
     const std::vector<double> t = on_concurrency ? grasp_on_concurrency(rng, problem, model) : random_grasp(rng, problem);
-    const ClosureVerdict verdict = test_grasp(model, t);
+    const ClosureVerdict verdict = grasp_verdict(model, t);
     const Closure lp = verdict.closure;
     const Closure mine = in_fc_space(subspaces, t, model.length_scale);
     const Disagreement d = classify(model, sets, t, lp, mine);
@@ -281,7 +281,7 @@ TEST_CASE("a Limited range is bounded both ways and an Infinite one unbounded th
           t[p.finger] += torque_dir * (p.kappa > 0 ? 1 : -1) * far;  // dtau/ds = kappa
           const bool unbounded = s.ranges[r] == RangeType::infinite && s.infinite_toward[r] == torque_dir;
           INFO(describe(problem, t) << " force " << label(p) << " moved " << torque_dir);
-          CHECK((test_grasp(model, t).closure == Closure::fc) == unbounded);
+          CHECK((grasp_verdict(model, t).closure == Closure::fc) == unbounded);
         }
         limited += s.ranges[r] == RangeType::limited;
       }
@@ -401,7 +401,7 @@ TEST_CASE("both primitives of one friction finger can be the two Infinite forces
     CHECK_THAT(s.epsilon.at(t), WithinAbs(paper_form(model, s, s.beta_j, s.forces[3], t), kRounding));
     for (int g = 0; g < 200; ++g) {
       const std::vector<double> u = random_grasp(rng, problem);
-      if (s.contains(u, model.length_scale) == Closure::fc) CHECK(test_grasp(model, u).closure == Closure::fc);
+      if (s.contains(u, model.length_scale) == Closure::fc) CHECK(grasp_verdict(model, u).closure == Closure::fc);
     }
   }
   CHECK(fig5c);
@@ -457,7 +457,7 @@ TEST_CASE("a grasp FC only through five wrenches is the measure-zero disagreemen
   const std::vector<Subspace> subspaces = fc_subspaces(model);
   const std::vector<DependentSet> sets = dependent_sets(model);
   const std::vector<double> t{0.5, 1.6, 0.9, 1.2, 0.8};  // x = -0.5, 0.6 below, x = 0.1 above, y = 0.2 both sides
-  const ClosureVerdict lp = test_grasp(model, t);
+  const ClosureVerdict lp = grasp_verdict(model, t);
   CHECK(lp.closure == Closure::fc);
   CHECK(in_fc_space(subspaces, t, model.length_scale) == Closure::critical);
   CHECK(classify(model, sets, t, lp.closure, Closure::critical) == Disagreement::steinitz);
@@ -465,7 +465,7 @@ TEST_CASE("a grasp FC only through five wrenches is the measure-zero disagreemen
   std::vector<double> moved = t;
   moved[3] += 1e-3;
   CHECK(in_fc_space(subspaces, moved, model.length_scale) == Closure::fc);
-  CHECK(test_grasp(model, moved).closure == Closure::fc);
+  CHECK(grasp_verdict(model, moved).closure == Closure::fc);
 }
 
 TEST_CASE("membership in the subspaces equals the exact test on random grasps up to measure zero") {
@@ -521,7 +521,7 @@ TEST_CASE("the paper's step 2 read with open cones and h and k Limited misses FC
   int fc = 0, lost = 0;
   for (int g = 0; g < 2000; ++g) {
     const std::vector<double> t = random_grasp(rng, problem);
-    if (test_grasp(model, t).closure != Closure::fc) continue;
+    if (grasp_verdict(model, t).closure != Closure::fc) continue;
     ++fc;
     lost += in_fc_space(literal, t, model.length_scale) != Closure::fc;
   }

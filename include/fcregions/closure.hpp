@@ -57,7 +57,7 @@ struct ClosureVerdict {
 };
 
 // Exact test of the grasp with finger i at arc length s[i].
-ClosureVerdict test_grasp(const GraspModel& model, const std::vector<double>& s);
+ClosureVerdict grasp_verdict(const GraspModel& model, const std::vector<double>& s);
 
 // Certificate of the box prod [box[i].lo, box[i].hi]: closure is `fc` when
 // every grasp of the closed box is FC, `critical` when every grasp is FC or

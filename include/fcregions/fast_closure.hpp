@@ -29,15 +29,17 @@ namespace fcregions {
 struct DependentSet;
 struct TorqueRow;
 
-class FastClosure {
+// The grasp model with its minimal positively dependent sets and their
+// torques: everything the fast test and the two-corner certificate read.
+class ClosureModel {
  public:
-  explicit FastClosure(const GraspModel& model);
+  explicit ClosureModel(const GraspModel& model);
   // Out of line: the sets' types are internal.
-  FastClosure(const FastClosure&);
-  FastClosure(FastClosure&&) noexcept;
-  FastClosure& operator=(const FastClosure&);
-  FastClosure& operator=(FastClosure&&) noexcept;
-  ~FastClosure();
+  ClosureModel(const ClosureModel&);
+  ClosureModel(ClosureModel&&) noexcept;
+  ClosureModel& operator=(const ClosureModel&);
+  ClosureModel& operator=(ClosureModel&&) noexcept;
+  ~ClosureModel();
 
   // Exact three-state test of the grasp with finger i at arc length t[i].
   Closure test(const std::vector<double>& t) const;

@@ -13,8 +13,8 @@
 // the default rho alike, so epsilon is dimensionless and unchanged (an
 // explicit torque_scale must be scaled with the problem for that).
 //
-// Over a box of contact positions, with A = FastClosure::low_corner and
-// B = FastClosure::high_corner (the corners where every T_v is smallest and
+// Over a box of contact positions, with A = ClosureModel::low_corner and
+// B = ClosureModel::high_corner (the corners where every T_v is smallest and
 // largest), the worst quality is (docs/quality.md, Theorem 2)
 //   min over the box of epsilon = max(0, min(eps_up(A), eps_down(B))),
 // eps_up(A) the minimum of h_A over the closed hemisphere u_tau >= 0 and
@@ -36,7 +36,7 @@
 
 namespace fcregions {
 
-class FastClosure;
+class ClosureModel;
 
 // The torque scale rho: the problem's torque_scale, else its length scale
 // (the largest distance from the centre of mass to a vertex).
@@ -65,6 +65,6 @@ struct BoxQuality {
   WrenchDirection direction{};
   double torque_scale = 1.0;  // the rho it was computed with
 };
-BoxQuality box_quality(const FastClosure& closure, double rho, const std::vector<Interval>& box);
+BoxQuality box_quality(const ClosureModel& closure, double rho, const std::vector<Interval>& box);
 
 }  // namespace fcregions

@@ -33,6 +33,6 @@ Result solve(const Problem& problem, Method method);
 // finite interval per finger, see constraint_violation), and neither the
 // two-corner certificate nor the LP certificate finds a grasp in it that is
 // not FC (critical grasps on its boundary are allowed).
-bool passes_certificates(const Problem& problem, const FastClosure& closure, const std::vector<Interval>& box);
+bool passes_certificates(const Problem& problem, const ClosureModel& closure, const std::vector<Interval>& box);
 
 }  // namespace fcregions

@@ -18,7 +18,7 @@ enum class Checked { certified, rejected, nothing, bug };
 
 // Certifies one result, and that its worst quality reaches `min_quality`
 // when given; `label` prefixes its lines when the file holds several.
-Checked check_one(const Problem& problem, const GraspModel& model, const FastClosure& closure,
+Checked check_one(const Problem& problem, const GraspModel& model, const ClosureModel& closure,
                   const Result& result, const std::string& label, const std::string& result_file,
                   std::optional<double> min_quality) {
   if (result.status != Status::found) {
@@ -75,7 +75,7 @@ int run_check(const std::string& problem_file, const std::string& result_file, s
   const std::vector<Result> results =
       with_file(result_file, [&](const std::string& f) { return load_result_file(f, problem); });
   const GraspModel model = build_grasp_model(problem);
-  const FastClosure closure(model);
+  const ClosureModel closure(model);
   // 0 when some result has regions and all that have are certified; results
   // without regions (none, refused) have nothing to certify.
   std::vector<Checked> checked;

@@ -43,7 +43,7 @@ int run_fc(const std::string& problem_file, const std::vector<std::string>& posi
   std::vector<Interval> point;
   for (double x : s) point.push_back({x, x});
   const GraspModel model = build_grasp_model(problem);
-  const ClosureVerdict v = FastClosure(model).certify(point);
+  const ClosureVerdict v = ClosureModel(model).certify(point);
   std::cout << (v.closure == Closure::fc ? "FC" : v.closure == Closure::critical ? "critical (not FC)" : "not FC");
   if (v.margin) std::cout << "  margin " << format_number(*v.margin);
   // The Ferrari-Canny quality (0 unless FC); the verdict above decides.

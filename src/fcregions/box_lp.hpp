@@ -6,15 +6,16 @@
 // shortest region length. Maximise z subject to
 //   b_i - a_i >= z                                  (every finger)
 //   allowed[i].lo <= a_i,  b_i <= allowed[i].hi      (reach and workspace)
-//   min over the box of `ccw` >= 0                   (one linear constraint)
-//   max over the box of `cw`  <= 0                   (one linear constraint)
+//   min over the box of `nonnegative` >= 0           (one linear constraint)
+//   max over the box of `nonpositive` <= 0           (one linear constraint)
 //   b_p + min_gap <= a_q                             (p just before q on a shared edge)
 // An affine form c0 + sum c_i t_i takes its minimum over the box at the
-// corner t_i = a_i where c_i > 0 and t_i = b_i where c_i < 0, so "ccw >= 0 on
-// the whole box" is the single constraint c0 + sum_{c>0} c_i a_i +
-// sum_{c<0} c_i b_i >= 0; likewise for `cw` at the opposite corner. With
-// ccw = sign * sigma and cw = sign * epsilon this is the LP of one convex
-// FC-subspace (lp.hpp); with ccw = T_v and cw = T_w of docs/theory.md
+// corner t_i = a_i where c_i > 0 and t_i = b_i where c_i < 0, so
+// "nonnegative >= 0 on the whole box" is the single constraint
+// c0 + sum_{c>0} c_i a_i + sum_{c<0} c_i b_i >= 0; likewise for `nonpositive`
+// at the opposite corner. With nonnegative = sign * sigma and nonpositive =
+// sign * epsilon this is the LP of one convex FC-subspace (lp.hpp); with
+// nonnegative = T_v and nonpositive = T_w of docs/theory.md
 // section 5 it is one pair of the global method.
 //
 // The gap constraints need the order of the fingers along each shared edge;
@@ -51,12 +52,12 @@ std::vector<EdgeOrder> same_edge_orders(const std::vector<std::size_t>& edges);
 double chain_capacity(const std::vector<Interval>& within, const std::vector<std::size_t>& chain, double gap);
 
 struct BoxLp {
-  std::vector<Interval> allowed;   // per finger
-  std::vector<std::size_t> edges;  // per finger: the edge it touches
+  std::vector<Interval> allowed;          // per finger
+  std::vector<std::size_t> edges;         // per finger: the edge it touches
   double min_gap = 0.0;
-  double length_scale = 1.0;       // L
-  std::optional<AffineForm> ccw;   // must be >= 0 at its minimum over the box
-  std::optional<AffineForm> cw;    // must be <= 0 at its maximum over the box
+  double length_scale = 1.0;              // L
+  std::optional<AffineForm> nonnegative;  // must be >= 0 at its minimum over the box
+  std::optional<AffineForm> nonpositive;  // must be <= 0 at its maximum over the box
 };
 
 // The box LP of a problem, without the two forms.

@@ -46,7 +46,7 @@ struct GlobalStats {
 
 struct GlobalOptimum {
   PairBox best;                    // regions of equal length, before growing
-  std::size_t ccw_set = 0;         // v: T_v >= 0 at the low corner (index into FastClosure::sets())
+  std::size_t ccw_set = 0;         // v: T_v >= 0 at the low corner (index into ClosureModel::sets())
   std::size_t cw_set = 0;          // w: T_w <= 0 at the high corner
   GlobalStats stats;
 };
@@ -61,7 +61,7 @@ inline constexpr double kPairTieUlps = 4;
 
 // The optimum over boxes of positive length (longer than tol::kRegion * L,
 // below which a region is a point); nothing when there is none.
-std::optional<GlobalOptimum> global_optimum(const Problem& problem, const FastClosure& closure,
+std::optional<GlobalOptimum> global_optimum(const Problem& problem, const ClosureModel& closure,
                                             const std::vector<Interval>& allowed,
                                             GlobalScope scope = GlobalScope::whole_fc_space);
 

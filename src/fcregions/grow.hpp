@@ -19,7 +19,7 @@
 namespace fcregions {
 
 // `box` must be independent (certified) and within the constraints.
-std::vector<Interval> grow_regions(const Problem& problem, const FastClosure& closure,
+std::vector<Interval> grow_regions(const Problem& problem, const ClosureModel& closure,
                                    std::vector<Interval> box);
 
 }  // namespace fcregions

@@ -39,7 +39,7 @@ inline constexpr double kMaxListedOrders = 362880;
 // optimize holds about 0.6 GB of subspaces.
 inline constexpr double kMaxSubspaceVisits = 3e5;
 
-// The fast exact test (FastClosure, which every method and `fc`, `check`
+// The fast exact test (ClosureModel, which every method and `fc`, `check`
 // build) holds the minimal dependent sets, up to C(P, 2) + C(P, 3), each with
 // one coefficient per finger: 4e5 sets of 64 fingers are 0.2 GB.
 inline constexpr double kMaxDependentSets = 4e5;

@@ -1,7 +1,7 @@
 #pragma once
 // The `lp` method: the contact-space linear program of each convex
-// FC-subspace (box_lp.hpp with ccw = sign * sigma and cw = sign * epsilon),
-// solved by GLPK for every order of the fingers on shared edges; the best
+// FC-subspace (box_lp.hpp with nonnegative = sign * sigma and
+// nonpositive = sign * epsilon), solved by GLPK for every order of the fingers on shared edges; the best
 // box over subspaces and orders. Fingers outside the subspace's four forces
 // keep their whole allowed interval, bounded only by min_gap and z.
 

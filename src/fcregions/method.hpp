@@ -26,7 +26,7 @@ struct MethodOutcome {
 // directions positively span the plane.
 struct SolveContext {
   const Problem& problem;
-  const FastClosure& closure;
+  const ClosureModel& closure;
   std::vector<Interval> allowed;
 };
 

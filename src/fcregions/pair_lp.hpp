@@ -46,7 +46,7 @@ class PairLp {
  public:
   // `allowed[i]`: finger i's allowed interval. Set indices below refer to
   // closure.sets() (and closure.torques()); `closure` must outlive this.
-  PairLp(const FastClosure& closure, const std::vector<Interval>& allowed, EdgeOrder order, double min_gap);
+  PairLp(const ClosureModel& closure, const std::vector<Interval>& allowed, EdgeOrder order, double min_gap);
 
   // The largest length the kinematic constraints alone allow.
   double length_cap() const { return cap_; }
@@ -92,7 +92,7 @@ class PairLp {
   PairBox to_arc_length(const std::vector<double>& low_ends, double z) const;
   PairBox closed_form_box(std::size_t v, std::size_t w, double z) const;
 
-  const FastClosure* closure_;
+  const ClosureModel* closure_;
   int orientation_;
   double scale_;  // the length scale L
   std::vector<double> lo_, hi_;  // allowed intervals in the frame

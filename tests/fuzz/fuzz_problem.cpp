@@ -35,7 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto model = fcregions::build_grasp_model(problem);
     std::vector<double> mid;
     for (const auto& f : problem.fingers) mid.push_back(problem.polygon.edge(f.edge).length / 2);
-    fcregions::test_grasp(model, mid);
+    fcregions::grasp_verdict(model, mid);
   } catch (const fcregions::InputError&) {
   }
   return 0;

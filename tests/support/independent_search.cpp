@@ -53,7 +53,7 @@ class BoxJudge {
   // The LP test's margin of grasp a when it is FC and fits; nothing otherwise.
   std::optional<double> fc_margin(const std::vector<double>& a) const {
     if (!fits(a, 0.0)) return std::nullopt;
-    const ClosureVerdict v = test_grasp(model_, a);
+    const ClosureVerdict v = grasp_verdict(model_, a);
     if (v.closure != Closure::fc || !v.margin) return std::nullopt;
     return *v.margin;
   }
