@@ -56,7 +56,8 @@ struct ClosureVerdict {
   bool solver_failed = false;
 };
 
-// Exact test of the grasp with finger i at arc length s[i].
+// The LP's exact verdict on the grasp with finger i at arc length s[i] (the
+// reference for ClosureModel::test, fast_closure.hpp).
 ClosureVerdict grasp_verdict(const GraspModel& model, const std::vector<double>& s);
 
 // Certificate of the box prod [box[i].lo, box[i].hi]: closure is `fc` when

@@ -26,7 +26,8 @@ inline constexpr Method kAllMethods[] = {Method::heuristic, Method::optimize, Me
 // A found result whose certificate fails, or whose regions are outside the
 // constraints or not finite, has `certified == false`: that is a bug.
 // Throws InputError naming the field when `problem` is not valid
-// (validate(), problem.hpp).
+// (validate(), problem.hpp), and InternalError when a solver proves nothing
+// where the method owes an answer (a bug; error.hpp).
 Result solve(const Problem& problem, Method method);
 
 // What solve() sets `certified` from: `box` is within the constraints (one
