@@ -11,8 +11,11 @@
 #include <thread>
 
 #include "fcregions/closure.hpp"
+#include "fcregions/library_json.hpp"
 #include "fcregions/method_details_io.hpp"
+#include "fcregions/problem_json.hpp"
 #include "fcregions/result_io.hpp"
+#include "fcregions/result_json.hpp"
 #include "fcregions/wrench.hpp"
 
 namespace fcregions {
@@ -129,11 +132,7 @@ Problem parse_object(json j, const std::string& default_name) {
   return object;
 }
 
-Problem load_object(const std::string& path) {
-  std::string stem = path.substr(path.find_last_of('/') + 1);
-  stem = stem.substr(0, stem.find_last_of('.'));
-  return parse_object(read_json_file(path), stem);
-}
+Problem load_object(const std::string& path) { return parse_object(read_json_file(path), file_stem(path)); }
 
 Problem assignment_problem(const Problem& object, const Assignment& edges, std::optional<double> friction) {
   Problem p = object;
@@ -234,6 +233,11 @@ json to_json(const LibraryEntry& entry, const Problem& object, Details details) 
   line["friction"] = entry.friction;
   line["pruned"] = entry.pruned;
   return line;
+}
+
+std::optional<std::string> library_line_text(const LibraryEntry& entry, const Problem& object, Details details) {
+  if (entry.result.failed_certificate()) return std::nullopt;
+  return to_json(entry, object, details).dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
 RankKey rank_key(const LibraryEntry& entry) {

@@ -1,9 +1,9 @@
 #include "fcregions/solve.hpp"
 
 #include <chrono>
-#include <stdexcept>
 
 #include "fcregions/closure.hpp"
+#include "fcregions/error.hpp"
 #include "fcregions/global.hpp"
 #include "fcregions/grow.hpp"
 #include "fcregions/heuristic.hpp"
@@ -22,7 +22,7 @@ MethodOutcome run_method(Method method, const SolveContext& context) {
     case Method::lp: return run_lp(context);
     case Method::global: return solve_global(context);
   }
-  throw std::logic_error("unknown method");
+  throw InternalError("unknown method");
 }
 
 }  // namespace
@@ -75,7 +75,7 @@ Result solve(const Problem& problem, Method method) {
     result.refusal = std::move(why);
     return finish(result);
   }
-  const FastClosure closure(model);
+  const ClosureModel closure(model);
   MethodOutcome outcome = run_method(method, SolveContext{problem, closure, allowed});
   result.details = std::move(outcome.details);
   if (!outcome.box) {
@@ -95,7 +95,7 @@ Result solve(const Problem& problem, Method method) {
   return result;
 }
 
-bool passes_certificates(const Problem& problem, const FastClosure& closure, const std::vector<Interval>& box) {
+bool passes_certificates(const Problem& problem, const ClosureModel& closure, const std::vector<Interval>& box) {
   // The certificates only see boxes within the constraints (one finite,
   // ordered, allowed interval per finger), so no NaN reaches them.
   return !constraint_violation(problem, box) && closure.certify(box).closure != Closure::not_fc &&

@@ -34,6 +34,7 @@ add_executable(fcregions_tests
   test_quality.cpp
   test_kinematics.cpp
   test_method_details.cpp
+  test_result_io.cpp
 )
 fcregions_target_settings(fcregions_tests)
 # qhull (Debian's libqhull-dev, tests and benchmarks only): the independent hull of test_quality.cpp.

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fcregions/closure.hpp"
+#include "fcregions/problem_json.hpp"
 #include "fcregions/solve.hpp"
 #include "fcregions/tolerance.hpp"
 #include "support/independent_search.hpp"
@@ -48,7 +49,7 @@ int check_longer_boxes_fail(Rng& rng, const Problem& p, const std::vector<Interv
       CHECK(v.counter_example[i] >= (*box)[i].lo);
       CHECK(v.counter_example[i] <= (*box)[i].hi);
     }
-    CHECK(test_grasp(model, v.counter_example).closure != Closure::fc);
+    CHECK(grasp_verdict(model, v.counter_example).closure != Closure::fc);
   }
   return drawn;
 }

@@ -9,6 +9,7 @@
 #include "fcregions/method_details_io.hpp"
 #include "fcregions/problem.hpp"
 #include "fcregions/result_io.hpp"
+#include "fcregions/result_json.hpp"
 #include "fcregions/solve.hpp"
 #include "support/closed_forms.hpp"
 #include "support/run_cli.hpp"

@@ -10,9 +10,13 @@
 #include <sstream>
 
 #include "fcregions/fast_closure.hpp"
+#include "fcregions/problem_json.hpp"
 #include "fcregions/quality.hpp"
+#include "fcregions/quality_support.hpp"
 #include "fcregions/result_io.hpp"
+#include "fcregions/result_json.hpp"
 #include "fcregions/solve.hpp"
+#include "fcregions/wrench_vectors.hpp"
 #include "support/closed_forms.hpp"
 #include "support/random_problems.hpp"
 #include "support/transforms.hpp"
@@ -26,7 +30,7 @@ namespace {
 // qhull's epsilon of the grasp, wrenches scaled by rho: 0 when the origin
 // is not inside (flat hull, or a facet at or behind it).
 double qhull_epsilon(const GraspModel& model, double rho, const std::vector<double>& t) {
-  std::vector<Eigen::Vector3d> w = model.wrenches(t);
+  std::vector<Eigen::Vector3d> w = wrenches(model, t);
   for (Eigen::Vector3d& x : w) x.z() /= rho;
   return std::max(0.0, test::hull_quality(w));
 }
@@ -98,8 +102,8 @@ TEST_CASE("epsilon of a grasp equals qhull's on random grasps, FC or not", "[qua
       if (error > 1e-9) FAIL_CHECK("epsilon " << q.epsilon << " qhull " << reference << ": " << test::describe(p, t));
       // u is a unit vector attaining epsilon (h(u) = epsilon for FC grasps,
       // h(u) <= 0 otherwise).
-      const double h = support_at(model, rho, t, q.direction);
-      const double miss = std::abs(q.direction.norm() - 1) + (q.epsilon > 0 ? std::abs(h - q.epsilon) : std::max(0.0, h));
+      const double h = support_at(model, rho, t, to_eigen(q.direction));
+      const double miss = std::abs(to_eigen(q.direction).norm() - 1) + (q.epsilon > 0 ? std::abs(h - q.epsilon) : std::max(0.0, h));
       worst_direction = std::max(worst_direction, miss);
       if (miss > 1e-11) FAIL_CHECK("h(u) = " << h << " for epsilon " << q.epsilon << ": " << test::describe(p, t));
     }
@@ -140,7 +144,7 @@ TEST_CASE("epsilon matches closed forms: two friction fingers facing each other,
   // (docs/quality.md, section 5), at both corners.
   const Problem p = test::square_pinwheel();
   const GraspModel model = build_grasp_model(p);
-  const FastClosure closure(model);
+  const ClosureModel closure(model);
   const double rho = torque_scale(p);
   CHECK(rho == std::sqrt(2.0));
   for (const double a : {0.1, 0.5, 1.0}) {
@@ -159,7 +163,7 @@ TEST_CASE("epsilon matches closed forms: two friction fingers facing each other,
   // Not FC: 0, with a direction no wrench has a positive component along.
   const GraspQuality no = grasp_quality(model, rho, {0.2, 1.5, 0.5, 0.5});
   CHECK(no.epsilon == 0);
-  CHECK(support_at(model, rho, {0.2, 1.5, 0.5, 0.5}, no.direction) <= 1e-12);
+  CHECK(support_at(model, rho, {0.2, 1.5, 0.5, 0.5}, to_eigen(no.direction)) <= 1e-12);
   // The equator: forces along +-x and +-y leave gaps of pi/2.
   CHECK(std::abs(equator_support(quality_wrenches(model, rho, {1.5, 1.5, 0.5, 0.5})).value - std::sqrt(0.5)) <= 1e-15);
 }
@@ -179,7 +183,7 @@ TEST_CASE("box quality equals the minimum over its corners and is below every sa
     const std::optional<std::vector<Interval>> allowed = allowed_intervals(p);
     const std::vector<double> centre = test::random_grasp(rng, p);
     if (!allowed || grasp_quality(model, rho, centre).epsilon <= 0) continue;
-    const FastClosure closure(model);
+    const ClosureModel closure(model);
     std::vector<Interval> box;
     const double size = 0.2 * std::pow(unit(rng), 2);
     for (std::size_t i = 0; i < centre.size(); ++i) {
@@ -258,9 +262,9 @@ TEST_CASE("epsilon is invariant under rigid motions, scaling and vertex order re
       const Interval a = (*allowed)[i];
       box.push_back({std::max(a.lo, t[i] - 0.01 * a.length()), std::min(a.hi, t[i] + 0.01 * a.length())});
     }
-    const double b = box_quality(FastClosure(build_grasp_model(p)), torque_scale(p), box).epsilon;
+    const double b = box_quality(ClosureModel(build_grasp_model(p)), torque_scale(p), box).epsilon;
     const double b_flipped =
-        box_quality(FastClosure(build_grasp_model(flipped)), torque_scale(flipped), test::reversed_box(p, box)).epsilon;
+        box_quality(ClosureModel(build_grasp_model(flipped)), torque_scale(flipped), test::reversed_box(p, box)).epsilon;
     if (std::abs(b - b_flipped) > 1e-12) FAIL_CHECK("box " << b << " reversed " << b_flipped << ": " << test::describe(p, t));
   }
   WARN(compared << " FC grasps: max change under the transforms " << worst);
@@ -312,7 +316,7 @@ TEST_CASE("solve reports the worst quality of its regions, and the result file k
         continue;
       }
       REQUIRE(r.quality);
-      const BoxQuality expected = box_quality(FastClosure(build_grasp_model(p)), torque_scale(p), box_of(r.regions));
+      const BoxQuality expected = box_quality(ClosureModel(build_grasp_model(p)), torque_scale(p), box_of(r.regions));
       CHECK(r.quality->epsilon == expected.epsilon);
       CHECK(r.quality->grasp == expected.grasp);
       CHECK(r.quality->torque_scale == torque_scale(p));

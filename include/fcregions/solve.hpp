@@ -26,13 +26,14 @@ inline constexpr Method kAllMethods[] = {Method::heuristic, Method::optimize, Me
 // A found result whose certificate fails, or whose regions are outside the
 // constraints or not finite, has `certified == false`: that is a bug.
 // Throws InputError naming the field when `problem` is not valid
-// (validate(), problem.hpp).
+// (validate(), problem.hpp), and InternalError when a solver proves nothing
+// where the method owes an answer (a bug; error.hpp).
 Result solve(const Problem& problem, Method method);
 
 // What solve() sets `certified` from: `box` is within the constraints (one
 // finite interval per finger, see constraint_violation), and neither the
 // two-corner certificate nor the LP certificate finds a grasp in it that is
 // not FC (critical grasps on its boundary are allowed).
-bool passes_certificates(const Problem& problem, const FastClosure& closure, const std::vector<Interval>& box);
+bool passes_certificates(const Problem& problem, const ClosureModel& closure, const std::vector<Interval>& box);
 
 }  // namespace fcregions
