@@ -6,6 +6,7 @@
 //   polygon.hpp     simple polygons (with vec2.hpp, the plane's points)
 //   solve.hpp       solve(problem, method) and the methods
 //   result.hpp      what solve returns: regions, status, quality
+//   method_details.hpp  what produced the regions, per method (Result::details)
 //   result_io.hpp   result files: write their text, read them back
 //   closure.hpp     exact force-closure test of a grasp, LP certificate of a box
 //   fast_closure.hpp  the fast exact test and the two-corner certificate
@@ -24,6 +25,7 @@
 #include "fcregions/fast_closure.hpp"
 #include "fcregions/figure.hpp"
 #include "fcregions/library.hpp"
+#include "fcregions/method_details.hpp"
 #include "fcregions/polygon.hpp"
 #include "fcregions/problem.hpp"
 #include "fcregions/quality.hpp"
