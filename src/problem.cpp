@@ -118,9 +118,42 @@ Finger finger(const json& j, const std::string& path, std::size_t edges) {
     if (!w->is_object()) throw InputError(wpath, "must be an object {center, radius}");
     f.workspace = Disk{point(required_field(*w, "center", wpath), child(wpath, "center")),
                        number(required_field(*w, "radius", wpath), child(wpath, "radius"))};
+    if (const json* r = optional_field(*w, "inner_radius")) f.workspace->inner_radius = number(*r, child(wpath, "inner_radius"));
   }
   if (const json* mu = optional_field(j, "friction")) f.friction = number(*mu, child(path, "friction"));
   return f;
+}
+
+std::size_t finger_index(const json& j, const std::string& path) {
+  if (!j.is_number_integer() || (!j.is_number_unsigned() && j.get<long long>() < 0))
+    throw InputError(path, "must be a finger index (an integer >= 0)");
+  return j.get<std::size_t>();
+}
+
+DistanceLimit distance_limit(const json& j, const std::string& path) {
+  if (!j.is_object()) throw InputError(path, "must be an object {fingers, min, max}");
+  const std::string fpath = child(path, "fingers");
+  const json& f = required_field(j, "fingers", path);
+  if (!f.is_array() || f.size() != 2) throw InputError(fpath, "must be a pair of finger indices [i, j]");
+  DistanceLimit d{finger_index(f[0], index_path(fpath, 0)), finger_index(f[1], index_path(fpath, 1)), {}, {}};
+  if (const json* m = optional_field(j, "min")) d.min = number(*m, child(path, "min"));
+  if (const json* m = optional_field(j, "max")) d.max = number(*m, child(path, "max"));
+  return d;
+}
+
+void validate_distance(const DistanceLimit& d, std::size_t fingers, const std::string& path) {
+  if (d.i >= fingers || d.j >= fingers) {
+    const bool first = d.i >= fingers;
+    throw InputError(index_path(path + ".fingers", first ? 0 : 1),
+                     std::to_string(first ? d.i : d.j) + " is out of range (the problem has " +
+                         std::to_string(fingers) + " fingers)");
+  }
+  if (d.i == d.j) throw InputError(path + ".fingers", "must name two different fingers");
+  if (!d.min && !d.max) throw InputError(path, "needs a min or a max");
+  if (d.min) require_non_negative(*d.min, path + ".min");
+  if (d.max) require_non_negative(*d.max, path + ".max");
+  if (d.min && d.max && *d.min > *d.max)
+    throw InputError(path, "min " + show(*d.min) + " exceeds max " + show(*d.max));
 }
 
 // A reach that leaves its edge by rounding only (within tol::kClip of the
@@ -146,6 +179,15 @@ std::optional<Interval> Problem::allowed(std::size_t i) const {
   }
   if (iv.lo > iv.hi) return std::nullopt;
   return iv;
+}
+
+std::vector<Interval> Problem::allowed_pieces(std::size_t i) const {
+  const Finger& f = fingers[i];
+  const Edge& e = polygon.edge(f.edge);
+  const Interval within = f.reach.value_or(Interval{0.0, e.length});
+  if (!f.workspace) return {within};
+  const Disk& w = *f.workspace;
+  return kinematics::annulus_pieces(e, kinematics::Annulus{w.center, w.inner_radius, w.radius}, within);
 }
 
 double Problem::length_scale() const {
@@ -183,10 +225,16 @@ void validate(const Problem& p) {
     if (f.workspace) {
       require_finite(f.workspace->center, path + ".workspace.center");
       require_non_negative(f.workspace->radius, path + ".workspace.radius");
+      require_non_negative(f.workspace->inner_radius, path + ".workspace.inner_radius");
+      if (f.workspace->inner_radius > f.workspace->radius)
+        throw InputError(path + ".workspace.inner_radius", show(f.workspace->inner_radius) +
+                                                               " exceeds the radius " + show(f.workspace->radius));
     }
     if (f.friction) require_friction(*f.friction, path + ".friction");
   }
   require_non_negative(p.min_gap, "min_gap");
+  for (std::size_t k = 0; k < p.distances.size(); ++k)
+    validate_distance(p.distances[k], p.fingers.size(), index_path("distances", k));
   if (p.torque_scale) {
     require_finite(*p.torque_scale, "torque_scale");
     if (!(*p.torque_scale > 0)) throw InputError("torque_scale", "must be > 0, got " + show(*p.torque_scale));
@@ -216,6 +264,11 @@ Problem parse_problem(const json& j, const std::string& default_name) {
   if (const json* g = optional_field(j, "min_gap")) gap = number(*g, "min_gap");
   Problem p{std::move(name), std::move(poly), com, mu, std::move(fingers), gap, std::nullopt};
   if (const json* rho = optional_field(j, "torque_scale")) p.torque_scale = number(*rho, "torque_scale");
+  if (const json* ds = optional_field(j, "distances")) {
+    if (!ds->is_array()) throw InputError("distances", "must be an array of distance limits");
+    for (std::size_t k = 0; k < ds->size(); ++k)
+      p.distances.push_back(distance_limit((*ds)[k], index_path("distances", k)));
+  }
   validate(p);
   return p;
 }
@@ -248,6 +301,7 @@ json to_json(const Problem& p) {
     if (f.workspace)
       jf["workspace"] = {{"center", {f.workspace->center.x(), f.workspace->center.y()}},
                          {"radius", f.workspace->radius}};
+    if (f.workspace && f.workspace->inner_radius > 0) jf["workspace"]["inner_radius"] = f.workspace->inner_radius;
     if (f.friction) jf["friction"] = *f.friction;
     fingers.push_back(jf);
   }
@@ -258,6 +312,12 @@ json to_json(const Problem& p) {
             {"fingers", fingers},
             {"min_gap", p.min_gap}};
   if (p.torque_scale) j["torque_scale"] = *p.torque_scale;
+  for (const DistanceLimit& d : p.distances) {
+    json jd = {{"fingers", {d.i, d.j}}};
+    if (d.min) jd["min"] = *d.min;
+    if (d.max) jd["max"] = *d.max;
+    j["distances"].push_back(jd);
+  }
   return j;
 }
 

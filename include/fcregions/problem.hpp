@@ -33,15 +33,27 @@ struct Interval {
   double length() const { return hi - lo; }
 };
 
+// The workspace of a finger: the contact lies at a distance in
+// [inner_radius, radius] from `center` (an annulus: a two-link finger based
+// at `center`, docs/kinematics.md; a disk when inner_radius = 0).
 struct Disk {
   Vec2 center = Vec2::Zero();
   double radius = 0.0;
+  double inner_radius = 0.0;
+};
+
+// A limit on the distance between the contact points of two fingers
+// (`distances` in the problem file): for every grasp in the regions,
+// min <= |p_i - p_j| <= max. At least one bound is given.
+struct DistanceLimit {
+  std::size_t i = 0, j = 0;
+  std::optional<double> min, max;
 };
 
 struct Finger {
   std::size_t edge = 0;
   std::optional<Interval> reach;    // kinematic limit on the edge, clipped onto it
-  std::optional<Disk> workspace;    // the contact must lie in this disk
+  std::optional<Disk> workspace;    // the contact must lie in this disk or annulus
   std::optional<double> friction;   // overrides Problem::friction
 };
 
@@ -55,13 +67,19 @@ struct Problem {
   // The torque scale rho of the grasp quality (quality.hpp); default
   // length_scale().
   std::optional<double> torque_scale;
+  std::vector<DistanceLimit> distances = {};
 
   double friction_of(std::size_t finger) const {
     return fingers[finger].friction.value_or(friction);
   }
   // Where finger i may touch its edge: the edge, cut by `reach` and by the
   // workspace disk. Nothing when the disk misses the (reach of the) edge.
+  // An annulus's hole is not removed: allowed_pieces removes it.
   std::optional<Interval> allowed(std::size_t finger) const;
+  // The allowed set itself: the edge cut by `reach` and by the workspace
+  // disk or annulus, at most two disjoint intervals in increasing order
+  // (kinematics::annulus_pieces), none when the workspace misses.
+  std::vector<Interval> allowed_pieces(std::size_t finger) const;
   // Largest distance from the centre of mass to a vertex: the scale of every
   // length tolerance (see tolerance.hpp).
   double length_scale() const;
@@ -92,7 +110,9 @@ inline constexpr double kMaxFriction = 1e4;
 // vertices; Polygon is simple by construction), a finite centre of mass at a finite distance from it,
 // friction in [0, kMaxFriction], at least one finger, each on an existing
 // edge with its reach inside that edge (0 <= a < b <= length) and its
-// workspace disk finite, min_gap >= 0, and torque_scale, when given,
+// workspace finite with 0 <= inner_radius <= radius, min_gap >= 0, the
+// distance limits on two distinct existing fingers with finite bounds
+// 0 <= min <= max (at least one given), and torque_scale, when given,
 // positive and finite. Throws InputError naming the
 // field as the file would ("fingers[2].edge"), with the loader's message.
 // solve() calls it.

@@ -17,9 +17,14 @@ Problem transformed(const Problem& p, const Similarity& t) {
   out.center_of_mass = t.apply(p.center_of_mass);
   for (Finger& f : out.fingers) {
     if (f.reach) f.reach = Interval{t.scale * f.reach->lo, t.scale * f.reach->hi};
-    if (f.workspace) f.workspace = Disk{t.apply(f.workspace->center), t.scale * f.workspace->radius};
+    if (f.workspace)
+      f.workspace = Disk{t.apply(f.workspace->center), t.scale * f.workspace->radius, t.scale * f.workspace->inner_radius};
   }
   out.min_gap = t.scale * p.min_gap;
+  for (DistanceLimit& d : out.distances) {
+    if (d.min) *d.min *= t.scale;
+    if (d.max) *d.max *= t.scale;
+  }
   if (p.torque_scale) out.torque_scale = t.scale * *p.torque_scale;  // a length, like every other
   return out;
 }
