@@ -51,6 +51,7 @@ add_library(fcregions
   src/library.cpp
   src/construction.cpp
   src/kinematics.cpp
+  src/kinematic_limits.cpp
 )
 if(FCREGIONS_FIGURES)
   target_sources(fcregions PRIVATE src/figure.cpp src/figure_paint.cpp)

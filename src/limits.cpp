@@ -4,6 +4,7 @@
 #include <map>
 #include <utility>
 
+#include "fcregions/kinematic_limits.hpp"
 #include "fcregions/number_text.hpp"
 
 namespace fcregions::limits {
@@ -77,6 +78,11 @@ std::optional<Refusal> too_many_sets(const Problem& problem, const std::string& 
 std::optional<Refusal> closure_refusal(const Problem& problem) { return too_many_sets(problem, "the exact test"); }
 
 std::optional<Refusal> refusal(const Problem& problem, Method method) {
+  const double pieces = kinematic_limits::combination_count(problem);
+  if (pieces > kMaxPieceCombinations)
+    return Refusal{"piece_combinations", pieces, kMaxPieceCombinations,
+                   "the annulus pieces of the fingers combine in " + count(pieces) + " ways; " + to_string(method) +
+                       " accepts at most " + count(kMaxPieceCombinations)};
   const Orders o = orders(problem);
   if (method == Method::global) {
     if (auto why = too_many_orders(o.all, kMaxListedOrders, "", method)) return why;

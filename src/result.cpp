@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "fcregions/kinematic_limits.hpp"
 #include "fcregions/tolerance.hpp"
 
 namespace fcregions {
@@ -65,7 +66,7 @@ std::optional<std::string> constraint_violation(const Problem& problem, const st
                std::to_string(problem.fingers[i].edge) + " and their regions are " +
                (gap < 0 ? "overlapping" : "closer than min_gap");
     }
-  return std::nullopt;
+  return kinematic_limits::violation(problem, box);  // annulus pieces and distance limits
 }
 
 }  // namespace fcregions

@@ -7,6 +7,7 @@
 #include "fcregions/global.hpp"
 #include "fcregions/grow.hpp"
 #include "fcregions/heuristic.hpp"
+#include "fcregions/kinematic_limits.hpp"
 #include "fcregions/limits.hpp"
 #include "fcregions/lp.hpp"
 #include "fcregions/optimize.hpp"
@@ -76,7 +77,13 @@ Result solve(const Problem& problem, Method method) {
     return finish(result);
   }
   const FastClosure closure(model);
-  MethodOutcome outcome = run_method(method, SolveContext{problem, closure, allowed});
+  // With annulus holes or distance limits, the method runs once per
+  // combination of pieces and its box comes back grown and fitted.
+  const bool kinematic = kinematic_limits::active(problem);
+  MethodOutcome outcome =
+      kinematic ? kinematic_limits::run_combinations(problem, closure,
+                                                     [&](const SolveContext& c) { return run_method(method, c); })
+                : run_method(method, SolveContext{problem, closure, allowed});
   result.details = std::move(outcome.details);
   if (!outcome.box) {
     result.reason = std::move(outcome.reason);
@@ -87,7 +94,8 @@ Result solve(const Problem& problem, Method method) {
   // number, is the method's bug: it is neither grown nor certified (NaN
   // would pass the comparisons that should stop it).
   const std::vector<Interval> box =
-      constraint_violation(problem, *outcome.box) ? *outcome.box : grow_regions(problem, closure, *outcome.box);
+      constraint_violation(problem, *outcome.box) || kinematic ? *outcome.box
+                                                               : grow_regions(problem, closure, *outcome.box);
   for (std::size_t i = 0; i < box.size(); ++i) result.regions.push_back({i, box[i]});
   finish(result);
   result.certified = passes_certificates(problem, closure, box);  // not part of the method's time

@@ -26,7 +26,7 @@ std::optional<Status> status_from_string(const std::string& name);
 // The count that made a method refuse a problem, and the method's limit on it
 // (limits.hpp).
 struct Refusal {
-  std::string count;  // "finger_orders", "subspace_visits" or "dependent_sets"
+  std::string count;  // "finger_orders", "subspace_visits", "dependent_sets" or "piece_combinations"
   double value = 0.0;
   double limit = 0.0;
   std::string reason;  // in words, naming the count

@@ -44,6 +44,12 @@ inline constexpr double kMaxSubspaceVisits = 3e5;
 // one coefficient per finger: 4e5 sets of 64 fingers are 0.2 GB.
 inline constexpr double kMaxDependentSets = 4e5;
 
+// With annular workspaces every method runs once per combination of the
+// pieces the annuli cut the edges into (kinematic_limits.hpp), up to 2^N:
+// 16 = 2^4 lets four fingers each have two pieces, and multiplies a
+// method's time by at most 16.
+inline constexpr double kMaxPieceCombinations = 16;
+
 // Why `method` refuses `problem`, or nothing when it takes it.
 std::optional<Refusal> refusal(const Problem& problem, Method method);
 

@@ -1,0 +1,192 @@
+#include "fcregions/kinematic_limits.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "fcregions/grow.hpp"
+#include "fcregions/kinematics.hpp"
+#include "fcregions/result.hpp"
+#include "fcregions/tolerance.hpp"
+
+namespace fcregions::kinematic_limits {
+namespace {
+
+std::string show(double x) {
+  std::ostringstream os;
+  os.precision(10);
+  os << x;
+  return os.str();
+}
+
+std::string pair_name(const DistanceLimit& d) {
+  return "fingers " + std::to_string(d.i) + " and " + std::to_string(d.j);
+}
+
+// Why the box breaks distance limit k, allowing `slack`.
+std::optional<std::string> distance_violation(const Problem& p, const std::vector<Interval>& box, std::size_t k,
+                                              double slack) {
+  const DistanceLimit& d = p.distances[k];
+  const Edge& e_i = p.polygon.edge(p.fingers[d.i].edge);
+  const Edge& e_j = p.polygon.edge(p.fingers[d.j].edge);
+  const auto broken = [&](const kinematics::Extreme& x, const std::string& bound, double value) {
+    return "distances[" + std::to_string(k) + "]: the grasp (s_" + std::to_string(d.i) + ", s_" +
+           std::to_string(d.j) + ") = (" + show(x.grasp.s_i) + ", " + show(x.grasp.s_j) + ") puts " + pair_name(d) +
+           " " + show(x.distance) + " apart, " + bound + " " + show(value);
+  };
+  if (d.max) {
+    const kinematics::Extreme x = kinematics::max_distance(e_i, box[d.i], e_j, box[d.j]);
+    if (x.distance > *d.max + slack) return broken(x, "more than the max", *d.max);
+  }
+  if (d.min) {
+    const kinematics::Extreme x = kinematics::min_distance(e_i, box[d.i], e_j, box[d.j]);
+    if (x.distance < *d.min - slack) return broken(x, "less than the min", *d.min);
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> distances_violation(const Problem& p, const std::vector<Interval>& box, double slack) {
+  for (std::size_t k = 0; k < p.distances.size(); ++k)
+    if (auto why = distance_violation(p, box, k, slack)) return why;
+  return std::nullopt;
+}
+
+// The box with the regions of the fingers in a distance limit shrunk about
+// their centres to the fraction t of their lengths.
+std::vector<Interval> shrunk(const Problem& p, const std::vector<Interval>& box, double t) {
+  std::vector<Interval> out = box;
+  for (const DistanceLimit& d : p.distances)
+    for (std::size_t i : {d.i, d.j}) {
+      const double mid = 0.5 * (box[i].lo + box[i].hi), half = 0.5 * t * box[i].length();
+      out[i] = {std::max(box[i].lo, mid - half), std::min(box[i].hi, mid + half)};
+    }
+  return out;
+}
+
+// One combination of pieces as an ordinary problem: each finger's reach is
+// its piece (so allowed() is the piece), no workspace, no distance limit.
+struct Combination {
+  std::vector<Interval> pieces;
+  double bound = 0.0;  // the smallest piece length: no region is longer
+};
+
+Problem ordinary(const Problem& p, const std::vector<Interval>& pieces) {
+  Problem out = p;
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    out.fingers[i].reach = pieces[i];
+    out.fingers[i].workspace.reset();
+  }
+  out.distances.clear();
+  return out;
+}
+
+std::vector<Combination> combinations(const Problem& p) {
+  std::vector<Combination> all{{{}, std::numeric_limits<double>::infinity()}};
+  for (std::size_t i = 0; i < p.fingers.size(); ++i) {
+    std::vector<Combination> next;
+    for (const Interval& piece : p.allowed_pieces(i))
+      for (Combination c : all) {
+        c.pieces.push_back(piece);
+        c.bound = std::min(c.bound, piece.length());
+        next.push_back(std::move(c));
+      }
+    all = std::move(next);
+  }
+  std::stable_sort(all.begin(), all.end(), [](const Combination& a, const Combination& b) { return a.bound > b.bound; });
+  return all;
+}
+
+double min_length(const std::vector<Interval>& box) {
+  double m = std::numeric_limits<double>::infinity();
+  for (const Interval& r : box) m = std::min(m, r.length());
+  return m;
+}
+
+}  // namespace
+
+bool active(const Problem& problem) {
+  if (!problem.distances.empty()) return true;
+  for (const Finger& f : problem.fingers)
+    if (f.workspace && f.workspace->inner_radius > 0) return true;
+  return false;
+}
+
+double combination_count(const Problem& problem) {
+  double n = 1;
+  for (std::size_t i = 0; i < problem.fingers.size(); ++i) n *= static_cast<double>(problem.allowed_pieces(i).size());
+  return n;
+}
+
+std::optional<std::string> violation(const Problem& problem, const std::vector<Interval>& box) {
+  const double slack = tol::kConstraint * problem.length_scale();
+  for (std::size_t i = 0; i < problem.fingers.size(); ++i) {
+    const std::vector<Interval> pieces = problem.allowed_pieces(i);
+    const auto holds = [&](const Interval& piece) {
+      return box[i].lo >= piece.lo - slack && box[i].hi <= piece.hi + slack;
+    };
+    if (std::none_of(pieces.begin(), pieces.end(), holds)) {
+      std::string list;
+      for (const Interval& piece : pieces)
+        list += (list.empty() ? "[" : ", [") + show(piece.lo) + ", " + show(piece.hi) + "]";
+      return "finger " + std::to_string(i) + "'s region [" + show(box[i].lo) + ", " + show(box[i].hi) +
+             "] lies in no piece of its allowed set {" + list + "} (its workspace is an annulus)";
+    }
+  }
+  return distances_violation(problem, box, slack);
+}
+
+std::optional<std::vector<Interval>> fit_distances(const Problem& problem, const std::vector<Interval>& box) {
+  // No slack here: the fitted box holds with the whole of the checker's.
+  if (!distances_violation(problem, box, 0.0)) return box;
+  if (distances_violation(problem, shrunk(problem, box, 0.0), 0.0)) return std::nullopt;
+  double lo = 0.0, hi = 1.0;  // lo holds, hi breaks
+  for (int k = 0; k < 60; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (distances_violation(problem, shrunk(problem, box, mid), 0.0) ? hi : lo) = mid;
+  }
+  return shrunk(problem, box, lo);
+}
+
+MethodOutcome run_combinations(const Problem& problem, const FastClosure& closure,
+                               const std::function<MethodOutcome(const SolveContext&)>& method) {
+  const double region = tol::kRegion * problem.length_scale();
+  const std::vector<Combination> all = combinations(problem);
+  MethodOutcome best;
+  double incumbent = region;  // a box must beat it to count as a region
+  std::size_t tried = 0;
+  for (const Combination& c : all) {
+    if (c.bound <= incumbent + (best.box ? region : 0.0)) break;  // by decreasing bound: none later can beat it
+    ++tried;
+    const Problem sub = ordinary(problem, c.pieces);
+    MethodOutcome out = method(SolveContext{sub, closure, c.pieces});
+    if (!out.box) {
+      if (!best.box && best.reason.empty()) best.reason = std::move(out.reason);
+      continue;
+    }
+    // A box outside its combination's constraints is the method's bug:
+    // solve() reports it uncertified, as without kinematic limits.
+    if (!constraint_violation(sub, *out.box)) out.box = grow_regions(sub, closure, *out.box);
+    const std::optional<std::vector<Interval>> fitted = fit_distances(problem, *out.box);
+    if (!fitted) {
+      if (!best.box && best.reason.empty())
+        best.reason = "the centre of the regions found breaks a distance limit: " +
+                      *distances_violation(problem, shrunk(problem, *out.box, 0.0), 0.0);
+      continue;
+    }
+    const double length = min_length(*fitted);
+    if (length <= region && !best.box && best.reason.empty())
+      best.reason = "shrunk to meet the distance limits, the regions are too short (" + show(length) + ")";
+    if (length <= incumbent) continue;
+    incumbent = length;
+    best = {fitted, "", std::move(out.details)};
+  }
+  if (!best.box && all.size() > 1)
+    best.reason = "none of the " + std::to_string(tried) + " combinations of annulus pieces tried (of " +
+                  std::to_string(all.size()) + ") holds regions" + (best.reason.empty() ? "" : "; the first: ") +
+                  best.reason;
+  if (!best.box && best.reason.empty()) best.reason = "every allowed piece is too short to hold a region";
+  return best;
+}
+
+}  // namespace fcregions::kinematic_limits
