@@ -33,6 +33,7 @@ add_executable(fcregions_tests
   support/wrench_hull.cpp
   test_quality.cpp
   test_kinematics.cpp
+  test_kinematic_limits.cpp
 )
 fcregions_target_settings(fcregions_tests)
 # qhull (Debian's libqhull-dev, tests and benchmarks only): the independent hull of test_quality.cpp.

@@ -1,0 +1,303 @@
+// Annular workspaces and fingertip distance limits in solve() (issue 12,
+// phase 1; docs/kinematics.md section 7): inactive limits change nothing,
+// the square with a maximum opening against its closed form, and seeded
+// random problems whose every answer holds its constraints, checked by the
+// certificate and, independently of the kernels, by the point distances of
+// sampled grasps.
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "fcregions/solve.hpp"
+#include "fcregions/tolerance.hpp"
+#include "support/closed_forms.hpp"
+#include "support/random_problems.hpp"
+
+using namespace fcregions;
+
+namespace {
+
+bool same_result(const Result& a, const Result& b) {
+  if (a.status != b.status || a.reason != b.reason || a.certified != b.certified ||
+      a.regions.size() != b.regions.size())
+    return false;
+  for (std::size_t i = 0; i < a.regions.size(); ++i)
+    if (a.regions[i].s.lo != b.regions[i].s.lo || a.regions[i].s.hi != b.regions[i].s.hi) return false;
+  return true;
+}
+
+// The largest distance from any vertex to any other: longer than any two
+// contact points can be apart.
+double diameter(const Problem& p) {
+  double d = 0;
+  for (const Vec2& u : p.polygon.vertices())
+    for (const Vec2& v : p.polygon.vertices()) d = std::max(d, (u - v).norm());
+  return d;
+}
+
+// Every constraint of the problem at the grasp s, by point distances only
+// (no kernel): the distance of each contact from its workspace centre and
+// of each limited pair from each other, with `slack`.
+std::optional<std::string> broken_at(const Problem& p, const std::vector<double>& s, double slack) {
+  std::vector<Vec2> x;
+  for (std::size_t i = 0; i < p.fingers.size(); ++i) x.push_back(p.polygon.edge(p.fingers[i].edge).point_at(s[i]));
+  for (std::size_t i = 0; i < p.fingers.size(); ++i)
+    if (const auto& w = p.fingers[i].workspace) {
+      const double r = (x[i] - w->center).norm();
+      if (r > w->radius + slack || r < w->inner_radius - slack)
+        return "finger " + std::to_string(i) + " is " + std::to_string(r) + " from its base";
+    }
+  for (const DistanceLimit& d : p.distances) {
+    const double r = (x[d.i] - x[d.j]).norm();
+    if ((d.max && r > *d.max + slack) || (d.min && r < *d.min - slack))
+      return "fingers " + std::to_string(d.i) + ", " + std::to_string(d.j) + " are " + std::to_string(r) + " apart";
+  }
+  return std::nullopt;
+}
+
+// A random problem with annuli about random bases (holes of up to 90 % of
+// the radius) on about half the fingers and a random min or max distance
+// limit on about half the pairs, drawn about their distance at a random
+// grasp so that they bind; min_gap > 0 in a third.
+Problem random_kinematic_problem(test::Rng& rng, int k) {
+  std::uniform_real_distribution<double> unit(0, 1);
+  test::RandomProblemOptions o;
+  o.fingers = 2 + k % 3;
+  o.friction = k % 2 ? 0.2 + unit(rng) : 0.0;
+  if (o.friction == 0.0) o.fingers += 1;
+  o.convex = k % 4 != 3;
+  o.shared_edges = k % 5 == 4;
+  Problem p = test::random_problem(rng, o);
+  if (k % 3 == 0 && p.min_gap == 0.0) p.min_gap = 0.02 * unit(rng) * p.length_scale();
+  const std::vector<double> g = test::random_grasp(rng, p);
+  for (std::size_t i = 0; i < p.fingers.size(); ++i) {
+    if (unit(rng) < 0.5) continue;
+    const Edge& e = p.polygon.edge(p.fingers[i].edge);
+    const Vec2 base = e.point_at(e.length * unit(rng)) + p.length_scale() * Vec2(unit(rng) - 0.5, unit(rng) - 0.5);
+    const double far = (e.point_at(0) - base).norm(), far2 = (e.point_at(e.length) - base).norm();
+    const double radius = std::max(far, far2) * (0.7 + 0.5 * unit(rng));
+    p.fingers[i].reach.reset();
+    p.fingers[i].workspace = Disk{base, radius, 0.9 * unit(rng) * radius};
+  }
+  for (std::size_t i = 0; i < p.fingers.size(); ++i)
+    for (std::size_t j = i + 1; j < p.fingers.size(); ++j) {
+      if (unit(rng) < 0.5) continue;
+      const double r = (p.polygon.edge(p.fingers[i].edge).point_at(g[i]) -
+                        p.polygon.edge(p.fingers[j].edge).point_at(g[j]))
+                           .norm();
+      DistanceLimit d{i, j, {}, {}};
+      if (unit(rng) < 0.5)
+        d.max = r * (1.0 + 0.3 * unit(rng));
+      else
+        d.min = r * (1.0 - 0.3 * unit(rng));
+      p.distances.push_back(d);
+    }
+  return p;
+}
+
+using nlohmann::json;
+
+json square_with_limits() {
+  return json{{"polygon", {{0, 0}, {2, 0}, {2, 2}, {0, 2}}},
+              {"friction", 0.5},
+              {"fingers",
+               {{{"edge", 1}, {"workspace", {{"center", {2.5, 1}}, {"radius", 3}, {"inner_radius", 1}}}},
+                {{"edge", 3}},
+                {{"edge", 0}}}},
+              {"distances", {{{"fingers", {0, 1}}, {"min", 1}, {"max", 2.5}}, {{"fingers", {2, 1}}, {"max", 3}}}}};
+}
+
+std::pair<std::string, std::string> rejection(const json& j) {
+  try {
+    parse_problem(j, "t");
+  } catch (const InputError& e) {
+    return {e.field(), e.what()};
+  }
+  return {"accepted", ""};
+}
+
+}  // namespace
+
+TEST_CASE("annuli and distance limits: read, written back, and every bad value named by its field",
+          "[kinematics]") {
+  const Problem p = parse_problem(square_with_limits(), "t");
+  REQUIRE(p.fingers[0].workspace);
+  CHECK(p.fingers[0].workspace->inner_radius == 1);
+  CHECK_FALSE(p.fingers[1].workspace);
+  REQUIRE(p.distances.size() == 2);
+  CHECK((p.distances[0].i == 0 && p.distances[0].j == 1 && *p.distances[0].min == 1 && *p.distances[0].max == 2.5));
+  CHECK((p.distances[1].i == 2 && !p.distances[1].min && *p.distances[1].max == 3));
+  CHECK(to_json(parse_problem(to_json(p), "t")) == to_json(p));
+  // The base (2.5, 1) is 0.5 from edge 1 (x = 2, s = y): the hole r = 1
+  // cuts y in (1 - sqrt(0.75), 1 + sqrt(0.75)); the outer circle R = 3 holds
+  // the whole edge. allowed() keeps the disk's meaning: the whole edge.
+  const std::vector<Interval> pieces = p.allowed_pieces(0);
+  REQUIRE(pieces.size() == 2);
+  CHECK(std::abs(pieces[0].lo - 0) + std::abs(pieces[0].hi - (1 - std::sqrt(0.75))) <= 1e-15);
+  CHECK(std::abs(pieces[1].lo - (1 + std::sqrt(0.75))) + std::abs(pieces[1].hi - 2) <= 1e-15);
+  CHECK((p.allowed(0)->lo == 0 && p.allowed(0)->hi == 2));
+  CHECK(p.allowed_pieces(1).size() == 1);
+
+  struct Case {
+    const char* what;
+    std::function<void(json&)> spoil;
+    std::string field, message;
+  };
+  const std::vector<Case> cases = {
+      {"a negative inner radius", [](json& j) { j["fingers"][0]["workspace"]["inner_radius"] = -1; },
+       "fingers[0].workspace.inner_radius", ">= 0"},
+      {"an inner radius above the radius", [](json& j) { j["fingers"][0]["workspace"]["inner_radius"] = 4; },
+       "fingers[0].workspace.inner_radius", "exceeds the radius"},
+      {"distances not an array", [](json& j) { j["distances"] = 1; }, "distances", "array"},
+      {"a limit without fingers", [](json& j) { j["distances"][1].erase("fingers"); }, "distances[1].fingers",
+       "required"},
+      {"one finger index", [](json& j) { j["distances"][0]["fingers"] = {1}; }, "distances[0].fingers", "pair"},
+      {"a negative finger index", [](json& j) { j["distances"][0]["fingers"][1] = -1; },
+       "distances[0].fingers[1]", "finger index"},
+      {"a finger index out of range", [](json& j) { j["distances"][1]["fingers"][0] = 3; },
+       "distances[1].fingers[0]", "3 is out of range (the problem has 3 fingers)"},
+      {"the same finger twice", [](json& j) { j["distances"][0]["fingers"] = {1, 1}; }, "distances[0].fingers",
+       "two different fingers"},
+      {"neither bound", [](json& j) { j["distances"][1].erase("max"); }, "distances[1]", "min or a max"},
+      {"a negative min", [](json& j) { j["distances"][0]["min"] = -0.5; }, "distances[0].min", ">= 0"},
+      {"a max that is not a number", [](json& j) { j["distances"][0]["max"] = "far"; }, "distances[0].max",
+       "number"},
+      {"min above max", [](json& j) { j["distances"][0]["min"] = 3; }, "distances[0]", "exceeds max"},
+  };
+  for (const Case& c : cases) {
+    json j = square_with_limits();
+    c.spoil(j);
+    INFO(c.what << ": " << j.dump());
+    const auto [field, message] = rejection(j);
+    CHECK(field == c.field);
+    CHECK_THAT(message, Catch::Contains(c.message));
+  }
+  // Values JSON cannot carry, in a problem built in code.
+  const double nan = std::nan("");
+  Problem q = p;
+  q.distances[0].max = nan;
+  CHECK_THROWS_WITH(validate(q), Catch::Contains("distances[0].max: must be finite"));
+  q = p;
+  q.fingers[0].workspace->inner_radius = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_WITH(validate(q), Catch::Contains("fingers[0].workspace.inner_radius: must be finite"));
+  CHECK_THROWS_AS(solve(q, Method::heuristic), InputError);
+}
+
+TEST_CASE("the certificate names the grasp that breaks a distance limit", "[kinematics]") {
+  // The square above: finger 0 at x = 2 (s = y), finger 1 at x = 0 (s = 2 - y).
+  const Problem p = parse_problem(square_with_limits(), "t");
+  const std::vector<Interval> ok{{0, 0.1}, {1.7, 2}, {0.9, 1.1}};  // y0 in [0, 0.1], y1 in [0, 0.3]
+  CHECK_FALSE(constraint_violation(p, ok));
+  // y1 in [0, 1.7]: (y0, y1) = (0, 1.7) is sqrt(4 + 2.89) = 2.62 apart > 2.5.
+  const std::optional<std::string> far = constraint_violation(p, {{0, 0.1}, {0.3, 2}, {0.9, 1.1}});
+  REQUIRE(far);
+  CHECK_THAT(*far, Catch::Contains("distances[0]") && Catch::Contains("(s_0, s_1) = (0, 0.3)") &&
+                       Catch::Contains("more than the max 2.5"));
+  // A region across the hole of finger 0's annulus.
+  const std::optional<std::string> hole = constraint_violation(p, {{0, 1}, {1.7, 2}, {0.9, 1.1}});
+  REQUIRE(hole);
+  CHECK_THAT(*hole, Catch::Contains("no piece"));
+}
+
+TEST_CASE("kinematic limits that bind nothing change no result", "[kinematics]") {
+  test::Rng rng(1201);
+  int compared = 0;
+  for (int k = 0; k < test::cases(60); ++k) {
+    test::RandomProblemOptions o;
+    o.fingers = 2 + k % 3;
+    o.friction = k % 2 ? 0.5 : 0.0;
+    if (o.friction == 0.0) o.fingers += 1;
+    o.kinematic_limits = k % 3 == 0;
+    Problem plain = test::random_problem(rng, o);
+    Problem limited = plain;
+    const double far = 2 * diameter(plain);
+    for (std::size_t j = 1; j < plain.fingers.size(); ++j) limited.distances.push_back({0, j, 0.0, far});
+    // An annulus holding the whole edge, its hole away from it, on a finger
+    // without a workspace: the allowed interval is unchanged.
+    for (Finger& f : limited.fingers)
+      if (!f.workspace) {
+        const Edge& e = plain.polygon.edge(f.edge);
+        f.workspace = Disk{e.point_at(e.length / 2) + far * Vec2(0, 1), 4 * far, 0.1 * far};
+      }
+    for (Method m : kAllMethods) {
+      const Result a = solve(plain, m), b = solve(limited, m);
+      INFO(to_string(m) << " on " << to_json(limited).dump());
+      CHECK(same_result(a, b));
+      ++compared;
+    }
+  }
+  CHECK(compared >= 200);
+}
+
+TEST_CASE("a maximum opening across a square: every method's regions within min(w, mu w, sqrt(D^2 - w^2))",
+          "[kinematics]") {
+  // docs/kinematics.md section 5: aligned regions are best, l* = min(w, mu w,
+  // sqrt(D^2 - w^2)) for D >= w. Phase 1 shrinks a method's box about its
+  // centre, so each method is at most l* and certified, and a method whose
+  // box is centred on the square reaches it.
+  int reached = 0, runs = 0;
+  for (const double w : {1.0, 2.0})
+    for (const double mu : {0.3, 0.7, 2.0})
+      for (const double ratio : {1.02, 1.2, 1.4}) {
+        Problem p = test::square_opposite_fingers(w, mu);
+        const double D = ratio * w, expected = std::min({w, mu * w, std::sqrt(D * D - w * w)});
+        p.distances.push_back({0, 1, std::nullopt, D});
+        for (Method m : kAllMethods) {
+          const Result r = solve(p, m);
+          INFO(to_string(m) << " on " << to_json(p).dump() << ": " << r.reason);
+          REQUIRE(r.status == Status::found);
+          CHECK(r.certified);
+          CHECK(r.min_length() <= expected * (1 + 1e-9));
+          ++runs;
+          if (std::abs(r.min_length() - expected) <= 1e-9 * w) ++reached;
+        }
+      }
+  WARN(reached << " of " << runs << " method runs reach the closed form");
+  // D < w: the edges are w apart, no grasp at all.
+  Problem p = test::square_opposite_fingers(2.0, 0.5);
+  p.distances.push_back({0, 1, std::nullopt, 1.9});
+  for (Method m : kAllMethods) CHECK(solve(p, m).status == Status::none);
+}
+
+TEST_CASE("random annuli and distance limits: every answer holds them, by certificate and by sampled grasps",
+          "[kinematics]") {
+  test::Rng rng(1202);
+  std::uniform_real_distribution<double> unit(0, 1);
+  int problems = 0, found = 0, two_pieces = 0, samples = 0;
+  for (int k = 0; k < test::cases(300); ++k) {
+    const Problem p = random_kinematic_problem(rng, k);
+    ++problems;
+    for (std::size_t i = 0; i < p.fingers.size(); ++i) two_pieces += p.allowed_pieces(i).size() == 2;
+    const double slack = 2 * tol::kConstraint * p.length_scale();
+    for (Method m : kAllMethods) {
+      const Result r = solve(p, m);
+      if (r.status != Status::found) continue;
+      ++found;
+      INFO(to_string(m) << " on " << to_json(p).dump());
+      const std::vector<Interval> box = box_of(r.regions);
+      CHECK(r.certified);
+      const std::optional<std::string> why = constraint_violation(p, box);
+      CHECK_FALSE(why);
+      for (int n = 0; n < 1000; ++n) {
+        std::vector<double> s;
+        for (const Interval& iv : box) s.push_back(iv.lo + unit(rng) * iv.length());
+        if (n < 4)  // the corners of the first two fingers first
+          for (std::size_t i = 0; i < std::min<std::size_t>(2, s.size()); ++i)
+            s[i] = (n >> i) & 1 ? box[i].hi : box[i].lo;
+        const std::optional<std::string> broken = broken_at(p, s, slack);
+        INFO("grasp " << nlohmann::json(s).dump());
+        CHECK_FALSE(broken);
+        if (broken) break;
+        ++samples;
+      }
+    }
+  }
+  WARN(problems << " problems, " << found << " regions found, " << two_pieces << " fingers with two pieces, "
+                << samples << " grasps sampled");
+  CHECK(problems >= 300);
+  CHECK(found >= 300);
+  CHECK(two_pieces >= 30);
+}
