@@ -12,6 +12,7 @@
 #include "fcregions/box_lp.hpp"
 #include "fcregions/closure.hpp"
 #include "fcregions/global.hpp"
+#include "fcregions/kinematic_limits.hpp"
 #include "fcregions/limits.hpp"
 #include "fcregions/tolerance.hpp"
 #include "support/closed_forms.hpp"
@@ -245,7 +246,10 @@ TEST_CASE("global never falls below lp on shipped and random problems, and both 
   Compared shipped, random;
   for (const std::string& file : shipped_problem_files()) {
     INFO(file);
-    check_global_against_lp(load_problem(file), shipped);
+    const Problem p = load_problem(file);
+    // Under a hand's kinematic limits phase 1 is sound, not optimal
+    // (docs/kinematics.md section 7; tests/test_kinematic_limits.cpp).
+    if (!kinematic_limits::active(p)) check_global_against_lp(p, shipped);
   }
   Rng rng(31337);
   for (int k = 0; k < cases(700); ++k) check_global_against_lp(method_sweep_problem(rng, k), random);
@@ -272,7 +276,8 @@ TEST_CASE("at least three shipped problems beat lp by more than 5 % and carry bo
 
 TEST_CASE("every box 0.1 % longer than the optimum near it fails the LP certificate with a counter-example") {
   std::vector<Problem> problems;
-  for (const std::string& file : shipped_problem_files()) problems.push_back(load_problem(file));
+  for (const std::string& file : shipped_problem_files())
+    if (Problem p = load_problem(file); !kinematic_limits::active(p)) problems.push_back(std::move(p));  // as above
   Rng rng(2718);
   for (int k = 0; problems.size() < shipped_problem_files().size() + cases(300); ++k) {
     Problem p = method_sweep_problem(rng, k);

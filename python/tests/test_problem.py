@@ -28,7 +28,9 @@ def test_every_way_in_gives_the_same_problem(path):
         name=spec.get("name", path.stem),
     )
     unpickled = pickle.loads(pickle.dumps(loaded))
-    for other in (as_dict, as_text, as_array, unpickled, fcregions.Problem.from_dict(loaded.to_dict())):
+    # The constructor takes no distance limits (yet): those problems come in by the other ways.
+    ways = (as_dict, as_text, unpickled, fcregions.Problem.from_dict(loaded.to_dict()))
+    for other in ways if "distances" in spec else ways + (as_array,):
         assert other.to_dict() == loaded.to_dict()
     assert json.loads(loaded.to_json()) == loaded.to_dict()
 
