@@ -52,6 +52,7 @@ add_library(fcregions
   src/construction.cpp
   src/kinematics.cpp
   src/method_details_io.cpp
+  src/kinematic_limits.cpp
 )
 if(FCREGIONS_FIGURES)
   target_sources(fcregions PRIVATE src/figure.cpp src/figure_paint.cpp)
