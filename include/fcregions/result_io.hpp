@@ -16,7 +16,8 @@ namespace fcregions {
 std::optional<std::string> result_file_text(const std::vector<Result>& results, const Problem& problem);
 
 // The results of a result file written for `problem`, as `check` reads it:
-// one result, or a non-empty array of them. Throws InputError naming the
+// one result, or a non-empty array of them, each with its regions and its
+// method's details (as far as they are well formed). Throws InputError naming the
 // field ("[1].regions[0].s" in an array) when they do not fit the problem
 // (wrong finger indices, a finger missing or repeated, an interval that is
 // not an interval on the finger's edge), and with an empty field for a file

@@ -18,8 +18,10 @@ nlohmann::json to_json(const Result& result, const Problem& problem);
 // when it is not one.
 Status parse_status(const nlohmann::json& j);
 
-// Reads the regions of one result written for `problem`. Throws InputError
-// naming the field when they do not fit the problem (wrong finger indices, a
+// Reads one result written for `problem`: its regions, and its method's
+// details as far as they are well formed (method_details_io.hpp; what is
+// missing or malformed is left out, never made up). Throws InputError naming
+// the field when the regions do not fit the problem (wrong finger indices, a
 // finger missing or repeated, an interval that is not an interval on the
 // finger's edge).
 Result parse_result(const nlohmann::json& j, const Problem& problem);
