@@ -230,7 +230,7 @@ TEST_CASE("kinematic limits that bind nothing change no result", "[kinematics]")
       ++compared;
     }
   }
-  CHECK(compared >= 200);
+  CHECK(compared >= test::cases(60) * 4 * 5 / 6);  // most problems get a limit that binds nothing
 }
 
 TEST_CASE("a maximum opening across a square: every method's regions within min(w, mu w, sqrt(D^2 - w^2))",
@@ -298,7 +298,8 @@ TEST_CASE("random annuli and distance limits: every answer holds them, by certif
   }
   WARN(problems << " problems, " << found << " regions found, " << two_pieces << " fingers with two pieces, "
                 << samples << " grasps sampled");
-  CHECK(problems >= 300);
-  CHECK(found >= 300);
-  CHECK(two_pieces >= 30);
+  // Case counts scale with --cases (the sanitizer run takes a quarter).
+  CHECK(problems >= test::cases(300));
+  CHECK(found >= test::cases(300));
+  CHECK(two_pieces >= test::cases(300) / 10);
 }
