@@ -17,8 +17,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 struct TorqueLpResult {
-  glpk::Run run;               // proves an optimum or unboundedness, or nothing
+  glpk::Run run;               // proves an optimum, or nothing
   double m = 0.0;              // optimum, relative to the length scale
+  double y_norm = 0.0;         // |y| at the optimum, in the problem's frame
   std::vector<double> t;       // optimal contact positions (problem units)
 };
 
@@ -64,11 +65,29 @@ std::optional<ForceFrame> whitened_frame(const GraspModel& model) {
   return frame;
 }
 
+// A lower bound on min over unit u of max_j u . f_j (the forces in `frame`):
+// every u is within half the largest angular gap g of some force, so the
+// bound is the shortest force times cos(g / 2). Zero or less when the forces
+// do not measurably span the plane positively.
+double spanning_depth(const GraspModel& model, const ForceFrame& frame) {
+  std::vector<double> angles;
+  double shortest = std::numeric_limits<double>::infinity();
+  for (const Primitive& p : model.primitives) {
+    const Vec2 f = frame.force(p.force);
+    angles.push_back(std::atan2(f.y(), f.x()));
+    shortest = std::min(shortest, f.norm());
+  }
+  std::sort(angles.begin(), angles.end());
+  double gap = angles.front() + 2 * kPi - angles.back();
+  for (std::size_t i = 1; i < angles.size(); ++i) gap = std::max(gap, angles[i] - angles[i - 1]);
+  return shortest * std::cos(gap / 2);
+}
+
 // Case (B) (sign = +1) or (C) (sign = -1) of closure.hpp, in coordinates
 // scaled by the length scale L and by `frame` so that every coefficient is of
 // order one.
-TorqueLpResult torque_lp(const GraspModel& model, const ForceFrame& frame, const std::vector<Interval>& box,
-                         int sign) {
+TorqueLpResult torque_lp(const GraspModel& model, const ForceFrame& frame, double depth,
+                         const std::vector<Interval>& box, int sign) {
   const double L = model.length_scale;
   const int n = static_cast<int>(model.finger_count);
   const int rows = static_cast<int>(model.primitives.size());
@@ -76,12 +95,36 @@ TorqueLpResult torque_lp(const GraspModel& model, const ForceFrame& frame, const
   std::unique_ptr<glp_prob, decltype(&glp_delete_prob)> lp(glp_create_prob(), glp_delete_prob);
   glp_set_obj_dir(lp.get(), GLP_MAX);
   glp_add_cols(lp.get(), 3 + n);
-  for (int c = 1; c <= 3; ++c) glp_set_col_bnds(lp.get(), c, GLP_FR, 0, 0);
   glp_set_obj_coef(lp.get(), 3, 1.0);
   for (int i = 0; i < n; ++i) {
     const double lo = box[i].lo / L, hi = box[i].hi / L;
     glp_set_col_bnds(lp.get(), 4 + i, lo < hi ? GLP_DB : GLP_FX, lo, std::max(lo, hi));
   }
+  // The simplex starts where every column is at its lower bound (y = 0, t =
+  // the box's low corner, m at its own lower bound). A lower bound on m at
+  // which that point satisfies every row makes the start feasible, so GLPK
+  // has no feasibility phase to end: with tolerances of kSolver that phase
+  // can stop a hair above them and call this always-feasible LP infeasible
+  // (a turned square at friction 5 did). The point is feasible, so the
+  // optimum is at least its m, and the bound cuts nothing off.
+  double m_floor = std::numeric_limits<double>::infinity();
+  // The largest right-hand side less the torque term over the box, for the
+  // bound on y below.
+  double top = -std::numeric_limits<double>::infinity();
+  for (const Primitive& p : model.primitives) {
+    const Interval& t = box[p.finger];
+    m_floor = std::min(m_floor, -sign * p.torque(t.lo) / L);
+    top = std::max({top, -sign * p.torque(t.lo) / L, -sign * p.torque(t.hi) / L});
+  }
+  m_floor -= 1.0;
+  glp_set_col_bnds(lp.get(), 3, GLP_LO, m_floor, 0);
+  // Every point with m >= m_floor has f_j . y <= top - m_floor for all j,
+  // and max_j f_j . y >= depth |y|, so |y| <= (top - m_floor) / depth there:
+  // bounding y by that box cuts no point the optimum could be, and leaves
+  // GLPK nothing to call unbounded. (Unbounded is what it said on a needle
+  // whose forces span the plane by 1e-7 rad, where the optimal y is 1e7.)
+  const double y_bound = (top - m_floor) / depth;
+  for (int c = 1; c <= 2; ++c) glp_set_col_bnds(lp.get(), c, GLP_DB, -y_bound, y_bound);
   glp_add_rows(lp.get(), rows);
   std::vector<int> ia{0}, ja{0};
   std::vector<double> ar{0.0};
@@ -100,6 +143,7 @@ TorqueLpResult torque_lp(const GraspModel& model, const ForceFrame& frame, const
   out.run = glpk::simplex(lp.get());
   if (out.run.outcome != glpk::Outcome::optimal) return out;
   const Vec2 y = frame.direction(glp_get_col_prim(lp.get(), 1), glp_get_col_prim(lp.get(), 2));
+  out.y_norm = y.norm();
   out.t.resize(n);
   for (int i = 0; i < n; ++i)
     out.t[i] = std::clamp(glp_get_col_prim(lp.get(), 4 + i) * L, box[i].lo, box[i].hi);
@@ -181,18 +225,18 @@ ClosureVerdict certify_box(const GraspModel& model, const std::vector<Interval>&
     return v;
   };
   const std::optional<ForceFrame> frame = whitened_frame(model);
-  if (!frame) return unknown("the force directions have no measurable spread");
+  const double depth = frame ? spanning_depth(model, *frame) : 0.0;
+  if (!(depth > 0)) return unknown("the force directions have no measurable spread");
   double worst = -std::numeric_limits<double>::infinity();
   std::vector<double> worst_t;
+  double y_norm = 0.0;
   for (int sign : {+1, -1}) {
-    const TorqueLpResult r = torque_lp(model, *frame, box, sign);
-    // The LP is feasible (y = 0 and m very negative) and, since the forces
-    // positively span the plane, bounded (a positive combination of them is
-    // zero, which bounds m). So anything but an optimum is a run that proved
-    // nothing: no verdict.
-    if (r.run.outcome == glpk::Outcome::unbounded)
-      return unknown("GLPK calls it unbounded, which it cannot be when the forces span the plane");
+    const TorqueLpResult r = torque_lp(model, *frame, depth, box, sign);
+    // The LP is feasible from its first basis and every variable is
+    // bounded, so anything but an optimum is a run that proved nothing: no
+    // verdict.
     if (r.run.outcome != glpk::Outcome::optimal) return unknown(glpk::describe(r.run));
+    y_norm = std::max(y_norm, r.y_norm);
     if (r.m > worst) {
       worst = r.m;
       worst_t = r.t;
@@ -201,7 +245,11 @@ ClosureVerdict certify_box(const GraspModel& model, const std::vector<Interval>&
     }
   }
   v.margin = -worst * model.length_scale;
-  v.closure = classify(-worst, tol::kMargin);
+  // The forces are unit vectors correct to a few ulps, and m is recomputed
+  // from them in double, so m is known to about kLpRoundingUlps * eps * |y|
+  // besides kMargin: that is the band in which the grasp is critical.
+  const double band = tol::kMargin + tol::kLpRoundingUlps * std::numeric_limits<double>::epsilon() * y_norm;
+  v.closure = classify(-worst, band);
   if (v.closure == Closure::fc) {
     v.reason.clear();
   } else if (v.closure == Closure::not_fc) {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "fcregions/closure.hpp"
+#include "fcregions/fast_closure.hpp"
 #include "fcregions/wrench_vectors.hpp"
 #include "support/closed_forms.hpp"
 #include "support/random_problems.hpp"
@@ -70,6 +71,70 @@ TEST_CASE("the square pinwheel and its mirror are independent and no region can 
   const ClosureVerdict inside = grasp_verdict(model, {1.5, 1.5, 0.5, 0.5});
   CHECK(inside.closure == Closure::fc);
   CHECK(*inside.margin > 0.1);
+}
+
+TEST_CASE("four friction fingers, one per edge of a turned square, are FC over the whole edges when mu > 1") {
+  // Two fingers on opposite edges with mu >= 1 are FC wherever they are (the
+  // segment between them is at most 45 degrees from either normal), and more
+  // fingers keep closure: the whole-edge box is FC with a positive margin.
+  // GLPK once called this LP infeasible at friction 5 and 27 degrees.
+  std::vector<Finger> fingers(4);
+  for (std::size_t i = 0; i < 4; ++i) fingers[i].edge = i;
+  const auto whole_edges = [](const Problem& p) {
+    std::vector<Interval> box;
+    for (const Edge& e : p.polygon.edges()) box.push_back({0, e.length});
+    return box;
+  };
+  {  // the find itself (tests/fuzz/regressions/lp-certificate-infeasible-rotated-square-mu5.json)
+    const Problem find{"find",
+                       Polygon({{-0.6598162824642664, -1.2508566957869456},
+                                {1.2508566957869456, -0.6598162824642664},
+                                {0.6598162824642664, 1.2508566955869456},
+                                {-1.2508566957869456, 0.6598162824642664}}),
+                       Vec2(0, 0), 5.0, fingers, 0.0, std::nullopt};
+    const Problem located{find.name, find.polygon, find.polygon.centroid(), 5.0, fingers, 0.0, std::nullopt};
+    const ClosureVerdict v = certify_box(build_grasp_model(located), whole_edges(located));
+    CHECK(v.closure == Closure::fc);
+    CHECK_FALSE(v.solver_failed);
+  }
+  for (double mu : {1.5, 5.0, 100.0})
+    for (int k = 0; k < 90; ++k) {
+      const double angle = k * 3.14159265358979323846 / 180;
+      const Problem square{"square", Polygon({{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}), Vec2(0, 0), mu, fingers, 0.0,
+                           std::nullopt};
+      const Problem turned = transformed(square, Similarity{1.0, angle, Vec2(0.3, -0.2)});
+      CAPTURE(mu, k);
+      const ClosureVerdict v = certify_box(build_grasp_model(turned), whole_edges(turned));
+      CHECK(v.closure == Closure::fc);
+      CHECK_FALSE(v.solver_failed);
+    }
+}
+
+TEST_CASE("a needle whose forces span the plane by 1e-7 rad gets the corner certificate's verdict") {
+  // A fuzz find (tests/fuzz/regressions/heuristic-uncertified-needle-five-
+  // fingers.json): the heuristic's box has critical corners, the independent
+  // corner certificate says critical, and GLPK called the certifying LP
+  // unbounded (its optimal direction is of length 6e6).
+  std::vector<Finger> fingers(5);
+  const std::size_t edges[] = {0, 1, 2, 2, 3};
+  for (std::size_t i = 0; i < 5; ++i) fingers[i].edge = edges[i];
+  const Problem needle{"needle",
+                       Polygon({{-0.6598162824642664, 57869456.0},
+                                {1.2508566957869456, -0.65981869456},
+                                {1.2508565981628246, 1.2508566957869456},
+                                {-2.2508566957869456, 0.6598162824642664}}),
+                       Vec2(-0.5532721151829798, 19289819.30355765), 0.0, fingers, 0.0, std::nullopt};
+  const std::vector<Interval> box{{28934727.693017602, 51213757.70132491},
+                                  {0.0, 1.910675390346948},
+                                  {0.0, 1.7756213534425909},
+                                  {1.7756213534425909, 3.5512427068851817},
+                                  {28934727.35164594, 28934727.67009187}};
+  const GraspModel model = build_grasp_model(needle);
+  const ClosureVerdict corners = ClosureModel(model).certify(box);
+  REQUIRE(corners.closure == Closure::critical);
+  const ClosureVerdict lp = certify_box(model, box);
+  CHECK_FALSE(lp.solver_failed);
+  CHECK(lp.closure == Closure::critical);
 }
 
 TEST_CASE("three frictionless fingers are never force-closure") {

@@ -15,6 +15,17 @@ namespace fcregions::tol {
 // any finger-placement accuracy a robot has.
 inline constexpr double kMargin = 1e-9;
 
+// Rounding, in units of the machine epsilon times |y|, of the certifying
+// LP's margin at its optimal direction y (closure.cpp; the forces have unit
+// length). The forces come from the vertices correct to a few ulps and each
+// row sums three products, so a margin computed at a large y (forces that
+// span the plane by a hair, as on a needle) is known only to a few ulps of
+// |y|: on a needle whose forces span the plane by 1e-7 rad (|y| = 5.6e6) the
+// LP and the corner certificate differed by 7 eps |y|. 64 leaves a factor of
+// nine; at the |y| of order one of an ordinary problem the term is 1e-14,
+// far below kMargin.
+inline constexpr double kLpRoundingUlps = 64;
+
 // Angle (radians) under which two force directions count as parallel or
 // antiparallel, and a gap between consecutive force directions counts as
 // exactly pi. Directions come from atan2/sin/cos of data of order one, so
