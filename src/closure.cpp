@@ -95,13 +95,15 @@ TorqueLpResult torque_lp(const GraspModel& model, const ForceFrame& frame, doubl
   std::unique_ptr<glp_prob, decltype(&glp_delete_prob)> lp(glp_create_prob(), glp_delete_prob);
   glp_set_obj_dir(lp.get(), GLP_MAX);
   glp_add_cols(lp.get(), 3 + n);
+  for (int c = 1; c <= 2; ++c) glp_set_col_bnds(lp.get(), c, GLP_FR, 0, 0);
   glp_set_obj_coef(lp.get(), 3, 1.0);
   for (int i = 0; i < n; ++i) {
     const double lo = box[i].lo / L, hi = box[i].hi / L;
     glp_set_col_bnds(lp.get(), 4 + i, lo < hi ? GLP_DB : GLP_FX, lo, std::max(lo, hi));
   }
-  // The simplex starts where every column is at its lower bound (y = 0, t =
-  // the box's low corner, m at its own lower bound). A lower bound on m at
+  // The simplex starts from the basis of the rows, every column at its lower
+  // bound or, when free, at 0: y = 0, t = the box's low corner, m at its own
+  // lower bound. A lower bound on m at
   // which that point satisfies every row makes the start feasible, so GLPK
   // has no feasibility phase to end: with tolerances of kSolver that phase
   // can stop a hair above them and call this always-feasible LP infeasible
@@ -118,17 +120,21 @@ TorqueLpResult torque_lp(const GraspModel& model, const ForceFrame& frame, doubl
   }
   m_floor -= 1.0;
   glp_set_col_bnds(lp.get(), 3, GLP_LO, m_floor, 0);
+  glp_add_rows(lp.get(), rows + 2);
+  std::vector<int> ia{0}, ja{0};
+  std::vector<double> ar{0.0};
+  auto put = [&](int r, int c, double v) { ia.push_back(r); ja.push_back(c); ar.push_back(v); };
   // Every point with m >= m_floor has f_j . y <= top - m_floor for all j,
   // and max_j f_j . y >= depth |y|, so |y| <= (top - m_floor) / depth there:
   // bounding y by that box cuts no point the optimum could be, and leaves
   // GLPK nothing to call unbounded. (Unbounded is what it said on a needle
-  // whose forces span the plane by 1e-7 rad, where the optimal y is 1e7.)
+  // whose forces span the plane by 1e-7 rad, where the optimal y is 6e6.)
+  // The bounds are rows, not column bounds, so that y = 0 stays the start.
   const double y_bound = (top - m_floor) / depth;
-  for (int c = 1; c <= 2; ++c) glp_set_col_bnds(lp.get(), c, GLP_DB, -y_bound, y_bound);
-  glp_add_rows(lp.get(), rows);
-  std::vector<int> ia{0}, ja{0};
-  std::vector<double> ar{0.0};
-  auto put = [&](int r, int c, double v) { ia.push_back(r); ja.push_back(c); ar.push_back(v); };
+  for (int c = 1; c <= 2; ++c) {
+    put(rows + c, c, 1.0);
+    glp_set_row_bnds(lp.get(), rows + c, GLP_DB, -y_bound, y_bound);
+  }
   for (int r = 1; r <= rows; ++r) {
     const Primitive& p = model.primitives[r - 1];
     const Vec2 f = frame.force(p.force);
