@@ -515,6 +515,16 @@ Its to_dict() is the CLI's result file (solve --out), to_json() its text.)")
           "'grasp': [...], 'direction': [...], 'torque_scale': ...} as in the result\n"
           "file (docs/quality.md); None otherwise.")
       .def_property_readonly(
+          "bounds",
+          [](const PyResult& r) -> py::object {
+            if (!r.result.bounds) return py::none();
+            return loads(to_json(r.result, *r.problem)["bounds"]);
+          },
+          "For global and lp, when found on a problem with distance limits: the\n"
+          "min length is a certified lower bound, {'lower': ..., 'upper': ...,\n"
+          "'gap': ..., 'upper_is': 'proven' | 'relaxation'} as in the result file\n"
+          "(docs/kinematics.md section 7); None otherwise.")
+      .def_property_readonly(
           "min_length", [](const PyResult& r) { return r.result.min_length(); },
           "The length of the shortest region (0 when none).")
       .def_property_readonly(

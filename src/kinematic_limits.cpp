@@ -97,6 +97,18 @@ std::vector<Combination> combinations(const Problem& p) {
   return all;
 }
 
+// No box in the pieces whose regions keep every max distance limit (with
+// the checker's slack) has a longer min length than this.
+double max_limits_bound(const Problem& p, const std::vector<Interval>& pieces) {
+  double bound = std::numeric_limits<double>::infinity();
+  for (const DistanceLimit& d : p.distances)
+    if (d.max)
+      bound = std::min(bound, kinematics::longest_within_max(p.polygon.edge(p.fingers[d.i].edge), pieces[d.i],
+                                                             p.polygon.edge(p.fingers[d.j].edge), pieces[d.j], *d.max,
+                                                             tol::kConstraint * p.length_scale()));
+  return bound;
+}
+
 double min_length(const std::vector<Interval>& box) {
   double m = std::numeric_limits<double>::infinity();
   for (const Interval& r : box) m = std::min(m, r.length());
@@ -155,8 +167,12 @@ MethodOutcome run_combinations(const Problem& problem, const ClosureModel& closu
   MethodOutcome best;
   double incumbent = region;  // a box must beat it to count as a region
   std::size_t tried = 0;
+  double unfitted = 0.0;
   for (const Combination& c : all) {
-    if (c.bound <= incumbent + (best.box ? region : 0.0)) break;  // by decreasing bound: none later can beat it
+    if (c.bound <= incumbent + (best.box ? region : 0.0)) {  // by decreasing bound: none later can beat it
+      unfitted = std::max(unfitted, c.bound);
+      break;
+    }
     ++tried;
     const Problem sub = ordinary(problem, c.pieces);
     MethodOutcome out = method(SolveContext{sub, closure, c.pieces});
@@ -167,6 +183,7 @@ MethodOutcome run_combinations(const Problem& problem, const ClosureModel& closu
     // A box outside its combination's constraints is the method's bug:
     // solve() reports it uncertified, as without kinematic limits.
     if (!constraint_violation(sub, *out.box)) out.box = grow_regions(sub, closure, *out.box);
+    unfitted = std::max(unfitted, std::min(min_length(*out.box), max_limits_bound(problem, c.pieces)));
     const std::optional<std::vector<Interval>> fitted = fit_distances(problem, *out.box);
     if (!fitted) {
       if (!best.box && best.reason.empty())
@@ -186,6 +203,7 @@ MethodOutcome run_combinations(const Problem& problem, const ClosureModel& closu
                   std::to_string(all.size()) + ") holds regions" + (best.reason.empty() ? "" : "; the first: ") +
                   best.reason;
   if (!best.box && best.reason.empty()) best.reason = "every allowed piece is too short to hold a region";
+  best.unfitted = unfitted;
   return best;
 }
 

@@ -116,6 +116,54 @@ Extreme max_distance(const Edge& e_i, const Interval& r_i, const Edge& e_j, cons
   return best;
 }
 
+namespace {
+
+// The smallest value found by golden sections of a convex, 1-Lipschitz f on
+// [lo, hi], stopping at a bracket of `width`: at most the minimum + width.
+template <class F>
+double golden_minimum(const F& f, double lo, double hi, double width) {
+  const double r = 0.5 * (std::sqrt(5.0) - 1.0);
+  double x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo);
+  double f1 = f(x1), f2 = f(x2);
+  while (hi - lo > width) {
+    if (f1 <= f2) {
+      hi = x2, x2 = x1, f2 = f1;
+      x1 = hi - r * (hi - lo), f1 = f(x1);
+    } else {
+      lo = x1, x1 = x2, f1 = f2;
+      x2 = lo + r * (hi - lo), f2 = f(x2);
+    }
+  }
+  return std::min({f1, f2, f(lo), f(hi)});
+}
+
+}  // namespace
+
+double longest_within_max(const Edge& e_i, const Interval& r_i, const Edge& e_j, const Interval& r_j, double max,
+                          double slack) {
+  // Each golden section errs by at most its width (the distance moves by at
+  // most as much as either point), so the nested one by at most 2 width.
+  const double width = slack / 4;
+  const auto smallest_largest = [&](double l) {
+    const auto over_j = [&](double a_i) {
+      const auto largest = [&](double a_j) {
+        return max_distance(e_i, {a_i, a_i + l}, e_j, {a_j, a_j + l}).distance;
+      };
+      return golden_minimum(largest, r_j.lo, r_j.hi - l, width);
+    };
+    return golden_minimum(over_j, r_i.lo, r_i.hi - l, width);
+  };
+  const auto fits = [&](double l) { return smallest_largest(l) <= max + slack + 2 * width; };
+  double lo = 0.0, hi = std::min(r_i.length(), r_j.length());
+  if (!fits(lo)) return 0.0;
+  if (fits(hi)) return hi;
+  while (hi - lo > width) {  // lo fits, hi does not
+    const double mid = 0.5 * (lo + hi);
+    (fits(mid) ? lo : hi) = mid;
+  }
+  return hi;
+}
+
 Extreme min_distance(const Edge& e_i, const Interval& r_i, const Edge& e_j, const Interval& r_j) {
   Extreme best{std::numeric_limits<double>::infinity(), {}};
   auto consider = [&](double d, const PairGrasp& g) {

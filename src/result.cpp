@@ -9,6 +9,8 @@
 
 namespace fcregions {
 
+std::string to_string(LengthBounds::Kind k) { return k == LengthBounds::Kind::proven ? "proven" : "relaxation"; }
+
 std::string to_string(Status s) {
   switch (s) {
     case Status::found: return "found";

@@ -39,6 +39,11 @@ json to_json(const Result& result, const Problem& problem) {
                     {"direction", {q.direction[0], q.direction[1], q.direction[2]}},
                     {"torque_scale", q.torque_scale}};
   }
+  if (result.bounds)
+    j["bounds"] = {{"lower", result.min_length()},
+                   {"upper", result.bounds->upper},
+                   {"gap", result.bounds->upper - result.min_length()},
+                   {"upper_is", to_string(result.bounds->kind)}};
   j["seconds"] = result.seconds;
   const json details = details_json(result.details);
   for (auto it = details.begin(); it != details.end(); ++it) j[it.key()] = it.value();
@@ -80,6 +85,18 @@ BoxQuality parse_quality(const json& j, std::size_t n) {
   q.direction = {u[0], u[1], u[2]};
   q.torque_scale = positive_number(field("torque_scale"), "quality.torque_scale", false);
   return q;
+}
+
+// The "bounds" object that to_json writes (lower and gap follow from the
+// regions and are not read).
+LengthBounds parse_bounds(const json& j) {
+  const auto kind = j.is_object() ? j.find("upper_is") : j.end();
+  if (kind == j.end() || !kind->is_string() || (*kind != "proven" && *kind != "relaxation"))
+    throw InputError("bounds.upper_is", "must be \"proven\" or \"relaxation\"");
+  const auto upper = j.find("upper");
+  if (upper == j.end()) throw InputError("bounds.upper", "is required");
+  return {*kind == "proven" ? LengthBounds::Kind::proven : LengthBounds::Kind::relaxation,
+          positive_number(*upper, "bounds.upper", true)};
 }
 
 }  // namespace
@@ -147,6 +164,7 @@ Result parse_result(const json& j, const Problem& problem) {
     r.regions[i] = Region{i, {std::max(lo, 0.0), std::min(hi, length)}};
   }
   if (const auto q = j.find("quality"); q != j.end()) r.quality = parse_quality(*q, n);
+  if (const auto b = j.find("bounds"); b != j.end()) r.bounds = parse_bounds(*b);
   return r;
 }
 

@@ -100,6 +100,9 @@ Result solve(const Problem& problem, Method method) {
   finish(result);
   result.certified = passes_certificates(problem, closure, box);  // not part of the method's time
   if (result.certified) result.quality = box_quality(closure, torque_scale(problem), box);
+  if (!problem.distances.empty() && (method == Method::global || method == Method::lp))
+    result.bounds = LengthBounds{method == Method::global ? LengthBounds::Kind::proven : LengthBounds::Kind::relaxation,
+                                 outcome.unfitted};
   return result;
 }
 

@@ -15,6 +15,7 @@
 #include "fcregions/solve.hpp"
 #include "fcregions/tolerance.hpp"
 #include "support/closed_forms.hpp"
+#include "support/independent_search.hpp"
 #include "support/random_problems.hpp"
 
 using namespace fcregions;
@@ -252,6 +253,17 @@ TEST_CASE("a maximum opening across a square: every method's regions within min(
           REQUIRE(r.status == Status::found);
           CHECK(r.certified);
           CHECK(r.min_length() <= expected * (1 + 1e-9));
+          // global and lp bracket the closed form: their min length below,
+          // their upper bound (the longest pair within D, for global proven)
+          // above and within the checker's slack of it.
+          REQUIRE(r.bounds.has_value() == (m == Method::global || m == Method::lp));
+          if (r.bounds) {
+            CHECK(r.bounds->kind == (m == Method::global ? LengthBounds::Kind::proven : LengthBounds::Kind::relaxation));
+            // Where friction binds, upper is global's own optimum: exact up
+            // to the rounding of its closed form (0.3 comes out 1 ulp low).
+            CHECK(r.bounds->upper >= expected - 1e-12 * w);
+            CHECK(r.bounds->upper <= expected + 1e-7 * w);
+          }
           ++runs;
           if (std::abs(r.min_length() - expected) <= 1e-9 * w) ++reached;
         }
@@ -302,4 +314,41 @@ TEST_CASE("random annuli and distance limits: every answer holds them, by certif
   CHECK(problems >= test::cases(300));
   CHECK(found >= test::cases(300));
   CHECK(two_pieces >= test::cases(300) / 10);
+}
+
+TEST_CASE("global's proven upper bound under distance limits is above its answer and every certified random search",
+          "[kinematics]") {
+  // The independent search (tests/support/independent_search.hpp) judges
+  // boxes by constraint_violation, which holds the distance limits, and the
+  // LP certificate alone: each box it keeps is a certified region set under
+  // every constraint, so none may beat a proven upper bound.
+  test::Rng rng(1203);
+  test::SearchOptions quick;
+  quick.grasps = 1000;
+  quick.starts = 8;
+  quick.refined = 2;
+  quick.resolution = 1e-6;
+  int searched = 0, closed = 0, with_limits = 0, found = 0;
+  for (int k = 0; k < test::cases(150); ++k) {
+    const Problem p = random_kinematic_problem(rng, k);
+    if (p.distances.empty()) continue;
+    ++with_limits;
+    const Result r = solve(p, Method::global);
+    INFO(to_json(p).dump() << ": " << r.reason);
+    if (r.status != Status::found) continue;
+    ++found;
+    REQUIRE(r.bounds);
+    CHECK(r.bounds->upper >= r.min_length());
+    closed += r.bounds->upper - r.min_length() <= 1e-6 * p.length_scale();
+    if (const auto box = test::certified_search(p, rng, quick)) {
+      ++searched;
+      // The search's boxes may use constraint_violation's slack on pieces
+      // and limits; the bound allows it on the limits only.
+      CHECK(box->length <= r.bounds->upper + tol::kConstraint * p.length_scale());
+    }
+  }
+  WARN(with_limits << " problems with distance limits, " << found << " solved, " << searched
+                   << " with a certified search, " << closed << " with a gap under 1e-6 L");
+  CHECK(found >= test::cases(150) / 6);
+  CHECK(searched >= found * 2 / 3);
 }

@@ -523,3 +523,44 @@ TEST_CASE("in the region ends, max-distance constraints are convex and min-dista
     }
   }
 }
+
+TEST_CASE("the longest pair of regions within a maximum distance: closed form, and above every sampled pair",
+          "[kinematics]") {
+  // Across a square of side w the longest pair within D is aligned regions
+  // of length sqrt(D^2 - w^2) (the previous case), capped by w.
+  for (const double w : {1.0, 3.0})
+    for (const double ratio : {0.9, 1.02, 1.2, 1.5}) {
+      const Problem p = test::square_opposite_fingers(w, 0.5);
+      const double D = ratio * w, slack = 1e-9 * w;
+      const double expected = D < w ? 0.0 : std::min(w, std::sqrt(D * D - w * w));
+      const double got = longest_within_max(p.polygon.edge(1), {0, w}, p.polygon.edge(3), {0, w}, D, slack);
+      CAPTURE(w, D, expected, got);
+      CHECK(got >= expected);
+      CHECK(got <= expected + 1e-7 * w);
+    }
+  // Random pieces of random edges: every sampled pair of regions of one
+  // length within D is at most the bound (soundness), and the best sampled
+  // pair comes within a few percent of it (the bound is not loose).
+  Rng rng(1301);
+  int pairs = 0, tight = 0;
+  for (int k = 0; k < test::cases(200); ++k) {
+    const Pair q = random_pair(rng, k % 6);
+    if (q.r_i.length() <= 0 || q.r_j.length() <= 0) continue;
+    const double near = min_distance(q.e_i, q.r_i, q.e_j, q.r_j).distance;
+    const double far = max_distance(q.e_i, q.r_i, q.e_j, q.r_j).distance;
+    const double D = near + uniform(rng, 0, 1) * (far - near), slack = 1e-9 * 10;
+    const double bound = longest_within_max(q.e_i, q.r_i, q.e_j, q.r_j, D, slack);
+    double best = 0;
+    for (int n = 0; n < 20000; ++n) {
+      const double l = uniform(rng, 0, std::min(q.r_i.length(), q.r_j.length()));
+      const double a_i = uniform(rng, q.r_i.lo, q.r_i.hi - l), a_j = uniform(rng, q.r_j.lo, q.r_j.hi - l);
+      if (max_distance(q.e_i, {a_i, a_i + l}, q.e_j, {a_j, a_j + l}).distance <= D) best = std::max(best, l);
+    }
+    CAPTURE(k, q.e_i.start, q.e_i.end, q.e_j.start, q.e_j.end, q.r_i.lo, q.r_i.hi, q.r_j.lo, q.r_j.hi, D);
+    CHECK(best <= bound);
+    ++pairs;
+    tight += bound - best <= 0.05 * std::min(q.r_i.length(), q.r_j.length());
+  }
+  WARN(tight << " of " << pairs << " bounds within 5 % of the best of 20000 sampled pairs");
+  CHECK(tight >= 0.9 * pairs);
+}

@@ -32,6 +32,21 @@ struct Refusal {
   std::string reason;  // in words, naming the count
 };
 
+// With distance limits between fingertips (Problem::distances) a method's
+// regions come from boxes shrunk to meet them (docs/kinematics.md), so its
+// min length is a certified lower bound, bracketed by `upper`:
+// - proven (global): no region set under every constraint has a longer min
+//   length: the exact optimum with the distance limits dropped;
+// - relaxation (lp): the method's own optimum with the distance limits
+//   dropped, a bound of its formulation only.
+// The gap is upper - min_length; zero when no limit shrank the regions.
+struct LengthBounds {
+  enum class Kind { proven, relaxation };
+  Kind kind = Kind::proven;
+  double upper = 0.0;
+};
+std::string to_string(LengthBounds::Kind k);
+
 struct Result {
   std::string problem;
   std::string method;
@@ -44,6 +59,7 @@ struct Result {
   // The worst Ferrari-Canny epsilon over the closed regions, with the corner
   // grasp and the direction attaining it (quality.hpp); found results only.
   std::optional<BoxQuality> quality;
+  std::optional<LengthBounds> bounds;  // found results with distance limits, global and lp
   MethodDetails details;  // what produced the regions (method_details.hpp)
 
   double min_length() const;

@@ -16,8 +16,8 @@ import pytest
 import fcregions
 from conftest import PROBLEM_FILES, ROOT, cli_results, without_seconds
 
-STANDARD_FIELDS = {"problem", "method", "status", "reason", "refusal", "quality", "min_length", "regions", "certified",
-                   "seconds"}
+STANDARD_FIELDS = {"problem", "method", "status", "reason", "refusal", "quality", "bounds", "min_length", "regions",
+                   "certified", "seconds"}
 
 
 @pytest.mark.parametrize("path", PROBLEM_FILES, ids=lambda p: p.stem)
@@ -38,6 +38,7 @@ def assert_fields_match_the_file(result, d):
     assert result.reason == d.get("reason", "")
     assert result.refusal == d.get("refusal")
     assert result.quality == d.get("quality")
+    assert result.bounds == d.get("bounds")
     assert result.regions.shape == (len(d["regions"]), 2) and result.regions.dtype == np.float64
     assert result.regions.tolist() == [r["s"] for r in d["regions"]]
     assert result.edges.tolist() == [r["edge"] for r in d["regions"]]

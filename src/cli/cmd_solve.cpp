@@ -18,6 +18,10 @@ void print_summary(const Result& r, const Problem& problem) {
     std::cout << "  min length " << format_number(r.min_length()) << (r.certified ? "  certified" : "  NOT CERTIFIED");
   std::cout << "  (" << format_number(r.seconds * 1e3, 3) << " ms)\n";
   if (r.status != Status::found) std::cout << "  " << r.reason << "\n";
+  if (r.bounds)
+    std::cout << "  a lower bound under the distance limits; "
+              << (r.bounds->kind == LengthBounds::Kind::proven ? "proven upper bound " : "relaxation bound (distance limits dropped) ")
+              << format_number(r.bounds->upper) << ", gap " << format_number(r.bounds->upper - r.min_length()) << "\n";
   for (const Region& g : r.regions)
     std::cout << "  finger " << g.finger << "  edge " << problem.fingers[g.finger].edge << "  s ["
               << format_number(g.s.lo) << ", " << format_number(g.s.hi) << "]  length "

@@ -70,6 +70,18 @@ Extreme max_distance(const Edge& e_i, const Interval& r_i, const Edge& e_j, cons
 // covers parallel, collinear (same edge), touching and zero-length segments.
 Extreme min_distance(const Edge& e_i, const Interval& r_i, const Edge& e_j, const Interval& r_j);
 
+// An upper bound on the common length l of two regions, [a_i, a_i + l] in
+// r_i and [a_j, a_j + l] in r_j, whose largest distance is at most
+// max + slack: the largest l at which the smallest such distance over the
+// placements (a_i, a_j) is at most that, to within `slack` above. The
+// distance is convex, so the largest one over a box is convex in (a_i, a_j,
+// l), its minimum over the placements is nondecreasing in l (a longer pair
+// holds a shorter one), and nested golden sections find it; 0 when even two
+// points are too far apart. Regions of different lengths hold a pair of
+// the shorter length, so no box within the limit has a longer min length.
+double longest_within_max(const Edge& e_i, const Interval& r_i, const Edge& e_j, const Interval& r_j, double max,
+                          double slack);
+
 // A constraint for NLopt, feasible when value <= 0, and its gradient with
 // respect to the region ends (a_i, b_i, a_j, b_j), in that order. Values are
 // squared lengths; a caller working in units of L divides them by L^2 and the

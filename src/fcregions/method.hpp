@@ -19,6 +19,12 @@ struct MethodOutcome {
   std::optional<std::vector<Interval>> box;
   std::string reason;
   MethodDetails details;
+  // With distance limits (kinematic_limits::run_combinations): the largest
+  // over the combinations of pieces of the min length the method reached
+  // before its box was fitted to the limits, capped by what the max
+  // distance limits allow (kinematics::longest_within_max); a combination's
+  // shortest piece where the method was not run.
+  double unfitted = 0.0;
 };
 
 // What every method may assume: each finger has an allowed interval

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "fcregions/closure.hpp"
+#include "fcregions/result.hpp"
 #include "fcregions/wrench.hpp"
 
 namespace fcregions::test {
@@ -17,7 +18,12 @@ constexpr int kMaxProposals = 20000;
 class BoxJudge {
  public:
   BoxJudge(const Problem& problem, std::vector<Interval> allowed)
-      : problem_(problem), model_(build_grasp_model(problem)), allowed_(std::move(allowed)) {}
+      : problem_(problem),
+        model_(build_grasp_model(problem)),
+        allowed_(std::move(allowed)),
+        kinematic_(!problem.distances.empty() ||
+                   std::any_of(problem.fingers.begin(), problem.fingers.end(),
+                               [](const Finger& f) { return f.workspace && f.workspace->inner_radius > 0; })) {}
 
   std::size_t size() const { return allowed_.size(); }
   const Interval& allowed(std::size_t i) const { return allowed_[i]; }
@@ -28,9 +34,12 @@ class BoxJudge {
     return out;
   }
 
-  // Within every constraint exactly (no slack): each region inside its
-  // allowed interval, regions on one edge at least min_gap apart.
+  // Within every constraint: each region inside its allowed interval and
+  // regions on one edge at least min_gap apart, exactly (no slack); with an
+  // annulus or distance limits also constraint_violation's checks of them
+  // (with its slack).
   bool fits(const std::vector<double>& a, double z) const {
+    if (kinematic_ && constraint_violation(problem_, box(a, z))) return false;
     for (std::size_t i = 0; i < a.size(); ++i)
       if (!(a[i] >= allowed_[i].lo && a[i] + z <= allowed_[i].hi)) return false;
     for (std::size_t i = 0; i < a.size(); ++i)
@@ -62,6 +71,7 @@ class BoxJudge {
   const Problem& problem_;
   GraspModel model_;
   std::vector<Interval> allowed_;
+  bool kinematic_;
 };
 
 // From the certified box `from`, random proposals: every position moved by
