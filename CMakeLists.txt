@@ -51,6 +51,7 @@ add_library(fcregions
   src/library.cpp
   src/construction.cpp
   src/kinematics.cpp
+  src/fixed_ends.cpp
   src/method_details_io.cpp
   src/kinematic_limits.cpp
 )

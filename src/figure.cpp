@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 
@@ -33,6 +34,7 @@ class Figure {
         result_(result),
         model_(build_grasp_model(problem)),
         construction_(construction_of(problem, result)),
+        fixed_(fixed_ends(problem, result)),
         paint_(cr, std::min(options.width, options.height) / 720.0),
         layout_{double(options.width), double(options.height),
                 options.width - std::clamp(0.3 * options.width, 180.0, 340.0), 56 * paint_.u()},
@@ -50,7 +52,9 @@ class Figure {
     draw_workspaces();
     draw_lines_of_action();
     draw_cones();
+    draw_distance_limits();
     draw_regions();
+    draw_fixed_ends();
     draw_centre_of_mass();
     draw_concurrency_points();
     draw_scale_bar();
@@ -119,19 +123,86 @@ class Figure {
     }
   }
 
-  // Each finger's workspace disk, dashed in its colour.
+  // Each finger's workspace, dashed in its colour: the disk's circle, or
+  // the annulus's two circles; and its centre, the finger's base.
   void draw_workspaces() const {
     for (std::size_t i = 0; i < problem_.fingers.size(); ++i) {
       const std::optional<Disk>& disk = problem_.fingers[i].workspace;
       if (!disk) continue;
       const Vec2 c = view_(disk->center);
-      cairo_new_path(paint_.cr());
-      cairo_arc(paint_.cr(), c.x(), c.y(), disk->radius * view_.scale(), 0, 2 * kPi);
-      paint_.colour(finger_colour(i), 0.8);
-      paint_.width(1.2);
-      paint_.dash({3, 3});
-      cairo_stroke(paint_.cr());
+      for (double radius : {disk->radius, disk->inner_radius}) {
+        if (radius <= 0) continue;
+        cairo_new_path(paint_.cr());
+        cairo_arc(paint_.cr(), c.x(), c.y(), radius * view_.scale(), 0, 2 * kPi);
+        workspace_pen(finger_colour(i));
+        cairo_stroke(paint_.cr());
+        paint_.solid();
+      }
+      base_mark(c, finger_colour(i));
+    }
+  }
+
+  void workspace_pen(const Rgb& colour) const {
+    paint_.colour(colour, 0.8);
+    paint_.width(1.2);
+    paint_.dash({3, 3});
+  }
+
+  // A finger's base: a small filled square.
+  void base_mark(const Vec2& at, const Rgb& colour) const {
+    const double h = 3.5 * paint_.u();
+    paint_.colour(colour);
+    cairo_rectangle(paint_.cr(), at.x() - h, at.y() - h, 2 * h, 2 * h);
+    cairo_fill(paint_.cr());
+  }
+
+  // Where a finger is drawn in a distance limit: its region's midpoint, or
+  // its edge's without regions.
+  Vec2 finger_middle(std::size_t finger) const {
+    for (const Region& r : result_.regions)
+      if (r.finger == finger) return at(finger, (r.s.lo + r.s.hi) / 2);
+    return at(finger, problem_.polygon.edge(problem_.fingers[finger].edge).length / 2);
+  }
+
+  void distance_pen() const {
+    paint_.colour(kInk, 0.8);
+    paint_.width(1.2);
+    paint_.dash({1, 3});
+    cairo_set_line_cap(paint_.cr(), CAIRO_LINE_CAP_ROUND);
+  }
+
+  // Each distance limit: a dotted line between the two fingers, labelled
+  // with its bounds at its middle.
+  void draw_distance_limits() const {
+    for (const DistanceLimit& limit : problem_.distances) {
+      const Vec2 a = finger_middle(limit.i), b = finger_middle(limit.j);
+      distance_pen();
+      paint_.segment(a, b);
       paint_.solid();
+      cairo_set_line_cap(paint_.cr(), CAIRO_LINE_CAP_BUTT);
+      std::string label = "d";
+      if (limit.min) label = format_number(*limit.min, 4) + " \u2264 " + label;
+      if (limit.max) label += " \u2264 " + format_number(*limit.max, 4);
+      const Vec2 along = (b - a).norm() > 0 ? Vec2((b - a).normalized()) : Vec2(1, 0);
+      const Vec2 side(along.y(), -along.x());  // above a left-to-right line
+      paint_.colour(kInk);
+      paint_.text_beyond(label, (a + b) / 2, side.y() <= 0 ? side : Vec2(-side), 4, 10);
+    }
+  }
+
+  // A small filled triangle just outside the edge, pointing at the end.
+  void fixed_mark(const Vec2& end, const Vec2& out, const Vec2& along) const {
+    const double u = paint_.u();
+    const Vec2 tip = end + 2 * u * out, base = end + 10 * u * out;
+    paint_.colour(kFixed);
+    paint_.path({tip, base + 4 * u * along, base - 4 * u * along});
+    cairo_fill(paint_.cr());
+  }
+
+  void draw_fixed_ends() const {
+    for (const FixedEnd& f : fixed_) {
+      const Vec2 out = outward(f.finger), along(-out.y(), out.x());
+      fixed_mark(at(f.finger, f.s), out, along);
     }
   }
 
@@ -264,8 +335,10 @@ class Figure {
     paint_.colour({0.8, 0.8, 0.8});
     paint_.width(1);
     paint_.segment({layout_.legend_x, 0}, {layout_.legend_x, layout_.height});
-    const double bottom = layout_.height - 100 * paint_.u();  // keep room for the key
-    draw_key(std::max(draw_summary(bottom), bottom) + 8 * paint_.u());
+    const std::vector<KeyEntry> entries = key_entries();
+    const double room = std::max(100.0, 16.0 * double(entries.size()) + 4);  // for the key
+    const double bottom = layout_.height - room * paint_.u();
+    draw_key(entries, std::max(draw_summary(bottom), bottom) + 8 * paint_.u());
   }
 
   double legend_x() const { return layout_.legend_x + 14 * paint_.u(); }
@@ -311,20 +384,35 @@ class Figure {
     return y;
   }
 
-  // One line per kind of mark the figure has, from `y` down.
-  void draw_key(double y) const {
-    cairo_t* cr = paint_.cr();
+  // One line of the key: what a mark means, and the mark drawn between two
+  // points of the line.
+  struct KeyEntry {
+    std::string text;
+    std::function<void(Vec2, Vec2)> mark;
+  };
+
+  void draw_key(const std::vector<KeyEntry>& entries, double y) const {
     const double u = paint_.u(), x = legend_x();
-    auto key = [&](const std::string& s, auto&& mark) {
-      mark(Vec2(x, y), Vec2(x + 18 * u, y));
+    for (const KeyEntry& e : entries) {
+      e.mark(Vec2(x, y), Vec2(x + 18 * u, y));
       paint_.colour(kInk);
-      paint_.text(s, {x + 26 * u, y}, 10);
+      paint_.text(e.text, {x + 26 * u, y}, 10);
       y += 16 * u;
+    }
+  }
+
+  // One entry per kind of mark the figure has.
+  std::vector<KeyEntry> key_entries() const {
+    cairo_t* cr = paint_.cr();
+    const double u = paint_.u();
+    std::vector<KeyEntry> entries;
+    auto key = [&](const std::string& s, std::function<void(Vec2, Vec2)> mark) {
+      entries.push_back({s, std::move(mark)});
     };
     const bool friction = std::any_of(model_.primitives.begin(), model_.primitives.end(),
                                       [](const Primitive& p) { return p.kind != PrimitiveKind::normal; });
     if (!result_.regions.empty())
-      key(friction ? "friction cones at region ends" : "normal forces at region ends", [&](Vec2 a, Vec2 b) {
+      key(friction ? "friction cones at region ends" : "normal forces at region ends", [this, u](Vec2 a, Vec2 b) {
         paint_.colour(kMuted);
         paint_.width(1.2);
         paint_.segment(a, b + Vec2(0, -4 * u));
@@ -335,38 +423,53 @@ class Figure {
       points |= c.point.has_value();
       std::string forces;
       for (const LineOfAction& l : c.lines) forces += (forces.empty() ? "" : ", ") + l.force;
-      key(c.name + ": lines of action of " + forces, [&](Vec2 a, Vec2 b) {
+      key(c.name + ": lines of action of " + forces, [this, name = c.name](Vec2 a, Vec2 b) {
         paint_.colour(kInk, 0.75);
         paint_.width(1);
-        dash_for(c.name);
+        dash_for(name);
         paint_.segment(a, b);
         paint_.solid();
       });
     }
-    if (points) key("X, Y: where they meet", [&](Vec2 a, Vec2 b) {
+    if (points) key("X, Y: where they meet", [this, cr](Vec2 a, Vec2 b) {
       paint_.colour(kInk);
       paint_.dot((a + b) / 2, 4);
       cairo_fill(cr);
     });
-    if (std::any_of(problem_.fingers.begin(), problem_.fingers.end(), [](const Finger& f) { return f.workspace; }))
-      key("workspace disks", [&](Vec2 a, Vec2 b) {
-        paint_.colour(kMuted);
-        paint_.width(1.2);
-        paint_.dash({3, 3});
-        paint_.segment(a, b);
-        paint_.solid();
-      });
-    if (construction_.step4_region.size() >= 3) key("step-4 region", [&](Vec2 a, Vec2 b) {
+    bool disks = false, annuli = false;
+    for (const Finger& f : problem_.fingers)
+      if (f.workspace) (f.workspace->inner_radius > 0 ? annuli : disks) = true;
+    if (disks || annuli) {
+      key(disks && annuli ? "workspace disks and annuli" : disks ? "workspace disks" : "workspace annuli",
+          [this](Vec2 a, Vec2 b) {
+            workspace_pen(kMuted);
+            paint_.segment(a, b);
+            paint_.solid();
+          });
+      key("finger bases (workspace centres)", [this](Vec2 a, Vec2 b) { base_mark((a + b) / 2, kMuted); });
+    }
+    if (!problem_.distances.empty()) key("distance limits between fingers", [this](Vec2 a, Vec2 b) {
+      distance_pen();
+      paint_.segment(a, b);
+      paint_.solid();
+      cairo_set_line_cap(paint_.cr(), CAIRO_LINE_CAP_BUTT);
+    });
+    if (!fixed_.empty()) key("region end fixed by a limit", [this, u](Vec2 a, Vec2 b) {
+      fixed_mark((a + b) / 2 - Vec2(0, 6 * u), Vec2(0, 1), Vec2(1, 0));
+    });
+    if (construction_.step4_region.size() >= 3) key("step-4 region", [this, cr, u](Vec2 a, Vec2 b) {
       paint_.colour(kStep4, 0.6);
       cairo_rectangle(cr, a.x(), a.y() - 5 * u, b.x() - a.x(), 10 * u);
       cairo_fill(cr);
     });
+    return entries;
   }
 
   const Problem& problem_;
   const Result& result_;
   GraspModel model_;
   Construction construction_;
+  std::vector<FixedEnd> fixed_;
   Painter paint_;
   Layout layout_;
   View view_;

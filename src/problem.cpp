@@ -1,5 +1,6 @@
 #include "fcregions/problem.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -143,6 +144,78 @@ void validate_distance(const DistanceLimit& d, std::size_t fingers, const std::s
     throw InputError(path, "min " + exact_number(*d.min) + " exceeds max " + exact_number(*d.max));
 }
 
+// ---------------------------------------------------------------------------
+// The `hand` block (docs/formats.md): a two-link chain per finger, which
+// expands to the finger's workspace annulus, and a fingertip radius, which
+// expands to a minimum distance between every pair of fingertips.
+
+double positive(const json& j, const std::string& path) {
+  const double x = number(j, path);
+  if (!(x > 0)) throw InputError(path, "must be > 0, got " + exact_number(x));
+  return x;
+}
+
+// The annulus a finger with links l1, l2 from `base` reaches:
+// [|l1 - l2|, l1 + l2] about the base.
+Disk chain_workspace(const json& j, const std::string& path) {
+  if (!j.is_object()) throw InputError(path, "must be an object {base, links} or null");
+  const Vec2 base = point(required_field(j, "base", path), child(path, "base"));
+  const std::string lpath = child(path, "links");
+  const json& links = required_field(j, "links", path);
+  if (!links.is_array() || links.size() != 2)
+    throw InputError(lpath, "must be two link lengths [l1, l2] (a one-link finger reaches only a circle, which an "
+                            "edge meets in at most two points)");
+  const double l1 = positive(links[0], index_path(lpath, 0)), l2 = positive(links[1], index_path(lpath, 1));
+  if (!std::isfinite(l1 + l2)) throw InputError(lpath, "l1 + l2 overflows");
+  return Disk{base, l1 + l2, std::abs(l1 - l2)};
+}
+
+// Sets the workspace of every finger the hand lists (a null entry lists
+// none); a finger with a workspace of its own too is bad input.
+void expand_chains(const json& chains, std::vector<Finger>& fingers) {
+  if (!chains.is_array()) throw InputError("hand.fingers", "must be an array with one entry per finger");
+  if (chains.size() != fingers.size())
+    throw InputError("hand.fingers", "has " + std::to_string(chains.size()) + " entries; the problem has " +
+                                         std::to_string(fingers.size()) + " fingers");
+  for (std::size_t i = 0; i < chains.size(); ++i) {
+    if (chains[i].is_null()) continue;
+    const Disk w = chain_workspace(chains[i], index_path("hand.fingers", i));
+    if (fingers[i].workspace)
+      throw InputError(index_path("fingers", i) + ".workspace",
+                       "is given, and hand.fingers[" + std::to_string(i) + "] gives this finger's workspace too");
+    fingers[i].workspace = w;
+  }
+}
+
+// min 2r between every pair of fingertips of radius r: an explicit limit on
+// the pair keeps the larger minimum; a pair without one gets its own.
+void expand_fingertips(double r, std::size_t fingers, std::vector<DistanceLimit>& distances) {
+  const double min = 2 * r;
+  for (std::size_t i = 0; i < fingers; ++i)
+    for (std::size_t j = i + 1; j < fingers; ++j) {
+      bool listed = false;
+      for (std::size_t k = 0; k < distances.size(); ++k) {
+        DistanceLimit& d = distances[k];
+        if (!((d.i == i && d.j == j) || (d.i == j && d.j == i))) continue;
+        listed = true;
+        if (d.max && *d.max < min)
+          throw InputError("hand.fingertip_radius",
+                           "gives fingers " + std::to_string(i) + " and " + std::to_string(j) + " a minimum distance " +
+                               exact_number(min) + " above distances[" + std::to_string(k) + "].max " +
+                               exact_number(*d.max));
+        d.min = std::max(d.min.value_or(0.0), min);
+      }
+      if (!listed) distances.push_back({i, j, min, std::nullopt});
+    }
+}
+
+void expand_hand(const json& j, std::vector<Finger>& fingers, std::vector<DistanceLimit>& distances) {
+  if (!j.is_object()) throw InputError("hand", "must be an object {fingers, fingertip_radius}");
+  if (const json* chains = optional_field(j, "fingers")) expand_chains(*chains, fingers);
+  if (const json* r = optional_field(j, "fingertip_radius"))
+    expand_fingertips(positive(*r, "hand.fingertip_radius"), fingers.size(), distances);
+}
+
 // A reach that leaves its edge by rounding only (within tol::kClip of the
 // edge's length) is cut onto it.
 void clip_reach(Finger& f, const Polygon& polygon) {
@@ -257,6 +330,7 @@ Problem parse_problem(const json& j, const std::string& default_name) {
     for (std::size_t k = 0; k < ds->size(); ++k)
       p.distances.push_back(distance_limit((*ds)[k], index_path("distances", k)));
   }
+  if (const json* h = optional_field(j, "hand")) expand_hand(*h, p.fingers, p.distances);
   validate(p);
   return p;
 }

@@ -4,7 +4,9 @@
 #include <cairo.h>
 #include <expat.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -86,6 +88,30 @@ double difference(cairo_surface_t* a, cairo_surface_t* b) {
         }
     }
   return double(differ) / (double(w) * h);
+}
+
+// The values of a style property in an SVG as cairo writes it (a style
+// attribute "...;stroke-dasharray:3,3;..." or an attribute
+// stroke-dasharray="3 3"), with separators as commas and no spaces:
+// "3,3", "rgb(0%,0%,0%)".
+std::vector<std::string> svg_values(const std::string& svg, const std::string& property) {
+  std::vector<std::string> out;
+  for (std::size_t at = svg.find(property); at != std::string::npos; at = svg.find(property, at + 1)) {
+    std::size_t from = at + property.size();
+    if (from < svg.size() && svg[from] == '=') ++from;
+    if (from >= svg.size() || (svg[from] != ':' && svg[from] != '"')) continue;
+    std::string value, raw = svg.substr(from + 1, svg.find_first_of(";\"", from + 1) - from - 1);
+    for (std::size_t k = 0; k < raw.size(); ++k) {
+      if (raw[k] != ' ') value += raw[k];
+      else if (!value.empty() && value.back() != ',' && k + 1 < raw.size() && raw[k + 1] != ',') value += ',';
+    }
+    out.push_back(value);
+  }
+  return out;
+}
+
+std::size_t count_of(const std::vector<std::string>& values, const std::string& value) {
+  return std::count(values.begin(), values.end(), value);
 }
 
 void check_pdf(const fs::path& file) {
@@ -243,5 +269,90 @@ TEST_CASE("solve --svg writes the figure in the format of its extension, and ref
     CHECK_THAT(bad.err, Catch::StartsWith("error: --svg: "));
     CHECK_FALSE(fs::exists(dir / name));
     CHECK_FALSE(fs::exists(dir / "r.json"));
+  }
+}
+
+// What a figure at the default size (one unit = one pixel) draws for a
+// hand's limits, told apart by the marks' own styles (figure.cpp): the
+// workspace circles dashed 3,3, the distance limits dotted 1,3, the fixed
+// ends filled black; each once more in the key when it is drawn at all.
+struct LimitMarks {
+  std::size_t circles, distance_lines, fixed_marks;
+};
+
+LimitMarks limit_marks(const Problem& problem, const Result& result, const fs::path& file) {
+  write_figure(problem, result, file.string());
+  const std::string svg = test::slurp(file);
+  CHECK(check_svg(file).parsed);
+  const std::vector<std::string> dashes = svg_values(svg, "stroke-dasharray"), fills = svg_values(svg, "fill");
+  const auto drawn = [](std::size_t n) { return n > 0 ? n - 1 : 0; };  // without the key's
+  return {drawn(count_of(dashes, "3,3")), drawn(count_of(dashes, "1,3")), drawn(count_of(fills, "rgb(0%,0%,0%)"))};
+}
+
+TEST_CASE("a figure draws the annuli, the bases, the distance limits and the ends a limit fixes",
+          "[figure][kinematics]") {
+  const fs::path dir = test::scratch_dir("figure-limits");
+
+  SECTION("the three-finger hand: two circles per annulus, one distance limit, the hole fixes one end") {
+    const Problem p = load_problem(test::shipped_problem("hand-three-fingers-l-shape.json"));
+    const Result r = solve(p, Method::global);
+    REQUIRE(r.status == Status::found);
+    const std::vector<FixedEnd> fixed = fixed_ends(p, r);
+    // Finger 0's region is a whole piece of its edge: one end at the edge's
+    // vertex (no limit), the other on the inner circle, 2 - sqrt(0.75) from
+    // a vertex. Fingers 1 and 2 reach their whole edges, and fingers 0 and 1
+    // are at least 4 apart, far from their minimum 1.
+    REQUIRE(fixed.size() == 1);
+    CHECK(fixed[0].finger == 0);
+    CHECK(fixed[0].by == FixedBy::allowed_set);
+    const double hole = 2 - std::sqrt(0.75);
+    CHECK(std::min(std::abs(fixed[0].s - hole), std::abs(fixed[0].s - (4 - hole))) < 1e-12);
+    const LimitMarks m = limit_marks(p, r, dir / "hand.svg");
+    CHECK(m.circles == 6);
+    CHECK(m.distance_lines == 1);
+    CHECK(m.fixed_marks == 1);
+  }
+
+  SECTION("the gripper: the maximum opening fixes an end of both regions") {
+    const Problem p = load_problem(test::shipped_problem("gripper-square-max-opening.json"));
+    const Result r = solve(p, Method::global);
+    REQUIRE(r.status == Status::found);
+    const std::vector<FixedEnd> fixed = fixed_ends(p, r);
+    REQUIRE(fixed.size() == 2);  // one corner pair: an end of each region
+    for (std::size_t finger : {0, 1}) {
+      INFO("finger " << finger);
+      const Interval s = r.regions[finger].s;
+      CHECK(std::count_if(fixed.begin(), fixed.end(), [&](const FixedEnd& f) {
+              return f.finger == finger && f.by == FixedBy::distance && (f.s == s.lo || f.s == s.hi);
+            }) >= 1);
+    }
+    // Independently: the corner pair of the fixed ends is 3.2 apart.
+    const Edge& e0 = p.polygon.edge(1);
+    const Edge& e1 = p.polygon.edge(3);
+    CHECK(std::abs((e0.point_at(fixed[0].s) - e1.point_at(fixed[1].s)).norm() - 3.2) < 1e-9);
+    const LimitMarks m = limit_marks(p, r, dir / "gripper.svg");
+    CHECK(m.circles == 0);
+    CHECK(m.distance_lines == 1);
+    CHECK(m.fixed_marks == fixed.size());
+  }
+
+  SECTION("a problem without limits has none of these marks, a plain disk its circle") {
+    for (const char* name : {"square-pinwheel.json", "triangle-three-frictionless.json"}) {
+      INFO(name);
+      const Problem p = load_problem(test::shipped_problem(name));
+      const Result r = solve(p, Method::global);
+      CHECK(fixed_ends(p, r).empty());
+      const LimitMarks m = limit_marks(p, r, dir / (std::string(name) + ".svg"));
+      CHECK(m.circles == 0);
+      CHECK(m.distance_lines == 0);
+      CHECK(m.fixed_marks == 0);
+    }
+    const Problem disk = load_problem(test::shipped_problem("square-friction-workspace.json"));
+    std::size_t disks = 0;
+    for (const Finger& f : disk.fingers) disks += f.workspace.has_value();
+    REQUIRE(disks > 0);
+    const LimitMarks m = limit_marks(disk, solve(disk, Method::global), dir / "disk.svg");
+    CHECK(m.circles == disks);
+    CHECK(m.distance_lines == 0);
   }
 }

@@ -49,6 +49,23 @@ struct Construction {
 };
 Construction construction_of(const Problem& problem, const Result& result);
 
+// A region end that a kinematic limit holds in place (drawn as a mark): the
+// end lies within tol::kConstraint * L of a boundary of its finger's allowed
+// set (Problem::allowed_pieces) that is not an end of the edge (a reach or a
+// workspace circle), or it is an end of the grasp at which a distance limit
+// is active (the box's largest distance equals `max`, or its smallest
+// equals `min`, within the same slack; docs/kinematics.md section 3).
+enum class FixedBy { allowed_set, distance };
+struct FixedEnd {
+  std::size_t finger = 0;
+  double s = 0.0;  // the end (Region::s.lo or .hi)
+  FixedBy by = FixedBy::allowed_set;
+};
+// Every fixed end of the result's regions, each end at most once per cause:
+// those the allowed sets fix in region order, then those the distance limits
+// fix in the problem's order; none for a result without regions.
+std::vector<FixedEnd> fixed_ends(const Problem& problem, const Result& result);
+
 // Whether this build draws figures: the CMake option FCREGIONS_FIGURES,
 // which needs cairo. Without it, write_figure throws OutputError.
 bool figures_available();

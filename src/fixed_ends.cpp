@@ -1,0 +1,78 @@
+// The region ends a figure marks as held by a kinematic limit (figure.hpp).
+// Geometry only: built with or without figures.
+#include <algorithm>
+#include <cmath>
+
+#include "fcregions/figure.hpp"
+#include "fcregions/kinematics.hpp"
+#include "fcregions/tolerance.hpp"
+
+namespace fcregions {
+namespace {
+
+bool near(double a, double b, double slack) { return std::abs(a - b) <= slack; }
+
+const Region* region_of(const Result& result, std::size_t finger) {
+  for (const Region& r : result.regions)
+    if (r.finger == finger) return &r;
+  return nullptr;
+}
+
+// The allowed set's boundaries that are not the edge's own ends.
+std::vector<double> limit_boundaries(const Problem& problem, std::size_t finger, double slack) {
+  const double length = problem.polygon.edge(problem.fingers[finger].edge).length;
+  std::vector<double> out;
+  for (const Interval& piece : problem.allowed_pieces(finger))
+    for (double b : {piece.lo, piece.hi})
+      if (!near(b, 0.0, slack) && !near(b, length, slack)) out.push_back(b);
+  return out;
+}
+
+void add(std::vector<FixedEnd>& out, const FixedEnd& f) {
+  const bool known = std::any_of(out.begin(), out.end(), [&](const FixedEnd& g) {
+    return g.finger == f.finger && g.s == f.s && g.by == f.by;
+  });
+  if (!known) out.push_back(f);
+}
+
+// The ends of `r` at the position s of an active grasp.
+void add_grasp_end(std::vector<FixedEnd>& out, const Region& r, double s, double slack) {
+  for (double end : {r.s.lo, r.s.hi})
+    if (near(s, end, slack)) add(out, {r.finger, end, FixedBy::distance});
+}
+
+}  // namespace
+
+std::vector<FixedEnd> fixed_ends(const Problem& problem, const Result& result) {
+  const double slack = tol::kConstraint * problem.length_scale();
+  std::vector<FixedEnd> out;
+  for (const Region& r : result.regions) {
+    if (r.finger >= problem.fingers.size()) continue;
+    for (double b : limit_boundaries(problem, r.finger, slack))
+      for (double end : {r.s.lo, r.s.hi})
+        if (near(end, b, slack)) add(out, {r.finger, end, FixedBy::allowed_set});
+  }
+  for (const DistanceLimit& limit : problem.distances) {
+    const Region* ri = region_of(result, limit.i);
+    const Region* rj = region_of(result, limit.j);
+    if (!ri || !rj) continue;
+    const Edge& ei = problem.polygon.edge(problem.fingers[limit.i].edge);
+    const Edge& ej = problem.polygon.edge(problem.fingers[limit.j].edge);
+    std::vector<kinematics::Extreme> active;
+    if (limit.max) {
+      const kinematics::Extreme e = kinematics::max_distance(ei, ri->s, ej, rj->s);
+      if (near(e.distance, *limit.max, slack)) active.push_back(e);
+    }
+    if (limit.min) {
+      const kinematics::Extreme e = kinematics::min_distance(ei, ri->s, ej, rj->s);
+      if (near(e.distance, *limit.min, slack)) active.push_back(e);
+    }
+    for (const kinematics::Extreme& e : active) {
+      add_grasp_end(out, *ri, e.grasp.s_i, slack);
+      add_grasp_end(out, *rj, e.grasp.s_j, slack);
+    }
+  }
+  return out;
+}
+
+}  // namespace fcregions
