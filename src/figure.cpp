@@ -183,7 +183,7 @@ class Figure {
       std::string label = "d";
       if (limit.min) label = format_number(*limit.min, 4) + " \u2264 " + label;
       if (limit.max) label += " \u2264 " + format_number(*limit.max, 4);
-      const Vec2 along = (b - a).norm() > 0 ? Vec2((b - a).normalized()) : Vec2(1, 0);
+      const Vec2 along = (b - a).norm() > 0 ? (b - a) / (b - a).norm() : Vec2(1, 0);
       const Vec2 side(along.y(), -along.x());  // above a left-to-right line
       paint_.colour(kInk);
       paint_.text_beyond(label, (a + b) / 2, side.y() <= 0 ? side : Vec2(-side), 4, 10);

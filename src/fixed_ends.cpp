@@ -41,6 +41,33 @@ void add_grasp_end(std::vector<FixedEnd>& out, const Region& r, double s, double
     if (near(s, end, slack)) add(out, {r.finger, end, FixedBy::distance});
 }
 
+// A maximum is attained at corner pairs (docs/kinematics.md section 3):
+// every corner pair at the maximum, ties included (aligned regions on
+// parallel edges have two).
+void add_max_ends(std::vector<FixedEnd>& out, const Edge& ei, const Region& ri, const Edge& ej, const Region& rj,
+                  double max, double slack) {
+  for (double si : {ri.s.lo, ri.s.hi})
+    for (double sj : {rj.s.lo, rj.s.hi})
+      if (near(kinematics::distance(ei, si, ej, sj), max, slack)) {
+        add(out, {ri.finger, si, FixedBy::distance});
+        add(out, {rj.finger, sj, FixedBy::distance});
+      }
+}
+
+// A minimum is attained on a side of the box, an end of one region against
+// the other region (section 3): every end whose distance to the other
+// region is the minimum, and the other region's end where that distance is
+// attained, if it is one.
+void add_min_ends(std::vector<FixedEnd>& out, const Edge& ei, const Region& ri, const Edge& ej, const Region& rj,
+                  double min, double slack) {
+  for (double si : {ri.s.lo, ri.s.hi}) {
+    const kinematics::Extreme e = kinematics::min_distance(ei, Interval{si, si}, ej, rj.s);
+    if (!near(e.distance, min, slack)) continue;
+    add(out, {ri.finger, si, FixedBy::distance});
+    add_grasp_end(out, rj, e.grasp.s_j, slack);
+  }
+}
+
 }  // namespace
 
 std::vector<FixedEnd> fixed_ends(const Problem& problem, const Result& result) {
@@ -58,18 +85,10 @@ std::vector<FixedEnd> fixed_ends(const Problem& problem, const Result& result) {
     if (!ri || !rj) continue;
     const Edge& ei = problem.polygon.edge(problem.fingers[limit.i].edge);
     const Edge& ej = problem.polygon.edge(problem.fingers[limit.j].edge);
-    std::vector<kinematics::Extreme> active;
-    if (limit.max) {
-      const kinematics::Extreme e = kinematics::max_distance(ei, ri->s, ej, rj->s);
-      if (near(e.distance, *limit.max, slack)) active.push_back(e);
-    }
-    if (limit.min) {
-      const kinematics::Extreme e = kinematics::min_distance(ei, ri->s, ej, rj->s);
-      if (near(e.distance, *limit.min, slack)) active.push_back(e);
-    }
-    for (const kinematics::Extreme& e : active) {
-      add_grasp_end(out, *ri, e.grasp.s_i, slack);
-      add_grasp_end(out, *rj, e.grasp.s_j, slack);
+    if (limit.max) add_max_ends(out, ei, *ri, ej, *rj, *limit.max, slack);
+    if (limit.min && *limit.min > slack) {  // a minimum of 0 fixes nothing
+      add_min_ends(out, ei, *ri, ej, *rj, *limit.min, slack);
+      add_min_ends(out, ej, *rj, ei, *ri, *limit.min, slack);
     }
   }
   return out;

@@ -313,27 +313,49 @@ TEST_CASE("a figure draws the annuli, the bases, the distance limits and the end
     CHECK(m.fixed_marks == 1);
   }
 
-  SECTION("the gripper: the maximum opening fixes an end of both regions") {
+  SECTION("the gripper: the maximum opening fixes every end, at two tied corner pairs") {
     const Problem p = load_problem(test::shipped_problem("gripper-square-max-opening.json"));
     const Result r = solve(p, Method::global);
     REQUIRE(r.status == Status::found);
     const std::vector<FixedEnd> fixed = fixed_ends(p, r);
-    REQUIRE(fixed.size() == 2);  // one corner pair: an end of each region
-    for (std::size_t finger : {0, 1}) {
-      INFO("finger " << finger);
-      const Interval s = r.regions[finger].s;
-      CHECK(std::count_if(fixed.begin(), fixed.end(), [&](const FixedEnd& f) {
-              return f.finger == finger && f.by == FixedBy::distance && (f.s == s.lo || f.s == s.hi);
-            }) >= 1);
+    // Aligned regions on the right (s = y) and left (s = 3 - y) edges: the
+    // pairs (a_0, a_1) and (b_0, b_1) are the diagonals, both 3.2 long.
+    REQUIRE(fixed.size() == 4);
+    for (const FixedEnd& f : fixed) {
+      CHECK(f.by == FixedBy::distance);
+      CHECK((f.s == r.regions[f.finger].s.lo || f.s == r.regions[f.finger].s.hi));
     }
-    // Independently: the corner pair of the fixed ends is 3.2 apart.
     const Edge& e0 = p.polygon.edge(1);
     const Edge& e1 = p.polygon.edge(3);
-    CHECK(std::abs((e0.point_at(fixed[0].s) - e1.point_at(fixed[1].s)).norm() - 3.2) < 1e-9);
+    const Interval s0 = r.regions[0].s, s1 = r.regions[1].s;
+    CHECK(std::abs((e0.point_at(s0.lo) - e1.point_at(s1.lo)).norm() - 3.2) < 1e-9);
+    CHECK(std::abs((e0.point_at(s0.hi) - e1.point_at(s1.hi)).norm() - 3.2) < 1e-9);
     const LimitMarks m = limit_marks(p, r, dir / "gripper.svg");
     CHECK(m.circles == 0);
     CHECK(m.distance_lines == 1);
     CHECK(m.fixed_marks == fixed.size());
+  }
+
+  SECTION("closed forms on one edge: a reach end, a minimum and a maximum distance") {
+    // The square [0, 3]^2, fingers 0 and 1 on the bottom edge (s = x).
+    Problem p = parse_problem_text(R"({"polygon": [[0, 0], [3, 0], [3, 3], [0, 3]], "fingers": [
+        {"edge": 0, "reach": [0.25, 3]}, {"edge": 0}],
+        "distances": [{"fingers": [1, 0], "min": 1, "max": 2.25}]})", "one-edge");
+    Result r;
+    r.status = Status::found;
+    r.regions = {{0, {0.25, 1}}, {1, {2, 2.5}}};
+    const std::vector<FixedEnd> fixed = fixed_ends(p, r);
+    const auto has = [&](std::size_t finger, double s, FixedBy by) {
+      return std::count_if(fixed.begin(), fixed.end(), [&](const FixedEnd& f) {
+               return f.finger == finger && f.s == s && f.by == by;
+             }) == 1;
+    };
+    CHECK(fixed.size() == 5);
+    CHECK(has(0, 0.25, FixedBy::allowed_set));  // the reach
+    CHECK(has(0, 0.25, FixedBy::distance));      // 2.5 - 0.25 = 2.25, the maximum
+    CHECK(has(1, 2.5, FixedBy::distance));
+    CHECK(has(0, 1, FixedBy::distance));  // 2 - 1 = 1, the minimum
+    CHECK(has(1, 2, FixedBy::distance));
   }
 
   SECTION("a problem without limits has none of these marks, a plain disk its circle") {

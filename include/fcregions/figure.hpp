@@ -52,9 +52,11 @@ Construction construction_of(const Problem& problem, const Result& result);
 // A region end that a kinematic limit holds in place (drawn as a mark): the
 // end lies within tol::kConstraint * L of a boundary of its finger's allowed
 // set (Problem::allowed_pieces) that is not an end of the edge (a reach or a
-// workspace circle), or it is an end of the grasp at which a distance limit
-// is active (the box's largest distance equals `max`, or its smallest
-// equals `min`, within the same slack; docs/kinematics.md section 3).
+// workspace circle), or a distance limit is active there, within the same
+// slack (docs/kinematics.md section 3): the end is in a corner pair at the
+// distance `max` (the box's largest distance is at its corners), or its
+// distance to the other region is `min` > 0, or it is the other region's
+// end nearest to such an end.
 enum class FixedBy { allowed_set, distance };
 struct FixedEnd {
   std::size_t finger = 0;

@@ -341,6 +341,14 @@ def check_schemas_reject(c, schemas, work):
     rejects("problem", {"polygon": [[0, 0], [1, 0], [0, 1]], "fingers": [{"edge": -1}]}, "a negative edge")
     rejects("problem", {"polygon": [[0, 0], [1, 0], [0, 1]], "fingers": [{"edge": 0, "friction": 2e4}]},
             "a friction above the maximum")
+    every = load_json(os.path.join(os.path.dirname(os.path.abspath(__file__)), "every-field.json"))
+    for what, edit in [("a one-link hand finger", lambda h: h["fingers"][0].update(links=[2])),
+                       ("a hand link of length 0", lambda h: h["fingers"][0].update(links=[2, 0])),
+                       ("a hand finger without a base", lambda h: h["fingers"][0].pop("base")),
+                       ("a fingertip radius of 0", lambda h: h.update(fingertip_radius=0))]:
+        broken = copy.deepcopy(every)
+        edit(broken["hand"])
+        rejects("problem", broken, what)
     rejects("shipped-problem", {"polygon": [[0, 0], [1, 0], [0, 1]], "fingers": [{"edge": 0}], "expected": {"lpp": {}}},
             "a misspelt expected key")
     rejects("subspaces", {"subspaces": [], "more": 1}, "an unknown field")
