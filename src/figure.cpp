@@ -336,7 +336,7 @@ class Figure {
     paint_.width(1);
     paint_.segment({layout_.legend_x, 0}, {layout_.legend_x, layout_.height});
     const std::vector<KeyEntry> entries = key_entries();
-    const double room = std::max(100.0, 16.0 * double(entries.size()) + 4);  // for the key
+    const double room = std::max(100.0, 16.0 * double(entries.size()) + 4);  // for the key, 16 a line
     const double bottom = layout_.height - room * paint_.u();
     draw_key(entries, std::max(draw_summary(bottom), bottom) + 8 * paint_.u());
   }
