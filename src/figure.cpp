@@ -185,8 +185,7 @@ class Figure {
       if (limit.max) label += " \u2264 " + format_number(*limit.max, 4);
       const Vec2 along = (b - a).norm() > 0 ? (b - a) / (b - a).norm() : Vec2(1, 0);
       const Vec2 side(along.y(), -along.x());  // above a left-to-right line
-      paint_.colour(kInk);
-      paint_.text_beyond(label, (a + b) / 2, side.y() <= 0 ? side : Vec2(-side), 4, 10);
+      paint_.label_beyond(label, (a + b) / 2, side.y() <= 0 ? side : Vec2(-side), 4, 10, kInk);
     }
   }
 

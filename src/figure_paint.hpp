@@ -92,6 +92,20 @@ class Painter {
                    bool bold = false) const {
     text(s, at + gap * u_ * away, size, bold, 0.5 - 0.5 * away.x(), 0.5 - 0.5 * away.y());
   }
+  // text_beyond in `ink` over a pale box, readable where it crosses lines.
+  void label_beyond(const std::string& s, const Vec2& at, const Vec2& away, double gap, double size,
+                    const Rgb& ink) const {
+    const cairo_text_extents_t e = extents(s, size, false);
+    const Vec2 p = at + gap * u_ * away;
+    const double ax = 0.5 - 0.5 * away.x(), ay = 0.5 - 0.5 * away.y(), pad = 2 * u_;
+    cairo_new_path(cr_);
+    cairo_rectangle(cr_, p.x() - ax * e.width - pad, p.y() - ay * e.height - pad, e.width + 2 * pad,
+                    e.height + 2 * pad);
+    colour({1, 1, 1}, 0.8);
+    cairo_fill(cr_);
+    colour(ink);
+    text_beyond(s, at, away, gap, size);
+  }
   double text_width(const std::string& s, double size, bool bold = false) const {
     return extents(s, size, bold).x_advance;
   }
