@@ -28,6 +28,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr Rgb kInk{0.15, 0.15, 0.15};
 constexpr Rgb kMuted{0.45, 0.45, 0.45};
 constexpr Rgb kStep4{1.0, 0.78, 0.30};
+constexpr Rgb kFixed{0.0, 0.0, 0.0};  // the mark of a region end a limit fixes
 
 // Object coordinates to device coordinates: uniform scale, y up, the box
 // [lo, hi] centred in the rectangle (x0, y0, w, h).
@@ -90,6 +91,20 @@ class Painter {
   void text_beyond(const std::string& s, const Vec2& at, const Vec2& away, double gap, double size,
                    bool bold = false) const {
     text(s, at + gap * u_ * away, size, bold, 0.5 - 0.5 * away.x(), 0.5 - 0.5 * away.y());
+  }
+  // text_beyond in `ink` over a pale box, readable where it crosses lines.
+  void label_beyond(const std::string& s, const Vec2& at, const Vec2& away, double gap, double size,
+                    const Rgb& ink) const {
+    const cairo_text_extents_t e = extents(s, size, false);
+    const Vec2 p = at + gap * u_ * away;
+    const double ax = 0.5 - 0.5 * away.x(), ay = 0.5 - 0.5 * away.y(), pad = 2 * u_;
+    cairo_new_path(cr_);
+    cairo_rectangle(cr_, p.x() - ax * e.width - pad, p.y() - ay * e.height - pad, e.width + 2 * pad,
+                    e.height + 2 * pad);
+    colour({1, 1, 1}, 0.8);
+    cairo_fill(cr_);
+    colour(ink);
+    text_beyond(s, at, away, gap, size);
   }
   double text_width(const std::string& s, double size, bool bold = false) const {
     return extents(s, size, bold).x_advance;

@@ -4,7 +4,9 @@
 #include <cairo.h>
 #include <expat.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -86,6 +88,30 @@ double difference(cairo_surface_t* a, cairo_surface_t* b) {
         }
     }
   return double(differ) / (double(w) * h);
+}
+
+// The values of a style property in an SVG as cairo writes it (a style
+// attribute "...;stroke-dasharray:3,3;..." or an attribute
+// stroke-dasharray="3 3"), with separators as commas and no spaces:
+// "3,3", "rgb(0%,0%,0%)".
+std::vector<std::string> svg_values(const std::string& svg, const std::string& property) {
+  std::vector<std::string> out;
+  for (std::size_t at = svg.find(property); at != std::string::npos; at = svg.find(property, at + 1)) {
+    std::size_t from = at + property.size();
+    if (from < svg.size() && svg[from] == '=') ++from;
+    if (from >= svg.size() || (svg[from] != ':' && svg[from] != '"')) continue;
+    std::string value, raw = svg.substr(from + 1, svg.find_first_of(";\"", from + 1) - from - 1);
+    for (std::size_t k = 0; k < raw.size(); ++k) {
+      if (raw[k] != ' ') value += raw[k];
+      else if (!value.empty() && value.back() != ',' && k + 1 < raw.size() && raw[k + 1] != ',') value += ',';
+    }
+    out.push_back(value);
+  }
+  return out;
+}
+
+std::size_t count_of(const std::vector<std::string>& values, const std::string& value) {
+  return std::count(values.begin(), values.end(), value);
 }
 
 void check_pdf(const fs::path& file) {
@@ -243,5 +269,112 @@ TEST_CASE("solve --svg writes the figure in the format of its extension, and ref
     CHECK_THAT(bad.err, Catch::StartsWith("error: --svg: "));
     CHECK_FALSE(fs::exists(dir / name));
     CHECK_FALSE(fs::exists(dir / "r.json"));
+  }
+}
+
+// What a figure at the default size (one unit = one pixel) draws for a
+// hand's limits, told apart by the marks' own styles (figure.cpp): the
+// workspace circles dashed 3,3, the distance limits dotted 1,3, the fixed
+// ends filled black; each once more in the key when it is drawn at all.
+struct LimitMarks {
+  std::size_t circles, distance_lines, fixed_marks;
+};
+
+LimitMarks limit_marks(const Problem& problem, const Result& result, const fs::path& file) {
+  write_figure(problem, result, file.string());
+  const std::string svg = test::slurp(file);
+  CHECK(check_svg(file).parsed);
+  const std::vector<std::string> dashes = svg_values(svg, "stroke-dasharray"), fills = svg_values(svg, "fill");
+  const auto drawn = [](std::size_t n) { return n > 0 ? n - 1 : 0; };  // without the key's
+  return {drawn(count_of(dashes, "3,3")), drawn(count_of(dashes, "1,3")), drawn(count_of(fills, "rgb(0%,0%,0%)"))};
+}
+
+TEST_CASE("a figure draws the annuli, the bases, the distance limits and the ends a limit fixes",
+          "[figure][kinematics]") {
+  const fs::path dir = test::scratch_dir("figure-limits");
+
+  SECTION("the three-finger hand: two circles per annulus, one distance limit, the hole fixes one end") {
+    const Problem p = load_problem(test::shipped_problem("hand-three-fingers-l-shape.json"));
+    const Result r = solve(p, Method::global);
+    REQUIRE(r.status == Status::found);
+    const std::vector<FixedEnd> fixed = fixed_ends(p, r);
+    // Finger 0's region is a whole piece of its edge: one end at the edge's
+    // vertex (no limit), the other on the inner circle, 2 - sqrt(0.75) from
+    // a vertex. Fingers 1 and 2 reach their whole edges, and fingers 0 and 1
+    // are at least 4 apart, far from their minimum 1.
+    REQUIRE(fixed.size() == 1);
+    CHECK(fixed[0].finger == 0);
+    CHECK(fixed[0].by == FixedBy::allowed_set);
+    const double hole = 2 - std::sqrt(0.75);
+    CHECK(std::min(std::abs(fixed[0].s - hole), std::abs(fixed[0].s - (4 - hole))) < 1e-12);
+    const LimitMarks m = limit_marks(p, r, dir / "hand.svg");
+    CHECK(m.circles == 6);
+    CHECK(m.distance_lines == 1);
+    CHECK(m.fixed_marks == 1);
+  }
+
+  SECTION("the gripper: the maximum opening fixes every end, at two tied corner pairs") {
+    const Problem p = load_problem(test::shipped_problem("gripper-square-max-opening.json"));
+    const Result r = solve(p, Method::global);
+    REQUIRE(r.status == Status::found);
+    const std::vector<FixedEnd> fixed = fixed_ends(p, r);
+    // Aligned regions on the right (s = y) and left (s = 3 - y) edges: the
+    // pairs (a_0, a_1) and (b_0, b_1) are the diagonals, both 3.2 long.
+    REQUIRE(fixed.size() == 4);
+    for (const FixedEnd& f : fixed) {
+      CHECK(f.by == FixedBy::distance);
+      CHECK((f.s == r.regions[f.finger].s.lo || f.s == r.regions[f.finger].s.hi));
+    }
+    const Edge& e0 = p.polygon.edge(1);
+    const Edge& e1 = p.polygon.edge(3);
+    const Interval s0 = r.regions[0].s, s1 = r.regions[1].s;
+    CHECK(std::abs((e0.point_at(s0.lo) - e1.point_at(s1.lo)).norm() - 3.2) < 1e-9);
+    CHECK(std::abs((e0.point_at(s0.hi) - e1.point_at(s1.hi)).norm() - 3.2) < 1e-9);
+    const LimitMarks m = limit_marks(p, r, dir / "gripper.svg");
+    CHECK(m.circles == 0);
+    CHECK(m.distance_lines == 1);
+    CHECK(m.fixed_marks == fixed.size());
+  }
+
+  SECTION("closed forms on one edge: a reach end, a minimum and a maximum distance") {
+    // The square [0, 3]^2, fingers 0 and 1 on the bottom edge (s = x).
+    Problem p = parse_problem_text(R"({"polygon": [[0, 0], [3, 0], [3, 3], [0, 3]], "fingers": [
+        {"edge": 0, "reach": [0.25, 3]}, {"edge": 0}],
+        "distances": [{"fingers": [1, 0], "min": 1, "max": 2.25}]})", "one-edge");
+    Result r;
+    r.status = Status::found;
+    r.regions = {{0, {0.25, 1}}, {1, {2, 2.5}}};
+    const std::vector<FixedEnd> fixed = fixed_ends(p, r);
+    const auto has = [&](std::size_t finger, double s, FixedBy by) {
+      return std::count_if(fixed.begin(), fixed.end(), [&](const FixedEnd& f) {
+               return f.finger == finger && f.s == s && f.by == by;
+             }) == 1;
+    };
+    CHECK(fixed.size() == 5);
+    CHECK(has(0, 0.25, FixedBy::allowed_set));  // the reach
+    CHECK(has(0, 0.25, FixedBy::distance));      // 2.5 - 0.25 = 2.25, the maximum
+    CHECK(has(1, 2.5, FixedBy::distance));
+    CHECK(has(0, 1, FixedBy::distance));  // 2 - 1 = 1, the minimum
+    CHECK(has(1, 2, FixedBy::distance));
+  }
+
+  SECTION("a problem without limits has none of these marks, a plain disk its circle") {
+    for (const char* name : {"square-pinwheel.json", "triangle-three-frictionless.json"}) {
+      INFO(name);
+      const Problem p = load_problem(test::shipped_problem(name));
+      const Result r = solve(p, Method::global);
+      CHECK(fixed_ends(p, r).empty());
+      const LimitMarks m = limit_marks(p, r, dir / (std::string(name) + ".svg"));
+      CHECK(m.circles == 0);
+      CHECK(m.distance_lines == 0);
+      CHECK(m.fixed_marks == 0);
+    }
+    const Problem disk = load_problem(test::shipped_problem("square-friction-workspace.json"));
+    std::size_t disks = 0;
+    for (const Finger& f : disk.fingers) disks += f.workspace.has_value();
+    REQUIRE(disks > 0);
+    const LimitMarks m = limit_marks(disk, solve(disk, Method::global), dir / "disk.svg");
+    CHECK(m.circles == disks);
+    CHECK(m.distance_lines == 0);
   }
 }
