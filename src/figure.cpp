@@ -359,6 +359,10 @@ class Figure {
     if (result_.status == Status::found) {
       row("min length: " + format_number(result_.min_length(), 6));
       row(std::string("certified: ") + (result_.certified ? "yes" : "NO"), 12, !result_.certified);
+      if (const std::optional<LengthBounds>& b = result_.bounds)  // shrunk to meet distance limits
+        row("upper bound: " + format_number(b->upper, 6) + " (" + to_string(b->kind) +
+                "), gap " + format_number(b->upper - result_.min_length(), 2),
+            11);
     } else {
       row("no regions:", 12, true);
       for (const std::string& l : wrap(paint_, result_.reason, 11, width)) row(l, 11);
