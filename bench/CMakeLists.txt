@@ -14,7 +14,8 @@ target_link_libraries(fcregions_bench_alternatives PUBLIC fcregions::fcregions f
 
 # One benchmark program per source file bench_NAME.cpp; all read the
 # instances in problems/bench/ (bench_instances.hpp).
-foreach(name bench_global bench_closure bench_baseline bench_subspaces bench_methods bench_library bench_quality)
+foreach(name bench_global bench_closure bench_baseline bench_subspaces bench_methods bench_library bench_quality
+             bench_kinematics)
   add_executable(${name} ${name}.cpp)
   fcregions_target_settings(${name})
   target_link_libraries(${name} PRIVATE fcregions_bench_alternatives benchmark::benchmark)

@@ -103,12 +103,12 @@ TorqueLpResult torque_lp(const GraspModel& model, const ForceFrame& frame, doubl
   }
   // The simplex starts from the basis of the rows, every column at its lower
   // bound or, when free, at 0: y = 0, t = the box's low corner, m at its own
-  // lower bound. A lower bound on m at
-  // which that point satisfies every row makes the start feasible, so GLPK
-  // has no feasibility phase to end: with tolerances of kSolver that phase
-  // can stop a hair above them and call this always-feasible LP infeasible
-  // (a turned square at friction 5 did). The point is feasible, so the
-  // optimum is at least its m, and the bound cuts nothing off.
+  // lower bound. A lower bound on m at which that point satisfies every row
+  // makes the start feasible, so GLPK has no feasibility phase to end: with
+  // tolerances of kSolver that phase can stop a hair above them and call
+  // this always-feasible LP infeasible (a turned square at friction 5 did).
+  // The point is feasible, so the optimum is at least its m, and the bound
+  // cuts nothing off.
   double m_floor = std::numeric_limits<double>::infinity();
   // The largest right-hand side less the torque term over the box, for the
   // bound on y below.

@@ -183,8 +183,14 @@ MethodOutcome run_combinations(const Problem& problem, const ClosureModel& closu
     // A box outside its combination's constraints is the method's bug:
     // solve() reports it uncertified, as without kinematic limits.
     if (!constraint_violation(sub, *out.box)) out.box = grow_regions(sub, closure, *out.box);
-    unfitted = std::max(unfitted, std::min(min_length(*out.box), max_limits_bound(problem, c.pieces)));
     const std::optional<std::vector<Interval>> fitted = fit_distances(problem, *out.box);
+    // The method's own value bounds this combination; when fitting shrank
+    // it, so does the longest pair within each maximum (else that pair
+    // bound is at least the fitted box's length, and costs milliseconds).
+    const double relaxed = min_length(*out.box);
+    unfitted = std::max(unfitted, fitted && min_length(*fitted) == relaxed
+                                      ? relaxed
+                                      : std::min(relaxed, max_limits_bound(problem, c.pieces)));
     if (!fitted) {
       if (!best.box && best.reason.empty())
         best.reason = "the centre of the regions found breaks a distance limit: " +

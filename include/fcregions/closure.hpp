@@ -16,12 +16,17 @@
 //      Once (A) has found the forces spanning, the LP is bounded; it is solved
 //      in a frame of the force plane in which the forces' second moment is
 //      the identity, so that nearly collinear forces (a needle's) do not need
-//      a separating (y_x, y_y) beyond the simplex's tolerances. A run that
-//      ends in anything but an optimum proves nothing (solver_failed).
+//      a separating (y_x, y_y) beyond the simplex's tolerances. It starts
+//      from a feasible point (m bounded below where y = 0 and t = the low
+//      corner satisfy every row) and with (y_x, y_y) in a box proven to hold
+//      every point the optimum can be, so GLPK has nothing to call
+//      infeasible or unbounded. A run that ends in anything but an optimum
+//      proves nothing (solver_failed).
 // The margin of a grasp is -max(m*_B, m*_C): positive for FC grasps, zero for
 // critical ones (lines of action concurrent, the paper's critical grasps),
 // negative otherwise. It is a length (a torque of unit forces) and is
-// compared with tol::kMargin * L.
+// compared with tol::kMargin * L, widened by the rounding of a margin taken
+// at a long separating direction (tol::kLpRoundingUlps).
 
 #include <optional>
 #include <string>
