@@ -97,6 +97,21 @@ std::vector<Combination> combinations(const Problem& p) {
   return all;
 }
 
+// The distance limits that some grasp of the pieces breaks: the others
+// constrain nothing there, and a method that honours limits itself sees the
+// same problem as without them.
+std::vector<DistanceLimit> limits_that_bind(const Problem& p, const std::vector<Interval>& pieces) {
+  std::vector<DistanceLimit> out;
+  for (const DistanceLimit& d : p.distances) {
+    const Edge& e_i = p.polygon.edge(p.fingers[d.i].edge);
+    const Edge& e_j = p.polygon.edge(p.fingers[d.j].edge);
+    if ((d.max && kinematics::max_distance(e_i, pieces[d.i], e_j, pieces[d.j]).distance > *d.max) ||
+        (d.min && kinematics::min_distance(e_i, pieces[d.i], e_j, pieces[d.j]).distance < *d.min))
+      out.push_back(d);
+  }
+  return out;
+}
+
 // No box in the pieces whose regions keep every max distance limit (with
 // the checker's slack) has a longer min length than this.
 double max_limits_bound(const Problem& p, const std::vector<Interval>& pieces) {
@@ -175,15 +190,22 @@ MethodOutcome run_combinations(const Problem& problem, const ClosureModel& closu
     }
     ++tried;
     const Problem sub = ordinary(problem, c.pieces);
-    MethodOutcome out = method(SolveContext{sub, closure, c.pieces});
+    MethodOutcome out = method(SolveContext{sub, closure, c.pieces, limits_that_bind(problem, c.pieces)});
     if (!out.box) {
       if (!best.box && best.reason.empty()) best.reason = std::move(out.reason);
       continue;
     }
     // A box outside its combination's constraints is the method's bug:
     // solve() reports it uncertified, as without kinematic limits.
-    if (!constraint_violation(sub, *out.box)) out.box = grow_regions(sub, closure, *out.box);
-    const std::optional<std::vector<Interval>> fitted = fit_distances(problem, *out.box);
+    const std::vector<Interval> as_found = *out.box;
+    if (!constraint_violation(sub, as_found)) out.box = grow_regions(sub, closure, as_found);
+    std::optional<std::vector<Interval>> fitted = fit_distances(problem, *out.box);
+    // Growing past a limit and shrinking back about the centres can lose
+    // what the method had (optimize keeps the limits itself): keep the
+    // better of the box grown and fitted and the box as found, fitted.
+    if (!problem.distances.empty() && !constraint_violation(sub, as_found))
+      if (const auto kept = fit_distances(problem, as_found); kept && (!fitted || min_length(*kept) > min_length(*fitted)))
+        fitted = kept;
     // The method's own value bounds this combination; when fitting shrank
     // it, so does the longest pair within each maximum (else that pair
     // bound is at least the fitted box's length, and costs milliseconds).

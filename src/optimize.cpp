@@ -7,6 +7,8 @@
 #include <limits>
 
 #include "fcregions/algorithm2.hpp"
+#include "fcregions/kinematic_limits.hpp"
+#include "fcregions/kinematics.hpp"
 #include "fcregions/subspaces.hpp"
 #include "fcregions/tolerance.hpp"
 
@@ -42,19 +44,25 @@ struct Row {
 // One subspace and one order, as NLopt sees it. Variables, all lengths / L:
 // x = [q: the step-1 arc lengths, then Y in plane coordinates ((Y - centre
 //      of mass) / L, algorithm2.hpp) or Y's arc length on its edge; a_f, b_f
-//      of each finger on a shared edge; z].
+//      of each finger on a shared edge or in a distance limit; z].
+// The affine rows keep every region within its construction and allowed
+// interval; the distance limits are smooth constraints on the a_f, b_f of
+// their two fingers (kinematics.hpp: four per bound).
 class Program {
  public:
   Program(const Algorithm2& algorithm, const Problem& problem, const std::vector<Interval>& allowed,
-          const EdgeOrder& order)
-      : algorithm_(algorithm), problem_(problem), L_(problem.length_scale()), order_(order) {
+          const EdgeOrder& order, const std::vector<DistanceLimit>& distances)
+      : algorithm_(algorithm), problem_(problem), L_(problem.length_scale()), order_(order), distances_(distances) {
     m1_ = algorithm.step1_fingers().size();
     m_ = m1_ + algorithm.step5_size();
-    std::vector<std::size_t> shared;
-    for (const std::vector<std::size_t>& chain : order) shared.insert(shared.end(), chain.begin(), chain.end());
+    std::vector<std::size_t> slotted;
+    for (const std::vector<std::size_t>& chain : order) slotted.insert(slotted.end(), chain.begin(), chain.end());
+    for (const DistanceLimit& d : distances)
+      for (std::size_t f : {d.i, d.j})
+        if (std::find(slotted.begin(), slotted.end(), f) == slotted.end()) slotted.push_back(f);
     slot_.assign(allowed.size(), -1);
-    for (std::size_t s = 0; s < shared.size(); ++s) slot_[shared[s]] = static_cast<int>(m_ + 2 * s);
-    n_ = m_ + 2 * shared.size() + 1;
+    for (std::size_t s = 0; s < slotted.size(); ++s) slot_[slotted[s]] = static_cast<int>(m_ + 2 * s);
+    n_ = m_ + 2 * slotted.size() + 1;
     bounds(allowed);
     rows(allowed);
   }
@@ -71,6 +79,51 @@ class Program {
     return true;
   }
   const std::vector<Row>& constraints() const { return rows_; }
+  const std::vector<DistanceLimit>& distances() const { return distances_; }
+  std::size_t distance_constraint_count() const {
+    std::size_t m = 0;
+    for (const DistanceLimit& d : distances_) m += (d.max ? 4 : 0) + (d.min ? 4 : 0);
+    return m;
+  }
+  // The distance constraints at x (<= 0 when kept), in units of L^2, and
+  // their gradients (n_ per constraint) when `grad` is not null.
+  void distance_constraints(double* result, const double* x, double* grad) const {
+    std::size_t k = 0;
+    for (const DistanceLimit& d : distances_) {
+      const Edge& e_i = problem_.polygon.edge(problem_.fingers[d.i].edge);
+      const Edge& e_j = problem_.polygon.edge(problem_.fingers[d.j].edge);
+      const int a_i = slot_[d.i], a_j = slot_[d.j];
+      const Interval r_i{x[a_i] * L_, x[a_i + 1] * L_}, r_j{x[a_j] * L_, x[a_j + 1] * L_};
+      std::vector<kinematics::Constraint> cs;
+      if (d.max)
+        for (const kinematics::Constraint& c : kinematics::max_distance_constraints(e_i, r_i, e_j, r_j, *d.max))
+          cs.push_back(c);
+      if (d.min)
+        for (const kinematics::Constraint& c : kinematics::min_distance_constraints(e_i, r_i, e_j, r_j, *d.min))
+          cs.push_back(c);
+      for (const kinematics::Constraint& c : cs) {
+        result[k] = c.value / (L_ * L_);
+        if (grad) {
+          double* g = grad + k * n_;
+          std::fill(g, g + n_, 0.0);
+          const int column[4] = {a_i, a_i + 1, a_j, a_j + 1};
+          for (int v = 0; v < 4; ++v) g[column[v]] += c.gradient[v] / L_;
+        }
+        ++k;
+      }
+    }
+  }
+  // The regions of the fingers in a distance limit at x, cut to `box` (the
+  // construction's regions there); the other regions as in `box`.
+  std::vector<Interval> with_limited_ends(const std::vector<double>& x, std::vector<Interval> box) const {
+    for (const DistanceLimit& d : distances_)
+      for (std::size_t f : {d.i, d.j}) {
+        const Interval nlopt{x[slot_[f]] * L_, x[slot_[f] + 1] * L_};
+        box[f] = {std::max(box[f].lo, nlopt.lo), std::min(box[f].hi, std::max(nlopt.hi, nlopt.lo))};
+        box[f].hi = std::max(box[f].hi, box[f].lo);
+      }
+    return box;
+  }
   const std::vector<double>& lower() const { return lower_; }
   const std::vector<double>& upper() const { return upper_; }
 
@@ -197,8 +250,9 @@ class Program {
   const Problem& problem_;
   double L_;
   EdgeOrder order_;
+  std::vector<DistanceLimit> distances_;
   std::size_t m1_ = 0, m_ = 0, n_ = 0;
-  std::vector<int> slot_;  // per finger: index of a_f (b_f follows), -1 when alone on its edge
+  std::vector<int> slot_;  // per finger: index of a_f (b_f follows), -1 when not a variable
   std::vector<Row> rows_;
   std::vector<double> lower_, upper_;
 };
@@ -222,6 +276,10 @@ void constraints(unsigned m, double* result, unsigned n, const double* x, double
   }
 }
 
+void distance_constraints(unsigned, double* result, unsigned, const double* x, double* grad, void* data) {
+  static_cast<const Program*>(data)->distance_constraints(result, x, grad);
+}
+
 struct LocalResult {
   std::vector<double> x;
   int code = 0;  // nlopt::result
@@ -235,6 +293,9 @@ LocalResult refine(const Program& program, std::vector<double> x) {
   opt.set_max_objective(objective, nullptr);
   opt.add_inequality_mconstraint(constraints, const_cast<Program*>(&program),
                                  std::vector<double>(program.constraints().size(), tol::kSolver));
+  if (program.distance_constraint_count() > 0)
+    opt.add_inequality_mconstraint(distance_constraints, const_cast<Program*>(&program),
+                                   std::vector<double>(program.distance_constraint_count(), tol::kSolver));
   opt.set_xtol_rel(kStepTolerance);
   opt.set_maxeval(kMaxEvaluations);
   opt.set_maxtime(kMaxSeconds);
@@ -312,9 +373,23 @@ struct Effort {
   int evaluations = 0;
 };
 
+// The placement within the distance limits of `limited` (fitted to them,
+// kinematic_limits.hpp; the limits NLopt kept leave nothing to fit but its
+// tolerance), or nothing when its centre breaks one.
+std::optional<Placement> within_limits(const Problem& limited, Placement p) {
+  if (limited.distances.empty()) return p;
+  const std::optional<std::vector<Interval>> fitted = kinematic_limits::fit_distances(limited, p.box);
+  if (!fitted) return std::nullopt;
+  p.box = *fitted;
+  p.min_length = kInf;
+  for (const Interval& r : p.box) p.min_length = std::min(p.min_length, r.length());
+  return p;
+}
+
 // One (subspace, order): the global stage runs the heuristic's choices, best
 // first; the local stage refines the best kStarts of them with SLSQP.
-void explore(const Algorithm2& algorithm, const EdgeOrder& order, const Problem& problem,
+// `limited` is the problem with the distance limits the method honours.
+void explore(const Algorithm2& algorithm, const EdgeOrder& order, const Problem& limited,
              const std::vector<Interval>& allowed, Incumbent& incumbent, Effort& effort) {
   const Subspace& s = algorithm.subspace();
   std::vector<Algorithm2::Run> runs;
@@ -327,8 +402,9 @@ void explore(const Algorithm2& algorithm, const EdgeOrder& order, const Problem&
     return a.placement.min_length > b.placement.min_length;
   });
   if (runs.front().failed_step == 0)
-    incumbent.consider(s, {runs.front().placement, algorithm.choices(runs.front()), {}});
-  const Program program(algorithm, problem, allowed, order);
+    if (std::optional<Placement> p = within_limits(limited, runs.front().placement))
+      incumbent.consider(s, {*p, algorithm.choices(runs.front()), {}});
+  const Program program(algorithm, limited, allowed, order, limited.distances);
   if (!program.finite()) return;
   for (std::size_t r = 0; r < std::min(kStarts, runs.size()); ++r) {
     const LocalResult local = refine(program, program.start(runs[r]));
@@ -336,8 +412,10 @@ void explore(const Algorithm2& algorithm, const EdgeOrder& order, const Problem&
     effort.evaluations += local.evaluations;
     const Algorithm2::Run refined = algorithm.run_at(program.step1(local.x), program.y_of(local.x), &order);
     if (refined.failed_step != 0) continue;
-    incumbent.consider(s, {refined.placement, algorithm.choices(refined),
-                           {NloptRun{"LD_SLSQP", local.code, local.evaluations, r}}});
+    Placement placed = refined.placement;
+    placed.box = program.with_limited_ends(local.x, placed.box);
+    if (std::optional<Placement> p = within_limits(limited, placed))
+      incumbent.consider(s, {*p, algorithm.choices(refined), {NloptRun{"LD_SLSQP", local.code, local.evaluations, r}}});
   }
 }
 
@@ -354,13 +432,15 @@ MethodOutcome run_optimize(const SolveContext& context) {
   std::vector<Algorithm2> algorithms;
   for (const Subspace& s : fc_subspaces(model)) algorithms.emplace_back(problem, model, s, context.allowed);
   const std::vector<Item> queue = by_bound(algorithms, orders, problem.min_gap);
+  Problem limited = problem;
+  limited.distances = context.distances;
   Incumbent incumbent(problem.length_scale());
   Effort effort;
   std::size_t explored = 0;
   for (const Item& item : queue) {
     if (item.bound <= incumbent.to_beat()) break;
     ++explored;
-    explore(algorithms[item.algorithm], orders[item.order], problem, context.allowed, incumbent, effort);
+    explore(algorithms[item.algorithm], orders[item.order], limited, context.allowed, incumbent, effort);
   }
   const std::size_t subspaces = algorithms.size();
   MethodOutcome out;

@@ -352,3 +352,44 @@ TEST_CASE("global's proven upper bound under distance limits is above its answer
   CHECK(found >= test::cases(150) / 6);
   CHECK(searched >= found * 2 / 3);
 }
+
+TEST_CASE("optimize keeps the distance limits in its NLopt run: certified, below global's proven bound, often on it",
+          "[kinematics]") {
+  // Near-regular polygons, a maximum distance between fingers 0 and 1 of 1
+  // to 1.3 times their edges' midpoint distance. Shrinking a box about its
+  // centre (what every method's box gets) loses length when the box is not
+  // centred on the limit; optimize's NLopt run moves the regions instead.
+  test::Rng rng(1204);
+  std::uniform_real_distribution<double> unit(0, 1);
+  int found = 0, on_bound = 0, binding = 0;
+  for (int k = 0; k < test::cases(150); ++k) {
+    const std::size_t n = 2 + k % 3, m = 2 * n + 2 * (k % 2);
+    std::vector<Vec2> v;
+    for (std::size_t i = 0; i < m; ++i) {
+      const double a = 2 * M_PI * (static_cast<double>(i) + 0.3 * (unit(rng) - 0.5)) / static_cast<double>(m);
+      v.emplace_back(std::cos(a), std::sin(a));
+    }
+    const Polygon polygon(v);
+    std::vector<Finger> fingers(n);
+    for (std::size_t i = 0; i < n; ++i) fingers[i].edge = (i * m / n + k) % m;
+    Problem p{"near-regular", polygon, polygon.centroid(), 0.2 + 0.6 * unit(rng), fingers, 0.0, std::nullopt};
+    const auto mid = [&](std::size_t i) {
+      const Edge& e = p.polygon.edge(p.fingers[i].edge);
+      return e.point_at(e.length / 2);
+    };
+    p.distances.push_back({0, 1, std::nullopt, (mid(0) - mid(1)).norm() * (1.0 + 0.3 * unit(rng))});
+    const Result g = solve(p, Method::global), o = solve(p, Method::optimize);
+    INFO(to_json(p).dump() << ": " << o.reason);
+    if (g.status != Status::found || o.status != Status::found) continue;
+    ++found;
+    CHECK(o.certified);
+    REQUIRE(g.bounds);
+    CHECK(o.min_length() <= g.bounds->upper + tol::kConstraint * p.length_scale());
+    binding += g.bounds->upper > g.min_length() + 1e-6 * p.length_scale();
+    on_bound += o.min_length() >= g.bounds->upper - 1e-6 * p.length_scale();
+  }
+  WARN(found << " problems solved, " << binding << " where global's shrunk box is below its bound, " << on_bound
+             << " where optimize reaches the bound");
+  CHECK(found >= test::cases(150) / 2);
+  CHECK(on_bound >= found / 2);
+}

@@ -34,6 +34,10 @@ struct SolveContext {
   const Problem& problem;
   const ClosureModel& closure;
   std::vector<Interval> allowed;
+  // The distance limits of the problem run_combinations stripped them from
+  // (kinematic_limits.hpp): a method may honour them itself (optimize
+  // does); its box is fitted to them afterwards either way.
+  std::vector<DistanceLimit> distances = {};
 };
 
 }  // namespace fcregions
