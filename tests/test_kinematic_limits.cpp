@@ -1,9 +1,10 @@
-// Annular workspaces and fingertip distance limits in solve() (issue 12,
-// phase 1; docs/kinematics.md section 7): inactive limits change nothing,
+// Annular workspaces and fingertip distance limits in solve() (issue 12;
+// docs/kinematics.md section 7): inactive limits change nothing,
 // the square with a maximum opening against its closed form, and seeded
 // random problems whose every answer holds its constraints, checked by the
 // certificate and, independently of the kernels, by the point distances of
-// sampled grasps.
+// sampled grasps; global's proven upper bound against a certified random
+// search, and optimize's NLopt run with the limits against that bound.
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -237,9 +238,10 @@ TEST_CASE("kinematic limits that bind nothing change no result", "[kinematics]")
 TEST_CASE("a maximum opening across a square: every method's regions within min(w, mu w, sqrt(D^2 - w^2))",
           "[kinematics]") {
   // docs/kinematics.md section 5: aligned regions are best, l* = min(w, mu w,
-  // sqrt(D^2 - w^2)) for D >= w. Phase 1 shrinks a method's box about its
-  // centre, so each method is at most l* and certified, and a method whose
-  // box is centred on the square reaches it.
+  // sqrt(D^2 - w^2)) for D >= w. A method's box is shrunk about its centre
+  // (optimize's NLopt run keeps the limit itself), so each method is at most
+  // l* and certified, and a method whose box is centred on the square
+  // reaches it.
   int reached = 0, runs = 0;
   for (const double w : {1.0, 2.0})
     for (const double mu : {0.3, 0.7, 2.0})

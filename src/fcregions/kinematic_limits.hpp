@@ -1,10 +1,12 @@
 #pragma once
-// A hand's kinematic limits in the solve() pipeline (issue 12, phase 1;
+// A hand's kinematic limits in the solve() pipeline (issue 12;
 // docs/kinematics.md sections 2 and 7): the pieces an annulus cuts an edge
 // into, and the limits on the distance between two fingertips. The methods
-// see ordinary problems, one per combination of pieces; a box that breaks
-// a distance limit is shrunk about its centre until it holds. Sound, not
-// optimal with distance limits. Internal (src/fcregions/).
+// see ordinary problems, one per combination of pieces, with the distance
+// limits that can bind there (optimize keeps them in its NLopt run); a box
+// that breaks a limit is shrunk about its centre until it holds. Sound;
+// with distance limits the answer is a lower bound, bracketed by an upper
+// bound (Result::bounds). Internal (src/fcregions/).
 
 #include <functional>
 #include <optional>
