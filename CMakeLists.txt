@@ -54,6 +54,9 @@ add_library(fcregions
   src/fixed_ends.cpp
   src/method_details_io.cpp
   src/kinematic_limits.cpp
+  src/quality_frame.cpp
+  src/quality_bound.cpp
+  src/quality_regions.cpp
 )
 if(FCREGIONS_FIGURES)
   target_sources(fcregions PRIVATE src/figure.cpp src/figure_paint.cpp)

@@ -300,6 +300,7 @@ void validate(const Problem& p) {
     require_finite(*p.torque_scale, "torque_scale");
     if (!(*p.torque_scale > 0)) throw InputError("torque_scale", "must be > 0, got " + exact_number(*p.torque_scale));
   }
+  if (p.min_quality) require_non_negative(*p.min_quality, "min_quality");
 }
 
 Problem parse_problem(const json& j, const std::string& default_name) {
@@ -325,6 +326,7 @@ Problem parse_problem(const json& j, const std::string& default_name) {
   if (const json* g = optional_field(j, "min_gap")) gap = number(*g, "min_gap");
   Problem p{std::move(name), std::move(poly), com, mu, std::move(fingers), gap, std::nullopt};
   if (const json* rho = optional_field(j, "torque_scale")) p.torque_scale = number(*rho, "torque_scale");
+  if (const json* q = optional_field(j, "min_quality")) p.min_quality = number(*q, "min_quality");
   if (const json* ds = optional_field(j, "distances")) {
     if (!ds->is_array()) throw InputError("distances", "must be an array of distance limits");
     for (std::size_t k = 0; k < ds->size(); ++k)
@@ -390,6 +392,7 @@ json to_json(const Problem& p) {
             {"fingers", fingers},
             {"min_gap", p.min_gap}};
   if (p.torque_scale) j["torque_scale"] = *p.torque_scale;
+  if (p.min_quality) j["min_quality"] = *p.min_quality;
   for (const DistanceLimit& d : p.distances) {
     json jd = {{"fingers", {d.i, d.j}}};
     if (d.min) jd["min"] = *d.min;

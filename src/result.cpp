@@ -11,6 +11,15 @@ namespace fcregions {
 
 std::string to_string(LengthBounds::Kind k) { return k == LengthBounds::Kind::proven ? "proven" : "relaxation"; }
 
+std::string to_string(ThresholdRegions::Made m) {
+  switch (m) {
+    case ThresholdRegions::Made::shrunk: return "shrunk";
+    case ThresholdRegions::Made::improved: return "improved";
+    case ThresholdRegions::Made::optimal: break;
+  }
+  return "optimal";
+}
+
 std::string to_string(Status s) {
   switch (s) {
     case Status::found: return "found";

@@ -44,6 +44,10 @@ json to_json(const Result& result, const Problem& problem) {
                    {"upper", result.bounds->upper},
                    {"gap", result.bounds->upper - result.min_length()},
                    {"upper_is", to_string(result.bounds->kind)}};
+  if (result.threshold)
+    j["threshold"] = {{"min_quality", result.threshold->min_quality},
+                      {"regions", to_string(result.threshold->made)},
+                      {"cuts", result.threshold->cuts}};
   j["seconds"] = result.seconds;
   const json details = details_json(result.details);
   for (auto it = details.begin(); it != details.end(); ++it) j[it.key()] = it.value();
@@ -97,6 +101,25 @@ LengthBounds parse_bounds(const json& j) {
   if (upper == j.end()) throw InputError("bounds.upper", "is required");
   return {*kind == "proven" ? LengthBounds::Kind::proven : LengthBounds::Kind::relaxation,
           positive_number(*upper, "bounds.upper", true)};
+}
+
+// The "threshold" object that to_json writes.
+ThresholdRegions parse_threshold(const json& j) {
+  if (!j.is_object()) throw InputError("threshold", "must be an object {min_quality, regions, cuts}");
+  ThresholdRegions t;
+  const auto q = j.find("min_quality");
+  if (q == j.end()) throw InputError("threshold.min_quality", "is required");
+  t.min_quality = positive_number(*q, "threshold.min_quality", true);
+  const auto made = j.find("regions");
+  bool known = false;
+  for (ThresholdRegions::Made m :
+       {ThresholdRegions::Made::shrunk, ThresholdRegions::Made::improved, ThresholdRegions::Made::optimal})
+    if (made != j.end() && made->is_string() && *made == to_string(m)) t.made = m, known = true;
+  if (!known) throw InputError("threshold.regions", "must be \"shrunk\", \"improved\" or \"optimal\"");
+  const auto cuts = j.find("cuts");
+  if (cuts == j.end() || !cuts->is_number_unsigned()) throw InputError("threshold.cuts", "must be an integer >= 0");
+  t.cuts = cuts->get<std::size_t>();
+  return t;
 }
 
 }  // namespace
@@ -165,6 +188,7 @@ Result parse_result(const json& j, const Problem& problem) {
   }
   if (const auto q = j.find("quality"); q != j.end()) r.quality = parse_quality(*q, n);
   if (const auto b = j.find("bounds"); b != j.end()) r.bounds = parse_bounds(*b);
+  if (const auto t = j.find("threshold"); t != j.end()) r.threshold = parse_threshold(*t);
   return r;
 }
 

@@ -12,6 +12,7 @@
 #include "fcregions/lp.hpp"
 #include "fcregions/optimize.hpp"
 #include "fcregions/quality.hpp"
+#include "fcregions/quality_regions.hpp"
 
 namespace fcregions {
 namespace {
@@ -89,18 +90,34 @@ Result solve(const Problem& problem, Method method) {
     result.reason = std::move(outcome.reason);
     return finish(result);
   }
+  // With min_quality q > 0 the method's box is brought to q (and grown
+  // within it) by the threshold stage, quality_regions.hpp.
+  std::optional<ThresholdOutcome> threshold;
+  if (min_quality(problem) > 0 && !constraint_violation(problem, *outcome.box)) {
+    threshold = meet_threshold(problem, closure, allowed, method, outcome, kinematic);
+    if (!threshold->box) {
+      result.reason = std::move(threshold->reason);
+      return finish(result);
+    }
+    result.threshold = threshold->record;
+  }
   result.status = Status::found;
   // A box outside the constraints, or with an end that is not a finite
   // number, is the method's bug: it is neither grown nor certified (NaN
   // would pass the comparisons that should stop it).
   const std::vector<Interval> box =
-      constraint_violation(problem, *outcome.box) || kinematic ? *outcome.box
+      threshold                                          ? *threshold->box
+      : constraint_violation(problem, *outcome.box) || kinematic ? *outcome.box
                                                                : grow_regions(problem, closure, *outcome.box);
   for (std::size_t i = 0; i < box.size(); ++i) result.regions.push_back({i, box[i]});
   finish(result);
   result.certified = passes_certificates(problem, closure, box);  // not part of the method's time
   if (result.certified) result.quality = box_quality(closure, torque_scale(problem), box);
-  if (!problem.distances.empty() && (method == Method::global || method == Method::lp))
+  // Regions below the threshold are not an answer (box_quality, exact).
+  if (threshold) result.certified = result.quality && result.quality->epsilon >= min_quality(problem);
+  if (threshold && threshold->upper)
+    result.bounds = LengthBounds{LengthBounds::Kind::proven, *threshold->upper};
+  else if (!problem.distances.empty() && (method == Method::global || method == Method::lp))
     result.bounds = LengthBounds{method == Method::global ? LengthBounds::Kind::proven : LengthBounds::Kind::relaxation,
                                  outcome.unfitted};
   return result;

@@ -52,6 +52,9 @@ struct Problem {
   // The torque scale rho of the grasp quality (quality.hpp); default
   // length_scale().
   std::optional<double> torque_scale;
+  // The threshold q on the Ferrari-Canny quality of every grasp in the
+  // regions (docs/quality.md, section 7); absent or 0: force closure only.
+  std::optional<double> min_quality = std::nullopt;
   std::vector<DistanceLimit> distances = {};
 
   double friction_of(std::size_t finger) const {
@@ -97,8 +100,8 @@ inline constexpr double kMaxFriction = 1e4;
 // edge with its reach inside that edge (0 <= a < b <= length) and its
 // workspace finite with 0 <= inner_radius <= radius, min_gap >= 0, the
 // distance limits on two distinct existing fingers with finite bounds
-// 0 <= min <= max (at least one given), and torque_scale, when given,
-// positive and finite. Throws InputError naming the
+// 0 <= min <= max (at least one given), torque_scale, when given,
+// positive and finite, and min_quality, when given, finite and >= 0. Throws InputError naming the
 // field as the file would ("fingers[2].edge"), with the loader's message.
 // solve() calls it.
 void validate(const Problem& problem);

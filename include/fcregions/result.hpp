@@ -32,6 +32,8 @@ struct Refusal {
   std::string reason;  // in words, naming the count
 };
 
+// With min_quality q > 0, global's regions are a certified lower bound and
+// `upper` (proven) the relaxation bound of docs/quality.md section 7.2.
 // With distance limits between fingertips (Problem::distances) a method's
 // regions come from boxes shrunk to meet them (docs/kinematics.md), so its
 // min length is a certified lower bound, bracketed by `upper`:
@@ -47,6 +49,24 @@ struct LengthBounds {
 };
 std::string to_string(LengthBounds::Kind k);
 
+// With a min_quality q > 0 (Problem::min_quality): how the regions were
+// brought to q (docs/quality.md section 7); every grasp in them has
+// quality >= q (box_quality).
+// - shrunk: the method's force-closure box, each corner moved towards the
+//   box's best grasp until it keeps q (heuristic, lp; and every method
+//   with annuli or distance limits): a lower bound on the optimum;
+// - improved: then its low corner moved by NLopt under the threshold
+//   (optimize, global): still a lower bound;
+// - optimal (global): the min length equals the proven upper bound in
+//   Result::bounds.
+struct ThresholdRegions {
+  enum class Made { shrunk, improved, optimal };
+  double min_quality = 0.0;
+  Made made = Made::shrunk;
+  std::size_t cuts = 0;  // global: the directions of the relaxation behind Result::bounds
+};
+std::string to_string(ThresholdRegions::Made m);
+
 struct Result {
   std::string problem;
   std::string method;
@@ -59,7 +79,8 @@ struct Result {
   // The worst Ferrari-Canny epsilon over the closed regions, with the corner
   // grasp and the direction attaining it (quality.hpp); found results only.
   std::optional<BoxQuality> quality;
-  std::optional<LengthBounds> bounds;  // found results with distance limits, global and lp
+  std::optional<LengthBounds> bounds;  // found results with distance limits, global and lp; global with min_quality > 0
+  std::optional<ThresholdRegions> threshold;  // found results with min_quality > 0
   MethodDetails details;  // what produced the regions (method_details.hpp)
 
   double min_length() const;

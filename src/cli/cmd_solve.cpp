@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -18,7 +19,14 @@ void print_summary(const Result& r, const Problem& problem) {
     std::cout << "  min length " << format_number(r.min_length()) << (r.certified ? "  certified" : "  NOT CERTIFIED");
   std::cout << "  (" << format_number(r.seconds * 1e3, 3) << " ms)\n";
   if (r.status != Status::found) std::cout << "  " << r.reason << "\n";
-  if (r.bounds)
+  if (r.threshold) {
+    std::cout << "  every grasp has quality >= " << format_number(r.threshold->min_quality) << " (regions "
+              << to_string(r.threshold->made) << ")";
+    if (r.bounds)
+      std::cout << "; proven upper bound " << format_number(r.bounds->upper) << ", gap "
+                << format_number(r.bounds->upper - r.min_length());
+    std::cout << "\n";
+  } else if (r.bounds)
     std::cout << "  a lower bound under the distance limits; "
               << (r.bounds->kind == LengthBounds::Kind::proven ? "proven upper bound " : "relaxation bound (distance limits dropped) ")
               << format_number(r.bounds->upper) << ", gap " << format_number(r.bounds->upper - r.min_length()) << "\n";
@@ -55,8 +63,11 @@ int exit_status(const std::vector<Result>& results) {
 }  // namespace
 
 int run_solve(const std::string& problem_file, const std::string& method_name, const std::string& out_file,
-              const std::string& svg_file) {
-  const Problem problem = with_file(problem_file, load_problem);
+              const std::string& svg_file, std::optional<double> min_quality) {
+  if (min_quality && !(std::isfinite(*min_quality) && *min_quality >= 0))
+    throw InputError("--min-quality", "must be a finite number >= 0");
+  Problem problem = with_file(problem_file, load_problem);
+  if (min_quality) problem.min_quality = min_quality;
   if (!svg_file.empty() && !figure_format(svg_file))
     throw InputError("--svg", "'" + svg_file + "' does not end in .svg, .png or .pdf");
   if (!svg_file.empty() && !figures_available())

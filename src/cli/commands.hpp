@@ -33,8 +33,9 @@ auto with_file(const std::string& file, F load) {
 int run_fc(const std::string& problem_file, const std::vector<std::string>& positions);
 // min_quality: also require the regions' worst Ferrari-Canny epsilon to reach it.
 int run_check(const std::string& problem_file, const std::string& result_file, std::optional<double> min_quality);
+// min_quality: overrides the problem's min_quality.
 int run_solve(const std::string& problem_file, const std::string& method, const std::string& out_file,
-              const std::string& svg_file);
+              const std::string& svg_file, std::optional<double> min_quality);
 int run_subspaces(const std::string& problem_file, bool json);
 
 struct LibraryArgs {

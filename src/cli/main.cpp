@@ -30,6 +30,9 @@ int main(int argc, char** argv) {
   solve->add_option("--method", method, "heuristic, optimize, lp, global (default) or all");
   solve->add_option("--out", out, "write the result JSON here");
   solve->add_option("--svg", svg, "draw the regions (Fig. 5 of the paper); .svg, .png or .pdf by extension");
+  double solve_quality = 0;
+  CLI::Option* solve_quality_option = solve->add_option(
+      "--min-quality", solve_quality, "every grasp's Ferrari-Canny epsilon at least this (overrides min_quality)");
 
   bool json = false;
   CLI::App* subspaces = app.add_subcommand("subspaces", "List the convex FC-subspaces (paper's Algorithm 1)");
@@ -78,7 +81,9 @@ int main(int argc, char** argv) {
     if (fc->parsed()) return run_fc(problem, positions);
     if (check->parsed())
       return run_check(problem, result, min_quality_option->count() ? std::optional<double>(min_quality) : std::nullopt);
-    if (solve->parsed()) return run_solve(problem, method, out, svg);
+    if (solve->parsed())
+      return run_solve(problem, method, out, svg,
+                       solve_quality_option->count() ? std::optional<double>(solve_quality) : std::nullopt);
     if (library->parsed()) {
       if (friction->count()) lib.friction = mu;
       return run_library(lib);

@@ -1,0 +1,53 @@
+#pragma once
+// The threshold stage of solve() for a problem with min_quality q > 0
+// (docs/quality.md section 7): a method's force-closure box is brought to
+// regions whose every grasp has quality >= q, certified by box_quality.
+// Internal.
+//
+// - shrink: each corner of the method's box moves towards the best grasp c
+//   of the box (the largest epsilon NLopt finds in it) until it keeps q, by
+//   bisection; each corner's quality is monotone along the way (Lemma 2).
+//   The result is a lower bound on the optimum, not an answer.
+// - improve: from the shrunk box, NLopt (COBYLA) moves the low corner A
+//   under the constraint c_up(A) >= q, the length for each A being the
+//   longest z with c_down(A + z) >= q (bisection; monotone in z).
+// - bound (global): a proven upper bound (quality_bound.hpp), capped by the
+//   method's own optimum at q = 0, and the relaxation's optimum when it
+//   keeps q (then exact).
+// Every region is then grown on its own as far as the box keeps q and the
+// constraints (not with annuli or distance limits, whose boxes are only
+// shrunk: a sub-box keeps them).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fcregions/fast_closure.hpp"
+#include "fcregions/method.hpp"
+#include "fcregions/problem.hpp"
+#include "fcregions/result.hpp"
+#include "fcregions/solve.hpp"
+
+namespace fcregions {
+
+// The problem's threshold q: its min_quality, 0 when absent.
+inline double min_quality(const Problem& problem) { return problem.min_quality.value_or(0.0); }
+
+struct ThresholdOutcome {
+  std::optional<std::vector<Interval>> box;  // within the constraints, every grasp of quality >= q
+  std::string reason;                        // why there is no box
+  ThresholdRegions record;                   // Result::threshold
+  std::optional<double> upper;               // with `bound`: no box that keeps q has a longer min length
+};
+
+// `outcome`: what `method` found at q = 0, with a box (independent, within
+// the constraints). heuristic and lp are shrunk, optimize also improved,
+// global also bounded; the bound is capped by global's own optimum at
+// q = 0 (outcome.unfitted with annuli or distance limits). `kinematic`:
+// the problem has annuli or distance limits (kinematic_limits::active):
+// shrink only, and the box is not grown.
+ThresholdOutcome meet_threshold(const Problem& problem, const ClosureModel& closure,
+                                const std::vector<Interval>& allowed, Method method, const MethodOutcome& outcome,
+                                bool kinematic);
+
+}  // namespace fcregions

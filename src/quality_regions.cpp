@@ -1,0 +1,238 @@
+#include "fcregions/quality_regions.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <nlopt.hpp>
+
+#include "fcregions/number_text.hpp"
+#include "fcregions/quality.hpp"
+#include "fcregions/quality_bound.hpp"
+#include "fcregions/quality_frame.hpp"
+#include "fcregions/tolerance.hpp"
+
+namespace fcregions {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// NLopt's budgets (COBYLA, derivative-free: the corner qualities are
+// piecewise smooth) for the best grasp of a box and for moving the low
+// corner; per free coordinate, plus a floor. The result is certified
+// whatever the run returns, so they only trade time for length.
+constexpr int kEvaluationsPerCoordinate = 60;
+constexpr int kMinEvaluations = 200;
+
+int evaluations(std::size_t n) { return kMinEvaluations + kEvaluationsPerCoordinate * static_cast<int>(n); }
+
+double min_length(const std::vector<Interval>& box) {
+  double z = kInf;
+  for (const Interval& r : box) z = std::min(z, r.length());
+  return z;
+}
+
+using Objective = std::function<double(const std::vector<double>&)>;
+
+// Runs COBYLA from x within [lower, upper], maximising f subject to
+// g(x) <= 0 when g is given; returns the best point it met (its last one
+// when it failed).
+std::vector<double> cobyla(const Objective& f, const Objective* g, std::vector<double> x,
+                           const std::vector<double>& lower, const std::vector<double>& upper, double step) {
+  auto eval = [](unsigned n, const double* v, double*, void* data) {
+    return (*static_cast<const Objective*>(data))(std::vector<double>(v, v + n));
+  };
+  nlopt::opt opt(nlopt::LN_COBYLA, static_cast<unsigned>(x.size()));
+  opt.set_lower_bounds(lower);
+  opt.set_upper_bounds(upper);
+  opt.set_max_objective(eval, const_cast<Objective*>(&f));
+  if (g) opt.add_inequality_constraint(eval, const_cast<Objective*>(g), 0.0);
+  opt.set_initial_step(step);
+  opt.set_xtol_abs(tol::kSolver * step);
+  opt.set_maxeval(evaluations(x.size()));
+  double value = 0;
+  try {
+    opt.optimize(x, value);
+  } catch (const std::exception&) {
+    // A failed run keeps its last point; the caller certifies what it gets.
+  }
+  return x;
+}
+
+class Threshold {
+ public:
+  Threshold(const Problem& problem, const QualityFrame& frame) : problem_(&problem), frame_(&frame) {}
+
+  // Whether the box is within the constraints and keeps q.
+  bool keeps(const std::vector<Interval>& box) const {
+    return !constraint_violation(*problem_, box) && frame_->keeps(frame_->low(box), frame_->high(box));
+  }
+
+  // The grasp of the box with the largest epsilon NLopt finds (frame
+  // coordinates), from its centre.
+  std::vector<double> best_grasp(const std::vector<Interval>& box) const {
+    const std::vector<double> a = frame_->low(box), b = frame_->high(box);
+    std::vector<double> mid;
+    for (std::size_t i = 0; i < a.size(); ++i) mid.push_back(a[i] + (b[i] - a[i]) / 2);
+    const Objective epsilon = [&](const std::vector<double>& x) {
+      return std::min(frame_->up(x).value, frame_->down(x).value);
+    };
+    std::vector<double> c = cobyla(epsilon, nullptr, mid, a, b, min_length(box) / 4);
+    return epsilon(c) >= epsilon(mid) ? c : mid;
+  }
+
+  // Each corner of the box moved towards c (a grasp of quality >= q) until
+  // it keeps q: the corners are nested along the way, so each corner's
+  // quality is monotone in the step (docs/quality.md, Lemma 2).
+  std::vector<Interval> shrink(const std::vector<Interval>& box, const std::vector<double>& c) const {
+    const std::vector<double> a = frame_->low(box), b = frame_->high(box);
+    auto towards = [&](const std::vector<double>& from, double s) {
+      std::vector<double> x = from;
+      for (std::size_t i = 0; i < x.size(); ++i) x[i] += s * (c[i] - from[i]);
+      return x;
+    };
+    const double q = frame_->threshold();
+    const double sa = smallest_keeping([&](double s) { return frame_->up(towards(a, s)).value >= q; }, 0.0, 1.0);
+    const double sb = smallest_keeping([&](double s) { return frame_->down(towards(b, s)).value >= q; }, 0.0, 1.0);
+    return frame_->box(towards(a, sa), towards(b, sb));
+  }
+
+  // The longest z for the low corner a: within the allowed intervals, the
+  // order of the fingers sharing an edge (as in `order`, min_gap apart),
+  // and c_down(a + z) >= q; negative when no z >= 0 qualifies, by how far.
+  double length_at(const std::vector<double>& a, const std::vector<std::pair<std::size_t, std::size_t>>& order) const {
+    double cap = kInf;
+    for (std::size_t i = 0; i < a.size(); ++i) cap = std::min(cap, frame_->hi(i) - a[i]);
+    for (const auto& [i, j] : order) cap = std::min(cap, a[j] - a[i] - problem_->min_gap);
+    if (cap < 0) return cap;
+    const double q = frame_->threshold();
+    auto b = [&](double z) {
+      std::vector<double> x = a;
+      for (double& v : x) v += z;
+      return x;
+    };
+    const double at0 = frame_->down(a).value;
+    if (at0 < q) return (at0 - q) * frame_->length_scale();
+    const double t = smallest_keeping([&](double s) { return frame_->down(b(cap - s)).value >= q; }, 0.0, cap);
+    return cap - t;
+  }
+
+  // From a box that keeps q: NLopt over the low corner a, maximising
+  // length_at(a) under c_up(a) >= q; the box it ends at when it keeps q
+  // and is longer, else the box itself.
+  std::vector<Interval> improve(const std::vector<Interval>& box) const {
+    const std::vector<double> a0 = frame_->low(box);
+    // Consecutive fingers on one edge, in the box's order.
+    std::vector<std::pair<std::size_t, std::size_t>> order;
+    for (std::size_t i = 0; i < a0.size(); ++i) {
+      std::optional<std::size_t> next;
+      for (std::size_t j = 0; j < a0.size(); ++j)
+        if (j != i && problem_->fingers[j].edge == problem_->fingers[i].edge && a0[j] > a0[i] &&
+            (!next || a0[j] < a0[*next]))
+          next = j;
+      if (next) order.push_back({i, *next});
+    }
+    const double q = frame_->threshold();
+    const Objective length = [&](const std::vector<double>& a) { return length_at(a, order); };
+    const Objective below = [&](const std::vector<double>& a) { return q - frame_->up(a).value; };
+    std::vector<double> lower, upper;
+    for (std::size_t i = 0; i < a0.size(); ++i) {
+      lower.push_back(frame_->lo(i));
+      upper.push_back(frame_->hi(i));
+    }
+    const std::vector<double> end = cobyla(length, &below, a0, lower, upper, min_length(box) / 4);
+    // COBYLA may end a hair outside its constraint: moving towards
+    // max(end, a0), where c_up >= c_up(a0) >= q, raises c_up monotonically.
+    auto towards = [&](double s) {
+      std::vector<double> x = end;
+      for (std::size_t i = 0; i < x.size(); ++i) x[i] += s * (std::max(end[i], a0[i]) - end[i]);
+      return x;
+    };
+    const std::vector<double> a = towards(smallest_keeping([&](double s) { return below(towards(s)) <= 0; }, 0.0, 1.0));
+    const double z = length_at(a, order);
+    if (!(z > min_length(box))) return box;
+    std::vector<double> b = a;
+    for (double& v : b) v += z;
+    const std::vector<Interval> out = frame_->box(a, b);
+    return keeps(out) ? out : box;
+  }
+
+  // Every region grown on its own, each end as far as the box stays
+  // within the constraints and keeps q (both monotone in the step).
+  std::vector<Interval> grow(std::vector<Interval> box) const {
+    for (std::size_t i = 0; i < box.size(); ++i) {
+      const Interval allowed = *problem_->allowed(i);
+      for (const bool low_end : {true, false}) {
+        const double room = low_end ? box[i].lo - allowed.lo : allowed.hi - box[i].hi;
+        if (!(room > 0)) continue;
+        auto moved = [&](double step) {
+          std::vector<Interval> b = box;
+          (low_end ? b[i].lo : b[i].hi) += low_end ? -step : step;
+          return b;
+        };
+        const double t = smallest_keeping([&](double s) { return keeps(moved(room - s)); }, 0.0, room);
+        box = moved(room - t);
+      }
+    }
+    return box;
+  }
+
+ private:
+  const Problem* problem_;
+  const QualityFrame* frame_;
+};
+
+}  // namespace
+
+ThresholdOutcome meet_threshold(const Problem& problem, const ClosureModel& closure,
+                                const std::vector<Interval>& allowed, Method method, const MethodOutcome& outcome,
+                                bool kinematic) {
+  const std::vector<Interval>& box = *outcome.box;
+  const double q = min_quality(problem), rho = torque_scale(problem);
+  const QualityFrame frame(closure, rho, q, allowed);
+  const Threshold threshold(problem, frame);
+  ThresholdOutcome out;
+  out.record.min_quality = q;
+  // On the equator the support is the same for every grasp (docs/quality.md
+  // section 2): when it is below q, no grasp reaches q.
+  const double equator = equator_support(quality_wrenches(closure.model(), rho, frame.grasp(frame.low(box)))).value;
+  if (equator < q) {
+    out.upper = 0.0;
+    out.reason = "no grasp on these edges has quality " + exact_number(q) +
+                 ": the forces alone resist a unit force in the worst direction with " + exact_number(equator);
+    return out;
+  }
+  std::optional<std::vector<Interval>> best;
+  const std::vector<double> c = threshold.best_grasp(box);
+  const double best_epsilon = std::min(frame.up(c).value, frame.down(c).value);
+  if (best_epsilon >= q) {
+    best = threshold.shrink(box, c);
+    out.record.made = ThresholdRegions::Made::shrunk;
+  }
+  if (best && (method == Method::optimize || method == Method::global) && !kinematic) {
+    const std::vector<Interval> improved = threshold.improve(*best);
+    if (min_length(improved) > min_length(*best)) {
+      best = improved;
+      out.record.made = ThresholdRegions::Made::improved;
+    }
+  }
+  if (method == Method::global) {
+    const double floor = best ? min_length(*best) : 0.0;
+    const QualityBound bound = bound_min_length(frame, floor, {best ? *best : box}, [&](const std::vector<Interval>& b) {
+      return !kinematic && threshold.keeps(b);
+    });
+    out.record.cuts = bound.cuts;
+    out.upper = std::min(kinematic ? outcome.unfitted : min_length(box), bound.upper);
+    if (bound.found && min_length(*bound.found) > floor) best = bound.found;
+    if (best && min_length(*best) >= *out.upper) out.record.made = ThresholdRegions::Made::optimal;
+  }
+  if (best && !kinematic) best = threshold.grow(*best);
+  if (!best || !(min_length(*best) > tol::kRegion * frame.length_scale()) || !threshold.keeps(*best)) {
+    out.reason = "no regions of positive length whose every grasp has quality " + exact_number(q) +
+                 " were found: the best grasp of the method's force-closure box has quality " +
+                 exact_number(std::max(0.0, best_epsilon));
+    return out;
+  }
+  out.box = best;
+  return out;
+}
+
+}  // namespace fcregions
