@@ -15,12 +15,20 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// NLopt's budgets (COBYLA, derivative-free: the corner qualities are
-// piecewise smooth) for the best grasp of a box and for moving the low
-// corner; per free coordinate, plus a floor. The result is certified
+// NLopt's budget (COBYLA, derivative-free: the corner qualities are
+// piecewise smooth) for moving the low corner; per free coordinate, plus a
+// floor. The result is certified
 // whatever the run returns, so they only trade time for length.
 constexpr int kEvaluationsPerCoordinate = 60;
 constexpr int kMinEvaluations = 200;
+
+// Rounds of the compass search for a box's best grasp: with steps halved
+// whenever no coordinate move improves, 30 halvings take a quarter of a
+// region below 1e-9 of it; the rest allow moves.
+constexpr int kCompassRounds = 200;
+// Fingers up to which the best grasp's search starts from every corner of
+// the box too (2^10 corners, each two hemisphere minima).
+constexpr std::size_t kCornerFingers = 10;
 
 int evaluations(std::size_t n) { return kMinEvaluations + kEvaluationsPerCoordinate * static_cast<int>(n); }
 
@@ -33,9 +41,9 @@ double min_length(const std::vector<Interval>& box) {
 using Objective = std::function<double(const std::vector<double>&)>;
 
 // Runs COBYLA from x within [lower, upper], maximising f subject to
-// g(x) <= 0 when g is given; returns the best point it met (its last one
+// g(x) <= 0; returns the best point it met (its last one
 // when it failed).
-std::vector<double> cobyla(const Objective& f, const Objective* g, std::vector<double> x,
+std::vector<double> cobyla(const Objective& f, const Objective& g, std::vector<double> x,
                            const std::vector<double>& lower, const std::vector<double>& upper, double step) {
   auto eval = [](unsigned n, const double* v, double*, void* data) {
     return (*static_cast<const Objective*>(data))(std::vector<double>(v, v + n));
@@ -44,7 +52,7 @@ std::vector<double> cobyla(const Objective& f, const Objective* g, std::vector<d
   opt.set_lower_bounds(lower);
   opt.set_upper_bounds(upper);
   opt.set_max_objective(eval, const_cast<Objective*>(&f));
-  if (g) opt.add_inequality_constraint(eval, const_cast<Objective*>(g), 0.0);
+  opt.add_inequality_constraint(eval, const_cast<Objective*>(&g), 0.0);
   opt.set_initial_step(step);
   opt.set_xtol_abs(tol::kSolver * step);
   opt.set_maxeval(evaluations(x.size()));
@@ -66,17 +74,46 @@ class Threshold {
     return !constraint_violation(*problem_, box) && frame_->keeps(frame_->low(box), frame_->high(box));
   }
 
-  // The grasp of the box with the largest epsilon NLopt finds (frame
-  // coordinates), from its centre.
+  // A grasp of the box with a large epsilon (frame coordinates): compass
+  // search (epsilon is a minimum of smooth pieces, on which a
+  // derivative-free local search with shrinking steps is robust), each
+  // finger's step starting at a quarter of its region, from the best of
+  // the box's centre and, up to kCornerFingers fingers, its corners (where
+  // epsilon, a minimum of functions monotone along each finger's
+  // direction, is often largest).
   std::vector<double> best_grasp(const std::vector<Interval>& box) const {
     const std::vector<double> a = frame_->low(box), b = frame_->high(box);
-    std::vector<double> mid;
-    for (std::size_t i = 0; i < a.size(); ++i) mid.push_back(a[i] + (b[i] - a[i]) / 2);
-    const Objective epsilon = [&](const std::vector<double>& x) {
-      return std::min(frame_->up(x).value, frame_->down(x).value);
-    };
-    std::vector<double> c = cobyla(epsilon, nullptr, mid, a, b, min_length(box) / 4);
-    return epsilon(c) >= epsilon(mid) ? c : mid;
+    auto epsilon = [&](const std::vector<double>& t) { return std::min(frame_->up(t).value, frame_->down(t).value); };
+    std::vector<double> x, step;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      x.push_back(a[i] + (b[i] - a[i]) / 2);
+      step.push_back((b[i] - a[i]) / 4);
+    }
+    double value = epsilon(x);
+    if (a.size() <= kCornerFingers)
+      for (std::size_t mask = 0; mask < (std::size_t{1} << a.size()); ++mask) {
+        std::vector<double> corner = a;
+        for (std::size_t i = 0; i < a.size(); ++i)
+          if (mask >> i & 1) corner[i] = b[i];
+        const double v = epsilon(corner);
+        if (v > value) value = v, x = std::move(corner);
+      }
+    const double smallest = tol::kConstraint * frame_->length_scale();
+    for (int round = 0; round < kCompassRounds; ++round) {
+      bool moved = false;
+      for (std::size_t i = 0; i < x.size(); ++i)
+        for (const double sign : {1.0, -1.0}) {
+          std::vector<double> y = x;
+          y[i] = std::clamp(y[i] + sign * step[i], a[i], b[i]);
+          const double v = epsilon(y);
+          if (v > value) value = v, x = std::move(y), moved = true;
+        }
+      if (moved) continue;
+      bool small = true;
+      for (double& h : step) small = (h /= 2) <= smallest && small;
+      if (small) break;
+    }
+    return x;
   }
 
   // Each corner of the box moved towards c (a grasp of quality >= q) until
@@ -138,7 +175,7 @@ class Threshold {
       lower.push_back(frame_->lo(i));
       upper.push_back(frame_->hi(i));
     }
-    const std::vector<double> end = cobyla(length, &below, a0, lower, upper, min_length(box) / 4);
+    const std::vector<double> end = cobyla(length, below, a0, lower, upper, min_length(box) / 4);
     // COBYLA may end a hair outside its constraint: moving towards
     // max(end, a0), where c_up >= c_up(a0) >= q, raises c_up monotonically.
     auto towards = [&](double s) {

@@ -1,0 +1,228 @@
+// Regions whose every grasp keeps a quality threshold (Problem::min_quality,
+// docs/quality.md section 7): the frictionless pinwheel's closed form,
+// every found result certified above q (box_quality and sampled grasps),
+// global's bounds against every method, q = 0 changing nothing, the
+// format and the command line.
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "fcregions/error.hpp"
+#include "fcregions/fast_closure.hpp"
+#include "fcregions/quality.hpp"
+#include "fcregions/result_io.hpp"
+#include "fcregions/solve.hpp"
+#include "fcregions/tolerance.hpp"
+#include "support/random_problems.hpp"
+#include "support/run_cli.hpp"
+#include "support/shipped_problems.hpp"
+
+using namespace fcregions;
+using test::Rng;
+
+namespace {
+
+// The text of the results without their times (the only field that differs
+// between two runs of one problem).
+std::string without_seconds(const Result& r, const Problem& p) {
+  Result copy = r;
+  copy.seconds = 0;
+  return result_file_text({copy}, p).value_or("uncertified");
+}
+
+// The frictionless pinwheel (docs/quality.md section 5): the box with every
+// offset in [a0, 1] has worst epsilon a0 / sqrt(2 + (a0 + 1)^2), so the
+// symmetric regions for the threshold q have length 1 - a0 with
+// a0 = q sqrt(2 + (a0 + 1)^2), a contraction for q < 1 / 2 (its slope is
+// at most q (a0 + 1) / sqrt(2 + (a0 + 1)^2) < q): iterated to its fixed point.
+double pinwheel_length(double q) {
+  double a0 = 0;
+  for (int k = 0; k < 200; ++k) a0 = q * std::sqrt(2 + (a0 + 1) * (a0 + 1));
+  return 1 - a0;
+}
+
+// Every grasp of the result's regions keeps q: box_quality (exact), the
+// corners' and sampled grasps' epsilon (independent of the two-corner
+// theorem), within the rounding of the plane computation.
+void check_keeps(Rng& rng, const Problem& p, const Result& r, double q) {
+  const std::vector<Interval> box = box_of(r.regions);
+  const ClosureModel closure(build_grasp_model(p));
+  const double rho = torque_scale(p);
+  CHECK(r.certified);
+  CHECK(box_quality(closure, rho, box).epsilon >= q);
+  REQUIRE(r.quality);
+  CHECK(r.quality->epsilon >= q);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (int k = 0; k < 40; ++k) {
+    std::vector<double> t;
+    for (const Interval& s : box) t.push_back(k < 2 ? (k == 0 ? s.lo : s.hi) : s.lo + unit(rng) * s.length());
+    CHECK(grasp_quality(closure.model(), rho, t).epsilon >= q - 1e-12);
+  }
+}
+
+// Lengths that agree up to the slack with which regions are compared with
+// the constraints (tolerance.hpp).
+double same_length(const Problem& p) { return tol::kConstraint * p.length_scale(); }
+
+}  // namespace
+
+TEST_CASE("global with min_quality brackets the pinwheel's closed form", "[quality]") {
+  Problem p = load_problem(test::shipped_problem("square-pinwheel.json"));
+  Rng rng(11);
+  for (const double q : {0.02, 0.05, 0.1, 0.2, 0.3}) {
+    CAPTURE(q);
+    p.min_quality = q;
+    const double z = pinwheel_length(q);
+    // The symmetric box of length z keeps q (it is feasible), so the proven
+    // upper bound is at least z; the lower bound is a length attained.
+    const ClosureModel closure(build_grasp_model(p));
+    const std::vector<Interval> symmetric{{2 - z, 2}, {2 - z, 2}, {0, z}, {0, z}};
+    CHECK(std::abs(box_quality(closure, torque_scale(p), symmetric).epsilon - q) <= 1e-12);
+    const Result r = solve(p, Method::global);
+    REQUIRE(r.status == Status::found);
+    check_keeps(rng, p, r, q);
+    REQUIRE(r.bounds);
+    CHECK(r.bounds->kind == LengthBounds::Kind::proven);
+    CHECK(r.bounds->upper >= z - 1e-12);
+    CHECK(r.min_length() <= r.bounds->upper);
+    // Measured: the lower bound reaches the symmetric box, and the bound
+    // comes within 4.3e-3 of it (upper - z: 1.0e-8 at q = 0.02, 2.1e-12 at
+    // 0.05, 3.4e-7 at 0.1, 4.2e-3 at 0.2, 2.7e-4 at 0.3).
+    CHECK(r.min_length() >= z - 1e-9);
+    CHECK(r.bounds->upper <= z + 5e-3);
+    WARN("q = " << q << ": lower - z = " << r.min_length() - z << ", upper - z = " << r.bounds->upper - z);
+    REQUIRE(r.threshold);
+    CHECK(r.threshold->min_quality == q);
+    // optimize reaches it too; no method passes the proven bound (heuristic
+    // and lp only shrink their boxes, which may hold no grasp of quality q).
+    for (Method m : kAllMethods) {
+      const Result other = solve(p, m);
+      CAPTURE(to_string(m));
+      if (m == Method::heuristic || m == Method::lp) {
+        if (other.status == Status::none) continue;
+      }
+      REQUIRE(other.status == Status::found);
+      check_keeps(rng, p, other, q);
+      CHECK(other.min_length() <= r.bounds->upper + same_length(p));
+      if (m == Method::optimize) CHECK(other.min_length() >= z - 1e-9);
+    }
+  }
+}
+
+TEST_CASE("every method's regions keep min_quality, below global's proven bound", "[quality]") {
+  Rng rng(1101);
+  int found = 0, cases = 0, closed = 0;
+  for (int k = 0; k < test::cases(60); ++k) {
+    test::RandomProblemOptions options;
+    options.fingers = 3 + k % 2;
+    options.friction = k % 3 == 0 ? 0.0 : 0.2 + 0.6 * (k % 5) / 4.0;
+    options.convex = k % 4 != 3;
+    options.kinematic_limits = k % 5 == 4;
+    Problem p = test::random_problem(rng, options);
+    const Result plain = solve(p, Method::global);
+    if (plain.status != Status::found) continue;
+    // A threshold that some grasp of global's box can reach: a fraction of
+    // the best epsilon among its centre and a few random grasps in it.
+    const ClosureModel closure(build_grasp_model(p));
+    const std::vector<Interval> box = box_of(plain.regions);
+    std::vector<double> centre;
+    for (const Interval& s : box) centre.push_back((s.lo + s.hi) / 2);
+    const double best = grasp_quality(closure.model(), torque_scale(p), centre).epsilon;
+    if (!(best > 1e-6)) continue;
+    const double q = best * (0.2 + 0.6 * (k % 4) / 3.0);
+    p.min_quality = q;
+    INFO(problem_text(p));
+    ++cases;
+    const Result global = solve(p, Method::global);
+    REQUIRE(global.status == Status::found);  // the centre grasp keeps q, so shrinking global's box does
+    check_keeps(rng, p, global, q);
+    REQUIRE(global.bounds);
+    CHECK(global.min_length() <= global.bounds->upper + same_length(p));
+    CHECK(global.bounds->upper <= plain.min_length() + same_length(p));  // quality >= q > 0 implies FC
+    closed += global.bounds->upper - global.min_length() <= 1e-6 * p.length_scale();
+    for (Method m : {Method::heuristic, Method::optimize, Method::lp}) {
+      const Result r = solve(p, m);
+      CAPTURE(to_string(m));
+      if (r.status != Status::found) continue;
+      ++found;
+      check_keeps(rng, p, r, q);
+      CHECK(r.min_length() <= global.bounds->upper + same_length(p));
+    }
+  }
+  WARN(cases << " problems, " << found << " other results found, global's gap below 1e-6 L on " << closed);
+  CHECK(cases >= test::cases(60) / 3);
+}
+
+TEST_CASE("min_quality 0 or absent changes no result", "[quality]") {
+  std::vector<Problem> problems;
+  for (const std::string& f : test::shipped_problem_files()) problems.push_back(load_problem(f));
+  Rng rng(1102);
+  for (int k = 0; k < test::cases(20); ++k) problems.push_back(test::sweep_problem(rng, k));
+  for (Problem p : problems) {
+    INFO(problem_text(p));
+    p.min_quality.reset();
+    Problem zero = p;
+    zero.min_quality = 0.0;
+    for (Method m : kAllMethods) {
+      const Result a = solve(p, m), b = solve(zero, m);
+      CHECK(!b.threshold);
+      CHECK(without_seconds(a, p) == without_seconds(b, p));
+    }
+  }
+}
+
+TEST_CASE("min_quality is read, validated and written back", "[quality]") {
+  const std::string base = R"({"polygon": [[-1, -1], [1, -1], [1, 1], [-1, 1]], "fingers": [{"edge": 1}, {"edge": 3}, {"edge": 2}, {"edge": 0}])";
+  const Problem p = parse_problem_text(base + R"(, "min_quality": 0.125})", "q");
+  REQUIRE(p.min_quality);
+  CHECK(*p.min_quality == 0.125);
+  CHECK(parse_problem_text(problem_text(p), "q").min_quality == p.min_quality);
+  CHECK(!parse_problem_text(base + "}", "q").min_quality);
+  CHECK(!parse_problem_text(problem_text(parse_problem_text(base + "}", "q")), "q").min_quality);
+  for (const std::string bad : {"-0.5", "\"high\"", "true"}) {
+    CAPTURE(bad);
+    try {
+      parse_problem_text(base + R"(, "min_quality": )" + bad + "}", "q");
+      FAIL("accepted");
+    } catch (const InputError& e) {
+      CHECK(e.field() == "min_quality");
+    }
+  }
+  Problem nan = p;
+  nan.min_quality = std::nan("");
+  CHECK_THROWS_AS(validate(nan), InputError);
+}
+
+TEST_CASE("a result's threshold record is written and read back", "[quality]") {
+  Problem p = load_problem(test::shipped_problem("square-pinwheel.json"));
+  p.min_quality = 0.1;
+  const Result r = solve(p, Method::global);
+  REQUIRE(r.threshold);
+  const std::optional<std::string> text = result_file_text({r}, p);
+  REQUIRE(text);
+  const nlohmann::json j = nlohmann::json::parse(*text);
+  CHECK(j["threshold"]["min_quality"] == 0.1);
+  CHECK(j["threshold"]["cuts"] == r.threshold->cuts);
+  CHECK(j["bounds"]["upper_is"] == "proven");
+  const std::vector<Result> back = parse_result_file_text(*text, p);
+  REQUIRE(back.size() == 1);
+  REQUIRE(back[0].threshold);
+  CHECK(back[0].threshold->made == r.threshold->made);
+  CHECK(back[0].threshold->cuts == r.threshold->cuts);
+  CHECK(back[0].threshold->min_quality == 0.1);
+}
+
+TEST_CASE("solve --min-quality overrides the problem's, and check certifies it", "[quality]") {
+  const std::string pinwheel = test::shipped_problem("square-pinwheel.json");
+  const std::string out = (test::scratch_dir("quality-regions") / "q.json").string();
+  const test::CliRun run = test::run_cli("solve " + pinwheel + " --min-quality 0.1 --out " + out);
+  CHECK(run.status == 0);
+  CHECK_THAT(run.out, Catch::Contains("every grasp has quality >= 0.1") && Catch::Contains("proven upper bound"));
+  CHECK(test::run_cli("check " + pinwheel + " " + out + " --min-quality 0.1").status == 0);
+  const nlohmann::json j = nlohmann::json::parse(test::slurp(out));
+  CHECK(std::abs(j["min_length"].get<double>() - pinwheel_length(0.1)) <= 1e-9);
+  const test::CliRun bad = test::run_cli("solve " + pinwheel + " --min-quality -1");
+  CHECK(bad.status == 2);
+  CHECK_THAT(bad.err, Catch::Contains("--min-quality"));
+}
