@@ -182,12 +182,15 @@ Method method_named(const std::string& name) {
   return *method;
 }
 
-PyResult solve_problem(const ProblemPtr& problem, const std::string& method_name) {
+// min_quality, when given, overrides the problem's (solve --min-quality).
+PyResult solve_problem(const ProblemPtr& problem, const std::string& method_name, std::optional<double> min_quality) {
   const Method method = method_named(method_name);
   require_fingers(*problem);
+  Problem p = *problem;
+  if (min_quality) p.min_quality = min_quality;
   py::gil_scoped_release release;
   free_glpk_at_thread_exit();
-  return PyResult{solve(*problem, method), problem};
+  return PyResult{solve(p, method), problem};
 }
 
 // For bench/bench_python.py: the wall time of each of `repeats` solve()
@@ -460,6 +463,9 @@ ValueError) naming the field.)")
           "The friction coefficient of fingers without their own.")
       .def_property_readonly("min_gap", [](const Problem& p) { return p.min_gap; })
       .def_property_readonly(
+          "min_quality", [](const Problem& p) { return p.min_quality; },
+          "The quality threshold of every grasp in the regions (docs/quality.md section 7), or None.")
+      .def_property_readonly(
           "finger_edges",
           [](const Problem& p) {
             std::vector<std::int64_t> edges;
@@ -523,7 +529,17 @@ Its to_dict() is the CLI's result file (solve --out), to_json() its text.)")
           "For global and lp, when found on a problem with distance limits: the\n"
           "min length is a certified lower bound, {'lower': ..., 'upper': ...,\n"
           "'gap': ..., 'upper_is': 'proven' | 'relaxation'} as in the result file\n"
-          "(docs/kinematics.md section 7); None otherwise.")
+          "(docs/kinematics.md section 7); for global, when found with min_quality > 0,\n"
+          "the proven bound of docs/quality.md section 7; None otherwise.")
+      .def_property_readonly(
+          "threshold",
+          [](const PyResult& r) -> py::object {
+            if (!r.result.threshold) return py::none();
+            return loads(to_json(r.result, *r.problem)["threshold"]);
+          },
+          "When found with min_quality > 0: {'min_quality': ..., 'regions': 'shrunk' |\n"
+          "'improved' | 'optimal', 'cuts': ...} as in the result file\n"
+          "(docs/quality.md section 7); None otherwise.")
       .def_property_readonly(
           "min_length", [](const PyResult& r) { return r.result.min_length(); },
           "The length of the shortest region (0 when none).")
@@ -568,7 +584,7 @@ Its to_dict() is the CLI's result file (solve --out), to_json() its text.)")
                (r.result.status == Status::found ? ", min length " + exact_number(r.result.min_length()) : "") + ">";
       });
 
-  m.def("solve", &solve_problem, py::arg("problem"), py::arg("method"));
+  m.def("solve", &solve_problem, py::arg("problem"), py::arg("method"), py::arg("min_quality") = py::none());
   m.def("result_file_text", &result_file, py::arg("results"));
   m.def("_time_solve", &time_solve, py::arg("problem"), py::arg("method"), py::arg("repeats"));
   m.def("fc", &fc_one, py::arg("problem"), py::arg("s"));

@@ -258,7 +258,10 @@ ThresholdOutcome meet_threshold(const Problem& problem, const ClosureModel& clos
     });
     out.record.cuts = bound.cuts;
     out.upper = std::min(kinematic ? outcome.unfitted : min_length(box), bound.upper);
-    if (bound.found && min_length(*bound.found) > floor) best = bound.found;
+    if (bound.found && min_length(*bound.found) > floor) {
+      best = bound.found;
+      out.record.made = ThresholdRegions::Made::improved;
+    }
     if (best && min_length(*best) >= *out.upper) out.record.made = ThresholdRegions::Made::optimal;
   }
   if (best && !kinematic) best = threshold.grow(*best);

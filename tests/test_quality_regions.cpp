@@ -87,10 +87,10 @@ TEST_CASE("global with min_quality brackets the pinwheel's closed form", "[quali
     CHECK(r.bounds->upper >= z - 1e-12);
     CHECK(r.min_length() <= r.bounds->upper);
     // Measured: the lower bound reaches the symmetric box, and the bound
-    // comes within 4.3e-3 of it (upper - z: 1.0e-8 at q = 0.02, 2.1e-12 at
-    // 0.05, 3.4e-7 at 0.1, 4.2e-3 at 0.2, 2.7e-4 at 0.3).
+    // comes within 1e-3 of it (upper - z: 8.5e-12 at q = 0.02, 7.5e-15 at
+    // 0.05, 4.7e-8 at 0.1, 9.6e-4 at 0.2, 7.1e-5 at 0.3).
     CHECK(r.min_length() >= z - 1e-9);
-    CHECK(r.bounds->upper <= z + 5e-3);
+    CHECK(r.bounds->upper <= z + 2e-3);
     WARN("q = " << q << ": lower - z = " << r.min_length() - z << ", upper - z = " << r.bounds->upper - z);
     REQUIRE(r.threshold);
     CHECK(r.threshold->min_quality == q);

@@ -56,7 +56,8 @@ std::string to_string(LengthBounds::Kind k);
 //   box's best grasp until it keeps q (heuristic, lp; and every method
 //   with annuli or distance limits): a lower bound on the optimum;
 // - improved: then its low corner moved by NLopt under the threshold
-//   (optimize, global): still a lower bound;
+//   (optimize, global), or (global) a longer box of the relaxation behind
+//   Result::bounds that keeps q: still a lower bound;
 // - optimal (global): the min length equals the proven upper bound in
 //   Result::bounds.
 struct ThresholdRegions {

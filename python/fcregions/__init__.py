@@ -111,14 +111,21 @@ def _warn_uncertified(uncertified: List[List[int]], method: str, name: str) -> N
 
 
 def solve(
-    problem: Union[Problem, PathLike], method: str = "global", *, out: Optional[PathLike] = None
+    problem: Union[Problem, PathLike],
+    method: str = "global",
+    *,
+    out: Optional[PathLike] = None,
+    min_quality: Optional[float] = None,
 ) -> Union[Result, List[Result]]:
     """Computes independent regions, as ``fcregions solve`` does.
 
     problem: a Problem or the path of a problem file. method: "heuristic",
     "optimize", "lp", "global" (the default) or "all", which returns a list
     of the four results. out: also write the result file there, as
-    ``--out`` does (the array of results with "all").
+    ``--out`` does (the array of results with "all"). min_quality: every
+    grasp in the regions has Ferrari-Canny quality at least this, overriding
+    the problem's min_quality, as ``--min-quality`` does (docs/quality.md
+    section 7).
 
     A problem beyond the method's size limits gets status "refused" (see
     Result.refusal). Found regions that fail their certificate are a bug:
@@ -128,7 +135,8 @@ def solve(
     solve in parallel.
     """
     p = _problem(problem)
-    results = [_core.solve(p, m) for m in METHODS] if method == "all" else [_core.solve(p, method)]
+    methods = list(METHODS) if method == "all" else [method]
+    results = [_core.solve(p, m, min_quality) for m in methods]
     if out is not None:
         text = _core.result_file_text(results)
         if text is None:

@@ -14,10 +14,10 @@ import numpy as np
 import pytest
 
 import fcregions
-from conftest import PROBLEM_FILES, ROOT, cli_results, without_seconds
+from conftest import PROBLEM_FILES, ROOT, cli_results, run_cli, without_seconds
 
-STANDARD_FIELDS = {"problem", "method", "status", "reason", "refusal", "quality", "bounds", "min_length", "regions",
-                   "certified", "seconds"}
+STANDARD_FIELDS = {"problem", "method", "status", "reason", "refusal", "quality", "bounds", "threshold", "min_length",
+                   "regions", "certified", "seconds"}
 
 
 @pytest.mark.parametrize("path", PROBLEM_FILES, ids=lambda p: p.stem)
@@ -39,6 +39,7 @@ def assert_fields_match_the_file(result, d):
     assert result.refusal == d.get("refusal")
     assert result.quality == d.get("quality")
     assert result.bounds == d.get("bounds")
+    assert result.threshold == d.get("threshold")
     assert result.regions.shape == (len(d["regions"]), 2) and result.regions.dtype == np.float64
     assert result.regions.tolist() == [r["s"] for r in d["regions"]]
     assert result.edges.tolist() == [r["edge"] for r in d["regions"]]
@@ -62,6 +63,23 @@ def test_all_methods_and_the_result_file(tmp_path):
     result = fcregions.solve(path, "lp", out=single)
     assert single.read_text() == result.to_json(indent=2) + "\n"
     assert not any(p.name.endswith(".tmp") for p in tmp_path.iterdir())
+
+
+def test_min_quality_equals_the_cli(tmp_path):
+    path = ROOT / "problems" / "square-pinwheel.json"
+    out = tmp_path / "q.json"
+    run_cli("solve", path, "--method", "all", "--min-quality", "0.1", "--out", out)
+    cli = json.loads(out.read_text())
+    results = fcregions.solve(path, "all", min_quality=0.1)
+    assert [without_seconds(r.to_dict()) for r in results] == [without_seconds(r) for r in cli]
+    for result, d in zip(results, cli):
+        assert_fields_match_the_file(result, d)
+        assert result.threshold["min_quality"] == 0.1 and result.quality["epsilon"] >= 0.1
+    assert results[-1].bounds["upper_is"] == "proven"
+    assert fcregions.Problem.load(path).min_quality is None
+    with pytest.raises(fcregions.InputError) as e:
+        fcregions.solve(path, min_quality=-1)
+    assert e.value.field == "min_quality"
 
 
 def mask_seconds(text):

@@ -11,11 +11,11 @@
 // equal lengths z = B_i - A_i within the allowed intervals that satisfies
 // them for finitely many u (the cuts) is at least as long: an upper bound,
 // valid at every round. The relaxation (order constraints of shared edges
-// dropped too) is solved exactly by a depth-first search over which finger
+// dropped too) is solved exactly by a best-first search over which finger
 // meets each cut: a node fixes per finger the range [L_i, R_i] its region
-// must lie in, and its bound min_i (R_i - L_i) is the relaxation's optimum
+// must lie in, and its worth min_i (R_i - L_i) is the relaxation's optimum
 // once every cut is met by some finger's range. A search that exhausts its
-// node budget returns the largest bound of the nodes it left open, still an
+// node budget returns the worth of the best node it left open, still an
 // upper bound.
 
 #include <cstddef>
@@ -28,11 +28,16 @@
 
 namespace fcregions {
 
-// Rounds of constraint generation (each adds at most two cuts) and nodes
-// of one search: the bound stays proven whichever stops it; the budgets keep
-// its time bounded (docs/quality.md section 7.4 gives the numbers).
+// Rounds of constraint generation and node expansions of all its searches
+// together (each costs a pass over the cuts): the bound stays proven
+// whichever stops it; the budgets keep its time bounded (docs/quality.md
+// section 7.3 gives the numbers).
 inline constexpr std::size_t kMaxCutRounds = 100;
-inline constexpr std::size_t kMaxSearchNodes = 20000;
+inline constexpr std::size_t kMaxExpansions = 20000;
+// Nodes meeting every cut that one round refines, longest first: symmetric
+// problems have many of equal length, which one cut each would take as
+// many rounds to remove.
+inline constexpr std::size_t kNodesPerRound = 8;
 
 struct QualityBound {
   double upper = 0.0;      // no box whose grasps keep q has a longer min length

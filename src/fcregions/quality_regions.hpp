@@ -12,8 +12,9 @@
 //   under the constraint c_up(A) >= q, the length for each A being the
 //   longest z with c_down(A + z) >= q (bisection; monotone in z).
 // - bound (global): a proven upper bound (quality_bound.hpp), capped by the
-//   method's own optimum at q = 0, and the relaxation's optimum when it
-//   keeps q (then exact).
+//   method's own optimum at q = 0, and the longest box of the relaxation
+//   that keeps q when it beats the others (exact when it is the
+//   relaxation's optimum).
 // Every region is then grown on its own as far as the box keeps q and the
 // constraints (not with annuli or distance limits, whose boxes are only
 // shrunk: a sub-box keeps them).
