@@ -73,7 +73,7 @@ def test_min_quality_equals_the_cli(tmp_path):
     results = fcregions.solve(path, "all", min_quality=0.1)
     assert [without_seconds(r.to_dict()) for r in results] == [without_seconds(r) for r in cli]
     for result, d in zip(results, cli):
-        assert_fields_match_the_file(result, d)
+        assert_fields_match_the_file(result, {**d, "seconds": result.seconds})
         assert result.threshold["min_quality"] == 0.1 and result.quality["epsilon"] >= 0.1
     assert results[-1].bounds["upper_is"] == "proven"
     assert fcregions.Problem.load(path).min_quality is None
