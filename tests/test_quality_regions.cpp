@@ -110,6 +110,68 @@ TEST_CASE("global with min_quality brackets the pinwheel's closed form", "[quali
   }
 }
 
+// Two friction fingers facing each other on a square of side w (centre of
+// mass at its centre, default rho = w / sqrt(2)), regions y in [-h, h] on
+// the right and the left edge. Both torques grow with the right finger's y
+// and fall with the left one's, so the low corner is R at -h, L at +h, and
+// its wrenches are those of the two midpoint fingers (docs/quality.md
+// section 5) moved by -c H along the torque axis (H = h / rho, c = cos phi,
+// K = (w / 2) / rho): the tetrahedron's up-hemisphere facets, normals
+// (-+K s, -+c K, c) / sqrt(K^2 + c^2), drop from the offset c K s / sqrt(K^2 +
+// c^2) by c H c / sqrt(K^2 + c^2), and the equator gives min(sin phi, cos phi),
+// never lower. Reflecting y maps the low corner to the high one and the up
+// hemisphere to the down one, so
+//   worst epsilon = c (K s - c H) / sqrt(K^2 + c^2),
+// positive iff 2h < mu w (the force-closure condition).
+double facing_quality(double w, double mu, double h) {
+  const double c = 1 / std::hypot(1.0, mu), s = mu * c, rho = w / std::sqrt(2.0), K = w / 2 / rho, H = h / rho;
+  return c * (K * s - c * H) / std::hypot(K, c);
+}
+
+TEST_CASE("global with min_quality brackets two facing friction fingers' closed form", "[quality]") {
+  Rng rng(12);
+  for (const double w : {2.0, 0.5}) {
+    for (const double mu : {0.3, 1.0, 2.0}) {
+      const double a = w / 2;
+      Finger right, left;
+      right.edge = 1;
+      left.edge = 3;
+      Problem p{"facing", Polygon({{-a, -a}, {a, -a}, {a, a}, {-a, a}}), Vec2(0, 0), mu, {right, left}, 0.0, std::nullopt};
+      const ClosureModel closure(build_grasp_model(p));
+      // The right edge runs up (y = s - w/2), the left one down (y = w/2 - s).
+      auto box = [&](double h) { return std::vector<Interval>{{w / 2 - h, w / 2 + h}, {w / 2 - h, w / 2 + h}}; };
+      for (const double h : {0.0, 0.1, 0.3}) {
+        if (2 * h * 1.0001 >= std::min(mu, 1.0) * w) continue;
+        CAPTURE(w, mu, h);
+        CHECK(std::abs(box_quality(closure, torque_scale(p), box(h * w)).epsilon - facing_quality(w, mu, h * w)) <=
+              1e-14);
+      }
+      for (const double fraction : {0.2, 0.5, 0.8}) {
+        const double q = fraction * facing_quality(w, mu, 0);
+        // facing_quality(h) = q at h = rho (K s - q sqrt(K^2 + c^2) / c) / c, capped by the edge.
+        const double c = 1 / std::hypot(1.0, mu), s = mu * c, rho = w / std::sqrt(2.0), K = 1 / std::sqrt(2.0);
+        const double z = std::min(w, 2 * rho * (K * s - q * std::hypot(K, c) / c) / c);
+        CAPTURE(w, mu, q, z);
+        CHECK(box_quality(closure, torque_scale(p), box(z / 2)).epsilon >= q - 1e-14);
+        p.min_quality = q;
+        const Result r = solve(p, Method::global);
+        REQUIRE(r.status == Status::found);
+        check_keeps(rng, p, r, q);
+        REQUIRE(r.bounds);
+        CHECK(r.bounds->upper >= z - 1e-12 * w);  // the centred box keeps q
+        CHECK(r.min_length() <= r.bounds->upper + same_length(p));
+        // Measured: the lower bound reaches the centred box (within 1.7e-14
+        // w), the bound is above it by 4.7e-3 w at most (mu = 0.3, q small)
+        // and by rounding only at mu = 2.
+        CHECK(r.min_length() >= z - 1e-9 * w);
+        CHECK(r.bounds->upper <= z + 5e-3 * w);
+        WARN("w " << w << " mu " << mu << " q " << q << ": lower - z = " << r.min_length() - z
+                  << ", upper - z = " << r.bounds->upper - z);
+      }
+    }
+  }
+}
+
 TEST_CASE("every method's regions keep min_quality, below global's proven bound", "[quality]") {
   Rng rng(1101);
   int found = 0, cases = 0, closed = 0;
