@@ -193,6 +193,16 @@ PyResult solve_problem(const ProblemPtr& problem, const std::string& method_name
   return PyResult{solve(p, method), problem};
 }
 
+// A Result property: the result file's field `name`, None when the file
+// has none (to_json writes each optional field exactly when it is set).
+auto file_field(const char* name) {
+  return [name](const PyResult& r) -> py::object {
+    const json j = to_json(r.result, *r.problem);
+    const auto it = j.find(name);
+    return it == j.end() ? py::none() : loads(*it);
+  };
+}
+
 // For bench/bench_python.py: the wall time of each of `repeats` solve()
 // calls made from C++, the baseline of the same call made from Python.
 std::vector<double> time_solve(const ProblemPtr& problem, const std::string& method_name, std::size_t repeats) {
@@ -503,29 +513,20 @@ Its to_dict() is the CLI's result file (solve --out), to_json() its text.)")
           "Why the status is 'none' or 'refused' (empty when found).")
       .def_property_readonly(
           "refusal",
-          [](const PyResult& r) -> py::object {
-            if (!r.result.refusal) return py::none();
-            return loads(to_json(r.result, *r.problem)["refusal"]);
-          },
+          file_field("refusal"),
           "When the status is 'refused' (the problem is too large for the method,\n"
           "which did not run): {'count': ..., 'value': ..., 'limit': ...}, as in the\n"
           "result file; None otherwise.")
       .def_property_readonly(
           "quality",
-          [](const PyResult& r) -> py::object {
-            if (!r.result.quality) return py::none();
-            return loads(to_json(r.result, *r.problem)["quality"]);
-          },
+          file_field("quality"),
           "When found: the worst Ferrari-Canny epsilon over the regions, the corner\n"
           "grasp and direction attaining it and the torque scale, {'epsilon': ...,\n"
           "'grasp': [...], 'direction': [...], 'torque_scale': ...} as in the result\n"
           "file (docs/quality.md); None otherwise.")
       .def_property_readonly(
           "bounds",
-          [](const PyResult& r) -> py::object {
-            if (!r.result.bounds) return py::none();
-            return loads(to_json(r.result, *r.problem)["bounds"]);
-          },
+          file_field("bounds"),
           "For global and lp, when found on a problem with distance limits: the\n"
           "min length is a certified lower bound, {'lower': ..., 'upper': ...,\n"
           "'gap': ..., 'upper_is': 'proven' | 'relaxation'} as in the result file\n"
@@ -533,10 +534,7 @@ Its to_dict() is the CLI's result file (solve --out), to_json() its text.)")
           "the proven bound of docs/quality.md section 7; None otherwise.")
       .def_property_readonly(
           "threshold",
-          [](const PyResult& r) -> py::object {
-            if (!r.result.threshold) return py::none();
-            return loads(to_json(r.result, *r.problem)["threshold"]);
-          },
+          file_field("threshold"),
           "When found with min_quality > 0: {'min_quality': ..., 'regions': 'shrunk' |\n"
           "'improved' | 'optimal', 'cuts': ...} as in the result file\n"
           "(docs/quality.md section 7); None otherwise.")
