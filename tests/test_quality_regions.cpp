@@ -6,6 +6,8 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "fcregions/error.hpp"
@@ -20,6 +22,7 @@
 
 using namespace fcregions;
 using test::Rng;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -284,6 +287,14 @@ TEST_CASE("solve --min-quality overrides the problem's, and check certifies it",
   CHECK(test::run_cli("check " + pinwheel + " " + out + " --min-quality 0.1").status == 0);
   const nlohmann::json j = nlohmann::json::parse(test::slurp(out));
   CHECK(std::abs(j["min_length"].get<double>() - pinwheel_length(0.1)) <= 1e-9);
+  // check takes the problem's min_quality when --min-quality is absent.
+  const fs::path dir = test::scratch_dir("quality-regions-check");
+  Problem strict = load_problem(pinwheel);
+  strict.min_quality = 0.2;
+  const std::string strict_file = (dir / "strict.json").string();
+  std::ofstream(strict_file) << problem_text(strict);
+  CHECK(test::run_cli("check " + strict_file + " " + out).status == 1);
+  CHECK(test::run_cli("check " + strict_file + " " + out + " --min-quality 0.1").status == 0);
   const test::CliRun bad = test::run_cli("solve " + pinwheel + " --min-quality -1");
   CHECK(bad.status == 2);
   CHECK_THAT(bad.err, Catch::Contains("--min-quality"));

@@ -73,6 +73,8 @@ int run_check(const std::string& problem_file, const std::string& result_file, s
   if (min_quality && !(std::isfinite(*min_quality) && *min_quality >= 0))
     throw InputError("--min-quality", "must be a finite number >= 0");
   const Problem problem = with_file(problem_file, load_problem);
+  // Without --min-quality, the problem's own threshold, when it sets one.
+  if (!min_quality && problem.min_quality && *problem.min_quality > 0) min_quality = problem.min_quality;
   if (auto why = limits::closure_refusal(problem))
     throw FileError(problem_file, InputError("fingers", why->reason));
   // A result file holds one result, or an array of them (solve --method all).

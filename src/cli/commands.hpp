@@ -31,7 +31,8 @@ auto with_file(const std::string& file, F load) {
 }
 
 int run_fc(const std::string& problem_file, const std::vector<std::string>& positions);
-// min_quality: also require the regions' worst Ferrari-Canny epsilon to reach it.
+// min_quality: also require the regions' worst Ferrari-Canny epsilon to reach
+// it (default: the problem's min_quality, when above 0).
 int run_check(const std::string& problem_file, const std::string& result_file, std::optional<double> min_quality);
 // min_quality: overrides the problem's min_quality.
 int run_solve(const std::string& problem_file, const std::string& method, const std::string& out_file,

@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   check->add_option("RESULT", result, "result JSON file")->required();
   double min_quality = 0;
   CLI::Option* min_quality_option = check->add_option(
-      "--min-quality", min_quality, "also require every grasp's Ferrari-Canny epsilon to be at least this");
+      "--min-quality", min_quality, "also require every grasp's Ferrari-Canny epsilon to be at least this (default: the problem's min_quality)");
 
   CLI::App* solve = app.add_subcommand("solve", "Compute independent regions");
   solve->add_option("PROBLEM", problem, "problem JSON file")->required();
