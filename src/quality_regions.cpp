@@ -1,6 +1,7 @@
 #include "fcregions/quality_regions.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <limits>
 #include <nlopt.hpp>
 
@@ -16,9 +17,9 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // NLopt's budget (COBYLA, derivative-free: the corner qualities are
-// piecewise smooth) for moving the low corner; per free coordinate, plus a
-// floor. The result is certified
-// whatever the run returns, so they only trade time for length.
+// piecewise smooth) for moving the low corner: per free coordinate, plus a
+// floor. The result is certified whatever the run returns, so the budget
+// only trades time for length.
 constexpr int kEvaluationsPerCoordinate = 60;
 constexpr int kMinEvaluations = 200;
 
@@ -41,8 +42,7 @@ double min_length(const std::vector<Interval>& box) {
 using Objective = std::function<double(const std::vector<double>&)>;
 
 // Runs COBYLA from x within [lower, upper], maximising f subject to
-// g(x) <= 0; returns the best point it met (its last one
-// when it failed).
+// g(x) <= 0; returns the best point it met (its last one when it failed).
 std::vector<double> cobyla(const Objective& f, const Objective& g, std::vector<double> x,
                            const std::vector<double>& lower, const std::vector<double>& upper, double step) {
   auto eval = [](unsigned n, const double* v, double*, void* data) {
@@ -262,7 +262,10 @@ ThresholdOutcome meet_threshold(const Problem& problem, const ClosureModel& clos
       best = bound.found;
       out.record.made = ThresholdRegions::Made::improved;
     }
-    if (best && min_length(*best) >= *out.upper) out.record.made = ThresholdRegions::Made::optimal;
+    // Optimal when the bracket has closed to the resolution of every length
+    // check (tolerance.hpp: kConstraint).
+    if (best && min_length(*best) >= *out.upper - tol::kConstraint * frame.length_scale())
+      out.record.made = ThresholdRegions::Made::optimal;
   }
   if (best && !kinematic) best = threshold.grow(*best);
   if (!best || !(min_length(*best) > tol::kRegion * frame.length_scale()) || !threshold.keeps(*best)) {

@@ -59,7 +59,7 @@ std::string to_string(LengthBounds::Kind k);
 //   (optimize, global), or (global) a longer box of the relaxation behind
 //   Result::bounds that keeps q: still a lower bound;
 // - optimal (global): the min length equals the proven upper bound in
-//   Result::bounds.
+//   Result::bounds, within tol::kConstraint * L.
 struct ThresholdRegions {
   enum class Made { shrunk, improved, optimal };
   double min_quality = 0.0;
