@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 #include <queue>
+#include <set>
 
 namespace fcregions {
 namespace {
@@ -82,8 +83,13 @@ class Search {
     for (std::size_t i = 0; i < low.size(); ++i) w = std::min(w, high[i] - low[i]);
     return w;
   }
+  // A node reached before by meeting the same cuts in another order is
+  // not searched again.
   void push(Node node) {
-    if (node.worth > floor_) open_.push(std::move(node));
+    if (!(node.worth > floor_)) return;
+    std::vector<double> key = node.low;
+    key.insert(key.end(), node.high.begin(), node.high.end());
+    if (seen_.insert(std::move(key)).second) open_.push(std::move(node));
   }
 
   // The children of the unmet cut with the fewest children that beat the
@@ -115,6 +121,7 @@ class Search {
   std::size_t expanded_ = 0;
   bool exhausted_ = false;
   std::priority_queue<Node> open_;
+  std::set<std::vector<double>> seen_;
   double length_ = 0.0;
   std::vector<double> low_, high_;
 };

@@ -90,10 +90,10 @@ TEST_CASE("global with min_quality brackets the pinwheel's closed form", "[quali
     CHECK(r.bounds->upper >= z - 1e-12);
     CHECK(r.min_length() <= r.bounds->upper);
     // Measured: the lower bound reaches the symmetric box, and the bound
-    // comes within 1e-3 of it (upper - z: 8.5e-12 at q = 0.02, 7.5e-15 at
-    // 0.05, 4.7e-8 at 0.1, 9.6e-4 at 0.2, 7.1e-5 at 0.3).
+    // closes on it (upper - z: 1.7e-11 at q = 0.02, 4.5e-14 at 0.05, 0 at
+    // 0.1, 1.3e-13 at 0.2, 1.6e-10 at 0.3).
     CHECK(r.min_length() >= z - 1e-9);
-    CHECK(r.bounds->upper <= z + 2e-3);
+    CHECK(r.bounds->upper <= z + 1e-9);
     WARN("q = " << q << ": lower - z = " << r.min_length() - z << ", upper - z = " << r.bounds->upper - z);
     REQUIRE(r.threshold);
     CHECK(r.threshold->min_quality == q);
@@ -164,10 +164,10 @@ TEST_CASE("global with min_quality brackets two facing friction fingers' closed 
         CHECK(r.bounds->upper >= z - 1e-12 * w);  // the centred box keeps q
         CHECK(r.min_length() <= r.bounds->upper + same_length(p));
         // Measured: the lower bound reaches the centred box (within 1.7e-14
-        // w), the bound is above it by 4.7e-3 w at most (mu = 0.3, q small)
+        // w), the bound is above it by 5.1e-4 w at most (mu = 0.3, q small)
         // and by rounding only at mu = 2.
         CHECK(r.min_length() >= z - 1e-9 * w);
-        CHECK(r.bounds->upper <= z + 5e-3 * w);
+        CHECK(r.bounds->upper <= z + 1e-3 * w);
         WARN("w " << w << " mu " << mu << " q " << q << ": lower - z = " << r.min_length() - z
                   << ", upper - z = " << r.bounds->upper - z);
       }
