@@ -105,10 +105,10 @@ Result solve(const Problem& problem, Method method) {
   // A box outside the constraints, or with an end that is not a finite
   // number, is the method's bug: it is neither grown nor certified (NaN
   // would pass the comparisons that should stop it).
-  const std::vector<Interval> box =
-      threshold                                          ? *threshold->box
-      : constraint_violation(problem, *outcome.box) || kinematic ? *outcome.box
-                                                               : grow_regions(problem, closure, *outcome.box);
+  const std::vector<Interval> box = threshold ? *threshold->box
+                                    : constraint_violation(problem, *outcome.box) || kinematic
+                                        ? *outcome.box
+                                        : grow_regions(problem, closure, *outcome.box);
   for (std::size_t i = 0; i < box.size(); ++i) result.regions.push_back({i, box[i]});
   finish(result);
   result.certified = passes_certificates(problem, closure, box);  // not part of the method's time

@@ -31,9 +31,9 @@ namespace fcregions {
 // Rounds of constraint generation and node expansions of all its searches
 // together (each costs a pass over the cuts, about 2 us with 100 cuts on 3
 // fingers): the bound stays proven whichever stops it; the budgets keep its
-// time bounded, to about 0.2 s (docs/quality.md section 7.3).
+// time bounded, to about 0.1 s (docs/quality.md section 7.3).
 inline constexpr std::size_t kMaxCutRounds = 100;
-inline constexpr std::size_t kMaxExpansions = 100000;
+inline constexpr std::size_t kMaxExpansions = 40000;
 // Nodes meeting every cut that one round refines, longest first: symmetric
 // problems have many of equal length, which one cut each would take as
 // many rounds to remove.
