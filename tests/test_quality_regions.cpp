@@ -149,8 +149,11 @@ TEST_CASE("global with min_quality brackets two facing friction fingers' closed 
         CHECK(std::abs(box_quality(closure, torque_scale(p), box(h * w)).epsilon - facing_quality(w, mu, h * w)) <=
               1e-14);
       }
-      for (const double fraction : {0.2, 0.5, 0.8}) {
-        const double q = fraction * facing_quality(w, mu, 0);
+      // Thresholds: 0.8, 0.5, 0.2 of the midpoint grasp's epsilon (the first
+      // test::cases(3) of them: the sanitizer run takes one).
+      const double fractions[] = {0.8, 0.5, 0.2};
+      for (int k = 0; k < std::min(3, test::cases(3)); ++k) {
+        const double q = fractions[k] * facing_quality(w, mu, 0);
         // facing_quality(h) = q at h = rho (K s - q sqrt(K^2 + c^2) / c) / c, capped by the edge.
         const double c = 1 / std::hypot(1.0, mu), s = mu * c, rho = w / std::sqrt(2.0), K = 1 / std::sqrt(2.0);
         const double z = std::min(w, 2 * rho * (K * s - q * std::hypot(K, c) / c) / c);
