@@ -40,7 +40,11 @@ ClosureModel::ClosureModel(const GraspModel& model)
       span_(forces_span_plane(model)),
       tolerance_(tol::kMargin * model.length_scale) {
   rows_.reserve(sets_.size());
-  for (const DependentSet& v : sets_) rows_.push_back(flat(v.torque));
+  cone_rows_.reserve(sets_.size());
+  for (const DependentSet& v : sets_) {
+    rows_.push_back(flat(v.torque));
+    cone_rows_.push_back(flat(v.cone_torque));
+  }
 }
 
 ClosureModel::ClosureModel(const ClosureModel&) = default;

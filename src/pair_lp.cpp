@@ -38,7 +38,7 @@ PairLp::PairLp(const ClosureModel& closure, const std::vector<Interval>& allowed
     cap_ = std::min(cap_, chain_capacity(in_frame, chain, gap_));
     chains_.push_back(std::move(chain));
   }
-  for (const TorqueRow& r : closure.torques()) {
+  for (const TorqueRow& r : closure.cone_torques()) {
     FrameRow f{r, 0.0, 0.0};
     for (double& c : f.row.coef) {
       c = frame(c);

@@ -202,9 +202,9 @@ std::string to_string(RangeType r) { return r == RangeType::limited ? "limited" 
 
 std::optional<Beta> beta(const Vec2& fi, const Vec2& fj, const Vec2& fk) {
   // sin(a - b) = cross(f_b, f_a) for unit vectors at angles a and b.
-  const double d = cross(fk, fj);
+  const double d = accurate_cross(fk, fj);
   if (std::abs(d) <= tol::kAngle) return std::nullopt;
-  return Beta{cross(fk, fi) / d, cross(fi, fj) / d};
+  return Beta{accurate_cross(fk, fi) / d, accurate_cross(fi, fj) / d};
 }
 
 std::optional<std::array<RangeType, 4>> directional_ranges(const std::array<Vec2, 4>& forces) {

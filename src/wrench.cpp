@@ -36,7 +36,8 @@ GraspModel build_grasp_model(const Problem& problem) {
     // f = c n + side * o * s d, because n turned by +90 degrees is -o d.
     auto add = [&](PrimitiveKind kind, double side) {
       const Vec2 f = c * e.inward + side * o * s * e.direction;
-      model.primitives.push_back({i, kind, f, c * arm_n + side * o * s * arm_d, o * c});
+      const Vec2 g = e.inward + side * o * mu * e.direction;
+      model.primitives.push_back({i, kind, f, c * arm_n + side * o * s * arm_d, o * c, g, h, arm_n + side * o * mu * arm_d});
     };
     if (mu == 0) {
       add(PrimitiveKind::normal, 0.0);

@@ -87,6 +87,33 @@ TEST_CASE("the fast test and its margin agree with the LP test on random and nea
   CHECK(a.near_critical > a.compared / 10);
 }
 
+TEST_CASE("the fast margin agrees with the LP margin on friction needles") {
+  // Stretched 1e3 to 1e9 times, the cone edges of a polygon with friction
+  // form a few classes of nearly parallel directions, and a dependent triple
+  // of two from one class and one from the opposite class has all three
+  // weights of order 1/K (K the stretch). Their cross products must keep
+  // their relative accuracy, else T_v is off by about eps K L (the fuzz find
+  // tests/fuzz/regressions/global-uncertified-needle-five-fingers-mu1.json).
+  Rng rng(20261220);
+  Agreement a;
+  for (int k = 0; k < cases(200); ++k) {
+    RandomProblemOptions options;
+    options.fingers = 3 + k % 4;
+    options.friction = k % 2 == 0 ? 1.0 : std::uniform_real_distribution<double>(0.2, 2.0)(rng);
+    options.convex = k % 3 != 0;
+    options.shared_edges = k % 4 == 0;
+    const Problem base = random_problem(rng, options);
+    for (double factor : {1e3, 1e6, 1e9}) {
+      const Problem p = stretched(base, factor);
+      const GraspModel model = build_grasp_model(p);
+      const ClosureModel fast(model);
+      for (int g = 0; g < 10; ++g) check_grasp(model, fast, p, random_grasp(rng, p), a);
+    }
+  }
+  CHECK(a.compared >= cases(200) * 30);
+  CHECK(a.fc > a.compared / 10);
+}
+
 TEST_CASE("the two-corner certificate agrees with the LP certificate on random boxes, margins included") {
   Rng rng(6160);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -233,4 +260,36 @@ TEST_CASE("reversing the vertex order swaps the corners and changes no certifica
     if (here.margin && there.margin)
       CHECK_THAT(*there.margin, Catch::Matchers::WithinAbs(*here.margin, 1e-12 * fast.model().length_scale));
   }
+}
+
+TEST_CASE("the weights of a nearly collinear dependent triple keep their relative accuracy") {
+  // Directions at theta, theta + d1 and theta + pi + d2 (0 < d2 < d1): the
+  // origin lies inside their thin triangle, and every weight is of order d1.
+  // The reference weights are the cross products in long double (64-bit
+  // significand: relative error below 1e-19 / 1e-9 = 1e-10 here). Plain
+  // double cross products of unit vectors carry an absolute error of about
+  // 1e-16, i.e. a relative one of 1e-7 at d1 = 1e-9.
+  Rng rng(715);
+  double worst = 0;
+  for (int k = 0; k < cases(2000); ++k) {
+    const double theta = std::uniform_real_distribution<double>(-3.14159, 3.14159)(rng);
+    const double d1 = std::pow(10.0, std::uniform_real_distribution<double>(-9, -3)(rng)), d2 = d1 * std::uniform_real_distribution<double>(0.05, 0.95)(rng);
+    const std::vector<Vec2> f{{std::cos(theta), std::sin(theta)},
+                              {std::cos(theta + d1), std::sin(theta + d1)},
+                              {std::cos(theta + 3.14159265358979323846 + d2), std::sin(theta + 3.14159265358979323846 + d2)}};
+    const std::vector<double> w = dependence_weights(f);
+    CAPTURE(theta, d1, d2);
+    REQUIRE(w.size() == 3);
+    auto ref_cross = [](const Vec2& a, const Vec2& b) {
+      return static_cast<long double>(a.x()) * b.y() - static_cast<long double>(a.y()) * b.x();
+    };
+    const long double r[3] = {ref_cross(f[1], f[2]), ref_cross(f[2], f[0]), ref_cross(f[0], f[1])};
+    const long double sum = r[0] + r[1] + r[2];
+    for (std::size_t j = 0; j < 3; ++j) {
+      const double rel = static_cast<double>(std::abs(w[j] - r[j] / sum) / (r[j] / sum));
+      worst = std::max(worst, rel);
+      CHECK(rel <= 1e-9);
+    }
+  }
+  WARN("largest relative weight error: " << worst);
 }

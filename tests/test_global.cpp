@@ -236,6 +236,21 @@ TEST_CASE("two friction fingers on opposite edges of a square get min(mu, 1) * w
     }
 }
 
+TEST_CASE("on a square with dyadic side and friction, global's min(mu, 1) * w is exact to the last bit") {
+  // Axis-parallel edges and dyadic data make the cone rows exact
+  // (wrench.hpp), so the closed form divides exact numbers: the optimum,
+  // a dyadic number, comes out exactly (it was an ulp short from rows
+  // built with cos(atan(mu)), e.g. 1.4999999999999998 for w = 3, mu = 0.5).
+  for (double w : {1.0, 3.0, 6.0, 0.375})
+    for (double mu : {0.25, 0.5, 0.75, 1.0, 1.5}) {
+      CAPTURE(w, mu);
+      const Result r = solve(square_opposite_fingers(w, mu), Method::global);
+      REQUIRE(r.status == Status::found);
+      CHECK(r.certified);
+      CHECK(r.min_length() == std::min(mu, 1.0) * w);
+    }
+}
+
 TEST_CASE("the frictionless pinwheel on [-1, 1]^2 gets regions of length 1, as lp does") {
   for (Method m : {Method::global, Method::lp}) {
     const Result r = solve(square_pinwheel(), m);

@@ -129,7 +129,11 @@ TEST_CASE("the streamed library file is the in-memory ranking of solve_library, 
 TEST_CASE("the library file equals the one the previous, in-memory implementation wrote") {
   // tests/fixtures/library-regular-12gon-2-global.jsonl was written by
   // `fcregions library problems/regular-12gon.json --fingers 2 --method
-  // global` built at commit a70d1ea, which held every line until it ranked them.
+  // global` built at commit a70d1ea, which held every line until it ranked
+  // them; rewritten when the dependent-set rows changed in their last digits
+  // (accurate cross products, cone rows): the same 78 lines, min lengths
+  // within 1.2e-15 relative, six ties between symmetric assignments ranked
+  // in another order.
   const std::string fixture =
       slurp(fs::path(FCREGIONS_SOURCE_DIR) / "tests" / "fixtures" / "library-regular-12gon-2-global.jsonl");
   REQUIRE(lines_of(fixture).size() == 78);

@@ -158,24 +158,6 @@ TEST_CASE("needle-thin polygons get their closed-form optimum, or none below the
   }
 }
 
-namespace {
-
-// p with y multiplied by `factor`: every edge within about 1/factor rad of
-// vertical unless it was horizontal. The fingers keep their edges, not their
-// limits.
-Problem stretched(const Problem& p, double factor) {
-  std::vector<Vec2> vertices;
-  for (const Vec2& v : p.polygon.vertices()) vertices.emplace_back(v.x(), factor * v.y());
-  Problem q = with_polygon(p, vertices);
-  q.center_of_mass = Vec2(p.center_of_mass.x(), factor * p.center_of_mass.y());
-  for (Finger& f : q.fingers) f = Finger{f.edge, std::nullopt, std::nullopt, std::nullopt};
-  q.min_gap *= factor;
-  q.torque_scale.reset();
-  return q;
-}
-
-}  // namespace
-
 TEST_CASE("random frictionless problems stretched into needles get certified regions from every method") {
   // On a needle every force direction is within about 1/K rad of one line:
   // the certifying LP's separating direction then has components of order
@@ -189,6 +171,33 @@ TEST_CASE("random frictionless problems stretched into needles get certified reg
     RandomProblemOptions options;
     options.fingers = 4 + k % 3;
     options.convex = k % 2 == 0;
+    const Problem p = random_problem(rng, options);
+    for (double factor : {1e3, 1e6, 1e9}) {
+      CAPTURE(k, factor);
+      for (const Result& r : solve_all_soundly(stretched(p, factor))) found += r.status == Status::found;
+    }
+  }
+  CHECK(found >= cases(100) * 3 * 4 / 2);
+}
+
+TEST_CASE("random friction problems stretched into needles get certified regions from every method") {
+  // With friction the cone edges of a needle's edges form nearly parallel
+  // pairs, and a dependent triple can have all three weights of order 1/K:
+  // computed as plain cross products of unit forces they were off by about
+  // eps K relative, which torques of order K turned into margin errors of
+  // order one, and global's box failed the certifying LP
+  // (tests/fuzz/regressions/global-uncertified-needle-five-fingers-mu1.json).
+  const Problem find = load_problem(std::string(FCREGIONS_SOURCE_DIR) +
+                                    "/tests/fuzz/regressions/global-uncertified-needle-five-fingers-mu1.json");
+  for (const Result& r : solve_all_soundly(find)) CHECK(r.status == Status::found);
+  Rng rng(20261219);
+  int found = 0;
+  for (int k = 0; k < cases(100); ++k) {
+    RandomProblemOptions options;
+    options.fingers = 4 + k % 3;
+    options.friction = k % 2 == 0 ? 1.0 : std::uniform_real_distribution<double>(0.2, 2.0)(rng);
+    options.convex = k % 3 != 0;
+    options.shared_edges = k % 4 < 2;
     const Problem p = random_problem(rng, options);
     for (double factor : {1e3, 1e6, 1e9}) {
       CAPTURE(k, factor);

@@ -64,13 +64,16 @@ class ClosureModel {
   const GraspModel& model() const { return model_; }
   const std::vector<DependentSet>& sets() const { return sets_; }
   const std::vector<TorqueRow>& torques() const { return rows_; }  // rows_[k] is sets()[k].torque
+  // The same from the cone edges (sets()[k].cone_torque): a positive
+  // multiple of each row without the rounding of cos phi, for the pair LP.
+  const std::vector<TorqueRow>& cone_torques() const { return cone_rows_; }
   Closure forces_span() const { return span_; }
   double tolerance() const { return tolerance_; }  // tol::kMargin * L
 
  private:
   GraspModel model_;
   std::vector<DependentSet> sets_;
-  std::vector<TorqueRow> rows_;
+  std::vector<TorqueRow> rows_, cone_rows_;
   Closure span_;
   double tolerance_;
 };

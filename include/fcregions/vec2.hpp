@@ -59,4 +59,14 @@ inline bool Vec2::isApprox(const Vec2& b, double precision) const {
 // z-component of the cross product a x b.
 inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
+// The same to within 1.5 ulps of the exact value, however nearly parallel a
+// and b are (Kahan's algorithm: fma gives the rounding error of one product
+// exactly). cross() loses the relative accuracy of a x b when it is small:
+// both products carry an absolute error of about eps |a| |b|.
+inline double accurate_cross(const Vec2& a, const Vec2& b) {
+  const double w = a.y() * b.x();
+  const double e = std::fma(-a.y(), b.x(), w);  // w - a.y b.x, exactly
+  return std::fma(a.x(), b.y(), -w) + e;
+}
+
 }  // namespace fcregions

@@ -21,6 +21,12 @@
 // kappa is set to o cos phi exactly rather than computed as a cross product:
 // at large mu, d x f would be the difference of two products of order one
 // and lose cos phi entirely (docs/theory.md section 3).
+//
+// Each primitive also keeps its cone edge unnormalised: g = hypot(1, mu) f
+// = n -+ o mu d, with the torque g0 = (arm x n) -+ o mu (arm x d) at s = 0 and
+// d g0 / d s = o. These skip the rounding of cos phi, so on a polygon with
+// axis-parallel edges and dyadic data (friction 0.5, integer vertices) they
+// are exact; the pair LP reads its rows from them (dependent_sets.hpp).
 
 #include <string>
 #include <vector>
@@ -37,6 +43,9 @@ struct Primitive {
   Vec2 force;         // unit vector
   double tau0 = 0.0;  // torque at s = 0
   double kappa = 0.0; // d tau / d s
+  Vec2 cone_edge;          // g = |g| force, |g| = cone_length = hypot(1, mu)
+  double cone_length = 1.0;
+  double cone_tau0 = 0.0;  // g's torque at s = 0; it rises by o per unit of s
 
   double torque(double s) const { return tau0 + kappa * s; }  // the wrench at s is (force, torque(s))
 };

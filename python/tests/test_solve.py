@@ -76,8 +76,8 @@ def test_the_quick_start_command():
          "import fcregions; print(fcregions.solve('problems/square-friction-mu0.5.json').min_length)"],
         cwd=ROOT, capture_output=True, text=True, timeout=60, env=os.environ)
     assert done.returncode == 0, done.stderr
-    # min(mu, 1) w with mu = 0.5, w = 3, to the last few bits of a double.
-    assert abs(float(done.stdout) - 1.5) <= 4 * np.spacing(1.5)
+    # min(mu, 1) w with mu = 0.5, w = 3: the README shows this line's output.
+    assert done.stdout == "1.5\n"
 
 
 def test_status_none_has_a_reason_and_no_regions():

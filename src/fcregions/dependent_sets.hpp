@@ -15,6 +15,12 @@
 // a triple counts only when each of its weights, before normalising, exceeds
 // tol::kAngle (a smaller weight is the limit of an antiparallel pair, which
 // the pair already covers).
+//
+// A triple's weights are the cross products of its other two forces, taken
+// with accurate_cross (vec2.hpp): on a needle with friction the three forces
+// of a triple can be nearly collinear, every weight of order 1e-9, and plain
+// cross products would be off by 1e-8 relative, which torques of order L
+// turn into errors of T_v far beyond the critical band.
 
 #include <array>
 #include <cstdint>
@@ -29,6 +35,12 @@ struct DependentSet {
   std::vector<std::size_t> members;  // indices into GraspModel::primitives, increasing
   std::vector<double> weights;       // lambda, same order, positive, summing to 1
   AffineForm torque;                 // T_v as a function of the arc lengths
+  // A positive multiple of T_v computed from the cone edges (wrench.hpp),
+  // without the rounding of cos phi: exact on axis-parallel dyadic data. Its
+  // sign and its zero set are T_v's, not its scale: the pair LP, whose
+  // answer no positive factor of a row changes, reads it; margins read
+  // `torque`.
+  AffineForm cone_torque;
 };
 
 // The weights of a minimal positively dependent pair or triple of unit

@@ -74,7 +74,10 @@ class PairLp {
   std::optional<PairBox> solve_by_simplex(std::size_t v, std::size_t w) const;
 
  private:
-  // T in the frame: constant + sum coef[k] * x[finger[k]], coef >= 0.
+  // T in the frame: constant + sum coef[k] * x[finger[k]], coef >= 0. From
+  // the cone rows (closure.cone_torques()): the closed form and the simplex
+  // are unchanged by a positive factor of a row, and those rows are exact
+  // where the data are (friction 0.5 on a square gives exactly 0.5 w).
   struct FrameRow {
     TorqueRow row;
     double slope = 0.0;     // sum of coef
@@ -85,7 +88,7 @@ class PairLp {
   // up in the sets' dense forms: the closed form does it by finger.
   double frame(double coefficient) const { return std::max(0.0, orientation_ * coefficient); }
   double coefficient(std::size_t set, std::size_t finger) const {
-    return frame(closure_->sets()[set].torque.coef[finger]);
+    return frame(closure_->sets()[set].cone_torque.coef[finger]);
   }
   // Whether a box keeps every chain's order, min_gap apart.
   bool keeps_order(const PairBox& box) const;

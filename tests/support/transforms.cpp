@@ -9,6 +9,18 @@ Vec2 Similarity::apply(const Vec2& p) const {
   return scale * Vec2(c * p.x() - s * p.y(), s * p.x() + c * p.y()) + shift;
 }
 
+Problem stretched(const Problem& p, double factor) {
+  std::vector<Vec2> vertices;
+  for (const Vec2& v : p.polygon.vertices()) vertices.emplace_back(v.x(), factor * v.y());
+  Problem q = p;
+  q.polygon = Polygon(std::move(vertices));
+  q.center_of_mass = Vec2(p.center_of_mass.x(), factor * p.center_of_mass.y());
+  for (Finger& f : q.fingers) f = Finger{f.edge, std::nullopt, std::nullopt, std::nullopt};
+  q.min_gap *= factor;
+  q.torque_scale.reset();
+  return q;
+}
+
 Problem transformed(const Problem& p, const Similarity& t) {
   std::vector<Vec2> v;
   for (const Vec2& x : p.polygon.vertices()) v.push_back(t.apply(x));

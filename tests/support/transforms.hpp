@@ -21,6 +21,11 @@ std::vector<double> transformed(const std::vector<double>& s, const Similarity& 
 // The same problem with its vertices listed in the opposite order. Edge k
 // becomes edge n-2-k (mod n), arc length s becomes |edge| - s.
 Problem reversed(const Problem& p);
+
+// p with y multiplied by `factor`: every edge within about 1/factor rad of
+// vertical unless it was horizontal (a needle). The fingers keep their
+// edges, not their limits; min_gap is scaled, torque_scale dropped.
+Problem stretched(const Problem& p, double factor);
 std::vector<double> reversed_grasp(const Problem& original, const std::vector<double>& s);
 std::vector<Interval> reversed_box(const Problem& original, const std::vector<Interval>& box);
 
