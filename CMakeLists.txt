@@ -38,6 +38,8 @@ add_library(fcregions
   src/lp.cpp
   src/heuristic.cpp
   src/optimize.cpp
+  src/limit_polish.cpp
+  src/nlopt_program.cpp
   src/fast_closure.cpp
   src/quality.cpp
   src/grow.cpp

@@ -5,6 +5,8 @@
 #include <limits>
 
 #include "fcregions/dependent_sets.hpp"
+#include "fcregions/limit_polish.hpp"
+#include "fcregions/optimize.hpp"
 #include "fcregions/tolerance.hpp"
 
 namespace fcregions {
@@ -160,6 +162,18 @@ MethodOutcome solve_global(const SolveContext& context) {
   const ClosureModel& closure = context.closure;
   const std::vector<Interval>& box = optimum->best.box;
   out.box = box;
+  // Under distance limits the box is the bound. The answer is the better
+  // of that box and of optimize's (which keeps the limits in its NLopt run),
+  // each polished within the limits (limit_polish.hpp).
+  if (!context.distances.empty()) {
+    std::vector<std::vector<Interval>> starts{box};
+    if (std::optional<std::vector<Interval>> o = run_optimize(context).box) starts.push_back(std::move(*o));
+    for (const std::vector<Interval>& start : starts) {
+      std::optional<std::vector<Interval>> polished = polish_within_distances(context, start);
+      if (polished && (!out.within_distances || min_length(*polished) > min_length(*out.within_distances)))
+        out.within_distances = std::move(polished);
+    }
+  }
   GlobalDetails& details = out.details.emplace<GlobalDetails>();
   details.bounding_sets = std::vector<BoundingSet>{
       bounding_set(context.problem, closure, optimum->ccw_set, closure.low_corner(box), BoundingRole::ccw),

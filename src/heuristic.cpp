@@ -16,12 +16,6 @@
 namespace fcregions {
 namespace {
 
-double min_length_of(const std::vector<Interval>& box) {
-  double z = std::numeric_limits<double>::infinity();
-  for (const Interval& region : box) z = std::min(z, region.length());
-  return z;
-}
-
 AffineForm times(int sign, AffineForm f) {
   f.constant *= sign;
   for (double& c : f.coef) c *= sign;
@@ -53,8 +47,8 @@ MethodOutcome run_heuristic(const SolveContext& context) {
   const double margin = tol::kConstraint * L;
   std::optional<double> best_grown;  // of the best box, once a tie asked for it
   auto grown_length = [&](const std::vector<Interval>& box) {
-    if (constraint_violation(context.problem, box)) return min_length_of(box);  // solve() does not grow it
-    return min_length_of(grow_regions(context.problem, context.closure, box));
+    if (constraint_violation(context.problem, box)) return min_length(box);  // solve() does not grow it
+    return min_length(grow_regions(context.problem, context.closure, box));
   };
   auto to_beat = [&] { return best_subspace ? best.placement.min_length + margin : floor; };
   auto consider = [&](const Subspace& s, const Algorithm2& algorithm, Algorithm2::Run run, std::size_t alternative,

@@ -124,12 +124,6 @@ double max_limits_bound(const Problem& p, const std::vector<Interval>& pieces) {
   return bound;
 }
 
-double min_length(const std::vector<Interval>& box) {
-  double m = std::numeric_limits<double>::infinity();
-  for (const Interval& r : box) m = std::min(m, r.length());
-  return m;
-}
-
 }  // namespace
 
 bool active(const Problem& problem) {
@@ -206,6 +200,10 @@ MethodOutcome run_combinations(const Problem& problem, const ClosureModel& closu
     if (!problem.distances.empty() && !constraint_violation(sub, as_found))
       if (const auto kept = fit_distances(problem, as_found); kept && (!fitted || min_length(*kept) > min_length(*fitted)))
         fitted = kept;
+    if (out.within_distances)  // the method's own box within the limits (global's polish)
+      if (const auto kept = fit_distances(problem, *out.within_distances);
+          kept && (!fitted || min_length(*kept) > min_length(*fitted)))
+        fitted = kept;
     // The method's own value bounds this combination; when fitting shrank
     // it, so does the longest pair within each maximum (else that pair
     // bound is at least the fitted box's length, and costs milliseconds).
@@ -224,7 +222,9 @@ MethodOutcome run_combinations(const Problem& problem, const ClosureModel& closu
       best.reason = "shrunk to meet the distance limits, the regions are too short (" + show(length) + ")";
     if (length <= incumbent) continue;
     incumbent = length;
-    best = {fitted, "", std::move(out.details)};
+    best = MethodOutcome{};
+    best.box = fitted;
+    best.details = std::move(out.details);
   }
   if (!best.box && all.size() > 1)
     best.reason = "none of the " + std::to_string(tried) + " combinations of annulus pieces tried (of " +

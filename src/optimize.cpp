@@ -8,7 +8,7 @@
 
 #include "fcregions/algorithm2.hpp"
 #include "fcregions/kinematic_limits.hpp"
-#include "fcregions/kinematics.hpp"
+#include "fcregions/nlopt_program.hpp"
 #include "fcregions/subspaces.hpp"
 #include "fcregions/tolerance.hpp"
 
@@ -18,28 +18,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Local starts per subspace and order: the best two of the global stage.
 constexpr std::size_t kStarts = 2;
-// SLSQP stops when a step changes every variable by less than this,
-// relative; the variables are of order one (lengths / L). Well below
-// tol::kSolver, so the optimum is as exact as its constraints.
-constexpr double kStepTolerance = 1e-14;
-// No NLopt run goes unbounded. SLSQP on these programs (at most a few dozen
-// variables, affine constraints) takes 7 evaluations on average, and at
-// most 28 on average over one problem's runs (600 random problems); 500
-// stops only a run that cycles (NLOPT_MAXEVAL_REACHED, result code 5).
-constexpr int kMaxEvaluations = 500;
-// A second stop, in wall-clock time, for a run whose time is not in its
-// evaluations (SLSQP's own linear algebra, a stalled line search). A whole
-// solve takes under 10 ms per local run; 1 s never binds in a normal run,
-// and must not: a run it stops depends on the machine's speed (result code
-// 6, NLOPT_MAXTIME_REACHED, in details.nlopt).
-constexpr double kMaxSeconds = 1.0;
-
-// An affine function of the NLopt variables: coef . x + constant (<= 0 as a
-// constraint).
-struct Row {
-  std::vector<double> coef;
-  double constant = 0.0;
-};
+using nlopt_program::Row;
 
 // One subspace and one order, as NLopt sees it. Variables, all lengths / L:
 // x = [q: the step-1 arc lengths, then Y in plane coordinates ((Y - centre
@@ -80,38 +59,11 @@ class Program {
   }
   const std::vector<Row>& constraints() const { return rows_; }
   const std::vector<DistanceLimit>& distances() const { return distances_; }
-  std::size_t distance_constraint_count() const {
-    std::size_t m = 0;
-    for (const DistanceLimit& d : distances_) m += (d.max ? 4 : 0) + (d.min ? 4 : 0);
-    return m;
-  }
+  std::size_t distance_constraint_count() const { return nlopt_program::distance_constraint_count(distances_); }
   // The distance constraints at x (<= 0 when kept), in units of L^2, and
   // their gradients (n_ per constraint) when `grad` is not null.
   void distance_constraints(double* result, const double* x, double* grad) const {
-    std::size_t k = 0;
-    for (const DistanceLimit& d : distances_) {
-      const Edge& e_i = problem_.polygon.edge(problem_.fingers[d.i].edge);
-      const Edge& e_j = problem_.polygon.edge(problem_.fingers[d.j].edge);
-      const int a_i = slot_[d.i], a_j = slot_[d.j];
-      const Interval r_i{x[a_i] * L_, x[a_i + 1] * L_}, r_j{x[a_j] * L_, x[a_j + 1] * L_};
-      std::vector<kinematics::Constraint> cs;
-      if (d.max)
-        for (const kinematics::Constraint& c : kinematics::max_distance_constraints(e_i, r_i, e_j, r_j, *d.max))
-          cs.push_back(c);
-      if (d.min)
-        for (const kinematics::Constraint& c : kinematics::min_distance_constraints(e_i, r_i, e_j, r_j, *d.min))
-          cs.push_back(c);
-      for (const kinematics::Constraint& c : cs) {
-        result[k] = c.value / (L_ * L_);
-        if (grad) {
-          double* g = grad + k * n_;
-          std::fill(g, g + n_, 0.0);
-          const int column[4] = {a_i, a_i + 1, a_j, a_j + 1};
-          for (int v = 0; v < 4; ++v) g[column[v]] += c.gradient[v] / L_;
-        }
-        ++k;
-      }
-    }
+    nlopt_program::distance_constraints(problem_, distances_, slot_, L_, n_, x, result, grad);
   }
   // The regions of the fingers in a distance limit at x, cut to `box` (the
   // construction's regions there); the other regions as in `box`.
@@ -257,23 +209,8 @@ class Program {
   std::vector<double> lower_, upper_;
 };
 
-double objective(const std::vector<double>& x, std::vector<double>& grad, void*) {
-  if (!grad.empty()) {
-    std::fill(grad.begin(), grad.end(), 0.0);
-    grad.back() = 1.0;
-  }
-  return x.back();
-}
-
 void constraints(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
-  const std::vector<Row>& rows = static_cast<const Program*>(data)->constraints();
-  for (unsigned r = 0; r < m; ++r) {
-    double v = rows[r].constant;
-    for (unsigned c = 0; c < n; ++c) v += rows[r].coef[c] * x[c];
-    result[r] = v;
-    if (grad)
-      for (unsigned c = 0; c < n; ++c) grad[r * n + c] = rows[r].coef[c];
-  }
+  nlopt_program::rows_at(static_cast<const Program*>(data)->constraints(), m, result, n, x, grad);
 }
 
 void distance_constraints(unsigned, double* result, unsigned, const double* x, double* grad, void* data) {
@@ -287,18 +224,12 @@ struct LocalResult {
 };
 
 LocalResult refine(const Program& program, std::vector<double> x) {
-  nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(program.size()));
-  opt.set_lower_bounds(program.lower());
-  opt.set_upper_bounds(program.upper());
-  opt.set_max_objective(objective, nullptr);
+  nlopt::opt opt = nlopt_program::slsqp_maximising_z(program.lower(), program.upper());
   opt.add_inequality_mconstraint(constraints, const_cast<Program*>(&program),
                                  std::vector<double>(program.constraints().size(), tol::kSolver));
   if (program.distance_constraint_count() > 0)
     opt.add_inequality_mconstraint(distance_constraints, const_cast<Program*>(&program),
                                    std::vector<double>(program.distance_constraint_count(), tol::kSolver));
-  opt.set_xtol_rel(kStepTolerance);
-  opt.set_maxeval(kMaxEvaluations);
-  opt.set_maxtime(kMaxSeconds);
   LocalResult out;
   double value = 0;
   try {

@@ -12,6 +12,7 @@
 #include "fcregions/lp.hpp"
 #include "fcregions/optimize.hpp"
 #include "fcregions/quality.hpp"
+#include "fcregions/tolerance.hpp"
 
 namespace fcregions {
 namespace {
@@ -100,9 +101,15 @@ Result solve(const Problem& problem, Method method) {
   finish(result);
   result.certified = passes_certificates(problem, closure, box);  // not part of the method's time
   if (result.certified) result.quality = box_quality(closure, torque_scale(problem), box);
-  if (!problem.distances.empty() && (method == Method::global || method == Method::lp))
+  if (!problem.distances.empty() && (method == Method::global || method == Method::lp)) {
+    // global's polish keeps its certifying rows to within tol::kSolver, so
+    // its answer can pass the bound by rounding (a few ulps seen): the gap
+    // is then 0. Anything more stays visible as a negative gap.
+    const double found = result.min_length(), slack = tol::kConstraint * problem.length_scale();
+    const double upper = found > outcome.unfitted && found <= outcome.unfitted + slack ? found : outcome.unfitted;
     result.bounds = LengthBounds{method == Method::global ? LengthBounds::Kind::proven : LengthBounds::Kind::relaxation,
-                                 outcome.unfitted};
+                                 upper};
+  }
   return result;
 }
 

@@ -7,6 +7,7 @@
 // search, and optimize's NLopt run with the limits against that bound.
 
 #include <catch2/catch.hpp>
+#include <map>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -277,18 +278,21 @@ TEST_CASE("a maximum opening across a square: every method's regions within min(
   for (Method m : kAllMethods) CHECK(solve(p, m).status == Status::none);
 }
 
-TEST_CASE("random annuli and distance limits: every answer holds them, by certificate and by sampled grasps",
+TEST_CASE("random annuli and distance limits: every answer holds them, by certificate and by sampled grasps, "
+          "and global >= optimize, heuristic",
           "[kinematics]") {
   test::Rng rng(1202);
   std::uniform_real_distribution<double> unit(0, 1);
-  int problems = 0, found = 0, two_pieces = 0, samples = 0;
+  int problems = 0, found = 0, two_pieces = 0, samples = 0, optimize_below = 0;
   for (int k = 0; k < test::cases(300); ++k) {
     const Problem p = random_kinematic_problem(rng, k);
     ++problems;
     for (std::size_t i = 0; i < p.fingers.size(); ++i) two_pieces += p.allowed_pieces(i).size() == 2;
     const double slack = 2 * tol::kConstraint * p.length_scale();
+    std::map<Method, double> length;  // 0 without regions
     for (Method m : kAllMethods) {
       const Result r = solve(p, m);
+      length[m] = r.status == Status::found ? r.min_length() : 0.0;
       if (r.status != Status::found) continue;
       ++found;
       INFO(to_string(m) << " on " << to_json(p).dump());
@@ -309,7 +313,20 @@ TEST_CASE("random annuli and distance limits: every answer holds them, by certif
         ++samples;
       }
     }
+    // global takes the better of its box and optimize's, each polished
+    // within the limits (limit_polish.hpp); optimize keeps them in NLopt;
+    // the heuristic's box is only shrunk to them. The heuristic may start
+    // from the LP's box where its own choices fail, which optimize never
+    // does (optimize.hpp: it stays independent of lp), so optimize can fall
+    // below it, rarely.
+    INFO("global " << length[Method::global] << ", optimize " << length[Method::optimize] << ", heuristic "
+                   << length[Method::heuristic] << " on " << to_json(p).dump());
+    CHECK(length[Method::global] >= length[Method::optimize] - slack);
+    CHECK(length[Method::global] >= length[Method::heuristic] - slack);
+    optimize_below += length[Method::optimize] < length[Method::heuristic] - slack;
   }
+  WARN(optimize_below << " problems where optimize is below the heuristic");
+  CHECK(optimize_below <= problems / 100);
   WARN(problems << " problems, " << found << " regions found, " << two_pieces << " fingers with two pieces, "
                 << samples << " grasps sampled");
   // Case counts scale with --cases (the sanitizer run takes a quarter).
@@ -387,11 +404,15 @@ TEST_CASE("optimize keeps the distance limits in its NLopt run: certified, below
     CHECK(o.certified);
     REQUIRE(g.bounds);
     CHECK(o.min_length() <= g.bounds->upper + tol::kConstraint * p.length_scale());
+    CHECK(g.min_length() >= o.min_length() - tol::kConstraint * p.length_scale());
     binding += g.bounds->upper > g.min_length() + 1e-6 * p.length_scale();
     on_bound += o.min_length() >= g.bounds->upper - 1e-6 * p.length_scale();
   }
-  WARN(found << " problems solved, " << binding << " where global's shrunk box is below its bound, " << on_bound
+  WARN(found << " problems solved, " << binding << " where global's answer is below its bound, " << on_bound
              << " where optimize reaches the bound");
   CHECK(found >= test::cases(150) / 2);
   CHECK(on_bound >= found / 2);
+  // global's box shrunk about its centres alone stayed below its bound on
+  // 112 of 146; polished within the limits (limit_polish.hpp), 5 of 150.
+  CHECK(binding <= found / 10);
 }

@@ -2,6 +2,8 @@
 // What the solve() pipeline hands a method and what a method hands back
 // (internal: the methods' headers and solve.cpp).
 
+#include <algorithm>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +13,13 @@
 #include "fcregions/problem.hpp"
 
 namespace fcregions {
+
+// The shortest region of a box (infinity for a box of no region).
+inline double min_length(const std::vector<Interval>& box) {
+  double z = std::numeric_limits<double>::infinity();
+  for (const Interval& region : box) z = std::min(z, region.length());
+  return z;
+}
 
 // What one method found before the shared pipeline: its best box (one
 // interval per finger, within the constraints and independent), or nothing
@@ -25,6 +34,10 @@ struct MethodOutcome {
   // distance limits allow (kinematics::longest_within_max); a combination's
   // shortest piece where the method was not run.
   double unfitted = 0.0;
+  // A box the method found besides `box` that keeps the context's distance
+  // limits and passes both certificates (global's polish, limit_polish.hpp):
+  // `box` stays the bound, this one competes to be the answer.
+  std::optional<std::vector<Interval>> within_distances;
 };
 
 // What every method may assume: each finger has an allowed interval
