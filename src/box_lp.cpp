@@ -131,6 +131,20 @@ GlpProblem glpk_problem(const BoxLp& lp, const EdgeOrder& order) {
       const int before = static_cast<int>(chain[k]), after = static_cast<int>(chain[k + 1]);
       rows.push_back({{{1 + after, 1.0}, {1 + n + before, -1.0}}, GLP_LO, lp.min_gap / L, 0.0});
     }
+  for (const DistanceLimit& d : lp.same_edge_limits) {
+    const int i = static_cast<int>(d.i), j = static_cast<int>(d.j);
+    if (d.max)
+      for (const auto& [from, to] : {std::pair{i, j}, std::pair{j, i}})  // b_to - a_from <= D
+        rows.push_back({{{1 + n + to, 1.0}, {1 + from, -1.0}}, GLP_UP, 0.0, *d.max / L});
+    if (d.min)
+      for (const std::vector<std::size_t>& chain : order) {
+        const auto at = [&](std::size_t f) { return std::find(chain.begin(), chain.end(), f) - chain.begin(); };
+        const auto pi = at(d.i), pj = at(d.j);
+        if (pi == static_cast<std::ptrdiff_t>(chain.size()) || pj == static_cast<std::ptrdiff_t>(chain.size())) continue;
+        const int before = pi < pj ? i : j, after = pi < pj ? j : i;  // a_after - b_before >= d
+        rows.push_back({{{1 + after, 1.0}, {1 + n + before, -1.0}}, GLP_LO, *d.min / L, 0.0});
+      }
+  }
   glp_add_rows(p.get(), static_cast<int>(rows.size()));
   std::vector<int> ia{0}, ja{0};
   std::vector<double> ar{0.0};

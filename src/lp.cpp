@@ -20,6 +20,10 @@ AffineForm times(int sign, AffineForm f) {
 MethodOutcome run_lp(const SolveContext& context) {
   const GraspModel& model = context.closure.model();
   BoxLp lp = box_lp_of(context.problem, context.allowed);
+  // The distance limits it can state exactly; the others it leaves to the
+  // fitting, and its bound is then its own relaxation (Result::bounds).
+  for (const DistanceLimit& d : context.distances)
+    if (context.problem.fingers[d.i].edge == context.problem.fingers[d.j].edge) lp.same_edge_limits.push_back(d);
   const double floor = tol::kRegion * lp.length_scale;
   std::optional<Subspace> best_subspace;
   BoxLpSolution best;

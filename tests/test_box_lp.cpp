@@ -18,7 +18,7 @@ Catch::Matchers::Floating::WithinAbsMatcher optimum(double x) {
   return Catch::Matchers::WithinAbs(x, 8 * DBL_EPSILON * std::max(1.0, std::abs(x)));
 }
 
-BoxLp two_fingers(Interval a, Interval b) { return BoxLp{{a, b}, {0, 1}, 0.0, 1.0, std::nullopt, std::nullopt}; }
+BoxLp two_fingers(Interval a, Interval b) { return BoxLp{{a, b}, {0, 1}, 0.0, 1.0, std::nullopt, std::nullopt, {}}; }
 
 }  // namespace
 
@@ -59,7 +59,7 @@ TEST_CASE("a form that cannot hold anywhere in the allowed box makes the LP infe
 }
 
 TEST_CASE("two fingers on one edge share it min_gap apart, in either order") {
-  BoxLp lp{{{0, 1}, {0, 1}}, {4, 4}, 0.2, 1.0, std::nullopt, std::nullopt};
+  BoxLp lp{{{0, 1}, {0, 1}}, {4, 4}, 0.2, 1.0, std::nullopt, std::nullopt, {}};
   const BoxLpSolution s = solve_box_lp(lp);
   REQUIRE(s.status == LpStatus::optimal);
   CHECK_THAT(s.min_length, optimum(0.4));
@@ -69,8 +69,28 @@ TEST_CASE("two fingers on one edge share it min_gap apart, in either order") {
   CHECK(s.box[second].lo >= s.box[first].hi + 0.2);
 }
 
+TEST_CASE("distance limits between two fingers of one edge are rows of the LP: closed forms") {
+  // Two fingers on one edge, both allowed [0, 1], no gap. A maximum D on
+  // their distance: the far ends of the two regions are at most D apart,
+  // so 2 z <= D. A minimum d: the near ends are d apart, 2 z + d <= 1.
+  for (double D : {0.5, 0.8}) {
+    BoxLp lp{{{0, 1}, {0, 1}}, {4, 4}, 0.0, 1.0, std::nullopt, std::nullopt, {{0, 1, std::nullopt, D}}};
+    const BoxLpSolution s = solve_box_lp(lp);
+    REQUIRE(s.status == LpStatus::optimal);
+    CHECK_THAT(s.min_length, optimum(D / 2));
+    CHECK(std::max(s.box[0].hi, s.box[1].hi) - std::min(s.box[0].lo, s.box[1].lo) <= D + 1e-12);
+  }
+  for (double d : {0.3, 0.6}) {
+    BoxLp lp{{{0, 1}, {0, 1}}, {4, 4}, 0.0, 1.0, std::nullopt, std::nullopt, {{0, 1, d, std::nullopt}}};
+    const BoxLpSolution s = solve_box_lp(lp);
+    REQUIRE(s.status == LpStatus::optimal);
+    CHECK_THAT(s.min_length, optimum((1 - d) / 2));
+    CHECK(std::max(s.box[0].lo, s.box[1].lo) - std::min(s.box[0].hi, s.box[1].hi) >= d - 1e-12);
+  }
+}
+
 TEST_CASE("the relaxation without gaps prunes every order that cannot beat the bound") {
-  BoxLp lp{{{0, 1}, {0, 1}}, {4, 4}, 0.2, 1.0, std::nullopt, std::nullopt};
+  BoxLp lp{{{0, 1}, {0, 1}}, {4, 4}, 0.2, 1.0, std::nullopt, std::nullopt, {}};
   const BoxLpSolution s = solve_box_lp(lp, 1.0);
   CHECK(s.status == LpStatus::pruned);
   CHECK_THAT(s.min_length, optimum(1.0));
@@ -79,7 +99,7 @@ TEST_CASE("the relaxation without gaps prunes every order that cannot beat the b
 }
 
 TEST_CASE("lengths are scaled by L inside and come back in problem units") {
-  BoxLp lp{{{0, 1000}, {0, 1000}}, {0, 1}, 0.0, 1000.0, AffineForm{-1000.0, {1.0, 1.0}}, std::nullopt};
+  BoxLp lp{{{0, 1000}, {0, 1000}}, {0, 1}, 0.0, 1000.0, AffineForm{-1000.0, {1.0, 1.0}}, std::nullopt, {}};
   const BoxLpSolution s = solve_box_lp(lp);
   REQUIRE(s.status == LpStatus::optimal);
   CHECK_THAT(s.min_length, optimum(500.0));

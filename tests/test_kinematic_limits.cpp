@@ -278,6 +278,31 @@ TEST_CASE("a maximum opening across a square: every method's regions within min(
   for (Method m : kAllMethods) CHECK(solve(p, m).status == Status::none);
 }
 
+TEST_CASE("lp states a distance limit between two fingers of one edge exactly: its bound is its answer",
+          "[kinematics]") {
+  // Square of side 2, fingers 0 and 1 on edge 1, finger 2 on edge 3, at
+  // most D apart on edge 1: the LP's rows keep the limit (box_lp.hpp), so
+  // nothing is shrunk and its relaxation bound is its answer; global's
+  // proven bound is above it.
+  const Polygon square({{0, 0}, {2, 0}, {2, 2}, {0, 2}});
+  std::vector<Finger> fingers(3);
+  fingers[0].edge = fingers[1].edge = 1;
+  fingers[2].edge = 3;
+  for (double D : {0.6, 1.0, 1.5}) {
+    Problem p{"same-edge", square, Vec2(1, 1), 0.6, fingers, 0.0, std::nullopt};
+    p.distances.push_back({0, 1, std::nullopt, D});
+    const Result lp = solve(p, Method::lp), g = solve(p, Method::global);
+    INFO("D = " << D << " " << lp.reason);
+    REQUIRE(lp.status == Status::found);
+    REQUIRE(g.status == Status::found);
+    CHECK(lp.certified);
+    REQUIRE(lp.bounds);
+    CHECK(lp.bounds->upper - lp.min_length() <= tol::kConstraint * p.length_scale());
+    CHECK(lp.min_length() <= g.bounds->upper + tol::kConstraint * p.length_scale());
+    CHECK(lp.min_length() <= D / 2 + tol::kConstraint * p.length_scale());  // two regions within D
+  }
+}
+
 TEST_CASE("random annuli and distance limits: every answer holds them, by certificate and by sampled grasps, "
           "and global >= optimize, heuristic",
           "[kinematics]") {

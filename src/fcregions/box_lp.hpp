@@ -58,6 +58,11 @@ struct BoxLp {
   double length_scale = 1.0;              // L
   std::optional<AffineForm> nonnegative;  // must be >= 0 at its minimum over the box
   std::optional<AffineForm> nonpositive;  // must be <= 0 at its maximum over the box
+  // Distance limits between two fingers of one edge, which are linear: the
+  // distance is |s_i - s_j|, so a maximum D is b_j - a_i <= D and
+  // b_i - a_j <= D, and a minimum d is a_q - b_p >= d for p before q in the
+  // order (left out of the LP without gap constraints, a relaxation).
+  std::vector<DistanceLimit> same_edge_limits;
 };
 
 // The box LP of a problem, without the two forms.
