@@ -340,10 +340,11 @@ TEST_CASE("random annuli and distance limits: every answer holds them, by certif
     }
     // global takes the better of its box and optimize's, each polished
     // within the limits (limit_polish.hpp); optimize keeps them in NLopt;
-    // the heuristic's box is only shrunk to them. The heuristic may start
-    // from the LP's box where its own choices fail, which optimize never
-    // does (optimize.hpp: it stays independent of lp), so optimize can fall
-    // below it, rarely.
+    // the heuristic's box is only shrunk to them. optimize maximises the min
+    // length of its construction, and only then is every box grown
+    // (grow_regions), which can lift a shorter box past a longer one: on the
+    // one case of this sample (an annulus, no distance limit) optimize's
+    // construction has 1.047 and the heuristic's 0.605, grown 1.219 and 1.250.
     INFO("global " << length[Method::global] << ", optimize " << length[Method::optimize] << ", heuristic "
                    << length[Method::heuristic] << " on " << to_json(p).dump());
     CHECK(length[Method::global] >= length[Method::optimize] - slack);
