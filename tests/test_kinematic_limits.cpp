@@ -7,10 +7,10 @@
 // search, and optimize's NLopt run with the limits against that bound.
 
 #include <catch2/catch.hpp>
-#include <map>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "fcregions/problem_json.hpp"
@@ -315,9 +315,12 @@ TEST_CASE("random annuli and distance limits: every answer holds them, by certif
     for (std::size_t i = 0; i < p.fingers.size(); ++i) two_pieces += p.allowed_pieces(i).size() == 2;
     const double slack = 2 * tol::kConstraint * p.length_scale();
     std::map<Method, double> length;  // 0 without regions
+    std::map<Method, std::optional<double>> construction;  // the min length before growing, from the details
     for (Method m : kAllMethods) {
       const Result r = solve(p, m);
       length[m] = r.status == Status::found ? r.min_length() : 0.0;
+      if (const auto* h = std::get_if<HeuristicDetails>(&r.details)) construction[m] = h->subspace_min_length;
+      if (const auto* o = std::get_if<OptimizeDetails>(&r.details)) construction[m] = o->subspace_min_length;
       if (r.status != Status::found) continue;
       ++found;
       INFO(to_string(m) << " on " << to_json(p).dump());
@@ -344,15 +347,21 @@ TEST_CASE("random annuli and distance limits: every answer holds them, by certif
     // length of its construction, and only then is every box grown
     // (grow_regions), which can lift a shorter box past a longer one: on the
     // one case of this sample (an annulus, no distance limit) optimize's
-    // construction has 1.047 and the heuristic's 0.605, grown 1.219 and 1.250.
+    // construction has 1.047 and the heuristic's 0.605, grown 1.219 and
+    // 1.250. Where optimize ends below, its construction must still be the
+    // longer one.
     INFO("global " << length[Method::global] << ", optimize " << length[Method::optimize] << ", heuristic "
                    << length[Method::heuristic] << " on " << to_json(p).dump());
     CHECK(length[Method::global] >= length[Method::optimize] - slack);
     CHECK(length[Method::global] >= length[Method::heuristic] - slack);
-    optimize_below += length[Method::optimize] < length[Method::heuristic] - slack;
+    if (length[Method::optimize] < length[Method::heuristic] - slack) {
+      ++optimize_below;
+      REQUIRE(construction[Method::optimize]);
+      REQUIRE(construction[Method::heuristic]);
+      CHECK(*construction[Method::optimize] >= *construction[Method::heuristic] - slack);
+    }
   }
-  WARN(optimize_below << " problems where optimize is below the heuristic");
-  CHECK(optimize_below <= problems / 100);
+  WARN(optimize_below << " problems where optimize ends below the heuristic after growing");
   WARN(problems << " problems, " << found << " regions found, " << two_pieces << " fingers with two pieces, "
                 << samples << " grasps sampled");
   // Case counts scale with --cases (the sanitizer run takes a quarter).
