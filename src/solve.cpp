@@ -13,6 +13,7 @@
 #include "fcregions/optimize.hpp"
 #include "fcregions/quality.hpp"
 #include "fcregions/quality_regions.hpp"
+#include "fcregions/tolerance.hpp"
 
 namespace fcregions {
 namespace {
@@ -115,11 +116,22 @@ Result solve(const Problem& problem, Method method) {
   if (result.certified) result.quality = box_quality(closure, torque_scale(problem), box);
   // Regions below the threshold are not an answer (box_quality, exact).
   if (threshold) result.certified = result.quality && result.quality->epsilon >= min_quality(problem);
+  // The bound: the threshold's (global with min_quality > 0), else the
+  // distance limits' (global and lp).
+  std::optional<LengthBounds> bounds;
   if (threshold && threshold->upper)
-    result.bounds = LengthBounds{LengthBounds::Kind::proven, *threshold->upper};
+    bounds = LengthBounds{LengthBounds::Kind::proven, *threshold->upper};
   else if (!problem.distances.empty() && (method == Method::global || method == Method::lp))
-    result.bounds = LengthBounds{method == Method::global ? LengthBounds::Kind::proven : LengthBounds::Kind::relaxation,
-                                 outcome.unfitted};
+    bounds = LengthBounds{method == Method::global ? LengthBounds::Kind::proven : LengthBounds::Kind::relaxation,
+                          outcome.unfitted};
+  if (bounds) {
+    // global's polish keeps its certifying rows to within tol::kSolver, so
+    // its answer can pass the bound by rounding (a few ulps seen): the gap
+    // is then 0. Anything more stays visible as a negative gap.
+    const double found = result.min_length(), slack = tol::kConstraint * problem.length_scale();
+    if (found > bounds->upper && found <= bounds->upper + slack) bounds->upper = found;
+    result.bounds = bounds;
+  }
   return result;
 }
 

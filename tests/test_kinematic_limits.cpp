@@ -10,6 +10,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "fcregions/problem_json.hpp"
@@ -277,18 +278,49 @@ TEST_CASE("a maximum opening across a square: every method's regions within min(
   for (Method m : kAllMethods) CHECK(solve(p, m).status == Status::none);
 }
 
-TEST_CASE("random annuli and distance limits: every answer holds them, by certificate and by sampled grasps",
+TEST_CASE("lp states a distance limit between two fingers of one edge exactly: its bound is its answer",
+          "[kinematics]") {
+  // Square of side 2, fingers 0 and 1 on edge 1, finger 2 on edge 3, at
+  // most D apart on edge 1: the LP's rows keep the limit (box_lp.hpp), so
+  // nothing is shrunk and its relaxation bound is its answer; global's
+  // proven bound is above it.
+  const Polygon square({{0, 0}, {2, 0}, {2, 2}, {0, 2}});
+  std::vector<Finger> fingers(3);
+  fingers[0].edge = fingers[1].edge = 1;
+  fingers[2].edge = 3;
+  for (double D : {0.6, 1.0, 1.5}) {
+    Problem p{"same-edge", square, Vec2(1, 1), 0.6, fingers, 0.0, std::nullopt};
+    p.distances.push_back({0, 1, std::nullopt, D});
+    const Result lp = solve(p, Method::lp), g = solve(p, Method::global);
+    INFO("D = " << D << " " << lp.reason);
+    REQUIRE(lp.status == Status::found);
+    REQUIRE(g.status == Status::found);
+    CHECK(lp.certified);
+    REQUIRE(lp.bounds);
+    CHECK(lp.bounds->upper - lp.min_length() <= tol::kConstraint * p.length_scale());
+    CHECK(lp.min_length() <= g.bounds->upper + tol::kConstraint * p.length_scale());
+    CHECK(lp.min_length() <= D / 2 + tol::kConstraint * p.length_scale());  // two regions within D
+  }
+}
+
+TEST_CASE("random annuli and distance limits: every answer holds them, by certificate and by sampled grasps, "
+          "and global >= optimize, heuristic",
           "[kinematics]") {
   test::Rng rng(1202);
   std::uniform_real_distribution<double> unit(0, 1);
-  int problems = 0, found = 0, two_pieces = 0, samples = 0;
+  int problems = 0, found = 0, two_pieces = 0, samples = 0, optimize_below = 0;
   for (int k = 0; k < test::cases(300); ++k) {
     const Problem p = random_kinematic_problem(rng, k);
     ++problems;
     for (std::size_t i = 0; i < p.fingers.size(); ++i) two_pieces += p.allowed_pieces(i).size() == 2;
     const double slack = 2 * tol::kConstraint * p.length_scale();
+    std::map<Method, double> length;  // 0 without regions
+    std::map<Method, std::optional<double>> construction;  // the min length before growing, from the details
     for (Method m : kAllMethods) {
       const Result r = solve(p, m);
+      length[m] = r.status == Status::found ? r.min_length() : 0.0;
+      if (const auto* h = std::get_if<HeuristicDetails>(&r.details)) construction[m] = h->subspace_min_length;
+      if (const auto* o = std::get_if<OptimizeDetails>(&r.details)) construction[m] = o->subspace_min_length;
       if (r.status != Status::found) continue;
       ++found;
       INFO(to_string(m) << " on " << to_json(p).dump());
@@ -309,7 +341,27 @@ TEST_CASE("random annuli and distance limits: every answer holds them, by certif
         ++samples;
       }
     }
+    // global takes the better of its box and optimize's, each polished
+    // within the limits (limit_polish.hpp); optimize keeps them in NLopt;
+    // the heuristic's box is only shrunk to them. optimize maximises the min
+    // length of its construction, and only then is every box grown
+    // (grow_regions), which can lift a shorter box past a longer one: on the
+    // one case of this sample (an annulus, no distance limit) optimize's
+    // construction has 1.047 and the heuristic's 0.605, grown 1.219 and
+    // 1.250. Where optimize ends below, its construction must still be the
+    // longer one.
+    INFO("global " << length[Method::global] << ", optimize " << length[Method::optimize] << ", heuristic "
+                   << length[Method::heuristic] << " on " << to_json(p).dump());
+    CHECK(length[Method::global] >= length[Method::optimize] - slack);
+    CHECK(length[Method::global] >= length[Method::heuristic] - slack);
+    if (length[Method::optimize] < length[Method::heuristic] - slack) {
+      ++optimize_below;
+      REQUIRE(construction[Method::optimize]);
+      REQUIRE(construction[Method::heuristic]);
+      CHECK(*construction[Method::optimize] >= *construction[Method::heuristic] - slack);
+    }
   }
+  WARN(optimize_below << " problems where optimize ends below the heuristic after growing");
   WARN(problems << " problems, " << found << " regions found, " << two_pieces << " fingers with two pieces, "
                 << samples << " grasps sampled");
   // Case counts scale with --cases (the sanitizer run takes a quarter).
@@ -387,11 +439,15 @@ TEST_CASE("optimize keeps the distance limits in its NLopt run: certified, below
     CHECK(o.certified);
     REQUIRE(g.bounds);
     CHECK(o.min_length() <= g.bounds->upper + tol::kConstraint * p.length_scale());
+    CHECK(g.min_length() >= o.min_length() - tol::kConstraint * p.length_scale());
     binding += g.bounds->upper > g.min_length() + 1e-6 * p.length_scale();
     on_bound += o.min_length() >= g.bounds->upper - 1e-6 * p.length_scale();
   }
-  WARN(found << " problems solved, " << binding << " where global's shrunk box is below its bound, " << on_bound
+  WARN(found << " problems solved, " << binding << " where global's answer is below its bound, " << on_bound
              << " where optimize reaches the bound");
   CHECK(found >= test::cases(150) / 2);
   CHECK(on_bound >= found / 2);
+  // global's box shrunk about its centres alone stayed below its bound on
+  // 112 of 146; polished within the limits (limit_polish.hpp), 5 of 150.
+  CHECK(binding <= found / 10);
 }
