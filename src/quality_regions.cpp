@@ -33,12 +33,6 @@ constexpr std::size_t kCornerFingers = 10;
 
 int evaluations(std::size_t n) { return kMinEvaluations + kEvaluationsPerCoordinate * static_cast<int>(n); }
 
-double min_length(const std::vector<Interval>& box) {
-  double z = kInf;
-  for (const Interval& r : box) z = std::min(z, r.length());
-  return z;
-}
-
 using Objective = std::function<double(const std::vector<double>&)>;
 
 // Runs COBYLA from x within [lower, upper], maximising f subject to
