@@ -167,7 +167,7 @@ TEST_CASE("global with min_quality brackets two facing friction fingers' closed 
         CHECK(r.bounds->upper >= z - 1e-12 * w);  // the centred box keeps q
         CHECK(r.min_length() <= r.bounds->upper + same_length(p));
         // Measured: the lower bound reaches the centred box (within 1.7e-14
-        // w), the bound is above it by 1.02e-3 w at most (mu = 0.3, q small)
+        // w), the bound is above it by 1.03e-3 w at most (mu = 0.3, q small)
         // and by rounding only at mu = 2.
         CHECK(r.min_length() >= z - 1e-9 * w);
         CHECK(r.bounds->upper <= z + 2e-3 * w);
