@@ -182,12 +182,25 @@ Method method_named(const std::string& name) {
   return *method;
 }
 
-PyResult solve_problem(const ProblemPtr& problem, const std::string& method_name) {
+// min_quality, when given, overrides the problem's (solve --min-quality).
+PyResult solve_problem(const ProblemPtr& problem, const std::string& method_name, std::optional<double> min_quality) {
   const Method method = method_named(method_name);
   require_fingers(*problem);
+  Problem p = *problem;
+  if (min_quality) p.min_quality = min_quality;
   py::gil_scoped_release release;
   free_glpk_at_thread_exit();
-  return PyResult{solve(*problem, method), problem};
+  return PyResult{solve(p, method), problem};
+}
+
+// A Result property: the result file's field `name`, None when the file
+// has none (to_json writes each optional field exactly when it is set).
+auto file_field(const char* name) {
+  return [name](const PyResult& r) -> py::object {
+    const json j = to_json(r.result, *r.problem);
+    const auto it = j.find(name);
+    return it == j.end() ? py::none() : loads(*it);
+  };
 }
 
 // For bench/bench_python.py: the wall time of each of `repeats` solve()
@@ -460,6 +473,9 @@ ValueError) naming the field.)")
           "The friction coefficient of fingers without their own.")
       .def_property_readonly("min_gap", [](const Problem& p) { return p.min_gap; })
       .def_property_readonly(
+          "min_quality", [](const Problem& p) { return p.min_quality; },
+          "The quality threshold of every grasp in the regions (docs/quality.md section 7), or None.")
+      .def_property_readonly(
           "finger_edges",
           [](const Problem& p) {
             std::vector<std::int64_t> edges;
@@ -497,33 +513,31 @@ Its to_dict() is the CLI's result file (solve --out), to_json() its text.)")
           "Why the status is 'none' or 'refused' (empty when found).")
       .def_property_readonly(
           "refusal",
-          [](const PyResult& r) -> py::object {
-            if (!r.result.refusal) return py::none();
-            return loads(to_json(r.result, *r.problem)["refusal"]);
-          },
+          file_field("refusal"),
           "When the status is 'refused' (the problem is too large for the method,\n"
           "which did not run): {'count': ..., 'value': ..., 'limit': ...}, as in the\n"
           "result file; None otherwise.")
       .def_property_readonly(
           "quality",
-          [](const PyResult& r) -> py::object {
-            if (!r.result.quality) return py::none();
-            return loads(to_json(r.result, *r.problem)["quality"]);
-          },
+          file_field("quality"),
           "When found: the worst Ferrari-Canny epsilon over the regions, the corner\n"
           "grasp and direction attaining it and the torque scale, {'epsilon': ...,\n"
           "'grasp': [...], 'direction': [...], 'torque_scale': ...} as in the result\n"
           "file (docs/quality.md); None otherwise.")
       .def_property_readonly(
           "bounds",
-          [](const PyResult& r) -> py::object {
-            if (!r.result.bounds) return py::none();
-            return loads(to_json(r.result, *r.problem)["bounds"]);
-          },
+          file_field("bounds"),
           "For global and lp, when found on a problem with distance limits: the\n"
           "min length is a certified lower bound, {'lower': ..., 'upper': ...,\n"
           "'gap': ..., 'upper_is': 'proven' | 'relaxation'} as in the result file\n"
-          "(docs/kinematics.md section 7); None otherwise.")
+          "(docs/kinematics.md section 7); for global, when found with min_quality > 0,\n"
+          "the proven bound of docs/quality.md section 7; None otherwise.")
+      .def_property_readonly(
+          "threshold",
+          file_field("threshold"),
+          "When found with min_quality > 0: {'min_quality': ..., 'regions': 'shrunk' |\n"
+          "'improved' | 'optimal', 'cuts': ...} as in the result file\n"
+          "(docs/quality.md section 7); None otherwise.")
       .def_property_readonly(
           "min_length", [](const PyResult& r) { return r.result.min_length(); },
           "The length of the shortest region (0 when none).")
@@ -568,7 +582,7 @@ Its to_dict() is the CLI's result file (solve --out), to_json() its text.)")
                (r.result.status == Status::found ? ", min length " + exact_number(r.result.min_length()) : "") + ">";
       });
 
-  m.def("solve", &solve_problem, py::arg("problem"), py::arg("method"));
+  m.def("solve", &solve_problem, py::arg("problem"), py::arg("method"), py::arg("min_quality") = py::none());
   m.def("result_file_text", &result_file, py::arg("results"));
   m.def("_time_solve", &time_solve, py::arg("problem"), py::arg("method"), py::arg("repeats"));
   m.def("fc", &fc_one, py::arg("problem"), py::arg("s"));

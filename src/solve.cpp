@@ -12,6 +12,7 @@
 #include "fcregions/lp.hpp"
 #include "fcregions/optimize.hpp"
 #include "fcregions/quality.hpp"
+#include "fcregions/quality_regions.hpp"
 #include "fcregions/tolerance.hpp"
 
 namespace fcregions {
@@ -90,25 +91,46 @@ Result solve(const Problem& problem, Method method) {
     result.reason = std::move(outcome.reason);
     return finish(result);
   }
+  // With min_quality q > 0 the method's box is brought to q (and grown
+  // within it) by the threshold stage, quality_regions.hpp.
+  std::optional<ThresholdOutcome> threshold;
+  if (min_quality(problem) > 0 && !constraint_violation(problem, *outcome.box)) {
+    threshold = meet_threshold(problem, closure, allowed, method, outcome, kinematic);
+    if (!threshold->box) {
+      result.reason = std::move(threshold->reason);
+      return finish(result);
+    }
+    result.threshold = threshold->record;
+  }
   result.status = Status::found;
   // A box outside the constraints, or with an end that is not a finite
   // number, is the method's bug: it is neither grown nor certified (NaN
   // would pass the comparisons that should stop it).
-  const std::vector<Interval> box =
-      constraint_violation(problem, *outcome.box) || kinematic ? *outcome.box
-                                                               : grow_regions(problem, closure, *outcome.box);
+  const std::vector<Interval> box = threshold ? *threshold->box
+                                    : constraint_violation(problem, *outcome.box) || kinematic
+                                        ? *outcome.box
+                                        : grow_regions(problem, closure, *outcome.box);
   for (std::size_t i = 0; i < box.size(); ++i) result.regions.push_back({i, box[i]});
   finish(result);
   result.certified = passes_certificates(problem, closure, box);  // not part of the method's time
   if (result.certified) result.quality = box_quality(closure, torque_scale(problem), box);
-  if (!problem.distances.empty() && (method == Method::global || method == Method::lp)) {
+  // Regions below the threshold are not an answer (box_quality, exact).
+  if (threshold) result.certified = result.quality && result.quality->epsilon >= min_quality(problem);
+  // The bound: the threshold's (global with min_quality > 0), else the
+  // distance limits' (global and lp).
+  std::optional<LengthBounds> bounds;
+  if (threshold && threshold->upper)
+    bounds = LengthBounds{LengthBounds::Kind::proven, *threshold->upper};
+  else if (!problem.distances.empty() && (method == Method::global || method == Method::lp))
+    bounds = LengthBounds{method == Method::global ? LengthBounds::Kind::proven : LengthBounds::Kind::relaxation,
+                          outcome.unfitted};
+  if (bounds) {
     // global's polish keeps its certifying rows to within tol::kSolver, so
     // its answer can pass the bound by rounding (a few ulps seen): the gap
     // is then 0. Anything more stays visible as a negative gap.
     const double found = result.min_length(), slack = tol::kConstraint * problem.length_scale();
-    const double upper = found > outcome.unfitted && found <= outcome.unfitted + slack ? found : outcome.unfitted;
-    result.bounds = LengthBounds{method == Method::global ? LengthBounds::Kind::proven : LengthBounds::Kind::relaxation,
-                                 upper};
+    if (found > bounds->upper && found <= bounds->upper + slack) bounds->upper = found;
+    result.bounds = bounds;
   }
   return result;
 }
