@@ -9,7 +9,11 @@
 //                                        two hemisphere minima
 //   quality_box/qhull/<instance>         the same as the minimum of qhull's
 //                                        epsilon over the box's 2^N corners
-// Counters: epsilon (both must agree), primitives P.
+//   threshold/q=0/<instance>             solve(problem, global), N = 4, 8, 12
+//   threshold/q=half/<instance>          the same with min_quality q half the
+//                                        epsilon of the centre grasp above
+// Counters: epsilon (both must agree), primitives P; for threshold:
+// min_length, upper (global's proven bound; q = 0: the optimum itself), q.
 
 #include <benchmark/benchmark.h>
 
@@ -42,7 +46,36 @@ double qhull_box_epsilon(const GraspModel& model, double rho, const std::vector<
   return e;
 }
 
+// global with and without a threshold, timed by the result's own `seconds`
+// like bench_global.
+void register_threshold(const Instance& in, double q) {
+  Problem p = in.problem;
+  p.min_quality = q;
+  const Result first = solve(p, Method::global);
+  if (first.status != Status::found || !first.certified)
+    throw std::runtime_error(in.tag() + ": global found no certified regions at q = " + std::to_string(q));
+  const std::string name = std::string("threshold/") + (q > 0 ? "q=half/" : "q=0/") + in.tag();
+  bench::repeat(benchmark::RegisterBenchmark(name.c_str(),
+                                             [p, q, first](benchmark::State& s) {
+                                               for (auto _ : s) s.SetIterationTime(solve(p, Method::global).seconds);
+                                               s.counters["min_length"] = first.min_length();
+                                               s.counters["upper"] = first.bounds ? first.bounds->upper
+                                                                                  : first.min_length();
+                                               s.counters["q"] = q;
+                                             })
+                    ->UseManualTime(),
+                first.seconds);
+}
+
 void register_benchmarks() {
+  for (const Instance& in : bench::binding_instances({4, 8, 12})) {
+    const Result global = solve(in.problem, Method::global);
+    std::vector<double> centre;
+    for (const Region& r : global.regions) centre.push_back((r.s.lo + r.s.hi) / 2);
+    const double eps = grasp_quality(build_grasp_model(in.problem), torque_scale(in.problem), centre).epsilon;
+    register_threshold(in, 0.0);
+    register_threshold(in, eps / 2);
+  }
   for (const Instance& in : bench::binding_instances({4, 8, 16})) {
     const Result global = solve(in.problem, Method::global);
     bench::require_binding(in, global);

@@ -285,6 +285,43 @@ def methods_section(runs):
             table(["problem"] + names + ["global / lp"], rows + small))
 
 
+def quality_section(runs):
+    """bench_quality: epsilon of a grasp and of a box against qhull, and
+    global with min_quality q > 0 against q = 0."""
+    rows = []
+    for family in runs.families("quality_box/fcregions"):
+        for n in runs.sizes("quality_box/fcregions", family):
+            e = {w: runs.get(w, family, n) for w in ("quality_grasp/fcregions", "quality_grasp/qhull",
+                                                     "quality_box/fcregions", "quality_box/qhull")}
+            if None in e.values():
+                continue
+            rows.append([f"`{family}`", n, int(e["quality_grasp/fcregions"]["P"]),
+                         fmt(e["quality_grasp/fcregions"]["cpu"]), fmt(e["quality_grasp/qhull"]["cpu"]),
+                         ratio(e["quality_grasp/qhull"]["cpu"], e["quality_grasp/fcregions"]["cpu"]),
+                         fmt(e["quality_box/fcregions"]["cpu"]), fmt(e["quality_box/qhull"]["cpu"]),
+                         ratio(e["quality_box/qhull"]["cpu"], e["quality_box/fcregions"]["cpu"]),
+                         number(e["quality_box/fcregions"]["epsilon"]), number(e["quality_box/qhull"]["epsilon"])])
+    text = ("Ferrari–Canny ε (CPU time): of one grasp (the centre of global's regions), and the worst over a box "
+            "(the middle halves of global's regions) by the two hemisphere minima against qhull's ε at the box's "
+            "2^N corners:\n\n")
+    text += table(["instance", "N", "P", "grasp", "grasp, qhull", "qhull / fcregions", "box", "box, qhull (2^N hulls)",
+                   "qhull / fcregions", "box ε", "box ε, qhull"], rows)
+    rows = []
+    for family in runs.families("threshold/q=half"):
+        for n in runs.sizes("threshold/q=half", family):
+            zero, half = runs.get("threshold/q=0", family, n), runs.get("threshold/q=half", family, n)
+            if not zero:
+                continue
+            rows.append([f"`{family}`", n, number(half["q"]), fmt(zero["wall"]), fmt(half["wall"]),
+                         ratio(half["wall"], zero["wall"]), number(zero["min_length"]), number(half["min_length"]),
+                         number(half["upper"]), f"{(half['upper'] - half['min_length']) / half['upper']:.2g}"])
+    text += ("\n`global` with `min_quality` q (half the ε of the centre grasp of its q = 0 regions) against q = 0 "
+             "(wall: the result's `seconds`); `upper` is the proven bound, the gap relative to it "
+             "(docs/quality.md section 7):\n\n")
+    return text + table(["instance", "N", "q", "q = 0", "q > 0", "q > 0 / q = 0", "min length, q = 0",
+                         "min length, q > 0", "upper, q > 0", "gap"], rows)
+
+
 def library_section(runs, cores):
     one, two = runs.other.get("library/object-24gon/jobs=1"), runs.other.get("library/object-24gon/jobs=2")
     if not one or not two:
@@ -390,6 +427,7 @@ def main():
            "## What users would pick instead\n", baseline_section(runs),
            "## Algorithm 1\n", subspaces_section(runs),
            "## The paper's methods\n", methods_section(runs),
+           "## Grasp quality and thresholds\n", quality_section(runs),
            "## Grasp library\n", library_section(runs, cores)]
     results.write_text("\n".join(out))
     print(readme_table(runs, header, cores))

@@ -40,7 +40,7 @@ if [ -z "$runs" ]; then
   (while true; do echo "$(date +%s) $(cut -d ' ' -f 1 /proc/loadavg)"; sleep 5; done) >"$runs/load.txt" &
   sampler=$!
   trap 'kill "$sampler" 2>/dev/null' EXIT
-  for name in bench_global bench_closure bench_baseline bench_subspaces bench_methods bench_library; do
+  for name in bench_global bench_closure bench_baseline bench_subspaces bench_methods bench_quality bench_library; do
     echo "running $name ..." >&2
     echo "$name $(date +%s)" >>"$runs/programs.txt"
     "$build/bench/$name" --benchmark_out="$runs/$name.json" --benchmark_out_format=json >"$runs/$name.log" 2>&1 ||
