@@ -65,7 +65,8 @@ std::vector<Interval> shrunk(const Problem& p, const std::vector<Interval>& box,
 }
 
 // One combination of pieces as an ordinary problem: each finger's reach is
-// its piece (so allowed() is the piece), no workspace, no distance limit.
+// its piece (so allowed() is the piece), no workspace, no distance limit,
+// no threshold.
 struct Combination {
   std::vector<Interval> pieces;
   double bound = 0.0;  // the smallest piece length: no region is longer
@@ -78,6 +79,7 @@ Problem ordinary(const Problem& p, const std::vector<Interval>& pieces) {
     out.fingers[i].workspace.reset();
   }
   out.distances.clear();
+  out.min_quality.reset();  // the threshold stage runs on the whole problem, after the combinations
   return out;
 }
 

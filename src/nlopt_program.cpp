@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "fcregions/kinematics.hpp"
+#include "fcregions/tolerance.hpp"
 
 namespace fcregions::nlopt_program {
 
@@ -27,6 +28,27 @@ nlopt::opt slsqp_maximising_z(const std::vector<double>& lower, const std::vecto
   opt.set_maxeval(kMaxEvaluations);
   opt.set_maxtime(kMaxSeconds);
   return opt;
+}
+
+nlopt::opt cobyla(const std::vector<double>& lower, const std::vector<double>& upper, double step) {
+  constexpr int kFloor = 200, kPerVariable = 60;
+  nlopt::opt opt(nlopt::LN_COBYLA, static_cast<unsigned>(lower.size()));
+  opt.set_lower_bounds(lower);
+  opt.set_upper_bounds(upper);
+  opt.set_initial_step(step);
+  opt.set_xtol_abs(tol::kSolver * step);
+  opt.set_maxeval(kFloor + kPerVariable * static_cast<int>(lower.size()));
+  return opt;
+}
+
+std::vector<double> optimize_from(nlopt::opt& opt, std::vector<double> x) {
+  double value = 0;
+  try {
+    opt.optimize(x, value);
+  } catch (const std::exception&) {
+    // x holds the run's last point.
+  }
+  return x;
 }
 
 void rows_at(const std::vector<Row>& rows, unsigned m, double* result, unsigned n, const double* x, double* grad) {

@@ -9,6 +9,9 @@
 #include "fcregions/algorithm2.hpp"
 #include "fcregions/kinematic_limits.hpp"
 #include "fcregions/nlopt_program.hpp"
+#include "fcregions/quality.hpp"
+#include "fcregions/quality_frame.hpp"
+#include "fcregions/quality_regions.hpp"
 #include "fcregions/subspaces.hpp"
 #include "fcregions/tolerance.hpp"
 
@@ -29,16 +32,21 @@ using nlopt_program::Row;
 // their two fingers (kinematics.hpp: four per bound).
 class Program {
  public:
+  // every_end: every finger's a_f, b_f are variables (the threshold's
+  // program), not only those of shared edges and distance limits.
   Program(const Algorithm2& algorithm, const Problem& problem, const std::vector<Interval>& allowed,
-          const EdgeOrder& order, const std::vector<DistanceLimit>& distances)
+          const EdgeOrder& order, const std::vector<DistanceLimit>& distances, bool every_end = false)
       : algorithm_(algorithm), problem_(problem), L_(problem.length_scale()), order_(order), distances_(distances) {
     m1_ = algorithm.step1_fingers().size();
     m_ = m1_ + algorithm.step5_size();
     std::vector<std::size_t> slotted;
     for (const std::vector<std::size_t>& chain : order) slotted.insert(slotted.end(), chain.begin(), chain.end());
-    for (const DistanceLimit& d : distances)
-      for (std::size_t f : {d.i, d.j})
-        if (std::find(slotted.begin(), slotted.end(), f) == slotted.end()) slotted.push_back(f);
+    std::vector<std::size_t> more;
+    for (const DistanceLimit& d : distances) more.insert(more.end(), {d.i, d.j});
+    if (every_end)
+      for (std::size_t f = 0; f < allowed.size(); ++f) more.push_back(f);
+    for (std::size_t f : more)
+      if (std::find(slotted.begin(), slotted.end(), f) == slotted.end()) slotted.push_back(f);
     slot_.assign(allowed.size(), -1);
     for (std::size_t s = 0; s < slotted.size(); ++s) slot_[slotted[s]] = static_cast<int>(m_ + 2 * s);
     n_ = m_ + 2 * slotted.size() + 1;
@@ -74,6 +82,12 @@ class Program {
         box[f] = {std::max(box[f].lo, nlopt.lo), std::min(box[f].hi, std::max(nlopt.hi, nlopt.lo))};
         box[f].hi = std::max(box[f].hi, box[f].lo);
       }
+    return box;
+  }
+  // The regions [a_f, b_f] of the variables (every_end programs).
+  std::vector<Interval> ends(const std::vector<double>& x) const {
+    std::vector<Interval> box;
+    for (int s : slot_) box.push_back({x[s] * L_, x[s + 1] * L_});
     return box;
   }
   const std::vector<double>& lower() const { return lower_; }
@@ -248,6 +262,11 @@ struct Candidate {
   Placement placement;
   Algorithm2Choices choices;
   NloptSummary nlopt;
+  // Where it came from: the subspace (index into run_optimize's
+  // algorithms), the order, and Algorithm 2's free choices.
+  std::size_t algorithm = 0, order = 0;
+  std::vector<double> step1;
+  Vec2 y = Vec2::Zero();
 };
 
 // The best box so far. A candidate replaces it only when longer by more than
@@ -320,7 +339,7 @@ std::optional<Placement> within_limits(const Problem& limited, Placement p) {
 // One (subspace, order): the global stage runs the heuristic's choices, best
 // first; the local stage refines the best kStarts of them with SLSQP.
 // `limited` is the problem with the distance limits the method honours.
-void explore(const Algorithm2& algorithm, const EdgeOrder& order, const Problem& limited,
+void explore(const Algorithm2& algorithm, const EdgeOrder& order, const Item& item, const Problem& limited,
              const std::vector<Interval>& allowed, Incumbent& incumbent, Effort& effort) {
   const Subspace& s = algorithm.subspace();
   std::vector<Algorithm2::Run> runs;
@@ -334,7 +353,8 @@ void explore(const Algorithm2& algorithm, const EdgeOrder& order, const Problem&
   });
   if (runs.front().failed_step == 0)
     if (std::optional<Placement> p = within_limits(limited, runs.front().placement))
-      incumbent.consider(s, {*p, algorithm.choices(runs.front()), {}});
+      incumbent.consider(s, {*p, algorithm.choices(runs.front()), {}, item.algorithm, item.order, runs.front().step1,
+                             runs.front().y});
   const Program program(algorithm, limited, allowed, order, limited.distances);
   if (!program.finite()) return;
   for (std::size_t r = 0; r < std::min(kStarts, runs.size()); ++r) {
@@ -346,8 +366,86 @@ void explore(const Algorithm2& algorithm, const EdgeOrder& order, const Problem&
     Placement placed = refined.placement;
     placed.box = program.with_limited_ends(local.x, placed.box);
     if (std::optional<Placement> p = within_limits(limited, placed))
-      incumbent.consider(s, {*p, algorithm.choices(refined), {NloptRun{"LD_SLSQP", local.code, local.evaluations, r}}});
+      incumbent.consider(s, {*p, algorithm.choices(refined), {NloptRun{"LD_SLSQP", local.code, local.evaluations, r}},
+                             item.algorithm, item.order, refined.step1, refined.y});
   }
+}
+
+// The box shrunk about its centre as little as keeps the threshold and the
+// constraints (the boxes are nested, so the worst quality only rises, and
+// gaps to the neighbours on an edge only widen, as it shrinks); nothing
+// when the centre grasp itself breaks one.
+std::optional<std::vector<Interval>> shrunk_to(const Problem& problem, const QualityFrame& frame,
+                                               const std::vector<Interval>& box) {
+  auto about_centre = [&](double s) {  // s = 0: the box, 1: its centre
+    std::vector<Interval> b = box;
+    for (Interval& r : b) {
+      const double mid = r.lo + (r.hi - r.lo) / 2, half = (1 - s) * (r.hi - r.lo) / 2;
+      r = {std::max(r.lo, mid - half), std::min(r.hi, mid + half)};
+    }
+    return b;
+  };
+  auto keeps = [&](double s) {
+    const std::vector<Interval> b = about_centre(s);
+    return !constraint_violation(problem, b) && frame.keeps(frame.low(b), frame.high(b));
+  };
+  for (const Interval& r : box)
+    if (!(r.lo <= r.hi)) return std::nullopt;
+  if (!keeps(1.0)) return std::nullopt;
+  return about_centre(smallest_keeping(keeps, 0.0, 1.0));
+}
+
+// The quality constraint of the threshold program: q - min(c_up(A),
+// c_down(B)) <= 0 for the box of the variables (docs/quality.md, Theorem 2).
+struct ThresholdConstraint {
+  const Program& program;
+  const QualityFrame& frame;
+};
+
+double below_threshold(unsigned n, const double* x, double*, void* data) {
+  const auto& c = *static_cast<const ThresholdConstraint*>(data);
+  const std::vector<Interval> box = c.program.ends(std::vector<double>(x, x + n));
+  return c.frame.threshold() - std::min(c.frame.up(c.frame.low(box)).value, c.frame.down(c.frame.high(box)).value);
+}
+
+// With min_quality q > 0 (docs/quality.md section 7.1): NLopt's COBYLA over
+// Algorithm 2's free choices and every region's ends in the best subspace
+// and order, maximising z under the construction's rows (each region within
+// the construction at those choices), the distance limits and the threshold
+// (derivative-free: the corner qualities are piecewise smooth), from the
+// best box shrunk about its centre until it keeps q. The longer of that
+// start and the run's end (shrunk the same way, which also takes back what
+// COBYLA's tolerance left outside a constraint); nothing when the best
+// box's centre is below q.
+std::optional<std::vector<Interval>> threshold_regions(const Algorithm2& algorithm, const EdgeOrder& order,
+                                                       const Problem& limited, const std::vector<Interval>& allowed,
+                                                       const Candidate& best, const QualityFrame& frame) {
+  const std::optional<std::vector<Interval>> start = shrunk_to(limited, frame, best.placement.box);
+  if (!start) return std::nullopt;
+  const Program program(algorithm, limited, allowed, order, limited.distances, true);
+  if (!program.finite()) return start;
+  Algorithm2::Run run;
+  run.step1 = best.step1;
+  run.y = best.y;
+  run.placement.box = *start;
+  run.placement.min_length = min_length(*start);
+  std::vector<double> x = program.start(run);
+  nlopt::opt opt =
+      nlopt_program::cobyla(program.lower(), program.upper(), run.placement.min_length / limited.length_scale() / 4);
+  opt.set_max_objective([](unsigned n, const double* v, double*, void*) { return v[n - 1]; }, nullptr);
+  opt.add_inequality_mconstraint(constraints, const_cast<Program*>(&program),
+                                 std::vector<double>(program.constraints().size(), tol::kSolver));
+  if (program.distance_constraint_count() > 0)
+    opt.add_inequality_mconstraint(distance_constraints, const_cast<Program*>(&program),
+                                   std::vector<double>(program.distance_constraint_count(), tol::kSolver));
+  ThresholdConstraint quality{program, frame};
+  opt.add_inequality_constraint(below_threshold, &quality, 0.0);
+  x = nlopt_program::optimize_from(opt, std::move(x));
+  const std::optional<std::vector<Interval>> end = shrunk_to(limited, frame, program.ends(x));
+  if (!end || !kinematic_limits::fit_distances(limited, *end) ||
+      !(min_length(*end) > min_length(*start) + tol::kConstraint * limited.length_scale()))
+    return start;
+  return kinematic_limits::fit_distances(limited, *end);
 }
 
 }  // namespace
@@ -371,7 +469,7 @@ MethodOutcome run_optimize(const SolveContext& context) {
   for (const Item& item : queue) {
     if (item.bound <= incumbent.to_beat()) break;
     ++explored;
-    explore(algorithms[item.algorithm], orders[item.order], limited, context.allowed, incumbent, effort);
+    explore(algorithms[item.algorithm], orders[item.order], item, limited, context.allowed, incumbent, effort);
   }
   const std::size_t subspaces = algorithms.size();
   MethodOutcome out;
@@ -393,6 +491,11 @@ MethodOutcome run_optimize(const SolveContext& context) {
   details.subspace_min_length = best.placement.min_length;
   details.choices = best.choices;
   details.nlopt = best.nlopt;
+  if (min_quality(problem) > 0) {
+    const QualityFrame frame(context.closure, torque_scale(problem), min_quality(problem), context.allowed);
+    out.within_threshold = threshold_regions(algorithms[best.algorithm], orders[best.order], limited,
+                                             context.allowed, best, frame);
+  }
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <limits>
 #include <nlopt.hpp>
 
+#include "fcregions/nlopt_program.hpp"
 #include "fcregions/number_text.hpp"
 #include "fcregions/quality.hpp"
 #include "fcregions/quality_bound.hpp"
@@ -16,13 +17,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// NLopt's budget (COBYLA, derivative-free: the corner qualities are
-// piecewise smooth) for moving the low corner: per free coordinate, plus a
-// floor. The result is certified whatever the run returns, so the budget
-// only trades time for length.
-constexpr int kEvaluationsPerCoordinate = 60;
-constexpr int kMinEvaluations = 200;
-
 // Rounds of the compass search for a box's best grasp: with steps halved
 // whenever no coordinate move improves, 30 halvings take a quarter of a
 // region below 1e-9 of it; the rest allow moves.
@@ -30,8 +24,6 @@ constexpr int kCompassRounds = 200;
 // Fingers up to which the best grasp's search starts from every corner of
 // the box too (2^10 corners, each two hemisphere minima).
 constexpr std::size_t kCornerFingers = 10;
-
-int evaluations(std::size_t n) { return kMinEvaluations + kEvaluationsPerCoordinate * static_cast<int>(n); }
 
 using Objective = std::function<double(const std::vector<double>&)>;
 
@@ -42,21 +34,10 @@ std::vector<double> cobyla(const Objective& f, const Objective& g, std::vector<d
   auto eval = [](unsigned n, const double* v, double*, void* data) {
     return (*static_cast<const Objective*>(data))(std::vector<double>(v, v + n));
   };
-  nlopt::opt opt(nlopt::LN_COBYLA, static_cast<unsigned>(x.size()));
-  opt.set_lower_bounds(lower);
-  opt.set_upper_bounds(upper);
+  nlopt::opt opt = nlopt_program::cobyla(lower, upper, step);
   opt.set_max_objective(eval, const_cast<Objective*>(&f));
   opt.add_inequality_constraint(eval, const_cast<Objective*>(&g), 0.0);
-  opt.set_initial_step(step);
-  opt.set_xtol_abs(tol::kSolver * step);
-  opt.set_maxeval(evaluations(x.size()));
-  double value = 0;
-  try {
-    opt.optimize(x, value);
-  } catch (const std::exception&) {
-    // A failed run keeps its last point; the caller certifies what it gets.
-  }
-  return x;
+  return nlopt_program::optimize_from(opt, std::move(x));
 }
 
 class Threshold {
@@ -215,7 +196,7 @@ class Threshold {
 
 ThresholdOutcome meet_threshold(const Problem& problem, const ClosureModel& closure,
                                 const std::vector<Interval>& allowed, Method method, const MethodOutcome& outcome,
-                                bool kinematic) {
+                                bool kinematic, const MethodOutcome* also) {
   const std::vector<Interval>& box = *outcome.box;
   const double q = min_quality(problem), rho = torque_scale(problem);
   const QualityFrame frame(closure, rho, q, allowed);
@@ -231,37 +212,61 @@ ThresholdOutcome meet_threshold(const Problem& problem, const ClosureModel& clos
                  ": the forces alone resist a unit force in the worst direction with " + exact_number(equator);
     return out;
   }
-  std::optional<std::vector<Interval>> best;
-  const std::vector<double> c = threshold.best_grasp(box);
-  const double best_epsilon = std::min(frame.up(c).value, frame.down(c).value);
-  if (best_epsilon >= q) {
-    best = threshold.shrink(box, c);
-    out.record.made = ThresholdRegions::Made::shrunk;
+  // Boxes that keep q, each with how it was made; the longest once grown
+  // is the answer (growing can lift a shorter box past a longer one).
+  std::vector<std::pair<std::vector<Interval>, ThresholdRegions::Made>> found;
+  double floor = 0.0;  // the longest of them before growing
+  auto add = [&](std::vector<Interval> b, ThresholdRegions::Made made) {
+    floor = std::max(floor, min_length(b));
+    found.push_back({std::move(b), made});
+  };
+  // Shrunk: the method's box and, for global, optimize's.
+  std::vector<const MethodOutcome*> outcomes{&outcome};
+  if (also && also->box) outcomes.push_back(also);
+  double best_epsilon = -kInf;
+  std::vector<std::vector<Interval>> shrunk;
+  for (const MethodOutcome* o : outcomes) {
+    const std::vector<double> c = threshold.best_grasp(*o->box);
+    const double epsilon = std::min(frame.up(c).value, frame.down(c).value);
+    best_epsilon = std::max(best_epsilon, epsilon);
+    if (epsilon >= q) shrunk.push_back(threshold.shrink(*o->box, c));
   }
-  if (best && (method == Method::optimize || method == Method::global) && !kinematic) {
-    const std::vector<Interval> improved = threshold.improve(*best);
-    if (min_length(improved) > min_length(*best)) {
-      best = improved;
-      out.record.made = ThresholdRegions::Made::improved;
+  for (const std::vector<Interval>& b : shrunk) add(b, ThresholdRegions::Made::shrunk);
+  if ((method == Method::optimize || method == Method::global) && !kinematic) {
+    // Improved, from each shrunk box and from each box a method built under
+    // the threshold itself (optimize).
+    std::vector<std::pair<std::vector<Interval>, bool>> starts;  // a box, and whether a method built it
+    for (const std::vector<Interval>& b : shrunk) starts.push_back({b, false});
+    for (const MethodOutcome* o : outcomes)
+      if (o->within_threshold && threshold.keeps(*o->within_threshold)) starts.push_back({*o->within_threshold, true});
+    for (const auto& [start, built] : starts) {
+      const std::vector<Interval> improved = threshold.improve(start);
+      if (built || min_length(improved) > min_length(start)) add(improved, ThresholdRegions::Made::improved);
     }
   }
   if (method == Method::global) {
-    const double floor = best ? min_length(*best) : 0.0;
-    const QualityBound bound = bound_min_length(frame, floor, {best ? *best : box}, [&](const std::vector<Interval>& b) {
-      return !kinematic && threshold.keeps(b);
+    const auto longest = std::max_element(found.begin(), found.end(), [](const auto& a, const auto& b) {
+      return min_length(a.first) < min_length(b.first);
     });
+    const QualityBound bound =
+        bound_min_length(frame, floor, {longest == found.end() ? box : longest->first},
+                         [&](const std::vector<Interval>& b) { return !kinematic && threshold.keeps(b); });
     out.record.cuts = bound.cuts;
     out.upper = std::min(kinematic ? outcome.unfitted : min_length(box), bound.upper);
-    if (bound.found && min_length(*bound.found) > floor) {
-      best = bound.found;
-      out.record.made = ThresholdRegions::Made::improved;
-    }
-    // Optimal when the bracket has closed to the resolution of every length
-    // check (tolerance.hpp: kConstraint).
-    if (best && min_length(*best) >= *out.upper - tol::kConstraint * frame.length_scale())
-      out.record.made = ThresholdRegions::Made::optimal;
+    if (bound.found && min_length(*bound.found) > floor) add(*bound.found, ThresholdRegions::Made::improved);
   }
-  if (best && !kinematic) best = threshold.grow(*best);
+  std::optional<std::vector<Interval>> best;
+  for (auto& [b, made] : found) {
+    if (!kinematic) b = threshold.grow(b);
+    if (!best || min_length(b) > min_length(*best)) {
+      best = b;
+      out.record.made = made;
+    }
+  }
+  // Optimal when the bracket has closed to the resolution of every length
+  // check (tolerance.hpp: kConstraint).
+  if (best && out.upper && min_length(*best) >= *out.upper - tol::kConstraint * frame.length_scale())
+    out.record.made = ThresholdRegions::Made::optimal;
   if (!best || !(min_length(*best) > tol::kRegion * frame.length_scale()) || !threshold.keeps(*best)) {
     out.reason = "no regions of positive length whose every grasp has quality " + exact_number(q) +
                  " were found: the best grasp of the method's force-closure box has quality " +

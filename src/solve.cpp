@@ -95,7 +95,12 @@ Result solve(const Problem& problem, Method method) {
   // within it) by the threshold stage, quality_regions.hpp.
   std::optional<ThresholdOutcome> threshold;
   if (min_quality(problem) > 0 && !constraint_violation(problem, *outcome.box)) {
-    threshold = meet_threshold(problem, closure, allowed, method, outcome, kinematic);
+    // global starts from optimize's boxes too: it ends at least as long.
+    const std::optional<MethodOutcome> optimize =
+        method == Method::global && !kinematic
+            ? std::optional<MethodOutcome>(run_optimize(SolveContext{problem, closure, allowed}))
+            : std::nullopt;
+    threshold = meet_threshold(problem, closure, allowed, method, outcome, kinematic, optimize ? &*optimize : nullptr);
     if (!threshold->box) {
       result.reason = std::move(threshold->reason);
       return finish(result);

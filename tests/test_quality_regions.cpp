@@ -12,7 +12,9 @@
 
 #include "fcregions/error.hpp"
 #include "fcregions/fast_closure.hpp"
+#include "fcregions/optimize.hpp"
 #include "fcregions/quality.hpp"
+#include "fcregions/quality_regions.hpp"
 #include "fcregions/result_io.hpp"
 #include "fcregions/solve.hpp"
 #include "fcregions/tolerance.hpp"
@@ -62,6 +64,33 @@ void check_keeps(Rng& rng, const Problem& p, const Result& r, double q) {
     for (const Interval& s : box) t.push_back(k < 2 ? (k == 0 ? s.lo : s.hi) : s.lo + unit(rng) * s.length());
     CHECK(grasp_quality(closure.model(), rho, t).epsilon >= q - 1e-12);
   }
+}
+
+// The problem without its threshold.
+Problem without_threshold(Problem p) {
+  p.min_quality.reset();
+  return p;
+}
+
+// Random problem k (k picks the friction and convexity) with a threshold
+// that some grasp of global's force-closure box reaches: a fraction of the
+// epsilon of its centre grasp; nothing when global finds no box or that
+// epsilon is tiny.
+std::optional<Problem> thresholded(Rng& rng, int k, std::size_t fingers, bool kinematic_limits) {
+  test::RandomProblemOptions options;
+  options.fingers = fingers;
+  options.friction = k % 3 == 0 ? 0.0 : 0.2 + 0.6 * (k % 5) / 4.0;
+  options.convex = k % 4 != 3;
+  options.kinematic_limits = kinematic_limits;
+  Problem p = test::random_problem(rng, options);
+  const Result plain = solve(p, Method::global);
+  if (plain.status != Status::found) return std::nullopt;
+  std::vector<double> centre;
+  for (const Region& r : plain.regions) centre.push_back((r.s.lo + r.s.hi) / 2);
+  const double best = grasp_quality(build_grasp_model(p), torque_scale(p), centre).epsilon;
+  if (!(best > 1e-6)) return std::nullopt;
+  p.min_quality = best * (0.2 + 0.6 * (k % 4) / 3.0);
+  return p;
 }
 
 // Lengths that agree up to the slack with which regions are compared with
@@ -182,24 +211,11 @@ TEST_CASE("every method's regions keep min_quality, below global's proven bound"
   Rng rng(1101);
   int found = 0, cases = 0, closed = 0;
   for (int k = 0; k < test::cases(60); ++k) {
-    test::RandomProblemOptions options;
-    options.fingers = 3 + k % 2;
-    options.friction = k % 3 == 0 ? 0.0 : 0.2 + 0.6 * (k % 5) / 4.0;
-    options.convex = k % 4 != 3;
-    options.kinematic_limits = k % 5 == 4;
-    Problem p = test::random_problem(rng, options);
-    const Result plain = solve(p, Method::global);
-    if (plain.status != Status::found) continue;
-    // A threshold that some grasp of global's box can reach: a fraction of
-    // the best epsilon among its centre and a few random grasps in it.
-    const ClosureModel closure(build_grasp_model(p));
-    const std::vector<Interval> box = box_of(plain.regions);
-    std::vector<double> centre;
-    for (const Interval& s : box) centre.push_back((s.lo + s.hi) / 2);
-    const double best = grasp_quality(closure.model(), torque_scale(p), centre).epsilon;
-    if (!(best > 1e-6)) continue;
-    const double q = best * (0.2 + 0.6 * (k % 4) / 3.0);
-    p.min_quality = q;
+    const std::optional<Problem> with_q = thresholded(rng, k, 3 + k % 2, k % 5 == 4);
+    if (!with_q) continue;
+    const Problem& p = *with_q;
+    const double q = *p.min_quality;
+    const Result plain = solve(without_threshold(p), Method::global);
     INFO(problem_text(p));
     ++cases;
     const Result global = solve(p, Method::global);
@@ -220,6 +236,58 @@ TEST_CASE("every method's regions keep min_quality, below global's proven bound"
   }
   WARN(cases << " problems, " << found << " other results found, global's gap below 1e-6 L on " << closed);
   CHECK(cases >= test::cases(60) / 3);
+}
+
+TEST_CASE("optimize builds regions under the threshold over Algorithm 2's choices, and global stays above it",
+          "[quality]") {
+  // The box optimize builds with min_quality q (NLopt over Algorithm 2's
+  // free choices and the region ends, under c_up(A) >= q and c_down(B) >=
+  // q): it must keep q by box_quality and the sampled grasps, the threshold
+  // stage with it must never end shorter than without it, and global must
+  // end at least as long as optimize.
+  Rng rng(1201);
+  int cases = 0, built = 0, longer = 0;
+  for (int k = 0; k < test::cases(60); ++k) {
+    const std::optional<Problem> with_q = thresholded(rng, k, 3 + k % 3, false);
+    if (!with_q) continue;
+    const Problem& p = *with_q;
+    const double q = *p.min_quality;
+    INFO(problem_text(p));
+    ++cases;
+    const ClosureModel closure(build_grasp_model(p));
+    std::vector<Interval> allowed;
+    for (std::size_t i = 0; i < p.fingers.size(); ++i) allowed.push_back(*p.allowed(i));
+    MethodOutcome outcome = run_optimize(SolveContext{p, closure, allowed});
+    if (!outcome.box) continue;
+    const ThresholdOutcome with = meet_threshold(p, closure, allowed, Method::optimize, outcome, false);
+    if (outcome.within_threshold) {
+      ++built;
+      const std::vector<Interval>& box = *outcome.within_threshold;
+      CHECK(!constraint_violation(p, box));
+      CHECK(box_quality(closure, torque_scale(p), box).epsilon >= q);
+      std::uniform_real_distribution<double> unit(0, 1);
+      for (int g = 0; g < 40; ++g) {
+        std::vector<double> t;
+        for (const Interval& s : box) t.push_back(s.lo + unit(rng) * s.length());
+        CHECK(grasp_quality(closure.model(), torque_scale(p), t).epsilon >= q - 1e-12);
+      }
+    }
+    outcome.within_threshold.reset();
+    const ThresholdOutcome without = meet_threshold(p, closure, allowed, Method::optimize, outcome, false);
+    if (without.box) {
+      REQUIRE(with.box);
+      CHECK(min_length(*with.box) >= min_length(*without.box));
+      longer += min_length(*with.box) > min_length(*without.box) + same_length(p);
+    }
+    const Result global = solve(p, Method::global), optimize = solve(p, Method::optimize);
+    if (optimize.status == Status::found) {
+      REQUIRE(global.status == Status::found);
+      CHECK(global.min_length() >= optimize.min_length() - same_length(p));
+    }
+  }
+  WARN(cases << " problems, optimize built a box under the threshold on " << built << ", longer than without it on "
+             << longer);
+  CHECK(built >= cases / 2);
 }
 
 TEST_CASE("min_quality 0 or absent changes no result", "[quality]") {

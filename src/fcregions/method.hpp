@@ -38,6 +38,11 @@ struct MethodOutcome {
   // limits and passes both certificates (global's polish, limit_polish.hpp):
   // `box` stays the bound, this one competes to be the answer.
   std::optional<std::vector<Interval>> within_distances;
+  // With min_quality q > 0: a box the method built under the threshold
+  // itself (optimize, NLopt over Algorithm 2's choices), within the
+  // constraints, every grasp of quality >= q; the threshold stage
+  // (quality_regions.hpp) takes it when it is longer than its own.
+  std::optional<std::vector<Interval>> within_threshold;
 };
 
 // What every method may assume: each finger has an allowed interval

@@ -38,6 +38,18 @@ struct Row {
 // with the stops above; the caller adds the constraints.
 nlopt::opt slsqp_maximising_z(const std::vector<double>& lower, const std::vector<double>& upper);
 
+// An LN_COBYLA run on the threshold programs (derivative-free: the corner
+// qualities are piecewise smooth; docs/quality.md section 7.1) within the
+// bounds, first steps of `step`, stopping at steps below tol::kSolver *
+// step or after a budget per variable plus a floor (every result is
+// certified whatever the run returns, so the budget only trades time for
+// length); the caller sets the objective and the constraints.
+nlopt::opt cobyla(const std::vector<double>& lower, const std::vector<double>& upper, double step);
+
+// Runs opt from x and returns where it ended: a failed run (NLopt throws)
+// keeps its last point, which the caller checks like any other.
+std::vector<double> optimize_from(nlopt::opt& opt, std::vector<double> x);
+
 // The m rows at x into result, and their gradients (n per row) when grad is
 // not null: NLopt's mconstraint form.
 void rows_at(const std::vector<Row>& rows, unsigned m, double* result, unsigned n, const double* x, double* grad);
