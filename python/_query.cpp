@@ -26,7 +26,7 @@ std::vector<std::string> query_lines(const std::filesystem::path& library, const
   py::gil_scoped_release release;
   std::vector<std::string> lines;
   try {
-    cli::query_library({library.string(), edges, min_length, top},
+    cli::query_library({library.string(), edges, min_length, top, std::nullopt},
                        [&](const cli::QueryRow& row) { lines.push_back(row.line); });
   } catch (const cli::FileError& e) {
     // The CLI's text: the file, then what is wrong with it (a FileError

@@ -223,12 +223,16 @@ bool is_counter(const json& value) {
 
 json to_json(const LibraryEntry& entry, const Problem& object, Details details) {
   json line = to_json(entry.result, assignment_problem(object, entry.edges, std::nullopt));
-  line.erase("quality");  // library lines carry no quality yet (issue 11, phase 2)
   const json method_details = details_json(entry.result.details);
-  if (details != Details::full)
+  if (details != Details::full) {
     for (auto it = method_details.begin(); it != method_details.end(); ++it)
       if (details == Details::none || !is_counter(it.value())) line.erase(it.key());
-  if (details != Details::full) line["details"] = to_string(details);
+    // The quality's numbers stay, its arrays (the worst grasp, its direction) go.
+    if (const auto quality = line.find("quality"); quality != line.end())
+      *quality = {{"epsilon", quality->at("epsilon")}, {"torque_scale", quality->at("torque_scale")}};
+    line["details"] = to_string(details);
+  }
+  if (const double q = object.min_quality.value_or(0.0); q > 0) line["min_quality"] = q;
   line["edges"] = entry.edges;
   line["friction"] = entry.friction;
   line["pruned"] = entry.pruned;
@@ -242,6 +246,15 @@ std::optional<std::string> library_line_text(const LibraryEntry& entry, const Pr
 
 RankKey rank_key(const LibraryEntry& entry) {
   return {entry.result.status == Status::found && entry.result.certified, entry.result.min_length(), entry.edges};
+}
+
+double line_min_quality(const json& line) {
+  if (const auto q = line.find("min_quality"); q != line.end() && q->is_number()) return q->get<double>();
+  // Lines written before lines recorded it: a found line's threshold says it.
+  if (const auto t = line.find("threshold"); t != line.end() && t->is_object() && t->contains("min_quality") &&
+                                             t->at("min_quality").is_number())
+    return t->at("min_quality").get<double>();
+  return 0.0;
 }
 
 bool failed_certificate(const json& line) {

@@ -49,6 +49,8 @@ target_include_directories(fcregions_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(fcregions_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${GLPK_INCLUDE_DIR})
 target_link_libraries(fcregions_tests PRIVATE ${GLPK_LIBRARY})
 target_link_libraries(fcregions_tests PRIVATE fcregions::fcregions fcregions_internal Catch2::Catch2)
+# test_library.cpp edits an SQLite library's meta as an older build wrote it.
+target_link_libraries(fcregions_tests PRIVATE SQLite::SQLite3)
 if(FCREGIONS_FIGURES)
   target_sources(fcregions_tests PRIVATE test_figure.cpp)
   target_link_libraries(fcregions_tests PRIVATE EXPAT::EXPAT ${CAIRO_LIBRARY})  # test_figure reads SVG and PNG back

@@ -1,18 +1,23 @@
 // The grasp library (library.hpp, `fcregions library`): enumeration, pruning,
-// sharding, parallel runs and resume.
+// sharding, parallel runs, resume, and --min-quality.
 
+#include <sqlite3.h>
+
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include "fcregions/closure.hpp"
 #include "fcregions/library.hpp"
 #include "fcregions/library_json.hpp"
 #include "fcregions/problem_json.hpp"
 #include "support/run_cli.hpp"
+#include "support/wrench_hull.hpp"
 
 using namespace fcregions;
 using fcregions::test::run_cli;
@@ -353,5 +358,211 @@ TEST_CASE("a resumed line whose regions failed their certificate is solved again
     const test::CliRun again = run_cli(command);
     CHECK(again.status == 0);
     CHECK_THAT(again.err, Catch::Contains("78 resumed, 0 solved"));
+  }
+}
+
+namespace {
+
+// qhull's epsilon (tests/support/wrench_hull.hpp, torques over L) of the
+// grasp, 0 when the origin is not inside the hull.
+double qhull_epsilon(const GraspModel& model, const std::vector<double>& t) {
+  return std::max(0.0, test::hull_quality(test::scaled_wrenches(model, t)));
+}
+
+// The least qhull epsilon over the 2^N corner grasps of a line's regions:
+// the region set's worst quality (docs/quality.md, Theorem 2, checked against
+// corners and samples in test_quality.cpp), computed without box_quality.
+double corner_min_epsilon(const Problem& object, const json& line) {
+  const Problem p = assignment_problem(object, line.at("edges").get<Assignment>(), std::nullopt);
+  const GraspModel model = build_grasp_model(p);
+  const json& regions = line.at("regions");
+  double least = INFINITY;
+  for (std::size_t mask = 0; mask < (std::size_t{1} << regions.size()); ++mask) {
+    std::vector<double> t;
+    for (std::size_t i = 0; i < regions.size(); ++i) t.push_back(regions[i].at("s")[(mask >> i) & 1].get<double>());
+    least = std::min(least, qhull_epsilon(model, t));
+  }
+  return least;
+}
+
+// Every line of a --min-quality q run of `object`: min_quality q on each;
+// found lines certified, their quality at least q by the independent corner
+// minimum (within qhull's 1e-9 agreement of test_quality.cpp), their epsilon
+// that minimum. Returns the number of found lines.
+std::size_t check_quality_lines(const Problem& object, const std::vector<std::string>& lines, double q) {
+  std::size_t found = 0;
+  for (const std::string& text : lines) {
+    const json line = json::parse(text);
+    INFO(text);
+    CHECK(line.at("min_quality") == q);
+    if (line.at("status") != "found") {
+      CHECK_FALSE(line.contains("quality"));
+      continue;
+    }
+    ++found;
+    CHECK(line.at("certified") == true);
+    CHECK(line.at("threshold").at("min_quality") == q);
+    const double epsilon = line.at("quality").at("epsilon").get<double>(), corners = corner_min_epsilon(object, line);
+    CHECK(epsilon >= q);
+    CHECK(corners >= q - 1e-9);
+    CHECK(std::abs(epsilon - corners) <= 1e-9);
+    CHECK(line.at("quality").at("torque_scale") == object.length_scale());
+  }
+  return found;
+}
+
+}  // namespace
+
+TEST_CASE("library --min-quality q: every line records q, every found line has quality >= q, resumes check q",
+          "[library][quality]") {
+  const fs::path dir = test::scratch_dir("library-quality");
+  const Problem object = load_object(k12gon);
+  const double q = 0.05;
+  const std::string file = (dir / "q.jsonl").string();
+  const std::string command = "library " + k12gon + " --fingers 3 --method heuristic";
+  const test::CliRun run = run_cli(command + " --min-quality 0.05 --out " + file);
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  const std::string original = slurp(file);
+  const std::vector<std::string> lines = lines_of(original);
+  REQUIRE(lines.size() == binomial(12 + 3 - 1, 3));
+  // Some assignments keep q and some do not (the 12-gon with mu = 0.3).
+  const std::size_t found = check_quality_lines(object, lines, q);
+  CHECK(found > 0);
+  CHECK(found < lines.size() - 180);  // 180 of the 364 are pruned
+
+  SECTION("global, on two fingers") {
+    const test::CliRun global = run_cli("library " + k12gon + " --fingers 2 --min-quality 0.1");
+    CHECK(global.status == 0);
+    CHECK(check_quality_lines(object, lines_of(global.out), 0.1) > 0);
+  }
+
+  SECTION("an object file's min_quality is the run's, as --min-quality gives it") {
+    json j = read_json_file(k12gon);
+    j["min_quality"] = q;
+    const std::string object_file = (dir / "regular-12gon.json").string();
+    std::ofstream(object_file) << j.dump();
+    const test::CliRun from_file = run_cli("library " + object_file + " --fingers 3 --method heuristic");
+    CHECK(from_file.status == 0);
+    CHECK(without_seconds(from_file.out) == without_seconds(original));
+    // --min-quality overrides it.
+    const test::CliRun overridden =
+        run_cli("library " + object_file + " --fingers 3 --method heuristic --min-quality 0.02");
+    CHECK(overridden.status == 0);
+    check_quality_lines(object, lines_of(overridden.out), 0.02);
+  }
+
+  SECTION("the same q resumes every line; another q, or none, is refused in one line and the file kept") {
+    const test::CliRun again = run_cli(command + " --min-quality 0.05 --out " + file);
+    CHECK(again.status == 0);
+    CHECK_THAT(again.err, Catch::Contains("364 resumed, 0 solved"));
+    for (const char* other : {"", " --min-quality 0.1", " --min-quality 0"}) {
+      INFO("other: '" << other << "'");
+      const test::CliRun refused = run_cli(command + other + " --out " + file);
+      CHECK(refused.status == 2);
+      CHECK(std::count(refused.err.begin(), refused.err.end(), '\n') == 1);
+      CHECK_THAT(refused.err, Catch::Contains("line 1: was written for another run (its min_quality is 0.05, this "
+                                              "run's is "));
+      CHECK(slurp(file) == original);
+    }
+  }
+
+  SECTION("lines written before lines recorded min_quality: 0, or a found line's threshold") {
+    // The q = 0 fixture of the previous implementation (no quality, no
+    // min_quality) resumes whole at q = 0 and is refused at q > 0.
+    const std::string old_file = (dir / "old.jsonl").string();
+    fs::copy_file(fs::path(FCREGIONS_SOURCE_DIR) / "tests" / "fixtures" / "library-regular-12gon-2-global.jsonl",
+                  old_file);
+    const std::string pairs = "library " + k12gon + " --fingers 2 --out " + old_file;
+    const test::CliRun resumed = run_cli(pairs);
+    CHECK(resumed.status == 0);
+    CHECK_THAT(resumed.err, Catch::Contains("78 resumed, 0 solved"));
+    const test::CliRun refused = run_cli(pairs + " --min-quality 0.1");
+    CHECK(refused.status == 2);
+    CHECK_THAT(refused.err, Catch::Contains("its min_quality is 0.0, this run's is 0.1"));
+    // A found line of a q run without its min_quality field is still that q run's.
+    json line = json::parse(lines[0]);
+    REQUIRE(line.at("status") == "found");
+    line.erase("min_quality");
+    CHECK(line_min_quality(line) == q);
+    std::ofstream(file) << line.dump() << "\n";
+    const test::CliRun mixed = run_cli(command + " --out " + file);
+    CHECK(mixed.status == 2);
+    CHECK_THAT(mixed.err, Catch::Contains("its min_quality is 0.05, this run's is 0.0"));
+  }
+
+  SECTION("compact lines keep the quality's epsilon and torque_scale") {
+    for (const char* details : {"summary", "none"}) {
+      INFO(details);
+      const test::CliRun compact = run_cli(command + " --min-quality 0.05 --details " + details);
+      CHECK(compact.status == 0);
+      const std::vector<std::string> short_lines = lines_of(compact.out);
+      REQUIRE(short_lines.size() == lines.size());
+      for (std::size_t k = 0; k < lines.size(); ++k) {
+        const json full = json::parse(lines[k]), line = json::parse(short_lines[k]);
+        CHECK(line.at("min_quality") == q);
+        if (!full.contains("quality")) {
+          CHECK_FALSE(line.contains("quality"));
+          continue;
+        }
+        CHECK(line.at("quality") == json{{"epsilon", full["quality"]["epsilon"]},
+                                         {"torque_scale", full["quality"]["torque_scale"]}});
+      }
+    }
+  }
+}
+
+TEST_CASE("an SQLite library records min_quality in meta: another q is refused, an old meta means 0, query filters",
+          "[library][quality]") {
+  const fs::path dir = test::scratch_dir("library-quality-sqlite");
+  const std::string command = "library " + k12gon + " --fingers 3 --method heuristic";
+  const std::string db = (dir / "q.sqlite").string(), jsonl = (dir / "q.jsonl").string();
+  REQUIRE(run_cli(command + " --min-quality 0.05 --out " + db).status == 0);
+  REQUIRE(run_cli(command + " --min-quality 0.05 --out " + jsonl).status == 0);
+  const test::CliRun again = run_cli(command + " --min-quality 0.05 --out " + db);
+  CHECK(again.status == 0);
+  CHECK_THAT(again.err, Catch::Contains("364 resumed, 0 solved"));
+  const test::CliRun refused = run_cli(command + " --out " + db);
+  CHECK(refused.status == 2);
+  CHECK(std::count(refused.err.begin(), refused.err.end(), '\n') == 1);
+  CHECK_THAT(refused.err, Catch::Contains("meta.min_quality: was written for another run (min_quality is 0.05, "
+                                          "this run's is 0.0)"));
+
+  SECTION("query --min-quality: the lines whose epsilon is at least X, as a scan of the JSON Lines file says") {
+    const std::vector<std::string> lines = lines_of(slurp(jsonl));
+    for (const double x : {0.0, 0.05, 0.06, 0.08, 1.0}) {
+      INFO("x " << x);
+      std::vector<std::string> expected;
+      for (const std::string& text : lines) {
+        const json line = json::parse(text);
+        if (line.contains("quality") && line["quality"]["epsilon"].get<double>() >= x) expected.push_back(text);
+      }
+      std::ostringstream flag;
+      flag << x;
+      const test::CliRun query = run_cli("query " + db + " --top 0 --json --min-quality " + flag.str());
+      CHECK(query.status == (expected.empty() ? 1 : 0));
+      CHECK(without_seconds(query.out) == without_seconds([&] {
+              std::string text;
+              for (const std::string& e : expected) text += e + "\n";
+              return text;
+            }()));
+    }
+  }
+
+  SECTION("a library whose meta has no min_quality (written before it did) is a q = 0 run's") {
+    const std::string old = (dir / "old.sqlite").string();
+    REQUIRE(run_cli("library " + k12gon + " --fingers 2 --method heuristic --out " + old).status == 0);
+    sqlite3* handle = nullptr;
+    REQUIRE(sqlite3_open(old.c_str(), &handle) == SQLITE_OK);
+    CHECK(sqlite3_exec(handle, "DELETE FROM meta WHERE key = 'min_quality'", nullptr, nullptr, nullptr) == SQLITE_OK);
+    CHECK(sqlite3_changes(handle) == 1);
+    sqlite3_close(handle);
+    const test::CliRun resumed = run_cli("library " + k12gon + " --fingers 2 --method heuristic --out " + old);
+    CHECK(resumed.status == 0);
+    CHECK_THAT(resumed.err, Catch::Contains("78 resumed, 0 solved"));
+    const test::CliRun other =
+        run_cli("library " + k12gon + " --fingers 2 --method heuristic --min-quality 0.1 --out " + old);
+    CHECK(other.status == 2);
+    CHECK_THAT(other.err, Catch::Contains("meta.min_quality"));
   }
 }

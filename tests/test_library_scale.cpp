@@ -133,13 +133,21 @@ TEST_CASE("the library file equals the one the previous, in-memory implementatio
   // them; rewritten when the dependent-set rows changed in their last digits
   // (accurate cross products, cone rows): the same 78 lines, min lengths
   // within 1.2e-15 relative, six ties between symmetric assignments ranked
-  // in another order.
+  // in another order. Lines carry `quality` since (issue 11), which the
+  // fixture predates: it is compared without it.
   const std::string fixture =
       slurp(fs::path(FCREGIONS_SOURCE_DIR) / "tests" / "fixtures" / "library-regular-12gon-2-global.jsonl");
   REQUIRE(lines_of(fixture).size() == 78);
   const test::CliRun run = run_cli("library " + k12gon + " --fingers 2 --method global");
   REQUIRE(run.status == 0);
-  CHECK(without_seconds(run.out) == without_seconds(fixture));
+  std::vector<std::string> without_quality;
+  for (const std::string& line : without_seconds(run.out)) {
+    json j = json::parse(line);
+    CHECK((j["status"] == "found") == j.contains("quality"));
+    j.erase("quality");
+    without_quality.push_back(j.dump());
+  }
+  CHECK(without_quality == without_seconds(fixture));
 }
 
 TEST_CASE("library --top K keeps the K best lines, and --details summary and none drop the method's constructions") {
@@ -180,6 +188,11 @@ TEST_CASE("library --top K keeps the K best lines, and --details summary and non
                                 }));
           const bool kept = core.count(it.key()) || (std::string(details) == "summary" && counter);
           it = kept ? std::next(it) : j.erase(it);
+        }
+        // The quality keeps its numbers, not its arrays (the worst grasp, the direction).
+        if (json::parse(line).contains("quality")) {
+          const json q = json::parse(line)["quality"];
+          j["quality"] = {{"epsilon", q["epsilon"]}, {"torque_scale", q["torque_scale"]}};
         }
         j["details"] = details;
         expected.push_back(j.dump());

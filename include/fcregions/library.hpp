@@ -111,7 +111,9 @@ void solve_each(const Problem& object, std::size_t count, const std::function<As
 // One line of the library file (JSON Lines, without the newline): the result
 // file's JSON, plus "edges", "friction" and "pruned", with the method's
 // details as `details` says (and, unless full, "details" naming the level,
-// so a file says what it holds). An entry whose regions failed their
+// so a file says what it holds; the quality then keeps only its epsilon and
+// torque_scale), and "min_quality" when the object's is above 0 (every
+// assignment is solved with the object's min_quality). An entry whose regions failed their
 // certificate (Result::failed_certificate) is a bug's output: it is never
 // written, and its line is nothing.
 std::optional<std::string> library_line_text(const LibraryEntry& entry, const Problem& object,

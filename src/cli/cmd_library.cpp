@@ -56,12 +56,21 @@ Options parse_options(const LibraryArgs& args, const Problem& object) {
 }  // namespace
 
 int run_library(const LibraryArgs& args) {
-  const Problem object = with_file(args.object_file, load_object);
+  if (args.min_quality && !(std::isfinite(*args.min_quality) && *args.min_quality >= 0))
+    throw InputError("--min-quality", "must be a finite number >= 0");
+  Problem object = with_file(args.object_file, load_object);
+  if (args.min_quality) object.min_quality = args.min_quality;
   const Options options = parse_options(args, object);
   const auto start = std::chrono::steady_clock::now();
   const std::size_t n = object.polygon.size();
-  const LibraryRun run{object,          args.fingers, args.method, options.library.friction.value_or(object.friction),
-                       options.details, options.shard, assignment_count(n, args.fingers)};
+  const LibraryRun run{object,
+                       args.fingers,
+                       args.method,
+                       options.library.friction.value_or(object.friction),
+                       object.min_quality.value_or(0.0),
+                       options.details,
+                       options.shard,
+                       assignment_count(n, args.fingers)};
   const std::unique_ptr<LibraryStore> store =
       is_sqlite_path(args.out) ? sqlite_store(args.out, run) : jsonl_store(args.out, run);
   const Resumed resumed = store->resume();

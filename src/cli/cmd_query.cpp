@@ -34,9 +34,11 @@ void print_row(std::uint64_t rank, const QueryRow& row) {
 int run_query(const QueryArgs& args) {
   if (args.min_length && !std::isfinite(*args.min_length))
     throw InputError("--min-length", "must be a finite number");
+  if (args.min_quality && !std::isfinite(*args.min_quality))
+    throw InputError("--min-quality", "must be a finite number");
   std::uint64_t shown = 0, found = 0;
   const std::uint64_t matches =
-      query_library({args.library, args.edges, args.min_length, args.top}, [&](const QueryRow& row) {
+      query_library({args.library, args.edges, args.min_length, args.top, args.min_quality}, [&](const QueryRow& row) {
         ++shown;
         found += row.status == "found";
         if (args.json)

@@ -43,6 +43,7 @@ struct LibraryArgs {
   std::string object_file;
   std::size_t fingers = 0;
   std::optional<double> friction;
+  std::optional<double> min_quality;  // overrides the object's
   std::string method = "global";
   std::string out;    // empty: JSON Lines on stdout
   unsigned jobs = 0;  // 0: one per core
@@ -56,6 +57,7 @@ struct QueryArgs {
   std::string library;             // an SQLite library
   std::vector<std::size_t> edges;  // each one a finger on that edge (repeated: as many fingers)
   std::optional<double> min_length;
+  std::optional<double> min_quality;  // a worst epsilon of the regions at least this
   std::uint64_t top = 10;  // 0: every match
   bool json = false;       // the matching lines, as JSON Lines
 };

@@ -12,6 +12,7 @@
 #include <fstream>
 
 #include "fcregions/library_json.hpp"
+#include "fcregions/quality.hpp"
 #include "commands.hpp"
 #include "library_store.hpp"
 
@@ -195,6 +196,16 @@ class JsonlStore : public LibraryStore {
         line.value("details", "full") != to_string(run_.details))
       throw FileError(path_, InputError(where, "was written for another run (its problem, method, friction or "
                                                "details differ); use another --out"));
+    if (const auto rho = line.find("quality"); rho != line.end() && rho->is_object() &&
+                                               rho->value("torque_scale", 0.0) != torque_scale(run_.object))
+      throw FileError(path_, InputError(where + ".quality.torque_scale",
+                                        "is " + rho->at("torque_scale").dump() + ", this run's is " +
+                                            json(torque_scale(run_.object)).dump() +
+                                            " (another object's torque_scale); use another --out"));
+    if (const double q = line_min_quality(line); q != run_.min_quality)
+      throw FileError(path_, InputError(where, "was written for another run (its min_quality is " + json(q).dump() +
+                                               ", this run's is " + json(run_.min_quality).dump() +
+                                               "); use another --out"));
     const std::size_t n = run_.object.polygon.size();
     const bool assignment = key.edges.size() == run_.fingers && key.edges.back() < n;
     if (!assignment || !run_.in_shard(assignment_index(key.edges, n)))

@@ -16,6 +16,7 @@ struct LibraryQuery {
   std::vector<std::size_t> edges;    // each one a finger on that edge (repeated: as many fingers)
   std::optional<double> min_length;  // a shortest region at least this long
   std::uint64_t top = 10;            // the best `top` matches; 0: every match
+  std::optional<double> min_quality;  // a worst epsilon (the line's quality.epsilon) at least this
 };
 
 // A matching row: its line, as the library holds it, and the columns that
@@ -34,8 +35,8 @@ struct QueryRow {
 // order), and returns how many rows match (all of them, not only the `top`
 // handed over). Rows are streamed, not kept, so asking for every line of a
 // large library takes no memory for them. Throws InputError("min_length",
-// ...) when min_length is not finite, and FileError when the file is not an
-// SQLite library.
+// ...) or ("min_quality", ...) when either is not finite, and FileError when
+// the file is not an SQLite library.
 std::uint64_t query_library(const LibraryQuery& query, const std::function<void(const QueryRow&)>& on_row);
 
 }  // namespace fcregions::cli

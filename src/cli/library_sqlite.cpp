@@ -127,6 +127,7 @@ Meta run_meta(const LibraryRun& run) {
           {"fingers", std::to_string(run.fingers)},
           {"method", run.method},
           {"friction", json(run.friction).dump()},
+          {"min_quality", json(run.min_quality).dump()},
           {"details", to_string(run.details)},
           {"shard_count", std::to_string(run.shard.count)},
           {"shards", json::array({run.shard.index + 1}).dump()}};
@@ -143,6 +144,13 @@ Meta read_meta(Database& db) {
   while (rows.step()) meta[rows.text(0)] = rows.text(1);
   if (meta.count("format") == 0 || meta["format"] != kFormat)
     throw FileError(db.path(), InputError("meta.format", "is not '" + std::string(kFormat) + "'"));
+  // A library written before meta recorded min_quality was solved with its object's, else 0.
+  // (A malformed object stays 0 here and differs from every run's object.)
+  if (meta.count("min_quality") == 0) {
+    const json object = json::parse(meta["object"], nullptr, false);
+    const bool has = object.is_object() && object.contains("min_quality") && object["min_quality"].is_number();
+    meta["min_quality"] = json(has ? object["min_quality"].get<double>() : 0.0).dump();
+  }
   return meta;
 }
 

@@ -17,7 +17,8 @@ namespace fcregions::cli {
 using Meta = std::map<std::string, std::string>;
 Meta run_meta(const LibraryRun& run);
 // Empty when the database has no library in it yet; throws FileError when
-// it is not an SQLite file, or another format's.
+// it is not an SQLite file, or another format's. A library written before
+// meta held min_quality gets its object's min_quality, else 0.
 Meta read_meta(Database& db);
 // The tables and indices, created if missing, and `meta` written, in one transaction.
 void create_library(Database& db, const Meta& meta);

@@ -20,6 +20,7 @@ struct LibraryRun {
   std::size_t fingers = 0;
   std::string method;
   double friction = 0.0;
+  double min_quality = 0.0;  // the object's, or --min-quality
   Details details = Details::full;
   Shard shard;
   std::uint64_t assignments = 0;  // of the whole space, every shard's

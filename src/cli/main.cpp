@@ -52,6 +52,9 @@ int main(int argc, char** argv) {
   library->add_option("--shard", lib.shard, "take slice I of K (1-based), e.g. 2/3");
   library->add_option("--top", lib.top, "keep only the K best lines (default 0: all)");
   library->add_option("--details", lib.details, "method details in each line: none, summary or full (default)");
+  double library_quality = 0;
+  CLI::Option* library_quality_option = library->add_option(
+      "--min-quality", library_quality, "every grasp's Ferrari-Canny epsilon at least this (overrides min_quality)");
 
   QueryArgs query_args;
   double min_length = 0;
@@ -60,6 +63,9 @@ int main(int argc, char** argv) {
   query->add_option("--edge", query_args.edges, "a finger on this edge; repeat for more fingers or edges");
   CLI::Option* min_length_option =
       query->add_option("--min-length", min_length, "only assignments whose shortest region is this long");
+  double query_quality = 0;
+  CLI::Option* query_quality_option =
+      query->add_option("--min-quality", query_quality, "only assignments whose regions' worst epsilon is this high");
   query->add_option("--top", query_args.top, "print the K best matches (default 10; 0: all)");
   query->add_flag("--json", query_args.json, "print the matching library lines (JSON Lines)");
 
@@ -86,11 +92,13 @@ int main(int argc, char** argv) {
                        solve_quality_option->count() ? std::optional<double>(solve_quality) : std::nullopt);
     if (library->parsed()) {
       if (friction->count()) lib.friction = mu;
+      if (library_quality_option->count()) lib.min_quality = library_quality;
       return run_library(lib);
     }
     if (subspaces->parsed()) return run_subspaces(problem, json);
     if (query->parsed()) {
       if (min_length_option->count()) query_args.min_length = min_length;
+      if (query_quality_option->count()) query_args.min_quality = query_quality;
       return run_query(query_args);
     }
     if (merge->parsed()) return run_library_merge(merged, shards);

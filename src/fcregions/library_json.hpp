@@ -17,6 +17,10 @@ Problem parse_object(nlohmann::json j, const std::string& default_name);
 // entry's certificate says: callers skip failed ones first.
 nlohmann::json to_json(const LibraryEntry& entry, const Problem& object, Details details = Details::full);
 
+// The min_quality a line was solved with: its `min_quality`, else (a line
+// written before lines recorded it) its threshold's, else 0.
+double line_min_quality(const nlohmann::json& line);
+
 // Whether a line says `found` without `"certified": true`.
 bool failed_certificate(const nlohmann::json& line);
 
