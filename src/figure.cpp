@@ -21,6 +21,9 @@ namespace {
 
 using namespace figure;
 
+// The length of an arrow head, in units; a shorter arrow is not drawn.
+constexpr double kArrowHead = 9;
+
 struct Layout {
   double width, height;  // canvas
   double legend_x;       // the legend column starts here
@@ -56,6 +59,7 @@ class Figure {
     draw_regions();
     draw_fixed_ends();
     draw_centre_of_mass();
+    draw_worst_grasp();
     draw_concurrency_points();
     draw_scale_bar();
     cairo_restore(cr);
@@ -298,6 +302,56 @@ class Figure {
     paint_.text("CM", c + Vec2(r * 1.4, r * 1.4), 11, false, 0, 0);  // below right: X and Y label above right
   }
 
+  // With a min_quality: the worst-case grasp (Result::quality), drawn only
+  // then, since regions without a threshold end at critical grasps (epsilon 0).
+  const BoxQuality* worst() const {
+    return result_.threshold && result_.quality && result_.quality->grasp.size() == result_.regions.size()
+               ? &*result_.quality
+               : nullptr;
+  }
+
+  // A hollow ring in kWorst.
+  void worst_mark(const Vec2& at) const {
+    paint_.colour({1, 1, 1});
+    paint_.dot(at, 5);
+    cairo_fill(paint_.cr());
+    paint_.colour(kWorst);
+    paint_.width(2);
+    paint_.dot(at, 5);
+    cairo_stroke(paint_.cr());
+  }
+
+  // The force part of -u, the disturbance the worst grasp resists least, as
+  // an arrow from the centre of mass, 60 units long for a pure force (|u_f| = 1).
+  std::optional<Vec2> disturbance() const {
+    const BoxQuality* q = worst();
+    if (!q) return std::nullopt;
+    const Vec2 force = -60 * paint_.u() * View::direction(Vec2(q->direction[0], q->direction[1]));
+    if (force.norm() < kArrowHead * paint_.u()) return std::nullopt;  // a torque: no arrow to see
+    return force;
+  }
+
+  void arrow(const Vec2& from, const Vec2& to) const {
+    const Vec2 d = (to - from) / (to - from).norm(), side(-d.y(), d.x());
+    const double h = kArrowHead * paint_.u();
+    paint_.width(2);
+    paint_.segment(from, to - 0.5 * h * d);
+    paint_.path({to, to - h * d + 0.45 * h * side, to - h * d - 0.45 * h * side});
+    cairo_fill(paint_.cr());
+  }
+
+  void draw_worst_grasp() const {
+    const BoxQuality* q = worst();
+    if (!q) return;
+    for (const Region& r : result_.regions) worst_mark(at(r.finger, q->grasp[r.finger]));
+    if (const std::optional<Vec2> force = disturbance()) {
+      const Vec2 c = view_(problem_.center_of_mass);
+      paint_.colour(kWorst);
+      arrow(c, c + *force);
+      paint_.text_beyond("\u2212u", c + *force, *force / force->norm(), 4, 12, true);
+    }
+  }
+
   void draw_concurrency_points() const {
     for (const ConcurrencyPoint& c : construction_.points) {
       if (!c.point) continue;
@@ -359,6 +413,16 @@ class Figure {
     if (result_.status == Status::found) {
       row("min length: " + format_number(result_.min_length(), 6));
       row(std::string("certified: ") + (result_.certified ? "yes" : "NO"), 12, !result_.certified);
+      if (const std::optional<ThresholdRegions>& t = result_.threshold)
+        row("min quality q: " + format_number(t->min_quality, 6) + " (regions " + to_string(t->made) + ")");
+      if (const BoxQuality* q = worst()) {
+        row("worst \u03b5: " + format_number(q->epsilon, 6));
+        // To three decimals, so that a component lost in rounding reads 0 (+ 0.0: not -0).
+        auto component = [](double v) { return format_number(std::round(1000 * v) / 1000 + 0.0, 3); };
+        row("u = (" + component(q->direction[0]) + ", " + component(q->direction[1]) + ", " +
+                component(q->direction[2]) + "), \u03c1 = " + format_number(q->torque_scale, 4),
+            11);
+      }
       if (const std::optional<LengthBounds>& b = result_.bounds)  // shrunk to meet distance limits
         row("upper bound: " + format_number(b->upper, 6) + " (" + to_string(b->kind) +
                 "), gap " + format_number(b->upper - result_.min_length(), 2),
@@ -459,6 +523,13 @@ class Figure {
     });
     if (!fixed_.empty()) key("region end fixed by a limit", [this, u](Vec2 a, Vec2 b) {
       fixed_mark((a + b) / 2 - Vec2(0, 6 * u), Vec2(0, 1), Vec2(1, 0));
+    });
+    if (worst()) key("worst-case grasp (\u03b5 = " + format_number(worst()->epsilon, 4) + ")", [this](Vec2 a, Vec2 b) {
+      worst_mark((a + b) / 2);
+    });
+    if (disturbance()) key("\u2212u: the disturbance it resists least", [this](Vec2 a, Vec2 b) {
+      paint_.colour(kWorst);
+      arrow(a, b);
     });
     if (construction_.step4_region.size() >= 3) key("step-4 region", [this, cr, u](Vec2 a, Vec2 b) {
       paint_.colour(kStep4, 0.6);

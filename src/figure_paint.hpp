@@ -29,6 +29,7 @@ constexpr Rgb kInk{0.15, 0.15, 0.15};
 constexpr Rgb kMuted{0.45, 0.45, 0.45};
 constexpr Rgb kStep4{1.0, 0.78, 0.30};
 constexpr Rgb kFixed{0.0, 0.0, 0.0};  // the mark of a region end a limit fixes
+constexpr Rgb kWorst{0.8, 0.0, 0.4};  // the worst-case grasp of a min_quality result
 
 // Object coordinates to device coordinates: uniform scale, y up, the box
 // [lo, hi] centred in the rectangle (x0, y0, w, h).

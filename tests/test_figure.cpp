@@ -378,3 +378,40 @@ TEST_CASE("a figure draws the annuli, the bases, the distance limits and the end
     CHECK(m.distance_lines == 0);
   }
 }
+
+TEST_CASE("a min_quality result's figure marks its worst-case grasp and the disturbance it resists least",
+          "[figure][quality]") {
+  const fs::path dir = test::scratch_dir("figure-quality");
+  Problem p = load_problem(test::shipped_problem("square-pinwheel.json"));
+  // The strokes in the worst grasp's colour (figure_paint.hpp kWorst,
+  // 0.8, 0, 0.4): one ring per finger and the arrow of -u, each also once in the key.
+  const auto worst_strokes = [&](const Result& r, const std::string& name) {
+    write_figure(p, r, (dir / name).string());
+    CHECK(check_svg(dir / name).parsed);
+    return count_of(svg_values(test::slurp(dir / name), "stroke"), "rgb(80%,0%,40%)");
+  };
+
+  SECTION("q = 0.1: a ring at each finger of the worst grasp, and the arrow of -u") {
+    p.min_quality = 0.1;
+    const Result r = solve(p, Method::global);
+    REQUIRE(r.status == Status::found);
+    REQUIRE(r.threshold);
+    REQUIRE(r.quality);
+    CHECK(r.quality->epsilon >= 0.1);
+    // The pinwheel's worst direction has a force part (|u_f| = 0.64 here,
+    // the arrow is drawn from 0.15 up: 60 units long at |u_f| = 1, head 9).
+    REQUIRE(std::hypot(r.quality->direction[0], r.quality->direction[1]) > 0.15);
+    CHECK(worst_strokes(r, "q.svg") == p.fingers.size() + 1 + 2);
+    // A direction that is all torque draws the rings and no arrow.
+    Result torque = r;
+    torque.quality->direction = {0, 0, 1};
+    CHECK(worst_strokes(torque, "torque.svg") == p.fingers.size() + 1);
+  }
+
+  SECTION("q = 0 (regions end at critical grasps, epsilon 0): nothing of it") {
+    const Result r = solve(p, Method::global);
+    REQUIRE(r.status == Status::found);
+    REQUIRE_FALSE(r.threshold);
+    CHECK(worst_strokes(r, "plain.svg") == 0);
+  }
+}
