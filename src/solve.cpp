@@ -28,6 +28,38 @@ MethodOutcome run_method(Method method, const SolveContext& context) {
   throw InternalError("unknown method");
 }
 
+// The details a method reports without regions (its counters, no
+// construction; schema/result.schema.json), for a box that the threshold
+// stage could not bring to min_quality: the constructions drew that box.
+MethodDetails without_regions(MethodDetails details) {
+  struct Strip {
+    void operator()(std::monostate&) const {}
+    void operator()(HeuristicDetails& d) const {
+      d.subspace.reset();
+      d.subspace_min_length.reset();
+      d.choices.reset();
+      d.alternative.reset();
+      d.from_lp_box.reset();
+    }
+    void operator()(OptimizeDetails& d) const {
+      d.subspace.reset();
+      d.subspace_min_length.reset();
+      d.choices.reset();
+      d.nlopt.reset();
+    }
+    void operator()(LpDetails& d) const {
+      d.subspace.reset();
+      d.subspace_min_length.reset();
+      d.order.reset();
+      d.glpk.reset();
+    }
+    void operator()(GlobalDetails&) const {}
+  };
+  if (std::holds_alternative<GlobalDetails>(details)) return {};  // global reports nothing without regions
+  std::visit(Strip{}, details);
+  return details;
+}
+
 }  // namespace
 
 std::string to_string(Method m) {
@@ -98,6 +130,7 @@ Result solve(const Problem& problem, Method method) {
     threshold = meet_threshold(problem, closure, allowed, method, outcome, kinematic);
     if (!threshold->box) {
       result.reason = std::move(threshold->reason);
+      result.details = without_regions(std::move(result.details));
       return finish(result);
     }
     result.threshold = threshold->record;

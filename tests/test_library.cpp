@@ -397,6 +397,11 @@ std::size_t check_quality_lines(const Problem& object, const std::vector<std::st
     CHECK(line.at("min_quality") == q);
     if (line.at("status") != "found") {
       CHECK_FALSE(line.contains("quality"));
+      // Without regions only the method's counters, though the threshold
+      // stage started from a force-closure box (schema/result.schema.json).
+      for (const char* construction : {"subspace", "subspace_min_length", "choices", "alternative", "from_lp_box",
+                                       "nlopt", "order", "glpk", "bounding_sets", "search"})
+        CHECK_FALSE(line.contains(construction));
       continue;
     }
     ++found;
