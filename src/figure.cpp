@@ -302,8 +302,8 @@ class Figure {
     paint_.text("CM", c + Vec2(r * 1.4, r * 1.4), 11, false, 0, 0);  // below right: X and Y label above right
   }
 
-  // With a min_quality: the worst-case grasp (Result::quality), drawn only
-  // then, since regions without a threshold end at critical grasps (epsilon 0).
+  // With a min_quality: the worst-case grasp (Result::quality). Without a
+  // threshold the figure stays the paper's Fig. 5 (the result file has the quality).
   const BoxQuality* worst() const {
     return result_.threshold && result_.quality && result_.quality->grasp.size() == result_.regions.size()
                ? &*result_.quality

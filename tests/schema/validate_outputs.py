@@ -19,8 +19,9 @@ Needs Debian's python3-jsonschema (draft 2020-12). What it checks (docs/formats.
 - every line of `fcregions library` runs on problems/regular-12gon.json
   (--fingers 2 with each method; --fingers 3 in two shards, merged by
   concatenation and a rerun) and on problems/fig5c-triangle-friction.json
-  (--fingers 8 --method heuristic: found, pruned and refused lines) validates
-  against library-line.schema.json, and the files are complete and ranked;
+  (--fingers 8 --method heuristic: found, pruned and refused lines), and on
+  the 12-gon with --min-quality 0.05 at every --details, validates against
+  library-line.schema.json, and the files are complete and ranked;
 - `fcregions subspaces P --json` for every problem validates against
   subspaces.schema.json.
 
@@ -303,6 +304,13 @@ def check_library(c, schemas, cli, source, work):
         lines = check_library_file(c, schemas, merged, "library --fingers 3 (merged shards)", 364)
         c.check(sorted(map(json.dumps, lines)) == sorted(json.dumps(l) for s in shards for l in s),
                 "library merge: the merged file is not the shards' lines")
+    for details in ("full", "summary", "none"):
+        out = fresh(os.path.join(work, "lib3-q-%s.jsonl" % details))
+        rc, _, err = run(cli, ["library", twelve, "--fingers", "3", "--method", "heuristic", "--min-quality", "0.05",
+                               "--details", details, "--out", out])
+        if c.check(rc == 0, "library --fingers 3 --min-quality 0.05 --details %s: exit %d, %s" % (details, rc, err)):
+            lines = check_library_file(c, schemas, out, "library --min-quality 0.05 --details " + details, 364)
+            c.check(all(l.get("min_quality") == 0.05 for l in lines), "library --min-quality: a line without it")
     out = fresh(os.path.join(work, "lib8-heuristic.jsonl"))
     rc, _, err = run(cli, ["library", triangle, "--fingers", "8", "--method", "heuristic", "--out", out])
     if c.check(rc == 0, "library triangle --fingers 8: exit %d, %s" % (rc, err.strip())):
@@ -337,6 +345,10 @@ def check_schemas_reject(c, schemas, work):
     line = load_json_line(os.path.join(work, "lib3.jsonl"))
     rejects("library-line", {k: v for k, v in line.items() if k != "edges"}, "a line without edges")
     rejects("library-line", dict(line, pruned=True), "a found line that says pruned")
+    rejects("library-line", {k: v for k, v in line.items() if k != "quality"}, "a found line without quality")
+    rejects("library-line", dict(line, min_quality=0), "a line with min_quality 0 (written only above 0)")
+    compact = load_json_line(os.path.join(work, "lib3-q-summary.jsonl"))
+    rejects("library-line", dict(compact, quality=line["quality"]), "a summary line with the full quality")
     rejects("problem", {"polygon": [[0, 0], [1, 0], [0, 1]], "fingers": []}, "a problem without fingers")
     rejects("problem", {"polygon": [[0, 0], [1, 0], [0, 1]], "fingers": [{"edge": -1}]}, "a negative edge")
     rejects("problem", {"polygon": [[0, 0], [1, 0], [0, 1]], "fingers": [{"edge": 0, "friction": 2e4}]},
