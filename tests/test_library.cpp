@@ -562,9 +562,13 @@ TEST_CASE("an SQLite library records min_quality in meta: another q is refused, 
     CHECK(sqlite3_exec(handle, "DELETE FROM meta WHERE key = 'min_quality'", nullptr, nullptr, nullptr) == SQLITE_OK);
     CHECK(sqlite3_changes(handle) == 1);
     sqlite3_close(handle);
-    const test::CliRun resumed = run_cli("library " + k12gon + " --fingers 2 --method heuristic --out " + old);
-    CHECK(resumed.status == 0);
-    CHECK_THAT(resumed.err, Catch::Contains("78 resumed, 0 solved"));
+    for (const char* flag : {"", " --min-quality 0"}) {
+      INFO("flag '" << flag << "'");
+      const test::CliRun resumed =
+          run_cli("library " + k12gon + " --fingers 2 --method heuristic" + flag + " --out " + old);
+      CHECK(resumed.status == 0);
+      CHECK_THAT(resumed.err, Catch::Contains("78 resumed, 0 solved"));
+    }
     const test::CliRun other =
         run_cli("library " + k12gon + " --fingers 2 --method heuristic --min-quality 0.1 --out " + old);
     CHECK(other.status == 2);

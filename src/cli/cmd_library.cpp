@@ -59,7 +59,9 @@ int run_library(const LibraryArgs& args) {
   if (args.min_quality && !(std::isfinite(*args.min_quality) && *args.min_quality >= 0))
     throw InputError("--min-quality", "must be a finite number >= 0");
   Problem object = with_file(args.object_file, load_object);
-  if (args.min_quality) object.min_quality = args.min_quality;
+  // Only a q that differs from the object's changes it: the SQLite meta
+  // records the object, and `--min-quality 0` is the same run as none.
+  if (args.min_quality && *args.min_quality != object.min_quality.value_or(0.0)) object.min_quality = args.min_quality;
   const Options options = parse_options(args, object);
   const auto start = std::chrono::steady_clock::now();
   const std::size_t n = object.polygon.size();
