@@ -315,7 +315,8 @@ TEST_CASE("library options that make no sense are bad input, and nothing is writ
   const std::string out = (dir / "never.jsonl").string();
   for (const char* flags : {"--fingers 0", "--fingers 4 --shard 4/3", "--fingers 4 --shard x",
                                    "--fingers 4 --friction -1", "--fingers 4 --method fastest",
-                                   "--fingers 40", "--fingers 4 --details most"}) {
+                                   "--fingers 40", "--fingers 4 --details most", "--fingers 4 --min-quality -1",
+                                   "--fingers 4 --min-quality nan", "--fingers 4 --min-quality inf"}) {
     INFO(flags);
     const test::CliRun r = run_cli("library " + k12gon + " " + std::string(flags) + " --out " + out);
     CHECK(r.status == 2);
@@ -450,6 +451,19 @@ TEST_CASE("library --min-quality q: every line records q, every found line has q
     const test::CliRun from_file = run_cli("library " + object_file + " --fingers 3 --method heuristic");
     CHECK(from_file.status == 0);
     CHECK(without_seconds(from_file.out) == without_seconds(original));
+    // Another torque scale is another run: its epsilons are of other wrenches.
+    j.erase("min_quality");
+    j["torque_scale"] = 0.2;
+    std::ofstream(object_file) << j.dump();
+    const test::CliRun rho = run_cli("library " + object_file + " --fingers 3 --method heuristic --min-quality 0.05 "
+                                     "--out " + file);
+    CHECK(rho.status == 2);
+    CHECK(std::count(rho.err.begin(), rho.err.end(), '\n') == 1);
+    CHECK_THAT(rho.err, Catch::Contains(".quality.torque_scale: is 0.1") && Catch::Contains("this run's is 0.2"));
+    CHECK(slurp(file) == original);
+    j.erase("torque_scale");
+    j["min_quality"] = q;
+    std::ofstream(object_file) << j.dump();
     // --min-quality overrides it.
     const test::CliRun overridden =
         run_cli("library " + object_file + " --fingers 3 --method heuristic --min-quality 0.02");
