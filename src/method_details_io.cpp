@@ -281,7 +281,28 @@ MethodDetails read_method(const json& j) {
   return d;
 }
 
+template <class T>
+struct IsOptional : std::false_type {};
+template <class T>
+struct IsOptional<std::optional<T>> : std::true_type {};
+
 }  // namespace
+
+MethodDetails counters_only(const MethodDetails& all) {
+  if (std::holds_alternative<GlobalDetails>(all)) return {};
+  MethodDetails details = all;
+  std::visit(
+      [](auto& d) {
+        if constexpr (!std::is_same_v<std::decay_t<decltype(d)>, std::monostate>)
+          fields(d, [](const char*, auto& member) {
+            if constexpr (IsOptional<std::decay_t<decltype(member)>>::value) member.reset();
+          });
+      },
+      details);
+  // lp's failure message explains its lp_failures counter: not a construction.
+  if (auto* lp = std::get_if<LpDetails>(&details)) lp->lp_failure = std::get<LpDetails>(all).lp_failure;
+  return details;
+}
 
 json details_json(const MethodDetails& details) {
   return std::visit(

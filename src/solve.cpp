@@ -10,6 +10,7 @@
 #include "fcregions/kinematic_limits.hpp"
 #include "fcregions/limits.hpp"
 #include "fcregions/lp.hpp"
+#include "fcregions/method_details_io.hpp"
 #include "fcregions/optimize.hpp"
 #include "fcregions/quality.hpp"
 #include "fcregions/quality_regions.hpp"
@@ -26,38 +27,6 @@ MethodOutcome run_method(Method method, const SolveContext& context) {
     case Method::global: return solve_global(context);
   }
   throw InternalError("unknown method");
-}
-
-// The details a method reports without regions (its counters, no
-// construction; schema/result.schema.json), for a box that the threshold
-// stage could not bring to min_quality: the constructions drew that box.
-MethodDetails without_regions(MethodDetails details) {
-  struct Strip {
-    void operator()(std::monostate&) const {}
-    void operator()(HeuristicDetails& d) const {
-      d.subspace.reset();
-      d.subspace_min_length.reset();
-      d.choices.reset();
-      d.alternative.reset();
-      d.from_lp_box.reset();
-    }
-    void operator()(OptimizeDetails& d) const {
-      d.subspace.reset();
-      d.subspace_min_length.reset();
-      d.choices.reset();
-      d.nlopt.reset();
-    }
-    void operator()(LpDetails& d) const {
-      d.subspace.reset();
-      d.subspace_min_length.reset();
-      d.order.reset();
-      d.glpk.reset();
-    }
-    void operator()(GlobalDetails&) const {}
-  };
-  if (std::holds_alternative<GlobalDetails>(details)) return {};  // global reports nothing without regions
-  std::visit(Strip{}, details);
-  return details;
 }
 
 }  // namespace
@@ -135,7 +104,7 @@ Result solve(const Problem& problem, Method method) {
     threshold = meet_threshold(problem, closure, allowed, method, outcome, kinematic, optimize ? &*optimize : nullptr);
     if (!threshold->box) {
       result.reason = std::move(threshold->reason);
-      result.details = without_regions(std::move(result.details));
+      result.details = counters_only(result.details);  // no construction drew regions
       return finish(result);
     }
     result.threshold = threshold->record;

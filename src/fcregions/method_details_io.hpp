@@ -13,6 +13,11 @@ namespace fcregions {
 nlohmann::json details_json(const MethodDetails& details);
 nlohmann::json details_json(const SubspaceSummary& subspace);
 
+// The details without their constructions (every optional field but lp's
+// lp_failure): a method's counters, all it reports without regions; none
+// for global, which reports nothing then.
+MethodDetails counters_only(const MethodDetails& details);
+
 // The details of the method that `result` (a result file's object, or a
 // library line) names, read from its fields. A field that is missing or
 // malformed is left out; without the method's counters (or, for global, any
