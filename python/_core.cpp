@@ -336,22 +336,27 @@ LibraryRun library_run(const Problem& object, std::size_t fingers, std::optional
 // their certificate (a bug; the CLI writes no line for them either).
 using LibraryLines = std::pair<std::vector<std::string>, std::vector<Assignment>>;
 
-LibraryLines library_lines(const ProblemPtr& object, std::size_t fingers, std::optional<double> friction,
+// min_quality, when given, overrides the object's (library --min-quality).
+LibraryLines library_lines(const ProblemPtr& object_ptr, std::size_t fingers, std::optional<double> friction,
                            const std::string& method, unsigned jobs, const std::string& shard,
-                           const std::string& details_name) {
+                           const std::string& details_name, std::optional<double> min_quality) {
   const std::optional<Details> details = details_from_string(details_name);
   if (!details) throw InputError("details", "'" + details_name + "' is not one of none, summary, full");
-  const LibraryRun run = library_run(*object, fingers, friction, method, jobs, shard);
+  if (min_quality && !(std::isfinite(*min_quality) && *min_quality >= 0))
+    throw InputError("min_quality", "must be a finite number >= 0");
+  Problem object = *object_ptr;
+  if (min_quality) object.min_quality = min_quality;
+  const LibraryRun run = library_run(object, fingers, friction, method, jobs, shard);
   py::gil_scoped_release release;
   free_glpk_at_thread_exit();  // when the work runs on this thread (one job)
-  const std::vector<Assignment> mine = shard_of(edge_assignments(object->polygon.size(), fingers), run.shard);
+  const std::vector<Assignment> mine = shard_of(edge_assignments(object.polygon.size(), fingers), run.shard);
   std::vector<std::string> lines;
   std::vector<Assignment> uncertified;
-  for (const LibraryEntry& entry : solve_library(*object, mine, run.options)) {
+  for (const LibraryEntry& entry : solve_library(object, mine, run.options)) {
     if (entry.result.failed_certificate())
       uncertified.push_back(entry.edges);
     else
-      lines.push_back(dump(to_json(entry, *object, *details)));
+      lines.push_back(dump(to_json(entry, object, *details)));
   }
   return {lines, uncertified};
 }
@@ -589,7 +594,7 @@ Its to_dict() is the CLI's result file (solve --out), to_json() its text.)")
   m.def("fc_many", &fc_many, py::arg("problem"), py::arg("S"));
   m.def("assignment_count", &assignment_count, py::arg("edge_count"), py::arg("fingers"));
   m.def("library_lines", &library_lines, py::arg("object"), py::arg("fingers"), py::arg("friction"), py::arg("method"),
-        py::arg("jobs"), py::arg("shard"), py::arg("details") = "full");
+        py::arg("jobs"), py::arg("shard"), py::arg("details") = "full", py::arg("min_quality") = py::none());
   m.def("rank_lines", &rank_lines, py::arg("lines"));
   m.def(
       "check_library_options",

@@ -22,11 +22,12 @@ namespace {
 
 // The matching lines (JSON text), best first.
 std::vector<std::string> query_lines(const std::filesystem::path& library, const std::vector<std::size_t>& edges,
-                                     std::optional<double> min_length, std::uint64_t top) {
+                                     std::optional<double> min_length, std::uint64_t top,
+                                     std::optional<double> min_quality) {
   py::gil_scoped_release release;
   std::vector<std::string> lines;
   try {
-    cli::query_library({library.string(), edges, min_length, top, std::nullopt},
+    cli::query_library({library.string(), edges, min_length, top, min_quality},
                        [&](const cli::QueryRow& row) { lines.push_back(row.line); });
   } catch (const cli::FileError& e) {
     // The CLI's text: the file, then what is wrong with it (a FileError
@@ -40,6 +41,7 @@ std::vector<std::string> query_lines(const std::filesystem::path& library, const
 
 void bind_query(py::module_& m) {
   m.def("query_lines", &query_lines, py::arg("library"), py::arg("edges"), py::arg("min_length"), py::arg("top"),
+        py::arg("min_quality") = py::none(),
         "The lines of an SQLite library that match, as JSON text, best first (see\n"
         "fcregions.query). Releases the GIL while it reads.");
 }

@@ -181,6 +181,7 @@ def library(
     shard: str = "1/1",
     top: int = 0,
     details: str = "full",
+    min_quality: Optional[float] = None,
 ) -> List[dict]:
     """Solves every assignment of `fingers` interchangeable fingers to the
     object's edges, as ``fcregions library`` does (docs/library.md).
@@ -191,20 +192,27 @@ def library(
     top: keep only the `top` best lines (0, the default: all), as ``--top``
     does; every assignment is still solved. details: how much of each
     method's details a line keeps, "full" (the default), "summary" (only
-    the counters) or "none", as ``--details`` does.
+    the counters) or "none", as ``--details`` does. min_quality: every grasp
+    in each line's regions has Ferrari-Canny quality at least this,
+    overriding the object's min_quality, as ``--min-quality`` does (each
+    line then carries ``min_quality``; docs/quality.md section 7).
     Returns the library's lines, ranked best first, as dicts equal to the
     CLI's lines. Like the CLI, it leaves out regions that failed their
     certificate (a bug), with a RuntimeWarning.
     """
     obj = _object(problem)
     keep = _count(top, "top")
-    lines, uncertified = _core.library_lines(obj, fingers, friction, method, jobs, shard, details)
+    lines, uncertified = _core.library_lines(obj, fingers, friction, method, jobs, shard, details, min_quality)
     _warn_uncertified(uncertified, method, obj.name)
     return [json.loads(line) for line in (lines[:keep] if keep else lines)]
 
 
 def query(
-    library_path: PathLike, edges: Sequence[int] = (), min_length: Optional[float] = None, top: int = 0
+    library_path: PathLike,
+    edges: Sequence[int] = (),
+    min_length: Optional[float] = None,
+    top: int = 0,
+    min_quality: Optional[float] = None,
 ) -> List[dict]:
     """The lines of an SQLite library (``fcregions library OBJECT --out
     LIB.sqlite``) that match, best first, as dicts: the lines that
@@ -215,13 +223,18 @@ def query(
     on it: (3, 3) is at least two fingers on edge 3). min_length: only
     lines whose shortest region is at least this long (so > 0 leaves only
     lines with regions). top: the `top` best matches (0, the default: every
-    match; the CLI's default is 10). Raises InputError (a ValueError) with
+    match; the CLI's default is 10). min_quality: only lines whose regions'
+    worst quality (``quality.epsilon``) is at least this, as
+    ``--min-quality`` does. Raises InputError (a ValueError) with
     the CLI's text for a file that is not an SQLite library (naming the
     file) and for a min_length that is not finite. Releases the GIL while it
     reads.
     """
     wanted = [_count(edge, f"edges[{k}]") for k, edge in enumerate(edges)]
-    return [json.loads(line) for line in _core.query_lines(library_path, wanted, min_length, _count(top, "top"))]
+    return [
+        json.loads(line)
+        for line in _core.query_lines(library_path, wanted, min_length, _count(top, "top"), min_quality)
+    ]
 
 
 def plot(result: Result, problem: Problem, ax: Any = None, *, cones: bool = True) -> Any:

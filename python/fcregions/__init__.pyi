@@ -124,8 +124,13 @@ def library(
     shard: str = ...,
     top: int = ...,
     details: str = ...,
+    min_quality: Optional[float] = ...,
 ) -> List[Json]: ...
 def query(
-    library_path: PathLike, edges: Sequence[int] = ..., min_length: Optional[float] = ..., top: int = ...
+    library_path: PathLike,
+    edges: Sequence[int] = ...,
+    min_length: Optional[float] = ...,
+    top: int = ...,
+    min_quality: Optional[float] = ...,
 ) -> List[Json]: ...
 def plot(result: Result, problem: Problem, ax: Any = ..., *, cones: bool = ...) -> Any: ...

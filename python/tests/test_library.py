@@ -68,3 +68,16 @@ def test_bad_options_are_bad_input():
         # The CLI's text, but for the option's spelling (--fingers).
         cli = run_cli("library", TWELVE, *args, check=False)
         assert cli.returncode == 2 and cli.stderr.strip() == "error: --" + text
+
+
+def test_library_min_quality_equals_the_cli():
+    q = 0.05
+    expected = cli_library(TRIANGLE, "--fingers", "3", "--method", "heuristic", "--jobs", "1", "--min-quality", repr(q))
+    got = fcregions.library(TRIANGLE, 3, method="heuristic", jobs=1, min_quality=q)
+    assert [without_seconds(line) for line in got] == [without_seconds(line) for line in expected]
+    found = [line for line in got if line["status"] == "found"]
+    assert found and all(line["min_quality"] == q and line["quality"]["epsilon"] >= q for line in found)
+    for bad in (-1.0, float("nan"), float("inf")):
+        with pytest.raises(fcregions.InputError) as e:
+            fcregions.library(TRIANGLE, 3, min_quality=bad)
+        assert str(e.value) == "min_quality: must be a finite number >= 0"

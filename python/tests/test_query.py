@@ -69,6 +69,20 @@ def test_random_queries_equal_the_cli_and_a_full_scan(libraries):
     assert answered >= 24  # most queries match something
 
 
+def test_min_quality_queries_equal_the_cli_and_a_full_scan(libraries):
+    # Regions as long as they can be end at critical grasps: every found
+    # line's worst quality is 0 up to rounding, so 0 keeps them all and a
+    # tiny positive threshold keeps only those that rounding lifted.
+    database, lines = libraries
+    for q in (0.0, 1e-15, 1.0):
+        done = run_cli("query", database, "--top", "0", "--json", "--min-quality", repr(q))
+        got = fcregions.query(database, min_quality=q)
+        assert got == [json.loads(line) for line in done.stdout.splitlines()], q
+        expected = [line for line in scan(lines, [], None, 0) if "quality" in line and line["quality"]["epsilon"] >= q]
+        assert [without_seconds(line) for line in got] == [without_seconds(line) for line in expected], q
+    assert len(fcregions.query(database, min_quality=0.0)) == sum(line["status"] == "found" for line in lines)
+
+
 def test_every_line_and_keywords(libraries):
     database, lines = libraries
     every = fcregions.query(str(database))
