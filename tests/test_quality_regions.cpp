@@ -18,6 +18,7 @@
 #include "fcregions/result_io.hpp"
 #include "fcregions/solve.hpp"
 #include "fcregions/tolerance.hpp"
+#include "support/independent_search.hpp"
 #include "support/random_problems.hpp"
 #include "support/run_cli.hpp"
 #include "support/shipped_problems.hpp"
@@ -288,6 +289,42 @@ TEST_CASE("optimize builds regions under the threshold over Algorithm 2's choice
   WARN(cases << " problems, optimize built a box under the threshold on " << built << ", longer than without it on "
              << longer);
   CHECK(built >= cases / 2);
+}
+
+TEST_CASE("a certified random search never passes global's proven bound under min_quality", "[quality]") {
+  // The search (tests/support/independent_search.hpp) climbs over boxes of
+  // one length judged by box_quality >= q alone: none of global's parts.
+  // Its boxes must keep q and stay below global's proven upper bound.
+  // global's answer is a lower bound from local searches (COBYLA from a few
+  // starts): measured, the search passes it on 2 of these 14 problems, by
+  // up to 8.9e-5 L (e.g. 0.162565 against 0.162555, both boxes in one
+  // basin: global's search stalled at a kink of the corner qualities);
+  // reported, not required.
+  Rng rng(1301);
+  test::SearchOptions options;
+  options.starts = 8;
+  int cases = 0, searched = 0, passed = 0;
+  double closest = INFINITY;  // smallest global - search, relative to L
+  for (int k = 0; k < test::cases(24); ++k) {
+    const std::optional<Problem> with_q = thresholded(rng, k, 2 + k % 3, false);
+    if (!with_q) continue;
+    const Problem& p = *with_q;
+    INFO(problem_text(p));
+    ++cases;
+    const Result global = solve(p, Method::global);
+    REQUIRE(global.status == Status::found);  // the centre grasp keeps q
+    REQUIRE(global.bounds);
+    const std::optional<test::CertifiedBox> search = test::certified_search(p, rng, options);
+    if (!search || search->length == 0) continue;
+    ++searched;
+    CHECK(box_quality(ClosureModel(build_grasp_model(p)), torque_scale(p), search->box).epsilon >= *p.min_quality);
+    CHECK(search->length <= global.bounds->upper + same_length(p));
+    passed += search->length > global.min_length() + same_length(p);
+    closest = std::min(closest, (global.min_length() - search->length) / p.length_scale());
+  }
+  WARN(cases << " problems, the search found a box on " << searched << ", longer than global's on " << passed
+             << "; global - search >= " << closest << " L");
+  CHECK(searched >= cases / 2);
 }
 
 TEST_CASE("min_quality 0 or absent changes no result", "[quality]") {

@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "fcregions/closure.hpp"
+#include "fcregions/fast_closure.hpp"
+#include "fcregions/quality.hpp"
 #include "fcregions/result.hpp"
 #include "fcregions/wrench.hpp"
 
@@ -20,6 +22,9 @@ class BoxJudge {
   BoxJudge(const Problem& problem, std::vector<Interval> allowed)
       : problem_(problem),
         model_(build_grasp_model(problem)),
+        closure_(model_),
+        q_(problem.min_quality.value_or(0.0)),
+        rho_(torque_scale(problem)),
         allowed_(std::move(allowed)),
         kinematic_(!problem.distances.empty() ||
                    std::any_of(problem.fingers.begin(), problem.fingers.end(),
@@ -51,25 +56,36 @@ class BoxJudge {
   }
 
   // The certificate's margin of the box when it fits and every grasp of the
-  // closed box is FC; nothing otherwise.
+  // closed box is FC; nothing otherwise. With a threshold q > 0: how far the
+  // box's worst quality (box_quality) exceeds q, when it does.
   std::optional<double> margin(const std::vector<double>& a, double z) const {
     if (!fits(a, z)) return std::nullopt;
+    if (q_ > 0) return above_threshold(box_quality(closure_, rho_, box(a, z)).epsilon);
     const ClosureVerdict v = certify_box(model_, box(a, z));
     if (v.closure != Closure::fc || !v.margin) return std::nullopt;
     return *v.margin;
   }
 
-  // The LP test's margin of grasp a when it is FC and fits; nothing otherwise.
+  // The LP test's margin of grasp a when it is FC and fits (with q > 0: how
+  // far its quality exceeds q); nothing otherwise.
   std::optional<double> fc_margin(const std::vector<double>& a) const {
     if (!fits(a, 0.0)) return std::nullopt;
+    if (q_ > 0) return above_threshold(grasp_quality(model_, rho_, a).epsilon);
     const ClosureVerdict v = grasp_verdict(model_, a);
     if (v.closure != Closure::fc || !v.margin) return std::nullopt;
     return *v.margin;
   }
 
  private:
+  std::optional<double> above_threshold(double epsilon) const {
+    if (!(epsilon >= q_)) return std::nullopt;
+    return epsilon - q_;
+  }
+
   const Problem& problem_;
   GraspModel model_;
+  ClosureModel closure_;
+  double q_, rho_;
   std::vector<Interval> allowed_;
   bool kinematic_;
 };

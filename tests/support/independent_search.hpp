@@ -3,7 +3,10 @@
 // without the global method or any of its parts (dependent sets, pair LP,
 // simplex, fast test): a random search over boxes whose regions all have
 // one length, each box judged only by the kinematic constraints and by the
-// LP certificate certify_box (closure.hpp, GLPK).
+// LP certificate certify_box (closure.hpp, GLPK). With a min_quality q > 0
+// the judge is box_quality >= q instead (quality.hpp, the two-corner
+// formula that the quality tests check against qhull), and a starting
+// grasp needs quality >= q.
 //
 // A box counts only when the certificate finds every grasp of the closed
 // box FC (margin above the critical band, Closure::fc): such a box is
