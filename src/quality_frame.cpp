@@ -37,13 +37,13 @@ std::vector<double> QualityFrame::grasp(const std::vector<double>& x) const {
   return t;
 }
 
-Support QualityFrame::up(const std::vector<double>& x) const {
-  return min_support(quality_wrenches(closure_->model(), rho_, grasp(x)), Hemisphere::up);
+std::vector<Eigen::Vector3d> QualityFrame::wrenches(const std::vector<double>& x) const {
+  return quality_wrenches(closure_->model(), rho_, grasp(x));
 }
 
-Support QualityFrame::down(const std::vector<double>& x) const {
-  return min_support(quality_wrenches(closure_->model(), rho_, grasp(x)), Hemisphere::down);
-}
+Support QualityFrame::up(const std::vector<double>& x) const { return min_support(wrenches(x), Hemisphere::up); }
+
+Support QualityFrame::down(const std::vector<double>& x) const { return min_support(wrenches(x), Hemisphere::down); }
 
 std::vector<Interval> QualityFrame::box(const std::vector<double>& a, const std::vector<double>& b) const {
   std::vector<Interval> out;

@@ -1,8 +1,10 @@
 #include "fcregions/quality_regions.hpp"
 
 #include <algorithm>
+#include <array>
 #include <functional>
 #include <limits>
+#include <Eigen/Geometry>
 #include <nlopt.hpp>
 
 #include "fcregions/nlopt_program.hpp"
@@ -16,6 +18,10 @@ namespace fcregions {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Rounds of the facet refinement: each adds a facet or a longer box; a
+// handful suffice where it gains at all (docs/quality.md section 7.3).
+constexpr int kRefineRounds = 30;
 
 // Rounds of the compass search for a box's best grasp: with steps halved
 // whenever no coordinate move improves, 30 halvings take a quarter of a
@@ -38,6 +44,43 @@ std::vector<double> cobyla(const Objective& f, const Objective& g, std::vector<d
   opt.set_max_objective(eval, const_cast<Objective*>(&f));
   opt.add_inequality_constraint(eval, const_cast<Objective*>(&g), 0.0);
   return nlopt_program::optimize_from(opt, std::move(x));
+}
+
+// A facet of a grasp's hull: the plane through three primitive wrenches,
+// oriented away from the origin as it was when it was met.
+struct Facet {
+  std::array<std::size_t, 3> primitives;
+  double sign = 1.0;
+
+  // The plane's distance from the origin at the wrenches w, positive on
+  // the side it was met from; -infinity when the three are collinear.
+  double offset(const std::vector<Eigen::Vector3d>& w) const {
+    const Eigen::Vector3d normal =
+        (w[primitives[1]] - w[primitives[0]]).cross(w[primitives[2]] - w[primitives[0]]);
+    const double length = normal.norm();
+    return length > 0 ? sign * normal.dot(w[primitives[0]]) / length : -kInf;
+  }
+};
+
+// The facet of the wrenches w on which the support's direction attains its
+// minimum (the three wrenches farthest along it), added to `facets` when
+// new and not on the equator (there the minimum is the force-only support,
+// the same for every grasp); whether it was added.
+bool add_facet(std::vector<Facet>& facets, const std::vector<Eigen::Vector3d>& w, const Support& s) {
+  if (w.size() < 3 || s.direction.z() == 0) return false;
+  std::vector<std::size_t> by(w.size());
+  for (std::size_t j = 0; j < w.size(); ++j) by[j] = j;
+  std::partial_sort(by.begin(), by.begin() + 3, by.end(),
+                    [&](std::size_t i, std::size_t j) { return s.direction.dot(w[i]) > s.direction.dot(w[j]); });
+  Facet f{{by[0], by[1], by[2]}, 1.0};
+  std::sort(f.primitives.begin(), f.primitives.end());
+  for (const Facet& g : facets)
+    if (g.primitives == f.primitives) return false;
+  const Eigen::Vector3d normal = (w[f.primitives[1]] - w[f.primitives[0]]).cross(w[f.primitives[2]] - w[f.primitives[0]]);
+  if (!(normal.norm() > 0)) return false;
+  f.sign = normal.dot(s.direction) >= 0 ? 1.0 : -1.0;
+  facets.push_back(f);
+  return true;
 }
 
 class Threshold {
@@ -132,16 +175,7 @@ class Threshold {
   // and is longer, else the box itself.
   std::vector<Interval> improve(const std::vector<Interval>& box) const {
     const std::vector<double> a0 = frame_->low(box);
-    // Consecutive fingers on one edge, in the box's order.
-    std::vector<std::pair<std::size_t, std::size_t>> order;
-    for (std::size_t i = 0; i < a0.size(); ++i) {
-      std::optional<std::size_t> next;
-      for (std::size_t j = 0; j < a0.size(); ++j)
-        if (j != i && problem_->fingers[j].edge == problem_->fingers[i].edge && a0[j] > a0[i] &&
-            (!next || a0[j] < a0[*next]))
-          next = j;
-      if (next) order.push_back({i, *next});
-    }
+    const std::vector<std::pair<std::size_t, std::size_t>> order = order_of(a0);
     const double q = frame_->threshold();
     const Objective length = [&](const std::vector<double>& a) { return length_at(a, order); };
     const Objective below = [&](const std::vector<double>& a) { return q - frame_->up(a).value; };
@@ -167,6 +201,102 @@ class Threshold {
     return keeps(out) ? out : box;
   }
 
+  // From a box that keeps q: the box of equal lengths [A, A + z] refined
+  // by the facets that bind (docs/quality.md section 7.1, step 5). Near A
+  // the up-hemisphere minimum c_up is the smallest distance from the
+  // origin to the planes of the hull's facets whose normals point up, each
+  // the plane through three primitive wrenches, a smooth function of at
+  // most three fingers' positions (likewise c_down at A + z); the minimum
+  // of them is what stalls COBYLA on c_up itself. So COBYLA maximises z
+  // with each facet met so far as its own smooth constraint (its plane at
+  // least q from the origin), and the allowed intervals and the order of
+  // shared edges as linear ones. Its end is checked exactly: kept when it
+  // keeps q and is longer; otherwise the facets that bind there join the
+  // set (or, with none new, the step towards it is halved until it keeps
+  // q). Up to kRefineRounds rounds. The longest box met when longer, else
+  // the box.
+  std::vector<Interval> refine(const std::vector<Interval>& box) const {
+    const std::size_t n = frame_->size();
+    std::vector<double> x = frame_->low(box);  // A, then z
+    x.push_back(min_length(box));
+    const std::vector<std::pair<std::size_t, std::size_t>> order = order_of(frame_->low(box));
+    const double q = frame_->threshold(), slack = tol::kConstraint * frame_->length_scale();
+    std::vector<Facet> up, down;  // the facets met so far, at A and at A + z
+    auto corners = [&](const std::vector<double>& v) {
+      std::vector<double> a(v.begin(), v.begin() + static_cast<long>(n)), b = a;
+      for (double& e : b) e += v[n];
+      return std::pair{a, b};
+    };
+    // Adds the facets that bind at v; whether one was new.
+    auto meet = [&](const std::vector<double>& v) {
+      const auto [a, b] = corners(v);
+      const bool new_up = add_facet(up, frame_->wrenches(a), frame_->up(a));
+      const bool new_down = add_facet(down, frame_->wrenches(b), frame_->down(b));
+      return new_up || new_down;
+    };
+    auto keeps_at = [&](const std::vector<double>& v) {
+      const auto [a, b] = corners(v);
+      return v[n] > 0 && keeps(frame_->box(a, b));
+    };
+    if (!keeps_at(x)) return box;
+    meet(x);
+    std::vector<double> lower, upper;
+    for (std::size_t i = 0; i < n; ++i) {
+      lower.push_back(frame_->lo(i));
+      upper.push_back(frame_->hi(i));
+    }
+    lower.push_back(0.0);
+    upper.push_back(*std::max_element(upper.begin(), upper.end()) - *std::min_element(lower.begin(), lower.end() - 1));
+    for (int round = 0; round < kRefineRounds; ++round) {
+      // Constraints <= 0: q minus each facet's offset, then A_i + z - hi_i,
+      // then A_i + z + min_gap - A_j for consecutive fingers on an edge.
+      struct Data {
+        const Threshold* self;
+        const std::vector<Facet>* up;
+        const std::vector<Facet>* down;
+        const std::vector<std::pair<std::size_t, std::size_t>>* order;
+        std::size_t n;
+        double q;
+      } data{this, &up, &down, &order, n, q};
+      auto constraints = [](unsigned m, double* result, unsigned size, const double* v, double*, void* raw) {
+        const Data& d = *static_cast<const Data*>(raw);
+        std::vector<double> a(v, v + d.n), b = a;
+        for (double& e : b) e += v[d.n];
+        const std::vector<Eigen::Vector3d> wa = d.self->frame_->wrenches(a), wb = d.self->frame_->wrenches(b);
+        unsigned k = 0;
+        for (const Facet& f : *d.up) result[k++] = d.q - f.offset(wa);
+        for (const Facet& f : *d.down) result[k++] = d.q - f.offset(wb);
+        for (std::size_t i = 0; i < d.n; ++i) result[k++] = b[i] - d.self->frame_->hi(i);
+        for (const auto& [i, j] : *d.order) result[k++] = b[i] + d.self->problem_->min_gap - a[j];
+        (void)m, (void)size;
+      };
+      nlopt::opt opt = nlopt_program::cobyla(lower, upper, x[n] / 16);
+      opt.set_max_objective([](unsigned size, const double* v, double*, void*) { return v[size - 1]; }, nullptr);
+      opt.add_inequality_mconstraint(constraints, &data,
+                                     std::vector<double>(up.size() + down.size() + n + order.size(), 0.0));
+      const std::vector<double> end = nlopt_program::optimize_from(opt, x);
+      if (keeps_at(end) && end[n] > x[n] + slack) {
+        x = end;
+        meet(x);
+        continue;
+      }
+      if (meet(end)) continue;
+      // COBYLA's tolerance: back along the step until it keeps q.
+      std::optional<std::vector<double>> kept;
+      for (double s = 0.5; s > 1e-6 && !kept; s /= 2) {
+        std::vector<double> mid = x;
+        for (std::size_t i = 0; i <= n; ++i) mid[i] += s * (end[i] - x[i]);
+        if (keeps_at(mid) && mid[n] > x[n] + slack) kept = mid;
+      }
+      if (!kept) break;
+      x = *kept;
+      meet(x);
+    }
+    if (!(x[n] > min_length(box))) return box;
+    const auto [a, b] = corners(x);
+    return frame_->box(a, b);
+  }
+
   // Every region grown on its own, each end as far as the box stays
   // within the constraints and keeps q (both monotone in the step).
   std::vector<Interval> grow(std::vector<Interval> box) const {
@@ -188,6 +318,20 @@ class Threshold {
   }
 
  private:
+  // Consecutive fingers on one edge, in the order of the corner a.
+  std::vector<std::pair<std::size_t, std::size_t>> order_of(const std::vector<double>& a) const {
+    std::vector<std::pair<std::size_t, std::size_t>> order;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      std::optional<std::size_t> next;
+      for (std::size_t j = 0; j < a.size(); ++j)
+        if (j != i && problem_->fingers[j].edge == problem_->fingers[i].edge && a[j] > a[i] &&
+            (!next || a[j] < a[*next]))
+          next = j;
+      if (next) order.push_back({i, *next});
+    }
+    return order;
+  }
+
   const Problem* problem_;
   const QualityFrame* frame_;
 };
@@ -258,6 +402,14 @@ ThresholdOutcome meet_threshold(const Problem& problem, const ClosureModel& clos
   std::optional<std::vector<Interval>> best;
   for (auto& [b, made] : found) {
     if (!kinematic) b = threshold.grow(b);
+    // Refined by the facets that bind, and grown again (optimize, global).
+    if ((method == Method::optimize || method == Method::global) && !kinematic) {
+      const std::vector<Interval> refined = threshold.grow(threshold.refine(b));
+      if (min_length(refined) > min_length(b) + tol::kConstraint * frame.length_scale()) {
+        b = refined;
+        made = ThresholdRegions::Made::improved;
+      }
+    }
     if (!best || min_length(b) > min_length(*best)) {
       best = b;
       out.record.made = made;

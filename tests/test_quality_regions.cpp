@@ -291,19 +291,18 @@ TEST_CASE("optimize builds regions under the threshold over Algorithm 2's choice
   CHECK(built >= cases / 2);
 }
 
-TEST_CASE("a certified random search never passes global's proven bound under min_quality", "[quality]") {
+TEST_CASE("global with min_quality is at least as long as a certified random search, below its proven bound",
+          "[quality]") {
   // The search (tests/support/independent_search.hpp) climbs over boxes of
   // one length judged by box_quality >= q alone: none of global's parts.
-  // Its boxes must keep q and stay below global's proven upper bound.
-  // global's answer is a lower bound from local searches (COBYLA from a few
-  // starts): measured, the search passes it on 2 of these 14 problems, by
-  // up to 8.9e-5 L (e.g. 0.162565 against 0.162555, both boxes in one
-  // basin: global's search stalled at a kink of the corner qualities);
-  // reported, not required.
+  // Its boxes must keep q, stay below global's proven upper bound, and not
+  // beat global's answer (before the facet refinement of docs/quality.md
+  // section 7.1 step 5, they did on 2 of these 14 problems, by up to
+  // 8.9e-5 L: COBYLA stalled at a kink of the corner qualities).
   Rng rng(1301);
   test::SearchOptions options;
   options.starts = 8;
-  int cases = 0, searched = 0, passed = 0;
+  int cases = 0, searched = 0;
   double closest = INFINITY;  // smallest global - search, relative to L
   for (int k = 0; k < test::cases(24); ++k) {
     const std::optional<Problem> with_q = thresholded(rng, k, 2 + k % 3, false);
@@ -319,11 +318,10 @@ TEST_CASE("a certified random search never passes global's proven bound under mi
     ++searched;
     CHECK(box_quality(ClosureModel(build_grasp_model(p)), torque_scale(p), search->box).epsilon >= *p.min_quality);
     CHECK(search->length <= global.bounds->upper + same_length(p));
-    passed += search->length > global.min_length() + same_length(p);
+    CHECK(global.min_length() >= search->length - same_length(p));
     closest = std::min(closest, (global.min_length() - search->length) / p.length_scale());
   }
-  WARN(cases << " problems, the search found a box on " << searched << ", longer than global's on " << passed
-             << "; global - search >= " << closest << " L");
+  WARN(cases << " problems, the search found a box on " << searched << "; global - search >= " << closest << " L");
   CHECK(searched >= cases / 2);
 }
 

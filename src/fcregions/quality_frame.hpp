@@ -37,6 +37,8 @@ class QualityFrame {
   // direction attaining each (quality_support.hpp; not clipped at 0).
   Support up(const std::vector<double>& x) const;
   Support down(const std::vector<double>& x) const;
+  // The primitive wrenches at x (quality_wrenches).
+  std::vector<Eigen::Vector3d> wrenches(const std::vector<double>& x) const;
   // Whether the box [a, b] (frame corners) has worst quality >= q.
   bool keeps(const std::vector<double>& a, const std::vector<double>& b) const {
     return up(a).value >= q_ && down(b).value >= q_;
