@@ -404,20 +404,29 @@ PYBIND11_MODULE(_core, m) {
                                                 R"(A polygon, its centre of mass, friction and fingers, validated.
 
 Problem(vertices, *, fingers=None, friction=0.0, min_gap=0.0,
-        center_of_mass=None, name="problem")
+        center_of_mass=None, name="problem", distances=None, hand=None,
+        min_quality=None, torque_scale=None)
 
 vertices is an (n, 2) array of the polygon's vertices (either orientation;
 edge k runs from vertex k to k + 1). fingers lists one entry per finger:
 an edge index, or a dict with "edge" and optional "reach" [a, b],
-"workspace" {"center": [x, y], "radius": r} and "friction". Without
-fingers the problem is an object for library(). center_of_mass defaults to
-the area centroid. Problems are immutable; bad input raises InputError (a
-ValueError) naming the field.)")
+"workspace" {"center": [x, y], "radius": r, "inner_radius": r0} and
+"friction". Without fingers the problem is an object for library().
+center_of_mass defaults to the area centroid. distances, hand,
+min_quality and torque_scale are the problem file's fields of those names
+(a list of {"fingers": [i, j], "min": d, "max": D}; {"fingers": [...],
+"fingertip_radius": r}; numbers). Problems are immutable; bad input raises
+InputError (a ValueError) naming the field.)")
       .def(py::init([](py::handle vertices, py::handle fingers, double friction, double min_gap,
-                       py::handle center_of_mass, const std::string& name) {
+                       py::handle center_of_mass, const std::string& name, py::handle distances, py::handle hand,
+                       py::handle min_quality, py::handle torque_scale) {
              json j = {
                  {"name", name}, {"polygon", to_json_value(vertices)}, {"friction", friction}, {"min_gap", min_gap}};
              if (!center_of_mass.is_none()) j["center_of_mass"] = to_json_value(center_of_mass);
+             const std::pair<const char*, py::handle> optional[] = {
+                 {"distances", distances}, {"hand", hand}, {"min_quality", min_quality}, {"torque_scale", torque_scale}};
+             for (const auto& [key, value] : optional)
+               if (!value.is_none()) j[key] = to_json_value(value);
              json fs = json::array();
              if (!fingers.is_none())
                for (py::handle f : fingers)
@@ -426,7 +435,9 @@ ValueError) naming the field.)")
              return std::make_shared<Problem>(parse(j, name, fs.empty() ? Kind::object : Kind::problem));
            }),
            py::arg("vertices"), py::kw_only(), py::arg("fingers") = py::none(), py::arg("friction") = 0.0,
-           py::arg("min_gap") = 0.0, py::arg("center_of_mass") = py::none(), py::arg("name") = "problem")
+           py::arg("min_gap") = 0.0, py::arg("center_of_mass") = py::none(), py::arg("name") = "problem",
+           py::arg("distances") = py::none(), py::arg("hand") = py::none(), py::arg("min_quality") = py::none(),
+           py::arg("torque_scale") = py::none())
       .def_static(
           "load", [](const std::filesystem::path& path) { return load(path, Kind::problem); }, py::arg("path"),
           "Reads a problem file, as `fcregions solve` does; errors name the file,\n"

@@ -33,6 +33,10 @@ class Problem:
         min_gap: float = ...,
         center_of_mass: Optional[npt.ArrayLike] = ...,
         name: str = ...,
+        distances: Optional[Sequence[Json]] = ...,
+        hand: Optional[Json] = ...,
+        min_quality: Optional[float] = ...,
+        torque_scale: Optional[float] = ...,
     ) -> None: ...
     @staticmethod
     def load(path: PathLike) -> Problem: ...

@@ -26,13 +26,34 @@ def test_every_way_in_gives_the_same_problem(path):
         min_gap=spec.get("min_gap", 0.0),
         center_of_mass=spec.get("center_of_mass"),
         name=spec.get("name", path.stem),
+        distances=spec.get("distances"),
+        hand=spec.get("hand"),
+        min_quality=spec.get("min_quality"),
+        torque_scale=spec.get("torque_scale"),
     )
     unpickled = pickle.loads(pickle.dumps(loaded))
-    # The constructor takes no distance limits (yet): those problems come in by the other ways.
-    ways = (as_dict, as_text, unpickled, fcregions.Problem.from_dict(loaded.to_dict()))
-    for other in ways if "distances" in spec else ways + (as_array,):
+    for other in (as_dict, as_text, unpickled, fcregions.Problem.from_dict(loaded.to_dict()), as_array):
         assert other.to_dict() == loaded.to_dict()
     assert json.loads(loaded.to_json()) == loaded.to_dict()
+
+
+def test_the_constructor_takes_a_hand_distances_and_a_threshold():
+    # Two two-link fingers based outside opposite edges of the square: the
+    # hand expands to annuli and a fingertip distance limit, as a file's does.
+    hand = {"fingers": [{"base": [4.0, 1.5], "links": [1.0, 0.5]}, {"base": [-1.0, 1.5], "links": [1.0, 0.5]}],
+            "fingertip_radius": 0.1}
+    p = fcregions.Problem(np.array(SQUARE), fingers=[1, 3], friction=0.5, hand=hand,
+                          distances=[{"fingers": [0, 1], "max": 3.5}], min_quality=0.05, torque_scale=2.0)
+    spec = {"polygon": SQUARE, "fingers": [{"edge": 1}, {"edge": 3}], "friction": 0.5, "hand": hand,
+            "distances": [{"fingers": [0, 1], "max": 3.5}], "min_quality": 0.05, "torque_scale": 2.0}
+    assert p.to_dict() == fcregions.Problem.from_dict(spec, name="problem").to_dict()
+    d = p.to_dict()
+    assert d["fingers"][0]["workspace"] == {"center": [4.0, 1.5], "inner_radius": 0.5, "radius": 1.5}
+    assert d["distances"] == [{"fingers": [0, 1], "max": 3.5, "min": 0.2}]
+    assert d["min_quality"] == 0.05 and d["torque_scale"] == 2.0
+    with pytest.raises(fcregions.InputError) as e:
+        fcregions.Problem(np.array(SQUARE), fingers=[1, 3], min_quality=-1.0)
+    assert e.value.field == "min_quality"
 
 
 def test_to_dict_is_the_file_format():
