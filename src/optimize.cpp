@@ -421,7 +421,7 @@ std::optional<std::vector<Interval>> threshold_regions(const Algorithm2& algorit
                                                        const Problem& limited, const std::vector<Interval>& allowed,
                                                        const Candidate& best, const QualityFrame& frame) {
   const std::optional<std::vector<Interval>> start = shrunk_to(limited, frame, best.placement.box);
-  if (!start) return std::nullopt;
+  if (!start || !(min_length(*start) > 0)) return start;  // no step to start COBYLA with
   const Program program(algorithm, limited, allowed, order, limited.distances, true);
   if (!program.finite()) return start;
   Algorithm2::Run run;

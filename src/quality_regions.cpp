@@ -174,6 +174,7 @@ class Threshold {
   // length_at(a) under c_up(a) >= q; the box it ends at when it keeps q
   // and is longer, else the box itself.
   std::vector<Interval> improve(const std::vector<Interval>& box) const {
+    if (!(min_length(box) > 0)) return box;  // no step to start COBYLA with (a grasp of quality exactly q)
     const std::vector<double> a0 = frame_->low(box);
     const std::vector<std::pair<std::size_t, std::size_t>> order = order_of(a0);
     const double q = frame_->threshold();

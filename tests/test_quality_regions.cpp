@@ -18,6 +18,7 @@
 #include "fcregions/result_io.hpp"
 #include "fcregions/solve.hpp"
 #include "fcregions/tolerance.hpp"
+#include "support/closed_forms.hpp"
 #include "support/independent_search.hpp"
 #include "support/random_problems.hpp"
 #include "support/run_cli.hpp"
@@ -323,6 +324,24 @@ TEST_CASE("global with min_quality is at least as long as a certified random sea
   }
   WARN(cases << " problems, the search found a box on " << searched << "; global - search >= " << closest << " L");
   CHECK(searched >= cases / 2);
+}
+
+TEST_CASE("a threshold at the best grasp's quality ends in regions or none, never in an error", "[quality]") {
+  // The pinwheel's best grasp (every finger at its edge's middle) has
+  // quality 1/sqrt(6) (docs/quality.md section 5): at that q the shrunk box
+  // has length 0, and COBYLA refused its zero first step (the CLI's "BUG:
+  // zero step size", exit 3).
+  const double best = 1 / std::sqrt(6.0);
+  for (double q : {best, std::nextafter(best, 0.0), std::nextafter(best, 1.0)}) {
+    Problem p = test::square_pinwheel();
+    p.min_quality = q;
+    for (Method m : kAllMethods) {
+      CAPTURE(q, to_string(m));
+      Result r;
+      REQUIRE_NOTHROW(r = solve(p, m));
+      CHECK((r.status == Status::none || (r.status == Status::found && r.certified)));
+    }
+  }
 }
 
 TEST_CASE("min_quality 0 or absent changes no result", "[quality]") {

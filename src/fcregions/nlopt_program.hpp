@@ -43,7 +43,8 @@ nlopt::opt slsqp_maximising_z(const std::vector<double>& lower, const std::vecto
 // bounds, first steps of `step`, stopping at steps below tol::kSolver *
 // step or after a budget per variable plus a floor (every result is
 // certified whatever the run returns, so the budget only trades time for
-// length); the caller sets the objective and the constraints.
+// length); the caller sets the objective and the constraints. `step`
+// must be positive (NLopt refuses a zero step).
 nlopt::opt cobyla(const std::vector<double>& lower, const std::vector<double>& upper, double step);
 
 // Runs opt from x and returns where it ended: a failed run (NLopt throws)
