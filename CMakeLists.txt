@@ -59,9 +59,11 @@ add_library(fcregions
   src/quality_frame.cpp
   src/quality_bound.cpp
   src/quality_regions.cpp
+  src/tradeoff.cpp
+  src/tradeoff_io.cpp
 )
 if(FCREGIONS_FIGURES)
-  target_sources(fcregions PRIVATE src/figure.cpp src/figure_paint.cpp)
+  target_sources(fcregions PRIVATE src/figure.cpp src/figure_paint.cpp src/tradeoff_figure.cpp)
   target_include_directories(fcregions PRIVATE ${CAIRO_INCLUDE_DIR})
   target_link_libraries(fcregions PRIVATE ${CAIRO_LIBRARY})
 else()
@@ -101,6 +103,7 @@ add_executable(fcregions_cli
   src/cli/library_query.cpp
   src/cli/cmd_query.cpp
   src/cli/cmd_library_merge.cpp
+  src/cli/cmd_tradeoff.cpp
 )
 set_target_properties(fcregions_cli PROPERTIES OUTPUT_NAME fcregions)
 fcregions_target_settings(fcregions_cli)

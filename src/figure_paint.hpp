@@ -6,6 +6,7 @@
 #include <cairo.h>
 
 #include <algorithm>
+#include <functional>
 #include <initializer_list>
 #include <iterator>
 #include <string>
@@ -127,6 +128,12 @@ class Painter {
 
 // The largest 1, 2 or 5 times a power of ten not above x (x > 0).
 double round_down_nicely(double x);
+
+// Draws with `draw` onto a width x height canvas written to `path` in the
+// format of its extension (SVG in px, PNG, PDF). Throws InputError (field
+// "path") for an unknown extension and OutputError when cairo cannot
+// write the file.
+void paint_to_file(const std::string& path, int width, int height, const std::function<void(cairo_t*)>& draw);
 
 // Words of `s` broken into lines no wider than `width` device units.
 std::vector<std::string> wrap(const Painter& p, const std::string& s, double size, double width);

@@ -38,6 +38,7 @@ add_executable(fcregions_tests
   test_kinematic_limits.cpp
   test_hand.cpp
   test_quality_regions.cpp
+  test_tradeoff.cpp
 )
 fcregions_target_settings(fcregions_tests)
 # qhull (Debian's libqhull-dev, tests and benchmarks only): the independent hull of test_quality.cpp.

@@ -16,11 +16,13 @@
 #include "fcregions/result_io.hpp"
 #include "fcregions/solve.hpp"
 #include "fcregions/tolerance.hpp"
+#include "support/closed_forms.hpp"
 #include "support/random_problems.hpp"
 #include "support/run_cli.hpp"
 #include "support/shipped_problems.hpp"
 
 using namespace fcregions;
+using test::pinwheel_length;
 using test::Rng;
 namespace fs = std::filesystem;
 
@@ -32,17 +34,6 @@ std::string without_seconds(const Result& r, const Problem& p) {
   Result copy = r;
   copy.seconds = 0;
   return result_file_text({copy}, p).value_or("uncertified");
-}
-
-// The frictionless pinwheel (docs/quality.md section 5): the box with every
-// offset in [a0, 1] has worst epsilon a0 / sqrt(2 + (a0 + 1)^2), so the
-// symmetric regions for the threshold q have length 1 - a0 with
-// a0 = q sqrt(2 + (a0 + 1)^2), a contraction for q < 1 / 2 (its slope is
-// at most q (a0 + 1) / sqrt(2 + (a0 + 1)^2) < q): iterated to its fixed point.
-double pinwheel_length(double q) {
-  double a0 = 0;
-  for (int k = 0; k < 200; ++k) a0 = q * std::sqrt(2 + (a0 + 1) * (a0 + 1));
-  return 1 - a0;
 }
 
 // Every grasp of the result's regions keeps q: box_quality (exact), the

@@ -33,5 +33,6 @@
 #include "fcregions/result_io.hpp"
 #include "fcregions/solve.hpp"
 #include "fcregions/tolerance.hpp"
+#include "fcregions/tradeoff.hpp"
 #include "fcregions/vec2.hpp"
 #include "fcregions/wrench.hpp"

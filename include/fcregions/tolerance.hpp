@@ -66,4 +66,16 @@ inline constexpr double kSolver = 1e-11;
 // tests compare it with qhull.
 inline constexpr double kHullPlane = 1e-12;
 
+// Band above the threshold q in which a corner's hemisphere minimum counts
+// as q: the corner binds (the trade-off curve's knees, tradeoff.hpp), and
+// within which two facets of a corner attain its minimum together. The
+// threshold stage moves a corner that binds onto q by bisection to the
+// resolution of doubles, so its value is q up to the rounding of the
+// quality (kHullPlane); a corner that a kinematic limit stops instead is
+// above q by the quality a region end's move changes, of the order of the
+// length it could still move. Quality is dimensionless; 1e-9 matches
+// kConstraint's resolution of lengths and leaves three orders above
+// kHullPlane.
+inline constexpr double kBindingQuality = 1e-9;
+
 }  // namespace fcregions::tol

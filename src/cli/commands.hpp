@@ -38,6 +38,12 @@ int run_check(const std::string& problem_file, const std::string& result_file, s
 int run_solve(const std::string& problem_file, const std::string& method, const std::string& out_file,
               const std::string& svg_file, std::optional<double> min_quality);
 int run_subspaces(const std::string& problem_file, bool json);
+// The trade-off curve (tradeoff.hpp) with `points` >= 2 points: its JSON on
+// stdout, or in out_file with a table on stdout; the figure in svg_file.
+// 0 when some point found regions, 1 when none did and some answered `none`,
+// 4 when every point was refused.
+int run_tradeoff(const std::string& problem_file, long long points, const std::string& method,
+                 const std::string& out_file, const std::string& svg_file);
 
 struct LibraryArgs {
   std::string object_file;

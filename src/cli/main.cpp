@@ -34,6 +34,14 @@ int main(int argc, char** argv) {
   CLI::Option* solve_quality_option = solve->add_option(
       "--min-quality", solve_quality, "every grasp's Ferrari-Canny epsilon at least this (overrides min_quality)");
 
+  long long points = 9;
+  CLI::App* tradeoff = app.add_subcommand("tradeoff", "The longest regions against the quality threshold q, 0 to q_max");
+  tradeoff->add_option("PROBLEM", problem, "problem JSON file")->required();
+  tradeoff->add_option("--points", points, "points K of the curve, q = 0 to q_max (default 9; at least 2)");
+  tradeoff->add_option("--method", method, "heuristic, optimize, lp or global (default)");
+  tradeoff->add_option("-o,--out", out, "write the curve's JSON here (default: stdout) and print a table");
+  tradeoff->add_option("--svg", svg, "draw the curve; .svg, .png or .pdf by extension");
+
   bool json = false;
   CLI::App* subspaces = app.add_subcommand("subspaces", "List the convex FC-subspaces (paper's Algorithm 1)");
   subspaces->add_option("PROBLEM", problem, "problem JSON file")->required();
@@ -89,6 +97,7 @@ int main(int argc, char** argv) {
       return run_library(lib);
     }
     if (subspaces->parsed()) return run_subspaces(problem, json);
+    if (tradeoff->parsed()) return run_tradeoff(problem, points, method, out, svg);
     if (query->parsed()) {
       if (min_length_option->count()) query_args.min_length = min_length;
       return run_query(query_args);

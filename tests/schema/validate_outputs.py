@@ -5,7 +5,7 @@
 
 Needs Debian's python3-jsonschema (draft 2020-12). What it checks (docs/formats.md):
 
-- the four schemas are valid draft 2020-12 schemas, and each rejects a few
+- the five schemas are valid draft 2020-12 schemas, and each rejects a few
   broken copies of real outputs (so a schema that accepts anything fails);
 - every problems/*.json, problems/bench/*.json and tests/schema/*.json problem validates;
 - fuzz inputs (tests/fuzz/seeds, regressions, and the corpus inputs that are
@@ -22,7 +22,10 @@ Needs Debian's python3-jsonschema (draft 2020-12). What it checks (docs/formats.
   (--fingers 8 --method heuristic: found, pruned and refused lines) validates
   against library-line.schema.json, and the files are complete and ranked;
 - `fcregions subspaces P --json` for every problem validates against
-  subspaces.schema.json.
+  subspaces.schema.json;
+- the file of `fcregions tradeoff P --points 3 -o F` for a few problems
+  validates against tradeoff.schema.json (its results against
+  result.schema.json), and its envelopes are non-increasing.
 
 Prints one line per failure and a summary; exits 1 on any failure.
 """
@@ -82,7 +85,7 @@ class Schemas:
         self.schemas = {}
         store = {}
         base = "file://" + os.path.abspath(schema_dir) + "/"
-        for name in ["problem", "result", "library-line", "subspaces"]:
+        for name in ["problem", "result", "library-line", "subspaces", "tradeoff"]:
             schema = load_json(os.path.join(schema_dir, name + ".schema.json"))
             jsonschema.Draft202012Validator.check_schema(schema)
             self.schemas[name] = schema
@@ -312,6 +315,30 @@ def check_library(c, schemas, cli, source, work):
                 "library triangle --fingers 8: line kinds %s, want found, pruned and refused" % sorted(kinds))
 
 
+TRADEOFF_PROBLEMS = ["square-pinwheel.json", "fig5c-triangle-friction.json", "square-friction-workspace.json",
+                     "workspace-misses-edge.json"]
+
+
+def check_tradeoff(c, schemas, cli, source, work):
+    """`tradeoff -o` files validate, and their envelopes are non-increasing."""
+    for name in TRADEOFF_PROBLEMS:
+        path = os.path.join(source, "problems", name)
+        out = fresh(os.path.join(work, "tradeoff-" + name))
+        rc, _, err = run(cli, ["tradeoff", path, "--points", "3", "-o", out])
+        where = "tradeoff %s --points 3" % path
+        if not c.check(rc in (0, 1) and os.path.exists(out), "%s: exit %d, %s" % (where, rc, err.strip())):
+            continue
+        curve = load_json(out)
+        errors = schemas.errors("tradeoff", curve)
+        c.check(not errors, "%s: file does not match tradeoff.schema.json: %s" % (where, errors))
+        points = curve.get("points", [])
+        c.check(rc == (0 if any(p.get("status") == "found" for p in points) else 1), "%s: exit %d" % (where, rc))
+        lower = [p.get("lower_envelope") for p in points]
+        upper = [p["upper_envelope"] for p in points if "upper_envelope" in p]
+        c.check(all(a >= b for a, b in zip(lower, lower[1:])) and all(a >= b for a, b in zip(upper, upper[1:])),
+                "%s: envelopes not non-increasing: %s, %s" % (where, lower, upper))
+
+
 def check_schemas_reject(c, schemas, work):
     """Broken copies of real outputs must be rejected: the schemas are not vacuous."""
     def rejects(name, instance, what):
@@ -352,6 +379,17 @@ def check_schemas_reject(c, schemas, work):
     rejects("shipped-problem", {"polygon": [[0, 0], [1, 0], [0, 1]], "fingers": [{"edge": 0}], "expected": {"lpp": {}}},
             "a misspelt expected key")
     rejects("subspaces", {"subspaces": [], "more": 1}, "an unknown field")
+    curve = load_json(os.path.join(work, "tradeoff-square-pinwheel.json"))
+    rejects("tradeoff", dict(curve, more=1), "a tradeoff file with an unknown field")
+    found = copy.deepcopy(curve)
+    del found["points"][0]["lower"]
+    rejects("tradeoff", found, "a found point without its lower bound")
+    broken = copy.deepcopy(curve)
+    broken["points"][0]["result"]["certified"] = False
+    rejects("tradeoff", broken, "a point whose found result is not certified")
+    broken = copy.deepcopy(curve)
+    broken["q_max"]["is"] = "proven"
+    rejects("tradeoff", broken, "a q_max said to be proven")
     rejects("object", {"name": "no polygon"}, "an object file without a polygon")
 
 
@@ -374,6 +412,7 @@ def main():
         files = check_problems(c, schemas, args.cli, args.source, work)
         check_fuzz_inputs(c, schemas, args.cli, args.source, work)
         check_library(c, schemas, args.cli, args.source, work)
+        check_tradeoff(c, schemas, args.cli, args.source, work)
         try:  # the broken copies are made from outputs of the runs above
             check_schemas_reject(c, schemas, work)
         except OSError as e:

@@ -1,5 +1,7 @@
 #include "support/closed_forms.hpp"
 
+#include <cmath>
+
 namespace fcregions::test {
 
 Problem square_opposite_fingers(double w, double mu) {
@@ -22,5 +24,11 @@ Problem square_pinwheel() {
 // (s = 1 - x), edge 0 right (s = x + 1).
 std::vector<Interval> pinwheel_regions() { return {{1, 2}, {1, 2}, {0, 1}, {0, 1}}; }
 std::vector<Interval> mirror_pinwheel_regions() { return {{0, 1}, {0, 1}, {1, 2}, {1, 2}}; }
+
+double pinwheel_length(double q) {
+  double a0 = 0;
+  for (int k = 0; k < 200; ++k) a0 = q * std::sqrt(2 + (a0 + 1) * (a0 + 1));
+  return 1 - a0;
+}
 
 }  // namespace fcregions::test

@@ -21,4 +21,12 @@ Problem square_pinwheel();
 std::vector<Interval> pinwheel_regions();
 std::vector<Interval> mirror_pinwheel_regions();
 
+// The pinwheel's regions for a quality threshold q (docs/quality.md
+// sections 5 and 7.3): the box with every offset in [a0, 1] has worst
+// epsilon a0 / sqrt(2 + (a0 + 1)^2), so the symmetric regions for q have
+// length 1 - a0 with a0 = q sqrt(2 + (a0 + 1)^2), a contraction for
+// q < 1 / 2 (its slope is at most q (a0 + 1) / sqrt(2 + (a0 + 1)^2) < q):
+// iterated to its fixed point.
+double pinwheel_length(double q);
+
 }  // namespace fcregions::test

@@ -1,0 +1,82 @@
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "commands.hpp"
+#include "fcregions/figure.hpp"
+#include "fcregions/tradeoff.hpp"
+#include "format.hpp"
+
+namespace fcregions::cli {
+namespace {
+
+// One line per point: q, status, the raw bounds, the envelopes, what binds.
+void print_table(const Tradeoff& curve) {
+  std::cout << curve.problem << "  " << curve.method << ": q_max " << format_number(curve.q_max.epsilon)
+            << " (best grasp found, " << curve.q_max.sampled << " sampled, " << curve.q_max.searches
+            << " searches)\n";
+  std::cout << "         q  status       lower       upper  lower env.  upper env.  binds\n";
+  for (const TradeoffPoint& p : curve.points) {
+    auto cell = [](const std::optional<double>& x) {
+      std::string s = x ? format_number(*x, 6) : "-";
+      return std::string(s.size() < 10 ? 10 - s.size() : 0, ' ') + s;
+    };
+    std::string status = to_string(p.result.status);
+    status.resize(7, ' ');
+    std::cout << cell(p.q) << "  " << status << "  " << cell(p.lower) << "  " << cell(p.upper) << "  "
+              << cell(p.lower_envelope) << "  " << cell(p.upper_envelope) << "  " << (p.knee ? "knee: " : "")
+              << (p.binds ? p.binds->label : p.result.reason) << "\n";
+  }
+}
+
+}  // namespace
+
+int run_tradeoff(const std::string& problem_file, long long points, const std::string& method_name,
+                 const std::string& out_file, const std::string& svg_file) {
+  if (points < 2) throw InputError("--points", "must be at least 2 (q = 0 and q_max), got " + std::to_string(points));
+  const std::optional<Method> method = method_from_string(method_name);
+  if (!method) throw InputError("--method", "'" + method_name + "' is not one of heuristic, optimize, lp, global");
+  if (!svg_file.empty() && !figure_format(svg_file))
+    throw InputError("--svg", "'" + svg_file + "' does not end in .svg, .png or .pdf");
+  if (!svg_file.empty() && !figures_available())
+    throw InputError("--svg", "this fcregions was built without figures (FCREGIONS_FIGURES=OFF; they need cairo)");
+  const Problem problem = with_file(problem_file, load_problem);
+  const Tradeoff curve = with_file(problem_file, [&](const std::string&) {
+    return tradeoff_curve(problem, *method, static_cast<std::size_t>(points));
+  });
+  const std::optional<std::string> text = tradeoff_text(curve, problem);
+  if (!text) {
+    std::cerr << "BUG: a result of the curve failed its certificate; please report it with " << problem_file << "\n";
+    return 3;
+  }
+  if (!svg_file.empty()) {
+    try {
+      write_tradeoff_figure(curve, svg_file);
+    } catch (const std::runtime_error& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      return 2;
+    }
+  }
+  if (out_file.empty()) {
+    std::cout << *text;
+  } else {
+    print_table(curve);
+    const std::string temporary = out_file + ".tmp";
+    std::ofstream f(temporary);
+    f << *text;
+    f.close();
+    if (!f || std::rename(temporary.c_str(), out_file.c_str()) != 0) {
+      std::remove(temporary.c_str());
+      std::cerr << "error: " << out_file << ": cannot be written\n";
+      return 2;
+    }
+  }
+  bool answered = false;
+  for (const TradeoffPoint& p : curve.points) {
+    if (p.result.status == Status::found) return 0;
+    answered = answered || p.result.status == Status::none;
+  }
+  return answered ? 1 : 4;
+}
+
+}  // namespace fcregions::cli
