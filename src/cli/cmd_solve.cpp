@@ -1,6 +1,4 @@
 #include <cmath>
-#include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <optional>
 
@@ -9,6 +7,7 @@
 #include "fcregions/result_io.hpp"
 #include "fcregions/solve.hpp"
 #include "format.hpp"
+#include "write_whole.hpp"
 
 namespace fcregions::cli {
 namespace {
@@ -106,18 +105,10 @@ int run_solve(const std::string& problem_file, const std::string& method_name, c
       return 2;
     }
   }
-  if (!out_file.empty()) {
-    // Written last and whole (a temporary file renamed into place), so a
-    // failure leaves no half-written result behind.
-    const std::string temporary = out_file + ".tmp";
-    std::ofstream f(temporary);
-    f << *text;
-    f.close();
-    if (!f || std::rename(temporary.c_str(), out_file.c_str()) != 0) {
-      std::remove(temporary.c_str());
-      std::cerr << "error: " << out_file << ": cannot be written\n";
-      return 2;
-    }
+  // Written last and whole, so a failure leaves no half-written result behind.
+  if (!out_file.empty() && !write_whole(out_file, *text)) {
+    std::cerr << "error: " << out_file << ": cannot be written\n";
+    return 2;
   }
   return exit_status(results);
 }

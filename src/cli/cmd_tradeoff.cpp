@@ -1,11 +1,10 @@
-#include <cstdio>
-#include <fstream>
 #include <iostream>
 
 #include "commands.hpp"
 #include "fcregions/figure.hpp"
 #include "fcregions/tradeoff.hpp"
 #include "format.hpp"
+#include "write_whole.hpp"
 
 namespace fcregions::cli {
 namespace {
@@ -60,16 +59,11 @@ int run_tradeoff(const std::string& problem_file, long long points, const std::s
   if (out_file.empty()) {
     std::cout << *text;
   } else {
-    print_table(curve);
-    const std::string temporary = out_file + ".tmp";
-    std::ofstream f(temporary);
-    f << *text;
-    f.close();
-    if (!f || std::rename(temporary.c_str(), out_file.c_str()) != 0) {
-      std::remove(temporary.c_str());
+    if (!write_whole(out_file, *text)) {
       std::cerr << "error: " << out_file << ": cannot be written\n";
       return 2;
     }
+    print_table(curve);
   }
   bool answered = false;
   for (const TradeoffPoint& p : curve.points) {
