@@ -13,8 +13,8 @@
 
 #include "fcregions/error.hpp"
 #include "fcregions/kinematics.hpp"
-#include "fcregions/quality.hpp"
 #include "fcregions/number_text.hpp"
+#include "fcregions/quality.hpp"
 #include "fcregions/quality_support.hpp"
 #include "fcregions/tolerance.hpp"
 
@@ -30,13 +30,13 @@ constexpr std::size_t kBaseSamples = 128;
 constexpr std::size_t kSamplesPerFinger = 32;
 constexpr std::size_t kDrawsPerSample = 20;
 constexpr std::uint64_t kSeed = 11;
-// Compass searches run from the best distinct starts, and Subplex runs
-// from the best of their ends.
-constexpr std::size_t kSearches = 8;
 // Rounds of a compass search (as the threshold stage's: 30 halvings take a
 // quarter of a piece below 1e-9 of it, the rest allow moves; on a ridge
 // between facets moves can go on in ever smaller gains).
 constexpr int kCompassRounds = 200;
+// Compass searches run from the best distinct starts, and Subplex runs
+// (each followed by a compass search) from the best of their ends.
+constexpr std::size_t kSearches = 8;
 constexpr std::size_t kPolishes = 3;
 // Subplex's budget: per coordinate, plus a floor (as the threshold stage's
 // COBYLA runs; a run stopped early only leaves epsilon lower).
