@@ -5,10 +5,12 @@
 // above it, and the command line.
 
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "fcregions/fast_closure.hpp"
 #include "fcregions/figure.hpp"
@@ -20,6 +22,7 @@
 #include "support/random_problems.hpp"
 #include "support/run_cli.hpp"
 #include "support/shipped_problems.hpp"
+#include "support/wrench_hull.hpp"
 
 using namespace fcregions;
 using test::Rng;
@@ -29,6 +32,42 @@ namespace {
 
 // Lengths that agree up to the resolution of every length check.
 double same_length(const Problem& p) { return tol::kConstraint * p.length_scale(); }
+
+// The facets a found point lists at each corner against qhull's hull of
+// that corner's wrenches (tests/support/wrench_hull.hpp, torques scaled by
+// L = rho here): every plane of the hull at the corner's minimum (within
+// 1e-9) whose normal lies in the corner's hemisphere has its vertices
+// within one listed facet, and the list holds no more than those planes
+// and the equator's direction.
+void check_facets(const Problem& p, const ClosureModel& closure, const TradeoffPoint& pt) {
+  if (p.torque_scale || pt.q == 0 || !pt.binds) return;
+  const std::vector<Interval> box = box_of(pt.result.regions);
+  for (const CornerFacet& f : pt.binds->facets) {
+    CAPTURE(f.corner, f.value);
+    const bool low = f.corner == "low";
+    const std::vector<double> t = low ? closure.low_corner(box) : closure.high_corner(box);
+    const auto hull = test::wrench_hull(test::scaled_wrenches(closure.model(), t));
+    if (!hull || !(f.value > 0)) continue;  // a flat hull: qhull builds none
+    // qhull triangulates: its facets on one plane are merged.
+    std::vector<std::pair<Eigen::Vector3d, std::set<std::string>>> planes;
+    for (const test::HullFacet& h : *hull) {
+      if (std::abs(-h.offset - f.value) > 1e-9 || (low ? h.normal.z() < -1e-12 : h.normal.z() > 1e-12)) continue;
+      auto same = std::find_if(planes.begin(), planes.end(),
+                               [&](const auto& plane) { return (plane.first - h.normal).norm() <= 1e-9; });
+      if (same == planes.end()) same = planes.insert(planes.end(), {h.normal, {}});
+      for (int j : h.points) same->second.insert(label(closure.model().primitives[j]));
+    }
+    for (const auto& [normal, vertices] : planes) {
+      CAPTURE(std::vector<std::string>(vertices.begin(), vertices.end()));
+      CHECK(std::any_of(f.facets.begin(), f.facets.end(), [&](const std::vector<std::string>& listed) {
+        return std::all_of(vertices.begin(), vertices.end(), [&](const std::string& v) {
+          return std::find(listed.begin(), listed.end(), v) != listed.end();
+        });
+      }));
+    }
+    CHECK(f.facets.size() <= planes.size() + 1);
+  }
+}
 
 // What holds for every curve: q from 0 to q_max increasing; each found
 // point's regions keep its q (box_quality, exact, and its corners by
@@ -58,6 +97,7 @@ void check_curve(const Problem& p, const Tradeoff& curve, std::size_t points) {
       CHECK(*pt.lower == pt.result.min_length());
       if (pt.upper) CHECK(*pt.lower <= *pt.upper + same_length(p));
       REQUIRE(pt.binds);
+      check_facets(p, closure, pt);
     } else {
       CHECK(!pt.lower);
     }
