@@ -42,6 +42,13 @@ constexpr std::size_t kPolishes = 3;
 // COBYLA runs; a run stopped early only leaves epsilon lower).
 constexpr int kPolishEvaluationsPerCoordinate = 100;
 constexpr int kMinPolishEvaluations = 300;
+// The probes of q_max: solve() at q_max (1 + kProbeMargin), at most kProbes
+// times, each one that finds regions restarting the search from them. The
+// margin is the relative resolution to which q_max is checked against the
+// method; a few probes suffice (one was always enough on the tests'
+// problems).
+constexpr double kProbeMargin = 1e-6;
+constexpr std::size_t kProbes = 4;
 // Fingers up to which the start's box gives its 2^N corners as starts too.
 constexpr std::size_t kCornerFingers = 10;
 
@@ -98,21 +105,20 @@ struct Scored {
   std::vector<double> grasp;
 };
 
-// Compass search: each coordinate moved by +-its step within its piece,
+// Compass search: each coordinate moved by +-its step within its bounds,
 // a move kept when it stays feasible and raises epsilon; all steps halved
 // when no move does, until they are below tol::kConstraint * L or after
-// kCompassRounds rounds.
+// kCompassRounds rounds. The steps start at a quarter of the bounds.
 Scored compass(const Feasible& feasible, const std::function<double(const std::vector<double>&)>& epsilon,
-               Scored x, double floor_step) {
+               Scored x, double floor_step, const std::vector<Interval>& bounds) {
   std::vector<double> step;
-  for (std::size_t i = 0; i < x.grasp.size(); ++i) step.push_back(feasible.piece(i, x.grasp[i])->length() / 4);
+  for (const Interval& b : bounds) step.push_back(b.length() / 4);
   for (int round = 0; round < kCompassRounds && *std::max_element(step.begin(), step.end()) > floor_step; ++round) {
     bool moved = false;
     for (std::size_t i = 0; i < x.grasp.size(); ++i) {
-      const Interval p = *feasible.piece(i, x.grasp[i]);
       for (const double sign : {1.0, -1.0}) {
         std::vector<double> y = x.grasp;
-        y[i] = std::clamp(y[i] + sign * step[i], p.lo, p.hi);
+        y[i] = std::clamp(y[i] + sign * step[i], bounds[i].lo, bounds[i].hi);
         if (y[i] == x.grasp[i] || !feasible(y)) continue;
         const double e = epsilon(y);
         if (e > x.epsilon) {
@@ -125,6 +131,14 @@ Scored compass(const Feasible& feasible, const std::function<double(const std::v
       for (double& s : step) s /= 2;
   }
   return x;
+}
+
+// The compass search within the pieces that hold x.
+Scored compass(const Feasible& feasible, const std::function<double(const std::vector<double>&)>& epsilon,
+               const Scored& x, double floor_step) {
+  std::vector<Interval> bounds;
+  for (std::size_t i = 0; i < x.grasp.size(); ++i) bounds.push_back(*feasible.piece(i, x.grasp[i]));
+  return compass(feasible, epsilon, x, floor_step, bounds);
 }
 
 // NLopt's Subplex (derivative-free, for epsilon's kinks, where a compass
@@ -269,19 +283,38 @@ Binding binding_of(const ClosureModel& closure, double rho, double q, const Resu
 
 }  // namespace
 
-BestGrasp best_single_grasp(const Problem& problem, const std::vector<std::vector<double>>& starts) {
+BestGrasp best_single_grasp(const Problem& problem, const std::vector<Interval>& box) {
   BestGrasp out;
   const Feasible feasible(problem);
   if (feasible.empty()) return out;
   const GraspModel model = build_grasp_model(problem);
   const double rho = torque_scale(problem);
   const auto epsilon = [&](const std::vector<double>& t) { return grasp_quality(model, rho, t).epsilon; };
-  std::vector<Scored> met;
-  for (const std::vector<double>& s : starts)
-    if (s.size() == problem.fingers.size() && feasible(s)) met.push_back({epsilon(s), s});
+  const double floor_step = tol::kConstraint * problem.length_scale();
+  // The box's search, as the threshold stage's (docs/quality.md section
+  // 7.1): from the best of its centre and, up to kCornerFingers fingers,
+  // its corners, within the box. Its starts join the pool below.
+  std::vector<Scored> met, ends;
+  if (box.size() == problem.fingers.size()) {
+    std::vector<double> centre;
+    for (const Interval& r : box) centre.push_back((r.lo + r.hi) / 2);
+    if (feasible(centre)) met.push_back({epsilon(centre), centre});
+    if (box.size() <= kCornerFingers)
+      for (std::size_t mask = 0; mask < (std::size_t{1} << box.size()); ++mask) {
+        std::vector<double> corner;
+        for (std::size_t i = 0; i < box.size(); ++i) corner.push_back(mask >> i & 1 ? box[i].hi : box[i].lo);
+        if (feasible(corner)) met.push_back({epsilon(corner), corner});
+      }
+    if (!met.empty()) {
+      const auto start = std::max_element(met.begin(), met.end(),
+                                          [](const Scored& a, const Scored& b) { return a.epsilon < b.epsilon; });
+      ends.push_back(compass(feasible, epsilon, *start, floor_step, box));
+    }
+  }
+  const std::size_t starts = met.size();
   std::mt19937_64 rng(kSeed);
   const std::size_t samples = kBaseSamples + kSamplesPerFinger * problem.fingers.size();
-  for (std::size_t draw = 0; draw < kDrawsPerSample * samples && met.size() < samples + starts.size(); ++draw) {
+  for (std::size_t draw = 0; draw < kDrawsPerSample * samples && met.size() < samples + starts; ++draw) {
     std::vector<double> t;
     for (std::size_t i = 0; i < problem.fingers.size(); ++i) t.push_back(feasible.draw(rng, i));
     if (feasible(t)) met.push_back({epsilon(t), t});
@@ -290,11 +323,11 @@ BestGrasp best_single_grasp(const Problem& problem, const std::vector<std::vecto
   if (met.empty()) return out;
   const auto better = [](const Scored& a, const Scored& b) { return a.epsilon > b.epsilon; };
   std::stable_sort(met.begin(), met.end(), better);
-  const double floor_step = tol::kConstraint * problem.length_scale();
-  std::vector<Scored> ends;
-  for (std::size_t k = 0; k < met.size() && ends.size() < kSearches; ++k) {
+  std::size_t searched = 0;
+  for (std::size_t k = 0; k < met.size() && searched < kSearches; ++k) {
     if (k > 0 && met[k].grasp == met[k - 1].grasp) continue;
     ends.push_back(compass(feasible, epsilon, met[k], floor_step));
+    ++searched;
   }
   out.searches = ends.size();
   std::stable_sort(ends.begin(), ends.end(), better);
@@ -317,23 +350,19 @@ Tradeoff tradeoff_curve(const Problem& problem, Method method, std::size_t point
   curve.problem = problem.name;
   curve.method = to_string(method);
   const Result first = solve(plain, method);
-  // Starts: the centre of the force-closure regions and, up to
-  // kCornerFingers fingers, their corners (where the threshold stage looks
-  // for its best grasp too, docs/quality.md section 7.1).
-  std::vector<std::vector<double>> starts;
-  if (first.status == Status::found) {
-    const std::vector<Interval> box = box_of(first.regions);
-    std::vector<double> centre;
-    for (const Interval& r : box) centre.push_back((r.lo + r.hi) / 2);
-    starts.push_back(centre);
-    if (box.size() <= kCornerFingers)
-      for (std::size_t mask = 0; mask < (std::size_t{1} << box.size()); ++mask) {
-        std::vector<double> corner;
-        for (std::size_t i = 0; i < box.size(); ++i) corner.push_back(mask >> i & 1 ? box[i].hi : box[i].lo);
-        starts.push_back(corner);
-      }
+  curve.q_max = best_single_grasp(problem, first.status == Status::found ? box_of(first.regions) : std::vector<Interval>{});
+  // The probe: the method itself just above q_max. Regions it finds there
+  // hold better grasps: the search restarts from them.
+  for (std::size_t probe = 0; probe < kProbes && curve.q_max.epsilon > 0; ++probe) {
+    Problem above = problem;
+    above.min_quality = curve.q_max.epsilon * (1 + kProbeMargin);
+    const Result r = solve(above, method);
+    if (r.status != Status::found) break;
+    BestGrasp better = best_single_grasp(problem, box_of(r.regions));
+    if (!(better.epsilon > curve.q_max.epsilon)) break;  // cannot happen: its worst grasp keeps the probe's q
+    better.probes = curve.q_max.probes + 1;
+    curve.q_max = better;
   }
-  curve.q_max = best_single_grasp(problem, starts);
   const ClosureModel closure(build_grasp_model(problem));
   const double rho = torque_scale(problem);
   for (std::size_t k = 0; k < points; ++k) {

@@ -139,7 +139,8 @@ std::optional<std::vector<double>> feasible_grasp(Rng& rng, const Problem& p) {
 }
 
 // q_max is the epsilon of a feasible grasp, at least that of every
-// sampled feasible grasp; above it nothing is found.
+// sampled feasible grasp; just above it (1e-6 relative) the method finds
+// nothing (tradeoff_curve's probes restart the search where it does).
 void check_q_max(Rng& rng, const Problem& p, const BestGrasp& best, Method method) {
   INFO(problem_text(p));
   const GraspModel model = build_grasp_model(p);

@@ -26,17 +26,21 @@ namespace fcregions {
 
 // q_max: the largest epsilon found among the feasible grasps (each finger
 // in its allowed set, fingers sharing an edge in order and min_gap apart,
-// the distance limits kept): compass searches from the best of the given
-// starts and seeded random grasps, then NLopt's Subplex and a compass
+// the distance limits kept): the compass search of the threshold stage
+// within `box` (when given: the method's force-closure regions), compass
+// searches within the allowed pieces from the best of the box's centre
+// and corners and seeded random grasps, then NLopt's Subplex and a compass
 // search again from the best few. A best-found value, a lower bound on the
-// true maximum: nothing proves that no grasp does better.
+// true maximum: nothing proves that no grasp does better. tradeoff_curve
+// also probes it with solve() just above it (tradeoff.cpp).
 struct BestGrasp {
   double epsilon = 0.0;
   std::vector<double> grasp;  // one arc length per finger; empty when no feasible grasp was met
   std::size_t sampled = 0;    // feasible grasps evaluated before the searches
-  std::size_t searches = 0;   // compass searches run
+  std::size_t searches = 0;   // compass searches run before the Subplex runs
+  std::size_t probes = 0;     // tradeoff_curve: probes that found regions above a previous q_max
 };
-BestGrasp best_single_grasp(const Problem& problem, const std::vector<std::vector<double>>& starts = {});
+BestGrasp best_single_grasp(const Problem& problem, const std::vector<Interval>& box = {});
 
 // The worst facets at one corner of a point's regions: every plane of the
 // corner's hull at which its hemisphere minimum is attained
