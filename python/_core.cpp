@@ -32,6 +32,7 @@
 #include "fcregions/fast_closure.hpp"
 #include "fcregions/library.hpp"
 #include "fcregions/library_json.hpp"
+#include "fcregions/tradeoff.hpp"
 #include "fcregions/limits.hpp"
 #include "fcregions/method_details_io.hpp"
 #include "fcregions/number_text.hpp"
@@ -191,6 +192,22 @@ PyResult solve_problem(const ProblemPtr& problem, const std::string& method_name
   py::gil_scoped_release release;
   free_glpk_at_thread_exit();
   return PyResult{solve(p, method), problem};
+}
+
+// The trade-off curve as the tradeoff file's text (`fcregions tradeoff -o`).
+std::string tradeoff_file_text(const ProblemPtr& problem, const std::string& method_name, long long points) {
+  if (points < 2) throw InputError("points", "must be at least 2 (q = 0 and q_max), got " + std::to_string(points));
+  const std::optional<Method> method = method_from_string(method_name);
+  if (!method) throw InputError("method", "'" + method_name + "' is not one of heuristic, optimize, lp, global");
+  require_fingers(*problem);
+  std::optional<std::string> text;
+  {
+    py::gil_scoped_release release;
+    free_glpk_at_thread_exit();
+    text = tradeoff_text(tradeoff_curve(*problem, *method, static_cast<std::size_t>(points)), *problem);
+  }
+  if (!text) throw std::runtime_error("a result of the curve failed its certificate (a bug; please report it)");
+  return *text;
 }
 
 // A Result property: the result file's field `name`, None when the file
@@ -600,6 +617,7 @@ Its to_dict() is the CLI's result file (solve --out), to_json() its text.)")
 
   m.def("solve", &solve_problem, py::arg("problem"), py::arg("method"), py::arg("min_quality") = py::none());
   m.def("result_file_text", &result_file, py::arg("results"));
+  m.def("tradeoff_text", &tradeoff_file_text, py::arg("problem"), py::arg("method"), py::arg("points"));
   m.def("_time_solve", &time_solve, py::arg("problem"), py::arg("method"), py::arg("repeats"));
   m.def("fc", &fc_one, py::arg("problem"), py::arg("s"));
   m.def("fc_many", &fc_many, py::arg("problem"), py::arg("S"));

@@ -41,6 +41,7 @@ __all__ = [
     "plot",
     "query",
     "solve",
+    "tradeoff",
 ]
 
 #: The methods of solve(), as the CLI names them; "all" runs each in this order.
@@ -169,6 +170,19 @@ def fc_many(problem: Union[Problem, PathLike], S: Any) -> Tuple[np.ndarray, np.n
     force sets once and releases the GIL.
     """
     return _core.fc_many(_problem(problem), S)
+
+
+def tradeoff(problem: Union[Problem, PathLike], points: int = 9, method: str = "global") -> dict:
+    """The trade-off curve between region length and grasp quality, as
+    ``fcregions tradeoff PROBLEM --points K --method M -o CURVE.json`` writes
+    it (docs/quality.md section 8, docs/formats.md "Trade-off files"): a dict
+    with ``q_max`` (the best single grasp found) and ``points``, one per q
+    from 0 to q_max, each with its certified ``lower`` length, global's
+    proven ``upper`` bound, the envelopes, what binds, and the result as a
+    result file has it. points: K >= 2. Raises InputError naming the field
+    for bad input. Releases the GIL while it computes.
+    """
+    return json.loads(_core.tradeoff_text(_problem(problem), method, operator.index(points)))
 
 
 def library(

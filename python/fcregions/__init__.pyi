@@ -118,6 +118,7 @@ def fc(problem: Union[Problem, PathLike], s: npt.ArrayLike) -> Tuple[Closure, Op
 def fc_many(
     problem: Union[Problem, PathLike], S: npt.ArrayLike
 ) -> Tuple[npt.NDArray[np.int8], npt.NDArray[np.float64]]: ...
+def tradeoff(problem: Union[Problem, PathLike], points: int = ..., method: str = ...) -> Json: ...
 def library(
     problem: Union[Problem, PathLike, Json],
     fingers: int,
