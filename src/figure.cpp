@@ -1,14 +1,11 @@
 #include "fcregions/figure.hpp"
 
-#include <cairo-pdf.h>
-#include <cairo-svg.h>
 #include <cairo.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <functional>
-#include <memory>
 #include <stdexcept>
 
 #include "fcregions/number_text.hpp"
@@ -549,38 +546,14 @@ class Figure {
   View view_;
 };
 
-using Surface = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
-using Context = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
-
-void check(cairo_status_t status, const std::string& path) {
-  if (status != CAIRO_STATUS_SUCCESS)
-    throw OutputError(path + ": cannot be written (" + cairo_status_to_string(status) + ")");
-}
-
 }  // namespace
 
 bool figures_available() { return true; }
 
 void write_figure(const Problem& problem, const Result& result, const std::string& path,
                   const FigureOptions& options) {
-  const std::optional<FigureFormat> format = figure_format(path);
-  if (!format) throw InputError("path", path + " does not end in .svg, .png or .pdf");
-  const double w = options.width, h = options.height;
-  Surface surface(*format == FigureFormat::svg   ? cairo_svg_surface_create(path.c_str(), w, h)
-                  : *format == FigureFormat::pdf ? cairo_pdf_surface_create(path.c_str(), w, h)
-                                                 : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, options.width,
-                                                                              options.height),
-                  cairo_surface_destroy);
-  check(cairo_surface_status(surface.get()), path);
-  if (*format == FigureFormat::svg) cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PX);
-  {
-    Context cr(cairo_create(surface.get()), cairo_destroy);
-    Figure(problem, result, cr.get(), options).draw();
-    check(cairo_status(cr.get()), path);
-  }
-  if (*format == FigureFormat::png) check(cairo_surface_write_to_png(surface.get(), path.c_str()), path);
-  cairo_surface_finish(surface.get());
-  check(cairo_surface_status(surface.get()), path);
+  figure::paint_to_file(path, options.width, options.height,
+                        [&](cairo_t* cr) { Figure(problem, result, cr, options).draw(); });
 }
 
 }  // namespace fcregions
