@@ -509,6 +509,18 @@ InputError (a ValueError) naming the field.)")
           "min_quality", [](const Problem& p) { return p.min_quality; },
           "The quality threshold of every grasp in the regions (docs/quality.md section 7), or None.")
       .def_property_readonly(
+          "torque_scale", [](const Problem& p) { return p.torque_scale; },
+          "The torque scale of the grasp quality (docs/quality.md), or None for the default, L.")
+      .def_property_readonly(
+          "distances",
+          [](const Problem& p) {
+            const json j = to_json(p);
+            return j.contains("distances") ? loads(j.at("distances")) : py::list();
+          },
+          "The limits on the distance between two fingertips, as in the problem file: a list of\n"
+          "{\"fingers\": [i, j], \"min\": d, \"max\": D} (either bound may be absent), a hand's\n"
+          "fingertip radius expanded into them.")
+      .def_property_readonly(
           "finger_edges",
           [](const Problem& p) {
             std::vector<std::int64_t> edges;

@@ -420,6 +420,8 @@ class Figure {
                 component(q->direction[2]) + "), \u03c1 = " + format_number(q->torque_scale, 4),
             11);
       }
+      if (const auto* o = std::get_if<OptimizeDetails>(&result_.details); o && o->nlopt_min_length)
+        row("the heuristic's box (NLopt's: " + format_number(*o->nlopt_min_length, 6) + ")", 11);
       if (const std::optional<LengthBounds>& b = result_.bounds)  // shrunk to meet distance limits
         row("upper bound: " + format_number(b->upper, 6) + " (" + to_string(b->kind) +
                 "), gap " + format_number(b->upper - result_.min_length(), 2),

@@ -5,8 +5,11 @@
 #include <limits>
 
 #include "fcregions/dependent_sets.hpp"
+#include "fcregions/grow.hpp"
+#include "fcregions/heuristic.hpp"
 #include "fcregions/limit_polish.hpp"
 #include "fcregions/optimize.hpp"
+#include "fcregions/result.hpp"
 #include "fcregions/tolerance.hpp"
 
 namespace fcregions {
@@ -104,48 +107,86 @@ bool within_one_subspace(const GraspModel& model, const DependentSet& v, const D
   return forces_span_plane(four) == Closure::fc;
 }
 
+namespace {
+
+// The pairs of one order (its PairLp) whose box beats `incumbent`: the best
+// of them goes into `best`, and `incumbent` rises to its length.
+void search_order(const ClosureModel& closure, const PairLp& lp, GlobalScope scope, double& incumbent,
+                  std::optional<GlobalOptimum>& best, GlobalStats& stats) {
+  const std::vector<DependentSet>& sets = closure.sets();
+  if (lp.length_cap() <= incumbent) return;
+  const std::vector<Candidate> ccw = candidates(lp, sets.size(), true, incumbent);
+  const std::vector<Candidate> cw = candidates(lp, sets.size(), false, incumbent);
+  for (const Candidate& v : ccw) {
+    if (v.bound <= incumbent) break;
+    for (const Candidate& w : cw) {
+      if (w.bound <= incumbent) break;
+      if (w.set == v.set) continue;
+      if (scope == GlobalScope::single_subspace && !within_one_subspace(closure.model(), sets[v.set], sets[w.set]))
+        continue;
+      ++stats.pairs_solved;
+      // The closed form bounds the pair's optimum (it is the optimum
+      // without order constraints); only a pair whose bound beats the
+      // incumbent (by more than kPairTieUlps with order constraints) is
+      // solved, and the incumbent rises only to a length that a box attains.
+      const double tie =
+          lp.has_order_constraints() ? kPairTieUlps * std::numeric_limits<double>::epsilon() / 2 * incumbent : 0.0;
+      if (lp.closed_form(v.set, w.set) > incumbent + tie) {
+        std::optional<PairBox> box = lp.solve(v.set, w.set);
+        // Without a box, the pair ran the simplex exactly when it has order constraints.
+        stats.simplex_solves += box ? box->by_simplex : lp.has_order_constraints();
+        if (box && box->length > incumbent) {
+          incumbent = box->length;
+          best = GlobalOptimum{std::move(*box), v.set, w.set, {}};
+        }
+      }
+      // Without order constraints and without a common finger, the pair's
+      // optimum is min(v.bound, w.bound), which no later w can beat.
+      if (!lp.has_order_constraints() && lp.disjoint(v.set, w.set)) break;
+    }
+  }
+}
+
+// Orders of the shared-edge fingers beyond which best_of_each_order gives
+// nothing: each order is a whole pair search, and each of its boxes is
+// polished from up to 2^5 + 1 starts (limit_polish.cpp).
+constexpr std::size_t kMaxOrderStarts = 6;
+
+// Under distance limits, the best box of each order of the shared-edge
+// fingers (none when no finger shares an edge, or more than
+// kMaxOrderStarts orders): the limits can keep the best order's box far from
+// every box that keeps them, and the polish (limit_polish.hpp) keeps the
+// order of its start. Interchangeable fingers (above) count: a distance
+// limit may hold one of them and not the other.
+std::vector<std::vector<Interval>> best_of_each_order(const Problem& problem, const ClosureModel& closure,
+                                                      const std::vector<Interval>& allowed) {
+  std::vector<std::size_t> edges;
+  for (const Finger& finger : problem.fingers) edges.push_back(finger.edge);
+  std::vector<EdgeOrder> orders = same_edge_orders(edges);
+  std::vector<std::vector<Interval>> out;
+  if (orders.size() < 2 || orders.size() > kMaxOrderStarts) return out;
+  GlobalStats stats;
+  for (EdgeOrder& order : orders) {
+    double incumbent = tol::kRegion * closure.model().length_scale;
+    std::optional<GlobalOptimum> best;
+    search_order(closure, PairLp(closure, allowed, std::move(order), problem.min_gap), GlobalScope::whole_fc_space,
+                 incumbent, best, stats);
+    if (best) out.push_back(std::move(best->best.box));
+  }
+  return out;
+}
+
+}  // namespace
+
 std::optional<GlobalOptimum> global_optimum(const Problem& problem, const ClosureModel& closure,
                                             const std::vector<Interval>& allowed, GlobalScope scope) {
-  const std::vector<DependentSet>& sets = closure.sets();
   std::optional<GlobalOptimum> best;
   GlobalStats stats;
-  stats.sets = sets.size();
+  stats.sets = closure.sets().size();
   double incumbent = tol::kRegion * closure.model().length_scale;
   for (EdgeOrder& order : edge_orders(problem, allowed)) {
     ++stats.edge_orders;
-    const PairLp lp(closure, allowed, std::move(order), problem.min_gap);
-    if (lp.length_cap() <= incumbent) continue;
-    const std::vector<Candidate> ccw = candidates(lp, sets.size(), true, incumbent);
-    const std::vector<Candidate> cw = candidates(lp, sets.size(), false, incumbent);
-    for (const Candidate& v : ccw) {
-      if (v.bound <= incumbent) break;
-      for (const Candidate& w : cw) {
-        if (w.bound <= incumbent) break;
-        if (w.set == v.set) continue;
-        if (scope == GlobalScope::single_subspace && !within_one_subspace(closure.model(), sets[v.set], sets[w.set]))
-          continue;
-        ++stats.pairs_solved;
-        // The closed form bounds the pair's optimum (it is the optimum
-        // without order constraints); only a pair whose bound beats the
-        // incumbent (by more than kPairTieUlps with order constraints) is
-        // solved, and the incumbent rises only to a length that a box attains.
-        const double tie = lp.has_order_constraints()
-                               ? kPairTieUlps * std::numeric_limits<double>::epsilon() / 2 * incumbent
-                               : 0.0;
-        if (lp.closed_form(v.set, w.set) > incumbent + tie) {
-          std::optional<PairBox> box = lp.solve(v.set, w.set);
-          // Without a box, the pair ran the simplex exactly when it has order constraints.
-          stats.simplex_solves += box ? box->by_simplex : lp.has_order_constraints();
-          if (box && box->length > incumbent) {
-            incumbent = box->length;
-            best = GlobalOptimum{std::move(*box), v.set, w.set, {}};
-          }
-        }
-        // Without order constraints and without a common finger, the pair's
-        // optimum is min(v.bound, w.bound), which no later w can beat.
-        if (!lp.has_order_constraints() && lp.disjoint(v.set, w.set)) break;
-      }
-    }
+    search_order(closure, PairLp(closure, allowed, std::move(order), problem.min_gap), scope, incumbent, best, stats);
   }
   if (best) best->stats = stats;
   return best;
@@ -162,14 +203,33 @@ MethodOutcome solve_global(const SolveContext& context) {
   const ClosureModel& closure = context.closure;
   const std::vector<Interval>& box = optimum->best.box;
   out.box = box;
-  // Under distance limits the box is the bound. The answer is the better
-  // of that box and of optimize's (which keeps the limits in its NLopt run),
-  // each polished within the limits (limit_polish.hpp).
+  // Under distance limits the box is the bound. The answer is the best of
+  // that box, the best box of each order of the shared-edge fingers and
+  // optimize's (which keeps the limits in its NLopt run), each polished
+  // within the limits from slid starts too, and of optimize's grown and the
+  // heuristic's as found and grown (what solve() makes of theirs, so
+  // global >= optimize >= heuristic), polished as they are
+  // (limit_polish.hpp).
   if (!context.distances.empty()) {
-    std::vector<std::vector<Interval>> starts{box};
-    if (std::optional<std::vector<Interval>> o = run_optimize(context).box) starts.push_back(std::move(*o));
-    for (const std::vector<Interval>& start : starts) {
-      std::optional<std::vector<Interval>> polished = polish_within_distances(context, start);
+    std::vector<std::pair<std::vector<Interval>, bool>> starts{{box, true}};  // (box, slid starts too)
+    const auto add = [&](std::vector<Interval> start, bool slide) {  // once: a start costs up to 2^5 + 1 SLSQP runs
+      const auto same = [&](const std::pair<std::vector<Interval>, bool>& b) {
+        return std::equal(b.first.begin(), b.first.end(), start.begin(), start.end(),
+                          [](const Interval& x, const Interval& y) { return x.lo == y.lo && x.hi == y.hi; });
+      };
+      if (std::none_of(starts.begin(), starts.end(), same)) starts.emplace_back(std::move(start), slide);
+    };
+    for (std::vector<Interval>& b : best_of_each_order(context.problem, closure, context.allowed))
+      add(std::move(b), true);
+    const auto add_method = [&](const MethodOutcome& o, bool slide) {  // as found (slid too), and grown
+      if (!o.box || constraint_violation(context.problem, *o.box)) return;
+      add(*o.box, slide);
+      add(grow_regions(context.problem, closure, *o.box), false);
+    };
+    add_method(run_optimize(context), true);
+    add_method(run_heuristic(context), false);
+    for (const auto& [start, slide] : starts) {
+      std::optional<std::vector<Interval>> polished = polish_within_distances(context, start, slide);
       if (polished && (!out.within_distances || min_length(*polished) > min_length(*out.within_distances)))
         out.within_distances = std::move(polished);
     }

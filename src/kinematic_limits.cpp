@@ -7,6 +7,7 @@
 
 #include "fcregions/grow.hpp"
 #include "fcregions/kinematics.hpp"
+#include "fcregions/method_details_io.hpp"
 #include "fcregions/result.hpp"
 #include "fcregions/tolerance.hpp"
 
@@ -179,6 +180,7 @@ MethodOutcome run_combinations(const Problem& problem, const ClosureModel& closu
   double incumbent = region;  // a box must beat it to count as a region
   std::size_t tried = 0;
   double unfitted = 0.0;
+  MethodDetails first_counters;  // a none answer's: the first combination's counters
   for (const Combination& c : all) {
     if (c.bound <= incumbent + (best.box ? region : 0.0)) {  // by decreasing bound: none later can beat it
       unfitted = std::max(unfitted, c.bound);
@@ -187,6 +189,7 @@ MethodOutcome run_combinations(const Problem& problem, const ClosureModel& closu
     ++tried;
     const Problem sub = ordinary(problem, c.pieces);
     MethodOutcome out = method(SolveContext{sub, closure, c.pieces, limits_that_bind(problem, c.pieces)});
+    if (tried == 1) first_counters = counters_only(out.details);
     if (!out.box) {
       if (!best.box && best.reason.empty()) best.reason = std::move(out.reason);
       continue;
@@ -233,6 +236,7 @@ MethodOutcome run_combinations(const Problem& problem, const ClosureModel& closu
                   std::to_string(all.size()) + ") holds regions" + (best.reason.empty() ? "" : "; the first: ") +
                   best.reason;
   if (!best.box && best.reason.empty()) best.reason = "every allowed piece is too short to hold a region";
+  if (!best.box) best.details = std::move(first_counters);
   best.unfitted = unfitted;
   return best;
 }

@@ -32,10 +32,12 @@ class Program {
       r.coef[n_ - 1] = 1.0;
       rows_.push_back(r);
     }
-    // Fingers on one edge keep the order they have in `start`, min_gap apart.
+    // Fingers on one edge keep the order they have in `start`, min_gap apart
+    // (equal lower ends, as slid starts can have, by index).
     std::vector<std::size_t> by_start(N);
     std::iota(by_start.begin(), by_start.end(), 0);
-    std::sort(by_start.begin(), by_start.end(), [&](std::size_t p, std::size_t q) { return start[p].lo < start[q].lo; });
+    std::stable_sort(by_start.begin(), by_start.end(),
+                     [&](std::size_t p, std::size_t q) { return start[p].lo < start[q].lo; });
     for (std::size_t x = 0; x < N; ++x)
       for (std::size_t y = x + 1; y < N; ++y) {
         const std::size_t p = by_start[x], q = by_start[y];
@@ -118,14 +120,21 @@ std::pair<std::size_t, std::size_t> certifying_pair(const ClosureModel& closure,
   return {v, w};
 }
 
-}  // namespace
+// Fingers in distance limits beyond which only the start itself is
+// polished: 2^k slid starts, each an SLSQP run (about 0.2 ms with five
+// fingers), for each of global's starts and each combination of pieces.
+constexpr std::size_t kMaxSlidFingers = 5;
 
-std::optional<std::vector<Interval>> polish_within_distances(const SolveContext& context,
-                                                             const std::vector<Interval>& found) {
-  Problem limited = context.problem;
-  limited.distances = context.distances;
-  const std::optional<std::vector<Interval>> fitted_start = kinematic_limits::fit_distances(limited, found);
-  const std::vector<Interval>& start = fitted_start ? *fitted_start : found;
+// Whether a box keeps every constraint of the context and its limits
+// exactly and passes both certificates: what the pipeline checks.
+bool valid(const SolveContext& context, const Problem& limited, const std::optional<std::vector<Interval>>& box) {
+  return box && !constraint_violation(limited, *box) && passes_certificates(limited, context.closure, *box);
+}
+
+// One SLSQP run from `start`, with the pair that certifies it best: its end
+// fitted to the limits exactly, or nothing when that is not valid.
+std::optional<std::vector<Interval>> polish_from(const SolveContext& context, const Problem& limited,
+                                                 const std::vector<Interval>& start) {
   const auto [ccw_set, cw_set] = certifying_pair(context.closure, start);
   const Program program(context, limited, ccw_set, cw_set, start);
   nlopt::opt opt = nlopt_program::slsqp_maximising_z(program.lower(), program.upper());
@@ -149,13 +158,50 @@ std::optional<std::vector<Interval>> polish_within_distances(const SolveContext&
   }
   // SLSQP keeps constraints to within its tolerance: fit the distance limits
   // exactly, and keep the box only if it passes everything the pipeline checks.
-  const auto valid = [&](const std::optional<std::vector<Interval>>& box) {
-    return box && !constraint_violation(limited, *box) && passes_certificates(limited, context.closure, *box);
-  };
   std::optional<std::vector<Interval>> polished = kinematic_limits::fit_distances(limited, program.box(x));
-  if (!valid(polished)) polished.reset();
-  if (valid(fitted_start) && (!polished || min_length(*fitted_start) >= min_length(*polished))) return fitted_start;
+  if (!valid(context, limited, polished)) return std::nullopt;
   return polished;
+}
+
+// The starts besides `found` itself: every placement of the regions of the
+// fingers in a distance limit at the low or the high end of their allowed
+// intervals (lengths kept), since a minimum distance limit is kept on
+// either side of the grasps it forbids, and SLSQP stays on one side.
+std::vector<std::vector<Interval>> slid_starts(const SolveContext& context, const std::vector<Interval>& found) {
+  std::vector<std::size_t> fingers;
+  for (const DistanceLimit& d : context.distances)
+    for (std::size_t i : {d.i, d.j})
+      if (std::find(fingers.begin(), fingers.end(), i) == fingers.end()) fingers.push_back(i);
+  std::vector<std::vector<Interval>> out;
+  if (fingers.size() > kMaxSlidFingers) return out;
+  for (std::size_t mask = 0; mask < (std::size_t{1} << fingers.size()); ++mask) {
+    std::vector<Interval> box = found;
+    for (std::size_t k = 0; k < fingers.size(); ++k) {
+      const std::size_t i = fingers[k];
+      const Interval& a = context.allowed[i];
+      const double length = std::min(found[i].length(), a.length());
+      box[i] = (mask >> k) & 1 ? Interval{a.hi - length, a.hi} : Interval{a.lo, a.lo + length};
+    }
+    out.push_back(std::move(box));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<std::vector<Interval>> polish_within_distances(const SolveContext& context,
+                                                             const std::vector<Interval>& found, bool slide) {
+  Problem limited = context.problem;
+  limited.distances = context.distances;
+  const std::optional<std::vector<Interval>> fitted_start = kinematic_limits::fit_distances(limited, found);
+  std::optional<std::vector<Interval>> best = valid(context, limited, fitted_start) ? fitted_start : std::nullopt;
+  std::vector<std::vector<Interval>> starts{fitted_start ? *fitted_start : found};
+  if (slide)
+    for (std::vector<Interval>& s : slid_starts(context, found)) starts.push_back(std::move(s));
+  for (const std::vector<Interval>& start : starts)
+    if (std::optional<std::vector<Interval>> polished = polish_from(context, limited, start))
+      if (!best || min_length(*polished) > min_length(*best)) best = std::move(polished);
+  return best;
 }
 
 }  // namespace fcregions

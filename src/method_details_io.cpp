@@ -68,6 +68,7 @@ If<S, OptimizeDetails> fields(S& d, F&& f) {
   f("subspace_min_length", d.subspace_min_length);
   f("choices", d.choices);
   f("nlopt", d.nlopt);
+  f("nlopt_min_length", d.nlopt_min_length);
 }
 template <class S, class F>
 If<S, GlpkCodes> fields(S& g, F&& f) {

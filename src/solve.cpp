@@ -29,6 +29,59 @@ MethodOutcome run_method(Method method, const SolveContext& context) {
   throw InternalError("unknown method");
 }
 
+// The box solve() returns for an outcome without a threshold: grown
+// within the constraints (with kinematic limits run_combinations has grown
+// and fitted it already); a box outside them is the method's bug, left as
+// it is for the certificate to report.
+std::vector<Interval> as_returned(const Problem& problem, const ClosureModel& closure, const std::vector<Interval>& box,
+                                  bool kinematic) {
+  return constraint_violation(problem, box) || kinematic ? box : grow_regions(problem, closure, box);
+}
+
+double returned_length(const Problem& problem, const ClosureModel& closure, const MethodOutcome& o, bool kinematic) {
+  return o.box ? min_length(as_returned(problem, closure, *o.box, kinematic)) : 0.0;
+}
+
+// Whether the heuristic could end longer than optimize's outcome: no box,
+// grown or not, is longer than global's optimum over the whole FC-space
+// (exact, and microseconds where optimize takes milliseconds), so an
+// outcome within tol::kConstraint of it needs no heuristic run. With
+// kinematic limits global's answer is no bound of that kind: always.
+bool heuristic_could_win(const Problem& problem, const ClosureModel& closure, const std::vector<Interval>& allowed,
+                         const MethodOutcome& optimize, bool kinematic) {
+  if (kinematic) return true;
+  const std::optional<GlobalOptimum> optimum = global_optimum(problem, closure, allowed);
+  return optimum && returned_length(problem, closure, optimize, kinematic) <
+                        optimum->best.length - tol::kConstraint * problem.length_scale();
+}
+
+// optimize's outcome; or, when the heuristic's box as returned is longer
+// by more than the resolution of every length check (tol::kConstraint:
+// rounding never swaps them), that box, with optimize's details describing
+// the heuristic's construction and keeping NLopt's optimum apart
+// (OptimizeDetails::nlopt_min_length). Growing can leave the subspace, so a
+// shorter construction can grow longer than NLopt's (about 1 % of random
+// problems); taking the longer keeps optimize >= heuristic.
+MethodOutcome longer_of(const Problem& problem, const ClosureModel& closure, bool kinematic, MethodOutcome optimize,
+                        MethodOutcome heuristic) {
+  if (!heuristic.box || constraint_violation(problem, *heuristic.box) ||
+      !(returned_length(problem, closure, heuristic, kinematic) >
+        returned_length(problem, closure, optimize, kinematic) + tol::kConstraint * problem.length_scale()))
+    return optimize;
+  // With kinematic limits and no combination tried there are no details.
+  auto* found = std::get_if<OptimizeDetails>(&optimize.details);
+  OptimizeDetails& details = found ? *found : optimize.details.emplace<OptimizeDetails>();
+  const auto& from = std::get<HeuristicDetails>(heuristic.details);
+  details.nlopt_min_length = optimize.box ? details.subspace_min_length.value_or(0.0) : 0.0;
+  details.subspace = from.subspace;
+  details.subspace_min_length = from.subspace_min_length;
+  details.choices = from.choices;
+  details.nlopt = NloptSummary{};
+  optimize.box = heuristic.box;
+  optimize.reason.clear();
+  return optimize;
+}
+
 }  // namespace
 
 std::string to_string(Method m) {
@@ -83,10 +136,15 @@ Result solve(const Problem& problem, Method method) {
   // With annulus holes or distance limits, the method runs once per
   // combination of pieces and its box comes back grown and fitted.
   const bool kinematic = kinematic_limits::active(problem);
-  MethodOutcome outcome =
-      kinematic ? kinematic_limits::run_combinations(problem, closure,
-                                                     [&](const SolveContext& c) { return run_method(method, c); })
-                : run_method(method, SolveContext{problem, closure, allowed});
+  const auto run = [&](Method m) {
+    return kinematic ? kinematic_limits::run_combinations(problem, closure,
+                                                          [&](const SolveContext& c) { return run_method(m, c); })
+                     : run_method(m, SolveContext{problem, closure, allowed});
+  };
+  MethodOutcome outcome = run(method);
+  if (method == Method::optimize && min_quality(problem) == 0 &&
+      heuristic_could_win(problem, closure, allowed, outcome, kinematic))
+    outcome = longer_of(problem, closure, kinematic, std::move(outcome), run(Method::heuristic));
   result.details = std::move(outcome.details);
   if (!outcome.box) {
     result.reason = std::move(outcome.reason);
@@ -113,10 +171,7 @@ Result solve(const Problem& problem, Method method) {
   // A box outside the constraints, or with an end that is not a finite
   // number, is the method's bug: it is neither grown nor certified (NaN
   // would pass the comparisons that should stop it).
-  const std::vector<Interval> box = threshold ? *threshold->box
-                                    : constraint_violation(problem, *outcome.box) || kinematic
-                                        ? *outcome.box
-                                        : grow_regions(problem, closure, *outcome.box);
+  const std::vector<Interval> box = threshold ? *threshold->box : as_returned(problem, closure, *outcome.box, kinematic);
   for (std::size_t i = 0; i < box.size(); ++i) result.regions.push_back({i, box[i]});
   finish(result);
   result.certified = passes_certificates(problem, closure, box);  // not part of the method's time

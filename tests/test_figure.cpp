@@ -415,3 +415,18 @@ TEST_CASE("a min_quality result's figure marks its worst-case grasp and the dist
     CHECK(worst_strokes(r, "plain.svg") == 0);
   }
 }
+
+TEST_CASE("an optimize result that kept the heuristic's box says so in the legend, with NLopt's optimum") {
+  // optimize keeps the heuristic's box there (test_optimize.cpp).
+  const fs::path dir = test::scratch_dir("figure-kept-heuristic");
+  const Problem p = test::triangle_two_fingers_per_edge();
+  const Result kept = solve(p, Method::optimize);
+  REQUIRE(std::get<OptimizeDetails>(kept.details).nlopt_min_length);
+  Result unmarked = kept;
+  std::get<OptimizeDetails>(unmarked.details).nlopt_min_length.reset();
+  write_figure(p, kept, (dir / "kept.svg").string());
+  write_figure(p, unmarked, (dir / "unmarked.svg").string());
+  CHECK(check_svg(dir / "kept.svg").parsed);
+  // The one legend row more: more glyphs, the rest the same.
+  CHECK(test::slurp(dir / "kept.svg").size() > test::slurp(dir / "unmarked.svg").size());
+}

@@ -304,23 +304,21 @@ TEST_CASE("lp states a distance limit between two fingers of one edge exactly: i
 }
 
 TEST_CASE("random annuli and distance limits: every answer holds them, by certificate and by sampled grasps, "
-          "and global >= optimize, heuristic",
+          "and global >= optimize >= heuristic",
           "[kinematics]") {
   test::Rng rng(1202);
   std::uniform_real_distribution<double> unit(0, 1);
-  int problems = 0, found = 0, two_pieces = 0, samples = 0, optimize_below = 0;
+  int problems = 0, found = 0, two_pieces = 0, samples = 0, kept_heuristic = 0;
   for (int k = 0; k < test::cases(300); ++k) {
     const Problem p = random_kinematic_problem(rng, k);
     ++problems;
     for (std::size_t i = 0; i < p.fingers.size(); ++i) two_pieces += p.allowed_pieces(i).size() == 2;
     const double slack = 2 * tol::kConstraint * p.length_scale();
     std::map<Method, double> length;  // 0 without regions
-    std::map<Method, std::optional<double>> construction;  // the min length before growing, from the details
     for (Method m : kAllMethods) {
       const Result r = solve(p, m);
       length[m] = r.status == Status::found ? r.min_length() : 0.0;
-      if (const auto* h = std::get_if<HeuristicDetails>(&r.details)) construction[m] = h->subspace_min_length;
-      if (const auto* o = std::get_if<OptimizeDetails>(&r.details)) construction[m] = o->subspace_min_length;
+      if (const auto* o = std::get_if<OptimizeDetails>(&r.details)) kept_heuristic += o->nlopt_min_length.has_value();
       if (r.status != Status::found) continue;
       ++found;
       INFO(to_string(m) << " on " << to_json(p).dump());
@@ -342,26 +340,15 @@ TEST_CASE("random annuli and distance limits: every answer holds them, by certif
       }
     }
     // global takes the better of its box and optimize's, each polished
-    // within the limits (limit_polish.hpp); optimize keeps them in NLopt;
-    // the heuristic's box is only shrunk to them. optimize maximises the min
-    // length of its construction, and only then is every box grown
-    // (grow_regions), which can lift a shorter box past a longer one: on the
-    // one case of this sample (an annulus, no distance limit) optimize's
-    // construction has 1.047 and the heuristic's 0.605, grown 1.219 and
-    // 1.250. Where optimize ends below, its construction must still be the
-    // longer one.
+    // within the limits (limit_polish.hpp); optimize keeps them in NLopt,
+    // and keeps the heuristic's box when that ends longer (growing can lift
+    // a shorter construction past a longer one: method_details.hpp).
     INFO("global " << length[Method::global] << ", optimize " << length[Method::optimize] << ", heuristic "
                    << length[Method::heuristic] << " on " << to_json(p).dump());
     CHECK(length[Method::global] >= length[Method::optimize] - slack);
-    CHECK(length[Method::global] >= length[Method::heuristic] - slack);
-    if (length[Method::optimize] < length[Method::heuristic] - slack) {
-      ++optimize_below;
-      REQUIRE(construction[Method::optimize]);
-      REQUIRE(construction[Method::heuristic]);
-      CHECK(*construction[Method::optimize] >= *construction[Method::heuristic] - slack);
-    }
+    CHECK(length[Method::optimize] >= length[Method::heuristic] - slack);
   }
-  WARN(optimize_below << " problems where optimize ends below the heuristic after growing");
+  WARN(kept_heuristic << " problems where optimize kept the heuristic's box");
   WARN(problems << " problems, " << found << " regions found, " << two_pieces << " fingers with two pieces, "
                 << samples << " grasps sampled");
   // Case counts scale with --cases (the sanitizer run takes a quarter).
@@ -370,12 +357,15 @@ TEST_CASE("random annuli and distance limits: every answer holds them, by certif
   CHECK(two_pieces >= test::cases(300) / 10);
 }
 
-TEST_CASE("global's proven upper bound under distance limits is above its answer and every certified random search",
+TEST_CASE("global's answer is at least every certified random search with the same constraints, and its proven "
+          "upper bound above both",
           "[kinematics]") {
   // The independent search (tests/support/independent_search.hpp) judges
-  // boxes by constraint_violation, which holds the distance limits, and the
-  // LP certificate alone: each box it keeps is a certified region set under
-  // every constraint, so none may beat a proven upper bound.
+  // boxes by constraint_violation, which holds the pieces of the annuli and
+  // the distance limits, and by the LP certificate alone: each box it keeps
+  // is a certified region set under every constraint. global must reach it
+  // (it is exact without distance limits, and with them its answer is the
+  // certified lower end of a bracket), and none may pass a proven bound.
   test::Rng rng(1203);
   test::SearchOptions quick;
   quick.grasps = 1000;
@@ -383,27 +373,36 @@ TEST_CASE("global's proven upper bound under distance limits is above its answer
   quick.refined = 2;
   quick.resolution = 1e-6;
   int searched = 0, closed = 0, with_limits = 0, found = 0;
-  for (int k = 0; k < test::cases(150); ++k) {
+  for (int k = 0; k < test::cases(300); ++k) {
     const Problem p = random_kinematic_problem(rng, k);
-    if (p.distances.empty()) continue;
-    ++with_limits;
+    with_limits += !p.distances.empty();
     const Result r = solve(p, Method::global);
     INFO(to_json(p).dump() << ": " << r.reason);
-    if (r.status != Status::found) continue;
+    const std::optional<test::CertifiedBox> box = test::certified_search(p, rng, quick);
+    if (r.status != Status::found) {
+      // Nothing certified to find where global finds nothing.
+      CHECK_FALSE((box && box->length > tol::kRegion * p.length_scale()));
+      continue;
+    }
     ++found;
-    REQUIRE(r.bounds);
-    CHECK(r.bounds->upper >= r.min_length());
-    closed += r.bounds->upper - r.min_length() <= 1e-6 * p.length_scale();
-    if (const auto box = test::certified_search(p, rng, quick)) {
+    const double slack = tol::kConstraint * p.length_scale();
+    if (!p.distances.empty()) {
+      REQUIRE(r.bounds);
+      CHECK(r.bounds->upper >= r.min_length());
+      closed += r.bounds->upper - r.min_length() <= 1e-6 * p.length_scale();
+    }
+    if (box) {
       ++searched;
       // The search's boxes may use constraint_violation's slack on pieces
       // and limits; the bound allows it on the limits only.
-      CHECK(box->length <= r.bounds->upper + tol::kConstraint * p.length_scale());
+      INFO("search " << box->length << ", global " << r.min_length());
+      CHECK(box->length <= r.min_length() + slack);
+      if (r.bounds) CHECK(box->length <= r.bounds->upper + slack);
     }
   }
-  WARN(with_limits << " problems with distance limits, " << found << " solved, " << searched
-                   << " with a certified search, " << closed << " with a gap under 1e-6 L");
-  CHECK(found >= test::cases(150) / 6);
+  WARN(found << " solved, " << with_limits << " with distance limits, " << searched << " with a certified search, "
+             << closed << " with distance limits and a gap under 1e-6 L");
+  CHECK(found >= test::cases(300) / 3);
   CHECK(searched >= found * 2 / 3);
 }
 
@@ -450,4 +449,24 @@ TEST_CASE("optimize keeps the distance limits in its NLopt run: certified, below
   // global's box shrunk about its centres alone stayed below its bound on
   // 112 of 146; polished within the limits (limit_polish.hpp), 5 of 150.
   CHECK(binding <= found / 10);
+}
+
+TEST_CASE("where NLopt finds no regions within the distance limits, optimize keeps the heuristic's", "[kinematics]") {
+  // Found by a sweep of 1000 random kinematic problems (seed 777, k = 538).
+  // optimize used to answer `none` here ("NLopt found no box of positive
+  // size in any of the 2 subspaces", in both combinations of pieces), while
+  // the heuristic's box (a quarter-point step-1 choice), grown and fitted,
+  // keeps every limit; global finds more.
+  const Problem p = parse_problem(json::parse(R"({"center_of_mass":[0.021039297066193563,-0.1662179204180386],"distances":[{"fingers":[0,1],"max":1.55248328310343},{"fingers":[1,3],"min":1.196156644156446},{"fingers":[2,3],"max":1.5904959821772957}],"fingers":[{"edge":0,"workspace":{"center":[-0.6261005007809738,-0.7716570703751872],"inner_radius":0.36318795924005476,"radius":2.2529762550825705}},{"edge":1},{"edge":2,"workspace":{"center":[-0.06263659243831138,0.10800742918182249],"inner_radius":1.1214035060609846,"radius":1.4842406046580285}},{"edge":0,"workspace":{"center":[-1.1422300864943795,-0.6798395039212519],"inner_radius":1.1883010625716033,"radius":1.7386970402244544}}],"friction":0.0,"min_gap":0.0,"name":"random","polygon":[[0.2169209500659688,1.1930418920708448],[-1.0033050186138897,-0.7640722772183125],[0.8037470828045093,-0.9483207700387197]]})"), "k538");
+  const Result heuristic = solve(p, Method::heuristic), optimize = solve(p, Method::optimize),
+               global = solve(p, Method::global);
+  REQUIRE(heuristic.status == Status::found);
+  REQUIRE(optimize.status == Status::found);
+  CHECK(optimize.certified);
+  CHECK(optimize.min_length() == heuristic.min_length());
+  CHECK(global.min_length() >= optimize.min_length());
+  const OptimizeDetails& d = std::get<OptimizeDetails>(optimize.details);
+  REQUIRE(d.nlopt_min_length);
+  CHECK(*d.nlopt_min_length == 0.0);
+  CHECK(d.subspace_min_length == std::get<HeuristicDetails>(heuristic.details).subspace_min_length);
 }

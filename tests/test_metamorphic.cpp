@@ -1,6 +1,7 @@
 // Metamorphic tests of solve: moving, turning, scaling, mirroring the vertex
 // order, relabelling the edges or reordering the fingers of a problem must
-// not change its optimum (lengths scale with the problem).
+// not change its optimum (lengths scale with the problem; for optimize,
+// NLopt's optimum where either frame kept the heuristic's box).
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -36,7 +37,23 @@ Problem random_case(Rng& rng, int k) {
 // `none` would compare nothing, so each test requires most to be found.
 struct Compared {
   int found = 0, total = 0;
+  int kept_heuristic = 0;  // optimize comparisons on NLopt's optima only
 };
+
+// When an optimize result kept the heuristic's box (it grew longer than
+// NLopt's, method_details.hpp), NLopt's optimum of the construction: the
+// paper's heuristic depends on how the fingers and edges are labelled, so
+// where either frame kept it only NLopt's optima have to agree.
+std::optional<double> nlopt_optimum(const Result& r) {
+  const auto* d = std::get_if<OptimizeDetails>(&r.details);
+  if (!d) return std::nullopt;
+  return d->nlopt_min_length ? d->nlopt_min_length : d->subspace_min_length;
+}
+
+bool kept_heuristic(const Result& r) {
+  const auto* d = std::get_if<OptimizeDetails>(&r.details);
+  return d && d->nlopt_min_length;
+}
 
 // Solves `a` and `b` (the same problem in two frames, lengths scaled by
 // `scale`) with `m`: both give the same status and, when found, certified
@@ -50,14 +67,22 @@ Result check_same_optimum(const Problem& a, const Problem& b, double scale, Meth
   ++compared.found;
   CHECK(ra.certified);
   CHECK(rb.certified);
-  CHECK_THAT(rb.min_length(), Catch::Matchers::WithinAbs(scale * ra.min_length(), kSameOptimum * scale * ra.min_length() + 1e-12 * scale));
+  const bool nlopt_only = kept_heuristic(ra) || kept_heuristic(rb);
+  compared.kept_heuristic += nlopt_only;
+  const double x = nlopt_only ? *nlopt_optimum(ra) : ra.min_length();
+  const double y = nlopt_only ? *nlopt_optimum(rb) : rb.min_length();
+  CHECK_THAT(y, Catch::Matchers::WithinAbs(scale * x, kSameOptimum * scale * x + 1e-12 * scale));
   return ra;
 }
 
 // At least half of the random cases have regions (about 80 % do).
+// optimize keeps the heuristic's box rarely (about 1 % of random problems):
+// most comparisons are of the regions themselves.
 void require_mostly_found(const Compared& c) {
-  INFO(c.found << " of " << c.total << " comparisons had regions");
+  INFO(c.found << " of " << c.total << " comparisons had regions, " << c.kept_heuristic
+               << " of optimize's NLopt optima only");
   REQUIRE(2 * c.found >= c.total);
+  REQUIRE(20 * c.kept_heuristic <= c.found);
 }
 
 }  // namespace

@@ -75,9 +75,10 @@ TEST_CASE("every method's details round-trip through a result file", "[details]"
 TEST_CASE("every optional field of the details round-trips, present or absent", "[details]") {
   HeuristicDetails h{9, 2, some_subspace(), 0.75, some_choices(true), 4, true};
   OptimizeDetails local{9, 18, 3, 2, 41, some_subspace(), 0.5, some_choices(false),
-                        NloptSummary{NloptRun{"LD_SLSQP", -4, 17, 1}}};
+                        NloptSummary{NloptRun{"LD_SLSQP", -4, 17, 1}}, std::nullopt};
   OptimizeDetails global_stage = local;
   global_stage.nlopt = NloptSummary{};
+  global_stage.nlopt_min_length = 0.25;  // the heuristic's box grew longer
   LpDetails lp{6, 12, 1, "GLPK: the simplex failed", some_subspace(), 1.5,
                std::vector<std::vector<std::size_t>>{{1, 0}, {3, 2, 4}}, GlpkCodes{0, 5}};
   LpDetails lp_none;  // counters only, as for status none

@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "fcregions/method_details_io.hpp"
 #include "fcregions/solve.hpp"
 #include "fcregions/tolerance.hpp"
@@ -78,4 +80,34 @@ TEST_CASE("optimize's branch and bound skips subspaces but not the best one") {
                WithinAbs(details_json(l.details).at("subspace_min_length").get<double>(), 1e-6 * p.length_scale()));
   }
   CHECK(pruned > 0);
+}
+
+TEST_CASE("optimize keeps the heuristic's box when it grows longer: two fingers per edge of a triangle get half an edge") {
+  // Two regions on one edge of length 2 have at most half of it, 1, and
+  // global certifies the halves. NLopt's best construction lies in a subspace of
+  // four of the six forces and reaches 0.5 (lp's optimum); grown, it splits
+  // an edge 0.53 : 1.47 (what optimize returned before it kept the
+  // heuristic's box). The heuristic's construction is shorter but splits
+  // every edge in the middle, and grows to the halves.
+  const Problem p = triangle_two_fingers_per_edge();
+  const double margin = tol::kConstraint * p.length_scale();
+  const Result optimize = solve(p, Method::optimize), heuristic = solve(p, Method::heuristic),
+               lp = solve(p, Method::lp), global = solve(p, Method::global);
+  for (const Result* r : {&optimize, &heuristic, &lp, &global}) {
+    INFO(r->method);
+    REQUIRE(r->status == Status::found);
+    CHECK(r->certified);
+  }
+  CHECK_THAT(global.min_length(), WithinAbs(1.0, margin));
+  CHECK_THAT(optimize.min_length(), WithinAbs(1.0, margin));
+  CHECK(optimize.min_length() >= heuristic.min_length() - margin);
+  const OptimizeDetails& d = std::get<OptimizeDetails>(optimize.details);
+  REQUIRE(d.nlopt_min_length);
+  CHECK_THAT(*d.nlopt_min_length, WithinAbs(std::get<LpDetails>(lp.details).subspace_min_length.value(), margin));
+  CHECK_THAT(*d.nlopt_min_length, WithinAbs(0.5, margin));
+  // The construction described is the heuristic's, and nlopt has no local run.
+  const HeuristicDetails& h = std::get<HeuristicDetails>(heuristic.details);
+  CHECK(d.subspace_min_length == h.subspace_min_length);
+  REQUIRE(d.nlopt);
+  CHECK_FALSE(d.nlopt->local_run);
 }

@@ -3,8 +3,10 @@
 // (GLPK on sigma and epsilon in the contact space) find the same optimum in
 // the best subspace; the heuristic never beats them; every region set is
 // certified. They are compared on "subspace_min_length", the shortest region
-// before growing: growing may leave the subspace and lengthen the shortest
-// region of a non-optimal box, so the grown lengths need not be ordered.
+// before growing (optimize's NLopt optimum: "nlopt_min_length" when it kept
+// the heuristic's box): growing may leave the subspace and lengthen the
+// shortest region of a non-optimal box, so lp's grown length may fall below
+// the heuristic's; optimize keeps the heuristic's box then, and never does.
 
 #include <catch2/catch.hpp>
 
@@ -36,6 +38,13 @@ struct Family {
 
 double objective(const Result& r) { return details_json(r.details).at("subspace_min_length").get<double>(); }
 
+// NLopt's optimum of the construction: optimize's objective, unless its
+// regions are the heuristic's (they grew longer), which keeps NLopt's apart.
+double nlopt_objective(const Result& r) {
+  const nlohmann::json d = details_json(r.details);
+  return d.contains("nlopt_min_length") ? d.at("nlopt_min_length").get<double>() : objective(r);
+}
+
 // Whether lp found regions.
 bool check_methods_agree(const Problem& problem) {
   const Result heuristic = solve(problem, Method::heuristic);
@@ -53,8 +62,12 @@ bool check_methods_agree(const Problem& problem) {
     if (r->status == Status::found) CHECK(r->min_length() >= objective(*r) - tol::kConstraint * L);
   }
   if (lp.status != Status::found || optimize.status != Status::found) return false;
-  CHECK_THAT(objective(optimize), WithinAbs(objective(lp), kAgreement * L));
-  if (heuristic.status == Status::found) CHECK(objective(heuristic) <= objective(optimize) + tol::kConstraint * L);
+  CHECK_THAT(nlopt_objective(optimize), WithinAbs(objective(lp), kAgreement * L));
+  if (heuristic.status == Status::found) {
+    CHECK(objective(heuristic) <= nlopt_objective(optimize) + tol::kConstraint * L);
+    // optimize keeps the heuristic's box when that grows longer.
+    CHECK(heuristic.min_length() <= optimize.min_length() + tol::kConstraint * L);
+  }
   return true;
 }
 

@@ -76,6 +76,13 @@ struct OptimizeDetails {
   std::optional<double> subspace_min_length;
   std::optional<Algorithm2Choices> choices;
   std::optional<NloptSummary> nlopt;
+  // Growing (grow.hpp) can leave the subspace, so a shorter construction
+  // can grow longer than NLopt's: when the heuristic's box, grown, is the
+  // longer, the regions are the heuristic's (`subspace`,
+  // `subspace_min_length` and `choices` describe its construction, `nlopt`
+  // has no local run) and this is the shortest region of NLopt's best
+  // construction (lp's optimum; 0 when NLopt found none). Absent otherwise.
+  std::optional<double> nlopt_min_length;
 };
 
 // GLPK's codes for the LP that gave the regions ("glpk").

@@ -51,6 +51,9 @@ def test_the_constructor_takes_a_hand_distances_and_a_threshold():
     assert d["fingers"][0]["workspace"] == {"center": [4.0, 1.5], "inner_radius": 0.5, "radius": 1.5}
     assert d["distances"] == [{"fingers": [0, 1], "max": 3.5, "min": 0.2}]
     assert d["min_quality"] == 0.05 and d["torque_scale"] == 2.0
+    assert p.distances == d["distances"] and p.torque_scale == 2.0 and p.min_quality == 0.05
+    plain = fcregions.Problem(np.array(SQUARE), fingers=[1, 3])
+    assert plain.distances == [] and plain.torque_scale is None
     with pytest.raises(fcregions.InputError) as e:
         fcregions.Problem(np.array(SQUARE), fingers=[1, 3], min_quality=-1.0)
     assert e.value.field == "min_quality"

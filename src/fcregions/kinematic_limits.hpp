@@ -46,7 +46,8 @@ std::optional<std::vector<Interval>> fit_distances(const Problem& problem, const
 // decreasing bound, skipping combinations that cannot beat the incumbent;
 // each box is grown within its combination (grow_regions) and fitted to the
 // distance limits. Returns the best box, already grown, with the details of
-// the combination that gave it; or none and why; and in `unfitted` the
+// the combination that gave it; or none and why, with the counters of the
+// first combination tried (none when none was); and in `unfitted` the
 // best min length before fitting (an upper bound on the method's optimum
 // under the limits when the method is exact on each combination).
 MethodOutcome run_combinations(const Problem& problem, const ClosureModel& closure,

@@ -12,9 +12,12 @@
 // allowed intervals, the order of fingers on shared edges (min_gap apart),
 // those two rows, and the distance limits as smooth constraints with exact
 // gradients (kinematics.hpp). It starts from a box fitted to the limits
-// (or from the box itself when its centre breaks one), with the pair that
-// certifies the start best (largest T_v at its low corner, smallest T_w at
-// its high one). Internal.
+// (or from the box itself when its centre breaks one), and from the box with
+// the regions of the fingers in the context's limits (those that can bind)
+// slid to either end of their allowed intervals, when there are at most 5
+// such fingers (a local run stays on the side of a minimum distance it
+// starts on), each with the pair that certifies that start best (largest
+// T_v at its low corner, smallest T_w at its high one). Internal.
 
 #include <optional>
 #include <vector>
@@ -23,11 +26,12 @@
 
 namespace fcregions {
 
-// The better of `found` fitted to the context's distance limits and the
-// polished box, among those that keep every constraint of the context and
+// The longest of `found` fitted to the context's distance limits and the
+// polished boxes (from `found` fitted, and with `slide` from its slid
+// starts too), among those that keep every constraint of the context and
 // its distance limits exactly (fit_distances) and pass both certificates;
-// nothing when neither does. `found` is an independent box of the context.
+// nothing when none does. `found` is an independent box of the context.
 std::optional<std::vector<Interval>> polish_within_distances(const SolveContext& context,
-                                                             const std::vector<Interval>& found);
+                                                             const std::vector<Interval>& found, bool slide);
 
 }  // namespace fcregions

@@ -20,6 +20,14 @@ Problem square_pinwheel() {
                  fingers, 0.0, std::nullopt};
 }
 
+Problem triangle_two_fingers_per_edge() {
+  std::vector<Finger> fingers(6);
+  const std::size_t edges[] = {0, 2, 1};
+  for (std::size_t i = 0; i < 6; ++i) fingers[i].edge = edges[i % 3];
+  return Problem{"triangle-two-per-edge", Polygon({{0, 0}, {2, 0}, {1, std::sqrt(3.0)}}),
+                 Vec2(1, std::sqrt(3.0) / 3), 0.0, fingers, 0.0, std::nullopt};
+}
+
 // Edge 1 runs up (s = y + 1), edge 3 down (s = 1 - y), edge 2 left
 // (s = 1 - x), edge 0 right (s = x + 1).
 std::vector<Interval> pinwheel_regions() { return {{1, 2}, {1, 2}, {0, 1}, {0, 1}}; }

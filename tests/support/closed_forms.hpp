@@ -21,6 +21,12 @@ Problem square_pinwheel();
 std::vector<Interval> pinwheel_regions();
 std::vector<Interval> mirror_pinwheel_regions();
 
+// An equilateral triangle of side 2 with two frictionless fingers on each
+// edge (fingers 0-5 on edges 0, 2, 1, 0, 2, 1). Two regions share each edge,
+// so none is longer than 1, and the halves of every edge are independent:
+// the best equal regions have length 1.
+Problem triangle_two_fingers_per_edge();
+
 // The pinwheel's regions for a quality threshold q (docs/quality.md
 // sections 5 and 7.3): the box with every offset in [a0, 1] has worst
 // epsilon a0 / sqrt(2 + (a0 + 1)^2), so the symmetric regions for q have
