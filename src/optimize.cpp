@@ -8,6 +8,7 @@
 
 #include "fcregions/algorithm2.hpp"
 #include "fcregions/kinematic_limits.hpp"
+#include "fcregions/limit_polish.hpp"
 #include "fcregions/nlopt_program.hpp"
 #include "fcregions/quality.hpp"
 #include "fcregions/quality_frame.hpp"
@@ -479,6 +480,24 @@ MethodOutcome run_optimize(const SolveContext& context) {
   details.explored = explored;
   details.local_runs = effort.local_runs;
   details.evaluations = effort.evaluations;
+  if (!incumbent.subspace() && !context.distances.empty()) {
+    // A local run stays on the side of a minimum distance it starts on, so
+    // from every start NLopt can miss the boxes that keep the limits: then
+    // optimize's box without them, polished within them as global polishes
+    // its own (limit_polish.hpp, from slid starts too), competes as the
+    // answer (run_combinations fits both and keeps the longer).
+    MethodOutcome free = run_optimize(SolveContext{problem, context.closure, context.allowed});
+    if (free.box) {
+      free.within_distances = polish_within_distances(context, *free.box, true);
+      if (free.within_distances) {
+        auto& d = std::get<OptimizeDetails>(free.details);
+        d.explored += explored;
+        d.local_runs += effort.local_runs;
+        d.evaluations += effort.evaluations;
+        return free;
+      }
+    }
+  }
   if (!incumbent.subspace()) {
     out.reason = subspaces == 0 ? "no convex FC-subspace: no four primitive forces positively span the plane"
                                 : "NLopt found no box of positive size in any of the " + std::to_string(subspaces) +

@@ -451,22 +451,31 @@ TEST_CASE("optimize keeps the distance limits in its NLopt run: certified, below
   CHECK(binding <= found / 10);
 }
 
-TEST_CASE("where NLopt finds no regions within the distance limits, optimize keeps the heuristic's", "[kinematics]") {
-  // Found by a sweep of 1000 random kinematic problems (seed 777, k = 538).
-  // optimize used to answer `none` here ("NLopt found no box of positive
-  // size in any of the 2 subspaces", in both combinations of pieces), while
-  // the heuristic's box (a quarter-point step-1 choice), grown and fitted,
-  // keeps every limit; global finds more.
-  const Problem p = parse_problem(json::parse(R"({"center_of_mass":[0.021039297066193563,-0.1662179204180386],"distances":[{"fingers":[0,1],"max":1.55248328310343},{"fingers":[1,3],"min":1.196156644156446},{"fingers":[2,3],"max":1.5904959821772957}],"fingers":[{"edge":0,"workspace":{"center":[-0.6261005007809738,-0.7716570703751872],"inner_radius":0.36318795924005476,"radius":2.2529762550825705}},{"edge":1},{"edge":2,"workspace":{"center":[-0.06263659243831138,0.10800742918182249],"inner_radius":1.1214035060609846,"radius":1.4842406046580285}},{"edge":0,"workspace":{"center":[-1.1422300864943795,-0.6798395039212519],"inner_radius":1.1883010625716033,"radius":1.7386970402244544}}],"friction":0.0,"min_gap":0.0,"name":"random","polygon":[[0.2169209500659688,1.1930418920708448],[-1.0033050186138897,-0.7640722772183125],[0.8037470828045093,-0.9483207700387197]]})"), "k538");
-  const Result heuristic = solve(p, Method::heuristic), optimize = solve(p, Method::optimize),
-               global = solve(p, Method::global);
-  REQUIRE(heuristic.status == Status::found);
-  REQUIRE(optimize.status == Status::found);
-  CHECK(optimize.certified);
-  CHECK(optimize.min_length() == heuristic.min_length());
-  CHECK(global.min_length() >= optimize.min_length());
-  const OptimizeDetails& d = std::get<OptimizeDetails>(optimize.details);
-  REQUIRE(d.nlopt_min_length);
-  CHECK(*d.nlopt_min_length == 0.0);
-  CHECK(d.subspace_min_length == std::get<HeuristicDetails>(heuristic.details).subspace_min_length);
+TEST_CASE("where every NLopt start breaks a distance limit, optimize polishes its box without the limits within "
+          "them",
+          "[kinematics]") {
+  // Found by sweeps of 1000 random kinematic problems (seed 777; k = 376 and
+  // 968 alike): optimize used to answer `none` ("NLopt found no box of
+  // positive size in any of the N subspaces"): SLSQP stays on the side of a
+  // minimum distance it starts on, and every start, from the heuristic's
+  // choices, broke one. At k = 538 the heuristic's box (a quarter-point
+  // step-1 choice), grown and fitted, kept every limit, and optimize kept it
+  // (where a std::get once crashed); at k = 470 the heuristic has none.
+  // Global's polish found longer regions in both.
+  const std::map<std::string, std::string> problems{
+      {"k538", R"({"center_of_mass":[0.021039297066193563,-0.1662179204180386],"distances":[{"fingers":[0,1],"max":1.55248328310343},{"fingers":[1,3],"min":1.196156644156446},{"fingers":[2,3],"max":1.5904959821772957}],"fingers":[{"edge":0,"workspace":{"center":[-0.6261005007809738,-0.7716570703751872],"inner_radius":0.36318795924005476,"radius":2.2529762550825705}},{"edge":1},{"edge":2,"workspace":{"center":[-0.06263659243831138,0.10800742918182249],"inner_radius":1.1214035060609846,"radius":1.4842406046580285}},{"edge":0,"workspace":{"center":[-1.1422300864943795,-0.6798395039212519],"inner_radius":1.1883010625716033,"radius":1.7386970402244544}}],"friction":0.0,"min_gap":0.0,"name":"random","polygon":[[0.2169209500659688,1.1930418920708448],[-1.0033050186138897,-0.7640722772183125],[0.8037470828045093,-0.9483207700387197]]})"},
+      {"k470", R"({"center_of_mass":[0.0932898161216085,-0.004956628425675444],"distances":[{"fingers":[0,2],"min":1.7354734623056254},{"fingers":[0,3],"min":1.174627576064376},{"fingers":[1,3],"min":1.1336550452871619},{"fingers":[2,3],"max":1.5549893563207244},{"fingers":[3,4],"min":1.0946369141387882}],"fingers":[{"edge":0,"workspace":{"center":[0.16163014405536605,1.0043890689417234],"inner_radius":1.0058865697642576,"radius":1.4368910030755604}},{"edge":1},{"edge":2},{"edge":0},{"edge":1,"workspace":{"center":[-1.00334840432576,-0.10752807127402372],"inner_radius":0.19396790156735247,"radius":1.7615195426790815}}],"friction":0.0,"min_gap":0.35216254048869233,"name":"random","polygon":[[0.5374063108148137,1.0526612551050711],[-1.110223258947906,-0.11304476411670557],[0.8510270856047317,-0.7763656226254603]]})"}};
+  for (const auto& [name, text] : problems) {
+    INFO(name);
+    const Problem p = parse_problem(json::parse(text), name);
+    const Result heuristic = solve(p, Method::heuristic), optimize = solve(p, Method::optimize),
+                 global = solve(p, Method::global);
+    const double slack = tol::kConstraint * p.length_scale();
+    REQUIRE(optimize.status == Status::found);
+    CHECK(optimize.certified);
+    CHECK_FALSE(constraint_violation(p, box_of(optimize.regions)));
+    CHECK(optimize.min_length() > tol::kRegion * p.length_scale());
+    if (heuristic.status == Status::found) CHECK(optimize.min_length() >= heuristic.min_length() - slack);
+    CHECK(global.min_length() >= optimize.min_length() - slack);
+  }
 }

@@ -31,6 +31,10 @@
 // (Algorithm2::length_bound and the regions laid in Algorithm2::reach): the
 // rest is skipped once the bound cannot beat the best found. The bound is
 // geometric, not the LP's, so optimize stays independent of lp.
+//
+// With distance limits (docs/kinematics.md section 7) NLopt keeps them as
+// constraints; when no start ends within them, the box found without them
+// is polished within them (limit_polish.hpp) and competes as the answer.
 
 #include "fcregions/method.hpp"
 
