@@ -26,49 +26,113 @@ function(fcregions_target_settings target)
   endif()
 endfunction()
 
-add_library(fcregions
-  src/polygon.cpp
-  src/problem.cpp
-  src/wrench.cpp
-  src/closure.cpp
-  src/dependent_sets.cpp
-  src/subspaces.cpp
-  src/box_lp.cpp
-  src/algorithm2.cpp
-  src/lp.cpp
-  src/heuristic.cpp
-  src/optimize.cpp
-  src/limit_polish.cpp
-  src/nlopt_program.cpp
-  src/fast_closure.cpp
-  src/quality.cpp
-  src/grow.cpp
-  src/simplex.cpp
-  src/pair_lp.cpp
-  src/global.cpp
-  src/solve.cpp
-  src/limits.cpp
-  src/result.cpp
-  src/result_io.cpp
-  src/library.cpp
-  src/construction.cpp
-  src/kinematics.cpp
-  src/fixed_ends.cpp
-  src/method_details_io.cpp
-  src/kinematic_limits.cpp
-  src/quality_frame.cpp
-  src/quality_bound.cpp
-  src/quality_regions.cpp
-  src/tradeoff.cpp
-  src/tradeoff_io.cpp
-)
+include(cmake/Modules.cmake)
+
+# The modules, from the bottom layer up (docs/architecture.md has the
+# picture). DEPENDS names the modules directly below that a module uses.
+fcregions_module(base
+  SOURCES base/error.cpp
+  HEADERS base/tolerance.hpp base/number_text.hpp base/file_error.hpp
+  PUBLIC_HEADERS error.hpp)
+fcregions_module(geometry
+  SOURCES geometry/geometry.cpp geometry/kinematics.cpp
+  HEADERS geometry/kinematics.hpp
+  PUBLIC_HEADERS geometry.hpp
+  DEPENDS base)
+fcregions_module(model
+  SOURCES model/problem.cpp model/wrench.cpp model/dependent_sets.cpp model/result.cpp
+  HEADERS model/problem_json.hpp model/wrench_vectors.hpp model/affine.hpp model/dependent_sets.hpp
+  PUBLIC_HEADERS problem.hpp result.hpp
+  DEPENDS geometry)
+fcregions_module(io
+  SOURCES io/result_json.cpp io/method_details_json.cpp
+  HEADERS io/result_json.hpp io/method_details_json.hpp
+  DEPENDS model)
+fcregions_module(solvers
+  SOURCES solvers/simplex.cpp solvers/nlopt_program.cpp
+  HEADERS solvers/simplex.hpp solvers/glpk_simplex.hpp solvers/nlopt_program.hpp
+  DEPENDS model
+  LIBRARIES NLopt::nlopt_cxx)
+target_include_directories(fcregions_solvers PUBLIC ${GLPK_INCLUDE_DIR})
+fcregions_module(constraints
+  SOURCES constraints/constraints.cpp
+  HEADERS constraints/constraints.hpp
+  DEPENDS model)
+fcregions_module(closure
+  SOURCES closure/closure.cpp closure/closure_model.cpp closure/certificate.cpp
+  HEADERS closure/closure_model.hpp closure/certificate.hpp
+  PUBLIC_HEADERS closure.hpp
+  DEPENDS constraints solvers)
+fcregions_module(quality
+  SOURCES quality/quality.cpp quality/quality_frame.cpp quality/quality_bound.cpp
+  HEADERS quality/quality.hpp quality/quality_frame.hpp quality/quality_bound.hpp
+  DEPENDS closure)
+fcregions_module(subspaces
+  SOURCES subspaces/subspaces.cpp subspaces/algorithm2.cpp subspaces/box_lp.cpp subspaces/grow.cpp
+  HEADERS subspaces/subspaces.hpp subspaces/algorithm2.hpp subspaces/box_lp.hpp subspaces/grow.hpp
+  DEPENDS closure)
+# What every method shares: the outcome and context types, and the polish
+# within distance limits. Each method is a module of its own, so that no
+# method can include another.
+fcregions_module(method
+  SOURCES methods/polish.cpp
+  HEADERS methods/method.hpp methods/polish.hpp
+  DEPENDS closure)
+fcregions_module(heuristic
+  SOURCES methods/heuristic.cpp
+  HEADERS methods/heuristic.hpp
+  DEPENDS method subspaces)
+fcregions_module(optimize
+  SOURCES methods/optimize.cpp
+  HEADERS methods/optimize.hpp
+  DEPENDS method subspaces quality)
+fcregions_module(lp
+  SOURCES methods/lp.cpp
+  HEADERS methods/lp.hpp
+  DEPENDS method subspaces)
+fcregions_module(global
+  SOURCES global/global.cpp global/pair_lp.cpp
+  HEADERS global/global.hpp global/pair_lp.hpp
+  DEPENDS method subspaces)
+fcregions_module(pipeline
+  SOURCES pipeline/solve.cpp pipeline/size_limits.cpp pipeline/hand_limits.cpp pipeline/threshold.cpp
+  HEADERS pipeline/size_limits.hpp pipeline/hand_limits.hpp pipeline/threshold.hpp
+  PUBLIC_HEADERS solve.hpp
+  DEPENDS heuristic optimize lp global quality io)
+fcregions_module(tradeoff
+  SOURCES tradeoff/tradeoff.cpp tradeoff/tradeoff_json.cpp
+  PUBLIC_HEADERS tradeoff.hpp
+  DEPENDS pipeline)
+fcregions_module(library
+  SOURCES library/library.cpp
+  HEADERS library/library_json.hpp
+  PUBLIC_HEADERS library.hpp
+  DEPENDS pipeline)
 if(FCREGIONS_FIGURES)
-  target_sources(fcregions PRIVATE src/figure.cpp src/figure_paint.cpp src/tradeoff_figure.cpp)
-  target_include_directories(fcregions PRIVATE ${CAIRO_INCLUDE_DIR})
-  target_link_libraries(fcregions PRIVATE ${CAIRO_LIBRARY})
+  set(fcregions_figure_sources figures/figure.cpp figures/figure_paint.cpp figures/tradeoff_figure.cpp)
 else()
-  target_sources(fcregions PRIVATE src/figure_unavailable.cpp)
+  set(fcregions_figure_sources figures/figure_unavailable.cpp)
 endif()
+fcregions_module(figures
+  SOURCES figures/construction.cpp figures/fixed_ends.cpp ${fcregions_figure_sources}
+  HEADERS figures/figure_paint.hpp
+  PUBLIC_HEADERS figure.hpp
+  DEPENDS tradeoff)
+if(FCREGIONS_FIGURES)
+  target_include_directories(fcregions_figures PRIVATE ${CAIRO_INCLUDE_DIR})
+endif()
+# The library's stores (JSON Lines, SQLite) and the query of an SQLite
+# library: for the front ends (the CLI, the Python module), not in
+# libfcregions.a, which needs no SQLite.
+find_package(SQLite3 REQUIRED)  # Debian's libsqlite3-dev: SQLite libraries (docs/library.md)
+fcregions_module(library_stores NOT_IN_LIBRARY
+  SOURCES library/library_jsonl.cpp library/library_sqlite.cpp library/library_query.cpp
+  HEADERS library/library_store.hpp library/library_sqlite.hpp library/sqlite.hpp library/library_query.hpp
+  DEPENDS library
+  LIBRARIES SQLite::SQLite3)
+
+get_property(fcregions_objects GLOBAL PROPERTY FCREGIONS_MODULE_OBJECTS)
+add_library(fcregions STATIC ${fcregions_objects})
 add_library(fcregions::fcregions ALIAS fcregions)
 fcregions_target_settings(fcregions)
 target_include_directories(fcregions PUBLIC
@@ -78,18 +142,20 @@ target_include_directories(fcregions PUBLIC
 # four are private. The static library's users still link GLPK and NLopt;
 # the header-only two are build-only, so the installed package does not
 # name them at all.
-target_link_libraries(fcregions PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
-                                        ${GLPK_LIBRARY} NLopt::nlopt_cxx)
-target_include_directories(fcregions PRIVATE ${GLPK_INCLUDE_DIR})
-# The internal headers (src/fcregions/: the methods, their LPs, the size
-# limits, the JSON forms of problems, results and library lines, the Eigen
-# forms of wrenches) are not installed; the library and the programs built
-# with it in this tree (CLI, tests, Python module, benchmarks, fuzzer) see
-# them, and Eigen and nlohmann-json, through fcregions_internal.
+target_link_libraries(fcregions PRIVATE ${GLPK_LIBRARY} NLopt::nlopt_cxx)
+if(FCREGIONS_FIGURES)
+  target_link_libraries(fcregions PRIVATE ${CAIRO_LIBRARY})
+endif()
+# The modules' headers are not installed; the programs built with the
+# library in this tree (CLI, tests, Python module, benchmarks, fuzzer) see
+# every module's, and Eigen and nlohmann-json, through fcregions_internal.
 add_library(fcregions_internal INTERFACE)
-target_include_directories(fcregions_internal INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>)
-target_link_libraries(fcregions_internal INTERFACE Eigen3::Eigen nlohmann_json::nlohmann_json)
-target_include_directories(fcregions PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+get_property(fcregions_modules GLOBAL PROPERTY FCREGIONS_MODULES)
+foreach(module IN LISTS fcregions_modules)
+  target_include_directories(fcregions_internal INTERFACE "${FCREGIONS_MODULE_ROOTS}/${module}")
+endforeach()
+target_include_directories(fcregions_internal INTERFACE ${GLPK_INCLUDE_DIR})
+target_link_libraries(fcregions_internal INTERFACE Eigen3::Eigen nlohmann_json::nlohmann_json NLopt::nlopt_cxx)
 
 add_executable(fcregions_cli
   src/cli/main.cpp
@@ -98,17 +164,14 @@ add_executable(fcregions_cli
   src/cli/cmd_subspaces.cpp
   src/cli/cmd_solve.cpp
   src/cli/cmd_library.cpp
-  src/cli/library_jsonl.cpp
-  src/cli/library_sqlite.cpp
-  src/cli/library_query.cpp
   src/cli/cmd_query.cpp
   src/cli/cmd_library_merge.cpp
   src/cli/cmd_tradeoff.cpp
 )
 set_target_properties(fcregions_cli PROPERTIES OUTPUT_NAME fcregions)
 fcregions_target_settings(fcregions_cli)
-find_package(SQLite3 REQUIRED)  # Debian's libsqlite3-dev: SQLite libraries (docs/library.md)
-target_link_libraries(fcregions_cli PRIVATE fcregions::fcregions fcregions_internal CLI11::CLI11 SQLite::SQLite3)
+target_link_libraries(fcregions_cli PRIVATE fcregions_library_stores fcregions::fcregions fcregions_internal
+                                            CLI11::CLI11 SQLite::SQLite3)
 
 if(FCREGIONS_BUILD_TESTS)
   enable_testing()

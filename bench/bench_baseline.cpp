@@ -34,13 +34,14 @@
 #include <time.h>
 
 #include "fcregions/closure.hpp"
-#include "fcregions/fast_closure.hpp"
+#include "closure/closure_model.hpp"
 #include "fcregions/solve.hpp"
 
 #include "bench_instances.hpp"
 #include "bench_run.hpp"
 #include "search_zones.hpp"
 #include "support/wrench_hull.hpp"
+#include "constraints/constraints.hpp"
 
 using namespace fcregions;
 using bench::Instance;

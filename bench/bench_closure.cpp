@@ -27,8 +27,8 @@
 #include <random>
 
 #include "fcregions/closure.hpp"
-#include "fcregions/dependent_sets.hpp"
-#include "fcregions/fast_closure.hpp"
+#include "model/dependent_sets.hpp"
+#include "closure/closure_model.hpp"
 #include "fcregions/solve.hpp"
 
 #include "bench_instances.hpp"

@@ -24,10 +24,10 @@
 #include <limits>
 #include <memory>
 
-#include "fcregions/dependent_sets.hpp"
-#include "fcregions/global.hpp"
-#include "fcregions/grow.hpp"
-#include "fcregions/limits.hpp"
+#include "model/dependent_sets.hpp"
+#include "global/global.hpp"
+#include "subspaces/grow.hpp"
+#include "pipeline/size_limits.hpp"
 #include "fcregions/solve.hpp"
 
 #include "bench_instances.hpp"
@@ -114,7 +114,7 @@ void register_benchmarks() {
     bench::require_binding(in, global);
     register_solve(in, Method::global, global);
     if (std::find(kLpSizes.begin(), kLpSizes.end(), in.fingers) != kLpSizes.end() &&
-        !limits::refusal(in.problem, Method::lp))
+        !size_limits::refusal(in.problem, Method::lp))
       register_solve(in, Method::lp, solve(in.problem, Method::lp));
     if (std::find(kPhaseSizes.begin(), kPhaseSizes.end(), in.fingers) != kPhaseSizes.end())
       register_phases(in, global);

@@ -21,9 +21,8 @@
 
 #include "bench_instances.hpp"
 #include "bench_run.hpp"
-#include "fcregions/fast_closure.hpp"
-#include "fcregions/quality.hpp"
-#include "fcregions/quality_support.hpp"
+#include "closure/closure_model.hpp"
+#include "quality/quality.hpp"
 #include "fcregions/solve.hpp"
 #include "support/wrench_hull.hpp"
 

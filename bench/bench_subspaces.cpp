@@ -12,7 +12,7 @@
 #include <exception>
 #include <memory>
 
-#include "fcregions/subspaces.hpp"
+#include "subspaces/subspaces.hpp"
 
 #include "bench_instances.hpp"
 #include "bench_run.hpp"

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "fcregions/tolerance.hpp"
-#include "fcregions/wrench_vectors.hpp"
+#include "base/tolerance.hpp"
+#include "model/wrench_vectors.hpp"
 #include "support/wrench_hull.hpp"
 
 namespace fcregions::bench {

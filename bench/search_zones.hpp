@@ -28,7 +28,6 @@
 #include <vector>
 
 #include "fcregions/problem.hpp"
-#include "fcregions/wrench.hpp"
 
 namespace fcregions::bench {
 

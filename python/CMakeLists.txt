@@ -46,21 +46,28 @@ if(fcregions_python_missing)
 endif()
 message(STATUS "fcregions: Python package for ${Python3_EXECUTABLE} (Python ${Python3_VERSION})")
 
-# The static library goes into a shared module.
+# The static library (and so every module's objects) goes into a shared module.
 set_target_properties(fcregions PROPERTIES POSITION_INDEPENDENT_CODE ON)
+get_property(fcregions_modules GLOBAL PROPERTY FCREGIONS_MODULES)
+foreach(module IN LISTS fcregions_modules)
+  get_target_property(type fcregions_${module} TYPE)
+  if(type STREQUAL "OBJECT_LIBRARY")
+    set_target_properties(fcregions_${module} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  endif()
+endforeach()
 
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/fcregions)
 # NO_EXTRAS: no link-time optimisation (the work is in the static library, built without it).
-# fcregions.query runs the CLI's own query of an SQLite library (src/cli/library_query.cpp,
-# with the schema's library_sqlite.cpp), compiled into the module.
-pybind11_add_module(fcregions_python MODULE NO_EXTRAS _core.cpp _query.cpp
-                    ${PROJECT_SOURCE_DIR}/src/cli/library_query.cpp ${PROJECT_SOURCE_DIR}/src/cli/library_sqlite.cpp)
+# fcregions.query runs the library's query of an SQLite library (src/library/library_query.cpp,
+# in the module library_stores), linked into the module.
+pybind11_add_module(fcregions_python MODULE NO_EXTRAS _core.cpp _query.cpp)
 set_target_properties(fcregions_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 fcregions_target_settings(fcregions_python)
 target_compile_definitions(fcregions_python PRIVATE FCREGIONS_VERSION="${PROJECT_VERSION}")
 # glp_free_env() for the threads Python starts (see _core.cpp).
 target_include_directories(fcregions_python PRIVATE ${GLPK_INCLUDE_DIR})
-target_link_libraries(fcregions_python PRIVATE fcregions::fcregions fcregions_internal ${GLPK_LIBRARY} SQLite::SQLite3)
+target_link_libraries(fcregions_python PRIVATE fcregions_library_stores fcregions::fcregions fcregions_internal ${GLPK_LIBRARY}
+                                               SQLite::SQLite3)
 
 set(package_files __init__.py __init__.pyi _plot.py dask.py py.typed)
 foreach(file IN LISTS package_files)

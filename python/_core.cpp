@@ -29,19 +29,18 @@
 #include <utility>
 #include <vector>
 
-#include "fcregions/fast_closure.hpp"
+#include "closure/closure_model.hpp"
 #include "fcregions/library.hpp"
-#include "fcregions/library_json.hpp"
+#include "library/library_json.hpp"
 #include "fcregions/tradeoff.hpp"
-#include "fcregions/limits.hpp"
-#include "fcregions/method_details_io.hpp"
-#include "fcregions/number_text.hpp"
+#include "pipeline/size_limits.hpp"
+#include "io/method_details_json.hpp"
+#include "base/number_text.hpp"
 #include "fcregions/problem.hpp"
-#include "fcregions/problem_json.hpp"
-#include "fcregions/result_io.hpp"
-#include "fcregions/result_json.hpp"
+#include "model/problem_json.hpp"
+#include "io/result_json.hpp"
 #include "fcregions/solve.hpp"
-#include "fcregions/tolerance.hpp"
+#include "base/tolerance.hpp"
 
 namespace py = pybind11;
 using nlohmann::json;
@@ -250,7 +249,7 @@ std::optional<std::string> result_file(const std::vector<const PyResult*>& resul
 // size limit (the dependent sets it holds).
 ClosureModel closure_of(const Problem& problem) {
   require_fingers(problem);
-  if (const std::optional<Refusal> why = limits::closure_refusal(problem)) throw InputError("fingers", why->reason);
+  if (const std::optional<Refusal> why = size_limits::closure_refusal(problem)) throw InputError("fingers", why->reason);
   return ClosureModel(build_grasp_model(problem));
 }
 

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "cli/commands.hpp"
-#include "cli/library_query.hpp"
+#include "base/file_error.hpp"
+#include "library/library_query.hpp"
 
 namespace py = pybind11;
 
@@ -27,9 +27,9 @@ std::vector<std::string> query_lines(const std::filesystem::path& library, const
   py::gil_scoped_release release;
   std::vector<std::string> lines;
   try {
-    cli::query_library({library.string(), edges, min_length, top, min_quality},
-                       [&](const cli::QueryRow& row) { lines.push_back(row.line); });
-  } catch (const cli::FileError& e) {
+    query_library({library.string(), edges, min_length, top, min_quality},
+                       [&](const QueryRow& row) { lines.push_back(row.line); });
+  } catch (const FileError& e) {
     // The CLI's text: the file, then what is wrong with it (a FileError
     // keeps no field, so the InputError's field is "").
     throw InputError("", e.what());

@@ -46,8 +46,7 @@ find_package(Qhull QUIET)
 fcregions_require(Qhull_FOUND libqhull-dev)
 target_link_libraries(fcregions_tests PRIVATE Qhull::qhull_r)
 target_include_directories(fcregions_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-# src/glpk_simplex.hpp, the library's private way of running GLPK, is tested directly.
-target_include_directories(fcregions_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${GLPK_INCLUDE_DIR})
+# solvers/glpk_simplex.hpp, the library's private way of running GLPK, is tested directly.
 target_link_libraries(fcregions_tests PRIVATE ${GLPK_LIBRARY})
 target_link_libraries(fcregions_tests PRIVATE fcregions::fcregions fcregions_internal Catch2::Catch2)
 # test_library.cpp edits an SQLite library's meta as an older build wrote it.

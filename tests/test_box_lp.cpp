@@ -5,8 +5,8 @@
 #include <cfloat>
 #include <cmath>
 
-#include "fcregions/box_lp.hpp"
-#include "fcregions/dependent_sets.hpp"
+#include "subspaces/box_lp.hpp"
+#include "model/dependent_sets.hpp"
 
 using namespace fcregions;
 

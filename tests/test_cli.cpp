@@ -9,11 +9,13 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "fcregions/result_io.hpp"
+#include "io/result_json.hpp"
 #include "fcregions/solve.hpp"
-#include "fcregions/tolerance.hpp"
+#include "base/tolerance.hpp"
 #include "support/closed_forms.hpp"
 #include "support/run_cli.hpp"
+#include "closure/certificate.hpp"
+#include "constraints/constraints.hpp"
 
 namespace fs = std::filesystem;
 

@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "fcregions/closure.hpp"
-#include "fcregions/fast_closure.hpp"
-#include "fcregions/wrench_vectors.hpp"
+#include "closure/closure_model.hpp"
+#include "model/wrench_vectors.hpp"
 #include "support/closed_forms.hpp"
 #include "support/random_problems.hpp"
 #include "support/reference_closure.hpp"

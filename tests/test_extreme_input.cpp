@@ -12,9 +12,9 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "fcregions/problem_json.hpp"
+#include "model/problem_json.hpp"
 #include "fcregions/solve.hpp"
-#include "glpk_simplex.hpp"
+#include "solvers/glpk_simplex.hpp"
 #include "support/random_problems.hpp"
 #include "support/run_cli.hpp"
 

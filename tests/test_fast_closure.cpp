@@ -7,9 +7,9 @@
 #include <cmath>
 
 #include "fcregions/closure.hpp"
-#include "fcregions/dependent_sets.hpp"
-#include "fcregions/fast_closure.hpp"
-#include "fcregions/tolerance.hpp"
+#include "model/dependent_sets.hpp"
+#include "closure/closure_model.hpp"
+#include "base/tolerance.hpp"
 #include "support/random_problems.hpp"
 #include "support/transforms.hpp"
 

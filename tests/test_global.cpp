@@ -9,19 +9,20 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "fcregions/method_details_io.hpp"
-#include "fcregions/box_lp.hpp"
+#include "io/method_details_json.hpp"
+#include "subspaces/box_lp.hpp"
 #include "fcregions/closure.hpp"
-#include "fcregions/dependent_sets.hpp"
-#include "fcregions/global.hpp"
-#include "fcregions/kinematic_limits.hpp"
-#include "fcregions/limits.hpp"
-#include "fcregions/problem_json.hpp"
-#include "fcregions/tolerance.hpp"
+#include "model/dependent_sets.hpp"
+#include "global/global.hpp"
+#include "pipeline/hand_limits.hpp"
+#include "pipeline/size_limits.hpp"
+#include "model/problem_json.hpp"
+#include "base/tolerance.hpp"
 #include "support/closed_forms.hpp"
 #include "support/random_problems.hpp"
 #include "support/shipped_problems.hpp"
 #include "support/transforms.hpp"
+#include "constraints/constraints.hpp"
 
 using namespace fcregions;
 using namespace fcregions::test;
@@ -80,7 +81,7 @@ Problem method_sweep_problem(Rng& rng, int k) {
       return near_regular_problem(rng, mu == 0 ? 4 + k % 4 : 2 + k % 4, mu, k % 8 == 1 ? 0.0 : 0.03);
     }();
     bool accepted = true;
-    for (Method m : kAllMethods) accepted = accepted && !limits::refusal(p, m);
+    for (Method m : kAllMethods) accepted = accepted && !size_limits::refusal(p, m);
     if (accepted) return p;
   }
 }
@@ -267,7 +268,7 @@ TEST_CASE("global never falls below lp on shipped and random problems, and both 
     const Problem p = load_problem(file);
     // Under a hand's kinematic limits phase 1 is sound, not optimal
     // (docs/kinematics.md section 7; tests/test_kinematic_limits.cpp).
-    if (!kinematic_limits::active(p)) check_global_against_lp(p, shipped);
+    if (!hand_limits::active(p)) check_global_against_lp(p, shipped);
   }
   Rng rng(31337);
   for (int k = 0; k < cases(700); ++k) check_global_against_lp(method_sweep_problem(rng, k), random);
@@ -295,7 +296,7 @@ TEST_CASE("at least three shipped problems beat lp by more than 5 % and carry bo
 TEST_CASE("every box 0.1 % longer than the optimum near it fails the LP certificate with a counter-example") {
   std::vector<Problem> problems;
   for (const std::string& file : shipped_problem_files())
-    if (Problem p = load_problem(file); !kinematic_limits::active(p)) problems.push_back(std::move(p));  // as above
+    if (Problem p = load_problem(file); !hand_limits::active(p)) problems.push_back(std::move(p));  // as above
   Rng rng(2718);
   for (int k = 0; problems.size() < shipped_problem_files().size() + cases(300); ++k) {
     Problem p = method_sweep_problem(rng, k);

@@ -13,12 +13,13 @@
 #include <nlohmann/json.hpp>
 
 #include "fcregions/closure.hpp"
-#include "fcregions/problem_json.hpp"
+#include "model/problem_json.hpp"
 #include "fcregions/solve.hpp"
-#include "fcregions/tolerance.hpp"
+#include "base/tolerance.hpp"
 #include "support/independent_search.hpp"
 #include "support/random_problems.hpp"
 #include "support/shipped_problems.hpp"
+#include "constraints/constraints.hpp"
 
 using namespace fcregions;
 using namespace fcregions::test;

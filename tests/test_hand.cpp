@@ -9,8 +9,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "fcregions/problem_json.hpp"
-#include "fcregions/result_io.hpp"
+#include "model/problem_json.hpp"
+#include "io/result_json.hpp"
 #include "fcregions/solve.hpp"
 #include "support/run_cli.hpp"
 

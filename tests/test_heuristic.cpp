@@ -7,13 +7,13 @@
 #include <cmath>
 #include <limits>
 
-#include "fcregions/method_details_io.hpp"
-#include "fcregions/algorithm2.hpp"
-#include "fcregions/box_lp.hpp"
-#include "fcregions/heuristic.hpp"
-#include "fcregions/problem_json.hpp"
+#include "io/method_details_json.hpp"
+#include "subspaces/algorithm2.hpp"
+#include "subspaces/box_lp.hpp"
+#include "methods/heuristic.hpp"
+#include "model/problem_json.hpp"
 #include "fcregions/solve.hpp"
-#include "fcregions/tolerance.hpp"
+#include "base/tolerance.hpp"
 #include "support/closed_forms.hpp"
 #include "support/random_problems.hpp"
 #include "support/transforms.hpp"

@@ -13,12 +13,13 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "fcregions/problem_json.hpp"
+#include "model/problem_json.hpp"
 #include "fcregions/solve.hpp"
-#include "fcregions/tolerance.hpp"
+#include "base/tolerance.hpp"
 #include "support/closed_forms.hpp"
 #include "support/independent_search.hpp"
 #include "support/random_problems.hpp"
+#include "constraints/constraints.hpp"
 
 using namespace fcregions;
 

@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include "fcregions/closure.hpp"
-#include "fcregions/kinematics.hpp"
-#include "fcregions/tolerance.hpp"
+#include "geometry/kinematics.hpp"
+#include "base/tolerance.hpp"
 #include "support/closed_forms.hpp"
 #include "support/random_problems.hpp"
 

@@ -14,8 +14,8 @@
 
 #include "fcregions/closure.hpp"
 #include "fcregions/library.hpp"
-#include "fcregions/library_json.hpp"
-#include "fcregions/problem_json.hpp"
+#include "library/library_json.hpp"
+#include "model/problem_json.hpp"
 #include "support/run_cli.hpp"
 #include "support/wrench_hull.hpp"
 

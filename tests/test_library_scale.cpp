@@ -16,8 +16,8 @@
 #include <thread>
 
 #include "fcregions/library.hpp"
-#include "fcregions/library_json.hpp"
-#include "fcregions/result_io.hpp"
+#include "library/library_json.hpp"
+#include "io/result_json.hpp"
 #include "support/run_cli.hpp"
 
 using namespace fcregions;

@@ -4,9 +4,9 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
-#include "fcregions/limits.hpp"
-#include "fcregions/problem_json.hpp"
-#include "fcregions/tolerance.hpp"
+#include "pipeline/size_limits.hpp"
+#include "model/problem_json.hpp"
+#include "base/tolerance.hpp"
 #include "support/random_problems.hpp"
 
 using namespace fcregions;
@@ -52,14 +52,14 @@ TEST_CASE("200 fingers are refused by every method with the count that is too la
     CHECK_FALSE(r.certified);
   }
   // 200 primitive forces: C(200, 2) + C(200, 3) dependent sets, 2 C(200, 4) subspaces.
-  const Refusal global = *limits::refusal(p, Method::global), lp = *limits::refusal(p, Method::lp);
+  const Refusal global = *size_limits::refusal(p, Method::global), lp = *size_limits::refusal(p, Method::lp);
   CHECK(global.count == "dependent_sets");
   CHECK(global.value == 19900 + 1313400);
-  CHECK(global.limit == limits::kMaxDependentSets);
+  CHECK(global.limit == size_limits::kMaxDependentSets);
   CHECK_THAT(global.reason, Catch::Contains("1333300 dependent force sets"));
   CHECK(lp.count == "subspace_visits");
   CHECK(lp.value == 2.0 * 64684950);
-  CHECK(lp.limit == limits::kMaxSubspaceVisits);
+  CHECK(lp.limit == size_limits::kMaxSubspaceVisits);
   CHECK_THAT(lp.reason, Catch::Contains("subspace"));
 }
 
@@ -89,10 +89,10 @@ TEST_CASE("orders refuse only the methods that enumerate them") {
     REQUIRE(r.refusal);
     CHECK(r.refusal->count == "finger_orders");
     CHECK(r.refusal->value == 40320);
-    CHECK(r.refusal->limit == limits::kMaxOrders);
+    CHECK(r.refusal->limit == size_limits::kMaxOrders);
     CHECK_THAT(r.reason, Catch::Contains("40320 ways"));
   }
-  CHECK_FALSE(limits::refusal(p, Method::global));
+  CHECK_FALSE(size_limits::refusal(p, Method::global));
   // The eight regions share the edge of length 3, so none is longer than
   // 3/8; a region there lies within 3/8 < mu * 3 of the opposite finger's
   // position, so every grasp holds an antipodal FC pair and 3/8 is reached.
@@ -107,25 +107,25 @@ TEST_CASE("the global method counts the orders of fingers that are not interchan
   // distinguishable orders when m of the eight share one reach interval.
   std::vector<std::optional<Interval>> reaches;
   for (int i = 0; i < 8; ++i) reaches.push_back(Interval{0.1 * i, 3.0});
-  const std::optional<Refusal> distinct = limits::refusal(crowded_edge(reaches), Method::global);
+  const std::optional<Refusal> distinct = size_limits::refusal(crowded_edge(reaches), Method::global);
   REQUIRE(distinct);
   CHECK(distinct->count == "finger_orders");
   CHECK(distinct->value == 40320);
-  CHECK(distinct->limit == limits::kMaxDistinguishableOrders);
+  CHECK(distinct->limit == size_limits::kMaxDistinguishableOrders);
   CHECK_THAT(distinct->reason, Catch::Contains("40320 distinguishable ways"));
   reaches[1] = reaches[2] = reaches[0];
-  const std::optional<Refusal> three_alike = limits::refusal(crowded_edge(reaches), Method::global);
+  const std::optional<Refusal> three_alike = size_limits::refusal(crowded_edge(reaches), Method::global);
   REQUIRE(three_alike);
   CHECK(three_alike->value == 40320 / 6);
   reaches[3] = reaches[0];
-  CHECK_FALSE(limits::refusal(crowded_edge(reaches), Method::global));  // 40320 / 24 = 1680
+  CHECK_FALSE(size_limits::refusal(crowded_edge(reaches), Method::global));  // 40320 / 24 = 1680
   // Ten interchangeable fingers: one distinguishable order, but the global
   // method lists all 10! before dropping the swaps.
   const std::optional<Refusal> listed =
-      limits::refusal(crowded_edge(std::vector<std::optional<Interval>>(10)), Method::global);
+      size_limits::refusal(crowded_edge(std::vector<std::optional<Interval>>(10)), Method::global);
   REQUIRE(listed);
   CHECK(listed->value == 3628800);
-  CHECK(listed->limit == limits::kMaxListedOrders);
+  CHECK(listed->limit == size_limits::kMaxListedOrders);
 }
 
 TEST_CASE("a problem whose answer needs no method is answered, not refused") {
@@ -142,8 +142,8 @@ TEST_CASE("a problem whose answer needs no method is answered, not refused") {
 
 TEST_CASE("the global method takes problems too large for the paper's methods") {
   const Problem p = regular(24, 24, 0.3);
-  CHECK(limits::refusal(p, Method::lp));
-  CHECK_FALSE(limits::refusal(p, Method::global));
+  CHECK(size_limits::refusal(p, Method::lp));
+  CHECK_FALSE(size_limits::refusal(p, Method::global));
   const Result r = solve(p, Method::global);
   CHECK(r.status == Status::found);
   CHECK(r.certified);

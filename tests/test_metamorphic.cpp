@@ -8,10 +8,11 @@
 #include <numeric>
 
 #include "fcregions/closure.hpp"
-#include "fcregions/problem_json.hpp"
+#include "model/problem_json.hpp"
 #include "fcregions/solve.hpp"
 #include "support/random_problems.hpp"
 #include "support/transforms.hpp"
+#include "constraints/constraints.hpp"
 
 using namespace fcregions;
 using namespace fcregions::test;

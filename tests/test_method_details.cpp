@@ -6,10 +6,9 @@
 #include <filesystem>
 
 #include "fcregions/figure.hpp"
-#include "fcregions/method_details_io.hpp"
+#include "io/method_details_json.hpp"
 #include "fcregions/problem.hpp"
-#include "fcregions/result_io.hpp"
-#include "fcregions/result_json.hpp"
+#include "io/result_json.hpp"
 #include "fcregions/solve.hpp"
 #include "support/closed_forms.hpp"
 #include "support/run_cli.hpp"

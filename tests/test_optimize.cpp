@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "fcregions/method_details_io.hpp"
+#include "io/method_details_json.hpp"
 #include "fcregions/solve.hpp"
-#include "fcregions/tolerance.hpp"
+#include "base/tolerance.hpp"
 #include "support/closed_forms.hpp"
 #include "support/random_problems.hpp"
 

@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "fcregions/error.hpp"
-#include "fcregions/polygon.hpp"
+#include "fcregions/geometry.hpp"
 
 using namespace fcregions;
 using Catch::Matchers::WithinAbs;

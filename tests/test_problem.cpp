@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fcregions/problem.hpp"
-#include "fcregions/problem_json.hpp"
+#include "model/problem_json.hpp"
 #include "fcregions/solve.hpp"
 
 using namespace fcregions;

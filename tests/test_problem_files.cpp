@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fcregions/closure.hpp"
-#include "fcregions/problem_json.hpp"
+#include "model/problem_json.hpp"
 #include "fcregions/solve.hpp"
 #include "support/shipped_problems.hpp"
 

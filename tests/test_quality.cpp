@@ -9,14 +9,12 @@
 #include <optional>
 #include <sstream>
 
-#include "fcregions/fast_closure.hpp"
-#include "fcregions/problem_json.hpp"
-#include "fcregions/quality.hpp"
-#include "fcregions/quality_support.hpp"
-#include "fcregions/result_io.hpp"
-#include "fcregions/result_json.hpp"
+#include "closure/closure_model.hpp"
+#include "model/problem_json.hpp"
+#include "quality/quality.hpp"
+#include "io/result_json.hpp"
 #include "fcregions/solve.hpp"
-#include "fcregions/wrench_vectors.hpp"
+#include "model/wrench_vectors.hpp"
 #include "support/closed_forms.hpp"
 #include "support/random_problems.hpp"
 #include "support/transforms.hpp"

@@ -11,18 +11,19 @@
 #include <nlohmann/json.hpp>
 
 #include "fcregions/error.hpp"
-#include "fcregions/fast_closure.hpp"
-#include "fcregions/optimize.hpp"
-#include "fcregions/quality.hpp"
-#include "fcregions/quality_regions.hpp"
-#include "fcregions/result_io.hpp"
+#include "closure/closure_model.hpp"
+#include "methods/optimize.hpp"
+#include "quality/quality.hpp"
+#include "pipeline/threshold.hpp"
+#include "io/result_json.hpp"
 #include "fcregions/solve.hpp"
-#include "fcregions/tolerance.hpp"
+#include "base/tolerance.hpp"
 #include "support/closed_forms.hpp"
 #include "support/independent_search.hpp"
 #include "support/random_problems.hpp"
 #include "support/run_cli.hpp"
 #include "support/shipped_problems.hpp"
+#include "constraints/constraints.hpp"
 
 using namespace fcregions;
 using test::pinwheel_length;

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "fcregions/problem.hpp"
-#include "fcregions/result_io.hpp"
+#include "io/result_json.hpp"
 #include "fcregions/solve.hpp"
 
 using namespace fcregions;

@@ -9,8 +9,8 @@
 #include <random>
 #include <sstream>
 
-#include "fcregions/simplex.hpp"
-#include "glpk_simplex.hpp"
+#include "solvers/simplex.hpp"
+#include "solvers/glpk_simplex.hpp"
 
 namespace fcregions {
 namespace {

@@ -8,14 +8,14 @@
 #include <cmath>
 #include <filesystem>
 
-#include "fcregions/problem_json.hpp"
-#include "fcregions/result_io.hpp"
-#include "fcregions/result_json.hpp"
+#include "model/problem_json.hpp"
+#include "io/result_json.hpp"
 #include "fcregions/solve.hpp"
-#include "fcregions/tolerance.hpp"
+#include "base/tolerance.hpp"
 #include "support/closed_forms.hpp"
 #include "support/random_problems.hpp"
 #include "support/transforms.hpp"
+#include "constraints/constraints.hpp"
 
 using namespace fcregions;
 using namespace fcregions::test;

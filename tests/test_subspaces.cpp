@@ -3,17 +3,17 @@
 // membership in the union of the convex FC-subspaces against the exact LP
 // test of closure.hpp.
 
-#include "fcregions/problem_json.hpp"
-#include "fcregions/subspaces.hpp"
+#include "model/problem_json.hpp"
+#include "subspaces/subspaces.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "fcregions/dependent_sets.hpp"
-#include "fcregions/tolerance.hpp"
-#include "fcregions/wrench_vectors.hpp"
+#include "model/dependent_sets.hpp"
+#include "base/tolerance.hpp"
+#include "model/wrench_vectors.hpp"
 #include "support/closed_forms.hpp"
 #include "support/random_problems.hpp"
 #include "support/reference_closure.hpp"

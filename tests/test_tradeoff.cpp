@@ -12,17 +12,19 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "fcregions/fast_closure.hpp"
+#include "closure/closure_model.hpp"
 #include "fcregions/figure.hpp"
-#include "fcregions/quality.hpp"
-#include "fcregions/result_io.hpp"
-#include "fcregions/tolerance.hpp"
+#include "quality/quality.hpp"
+#include "io/result_json.hpp"
+#include "base/tolerance.hpp"
 #include "fcregions/tradeoff.hpp"
 #include "support/closed_forms.hpp"
 #include "support/random_problems.hpp"
 #include "support/run_cli.hpp"
 #include "support/shipped_problems.hpp"
 #include "support/wrench_hull.hpp"
+#include "constraints/constraints.hpp"
+#include "fcregions/solve.hpp"
 
 using namespace fcregions;
 using test::Rng;

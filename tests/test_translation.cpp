@@ -38,8 +38,8 @@
 #include <cmath>
 #include <vector>
 
-#include "fcregions/method_details_io.hpp"
-#include "fcregions/problem_json.hpp"
+#include "io/method_details_json.hpp"
+#include "model/problem_json.hpp"
 #include "fcregions/solve.hpp"
 #include "support/random_problems.hpp"
 #include "support/transforms.hpp"

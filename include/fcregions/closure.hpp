@@ -33,7 +33,6 @@
 #include <vector>
 
 #include "fcregions/problem.hpp"
-#include "fcregions/wrench.hpp"
 
 namespace fcregions {
 

@@ -13,15 +13,19 @@
 
 namespace fcregions {
 
+// Each class's destructor is defined in src/base/error.cpp: its key
+// function, so that its type information is emitted there once.
 class Error : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+  ~Error() override;
 };
 
 class InputError : public Error {
  public:
-  InputError(std::string field, const std::string& message)
-      : Error(field.empty() ? message : field + ": " + message), field_(std::move(field)) {}
+  // what() is "field: message", or the message alone for an empty field.
+  InputError(std::string field, const std::string& message);
+  ~InputError() override;
   const std::string& field() const { return field_; }
 
  private:
@@ -31,11 +35,13 @@ class InputError : public Error {
 class OutputError : public Error {
  public:
   using Error::Error;
+  ~OutputError() override;
 };
 
 class InternalError : public Error {
  public:
   using Error::Error;
+  ~InternalError() override;
 };
 
 }  // namespace fcregions

@@ -15,6 +15,7 @@
 
 #include "fcregions/problem.hpp"
 #include "fcregions/result.hpp"
+#include "fcregions/tradeoff.hpp"
 
 namespace fcregions {
 
@@ -77,5 +78,11 @@ bool figures_available();
 // OutputError when the file cannot be written.
 void write_figure(const Problem& problem, const Result& result, const std::string& path,
                   const FigureOptions& options = {});
+
+// The figure: min length against q, the raw lower bounds as dots, the
+// envelopes as lines (upper dashed), the knees labelled with what binds
+// (figure.hpp's formats; OutputError without figures or when the file
+// cannot be written, InputError for an unknown extension).
+void write_tradeoff_figure(const Tradeoff& curve, const std::string& path, int width = 960, int height = 600);
 
 }  // namespace fcregions

@@ -22,7 +22,6 @@
 
 #include "fcregions/problem.hpp"
 #include "fcregions/result.hpp"
-#include "fcregions/solve.hpp"
 
 namespace fcregions {
 

@@ -1,15 +1,184 @@
 #pragma once
 // What a solver returns: one region per finger, plus what produced it.
 
+//
+// Sections: the methods (Method); what produced the regions (MethodDetails,
+// per method); the quality of a grasp and of a box (GraspQuality,
+// BoxQuality; computed by the library's quality module); the result itself.
+
+#include <array>
+#include <cstddef>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
-#include "fcregions/method_details.hpp"
+#include "fcregions/geometry.hpp"
 #include "fcregions/problem.hpp"
-#include "fcregions/quality.hpp"
 
 namespace fcregions {
+
+// The four ways of finding regions (README "Methods"), by their names on the
+// command line and in files.
+enum class Method { heuristic, optimize, lp, global };
+std::string to_string(Method m);
+std::optional<Method> method_from_string(const std::string& name);
+inline constexpr Method kAllMethods[] = {Method::heuristic, Method::optimize, Method::lp, Method::global};
+
+// ---------------------------------------------------------------------------
+// What produced a result's regions, as each method reports it
+// (Result::details): its counters and, for a found result, its construction.
+// docs/formats.md "Details of each method" gives every field's meaning; a
+// result file holds these fields by the same names (result_io.hpp writes and
+// reads them). A plain member is always there (a method's counters: in
+// every result the method answered); a std::optional one is there in found
+// results, or where its comment says. A result read back from a file lacks
+// what was missing or malformed there: it is left out, never made up.
+
+// The convex FC-subspace whose box holds the regions ("subspace").
+struct SubspaceSummary {
+  std::array<std::string, 4> forces;  // f_h, f_k, f_i, f_j as primitive labels, e.g. "0l" (wrench.hpp)
+  std::array<std::string, 4> ranges;  // "limited" or "infinite", same order
+  int sign = 1;                       // 1: sigma > 0, epsilon < 0; -1: the opposite
+  int condition = 1;                  // Proposition 3's condition, 1 or 2
+  std::string fig5;                   // "a", "b", "c", "d" or "four infinite"
+};
+
+// One step-1 choice of Algorithm 2: an arc length on a finger's edge.
+struct Step1Choice {
+  std::size_t finger = 0;
+  double s = 0.0;
+};
+
+// Algorithm 2's free points ("choices"), in object coordinates.
+struct Algorithm2Choices {
+  std::vector<Step1Choice> step1;
+  std::optional<Vec2> x;                          // step 2, when the run reached it
+  std::optional<std::vector<Vec2>> step4_region;  // step 4, with X: the polygon for X, its vertices in order
+  Vec2 y = Vec2(0.0, 0.0);                        // step 5
+  std::optional<std::size_t> y_on_edge_of_finger;  // when Y lies on that finger's edge
+};
+
+// heuristic: Algorithm 2 with default choices, best over the subspaces.
+struct HeuristicDetails {
+  std::size_t subspaces = 0;
+  std::size_t lps_solved = 0;
+  std::optional<SubspaceSummary> subspace;
+  std::optional<double> subspace_min_length;
+  std::optional<Algorithm2Choices> choices;
+  std::optional<std::size_t> alternative;  // which step-1 choice succeeded
+  std::optional<bool> from_lp_box;
+};
+
+// The SLSQP run of optimize that produced the box ("nlopt").
+struct NloptRun {
+  std::string algorithm;  // "LD_SLSQP"
+  int result = 0;         // nlopt_result
+  int evaluations = 0;
+  std::size_t start = 0;  // 0: the best choice of the global stage, 1 the second...
+};
+struct NloptSummary {
+  std::optional<NloptRun> local_run;  // nothing: no local run improved on the global stage
+};
+
+// optimize: NLopt over Algorithm 2's free points.
+struct OptimizeDetails {
+  std::size_t subspaces = 0;
+  std::size_t subspaces_and_orders = 0;
+  std::size_t explored = 0;
+  std::size_t local_runs = 0;
+  int evaluations = 0;
+  std::optional<SubspaceSummary> subspace;
+  std::optional<double> subspace_min_length;
+  std::optional<Algorithm2Choices> choices;
+  std::optional<NloptSummary> nlopt;
+  // Growing (grow.hpp) can leave the subspace, so a shorter construction
+  // can grow longer than NLopt's: when the heuristic's box, grown, is the
+  // longer, the regions are the heuristic's (`subspace`,
+  // `subspace_min_length` and `choices` describe its construction, `nlopt`
+  // has no local run) and this is the shortest region of NLopt's best
+  // construction (lp's optimum; 0 when NLopt found none). Absent otherwise.
+  std::optional<double> nlopt_min_length;
+};
+
+// GLPK's codes for the LP that gave the regions ("glpk").
+struct GlpkCodes {
+  int simplex = 0;  // glp_simplex's return code
+  int status = 0;   // glp_get_status
+};
+
+// lp: the contact-space linear program per subspace and order.
+struct LpDetails {
+  std::size_t subspaces = 0;
+  std::size_t lps_solved = 0;
+  std::size_t lp_failures = 0;
+  std::optional<std::string> lp_failure;  // why the first failed run failed, when one did
+  std::optional<SubspaceSummary> subspace;
+  std::optional<double> subspace_min_length;
+  // The fingers along each shared edge, by increasing arc length.
+  std::optional<std::vector<std::vector<std::size_t>>> order;
+  std::optional<GlpkCodes> glpk;
+};
+
+// Which corner a bounding set of global bounds: the low one with a
+// counter-clockwise pure torque, the high one with a clockwise one.
+enum class BoundingRole { ccw, cw };
+
+// A minimal positively dependent force set bounding global's box.
+struct BoundingSet {
+  BoundingRole role = BoundingRole::ccw;
+  std::vector<std::string> forces;  // two labels (a pair) or three (a triple)
+  std::vector<double> grasp;        // the corner grasp, one arc length per finger
+  double torque = 0.0;              // the set's pure torque at that grasp
+  std::optional<std::array<Vec2, 2>> line;  // a pair: its common line, as the two contacts
+  std::optional<Vec2> point;                // a triple: where its lines of action meet
+};
+
+struct GlobalSearch {
+  std::size_t sets = 0;
+  std::size_t pairs = 0;
+  std::size_t pairs_solved = 0;
+  std::size_t simplex_solves = 0;
+  std::size_t edge_orders = 0;
+};
+
+// global: the exact optimum over the FC-space (found results only).
+struct GlobalDetails {
+  std::optional<std::vector<BoundingSet>> bounding_sets;  // ccw first, then cw
+  std::optional<GlobalSearch> search;
+};
+
+// Nothing (std::monostate) when the result was answered before its method
+// ran (a finger that cannot reach its edge, forces that cannot span the
+// plane), was refused, or was read from a file without its method's details.
+using MethodDetails = std::variant<std::monostate, HeuristicDetails, OptimizeDetails, LpDetails, GlobalDetails>;
+
+
+// ---------------------------------------------------------------------------
+// The Ferrari-Canny quality of grasps (docs/quality.md).
+
+// epsilon of one grasp, and a unit u attaining it (in wrench coordinates
+// (f_x, f_y, tau / rho)). For a grasp that is not FC, epsilon is 0 and u is a
+// direction in which no primitive wrench has a positive component
+// (h(u) <= 0, up to the hull-plane tolerance): the grasp cannot resist a
+// disturbance along -u.
+struct GraspQuality {
+  double epsilon = 0.0;
+  WrenchDirection direction{};
+};
+
+// The worst epsilon over every grasp of the closed box (one interval per
+// finger), the corner grasp that attains it (A when the up hemisphere binds,
+// else B) and u; 0 when some grasp of the box is not FC.
+struct BoxQuality {
+  double epsilon = 0.0;
+  std::vector<double> grasp;
+  WrenchDirection direction{};
+  double torque_scale = 1.0;  // the rho it was computed with
+};
+
+// ---------------------------------------------------------------------------
+// The result.
 
 struct Region {
   std::size_t finger = 0;
@@ -82,7 +251,7 @@ struct Result {
   std::optional<BoxQuality> quality;
   std::optional<LengthBounds> bounds;  // found results with distance limits, global and lp; global with min_quality > 0
   std::optional<ThresholdRegions> threshold;  // found results with min_quality > 0
-  MethodDetails details;  // what produced the regions (method_details.hpp)
+  MethodDetails details;  // what produced the regions (above)
 
   double min_length() const;
   // Regions that failed their certificate: a bug. Nothing uncertified is
@@ -93,10 +262,5 @@ struct Result {
 // The box of contact positions that the regions span, in finger order.
 std::vector<Interval> box_of(const std::vector<Region>& regions);
 
-// Why `box` breaks the problem's kinematic constraints (not one interval per
-// finger, an end that is not a finite number or ends reversed, outside a
-// finger's allowed interval, or two fingers on one edge overlapping or closer
-// than min_gap), or nothing when it keeps them. Lengths are compared with tol::kConstraint * L of slack.
-std::optional<std::string> constraint_violation(const Problem& problem, const std::vector<Interval>& box);
 
 }  // namespace fcregions

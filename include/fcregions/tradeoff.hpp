@@ -20,7 +20,6 @@
 
 #include "fcregions/problem.hpp"
 #include "fcregions/result.hpp"
-#include "fcregions/solve.hpp"
 
 namespace fcregions {
 
@@ -97,10 +96,5 @@ Tradeoff tradeoff_curve(const Problem& problem, Method method, std::size_t point
 // Nothing when a found result failed its certificate (a bug).
 std::optional<std::string> tradeoff_text(const Tradeoff& curve, const Problem& problem);
 
-// The figure: min length against q, the raw lower bounds as dots, the
-// envelopes as lines (upper dashed), the knees labelled with what binds
-// (figure.hpp's formats; OutputError without figures or when the file
-// cannot be written, InputError for an unknown extension).
-void write_tradeoff_figure(const Tradeoff& curve, const std::string& path, int width = 960, int height = 600);
 
 }  // namespace fcregions

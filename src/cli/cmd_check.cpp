@@ -3,11 +3,12 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "fcregions/fast_closure.hpp"
-#include "fcregions/limits.hpp"
-#include "fcregions/quality.hpp"
-#include "fcregions/result_io.hpp"
+#include "closure/closure_model.hpp"
+#include "pipeline/size_limits.hpp"
+#include "quality/quality.hpp"
+#include "io/result_json.hpp"
 #include "format.hpp"
+#include "constraints/constraints.hpp"
 
 namespace fcregions::cli {
 namespace {
@@ -75,7 +76,7 @@ int run_check(const std::string& problem_file, const std::string& result_file, s
   const Problem problem = with_file(problem_file, load_problem);
   // Without --min-quality, the problem's own threshold, when it sets one.
   if (!min_quality && problem.min_quality && *problem.min_quality > 0) min_quality = problem.min_quality;
-  if (auto why = limits::closure_refusal(problem))
+  if (auto why = size_limits::closure_refusal(problem))
     throw FileError(problem_file, InputError("fingers", why->reason));
   // A result file holds one result, or an array of them (solve --method all).
   const std::vector<Result> results =

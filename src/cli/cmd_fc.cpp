@@ -2,10 +2,10 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "fcregions/fast_closure.hpp"
-#include "fcregions/limits.hpp"
-#include "fcregions/quality.hpp"
-#include "fcregions/tolerance.hpp"
+#include "closure/closure_model.hpp"
+#include "pipeline/size_limits.hpp"
+#include "quality/quality.hpp"
+#include "base/tolerance.hpp"
 #include "format.hpp"
 
 namespace fcregions::cli {
@@ -31,7 +31,7 @@ double parse_position(const std::string& text, const std::string& name, double e
 
 int run_fc(const std::string& problem_file, const std::vector<std::string>& positions) {
   const Problem problem = with_file(problem_file, load_problem);
-  if (auto why = limits::closure_refusal(problem))
+  if (auto why = size_limits::closure_refusal(problem))
     throw FileError(problem_file, InputError("fingers", why->reason));
   if (positions.size() != problem.fingers.size())
     throw InputError("S", "got " + std::to_string(positions.size()) + " positions, " + problem_file + " has " +

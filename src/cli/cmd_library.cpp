@@ -7,9 +7,9 @@
 
 #include "commands.hpp"
 #include "fcregions/library.hpp"
-#include "fcregions/library_json.hpp"
+#include "library/library_json.hpp"
 #include "format.hpp"
-#include "library_store.hpp"
+#include "library/library_store.hpp"
 #include "progress.hpp"
 
 namespace fcregions::cli {

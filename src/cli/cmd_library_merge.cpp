@@ -6,7 +6,7 @@
 #include <set>
 
 #include "commands.hpp"
-#include "library_sqlite.hpp"
+#include "library/library_sqlite.hpp"
 
 namespace fcregions::cli {
 

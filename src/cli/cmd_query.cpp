@@ -7,7 +7,7 @@
 
 #include "commands.hpp"
 #include "format.hpp"
-#include "library_query.hpp"
+#include "library/library_query.hpp"
 
 namespace fcregions::cli {
 

@@ -4,7 +4,7 @@
 
 #include "commands.hpp"
 #include "fcregions/figure.hpp"
-#include "fcregions/result_io.hpp"
+#include "io/result_json.hpp"
 #include "fcregions/solve.hpp"
 #include "format.hpp"
 #include "write_whole.hpp"

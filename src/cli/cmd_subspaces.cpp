@@ -4,10 +4,10 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "fcregions/dependent_sets.hpp"
-#include "fcregions/limits.hpp"
-#include "fcregions/subspaces.hpp"
-#include "fcregions/tolerance.hpp"
+#include "model/dependent_sets.hpp"
+#include "pipeline/size_limits.hpp"
+#include "subspaces/subspaces.hpp"
+#include "base/tolerance.hpp"
 #include "format.hpp"
 
 namespace fcregions::cli {
@@ -70,7 +70,7 @@ void print_table(const std::vector<Subspace>& shown, const std::vector<double>& 
 int run_subspaces(const std::string& problem_file, bool json) {
   const Problem problem = with_file(problem_file, load_problem);
   // Listing the subspaces costs what the paper's methods cost to visit them.
-  if (auto why = limits::refusal(problem, Method::lp))
+  if (auto why = size_limits::refusal(problem, Method::lp))
     throw FileError(problem_file, InputError("fingers", why->reason));
   const GraspModel model = build_grasp_model(problem);
   std::vector<Interval> box;

@@ -10,25 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "base/file_error.hpp"
 #include "fcregions/problem.hpp"
 
 namespace fcregions::cli {
-
-// Bad input found in a named file.
-struct FileError : std::runtime_error {
-  FileError(const std::string& file, const InputError& e)
-      : std::runtime_error(file + ": " + e.what()) {}
-};
-
-// Loads a file with `load`, tagging any InputError with the file name.
-template <class F>
-auto with_file(const std::string& file, F load) {
-  try {
-    return load(file);
-  } catch (const InputError& e) {
-    throw FileError(file, e);
-  }
-}
 
 int run_fc(const std::string& problem_file, const std::vector<std::string>& positions);
 // min_quality: also require the regions' worst Ferrari-Canny epsilon to reach

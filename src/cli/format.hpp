@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "fcregions/number_text.hpp"
+#include "base/number_text.hpp"
 
 namespace fcregions::cli {
 

@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
       return run_query(query_args);
     }
     if (merge->parsed()) return run_library_merge(merged, shards);
-  } catch (const FileError& e) {
+  } catch (const fcregions::FileError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   } catch (const fcregions::InputError& e) {

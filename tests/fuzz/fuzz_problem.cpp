@@ -6,9 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "fcregions/closure.hpp"
-#include "fcregions/problem_json.hpp"
-#include "fcregions/result_io.hpp"
-#include "fcregions/result_json.hpp"
+#include "model/problem_json.hpp"
+#include "io/result_json.hpp"
 #include "fcregions/solve.hpp"
 
 namespace {

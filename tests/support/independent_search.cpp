@@ -4,10 +4,11 @@
 #include <cmath>
 
 #include "fcregions/closure.hpp"
-#include "fcregions/fast_closure.hpp"
-#include "fcregions/quality.hpp"
+#include "closure/closure_model.hpp"
+#include "quality/quality.hpp"
 #include "fcregions/result.hpp"
-#include "fcregions/wrench.hpp"
+#include "fcregions/problem.hpp"
+#include "constraints/constraints.hpp"
 
 namespace fcregions::test {
 namespace {

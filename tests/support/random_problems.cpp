@@ -4,9 +4,10 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "fcregions/dependent_sets.hpp"
-#include "fcregions/problem_json.hpp"
+#include "model/dependent_sets.hpp"
+#include "model/problem_json.hpp"
 #include "fcregions/result.hpp"
+#include "constraints/constraints.hpp"
 
 namespace fcregions::test {
 namespace {

@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "fcregions/problem.hpp"
-#include "fcregions/wrench.hpp"
 
 namespace fcregions::test {
 

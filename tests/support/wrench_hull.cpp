@@ -7,8 +7,8 @@ extern "C" {
 #include <libqhull_r/libqhull_r.h>
 }
 
-#include "fcregions/tolerance.hpp"
-#include "fcregions/wrench_vectors.hpp"
+#include "base/tolerance.hpp"
+#include "model/wrench_vectors.hpp"
 
 namespace fcregions::test {
 namespace {

@@ -14,7 +14,7 @@
 #include <optional>
 #include <vector>
 
-#include "fcregions/wrench.hpp"
+#include "fcregions/problem.hpp"
 
 namespace fcregions::test {
 

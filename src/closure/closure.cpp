@@ -1,0 +1,275 @@
+#include "fcregions/closure.hpp"
+
+#include <glpk.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <optional>
+
+#include "base/tolerance.hpp"
+#include "solvers/glpk_simplex.hpp"
+
+namespace fcregions {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct TorqueLpResult {
+  glpk::Run run;               // proves an optimum, or nothing
+  double m = 0.0;              // optimum, relative to the length scale
+  double y_norm = 0.0;         // |y| at the optimum, in the problem's frame
+  std::vector<double> t;       // optimal contact positions (problem units)
+};
+
+// Coordinates of the force plane in which the forces' second moment is the
+// identity: principal axes e1, e2 of sum f f^T, each divided by the forces'
+// rms component along it. The LP's direction y enters only through y . f, so
+// the LP in y' = (s1 y . e1, s2 y . e2) with forces (f . e1 / s1, f . e2 / s2)
+// is the same LP. It matters when the forces are nearly collinear (a needle
+// whose edges are all within 1e-9 rad of one direction): the separating y
+// then has components of order 1 / angle, which the simplex's tolerances
+// cannot tell from unboundedness, while y' stays of order one.
+struct ForceFrame {
+  Vec2 e1, e2;
+  double s1 = 1.0, s2 = 1.0;
+  Vec2 force(const Vec2& f) const { return {f.dot(e1) / s1, f.dot(e2) / s2}; }
+  Vec2 direction(double y1, double y2) const { return e1 * (y1 / s1) + e2 * (y2 / s2); }
+};
+
+// Nothing when the forces have no spread across their principal axis (they
+// are collinear, which forces_span_plane has ruled out unless it underflows).
+std::optional<ForceFrame> whitened_frame(const GraspModel& model) {
+  double xx = 0, xy = 0, yy = 0;
+  for (const Primitive& p : model.primitives) {
+    xx += p.force.x() * p.force.x();
+    xy += p.force.x() * p.force.y();
+    yy += p.force.y() * p.force.y();
+  }
+  const double theta = std::atan2(2 * xy, xx - yy) / 2;
+  ForceFrame frame;
+  frame.e1 = Vec2(std::cos(theta), std::sin(theta));
+  frame.e2 = Vec2(-frame.e1.y(), frame.e1.x());
+  // The spread along each axis from the components themselves, not from the
+  // moment matrix's eigenvalues: no cancellation when one is tiny.
+  double m1 = 0, m2 = 0;
+  for (const Primitive& p : model.primitives) {
+    m1 += std::pow(p.force.dot(frame.e1), 2);
+    m2 += std::pow(p.force.dot(frame.e2), 2);
+  }
+  const double count = static_cast<double>(model.primitives.size());
+  frame.s1 = std::sqrt(m1 / count);
+  frame.s2 = std::sqrt(m2 / count);
+  if (!(frame.s1 > 0) || !(frame.s2 > 0)) return std::nullopt;
+  return frame;
+}
+
+// A lower bound on min over unit u of max_j u . f_j (the forces in `frame`):
+// every u is within half the largest angular gap g of some force, so the
+// bound is the shortest force times cos(g / 2). Zero or less when the forces
+// do not measurably span the plane positively.
+double spanning_depth(const GraspModel& model, const ForceFrame& frame) {
+  std::vector<double> angles;
+  double shortest = std::numeric_limits<double>::infinity();
+  for (const Primitive& p : model.primitives) {
+    const Vec2 f = frame.force(p.force);
+    angles.push_back(std::atan2(f.y(), f.x()));
+    shortest = std::min(shortest, f.norm());
+  }
+  std::sort(angles.begin(), angles.end());
+  double gap = angles.front() + 2 * kPi - angles.back();
+  for (std::size_t i = 1; i < angles.size(); ++i) gap = std::max(gap, angles[i] - angles[i - 1]);
+  return shortest * std::cos(gap / 2);
+}
+
+// Case (B) (sign = +1) or (C) (sign = -1) of closure.hpp, in coordinates
+// scaled by the length scale L and by `frame` so that every coefficient is of
+// order one.
+TorqueLpResult torque_lp(const GraspModel& model, const ForceFrame& frame, double depth,
+                         const std::vector<Interval>& box, int sign) {
+  const double L = model.length_scale;
+  const int n = static_cast<int>(model.finger_count);
+  const int rows = static_cast<int>(model.primitives.size());
+  // Columns: 1 = y_x, 2 = y_y, 3 = m, 4 + i = t_i / L.
+  std::unique_ptr<glp_prob, decltype(&glp_delete_prob)> lp(glp_create_prob(), glp_delete_prob);
+  glp_set_obj_dir(lp.get(), GLP_MAX);
+  glp_add_cols(lp.get(), 3 + n);
+  for (int c = 1; c <= 2; ++c) glp_set_col_bnds(lp.get(), c, GLP_FR, 0, 0);
+  glp_set_obj_coef(lp.get(), 3, 1.0);
+  for (int i = 0; i < n; ++i) {
+    const double lo = box[i].lo / L, hi = box[i].hi / L;
+    glp_set_col_bnds(lp.get(), 4 + i, lo < hi ? GLP_DB : GLP_FX, lo, std::max(lo, hi));
+  }
+  // The simplex starts from the basis of the rows, every column at its lower
+  // bound or, when free, at 0: y = 0, t = the box's low corner, m at its own
+  // lower bound. A lower bound on m at which that point satisfies every row
+  // makes the start feasible, so GLPK has no feasibility phase to end: with
+  // tolerances of kSolver that phase can stop a hair above them and call
+  // this always-feasible LP infeasible (a turned square at friction 5 did).
+  // The point is feasible, so the optimum is at least its m, and the bound
+  // cuts nothing off.
+  double m_floor = std::numeric_limits<double>::infinity();
+  // The largest right-hand side less the torque term over the box, for the
+  // bound on y below.
+  double top = -std::numeric_limits<double>::infinity();
+  for (const Primitive& p : model.primitives) {
+    const Interval& t = box[p.finger];
+    m_floor = std::min(m_floor, -sign * p.torque(t.lo) / L);
+    top = std::max({top, -sign * p.torque(t.lo) / L, -sign * p.torque(t.hi) / L});
+  }
+  m_floor -= 1.0;
+  glp_set_col_bnds(lp.get(), 3, GLP_LO, m_floor, 0);
+  glp_add_rows(lp.get(), rows + 2);
+  std::vector<int> ia{0}, ja{0};
+  std::vector<double> ar{0.0};
+  auto put = [&](int r, int c, double v) { ia.push_back(r); ja.push_back(c); ar.push_back(v); };
+  // Every point with m >= m_floor has f_j . y <= top - m_floor for all j,
+  // and max_j f_j . y >= depth |y|, so |y| <= (top - m_floor) / depth there:
+  // bounding y by that box cuts no point the optimum could be, and leaves
+  // GLPK nothing to call unbounded. (Unbounded is what it said on a needle
+  // whose forces span the plane by 1e-7 rad, where the optimal y is 6e6.)
+  // The bounds are rows, not column bounds, so that y = 0 stays the start.
+  const double y_bound = (top - m_floor) / depth;
+  for (int c = 1; c <= 2; ++c) {
+    put(rows + c, c, 1.0);
+    glp_set_row_bnds(lp.get(), rows + c, GLP_DB, -y_bound, y_bound);
+  }
+  for (int r = 1; r <= rows; ++r) {
+    const Primitive& p = model.primitives[r - 1];
+    const Vec2 f = frame.force(p.force);
+    put(r, 1, f.x());
+    put(r, 2, f.y());
+    put(r, 3, 1.0);
+    put(r, 4 + static_cast<int>(p.finger), sign * p.kappa);
+    glp_set_row_bnds(lp.get(), r, GLP_UP, 0, -sign * p.tau0 / L);
+  }
+  glp_load_matrix(lp.get(), static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
+  TorqueLpResult out;
+  out.run = glpk::simplex(lp.get());
+  if (out.run.outcome != glpk::Outcome::optimal) return out;
+  const Vec2 y = frame.direction(glp_get_col_prim(lp.get(), 1), glp_get_col_prim(lp.get(), 2));
+  out.y_norm = y.norm();
+  out.t.resize(n);
+  for (int i = 0; i < n; ++i)
+    out.t[i] = std::clamp(glp_get_col_prim(lp.get(), 4 + i) * L, box[i].lo, box[i].hi);
+  // Recompute m at the solver's (y, t) so that a positive value is a genuine
+  // separating direction, not an artefact of the solver's feasibility slack.
+  out.m = std::numeric_limits<double>::infinity();
+  for (const Primitive& p : model.primitives)
+    out.m = std::min(out.m, -(p.force.dot(y) + sign * p.torque(out.t[p.finger]) / L));
+  return out;
+}
+
+bool box_is_point(const std::vector<Interval>& box) {
+  return std::all_of(box.begin(), box.end(), [](const Interval& iv) { return iv.lo == iv.hi; });
+}
+
+std::vector<double> midpoint(const std::vector<Interval>& box) {
+  std::vector<double> t;
+  for (const Interval& iv : box) t.push_back((iv.lo + iv.hi) / 2);
+  return t;
+}
+
+// A non-FC grasp in the open box near `t` (an LP optimum, often a corner),
+// or `t` itself when the box is degenerate or no nearby inner point is
+// clearly non-FC.
+std::vector<double> pull_inside(const GraspModel& model, const std::vector<Interval>& box,
+                                const std::vector<double>& t) {
+  const std::vector<double> mid = midpoint(box);
+  for (double lambda : {1e-3, 1e-6}) {
+    std::vector<double> inner(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i) inner[i] = t[i] + lambda * (mid[i] - t[i]);
+    const ClosureVerdict verdict = grasp_verdict(model, inner);
+    if (verdict.closure == Closure::not_fc && !verdict.solver_failed) return inner;
+  }
+  return t;
+}
+
+}  // namespace
+
+std::string to_string(Closure c) {
+  switch (c) {
+    case Closure::fc: return "fc";
+    case Closure::critical: return "critical";
+    case Closure::not_fc: break;
+  }
+  return "not_fc";
+}
+
+Closure classify(double margin, double tolerance) {
+  if (margin > tolerance) return Closure::fc;
+  if (margin >= -tolerance) return Closure::critical;
+  return Closure::not_fc;
+}
+
+Closure forces_span_plane(const GraspModel& model) {
+  std::vector<double> angles;
+  for (const Primitive& p : model.primitives) angles.push_back(std::atan2(p.force.y(), p.force.x()));
+  std::sort(angles.begin(), angles.end());
+  double gap = angles.front() + 2 * kPi - angles.back();
+  for (std::size_t i = 1; i < angles.size(); ++i) gap = std::max(gap, angles[i] - angles[i - 1]);
+  if (gap < kPi - tol::kAngle) return Closure::fc;
+  if (gap <= kPi + tol::kAngle) return Closure::critical;
+  return Closure::not_fc;
+}
+
+ClosureVerdict certify_box(const GraspModel& model, const std::vector<Interval>& box) {
+  ClosureVerdict v;
+  const Closure span = forces_span_plane(model);
+  if (span != Closure::fc) {
+    v.closure = box_is_point(box) ? span : Closure::not_fc;
+    v.counter_example = midpoint(box);
+    v.reason = "the force directions do not positively span the plane";
+    return v;
+  }
+  v.forces_span = true;
+  const auto unknown = [&v](const std::string& why) {
+    v.closure = Closure::not_fc;
+    v.solver_failed = true;
+    v.reason = "unknown: the certifying LP proved nothing (" + why + ")";
+    return v;
+  };
+  const std::optional<ForceFrame> frame = whitened_frame(model);
+  const double depth = frame ? spanning_depth(model, *frame) : 0.0;
+  if (!(depth > 0)) return unknown("the force directions have no measurable spread");
+  double worst = -std::numeric_limits<double>::infinity();
+  std::vector<double> worst_t;
+  double y_norm = 0.0;
+  for (int sign : {+1, -1}) {
+    const TorqueLpResult r = torque_lp(model, *frame, depth, box, sign);
+    // The LP is feasible from its first basis and every variable is
+    // bounded, so anything but an optimum is a run that proved nothing: no
+    // verdict.
+    if (r.run.outcome != glpk::Outcome::optimal) return unknown(glpk::describe(r.run));
+    y_norm = std::max(y_norm, r.y_norm);
+    if (r.m > worst) {
+      worst = r.m;
+      worst_t = r.t;
+      v.reason = std::string("no combination of the finger forces makes a pure ") +
+                 (sign > 0 ? "counter-clockwise" : "clockwise") + " torque";
+    }
+  }
+  v.margin = -worst * model.length_scale;
+  // The forces are unit vectors correct to a few ulps, and m is recomputed
+  // from them in double, so m is known to about kLpRoundingUlps * eps * |y|
+  // besides kMargin: that is the band in which the grasp is critical.
+  const double band = tol::kMargin + tol::kLpRoundingUlps * std::numeric_limits<double>::epsilon() * y_norm;
+  v.closure = classify(-worst, band);
+  if (v.closure == Closure::fc) {
+    v.reason.clear();
+  } else if (v.closure == Closure::not_fc) {
+    v.counter_example = box_is_point(box) ? worst_t : pull_inside(model, box, worst_t);
+  } else {
+    v.reason = "critical: the lines of action of some forces are concurrent";
+  }
+  return v;
+}
+
+ClosureVerdict grasp_verdict(const GraspModel& model, const std::vector<double>& s) {
+  std::vector<Interval> box;
+  for (double x : s) box.push_back({x, x});
+  return certify_box(model, box);
+}
+
+}  // namespace fcregions

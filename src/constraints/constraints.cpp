@@ -1,0 +1,131 @@
+#include "constraints/constraints.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "base/number_text.hpp"
+#include "base/tolerance.hpp"
+#include "geometry/kinematics.hpp"
+
+namespace fcregions {
+namespace {
+
+// Numbers in the messages: ten significant digits.
+std::string show(double x) { return format_number(x, 10); }
+
+std::string pair_name(const DistanceLimit& d) {
+  return "fingers " + std::to_string(d.i) + " and " + std::to_string(d.j);
+}
+
+// Why the box breaks distance limit k, allowing `slack`.
+std::optional<std::string> distance_violation(const Problem& p, const std::vector<Interval>& box, std::size_t k,
+                                              double slack) {
+  const DistanceLimit& d = p.distances[k];
+  const Edge& e_i = p.polygon.edge(p.fingers[d.i].edge);
+  const Edge& e_j = p.polygon.edge(p.fingers[d.j].edge);
+  const auto broken = [&](const kinematics::Extreme& x, const std::string& bound, double value) {
+    return "distances[" + std::to_string(k) + "]: the grasp (s_" + std::to_string(d.i) + ", s_" +
+           std::to_string(d.j) + ") = (" + show(x.grasp.s_i) + ", " + show(x.grasp.s_j) + ") puts " + pair_name(d) +
+           " " + show(x.distance) + " apart, " + bound + " " + show(value);
+  };
+  if (d.max) {
+    const kinematics::Extreme x = kinematics::max_distance(e_i, box[d.i], e_j, box[d.j]);
+    if (x.distance > *d.max + slack) return broken(x, "more than the max", *d.max);
+  }
+  if (d.min) {
+    const kinematics::Extreme x = kinematics::min_distance(e_i, box[d.i], e_j, box[d.j]);
+    if (x.distance < *d.min - slack) return broken(x, "less than the min", *d.min);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<std::string> distances_violation(const Problem& p, const std::vector<Interval>& box, double slack) {
+  for (std::size_t k = 0; k < p.distances.size(); ++k)
+    if (auto why = distance_violation(p, box, k, slack)) return why;
+  return std::nullopt;
+}
+
+std::vector<Interval> shrunk_about_centres(const Problem& p, const std::vector<Interval>& box, double t) {
+  std::vector<Interval> out = box;
+  for (const DistanceLimit& d : p.distances)
+    for (std::size_t i : {d.i, d.j}) {
+      const double mid = 0.5 * (box[i].lo + box[i].hi), half = 0.5 * t * box[i].length();
+      out[i] = {std::max(box[i].lo, mid - half), std::min(box[i].hi, mid + half)};
+    }
+  return out;
+}
+
+namespace {
+
+// Why the box breaks a limit of the problem that allowed() does not
+// express: a region in no single piece of its finger's allowed set, or a
+// distance limit. Expects a box that passes constraint_violation's other
+// checks (one finite, ordered region per finger).
+std::optional<std::string> hand_violation(const Problem& problem, const std::vector<Interval>& box) {
+  const double slack = tol::kConstraint * problem.length_scale();
+  for (std::size_t i = 0; i < problem.fingers.size(); ++i) {
+    const std::vector<Interval> pieces = problem.allowed_pieces(i);
+    const auto holds = [&](const Interval& piece) {
+      return box[i].lo >= piece.lo - slack && box[i].hi <= piece.hi + slack;
+    };
+    if (std::none_of(pieces.begin(), pieces.end(), holds)) {
+      std::string list;
+      for (const Interval& piece : pieces)
+        list += (list.empty() ? "[" : ", [") + show(piece.lo) + ", " + show(piece.hi) + "]";
+      return "finger " + std::to_string(i) + "'s region [" + show(box[i].lo) + ", " + show(box[i].hi) +
+             "] lies in no piece of its allowed set {" + list + "} (its workspace is an annulus)";
+    }
+  }
+  return distances_violation(problem, box, slack);
+}
+
+}  // namespace
+
+
+std::optional<std::string> constraint_violation(const Problem& problem, const std::vector<Interval>& box) {
+  const double slack = tol::kConstraint * problem.length_scale();
+  const std::size_t n = problem.fingers.size();
+  if (box.size() != n)
+    return "there are " + std::to_string(box.size()) + " regions for " + std::to_string(n) + " fingers";
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::optional<Interval> allowed = problem.allowed(i);
+    const std::string who = "finger " + std::to_string(i);
+    const std::string region =
+        who + "'s region [" + std::to_string(box[i].lo) + ", " + std::to_string(box[i].hi) + "]";
+    // A non-finite or reversed end is a method's bug; NaN would slip through
+    // every comparison below.
+    if (!std::isfinite(box[i].lo) || !std::isfinite(box[i].hi))
+      return region + " has an end that is not a finite number";
+    if (box[i].lo > box[i].hi) return region + " has its ends reversed";
+    if (!allowed) return who + " has no allowed position (its workspace misses its edge)";
+    if (box[i].lo < allowed->lo - slack || box[i].hi > allowed->hi + slack)
+      return region + " leaves its allowed interval [" + std::to_string(allowed->lo) + ", " +
+             std::to_string(allowed->hi) + "]";
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (problem.fingers[i].edge != problem.fingers[j].edge) continue;
+      const double gap = std::max(box[j].lo - box[i].hi, box[i].lo - box[j].hi);
+      if (gap < problem.min_gap - slack)
+        return "fingers " + std::to_string(i) + " and " + std::to_string(j) + " share edge " +
+               std::to_string(problem.fingers[i].edge) + " and their regions are " +
+               (gap < 0 ? "overlapping" : "closer than min_gap");
+    }
+  return hand_violation(problem, box);  // annulus pieces and distance limits
+}
+
+std::optional<std::vector<Interval>> fit_distances(const Problem& problem, const std::vector<Interval>& box) {
+  // No slack here: the fitted box holds with the whole of the checker's.
+  if (!distances_violation(problem, box, 0.0)) return box;
+  if (distances_violation(problem, shrunk_about_centres(problem, box, 0.0), 0.0)) return std::nullopt;
+  double lo = 0.0, hi = 1.0;  // lo holds, hi breaks
+  for (int k = 0; k < 60; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (distances_violation(problem, shrunk_about_centres(problem, box, mid), 0.0) ? hi : lo) = mid;
+  }
+  return shrunk_about_centres(problem, box, lo);
+}
+
+}  // namespace fcregions

@@ -1,0 +1,246 @@
+#include "global/global.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "model/dependent_sets.hpp"
+#include "subspaces/grow.hpp"
+#include "methods/polish.hpp"
+#include "fcregions/result.hpp"
+#include "base/tolerance.hpp"
+#include "constraints/constraints.hpp"
+
+namespace fcregions {
+namespace {
+
+// Fingers i and j on one edge are interchangeable when they have the same
+// primitive forces and the same allowed interval: swapping their positions
+// maps every box to a box with the same lengths and the same verdict, so only
+// the orders listing them by index are needed.
+bool interchangeable(const Problem& problem, const std::vector<Interval>& allowed, std::size_t i, std::size_t j) {
+  return problem.friction_of(i) == problem.friction_of(j) && allowed[i].lo == allowed[j].lo &&
+         allowed[i].hi == allowed[j].hi;
+}
+
+// Every order of the fingers sharing each edge, up to swaps of
+// interchangeable fingers.
+std::vector<EdgeOrder> edge_orders(const Problem& problem, const std::vector<Interval>& allowed) {
+  const std::vector<Finger>& f = problem.fingers;
+  bool shared = false;
+  for (std::size_t i = 0; i < f.size() && !shared; ++i)
+    for (std::size_t j = i + 1; j < f.size() && !shared; ++j) shared = f[i].edge == f[j].edge;
+  if (!shared) return {{}};
+  std::vector<std::size_t> edges;
+  for (const Finger& finger : f) edges.push_back(finger.edge);
+  std::vector<EdgeOrder> orders = same_edge_orders(edges);
+  auto redundant = [&](const EdgeOrder& order) {
+    for (const std::vector<std::size_t>& chain : order)
+      for (std::size_t a = 0; a < chain.size(); ++a)
+        for (std::size_t b = a + 1; b < chain.size(); ++b)
+          if (chain[a] > chain[b] && interchangeable(problem, allowed, chain[a], chain[b])) return true;
+    return false;
+  };
+  orders.erase(std::remove_if(orders.begin(), orders.end(), redundant), orders.end());
+  return orders;
+}
+
+struct Candidate {
+  std::size_t set;
+  double bound;
+};
+
+// Sets whose bound beats `floor`, best first.
+std::vector<Candidate> candidates(const PairLp& lp, std::size_t count, bool ccw, double floor) {
+  std::vector<Candidate> out;
+  for (std::size_t k = 0; k < count; ++k) {
+    const double bound = ccw ? lp.ccw_bound(k) : lp.cw_bound(k);
+    if (bound > floor) out.push_back({k, bound});
+  }
+  std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.bound > b.bound; });
+  return out;
+}
+
+// One bounding set at a corner grasp: its forces, its torque there, and
+// where its lines of action meet (exactly when the torque is 0): a point for
+// a triple (the two most transversal lines meet there), the common line
+// (through both contacts) for an antiparallel pair.
+BoundingSet bounding_set(const Problem& problem, const ClosureModel& closure, std::size_t set,
+                         const std::vector<double>& grasp, BoundingRole role) {
+  const DependentSet& v = closure.sets()[set];
+  BoundingSet out;
+  out.role = role;
+  std::vector<Vec2> contacts, directions;
+  for (std::size_t m : v.members) {
+    const Primitive& p = closure.model().primitives[m];
+    out.forces.push_back(label(p));
+    contacts.push_back(problem.polygon.edge(problem.fingers[p.finger].edge).point_at(grasp[p.finger]));
+    directions.push_back(p.force);
+  }
+  out.grasp = grasp;
+  out.torque = closure.torques()[set].at(grasp);
+  if (contacts.size() == 2) {
+    out.line = std::array<Vec2, 2>{contacts[0], contacts[1]};
+    return out;
+  }
+  std::size_t a = 0, b = 1;
+  for (std::size_t x = 0; x < 3; ++x)
+    for (std::size_t y = x + 1; y < 3; ++y)
+      if (std::abs(cross(directions[x], directions[y])) > std::abs(cross(directions[a], directions[b]))) a = x, b = y;
+  const double s = cross(contacts[b] - contacts[a], directions[b]) / cross(directions[a], directions[b]);
+  const Vec2 point = contacts[a] + s * directions[a];
+  out.point = point;
+  return out;
+}
+
+}  // namespace
+
+bool within_one_subspace(const GraspModel& model, const DependentSet& v, const DependentSet& w) {
+  std::vector<std::size_t> forces = v.members;
+  for (std::size_t m : w.members)
+    if (std::find(forces.begin(), forces.end(), m) == forces.end()) forces.push_back(m);
+  if (forces.size() > 4) return false;
+  GraspModel four = model;
+  four.primitives.clear();
+  for (std::size_t m : forces) four.primitives.push_back(model.primitives[m]);
+  return forces_span_plane(four) == Closure::fc;
+}
+
+namespace {
+
+// The pairs of one order (its PairLp) whose box beats `incumbent`: the best
+// of them goes into `best`, and `incumbent` rises to its length.
+void search_order(const ClosureModel& closure, const PairLp& lp, GlobalScope scope, double& incumbent,
+                  std::optional<GlobalOptimum>& best, GlobalStats& stats) {
+  const std::vector<DependentSet>& sets = closure.sets();
+  if (lp.length_cap() <= incumbent) return;
+  const std::vector<Candidate> ccw = candidates(lp, sets.size(), true, incumbent);
+  const std::vector<Candidate> cw = candidates(lp, sets.size(), false, incumbent);
+  for (const Candidate& v : ccw) {
+    if (v.bound <= incumbent) break;
+    for (const Candidate& w : cw) {
+      if (w.bound <= incumbent) break;
+      if (w.set == v.set) continue;
+      if (scope == GlobalScope::single_subspace && !within_one_subspace(closure.model(), sets[v.set], sets[w.set]))
+        continue;
+      ++stats.pairs_solved;
+      // The closed form bounds the pair's optimum (it is the optimum
+      // without order constraints); only a pair whose bound beats the
+      // incumbent (by more than kPairTieUlps with order constraints) is
+      // solved, and the incumbent rises only to a length that a box attains.
+      const double tie =
+          lp.has_order_constraints() ? kPairTieUlps * std::numeric_limits<double>::epsilon() / 2 * incumbent : 0.0;
+      if (lp.closed_form(v.set, w.set) > incumbent + tie) {
+        std::optional<PairBox> box = lp.solve(v.set, w.set);
+        // Without a box, the pair ran the simplex exactly when it has order constraints.
+        stats.simplex_solves += box ? box->by_simplex : lp.has_order_constraints();
+        if (box && box->length > incumbent) {
+          incumbent = box->length;
+          best = GlobalOptimum{std::move(*box), v.set, w.set, {}};
+        }
+      }
+      // Without order constraints and without a common finger, the pair's
+      // optimum is min(v.bound, w.bound), which no later w can beat.
+      if (!lp.has_order_constraints() && lp.disjoint(v.set, w.set)) break;
+    }
+  }
+}
+
+// Orders of the shared-edge fingers beyond which best_of_each_order gives
+// nothing: each order is a whole pair search, and each of its boxes is
+// polished from up to 2^5 + 1 starts (limit_polish.cpp).
+constexpr std::size_t kMaxOrderStarts = 6;
+
+// Under distance limits, the best box of each order of the shared-edge
+// fingers (none when no finger shares an edge, or more than
+// kMaxOrderStarts orders): the limits can keep the best order's box far from
+// every box that keeps them, and the polish (limit_polish.hpp) keeps the
+// order of its start. Interchangeable fingers (above) count: a distance
+// limit may hold one of them and not the other.
+std::vector<std::vector<Interval>> best_of_each_order(const Problem& problem, const ClosureModel& closure,
+                                                      const std::vector<Interval>& allowed) {
+  std::vector<std::size_t> edges;
+  for (const Finger& finger : problem.fingers) edges.push_back(finger.edge);
+  std::vector<EdgeOrder> orders = same_edge_orders(edges);
+  std::vector<std::vector<Interval>> out;
+  if (orders.size() < 2 || orders.size() > kMaxOrderStarts) return out;
+  GlobalStats stats;
+  for (EdgeOrder& order : orders) {
+    double incumbent = tol::kRegion * closure.model().length_scale;
+    std::optional<GlobalOptimum> best;
+    search_order(closure, PairLp(closure, allowed, std::move(order), problem.min_gap), GlobalScope::whole_fc_space,
+                 incumbent, best, stats);
+    if (best) out.push_back(std::move(best->best.box));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<GlobalOptimum> global_optimum(const Problem& problem, const ClosureModel& closure,
+                                            const std::vector<Interval>& allowed, GlobalScope scope) {
+  std::optional<GlobalOptimum> best;
+  GlobalStats stats;
+  stats.sets = closure.sets().size();
+  double incumbent = tol::kRegion * closure.model().length_scale;
+  for (EdgeOrder& order : edge_orders(problem, allowed)) {
+    ++stats.edge_orders;
+    search_order(closure, PairLp(closure, allowed, std::move(order), problem.min_gap), scope, incumbent, best, stats);
+  }
+  if (best) best->stats = stats;
+  return best;
+}
+
+MethodOutcome solve_global(const SolveContext& context) {
+  MethodOutcome out;
+  const std::optional<GlobalOptimum> optimum = global_optimum(context.problem, context.closure, context.allowed);
+  if (!optimum) {
+    out.reason = "no independent regions of positive length: no pair of dependent force sets certifies a box "
+                 "within the constraints";
+    return out;
+  }
+  const ClosureModel& closure = context.closure;
+  const std::vector<Interval>& box = optimum->best.box;
+  out.box = box;
+  // Under distance limits the box is the bound. The answer is the best of
+  // that box, the best box of each order of the shared-edge fingers and
+  // optimize's (which keeps the limits in its NLopt run), each polished
+  // within the limits from slid starts too, and of optimize's grown and the
+  // heuristic's as found and grown (what solve() makes of theirs, so
+  // global >= optimize >= heuristic), polished as they are
+  // (limit_polish.hpp).
+  if (!context.distances.empty()) {
+    std::vector<std::pair<std::vector<Interval>, bool>> starts{{box, true}};  // (box, slid starts too)
+    const auto add = [&](std::vector<Interval> start, bool slide) {  // once: a start costs up to 2^5 + 1 SLSQP runs
+      const auto same = [&](const std::pair<std::vector<Interval>, bool>& b) {
+        return std::equal(b.first.begin(), b.first.end(), start.begin(), start.end(),
+                          [](const Interval& x, const Interval& y) { return x.lo == y.lo && x.hi == y.hi; });
+      };
+      if (std::none_of(starts.begin(), starts.end(), same)) starts.emplace_back(std::move(start), slide);
+    };
+    for (std::vector<Interval>& b : best_of_each_order(context.problem, closure, context.allowed))
+      add(std::move(b), true);
+    const auto add_method = [&](const MethodOutcome& o, bool slide) {  // as found (slid too), and grown
+      if (!o.box || constraint_violation(context.problem, *o.box)) return;
+      add(*o.box, slide);
+      add(grow_regions(context.problem, closure, *o.box), false);
+    };
+    const Seeds seeds = context.seeds(context);
+    add_method(seeds.optimize, true);
+    add_method(seeds.heuristic, false);
+    for (const auto& [start, slide] : starts) {
+      std::optional<std::vector<Interval>> polished = polish_within_distances(context, start, slide);
+      if (polished && (!out.within_distances || min_length(*polished) > min_length(*out.within_distances)))
+        out.within_distances = std::move(polished);
+    }
+  }
+  GlobalDetails& details = out.details.emplace<GlobalDetails>();
+  details.bounding_sets = std::vector<BoundingSet>{
+      bounding_set(context.problem, closure, optimum->ccw_set, closure.low_corner(box), BoundingRole::ccw),
+      bounding_set(context.problem, closure, optimum->cw_set, closure.high_corner(box), BoundingRole::cw)};
+  const GlobalStats& s = optimum->stats;
+  details.search = GlobalSearch{s.sets, s.sets * s.sets, s.pairs_solved, s.simplex_solves, s.edge_orders};
+  return out;
+}
+
+}  // namespace fcregions

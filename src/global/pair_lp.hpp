@@ -1,0 +1,109 @@
+#pragma once
+// The max-min LP of one pair of dependent sets (docs/theory.md sections 5
+// and 6 hold the proofs).
+//
+// For a set v that is to make the counter-clockwise pure torque and a set w
+// that is to make the clockwise one, the best box whose regions all have one
+// length z is
+//   maximise z  s.t.  lo_i <= a_i,  a_i + z <= hi_i      (allowed intervals)
+//                     fingers on one edge in a given order, min_gap apart,
+//                     T_v(low corner) >= 0,  T_w(high corner) <= 0,
+// which by the two-corner theorem says exactly "the box is independent and
+// v, w certify it". It is solved in the frame x_i = o * s_i (o the polygon's
+// orientation), where every T is nondecreasing and the low corner holds the
+// lower ends.
+//
+// Closed form, when no two fingers share an edge (Farkas' lemma on the two
+// coupling constraints, the box kept): with c, d the frame coefficients of
+// T_v, T_w, S their sums and len_i = hi_i - lo_i,
+//   z* = min( min_i len_i,  -T_w(lo) / S_w,  min over theta of z_theta ),
+//   z_theta = [T_v(lo) - theta T_w(lo) + sum_{e_i > 0} e_i len_i]
+//             / [theta S_w + sum_{e_i > 0} e_i],     e_i = c_i - theta d_i,
+// over theta in {0} and the ratios c_i / d_i of the fingers both sets use
+// (theta = 0 gives T_v(hi) / S_v). With shared edges this value, which
+// ignores the order constraints, is an upper bound; when the box the closed
+// form builds keeps the order it is the optimum, otherwise the exact
+// optimum comes from a small simplex (simplex.hpp).
+
+#include <algorithm>
+#include <optional>
+#include <vector>
+
+#include "subspaces/box_lp.hpp"  // EdgeOrder, chain_capacity
+#include "model/dependent_sets.hpp"
+#include "closure/closure_model.hpp"
+#include "fcregions/problem.hpp"
+
+namespace fcregions {
+
+struct PairBox {
+  double length = 0.0;        // z
+  std::vector<Interval> box;  // one region per finger, each of length z
+  bool by_simplex = false;    // solved by the simplex, not in closed form
+};
+
+class PairLp {
+ public:
+  // `allowed[i]`: finger i's allowed interval. Set indices below refer to
+  // closure.sets() (and closure.torques()); `closure` must outlive this.
+  PairLp(const ClosureModel& closure, const std::vector<Interval>& allowed, EdgeOrder order, double min_gap);
+
+  // The largest length the kinematic constraints alone allow.
+  double length_cap() const { return cap_; }
+  // Bounds from one set alone: no box certified by (v, w) is longer than
+  // min(ccw_bound(v), cw_bound(w)); both include length_cap().
+  double ccw_bound(std::size_t v) const { return ccw_bound_[v]; }
+  double cw_bound(std::size_t w) const { return cw_bound_[w]; }
+  // Whether v and w use no common finger: then, without order constraints,
+  // the optimum of the pair is min(ccw_bound(v), cw_bound(w)).
+  bool disjoint(std::size_t v, std::size_t w) const;
+  bool has_order_constraints() const { return !chains_.empty(); }
+
+  // The closed form above: the exact optimum of the pair without order
+  // constraints, an upper bound with them. Negative when no box exists.
+  double closed_form(std::size_t v, std::size_t w) const;
+  // That optimum with a box of its length, built in closed form (order
+  // constraints ignored); nothing when it is negative.
+  std::optional<PairBox> solve_by_closed_form(std::size_t v, std::size_t w) const;
+  // The exact optimum with a box attaining it: the closed form without
+  // order constraints; with them the closed form when its box keeps them
+  // (the relaxation's optimum is then feasible), the simplex otherwise;
+  // nothing when no box of length >= 0 exists.
+  std::optional<PairBox> solve(std::size_t v, std::size_t w) const;
+  // The same by the dense simplex alone, order constraints or not.
+  std::optional<PairBox> solve_by_simplex(std::size_t v, std::size_t w) const;
+
+ private:
+  // T in the frame: constant + sum coef[k] * x[finger[k]], coef >= 0. From
+  // the cone rows (closure.cone_torques()): the closed form and the simplex
+  // are unchanged by a positive factor of a row, and those rows are exact
+  // where the data are (friction 0.5 on a square gives exactly 0.5 w).
+  struct FrameRow {
+    TorqueRow row;
+    double slope = 0.0;     // sum of coef
+    double at_lo = 0.0;     // T(lo)
+  };
+  // d T / d x_i in the frame, >= 0 by docs/theory.md section 3 (kappa = o cos phi);
+  // max() only guards the rounding of cos phi for enormous friction. Looked
+  // up in the sets' dense forms: the closed form does it by finger.
+  double frame(double coefficient) const { return std::max(0.0, orientation_ * coefficient); }
+  double coefficient(std::size_t set, std::size_t finger) const {
+    return frame(closure_->sets()[set].cone_torque.coef[finger]);
+  }
+  // Whether a box keeps every chain's order, min_gap apart.
+  bool keeps_order(const PairBox& box) const;
+  PairBox to_arc_length(const std::vector<double>& low_ends, double z) const;
+  PairBox closed_form_box(std::size_t v, std::size_t w, double z) const;
+
+  const ClosureModel* closure_;
+  int orientation_;
+  double scale_;  // the length scale L
+  std::vector<double> lo_, hi_;  // allowed intervals in the frame
+  std::vector<std::vector<std::size_t>> chains_;  // shared-edge fingers by increasing frame coordinate
+  double gap_;
+  double cap_;
+  std::vector<FrameRow> rows_;
+  std::vector<double> ccw_bound_, cw_bound_;
+};
+
+}  // namespace fcregions

@@ -1,0 +1,222 @@
+#include "io/result_json.hpp"
+
+#include <cmath>
+
+#include "io/method_details_json.hpp"
+#include "model/problem_json.hpp"
+#include "base/tolerance.hpp"
+
+namespace fcregions {
+
+using nlohmann::json;
+
+json to_json(const Result& result, const Problem& problem) {
+  json regions = json::array();
+  for (const Region& r : result.regions) {
+    const Edge& e = problem.polygon.edge(problem.fingers[r.finger].edge);
+    const Vec2 from = e.point_at(r.s.lo), to = e.point_at(r.s.hi);
+    regions.push_back({{"finger", r.finger},
+                       {"edge", problem.fingers[r.finger].edge},
+                       {"s", {r.s.lo, r.s.hi}},
+                       {"from", {from.x(), from.y()}},
+                       {"to", {to.x(), to.y()}},
+                       {"length", r.s.length()}});
+  }
+  json j = {{"problem", result.problem},
+            {"method", result.method},
+            {"status", to_string(result.status)}};
+  if (result.status != Status::found) j["reason"] = result.reason;
+  if (result.refusal)
+    j["refusal"] = {{"count", result.refusal->count}, {"value", result.refusal->value}, {"limit", result.refusal->limit}};
+  j["min_length"] = result.min_length();
+  j["regions"] = regions;
+  j["certified"] = result.certified;
+  if (result.quality) {
+    const BoxQuality& q = *result.quality;
+    j["quality"] = {{"epsilon", q.epsilon},
+                    {"grasp", q.grasp},
+                    {"direction", {q.direction[0], q.direction[1], q.direction[2]}},
+                    {"torque_scale", q.torque_scale}};
+  }
+  if (result.bounds)
+    j["bounds"] = {{"lower", result.min_length()},
+                   {"upper", result.bounds->upper},
+                   {"gap", result.bounds->upper - result.min_length()},
+                   {"upper_is", to_string(result.bounds->kind)}};
+  if (result.threshold)
+    j["threshold"] = {{"min_quality", result.threshold->min_quality},
+                      {"regions", to_string(result.threshold->made)},
+                      {"cuts", result.threshold->cuts}};
+  j["seconds"] = result.seconds;
+  const json details = details_json(result.details);
+  for (auto it = details.begin(); it != details.end(); ++it) j[it.key()] = it.value();
+  return j;
+}
+
+namespace {
+
+// n finite numbers at `field` of `j`.
+std::vector<double> numbers(const json& j, const std::string& field, std::size_t n) {
+  if (!j.is_array() || j.size() != n)
+    throw InputError(field, "must be an array of " + std::to_string(n) + " numbers");
+  std::vector<double> x;
+  for (const json& v : j) {
+    if (!v.is_number() || !std::isfinite(v.get<double>())) throw InputError(field, "must hold finite numbers");
+    x.push_back(v.get<double>());
+  }
+  return x;
+}
+
+double positive_number(const json& j, const std::string& field, bool zero_allowed) {
+  if (!j.is_number() || !std::isfinite(j.get<double>()) || j.get<double>() < 0 || (!zero_allowed && j.get<double>() == 0))
+    throw InputError(field, zero_allowed ? "must be a finite number >= 0" : "must be a finite number > 0");
+  return j.get<double>();
+}
+
+// The "quality" object that to_json writes, for a problem with n fingers.
+BoxQuality parse_quality(const json& j, std::size_t n) {
+  if (!j.is_object()) throw InputError("quality", "must be an object {epsilon, grasp, direction, torque_scale}");
+  auto field = [&](const char* key) -> const json& {
+    const auto it = j.find(key);
+    if (it == j.end()) throw InputError(std::string("quality.") + key, "is required");
+    return *it;
+  };
+  BoxQuality q;
+  q.epsilon = positive_number(field("epsilon"), "quality.epsilon", true);
+  q.grasp = numbers(field("grasp"), "quality.grasp", n);
+  const std::vector<double> u = numbers(field("direction"), "quality.direction", 3);
+  q.direction = {u[0], u[1], u[2]};
+  q.torque_scale = positive_number(field("torque_scale"), "quality.torque_scale", false);
+  return q;
+}
+
+// The "bounds" object that to_json writes (lower and gap follow from the
+// regions and are not read).
+LengthBounds parse_bounds(const json& j) {
+  const auto kind = j.is_object() ? j.find("upper_is") : j.end();
+  if (kind == j.end() || !kind->is_string() || (*kind != "proven" && *kind != "relaxation"))
+    throw InputError("bounds.upper_is", "must be \"proven\" or \"relaxation\"");
+  const auto upper = j.find("upper");
+  if (upper == j.end()) throw InputError("bounds.upper", "is required");
+  return {*kind == "proven" ? LengthBounds::Kind::proven : LengthBounds::Kind::relaxation,
+          positive_number(*upper, "bounds.upper", true)};
+}
+
+// The "threshold" object that to_json writes.
+ThresholdRegions parse_threshold(const json& j) {
+  if (!j.is_object()) throw InputError("threshold", "must be an object {min_quality, regions, cuts}");
+  ThresholdRegions t;
+  const auto q = j.find("min_quality");
+  if (q == j.end()) throw InputError("threshold.min_quality", "is required");
+  t.min_quality = positive_number(*q, "threshold.min_quality", true);
+  const auto made = j.find("regions");
+  bool known = false;
+  for (ThresholdRegions::Made m :
+       {ThresholdRegions::Made::shrunk, ThresholdRegions::Made::improved, ThresholdRegions::Made::optimal})
+    if (made != j.end() && made->is_string() && *made == to_string(m)) t.made = m, known = true;
+  if (!known) throw InputError("threshold.regions", "must be \"shrunk\", \"improved\" or \"optimal\"");
+  const auto cuts = j.find("cuts");
+  if (cuts == j.end() || !cuts->is_number_unsigned()) throw InputError("threshold.cuts", "must be an integer >= 0");
+  t.cuts = cuts->get<std::size_t>();
+  return t;
+}
+
+}  // namespace
+
+Status parse_status(const json& j) {
+  const auto status = j.find("status");
+  const std::optional<Status> s =
+      status != j.end() && status->is_string() ? status_from_string(status->get<std::string>()) : std::nullopt;
+  if (!s) throw InputError("status", "must be \"found\", \"none\" or \"refused\"");
+  return *s;
+}
+
+std::optional<std::string> result_file_text(const std::vector<Result>& results, const Problem& problem) {
+  json out = json::array();
+  for (const Result& r : results) {
+    if (r.failed_certificate()) return std::nullopt;
+    out.push_back(to_json(r, problem));
+  }
+  return (results.size() == 1 ? out[0] : out).dump(2, ' ', false, json::error_handler_t::replace) + "\n";
+}
+
+Result parse_result(const json& j, const Problem& problem) {
+  if (!j.is_object()) throw InputError("", "the result must be a JSON object");
+  Result r;
+  r.problem = j.value("problem", std::string());
+  r.method = j.value("method", std::string());
+  r.status = parse_status(j);
+  r.details = parse_details(j);
+  if (r.status != Status::found) {
+    r.reason = j.value("reason", std::string());
+    return r;
+  }
+  const auto regions = j.find("regions");
+  if (regions == j.end() || !regions->is_array()) throw InputError("regions", "must be an array");
+  const std::size_t n = problem.fingers.size();
+  if (regions->size() != n)
+    throw InputError("regions", "has " + std::to_string(regions->size()) + " entries, the problem has " +
+                                    std::to_string(n) + " fingers");
+  r.regions.resize(n);
+  std::vector<bool> seen(n, false);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::string path = "regions[" + std::to_string(k) + "]";
+    const json& jr = (*regions)[k];
+    if (!jr.is_object()) throw InputError(path, "must be an object");
+    const auto finger = jr.find("finger");
+    if (finger == jr.end() || !finger->is_number_integer() || finger->get<long long>() < 0 ||
+        finger->get<long long>() >= static_cast<long long>(n))
+      throw InputError(path + ".finger", "must be a finger index 0 ... " + std::to_string(n - 1));
+    const auto i = finger->get<std::size_t>();
+    if (seen[i]) throw InputError(path + ".finger", "finger " + std::to_string(i) + " appears twice");
+    seen[i] = true;
+    const auto s = jr.find("s");
+    if (s == jr.end() || !s->is_array() || s->size() != 2 || !(*s)[0].is_number() || !(*s)[1].is_number())
+      throw InputError(path + ".s", "must be an interval [s0, s1] of numbers");
+    const double lo = (*s)[0].get<double>(), hi = (*s)[1].get<double>();
+    const double length = problem.polygon.edge(problem.fingers[i].edge).length;
+    const double slack = tol::kClip * length;
+    if (!std::isfinite(lo) || !std::isfinite(hi) || lo >= hi || lo < -slack || hi > length + slack)
+      throw InputError(path + ".s", "must be an interval [s0 < s1] on the edge, whose length is " +
+                                        std::to_string(length));
+    const auto edge = jr.find("edge");
+    if (edge != jr.end() && (!edge->is_number_unsigned() || edge->get<std::size_t>() != problem.fingers[i].edge))
+      throw InputError(path + ".edge", edge->dump() + " is not the edge of finger " + std::to_string(i) +
+                                           " in the problem (" + std::to_string(problem.fingers[i].edge) + ")");
+    r.regions[i] = Region{i, {std::max(lo, 0.0), std::min(hi, length)}};
+  }
+  if (const auto q = j.find("quality"); q != j.end()) r.quality = parse_quality(*q, n);
+  if (const auto b = j.find("bounds"); b != j.end()) r.bounds = parse_bounds(*b);
+  if (const auto t = j.find("threshold"); t != j.end()) r.threshold = parse_threshold(*t);
+  return r;
+}
+
+namespace {
+
+// One result, or a non-empty array of them; errors in an array are
+// prefixed with the entry's index.
+std::vector<Result> parse_result_file(const json& j, const Problem& problem) {
+  if (!j.is_array()) return {parse_result(j, problem)};
+  if (j.empty()) throw InputError("", "is an empty array: there is no result to check");
+  std::vector<Result> out;
+  for (std::size_t k = 0; k < j.size(); ++k) try {
+      out.push_back(parse_result(j[k], problem));
+    } catch (const InputError& e) {
+      const std::string where = "[" + std::to_string(k) + "]";
+      throw InputError(e.field().empty() ? where : where + "." + e.field(),
+                       std::string(e.what()).substr(e.field().empty() ? 0 : e.field().size() + 2));
+    }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Result> load_result_file(const std::string& path, const Problem& problem) {
+  return parse_result_file(read_json_file(path), problem);
+}
+
+std::vector<Result> parse_result_file_text(const std::string& text, const Problem& problem) {
+  return parse_result_file(parse_json_text(text), problem);
+}
+
+}  // namespace fcregions

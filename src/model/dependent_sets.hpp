@@ -1,0 +1,70 @@
+#pragma once
+// Minimal positively dependent sets of force directions (docs/theory.md section 2).
+//
+// A set v of primitive forces is minimal positively dependent when some
+// weights lambda > 0 give sum lambda_j f_j = 0 and no proper subset does:
+// an antiparallel pair, or a triple whose directions have the origin strictly
+// inside their triangle. The weights are fixed by the directions alone; we
+// normalise them to sum to 1. The combined torque
+//   T_v(t) = sum_{j in v} lambda_j tau_j(t)
+// is then the pure torque that the forces of v make together, affine in the
+// arc lengths; T_v = 0 exactly when their lines of action are concurrent
+// (collinear for a pair): a critical grasp.
+//
+// Tolerance: a pair counts as antiparallel when |f_a x f_b| <= tol::kAngle;
+// a triple counts only when each of its weights, before normalising, exceeds
+// tol::kAngle (a smaller weight is the limit of an antiparallel pair, which
+// the pair already covers).
+//
+// A triple's weights are the cross products of its other two forces, taken
+// with accurate_cross (vec2.hpp): on a needle with friction the three forces
+// of a triple can be nearly collinear, every weight of order 1e-9, and plain
+// cross products would be off by 1e-8 relative, which torques of order L
+// turn into errors of T_v far beyond the critical band.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "model/affine.hpp"
+#include "fcregions/problem.hpp"
+
+namespace fcregions {
+
+struct DependentSet {
+  std::vector<std::size_t> members;  // indices into GraspModel::primitives, increasing
+  std::vector<double> weights;       // lambda, same order, positive, summing to 1
+  AffineForm torque;                 // T_v as a function of the arc lengths
+  // A positive multiple of T_v computed from the cone edges (wrench.hpp),
+  // without the rounding of cos phi: exact on axis-parallel dyadic data. Its
+  // sign and its zero set are T_v's, not its scale: the pair LP, whose
+  // answer no positive factor of a row changes, reads it; margins read
+  // `torque`.
+  AffineForm cone_torque;
+};
+
+// The weights of a minimal positively dependent pair or triple of unit
+// vectors (normalised to sum to 1), or an empty vector when the vectors are
+// not one under the tolerance above.
+std::vector<double> dependence_weights(const std::vector<Vec2>& forces);
+
+// T_v of one dependent set, stored flat: a set has at most three forces, so
+// at most three fingers. Unused slots have coefficient 0 and finger 0.
+struct TorqueRow {
+  double constant = 0.0;
+  std::array<double, 3> coef{};
+  std::array<std::uint32_t, 3> finger{};
+
+  double at(const double* t) const {
+    return constant + coef[0] * t[finger[0]] + coef[1] * t[finger[1]] + coef[2] * t[finger[2]];
+  }
+  double at(const std::vector<double>& t) const { return at(t.data()); }
+  // d T_v / d t_i.
+  double coefficient(std::size_t i) const;
+};
+
+// Every minimal positively dependent set of the model's primitive forces, in
+// lexicographic order of members (pairs and triples interleaved).
+std::vector<DependentSet> dependent_sets(const GraspModel& model);
+
+}  // namespace fcregions

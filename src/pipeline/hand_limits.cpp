@@ -1,0 +1,168 @@
+#include "pipeline/hand_limits.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "subspaces/grow.hpp"
+#include "geometry/kinematics.hpp"
+#include "io/method_details_json.hpp"
+#include "fcregions/result.hpp"
+#include "base/number_text.hpp"
+#include "base/tolerance.hpp"
+#include "constraints/constraints.hpp"
+
+namespace fcregions::hand_limits {
+namespace {
+
+// Numbers in the messages: ten significant digits.
+std::string show(double x) { return format_number(x, 10); }
+
+// One combination of pieces as an ordinary problem: each finger's reach is
+// its piece (so allowed() is the piece), no workspace, no distance limit,
+// no threshold.
+struct Combination {
+  std::vector<Interval> pieces;
+  double bound = 0.0;  // the smallest piece length: no region is longer
+};
+
+Problem ordinary(const Problem& p, const std::vector<Interval>& pieces) {
+  Problem out = p;
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    out.fingers[i].reach = pieces[i];
+    out.fingers[i].workspace.reset();
+  }
+  out.distances.clear();
+  out.min_quality.reset();  // the threshold stage runs on the whole problem, after the combinations
+  return out;
+}
+
+std::vector<Combination> combinations(const Problem& p) {
+  std::vector<Combination> all{{{}, std::numeric_limits<double>::infinity()}};
+  for (std::size_t i = 0; i < p.fingers.size(); ++i) {
+    std::vector<Combination> next;
+    for (const Interval& piece : p.allowed_pieces(i))
+      for (Combination c : all) {
+        c.pieces.push_back(piece);
+        c.bound = std::min(c.bound, piece.length());
+        next.push_back(std::move(c));
+      }
+    all = std::move(next);
+  }
+  std::stable_sort(all.begin(), all.end(), [](const Combination& a, const Combination& b) { return a.bound > b.bound; });
+  return all;
+}
+
+// The distance limits that some grasp of the pieces breaks: the others
+// constrain nothing there, and a method that honours limits itself sees the
+// same problem as without them.
+std::vector<DistanceLimit> limits_that_bind(const Problem& p, const std::vector<Interval>& pieces) {
+  std::vector<DistanceLimit> out;
+  for (const DistanceLimit& d : p.distances) {
+    const Edge& e_i = p.polygon.edge(p.fingers[d.i].edge);
+    const Edge& e_j = p.polygon.edge(p.fingers[d.j].edge);
+    if ((d.max && kinematics::max_distance(e_i, pieces[d.i], e_j, pieces[d.j]).distance > *d.max) ||
+        (d.min && kinematics::min_distance(e_i, pieces[d.i], e_j, pieces[d.j]).distance < *d.min))
+      out.push_back(d);
+  }
+  return out;
+}
+
+// No box in the pieces whose regions keep every max distance limit (with
+// the checker's slack) has a longer min length than this.
+double max_limits_bound(const Problem& p, const std::vector<Interval>& pieces) {
+  double bound = std::numeric_limits<double>::infinity();
+  for (const DistanceLimit& d : p.distances)
+    if (d.max)
+      bound = std::min(bound, kinematics::longest_within_max(p.polygon.edge(p.fingers[d.i].edge), pieces[d.i],
+                                                             p.polygon.edge(p.fingers[d.j].edge), pieces[d.j], *d.max,
+                                                             tol::kConstraint * p.length_scale()));
+  return bound;
+}
+
+}  // namespace
+
+bool active(const Problem& problem) {
+  if (!problem.distances.empty()) return true;
+  for (const Finger& f : problem.fingers)
+    if (f.workspace && f.workspace->inner_radius > 0) return true;
+  return false;
+}
+
+double combination_count(const Problem& problem) {
+  double n = 1;
+  for (std::size_t i = 0; i < problem.fingers.size(); ++i) n *= static_cast<double>(problem.allowed_pieces(i).size());
+  return n;
+}
+
+MethodOutcome run_combinations(const Problem& problem, const ClosureModel& closure,
+                               const std::function<MethodOutcome(const SolveContext&)>& method) {
+  const double region = tol::kRegion * problem.length_scale();
+  const std::vector<Combination> all = combinations(problem);
+  MethodOutcome best;
+  double incumbent = region;  // a box must beat it to count as a region
+  std::size_t tried = 0;
+  double unfitted = 0.0;
+  MethodDetails first_counters;  // a none answer's: the first combination's counters
+  for (const Combination& c : all) {
+    if (c.bound <= incumbent + (best.box ? region : 0.0)) {  // by decreasing bound: none later can beat it
+      unfitted = std::max(unfitted, c.bound);
+      break;
+    }
+    ++tried;
+    const Problem sub = ordinary(problem, c.pieces);
+    MethodOutcome out = method(SolveContext{sub, closure, c.pieces, limits_that_bind(problem, c.pieces)});
+    if (tried == 1) first_counters = counters_only(out.details);
+    if (!out.box) {
+      if (!best.box && best.reason.empty()) best.reason = std::move(out.reason);
+      continue;
+    }
+    // A box outside its combination's constraints is the method's bug:
+    // solve() reports it uncertified, as without kinematic limits.
+    const std::vector<Interval> as_found = *out.box;
+    if (!constraint_violation(sub, as_found)) out.box = grow_regions(sub, closure, as_found);
+    std::optional<std::vector<Interval>> fitted = fit_distances(problem, *out.box);
+    // Growing past a limit and shrinking back about the centres can lose
+    // what the method had (optimize keeps the limits itself): keep the
+    // better of the box grown and fitted and the box as found, fitted.
+    if (!problem.distances.empty() && !constraint_violation(sub, as_found))
+      if (const auto kept = fit_distances(problem, as_found); kept && (!fitted || min_length(*kept) > min_length(*fitted)))
+        fitted = kept;
+    if (out.within_distances)  // the method's own box within the limits (global's polish)
+      if (const auto kept = fit_distances(problem, *out.within_distances);
+          kept && (!fitted || min_length(*kept) > min_length(*fitted)))
+        fitted = kept;
+    // The method's own value bounds this combination; when fitting shrank
+    // it, so does the longest pair within each maximum (else that pair
+    // bound is at least the fitted box's length, and costs milliseconds).
+    const double relaxed = min_length(*out.box);
+    unfitted = std::max(unfitted, fitted && min_length(*fitted) == relaxed
+                                      ? relaxed
+                                      : std::min(relaxed, max_limits_bound(problem, c.pieces)));
+    if (!fitted) {
+      if (!best.box && best.reason.empty())
+        best.reason = "the centre of the regions found breaks a distance limit: " +
+                      *distances_violation(problem, shrunk_about_centres(problem, *out.box, 0.0), 0.0);
+      continue;
+    }
+    const double length = min_length(*fitted);
+    if (length <= region && !best.box && best.reason.empty())
+      best.reason = "shrunk to meet the distance limits, the regions are too short (" + show(length) + ")";
+    if (length <= incumbent) continue;
+    incumbent = length;
+    best = MethodOutcome{};
+    best.box = fitted;
+    best.details = std::move(out.details);
+  }
+  if (!best.box && all.size() > 1)
+    best.reason = "none of the " + std::to_string(tried) + " combinations of annulus pieces tried (of " +
+                  std::to_string(all.size()) + ") holds regions" + (best.reason.empty() ? "" : "; the first: ") +
+                  best.reason;
+  if (!best.box && best.reason.empty()) best.reason = "every allowed piece is too short to hold a region";
+  if (!best.box) best.details = std::move(first_counters);
+  best.unfitted = unfitted;
+  return best;
+}
+
+}  // namespace fcregions::hand_limits

@@ -1,0 +1,90 @@
+#pragma once
+// The Ferrari-Canny quality epsilon of a grasp and its exact worst case over
+// a box of contact positions (definitions and proofs in docs/quality.md).
+//
+// The primitive wrenches of a grasp are w_j = (f_j, tau_j / rho): the unit
+// primitive forces of wrench.hpp and their torques about the centre of mass
+// divided by the torque scale rho (torque_scale()). With the support function
+// h(u) = max_j u . w_j over unit vectors u of R^3, the quality is
+//   epsilon = max(0, min_u h(u)),
+// the radius of the largest ball about the origin inside the convex hull of
+// the w_j: positive exactly for FC grasps, 0 for every other grasp (critical
+// or not FC). Scaling the polygon and the centre of mass by s scales tau and
+// the default rho alike, so epsilon is dimensionless and unchanged (an
+// explicit torque_scale must be scaled with the problem for that).
+//
+// Over a box of contact positions, with A = ClosureModel::low_corner and
+// B = ClosureModel::high_corner (the corners where every T_v is smallest and
+// largest), the worst quality is (docs/quality.md, Theorem 2)
+//   min over the box of epsilon = max(0, min(eps_up(A), eps_down(B))),
+// eps_up(A) the minimum of h_A over the closed hemisphere u_tau >= 0 and
+// eps_down(B) that of h_B over u_tau <= 0: two corners decide it, as they
+// decide force closure.
+//
+// Cost: O(P^4) time and O(P) memory for P primitive wrenches (P <= 2N): each
+// of the C(P, 3) planes through three wrenches is tested against the P
+// wrenches, skipping planes that cannot lower the current minimum, plus a
+// sort of the P force angles. No convex hull is built, so coplanar,
+// collinear and duplicate wrenches (frictionless fingers, parallel edges,
+// fingers sharing an edge) need no special case.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "fcregions/problem.hpp"
+#include "fcregions/result.hpp"
+
+namespace fcregions {
+
+class ClosureModel;
+
+// The torque scale rho: the problem's torque_scale, else its length scale
+// (the largest distance from the centre of mass to a vertex).
+double torque_scale(const Problem& problem);
+
+
+// epsilon of one grasp, and a unit u attaining it (in wrench coordinates
+// (f_x, f_y, tau / rho)). For a grasp that is not FC, epsilon is 0 and u is a
+// direction in which no primitive wrench has a positive component
+// (h(u) <= 0, up to tol::kHullPlane): the grasp cannot resist a disturbance
+// along -u.
+// (GraspQuality is in result.hpp.)
+GraspQuality grasp_quality(const GraspModel& model, double rho, const std::vector<double>& t);
+
+// The worst epsilon over every grasp of the closed box (one interval per
+// finger), the corner grasp that attains it (A when the up hemisphere binds,
+// else B) and u; 0 when some grasp of the box is not FC.
+// (BoxQuality is in result.hpp.)
+BoxQuality box_quality(const ClosureModel& closure, double rho, const std::vector<Interval>& box);
+
+// The problem's quality threshold q (0: none).
+inline double min_quality(const Problem& problem) { return problem.min_quality.value_or(0.0); }
+
+// ---------------------------------------------------------------------------
+// The support function of a grasp's wrenches, minimised over a hemisphere of
+// directions: the computation behind grasp_quality and box_quality.
+
+// The grasp's primitive wrenches (f_x, f_y, tau / rho), finger i at t[i].
+std::vector<Eigen::Vector3d> quality_wrenches(const GraspModel& model, double rho, const std::vector<double>& t);
+
+// Where u may point: every direction, or one closed hemisphere of the
+// torque axis.
+enum class Hemisphere { whole, up, down };  // up: u_tau >= 0, down: u_tau <= 0
+
+// min of h(u) = max_j u . w_j over unit u in the hemisphere, and a u
+// attaining it. Exact (to the rounding of a few planes) when positive;
+// otherwise `value` is <= 0 (not the signed distance from the origin to the
+// hull) and h(direction) <= value + tol::kHullPlane * max_j |w_j|.
+struct Support {
+  double value = 0.0;
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+};
+Support min_support(const std::vector<Eigen::Vector3d>& wrenches, Hemisphere hemisphere);
+
+// min of h over the equator u_tau = 0: the force-only support, cos(G / 2)
+// with G the widest angular gap between consecutive force directions (the
+// distance from the origin to the nearest edge of the hull of the forces
+// when G < pi); the same for every grasp on the same edges.
+Support equator_support(const std::vector<Eigen::Vector3d>& wrenches);
+
+}  // namespace fcregions

@@ -1,0 +1,70 @@
+#pragma once
+// The two corner qualities of a box in the frame x_i = o t_i of
+// docs/quality.md section 4, where they are monotone: c_up(A), the minimum
+// of h_A over the hemisphere u_tau >= 0, is nondecreasing in every
+// coordinate of the low corner A, and c_down(B), over u_tau <= 0,
+// nonincreasing in every coordinate of the high corner B. A box [A, B] has
+// worst quality >= q iff both are >= q (Theorem 2). Internal: the
+// threshold methods (quality_regions.hpp, quality_bound.hpp) stand on it.
+
+#include <functional>
+#include <vector>
+
+#include "closure/closure_model.hpp"
+#include "fcregions/problem.hpp"
+#include "quality/quality.hpp"
+
+namespace fcregions {
+
+// The smallest s in [lo, hi] with keeps(s), to the resolution of doubles,
+// for a monotone predicate (false below some s, true above) with keeps(hi):
+// bisection that always returns a point where keeps holds.
+double smallest_keeping(const std::function<bool(double)>& keeps, double lo, double hi);
+
+class QualityFrame {
+ public:
+  // `allowed[i]`: finger i's allowed interval (arc length); q: the threshold.
+  QualityFrame(const ClosureModel& closure, double rho, double q, const std::vector<Interval>& allowed);
+
+  std::size_t size() const { return lo_.size(); }
+  double threshold() const { return q_; }
+  double length_scale() const { return closure_->model().length_scale; }
+  // Finger i's allowed interval in the frame.
+  double lo(std::size_t i) const { return lo_[i]; }
+  double hi(std::size_t i) const { return hi_[i]; }
+
+  // The hemisphere minima at the grasp with frame coordinates x, and a
+  // direction attaining each (quality_support.hpp; not clipped at 0).
+  Support up(const std::vector<double>& x) const;
+  Support down(const std::vector<double>& x) const;
+  // The primitive wrenches at x (quality_wrenches).
+  std::vector<Eigen::Vector3d> wrenches(const std::vector<double>& x) const;
+  // Whether the box [a, b] (frame corners) has worst quality >= q.
+  bool keeps(const std::vector<double>& a, const std::vector<double>& b) const {
+    return up(a).value >= q_ && down(b).value >= q_;
+  }
+
+  // Arc-length box of the frame corners a <= b, and the frame corners of a box.
+  std::vector<Interval> box(const std::vector<double>& a, const std::vector<double>& b) const;
+  std::vector<double> low(const std::vector<Interval>& box) const;
+  std::vector<double> high(const std::vector<Interval>& box) const;
+  // Arc lengths of frame coordinates.
+  std::vector<double> grasp(const std::vector<double>& x) const;
+
+  // The thresholds of one direction u (docs/quality.md section 7): for u in
+  // the up hemisphere, h_A(u) >= q iff some finger i has A_i >= result[i];
+  // for u in the down hemisphere, h_B(u) >= q iff some finger i has
+  // B_i <= result[i]. +-infinity when no position of the finger (or every
+  // one) gives a primitive wrench of component q along u.
+  std::vector<double> up_thresholds(const Eigen::Vector3d& u) const;
+  std::vector<double> down_thresholds(const Eigen::Vector3d& u) const;
+
+ private:
+  const ClosureModel* closure_;
+  double rho_;
+  double q_;
+  int o_;
+  std::vector<double> lo_, hi_;
+};
+
+}  // namespace fcregions

@@ -1,0 +1,25 @@
+#pragma once
+// Growing an independent box: once the minimum region length is maximal,
+// every region is pushed out as far as the set stays independent and within
+// the kinematic constraints (docs/formats.md), so fingers that do not limit the
+// minimum get all the room they can.
+//
+// By the two-corner certificate (fast_closure.hpp), moving one finger's
+// "low" end (the end of the low corner) outwards lowers every T_v linearly,
+// and the box stays independent while some T_v stays >= 0 there; likewise
+// for the "high" end and T_w <= 0. So each end moves to an exact root in one
+// step. Fingers are taken in order, the low end first; the result depends on
+// that order when fingers compete for the same room.
+
+#include <vector>
+
+#include "closure/closure_model.hpp"
+#include "fcregions/problem.hpp"
+
+namespace fcregions {
+
+// `box` must be independent (certified) and within the constraints.
+std::vector<Interval> grow_regions(const Problem& problem, const ClosureModel& closure,
+                                   std::vector<Interval> box);
+
+}  // namespace fcregions
