@@ -8,7 +8,7 @@
 //       (the shortest allowed interval), the search summary
 //       of details.search (sets, pairs_solved, simplex_solves, edge_orders).
 //   lp/<family>/N=<n>      the same for lp, at N = 4, 8, 12, 16, 32 where
-//       lp does not refuse the problem (limits.hpp); counter min_length.
+//       lp does not refuse the problem (pipeline/size_limits.hpp); counter min_length.
 //   phase_<step>/<family>/N=<n>  the steps of a global solve one by one,
 //       through the public functions, at N = 16 and 32 and on the easy
 //       instance (whole edges independent): model (build_grasp_model),

@@ -167,7 +167,7 @@ def global_section(runs):
                          number(lp["min_length"]) if lp else "—"])
     text = ("`global` against `lp` (solve() as a user calls it; wall = the result's `seconds`, CPU = whole solve() "
             "calls including both certificates; lp where it runs: N = 4…32 and within its limits, "
-            "`src/fcregions/limits.hpp`):\n\n")
+            "`src/pipeline/size_limits.hpp`):\n\n")
     text += table(["instance", "N", "global (wall)", "global (CPU, with certificates)", "lp (wall)",
                    "lp / global", "global min length", "lp min length"], rows)
     text += "\nFitted scaling (least-squares slope of log time over log N, from N = 8 on):\n\n"

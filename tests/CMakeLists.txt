@@ -41,6 +41,13 @@ add_executable(fcregions_tests
   test_tradeoff.cpp
 )
 fcregions_target_settings(fcregions_tests)
+# Catch2's single header and nlohmann-json are most of what a test file
+# costs to compile (and far more under the sanitizers): parsed once, into a
+# precompiled header. main.cpp defines CATCH_CONFIG_RUNNER before its include,
+# so it compiles without it.
+target_precompile_headers(fcregions_tests PRIVATE <catch2/catch.hpp> <nlohmann/json.hpp> <algorithm> <cmath>
+                                                  <filesystem> <fstream> <optional> <string> <vector>)
+set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 # qhull (Debian's libqhull-dev, tests and benchmarks only): the independent hull of test_quality.cpp.
 find_package(Qhull QUIET)
 fcregions_require(Qhull_FOUND libqhull-dev)
@@ -79,3 +86,4 @@ else()
   message(STATUS "schema_validate_outputs skipped: /usr/bin/python3 cannot import jsonschema "
                  "(Debian package python3-jsonschema)")
 endif()
+add_subdirectory(layers)

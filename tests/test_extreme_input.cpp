@@ -184,7 +184,7 @@ TEST_CASE("at the maximum friction every method's answer on random problems is c
     for (Method m : kAllMethods) {
       CAPTURE(to_string(m));
       const Result r = solve(p, m);
-      if (r.status != Status::found) continue;  // none, or refused by limits.hpp
+      if (r.status != Status::found) continue;  // none, or refused by pipeline/size_limits.hpp
       ++found;
       CHECK(r.certified);
       CHECK(finite(r));

@@ -1,4 +1,4 @@
-// The fast FC test and the two-corner certificate (fast_closure.hpp) against
+// The fast FC test and the two-corner certificate (closure/closure_model.hpp) against
 // the LP test and certificate (closure.hpp), which share no code with them
 // but the wrench model: on random grasps and boxes, near-critical ones on
 // purpose, and on the degenerate geometry the problem lives on.
@@ -20,7 +20,7 @@ namespace {
 
 // The LP margin is recomputed at GLPK's optimal vertex, solved with primal
 // and dual tolerances of 1e-11 on data scaled by L; the fast margin is the
-// same quantity (fast_closure.hpp) in closed form. So they agree within
+// same quantity (closure/closure_model.hpp) in closed form. So they agree within
 // 1e-11 * L, and their verdicts agree unless the margin is that close to the
 // edge of the critical band (+-kMargin * L), where rounding decides.
 constexpr double kAgree = 1e-11;

@@ -70,7 +70,7 @@ std::optional<std::vector<Interval>> allowed_intervals(const Problem& p) {
 // The k-th random problem of the method sweeps: the general sweep, every
 // fifth one degenerate (parallel edges, shared edges, mu = tan(pi/n)), and
 // every third fingers on distinct edges of a near-regular polygon; redrawn
-// until every method accepts it (limits.hpp: not too many orders of the
+// until every method accepts it (pipeline/size_limits.hpp: not too many orders of the
 // fingers sharing an edge).
 Problem method_sweep_problem(Rng& rng, int k) {
   for (;;) {
@@ -239,7 +239,7 @@ TEST_CASE("two friction fingers on opposite edges of a square get min(mu, 1) * w
 
 TEST_CASE("on a square with dyadic side and friction, global's min(mu, 1) * w is exact to the last bit") {
   // Axis-parallel edges and dyadic data make the cone rows exact
-  // (wrench.hpp), so the closed form divides exact numbers: the optimum,
+  // (problem.hpp), so the closed form divides exact numbers: the optimum,
   // a dyadic number, comes out exactly (it was an ulp short from rows
   // built with cos(atan(mu)), e.g. 1.4999999999999998 for w = 3, mu = 0.5).
   for (double w : {1.0, 3.0, 6.0, 0.375})

@@ -341,9 +341,9 @@ TEST_CASE("random annuli and distance limits: every answer holds them, by certif
       }
     }
     // global takes the better of its box and optimize's, each polished
-    // within the limits (limit_polish.hpp); optimize keeps them in NLopt,
+    // within the limits (methods/polish.hpp); optimize keeps them in NLopt,
     // and keeps the heuristic's box when that ends longer (growing can lift
-    // a shorter construction past a longer one: method_details.hpp).
+    // a shorter construction past a longer one: result.hpp).
     INFO("global " << length[Method::global] << ", optimize " << length[Method::optimize] << ", heuristic "
                    << length[Method::heuristic] << " on " << to_json(p).dump());
     CHECK(length[Method::global] >= length[Method::optimize] - slack);
@@ -448,7 +448,7 @@ TEST_CASE("optimize keeps the distance limits in its NLopt run: certified, below
   CHECK(found >= test::cases(150) / 2);
   CHECK(on_bound >= found / 2);
   // global's box shrunk about its centres alone stayed below its bound on
-  // 112 of 146; polished within the limits (limit_polish.hpp), 5 of 150.
+  // 112 of 146; polished within the limits (methods/polish.hpp), 5 of 150.
   CHECK(binding <= found / 10);
 }
 

@@ -1,4 +1,4 @@
-// The kinematics kernels (src/fcregions/kinematics.hpp, docs/kinematics.md):
+// The kinematics kernels (src/kinematics.hpp, docs/kinematics.md):
 // annulus pieces against closed forms and direct point distances; the
 // largest and smallest fingertip distance over a box against brute-force
 // grids and a nested golden-section search; the NLopt constraints against

@@ -1,4 +1,4 @@
-// Size limits (limits.hpp): large problems are solved in bounded time and
+// Size limits (pipeline/size_limits.hpp): large problems are solved in bounded time and
 // memory, or refused with a message naming what is too large.
 
 #include <catch2/catch.hpp>

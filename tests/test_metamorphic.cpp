@@ -42,7 +42,7 @@ struct Compared {
 };
 
 // When an optimize result kept the heuristic's box (it grew longer than
-// NLopt's, method_details.hpp), NLopt's optimum of the construction: the
+// NLopt's, result.hpp), NLopt's optimum of the construction: the
 // paper's heuristic depends on how the fingers and edges are labelled, so
 // where either frame kept it only NLopt's optima have to agree.
 std::optional<double> nlopt_optimum(const Result& r) {

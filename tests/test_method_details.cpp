@@ -1,4 +1,4 @@
-// The methods' details (method_details.hpp) as typed values: written to a
+// The methods' details (result.hpp) as typed values: written to a
 // result file and read back unchanged, malformed fields left out, and the
 // figure's construction taken from the typed value.
 

@@ -1,4 +1,4 @@
-// Result files through the public API (result_io.hpp): the text solve --out
+// Result files through the public API (io/result_json.hpp): the text solve --out
 // writes reads back as the same results, and bad files name their field.
 
 #include <catch2/catch.hpp>

@@ -35,7 +35,7 @@ struct FigureOptions {
 // and Y). construction.cpp lists the fields read.
 // What a method does not report (lp reports none) is not drawn.
 struct LineOfAction {
-  std::string force;  // primitive label, e.g. "2l" (wrench.hpp)
+  std::string force;  // primitive label, e.g. "2l" (problem.hpp)
   Vec2 point;         // where it is applied
   Vec2 direction;     // unit
 };

@@ -83,7 +83,7 @@ struct LibraryEntry {
 };
 
 // Prunes or solves one assignment. One that the method refuses as too large
-// (limits.hpp) has status `refused`, as solve() returns it.
+// (pipeline/size_limits.hpp) has status `refused`, as solve() returns it.
 LibraryEntry solve_assignment(const Problem& object, const Assignment& edges, const LibraryOptions& options);
 
 // Solves every assignment with `options.jobs` threads and returns the

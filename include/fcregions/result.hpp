@@ -29,7 +29,7 @@ inline constexpr Method kAllMethods[] = {Method::heuristic, Method::optimize, Me
 // What produced a result's regions, as each method reports it
 // (Result::details): its counters and, for a found result, its construction.
 // docs/formats.md "Details of each method" gives every field's meaning; a
-// result file holds these fields by the same names (result_io.hpp writes and
+// result file holds these fields by the same names (io/result_json.hpp writes and
 // reads them). A plain member is always there (a method's counters: in
 // every result the method answered); a std::optional one is there in found
 // results, or where its comment says. A result read back from a file lacks
@@ -37,7 +37,7 @@ inline constexpr Method kAllMethods[] = {Method::heuristic, Method::optimize, Me
 
 // The convex FC-subspace whose box holds the regions ("subspace").
 struct SubspaceSummary {
-  std::array<std::string, 4> forces;  // f_h, f_k, f_i, f_j as primitive labels, e.g. "0l" (wrench.hpp)
+  std::array<std::string, 4> forces;  // f_h, f_k, f_i, f_j as primitive labels, e.g. "0l" (problem.hpp)
   std::array<std::string, 4> ranges;  // "limited" or "infinite", same order
   int sign = 1;                       // 1: sigma > 0, epsilon < 0; -1: the opposite
   int condition = 1;                  // Proposition 3's condition, 1 or 2
@@ -187,13 +187,13 @@ struct Region {
 
 // found: regions, certified or not (see Result::certified); none: the
 // method answered that it has no regions; refused: the problem is too large
-// for the method (limits.hpp), which did not run.
+// for the method (pipeline/size_limits.hpp), which did not run.
 enum class Status { found, none, refused };
 std::string to_string(Status s);
 std::optional<Status> status_from_string(const std::string& name);
 
 // The count that made a method refuse a problem, and the method's limit on it
-// (limits.hpp).
+// (pipeline/size_limits.hpp).
 struct Refusal {
   std::string count;  // "finger_orders", "subspace_visits", "dependent_sets" or "piece_combinations"
   double value = 0.0;

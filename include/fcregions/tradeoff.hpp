@@ -44,7 +44,7 @@ BestGrasp best_single_grasp(const Problem& problem, const std::vector<Interval>&
 // The worst facets at one corner of a point's regions: every plane of the
 // corner's hull at which its hemisphere minimum is attained
 // (docs/quality.md section 4; ties within tol::kBindingQuality all listed),
-// each as the labels (wrench.hpp) of the primitive wrenches on it; the
+// each as the labels (problem.hpp) of the primitive wrenches on it; the
 // equator's direction (u_tau = 0) gives the forces bounding the widest gap.
 struct CornerFacet {
   std::string corner;  // "low" (hemisphere u_tau >= 0) or "high" (u_tau <= 0)

@@ -25,7 +25,7 @@
 namespace fcregions {
 
 // The minimal positively dependent sets and their torques T_v, stored flat
-// (internal types: src/fcregions/dependent_sets.hpp).
+// (internal types: src/dependent_sets.hpp).
 struct DependentSet;
 struct TorqueRow;
 

@@ -4,7 +4,7 @@
 // the distance between two fingertips over a box of regions has its largest
 // value at a corner pair and its smallest at the distance between two
 // segments. Each extreme comes with the grasp that attains it; the NLopt
-// constraints come with their gradients. Internal (src/fcregions/).
+// constraints come with their gradients. Internal (src/).
 //
 // Notation: finger i on edge e_i at arc length s_i touches e_i.point_at(s_i);
 // its region is the interval [a_i, b_i] of arc length (a_i <= b_i; a_i = b_i

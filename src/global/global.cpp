@@ -148,13 +148,13 @@ void search_order(const ClosureModel& closure, const PairLp& lp, GlobalScope sco
 
 // Orders of the shared-edge fingers beyond which best_of_each_order gives
 // nothing: each order is a whole pair search, and each of its boxes is
-// polished from up to 2^5 + 1 starts (limit_polish.cpp).
+// polished from up to 2^5 + 1 starts (methods/polish.cpp).
 constexpr std::size_t kMaxOrderStarts = 6;
 
 // Under distance limits, the best box of each order of the shared-edge
 // fingers (none when no finger shares an edge, or more than
 // kMaxOrderStarts orders): the limits can keep the best order's box far from
-// every box that keeps them, and the polish (limit_polish.hpp) keeps the
+// every box that keeps them, and the polish (methods/polish.hpp) keeps the
 // order of its start. Interchangeable fingers (above) count: a distance
 // limit may hold one of them and not the other.
 std::vector<std::vector<Interval>> best_of_each_order(const Problem& problem, const ClosureModel& closure,
@@ -208,7 +208,7 @@ MethodOutcome solve_global(const SolveContext& context) {
   // within the limits from slid starts too, and of optimize's grown and the
   // heuristic's as found and grown (what solve() makes of theirs, so
   // global >= optimize >= heuristic), polished as they are
-  // (limit_polish.hpp).
+  // (methods/polish.hpp).
   if (!context.distances.empty()) {
     std::vector<std::pair<std::vector<Interval>, bool>> starts{{box, true}};  // (box, slid starts too)
     const auto add = [&](std::vector<Interval> start, bool slide) {  // once: a start costs up to 2^5 + 1 SLSQP runs

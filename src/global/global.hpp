@@ -3,7 +3,7 @@
 // the proof is in docs/theory.md).
 //
 // A box is independent iff some dependent set v has T_v >= 0 at its low
-// corner and some w has T_w <= 0 at its high corner (fast_closure.hpp). So
+// corner and some w has T_w <= 0 at its high corner (closure/closure_model.hpp). So
 // the best box is the best, over the pairs (v, w) and over the orders of the
 // fingers that share an edge, of the pair LP (pair_lp.hpp). The enumeration
 // is pruned without losing the optimum:

@@ -1,5 +1,5 @@
 #pragma once
-// Result::details as JSON (internal: result_io.cpp, library.cpp, the Python
+// Result::details as JSON (internal: io/result_json.cpp, library.cpp, the Python
 // module): the fields each method's details add to a result file
 // (docs/formats.md "Details of each method"), and their reading back.
 

@@ -34,7 +34,7 @@ bool weights_of(const Vec2* f, std::size_t n, double* w) {
   return true;
 }
 
-// T_v from the members' cone edges (wrench.hpp), a positive multiple of the
+// T_v from the members' cone edges (problem.hpp), a positive multiple of the
 // torque from unit forces: weights (1, |g_a| / |g_b|) for a pair (so (1, 1)
 // when both fingers have the same friction), the cross products of the
 // cone edges for a triple, and the whole form scaled by a power of two (no

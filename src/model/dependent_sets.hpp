@@ -17,7 +17,7 @@
 // the pair already covers).
 //
 // A triple's weights are the cross products of its other two forces, taken
-// with accurate_cross (vec2.hpp): on a needle with friction the three forces
+// with accurate_cross (geometry.hpp): on a needle with friction the three forces
 // of a triple can be nearly collinear, every weight of order 1e-9, and plain
 // cross products would be off by 1e-8 relative, which torques of order L
 // turn into errors of T_v far beyond the critical band.
@@ -35,7 +35,7 @@ struct DependentSet {
   std::vector<std::size_t> members;  // indices into GraspModel::primitives, increasing
   std::vector<double> weights;       // lambda, same order, positive, summing to 1
   AffineForm torque;                 // T_v as a function of the arc lengths
-  // A positive multiple of T_v computed from the cone edges (wrench.hpp),
+  // A positive multiple of T_v computed from the cone edges (problem.hpp),
   // without the rounding of cos phi: exact on axis-parallel dyadic data. Its
   // sign and its zero set are T_v's, not its scale: the pair LP, whose
   // answer no positive factor of a row changes, reads it; margins read

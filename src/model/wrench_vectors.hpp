@@ -1,7 +1,7 @@
 #pragma once
 // Wrenches as Eigen vectors (f_x, f_y, tau), where the library computes with
 // them (the quality, the tests' independent hulls): the public types
-// (wrench.hpp, quality.hpp) hold plain numbers.
+// (problem.hpp, quality.hpp) hold plain numbers.
 
 #include <Eigen/Core>
 #include <vector>

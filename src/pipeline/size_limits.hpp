@@ -45,7 +45,7 @@ inline constexpr double kMaxSubspaceVisits = 3e5;
 inline constexpr double kMaxDependentSets = 4e5;
 
 // With annular workspaces every method runs once per combination of the
-// pieces the annuli cut the edges into (kinematic_limits.hpp), up to 2^N:
+// pieces the annuli cut the edges into (pipeline/hand_limits.hpp), up to 2^N:
 // 16 = 2^4 lets four fingers each have two pieces, and multiplies a
 // method's time by at most 16.
 inline constexpr double kMaxPieceCombinations = 16;

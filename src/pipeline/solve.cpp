@@ -141,7 +141,7 @@ Result solve(const Problem& problem, Method method) {
     return finish(result);
   }
   // With min_quality q > 0 the method's box is brought to q (and grown
-  // within it) by the threshold stage, quality_regions.hpp.
+  // within it) by the threshold stage, pipeline/threshold.hpp.
   std::optional<ThresholdOutcome> threshold;
   if (min_quality(problem) > 0 && !constraint_violation(problem, *outcome.box)) {
     // global starts from optimize's boxes too: it ends at least as long.

@@ -3,7 +3,7 @@
 // a box of contact positions (definitions and proofs in docs/quality.md).
 //
 // The primitive wrenches of a grasp are w_j = (f_j, tau_j / rho): the unit
-// primitive forces of wrench.hpp and their torques about the centre of mass
+// primitive forces of problem.hpp and their torques about the centre of mass
 // divided by the torque scale rho (torque_scale()). With the support function
 // h(u) = max_j u . w_j over unit vectors u of R^3, the quality is
 //   epsilon = max(0, min_u h(u)),

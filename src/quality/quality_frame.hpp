@@ -5,7 +5,7 @@
 // coordinate of the low corner A, and c_down(B), over u_tau <= 0,
 // nonincreasing in every coordinate of the high corner B. A box [A, B] has
 // worst quality >= q iff both are >= q (Theorem 2). Internal: the
-// threshold methods (quality_regions.hpp, quality_bound.hpp) stand on it.
+// threshold methods (pipeline/threshold.hpp, quality_bound.hpp) stand on it.
 
 #include <functional>
 #include <vector>
@@ -34,7 +34,7 @@ class QualityFrame {
   double hi(std::size_t i) const { return hi_[i]; }
 
   // The hemisphere minima at the grasp with frame coordinates x, and a
-  // direction attaining each (quality_support.hpp; not clipped at 0).
+  // direction attaining each (quality/quality.hpp; not clipped at 0).
   Support up(const std::vector<double>& x) const;
   Support down(const std::vector<double>& x) const;
   // The primitive wrenches at x (quality_wrenches).

@@ -23,7 +23,7 @@ namespace fcregions::glpk {
 // run that ends takes at most 1.07 times rows + columns pivots on the LPs
 // solved here (measured over the test suite and 3900 random problems at
 // friction 0.5 to 1e12), so a hundred times that is a run that will not
-// end. Stopping it costs milliseconds at the sizes limits.hpp accepts.
+// end. Stopping it costs milliseconds at the sizes pipeline/size_limits.hpp accepts.
 inline constexpr int kPivotsPerDimension = 100;
 
 // Wall-clock limit of one run, in milliseconds: a backstop behind the pivot

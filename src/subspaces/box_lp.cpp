@@ -26,7 +26,7 @@ struct Row {
 // The row "min over the box of f >= 0" (sense = +1) or "max over the box of
 // f <= 0" (sense = -1), in columns a_i = 1 + i, b_i = 1 + n + i, scaled by L
 // and divided by its largest coefficient. A torque moves with arc length at
-// the rate cos(phi) (wrench.hpp), so at high friction these rows are tiny
+// the rate cos(phi) (problem.hpp), so at high friction these rows are tiny
 // next to the length rows (1e-4 at mu = 1e4), and GLPK cycles on such
 // degenerate LPs (it pivoted forever on one at mu = 1e4); divided, the row
 // is a length like every other row, and GLPK's tolerance bounds a length

@@ -4,7 +4,7 @@
 // the kinematic constraints (docs/formats.md), so fingers that do not limit the
 // minimum get all the room they can.
 //
-// By the two-corner certificate (fast_closure.hpp), moving one finger's
+// By the two-corner certificate (closure/closure_model.hpp), moving one finger's
 // "low" end (the end of the low corner) outwards lowers every T_v linearly,
 // and the box stays independent while some T_v stays >= 0 there; likewise
 // for the "high" end and T_w <= 0. So each end moves to an exact root in one
