@@ -95,8 +95,10 @@ fcregions_module(global
   HEADERS global/global.hpp global/pair_lp.hpp
   DEPENDS method subspaces)
 fcregions_module(pipeline
-  SOURCES pipeline/solve.cpp pipeline/size_limits.cpp pipeline/hand_limits.cpp pipeline/threshold.cpp
-  HEADERS pipeline/size_limits.hpp pipeline/hand_limits.hpp pipeline/threshold.hpp
+  SOURCES pipeline/solve.cpp pipeline/dispatch.cpp pipeline/dominance.cpp pipeline/size_limits.cpp
+          pipeline/hand_limits.cpp pipeline/threshold.cpp
+  HEADERS pipeline/dispatch.hpp pipeline/dominance.hpp pipeline/size_limits.hpp pipeline/hand_limits.hpp
+          pipeline/threshold.hpp
   PUBLIC_HEADERS solve.hpp
   DEPENDS heuristic optimize lp global quality io)
 fcregions_module(tradeoff

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 #include "subspaces/grow.hpp"
 #include "geometry/kinematics.hpp"
@@ -22,11 +21,6 @@ std::string show(double x) { return format_number(x, 10); }
 // One combination of pieces as an ordinary problem: each finger's reach is
 // its piece (so allowed() is the piece), no workspace, no distance limit,
 // no threshold.
-struct Combination {
-  std::vector<Interval> pieces;
-  double bound = 0.0;  // the smallest piece length: no region is longer
-};
-
 Problem ordinary(const Problem& p, const std::vector<Interval>& pieces) {
   Problem out = p;
   for (std::size_t i = 0; i < pieces.size(); ++i) {
@@ -96,72 +90,86 @@ double combination_count(const Problem& problem) {
   return n;
 }
 
-MethodOutcome run_combinations(const Problem& problem, const ClosureModel& closure,
-                               const std::function<MethodOutcome(const SolveContext&)>& method) {
-  const double region = tol::kRegion * problem.length_scale();
-  const std::vector<Combination> all = combinations(problem);
-  MethodOutcome best;
-  double incumbent = region;  // a box must beat it to count as a region
-  std::size_t tried = 0;
-  double unfitted = 0.0;
-  MethodDetails first_counters;  // a none answer's: the first combination's counters
-  for (const Combination& c : all) {
-    if (c.bound <= incumbent + (best.box ? region : 0.0)) {  // by decreasing bound: none later can beat it
-      unfitted = std::max(unfitted, c.bound);
-      break;
-    }
-    ++tried;
-    const Problem sub = ordinary(problem, c.pieces);
-    MethodOutcome out = method(SolveContext{sub, closure, c.pieces, limits_that_bind(problem, c.pieces)});
-    if (tried == 1) first_counters = counters_only(out.details);
-    if (!out.box) {
-      if (!best.box && best.reason.empty()) best.reason = std::move(out.reason);
-      continue;
-    }
-    // A box outside its combination's constraints is the method's bug:
-    // solve() reports it uncertified, as without kinematic limits.
-    const std::vector<Interval> as_found = *out.box;
-    if (!constraint_violation(sub, as_found)) out.box = grow_regions(sub, closure, as_found);
-    std::optional<std::vector<Interval>> fitted = fit_distances(problem, *out.box);
-    // Growing past a limit and shrinking back about the centres can lose
-    // what the method had (optimize keeps the limits itself): keep the
-    // better of the box grown and fitted and the box as found, fitted.
-    if (!problem.distances.empty() && !constraint_violation(sub, as_found))
-      if (const auto kept = fit_distances(problem, as_found); kept && (!fitted || min_length(*kept) > min_length(*fitted)))
-        fitted = kept;
-    if (out.within_distances)  // the method's own box within the limits (global's polish)
-      if (const auto kept = fit_distances(problem, *out.within_distances);
-          kept && (!fitted || min_length(*kept) > min_length(*fitted)))
-        fitted = kept;
-    // The method's own value bounds this combination; when fitting shrank
-    // it, so does the longest pair within each maximum (else that pair
-    // bound is at least the fitted box's length, and costs milliseconds).
-    const double relaxed = min_length(*out.box);
-    unfitted = std::max(unfitted, fitted && min_length(*fitted) == relaxed
-                                      ? relaxed
-                                      : std::min(relaxed, max_limits_bound(problem, c.pieces)));
-    if (!fitted) {
-      if (!best.box && best.reason.empty())
-        best.reason = "the centre of the regions found breaks a distance limit: " +
-                      *distances_violation(problem, shrunk_about_centres(problem, *out.box, 0.0), 0.0);
-      continue;
-    }
-    const double length = min_length(*fitted);
-    if (length <= region && !best.box && best.reason.empty())
-      best.reason = "shrunk to meet the distance limits, the regions are too short (" + show(length) + ")";
-    if (length <= incumbent) continue;
-    incumbent = length;
-    best = MethodOutcome{};
-    best.box = fitted;
-    best.details = std::move(out.details);
+CombinationSearch::CombinationSearch(const Problem& problem, const ClosureModel& closure)
+    : problem_(problem),
+      closure_(closure),
+      all_(combinations(problem)),
+      region_(tol::kRegion * problem.length_scale()),
+      incumbent_(region_) {}
+
+std::optional<SolveContext> CombinationSearch::next() {
+  if (position_ == all_.size()) return std::nullopt;
+  const Combination& c = all_[position_];
+  if (c.bound <= incumbent_ + (best_.box ? region_ : 0.0)) {  // by decreasing bound: none later can beat it
+    unfitted_ = std::max(unfitted_, c.bound);
+    position_ = all_.size();
+    return std::nullopt;
   }
-  if (!best.box && all.size() > 1)
-    best.reason = "none of the " + std::to_string(tried) + " combinations of annulus pieces tried (of " +
-                  std::to_string(all.size()) + ") holds regions" + (best.reason.empty() ? "" : "; the first: ") +
+  ++tried_;
+  sub_.emplace(ordinary(problem_, c.pieces));
+  return SolveContext{*sub_, closure_, c.pieces, limits_that_bind(problem_, c.pieces)};
+}
+
+std::optional<std::vector<Interval>> CombinationSearch::fitted(const std::vector<Interval>& as_found,
+                                                               const MethodOutcome& out) const {
+  std::optional<std::vector<Interval>> fitted = fit_distances(problem_, *out.box);
+  // Growing past a limit and shrinking back about the centres can lose
+  // what the method had (optimize keeps the limits itself): keep the
+  // better of the box grown and fitted and the box as found, fitted.
+  if (!problem_.distances.empty() && !constraint_violation(*sub_, as_found))
+    if (const auto kept = fit_distances(problem_, as_found); kept && (!fitted || min_length(*kept) > min_length(*fitted)))
+      fitted = kept;
+  if (out.within_distances)  // the method's own box within the limits (global's polish)
+    if (const auto kept = fit_distances(problem_, *out.within_distances);
+        kept && (!fitted || min_length(*kept) > min_length(*fitted)))
+      fitted = kept;
+  return fitted;
+}
+
+void CombinationSearch::take(MethodOutcome out) {
+  const Combination& c = all_[position_++];
+  if (tried_ == 1) first_counters_ = counters_only(out.details);
+  if (!out.box) {
+    if (!best_.box && best_.reason.empty()) best_.reason = std::move(out.reason);
+    return;
+  }
+  // A box outside its combination's constraints is the method's bug:
+  // solve() reports it uncertified, as without kinematic limits.
+  const std::vector<Interval> as_found = *out.box;
+  if (!constraint_violation(*sub_, as_found)) out.box = grow_regions(*sub_, closure_, as_found);
+  const std::optional<std::vector<Interval>> fit = fitted(as_found, out);
+  // The method's own value bounds this combination; when fitting shrank
+  // it, so does the longest pair within each maximum (else that pair
+  // bound is at least the fitted box's length, and costs milliseconds).
+  const double relaxed = min_length(*out.box);
+  unfitted_ = std::max(unfitted_, fit && min_length(*fit) == relaxed
+                                      ? relaxed
+                                      : std::min(relaxed, max_limits_bound(problem_, c.pieces)));
+  if (!fit) {
+    if (!best_.box && best_.reason.empty())
+      best_.reason = "the centre of the regions found breaks a distance limit: " +
+                     *distances_violation(problem_, shrunk_about_centres(problem_, *out.box, 0.0), 0.0);
+    return;
+  }
+  const double length = min_length(*fit);
+  if (length <= region_ && !best_.box && best_.reason.empty())
+    best_.reason = "shrunk to meet the distance limits, the regions are too short (" + show(length) + ")";
+  if (length <= incumbent_) return;
+  incumbent_ = length;
+  best_ = MethodOutcome{};
+  best_.box = fit;
+  best_.details = std::move(out.details);
+}
+
+MethodOutcome CombinationSearch::result() && {
+  MethodOutcome best = std::move(best_);
+  if (!best.box && all_.size() > 1)
+    best.reason = "none of the " + std::to_string(tried_) + " combinations of annulus pieces tried (of " +
+                  std::to_string(all_.size()) + ") holds regions" + (best.reason.empty() ? "" : "; the first: ") +
                   best.reason;
   if (!best.box && best.reason.empty()) best.reason = "every allowed piece is too short to hold a region";
-  if (!best.box) best.details = std::move(first_counters);
-  best.unfitted = unfitted;
+  if (!best.box) best.details = std::move(first_counters_);
+  best.unfitted = unfitted_;
   return best;
 }
 
