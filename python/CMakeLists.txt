@@ -60,11 +60,21 @@ set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/fcregions)
 # NO_EXTRAS: no link-time optimisation (the work is in the static library, built without it).
 # fcregions.query runs the library's query of an SQLite library (src/library/library_query.cpp,
 # in the module library_stores), linked into the module.
-pybind11_add_module(fcregions_python MODULE NO_EXTRAS _core.cpp _query.cpp)
+pybind11_add_module(fcregions_python MODULE NO_EXTRAS
+  _core.cpp
+  _query.cpp
+  bind_errors.cpp
+  bind_fc.cpp
+  bind_libraries.cpp
+  bind_problems.cpp
+  bind_solve.cpp
+  bind_tradeoff.cpp
+  shared.cpp
+)
 set_target_properties(fcregions_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 fcregions_target_settings(fcregions_python)
 target_compile_definitions(fcregions_python PRIVATE FCREGIONS_VERSION="${PROJECT_VERSION}")
-# glp_free_env() for the threads Python starts (see _core.cpp).
+# glp_free_env() for the threads Python starts (see shared.hpp).
 target_include_directories(fcregions_python PRIVATE ${GLPK_INCLUDE_DIR})
 target_link_libraries(fcregions_python PRIVATE fcregions_library_stores fcregions::fcregions fcregions_internal ${GLPK_LIBRARY}
                                                SQLite::SQLite3)

@@ -1,8 +1,9 @@
 // fcregions._core.query_lines: fcregions.query, the query of an SQLite
-// library (docs/library.md, "Queries"), done by the CLI's own code
-// (src/cli/library_query.cpp). Bound from PYBIND11_MODULE in _core.cpp.
+// library (docs/library.md, "Queries"), done by the code the CLI's `query`
+// runs (src/library/library_query.cpp).
 
-#include <pybind11/pybind11.h>
+#include "bindings.hpp"
+
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
@@ -17,7 +18,7 @@
 
 namespace py = pybind11;
 
-namespace fcregions {
+namespace fcregions::python {
 namespace {
 
 // The matching lines (JSON text), best first.
@@ -46,4 +47,4 @@ void bind_query(py::module_& m) {
         "fcregions.query). Releases the GIL while it reads.");
 }
 
-}  // namespace fcregions
+}  // namespace fcregions::python

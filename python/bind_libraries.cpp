@@ -1,0 +1,126 @@
+// Libraries (docs/library.md): the ranked lines of an object's library as
+// `fcregions library` writes them, the check of its options, and the
+// objects a library is run on.
+
+#include "bindings.hpp"
+
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "fcregions/library.hpp"
+#include "fcregions/problem.hpp"
+#include "fcregions/result.hpp"
+#include "library/library_json.hpp"
+#include "model/problem_json.hpp"
+#include "shared.hpp"
+
+namespace py = pybind11;
+
+namespace fcregions::python {
+namespace {
+
+// Enumerating more assignments would take more memory than a library run
+// should; the same limit as the CLI's `library` (src/cli/cmd_library.cpp).
+constexpr std::uint64_t kMaxAssignments = 10'000'000;
+
+// The options of a library run, checked as the CLI checks its own.
+struct LibraryRun {
+  LibraryOptions options;
+  Shard shard;
+};
+
+LibraryRun library_run(const Problem& object, std::size_t fingers, std::optional<double> friction,
+                       const std::string& method, unsigned jobs, const std::string& shard) {
+  if (fingers < 1) throw InputError("fingers", "must be at least 1");
+  if (assignment_count(object.polygon.size(), fingers) > kMaxAssignments)
+    throw InputError("fingers", std::to_string(fingers) + " fingers on " + std::to_string(object.polygon.size()) +
+                                    " edges make more than " + std::to_string(kMaxAssignments) + " assignments");
+  LibraryRun run;
+  const std::optional<Method> m = method_from_string(method);
+  if (!m) throw InputError("method", "'" + method + "' is not one of heuristic, optimize, lp, global");
+  run.options.method = *m;
+  if (friction && (!std::isfinite(*friction) || *friction < 0 || *friction > kMaxFriction))
+    throw InputError("friction", "must be a number from 0 to " + std::to_string(static_cast<int>(kMaxFriction)) +
+                                     " (the largest friction a problem accepts)");
+  run.options.friction = friction;
+  run.options.jobs = jobs;
+  const std::optional<Shard> s = shard_from_string(shard);
+  if (!s) throw InputError("shard", "'" + shard + "' is not I/K with 1 <= I <= K");
+  run.shard = *s;
+  return run;
+}
+
+// The ranked lines of the library of `object` (one JSON text each), as
+// `fcregions library` writes them, and the assignments whose regions failed
+// their certificate (a bug; the CLI writes no line for them either).
+using LibraryLines = std::pair<std::vector<std::string>, std::vector<Assignment>>;
+
+// min_quality, when given, overrides the object's (library --min-quality).
+LibraryLines library_lines(const ProblemPtr& object_ptr, std::size_t fingers, std::optional<double> friction,
+                           const std::string& method, unsigned jobs, const std::string& shard,
+                           const std::string& details_name, std::optional<double> min_quality) {
+  const std::optional<Details> details = details_from_string(details_name);
+  if (!details) throw InputError("details", "'" + details_name + "' is not one of none, summary, full");
+  if (min_quality && !(std::isfinite(*min_quality) && *min_quality >= 0))
+    throw InputError("min_quality", "must be a finite number >= 0");
+  Problem object = *object_ptr;
+  if (min_quality) object.min_quality = min_quality;
+  const LibraryRun run = library_run(object, fingers, friction, method, jobs, shard);
+  py::gil_scoped_release release;
+  free_glpk_at_thread_exit();  // when the work runs on this thread (one job)
+  const std::vector<Assignment> mine = shard_of(edge_assignments(object.polygon.size(), fingers), run.shard);
+  std::vector<std::string> lines;
+  std::vector<Assignment> uncertified;
+  for (const LibraryEntry& entry : solve_library(object, mine, run.options)) {
+    if (entry.result.failed_certificate())
+      uncertified.push_back(entry.edges);
+    else
+      lines.push_back(dump(to_json(entry, object, *details)));
+  }
+  return {lines, uncertified};
+}
+
+// Library lines from several runs (shards, chunks) in the library's rank order.
+std::vector<std::string> rank_lines(std::vector<std::string> lines) {
+  std::vector<std::pair<RankKey, std::size_t>> keys;
+  for (std::size_t k = 0; k < lines.size(); ++k) keys.emplace_back(rank_key(parse_json_text(lines[k])), k);
+  std::sort(keys.begin(), keys.end(), [](const auto& a, const auto& b) { return ranks_before(a.first, b.first); });
+  std::vector<std::string> ranked;
+  for (const auto& key : keys) ranked.push_back(std::move(lines[key.second]));
+  return ranked;
+}
+
+}  // namespace
+
+void bind_libraries(py::module_& m) {
+  m.def("assignment_count", &assignment_count, py::arg("edge_count"), py::arg("fingers"));
+  m.def("library_lines", &library_lines, py::arg("object"), py::arg("fingers"), py::arg("friction"), py::arg("method"),
+        py::arg("jobs"), py::arg("shard"), py::arg("details") = "full", py::arg("min_quality") = py::none());
+  m.def("rank_lines", &rank_lines, py::arg("lines"));
+  m.def(
+      "check_library_options",
+      [](const ProblemPtr& object, std::size_t fingers, std::optional<double> friction, const std::string& method) {
+        library_run(*object, fingers, friction, method, 1, "1/1");
+      },
+      py::arg("object"), py::arg("fingers"), py::arg("friction"), py::arg("method"));
+  m.def(
+      "load_object", [](const std::filesystem::path& path) { return load(path, Kind::object); }, py::arg("path"));
+  m.def(
+      "object_from_dict",
+      [](py::handle d, const std::string& name) {
+        return std::make_shared<Problem>(parse(to_json_value(d), name, Kind::object));
+      },
+      py::arg("d"), py::arg("name") = "object");
+}
+
+}  // namespace fcregions::python
