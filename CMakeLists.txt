@@ -96,11 +96,15 @@ fcregions_module(global
   DEPENDS method subspaces)
 fcregions_module(pipeline
   SOURCES pipeline/solve.cpp pipeline/size_limits.cpp pipeline/hand_limits.cpp pipeline/threshold.cpp
+          pipeline/threshold_search.cpp pipeline/threshold_starts.cpp pipeline/threshold_refine.cpp
   HEADERS pipeline/size_limits.hpp pipeline/hand_limits.hpp pipeline/threshold.hpp
+          pipeline/threshold_search.hpp pipeline/threshold_starts.hpp pipeline/threshold_refine.hpp
   PUBLIC_HEADERS solve.hpp
   DEPENDS heuristic optimize lp global quality io)
 fcregions_module(tradeoff
-  SOURCES tradeoff/tradeoff.cpp tradeoff/tradeoff_json.cpp
+  SOURCES tradeoff/tradeoff.cpp tradeoff/tradeoff_json.cpp tradeoff/best_grasp.cpp tradeoff/grasp_search.cpp
+          tradeoff/binding.cpp
+  HEADERS tradeoff/grasp_search.hpp tradeoff/binding.hpp
   PUBLIC_HEADERS tradeoff.hpp
   DEPENDS pipeline)
 fcregions_module(library

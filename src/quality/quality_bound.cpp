@@ -126,32 +126,71 @@ class Search {
   std::vector<double> low_, high_;
 };
 
+// A cut at the worst direction of a corner; `violated`: only when that
+// corner breaks q, and the cut separates it (every threshold beyond its
+// coordinate; a corner on the boundary up to rounding is not cut). A cut
+// from a corner that keeps q is valid too, and binds where the corner's
+// worst facet does. `up`: a low corner and the up hemisphere, else a high
+// corner and the down one. Whether it was added.
+bool add_cut(const QualityFrame& frame, Cuts& cuts, const std::vector<double>& x, bool up, bool violated) {
+  const Support s = up ? frame.up(x) : frame.down(x);
+  if (violated && s.value >= frame.threshold()) return false;
+  std::vector<double> cut = up ? frame.up_thresholds(s.direction) : frame.down_thresholds(s.direction);
+  for (std::size_t i = 0; i < cut.size() && violated; ++i)
+    if (!(up ? cut[i] > x[i] : cut[i] < x[i])) return false;
+  (up ? cuts.up : cuts.down).push_back(std::move(cut));
+  return true;
+}
+
+// What refining one node did: added a cut that removes every box of it,
+// found a box of it that keeps q, or neither.
+enum class Step { cut, keeps, stuck };
+
+// The last node the search returned, which meets every cut, of length z:
+// a cut that removes every box of it, or a box of it that keeps q (the
+// first such box into out.found).
+Step refine(const QualityFrame& frame, Cuts& cuts, const Search& search,
+            const std::function<bool(const std::vector<Interval>&)>& feasible, QualityBound& out) {
+  const double q = frame.threshold();
+  auto add_up = [&](const std::vector<double>& a, bool violated) { return add_cut(frame, cuts, a, true, violated); };
+  auto add_down = [&](const std::vector<double>& b, bool violated) { return add_cut(frame, cuts, b, false, violated); };
+  const double z = search.length();
+  const std::vector<double>& low = search.low();
+  std::vector<double> top = search.high(), bottom = low;
+  for (double& x : top) x -= z;     // the largest low corner of the node's boxes of length z
+  for (double& x : bottom) x += z;  // the smallest high corner
+  // A cut at the largest low corner that breaks q removes every box of
+  // the node, as does one at the smallest high corner.
+  if (add_up(top, true) || add_down(bottom, true)) return Step::cut;
+  // Both extremes keep q: along a(s) = L + s (top - L) the up value rises
+  // and the down value at a(s) + z falls.
+  auto at = [&](double s) {
+    std::vector<double> a = low;
+    for (std::size_t i = 0; i < a.size(); ++i) a[i] += s * (top[i] - low[i]);
+    return a;
+  };
+  const double s = smallest_keeping([&](double t) { return frame.up(at(t)).value >= q; }, 0.0, 1.0);
+  const std::vector<double> a = at(s);
+  std::vector<double> b = a;
+  for (double& x : b) x += z;
+  if (frame.down(b).value >= q) {
+    const std::vector<Interval> box = frame.box(a, b);
+    if (!feasible(box)) return Step::stuck;  // it breaks the order constraints the relaxation drops
+    if (!out.found) out.found = box;      // the nodes come longest first
+    return Step::keeps;
+  }
+  const bool cut = add_down(b, true);
+  return (s > 0 && add_up(at(s / 2), true)) || cut ? Step::cut : Step::stuck;
+}
+
 }  // namespace
 
 QualityBound bound_min_length(const QualityFrame& frame, double floor, const std::vector<std::vector<Interval>>& seeds,
                               const std::function<bool(const std::vector<Interval>&)>& feasible) {
-  const double q = frame.threshold();
   Cuts cuts;
-  // A cut at the worst direction of a corner; `violated`: only when that
-  // corner breaks q, and the cut separates it (every threshold beyond its
-  // coordinate; a corner on the boundary up to rounding is not cut). A cut
-  // from a corner that keeps q is valid too, and binds where the corner's
-  // worst facet does.
-  // `up`: a low corner and the up hemisphere, else a high corner and the down one.
-  auto add = [&](const std::vector<double>& x, bool up, bool violated) {
-    const Support s = up ? frame.up(x) : frame.down(x);
-    if (violated && s.value >= q) return false;
-    std::vector<double> cut = up ? frame.up_thresholds(s.direction) : frame.down_thresholds(s.direction);
-    for (std::size_t i = 0; i < cut.size() && violated; ++i)
-      if (!(up ? cut[i] > x[i] : cut[i] < x[i])) return false;
-    (up ? cuts.up : cuts.down).push_back(std::move(cut));
-    return true;
-  };
-  auto add_up = [&](const std::vector<double>& a, bool violated) { return add(a, true, violated); };
-  auto add_down = [&](const std::vector<double>& b, bool violated) { return add(b, false, violated); };
   for (const std::vector<Interval>& seed : seeds) {
-    add_up(frame.low(seed), false);
-    add_down(frame.high(seed), false);
+    add_cut(frame, cuts, frame.low(seed), true, false);
+    add_cut(frame, cuts, frame.high(seed), false, false);
   }
   std::vector<double> lo, hi;
   for (std::size_t i = 0; i < frame.size(); ++i) {
@@ -160,38 +199,6 @@ QualityBound bound_min_length(const QualityFrame& frame, double floor, const std
   }
   QualityBound out;
   out.upper = kInf;
-  // One node of the relaxation that meets every cut, of length z: a cut
-  // that removes every box of it, or a box of it that keeps q.
-  enum class Step { cut, keeps, stuck };
-  auto refine = [&](const Search& search) {
-    const double z = search.length();
-    const std::vector<double>& low = search.low();
-    std::vector<double> top = search.high(), bottom = low;
-    for (double& x : top) x -= z;     // the largest low corner of the node's boxes of length z
-    for (double& x : bottom) x += z;  // the smallest high corner
-    // A cut at the largest low corner that breaks q removes every box of
-    // the node, as does one at the smallest high corner.
-    if (add_up(top, true) || add_down(bottom, true)) return Step::cut;
-    // Both extremes keep q: along a(s) = L + s (top - L) the up value rises
-    // and the down value at a(s) + z falls.
-    auto at = [&](double s) {
-      std::vector<double> a = low;
-      for (std::size_t i = 0; i < a.size(); ++i) a[i] += s * (top[i] - low[i]);
-      return a;
-    };
-    const double s = smallest_keeping([&](double t) { return frame.up(at(t)).value >= q; }, 0.0, 1.0);
-    const std::vector<double> a = at(s);
-    std::vector<double> b = a;
-    for (double& x : b) x += z;
-    if (frame.down(b).value >= q) {
-      const std::vector<Interval> box = frame.box(a, b);
-      if (!feasible(box)) return Step::stuck;  // it breaks the order constraints the relaxation drops
-      if (!out.found) out.found = box;      // the nodes come longest first
-      return Step::keeps;
-    }
-    const bool cut = add_down(b, true);
-    return (s > 0 && add_up(at(s / 2), true)) || cut ? Step::cut : Step::stuck;
-  };
   std::size_t expanded = 0;
   for (std::size_t round = 0; round < kMaxCutRounds; ++round) {
     Search search(cuts, floor, kMaxExpansions - expanded);
@@ -204,7 +211,7 @@ QualityBound bound_min_length(const QualityFrame& frame, double floor, const std
         break;
       }
       if (node == 0) out.upper = std::min(out.upper, search.length());
-      const Step step = refine(search);
+      const Step step = refine(frame, cuts, search, feasible, out);
       cut = cut || step == Step::cut;
       // The relaxation's optimum keeps q: it is the optimum.
       if (node == 0 && step == Step::keeps) exact = true;

@@ -1,0 +1,116 @@
+#include "pipeline/threshold_search.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <nlopt.hpp>
+
+#include "constraints/constraints.hpp"
+#include "methods/method.hpp"
+#include "solvers/nlopt_program.hpp"
+
+namespace fcregions {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+using Objective = std::function<double(const std::vector<double>&)>;
+
+// Runs COBYLA from x within [lower, upper], maximising f subject to
+// g(x) <= 0; returns the best point it met (its last one when it failed).
+std::vector<double> cobyla(const Objective& f, const Objective& g, std::vector<double> x,
+                           const std::vector<double>& lower, const std::vector<double>& upper, double step) {
+  auto eval = [](unsigned n, const double* v, double*, void* data) {
+    return (*static_cast<const Objective*>(data))(std::vector<double>(v, v + n));
+  };
+  nlopt::opt opt = nlopt_program::cobyla(lower, upper, step);
+  opt.set_max_objective(eval, const_cast<Objective*>(&f));
+  opt.add_inequality_constraint(eval, const_cast<Objective*>(&g), 0.0);
+  return nlopt_program::optimize_from(opt, std::move(x));
+}
+
+}  // namespace
+
+bool ThresholdSearch::keeps(const std::vector<Interval>& box) const {
+  return !constraint_violation(*problem_, box) && frame_->keeps(frame_->low(box), frame_->high(box));
+}
+
+double ThresholdSearch::length_at(const std::vector<double>& a, const EdgeOrder& order) const {
+  double cap = kInf;
+  for (std::size_t i = 0; i < a.size(); ++i) cap = std::min(cap, frame_->hi(i) - a[i]);
+  for (const auto& [i, j] : order) cap = std::min(cap, a[j] - a[i] - problem_->min_gap);
+  if (cap < 0) return cap;
+  const double q = frame_->threshold();
+  auto b = [&](double z) {
+    std::vector<double> x = a;
+    for (double& v : x) v += z;
+    return x;
+  };
+  const double at0 = frame_->down(a).value;
+  if (at0 < q) return (at0 - q) * frame_->length_scale();
+  const double t = smallest_keeping([&](double s) { return frame_->down(b(cap - s)).value >= q; }, 0.0, cap);
+  return cap - t;
+}
+
+std::vector<Interval> ThresholdSearch::improve(const std::vector<Interval>& box) const {
+  if (!(min_length(box) > 0)) return box;  // no step to start COBYLA with (a grasp of quality exactly q)
+  const std::vector<double> a0 = frame_->low(box);
+  const EdgeOrder order = order_of(a0);
+  const double q = frame_->threshold();
+  const Objective length = [&](const std::vector<double>& a) { return length_at(a, order); };
+  const Objective below = [&](const std::vector<double>& a) { return q - frame_->up(a).value; };
+  std::vector<double> lower, upper;
+  for (std::size_t i = 0; i < a0.size(); ++i) {
+    lower.push_back(frame_->lo(i));
+    upper.push_back(frame_->hi(i));
+  }
+  const std::vector<double> end = cobyla(length, below, a0, lower, upper, min_length(box) / 4);
+  // COBYLA may end a hair outside its constraint: moving towards
+  // max(end, a0), where c_up >= c_up(a0) >= q, raises c_up monotonically.
+  auto towards = [&](double s) {
+    std::vector<double> x = end;
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] += s * (std::max(end[i], a0[i]) - end[i]);
+    return x;
+  };
+  const std::vector<double> a = towards(smallest_keeping([&](double s) { return below(towards(s)) <= 0; }, 0.0, 1.0));
+  const double z = length_at(a, order);
+  if (!(z > min_length(box))) return box;
+  std::vector<double> b = a;
+  for (double& v : b) v += z;
+  const std::vector<Interval> out = frame_->box(a, b);
+  return keeps(out) ? out : box;
+}
+
+std::vector<Interval> ThresholdSearch::grow(std::vector<Interval> box) const {
+  for (std::size_t i = 0; i < box.size(); ++i) {
+    const Interval allowed = *problem_->allowed(i);
+    for (const bool low_end : {true, false}) {
+      const double room = low_end ? box[i].lo - allowed.lo : allowed.hi - box[i].hi;
+      if (!(room > 0)) continue;
+      auto moved = [&](double step) {
+        std::vector<Interval> b = box;
+        (low_end ? b[i].lo : b[i].hi) += low_end ? -step : step;
+        return b;
+      };
+      const double t = smallest_keeping([&](double s) { return keeps(moved(room - s)); }, 0.0, room);
+      box = moved(room - t);
+    }
+  }
+  return box;
+}
+
+EdgeOrder ThresholdSearch::order_of(const std::vector<double>& a) const {
+  EdgeOrder order;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    std::optional<std::size_t> next;
+    for (std::size_t j = 0; j < a.size(); ++j)
+      if (j != i && problem_->fingers[j].edge == problem_->fingers[i].edge && a[j] > a[i] &&
+          (!next || a[j] < a[*next]))
+        next = j;
+    if (next) order.push_back({i, *next});
+  }
+  return order;
+}
+
+}  // namespace fcregions

@@ -1,0 +1,51 @@
+#pragma once
+// The box search of the threshold stage (threshold.hpp): whether a box
+// keeps q within the constraints, the box optimize and global improve to
+// with NLopt over the low corner, and every region grown on its own as far
+// as the box keeps q. Internal.
+
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+#include "fcregions/problem.hpp"
+#include "quality/quality_frame.hpp"
+
+namespace fcregions {
+
+// Consecutive fingers on one edge (i before j), min_gap apart.
+using EdgeOrder = std::vector<std::pair<std::size_t, std::size_t>>;
+
+class ThresholdSearch {
+ public:
+  ThresholdSearch(const Problem& problem, const QualityFrame& frame) : problem_(&problem), frame_(&frame) {}
+
+  const Problem& problem() const { return *problem_; }
+  const QualityFrame& frame() const { return *frame_; }
+
+  // Whether the box is within the constraints and keeps q.
+  bool keeps(const std::vector<Interval>& box) const;
+
+  // The longest z for the low corner a: within the allowed intervals, the
+  // order of the fingers sharing an edge (as in `order`, min_gap apart),
+  // and c_down(a + z) >= q; negative when no z >= 0 qualifies, by how far.
+  double length_at(const std::vector<double>& a, const EdgeOrder& order) const;
+
+  // From a box that keeps q: NLopt over the low corner a, maximising
+  // length_at(a) under c_up(a) >= q; the box it ends at when it keeps q
+  // and is longer, else the box itself.
+  std::vector<Interval> improve(const std::vector<Interval>& box) const;
+
+  // Every region grown on its own, each end as far as the box stays
+  // within the constraints and keeps q (both monotone in the step).
+  std::vector<Interval> grow(std::vector<Interval> box) const;
+
+  // Consecutive fingers on one edge, in the order of the corner a.
+  EdgeOrder order_of(const std::vector<double>& a) const;
+
+ private:
+  const Problem* problem_;
+  const QualityFrame* frame_;
+};
+
+}  // namespace fcregions
