@@ -109,13 +109,17 @@ fcregions_module(library
   PUBLIC_HEADERS library.hpp
   DEPENDS pipeline)
 if(FCREGIONS_FIGURES)
-  set(fcregions_figure_sources figures/figure.cpp figures/figure_paint.cpp figures/tradeoff_figure.cpp)
+  set(fcregions_figure_sources figures/figure.cpp figures/figure_paint.cpp figures/figure_scene.cpp
+      figures/figure_object.cpp figures/figure_construction.cpp figures/figure_limits.cpp
+      figures/figure_quality.cpp figures/figure_legend.cpp figures/tradeoff_figure.cpp)
 else()
   set(fcregions_figure_sources figures/figure_unavailable.cpp)
 endif()
 fcregions_module(figures
   SOURCES figures/construction.cpp figures/fixed_ends.cpp ${fcregions_figure_sources}
-  HEADERS figures/figure_paint.hpp
+  HEADERS figures/figure_paint.hpp figures/figure_scene.hpp figures/figure_object.hpp
+          figures/figure_construction.hpp figures/figure_limits.hpp figures/figure_quality.hpp
+          figures/figure_legend.hpp
   PUBLIC_HEADERS figure.hpp
   DEPENDS tradeoff)
 if(FCREGIONS_FIGURES)

@@ -1,0 +1,48 @@
+#include "figures/figure_scene.hpp"
+
+#include <algorithm>
+
+namespace fcregions::figure {
+
+Scene::Scene(const Problem& problem, const Result& result, cairo_t* cr, const FigureOptions& options)
+    : problem_(problem),
+      result_(result),
+      model_(build_grasp_model(problem)),
+      construction_(construction_of(problem, result)),
+      fixed_(fixed_ends(problem, result)),
+      paint_(cr, std::min(options.width, options.height) / 720.0),
+      layout_{double(options.width), double(options.height),
+              options.width - std::clamp(0.3 * options.width, 180.0, 340.0), 56 * paint_.u()},
+      view_(fit()) {}
+
+// Polygon, centre of mass, workspace disks and the construction points
+// near the object.
+View Scene::fit() const {
+  Vec2 lo = problem_.center_of_mass, hi = lo;
+  for (const Vec2& v : problem_.polygon.vertices()) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  const Vec2 centre = (lo + hi) / 2;
+  const double reach = 1.5 * (hi - lo).norm();  // farther points stay out of view
+  auto include = [&](const Vec2& p) {
+    if ((p - centre).norm() <= reach) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  };
+  for (const ConcurrencyPoint& c : construction_.points)
+    if (c.point) include(*c.point);
+  for (const Vec2& p : construction_.step4_region) include(p);
+  for (const Finger& f : problem_.fingers)  // workspaces are inputs: always in full
+    if (f.workspace) {
+      lo = lo.cwiseMin(f.workspace->center - Vec2::Constant(f.workspace->radius));
+      hi = hi.cwiseMax(f.workspace->center + Vec2::Constant(f.workspace->radius));
+    }
+  const double m = layout_.margin;
+  return View(lo, hi, m, m, layout_.legend_x - 2 * m, layout_.height - 2 * m - 24 * paint_.u());
+}
+
+Vec2 Scene::at(std::size_t finger, double s) const {
+  return view_(problem_.polygon.edge(problem_.fingers[finger].edge).point_at(s));
+}
+
+Vec2 Scene::outward(std::size_t finger) const {
+  return -View::direction(problem_.polygon.edge(problem_.fingers[finger].edge).inward);
+}
+
+}  // namespace fcregions::figure

@@ -1,0 +1,56 @@
+#pragma once
+// What every part of a result's figure (figure.cpp) draws from: the problem
+// and result, what is read from them (the grasp model, the construction,
+// the fixed ends), the painter, the page's layout and the map from object
+// to device coordinates that fits the object to the drawing area.
+
+#include <cairo.h>
+
+#include <vector>
+
+#include "fcregions/figure.hpp"
+#include "fcregions/problem.hpp"
+#include "figures/figure_paint.hpp"
+
+namespace fcregions::figure {
+
+struct Layout {
+  double width, height;  // canvas
+  double legend_x;       // the legend column starts here
+  double margin;         // around the object, room for labels
+};
+
+class Scene {
+ public:
+  Scene(const Problem& problem, const Result& result, cairo_t* cr, const FigureOptions& options);
+
+  const Problem& problem() const { return problem_; }
+  const Result& result() const { return result_; }
+  const GraspModel& model() const { return model_; }
+  const Construction& construction() const { return construction_; }
+  const std::vector<FixedEnd>& fixed() const { return fixed_; }
+  const Painter& paint() const { return paint_; }
+  const Layout& layout() const { return layout_; }
+  const View& view() const { return view_; }
+
+  // The device point at s along the finger's edge, and the edge's outward
+  // unit normal in device coordinates.
+  Vec2 at(std::size_t finger, double s) const;
+  Vec2 outward(std::size_t finger) const;
+  // Beyond the canvas from any point on it, in device units.
+  double far() const { return 4 * (layout_.width + layout_.height); }
+
+ private:
+  View fit() const;
+
+  const Problem& problem_;
+  const Result& result_;
+  GraspModel model_;
+  Construction construction_;
+  std::vector<FixedEnd> fixed_;
+  Painter paint_;
+  Layout layout_;
+  View view_;  // last: fit() reads the others
+};
+
+}  // namespace fcregions::figure
