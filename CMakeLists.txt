@@ -40,8 +40,9 @@ fcregions_module(geometry
   PUBLIC_HEADERS geometry.hpp
   DEPENDS base)
 fcregions_module(model
-  SOURCES model/problem.cpp model/wrench.cpp model/dependent_sets.cpp model/result.cpp
-  HEADERS model/problem_json.hpp model/wrench_vectors.hpp model/affine.hpp model/dependent_sets.hpp
+  SOURCES model/problem.cpp model/problem_json.cpp model/field_checks.cpp model/wrench.cpp model/dependent_sets.cpp
+          model/result.cpp
+  HEADERS model/problem_json.hpp model/field_checks.hpp model/wrench_vectors.hpp model/affine.hpp model/dependent_sets.hpp
   PUBLIC_HEADERS problem.hpp result.hpp
   DEPENDS geometry)
 fcregions_module(io
@@ -68,8 +69,10 @@ fcregions_module(quality
   HEADERS quality/quality.hpp quality/quality_frame.hpp quality/quality_bound.hpp
   DEPENDS closure)
 fcregions_module(subspaces
-  SOURCES subspaces/subspaces.cpp subspaces/algorithm2.cpp subspaces/box_lp.cpp subspaces/grow.cpp
-  HEADERS subspaces/subspaces.hpp subspaces/algorithm2.hpp subspaces/box_lp.hpp subspaces/grow.hpp
+  SOURCES subspaces/subspaces.cpp subspaces/algorithm2.cpp subspaces/algorithm2_bounds.cpp
+          subspaces/convex_polygon.cpp subspaces/placement.cpp subspaces/box_lp.cpp subspaces/grow.cpp
+  HEADERS subspaces/subspaces.hpp subspaces/algorithm2.hpp subspaces/algorithm2_roles.hpp
+          subspaces/convex_polygon.hpp subspaces/placement.hpp subspaces/box_lp.hpp subspaces/grow.hpp
   DEPENDS closure)
 # What every method shares: the outcome and context types, and the polish
 # within distance limits. Each method is a module of its own, so that no
@@ -104,7 +107,7 @@ fcregions_module(tradeoff
   PUBLIC_HEADERS tradeoff.hpp
   DEPENDS pipeline)
 fcregions_module(library
-  SOURCES library/library.cpp
+  SOURCES library/library.cpp library/library_json.cpp
   HEADERS library/library_json.hpp
   PUBLIC_HEADERS library.hpp
   DEPENDS pipeline)

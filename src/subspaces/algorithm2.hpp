@@ -66,48 +66,14 @@
 #include <string>
 #include <vector>
 
-#include "subspaces/box_lp.hpp"
-#include "fcregions/result.hpp"
 #include "fcregions/problem.hpp"
+#include "fcregions/result.hpp"
+#include "subspaces/box_lp.hpp"
+#include "subspaces/convex_polygon.hpp"
+#include "subspaces/placement.hpp"
 #include "subspaces/subspaces.hpp"
 
 namespace fcregions {
-
-// An affine function of a point of the plane: grad . y + constant.
-struct PlaneForm {
-  Vec2 grad = Vec2::Zero();
-  double constant = 0.0;
-  double at(const Vec2& y) const { return grad.dot(y) + constant; }
-};
-
-// A convex polygon, vertices in order; two vertices make a segment, none the
-// empty set.
-struct ConvexPolygon {
-  std::vector<Vec2> vertices;
-};
-// The part of `polygon` where f <= 0 (Sutherland-Hodgman for one half-plane).
-ConvexPolygon clip(const ConvexPolygon& polygon, const PlaneForm& f);
-double area(const ConvexPolygon& polygon);
-// The area centroid; the midpoint of a segment.
-Vec2 centre(const ConvexPolygon& polygon);
-
-// Step 6 with shared edges: inside each finger's candidate interval, regions
-// kept `min_gap` apart along each shared edge in the order given, as long as
-// possible by their shortest one. For a chain c_1 .. c_m along one edge, the
-// largest common length is min over p <= q of
-// (hi_q - lo_p - (q - p) min_gap) / (q - p + 1), and the regions are laid
-// from the low end of the edge with that length. `min_length` is the
-// shortest region over all fingers; negative when the candidates cannot hold
-// regions at all.
-struct Placement {
-  std::vector<Interval> box;
-  double min_length = 0.0;
-  EdgeOrder order;
-};
-Placement place_regions(const std::vector<Interval>& candidates, const EdgeOrder& order, double min_gap);
-// The same with, on each shared edge independently, its best order.
-Placement place_regions(const std::vector<Interval>& candidates, const std::vector<std::size_t>& edges,
-                        double min_gap);
 
 // 1 when sign = +1 (sigma = 0 at the tau+ ends), 2 otherwise.
 int proposition3_condition(const Subspace& s);

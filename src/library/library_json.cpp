@@ -1,0 +1,89 @@
+#include "library/library_json.hpp"
+
+#include <algorithm>
+
+#include "io/method_details_json.hpp"
+#include "io/result_json.hpp"
+#include "model/problem_json.hpp"
+
+namespace fcregions {
+
+using nlohmann::json;
+
+Problem parse_object(json j, const std::string& default_name) {
+  if (!j.is_object()) throw InputError("", "the object must be a JSON object");
+  // The loader wants at least one valid finger; the object's own are ignored.
+  j["fingers"] = json::array({{{"edge", 0}}});
+  Problem object = parse_problem(j, default_name);
+  object.fingers.clear();
+  return object;
+}
+
+Problem load_object(const std::string& path) { return parse_object(read_json_file(path), file_stem(path)); }
+
+namespace {
+
+// Whether a detail is a counter, kept by Details::summary: a number, string
+// or boolean, or an object whose members all are.
+bool is_counter(const json& value) {
+  auto scalar = [](const json& v) { return v.is_number() || v.is_string() || v.is_boolean(); };
+  return scalar(value) || (value.is_object() && std::all_of(value.begin(), value.end(), scalar));
+}
+
+}  // namespace
+
+json to_json(const LibraryEntry& entry, const Problem& object, Details details) {
+  json line = to_json(entry.result, assignment_problem(object, entry.edges, std::nullopt));
+  const json method_details = details_json(entry.result.details);
+  if (details != Details::full) {
+    for (auto it = method_details.begin(); it != method_details.end(); ++it)
+      if (details == Details::none || !is_counter(it.value())) line.erase(it.key());
+    // The quality's numbers stay, its arrays (the worst grasp, its direction) go.
+    if (const auto quality = line.find("quality"); quality != line.end())
+      *quality = {{"epsilon", quality->at("epsilon")}, {"torque_scale", quality->at("torque_scale")}};
+    line["details"] = to_string(details);
+  }
+  if (const double q = object.min_quality.value_or(0.0); q > 0) line["min_quality"] = q;
+  line["edges"] = entry.edges;
+  line["friction"] = entry.friction;
+  line["pruned"] = entry.pruned;
+  return line;
+}
+
+std::optional<std::string> library_line_text(const LibraryEntry& entry, const Problem& object, Details details) {
+  if (entry.result.failed_certificate()) return std::nullopt;
+  return to_json(entry, object, details).dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+double line_min_quality(const json& line) {
+  if (const auto q = line.find("min_quality"); q != line.end() && q->is_number()) return q->get<double>();
+  // Lines written before lines recorded it: a found line's threshold says it.
+  if (const auto t = line.find("threshold"); t != line.end() && t->is_object() && t->contains("min_quality") &&
+                                             t->at("min_quality").is_number())
+    return t->at("min_quality").get<double>();
+  return 0.0;
+}
+
+bool failed_certificate(const json& line) {
+  const auto status = line.find("status"), certified = line.find("certified");
+  return status != line.end() && *status == "found" && (certified == line.end() || *certified != true);
+}
+
+RankKey rank_key(const json& line) {
+  if (!line.is_object()) throw InputError("", "must be a JSON object");
+  const Status status = parse_status(line);
+  const auto min_length = line.find("min_length");
+  if (min_length == line.end() || !min_length->is_number()) throw InputError("min_length", "must be a number");
+  const auto edges = line.find("edges");
+  if (edges == line.end() || !edges->is_array() || edges->empty())
+    throw InputError("edges", "must be a non-empty array of edge indices");
+  RankKey key{status == Status::found && !failed_certificate(line), min_length->get<double>(), {}};
+  for (const json& e : *edges) {
+    if (!e.is_number_unsigned()) throw InputError("edges", "must be a non-empty array of edge indices");
+    key.edges.push_back(e.get<std::size_t>());
+  }
+  if (!std::is_sorted(key.edges.begin(), key.edges.end())) throw InputError("edges", "must be sorted");
+  return key;
+}
+
+}  // namespace fcregions
