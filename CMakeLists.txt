@@ -49,8 +49,8 @@ fcregions_module(io
   HEADERS io/result_json.hpp io/method_details_json.hpp
   DEPENDS model)
 fcregions_module(solvers
-  SOURCES solvers/simplex.cpp solvers/nlopt_program.cpp
-  HEADERS solvers/simplex.hpp solvers/glpk_simplex.hpp solvers/nlopt_program.hpp
+  SOURCES solvers/simplex.cpp solvers/nlopt_program.cpp solvers/region_program.cpp
+  HEADERS solvers/simplex.hpp solvers/glpk_simplex.hpp solvers/nlopt_program.hpp solvers/region_program.hpp
   DEPENDS model
   LIBRARIES NLopt::nlopt_cxx)
 target_include_directories(fcregions_solvers PUBLIC ${GLPK_INCLUDE_DIR})
@@ -83,8 +83,8 @@ fcregions_module(heuristic
   HEADERS methods/heuristic.hpp
   DEPENDS method subspaces)
 fcregions_module(optimize
-  SOURCES methods/optimize.cpp
-  HEADERS methods/optimize.hpp
+  SOURCES methods/optimize.cpp methods/subspace_program.cpp
+  HEADERS methods/optimize.hpp methods/subspace_program.hpp
   DEPENDS method subspaces quality)
 fcregions_module(lp
   SOURCES methods/lp.cpp

@@ -5,22 +5,54 @@
 #include <map>
 #include <optional>
 
-#include "subspaces/algorithm2.hpp"
-#include "subspaces/box_lp.hpp"
-#include "model/dependent_sets.hpp"
-#include "subspaces/grow.hpp"
-#include "fcregions/result.hpp"
-#include "subspaces/subspaces.hpp"
 #include "base/tolerance.hpp"
 #include "constraints/constraints.hpp"
+#include "fcregions/result.hpp"
+#include "model/affine.hpp"
+#include "model/dependent_sets.hpp"
+#include "subspaces/algorithm2.hpp"
+#include "subspaces/box_lp.hpp"
+#include "subspaces/grow.hpp"
+#include "subspaces/subspaces.hpp"
 
 namespace fcregions {
 namespace {
 
-AffineForm times(int sign, AffineForm f) {
-  f.constant *= sign;
-  for (double& c : f.coef) c *= sign;
-  return f;
+// The shortest region of the box grown (grow.hpp), as solve() reports it:
+// a box outside the constraints it does not grow.
+double grown_length(const SolveContext& context, const std::vector<Interval>& box) {
+  if (constraint_violation(context.problem, box)) return min_length(box);
+  return min_length(grow_regions(context.problem, context.closure, box));
+}
+
+// Algorithm 2 rebuilt from the subspace's LP box, when that box could beat
+// `bar` (length_bound bounds every choice's result, so below it no LP runs)
+// and the construction succeeds from it; `lps` counts the LPs solved.
+std::optional<Algorithm2::Run> run_from_lp_box(const Algorithm2& algorithm, BoxLp& lp, double bar, std::size_t& lps) {
+  if (!(algorithm.length_bound() > bar)) return std::nullopt;
+  const Subspace& s = algorithm.subspace();
+  lp.nonnegative = times(s.sign, s.sigma);
+  lp.nonpositive = times(s.sign, s.epsilon);
+  const BoxLpSolution box = solve_box_lp(lp, bar);
+  lps += box.lps_solved;
+  if (box.status != LpStatus::optimal) return std::nullopt;
+  Algorithm2::Run run = algorithm.run_from_box(box.box, box.order);
+  if (run.failed_step != 0) return std::nullopt;
+  return run;
+}
+
+// Why no subspace gave regions: the steps at which the default choices
+// failed (how many subspaces each) and the first failure's reason.
+std::string no_regions_reason(std::size_t subspaces, const std::map<int, std::size_t>& failed_steps,
+                              const std::string& first_reason) {
+  if (subspaces == 0) return "no convex FC-subspace: no four primitive forces positively span the plane";
+  std::string counts;
+  for (const auto& [step, n] : failed_steps)
+    counts += (counts.empty() ? "" : ", ") + std::string("step ") + std::to_string(step) + " in " + std::to_string(n);
+  return "Algorithm 2 found no regions in any of the " + std::to_string(subspaces) +
+         " subspaces, with the default choices, their alternatives or the subspace's LP box; the default "
+         "choice failed at " +
+         counts + " (first: " + first_reason + ")";
 }
 
 }  // namespace
@@ -47,10 +79,6 @@ MethodOutcome run_heuristic(const SolveContext& context) {
   // pruned by the un-grown length.
   const double margin = tol::kConstraint * L;
   std::optional<double> best_grown;  // of the best box, once a tie asked for it
-  auto grown_length = [&](const std::vector<Interval>& box) {
-    if (constraint_violation(context.problem, box)) return min_length(box);  // solve() does not grow it
-    return min_length(grow_regions(context.problem, context.closure, box));
-  };
   auto to_beat = [&] { return best_subspace ? best.placement.min_length + margin : floor; };
   auto consider = [&](const Subspace& s, const Algorithm2& algorithm, Algorithm2::Run run, std::size_t alternative,
                       bool from_lp) {
@@ -60,8 +88,8 @@ MethodOutcome run_heuristic(const SolveContext& context) {
       if (!(z > floor)) return;
     } else if (!(z > best.placement.min_length + margin)) {
       if (!(z >= best.placement.min_length - margin)) return;
-      if (!best_grown) best_grown = grown_length(best.placement.box);
-      grown = grown_length(run.placement.box);
+      if (!best_grown) best_grown = grown_length(context, best.placement.box);
+      grown = grown_length(context, run.placement.box);
       if (!(*grown > *best_grown + margin)) return;
     }
     best_grown = grown;
@@ -85,34 +113,16 @@ MethodOutcome run_heuristic(const SolveContext& context) {
     }
     // Every choice failed. The step-1 choices that work are the sigma-side
     // ends of the boxes in this subspace's closure: take those of the
-    // subspace's LP box, when it has one that could beat the best so far
-    // (length_bound bounds every choice's result, so below it no LP runs).
-    const double bar = to_beat();
-    if (!(algorithm.length_bound() > bar)) return;
-    lp.nonnegative = times(s.sign, s.sigma);
-    lp.nonpositive = times(s.sign, s.epsilon);
-    const BoxLpSolution box = solve_box_lp(lp, bar);
-    lps += box.lps_solved;
-    if (box.status != LpStatus::optimal) return;
-    Algorithm2::Run run = algorithm.run_from_box(box.box, box.order);
-    if (run.failed_step == 0) consider(s, algorithm, std::move(run), choices.size(), true);
+    // subspace's LP box, when it has one that could beat the best so far.
+    if (std::optional<Algorithm2::Run> run = run_from_lp_box(algorithm, lp, to_beat(), lps))
+      consider(s, algorithm, std::move(*run), choices.size(), true);
   });
   MethodOutcome out;
   HeuristicDetails& details = out.details.emplace<HeuristicDetails>();
   details.subspaces = subspaces;
   details.lps_solved = lps;
   if (!best_subspace) {
-    if (subspaces == 0) {
-      out.reason = "no convex FC-subspace: no four primitive forces positively span the plane";
-      return out;
-    }
-    std::string counts;
-    for (const auto& [step, n] : failed_steps)
-      counts += (counts.empty() ? "" : ", ") + std::string("step ") + std::to_string(step) + " in " + std::to_string(n);
-    out.reason = "Algorithm 2 found no regions in any of the " + std::to_string(subspaces) +
-                 " subspaces, with the default choices, their alternatives or the subspace's LP box; the default "
-                 "choice failed at " +
-                 counts + " (first: " + first_reason + ")";
+    out.reason = no_regions_reason(subspaces, failed_steps, first_reason);
     return out;
   }
   out.box = best.placement.box;

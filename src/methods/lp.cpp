@@ -1,21 +1,13 @@
 #include "methods/lp.hpp"
 
+#include "base/tolerance.hpp"
+#include "model/affine.hpp"
+#include "model/dependent_sets.hpp"
 #include "subspaces/algorithm2.hpp"
 #include "subspaces/box_lp.hpp"
-#include "model/dependent_sets.hpp"
 #include "subspaces/subspaces.hpp"
-#include "base/tolerance.hpp"
 
 namespace fcregions {
-namespace {
-
-AffineForm times(int sign, AffineForm f) {
-  f.constant *= sign;
-  for (double& c : f.coef) c *= sign;
-  return f;
-}
-
-}  // namespace
 
 MethodOutcome run_lp(const SolveContext& context) {
   const GraspModel& model = context.closure.model();

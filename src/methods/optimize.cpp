@@ -6,14 +6,15 @@
 #include <cmath>
 #include <limits>
 
-#include "subspaces/algorithm2.hpp"
+#include "base/tolerance.hpp"
 #include "constraints/constraints.hpp"
 #include "methods/polish.hpp"
-#include "solvers/nlopt_program.hpp"
+#include "methods/subspace_program.hpp"
 #include "quality/quality.hpp"
 #include "quality/quality_frame.hpp"
+#include "solvers/nlopt_program.hpp"
+#include "subspaces/algorithm2.hpp"
 #include "subspaces/subspaces.hpp"
-#include "base/tolerance.hpp"
 
 namespace fcregions {
 namespace {
@@ -21,240 +22,22 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Local starts per subspace and order: the best two of the global stage.
 constexpr std::size_t kStarts = 2;
-using nlopt_program::Row;
 
-// One subspace and one order, as NLopt sees it. Variables, all lengths / L:
-// x = [q: the step-1 arc lengths, then Y in plane coordinates ((Y - centre
-//      of mass) / L, algorithm2.hpp) or Y's arc length on its edge; a_f, b_f
-//      of each finger on a shared edge or in a distance limit; z].
-// The affine rows keep every region within its construction and allowed
-// interval; the distance limits are smooth constraints on the a_f, b_f of
-// their two fingers (kinematics.hpp: four per bound).
-class Program {
- public:
-  // every_end: every finger's a_f, b_f are variables (the threshold's
-  // program), not only those of shared edges and distance limits.
-  Program(const Algorithm2& algorithm, const Problem& problem, const std::vector<Interval>& allowed,
-          const EdgeOrder& order, const std::vector<DistanceLimit>& distances, bool every_end = false)
-      : algorithm_(algorithm), problem_(problem), L_(problem.length_scale()), order_(order), distances_(distances) {
-    m1_ = algorithm.step1_fingers().size();
-    m_ = m1_ + algorithm.step5_size();
-    std::vector<std::size_t> slotted;
-    for (const std::vector<std::size_t>& chain : order) slotted.insert(slotted.end(), chain.begin(), chain.end());
-    std::vector<std::size_t> more;
-    for (const DistanceLimit& d : distances) more.insert(more.end(), {d.i, d.j});
-    if (every_end)
-      for (std::size_t f = 0; f < allowed.size(); ++f) more.push_back(f);
-    for (std::size_t f : more)
-      if (std::find(slotted.begin(), slotted.end(), f) == slotted.end()) slotted.push_back(f);
-    slot_.assign(allowed.size(), -1);
-    for (std::size_t s = 0; s < slotted.size(); ++s) slot_[slotted[s]] = static_cast<int>(m_ + 2 * s);
-    n_ = m_ + 2 * slotted.size() + 1;
-    bounds(allowed);
-    rows(allowed);
-  }
-
-  std::size_t size() const { return n_; }
-  // Whether every coefficient is a finite number (not so when the
-  // construction overflows): NLopt runs only on programs that are.
-  bool finite() const {
-    for (const Row& r : rows_) {
-      if (!std::isfinite(r.constant)) return false;
-      for (double c : r.coef)
-        if (!std::isfinite(c)) return false;
-    }
-    return true;
-  }
-  const std::vector<Row>& constraints() const { return rows_; }
-  const std::vector<DistanceLimit>& distances() const { return distances_; }
-  std::size_t distance_constraint_count() const { return nlopt_program::distance_constraint_count(distances_); }
-  // The distance constraints at x (<= 0 when kept), in units of L^2, and
-  // their gradients (n_ per constraint) when `grad` is not null.
-  void distance_constraints(double* result, const double* x, double* grad) const {
-    nlopt_program::distance_constraints(problem_, distances_, slot_, L_, n_, x, result, grad);
-  }
-  // The regions of the fingers in a distance limit at x, cut to `box` (the
-  // construction's regions there); the other regions as in `box`.
-  std::vector<Interval> with_limited_ends(const std::vector<double>& x, std::vector<Interval> box) const {
-    for (const DistanceLimit& d : distances_)
-      for (std::size_t f : {d.i, d.j}) {
-        const Interval nlopt{x[slot_[f]] * L_, x[slot_[f] + 1] * L_};
-        box[f] = {std::max(box[f].lo, nlopt.lo), std::min(box[f].hi, std::max(nlopt.hi, nlopt.lo))};
-        box[f].hi = std::max(box[f].hi, box[f].lo);
-      }
-    return box;
-  }
-  // The regions [a_f, b_f] of the variables (every_end programs).
-  std::vector<Interval> ends(const std::vector<double>& x) const {
-    std::vector<Interval> box;
-    for (int s : slot_) box.push_back({x[s] * L_, x[s + 1] * L_});
-    return box;
-  }
-  const std::vector<double>& lower() const { return lower_; }
-  const std::vector<double>& upper() const { return upper_; }
-
-  // The step-1 arc lengths and Y of the variables.
-  std::vector<double> step1(const std::vector<double>& x) const {
-    std::vector<double> s;
-    for (std::size_t a = 0; a < m1_; ++a) s.push_back(x[a] * L_);
-    return s;
-  }
-  Vec2 y_of(const std::vector<double>& x) const {
-    if (m_ - m1_ == 1) return algorithm_.point_y({x[m1_] * L_});
-    return {x[m1_], x[m1_ + 1]};
-  }
-
-  // The start of a run: its parameters, its regions for the shared fingers
-  // and z at its shortest region, which satisfies every constraint.
-  std::vector<double> start(const Algorithm2::Run& run) const {
-    std::vector<double> x(n_, 0.0);
-    for (std::size_t a = 0; a < m1_; ++a) x[a] = run.step1[a] / L_;
-    if (m_ - m1_ == 1) {
-      x[m1_] = algorithm_.step5_of(run.y)[0] / L_;
-    } else {
-      x[m1_] = run.y.x();
-      x[m1_ + 1] = run.y.y();
-    }
-    for (std::size_t f = 0; f < slot_.size(); ++f)
-      if (slot_[f] >= 0) {
-        x[slot_[f]] = run.placement.box[f].lo / L_;
-        x[slot_[f] + 1] = run.placement.box[f].hi / L_;
-      }
-    x[n_ - 1] = run.placement.min_length / L_;
-    for (std::size_t v = 0; v < n_; ++v) x[v] = std::clamp(x[v], lower_[v], upper_[v]);
-    return x;
-  }
-
- private:
-  // The directional regions (in units of L) at the parameters q; NaN when
-  // X does not exist there.
-  std::vector<Interval> regions_at(const std::vector<double>& q) const {
-    std::vector<double> x(n_, 0.0);
-    std::copy(q.begin(), q.end(), x.begin());
-    const Vec2 nowhere = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
-    std::vector<Interval> r = algorithm_.directional_regions(algorithm_.point_x(step1(x)).value_or(nowhere), y_of(x));
-    for (Interval& iv : r) iv = {iv.lo / L_, iv.hi / L_};
-    return r;
-  }
-
-  void bounds(const std::vector<Interval>& allowed) {
-    lower_.assign(n_, -HUGE_VAL);
-    upper_.assign(n_, HUGE_VAL);
-    for (std::size_t a = 0; a < m1_; ++a) {
-      const Interval& iv = allowed[algorithm_.step1_fingers()[a]];
-      lower_[a] = iv.lo / L_;
-      upper_[a] = iv.hi / L_;
-    }
-    for (std::size_t f = 0; f < slot_.size(); ++f)
-      if (slot_[f] >= 0)
-        for (int e : {0, 1}) {
-          lower_[slot_[f] + e] = allowed[f].lo / L_;
-          upper_[slot_[f] + e] = allowed[f].hi / L_;
-        }
-  }
-
-  void rows(const std::vector<Interval>& allowed) {
-    // The pinned ends as affine functions of q, from the construction's
-    // values at q = 0 and at the unit points.
-    const std::vector<Interval> base = regions_at(std::vector<double>(m_, 0.0));
-    std::vector<std::vector<Interval>> unit;
-    for (std::size_t k = 0; k < m_; ++k) {
-      std::vector<double> q(m_, 0.0);
-      q[k] = 1.0;
-      unit.push_back(regions_at(q));
-    }
-    // sign * (the pinned end of finger f) as a row.
-    auto end_row = [&](std::size_t f, bool upper, double sign) {
-      const double at_zero = upper ? base[f].hi : base[f].lo;
-      Row r{std::vector<double>(n_, 0.0), sign * at_zero};
-      for (std::size_t k = 0; k < m_; ++k) r.coef[k] = sign * ((upper ? unit[k][f].hi : unit[k][f].lo) - at_zero);
-      return r;
-    };
-    auto constant_row = [&](double c) { return Row{std::vector<double>(n_, 0.0), c}; };
-    const std::size_t z = n_ - 1;
-    for (std::size_t f = 0; f < allowed.size(); ++f) {
-      const bool lo_pinned = std::isfinite(base[f].lo), hi_pinned = std::isfinite(base[f].hi);
-      if (slot_[f] >= 0) {
-        const std::size_t a = slot_[f], b = slot_[f] + 1;
-        Row length = constant_row(0.0);  // z - b + a <= 0
-        length.coef[z] = 1, length.coef[b] = -1, length.coef[a] = 1;
-        rows_.push_back(length);
-        if (lo_pinned) {  // lo(q) - a <= 0
-          Row r = end_row(f, false, 1.0);
-          r.coef[a] -= 1;
-          rows_.push_back(r);
-        }
-        if (hi_pinned) {  // b - hi(q) <= 0
-          Row r = end_row(f, true, -1.0);
-          r.coef[b] += 1;
-          rows_.push_back(r);
-        }
-        continue;
-      }
-      // z - upper + lower <= 0 for every pair of candidate ends.
-      std::vector<Row> uppers{constant_row(-allowed[f].hi / L_)}, lowers{constant_row(allowed[f].lo / L_)};
-      if (hi_pinned) uppers.push_back(end_row(f, true, -1.0));
-      if (lo_pinned) lowers.push_back(end_row(f, false, 1.0));
-      for (const Row& u : uppers)
-        for (const Row& l : lowers) {
-          Row r{std::vector<double>(n_, 0.0), u.constant + l.constant};
-          for (std::size_t v = 0; v < n_; ++v) r.coef[v] = u.coef[v] + l.coef[v];
-          r.coef[z] += 1;
-          rows_.push_back(r);
-        }
-    }
-    for (const std::vector<std::size_t>& chain : order_)
-      for (std::size_t k = 0; k + 1 < chain.size(); ++k) {  // b_p + gap - a_q <= 0
-        Row r = constant_row(problem_.min_gap / L_);
-        r.coef[slot_[chain[k]] + 1] = 1;
-        r.coef[slot_[chain[k + 1]]] = -1;
-        rows_.push_back(r);
-      }
-  }
-
-  const Algorithm2& algorithm_;
-  const Problem& problem_;
-  double L_;
-  EdgeOrder order_;
-  std::vector<DistanceLimit> distances_;
-  std::size_t m1_ = 0, m_ = 0, n_ = 0;
-  std::vector<int> slot_;  // per finger: index of a_f (b_f follows), -1 when not a variable
-  std::vector<Row> rows_;
-  std::vector<double> lower_, upper_;
-};
-
-void constraints(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
-  nlopt_program::rows_at(static_cast<const Program*>(data)->constraints(), m, result, n, x, grad);
-}
-
-void distance_constraints(unsigned, double* result, unsigned, const double* x, double* grad, void* data) {
-  static_cast<const Program*>(data)->distance_constraints(result, x, grad);
-}
-
+// Where one SLSQP run ended, with its result code and evaluations.
 struct LocalResult {
   std::vector<double> x;
   int code = 0;  // nlopt::result
   int evaluations = 0;
 };
 
-LocalResult refine(const Program& program, std::vector<double> x) {
-  nlopt::opt opt = nlopt_program::slsqp_maximising_z(program.lower(), program.upper());
-  opt.add_inequality_mconstraint(constraints, const_cast<Program*>(&program),
-                                 std::vector<double>(program.constraints().size(), tol::kSolver));
-  if (program.distance_constraint_count() > 0)
-    opt.add_inequality_mconstraint(distance_constraints, const_cast<Program*>(&program),
-                                   std::vector<double>(program.distance_constraint_count(), tol::kSolver));
+LocalResult refine(const SubspaceProgram& program, std::vector<double> x) {
+  // Roundoff-limited and failed runs keep their last point; the caller
+  // rebuilds the box from it and keeps it only if it is better.
+  nlopt::opt opt = program.slsqp();
   LocalResult out;
-  double value = 0;
-  try {
-    opt.optimize(x, value);
-  } catch (const std::exception&) {
-    // Roundoff-limited and failed runs keep their last point; the caller
-    // rebuilds the box from it and keeps it only if it is better.
-  }
+  out.x = nlopt_program::optimize_from(opt, std::move(x));
   out.code = opt.last_optimize_result();
   out.evaluations = opt.get_numevals();
-  out.x = std::move(x);
   return out;
 }
 
@@ -324,8 +107,8 @@ struct Effort {
 };
 
 // The placement within the distance limits of `limited` (fitted to them,
-// kinematic_limits.hpp; the limits NLopt kept leave nothing to fit but its
-// tolerance), or nothing when its centre breaks one.
+// constraints/constraints.hpp; the limits NLopt kept leave nothing to fit
+// but its tolerance), or nothing when its centre breaks one.
 std::optional<Placement> within_limits(const Problem& limited, Placement p) {
   if (limited.distances.empty()) return p;
   const std::optional<std::vector<Interval>> fitted = fit_distances(limited, p.box);
@@ -355,7 +138,7 @@ void explore(const Algorithm2& algorithm, const EdgeOrder& order, const Item& it
     if (std::optional<Placement> p = within_limits(limited, runs.front().placement))
       incumbent.consider(s, {*p, algorithm.choices(runs.front()), {}, item.algorithm, item.order, runs.front().step1,
                              runs.front().y});
-  const Program program(algorithm, limited, allowed, order, limited.distances);
+  const SubspaceProgram program(algorithm, limited, allowed, order);
   if (!program.finite()) return;
   for (std::size_t r = 0; r < std::min(kStarts, runs.size()); ++r) {
     const LocalResult local = refine(program, program.start(runs[r]));
@@ -398,7 +181,7 @@ std::optional<std::vector<Interval>> shrunk_to(const Problem& problem, const Qua
 // The quality constraint of the threshold program: q - min(c_up(A),
 // c_down(B)) <= 0 for the box of the variables (docs/quality.md, Theorem 2).
 struct ThresholdConstraint {
-  const Program& program;
+  const SubspaceProgram& program;
   const QualityFrame& frame;
 };
 
@@ -422,7 +205,7 @@ std::optional<std::vector<Interval>> threshold_regions(const Algorithm2& algorit
                                                        const Candidate& best, const QualityFrame& frame) {
   const std::optional<std::vector<Interval>> start = shrunk_to(limited, frame, best.placement.box);
   if (!start || !(min_length(*start) > 0)) return start;  // no step to start COBYLA with
-  const Program program(algorithm, limited, allowed, order, limited.distances, true);
+  const SubspaceProgram program(algorithm, limited, allowed, order, true);
   if (!program.finite()) return start;
   Algorithm2::Run run;
   run.step1 = best.step1;
@@ -433,11 +216,7 @@ std::optional<std::vector<Interval>> threshold_regions(const Algorithm2& algorit
   nlopt::opt opt =
       nlopt_program::cobyla(program.lower(), program.upper(), run.placement.min_length / limited.length_scale() / 4);
   opt.set_max_objective([](unsigned n, const double* v, double*, void*) { return v[n - 1]; }, nullptr);
-  opt.add_inequality_mconstraint(constraints, const_cast<Program*>(&program),
-                                 std::vector<double>(program.constraints().size(), tol::kSolver));
-  if (program.distance_constraint_count() > 0)
-    opt.add_inequality_mconstraint(distance_constraints, const_cast<Program*>(&program),
-                                   std::vector<double>(program.distance_constraint_count(), tol::kSolver));
+  program.constrain(opt);
   ThresholdConstraint quality{program, frame};
   opt.add_inequality_constraint(below_threshold, &quality, 0.0);
   x = nlopt_program::optimize_from(opt, std::move(x));
@@ -483,7 +262,7 @@ MethodOutcome run_optimize(const SolveContext& context) {
     // A local run stays on the side of a minimum distance it starts on, so
     // from every start NLopt can miss the boxes that keep the limits: then
     // optimize's box without them, polished within them as global polishes
-    // its own (limit_polish.hpp, from slid starts too), competes as the
+    // its own (methods/polish.hpp, from slid starts too), competes as the
     // answer (run_combinations fits both and keeps the longer).
     MethodOutcome free = run_optimize(SolveContext{problem, context.closure, context.allowed});
     if (free.box) {

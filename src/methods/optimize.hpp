@@ -34,7 +34,7 @@
 //
 // With distance limits (docs/kinematics.md section 7) NLopt keeps them as
 // constraints; when no start ends within them, the box found without them
-// is polished within them (limit_polish.hpp) and competes as the answer.
+// is polished within them (methods/polish.hpp) and competes as the answer.
 
 #include "methods/method.hpp"
 

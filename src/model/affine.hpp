@@ -32,4 +32,12 @@ struct AffineForm {
   }
 };
 
+// sign * f, for sign +1 or -1: the box LP takes a subspace's sigma and
+// epsilon times the subspace's sign (subspaces/box_lp.hpp).
+inline AffineForm times(int sign, AffineForm f) {
+  f.constant *= sign;
+  for (double& c : f.coef) c *= sign;
+  return f;
+}
+
 }  // namespace fcregions

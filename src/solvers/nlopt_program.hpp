@@ -1,8 +1,10 @@
 #pragma once
-// What the NLopt programs of optimize (optimize.hpp) and of global's polish
-// under distance limits (limit_polish.hpp) share: the stops of every run,
-// affine rows, the objective "maximise the last variable" (z), and the
-// distance-limit constraints on region ends. Internal.
+// What the NLopt programs of optimize (methods/optimize.hpp) and of the
+// polish under distance limits (methods/polish.hpp) share: the stops of
+// every run, the one way a run is made (optimize_from), affine rows, the
+// objective "maximise the last variable" (z), and the distance-limit
+// constraints on region ends (the program itself: region_program.hpp).
+// Internal.
 
 #include <nlopt.hpp>
 
@@ -48,7 +50,9 @@ nlopt::opt slsqp_maximising_z(const std::vector<double>& lower, const std::vecto
 nlopt::opt cobyla(const std::vector<double>& lower, const std::vector<double>& upper, double step);
 
 // Runs opt from x and returns where it ended: a failed run (NLopt throws)
-// keeps its last point, which the caller checks like any other.
+// keeps its last point, which the caller checks like any other. Every
+// NLopt run goes through here; opt's last_optimize_result() and
+// get_numevals() tell how it went.
 std::vector<double> optimize_from(nlopt::opt& opt, std::vector<double> x);
 
 // The m rows at x into result, and their gradients (n per row) when grad is
