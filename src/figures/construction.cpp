@@ -13,7 +13,7 @@ namespace fcregions {
 namespace {
 
 // ---------------------------------------------------------------------------
-// The construction in the methods' details (method_details.hpp); what is
+// The construction in the methods' details (result.hpp); what is
 // missing (a result read from a file may lack it) or names a force the
 // problem does not have is left out, never made up:
 //

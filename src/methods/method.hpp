@@ -32,7 +32,7 @@ struct MethodOutcome {
   std::optional<std::vector<Interval>> box;
   std::string reason;
   MethodDetails details;
-  // With distance limits (hand_limits::run_combinations): the largest
+  // With distance limits (hand_limits::CombinationSearch): the largest
   // over the combinations of pieces of the min length the method reached
   // before its box was fitted to the limits, capped by what the max
   // distance limits allow (kinematics::longest_within_max); a combination's
@@ -67,7 +67,7 @@ struct SolveContext {
   const Problem& problem;
   const ClosureModel& closure;
   std::vector<Interval> allowed;
-  // The distance limits of the problem run_combinations stripped them from
+  // The distance limits of the problem the combination search stripped them from
   // (pipeline/hand_limits.hpp): a method may honour them itself (optimize
   // does); its box is fitted to them afterwards either way.
   std::vector<DistanceLimit> distances = {};

@@ -263,7 +263,7 @@ MethodOutcome run_optimize(const SolveContext& context) {
     // from every start NLopt can miss the boxes that keep the limits: then
     // optimize's box without them, polished within them as global polishes
     // its own (methods/polish.hpp, from slid starts too), competes as the
-    // answer (run_combinations fits both and keeps the longer).
+    // answer (the combination search fits both and keeps the longer).
     MethodOutcome free = run_optimize(SolveContext{problem, context.closure, context.allowed});
     if (free.box) {
       free.within_distances = polish_within_distances(context, *free.box, true);

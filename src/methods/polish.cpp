@@ -69,7 +69,7 @@ class CertifiedProgram : public RegionProgram {
 };
 
 // The sets v, w whose torques are largest at the low corner and smallest at
-// the high one: they certify the box if any pair does (fast_closure.hpp).
+// the high one: they certify the box if any pair does (closure/closure_model.hpp).
 std::pair<std::size_t, std::size_t> certifying_pair(const ClosureModel& closure, const std::vector<Interval>& box) {
   const std::vector<double> low = closure.low_corner(box), high = closure.high_corner(box);
   std::size_t v = 0, w = 0;

@@ -7,7 +7,7 @@
 // the pair of dependent sets (v, w) that certify global's box fixed, the
 // boxes they certify are those with
 //   T_v(low corner) >= 0  and  T_w(high corner) <= 0,
-// two linear constraints on the region ends (fast_closure.hpp), so LD_SLSQP
+// two linear constraints on the region ends (closure/closure_model.hpp), so LD_SLSQP
 // maximises the min length z over region ends a_i <= b_i within the
 // allowed intervals, the order of fingers on shared edges (min_gap apart),
 // those two rows, and the distance limits as smooth constraints with exact
