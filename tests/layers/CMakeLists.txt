@@ -14,7 +14,9 @@ function(fcregions_layer_probe name module header expect)
            COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target layer_probe_${name})
   if(expect STREQUAL "refused")
     string(REPLACE "." "\\." pattern "${header}")
-    set_tests_properties(layers_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${pattern}: No such file")
+    # GCC's words, then clang's.
+    set_tests_properties(layers_${name} PROPERTIES
+                         PASS_REGULAR_EXPRESSION "${pattern}: No such file;'${pattern}' file not found")
   endif()
   # One probe at a time: they share the build tree.
   set_tests_properties(layers_${name} PROPERTIES RESOURCE_LOCK build_tree)
@@ -31,6 +33,8 @@ fcregions_layer_probe(geometry_cannot_include_the_model geometry fcregions/probl
 fcregions_layer_probe(closure_cannot_include_subspaces closure subspaces/subspaces.hpp refused)
 fcregions_layer_probe(the_library_cannot_include_the_stores library library/library_store.hpp refused)
 fcregions_layer_probe(the_pipeline_cannot_include_the_library pipeline fcregions/library.hpp refused)
+fcregions_layer_probe(no_module_includes_the_umbrella figures fcregions/fcregions.hpp refused)
+fcregions_layer_probe(the_library_stores_cannot_include_the_cli library_stores cli/commands.hpp refused)
 # Controls: includes the layers allow.
 fcregions_layer_probe(a_method_may_include_the_model heuristic model/affine.hpp allowed)
 fcregions_layer_probe(global_may_include_the_subspaces global subspaces/grow.hpp allowed)
