@@ -11,6 +11,11 @@
 # compiler looks beside the including file first.)
 
 set(FCREGIONS_MODULE_ROOTS "${CMAKE_BINARY_DIR}/module-roots")
+# The headers most of the library's files parse (nlohmann-json and Eigen
+# cost a second or two each per file): precompiled once, by the first
+# module with sources, and reused by every other.
+set(FCREGIONS_PRECOMPILED <algorithm> <cmath> <optional> <string> <vector> <Eigen/Core> <nlohmann/json.hpp>)
+set(FCREGIONS_PCH_TARGET "")
 set_property(GLOBAL PROPERTY FCREGIONS_MODULES "")
 set_property(GLOBAL PROPERTY FCREGIONS_MODULE_OBJECTS "")
 
@@ -51,6 +56,12 @@ function(fcregions_module name)
     # any module may use them (no public header does: .ci/consumer checks).
     target_link_libraries(${target} PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
                                            ${M_LIBRARIES})
+    if(NOT FCREGIONS_PCH_TARGET)
+      target_precompile_headers(${target} PRIVATE ${FCREGIONS_PRECOMPILED})
+      set(FCREGIONS_PCH_TARGET ${target} PARENT_SCOPE)
+    else()
+      target_precompile_headers(${target} REUSE_FROM ${FCREGIONS_PCH_TARGET})
+    endif()
     if(NOT M_NOT_IN_LIBRARY)
       set_property(GLOBAL APPEND PROPERTY FCREGIONS_MODULE_OBJECTS "$<TARGET_OBJECTS:${target}>")
     endif()

@@ -73,6 +73,9 @@ pybind11_add_module(fcregions_python MODULE NO_EXTRAS
 )
 set_target_properties(fcregions_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 fcregions_target_settings(fcregions_python)
+# pybind11's headers are most of what each bind_*.cpp costs to compile: parsed once.
+target_precompile_headers(fcregions_python PRIVATE <pybind11/pybind11.h> <pybind11/stl.h> <pybind11/numpy.h>
+                                                   <pybind11/stl/filesystem.h> <nlohmann/json.hpp>)
 target_compile_definitions(fcregions_python PRIVATE FCREGIONS_VERSION="${PROJECT_VERSION}")
 # glp_free_env() for the threads Python starts (see shared.hpp).
 target_include_directories(fcregions_python PRIVATE ${GLPK_INCLUDE_DIR})

@@ -59,7 +59,8 @@ void check_facets(const Problem& p, const ClosureModel& closure, const TradeoffP
       if (same == planes.end()) same = planes.insert(planes.end(), {h.normal, {}});
       for (int j : h.points) same->second.insert(label(closure.model().primitives[j]));
     }
-    for (const auto& [normal, vertices] : planes) {
+    for (const auto& plane : planes) {
+      const auto& vertices = plane.second;  // not a structured binding: clang 14 cannot capture one
       CAPTURE(std::vector<std::string>(vertices.begin(), vertices.end()));
       CHECK(std::any_of(f.facets.begin(), f.facets.end(), [&](const std::vector<std::string>& listed) {
         return std::all_of(vertices.begin(), vertices.end(), [&](const std::string& v) {

@@ -66,7 +66,7 @@ struct ClosureVerdict {
 };
 
 // The LP's exact verdict on the grasp with finger i at arc length s[i] (the
-// reference for ClosureModel::test, closure/closure_model.hpp).
+// reference for the library's fast exact test).
 ClosureVerdict grasp_verdict(const GraspModel& model, const std::vector<double>& s);
 
 // Certificate of the box prod [box[i].lo, box[i].hi]: closure is `fc` when

@@ -44,7 +44,7 @@ struct Problem {
   double friction = 0.0;
   std::vector<Finger> fingers;
   double min_gap = 0.0;
-  // The torque scale rho of the grasp quality (quality.hpp); default
+  // The torque scale rho of the grasp quality (docs/quality.md); default
   // length_scale().
   std::optional<double> torque_scale;
   // The threshold q on the Ferrari-Canny quality of every grasp in the
@@ -64,7 +64,7 @@ struct Problem {
   // (kinematics::annulus_pieces), none when the workspace misses.
   std::vector<Interval> allowed_pieces(std::size_t finger) const;
   // Largest distance from the centre of mass to a vertex: the scale of every
-  // length tolerance (see tolerance.hpp).
+  // length tolerance (the library's tolerances: src/base/tolerance.hpp).
   double length_scale() const;
 };
 

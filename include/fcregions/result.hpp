@@ -247,7 +247,7 @@ struct Result {
   double seconds = 0.0;
   bool certified = false;
   // The worst Ferrari-Canny epsilon over the closed regions, with the corner
-  // grasp and the direction attaining it (quality.hpp); found results only.
+  // grasp and the direction attaining it (docs/quality.md); found results only.
   std::optional<BoxQuality> quality;
   std::optional<LengthBounds> bounds;  // found results with distance limits, global and lp; global with min_quality > 0
   std::optional<ThresholdRegions> threshold;  // found results with min_quality > 0
