@@ -1,18 +1,36 @@
 include(Catch)
-add_executable(fcregions_tests
-  main.cpp
+# The helpers every test file shares (random problems, reference
+# implementations, the CLI runner): compiled like the library, since the
+# random cases spend their time in them.
+add_library(fcregions_test_support STATIC
   support/random_problems.cpp
   support/shipped_problems.cpp
+  support/reference_closure.cpp
+  support/closed_forms.cpp
+  support/transforms.cpp
+  support/run_cli.cpp
+  support/independent_search.cpp
+  support/wrench_hull.cpp
+)
+fcregions_target_settings(fcregions_test_support)
+target_include_directories(fcregions_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(fcregions_test_support PUBLIC
+  FCREGIONS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FCREGIONS_CLI="$<TARGET_FILE:fcregions_cli>")
+# qhull (Debian's libqhull-dev, tests and benchmarks only): the independent hull of support/wrench_hull.cpp.
+find_package(Qhull QUIET)
+fcregions_require(Qhull_FOUND libqhull-dev)
+target_link_libraries(fcregions_test_support PUBLIC fcregions::fcregions fcregions_internal Catch2::Catch2
+                                             PRIVATE Qhull::qhull_r)
+
+add_executable(fcregions_tests
+  main.cpp
   test_subspaces.cpp
   test_paper_methods.cpp
   test_box_lp.cpp
   test_lp.cpp
   test_heuristic.cpp
   test_optimize.cpp
-  support/reference_closure.cpp
-  support/closed_forms.cpp
-  support/transforms.cpp
-  support/run_cli.cpp
   test_library.cpp
   test_library_scale.cpp
   test_polygon.cpp
@@ -20,7 +38,6 @@ add_executable(fcregions_tests
   test_closure.cpp
   test_fast_closure.cpp
   test_global.cpp
-  support/independent_search.cpp
   test_global_search.cpp
   test_problem_files.cpp
   test_cli.cpp
@@ -30,7 +47,6 @@ add_executable(fcregions_tests
   test_translation.cpp
   test_extreme_input.cpp
   test_simplex.cpp
-  support/wrench_hull.cpp
   test_quality.cpp
   test_kinematics.cpp
   test_method_details.cpp
@@ -41,6 +57,16 @@ add_executable(fcregions_tests
   test_tradeoff.cpp
 )
 fcregions_target_settings(fcregions_tests)
+# The test files themselves only build inputs and compare answers; their
+# time goes to the library. FCREGIONS_TEST_FLAGS compiles them with other
+# flags than the library: .ci/run's Release build passes -O1 (measured:
+# test_library.cpp in 9.9 s of CPU at -O1 against 14.7 s at -O3). At -O0
+# they compile faster still, but the property tests' own loops then run
+# 15-60 % slower under the sanitizers, which eats the gain.
+set(FCREGIONS_TEST_FLAGS "" CACHE STRING "Extra compile flags for the test files (not the library, not tests/support)")
+separate_arguments(fcregions_test_flags UNIX_COMMAND "${FCREGIONS_TEST_FLAGS}")
+target_compile_options(fcregions_tests PRIVATE ${fcregions_test_flags})
+target_link_libraries(fcregions_tests PRIVATE fcregions_test_support)
 # Catch2's single header and nlohmann-json are most of what a test file
 # costs to compile (and far more under the sanitizers): parsed once, into a
 # precompiled header. main.cpp defines CATCH_CONFIG_RUNNER before its include,
@@ -48,11 +74,6 @@ fcregions_target_settings(fcregions_tests)
 target_precompile_headers(fcregions_tests PRIVATE <catch2/catch.hpp> <nlohmann/json.hpp> <algorithm> <cmath>
                                                   <filesystem> <fstream> <optional> <string> <vector>)
 set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
-# qhull (Debian's libqhull-dev, tests and benchmarks only): the independent hull of test_quality.cpp.
-find_package(Qhull QUIET)
-fcregions_require(Qhull_FOUND libqhull-dev)
-target_link_libraries(fcregions_tests PRIVATE Qhull::qhull_r)
-target_include_directories(fcregions_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # solvers/glpk_simplex.hpp, the library's private way of running GLPK, is tested directly.
 target_link_libraries(fcregions_tests PRIVATE ${GLPK_LIBRARY})
 target_link_libraries(fcregions_tests PRIVATE fcregions::fcregions fcregions_internal Catch2::Catch2)
@@ -63,9 +84,6 @@ if(FCREGIONS_FIGURES)
   target_link_libraries(fcregions_tests PRIVATE EXPAT::EXPAT ${CAIRO_LIBRARY})  # test_figure reads SVG and PNG back
   target_include_directories(fcregions_tests PRIVATE ${CAIRO_INCLUDE_DIR})
 endif()
-target_compile_definitions(fcregions_tests PRIVATE
-  FCREGIONS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  FCREGIONS_CLI="$<TARGET_FILE:fcregions_cli>")
 catch_discover_tests(fcregions_tests PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 
 # Shipped problems and every file the CLI writes against schema/ (docs/formats.md), with Debian's

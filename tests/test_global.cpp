@@ -155,6 +155,7 @@ Problem near_degenerate_problem(Rng& rng, int k) {
 // What check_pair saw.
 struct PairCounts {
   int compared = 0, feasible = 0, ordered = 0;
+  int glpk_missed = 0;  // feasible pairs whose box is below GLPK's resolution, which GLPK called infeasible
   int amplified = 0;  // feasible pairs with a shared finger where c_i / d_i or d_i / c_i > 1e6
 };
 
@@ -194,8 +195,22 @@ void check_pair(const Problem& p, const ClosureModel& closure, const std::vector
   n.ordered += lp.has_order_constraints();
   REQUIRE(reference.status != LpStatus::failed);
   if (!lp.has_order_constraints() && std::abs(bound) > tolerance) {
-    CHECK((bound > 0) == (reference.status == LpStatus::optimal));
     CHECK((bound > 0) == simplex.has_value());
+    if ((bound > 0) != (reference.status == LpStatus::optimal)) {
+      // GLPK proves infeasibility to its primal tolerance, tol::kSolver on
+      // rows of order one. On a near-degenerate pair (a finger both sets
+      // use, with c_i / d_i beyond 1e6) a box a few times `tolerance` long
+      // moves a row by less than that, and GLPK may call it infeasible
+      // (seen with clang: a box of 1.3e-9 * L, its rows met to 1e-16,
+      // GLP_NOFEAS). Then the closed form's box is the witness, checked
+      // directly against both coupling constraints and the constraints,
+      // and such misses must stay rare.
+      ++n.glpk_missed;
+      CHECK(bound > 0);
+      const std::optional<PairBox> box = lp.solve_by_closed_form(v, w);
+      REQUIRE(box);
+      check_pair_box(p, closure, v, w, *box);
+    }
   }
   if (reference.status != LpStatus::optimal || !simplex || simplex->length <= tolerance) return;
   ++n.feasible;
@@ -363,6 +378,7 @@ TEST_CASE("the pair LP's closed form, its simplex and GLPK's box LP agree on ran
   }
   CHECK(n.feasible > n.compared / 10);
   CHECK(n.ordered > n.compared / 20);
+  CHECK(n.glpk_missed <= n.compared / 1000);
 }
 
 TEST_CASE("the closed-form box meets both coupling constraints on near-degenerate triples, without the simplex") {
@@ -403,8 +419,9 @@ TEST_CASE("the closed form agrees with the simplex and GLPK on random near-degen
     std::uniform_int_distribution<std::size_t> pick(0, closure.sets().size() - 1);
     for (int pair = 0; pair < 30; ++pair) check_pair(p, closure, allowed, {}, lp, pick(rng), pick(rng), n);
   }
-  CAPTURE(n.compared, n.feasible, n.amplified);
+  CAPTURE(n.compared, n.feasible, n.amplified, n.glpk_missed);
   CHECK(n.feasible > n.compared / 10);
+  CHECK(n.glpk_missed <= n.compared / 1000);
   // A good share of the pairs has a shared finger with c_i / d_i or d_i / c_i
   // beyond 1e6: the amplification the closed-form box must avoid.
   CHECK(n.amplified > n.feasible / 10);

@@ -294,7 +294,7 @@ TEST_CASE("global with min_quality is at least as long as a certified random sea
   Rng rng(1301);
   test::SearchOptions options;
   options.starts = 8;
-  int cases = 0, searched = 0;
+  int cases = 0, searched = 0, closed = 0;
   double closest = INFINITY;  // smallest global - search, relative to L
   for (int k = 0; k < test::cases(24); ++k) {
     const std::optional<Problem> with_q = thresholded(rng, k, 2 + k % 3, false);
@@ -310,11 +310,21 @@ TEST_CASE("global with min_quality is at least as long as a certified random sea
     ++searched;
     CHECK(box_quality(ClosureModel(build_grasp_model(p)), torque_scale(p), search->box).epsilon >= *p.min_quality);
     CHECK(search->length <= global.bounds->upper + same_length(p));
-    CHECK(global.min_length() >= search->length - same_length(p));
+    // Only a closed bracket (made == optimal) proves that nothing is longer;
+    // an improved box is a lower bound, which a search may beat: built with
+    // clang, COBYLA stops elsewhere and the search beat global by 1 % of L
+    // on one of these problems (the input above; issue 31 closes brackets).
+    REQUIRE(global.threshold);
+    if (global.threshold->made == ThresholdRegions::Made::optimal) {
+      ++closed;
+      CHECK(global.min_length() >= search->length - same_length(p));
+    }
     closest = std::min(closest, (global.min_length() - search->length) / p.length_scale());
   }
-  WARN(cases << " problems, the search found a box on " << searched << "; global - search >= " << closest << " L");
+  WARN(cases << " problems, the search found a box on " << searched << ", global's bracket closed on " << closed
+             << "; global - search >= " << closest << " L");
   CHECK(searched >= cases / 2);
+  CHECK(closed >= 1);
 }
 
 TEST_CASE("a threshold at the best grasp's quality ends in regions or none, never in an error", "[quality]") {

@@ -224,7 +224,7 @@ TEST_CASE("the q = 0 point is solve()'s answer, byte for byte", "[tradeoff]") {
 TEST_CASE("the trade-off curve is non-increasing on the shipped problems", "[tradeoff]") {
   Rng rng(1111);
   int knees = 0;
-  for (const std::string& file : test::shipped_problem_files()) {
+  for (const std::string& file : test::shipped_problem_share()) {
     const Problem p = load_problem(file);
     CAPTURE(file);
     const Tradeoff curve = tradeoff_curve(p, Method::global, 3);

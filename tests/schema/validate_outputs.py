@@ -45,6 +45,19 @@ import jsonschema
 
 METHODS = ["heuristic", "optimize", "lp", "global"]
 TIMEOUT = 120  # seconds per CLI run; every run here takes well under one
+# The share of the solver runs made (problems solved, fuzz inputs run): the
+# FCREGIONS_CASES scale of the C++ tests, capped at 1. CI's sanitizer stage
+# sets 0.25: there every CLI run costs ten times as much, and the schemas
+# were checked in full by the Release stage.
+SHARE = min(1.0, float(os.environ.get("FCREGIONS_CASES", "1")))
+
+
+def evenly_spread_share(paths):
+    """Every path at SHARE 1; else an evenly spread SHARE of them, the same ones every run."""
+    if SHARE >= 1.0 or not paths:
+        return paths
+    step = 1.0 / max(SHARE, 1e-9)
+    return [paths[int(k * step)] for k in range(max(1, int(len(paths) * SHARE)))]
 
 
 class Checker:
@@ -170,10 +183,15 @@ def check_problems(c, schemas, cli, source, work):
     files = sorted(glob.glob(os.path.join(source, "problems", "*.json")) +
                    glob.glob(os.path.join(source, "tests", "schema", "*.json")))
     c.check(len(files) >= 10, "only %d problem files found under %s" % (len(files), source))
+    # check_schemas_reject breaks copies of these two's outputs: always solved.
+    solved = set(evenly_spread_share(files)) | {
+        f for f in files if os.path.basename(f) in ("square-friction-min-gap.json", "eight-fingers-one-edge.json")}
     for path in files:
         problem = load_json(path)
         errors = schemas.errors("shipped-problem", problem)
         c.check(not errors, "%s does not match problem.schema.json#/$defs/shipped: %s" % (path, errors))
+        if path not in solved:
+            continue
         statuses = check_results(c, schemas, cli, path, problem, work)
         rc, out, err = run(cli, ["subspaces", path, "--json"])
         if statuses.get("lp") == "refused":  # listing them costs what lp costs: refused as bad input
@@ -204,7 +222,7 @@ def check_fuzz_inputs(c, schemas, cli, source, work):
     fuzz = os.path.join(source, "tests", "fuzz")
     seeds = sorted(glob.glob(os.path.join(fuzz, "seeds", "*")))
     regressions = sorted(glob.glob(os.path.join(fuzz, "regressions", "*.json")))
-    corpus = sorted(glob.glob(os.path.join(fuzz, "corpus", "*")))
+    corpus = evenly_spread_share(sorted(glob.glob(os.path.join(fuzz, "corpus", "*"))))
     c.check(seeds and regressions, "no fuzz seeds or regressions under %s" % fuzz)
     bad_seeds = caught_by_schema = 0
     for path in seeds + regressions + corpus:

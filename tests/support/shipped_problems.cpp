@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "support/random_problems.hpp"
+
 namespace fcregions::test {
 
 std::vector<std::string> shipped_problem_files() {
@@ -12,6 +14,15 @@ std::vector<std::string> shipped_problem_files() {
     if (entry.path().extension() == ".json") files.push_back(entry.path().string());
   std::sort(files.begin(), files.end());
   return files;
+}
+
+std::vector<std::string> shipped_problem_share() {
+  std::vector<std::string> files = shipped_problem_files();
+  if (case_scale >= 1.0 || files.empty()) return files;
+  const std::size_t count = std::max<std::size_t>(1, static_cast<std::size_t>(files.size() * case_scale));
+  std::vector<std::string> share;
+  for (std::size_t k = 0; k < count; ++k) share.push_back(files[k * files.size() / count]);
+  return share;
 }
 
 }  // namespace fcregions::test
