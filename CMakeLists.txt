@@ -36,7 +36,7 @@ fcregions_module(base
   PUBLIC_HEADERS error.hpp)
 fcregions_module(geometry
   SOURCES geometry/geometry.cpp geometry/kinematics.cpp
-  HEADERS geometry/kinematics.hpp
+  HEADERS geometry/kinematics.hpp geometry/directions.hpp
   PUBLIC_HEADERS geometry.hpp
   DEPENDS base)
 fcregions_module(model

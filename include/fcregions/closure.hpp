@@ -48,7 +48,8 @@ std::string to_string(Closure c);
 Closure classify(double margin, double tolerance);
 
 // Whether the force directions positively span the plane: `critical` when the
-// largest angular gap between consecutive directions is pi within tol::kAngle.
+// largest angular gap between consecutive directions is pi within tol::kAngle
+// (its two directions antiparallel by the test of a dependent pair).
 Closure forces_span_plane(const GraspModel& model);
 
 struct ClosureVerdict {

@@ -32,6 +32,29 @@ inline constexpr double kLpRoundingUlps = 64;
 // they carry errors around 1e-15; 1e-12 leaves three orders of room.
 inline constexpr double kAngle = 1e-12;
 
+// The one test of kAngle. `sine` is the sine of the angle between two unit
+// directions, always computed by direction_sine (geometry/directions.hpp),
+// never otherwise: the same number decides whether two forces are an
+// antiparallel pair (dependent_sets.hpp), whether a triple's weight (which
+// is that sine of its other two forces) is too small to count, whether the
+// largest gap between the force directions is pi (forces_span_plane) and
+// whether two lines of action meet (Algorithm 1's step 1, Algorithm 2's X).
+// Below 1e-12, sin(x) = x to 1e-24 relative, so the sine is the angle.
+//
+// At the boundary (|sine| = kAngle exactly) the lines count as parallel.
+// Either side would do, but only one may: within kAngle two forces are a
+// dependent pair and no triple holding both counts, beyond it the other way
+// round, so exactly one description of the pair exists. Both have the same
+// limit (a triple whose weight on its third force tends to 0 tends to the
+// pair, its torque T_v to the pair's), so the FC-space, hence every optimal
+// answer, is continuous across the boundary; only the heuristic's default
+// choices follow the description and jump there, as they jump at exact
+// antiparallelism in exact arithmetic (docs/methods.md). When two tests of
+// one pair read numbers a rounding apart, both fail at the boundary and the
+// pair vanishes from the FC-space: every method answered none on issue 26's
+// rectangle. NaN counts as parallel: no line is met, no set made of it.
+inline bool lines_parallel(double sine) { return !(sine > kAngle || sine < -kAngle); }
+
 // Relative length by which an input interval end may stick out of its edge
 // and still be clipped onto it (docs/formats.md: 1e-9 * |edge|).
 inline constexpr double kClip = 1e-9;
@@ -42,11 +65,25 @@ inline constexpr double kClip = 1e-9;
 // so anything above a few ulps of L would do; 1e-9 matches kMargin.
 inline constexpr double kConstraint = 1e-9;
 
+// The one tie rule of lengths: a box replaces the best so far only when its
+// shortest region is longer by more than kConstraint * L, so that rounding
+// never decides between equally long boxes (the first one found stays), and
+// a search that prunes by a bound prunes exactly the candidates this rule
+// would refuse (bound not longer, so neither is the box). NaN is never
+// longer. `L` is the problem's length scale.
+inline double tie_bound(double best, double L) { return best + kConstraint * L; }
+inline bool longer(double length, double best, double L) { return length > tie_bound(best, L); }
+
 // Shortest region a method reports, relative to L: a box whose minimum
 // length is at most kRegion * L holds no region worth the name (its open
 // intervals are within the resolution kConstraint of every check), so the
 // method answers `none` rather than a region of zero length.
 inline constexpr double kRegion = 1e-9;
+
+// The one test of kRegion: whether a box whose shortest region is `length`
+// holds regions (NaN does not). The searches that start from no box use
+// kRegion * L as the length to beat, with the same strict >.
+inline bool is_region(double length, double L) { return length > kRegion * L; }
 
 // Feasibility tolerance handed to the solvers of the region methods (GLPK's
 // primal and dual tolerances in the box LP, NLopt's constraint tolerance), on

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "base/tolerance.hpp"
+#include "geometry/directions.hpp"
 #include "solvers/glpk_simplex.hpp"
 
 namespace fcregions {
@@ -204,14 +205,25 @@ Closure classify(double margin, double tolerance) {
 }
 
 Closure forces_span_plane(const GraspModel& model) {
-  std::vector<double> angles;
-  for (const Primitive& p : model.primitives) angles.push_back(std::atan2(p.force.y(), p.force.x()));
-  std::sort(angles.begin(), angles.end());
-  double gap = angles.front() + 2 * kPi - angles.back();
-  for (std::size_t i = 1; i < angles.size(); ++i) gap = std::max(gap, angles[i] - angles[i - 1]);
-  if (gap < kPi - tol::kAngle) return Closure::fc;
-  if (gap <= kPi + tol::kAngle) return Closure::critical;
-  return Closure::not_fc;
+  // The directions in the order of their angles; they span the plane when
+  // every gap between consecutive ones is below pi. A gap of pi is the
+  // angle between two antiparallel directions, so it is told by the test of
+  // an antiparallel pair (directions.hpp), not by the angles' difference:
+  // the pair that bounds it is then a dependent pair, as dependent_sets
+  // finds it, and no pair is critical here and inside a subspace there.
+  // Away from pi (by more than kAngle) the angles tell the side robustly.
+  std::vector<std::pair<double, Vec2>> by_angle;
+  for (const Primitive& p : model.primitives) by_angle.emplace_back(std::atan2(p.force.y(), p.force.x()), p.force);
+  std::sort(by_angle.begin(), by_angle.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  bool critical = false;
+  for (std::size_t i = 0; i < by_angle.size(); ++i) {
+    const auto& [from, f] = by_angle[i == 0 ? by_angle.size() - 1 : i - 1];
+    const auto& [to, g] = by_angle[i];
+    const double gap = i == 0 ? to + 2 * kPi - from : to - from;
+    if (antiparallel(f, g)) critical = true;
+    else if (gap > kPi) return Closure::not_fc;
+  }
+  return critical ? Closure::critical : Closure::fc;
 }
 
 ClosureVerdict certify_box(const GraspModel& model, const std::vector<Interval>& box) {

@@ -1,6 +1,7 @@
 #include "methods/heuristic.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <optional>
@@ -76,21 +77,21 @@ MethodOutcome run_heuristic(const SolveContext& context) {
   // of the boxes grown (grow.hpp), the answer the user gets: two boxes of
   // one length may grow to different ones. Growth runs on ties only (it
   // scans every dependent set per finger end), and the LP fallback below is
-  // pruned by the un-grown length.
-  const double margin = tol::kConstraint * L;
+  // pruned by the un-grown length. "Longer" is tol::longer; a box within
+  // the margin either way is a tie, and a NaN length is never one.
   std::optional<double> best_grown;  // of the best box, once a tie asked for it
-  auto to_beat = [&] { return best_subspace ? best.placement.min_length + margin : floor; };
+  auto to_beat = [&] { return best_subspace ? tol::tie_bound(best.placement.min_length, L) : floor; };
   auto consider = [&](const Subspace& s, const Algorithm2& algorithm, Algorithm2::Run run, std::size_t alternative,
                       bool from_lp) {
     const double z = run.placement.min_length;
     std::optional<double> grown;
     if (!best_subspace) {
-      if (!(z > floor)) return;
-    } else if (!(z > best.placement.min_length + margin)) {
-      if (!(z >= best.placement.min_length - margin)) return;
+      if (!tol::is_region(z, L)) return;
+    } else if (!tol::longer(z, best.placement.min_length, L)) {
+      if (std::isnan(z) || tol::longer(best.placement.min_length, z, L)) return;
       if (!best_grown) best_grown = grown_length(context, best.placement.box);
       grown = grown_length(context, run.placement.box);
-      if (!(*grown > *best_grown + margin)) return;
+      if (!tol::longer(*grown, *best_grown, L)) return;
     }
     best_grown = grown;
     best_subspace = s;

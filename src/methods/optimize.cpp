@@ -60,7 +60,7 @@ struct Candidate {
 class Incumbent {
  public:
   explicit Incumbent(double length_scale) : L_(length_scale) {}
-  double to_beat() const { return subspace_ ? best_.placement.min_length + tol::kConstraint * L_ : tol::kRegion * L_; }
+  double to_beat() const { return subspace_ ? tol::tie_bound(best_.placement.min_length, L_) : tol::kRegion * L_; }
   void consider(const Subspace& s, Candidate c) {
     if (c.placement.min_length > to_beat()) {
       subspace_ = s;
@@ -222,7 +222,7 @@ std::optional<std::vector<Interval>> threshold_regions(const Algorithm2& algorit
   x = nlopt_program::optimize_from(opt, std::move(x));
   const std::optional<std::vector<Interval>> end = shrunk_to(limited, frame, program.ends(x));
   if (!end || !fit_distances(limited, *end) ||
-      !(min_length(*end) > min_length(*start) + tol::kConstraint * limited.length_scale()))
+      !tol::longer(min_length(*end), min_length(*start), limited.length_scale()))
     return start;
   return fit_distances(limited, *end);
 }

@@ -5,6 +5,7 @@
 #include <initializer_list>
 
 #include "base/tolerance.hpp"
+#include "geometry/directions.hpp"
 
 namespace fcregions {
 
@@ -12,22 +13,29 @@ namespace {
 
 // The weights of n = 2 or 3 directions into w, or false when they are not
 // minimal positively dependent. No allocation: most candidates are not.
+// A triple's weight of each force is the sine of its other two, so it
+// counts exactly when those two are not parallel within kAngle, decided on
+// direction_sine as the pair test decides: a pair of forces is then either a
+// dependent pair or inside triples, never both nor neither. The weights
+// themselves are taken in the cycle's order, (b, c), (c, a), (a, b); the
+// sine in direction_sine's fixed order may differ from them in the last bit,
+// which no weight feels but the test at kAngle would.
 bool weights_of(const Vec2* f, std::size_t n, double* w) {
   if (n == 2) {
-    if (std::abs(cross(f[0], f[1])) > tol::kAngle || f[0].dot(f[1]) >= 0) return false;
+    if (!antiparallel(f[0], f[1])) return false;
     w[0] = w[1] = 0.5;
     return true;
   }
   if (n != 3) return false;
+  const double sign = direction_sine(f[1], f[2]) > 0 ? 1.0 : -1.0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double sine = sign * direction_sine(f[(k + 1) % 3], f[(k + 2) % 3]);
+    if (!(sine > 0) || tol::lines_parallel(sine)) return false;
+  }
   // cross(b,c) a + cross(c,a) b + cross(a,b) c = 0 for any three vectors.
-  w[0] = accurate_cross(f[1], f[2]);
-  w[1] = accurate_cross(f[2], f[0]);
-  w[2] = accurate_cross(f[0], f[1]);
-  const double sign = w[0] > 0 ? 1.0 : -1.0;
   double sum = 0;
   for (std::size_t k = 0; k < 3; ++k) {
-    w[k] *= sign;
-    if (w[k] <= tol::kAngle) return false;
+    w[k] = sign * accurate_cross(f[(k + 1) % 3], f[(k + 2) % 3]);
     sum += w[k];
   }
   for (std::size_t k = 0; k < 3; ++k) w[k] /= sum;

@@ -11,13 +11,17 @@
 // arc lengths; T_v = 0 exactly when their lines of action are concurrent
 // (collinear for a pair): a critical grasp.
 //
-// Tolerance: a pair counts as antiparallel when |f_a x f_b| <= tol::kAngle;
-// a triple counts only when each of its weights, before normalising, exceeds
-// tol::kAngle (a smaller weight is the limit of an antiparallel pair, which
-// the pair already covers).
+// Tolerance: a pair counts as antiparallel when antiparallel(f_a, f_b)
+// (geometry/directions.hpp: |sin| <= tol::kAngle); a triple counts only when
+// each of its weights, before normalising, exceeds tol::kAngle (a smaller
+// weight is the limit of an antiparallel pair, which the pair already
+// covers). Both read one number, direction_sine, under one predicate,
+// tol::lines_parallel, so each near-antiparallel pair is described exactly
+// once, as a pair or inside triples (base/tolerance.hpp says why that is the
+// whole of the boundary's answer).
 //
-// A triple's weights are the cross products of its other two forces, taken
-// with accurate_cross (geometry.hpp): on a needle with friction the three forces
+// A triple's weights are the sines of its other two forces, taken with
+// direction_sine (accurate_cross): on a needle with friction the three forces
 // of a triple can be nearly collinear, every weight of order 1e-9, and plain
 // cross products would be off by 1e-8 relative, which torques of order L
 // turn into errors of T_v far beyond the critical band.

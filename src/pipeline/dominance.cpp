@@ -27,15 +27,15 @@ bool heuristic_could_win(const Problem& problem, const ClosureModel& closure, co
                          const MethodOutcome& optimize, bool kinematic) {
   if (kinematic) return true;
   const std::optional<GlobalOptimum> optimum = global_optimum(problem, closure, allowed);
-  return optimum && returned_length(problem, closure, optimize, kinematic) <
-                        optimum->best.length - tol::kConstraint * problem.length_scale();
+  return optimum && tol::longer(optimum->best.length, returned_length(problem, closure, optimize, kinematic),
+                                problem.length_scale());
 }
 
 MethodOutcome longer_of(const Problem& problem, const ClosureModel& closure, bool kinematic, MethodOutcome optimize,
                         MethodOutcome heuristic) {
   if (!heuristic.box || constraint_violation(problem, *heuristic.box) ||
-      !(returned_length(problem, closure, heuristic, kinematic) >
-        returned_length(problem, closure, optimize, kinematic) + tol::kConstraint * problem.length_scale()))
+      !tol::longer(returned_length(problem, closure, heuristic, kinematic),
+                   returned_length(problem, closure, optimize, kinematic), problem.length_scale()))
     return optimize;
   // With kinematic limits and no combination tried there are no details.
   auto* found = std::get_if<OptimizeDetails>(&optimize.details);

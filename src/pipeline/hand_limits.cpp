@@ -94,13 +94,14 @@ CombinationSearch::CombinationSearch(const Problem& problem, const ClosureModel&
     : problem_(problem),
       closure_(closure),
       all_(combinations(problem)),
-      region_(tol::kRegion * problem.length_scale()),
-      incumbent_(region_) {}
+      incumbent_(tol::kRegion * problem.length_scale()) {}
 
 std::optional<SolveContext> CombinationSearch::next() {
   if (position_ == all_.size()) return std::nullopt;
   const Combination& c = all_[position_];
-  if (c.bound <= incumbent_ + (best_.box ? region_ : 0.0)) {  // by decreasing bound: none later can beat it
+  // By decreasing bound: none later can beat it, by take()'s rule.
+  const double L = problem_.length_scale();
+  if (!(best_.box ? tol::longer(c.bound, incumbent_, L) : tol::is_region(c.bound, L))) {
     unfitted_ = std::max(unfitted_, c.bound);
     position_ = all_.size();
     return std::nullopt;
@@ -151,10 +152,12 @@ void CombinationSearch::take(MethodOutcome out) {
                      *distances_violation(problem_, shrunk_about_centres(problem_, *out.box, 0.0), 0.0);
     return;
   }
-  const double length = min_length(*fit);
-  if (length <= region_ && !best_.box && best_.reason.empty())
+  const double length = min_length(*fit), L = problem_.length_scale();
+  if (!tol::is_region(length, L) && !best_.box && best_.reason.empty())
     best_.reason = "shrunk to meet the distance limits, the regions are too short (" + show(length) + ")";
-  if (length <= incumbent_) return;
+  // The first box must hold regions (incumbent_ is kRegion * L then), a
+  // later one be longer by the tie rule.
+  if (!(best_.box ? tol::longer(length, incumbent_, L) : tol::is_region(length, L))) return;
   incumbent_ = length;
   best_ = MethodOutcome{};
   best_.box = fit;

@@ -67,8 +67,7 @@ class CombinationSearch {
   std::size_t position_ = 0;      // the combination next() looks at
   std::optional<Problem> sub_;    // the combination of the context next() gave
   MethodOutcome best_;
-  double region_;     // tol::kRegion * L: a box must be longer to count as a region
-  double incumbent_;  // the best fitted min length so far (region_ before any)
+  double incumbent_;  // the best fitted min length so far (tol::kRegion * L before any)
   std::size_t tried_ = 0;
   double unfitted_ = 0.0;
   MethodDetails first_counters_;  // a none answer's: the first combination's counters

@@ -5,11 +5,13 @@
 #include <string>
 #include <vector>
 
+#include "base/number_text.hpp"
 #include "base/tolerance.hpp"
 #include "closure/certificate.hpp"
 #include "constraints/constraints.hpp"
 #include "fcregions/closure.hpp"
 #include "io/method_details_json.hpp"
+#include "methods/method.hpp"
 #include "pipeline/dispatch.hpp"
 #include "pipeline/dominance.hpp"
 #include "pipeline/hand_limits.hpp"
@@ -60,16 +62,28 @@ std::optional<LengthBounds> length_bounds(const Problem& problem, Method method,
   return bounds;
 }
 
+// Why the box holds no regions, by the one test of kRegion on the regions
+// reported: each method decided on its own number (an LP's z, a
+// construction's placement), which can be a rounding apart from the box's
+// shortest region, so that a box at kRegion * L came back `found` from one
+// method and `none` from another. A box outside the constraints is a
+// method's bug, reported uncertified (fill_found).
+std::optional<std::string> too_short(const Problem& problem, const std::vector<Interval>& box) {
+  const double L = problem.length_scale();
+  if (constraint_violation(problem, box) || tol::is_region(min_length(box), L)) return std::nullopt;
+  return "no independent regions of positive length: the box found has min length " + exact_number(min_length(box)) +
+         ", not above the shortest region reported, " + exact_number(tol::kRegion * L);
+}
+
 // The found result's regions, certificate, quality and bounds. A box
 // outside the constraints, or with an end that is not a finite number, is
 // the method's bug: it is neither grown nor certified (NaN would pass the
 // comparisons that should stop it). `finish` stamps the method's time.
 template <class Finish>
 void fill_found(Result& result, const Problem& problem, const ClosureModel& closure, Method method,
-                const MethodOutcome& outcome, const std::optional<ThresholdOutcome>& threshold, bool kinematic,
-                Finish finish) {
+                const MethodOutcome& outcome, const std::optional<ThresholdOutcome>& threshold,
+                const std::vector<Interval>& box, Finish finish) {
   result.status = Status::found;
-  const std::vector<Interval> box = threshold ? *threshold->box : as_returned(problem, closure, *outcome.box, kinematic);
   for (std::size_t i = 0; i < box.size(); ++i) result.regions.push_back({i, box[i]});
   finish(result);
   result.certified = passes_certificates(problem, closure, box);  // not part of the method's time
@@ -132,7 +146,13 @@ Result solve(const Problem& problem, Method method) {
     }
     result.threshold = threshold->record;
   }
-  fill_found(result, problem, closure, method, outcome, threshold, kinematic, finish);
+  const std::vector<Interval> box = threshold ? *threshold->box : as_returned(problem, closure, *outcome.box, kinematic);
+  if (std::optional<std::string> why = too_short(problem, box)) {
+    result.reason = std::move(*why);
+    result.details = counters_only(result.details);
+    return finish(result);
+  }
+  fill_found(result, problem, closure, method, outcome, threshold, box, finish);
   return result;
 }
 

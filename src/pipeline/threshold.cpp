@@ -24,7 +24,7 @@ std::optional<std::vector<Interval>> longest_grown(const ThresholdSearch& search
     // Refined by the facets that bind, and grown again (optimize, global).
     if ((method == Method::optimize || method == Method::global) && !kinematic) {
       const std::vector<Interval> refined = search.grow(refine(search, b));
-      if (min_length(refined) > min_length(b) + tol::kConstraint * search.frame().length_scale()) {
+      if (tol::longer(min_length(refined), min_length(b), search.frame().length_scale())) {
         b = refined;
         made = ThresholdRegions::Made::improved;
       }
@@ -61,9 +61,9 @@ ThresholdOutcome meet_threshold(const Problem& problem, const ClosureModel& clos
   const std::optional<std::vector<Interval>> best = longest_grown(search, method, kinematic, starts, out.record.made);
   // Optimal when the bracket has closed to the resolution of every length
   // check (tolerance.hpp: kConstraint).
-  if (best && out.upper && min_length(*best) >= *out.upper - tol::kConstraint * frame.length_scale())
+  if (best && out.upper && !tol::longer(*out.upper, min_length(*best), frame.length_scale()))
     out.record.made = ThresholdRegions::Made::optimal;
-  if (!best || !(min_length(*best) > tol::kRegion * frame.length_scale()) || !search.keeps(*best)) {
+  if (!best || !tol::is_region(min_length(*best), frame.length_scale()) || !search.keeps(*best)) {
     out.reason = "no regions of positive length whose every grasp has quality " + exact_number(q) +
                  " were found: the best grasp of the method's force-closure box has quality " +
                  exact_number(std::max(0.0, starts.best_epsilon));

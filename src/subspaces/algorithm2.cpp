@@ -6,6 +6,7 @@
 
 #include "base/number_text.hpp"
 #include "base/tolerance.hpp"
+#include "geometry/directions.hpp"
 #include "subspaces/algorithm2_roles.hpp"
 
 namespace fcregions {
@@ -96,8 +97,10 @@ double Algorithm2::epsilon_limit(std::size_t f) const { return side_ > 0 ? allow
 
 std::optional<Vec2> Algorithm2::meet_hk(double sh, double sk) const {
   const Vec2 ph = edge_point(finger_[0], sh), pk = edge_point(finger_[1], sk);
+  // Parallel lines meet nowhere, by the test of dependent_sets.hpp: f_h and
+  // f_k of two triples always meet (each triple's third weight is their sine).
+  if (lines_parallel(force_[0], force_[1])) return std::nullopt;
   const double c = cross(force_[0], force_[1]);
-  if (!(std::abs(c) > tol::kAngle)) return std::nullopt;
   const Vec2 x = ph + (cross(pk - ph, force_[1]) / c) * force_[0];
   if (!x.allFinite()) return std::nullopt;
   return x;
@@ -199,7 +202,7 @@ void Algorithm2::place(Run& r, const EdgeOrder* order) const {
   for (std::size_t role : kSigmaRoles) finite = finite && std::isfinite(sigma_cut_[role].at(*r.x));
   for (std::size_t role : kEpsilonRoles) finite = finite && std::isfinite(epsilon_cut_[role].at(r.y));
   if (!finite) r.placement.min_length = kNaN;
-  if (r.failed_step == 0 && !(r.placement.min_length > tol::kRegion * scale_)) {
+  if (r.failed_step == 0 && !tol::is_region(r.placement.min_length, scale_)) {
     r.failed_step = 6;
     r.reason = "step 6: cut to the allowed intervals and kept min_gap apart, the shortest region has length " +
                format_number(r.placement.min_length);

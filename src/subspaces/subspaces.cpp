@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "geometry/directions.hpp"
 #include "model/dependent_sets.hpp"
 #include "base/tolerance.hpp"
 
@@ -155,7 +156,8 @@ void algorithm1(const GraspModel& model, const std::function<void(const Subspace
     for (std::size_t b = a + 1; b < n; ++b) {
       // Step 1: f_a, f_b as f_h, f_k. Parallel or antiparallel ones bound no
       // cone; whether their ranges are Limited is not asked (see the docs).
-      if (std::abs(cross(prims[a].force, prims[b].force)) <= tol::kAngle) continue;
+      // The test of dependent_sets.hpp: no triple holding both counts then.
+      if (lines_parallel(prims[a].force, prims[b].force)) continue;
       // Step 2: the forces in the closed cone [-f_h, -f_k], each with its
       // dependent set: the triple {h, k, x} inside, a pair on either ray.
       cone.clear();
@@ -202,8 +204,8 @@ std::string to_string(RangeType r) { return r == RangeType::limited ? "limited" 
 
 std::optional<Beta> beta(const Vec2& fi, const Vec2& fj, const Vec2& fk) {
   // sin(a - b) = cross(f_b, f_a) for unit vectors at angles a and b.
+  if (lines_parallel(fk, fj)) return std::nullopt;  // as dependent_sets.hpp decides
   const double d = accurate_cross(fk, fj);
-  if (std::abs(d) <= tol::kAngle) return std::nullopt;
   return Beta{accurate_cross(fk, fi) / d, accurate_cross(fi, fj) / d};
 }
 
