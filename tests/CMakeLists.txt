@@ -55,6 +55,7 @@ add_executable(fcregions_tests
   test_hand.cpp
   test_quality_regions.cpp
   test_tradeoff.cpp
+  test_tolerance_boundaries.cpp
 )
 fcregions_target_settings(fcregions_tests)
 # The test files themselves only build inputs and compare answers; their
