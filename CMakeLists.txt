@@ -31,8 +31,8 @@ include(cmake/Modules.cmake)
 # The modules, from the bottom layer up (docs/architecture.md has the
 # picture). DEPENDS names the modules directly below that a module uses.
 fcregions_module(base
-  SOURCES base/error.cpp
-  HEADERS base/tolerance.hpp base/number_text.hpp base/file_error.hpp
+  SOURCES base/error.cpp base/nearest_name.cpp
+  HEADERS base/tolerance.hpp base/number_text.hpp base/file_error.hpp base/nearest_name.hpp
   PUBLIC_HEADERS error.hpp)
 fcregions_module(geometry
   SOURCES geometry/geometry.cpp geometry/kinematics.cpp
@@ -40,9 +40,9 @@ fcregions_module(geometry
   PUBLIC_HEADERS geometry.hpp
   DEPENDS base)
 fcregions_module(model
-  SOURCES model/problem.cpp model/problem_json.cpp model/field_checks.cpp model/wrench.cpp model/dependent_sets.cpp
-          model/result.cpp
-  HEADERS model/problem_json.hpp model/field_checks.hpp model/wrench_vectors.hpp model/affine.hpp model/dependent_sets.hpp
+  SOURCES model/problem.cpp model/problem_json.cpp model/field_checks.cpp model/known_fields.cpp model/wrench.cpp
+          model/dependent_sets.cpp model/result.cpp
+  HEADERS model/problem_json.hpp model/field_checks.hpp model/known_fields.hpp model/wrench_vectors.hpp model/affine.hpp model/dependent_sets.hpp
   PUBLIC_HEADERS problem.hpp result.hpp
   DEPENDS geometry)
 fcregions_module(io

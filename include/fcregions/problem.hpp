@@ -51,6 +51,10 @@ struct Problem {
   // regions (docs/quality.md, section 7); absent or 0: force closure only.
   std::optional<double> min_quality = std::nullopt;
   std::vector<DistanceLimit> distances = {};
+  // The problem file's `meta` value, the user's own data, as JSON text:
+  // never read by the library, written back wherever the problem is
+  // (problem_text, an SQLite library's object).
+  std::optional<std::string> meta = std::nullopt;
 
   double friction_of(std::size_t finger) const {
     return fingers[finger].friction.value_or(friction);
@@ -96,7 +100,8 @@ inline constexpr double kMaxFriction = 1e4;
 // workspace finite with 0 <= inner_radius <= radius, min_gap >= 0, the
 // distance limits on two distinct existing fingers with finite bounds
 // 0 <= min <= max (at least one given), torque_scale, when given,
-// positive and finite, and min_quality, when given, finite and >= 0. Throws InputError naming the
+// positive and finite, min_quality, when given, finite and >= 0, and meta,
+// when given, JSON text. Throws InputError naming the
 // field as the file would ("fingers[2].edge"), with the loader's message.
 // solve() calls it.
 void validate(const Problem& problem);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "base/number_text.hpp"
 #include "geometry/kinematics.hpp"
@@ -115,6 +116,7 @@ void validate(const Problem& p) {
     if (!(*p.torque_scale > 0)) throw InputError("torque_scale", "must be > 0, got " + exact_number(*p.torque_scale));
   }
   if (p.min_quality) require_non_negative(*p.min_quality, "min_quality");
+  if (p.meta && !nlohmann::json::accept(*p.meta)) throw InputError("meta", "must be JSON text");
 }
 
 }  // namespace fcregions

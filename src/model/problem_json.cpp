@@ -7,6 +7,7 @@
 #include "base/number_text.hpp"
 #include "base/tolerance.hpp"
 #include "model/field_checks.hpp"
+#include "model/known_fields.hpp"
 
 namespace fcregions {
 namespace {
@@ -33,12 +34,8 @@ const json* optional_field(const json& obj, const char* key) {
 
 const json& required_field(const json& obj, const char* key, const std::string& path) {
   const json* j = optional_field(obj, key);
-  if (!j) throw InputError(path.empty() ? key : path + "." + key, "is required");
+  if (!j) throw InputError(field_path(path, key), "is required");
   return *j;
-}
-
-std::string child(const std::string& path, const char* key) {
-  return path.empty() ? key : path + "." + key;
 }
 
 // The vertices, unchecked beyond their type (validate() checks them).
@@ -58,24 +55,38 @@ Interval reach(const json& j, const std::string& path) {
   return {number(j[0], index_path(path, 0)), number(j[1], index_path(path, 1))};
 }
 
-Finger finger(const json& j, const std::string& path, std::size_t edges) {
-  if (!j.is_object()) throw InputError(path, "must be an object");
-  Finger f;
-  const std::string edge_path = child(path, "edge");
-  const json& e = required_field(j, "edge", path);
-  if (!e.is_number_integer()) throw InputError(edge_path, "must be an integer edge index");
+// An edge index, at `path`: "fingers[0]" for a plain-integer finger,
+// "fingers[0].edge" in an object.
+std::size_t edge_index(const json& e, const std::string& path, std::size_t edges) {
+  if (!e.is_number_integer()) throw InputError(path, "must be an integer edge index");
   if ((!e.is_number_unsigned() && e.get<long long>() < 0) || e.get<unsigned long long>() >= edges)
-    throw InputError(edge_path, out_of_range(e.dump(), edges));  // before the edge is looked up
-  f.edge = e.get<std::size_t>();
-  if (const json* r = optional_field(j, "reach")) f.reach = reach(*r, child(path, "reach"));
-  if (const json* w = optional_field(j, "workspace")) {
-    const std::string wpath = child(path, "workspace");
-    if (!w->is_object()) throw InputError(wpath, "must be an object {center, radius}");
-    f.workspace = Disk{point(required_field(*w, "center", wpath), child(wpath, "center")),
-                       number(required_field(*w, "radius", wpath), child(wpath, "radius"))};
-    if (const json* r = optional_field(*w, "inner_radius")) f.workspace->inner_radius = number(*r, child(wpath, "inner_radius"));
+    throw InputError(path, out_of_range(e.dump(), edges));  // before the edge is looked up
+  return e.get<std::size_t>();
+}
+
+Disk workspace(const json& w, const std::string& path) {
+  if (!w.is_object()) throw InputError(path, "must be an object {center, radius}");
+  check_known_fields(w, path, {"center", "radius", "inner_radius"});
+  Disk d{point(required_field(w, "center", path), field_path(path, "center")),
+         number(required_field(w, "radius", path), field_path(path, "radius"))};
+  if (const json* r = optional_field(w, "inner_radius")) d.inner_radius = number(*r, field_path(path, "inner_radius"));
+  return d;
+}
+
+// A finger: an object {edge, reach, workspace, friction}, or its edge alone
+// (`2` is `{"edge": 2}`).
+Finger finger(const json& j, const std::string& path, std::size_t edges) {
+  Finger f;
+  if (j.is_number_integer()) {
+    f.edge = edge_index(j, path, edges);
+    return f;
   }
-  if (const json* mu = optional_field(j, "friction")) f.friction = number(*mu, child(path, "friction"));
+  if (!j.is_object()) throw InputError(path, "must be an object {edge, ...} or an edge index");
+  check_known_fields(j, path, {"edge", "reach", "workspace", "friction"});
+  f.edge = edge_index(required_field(j, "edge", path), field_path(path, "edge"), edges);
+  if (const json* r = optional_field(j, "reach")) f.reach = reach(*r, field_path(path, "reach"));
+  if (const json* w = optional_field(j, "workspace")) f.workspace = workspace(*w, field_path(path, "workspace"));
+  if (const json* mu = optional_field(j, "friction")) f.friction = number(*mu, field_path(path, "friction"));
   return f;
 }
 
@@ -87,12 +98,13 @@ std::size_t finger_index(const json& j, const std::string& path) {
 
 DistanceLimit distance_limit(const json& j, const std::string& path) {
   if (!j.is_object()) throw InputError(path, "must be an object {fingers, min, max}");
-  const std::string fpath = child(path, "fingers");
+  check_known_fields(j, path, {"fingers", "min", "max"});
+  const std::string fpath = field_path(path, "fingers");
   const json& f = required_field(j, "fingers", path);
   if (!f.is_array() || f.size() != 2) throw InputError(fpath, "must be a pair of finger indices [i, j]");
   DistanceLimit d{finger_index(f[0], index_path(fpath, 0)), finger_index(f[1], index_path(fpath, 1)), {}, {}};
-  if (const json* m = optional_field(j, "min")) d.min = number(*m, child(path, "min"));
-  if (const json* m = optional_field(j, "max")) d.max = number(*m, child(path, "max"));
+  if (const json* m = optional_field(j, "min")) d.min = number(*m, field_path(path, "min"));
+  if (const json* m = optional_field(j, "max")) d.max = number(*m, field_path(path, "max"));
   return d;
 }
 
@@ -111,8 +123,9 @@ double positive(const json& j, const std::string& path) {
 // [|l1 - l2|, l1 + l2] about the base.
 Disk chain_workspace(const json& j, const std::string& path) {
   if (!j.is_object()) throw InputError(path, "must be an object {base, links} or null");
-  const Vec2 base = point(required_field(j, "base", path), child(path, "base"));
-  const std::string lpath = child(path, "links");
+  check_known_fields(j, path, {"base", "links"});
+  const Vec2 base = point(required_field(j, "base", path), field_path(path, "base"));
+  const std::string lpath = field_path(path, "links");
   const json& links = required_field(j, "links", path);
   if (!links.is_array() || links.size() != 2)
     throw InputError(lpath, "must be two link lengths [l1, l2] (a one-link finger reaches only a circle, which an "
@@ -163,6 +176,7 @@ void expand_fingertips(double r, std::size_t fingers, std::vector<DistanceLimit>
 
 void expand_hand(const json& j, std::vector<Finger>& fingers, std::vector<DistanceLimit>& distances) {
   if (!j.is_object()) throw InputError("hand", "must be an object {fingers, fingertip_radius}");
+  check_known_fields(j, "hand", {"fingers", "fingertip_radius"});
   if (const json* chains = optional_field(j, "fingers")) expand_chains(*chains, fingers);
   if (const json* r = optional_field(j, "fingertip_radius"))
     expand_fingertips(positive(*r, "hand.fingertip_radius"), fingers.size(), distances);
@@ -177,10 +191,32 @@ void clip_reach(Finger& f, const Polygon& polygon) {
   if (f.reach->hi > length && f.reach->hi <= length + slack) f.reach->hi = length;
 }
 
+// The fields of a problem file. `note` and `expected` are conventions of
+// shipped problems (free text, and the answers tests/test_problem_files.cpp
+// checks), `meta` the user's own data: none of them is read here.
+const std::vector<std::string> kProblemFields = {"name",         "polygon",     "center_of_mass", "friction",
+                                                 "fingers",      "min_gap",     "torque_scale",   "min_quality",
+                                                 "distances",    "hand",        "meta",           "note",
+                                                 "expected"};
+
+// Only the names of the `expected` block are checked (its values are the
+// tests'), so that a misspelt method is not silently left unchecked.
+void check_expected(const json& expected) {
+  const std::vector<std::string> methods = {"heuristic", "optimize", "lp", "global"};
+  std::vector<std::string> known = methods;
+  known.insert(known.end(), {"status", "reason_mentions", "independent", "not_independent"});
+  check_known_fields(expected, "expected", known);
+  for (const std::string& m : methods)
+    if (const json* optimum = expected.is_object() ? optional_field(expected, m.c_str()) : nullptr)
+      check_known_fields(*optimum, "expected." + m, {"min_length"});
+}
+
 }  // namespace
 
 Problem parse_problem(const json& j, const std::string& default_name) {
   if (!j.is_object()) throw InputError("", "the problem must be a JSON object");
+  check_known_fields(j, "", kProblemFields);
+  if (const json* e = optional_field(j, "expected")) check_expected(*e);
   std::string name = default_name;
   if (const json* n = optional_field(j, "name")) {
     if (!n->is_string()) throw InputError("name", "must be a string");
@@ -209,6 +245,7 @@ Problem parse_problem(const json& j, const std::string& default_name) {
       p.distances.push_back(distance_limit((*ds)[k], index_path("distances", k)));
   }
   if (const json* h = optional_field(j, "hand")) expand_hand(*h, p.fingers, p.distances);
+  if (const json* m = optional_field(j, "meta")) p.meta = m->dump(-1, ' ', false, json::error_handler_t::replace);
   validate(p);
   return p;
 }
@@ -269,6 +306,7 @@ json to_json(const Problem& p) {
             {"min_gap", p.min_gap}};
   if (p.torque_scale) j["torque_scale"] = *p.torque_scale;
   if (p.min_quality) j["min_quality"] = *p.min_quality;
+  if (p.meta) j["meta"] = json::parse(*p.meta);  // JSON text: validate() checks it
   for (const DistanceLimit& d : p.distances) {
     json jd = {{"fingers", {d.i, d.j}}};
     if (d.min) jd["min"] = *d.min;
