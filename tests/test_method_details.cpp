@@ -1,9 +1,10 @@
 // The methods' details (result.hpp) as typed values: written to a
-// result file and read back unchanged, malformed fields left out, and the
-// figure's construction taken from the typed value.
+// result file and read back unchanged, a malformed member an error naming
+// it, and the figure's construction taken from the typed value.
 
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <functional>
 
 #include "fcregions/figure.hpp"
 #include "io/method_details_json.hpp"
@@ -105,49 +106,49 @@ TEST_CASE("every optional field of the details round-trips, present or absent", 
   CHECK(std::holds_alternative<std::monostate>(parse_details(details_json(h))));
 }
 
-TEST_CASE("details read from a file leave out what is missing or malformed", "[details]") {
+TEST_CASE("a member of the details that is malformed, missing or unknown is an error naming it, never left out",
+          "[details]") {
   const HeuristicDetails h{9, 2, some_subspace(), 0.75, some_choices(true), 4, true};
   json j = details_json(h);
   j["method"] = "heuristic";
-  auto read = [](const json& file) { return std::get<HeuristicDetails>(parse_details(file)); };
+  // The error parse_details throws for `file`, as "field: message".
+  auto error = [](const json& file) -> std::string {
+    try {
+      parse_details(file);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  auto with = [&](const std::function<void(json&)>& edit) {
+    json bad = j;
+    edit(bad);
+    return error(bad);
+  };
 
-  SECTION("a malformed point of the step-4 region drops the region, not X") {
-    json bad = j;
-    bad["choices"]["step4_region"][1] = {1};
-    const HeuristicDetails d = read(bad);
-    REQUIRE(d.choices);
-    CHECK(d.choices->x);
-    CHECK_FALSE(d.choices->step4_region);
-    CHECK(d.subspace);
-  }
-  SECTION("a Y that is not a point drops the choices, a subspace without ranges the subspace") {
-    json bad = j;
-    bad["choices"]["Y"] = {-1, "a"};
-    bad["subspace"].erase("ranges");
-    bad["alternative"] = -1;
-    const HeuristicDetails d = read(bad);
-    CHECK_FALSE(d.choices);
-    CHECK_FALSE(d.subspace);
-    CHECK_FALSE(d.alternative);
-    CHECK(d.from_lp_box);
-    CHECK(d.subspace_min_length == 0.75);
-  }
-  SECTION("a bounding set with an unknown role is left out, with the sets") {
-    GlobalDetails g;
-    g.bounding_sets = std::vector<BoundingSet>{{BoundingRole::ccw, {"0n", "1n"}, {0, 1}, 0.0, std::nullopt, std::nullopt}};
-    json file = details_json(g);
-    file["method"] = "global";
-    file["bounding_sets"][0]["role"] = "sideways";
-    CHECK(std::holds_alternative<std::monostate>(parse_details(file)));  // nothing of global's is left
-  }
-  SECTION("without the method's counters, or of an unknown method, there are no details") {
-    json bad = j;
-    bad.erase("lps_solved");
-    CHECK(std::holds_alternative<std::monostate>(parse_details(bad)));
-    json other = j;
-    other["method"] = "known";
-    CHECK(std::holds_alternative<std::monostate>(parse_details(other)));
-  }
+  CHECK(with([](json& b) { b["choices"]["step4_region"][1] = {1}; }) ==
+        "choices.step4_region[1]: must be a point [x, y]");
+  CHECK(with([](json& b) { b["choices"]["Y"] = {-1, "a"}; }) == "choices.Y[1]: must be a finite number");
+  CHECK(with([](json& b) { b["subspace"].erase("ranges"); }) == "subspace.ranges: is required");
+  CHECK(with([](json& b) { b["alternative"] = -1; }) == "alternative: must be an integer >= 0");
+  CHECK(with([](json& b) { b.erase("lps_solved"); }) == "lps_solved: is required");
+  CHECK(with([](json& b) { b["subspace"]["sgin"] = 1; }) == "subspace.sgin: unknown field (did you mean \"sign\"?)");
+  CHECK(with([](json& b) { b["choices"]["step1"][0]["fingr"] = 0; }) ==
+        "choices.step1[0].fingr: unknown field (did you mean \"finger\"?)");
+
+  GlobalDetails g;
+  g.bounding_sets = std::vector<BoundingSet>{{BoundingRole::ccw, {"0n", "1n"}, {0, 1}, 0.0, std::nullopt, std::nullopt}};
+  json file = details_json(g);
+  file["method"] = "global";
+  file["bounding_sets"][0]["role"] = "sideways";
+  CHECK(error(file) == "bounding_sets[0].role: must be \"ccw\" or \"cw\"");
+
+  // Without any of the method's fields (answered before it ran, refused, or
+  // written by hand), or of a name that is no method's, there are none.
+  CHECK(std::holds_alternative<std::monostate>(parse_details(json{{"method", "heuristic"}, {"status", "none"}})));
+  json other = j;
+  other["method"] = "known";
+  CHECK(std::holds_alternative<std::monostate>(parse_details(other)));
 }
 
 TEST_CASE("the figure draws the construction of the typed details, no JSON between", "[details]") {

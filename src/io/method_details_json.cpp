@@ -1,9 +1,13 @@
 #include "io/method_details_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <type_traits>
 #include <utility>
+
+#include "model/field_checks.hpp"
+#include "model/known_fields.hpp"
 
 namespace fcregions {
 namespace {
@@ -170,116 +174,137 @@ json write(const NloptSummary& n) {
 }
 
 // ---------------------------------------------------------------------------
-// Reading: read(j, x) is true when `j` is a well-formed value of x's type,
-// then stored in x; get() reads a field.
+// Reading: read(j, x, path) stores `j`, the value at `path` of the result, in
+// x, and throws InputError naming the path when it is not a well-formed
+// value of x's type; get() reads a member, required unless std::optional.
+// An object with a member it does not know is malformed too.
 
-bool read(const json& j, double& x) {
-  if (!j.is_number() || !std::isfinite(j.get<double>())) return false;
+[[noreturn]] void malformed(const std::string& path, const std::string& what) {
+  throw InputError(path, "must be " + what);
+}
+
+void read(const json& j, double& x, const std::string& path) {
+  if (!j.is_number() || !std::isfinite(j.get<double>())) malformed(path, "a finite number");
   x = j.get<double>();
-  return true;
 }
-bool read(const json& j, std::size_t& n) {
-  if (!j.is_number_unsigned()) return false;
+void read(const json& j, std::size_t& n, const std::string& path) {
+  if (!j.is_number_unsigned()) malformed(path, "an integer >= 0");
   n = j.get<std::size_t>();
-  return true;
 }
-bool read(const json& j, int& n) {
+void read(const json& j, int& n, const std::string& path) {
   if (!j.is_number_integer() || j.get<long long>() < std::numeric_limits<int>::min() ||
       j.get<long long>() > std::numeric_limits<int>::max())
-    return false;
+    malformed(path, "an integer");
   n = j.get<int>();
-  return true;
 }
-bool read(const json& j, bool& b) {
-  if (!j.is_boolean()) return false;
+void read(const json& j, bool& b, const std::string& path) {
+  if (!j.is_boolean()) malformed(path, "true or false");
   b = j.get<bool>();
-  return true;
 }
-bool read(const json& j, std::string& s) {
-  if (!j.is_string()) return false;
+void read(const json& j, std::string& s, const std::string& path) {
+  if (!j.is_string()) malformed(path, "a string");
   s = j.get<std::string>();
-  return true;
 }
-bool read(const json& j, BoundingRole& role) {
-  if (j != "ccw" && j != "cw") return false;
+void read(const json& j, BoundingRole& role, const std::string& path) {
+  if (j != "ccw" && j != "cw") malformed(path, "\"ccw\" or \"cw\"");
   role = j == "ccw" ? BoundingRole::ccw : BoundingRole::cw;
-  return true;
 }
-bool read(const json& j, Vec2& p);
-bool read(const json& j, NloptSummary& n);
+void read(const json& j, Vec2& p, const std::string& path);
+void read(const json& j, NloptSummary& n, const std::string& path);
 template <class T, std::size_t N>
-bool read(const json& j, std::array<T, N>& out);
+void read(const json& j, std::array<T, N>& out, const std::string& path);
 template <class T>
-bool read(const json& j, std::vector<T>& out);
+void read(const json& j, std::vector<T>& out, const std::string& path);
 template <class T>
-std::enable_if_t<HasFields<T>::value, bool> read(const json& j, T& out);
+std::enable_if_t<HasFields<T>::value> read(const json& j, T& out, const std::string& path);
 
 template <class T>
-bool get(const json& j, const char* key, T& out) {
+void get(const json& j, const char* key, T& out, const std::string& path) {
   const auto it = j.find(key);
-  return it != j.end() && read(*it, out);
+  if (it == j.end()) throw InputError(field_path(path, key), "is required");
+  read(*it, out, field_path(path, key));
 }
 template <class T>
-bool get(const json& j, const char* key, std::optional<T>& out) {
+void get(const json& j, const char* key, std::optional<T>& out, const std::string& path) {
+  const auto it = j.find(key);
+  if (it == j.end()) return;  // an optional member may be absent
   T value;
-  if (get(j, key, value)) out = std::move(value);
-  return true;  // an optional field is never missing
+  read(*it, value, field_path(path, key));
+  out = std::move(value);
+}
+
+// The JSON names of T's fields, in their order.
+template <class T>
+std::vector<std::string> field_names() {
+  std::vector<std::string> names;
+  const T value{};
+  fields(value, [&](const char* key, const auto&) { names.push_back(key); });
+  return names;
 }
 
 template <class T>
-std::enable_if_t<HasFields<T>::value, bool> read(const json& j, T& out) {
-  if (!j.is_object()) return false;
-  T value;
-  bool ok = true;
-  fields(value, [&](const char* key, auto& member) { ok = ok && get(j, key, member); });
-  if (ok) out = std::move(value);
-  return ok;
+std::enable_if_t<HasFields<T>::value> read(const json& j, T& out, const std::string& path) {
+  if (!j.is_object()) malformed(path, "an object");
+  check_known_fields(j, path, field_names<T>());
+  fields(out, [&](const char* key, auto& member) { get(j, key, member, path); });
 }
 
 template <class T, std::size_t N>
-bool read(const json& j, std::array<T, N>& out) {
-  if (!j.is_array() || j.size() != N) return false;
-  std::array<T, N> a;
-  for (std::size_t k = 0; k < N; ++k)
-    if (!read(j[k], a[k])) return false;
-  out = std::move(a);
-  return true;
+void read(const json& j, std::array<T, N>& out, const std::string& path) {
+  if (!j.is_array() || j.size() != N) malformed(path, "an array of " + std::to_string(N));
+  for (std::size_t k = 0; k < N; ++k) read(j[k], out[k], index_path(path, k));
 }
 template <class T>
-bool read(const json& j, std::vector<T>& out) {
-  if (!j.is_array()) return false;
-  std::vector<T> v(j.size());
-  for (std::size_t k = 0; k < v.size(); ++k)
-    if (!read(j[k], v[k])) return false;
-  out = std::move(v);
-  return true;
+void read(const json& j, std::vector<T>& out, const std::string& path) {
+  if (!j.is_array()) malformed(path, "an array");
+  out.resize(j.size());
+  for (std::size_t k = 0; k < out.size(); ++k) read(j[k], out[k], index_path(path, k));
 }
 
-bool read(const json& j, Vec2& p) {
+void read(const json& j, Vec2& p, const std::string& path) {
+  if (!j.is_array() || j.size() != 2) malformed(path, "a point [x, y]");
   std::array<double, 2> xy;
-  if (!read(j, xy)) return false;
+  read(j, xy, path);
   p = Vec2(xy[0], xy[1]);
-  return true;
 }
 
-bool read(const json& j, NloptSummary& n) {
+void read(const json& j, NloptSummary& n, const std::string& path) {
   if (j == json{{"start", "global stage"}}) {
     n.local_run.reset();
-    return true;
+    return;
   }
   NloptRun r;
-  if (!read(j, r)) return false;
+  read(j, r, path);
   n.local_run = std::move(r);
-  return true;
 }
 
-// The details of a method whose counters (the fields that are not optional)
-// are well formed.
+// The details of a method, read from the result's own fields: none when it
+// has none of them (answered before the method ran, refused, or a result
+// written by hand).
 template <class D>
-MethodDetails read_method(const json& j) {
+MethodDetails read_method(const json& result) {
+  const std::vector<std::string> names = field_names<D>();
+  if (std::none_of(names.begin(), names.end(), [&](const std::string& key) { return result.contains(key); }))
+    return {};
   D d;
-  if (!read(j, d)) return {};
+  fields(d, [&](const char* key, auto& member) { get(result, key, member, ""); });
   return d;
+}
+
+template <class D>
+struct Tag {
+  using type = D;
+};
+
+// f(Tag<D>{}) for the details type D of the method named `method`;
+// `otherwise` for a name that is no method's.
+template <class R, class F>
+R for_method(const std::string& method, R otherwise, F&& f) {
+  if (method == "heuristic") return f(Tag<HeuristicDetails>{});
+  if (method == "optimize") return f(Tag<OptimizeDetails>{});
+  if (method == "lp") return f(Tag<LpDetails>{});
+  if (method == "global") return f(Tag<GlobalDetails>{});
+  return otherwise;
 }
 
 template <class T>
@@ -319,17 +344,15 @@ json details_json(const MethodDetails& details) {
 json details_json(const SubspaceSummary& subspace) { return write(subspace); }
 
 MethodDetails parse_details(const json& result) {
-  std::string method;
-  if (!result.is_object() || !get(result, "method", method)) return {};
-  if (method == "heuristic") return read_method<HeuristicDetails>(result);
-  if (method == "optimize") return read_method<OptimizeDetails>(result);
-  if (method == "lp") return read_method<LpDetails>(result);
-  if (method == "global") {
-    const MethodDetails d = read_method<GlobalDetails>(result);
-    const GlobalDetails& g = std::get<GlobalDetails>(d);
-    return g.bounding_sets || g.search ? d : MethodDetails{};
-  }
-  return {};
+  const auto method = result.is_object() ? result.find("method") : result.end();
+  if (method == result.end() || !method->is_string()) return {};
+  return for_method(method->get<std::string>(), MethodDetails{},
+                    [&](auto tag) -> MethodDetails { return read_method<typename decltype(tag)::type>(result); });
+}
+
+std::vector<std::string> detail_fields(const std::string& method) {
+  return for_method(method, std::vector<std::string>{},
+                    [](auto tag) { return field_names<typename decltype(tag)::type>(); });
 }
 
 }  // namespace fcregions

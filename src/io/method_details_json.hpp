@@ -4,6 +4,8 @@
 // (docs/formats.md "Details of each method"), and their reading back.
 
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "fcregions/result.hpp"
 
@@ -19,9 +21,16 @@ nlohmann::json details_json(const SubspaceSummary& subspace);
 MethodDetails counters_only(const MethodDetails& details);
 
 // The details of the method that `result` (a result file's object, or a
-// library line) names, read from its fields. A field that is missing or
-// malformed is left out; without the method's counters (or, for global, any
-// of its fields) or for an unknown method, the details are none.
+// library line) names, read from its fields: none when it has none of the
+// method's fields, or names no method. Throws InputError naming the member
+// ("subspace.ranges", "bounding_sets[0].role") when one is malformed, has an
+// unknown field, or is missing (a counter; or a required member of an
+// object, as `choices.Y`). Fields that are not the method's are the
+// caller's to check (detail_fields).
 MethodDetails parse_details(const nlohmann::json& result);
+
+// The names of the fields the details of `method` add to a result (none for
+// a name that is no method's).
+std::vector<std::string> detail_fields(const std::string& method);
 
 }  // namespace fcregions

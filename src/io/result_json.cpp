@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "io/method_details_json.hpp"
+#include "model/field_checks.hpp"
+#include "model/known_fields.hpp"
 #include "model/problem_json.hpp"
 #include "base/tolerance.hpp"
 
@@ -73,14 +75,17 @@ double positive_number(const json& j, const std::string& field, bool zero_allowe
   return j.get<double>();
 }
 
+// Member `key` of the object `j` at `path`; throws InputError naming it when absent.
+const json& member(const json& j, const std::string& path, const char* key) {
+  const auto it = j.find(key);
+  if (it == j.end()) throw InputError(field_path(path, key), "is required");
+  return *it;
+}
+
 // The "quality" object that to_json writes, for a problem with n fingers.
 BoxQuality parse_quality(const json& j, std::size_t n) {
   if (!j.is_object()) throw InputError("quality", "must be an object {epsilon, grasp, direction, torque_scale}");
-  auto field = [&](const char* key) -> const json& {
-    const auto it = j.find(key);
-    if (it == j.end()) throw InputError(std::string("quality.") + key, "is required");
-    return *it;
-  };
+  auto field = [&](const char* key) -> const json& { return member(j, "quality", key); };
   BoxQuality q;
   q.epsilon = positive_number(field("epsilon"), "quality.epsilon", true);
   q.grasp = numbers(field("grasp"), "quality.grasp", n);
@@ -96,19 +101,15 @@ LengthBounds parse_bounds(const json& j) {
   const auto kind = j.is_object() ? j.find("upper_is") : j.end();
   if (kind == j.end() || !kind->is_string() || (*kind != "proven" && *kind != "relaxation"))
     throw InputError("bounds.upper_is", "must be \"proven\" or \"relaxation\"");
-  const auto upper = j.find("upper");
-  if (upper == j.end()) throw InputError("bounds.upper", "is required");
   return {*kind == "proven" ? LengthBounds::Kind::proven : LengthBounds::Kind::relaxation,
-          positive_number(*upper, "bounds.upper", true)};
+          positive_number(member(j, "bounds", "upper"), "bounds.upper", true)};
 }
 
 // The "threshold" object that to_json writes.
 ThresholdRegions parse_threshold(const json& j) {
   if (!j.is_object()) throw InputError("threshold", "must be an object {min_quality, regions, cuts}");
   ThresholdRegions t;
-  const auto q = j.find("min_quality");
-  if (q == j.end()) throw InputError("threshold.min_quality", "is required");
-  t.min_quality = positive_number(*q, "threshold.min_quality", true);
+  t.min_quality = positive_number(member(j, "threshold", "min_quality"), "threshold.min_quality", true);
   const auto made = j.find("regions");
   bool known = false;
   for (ThresholdRegions::Made m :
@@ -121,7 +122,52 @@ ThresholdRegions parse_threshold(const json& j) {
   return t;
 }
 
+// The "refusal" object that to_json writes; its reason is the result's.
+Refusal parse_refusal(const json& j, const std::string& reason) {
+  if (!j.is_object()) throw InputError("refusal", "must be an object {count, value, limit}");
+  const auto count = j.find("count");
+  if (count == j.end() || !count->is_string()) throw InputError("refusal.count", "must be a string");
+  return {count->get<std::string>(), positive_number(member(j, "refusal", "value"), "refusal.value", true),
+          positive_number(member(j, "refusal", "limit"), "refusal.limit", true), reason};
+}
+
+// The string at `key`, "" when absent.
+std::string optional_string(const json& j, const char* key) {
+  const auto it = j.find(key);
+  if (it == j.end()) return "";
+  if (!it->is_string()) throw InputError(key, "must be a string");
+  return it->get<std::string>();
+}
+
+const std::vector<std::string> kResultFields = {"problem", "method",  "status",  "reason",  "refusal",   "min_length",
+                                                "regions", "certified", "quality", "bounds", "threshold", "seconds"};
+
 }  // namespace
+
+void check_result_fields(const json& j, const std::vector<std::string>& extra) {
+  // The fields of the details of the method named, or of any method's when
+  // none is (so that a misspelt "method" is named, not its details).
+  const auto method = j.find("method");
+  const bool named = method != j.end() && method->is_string() && method_from_string(method->get<std::string>());
+  std::vector<std::string> known = kResultFields;
+  for (Method m : kAllMethods)
+    if (!named || to_string(m) == method->get<std::string>()) {
+      const std::vector<std::string> details = detail_fields(to_string(m));
+      known.insert(known.end(), details.begin(), details.end());
+    }
+  known.insert(known.end(), extra.begin(), extra.end());
+  check_known_fields(j, "", known);
+  if (const auto regions = j.find("regions"); regions != j.end() && regions->is_array())
+    for (std::size_t k = 0; k < regions->size(); ++k)
+      check_known_fields((*regions)[k], index_path("regions", k), {"finger", "edge", "s", "from", "to", "length"});
+  const std::pair<const char*, std::vector<std::string>> objects[] = {
+      {"quality", {"epsilon", "grasp", "direction", "torque_scale"}},
+      {"bounds", {"lower", "upper", "gap", "upper_is"}},
+      {"threshold", {"min_quality", "regions", "cuts"}},
+      {"refusal", {"count", "value", "limit"}}};
+  for (const auto& [key, names] : objects)
+    if (const auto it = j.find(key); it != j.end()) check_known_fields(*it, key, names);
+}
 
 Status parse_status(const json& j) {
   const auto status = j.find("status");
@@ -142,13 +188,17 @@ std::optional<std::string> result_file_text(const std::vector<Result>& results, 
 
 Result parse_result(const json& j, const Problem& problem) {
   if (!j.is_object()) throw InputError("", "the result must be a JSON object");
+  check_result_fields(j, {});
   Result r;
-  r.problem = j.value("problem", std::string());
-  r.method = j.value("method", std::string());
+  r.problem = optional_string(j, "problem");
+  r.method = optional_string(j, "method");
+  if (j.contains("method") && !method_from_string(r.method))
+    throw InputError("method", "must be \"heuristic\", \"optimize\", \"lp\" or \"global\"");
   r.status = parse_status(j);
   r.details = parse_details(j);
   if (r.status != Status::found) {
-    r.reason = j.value("reason", std::string());
+    r.reason = optional_string(j, "reason");
+    if (const auto refusal = j.find("refusal"); refusal != j.end()) r.refusal = parse_refusal(*refusal, r.reason);
     return r;
   }
   const auto regions = j.find("regions");

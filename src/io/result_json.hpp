@@ -19,12 +19,19 @@ nlohmann::json to_json(const Result& result, const Problem& problem);
 // when it is not one.
 Status parse_status(const nlohmann::json& j);
 
-// Reads one result written for `problem`: its regions, and its method's
-// details as far as they are well formed (method_details_json.hpp; what is
-// missing or malformed is left out, never made up). Throws InputError naming
-// the field when the regions do not fit the problem (wrong finger indices, a
-// finger missing or repeated, an interval that is not an interval on the
-// finger's edge).
+// Throws InputError naming the field (docs/formats.md) for the first field of
+// the result `j` that no result has: at its top level (the common fields,
+// its method's details and `extra`, a library line's own fields), in its
+// regions, quality, bounds, threshold and refusal. The details' own objects
+// are parse_details's to check.
+void check_result_fields(const nlohmann::json& j, const std::vector<std::string>& extra);
+
+// Reads one result written for `problem`: its regions, quality, bounds,
+// threshold, refusal and its method's details (method_details_json.hpp).
+// Throws InputError naming the field for an unknown field, a malformed one
+// (a member of the details too), and when the regions do not fit the problem
+// (wrong finger indices, a finger missing or repeated, an interval that is
+// not an interval on the finger's edge).
 Result parse_result(const nlohmann::json& j, const Problem& problem);
 
 // The text of a result file, as `solve --out` writes it: one result, or the
@@ -33,12 +40,10 @@ Result parse_result(const nlohmann::json& j, const Problem& problem);
 std::optional<std::string> result_file_text(const std::vector<Result>& results, const Problem& problem);
 
 // The results of a result file written for `problem`, as `check` reads it:
-// one result, or a non-empty array of them, each with its regions and its
-// method's details (as far as they are well formed). Throws InputError naming the
-// field ("[1].regions[0].s" in an array) when they do not fit the problem
-// (wrong finger indices, a finger missing or repeated, an interval that is
-// not an interval on the finger's edge), and with an empty field for a file
-// that cannot be read or is not JSON.
+// one result, or a non-empty array of them, each read by parse_result.
+// Throws InputError naming the field as parse_result does ("[1].regions[0].s"
+// in an array), and with an empty field for a file that cannot be read or is
+// not JSON.
 std::vector<Result> load_result_file(const std::string& path, const Problem& problem);
 // The same from the file's text.
 std::vector<Result> parse_result_file_text(const std::string& text, const Problem& problem);
