@@ -69,6 +69,11 @@ bool failed_certificate(const json& line) {
   return status != line.end() && *status == "found" && (certified == line.end() || *certified != true);
 }
 
+void check_line_fields(const json& line) {
+  check_result_fields(line, {"edges", "friction", "pruned", "details", "min_quality"});
+  parse_details(line);
+}
+
 RankKey rank_key(const json& line) {
   if (!line.is_object()) throw InputError("", "must be a JSON object");
   const Status status = parse_status(line);

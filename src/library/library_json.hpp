@@ -24,6 +24,11 @@ double line_min_quality(const nlohmann::json& line);
 // Whether a line says `found` without `"certified": true`.
 bool failed_certificate(const nlohmann::json& line);
 
+// Throws InputError naming the field for a field of the line that no
+// library line has (a result's, at every depth, and the line's own: edges,
+// friction, pruned, details, min_quality), or a malformed method detail.
+void check_line_fields(const nlohmann::json& line);
+
 // The rank key of a line written by to_json; throws InputError naming the
 // field when it is not one.
 RankKey rank_key(const nlohmann::json& line);

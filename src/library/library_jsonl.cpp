@@ -187,6 +187,7 @@ class JsonlStore : public LibraryStore {
   std::uint64_t check(const json& line, const std::string& where) const {
     RankKey key;
     try {
+      check_line_fields(line);
       key = rank_key(line);
     } catch (const InputError& error) {
       throw FileError(path_, at(where, error));

@@ -2,9 +2,11 @@
 // assignment, committed in batches, so an interrupted run loses at most the
 // batch it was writing and never leaves a torn row.
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 
+#include "base/nearest_name.hpp"
 #include "model/problem_json.hpp"
 #include "library/library_sqlite.hpp"
 
@@ -14,6 +16,10 @@ namespace {
 using nlohmann::json;
 
 constexpr const char* kFormat = "fcregions library 1";
+
+// The keys of `meta`, as run_meta writes them.
+const std::vector<std::string> kMetaKeys = {"format",  "object",      "fingers",     "method", "friction",
+                                            "min_quality", "details", "shard_count", "shards"};
 
 // A batch is committed after this many rows or this long, whichever comes
 // first: an interruption loses at most that, and commits stay rare next to
@@ -141,7 +147,12 @@ Meta read_meta(Database& db) {
     if (exists.integer(0) == 0) return meta;
   }
   Statement rows(db, "SELECT key, value FROM meta");
-  while (rows.step()) meta[rows.text(0)] = rows.text(1);
+  while (rows.step()) {
+    const std::string key = rows.text(0);
+    if (std::find(kMetaKeys.begin(), kMetaKeys.end(), key) == kMetaKeys.end())
+      throw FileError(db.path(), InputError("meta." + key, unknown_name_message(key, kMetaKeys)));
+    meta[key] = rows.text(1);
+  }
   if (meta.count("format") == 0 || meta["format"] != kFormat)
     throw FileError(db.path(), InputError("meta.format", "is not '" + std::string(kFormat) + "'"));
   // A library written before meta recorded min_quality was solved with its object's, else 0.
