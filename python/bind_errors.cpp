@@ -1,11 +1,18 @@
 // fcregions.InputError: bad input, a ValueError with the field path in
-// `field`, raised for every InputError (and FileInputError) thrown below.
+// `field`, raised for every InputError (and FileInputError) thrown below;
+// and the words of an unknown name, which the package's refusal of unknown
+// keyword arguments shares with the files' of unknown fields.
 
 #include "bindings.hpp"
 
 #include <exception>
 #include <string>
 
+#include <pybind11/stl.h>
+
+#include <vector>
+
+#include "base/nearest_name.hpp"
 #include "fcregions/error.hpp"
 #include "shared.hpp"
 
@@ -42,6 +49,8 @@ void bind_errors(py::module_& m) {
       raise_input_error(e.what(), e.field());
     }
   });
+  m.def("unknown_name_message", &unknown_name_message, py::arg("word"), py::arg("names"), py::arg("what"),
+        "'unknown WHAT', with ' (did you mean \"x\"?)' when some of the names is near the word.");
 }
 
 }  // namespace fcregions::python

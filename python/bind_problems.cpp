@@ -35,25 +35,23 @@ void add_file_format(ProblemClass& problem) {
   problem
       .def(py::init([](py::handle vertices, py::handle fingers, double friction, double min_gap,
                        py::handle center_of_mass, const std::string& name, py::handle distances, py::handle hand,
-                       py::handle min_quality, py::handle torque_scale) {
+                       py::handle min_quality, py::handle torque_scale, py::handle meta) {
              json j = {
                  {"name", name}, {"polygon", to_json_value(vertices)}, {"friction", friction}, {"min_gap", min_gap}};
-             if (!center_of_mass.is_none()) j["center_of_mass"] = to_json_value(center_of_mass);
              const std::pair<const char*, py::handle> optional[] = {
-                 {"distances", distances}, {"hand", hand}, {"min_quality", min_quality}, {"torque_scale", torque_scale}};
+                 {"center_of_mass", center_of_mass}, {"distances", distances},       {"hand", hand},
+                 {"min_quality", min_quality},       {"torque_scale", torque_scale}, {"meta", meta}};
              for (const auto& [key, value] : optional)
                if (!value.is_none()) j[key] = to_json_value(value);
-             json fs = json::array();
-             if (!fingers.is_none())
-               for (py::handle f : fingers)
-                 fs.push_back(py::isinstance<py::dict>(f) ? to_json_value(f) : json{{"edge", to_json_value(f)}});
-             j["fingers"] = fs;
-             return std::make_shared<Problem>(parse(j, name, fs.empty() ? Kind::object : Kind::problem));
+             // Fingers as in a file: edge indices or objects; none makes an object.
+             j["fingers"] = fingers.is_none() ? json::array() : to_json_value(fingers);
+             const bool object = j["fingers"].is_array() && j["fingers"].empty();
+             return std::make_shared<Problem>(parse(j, name, object ? Kind::object : Kind::problem));
            }),
            py::arg("vertices"), py::kw_only(), py::arg("fingers") = py::none(), py::arg("friction") = 0.0,
            py::arg("min_gap") = 0.0, py::arg("center_of_mass") = py::none(), py::arg("name") = "problem",
            py::arg("distances") = py::none(), py::arg("hand") = py::none(), py::arg("min_quality") = py::none(),
-           py::arg("torque_scale") = py::none())
+           py::arg("torque_scale") = py::none(), py::arg("meta") = py::none())
       .def_static(
           "load", [](const std::filesystem::path& path) { return load(path, Kind::problem); }, py::arg("path"),
           "Reads a problem file, as `fcregions solve` does; errors name the file,\n"
@@ -116,6 +114,10 @@ void add_properties(ProblemClass& problem) {
           "torque_scale", [](const Problem& p) { return p.torque_scale; },
           "The torque scale of the grasp quality (docs/quality.md), or None for the default, L.")
       .def_property_readonly(
+          "meta", [](const Problem& p) { return p.meta ? loads(json::parse(*p.meta)) : py::object(py::none()); },
+          "The problem file's `meta`, the user's own data (any JSON value), carried\n"
+          "through untouched; None when there is none.")
+      .def_property_readonly(
           "distances",
           [](const Problem& p) {
             const json j = to_json(p);
@@ -144,18 +146,21 @@ void bind_problems(py::module_& m) {
 
 Problem(vertices, *, fingers=None, friction=0.0, min_gap=0.0,
         center_of_mass=None, name="problem", distances=None, hand=None,
-        min_quality=None, torque_scale=None)
+        min_quality=None, torque_scale=None, meta=None)
 
 vertices is an (n, 2) array of the polygon's vertices (either orientation;
-edge k runs from vertex k to k + 1). fingers lists one entry per finger:
-an edge index, or a dict with "edge" and optional "reach" [a, b],
-"workspace" {"center": [x, y], "radius": r, "inner_radius": r0} and
-"friction". Without fingers the problem is an object for library().
-center_of_mass defaults to the area centroid. distances, hand,
-min_quality and torque_scale are the problem file's fields of those names
-(a list of {"fingers": [i, j], "min": d, "max": D}; {"fingers": [...],
-"fingertip_radius": r}; numbers). Problems are immutable; bad input raises
-InputError (a ValueError) naming the field.)");
+edge k runs from vertex k to k + 1). fingers lists one entry per finger,
+as in a problem file: an edge index, or a dict with "edge" and optional
+"reach" [a, b], "workspace" {"center": [x, y], "radius": r,
+"inner_radius": r0} and "friction". Without fingers the problem is an
+object for library(). center_of_mass defaults to the area centroid.
+distances, hand, min_quality, torque_scale and meta are the problem file's
+fields of those names (a list of {"fingers": [i, j], "min": d, "max": D};
+{"fingers": [...], "fingertip_radius": r}; numbers; any JSON value, the
+user's own, carried through untouched). Problems are immutable; bad input
+raises InputError (a ValueError) naming the field, an unknown field
+included, and an unknown keyword argument raises TypeError, the nearest
+name suggested in both.)");
   add_file_format(problem);
   add_properties(problem);
   problem

@@ -13,11 +13,13 @@ docs/python.md.
 from __future__ import annotations
 
 import enum
+import functools
+import inspect
 import json
 import operator
 import os
 import warnings
-from typing import Any, List, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -48,6 +50,48 @@ __all__ = [
 METHODS: Tuple[str, ...] = tuple(_core.METHODS)
 
 PathLike = Union[str, "os.PathLike[str]"]
+
+
+def _refuse_unknown_keywords(where: str, kwargs: dict, names: Sequence[str]) -> None:
+    """An unknown keyword argument is refused as a file's unknown field is, in
+    the library's words: TypeError naming it, the nearest name suggested."""
+    for key in kwargs:
+        if key not in names:
+            raise TypeError(f"{where}(): {key}: {_core.unknown_name_message(key, list(names), 'keyword argument')}")
+
+
+def _strict(function: Callable, names: Optional[Sequence[str]] = None, where: Optional[str] = None) -> Callable:
+    """`function`, refusing unknown keyword arguments; `names` are its
+    parameters' (by default read from its signature)."""
+    if names is None:
+        kinds = (inspect.Parameter.POSITIONAL_OR_KEYWORD, inspect.Parameter.KEYWORD_ONLY)
+        names = [n for n, p in inspect.signature(function).parameters.items() if p.kind in kinds]
+    where = where or function.__name__
+
+    @functools.wraps(function)
+    def checked(*args: Any, **kwargs: Any) -> Any:
+        _refuse_unknown_keywords(where, kwargs, names)
+        return function(*args, **kwargs)
+
+    return checked
+
+
+# The keyword arguments of the C++ classes' methods, as python/bind_*.cpp
+# names them (the stub declares them too; tests/test_field_typos.py checks
+# that every one is accepted and every misspelling refused).
+_CORE_KEYWORDS = {
+    (Problem, "__init__"): ("vertices", "fingers", "friction", "min_gap", "center_of_mass", "name", "distances",
+                            "hand", "min_quality", "torque_scale", "meta"),
+    (Problem, "load"): ("path",),
+    (Problem, "from_json"): ("text", "name"),
+    (Problem, "from_dict"): ("d", "name"),
+    (Problem, "to_json"): ("indent",),
+    (Result, "to_json"): ("indent",),
+}
+for (_class, _name), _names in _CORE_KEYWORDS.items():
+    _where = _class.__name__ if _name == "__init__" else f"{_class.__name__}.{_name}"
+    _method = _strict(getattr(_class, _name), _names, _where)
+    setattr(_class, _name, staticmethod(_method) if isinstance(_class.__dict__[_name], staticmethod) else _method)
 
 
 class Closure(enum.IntEnum):
@@ -111,6 +155,7 @@ def _warn_uncertified(uncertified: List[List[int]], method: str, name: str) -> N
                       RuntimeWarning, stacklevel=3)
 
 
+@_strict
 def solve(
     problem: Union[Problem, PathLike],
     method: str = "global",
@@ -147,6 +192,7 @@ def solve(
     return results if method == "all" else results[0]
 
 
+@_strict
 def fc(problem: Union[Problem, PathLike], s: Sequence[float]) -> Tuple[Closure, Optional[float]]:
     """Tests one grasp exactly, as ``fcregions fc`` does.
 
@@ -161,6 +207,7 @@ def fc(problem: Union[Problem, PathLike], s: Sequence[float]) -> Tuple[Closure, 
     return Closure(verdict), (None if np.isnan(margin) else margin)
 
 
+@_strict
 def fc_many(problem: Union[Problem, PathLike], S: Any) -> Tuple[np.ndarray, np.ndarray]:
     """Tests many grasps exactly: row k of the (M, N) array S is one grasp.
 
@@ -172,6 +219,7 @@ def fc_many(problem: Union[Problem, PathLike], S: Any) -> Tuple[np.ndarray, np.n
     return _core.fc_many(_problem(problem), S)
 
 
+@_strict
 def tradeoff(problem: Union[Problem, PathLike], points: int = 9, method: str = "global") -> dict:
     """The trade-off curve between region length and grasp quality, as
     ``fcregions tradeoff PROBLEM --points K --method M -o CURVE.json`` writes
@@ -185,6 +233,7 @@ def tradeoff(problem: Union[Problem, PathLike], points: int = 9, method: str = "
     return json.loads(_core.tradeoff_text(_problem(problem), method, operator.index(points)))
 
 
+@_strict
 def library(
     problem: Union[Problem, PathLike, dict],
     fingers: int,
@@ -221,6 +270,7 @@ def library(
     return [json.loads(line) for line in (lines[:keep] if keep else lines)]
 
 
+@_strict
 def query(
     library_path: PathLike,
     edges: Sequence[int] = (),
@@ -251,6 +301,7 @@ def query(
     ]
 
 
+@_strict
 def plot(result: Result, problem: Problem, ax: Any = None, *, cones: bool = True) -> Any:
     """Draws the problem and the result's regions on a matplotlib axis
     (a new figure's when ax is None) and returns the axis.

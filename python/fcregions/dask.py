@@ -20,7 +20,7 @@ from typing import Any, Iterable, List, Optional, Tuple, Union
 
 import distributed
 
-from . import Problem, _core, _object, _warn_uncertified
+from . import Problem, _core, _object, _strict, _warn_uncertified
 
 PathLike = Union[str, "os.PathLike[str]"]
 
@@ -33,6 +33,7 @@ def _chunk(
     return _core.library_lines(obj, fingers, friction, method, 1, shard)
 
 
+@_strict
 def library_many(
     objects: Iterable[Union[Problem, PathLike, dict]],
     fingers: int,
