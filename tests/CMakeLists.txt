@@ -39,6 +39,7 @@ add_executable(fcregions_tests
   test_hand.cpp
   test_quality_regions.cpp
   test_tradeoff.cpp
+  test_field_typos.cpp
 )
 fcregions_target_settings(fcregions_tests)
 # Catch2's single header and nlohmann-json are most of what a test file

@@ -225,3 +225,53 @@ TEST_CASE("a problem built in code is validated as its file would be, and solve 
   // And a valid one passes, as loaded.
   CHECK_NOTHROW(validate(parse_problem(square(), "t")));
 }
+
+TEST_CASE("meta is the user's own: any JSON value, never read, carried through untouched") {
+  json j = square();
+  j["meta"] = json::parse(R"({"owner": "lab 3", "frcition": [1, null, {"x": 2.5}], "n": 7})");
+  const Problem p = parse_problem(j, "t");
+  REQUIRE(p.meta);
+  CHECK(json::parse(*p.meta) == j["meta"]);
+  CHECK(to_json(p)["meta"] == j["meta"]);
+  CHECK(parse_problem_text(problem_text(p), "t").meta == p.meta);
+  json without = j;
+  without.erase("meta");
+  CHECK_FALSE(parse_problem(without, "t").meta);
+  CHECK_FALSE(to_json(parse_problem(without, "t")).contains("meta"));
+  j["meta"] = nullptr;  // null counts as absent, as for every field
+  CHECK_FALSE(parse_problem(j, "t").meta);
+  Problem built = p;
+  built.meta = "{not json";
+  CHECK_THROWS_WITH(validate(built), "meta: must be JSON text");
+}
+
+TEST_CASE("a finger may be its edge index alone, as in Python: 2 is {\"edge\": 2}") {
+  json plain = square(), objects = square();
+  plain["fingers"] = {1, 3};
+  CHECK(to_json(parse_problem(plain, "t")) == to_json(parse_problem(objects, "t")));
+  plain["fingers"] = {1, 4};
+  CHECK(rejection(plain) == std::pair<std::string, std::string>{"fingers[1]", "fingers[1]: 4 is out of range (the polygon has 4 edges)"});
+  plain["fingers"] = {1, -1};
+  CHECK(rejection(plain).first == "fingers[1]");
+  plain["fingers"] = {1, 3.0};
+  CHECK(rejection(plain).second == "fingers[1]: must be an object {edge, ...} or an edge index");
+}
+
+TEST_CASE("an unknown field anywhere in a problem is an error naming its path, the nearest name suggested") {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {R"({"polygon": [[-1, -1], [1, -1], [1, 1], [-1, 1]], "frcition": 0.5, "fingers": [1, 3]})",
+       "frcition: unknown field (did you mean \"friction\"?)"},
+      {R"({"polygon": [[-1, -1], [1, -1], [1, 1], [-1, 1]], "fingers": [{"edge": 1, "frcition": 0.5}, 3]})",
+       "fingers[0].frcition: unknown field (did you mean \"friction\"?)"},
+      {R"({"polygon": [[-1, -1], [1, -1], [1, 1], [-1, 1]], "fingers": [1, 3], "colour": "red"})",
+       "colour: unknown field"},
+      {R"({"polgon": [[-1, -1], [1, -1], [1, 1], [-1, 1]], "fingers": [1, 3]})",
+       "polgon: unknown field (did you mean \"polygon\"?)"},  // before "polygon: is required"
+      {R"({"polygon": [[-1, -1], [1, -1], [1, 1], [-1, 1]], "fingers": [1, 3], "expected": {"glbal": {}}})",
+       "expected.glbal: unknown field (did you mean \"global\"?)"},
+  };
+  for (const auto& [text, message] : cases) {
+    CAPTURE(text);
+    CHECK_THROWS_WITH(parse_problem_text(text, "t"), message);
+  }
+}

@@ -2,7 +2,10 @@
 // writes reads back as the same results, and bad files name their field.
 
 #include <catch2/catch.hpp>
+#include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "fcregions/problem.hpp"
@@ -58,4 +61,26 @@ TEST_CASE("a bad result file names its field, prefixed by the entry in an array"
   CHECK_THROWS_WITH(parse_result_file_text("[]", p), "is an empty array: there is no result to check");
   CHECK_THROWS_WITH(parse_result_file_text("{", p), Catch::StartsWith("is not valid JSON: "));
   CHECK_THROWS_WITH(load_result_file(std::string(FCREGIONS_SOURCE_DIR) + "/no-such-file.json", p), "cannot be read");
+}
+
+TEST_CASE("a result read back with one malformed member of its details is an error naming it, not details dropped",
+          "[details]") {
+  const Problem p = load_problem(std::string(FCREGIONS_SOURCE_DIR) + "/problems/square-friction-mu0.5.json");
+  std::vector<Result> results;
+  for (Method m : kAllMethods) results.push_back(solve(p, m));
+  const nlohmann::json file = nlohmann::json::parse(*result_file_text(results, p));
+  for (const Result& r : parse_result_file_text(file.dump(), p)) CHECK_FALSE(std::holds_alternative<std::monostate>(r.details));
+  const std::vector<std::pair<std::function<void(nlohmann::json&)>, std::string>> cases = {
+      {[](nlohmann::json& f) { f[0]["subspace"]["sign"] = "plus"; }, "[0].subspace.sign"},
+      {[](nlohmann::json& f) { f[1]["choices"]["X"] = {1}; }, "[1].choices.X"},
+      {[](nlohmann::json& f) { f[1]["nlopt"].erase("result"); }, "[1].nlopt.result"},
+      {[](nlohmann::json& f) { f[2]["glpk"]["simplex"] = 0.5; }, "[2].glpk.simplex"},
+      {[](nlohmann::json& f) { f[3]["bounding_sets"][0]["role"] = "left"; }, "[3].bounding_sets[0].role"},
+      {[](nlohmann::json& f) { f[3]["search"]["sets"] = -1; }, "[3].search.sets"},
+  };
+  for (const auto& [spoil, field] : cases) {
+    nlohmann::json spoilt = file;
+    spoil(spoilt);
+    CHECK(rejected_field(spoilt.dump(), p) == field);
+  }
 }

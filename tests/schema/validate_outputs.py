@@ -7,7 +7,9 @@ Needs Debian's python3-jsonschema (draft 2020-12). What it checks (docs/formats.
 
 - the five schemas are valid draft 2020-12 schemas, and each rejects a few
   broken copies of real outputs (so a schema that accepts anything fails);
-- every problems/*.json, problems/bench/*.json and tests/schema/*.json problem validates;
+- every problems/*.json, problems/bench/*.json and tests/schema/*.json problem validates,
+  and so do the complete examples of tests/fixtures/every-field/ (a problem, an
+  object, result files and library lines with every optional field);
 - fuzz inputs (tests/fuzz/seeds, regressions, and the corpus inputs that are
   JSON): every one that the schema rejects is bad input to `solve` too (exit 2;
   the schema is never stricter than the loader); every seed is bad input; and
@@ -192,6 +194,19 @@ def check_problems(c, schemas, cli, source, work):
         errors = schemas.errors(kind, problem)
         c.check(not errors, "%s does not match problem.schema.json (%s): %s" % (path, kind, errors))
     return files
+
+
+def check_examples(c, schemas, source):
+    """The complete examples that tests/test_field_typos.cpp misspells validate against their schemas."""
+    where = os.path.join(source, "tests", "fixtures", "every-field")
+    for name, kind in [("problem.json", "problem"), ("object.json", "object"), ("result.json", "result"),
+                       ("refused.json", "result")]:
+        errors = schemas.errors(kind, load_json(os.path.join(where, name)))
+        c.check(not errors, "%s does not match its schema (%s): %s" % (name, kind, errors))
+    with open(os.path.join(where, "library.jsonl"), encoding="utf-8") as f:
+        for number, row in enumerate(f, 1):
+            errors = schemas.errors("library-line", parse_json(row))
+            c.check(not errors, "library.jsonl line %d does not match library-line.schema.json: %s" % (number, errors))
 
 
 def check_fuzz_inputs(c, schemas, cli, source, work):
@@ -388,8 +403,18 @@ def check_schemas_reject(c, schemas, work):
         broken = copy.deepcopy(every)
         edit(broken["hand"])
         rejects("problem", broken, what)
-    rejects("shipped-problem", {"polygon": [[0, 0], [1, 0], [0, 1]], "fingers": [{"edge": 0}], "expected": {"lpp": {}}},
-            "a misspelt expected key")
+    triangle = {"polygon": [[0, 0], [1, 0], [0, 1]], "fingers": [0, {"edge": 1}]}
+    c.check(not schemas.errors("problem", triangle), "problem rejects plain-integer fingers")
+    for kind in ("shipped-problem", "problem"):
+        rejects(kind, dict(triangle, expected={"lpp": {}}), "a misspelt expected key")
+    rejects("problem", dict(triangle, frcition=1), "a misspelt field")
+    rejects("object", dict(triangle, frcition=1), "a misspelt field")
+    rejects("problem", dict(triangle, fingers=[{"edge": 0, "frcition": 1}]), "a misspelt finger field")
+    rejects("problem", dict(triangle, fingers=[0.5]), "a finger that is neither an object nor an edge index")
+    rejects("problem", dict(triangle, hand={"fingertip_radus": 1}), "a misspelt hand field")
+    rejects("problem", dict(triangle, distances=[{"fingers": [0, 1], "mxa": 1}]), "a misspelt distance field")
+    c.check(not schemas.errors("problem", dict(triangle, meta={"frcition": [1, None]})),
+            "problem rejects a meta holding anything")
     rejects("subspaces", {"subspaces": [], "more": 1}, "an unknown field")
     curve = load_json(os.path.join(work, "tradeoff-square-pinwheel.json"))
     rejects("tradeoff", dict(curve, more=1), "a tradeoff file with an unknown field")
@@ -422,6 +447,7 @@ def main():
         work = args.keep or temporary
         os.makedirs(work, exist_ok=True)
         files = check_problems(c, schemas, args.cli, args.source, work)
+        check_examples(c, schemas, args.source)
         check_fuzz_inputs(c, schemas, args.cli, args.source, work)
         check_library(c, schemas, args.cli, args.source, work)
         check_tradeoff(c, schemas, args.cli, args.source, work)
