@@ -32,8 +32,9 @@ inline constexpr Method kAllMethods[] = {Method::heuristic, Method::optimize, Me
 // result file holds these fields by the same names (io/result_json.hpp writes and
 // reads them). A plain member is always there (a method's counters: in
 // every result the method answered); a std::optional one is there in found
-// results, or where its comment says. A result read back from a file lacks
-// what was missing or malformed there: it is left out, never made up.
+// results, or where its comment says. A result read back from a file has
+// what the file has (an optional member missing there is absent, never made
+// up); a malformed or unknown member is bad input naming it.
 
 // The convex FC-subspace whose box holds the regions ("subspace").
 struct SubspaceSummary {
