@@ -233,12 +233,15 @@ void get(const json& j, const char* key, std::optional<T>& out, const std::strin
   out = std::move(value);
 }
 
-// The JSON names of T's fields, in their order.
+// The JSON names of T's fields, in their order (listed once: read for every line of a library).
 template <class T>
-std::vector<std::string> field_names() {
-  std::vector<std::string> names;
-  const T value{};
-  fields(value, [&](const char* key, const auto&) { names.push_back(key); });
+const std::vector<std::string>& field_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    const T value{};
+    fields(value, [&](const char* key, const auto&) { out.push_back(key); });
+    return out;
+  }();
   return names;
 }
 
@@ -283,7 +286,7 @@ void read(const json& j, NloptSummary& n, const std::string& path) {
 // written by hand).
 template <class D>
 MethodDetails read_method(const json& result) {
-  const std::vector<std::string> names = field_names<D>();
+  const std::vector<std::string>& names = field_names<D>();
   if (std::none_of(names.begin(), names.end(), [&](const std::string& key) { return result.contains(key); }))
     return {};
   D d;
@@ -350,9 +353,10 @@ MethodDetails parse_details(const json& result) {
                     [&](auto tag) -> MethodDetails { return read_method<typename decltype(tag)::type>(result); });
 }
 
-std::vector<std::string> detail_fields(const std::string& method) {
-  return for_method(method, std::vector<std::string>{},
-                    [](auto tag) { return field_names<typename decltype(tag)::type>(); });
+const std::vector<std::string>& detail_fields(const std::string& method) {
+  static const std::vector<std::string> none;
+  return for_method<const std::vector<std::string>&>(
+      method, none, [](auto tag) -> const std::vector<std::string>& { return field_names<typename decltype(tag)::type>(); });
 }
 
 }  // namespace fcregions

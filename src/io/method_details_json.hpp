@@ -31,6 +31,6 @@ MethodDetails parse_details(const nlohmann::json& result);
 
 // The names of the fields the details of `method` add to a result (none for
 // a name that is no method's).
-std::vector<std::string> detail_fields(const std::string& method);
+const std::vector<std::string>& detail_fields(const std::string& method);
 
 }  // namespace fcregions

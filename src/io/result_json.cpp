@@ -1,6 +1,8 @@
 #include "io/result_json.hpp"
 
+#include <array>
 #include <cmath>
+#include <iterator>
 
 #include "io/method_details_json.hpp"
 #include "model/field_checks.hpp"
@@ -139,28 +141,37 @@ std::string optional_string(const json& j, const char* key) {
   return it->get<std::string>();
 }
 
-const std::vector<std::string> kResultFields = {"problem", "method",  "status",  "reason",  "refusal",   "min_length",
-                                                "regions", "certified", "quality", "bounds", "threshold", "seconds"};
+// The names the top level of a result of `method` may have: the common
+// fields and the method's details, or every method's when it names none
+// (so that a misspelt "method" is named, not the details it names).
+const std::vector<std::string>& top_level_fields(const json& method) {
+  static const auto lists = [] {
+    const std::vector<std::string> common = {"problem", "method",    "status",  "reason", "refusal",   "min_length",
+                                             "regions", "certified", "quality", "bounds", "threshold", "seconds"};
+    std::array<std::vector<std::string>, std::size(kAllMethods) + 1> out;
+    out.fill(common);
+    for (std::size_t k = 0; k < std::size(kAllMethods); ++k)
+      for (std::vector<std::string>* list : {&out[k], &out.back()}) {
+        const std::vector<std::string>& details = detail_fields(to_string(kAllMethods[k]));
+        list->insert(list->end(), details.begin(), details.end());
+      }
+    return out;
+  }();
+  for (std::size_t k = 0; k < std::size(kAllMethods); ++k)
+    if (method == to_string(kAllMethods[k])) return lists[k];
+  return lists.back();
+}
 
 }  // namespace
 
 void check_result_fields(const json& j, const std::vector<std::string>& extra) {
-  // The fields of the details of the method named, or of any method's when
-  // none is (so that a misspelt "method" is named, not its details).
+  if (!j.is_object()) return;
   const auto method = j.find("method");
-  const bool named = method != j.end() && method->is_string() && method_from_string(method->get<std::string>());
-  std::vector<std::string> known = kResultFields;
-  for (Method m : kAllMethods)
-    if (!named || to_string(m) == method->get<std::string>()) {
-      const std::vector<std::string> details = detail_fields(to_string(m));
-      known.insert(known.end(), details.begin(), details.end());
-    }
-  known.insert(known.end(), extra.begin(), extra.end());
-  check_known_fields(j, "", known);
+  check_known_fields(j, "", top_level_fields(method == j.end() ? json() : *method), extra);
+  static const std::vector<std::string> region = {"finger", "edge", "s", "from", "to", "length"};
   if (const auto regions = j.find("regions"); regions != j.end() && regions->is_array())
-    for (std::size_t k = 0; k < regions->size(); ++k)
-      check_known_fields((*regions)[k], index_path("regions", k), {"finger", "edge", "s", "from", "to", "length"});
-  const std::pair<const char*, std::vector<std::string>> objects[] = {
+    for (std::size_t k = 0; k < regions->size(); ++k) check_known_fields((*regions)[k], index_path("regions", k), region);
+  static const std::pair<const char*, std::vector<std::string>> objects[] = {
       {"quality", {"epsilon", "grasp", "direction", "torque_scale"}},
       {"bounds", {"lower", "upper", "gap", "upper_is"}},
       {"threshold", {"min_quality", "regions", "cuts"}},

@@ -70,7 +70,8 @@ bool failed_certificate(const json& line) {
 }
 
 void check_line_fields(const json& line) {
-  check_result_fields(line, {"edges", "friction", "pruned", "details", "min_quality"});
+  static const std::vector<std::string> line_fields = {"edges", "friction", "pruned", "details", "min_quality"};
+  check_result_fields(line, line_fields);
   parse_details(line);
 }
 

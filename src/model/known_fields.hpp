@@ -14,9 +14,10 @@ namespace fcregions {
 std::string field_path(const std::string& path, const std::string& key);
 
 // Throws InputError(field_path(path, key), "unknown field (did you mean
-// ...?)") for the first member of `object` (in key order) whose key is not
-// among `known`; does nothing when `object` is not an object (its reader
-// says what it must be).
-void check_known_fields(const nlohmann::json& object, const std::string& path, const std::vector<std::string>& known);
+// ...?)") for the first member of `object` (in key order) whose key is
+// among neither `known` nor `more`; does nothing when `object` is not an
+// object (its reader says what it must be).
+void check_known_fields(const nlohmann::json& object, const std::string& path, const std::vector<std::string>& known,
+                        const std::vector<std::string>& more = {});
 
 }  // namespace fcregions
