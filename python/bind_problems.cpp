@@ -43,8 +43,9 @@ void add_file_format(ProblemClass& problem) {
                  {"min_quality", min_quality},       {"torque_scale", torque_scale}, {"meta", meta}};
              for (const auto& [key, value] : optional)
                if (!value.is_none()) j[key] = to_json_value(value);
-             // Fingers as in a file: edge indices or objects; none makes an object.
-             j["fingers"] = fingers.is_none() ? json::array() : to_json_value(fingers);
+             // Fingers as in a file (edge indices or objects), from any iterable; none makes an object.
+             const auto listed = [&] { return py::list(py::reinterpret_borrow<py::object>(fingers)); };
+             j["fingers"] = fingers.is_none() ? json::array() : to_json_value(listed());
              const bool object = j["fingers"].is_array() && j["fingers"].empty();
              return std::make_shared<Problem>(parse(j, name, object ? Kind::object : Kind::problem));
            }),

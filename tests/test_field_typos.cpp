@@ -185,7 +185,9 @@ TEST_CASE("every key of an SQLite library's meta, misspelt by one letter, is ref
   REQUIRE(test::run_cli(library).status == 0);
   sqlite3* handle = nullptr;
   REQUIRE(sqlite3_open(db.c_str(), &handle) == SQLITE_OK);
-  auto exec = [&](const std::string& sql) { REQUIRE(sqlite3_exec(handle, sql.c_str(), nullptr, nullptr, nullptr) == SQLITE_OK); };
+  auto exec = [&](const std::string& sql) {
+    REQUIRE(sqlite3_exec(handle, sql.c_str(), nullptr, nullptr, nullptr) == SQLITE_OK);
+  };
   std::vector<std::string> keys;
   sqlite3_exec(
       handle, "SELECT key FROM meta",

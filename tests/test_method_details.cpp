@@ -137,7 +137,8 @@ TEST_CASE("a member of the details that is malformed, missing or unknown is an e
         "choices.step1[0].fingr: unknown field (did you mean \"finger\"?)");
 
   GlobalDetails g;
-  g.bounding_sets = std::vector<BoundingSet>{{BoundingRole::ccw, {"0n", "1n"}, {0, 1}, 0.0, std::nullopt, std::nullopt}};
+  g.bounding_sets =
+      std::vector<BoundingSet>{{BoundingRole::ccw, {"0n", "1n"}, {0, 1}, 0.0, std::nullopt, std::nullopt}};
   json file = details_json(g);
   file["method"] = "global";
   file["bounding_sets"][0]["role"] = "sideways";

@@ -250,7 +250,8 @@ TEST_CASE("a finger may be its edge index alone, as in Python: 2 is {\"edge\": 2
   plain["fingers"] = {1, 3};
   CHECK(to_json(parse_problem(plain, "t")) == to_json(parse_problem(objects, "t")));
   plain["fingers"] = {1, 4};
-  CHECK(rejection(plain) == std::pair<std::string, std::string>{"fingers[1]", "fingers[1]: 4 is out of range (the polygon has 4 edges)"});
+  CHECK(rejection(plain) ==
+        std::pair<std::string, std::string>{"fingers[1]", "fingers[1]: 4 is out of range (the polygon has 4 edges)"});
   plain["fingers"] = {1, -1};
   CHECK(rejection(plain).first == "fingers[1]");
   plain["fingers"] = {1, 3.0};

@@ -69,7 +69,8 @@ TEST_CASE("a result read back with one malformed member of its details is an err
   std::vector<Result> results;
   for (Method m : kAllMethods) results.push_back(solve(p, m));
   const nlohmann::json file = nlohmann::json::parse(*result_file_text(results, p));
-  for (const Result& r : parse_result_file_text(file.dump(), p)) CHECK_FALSE(std::holds_alternative<std::monostate>(r.details));
+  for (const Result& r : parse_result_file_text(file.dump(), p))
+    CHECK_FALSE(std::holds_alternative<std::monostate>(r.details));
   const std::vector<std::pair<std::function<void(nlohmann::json&)>, std::string>> cases = {
       {[](nlohmann::json& f) { f[0]["subspace"]["sign"] = "plus"; }, "[0].subspace.sign"},
       {[](nlohmann::json& f) { f[1]["choices"]["X"] = {1}; }, "[1].choices.X"},

@@ -10,6 +10,7 @@ import copy
 import inspect
 import json
 
+import numpy as np
 import pytest
 
 import fcregions
@@ -190,6 +191,8 @@ def test_files_and_python_agree_on_plain_integer_fingers(tmp_path):
     from_dict = fcregions.Problem.from_dict({"polygon": square, "fingers": [1, {"edge": 3}], "friction": 0.5})
     assert from_python.to_dict() == dict(from_dict.to_dict(), name="problem")
     assert from_python.to_dict()["fingers"] == [{"edge": 1}, {"edge": 3}]
+    for iterable in (range(1, 4, 2), (e for e in (1, 3)), np.array([1, 3])):  # any iterable, as before
+        assert fcregions.Problem(square, fingers=iterable, friction=0.5).to_dict() == from_python.to_dict()
     path = tmp_path / "plain.json"
     path.write_text(json.dumps({"polygon": square, "fingers": [1, 3], "friction": 0.5}))
     assert run_cli("solve", path, "--method", "global").returncode == 0

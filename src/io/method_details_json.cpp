@@ -355,8 +355,9 @@ MethodDetails parse_details(const json& result) {
 
 const std::vector<std::string>& detail_fields(const std::string& method) {
   static const std::vector<std::string> none;
-  return for_method<const std::vector<std::string>&>(
-      method, none, [](auto tag) -> const std::vector<std::string>& { return field_names<typename decltype(tag)::type>(); });
+  return for_method<const std::vector<std::string>&>(method, none, [](auto tag) -> const std::vector<std::string>& {
+    return field_names<typename decltype(tag)::type>();
+  });
 }
 
 }  // namespace fcregions

@@ -170,7 +170,8 @@ void check_result_fields(const json& j, const std::vector<std::string>& extra) {
   check_known_fields(j, "", top_level_fields(method == j.end() ? json() : *method), extra);
   static const std::vector<std::string> region = {"finger", "edge", "s", "from", "to", "length"};
   if (const auto regions = j.find("regions"); regions != j.end() && regions->is_array())
-    for (std::size_t k = 0; k < regions->size(); ++k) check_known_fields((*regions)[k], index_path("regions", k), region);
+    for (std::size_t k = 0; k < regions->size(); ++k)
+      check_known_fields((*regions)[k], index_path("regions", k), region);
   static const std::pair<const char*, std::vector<std::string>> objects[] = {
       {"quality", {"epsilon", "grasp", "direction", "torque_scale"}},
       {"bounds", {"lower", "upper", "gap", "upper_is"}},
