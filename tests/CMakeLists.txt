@@ -56,6 +56,7 @@ add_executable(fcregions_tests
   test_quality_regions.cpp
   test_tradeoff.cpp
   test_tolerance_boundaries.cpp
+  test_field_typos.cpp
 )
 fcregions_target_settings(fcregions_tests)
 # The test files themselves only build inputs and compare answers; their

@@ -1,8 +1,12 @@
 #include "io/result_json.hpp"
 
+#include <array>
 #include <cmath>
+#include <iterator>
 
 #include "io/method_details_json.hpp"
+#include "model/field_checks.hpp"
+#include "model/known_fields.hpp"
 #include "model/problem_json.hpp"
 #include "base/tolerance.hpp"
 
@@ -73,14 +77,17 @@ double positive_number(const json& j, const std::string& field, bool zero_allowe
   return j.get<double>();
 }
 
+// Member `key` of the object `j` at `path`; throws InputError naming it when absent.
+const json& member(const json& j, const std::string& path, const char* key) {
+  const auto it = j.find(key);
+  if (it == j.end()) throw InputError(field_path(path, key), "is required");
+  return *it;
+}
+
 // The "quality" object that to_json writes, for a problem with n fingers.
 BoxQuality parse_quality(const json& j, std::size_t n) {
   if (!j.is_object()) throw InputError("quality", "must be an object {epsilon, grasp, direction, torque_scale}");
-  auto field = [&](const char* key) -> const json& {
-    const auto it = j.find(key);
-    if (it == j.end()) throw InputError(std::string("quality.") + key, "is required");
-    return *it;
-  };
+  auto field = [&](const char* key) -> const json& { return member(j, "quality", key); };
   BoxQuality q;
   q.epsilon = positive_number(field("epsilon"), "quality.epsilon", true);
   q.grasp = numbers(field("grasp"), "quality.grasp", n);
@@ -96,19 +103,15 @@ LengthBounds parse_bounds(const json& j) {
   const auto kind = j.is_object() ? j.find("upper_is") : j.end();
   if (kind == j.end() || !kind->is_string() || (*kind != "proven" && *kind != "relaxation"))
     throw InputError("bounds.upper_is", "must be \"proven\" or \"relaxation\"");
-  const auto upper = j.find("upper");
-  if (upper == j.end()) throw InputError("bounds.upper", "is required");
   return {*kind == "proven" ? LengthBounds::Kind::proven : LengthBounds::Kind::relaxation,
-          positive_number(*upper, "bounds.upper", true)};
+          positive_number(member(j, "bounds", "upper"), "bounds.upper", true)};
 }
 
 // The "threshold" object that to_json writes.
 ThresholdRegions parse_threshold(const json& j) {
   if (!j.is_object()) throw InputError("threshold", "must be an object {min_quality, regions, cuts}");
   ThresholdRegions t;
-  const auto q = j.find("min_quality");
-  if (q == j.end()) throw InputError("threshold.min_quality", "is required");
-  t.min_quality = positive_number(*q, "threshold.min_quality", true);
+  t.min_quality = positive_number(member(j, "threshold", "min_quality"), "threshold.min_quality", true);
   const auto made = j.find("regions");
   bool known = false;
   for (ThresholdRegions::Made m :
@@ -121,7 +124,62 @@ ThresholdRegions parse_threshold(const json& j) {
   return t;
 }
 
+// The "refusal" object that to_json writes; its reason is the result's.
+Refusal parse_refusal(const json& j, const std::string& reason) {
+  if (!j.is_object()) throw InputError("refusal", "must be an object {count, value, limit}");
+  const auto count = j.find("count");
+  if (count == j.end() || !count->is_string()) throw InputError("refusal.count", "must be a string");
+  return {count->get<std::string>(), positive_number(member(j, "refusal", "value"), "refusal.value", true),
+          positive_number(member(j, "refusal", "limit"), "refusal.limit", true), reason};
+}
+
+// The string at `key`, "" when absent.
+std::string optional_string(const json& j, const char* key) {
+  const auto it = j.find(key);
+  if (it == j.end()) return "";
+  if (!it->is_string()) throw InputError(key, "must be a string");
+  return it->get<std::string>();
+}
+
+// The names the top level of a result of `method` may have: the common
+// fields and the method's details, or every method's when it names none
+// (so that a misspelt "method" is named, not the details it names).
+const std::vector<std::string>& top_level_fields(const json& method) {
+  static const auto lists = [] {
+    const std::vector<std::string> common = {"problem", "method",    "status",  "reason", "refusal",   "min_length",
+                                             "regions", "certified", "quality", "bounds", "threshold", "seconds"};
+    std::array<std::vector<std::string>, std::size(kAllMethods) + 1> out;
+    out.fill(common);
+    for (std::size_t k = 0; k < std::size(kAllMethods); ++k)
+      for (std::vector<std::string>* list : {&out[k], &out.back()}) {
+        const std::vector<std::string>& details = detail_fields(to_string(kAllMethods[k]));
+        list->insert(list->end(), details.begin(), details.end());
+      }
+    return out;
+  }();
+  for (std::size_t k = 0; k < std::size(kAllMethods); ++k)
+    if (method == to_string(kAllMethods[k])) return lists[k];
+  return lists.back();
+}
+
 }  // namespace
+
+void check_result_fields(const json& j, const std::vector<std::string>& extra) {
+  if (!j.is_object()) return;
+  const auto method = j.find("method");
+  check_known_fields(j, "", top_level_fields(method == j.end() ? json() : *method), extra);
+  static const std::vector<std::string> region = {"finger", "edge", "s", "from", "to", "length"};
+  if (const auto regions = j.find("regions"); regions != j.end() && regions->is_array())
+    for (std::size_t k = 0; k < regions->size(); ++k)
+      check_known_fields((*regions)[k], index_path("regions", k), region);
+  static const std::pair<const char*, std::vector<std::string>> objects[] = {
+      {"quality", {"epsilon", "grasp", "direction", "torque_scale"}},
+      {"bounds", {"lower", "upper", "gap", "upper_is"}},
+      {"threshold", {"min_quality", "regions", "cuts"}},
+      {"refusal", {"count", "value", "limit"}}};
+  for (const auto& [key, names] : objects)
+    if (const auto it = j.find(key); it != j.end()) check_known_fields(*it, key, names);
+}
 
 Status parse_status(const json& j) {
   const auto status = j.find("status");
@@ -142,13 +200,17 @@ std::optional<std::string> result_file_text(const std::vector<Result>& results, 
 
 Result parse_result(const json& j, const Problem& problem) {
   if (!j.is_object()) throw InputError("", "the result must be a JSON object");
+  check_result_fields(j, {});
   Result r;
-  r.problem = j.value("problem", std::string());
-  r.method = j.value("method", std::string());
+  r.problem = optional_string(j, "problem");
+  r.method = optional_string(j, "method");
+  if (j.contains("method") && !method_from_string(r.method))
+    throw InputError("method", "must be \"heuristic\", \"optimize\", \"lp\" or \"global\"");
   r.status = parse_status(j);
   r.details = parse_details(j);
   if (r.status != Status::found) {
-    r.reason = j.value("reason", std::string());
+    r.reason = optional_string(j, "reason");
+    if (const auto refusal = j.find("refusal"); refusal != j.end()) r.refusal = parse_refusal(*refusal, r.reason);
     return r;
   }
   const auto regions = j.find("regions");
