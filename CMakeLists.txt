@@ -134,13 +134,15 @@ fcregions_module(figures
 if(FCREGIONS_FIGURES)
   target_include_directories(fcregions_figures PRIVATE ${CAIRO_INCLUDE_DIR})
 endif()
-# The library's stores (JSON Lines, SQLite) and the query of an SQLite
-# library: for the front ends (the CLI, the Python module), not in
+# The library's stores (JSON Lines, SQLite) and the query of a library
+# (either format): for the front ends (the CLI, the Python module), not in
 # libfcregions.a, which needs no SQLite.
 find_package(SQLite3 REQUIRED)  # Debian's libsqlite3-dev: SQLite libraries (docs/library.md)
 fcregions_module(library_stores NOT_IN_LIBRARY
   SOURCES library/library_jsonl.cpp library/library_sqlite.cpp library/library_query.cpp
+          library/library_query_sqlite.cpp library/library_query_jsonl.cpp
   HEADERS library/library_store.hpp library/library_sqlite.hpp library/sqlite.hpp library/library_query.hpp
+          library/library_query_readers.hpp
   DEPENDS library
   LIBRARIES SQLite::SQLite3)
 
@@ -180,8 +182,15 @@ add_executable(fcregions_cli
   src/cli/cmd_query.cpp
   src/cli/cmd_library_merge.cpp
   src/cli/cmd_tradeoff.cpp
+  src/cli/validators.cpp
+  src/cli/version.cpp
 )
 set_target_properties(fcregions_cli PROPERTIES OUTPUT_NAME fcregions)
+# `fcregions --version`: the commit, found now ("unknown" in a tarball), on version.cpp only.
+include(cmake/GitCommit.cmake)
+fcregions_git_commit(${PROJECT_SOURCE_DIR} FCREGIONS_GIT_COMMIT)
+set_source_files_properties(src/cli/version.cpp PROPERTIES COMPILE_DEFINITIONS
+  "FCREGIONS_VERSION=\"${PROJECT_VERSION}\";FCREGIONS_GIT_COMMIT=\"${FCREGIONS_GIT_COMMIT}\"")
 fcregions_target_settings(fcregions_cli)
 target_link_libraries(fcregions_cli PRIVATE fcregions_library_stores fcregions::fcregions fcregions_internal
                                             CLI11::CLI11 SQLite::SQLite3)

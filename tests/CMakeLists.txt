@@ -24,6 +24,7 @@ add_executable(fcregions_tests
   test_global_search.cpp
   test_problem_files.cpp
   test_cli.cpp
+  test_cli_strict.cpp
   test_metamorphic.cpp
   test_stress.cpp
   test_limits.cpp
@@ -85,5 +86,12 @@ if(FCREGIONS_JSONSCHEMA EQUAL 0)
 else()
   message(STATUS "schema_validate_outputs skipped: /usr/bin/python3 cannot import jsonschema "
                  "(Debian package python3-jsonschema)")
+endif()
+# `fcregions --version`'s commit: "unknown" outside a git checkout (a tarball), HEAD at a checkout's top.
+find_package(Git QUIET)
+if(GIT_FOUND)
+  add_test(NAME version_git_commit
+           COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/git-commit-test
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/version/git_commit.cmake)
 endif()
 add_subdirectory(layers)

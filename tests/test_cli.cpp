@@ -138,11 +138,12 @@ TEST_CASE("a method that refuses a problem as too large is a row of solve --meth
   CHECK(all.err.empty());
   for (const char* method : {"heuristic", "optimize", "lp"}) {
     CHECK_THAT(all.out, Catch::Contains(std::string("eight-on-one-edge  ") + method + ": refused"));
-    CHECK_THAT(all.out, Catch::Contains(std::string("\n") + method + std::string(11 - std::strlen(method), ' ') +
-                                        "  refused  -  "));
+    // The table's columns: method (9 wide), status (7), min length (12, right-aligned), ms, certified.
+    CHECK_THAT(all.out, Catch::Contains(std::string("\n") + method + std::string(9 - std::strlen(method), ' ') +
+                                        "  refused  " + std::string(11, ' ') + "-  "));
   }
   CHECK_THAT(all.out, Catch::Contains("ordered in 40320 ways; lp accepts at most 5040"));
-  CHECK_THAT(all.out, Catch::Contains("\nglobal       found   0.375  "));
+  CHECK_THAT(all.out, Catch::Contains("\nglobal     found           0.375  "));
   const nlohmann::json results = read_json(out);
   REQUIRE(results.size() == 4);
   for (std::size_t k = 0; k < 3; ++k) {

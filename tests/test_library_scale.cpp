@@ -281,9 +281,9 @@ TEST_CASE("an SQLite library holds the JSON Lines library, query answers equal a
                              ? 0
                              : 1));
       CHECK(without_seconds(q.out) == without_seconds(expected));
-      // The table has a row per match.
+      // The table has its header and a row per match.
       const test::CliRun table = run_cli("query " + db.string() + args);
-      CHECK(lines_of(table.out).size() == expected.size());
+      CHECK(lines_of(table.out).size() == expected.size() + 1);
     }
   }
 

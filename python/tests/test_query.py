@@ -61,6 +61,13 @@ def test_random_queries_equal_the_cli_and_a_full_scan(libraries):
         min_length = float(rng.uniform(0.0, 0.06)) if rng.random() < 0.5 else None
         top = int(rng.choice([0, 1, 5, 50]))
         query = f"trial {trial}: edges={edges} min_length={min_length!r} top={top}"
+        if 12 in edges:  # an edge of no assignment is bad input, for the CLI too
+            with pytest.raises(fcregions.InputError) as e:
+                fcregions.query(database, rng.permutation(edges), min_length, top)
+            no_edge = "12 is not an edge of the library's object, which has 12 (0 to 11)"
+            assert str(e.value) == "edges: " + no_edge and e.value.field == "edges", query
+            assert cli_error(database, "--edge", "12") == "error: --edge: " + no_edge, query
+            continue
         got = fcregions.query(database, rng.permutation(edges), min_length, top)  # any order, numpy ints
         assert got == cli_query(database, edges, min_length, top), query
         assert [without_seconds(line) for line in got] == [

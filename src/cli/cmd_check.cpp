@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "closure/closure_model.hpp"
@@ -13,66 +14,111 @@
 namespace fcregions::cli {
 namespace {
 
-// What checking one result says: its regions are certified, are not, or it
-// has none (status none or refused); or the certificates disagree (a bug).
-enum class Checked { certified, rejected, nothing, bug };
+using nlohmann::json;
+
+// What checking one result says, as the object `check --json` prints for it
+// (docs/formats.md, "check --json"): its "verdict" is certified,
+// outside_constraints, not_independent, below_quality, nothing_to_certify
+// (status none or refused), or bug (the certificates disagree, or the LP
+// certificate proved nothing), with what shows it.
+json verdict(const std::string& name, json fields) {
+  fields["verdict"] = name;
+  return fields;
+}
+
+// The two certificates of a box within the constraints: the two-corner
+// certificate decides; the LP certificate is a second, independent opinion
+// (and finds a counter-example inside the open regions). A disagreement
+// between them, or an LP that proved nothing, is a bug.
+json certify(const GraspModel& model, const ClosureModel& closure, const std::vector<Interval>& box,
+             ClosureVerdict& v) {
+  v = closure.certify(box);
+  const ClosureVerdict lp = certify_box(model, box);
+  const std::string corners = v.closure == Closure::not_fc ? "not independent" : "independent";
+  if (lp.solver_failed)
+    return verdict("bug", {{"reason", lp.reason + "; the two-corner certificate says the regions are " + corners}});
+  if ((lp.closure == Closure::not_fc) != (v.closure == Closure::not_fc))
+    return verdict("bug", {{"reason", "the two-corner certificate says the regions are " + corners +
+                                          ", the LP certificate says the opposite"}});
+  if (v.closure == Closure::not_fc)
+    return verdict("not_independent", {{"counter_example", lp.counter_example}, {"reason", lp.reason}});
+  return nullptr;
+}
 
 // Certifies one result, and that its worst quality reaches `min_quality`
-// when given; `label` prefixes its lines when the file holds several.
-Checked check_one(const Problem& problem, const GraspModel& model, const ClosureModel& closure,
-                  const Result& result, const std::string& label, const std::string& result_file,
-                  std::optional<double> min_quality) {
+// when given.
+json check_one(const Problem& problem, const GraspModel& model, const ClosureModel& closure, const Result& result,
+               std::optional<double> min_quality) {
   if (result.status != Status::found) {
-    std::cout << label << "nothing to certify: the result has status " << to_string(result.status);
-    if (result.status == Status::refused) std::cout << " (" << result.reason << ")";
-    std::cout << "\n";
-    return Checked::nothing;
+    json j = verdict("nothing_to_certify", {{"status", to_string(result.status)}});
+    if (result.status == Status::refused) j["reason"] = result.reason;
+    return j;
   }
   const std::vector<Interval> box = box_of(result.regions);
-  if (auto why = constraint_violation(problem, box)) {
-    std::cout << label << "not within the constraints: " << *why << "\n";
-    return Checked::rejected;
-  }
-  // The two-corner certificate decides; the LP certificate is a second,
-  // independent opinion (and finds a counter-example inside the open
-  // regions); a disagreement between them is a bug.
-  const ClosureVerdict v = closure.certify(box), lp = certify_box(model, box);
-  if (lp.solver_failed) {
-    std::cerr << "BUG: the LP certificate proved nothing on " << result_file << ": " << lp.reason << "\n";
-    return Checked::bug;
-  }
-  if ((lp.closure == Closure::not_fc) != (v.closure == Closure::not_fc)) {
-    std::cerr << "BUG: the two-corner and LP certificates disagree on " << result_file << "\n";
-    return Checked::bug;
-  }
-  if (v.closure == Closure::not_fc) {
-    std::cout << label << "not independent: the grasp s = " << format_list(lp.counter_example) << " is not FC ("
-              << lp.reason << ")\n";
-    return Checked::rejected;
-  }
+  if (auto why = constraint_violation(problem, box)) return verdict("outside_constraints", {{"reason", *why}});
+  ClosureVerdict v;
+  if (json no = certify(model, closure, box, v); !no.is_null()) return no;
   // The worst quality, computed from the regions (not read from the file).
   const BoxQuality q = box_quality(closure, torque_scale(problem), box);
-  if (min_quality && !(q.epsilon >= *min_quality)) {
-    std::cout << label << "below the quality threshold: the grasp s = " << format_list(q.grasp) << " has epsilon "
-              << format_number(q.epsilon) << " < " << format_number(*min_quality) << " (direction u = "
-              << format_list({q.direction[0], q.direction[1], q.direction[2]}) << ")\n";
-    return Checked::rejected;
+  if (min_quality && !(q.epsilon >= *min_quality))
+    return verdict("below_quality", {{"grasp", q.grasp},
+                                     {"epsilon", q.epsilon},
+                                     {"direction", {q.direction[0], q.direction[1], q.direction[2]}}});
+  json j = verdict("certified", {{"closure", to_string(v.closure)}, {"min_length", result.min_length()},
+                                 {"quality", q.epsilon}});
+  if (v.margin) j["margin"] = *v.margin;
+  return j;
+}
+
+// One line for a checked result, as check has always printed it; a bug's
+// goes to stderr.
+void print_checked(const json& j, const std::string& label, const std::string& result_file,
+                   std::optional<double> min_quality) {
+  const std::string verdict = j.at("verdict");
+  auto number = [&](const char* key) { return format_number(j.at(key).get<double>()); };
+  auto list = [&](const char* key) { return format_list(j.at(key).get<std::vector<double>>()); };
+  if (verdict == "bug") {
+    std::cerr << "BUG: " << result_file << ": " << label << j.at("reason").get<std::string>() << "\n";
+    return;
   }
-  std::cout << label << "certified: every grasp in the regions is FC";
-  if (v.closure == Closure::critical) std::cout << " (the region ends touch critical grasps)";
-  std::cout << "  min length " << format_number(result.min_length());
-  if (v.margin) std::cout << "  margin " << format_number(*v.margin);
-  std::cout << "  quality " << format_number(q.epsilon);
-  if (min_quality) std::cout << " >= " << format_number(*min_quality);
+  std::cout << label;
+  if (verdict == "nothing_to_certify") {
+    std::cout << "nothing to certify: the result has status " << j.at("status").get<std::string>();
+    if (j.contains("reason")) std::cout << " (" << j.at("reason").get<std::string>() << ")";
+  } else if (verdict == "outside_constraints") {
+    std::cout << "not within the constraints: " << j.at("reason").get<std::string>();
+  } else if (verdict == "not_independent") {
+    std::cout << "not independent: the grasp s = " << list("counter_example") << " is not FC ("
+              << j.at("reason").get<std::string>() << ")";
+  } else if (verdict == "below_quality") {
+    std::cout << "below the quality threshold: the grasp s = " << list("grasp") << " has epsilon " << number("epsilon")
+              << " < " << format_number(*min_quality) << " (direction u = " << list("direction") << ")";
+  } else {
+    std::cout << "certified: every grasp in the regions is FC";
+    if (j.at("closure") == "critical") std::cout << " (the region ends touch critical grasps)";
+    std::cout << "  min length " << number("min_length");
+    if (j.contains("margin")) std::cout << "  margin " << number("margin");
+    std::cout << "  quality " << number("quality");
+    if (min_quality) std::cout << " >= " << format_number(*min_quality);
+  }
   std::cout << "\n";
-  return Checked::certified;
+}
+
+// 3 when some verdict is a bug; 0 when some result has regions and all that
+// have are certified (results without regions have nothing to certify); else 1.
+int exit_status(const std::vector<json>& checked) {
+  auto any = [&](const char* v) {
+    return std::any_of(checked.begin(), checked.end(), [&](const json& j) { return j.at("verdict") == v; });
+  };
+  if (any("bug")) return 3;
+  const bool rejected = any("outside_constraints") || any("not_independent") || any("below_quality");
+  return rejected || !any("certified") ? 1 : 0;
 }
 
 }  // namespace
 
-int run_check(const std::string& problem_file, const std::string& result_file, std::optional<double> min_quality) {
-  if (min_quality && !(std::isfinite(*min_quality) && *min_quality >= 0))
-    throw InputError("--min-quality", "must be a finite number >= 0");
+int run_check(const std::string& problem_file, const std::string& result_file, std::optional<double> min_quality,
+              bool as_json) {
   const Problem problem = with_file(problem_file, load_problem);
   // Without --min-quality, the problem's own threshold, when it sets one.
   if (!min_quality && problem.min_quality && *problem.min_quality > 0) min_quality = problem.min_quality;
@@ -83,15 +129,22 @@ int run_check(const std::string& problem_file, const std::string& result_file, s
       with_file(result_file, [&](const std::string& f) { return load_result_file(f, problem); });
   const GraspModel model = build_grasp_model(problem);
   const ClosureModel closure(model);
-  // 0 when some result has regions and all that have are certified; results
-  // without regions (none, refused) have nothing to certify.
-  std::vector<Checked> checked;
-  for (const Result& r : results)
-    checked.push_back(check_one(problem, model, closure, r, results.size() > 1 ? r.method + ": " : "", result_file,
-                                min_quality));
-  auto any = [&](Checked c) { return std::find(checked.begin(), checked.end(), c) != checked.end(); };
-  if (any(Checked::bug)) return 3;
-  return any(Checked::rejected) || !any(Checked::certified) ? 1 : 0;
+  std::vector<json> checked;
+  for (const Result& r : results) {
+    checked.push_back(check_one(problem, model, closure, r, min_quality));
+    if (!r.method.empty()) checked.back()["method"] = r.method;
+  }
+  if (as_json) {
+    json doc = {{"problem", problem.name}, {"results", checked}};
+    if (min_quality) doc["min_quality"] = *min_quality;
+    std::cout << doc.dump(2) << "\n";
+  }
+  for (std::size_t k = 0; k < checked.size(); ++k) {
+    // A bug's line goes to stderr with --json too; the others are in the document.
+    if (as_json && checked[k].at("verdict") != "bug") continue;
+    print_checked(checked[k], results.size() > 1 ? results[k].method + ": " : "", result_file, min_quality);
+  }
+  return exit_status(checked);
 }
 
 }  // namespace fcregions::cli

@@ -1,5 +1,6 @@
 #include <cstdio>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "closure/closure_model.hpp"
@@ -27,9 +28,29 @@ double parse_position(const std::string& text, const std::string& name, double e
   return std::clamp(s, 0.0, edge_length);
 }
 
+// The verdict as one JSON object (docs/formats.md, "fc --json").
+nlohmann::json verdict_json(const Problem& problem, const std::vector<double>& s, const ClosureVerdict& v,
+                            double epsilon) {
+  nlohmann::json j = {{"problem", problem.name}, {"positions", s}, {"closure", to_string(v.closure)},
+                      {"epsilon", epsilon}};
+  if (v.margin) j["margin"] = *v.margin;
+  if (!v.reason.empty()) j["reason"] = v.reason;
+  return j;
+}
+
+// "FC  margin 0.5  epsilon 0.1", and why not when it is not.
+void print_verdict(const ClosureVerdict& v, double epsilon) {
+  std::cout << (v.closure == Closure::fc ? "FC" : v.closure == Closure::critical ? "critical (not FC)" : "not FC");
+  if (v.margin) std::cout << "  margin " << format_number(*v.margin);
+  // The Ferrari-Canny quality (0 unless FC); the verdict above decides.
+  std::cout << "  epsilon " << format_number(epsilon);
+  if (!v.reason.empty()) std::cout << "  (" << v.reason << ")";
+  std::cout << "\n";
+}
+
 }  // namespace
 
-int run_fc(const std::string& problem_file, const std::vector<std::string>& positions) {
+int run_fc(const std::string& problem_file, const std::vector<std::string>& positions, bool json) {
   const Problem problem = with_file(problem_file, load_problem);
   if (auto why = size_limits::closure_refusal(problem))
     throw FileError(problem_file, InputError("fingers", why->reason));
@@ -44,12 +65,11 @@ int run_fc(const std::string& problem_file, const std::vector<std::string>& posi
   for (double x : s) point.push_back({x, x});
   const GraspModel model = build_grasp_model(problem);
   const ClosureVerdict v = ClosureModel(model).certify(point);
-  std::cout << (v.closure == Closure::fc ? "FC" : v.closure == Closure::critical ? "critical (not FC)" : "not FC");
-  if (v.margin) std::cout << "  margin " << format_number(*v.margin);
-  // The Ferrari-Canny quality (0 unless FC); the verdict above decides.
-  std::cout << "  epsilon " << format_number(grasp_quality(model, torque_scale(problem), s).epsilon);
-  if (!v.reason.empty()) std::cout << "  (" << v.reason << ")";
-  std::cout << "\n";
+  const double epsilon = grasp_quality(model, torque_scale(problem), s).epsilon;
+  if (json)
+    std::cout << verdict_json(problem, s, v, epsilon).dump(2) << "\n";
+  else
+    print_verdict(v, epsilon);
   return v.closure == Closure::fc ? 0 : 1;
 }
 

@@ -2,7 +2,6 @@
 // the lines kept by a LibraryStore (docs/library.md).
 
 #include <chrono>
-#include <cmath>
 #include <iostream>
 
 #include "commands.hpp"
@@ -28,36 +27,26 @@ struct Options {
   Details details = Details::full;
 };
 
+// The options, checked by the parser one by one (main.cpp); here what
+// depends on the object: the number of assignments.
 Options parse_options(const LibraryArgs& args, const Problem& object) {
-  Options o;
-  if (args.fingers < 1) throw InputError("--fingers", "must be at least 1");
   const std::uint64_t count = assignment_count(object.polygon.size(), args.fingers);
   if (count > kMaxAssignments)
     throw InputError("--fingers", std::to_string(args.fingers) + " fingers on " +
                                       std::to_string(object.polygon.size()) + " edges make more than " +
                                       std::to_string(kMaxAssignments) + " assignments");
-  const auto method = method_from_string(args.method);
-  if (!method) throw InputError("--method", "'" + args.method + "' is not one of heuristic, optimize, lp, global");
-  o.library.method = *method;
-  if (args.friction && (!std::isfinite(*args.friction) || *args.friction < 0 || *args.friction > kMaxFriction))
-    throw InputError("--friction", "must be a number from 0 to " + std::to_string(static_cast<int>(kMaxFriction)) +
-                                       " (the largest friction a problem accepts)");
+  Options o;
+  o.library.method = method_from_string(args.method).value();
   o.library.friction = args.friction;
   o.library.jobs = args.jobs;
-  const auto shard = shard_from_string(args.shard);
-  if (!shard) throw InputError("--shard", "'" + args.shard + "' is not I/K with 1 <= I <= K");
-  o.shard = *shard;
-  const auto details = details_from_string(args.details);
-  if (!details) throw InputError("--details", "'" + args.details + "' is not one of none, summary, full");
-  o.details = *details;
+  o.shard = shard_from_string(args.shard).value();
+  o.details = details_from_string(args.details).value();
   return o;
 }
 
 }  // namespace
 
 int run_library(const LibraryArgs& args) {
-  if (args.min_quality && !(std::isfinite(*args.min_quality) && *args.min_quality >= 0))
-    throw InputError("--min-quality", "must be a finite number >= 0");
   Problem object = with_file(args.object_file, load_object);
   // Only a q that differs from the object's changes it: the SQLite meta
   // records the object, and `--min-quality 0` is the same run as none.
@@ -73,8 +62,9 @@ int run_library(const LibraryArgs& args) {
                        options.details,
                        options.shard,
                        assignment_count(n, args.fingers)};
-  const std::unique_ptr<LibraryStore> store =
-      is_sqlite_path(args.out) ? sqlite_store(args.out, run) : jsonl_store(args.out, run);
+  // "-": JSON Lines on stdout, which the store writes at the end (its empty path).
+  const std::unique_ptr<LibraryStore> store = is_sqlite_path(args.out) ? sqlite_store(args.out, run)
+                                              : jsonl_store(args.out == "-" ? "" : args.out, run);
   const Resumed resumed = store->resume();
   std::vector<std::uint64_t> todo;  // assignment indices; 8 bytes each, not the edge lists
   std::uint64_t mine = 0;

@@ -1,7 +1,6 @@
-// fcregions query: the best assignments of an SQLite library that match
+// fcregions query: the best assignments of a library that match
 // (docs/library.md, "Queries"), printed as library lines or as a table.
 
-#include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -15,38 +14,52 @@ using nlohmann::json;
 
 namespace {
 
-// Rank, edges, status and, with regions, min_length and each finger's edge and interval.
-void print_row(std::uint64_t rank, const QueryRow& row) {
-  std::cout << rank << "  " << row.edges << "  " << row.status;
-  if (row.status == "found") {
-    std::cout << "  min_length " << format_number(row.min_length);
-    for (const json& r : json::parse(row.regions))
-      std::cout << "  e" << r.at("edge").get<std::size_t>() << " [" << format_number(r.at("s")[0].get<double>())
-                << ", " << format_number(r.at("s")[1].get<double>()) << "]";
-  } else if (row.pruned) {
-    std::cout << " (pruned)";
-  }
+// The table's columns: the fixed-width ones first, the edges and regions
+// (as wide as the assignment) last.
+constexpr std::size_t kStatus = 7, kNumber = 11;
+
+void print_header(std::size_t rank_width) {
+  std::cout << align_right("rank", rank_width) << "  " << align_left("status", kStatus) << "  "
+            << align_right("min_length", kNumber) << "  " << align_right("quality", kNumber) << "  edges  regions\n";
+}
+
+// Rank, status, min_length, quality, edges and each finger's edge and interval.
+void print_row(std::uint64_t rank, std::size_t rank_width, const QueryRow& row) {
+  std::cout << align_right(std::to_string(rank), rank_width) << "  " << align_left(row.status, kStatus) << "  "
+            << align_right(format_number(row.min_length), kNumber) << "  "
+            << align_right(row.quality ? format_number(*row.quality) : "-", kNumber) << "  " << row.edges;
+  for (const json& r : json::parse(row.regions))
+    std::cout << "  e" << r.at("edge").get<std::size_t>() << " [" << format_number(r.at("s")[0].get<double>()) << ", "
+              << format_number(r.at("s")[1].get<double>()) << "]";
+  if (row.pruned) std::cout << "  (pruned)";
   std::cout << "\n";
 }
 
 }  // namespace
 
 int run_query(const QueryArgs& args) {
-  if (args.min_length && !std::isfinite(*args.min_length))
-    throw InputError("--min-length", "must be a finite number");
-  if (args.min_quality && !std::isfinite(*args.min_quality))
-    throw InputError("--min-quality", "must be a finite number");
+  // Wide enough for the last rank shown: for every match, the first 9999.
+  const std::size_t rank_width = std::max<std::size_t>(4, args.top ? std::to_string(args.top).size() : 0);
   std::uint64_t shown = 0, found = 0;
-  const std::uint64_t matches =
-      query_library({args.library, args.edges, args.min_length, args.top, args.min_quality}, [&](const QueryRow& row) {
+  const QueryAnswer answer = query_library(
+      {args.library, args.edges, args.min_length, args.top, args.min_quality, "--edge"}, [&](const QueryRow& row) {
+        // Rows come once the library is read, so bad input prints nothing on stdout.
+        if (!args.json && shown == 0) print_header(rank_width);
         ++shown;
         found += row.status == "found";
         if (args.json)
           std::cout << row.line << "\n";
         else
-          print_row(shown, row);
+          print_row(shown, rank_width, row);
       });
-  std::cerr << "query: " << shown << " of " << matches << " matching assignments\n";
+  if (!args.json && shown == 0) print_header(rank_width);
+  for (const std::string& warning : answer.warnings)
+    std::cerr << "warning: " << args.library << ": " << warning << "\n";
+  const std::string count = std::to_string(shown) + (shown == 1 ? " matching assignment" : " matching assignments");
+  if (answer.more)
+    std::cerr << "query: the best " << count << "; more match (--top 0 shows them all)\n";
+  else
+    std::cerr << "query: " << count << "\n";
   return found > 0 ? 0 : 1;
 }
 

@@ -1,5 +1,5 @@
-#include <cmath>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "commands.hpp"
@@ -35,17 +35,42 @@ void print_summary(const Result& r, const Problem& problem) {
               << format_number(g.s.length()) << "\n";
 }
 
+// The --method all table, one row per method, in aligned columns.
 void print_comparison(const std::vector<Result>& results) {
-  std::cout << "method       status  min length     ms  certified\n";
+  constexpr std::size_t kMethod = 9, kStatus = 7, kLength = 12, kMs = 10;  // "heuristic", "refused"
+  std::cout << align_left("method", kMethod) << "  " << align_left("status", kStatus) << "  "
+            << align_right("min length", kLength) << "  " << align_right("ms", kMs) << "  certified\n";
   for (const Result& r : results) {
-    std::string name = r.method;
-    name.resize(11, ' ');
-    std::string status = to_string(r.status);
-    if (status.size() < 6) status.resize(6, ' ');
     const std::string length = r.status == Status::refused ? "-" : format_number(r.min_length(), 8);
-    std::cout << name << "  " << status << "  " << length << "  " << format_number(r.seconds * 1e3, 3) << "  "
+    std::cout << align_left(r.method, kMethod) << "  " << align_left(to_string(r.status), kStatus) << "  "
+              << align_right(length, kLength) << "  " << align_right(format_number(r.seconds * 1e3, 3), kMs) << "  "
               << (r.status != Status::found ? "-" : r.certified ? "yes" : "NO") << "\n";
   }
+}
+
+// One result of the summary as JSON (docs/formats.md, "solve --json"): the
+// result file's fields but the problem's name and the method's details.
+nlohmann::json summary_json(const Result& r, const Problem& problem) {
+  static const char* const kFields[] = {"bounds",  "certified", "method",  "min_length", "quality", "reason",
+                                        "refusal", "regions",   "seconds", "status",     "threshold"};
+  const nlohmann::json whole = to_json(r, problem);
+  nlohmann::json j = nlohmann::json::object();
+  for (const char* field : kFields)
+    if (whole.contains(field)) j[field] = whole[field];
+  return j;
+}
+
+// The summary on stdout: a block per result (and the table for several),
+// or one JSON object.
+void print_results(const std::vector<Result>& results, const Problem& problem, bool as_json) {
+  if (!as_json) {
+    for (const Result& r : results) print_summary(r, problem);
+    if (results.size() > 1) print_comparison(results);
+    return;
+  }
+  nlohmann::json list = nlohmann::json::array();
+  for (const Result& r : results) list.push_back(summary_json(r, problem));
+  std::cout << nlohmann::json{{"problem", problem.name}, {"results", list}}.dump(2) << "\n";
 }
 
 // 0 when some method found (certified) regions, 1 when none did and some
@@ -61,53 +86,46 @@ int exit_status(const std::vector<Result>& results) {
 
 }  // namespace
 
-int run_solve(const std::string& problem_file, const std::string& method_name, const std::string& out_file,
-              const std::string& svg_file, std::optional<double> min_quality) {
-  if (min_quality && !(std::isfinite(*min_quality) && *min_quality >= 0))
-    throw InputError("--min-quality", "must be a finite number >= 0");
-  Problem problem = with_file(problem_file, load_problem);
-  if (min_quality) problem.min_quality = min_quality;
-  if (!svg_file.empty() && !figure_format(svg_file))
-    throw InputError("--svg", "'" + svg_file + "' does not end in .svg, .png or .pdf");
-  if (!svg_file.empty() && !figures_available())
-    throw InputError("--svg", "this fcregions was built without figures (FCREGIONS_FIGURES=OFF; they need cairo)");
+int run_solve(const SolveArgs& args) {
+  // Standard output holds one document: the result file or the summary.
+  if (args.out == "-" && args.json)
+    throw InputError("--json", "cannot share standard output with --out - (the result file); give --out a file");
+  Problem problem = with_file(args.problem_file, load_problem);
+  if (args.min_quality) problem.min_quality = args.min_quality;
   std::vector<Method> methods;
-  if (method_name == "all") {
+  if (args.method == "all")
     methods.assign(std::begin(kAllMethods), std::end(kAllMethods));
-  } else if (auto m = method_from_string(method_name)) {
-    methods.push_back(*m);
-  } else {
-    throw InputError("--method", "'" + method_name + "' is not one of heuristic, optimize, lp, global, all");
-  }
+  else
+    methods.push_back(method_from_string(args.method).value());  // checked by the parser
   std::vector<Result> results;
   for (Method m : methods)
-    results.push_back(with_file(problem_file, [&](const std::string&) { return solve(problem, m); }));
-  for (const Result& r : results) print_summary(r, problem);
-  if (results.size() > 1) print_comparison(results);
-  // Nothing uncertified is written: not the result file, not the figure.
+    results.push_back(with_file(args.problem_file, [&](const std::string&) { return solve(problem, m); }));
+  // Nothing uncertified is written: not the result file, not the figure,
+  // not the JSON summary (the text summary says NOT CERTIFIED).
   const std::optional<std::string> text = result_file_text(results, problem);
+  if (args.out != "-" && (text || !args.json)) print_results(results, problem, args.json);
   if (!text) {
     for (const Result& r : results)
       if (r.failed_certificate())
         std::cerr << "BUG: the " << r.method << " result failed its certificate; please report it with "
-                  << problem_file << "\n";
+                  << args.problem_file << "\n";
     return 3;
   }
-  if (!svg_file.empty()) {
+  if (!args.svg.empty()) {
     // With several methods, the figure shows the best result (the first on ties).
     const Result* best = &results.front();
     for (const Result& r : results)
       if (r.min_length() > best->min_length()) best = &r;
     try {
-      write_figure(problem, *best, svg_file);
+      write_figure(problem, *best, args.svg);
     } catch (const std::runtime_error& e) {
       std::cerr << "error: " << e.what() << "\n";
       return 2;
     }
   }
   // Written last and whole, so a failure leaves no half-written result behind.
-  if (!out_file.empty() && !write_whole(out_file, *text)) {
-    std::cerr << "error: " << out_file << ": cannot be written\n";
+  if (!args.out.empty() && !write_whole(args.out, *text)) {
+    std::cerr << "error: " << args.out << ": cannot be written\n";
     return 2;
   }
   return exit_status(results);

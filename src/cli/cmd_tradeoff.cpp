@@ -16,15 +16,10 @@ void print_table(const Tradeoff& curve) {
             << " searches)\n";
   std::cout << "         q  status       lower       upper  lower env.  upper env.  binds\n";
   for (const TradeoffPoint& p : curve.points) {
-    auto cell = [](const std::optional<double>& x) {
-      std::string s = x ? format_number(*x, 6) : "-";
-      return std::string(s.size() < 10 ? 10 - s.size() : 0, ' ') + s;
-    };
-    std::string status = to_string(p.result.status);
-    status.resize(7, ' ');
-    std::cout << cell(p.q) << "  " << status << "  " << cell(p.lower) << "  " << cell(p.upper) << "  "
-              << cell(p.lower_envelope) << "  " << cell(p.upper_envelope) << "  " << (p.knee ? "knee: " : "")
-              << (p.binds ? p.binds->label : p.result.reason) << "\n";
+    auto cell = [](const std::optional<double>& x) { return align_right(x ? format_number(*x, 6) : "-", 10); };
+    std::cout << cell(p.q) << "  " << align_left(to_string(p.result.status), 7) << "  " << cell(p.lower) << "  "
+              << cell(p.upper) << "  " << cell(p.lower_envelope) << "  " << cell(p.upper_envelope) << "  "
+              << (p.knee ? "knee: " : "") << (p.binds ? p.binds->label : p.result.reason) << "\n";
   }
 }
 
@@ -32,16 +27,10 @@ void print_table(const Tradeoff& curve) {
 
 int run_tradeoff(const std::string& problem_file, long long points, const std::string& method_name,
                  const std::string& out_file, const std::string& svg_file) {
-  if (points < 2) throw InputError("--points", "must be at least 2 (q = 0 and q_max), got " + std::to_string(points));
-  const std::optional<Method> method = method_from_string(method_name);
-  if (!method) throw InputError("--method", "'" + method_name + "' is not one of heuristic, optimize, lp, global");
-  if (!svg_file.empty() && !figure_format(svg_file))
-    throw InputError("--svg", "'" + svg_file + "' does not end in .svg, .png or .pdf");
-  if (!svg_file.empty() && !figures_available())
-    throw InputError("--svg", "this fcregions was built without figures (FCREGIONS_FIGURES=OFF; they need cairo)");
+  const Method method = method_from_string(method_name).value();  // --points and --method: checked by the parser
   const Problem problem = with_file(problem_file, load_problem);
   const Tradeoff curve = with_file(problem_file, [&](const std::string&) {
-    return tradeoff_curve(problem, *method, static_cast<std::size_t>(points));
+    return tradeoff_curve(problem, method, static_cast<std::size_t>(points));
   });
   const std::optional<std::string> text = tradeoff_text(curve, problem);
   if (!text) {
@@ -56,15 +45,12 @@ int run_tradeoff(const std::string& problem_file, long long points, const std::s
       return 2;
     }
   }
-  if (out_file.empty()) {
-    std::cout << *text;
-  } else {
-    if (!write_whole(out_file, *text)) {
-      std::cerr << "error: " << out_file << ": cannot be written\n";
-      return 2;
-    }
-    print_table(curve);
+  const std::string out = out_file.empty() ? "-" : out_file;
+  if (!write_whole(out, *text)) {
+    std::cerr << "error: " << out << ": cannot be written\n";
+    return 2;
   }
+  if (out != "-") print_table(curve);
   bool answered = false;
   for (const TradeoffPoint& p : curve.points) {
     if (p.result.status == Status::found) return 0;

@@ -15,18 +15,34 @@
 
 namespace fcregions::cli {
 
-int run_fc(const std::string& problem_file, const std::vector<std::string>& positions);
+// Upper bounds of options that have no natural one, so that a typo cannot
+// start a run that never ends: more points than a figure has pixels across,
+// more worker threads than any machine this is run on has cores.
+inline constexpr long long kMaxTradeoffPoints = 1000;
+inline constexpr unsigned kMaxJobs = 1024;
+
+// json: the verdict as one JSON object on stdout (docs/formats.md, "fc --json").
+int run_fc(const std::string& problem_file, const std::vector<std::string>& positions, bool json);
 // min_quality: also require the regions' worst Ferrari-Canny epsilon to reach
-// it (default: the problem's min_quality, when above 0).
-int run_check(const std::string& problem_file, const std::string& result_file, std::optional<double> min_quality);
-// min_quality: overrides the problem's min_quality.
-int run_solve(const std::string& problem_file, const std::string& method, const std::string& out_file,
-              const std::string& svg_file, std::optional<double> min_quality);
+// it (default: the problem's min_quality, when above 0). json: the verdicts
+// as one JSON object on stdout (docs/formats.md, "check --json").
+int run_check(const std::string& problem_file, const std::string& result_file, std::optional<double> min_quality,
+              bool json);
+
+struct SolveArgs {
+  std::string problem_file;
+  std::string method = "global";  // a method's name, or "all"
+  std::string out;                // the result file; "-": stdout, instead of the summary; empty: none
+  std::string svg;
+  std::optional<double> min_quality;  // overrides the problem's min_quality
+  bool json = false;                  // the summary as one JSON object (docs/formats.md, "solve --json")
+};
+int run_solve(const SolveArgs& args);
 int run_subspaces(const std::string& problem_file, bool json);
 // The trade-off curve (tradeoff.hpp) with `points` >= 2 points: its JSON on
-// stdout, or in out_file with a table on stdout; the figure in svg_file.
-// 0 when some point found regions, 1 when none did and some answered `none`,
-// 4 when every point was refused.
+// stdout (out_file empty or "-"), or in out_file with a table on stdout; the
+// figure in svg_file. 0 when some point found regions, 1 when none did and
+// some answered `none`, 4 when every point was refused.
 int run_tradeoff(const std::string& problem_file, long long points, const std::string& method,
                  const std::string& out_file, const std::string& svg_file);
 
@@ -36,7 +52,7 @@ struct LibraryArgs {
   std::optional<double> friction;
   std::optional<double> min_quality;  // overrides the object's
   std::string method = "global";
-  std::string out;    // empty: JSON Lines on stdout
+  std::string out = "-";  // "-": JSON Lines on stdout
   unsigned jobs = 0;  // 0: one per core
   std::string shard = "1/1";
   std::uint64_t top = 0;          // keep the best `top` lines; 0: all
@@ -45,7 +61,7 @@ struct LibraryArgs {
 int run_library(const LibraryArgs& args);
 
 struct QueryArgs {
-  std::string library;             // an SQLite library
+  std::string library;             // an SQLite library (.sqlite, .db) or a JSON Lines one
   std::vector<std::size_t> edges;  // each one a finger on that edge (repeated: as many fingers)
   std::optional<double> min_length;
   std::optional<double> min_quality;  // a worst epsilon of the regions at least this

@@ -4,13 +4,15 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iostream>
 #include <string>
 
 namespace fcregions::cli {
 
 // Writes `text` to `path` through `path.tmp`; false (and nothing left
-// behind) when it cannot be written.
+// behind) when it cannot be written. "-" is standard output, in one write.
 inline bool write_whole(const std::string& path, const std::string& text) {
+  if (path == "-") return static_cast<bool>(std::cout << text << std::flush);
   const std::string temporary = path + ".tmp";
   std::ofstream f(temporary);
   f << text;

@@ -5,7 +5,7 @@
 
 Needs Debian's python3-jsonschema (draft 2020-12). What it checks (docs/formats.md):
 
-- the five schemas are valid draft 2020-12 schemas, and each rejects a few
+- the eight schemas are valid draft 2020-12 schemas, and each rejects a few
   broken copies of real outputs (so a schema that accepts anything fails);
 - every problems/*.json, problems/bench/*.json and tests/schema/*.json problem validates;
 - fuzz inputs (tests/fuzz/seeds, regressions, and the corpus inputs that are
@@ -15,7 +15,14 @@ Needs Debian's python3-jsonschema (draft 2020-12). What it checks (docs/formats.
 - for every problem above and every regression the CLI accepts: the file of
   `solve P --method all --out R` and of each single method validates against
   result.schema.json, and the exit status matches the statuses (0 some found,
-  1 none found but some answered, 4 all refused);
+  1 none found but some answered, 4 all refused); the summary that
+  `solve P --method all --out R --json` prints validates against
+  solve-summary.schema.json and is the file's results without the problem's
+  name and the methods' details; `check P R --json` validates against
+  check.schema.json, with a verdict per result that follows its status (and
+  below_quality for each found one with --min-quality 1e3); and
+  `fc P S... --json` at the middle and at the low corner of global's regions
+  validates against fc.schema.json (the middle is FC);
 - every line of `fcregions library` runs on problems/regular-12gon.json
   (--fingers 2 with each method; --fingers 3 in two shards, merged by
   concatenation and a rerun) and on problems/fig5c-triangle-friction.json
@@ -86,7 +93,7 @@ class Schemas:
         self.schemas = {}
         store = {}
         base = "file://" + os.path.abspath(schema_dir) + "/"
-        for name in ["problem", "result", "library-line", "subspaces", "tradeoff"]:
+        for name in ["problem", "result", "library-line", "subspaces", "tradeoff", "fc", "check", "solve-summary"]:
             schema = load_json(os.path.join(schema_dir, name + ".schema.json"))
             jsonschema.Draft202012Validator.check_schema(schema)
             self.schemas[name] = schema
@@ -144,7 +151,8 @@ def check_results(c, schemas, cli, problem_path, problem, work):
     files = output_name(problem_path)
     for method in ["all"] + METHODS:
         out = fresh(os.path.join(work, "%s.%s.json" % (files, method)))
-        rc, _, err = run(cli, ["solve", problem_path, "--method", method, "--out", out])
+        json_summary = ["--json"] if method == "all" else []
+        rc, summary, err = run(cli, ["solve", problem_path, "--method", method, "--out", out] + json_summary)
         where = "solve %s --method %s" % (problem_path, method)
         if not c.check(rc in (0, 1, 4) and os.path.exists(out), "%s: exit %d, %s" % (where, rc, err.strip())):
             continue
@@ -153,6 +161,9 @@ def check_results(c, schemas, cli, problem_path, problem, work):
         c.check(not errors, "%s: result file does not match result.schema.json: %s" % (where, errors))
         results = written if isinstance(written, list) else [written]
         c.check((method == "all") == isinstance(written, list), "%s: wrong shape" % where)
+        if method == "all":
+            check_summary(c, schemas, where, parse_json(summary), results, name)
+            check_verdicts(c, schemas, cli, problem_path, out, results)
         c.check(rc == expected_solve_status(results), "%s: exit %d for statuses %s" %
                 (where, rc, [r.get("status") for r in results]))
         for r in results:
@@ -164,6 +175,53 @@ def check_results(c, schemas, cli, problem_path, problem, work):
                         [g.get("edge") for g in regions] == [f["edge"] for f in problem["fingers"]],
                         "%s: regions do not name the problem's fingers and edges" % where)
     return statuses
+
+
+SUMMARY_FIELDS = {"method", "status", "reason", "refusal", "min_length", "regions", "certified", "quality", "bounds",
+                  "threshold", "seconds"}
+
+
+def check_summary(c, schemas, where, summary, results, name):
+    """`solve --json`: valid, and the result file's results but the name and the details."""
+    errors = schemas.errors("solve-summary", summary)
+    c.check(not errors, "%s --json: the summary does not match solve-summary.schema.json: %s" % (where, errors))
+    want = [{k: v for k, v in r.items() if k in SUMMARY_FIELDS} for r in results]
+    c.check(summary.get("problem") == name and summary.get("results") == want,
+            "%s --json: the summary is not the result file's results without their details" % where)
+
+
+def check_verdicts(c, schemas, cli, problem_path, result_path, results):
+    """`check --json` on a result file, and `fc --json` inside and at the corner of global's regions."""
+    rc, out, err = run(cli, ["check", problem_path, result_path, "--json"])
+    where = "check %s %s --json" % (problem_path, result_path)
+    if not c.check(rc in (0, 1), "%s: exit %d, %s" % (where, rc, err.strip())):
+        return
+    checked = parse_json(out)
+    errors = schemas.errors("check", checked)
+    c.check(not errors, "%s does not match check.schema.json: %s" % (where, errors))
+    verdicts = [v.get("verdict") for v in checked.get("results", [])]
+    want = ["nothing_to_certify" if r["status"] != "found" else "certified" for r in results]
+    c.check(verdicts == want and rc == (0 if "certified" in want else 1),
+            "%s: verdicts %s (exit %d) for statuses %s" % (where, verdicts, rc, [r["status"] for r in results]))
+    rc, out, err = run(cli, ["check", problem_path, result_path, "--json", "--min-quality", "1e3"])
+    if c.check(rc == 1, "%s --min-quality 1e3: exit %d, %s" % (where, rc, err.strip())):
+        checked = parse_json(out)
+        errors = schemas.errors("check", checked)
+        c.check(not errors, "%s --min-quality 1e3 does not match check.schema.json: %s" % (where, errors))
+        verdicts = [v.get("verdict") for v in checked.get("results", [])]
+        c.check(verdicts == [v.replace("certified", "below_quality") for v in want],
+                "%s --min-quality 1e3: verdicts %s" % (where, verdicts))
+    found = [r for r in results if r["method"] == "global" and r["status"] == "found"]
+    for corner in ("middle", "low") if found else ():
+        positions = [(g["s"][0] + g["s"][1]) / 2 if corner == "middle" else g["s"][0] for g in found[0]["regions"]]
+        rc, out, err = run(cli, ["fc", problem_path] + [repr(x) for x in positions] + ["--json"])
+        where = "fc %s (global's regions, %s) --json" % (problem_path, corner)
+        if c.check(rc in (0, 1), "%s: exit %d, %s" % (where, rc, err.strip())):
+            verdict = parse_json(out)
+            errors = schemas.errors("fc", verdict)
+            c.check(not errors, "%s does not match fc.schema.json: %s" % (where, errors))
+            c.check(rc == (0 if verdict.get("closure") == "fc" else 1) and (corner == "low" or rc == 0),
+                    "%s: exit %d for closure %s" % (where, rc, verdict.get("closure")))
 
 
 def check_problems(c, schemas, cli, source, work):
@@ -403,6 +461,36 @@ def check_schemas_reject(c, schemas, work):
     broken["q_max"]["is"] = "proven"
     rejects("tradeoff", broken, "a q_max said to be proven")
     rejects("object", {"name": "no polygon"}, "an object file without a polygon")
+    check_json_outputs_reject(rejects, work)
+
+
+def check_json_outputs_reject(rejects, work):
+    """Broken copies of what fc, check and solve print with --json."""
+    stem = output_name("problems/square-friction-min-gap.json")
+    square = load_json(os.path.join(work, stem + ".all.json"))
+    summary = {"problem": square[0]["problem"],
+               "results": [{k: v for k, v in r.items() if k in SUMMARY_FIELDS} for r in square]}
+    rejects("solve-summary", dict(summary, more=1), "a summary with an unknown field")
+    with_details = copy.deepcopy(summary)
+    with_details["results"][0]["choices"] = square[0]["choices"]
+    rejects("solve-summary", with_details, "a summary with the heuristic's details")
+    uncertified = copy.deepcopy(summary)
+    uncertified["results"][3]["certified"] = False
+    rejects("solve-summary", uncertified, "a found summary that is not certified")
+    rejects("solve-summary", dict(summary, results=[]), "a summary without results")
+    certified = {"verdict": "certified", "method": "global", "closure": "fc", "min_length": 1.0, "quality": 0.1}
+    rejects("check", {"problem": "p", "results": [dict(certified, closure="not_fc")]}, "a certified not_fc verdict")
+    rejects("check", {"problem": "p", "results": [dict(certified, counter_example=[0.5])]},
+            "a certified verdict with a counter-example")
+    below = {"verdict": "below_quality", "grasp": [0.0], "epsilon": 0.01, "direction": [1.0, 0.0, 0.0]}
+    rejects("check", {"problem": "p", "results": [below]}, "below_quality without a min_quality")
+    rejects("check", {"problem": "p", "results": [{"verdict": "nothing_to_certify", "status": "refused"}]},
+            "a refused result's verdict without its reason")
+    fc = {"problem": "p", "positions": [0.5, 0.5], "closure": "fc", "margin": 0.1, "epsilon": 0.2}
+    rejects("fc", dict(fc, margin=-0.1), "an FC verdict with a negative margin")
+    rejects("fc", dict(fc, closure="not_fc"), "a grasp that is not FC with a positive margin")
+    rejects("fc", {k: v for k, v in fc.items() if k != "margin"}, "an FC verdict without its margin")
+    rejects("fc", dict(fc, verdict="fc"), "an fc verdict with an unknown field")
 
 
 def load_json_line(path):
