@@ -4,6 +4,8 @@
 // reads both library formats, prints a header and the quality, and warns on
 // a partial library. Each case here is a row of the issue's before/after
 // table (the "before" in the comment above it, from the binary of 9dd516a).
+// No test's name starts with "-": ctest hands the name to Catch, which
+// would take it for an option.
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -165,7 +167,7 @@ TEST_CASE("a command that does not exist is named as such") {
                 "query, library-merge");
 }
 
-TEST_CASE("--out - is standard output for solve, tradeoff and library, and no file named - is written") {
+TEST_CASE("out - is standard output for solve, tradeoff and library, and no file named - is written") {
   const std::string pinwheel = shipped_problem("square-pinwheel.json");
   const fs::path file = dir() / "pinwheel.json";
   // before: the summary on stdout and the result in a file named "-"
@@ -256,7 +258,7 @@ TEST_CASE("solve --json prints the summary as one JSON object: the result file b
   }
 }
 
-TEST_CASE("--version prints the version and the git commit the build was configured from") {
+TEST_CASE("the version option prints the version and the git commit the build was configured from") {
   // before: "error: A subcommand is required (see fcregions --help)"
   const CliRun r = run_cli("--version");
   CHECK(r.status == 0);
