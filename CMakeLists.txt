@@ -31,8 +31,8 @@ include(cmake/Modules.cmake)
 # The modules, from the bottom layer up (docs/architecture.md has the
 # picture). DEPENDS names the modules directly below that a module uses.
 fcregions_module(base
-  SOURCES base/error.cpp
-  HEADERS base/tolerance.hpp base/number_text.hpp base/file_error.hpp
+  SOURCES base/error.cpp base/replace_file.cpp
+  HEADERS base/tolerance.hpp base/number_text.hpp base/file_error.hpp base/replace_file.hpp
   PUBLIC_HEADERS error.hpp)
 fcregions_module(geometry
   SOURCES geometry/geometry.cpp geometry/kinematics.cpp
@@ -139,8 +139,10 @@ endif()
 # libfcregions.a, which needs no SQLite.
 find_package(SQLite3 REQUIRED)  # Debian's libsqlite3-dev: SQLite libraries (docs/library.md)
 fcregions_module(library_stores NOT_IN_LIBRARY
-  SOURCES library/library_jsonl.cpp library/library_sqlite.cpp library/library_query.cpp
+  SOURCES library/library_jsonl.cpp library/library_sqlite.cpp library/library_query.cpp library/library_lock.cpp
+          library/library_meta.cpp library/sqlite_row_writer.cpp
   HEADERS library/library_store.hpp library/library_sqlite.hpp library/sqlite.hpp library/library_query.hpp
+          library/library_lock.hpp library/library_meta.hpp library/sqlite_row_writer.hpp
   DEPENDS library
   LIBRARIES SQLite::SQLite3)
 

@@ -21,3 +21,10 @@ foreach(name bench_global bench_closure bench_baseline bench_subspaces bench_met
   target_link_libraries(${name} PRIVATE fcregions_bench_alternatives benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE FCREGIONS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+
+# The library's stores alone (bench/bench_library_formats.sh runs it): not
+# a Google Benchmark program, since each call writes a whole library.
+add_executable(bench_library_stores bench_library_stores.cpp)
+fcregions_target_settings(bench_library_stores)
+target_link_libraries(bench_library_stores PRIVATE fcregions_library_stores fcregions::fcregions fcregions_internal
+                                                   SQLite::SQLite3)

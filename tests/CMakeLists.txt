@@ -15,6 +15,7 @@ add_executable(fcregions_tests
   support/run_cli.cpp
   test_library.cpp
   test_library_scale.cpp
+  test_replace_file.cpp
   test_polygon.cpp
   test_problem.cpp
   test_closure.cpp

@@ -265,7 +265,7 @@ TEST_CASE("the 12-gon library of four friction fingers: every assignment once, r
     const std::vector<std::string> after_lines = lines_of(after);
     const std::set<std::string> now(after_lines.begin(), after_lines.end());
     for (std::size_t k = 0; k < 500; ++k) CHECK(now.count(lines[k]));
-    CHECK_FALSE(fs::exists(dir / "resumed.jsonl.tmp"));
+    for (const auto& entry : fs::directory_iterator(dir)) CHECK(entry.path().extension() != ".tmp");
   }
 
   SECTION("a file of another run is refused and left alone") {

@@ -1,8 +1,16 @@
 // Libraries at scale (docs/library.md): assignment indices, streamed and
 // ranked lines equal to the in-memory ranking, --top, --details, SQLite
-// libraries (query, merge, resume) and runs killed at random moments.
+// libraries (query, merge, resume), runs killed at random moments, and two
+// runs writing one library at once.
+//
+// The libraries the tests compare against are built once per test process
+// (baseline()); a test that does not depend on the library's size uses the
+// hexagon's (126 assignments), and the kill test and the SQLite library's
+// queries the 12-gon's (1365).
 
 #include <signal.h>
+#include <sqlite3.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -30,6 +38,7 @@ using nlohmann::json;
 namespace {
 
 const std::string k12gon = shipped_problem("regular-12gon.json");
+const std::string kHexagon = shipped_problem("global-hexagon-alternate-edges.json");
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
@@ -51,9 +60,38 @@ std::vector<std::string> without_seconds(const std::vector<std::string>& lines) 
 }
 std::vector<std::string> without_seconds(const std::string& text) { return without_seconds(lines_of(text)); }
 
-// The heuristic builds the 12-gon library of four fingers in about a second.
-std::string library_command(const std::string& extra) {
-  return "library " + k12gon + " --fingers 4 --method heuristic " + extra;
+// The heuristic builds the 12-gon library of four fingers in about a second,
+// the hexagon's in a tenth of one.
+std::string library_command(const std::string& object, const std::string& extra) {
+  return "library " + object + " --fingers 4 --method heuristic " + extra;
+}
+std::string library_command(const std::string& extra) { return library_command(k12gon, extra); }
+
+// An uninterrupted run's library of `object` (library_command, one thread),
+// built once per test process.
+struct Baseline {
+  std::string file;
+  std::vector<std::string> lines;
+  double seconds = 0;  // the run's wall time
+};
+const Baseline& baseline(const std::string& object) {
+  static std::map<std::string, Baseline> built;
+  if (const auto it = built.find(object); it != built.end()) return it->second;
+  static const fs::path dir = test::scratch_dir("library-baselines");
+  Baseline b;
+  b.file = (dir / (fs::path(object).stem().string() + ".jsonl")).string();
+  const auto start = std::chrono::steady_clock::now();
+  const test::CliRun run = run_cli(library_command(object, "--jobs 1 --out " + b.file));
+  b.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  b.lines = lines_of(slurp(b.file));
+  return built.emplace(object, b).first->second;
+}
+
+// The first `k` lines.
+std::vector<std::string> first(const std::vector<std::string>& lines, std::size_t k) {
+  return {lines.begin(), lines.begin() + static_cast<std::ptrdiff_t>(std::min(k, lines.size()))};
 }
 
 // Every line of the SQLite library, ranked, as `query` prints them.
@@ -62,6 +100,47 @@ std::string sqlite_lines(const fs::path& db) {
   INFO(q.err);
   CHECK(q.status == 0);
   return q.out;
+}
+
+// The lines of a library of either kind, ranked.
+std::string library_lines(const fs::path& out) {
+  return out.extension() == ".sqlite" ? sqlite_lines(out) : slurp(out);
+}
+
+// The rows an SQL query of an SQLite file answers, each column as text.
+std::vector<std::vector<std::string>> sql_rows(const fs::path& db, const std::string& query) {
+  sqlite3* handle = nullptr;
+  REQUIRE(sqlite3_open_v2(db.c_str(), &handle, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) == SQLITE_OK);
+  std::vector<std::vector<std::string>> rows;
+  auto collect = [](void* into, int columns, char** values, char**) {
+    auto& out = *static_cast<std::vector<std::vector<std::string>>*>(into);
+    out.emplace_back();
+    for (int c = 0; c < columns; ++c) out.back().push_back(values[c] ? values[c] : "NULL");
+    return 0;
+  };
+  char* error = nullptr;
+  const int rc = sqlite3_exec(handle, query.c_str(), collect, &rows, &error);
+  INFO(query << ": " << (error ? error : ""));
+  sqlite3_free(error);
+  sqlite3_close(handle);
+  REQUIRE(rc == SQLITE_OK);
+  return rows;
+}
+
+// The summary's counts: "library: 126 assignments, 60 pruned, 66 with regions, 0 without".
+std::string counts_of(const std::string& err) { return err.substr(0, err.find(';')); }
+
+// The files of `dir` whose names end in ".tmp" (a replacement's temporaries).
+std::vector<std::string> temporaries_in(const fs::path& dir) {
+  std::vector<std::string> found;
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.path().extension() == ".tmp") found.push_back(entry.path().filename().string());
+  return found;
+}
+
+ino_t inode_of(const fs::path& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 ? st.st_ino : 0;
 }
 
 // Starts `fcregions ARGS` (output discarded) and returns its process id.
@@ -73,6 +152,23 @@ pid_t spawn_cli(const std::string& args) {
     ::_exit(127);
   }
   return pid;
+}
+
+// Starts `fcregions ARGS` and stops it (SIGSTOP) as soon as `file` has
+// bytes in it: a run caught in the middle of writing it. Returns its
+// process id, or -1 when the run ended before it could be stopped.
+pid_t stopped_while_writing(const std::string& args, const fs::path& file) {
+  const pid_t pid = spawn_cli(args);
+  std::error_code ec;
+  while (!(fs::exists(file, ec) && fs::file_size(file, ec) > 0)) {
+    int status = 0;
+    if (::waitpid(pid, &status, WNOHANG) == pid) return -1;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  ::kill(pid, SIGSTOP);
+  int status = 0;
+  ::waitpid(pid, &status, WUNTRACED);
+  return WIFSTOPPED(status) ? pid : -1;
 }
 
 }  // namespace
@@ -150,78 +246,116 @@ TEST_CASE("the library file equals the one the previous, in-memory implementatio
   CHECK(without_quality == without_seconds(fixture));
 }
 
-TEST_CASE("library --top K keeps the K best lines, and --details summary and none drop the method's constructions") {
+
+TEST_CASE("library --top K keeps the K best lines, on stdout, in a JSON Lines file and in an SQLite library") {
+  const Baseline& all = baseline(kHexagon);
+  REQUIRE(all.lines.size() == 126);
   const fs::path dir = test::scratch_dir("library-top");
-  const std::string full_file = (dir / "full.jsonl").string();
-  REQUIRE(run_cli(library_command("--out " + full_file)).status == 0);
-  const std::vector<std::string> full = lines_of(slurp(full_file));
-  REQUIRE(full.size() == 1365);
-
-  SECTION("--top") {
-    for (const std::uint64_t top : {1u, 17u, 1365u, 5000u}) {
-      INFO("top " << top);
-      const std::vector<std::string> best(full.begin(), full.begin() + std::min<std::size_t>(top, full.size()));
-      const test::CliRun jsonl = run_cli(library_command("--top " + std::to_string(top)));
-      CHECK(jsonl.status == 0);
-      CHECK(without_seconds(jsonl.out) == without_seconds(best));
-      const fs::path db = dir / ("top" + std::to_string(top) + ".sqlite");
-      CHECK(run_cli(library_command("--top " + std::to_string(top) + " --out " + db.string())).status == 0);
-      CHECK(without_seconds(sqlite_lines(db)) == without_seconds(best));
-    }
-  }
-
-  SECTION("--details") {
-    // The fields every line has whatever its details (docs/formats.md).
-    const std::set<std::string> core{"problem", "method",  "status", "reason", "refusal", "min_length",
-                                     "regions", "certified", "seconds", "edges", "friction", "pruned"};
-    for (const char* details : {"summary", "none"}) {
-      INFO(details);
-      const test::CliRun run = run_cli(library_command("--details " + std::string(details)));
-      CHECK(run.status == 0);
-      std::vector<std::string> expected;
-      for (const std::string& line : full) {
-        json j = json::parse(line);
-        for (auto it = j.begin(); it != j.end();) {
-          const bool counter = it->is_number() || it->is_string() || it->is_boolean() ||
-                               (it->is_object() && std::all_of(it->begin(), it->end(), [](const json& v) {
-                                  return v.is_number() || v.is_string() || v.is_boolean();
-                                }));
-          const bool kept = core.count(it.key()) || (std::string(details) == "summary" && counter);
-          it = kept ? std::next(it) : j.erase(it);
-        }
-        // The quality keeps its numbers, not its arrays (the worst grasp, the direction).
-        if (json::parse(line).contains("quality")) {
-          const json q = json::parse(line)["quality"];
-          j["quality"] = {{"epsilon", q["epsilon"]}, {"torque_scale", q["torque_scale"]}};
-        }
-        j["details"] = details;
-        expected.push_back(j.dump());
-      }
-      CHECK(without_seconds(run.out) == without_seconds(expected));
-      CHECK(run.out.size() < slurp(full_file).size());
-    }
-    // A file of one level is another run's for the others.
-    const std::string none_file = (dir / "none.jsonl").string();
-    REQUIRE(run_cli(library_command("--details none --out " + none_file)).status == 0);
-    const std::string before = slurp(none_file);
-    for (const char* details : {"summary", "full"}) {
-      const test::CliRun refused = run_cli(library_command("--details " + std::string(details) + " --out " + none_file));
-      CHECK(refused.status == 2);
-      CHECK_THAT(refused.err, Catch::Contains("line 1: was written for another run"));
-      CHECK(slurp(none_file) == before);
+  for (const std::uint64_t top : {1u, 17u, 126u, 5000u}) {
+    INFO("top " << top);
+    const std::string flag = "--top " + std::to_string(top);
+    const std::vector<std::string> best = without_seconds(first(all.lines, top));
+    const test::CliRun out = run_cli(library_command(kHexagon, flag));
+    CHECK(out.status == 0);
+    CHECK(without_seconds(out.out) == best);
+    for (const char* ext : {".jsonl", ".sqlite"}) {
+      const fs::path file = dir / ("top" + std::to_string(top) + ext);
+      CHECK(run_cli(library_command(kHexagon, flag + " --out " + file.string())).status == 0);
+      CHECK(without_seconds(library_lines(file)) == best);
     }
   }
 }
 
-TEST_CASE("an SQLite library holds the JSON Lines library, query answers equal a scan of it, and shards merge") {
-  static const fs::path dir = test::scratch_dir("library-sqlite");
-  static const std::string jsonl = (dir / "lib.jsonl").string();
-  static const fs::path db = dir / "lib.sqlite";
-  static const bool built = run_cli(library_command("--out " + jsonl)).status == 0 &&
-                            run_cli(library_command("--jobs 2 --out " + db.string())).status == 0;
-  REQUIRE(built);
-  const std::vector<std::string> lines = lines_of(slurp(jsonl));
+TEST_CASE("a finished run solves nothing again, with or without --top; a run that wants more than a --top run kept "
+          "solves what it dropped") {
+  const Baseline& all = baseline(kHexagon);
+  const fs::path dir = test::scratch_dir("library-finished");
+  for (const char* ext : {".jsonl", ".sqlite"}) {
+    const fs::path out = dir / (std::string("lib") + ext);
+    const fs::path record = out.string() + ".finished";  // a JSON Lines file's, beside it
+    INFO(out);
+    auto run = [&](const std::string& flags, const std::string& resumed_solved, std::size_t lines) {
+      const test::CliRun r = run_cli(library_command(kHexagon, flags + " --out " + out.string()));
+      INFO(flags << ": " << r.err);
+      CHECK(r.status == 0);
+      // The counts are the whole run's, however many lines it kept.
+      CHECK(counts_of(r.err) == "library: 126 assignments, 60 pruned, 66 with regions, 0 without");
+      CHECK_THAT(r.err, Catch::Contains("; " + resumed_solved + " solved in "));
+      CHECK(without_seconds(library_lines(out)) == without_seconds(first(all.lines, lines)));
+      CHECK(temporaries_in(dir).empty());
+    };
+    run("--top 17", "0 resumed, 126", 17);
+    CHECK(fs::exists(record) == (std::string(ext) == ".jsonl"));
+    const std::string bytes = slurp(out);
+    const ino_t inode = inode_of(out);
+    run("--top 17", "126 resumed, 0", 17);
+    CHECK(slurp(out) == bytes);      // nothing written
+    CHECK(inode_of(out) == inode);   // nor replaced
+    run("--top 5", "126 resumed, 0", 5);  // the 5 best are among the 17 best
+    run("--top 17", "5 resumed, 121", 17);
+    run("", "17 resumed, 109", 126);
+    CHECK_FALSE(fs::exists(record));
+    const std::string whole = slurp(out);
+    const ino_t whole_inode = inode_of(out);
+    run("", "126 resumed, 0", 126);
+    CHECK(slurp(out) == whole);
+    CHECK(inode_of(out) == whole_inode);
+  }
+}
+
+TEST_CASE("library --details summary and none drop the method's constructions; a file of one level is another run's "
+          "for the others") {
+  const Baseline& all = baseline(kHexagon);
+  const fs::path dir = test::scratch_dir("library-details");
+  // The fields every line has whatever its details (docs/formats.md).
+  const std::set<std::string> core{"problem", "method",  "status", "reason", "refusal", "min_length",
+                                   "regions", "certified", "seconds", "edges", "friction", "pruned"};
+  for (const char* details : {"summary", "none"}) {
+    INFO(details);
+    const test::CliRun run = run_cli(library_command(kHexagon, "--details " + std::string(details)));
+    CHECK(run.status == 0);
+    std::vector<std::string> expected;
+    for (const std::string& line : all.lines) {
+      json j = json::parse(line);
+      for (auto it = j.begin(); it != j.end();) {
+        const bool counter = it->is_number() || it->is_string() || it->is_boolean() ||
+                             (it->is_object() && std::all_of(it->begin(), it->end(), [](const json& v) {
+                                return v.is_number() || v.is_string() || v.is_boolean();
+                              }));
+        const bool kept = core.count(it.key()) || (std::string(details) == "summary" && counter);
+        it = kept ? std::next(it) : j.erase(it);
+      }
+      // The quality keeps its numbers, not its arrays (the worst grasp, the direction).
+      if (json::parse(line).contains("quality")) {
+        const json q = json::parse(line)["quality"];
+        j["quality"] = {{"epsilon", q["epsilon"]}, {"torque_scale", q["torque_scale"]}};
+      }
+      j["details"] = details;
+      expected.push_back(j.dump());
+    }
+    CHECK(without_seconds(run.out) == without_seconds(expected));
+    CHECK(run.out.size() < slurp(all.file).size());
+  }
+  const std::string none_file = (dir / "none.jsonl").string();
+  REQUIRE(run_cli(library_command(kHexagon, "--details none --out " + none_file)).status == 0);
+  const std::string before = slurp(none_file);
+  for (const char* details : {"summary", "full"}) {
+    const test::CliRun refused =
+        run_cli(library_command(kHexagon, "--details " + std::string(details) + " --out " + none_file));
+    CHECK(refused.status == 2);
+    CHECK_THAT(refused.err, Catch::Contains("line 1: was written for another run"));
+    CHECK(slurp(none_file) == before);
+  }
+}
+
+TEST_CASE("an SQLite library holds the JSON Lines library, query answers equal a scan of it") {
+  const Baseline& all = baseline(k12gon);
+  const std::vector<std::string>& lines = all.lines;
   REQUIRE(lines.size() == 1365);
+  static const fs::path dir = test::scratch_dir("library-sqlite");
+  static const fs::path db = dir / "lib.sqlite";
+  static const bool built = run_cli(library_command("--jobs 2 --out " + db.string())).status == 0;
+  REQUIRE(built);
   CHECK(without_seconds(sqlite_lines(db)) == without_seconds(lines));
 
   SECTION("resumed, nothing is solved again; another run's library is refused and left alone") {
@@ -251,7 +385,33 @@ TEST_CASE("an SQLite library holds the JSON Lines library, query answers equal a
     CHECK_FALSE(fs::exists(dir / "m.sqlite"));
   }
 
+  SECTION("its regions column is the line's regions, its rank and edge indices are built, its meta says finished") {
+    for (const auto& row : sql_rows(db, "SELECT line, regions FROM assignments"))
+      CHECK(json::parse(row[1]) == json::parse(row[0])["regions"]);
+    const auto indices = sql_rows(db, "SELECT name FROM sqlite_master WHERE type = 'index' AND sql IS NOT NULL "
+                                      "ORDER BY name");
+    CHECK(indices == std::vector<std::vector<std::string>>{{"assignment_edges_edge"}, {"assignments_rank"}});
+    const auto finished = sql_rows(db, "SELECT value FROM meta WHERE key = 'finished'");
+    REQUIRE(finished.size() == 1);
+    CHECK(json::parse(finished[0][0]) ==
+          json{{"top", 0}, {"lines", 1365}, {"pruned", 420}, {"found", 945}, {"refused", 0}});
+  }
+
   SECTION("query answers equal a full scan of the JSON Lines file, on random queries") {
+    // What a scan needs of each line, read once.
+    struct Scanned {
+      std::multiset<std::size_t> edges;
+      double min_length;
+      bool found;
+      std::string text;  // without seconds
+    };
+    std::vector<Scanned> scan;
+    for (const std::string& line : lines) {
+      const json j = json::parse(line);
+      const std::vector<std::size_t> have = j["edges"].get<std::vector<std::size_t>>();
+      scan.push_back({{have.begin(), have.end()}, j["min_length"].get<double>(), j["status"] == "found",
+                      without_seconds(std::vector<std::string>{line})[0]});
+    }
     std::mt19937 random(16);
     for (int trial = 0; trial < 40; ++trial) {
       std::multiset<std::size_t> edges;  // up to three, repeats allowed
@@ -267,82 +427,157 @@ TEST_CASE("an SQLite library holds the JSON Lines library, query answers equal a
       args += " --top " + std::to_string(top);
       INFO("query" << args);
       std::vector<std::string> expected;
-      for (const std::string& line : lines) {
-        const json j = json::parse(line);
-        const std::vector<std::size_t> have = j["edges"].get<std::vector<std::size_t>>();
-        const std::multiset<std::size_t> held(have.begin(), have.end());
-        bool match = !min_length || j["min_length"].get<double>() >= *min_length;
-        for (std::size_t e : edges) match = match && held.count(e) >= edges.count(e);
-        if (match && (top == 0 || expected.size() < top)) expected.push_back(line);
+      bool found = false;
+      for (const Scanned& line : scan) {
+        bool match = !min_length || line.min_length >= *min_length;
+        for (std::size_t e : edges) match = match && line.edges.count(e) >= edges.count(e);
+        if (!match || (top > 0 && expected.size() == top)) continue;
+        expected.push_back(line.text);
+        found = found || line.found;
       }
       const test::CliRun q = run_cli("query " + db.string() + args + " --json");
-      CHECK(q.status == (std::any_of(expected.begin(), expected.end(),
-                                     [](const std::string& l) { return json::parse(l)["status"] == "found"; })
-                             ? 0
-                             : 1));
-      CHECK(without_seconds(q.out) == without_seconds(expected));
-      // The table has a row per match.
-      const test::CliRun table = run_cli("query " + db.string() + args);
-      CHECK(lines_of(table.out).size() == expected.size());
+      CHECK(q.status == (found ? 0 : 1));
+      CHECK(without_seconds(q.out) == expected);
+      // The table has a row per match (asked of every fourth query: its rows are the JSON's).
+      if (trial % 4 == 0) CHECK(lines_of(run_cli("query " + db.string() + args).out).size() == expected.size());
     }
-  }
-
-  SECTION("sharded libraries merged equal the unsharded one; shards of another run are refused") {
-    std::vector<std::string> shards;
-    for (int i = 1; i <= 3; ++i) {
-      shards.push_back((dir / ("shard" + std::to_string(i) + ".sqlite")).string());
-      REQUIRE(run_cli(library_command("--shard " + std::to_string(i) + "/3 --out " + shards.back())).status == 0);
-    }
-    const fs::path merged = dir / "merged.sqlite";
-    const test::CliRun merge = run_cli("library-merge " + merged.string() + " " + shards[0] + " " + shards[1] + " " +
-                                       shards[2]);
-    INFO(merge.err);
-    REQUIRE(merge.status == 0);
-    CHECK(without_seconds(sqlite_lines(merged)) == without_seconds(lines));
-    // Complete, it is the unsharded run's library: resumed, nothing is solved.
-    const test::CliRun resumed = run_cli(library_command("--out " + merged.string()));
-    CHECK(resumed.status == 0);
-    CHECK_THAT(resumed.err, Catch::Contains("1365 resumed, 0 solved"));
-
-    const std::string other = (dir / "other.sqlite").string();
-    REQUIRE(run_cli(library_command("--friction 0.5 --shard 3/3 --out " + other)).status <= 1);
-    for (const std::string& args : {shards[0] + " " + shards[1] + " " + other, shards[0] + " " + shards[0],
-                                    shards[0] + " " + db.string()}) {
-      INFO(args);
-      const fs::path out = dir / "refused.sqlite";
-      const test::CliRun refused = run_cli("library-merge " + out.string() + " " + args);
-      CHECK(refused.status == 2);
-      CHECK(std::count(refused.err.begin(), refused.err.end(), '\n') == 1);
-      CHECK_FALSE(fs::exists(out));
-    }
-    CHECK(run_cli("library-merge " + merged.string() + " " + shards[0]).status == 2);  // OUT exists
   }
 }
 
-TEST_CASE("a library run killed at ten random moments and resumed equals an uninterrupted run") {
+TEST_CASE("sharded SQLite libraries merged equal the unsharded one; shards of another run are refused") {
+  const Baseline& all = baseline(kHexagon);
+  const fs::path dir = test::scratch_dir("library-merge");
+  std::vector<std::string> shards;
+  for (int i = 1; i <= 3; ++i) {
+    shards.push_back((dir / ("shard" + std::to_string(i) + ".sqlite")).string());
+    REQUIRE(run_cli(library_command(kHexagon, "--shard " + std::to_string(i) + "/3 --out " + shards.back())).status ==
+            0);
+  }
+  const fs::path merged = dir / "merged.sqlite";
+  const test::CliRun merge =
+      run_cli("library-merge " + merged.string() + " " + shards[0] + " " + shards[1] + " " + shards[2]);
+  INFO(merge.err);
+  REQUIRE(merge.status == 0);
+  CHECK(without_seconds(sqlite_lines(merged)) == without_seconds(all.lines));
+  CHECK(temporaries_in(dir).empty());
+  // Complete, it is the unsharded run's library: resumed, nothing is solved.
+  const test::CliRun resumed = run_cli(library_command(kHexagon, "--out " + merged.string()));
+  CHECK(resumed.status == 0);
+  CHECK_THAT(resumed.err, Catch::Contains("126 resumed, 0 solved"));
+
+  const std::string other = (dir / "other.sqlite").string();
+  REQUIRE(run_cli(library_command(kHexagon, "--friction 0.5 --shard 3/3 --out " + other)).status <= 1);
+  for (const std::string& args :
+       {shards[0] + " " + shards[1] + " " + other, shards[0] + " " + shards[0], shards[0] + " " + merged.string()}) {
+    INFO(args);
+    const fs::path out = dir / "refused.sqlite";
+    const test::CliRun refused = run_cli("library-merge " + out.string() + " " + args);
+    CHECK(refused.status == 2);
+    CHECK(std::count(refused.err.begin(), refused.err.end(), '\n') == 1);
+    CHECK_FALSE(fs::exists(out));
+  }
+  CHECK(run_cli("library-merge " + merged.string() + " " + shards[0]).status == 2);  // OUT exists
+  CHECK(temporaries_in(dir).empty());
+}
+
+TEST_CASE("an SQLite library of the earlier schema (regions stored, edges keyed by edge) resumes and finishes") {
+  const Baseline& all = baseline(kHexagon);
+  const fs::path dir = test::scratch_dir("library-old-schema");
+  const fs::path now = dir / "now.sqlite", old = dir / "old.sqlite";
+  REQUIRE(run_cli(library_command(kHexagon, "--out " + now.string())).status == 0);
+  // The schema of the builds before the regions were generated from the
+  // line; half the rows, and a meta without `finished`.
+  sql_rows(old, R"(
+CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL) WITHOUT ROWID;
+CREATE TABLE assignments (id INTEGER PRIMARY KEY, edges TEXT NOT NULL, status TEXT NOT NULL, found INTEGER NOT NULL,
+  certified INTEGER NOT NULL, pruned INTEGER NOT NULL, min_length REAL NOT NULL, method TEXT NOT NULL,
+  friction REAL NOT NULL, regions TEXT NOT NULL, line TEXT NOT NULL);
+CREATE INDEX assignments_rank ON assignments (found DESC, min_length DESC, id);
+CREATE INDEX assignments_status ON assignments (status);
+CREATE INDEX assignments_run ON assignments (method, friction);
+CREATE TABLE assignment_edges (edge INTEGER NOT NULL, id INTEGER NOT NULL, fingers INTEGER NOT NULL,
+  PRIMARY KEY (edge, id)) WITHOUT ROWID;
+CREATE INDEX assignment_edges_id ON assignment_edges (id);
+ATTACH DATABASE ')" + now.string() + R"(' AS now;
+INSERT INTO meta SELECT key, value FROM now.meta WHERE key != 'finished';
+INSERT INTO assignments SELECT id, edges, status, found, certified, pruned, min_length, method, friction, regions, line
+  FROM now.assignments WHERE id % 2 = 0;
+INSERT INTO assignment_edges SELECT edge, id, fingers FROM now.assignment_edges WHERE id % 2 = 0;)");
+  const test::CliRun resumed = run_cli(library_command(kHexagon, "--out " + old.string()));
+  INFO(resumed.err);
+  CHECK(resumed.status == 0);
+  CHECK_THAT(resumed.err, Catch::Contains("63 resumed, 63 solved"));
+  CHECK(without_seconds(sqlite_lines(old)) == without_seconds(all.lines));
+  for (const auto& row : sql_rows(old, "SELECT line, regions FROM assignments"))
+    CHECK(json::parse(row[1]) == json::parse(row[0])["regions"]);
+  CHECK(sql_rows(old, "SELECT count(*) FROM assignment_edges")[0][0] ==
+        sql_rows(now, "SELECT count(*) FROM assignment_edges")[0][0]);
+}
+
+TEST_CASE("a library run killed at twenty random moments and resumed equals an uninterrupted run") {
+  const Baseline& reference = baseline(k12gon);
+  const std::vector<std::string> expected = without_seconds(reference.lines);
   const fs::path dir = test::scratch_dir("library-kill");
-  const std::string reference = (dir / "reference.jsonl").string();
-  REQUIRE(run_cli(library_command("--jobs 1 --out " + reference)).status == 0);
-  const std::vector<std::string> expected = without_seconds(slurp(reference));
   std::mt19937 random(16);
+  // Each run is killed within a tenth of an uninterrupted run's time, and
+  // resumed: twenty kills take about one run's work, at every stage of it.
+  std::uniform_real_distribution<double> moment(0.0, reference.seconds / 10);
   for (const char* name : {"killed.jsonl", "killed.sqlite"}) {
     const fs::path out = dir / name;
     INFO(out);
     int killed = 0;
-    for (int k = 0; k < 10; ++k) {
-      const pid_t pid = spawn_cli(library_command("--jobs 1 --out " + out.string()));
+    for (int k = 0; k < 20; ++k) {
+      const pid_t pid = spawn_cli(library_command("--jobs 2 --out " + out.string()));
       REQUIRE(pid > 0);
-      std::this_thread::sleep_for(std::chrono::milliseconds(20 + random() % 300));
+      std::this_thread::sleep_for(std::chrono::duration<double>(moment(random)));
       ::kill(pid, SIGKILL);
       int status = 0;
       ::waitpid(pid, &status, 0);
       killed += WIFSIGNALED(status);
     }
-    CHECK(killed > 0);  // most runs die before they end
-    const test::CliRun last = run_cli(library_command("--jobs 1 --out " + out.string()));
+    CHECK(killed >= 10);  // most runs die before they end
+    const test::CliRun last = run_cli(library_command("--jobs 2 --out " + out.string()));
     INFO(last.err);
     CHECK(last.status == 0);
-    const std::string text = fs::path(name).extension() == ".sqlite" ? sqlite_lines(out) : slurp(out);
+    const std::string text = library_lines(out);
+    // Every assignment once, and the lines the uninterrupted run's.
+    std::set<std::string> edges;
+    for (const std::string& line : lines_of(text)) edges.insert(json::parse(line).at("edges").dump());
+    CHECK(edges.size() == 1365);
     CHECK(without_seconds(text) == expected);
+    CHECK(temporaries_in(dir).empty());
+  }
+}
+
+TEST_CASE("a second run writing a library that a run is writing is refused in one line, and the first ends as if "
+          "alone") {
+  const Baseline& alone = baseline(kHexagon);
+  const fs::path dir = test::scratch_dir("library-lock");
+  for (const char* name : {"lib.jsonl", "lib.sqlite"}) {
+    const fs::path out = dir / name;
+    INFO(out);
+    const std::string command = library_command(kHexagon, "--jobs 1 --out " + out.string());
+    pid_t first = -1;
+    for (int attempt = 0; attempt < 5 && first < 0; ++attempt) {  // a run may end before it is caught
+      fs::remove(out);
+      first = stopped_while_writing(command, out);
+    }
+    REQUIRE(first > 0);
+    const std::string before = slurp(out);
+    const test::CliRun second = run_cli(command);
+    CHECK(second.status == 2);
+    CHECK(second.err == "error: " + out.string() +
+                            ": is being written by another run, which holds its lock; wait for it to end, or use "
+                            "another --out\n");
+    CHECK(slurp(out) == before);
+    ::kill(first, SIGCONT);
+    int status = 0;
+    ::waitpid(first, &status, 0);
+    CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 0));
+    CHECK(without_seconds(library_lines(out)) == without_seconds(alone.lines));
+    // Once it has ended, the library is anyone's.
+    const test::CliRun after = run_cli(command);
+    CHECK(after.status == 0);
+    CHECK_THAT(after.err, Catch::Contains("126 resumed, 0 solved"));
   }
 }

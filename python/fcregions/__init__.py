@@ -16,6 +16,9 @@ import enum
 import json
 import operator
 import os
+import random
+import stat
+import string
 import warnings
 from typing import Any, List, Optional, Sequence, Tuple, Union
 
@@ -94,11 +97,83 @@ def _count(value: Any, field: str) -> int:
     return n
 
 
+# A file that is not a regular one, in the words of the refusal (as src/base/replace_file.cpp says them).
+_KINDS = ((stat.S_ISLNK, "a symbolic link"), (stat.S_ISDIR, "a folder"), (stat.S_ISCHR, "a character device"),
+          (stat.S_ISBLK, "a block device"), (stat.S_ISFIFO, "a FIFO"), (stat.S_ISSOCK, "a socket"))
+
+
+def _file_error(name: str, message: str) -> InputError:
+    error = InputError(f"{name}: {message}")
+    error.field = ""
+    return error
+
+
+def _check_replaceable(name: str) -> None:
+    """Refuses, as the CLI does, to replace anything at `name` that is not a regular file."""
+    try:
+        mode = os.lstat(name).st_mode
+    except OSError:
+        return  # nothing there (or unreadable: writing says so)
+    if not stat.S_ISREG(mode):
+        kind = next((k for test, k in _KINDS if test(mode)), "not a file")
+        raise _file_error(name, f"is not a regular file (it is {kind}); it is not replaced")
+
+
+def _create_temporary(name: str) -> Tuple[int, str]:
+    """A new file PATH.XXXXXX.tmp beside `name`, with the mode of a new file (O_EXCL, as mkstemp, but 0o666)."""
+    letters = string.ascii_letters + string.digits
+    for attempt in range(101):
+        temporary = f"{name}.{''.join(random.SystemRandom().choice(letters) for _ in range(6))}.tmp"
+        try:
+            return os.open(temporary, os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_CLOEXEC, 0o666), temporary
+        except FileExistsError:
+            if attempt == 100:
+                raise _file_error(name, "cannot be written: no free temporary name") from None
+        except OSError as e:
+            raise _file_error(name, f"cannot be written: {e.strerror}") from None
+    raise AssertionError("unreachable")
+
+
+def _flush_folder(name: str) -> None:
+    """Makes a rename in the folder of `name` last across a power loss, where the folder can be flushed."""
+    try:
+        folder = os.open(os.path.dirname(name) or ".", os.O_RDONLY | os.O_DIRECTORY)
+    except OSError:
+        return
+    try:
+        os.fsync(folder)
+    except OSError:
+        pass
+    finally:
+        os.close(folder)
+
+
 def _write_atomically(path: PathLike, text: str) -> None:
-    temporary = os.fspath(path) + ".tmp"
-    with open(temporary, "w", encoding="utf-8") as f:
-        f.write(text)
-    os.replace(temporary, path)
+    """Writes `text` as the whole of the file at `path` by the CLI's rules
+    (src/base/replace_file.hpp): a temporary of a name of its own in the same
+    folder, flushed to the disk and renamed over PATH; only a regular file, or
+    nothing, is replaced. InputError, and PATH left as it was, otherwise."""
+    name = os.fspath(path)
+    _check_replaceable(name)
+    fd, temporary = _create_temporary(name)
+    try:
+        try:
+            with os.fdopen(fd, "w", encoding="utf-8") as f:
+                f.write(text)
+                f.flush()
+                os.fsync(f.fileno())
+        except OSError as e:
+            raise _file_error(name, f"cannot be written: {e.strerror}") from None
+        _check_replaceable(name)  # once more: something may have appeared there meanwhile
+        try:
+            os.replace(temporary, name)
+        except OSError as e:
+            raise _file_error(name, f"cannot be replaced: {e.strerror}") from None
+    except BaseException:
+        if os.path.lexists(temporary):
+            os.unlink(temporary)
+        raise
+    _flush_folder(name)
 
 
 def _bug(what: str, name: str) -> str:

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 import fcregions
-from conftest import PROBLEM_FILES, ROOT, cli_results, run_cli, without_seconds
+from conftest import PROBLEM_FILES, ROOT, cli_path, cli_results, run_cli, without_seconds
 
 STANDARD_FIELDS = {"problem", "method", "status", "reason", "refusal", "quality", "bounds", "threshold", "min_length",
                    "regions", "certified", "seconds"}
@@ -156,3 +156,30 @@ def test_threads_free_their_solver_memory():
     before = resident_kib()
     solve_in_threads(2000)
     assert resident_kib() - before < 2000 * 5 / 4, "threads keep their solver environments"
+
+
+def test_the_result_file_is_refused_where_something_else_than_a_regular_file_is(tmp_path):
+    """As the CLI: a symbolic link (as /dev/stdout is), a FIFO or a folder is
+    not replaced, in the CLI's words; nothing is written, no temporary left."""
+    path = ROOT / "problems" / "fig5a-quadrilateral.json"
+    target = tmp_path / "target.json"
+    target.write_text("target\n")
+    (tmp_path / "link.json").symlink_to(target)
+    (tmp_path / "stdout").symlink_to("/dev/null")
+    os.mkfifo(tmp_path / "fifo")
+    (tmp_path / "folder").mkdir()
+    before = sorted(p.name for p in tmp_path.iterdir())
+    for name, kind in [("link.json", "a symbolic link"), ("stdout", "a symbolic link"), ("fifo", "a FIFO"),
+                       ("folder", "a folder")]:
+        out = tmp_path / name
+        refusal = f"{out}: is not a regular file (it is {kind}); it is not replaced"
+        with pytest.raises(fcregions.InputError) as e:
+            fcregions.solve(path, "lp", out=out)
+        assert str(e.value) == refusal and e.value.field == ""
+        done = subprocess.run([cli_path(), "solve", str(path), "--method", "lp", "--out", str(out)],
+                              capture_output=True, text=True)
+        assert (done.returncode, done.stderr) == (2, f"error: {refusal}\n")
+    assert sorted(p.name for p in tmp_path.iterdir()) == before
+    assert target.read_text() == "target\n" and os.readlink(tmp_path / "stdout") == "/dev/null"
+    with pytest.raises(fcregions.InputError, match="missing/out.json: cannot be written: No such file or directory"):
+        fcregions.solve(path, "lp", out=tmp_path / "missing" / "out.json")

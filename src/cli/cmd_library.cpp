@@ -72,7 +72,8 @@ int run_library(const LibraryArgs& args) {
                        object.min_quality.value_or(0.0),
                        options.details,
                        options.shard,
-                       assignment_count(n, args.fingers)};
+                       assignment_count(n, args.fingers),
+                       args.top};
   const std::unique_ptr<LibraryStore> store =
       is_sqlite_path(args.out) ? sqlite_store(args.out, run) : jsonl_store(args.out, run);
   const Resumed resumed = store->resume();
@@ -98,7 +99,7 @@ int run_library(const LibraryArgs& args) {
           tally.add(entry.pruned, to_string(entry.result.status));
         });
   }
-  store->finish(args.top);
+  store->finish();
 
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cerr << "library: " << mine << " assignments";

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <set>
 
+#include "base/replace_file.hpp"
 #include "commands.hpp"
 #include "library/library_sqlite.hpp"
 
@@ -18,8 +19,9 @@ int run_library_merge(const std::string& out, const std::vector<std::string>& sh
   std::set<std::size_t> covered;  // 1-based shard numbers
   for (const std::string& shard : shards) {
     Database db(shard, SQLITE_OPEN_READONLY);
-    const Meta meta = read_meta(db);
+    Meta meta = read_meta(db);
     if (meta.empty()) throw FileError(shard, InputError("", "is not an SQLite library (no meta table)"));
+    meta.erase("finished");  // each shard's own run's end; the merge has not finished a run
     if (merged.empty()) merged = meta;
     if (const std::string key = differing_key(meta, merged, "shards"); !key.empty())
       throw FileError(shard, InputError("meta." + key, "differs from " + shards.front() +
@@ -33,27 +35,27 @@ int run_library_merge(const std::string& out, const std::vector<std::string>& sh
   merged["shards"] = complete ? "[1]" : json(covered).dump();
   if (complete) merged["shard_count"] = "1";
 
-  // Written beside, then renamed: an interrupted merge leaves no OUT.
-  const std::string temp = out + ".tmp";
-  std::filesystem::remove(temp);
+  // Written beside, then renamed (base/replace_file.hpp): an interrupted merge leaves no OUT.
+  Replacement file(out);
   std::int64_t rows = 0;
   {
-    Database db(temp, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+    Database db(file.temporary(), SQLITE_OPEN_READWRITE);
     create_library(db, merged);
     for (const std::string& shard : shards) {
       Statement attach(db, "ATTACH DATABASE ?1 AS shard");
       attach.bind(1, shard).run();
-      db.exec(
-          "BEGIN; INSERT INTO assignments SELECT * FROM shard.assignments; "
-          "INSERT INTO assignment_edges SELECT * FROM shard.assignment_edges; COMMIT; DETACH DATABASE shard;");
+      // Named columns: `regions` is generated from `line` (stored in the shards of older builds).
+      const std::string columns = "id, edges, status, found, certified, pruned, min_length, method, friction, line";
+      db.exec("BEGIN; INSERT INTO assignments (" + columns + ") SELECT " + columns +
+              " FROM shard.assignments; INSERT INTO assignment_edges (edge, id, fingers) SELECT edge, id, fingers "
+              "FROM shard.assignment_edges; COMMIT; DETACH DATABASE shard;");
     }
+    create_indices(db);
     Statement total(db, "SELECT count(*) FROM assignments");
     total.step();
     rows = total.integer(0);
   }
-  std::error_code ec;
-  std::filesystem::rename(temp, out, ec);
-  if (ec) throw FileError(out, InputError("", "cannot be written: " + ec.message()));
+  file.commit();
   std::cerr << "library-merge: " << shards.size() << " files, " << rows << " assignments, shards "
             << json(covered).dump() << " of " << count << (complete ? " (complete)" : "") << "\n";
   return 0;

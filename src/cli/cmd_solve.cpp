@@ -7,7 +7,7 @@
 #include "io/result_json.hpp"
 #include "fcregions/solve.hpp"
 #include "format.hpp"
-#include "write_whole.hpp"
+#include "base/replace_file.hpp"
 
 namespace fcregions::cli {
 namespace {
@@ -71,6 +71,7 @@ int run_solve(const std::string& problem_file, const std::string& method_name, c
     throw InputError("--svg", "'" + svg_file + "' does not end in .svg, .png or .pdf");
   if (!svg_file.empty() && !figures_available())
     throw InputError("--svg", "this fcregions was built without figures (FCREGIONS_FIGURES=OFF; they need cairo)");
+  if (!out_file.empty()) check_replaceable(out_file);  // refused before solving: --out /dev/stdout
   std::vector<Method> methods;
   if (method_name == "all") {
     methods.assign(std::begin(kAllMethods), std::end(kAllMethods));
@@ -105,11 +106,9 @@ int run_solve(const std::string& problem_file, const std::string& method_name, c
       return 2;
     }
   }
-  // Written last and whole, so a failure leaves no half-written result behind.
-  if (!out_file.empty() && !write_whole(out_file, *text)) {
-    std::cerr << "error: " << out_file << ": cannot be written\n";
-    return 2;
-  }
+  // Written last and whole (base/replace_file.hpp): a failure is one line,
+  // exit 2, and leaves no half-written result behind.
+  if (!out_file.empty()) write_whole(out_file, *text);
   return exit_status(results);
 }
 

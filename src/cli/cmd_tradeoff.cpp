@@ -4,7 +4,7 @@
 #include "fcregions/figure.hpp"
 #include "fcregions/tradeoff.hpp"
 #include "format.hpp"
-#include "write_whole.hpp"
+#include "base/replace_file.hpp"
 
 namespace fcregions::cli {
 namespace {
@@ -39,6 +39,7 @@ int run_tradeoff(const std::string& problem_file, long long points, const std::s
     throw InputError("--svg", "'" + svg_file + "' does not end in .svg, .png or .pdf");
   if (!svg_file.empty() && !figures_available())
     throw InputError("--svg", "this fcregions was built without figures (FCREGIONS_FIGURES=OFF; they need cairo)");
+  if (!out_file.empty()) check_replaceable(out_file);  // refused before solving: --out /dev/stdout
   const Problem problem = with_file(problem_file, load_problem);
   const Tradeoff curve = with_file(problem_file, [&](const std::string&) {
     return tradeoff_curve(problem, *method, static_cast<std::size_t>(points));
@@ -59,10 +60,7 @@ int run_tradeoff(const std::string& problem_file, long long points, const std::s
   if (out_file.empty()) {
     std::cout << *text;
   } else {
-    if (!write_whole(out_file, *text)) {
-      std::cerr << "error: " << out_file << ": cannot be written\n";
-      return 2;
-    }
+    write_whole(out_file, *text);  // whole, or one line and exit 2 (base/replace_file.hpp)
     print_table(curve);
   }
   bool answered = false;

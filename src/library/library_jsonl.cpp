@@ -10,11 +10,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
-#include "library/library_json.hpp"
-#include "quality/quality.hpp"
 #include "base/file_error.hpp"
-#include "library/library_store.hpp"
+#include "base/replace_file.hpp"
+#include "library/library_json.hpp"
+#include "library/library_lock.hpp"
+#include "library/library_meta.hpp"
+#include "quality/quality.hpp"
 
 namespace fcregions {
 namespace {
@@ -65,32 +68,22 @@ void write_or_throw(std::FILE* out, const std::string& text, const std::string& 
 }
 
 // Copies `lines` from `from`, in their order, each with its newline, to
-// `out`, and sets their offsets to where they now are.
-void copy_lines(const Reader& from, std::vector<Placed>& lines, std::FILE* out, const std::string& name) {
-  std::string text;
+// `write` (in pieces of about a MiB), and sets their offsets to where they
+// now are; returns the bytes written.
+std::uint64_t copy_lines(const Reader& from, std::vector<Placed>& lines,
+                         const std::function<void(const std::string&)>& write) {
+  constexpr std::size_t kPiece = 1 << 20;
+  std::string text, piece;
   std::uint64_t offset = 0;
   for (Placed& p : lines) {
     from.read(p.offset, p.length + 1, text);
-    write_or_throw(out, text, name);
+    piece += text;
+    if (piece.size() >= kPiece) write(piece), piece.clear();
     p.offset = offset;
     offset += p.length + 1;
   }
-  if (std::fflush(out) != 0) throw FileError(name, InputError("", "cannot be written"));
-}
-
-// Replaces `path` by `lines` copied from it, in their order, in one step
-// (written to PATH.tmp, renamed over PATH): readers see the old file or the new.
-void rewrite(const std::string& path, std::vector<Placed>& lines) {
-  const std::string temp = path + ".tmp";
-  {
-    const Reader from(path);
-    File out(std::fopen(temp.c_str(), "wb"));
-    if (!out) throw FileError(temp, InputError("", "cannot be written"));
-    copy_lines(from, lines, out.get(), temp);
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  if (ec) throw FileError(path, InputError("", "cannot be replaced: " + ec.message()));
+  write(piece);
+  return offset;
 }
 
 // Re-roots an InputError's field at `where` ("line 7").
@@ -115,41 +108,21 @@ class JsonlStore : public LibraryStore {
       if (!file_) throw FileError("a temporary file", InputError("", "cannot be created"));
       return r;
     }
-    bool torn = false;
-    if (std::ifstream in{path_, std::ios::binary}) {
-      std::string row;
-      std::uint64_t offset = 0, number = 0;
-      while (std::getline(in, row)) {
-        const std::uint64_t begin = offset;
-        offset += row.size() + 1;
-        ++number;
-        if (in.eof()) {  // no newline: a write cut short by an interruption
-          torn = true;
-          break;
-        }
-        if (row.empty()) continue;
-        const std::string where = "line " + std::to_string(number);
-        const json line = json::parse(row, nullptr, false);
-        if (line.is_discarded()) throw FileError(path_, InputError(where, "is not JSON"));
-        const std::uint64_t index = check(line, where);
-        if (r.done[index])
-          throw FileError(path_, InputError(where + ".edges", line["edges"].dump() + " appears twice"));
-        r.done[index] = true;
-        if (failed_certificate(line)) {
-          r.uncertified.push_back(where + " " + line["edges"].dump());
-          r.done[index] = false;
-          dropped_ = true;
-          continue;
-        }
-        lines_.push_back({line_key(rank_key(line), run_.object.polygon.size()), begin, row.size()});
-        r.tally.add(line.value("pruned", false), line.value("status", ""));
-      }
-    }
-    // Dropped lines leave the file before new ones are appended to it.
-    if (torn || dropped_) rewrite(path_, lines_);
+    check_replaceable(path_);  // before the lock creates it: /dev/stdout is refused, not written
+    lock_ = LibraryLock::of_path(path_);
+    remove_stale_temporaries(path_);
+    const std::uint64_t size = std::filesystem::file_size(path_), complete = read(r);
+    // Dropped lines leave the file before new ones are appended to it; a
+    // torn last line is cut off.
+    if (dropped_)
+      rewrite();
+    else if (complete < size && ::truncate(path_.c_str(), static_cast<off_t>(complete)) != 0)
+      throw FileError(path_, InputError("", "cannot be written"));
+    resume_finished(r, complete == size && !dropped_ ? size : 0);
     file_.reset(std::fopen(path_.c_str(), "ab"));
     if (!file_) throw FileError(path_, InputError("", "cannot be written"));
     size_ = std::filesystem::file_size(path_);
+    tally_ = r.tally;
     return r;
   }
 
@@ -161,27 +134,97 @@ class JsonlStore : public LibraryStore {
     if (std::fflush(file_.get()) != 0) throw FileError(name, InputError("", "cannot be written"));
     lines_.push_back({{line.at("min_length").get<double>(), index, line.at("status") == "found"}, size_, text.size()});
     size_ += text.size() + 1;
+    tally_.add(line.value("pruned", false), line.value("status", ""));
+    ranked_ = false;
   }
 
-  void finish(std::uint64_t top) override {
+  void finish() override {
+    const std::uint64_t top = run_.top;
+    const bool drops = top > 0 && top < lines_.size();
     auto by_rank = [](const Placed& a, const Placed& b) { return ranks_before(a.key, b.key); };
-    if (top > 0 && top < lines_.size()) {
+    if (drops) {
       std::partial_sort(lines_.begin(), lines_.begin() + static_cast<std::ptrdiff_t>(top), lines_.end(), by_rank);
       lines_.resize(top);
-    } else {
+    } else if (!ranked_) {
       std::sort(lines_.begin(), lines_.end(), by_rank);
     }
-    if (!path_.empty()) {
-      file_.reset();
-      rewrite(path_, lines_);
+    if (path_.empty()) {
+      std::fflush(file_.get());
+      const std::string self = "/proc/self/fd/" + std::to_string(::fileno(file_.get()));
+      copy_lines(Reader(self), lines_, [](const std::string& piece) { write_or_throw(stdout, piece, "stdout"); });
       return;
     }
-    std::fflush(file_.get());
-    const std::string self = "/proc/self/fd/" + std::to_string(::fileno(file_.get()));
-    copy_lines(Reader(self), lines_, stdout, "stdout");
+    file_.reset();
+    if (!drops && ranked_) return;  // the file is the finished one already: a finished run does nothing again
+    rewrite();
+    if (drops) write_finished_record(path_, {run_meta(run_), {top, tally_}, size_});
   }
 
  private:
+  // Reads the file's lines into lines_ and `r`; returns the bytes of its
+  // complete lines (the rest is a torn last line).
+  std::uint64_t read(Resumed& r) {
+    std::ifstream in{path_, std::ios::binary};
+    std::string row;
+    std::uint64_t offset = 0, number = 0;
+    while (std::getline(in, row)) {
+      const std::uint64_t begin = offset;
+      ++number;
+      if (in.eof()) return begin;  // no newline: a write cut short by an interruption
+      offset += row.size() + 1;
+      if (row.empty()) {
+        ranked_ = false;  // the finished file has none: rewritten at the end
+        continue;
+      }
+      const std::string where = "line " + std::to_string(number);
+      const json line = json::parse(row, nullptr, false);
+      if (line.is_discarded()) throw FileError(path_, InputError(where, "is not JSON"));
+      const std::uint64_t index = check(line, where);
+      if (r.done[index])
+        throw FileError(path_, InputError(where + ".edges", line["edges"].dump() + " appears twice"));
+      r.done[index] = true;
+      if (failed_certificate(line)) {
+        r.uncertified.push_back(where + " " + line["edges"].dump());
+        r.done[index] = false;
+        dropped_ = true;
+        continue;
+      }
+      const Placed placed{line_key(rank_key(line), run_.object.polygon.size()), begin, row.size()};
+      if (!lines_.empty() && !ranks_before(lines_.back().key, placed.key)) ranked_ = false;
+      lines_.push_back(placed);
+      r.tally.add(line.value("pruned", false), line.value("status", ""));
+    }
+    return offset;
+  }
+
+  // A finished run's record beside the file (library_meta.hpp), when it
+  // describes this file (of `intact_size` bytes: 0 when the file was cut or
+  // rewritten) and covers this run's --top, marks every assignment done;
+  // any other record is removed, before anything is appended.
+  void resume_finished(Resumed& r, std::uint64_t intact_size) {
+    const std::optional<FinishedRecord> record = read_finished_record(path_);
+    if (!record) return;
+    if (intact_size > 0 && record->bytes == intact_size && record->finished.covers(run_.top) &&
+        record->meta == run_meta(run_) && lines_.size() == std::min(record->finished.top, record->finished.tally.lines)) {
+      r.done.assign(run_.assignments, true);
+      r.tally = record->finished.tally;
+      return;
+    }
+    std::error_code ec;
+    std::filesystem::remove(finished_record_path(path_), ec);
+    if (ec) throw FileError(finished_record_path(path_), InputError("", "cannot be removed: " + ec.message()));
+  }
+
+  // Replaces the file by lines_, in their order, in one step; the lock
+  // moves to the new file before it takes the name.
+  void rewrite() {
+    Replacement out(path_);
+    size_ = copy_lines(Reader(path_), lines_, [&](const std::string& piece) { out.write(piece); });
+    LibraryLock next = LibraryLock::of_descriptor(out.fd(), path_);
+    out.commit();
+    lock_ = std::move(next);
+  }
+
   // The assignment index of a line of this run; throws naming the field
   // when it is not one.
   std::uint64_t check(const json& line, const std::string& where) const {
@@ -217,10 +260,13 @@ class JsonlStore : public LibraryStore {
 
   std::string path_;
   LibraryRun run_;
+  LibraryLock lock_;
   File file_;
   std::uint64_t size_ = 0;  // bytes in file_
   std::vector<Placed> lines_;
-  bool dropped_ = false;
+  Tally tally_;             // of every line answered, kept or not
+  bool dropped_ = false;    // lines were dropped (uncertified): the file was rewritten
+  bool ranked_ = true;      // lines_ is in rank order (nothing appended to a ranked file)
 };
 
 }  // namespace

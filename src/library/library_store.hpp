@@ -24,6 +24,7 @@ struct LibraryRun {
   Details details = Details::full;
   Shard shard;
   std::uint64_t assignments = 0;  // of the whole space, every shard's
+  std::uint64_t top = 0;          // --top: the lines kept at the end (0: all)
 
   bool in_shard(std::uint64_t index) const { return index % shard.count == shard.index; }
 };
@@ -55,7 +56,7 @@ struct Tally {
 // What a file already holds for its run.
 struct Resumed {
   std::vector<bool> done;  // by assignment index, over the whole space
-  Tally tally;             // of the lines kept
+  Tally tally;             // of the lines kept, or of every line a finished run answered
   // Lines found without "certified": true, dropped to be solved again
   // (a bug's output): "line N [edges]" or "row [edges]".
   std::vector<std::string> uncertified;
@@ -64,15 +65,18 @@ struct Resumed {
 class LibraryStore {
  public:
   virtual ~LibraryStore() = default;
-  // Reads what the file holds, drops what must be solved again, and checks
-  // the rest belongs to the run; anything else is bad input (FileError),
-  // and the file is left as it was.
+  // Takes the library's lock (library/library_lock.hpp), reads what the
+  // file holds, drops what must be solved again, and checks the rest
+  // belongs to the run; anything else is bad input (FileError), and the
+  // file is left as it was. A library its run finished (with a --top that
+  // covers this run's) has every assignment done.
   virtual Resumed resume() = 0;
   // One solved, certified-or-regionless line: its JSON and its text (the
   // JSON's dump, without newline).
   virtual void add(std::uint64_t index, const nlohmann::json& line, const std::string& text) = 0;
-  // Ends the run, keeping the `top` best lines (0: all).
-  virtual void finish(std::uint64_t top) = 0;
+  // Ends the run, keeping the run's `top` best lines (0: all), and records
+  // that it finished.
+  virtual void finish() = 0;
 };
 
 // A JSON Lines file at `path`, or on stdout at the end when `path` is empty.

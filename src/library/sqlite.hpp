@@ -52,8 +52,13 @@ class Statement {
   // Parameters are 1-based, as in SQL's ?1.
   Statement& bind(int i, std::int64_t value) { return check(sqlite3_bind_int64(stmt_, i, value)); }
   Statement& bind(int i, double value) { return check(sqlite3_bind_double(stmt_, i, value)); }
+  // The text is copied: `value` may end before the statement runs.
   Statement& bind(int i, const std::string& value) {
     return check(sqlite3_bind_text(stmt_, i, value.data(), static_cast<int>(value.size()), SQLITE_TRANSIENT));
+  }
+  // The text is not copied: `value` must last until the statement has run (run()).
+  Statement& bind_lasting(int i, const std::string& value) {
+    return check(sqlite3_bind_text(stmt_, i, value.data(), static_cast<int>(value.size()), SQLITE_STATIC));
   }
   // True when a row is ready; false when done.
   bool step() {
