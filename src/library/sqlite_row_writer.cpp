@@ -14,8 +14,8 @@ constexpr std::chrono::milliseconds kBatchTime{250};
 constexpr std::size_t kWaitingBytes = std::size_t{64} << 20;
 // The thread is woken when this many rows wait, or looks every kLook: a
 // wake-up per row would cost a switch of threads per row.
-constexpr std::size_t kWakeRows = 512;
-constexpr std::chrono::milliseconds kLook{50};
+constexpr std::size_t kWakeRows = 4096;
+constexpr std::chrono::milliseconds kLook{125};
 
 std::string insert_sql(bool stores_regions) {
   return std::string("INSERT INTO assignments (id, edges, status, found, certified, pruned, min_length, method, "
