@@ -111,6 +111,7 @@ class JsonlStore : public LibraryStore {
     check_replaceable(path_);  // before the lock creates it: /dev/stdout is refused, not written
     lock_ = LibraryLock::of_path(path_);
     remove_stale_temporaries(path_);
+    remove_stale_temporaries(finished_record_path(path_));
     const std::uint64_t size = std::filesystem::file_size(path_), complete = read(r);
     // Dropped lines leave the file before new ones are appended to it; a
     // torn last line is cut off.
