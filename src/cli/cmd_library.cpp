@@ -61,7 +61,8 @@ int run_library(const LibraryArgs& args) {
                        object.min_quality.value_or(0.0),
                        options.details,
                        options.shard,
-                       assignment_count(n, args.fingers)};
+                       assignment_count(n, args.fingers),
+                       args.top};
   // "-": JSON Lines on stdout, which the store writes at the end (its empty path).
   const std::unique_ptr<LibraryStore> store = is_sqlite_path(args.out) ? sqlite_store(args.out, run)
                                               : jsonl_store(args.out == "-" ? "" : args.out, run);
@@ -88,7 +89,7 @@ int run_library(const LibraryArgs& args) {
           tally.add(entry.pruned, to_string(entry.result.status));
         });
   }
-  store->finish(args.top);
+  store->finish();
 
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cerr << "library: " << mine << " assignments";

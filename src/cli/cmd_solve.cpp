@@ -92,6 +92,7 @@ int run_solve(const SolveArgs& args) {
     throw InputError("--json", "cannot share standard output with --out - (the result file); give --out a file");
   Problem problem = with_file(args.problem_file, load_problem);
   if (args.min_quality) problem.min_quality = args.min_quality;
+  if (!args.out.empty()) check_output(args.out);  // refused before solving: --out /dev/stdout
   std::vector<Method> methods;
   if (args.method == "all")
     methods.assign(std::begin(kAllMethods), std::end(kAllMethods));
@@ -123,11 +124,9 @@ int run_solve(const SolveArgs& args) {
       return 2;
     }
   }
-  // Written last and whole, so a failure leaves no half-written result behind.
-  if (!args.out.empty() && !write_whole(args.out, *text)) {
-    std::cerr << "error: " << args.out << ": cannot be written\n";
-    return 2;
-  }
+  // Written last and whole: a failure is one line, exit 2, and leaves no
+  // half-written result behind.
+  if (!args.out.empty()) write_output(args.out, *text);
   return exit_status(results);
 }
 

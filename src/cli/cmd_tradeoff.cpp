@@ -28,6 +28,8 @@ void print_table(const Tradeoff& curve) {
 int run_tradeoff(const std::string& problem_file, long long points, const std::string& method_name,
                  const std::string& out_file, const std::string& svg_file) {
   const Method method = method_from_string(method_name).value();  // --points and --method: checked by the parser
+  const std::string out = out_file.empty() ? "-" : out_file;
+  check_output(out);  // refused before solving: --out /dev/stdout
   const Problem problem = with_file(problem_file, load_problem);
   const Tradeoff curve = with_file(problem_file, [&](const std::string&) {
     return tradeoff_curve(problem, method, static_cast<std::size_t>(points));
@@ -45,11 +47,7 @@ int run_tradeoff(const std::string& problem_file, long long points, const std::s
       return 2;
     }
   }
-  const std::string out = out_file.empty() ? "-" : out_file;
-  if (!write_whole(out, *text)) {
-    std::cerr << "error: " << out << ": cannot be written\n";
-    return 2;
-  }
+  write_output(out, *text);  // whole, or one line and exit 2
   if (out != "-") print_table(curve);
   bool answered = false;
   for (const TradeoffPoint& p : curve.points) {

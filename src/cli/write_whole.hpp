@@ -1,27 +1,27 @@
 #pragma once
-// Writing an output file whole: a temporary file renamed into place, so a
-// failure leaves no half-written file behind.
+// Writing a command's output: "-" is standard output, in one write; a file
+// is written whole through a unique temporary renamed into place
+// (base/replace_file.hpp), so a failure leaves no half-written file behind.
 
-#include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <string>
 
+#include "base/file_error.hpp"
+#include "base/replace_file.hpp"
+
 namespace fcregions::cli {
 
-// Writes `text` to `path` through `path.tmp`; false (and nothing left
-// behind) when it cannot be written. "-" is standard output, in one write.
-inline bool write_whole(const std::string& path, const std::string& text) {
-  if (path == "-") return static_cast<bool>(std::cout << text << std::flush);
-  const std::string temporary = path + ".tmp";
-  std::ofstream f(temporary);
-  f << text;
-  f.close();
-  if (!f || std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    return false;
-  }
-  return true;
+// Refuses, before any work, an output that is not "-" and could not be
+// replaced (a device, a FIFO, a folder): FileError naming it.
+inline void check_output(const std::string& path) {
+  if (path != "-") check_replaceable(path);
+}
+
+// Writes `text` to standard output ("-") or whole to the file; throws
+// FileError naming `path` when it cannot.
+inline void write_output(const std::string& path, const std::string& text) {
+  if (path != "-") return write_whole(path, text);
+  if (!(std::cout << text << std::flush)) throw FileError(path, InputError("", "standard output cannot be written"));
 }
 
 }  // namespace fcregions::cli
