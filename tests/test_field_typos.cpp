@@ -196,7 +196,7 @@ TEST_CASE("every key of an SQLite library's meta, misspelt by one letter, is ref
         return 0;
       },
       &keys, nullptr);
-  CHECK(keys.size() == 9);
+  CHECK(keys.size() == 10);  // the run's nine and the finished run's record
   for (const std::string& key : keys)
     for (const std::string& typo : misspellings(key)) {
       CAPTURE(key, typo);
