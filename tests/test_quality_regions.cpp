@@ -324,7 +324,7 @@ TEST_CASE("global with min_quality is at least as long as a certified random sea
   WARN(cases << " problems, the search found a box on " << searched << ", global's bracket closed on " << closed
              << "; global - search >= " << closest << " L");
   CHECK(searched >= cases / 2);
-  CHECK(closed >= 1);
+  CHECK(closed >= searched / 5);  // 6 of 15 at the full scale
 }
 
 TEST_CASE("a threshold at the best grasp's quality ends in regions or none, never in an error", "[quality]") {
