@@ -22,9 +22,19 @@ function(fcregions_target_settings target)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
   if(FCREGIONS_FUZZ)
-    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+    # Edge coverage for libFuzzer everywhere: inline counters cost the tests
+    # almost nothing (measured: 5.47 s against 5.32 s of CPU on a property
+    # test under the sanitizers), so one build serves the sanitized tests
+    # and the fuzzers. Comparison tracing (-fsanitize=fuzzer-no-link), which
+    # lets the fuzzer guess the bytes a parser compares against but made the
+    # same test take 30.7 s, only where input is parsed: FCREGIONS_FUZZ_PARSERS.
+    target_compile_options(${target} PRIVATE -fsanitize-coverage=inline-8bit-counters,pc-table)
   endif()
 endfunction()
+# The sources that parse what the fuzzers feed (set_source_files_properties
+# below gives them comparison tracing); paths under src/.
+set(FCREGIONS_FUZZ_PARSERS model/problem_json.cpp model/field_checks.cpp model/known_fields.cpp
+    io/result_json.cpp io/method_details_json.cpp)
 
 include(cmake/Modules.cmake)
 
@@ -202,6 +212,11 @@ if(FCREGIONS_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 if(FCREGIONS_FUZZ)
+  list(TRANSFORM FCREGIONS_FUZZ_PARSERS PREPEND "${PROJECT_SOURCE_DIR}/src/")
+  # Without the modules' precompiled headers, which clang refuses for a
+  # translation unit of other sanitizer flags.
+  set_source_files_properties(${FCREGIONS_FUZZ_PARSERS} PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link
+                                                                   SKIP_PRECOMPILE_HEADERS ON)
   add_executable(fcregions_fuzz tests/fuzz/fuzz_problem.cpp)
   fcregions_target_settings(fcregions_fuzz)
   target_compile_options(fcregions_fuzz PRIVATE -fsanitize=fuzzer)

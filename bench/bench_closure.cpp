@@ -92,7 +92,8 @@ void register_benchmarks() {
       for (const Grasp& t : *set) agree += test::hull_force_closure(*model, t) == (set == &grasps.fc);
     agree /= static_cast<double>(grasps.fc.size() + grasps.not_fc.size());
     const double sets = static_cast<double>(closure->sets().size());
-    for (const auto& [cls, list] : {std::pair{"fc", grasps.fc}, std::pair{"not_fc", grasps.not_fc}}) {
+    for (const auto& [cls, grasp_list] : {std::pair{"fc", grasps.fc}, std::pair{"not_fc", grasps.not_fc}}) {
+      const auto& list = grasp_list;  // a lambda cannot capture a structured binding before C++20 (clang refuses)
       const std::string tail = std::string(cls) + "/" + in.tag();
       const double count = static_cast<double>(list.size());
       bench::repeat(benchmark::RegisterBenchmark(("fast_test/" + tail).c_str(),

@@ -286,8 +286,8 @@ TEST_CASE("global never falls below lp on shipped and random problems, and both 
     if (!hand_limits::active(p)) check_global_against_lp(p, shipped);
   }
   Rng rng(31337);
-  for (int k = 0; k < cases(700); ++k) check_global_against_lp(method_sweep_problem(rng, k), random);
-  CHECK(random.found >= cases(500));
+  for (int k = 0; k < sample_cases(700); ++k) check_global_against_lp(method_sweep_problem(rng, k), random);
+  CHECK(random.found >= sample_cases(500));
   // The whole FC-space pays: a good share of the random problems gain > 1 %.
   CHECK(random.beats_lp > random.found / 20);
 }

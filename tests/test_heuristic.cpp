@@ -55,7 +55,7 @@ TEST_CASE("the lines through X and through Y make sigma and epsilon vanish at th
   Rng rng(11);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int checked = 0;
-  for (int c = 0; c < cases(60); ++c) {
+  for (int c = 0; c < sample_cases(60); ++c) {
     RandomProblemOptions o;
     o.fingers = c % 2 ? 3 : 4;
     o.friction = c % 2 ? 0.2 + unit(rng) : 0.0;

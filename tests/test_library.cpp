@@ -16,6 +16,7 @@
 #include "fcregions/library.hpp"
 #include "library/library_json.hpp"
 #include "model/problem_json.hpp"
+#include "support/random_problems.hpp"
 #include "support/run_cli.hpp"
 #include "support/wrench_hull.hpp"
 
@@ -76,8 +77,14 @@ bool directions_span(std::vector<double> angles) {
 
 const std::string k12gon = shipped_problem("regular-12gon.json");
 
+// The fingers of the library the file, shard, thread and resume checks
+// share: four (1365 assignments); three (364) when the cases are scaled
+// down, as under the sanitizers, where every run costs ten times as much.
+std::size_t library_fingers() { return test::case_scale < 1 ? 3 : 4; }
+
 std::string library_command(const std::string& extra) {
-  return "library " + k12gon + " --fingers 4 --method " + kMethod + " " + extra;
+  return "library " + k12gon + " --fingers " + std::to_string(library_fingers()) + " --method " + kMethod + " " +
+         extra;
 }
 
 }  // namespace
@@ -187,13 +194,15 @@ TEST_CASE("a given friction replaces the object's for every finger") {
 }
 
 TEST_CASE("the 12-gon library of four friction fingers: every assignment once, ranked, found ones certified") {
+  const std::size_t fingers = library_fingers();
+  const std::uint64_t assignments = binomial(12 + fingers - 1, fingers);
   // One plain run, shared by the sections (Catch2 enters the case once per section).
   static const fs::path dir = test::scratch_dir("library");
   static const test::CliRun run = run_cli(library_command("--jobs 1 --out " + (dir / "all.jsonl").string()));
   INFO(run.err);
   REQUIRE(run.status == 0);
   const std::vector<std::string> lines = lines_of(slurp(dir / "all.jsonl"));
-  REQUIRE(lines.size() == binomial(12 + 4 - 1, 4));
+  REQUIRE(lines.size() == assignments);
   std::set<Assignment> seen;
   std::size_t pruned = 0, found = 0;
   RankKey previous;
@@ -209,7 +218,7 @@ TEST_CASE("the 12-gon library of four friction fingers: every assignment once, r
     if (j["status"] == "found") {
       ++found;
       CHECK(j["certified"] == true);
-      for (std::size_t i = 0; i < 4; ++i) CHECK(j["regions"][i]["edge"] == key.edges[i]);
+      for (std::size_t i = 0; i < fingers; ++i) CHECK(j["regions"][i]["edge"] == key.edges[i]);
     } else {
       CHECK(j["reason"].get<std::string>().size() > 0);
     }
@@ -219,7 +228,8 @@ TEST_CASE("the 12-gon library of four friction fingers: every assignment once, r
   CHECK(pruned > 0);
   // One summary line, and no progress bar: stderr is not a terminal here.
   CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
-  CHECK_THAT(run.err, Catch::Contains("1365 assignments") && Catch::Contains(std::to_string(pruned) + " pruned") &&
+  CHECK_THAT(run.err, Catch::Contains(std::to_string(assignments) + " assignments") &&
+                          Catch::Contains(std::to_string(pruned) + " pruned") &&
                           Catch::Contains(std::to_string(found) + " with regions"));
 
   SECTION("two threads write the same file as one") {
@@ -245,26 +255,28 @@ TEST_CASE("the 12-gon library of four friction fingers: every assignment once, r
     std::ofstream(dir / "merged.jsonl") << merged;
     const test::CliRun merge = run_cli(library_command("--out " + (dir / "merged.jsonl").string()));
     REQUIRE(merge.status == 0);
-    CHECK_THAT(merge.err, Catch::Contains("1365 resumed, 0 solved"));
+    CHECK_THAT(merge.err, Catch::Contains(std::to_string(assignments) + " resumed, 0 solved"));
     CHECK(without_seconds(slurp(dir / "merged.jsonl")) == without_seconds(slurp(dir / "all.jsonl")));
   }
 
   SECTION("an interrupted run resumes without recomputing what is written") {
     // What an interruption leaves: complete lines, then a torn one.
     const std::string text = slurp(dir / "all.jsonl");
+    const std::size_t kept = lines.size() * 3 / 8;  // 511 of 1365, 136 of 364
     std::string cut;
-    for (std::size_t k = 0; k < 500; ++k) cut += lines[k] + "\n";
-    cut += lines[500].substr(0, lines[500].size() / 2);
+    for (std::size_t k = 0; k < kept; ++k) cut += lines[k] + "\n";
+    cut += lines[kept].substr(0, lines[kept].size() / 2);
     std::ofstream(dir / "resumed.jsonl") << cut;
     const test::CliRun resumed = run_cli(library_command("--jobs 2 --out " + (dir / "resumed.jsonl").string()));
     REQUIRE(resumed.status == 0);
-    CHECK_THAT(resumed.err, Catch::Contains("500 resumed, 865 solved"));
+    CHECK_THAT(resumed.err, Catch::Contains(std::to_string(kept) + " resumed, " +
+                                            std::to_string(assignments - kept) + " solved"));
     const std::string after = slurp(dir / "resumed.jsonl");
     CHECK(without_seconds(after) == without_seconds(text));
     // The resumed lines are the old ones, byte for byte, times included.
     const std::vector<std::string> after_lines = lines_of(after);
     const std::set<std::string> now(after_lines.begin(), after_lines.end());
-    for (std::size_t k = 0; k < 500; ++k) CHECK(now.count(lines[k]));
+    for (std::size_t k = 0; k < kept; ++k) CHECK(now.count(lines[k]));
     for (const auto& entry : fs::directory_iterator(dir)) CHECK(entry.path().extension() != ".tmp");
   }
 
@@ -272,7 +284,8 @@ TEST_CASE("the 12-gon library of four friction fingers: every assignment once, r
     const std::string file = (dir / "all.jsonl").string(), before = slurp(file);
     for (const std::string& cmd : {library_command("--shard 2/3 --out " + file),
                                    library_command("--friction 0.5 --out " + file),
-                                   "library " + k12gon + " --fingers 3 --method " + kMethod + " --out " + file}) {
+                                   "library " + k12gon + " --fingers " + std::to_string(fingers - 1) +
+                                       " --method " + kMethod + " --out " + file}) {
       INFO(cmd);
       const test::CliRun refused = run_cli(cmd);
       CHECK(refused.status == 2);
@@ -294,11 +307,12 @@ TEST_CASE("the 12-gon library of four friction fingers: every assignment once, r
 TEST_CASE("the 12-gon library is certified line by line with lp and with global, the default method") {
   for (const char* method : {"lp", "global"}) {
     INFO(method);
-    const test::CliRun run = run_cli("library " + k12gon + " --fingers 4 --method " + method);
+    const std::size_t fingers = library_fingers();
+    const test::CliRun run = run_cli("library " + k12gon + " --fingers " + std::to_string(fingers) + " --method " + method);
     INFO(run.err);
     CHECK(run.status == 0);
     const std::vector<std::string> lines = lines_of(run.out);
-    CHECK(lines.size() == 1365);
+    CHECK(lines.size() == binomial(12 + fingers - 1, fingers));
     std::size_t uncertified = 0;
     for (const std::string& line : lines) {
       const json j = json::parse(line);
@@ -421,15 +435,17 @@ std::size_t check_quality_lines(const Problem& object, const std::vector<std::st
 
 TEST_CASE("library --min-quality q: every line records q, every found line has quality >= q, resumes check q",
           "[library][quality]") {
-  const fs::path dir = test::scratch_dir("library-quality");
+  // One run at q, shared by the sections (Catch2 enters the case once per
+  // section); no section writes its file but to refuse a run, which leaves it.
+  static const fs::path dir = test::scratch_dir("library-quality");
   const Problem object = load_object(k12gon);
   const double q = 0.05;
   const std::string file = (dir / "q.jsonl").string();
   const std::string command = "library " + k12gon + " --fingers 3 --method heuristic";
-  const test::CliRun run = run_cli(command + " --min-quality 0.05 --out " + file);
+  static const test::CliRun run = run_cli(command + " --min-quality 0.05 --out " + file);
   INFO(run.err);
   REQUIRE(run.status == 0);
-  const std::string original = slurp(file);
+  static const std::string original = slurp(file);
   const std::vector<std::string> lines = lines_of(original);
   REQUIRE(lines.size() == binomial(12 + 3 - 1, 3));
   // Some assignments keep q and some do not (the 12-gon with mu = 0.3).
@@ -504,8 +520,9 @@ TEST_CASE("library --min-quality q: every line records q, every found line has q
     REQUIRE(line.at("status") == "found");
     line.erase("min_quality");
     CHECK(line_min_quality(line) == q);
-    std::ofstream(file) << line.dump() << "\n";
-    const test::CliRun mixed = run_cli(command + " --out " + file);
+    const std::string mixed_file = (dir / "mixed.jsonl").string();
+    std::ofstream(mixed_file) << line.dump() << "\n";
+    const test::CliRun mixed = run_cli(command + " --out " + mixed_file);
     CHECK(mixed.status == 2);
     CHECK_THAT(mixed.err, Catch::Contains("its min_quality is 0.05, this run's is 0.0"));
   }

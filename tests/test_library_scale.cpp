@@ -26,6 +26,7 @@
 #include "fcregions/library.hpp"
 #include "library/library_json.hpp"
 #include "io/result_json.hpp"
+#include "support/random_problems.hpp"
 #include "support/run_cli.hpp"
 
 using namespace fcregions;
@@ -516,7 +517,12 @@ INSERT INTO assignment_edges SELECT edge, id, fingers FROM now.assignment_edges 
 }
 
 TEST_CASE("a library run killed at twenty random moments and resumed equals an uninterrupted run") {
-  const Baseline& reference = baseline(k12gon);
+  // The 12-gon's 1365 assignments; the hexagon's 126 when the cases are
+  // scaled down, as under the sanitizers, where every run costs ten times as much.
+  const bool small = test::case_scale < 1;
+  const std::string object = small ? kHexagon : k12gon;
+  const std::size_t assignments = small ? 126 : 1365;
+  const Baseline& reference = baseline(object);
   const std::vector<std::string> expected = without_seconds(reference.lines);
   const fs::path dir = test::scratch_dir("library-kill");
   std::mt19937 random(16);
@@ -528,7 +534,7 @@ TEST_CASE("a library run killed at twenty random moments and resumed equals an u
     INFO(out);
     int killed = 0;
     for (int k = 0; k < 20; ++k) {
-      const pid_t pid = spawn_cli(library_command("--jobs 2 --out " + out.string()));
+      const pid_t pid = spawn_cli(library_command(object, "--jobs 2 --out " + out.string()));
       REQUIRE(pid > 0);
       std::this_thread::sleep_for(std::chrono::duration<double>(moment(random)));
       ::kill(pid, SIGKILL);
@@ -537,14 +543,14 @@ TEST_CASE("a library run killed at twenty random moments and resumed equals an u
       killed += WIFSIGNALED(status);
     }
     CHECK(killed >= 10);  // most runs die before they end
-    const test::CliRun last = run_cli(library_command("--jobs 2 --out " + out.string()));
+    const test::CliRun last = run_cli(library_command(object, "--jobs 2 --out " + out.string()));
     INFO(last.err);
     CHECK(last.status == 0);
     const std::string text = library_lines(out);
     // Every assignment once, and the lines the uninterrupted run's.
     std::set<std::string> edges;
     for (const std::string& line : lines_of(text)) edges.insert(json::parse(line).at("edges").dump());
-    CHECK(edges.size() == 1365);
+    CHECK(edges.size() == assignments);
     CHECK(without_seconds(text) == expected);
     CHECK(temporaries_in(dir).empty());
   }

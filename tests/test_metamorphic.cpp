@@ -92,7 +92,7 @@ TEST_CASE("moving, turning and scaling a problem scales its optimum and changes 
   Rng rng(11);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   Compared compared;
-  for (int k = 0; k < cases(60); ++k) {
+  for (int k = 0; k < sample_cases(60); ++k) {
     const Problem p = random_case(rng, k);
     // Shifted by up to 1000 times its size: far enough to lose three digits.
     const double scale = std::pow(10.0, -6 + 12 * unit(rng));
@@ -117,7 +117,7 @@ TEST_CASE("moving, turning and scaling a problem scales its optimum and changes 
 TEST_CASE("reversing the vertex order or relabelling the edges changes no optimum") {
   Rng rng(12);
   Compared compared;
-  for (int k = 0; k < cases(60); ++k) {
+  for (int k = 0; k < sample_cases(60); ++k) {
     const Problem p = random_case(rng, k);
     CAPTURE(k);
     for (Method m : {Method::optimize, Method::lp, Method::global}) {
@@ -131,7 +131,7 @@ TEST_CASE("reversing the vertex order or relabelling the edges changes no optimu
 TEST_CASE("listing the fingers in another order changes no optimum") {
   Rng rng(13);
   Compared compared;
-  for (int k = 0; k < cases(60); ++k) {
+  for (int k = 0; k < sample_cases(60); ++k) {
     const Problem p = random_case(rng, k);
     std::vector<std::size_t> order(p.fingers.size());
     std::iota(order.begin(), order.end(), 0);

@@ -14,6 +14,11 @@ namespace fcregions::test {
 // Scale of the random case counts (tests/main.cpp: --cases).
 inline double case_scale = 1.0;
 inline int cases(int base) { return std::max(1, static_cast<int>(base * case_scale)); }
+// For a test that asserts a proportion of its cases ("at least half have
+// regions"): scaled as cases() is, but never below a quarter of `base`, the
+// smallest sample those proportions hold at (a tenth of a sample of 60 is
+// six problems, too few for any share of them to be expected).
+inline int sample_cases(int base) { return std::max(cases(base), base / 4); }
 
 using Rng = std::mt19937_64;
 
