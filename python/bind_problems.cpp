@@ -172,12 +172,14 @@ name suggested in both.)");
              return "<fcregions.Problem '" + p.name + "': " + std::to_string(p.polygon.size()) + " vertices, " +
                     std::to_string(p.fingers.size()) + " fingers>";
            })
-      .def(py::pickle([](const Problem& p) { return dump(to_json(p)); },
-                      [](const std::string& text) {
-                        const json j = parse_json_text(text);
-                        return std::make_shared<Problem>(
-                            parse(j, j.value("name", "problem"), j["fingers"].empty() ? Kind::object : Kind::problem));
-                      }));
+      // Values: equal when their files are, pickled (and copied) as their JSON.
+      .def("__eq__",
+           [](const Problem& p, const py::object& other) -> py::object {
+             if (!py::isinstance<Problem>(other)) return py::reinterpret_borrow<py::object>(Py_NotImplemented);
+             return py::bool_(dump(to_json(p)) == dump(to_json(other.cast<const Problem&>())));
+           })
+      .def("__hash__", [](const Problem& p) { return py::hash(py::str(dump(to_json(p)))); })
+      .def(py::pickle([](const Problem& p) { return dump(to_json(p)); }, &problem_from_text));
 }
 
 }  // namespace fcregions::python

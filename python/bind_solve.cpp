@@ -16,10 +16,12 @@
 #include <vector>
 
 #include "base/number_text.hpp"
+#include "fcregions/geometry.hpp"
 #include "fcregions/result.hpp"
 #include "fcregions/solve.hpp"
 #include "io/method_details_json.hpp"
 #include "io/result_json.hpp"
+#include "model/problem_json.hpp"
 #include "shared.hpp"
 
 namespace py = pybind11;
@@ -78,6 +80,49 @@ std::optional<std::string> result_file(const std::vector<const PyResult*>& resul
   std::vector<Result> plain;
   for (const PyResult* r : results) plain.push_back(r->result);
   return result_file_text(plain, *results.at(0)->problem);
+}
+
+// A result read back from its file's JSON for `problem` by the library's
+// reader (what `check` reads); `certified` and `seconds`, which the reader
+// leaves to whoever recomputes them, as recorded, and the regions' ends as
+// written: the reader clips an end that is off its edge by at most the
+// clipping tolerance onto it, and a solve can end a region an ulp past its
+// edge, which a copy must keep.
+PyResult result_from_json(const json& j, const ProblemPtr& problem) {
+  require_fingers(*problem);
+  Result r = parse_result(j, *problem);
+  if (r.status == Status::found)
+    for (const json& region : j.at("regions")) {
+      const json& s = region.at("s");
+      r.regions.at(region.at("finger").get<std::size_t>()).s = {s[0].get<double>(), s[1].get<double>()};
+    }
+  if (const auto certified = j.find("certified"); certified != j.end()) {
+    if (!certified->is_boolean()) throw InputError("certified", "must be true or false");
+    r.certified = certified->get<bool>();
+  }
+  if (const auto seconds = j.find("seconds"); seconds != j.end()) {
+    if (!seconds->is_number()) throw InputError("seconds", "must be a number");
+    r.seconds = seconds->get<double>();
+  }
+  return PyResult{std::move(r), problem};
+}
+
+// The result's own text and its problem's: what makes two results equal, and
+// what a result pickles as.
+std::pair<std::string, std::string> texts(const PyResult& r) {
+  return {dump(to_json(r.result, *r.problem)), dump(to_json(*r.problem))};
+}
+
+std::string describe(const PyResult& r) {
+  const Result& result = r.result;
+  std::string text = "<fcregions.Result '" + result.problem + "' " + result.method + ": " + to_string(result.status);
+  if (result.status == Status::found) {
+    text += ", min length " + exact_number(result.min_length()) + ", " + std::to_string(result.regions.size()) +
+            " regions" + (result.certified ? "" : ", NOT CERTIFIED");
+  } else if (!result.reason.empty()) {
+    text += " (" + result.reason + ")";
+  }
+  return text + ">";
 }
 
 using ResultClass = py::class_<PyResult>;
@@ -147,6 +192,26 @@ void add_regions(ResultClass& result) {
           },
           "(N,) array: the edge of each region.")
       .def_property_readonly(
+          "endpoints",
+          [](const PyResult& r) {
+            const auto n = static_cast<py::ssize_t>(r.result.regions.size());
+            py::array_t<double> a({n, py::ssize_t{2}, py::ssize_t{2}});
+            auto out = a.mutable_unchecked<3>();
+            for (py::ssize_t k = 0; k < n; ++k) {
+              const Region& g = r.result.regions[static_cast<std::size_t>(k)];
+              const Edge& e = r.problem->polygon.edge(r.problem->fingers[g.finger].edge);
+              const Vec2 ends[] = {e.point_at(g.s.lo), e.point_at(g.s.hi)};
+              for (py::ssize_t end = 0; end < 2; ++end) {
+                out(k, end, 0) = ends[end].x();
+                out(k, end, 1) = ends[end].y();
+              }
+            }
+            return a;
+          },
+          "(N, 2, 2) array: endpoints[i] is finger i's region as its two end points\n"
+          "[[x, y] at lo, [x, y] at hi], the result file's `from` and `to`; (0, 2, 2)\n"
+          "when none.")
+      .def_property_readonly(
           "certified", [](const PyResult& r) { return r.result.certified; },
           "Both exact certificates passed. A found result that is not certified is\n"
           "a bug (the CLI exits 3): please report it with the problem.")
@@ -157,12 +222,42 @@ void add_regions(ResultClass& result) {
           "choices, bounding sets, solver codes), as in the result file.");
 }
 
+// found or not, equality, hashing, pickling and copying.
+void add_value(ResultClass& result) {
+  const auto found = [](const PyResult& r) { return r.result.status == Status::found; };
+  result
+      .def_property_readonly("success", found, "Whether regions were found (status 'found').")
+      .def("__bool__", found, "True when regions were found (status 'found').")
+      .def_static(
+          "from_dict",
+          [](py::handle d, const ProblemPtr& problem) { return result_from_json(to_json_value(d), problem); },
+          py::arg("d"), py::arg("problem"),
+          "The result of a result file's dict (to_dict(), or json.load of a file\n"
+          "written by solve --out for one method) for `problem`, read by the library's\n"
+          "reader (as `fcregions check` reads it): Result.from_dict(r.to_dict(),\n"
+          "problem) == r. `certified` and `seconds` are taken as recorded (check\n"
+          "the regions with fc_many or the CLI's check). Raises InputError naming\n"
+          "the field for a dict that is not such a result of this problem.")
+      .def("__eq__",
+           [](const PyResult& r, const py::object& other) -> py::object {
+             if (!py::isinstance<PyResult>(other)) return py::reinterpret_borrow<py::object>(Py_NotImplemented);
+             return py::bool_(texts(r) == texts(other.cast<const PyResult&>()));
+           })
+      .def("__hash__", [](const PyResult& r) { return py::hash(py::str(texts(r).first)); })
+      .def(py::pickle([](const PyResult& r) { return py::make_tuple(texts(r).second, texts(r).first); },
+                      [](const py::tuple& state) {
+                        return result_from_json(parse_json_text(state[1].cast<std::string>()),
+                                                problem_from_text(state[0].cast<std::string>()));
+                      }));
+}
+
 void bind_result(py::module_& m) {
   ResultClass result(m, "Result", R"(What solve() returns: one region per finger, and what produced it.
 
 Its to_dict() is the CLI's result file (solve --out), to_json() its text.)");
   add_outcome(result);
   add_regions(result);
+  add_value(result);
   result
       .def(
           "to_dict", [](const PyResult& r) { return loads(to_json(r.result, *r.problem)); },
@@ -173,10 +268,7 @@ Its to_dict() is the CLI's result file (solve --out), to_json() its text.)");
             return dump(to_json(r.result, *r.problem), indent.value_or(-1));
           },
           py::arg("indent") = py::none(), "The result file as JSON text (solve --out writes indent=2).")
-      .def("__repr__", [](const PyResult& r) {
-        return "<fcregions.Result " + r.result.problem + " " + r.result.method + ": " + to_string(r.result.status) +
-               (r.result.status == Status::found ? ", min length " + exact_number(r.result.min_length()) : "") + ">";
-      });
+      .def("__repr__", &describe);
 }
 
 }  // namespace

@@ -37,10 +37,18 @@ json to_json_value(py::handle h) {
   if (h.is_none()) return nullptr;
   if (py::isinstance<py::bool_>(h)) return h.cast<bool>();
   if (py::isinstance<py::int_>(h)) {
+    // As a JSON parser reads the number's text: unsigned when not negative (what
+    // the readers of counts and indices check for), a double beyond 64 bits.
     try {
-      return h.cast<long long>();
+      const long long value = h.cast<long long>();
+      if (value < 0) return value;
+      return static_cast<unsigned long long>(value);
     } catch (const py::cast_error&) {
-      return h.cast<double>();  // beyond 64 bits: a number, as a JSON parser would read it
+    }
+    try {
+      return h.cast<unsigned long long>();
+    } catch (const py::cast_error&) {
+      return h.cast<double>();
     }
   }
   if (py::isinstance<py::float_>(h)) return h.cast<double>();
@@ -78,6 +86,13 @@ Problem parse(const json& j, const std::string& name, Kind kind) {
 ProblemPtr load(const std::filesystem::path& path, Kind kind) {
   return std::make_shared<Problem>(with_file(
       path, [&](const std::string& file) { return parse(read_json_file(file), path.stem().string(), kind); }));
+}
+
+ProblemPtr problem_from_text(const std::string& text) {
+  const json j = parse_json_text(text);
+  const auto fingers = j.find("fingers");
+  const bool object = fingers == j.end() || (fingers->is_array() && fingers->empty());
+  return std::make_shared<Problem>(parse(j, j.value("name", "problem"), object ? Kind::object : Kind::problem));
 }
 
 void require_fingers(const Problem& p) {

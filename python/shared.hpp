@@ -85,6 +85,10 @@ Problem parse(const nlohmann::json& j, const std::string& name, Kind kind);
 // naming the file.
 ProblemPtr load(const std::filesystem::path& path, Kind kind);
 
+// A problem, or an object when it has no fingers, from the text of its JSON
+// (what to_json writes: how problems and results pickle).
+ProblemPtr problem_from_text(const std::string& text);
+
 // Throws InputError unless the problem has fingers (an object has none).
 void require_fingers(const Problem& p);
 

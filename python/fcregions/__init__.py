@@ -89,6 +89,7 @@ _CORE_KEYWORDS = {
     (Problem, "from_json"): ("text", "name"),
     (Problem, "from_dict"): ("d", "name"),
     (Problem, "to_json"): ("indent",),
+    (Result, "from_dict"): ("d", "problem"),
     (Result, "to_json"): ("indent",),
 }
 for (_class, _name), _names in _CORE_KEYWORDS.items():

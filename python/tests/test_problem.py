@@ -176,5 +176,8 @@ def test_the_stub_declares_what_the_package_has():
     assert set(fcregions.__all__) <= declared <= set(dir(fcregions))
     for cls in (fcregions.Problem, fcregions.Result):
         body = next(n for n in tree.body if isinstance(n, ast.ClassDef) and n.name == cls.__name__).body
-        methods = {n.name for n in body if isinstance(n, ast.FunctionDef)} - {"__init__", "__len__"}
-        assert methods == {name for name in dir(cls) if not name.startswith("_")}, cls.__name__
+        methods = {n.name for n in body if isinstance(n, ast.FunctionDef)}
+        public = {name for name in methods if not name.startswith("_")}
+        assert public == {name for name in dir(cls) if not name.startswith("_")}, cls.__name__
+        # The special methods it declares (__len__, __bool__, __hash__) are the class's own.
+        assert all(name in cls.__dict__ for name in methods - public), (cls.__name__, methods - public)
