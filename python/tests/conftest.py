@@ -4,6 +4,12 @@ problems, and the random problem generator.
 Run by ctest (python/CMakeLists.txt) with PYTHONPATH=<build>/python and
 FCREGIONS_CLI=<build>/fcregions; by hand:
 PYTHONPATH=build/python FCREGIONS_CLI=build/fcregions /usr/bin/python3 -m pytest python/tests
+
+They import whichever fcregions the interpreter finds: .ci/python-install runs
+them from outside the source tree, without PYTHONPATH, against the package
+pip installed into a virtual environment (and says where with
+FCREGIONS_INSTALLED, test_install.py). Only the problems come from the source
+tree (ROOT, found from this file).
 """
 
 from __future__ import annotations
