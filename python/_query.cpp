@@ -15,6 +15,7 @@
 
 #include "base/file_error.hpp"
 #include "library/library_query.hpp"
+#include "shared.hpp"
 
 namespace py = pybind11;
 
@@ -33,6 +34,7 @@ std::vector<std::string> query_lines(const std::filesystem::path& library, const
   } catch (const FileError& e) {
     // The CLI's text: the file, then what is wrong with it (a FileError
     // keeps no field, so the InputError's field is "").
+    if (missing_file(library.string())) throw MissingFile{library.string(), e.what()};
     throw InputError("", e.what());
   }
   return lines;

@@ -1,13 +1,18 @@
 // fcregions.InputError: bad input, a ValueError with the field path in
 // `field`, raised for every InputError (and FileInputError) thrown below;
+// fcregions.FileNotFoundInputError, an InputError and a FileNotFoundError,
+// for a file that is not there;
 // and the words of an unknown name, which the package's refusal of unknown
 // keyword arguments shares with the files' of unknown fields.
 
 #include "bindings.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <exception>
 #include <string>
 
+#include <pybind11/eval.h>
 #include <pybind11/stl.h>
 
 #include <vector>
@@ -21,13 +26,44 @@ namespace py = pybind11;
 namespace fcregions::python {
 namespace {
 
-// fcregions.InputError.
+// fcregions.InputError and fcregions.FileNotFoundInputError.
 py::handle input_error_type;
+py::handle file_not_found_type;
 
 void raise_input_error(const std::string& message, const std::string& field) {
   py::object error = input_error_type(message);
   error.attr("field") = field;
   PyErr_SetObject(input_error_type.ptr(), error.ptr());
+}
+
+// A file that is not there, in the CLI's words: an InputError and a
+// FileNotFoundError, with the file's name and ENOENT as OSError has them.
+void raise_file_not_found(const std::string& message, const std::string& file) {
+  py::object error = file_not_found_type(message);
+  error.attr("field") = "";
+  error.attr("errno") = ENOENT;
+  error.attr("strerror") = std::strerror(ENOENT);
+  error.attr("filename") = file;
+  PyErr_SetObject(file_not_found_type.ptr(), error.ptr());
+}
+
+// Both at once (what an OSError is and what an InputError is), its text the
+// CLI's, not OSError's "[Errno 2] ...".
+py::object file_not_found_class(py::handle input_error) {
+  py::dict scope;
+  scope["__builtins__"] = py::module_::import("builtins");
+  scope["__name__"] = "fcregions";
+  scope["InputError"] = input_error;
+  py::exec(R"(
+class FileNotFoundInputError(InputError, FileNotFoundError):
+    """A file that is not there: an InputError (its text the CLI's, its field
+    empty) and a FileNotFoundError (errno ENOENT, filename the file's)."""
+
+    def __str__(self):
+        return str(self.args[0]) if self.args else ""
+)",
+           scope);
+  return scope["FileNotFoundInputError"];
 }
 
 }  // namespace
@@ -40,11 +76,19 @@ void bind_errors(py::module_& m) {
       "'error: ': the file, when read from one, the field path, what is wrong.\n"
       "error.field is the JSON path of the offending value, e.g. 'fingers[2].edge'.";
   input_error_type = *input_error;
+  // Kept for the module's lifetime, as InputError is.
+  file_not_found_type = file_not_found_class(*input_error).release();
+  m.attr("FileNotFoundInputError") = file_not_found_type;
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const FileInputError& e) {
-      raise_input_error(e.file + ": " + e.error.what(), e.error.field());
+      if (std::string(e.error.field()).empty() && missing_file(e.file))
+        raise_file_not_found(e.file + ": " + e.error.what(), e.file);
+      else
+        raise_input_error(e.file + ": " + e.error.what(), e.error.field());
+    } catch (const MissingFile& e) {
+      raise_file_not_found(e.message, e.file);
     } catch (const InputError& e) {
       raise_input_error(e.what(), e.field());
     }

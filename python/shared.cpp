@@ -3,6 +3,7 @@
 #include <glpk.h>
 
 #include <string>
+#include <system_error>
 
 #include "library/library_json.hpp"
 #include "model/problem_json.hpp"
@@ -93,6 +94,11 @@ ProblemPtr problem_from_text(const std::string& text) {
   const auto fingers = j.find("fingers");
   const bool object = fingers == j.end() || (fingers->is_array() && fingers->empty());
   return std::make_shared<Problem>(parse(j, j.value("name", "problem"), object ? Kind::object : Kind::problem));
+}
+
+bool missing_file(const std::string& file) {
+  std::error_code error;
+  return std::filesystem::status(file, error).type() == std::filesystem::file_type::not_found;
 }
 
 void require_fingers(const Problem& p) {

@@ -46,6 +46,18 @@ struct FileInputError {
   InputError error;
 };
 
+// A file that is not there (its reader's message, the file first), where
+// the reader throws no FileInputError: raised as FileNotFoundInputError.
+// (A FileInputError with no field for a file that is not there is raised
+// as one too.)
+struct MissingFile {
+  std::string file;
+  std::string message;
+};
+
+// Nothing is at `file`, or it is a symbolic link to nothing (as open() says ENOENT).
+bool missing_file(const std::string& file);
+
 // --- Python objects to JSON and back ---------------------------------------------
 
 // A Python value (None, bool, int, float, str, dict, list, tuple, numpy

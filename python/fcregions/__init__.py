@@ -27,7 +27,7 @@ from typing import Any, Callable, List, Optional, Sequence, Tuple, Union
 import numpy as np
 
 from . import _core
-from ._core import InputError, Problem, Result
+from ._core import FileNotFoundInputError, InputError, Problem, Result
 
 __version__: str = _core.__version__
 
@@ -37,6 +37,7 @@ for _public in (InputError, Problem, Result):
 __all__ = [
     "METHODS",
     "Closure",
+    "FileNotFoundInputError",
     "InputError",
     "Problem",
     "Result",
@@ -378,9 +379,14 @@ def query(
 
 
 @_strict
-def plot(result: Result, problem: Problem, ax: Any = None, *, cones: bool = True) -> Any:
+def plot(result: Union[Result, dict], problem: Problem, ax: Any = None, *, cones: bool = True) -> Any:
     """Draws the problem and the result's regions on a matplotlib axis
     (a new figure's when ax is None) and returns the axis.
+
+    result: a Result, a result file's dict (one result), or a line of
+    library() (or of a library file) with `problem` the object it was run
+    on: its fingers are then on the line's `edges`, with its `friction`.
+    ValueError when the result does not fit the problem.
 
     Shows the polygon with its edge numbers, the centre of mass, each
     finger's region labelled F0, F1, ..., and, with cones=True, the friction

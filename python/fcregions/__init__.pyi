@@ -18,6 +18,8 @@ Json = Dict[str, Any]
 class InputError(ValueError):
     field: str
 
+class FileNotFoundInputError(InputError, FileNotFoundError): ...
+
 class Closure(enum.IntEnum):
     NOT_FC = 0
     CRITICAL = 1
@@ -154,4 +156,4 @@ def query(
     top: int = ...,
     min_quality: Optional[float] = ...,
 ) -> List[Json]: ...
-def plot(result: Result, problem: Problem, ax: Any = ..., *, cones: bool = ...) -> Any: ...
+def plot(result: Union[Result, Json], problem: Problem, ax: Any = ..., *, cones: bool = ...) -> Any: ...

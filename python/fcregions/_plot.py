@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import Any, List, Tuple
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -28,13 +28,31 @@ def _rotate(v: np.ndarray, angle: float) -> np.ndarray:
     return np.array([c * v[0] - s * v[1], s * v[0] + c * v[1]])
 
 
+def _what_to_draw(result: Any, problem: Any) -> Tuple[dict, List[dict], float]:
+    """The result file (or library line) and the fingers it places: a
+    library line's on its `edges`, with its `friction`, on the object;
+    otherwise the problem's."""
+    d = result if isinstance(result, dict) else result.to_dict()
+    spec = problem.to_dict()
+    if "edges" in d:
+        fingers = [{"edge": edge} for edge in d["edges"]]
+        friction = d.get("friction", spec["friction"])
+    else:
+        fingers, friction = spec["fingers"], spec["friction"]
+    n = len(problem.vertices)
+    if any(not 0 <= f["edge"] < n for f in fingers) or (d["regions"] and len(d["regions"]) != len(fingers)):
+        raise ValueError(f"the result ({len(d['regions'])} regions on edges {[f['edge'] for f in fingers]}) "
+                         f"is not one of this problem ({n} edges, {len(spec['fingers'])} fingers)")
+    return d, fingers, friction
+
+
 def plot(result: Any, problem: Any, ax: Any = None, *, cones: bool = True) -> Any:
+    d, fingers, friction = _what_to_draw(result, problem)
     if ax is None:
         _, ax = plt.subplots()
     vertices = problem.vertices
     normals = _inward_normals(vertices)
     scale = problem.length_scale
-    spec = problem.to_dict()
 
     labels = []  # where the text goes, so that the view takes it in
 
@@ -49,8 +67,8 @@ def plot(result: Any, problem: Any, ax: Any = None, *, cones: bool = True) -> An
     ax.plot(com[0], com[1], "+", color="0.2", markersize=10)
     ax.annotate("CM", com, textcoords="offset points", xytext=(4, 4), fontsize=8, color="0.2")
 
-    regions = result.to_dict()["regions"]
-    for i, finger in enumerate(spec["fingers"]):
+    regions = d["regions"]
+    for i, finger in enumerate(fingers):
         color = f"C{i % 10}"
         edge = finger["edge"]
         normal = normals[edge]
@@ -65,15 +83,15 @@ def plot(result: Any, problem: Any, ax: Any = None, *, cones: bool = True) -> An
         ax.text(middle[0], middle[1], f"F{i}", color=color, ha="center", va="center", fontsize=10, weight="bold")
         labels.append(middle)
         if cones:
-            half_angle = math.atan(finger.get("friction", spec["friction"]))
+            half_angle = math.atan(finger.get("friction", friction))
             for end in ends:
                 for angle in {-half_angle, half_angle}:
                     tip = end + _CONE * scale * _rotate(normal, angle)
                     ax.plot([end[0], tip[0]], [end[1], tip[1]], color=color, linewidth=0.8, zorder=2)
 
-    title = f"{result.problem}  {result.method}: {result.status}"
-    if result.status == "found":
-        title += f", min length {result.min_length:.4g}" + ("" if result.certified else " (NOT CERTIFIED)")
+    title = f"{d['problem']}  {d['method']}: {d['status']}"
+    if d["status"] == "found":
+        title += f", min length {d['min_length']:.4g}" + ("" if d["certified"] else " (NOT CERTIFIED)")
     ax.set_title(title, fontsize=10)
     ax.update_datalim(labels)
     ax.set_aspect("equal")

@@ -46,6 +46,47 @@ def test_plot_draws_the_regions(tmp_path, name):
     plt.close(own.figure)
 
 
+def thick_lines(ax):
+    return [list(zip(*line.get_data())) for line in ax.get_lines() if line.get_linewidth() == 5]
+
+
+def test_plot_draws_a_library_line_and_a_result_file_dict():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    square = ROOT / "problems" / "square-friction-mu0.5.json"
+    obj = fcregions._core.load_object(square)  # the object: the polygon, no fingers
+    line = fcregions.library(obj, 2, friction=0.3, method="lp", top=1)[0]
+    assert line["status"] == "found" and line["edges"] in ([0, 2], [1, 3]) and obj.friction == 0.5
+    fig, ax = plt.subplots()
+    fcregions.plot(line, obj, ax=ax)
+    assert thick_lines(ax) == [[tuple(r["from"]), tuple(r["to"])] for r in line["regions"]]
+    assert {"F0", "F1"} <= {t.get_text() for t in ax.texts} and "lp: found" in ax.get_title()
+
+    def rays(line, obj):
+        ax = plt.subplots()[1]
+        fcregions.plot(line, obj, ax=ax)
+        return [list(zip(*l.get_data())) for l in ax.get_lines() if l.get_linewidth() == 0.8]
+
+    # The cones are the line's friction's (two rays at each end of each region), not the object's.
+    at_03 = rays(line, fcregions.Problem(obj.vertices, friction=0.3))
+    assert len(at_03) == 2 * 2 * 2 and rays(line, obj) == at_03 != rays(dict(line, friction=0.5), obj)
+
+    problem = fcregions.Problem.load(square)
+    result = fcregions.solve(problem, "lp")
+    by_dict, by_result = plt.subplots()[1], plt.subplots()[1]
+    fcregions.plot(fcregions.Result.from_dict(result.to_dict(), problem), problem, ax=by_result)
+    fcregions.plot(result.to_dict(), problem, ax=by_dict)
+    assert thick_lines(by_dict) == thick_lines(by_result) == [[tuple(a) for a in e] for e in result.endpoints]
+    with pytest.raises(ValueError, match="is not one of this problem"):
+        fcregions.plot(dict(line, edges=[0, 7]), obj)
+    with pytest.raises(ValueError, match="is not one of this problem"):
+        fcregions.plot(result, fcregions.Problem(problem.vertices, fingers=[0, 1, 2], friction=0.5))
+    plt.close("all")
+
+
 def test_the_example_runs_and_is_the_one_in_the_docs(tmp_path):
     example = ROOT / "python" / "examples" / "square.py"
     docs = (ROOT / "docs" / "python.md").read_text()

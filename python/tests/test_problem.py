@@ -1,5 +1,6 @@
 """fcregions.Problem: every way in, to_dict, and bad input with the CLI's text."""
 
+import errno
 import json
 import pickle
 
@@ -181,3 +182,26 @@ def test_the_stub_declares_what_the_package_has():
         assert public == {name for name in dir(cls) if not name.startswith("_")}, cls.__name__
         # The special methods it declares (__len__, __bool__, __hash__) are the class's own.
         assert all(name in cls.__dict__ for name in methods - public), (cls.__name__, methods - public)
+
+
+def test_a_missing_file_is_a_file_not_found_error_in_the_clis_words(tmp_path):
+    missing = tmp_path / "missing.json"
+    dangling = tmp_path / "dangling.json"
+    dangling.symlink_to(tmp_path / "nowhere.json")
+    calls = [fcregions.Problem.load, fcregions.solve, lambda p: fcregions.fc(p, [0, 0]),
+             lambda p: fcregions.fc_many(p, [[0, 0]]), fcregions.tradeoff, lambda p: fcregions.library(p, 2),
+             fcregions.query]
+    for path in (missing, dangling):
+        for call in calls:
+            with pytest.raises(FileNotFoundError) as e:
+                call(path)
+            assert isinstance(e.value, fcregions.FileNotFoundInputError) and isinstance(e.value, fcregions.InputError)
+            assert (e.value.errno, e.value.filename, e.value.field) == (errno.ENOENT, str(path), "")
+            assert str(e.value).startswith(f"{path}: cannot be ")
+        with pytest.raises(fcregions.InputError) as e:
+            fcregions.solve(path)
+        assert f"error: {e.value}\n" == run_cli("solve", path, check=False).stderr
+    # A file that is there but is not a problem stays a plain InputError.
+    with pytest.raises(fcregions.InputError) as e:
+        fcregions.Problem.load(tmp_path)
+    assert not isinstance(e.value, FileNotFoundError)
