@@ -174,6 +174,23 @@ endforeach()
 target_include_directories(fcregions_internal INTERFACE ${GLPK_INCLUDE_DIR})
 target_link_libraries(fcregions_internal INTERFACE Eigen3::Eigen nlohmann_json::nlohmann_json NLopt::nlopt_cxx)
 
+# The command line's grammar (src/cli/app.hpp: the subcommands, their
+# options and validators, parsed without running anything): the CLI's and
+# the options fuzzer's, so that both parse the same way.
+add_library(fcregions_cli_parse STATIC
+  src/cli/app.cpp
+  src/cli/validators.cpp
+  src/cli/version.cpp
+)
+# `fcregions --version`: the commit, found now ("unknown" in a tarball), on version.cpp only.
+include(cmake/GitCommit.cmake)
+fcregions_git_commit(${PROJECT_SOURCE_DIR} FCREGIONS_GIT_COMMIT)
+set_source_files_properties(src/cli/version.cpp PROPERTIES COMPILE_DEFINITIONS
+  "FCREGIONS_VERSION=\"${PROJECT_VERSION}\";FCREGIONS_GIT_COMMIT=\"${FCREGIONS_GIT_COMMIT}\"")
+fcregions_target_settings(fcregions_cli_parse)
+target_include_directories(fcregions_cli_parse PUBLIC ${PROJECT_SOURCE_DIR}/src/cli)
+target_link_libraries(fcregions_cli_parse PUBLIC CLI11::CLI11 fcregions::fcregions fcregions_internal)
+
 add_executable(fcregions_cli
   src/cli/main.cpp
   src/cli/cmd_fc.cpp
@@ -184,18 +201,11 @@ add_executable(fcregions_cli
   src/cli/cmd_query.cpp
   src/cli/cmd_library_merge.cpp
   src/cli/cmd_tradeoff.cpp
-  src/cli/validators.cpp
-  src/cli/version.cpp
 )
 set_target_properties(fcregions_cli PROPERTIES OUTPUT_NAME fcregions)
-# `fcregions --version`: the commit, found now ("unknown" in a tarball), on version.cpp only.
-include(cmake/GitCommit.cmake)
-fcregions_git_commit(${PROJECT_SOURCE_DIR} FCREGIONS_GIT_COMMIT)
-set_source_files_properties(src/cli/version.cpp PROPERTIES COMPILE_DEFINITIONS
-  "FCREGIONS_VERSION=\"${PROJECT_VERSION}\";FCREGIONS_GIT_COMMIT=\"${FCREGIONS_GIT_COMMIT}\"")
 fcregions_target_settings(fcregions_cli)
-target_link_libraries(fcregions_cli PRIVATE fcregions_library_stores fcregions::fcregions fcregions_internal
-                                            CLI11::CLI11 SQLite::SQLite3)
+target_link_libraries(fcregions_cli PRIVATE fcregions_cli_parse fcregions_library_stores fcregions::fcregions
+                                            fcregions_internal CLI11::CLI11 SQLite::SQLite3)
 
 if(FCREGIONS_BUILD_TESTS)
   enable_testing()
