@@ -33,6 +33,7 @@ add_executable(fcregions_tests
   test_optimize.cpp
   test_library.cpp
   test_library_scale.cpp
+  test_library_readers.cpp
   test_replace_file.cpp
   test_polygon.cpp
   test_problem.cpp

@@ -75,8 +75,27 @@ void check_line_fields(const json& line) {
   parse_details(line);
 }
 
+namespace {
+
+// The members the readers take beside the rank key (the run a line belongs
+// to, the counts of a summary) have the types to_json gives them, when a
+// line has them at all: else reading them would throw json's type_error,
+// which no caller expects of a file.
+void check_member_types(const json& line) {
+  for (const char* key : {"problem", "method", "details"})
+    if (const auto it = line.find(key); it != line.end() && !it->is_string()) throw InputError(key, "must be a string");
+  if (const auto it = line.find("pruned"); it != line.end() && !it->is_boolean())
+    throw InputError("pruned", "must be true or false");
+  if (const auto quality = line.find("quality"); quality != line.end() && quality->is_object())
+    if (const auto it = quality->find("torque_scale"); it != quality->end() && !it->is_number())
+      throw InputError("quality.torque_scale", "must be a number");
+}
+
+}  // namespace
+
 RankKey rank_key(const json& line) {
   if (!line.is_object()) throw InputError("", "must be a JSON object");
+  check_member_types(line);
   const Status status = parse_status(line);
   const auto min_length = line.find("min_length");
   if (min_length == line.end() || !min_length->is_number()) throw InputError("min_length", "must be a number");
@@ -86,6 +105,11 @@ RankKey rank_key(const json& line) {
   RankKey key{status == Status::found && !failed_certificate(line), min_length->get<double>(), {}};
   for (const json& e : *edges) {
     if (!e.is_number_unsigned()) throw InputError("edges", "must be a non-empty array of edge indices");
+    // No object has more edges than vertices, and the query counts edges
+    // as the largest index + 1, which must not wrap around.
+    if (e.get<std::uint64_t>() >= kMaxVertices)
+      throw InputError("edges", e.dump() + " is not an edge index: an object has at most " +
+                                    std::to_string(kMaxVertices) + " edges");
     key.edges.push_back(e.get<std::size_t>());
   }
   if (!std::is_sorted(key.edges.begin(), key.edges.end())) throw InputError("edges", "must be sorted");

@@ -30,7 +30,10 @@ bool failed_certificate(const nlohmann::json& line);
 void check_line_fields(const nlohmann::json& line);
 
 // The rank key of a line written by to_json; throws InputError naming the
-// field when it is not one.
+// field when it is not one (an edge index no object has, kMaxVertices or
+// more, included), or when a member the readers take (problem, method,
+// details, pruned, quality.torque_scale) has another type than to_json
+// writes.
 RankKey rank_key(const nlohmann::json& line);
 
 }  // namespace fcregions
