@@ -44,6 +44,7 @@ add_executable(fcregions_tests
   test_problem_files.cpp
   test_cli.cpp
   test_cli_strict.cpp
+  test_cli_parse.cpp
   test_metamorphic.cpp
   test_stress.cpp
   test_limits.cpp
@@ -71,7 +72,8 @@ fcregions_target_settings(fcregions_tests)
 set(FCREGIONS_TEST_FLAGS "" CACHE STRING "Extra compile flags for the test files (not the library, not tests/support)")
 separate_arguments(fcregions_test_flags UNIX_COMMAND "${FCREGIONS_TEST_FLAGS}")
 target_compile_options(fcregions_tests PRIVATE ${fcregions_test_flags})
-target_link_libraries(fcregions_tests PRIVATE fcregions_test_support)
+# The CLI's grammar, for test_cli_parse.cpp.
+target_link_libraries(fcregions_tests PRIVATE fcregions_test_support fcregions_cli_parse)
 # Catch2's single header and nlohmann-json are most of what a test file
 # costs to compile (and far more under the sanitizers): parsed once, into a
 # precompiled header. main.cpp defines CATCH_CONFIG_RUNNER before its include,

@@ -23,7 +23,7 @@ void add_problem(CLI::App& command, std::string& problem_file) {
 
 // --min-quality of solve, check and library: a threshold on epsilon.
 void add_min_quality(CLI::App& command, std::optional<double>& into, const std::string& help) {
-  add_optional(command, "--min-quality", into, help)->check(number(0));
+  add_optional(command, "--min-quality", into, help)->transform(number(0));
 }
 
 // --method: one of the methods (and "all" when `with_all`).
@@ -108,7 +108,7 @@ void add_library(CLI::App& app, LibraryArgs& a) {
       ->required();
   add_library_options(*library, a);
   add_optional(*library, "--friction", a.friction, "friction mu of every finger (default: the object's)")
-      ->check(number(0, kMaxFriction, "the largest friction a problem accepts"));
+      ->transform(number(0, kMaxFriction, "the largest friction a problem accepts"));
   add_min_quality(*library, a.min_quality, "every grasp's Ferrari-Canny epsilon at least this (overrides min_quality)");
 }
 
@@ -118,9 +118,9 @@ void add_query(CLI::App& app, QueryArgs& a) {
   query->add_option("--edge", a.edges, "a finger on this edge; repeat for more fingers or edges")
       ->transform(whole_number(0));
   add_optional(*query, "--min-length", a.min_length, "only assignments whose shortest region is this long")
-      ->check(number());
+      ->transform(number());
   add_optional(*query, "--min-quality", a.min_quality, "only assignments whose regions' worst epsilon is this high")
-      ->check(number());
+      ->transform(number());
   query->add_option("--top", a.top, "print the K best matches (default 10; 0: all)")->transform(whole_number(0));
   query->add_flag("--json", a.json, "print the matching library lines (JSON Lines)");
 }

@@ -22,6 +22,17 @@ bool is_whole(const std::string& text) {
   return text.size() > sign && text.find_first_not_of("0123456789", sign) == std::string::npos;
 }
 
+// `value` in hexadecimal ("0x1.999999999999ap-4"), which CLI11 reads
+// exactly. It reads a decimal text with strtold and rounds the long double
+// to a double: rounded twice, a text near the middle between two doubles
+// ended a unit in the last place away from the value checked here (a find
+// of tests/fuzz/fuzz_options.cpp).
+std::string exact_text(double value) {
+  char digits[64];
+  char* end = std::to_chars(digits, digits + sizeof digits, std::fabs(value), std::chars_format::hex).ptr;
+  return (std::signbit(value) ? "-0x" : "0x") + std::string(digits, static_cast<std::size_t>(end - digits));
+}
+
 }  // namespace
 
 CLI::Validator whole_number(std::int64_t lo, std::int64_t hi) {
@@ -47,13 +58,14 @@ CLI::Validator number(double lo, double hi, const std::string& why) {
   else if (std::isfinite(lo))
     rule += " >= " + format_number(lo);
   if (!why.empty()) rule += " (" + why + ")";
-  auto check = [lo, hi, rule](const std::string& text) -> std::string {
+  auto check = [lo, hi, rule](std::string& text) -> std::string {
     const std::size_t skip = !text.empty() && text[0] == '+' ? 1 : 0;
     double value = 0;
     const auto [end, error] = std::from_chars(text.data() + skip, text.data() + text.size(), value);
     if (text.size() == skip || error == std::errc::invalid_argument || end != text.data() + text.size())
       return "'" + text + "' is not a number";
     if (error != std::errc{} || !std::isfinite(value) || value < lo || value > hi) return rule;
+    text = exact_text(value);
     return "";
   };
   const std::string range = std::isfinite(hi)   ? "NUMBER in " + format_number(lo) + ".." + format_number(hi)

@@ -20,7 +20,8 @@ CLI::Validator whole_number(std::int64_t lo, std::int64_t hi = std::numeric_limi
 
 // A finite number from `lo` to `hi`; `why`, when given, follows the rule in
 // the message ("must be a number from 0 to 10000 (the largest friction a
-// problem accepts)").
+// problem accepts)"). It is handed on in hexadecimal, so that the option
+// gets exactly the double checked here (an option's transform, not check).
 CLI::Validator number(double lo = -std::numeric_limits<double>::infinity(),
                       double hi = std::numeric_limits<double>::infinity(), const std::string& why = "");
 
