@@ -212,11 +212,24 @@ if(FCREGIONS_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 if(FCREGIONS_FUZZ)
-  add_executable(fcregions_fuzz tests/fuzz/fuzz_problem.cpp)
-  fcregions_target_settings(fcregions_fuzz)
-  target_compile_options(fcregions_fuzz PRIVATE -fsanitize=fuzzer)
-  target_link_options(fcregions_fuzz PRIVATE -fsanitize=fuzzer)
-  target_link_libraries(fcregions_fuzz PRIVATE fcregions::fcregions fcregions_internal)
+  # The libFuzzer targets (.ci/fuzz runs each): a problem file through every
+  # method; the CLI's command line through its parser; a JSON Lines library
+  # through resume and query. Each links a static library, so it gets only
+  # the objects it uses.
+  function(fcregions_fuzz_target target source)
+    add_executable(${target} ${source})
+    fcregions_target_settings(${target})
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(${target} PRIVATE ${ARGN} fcregions::fcregions fcregions_internal)
+  endfunction()
+  fcregions_fuzz_target(fcregions_fuzz tests/fuzz/fuzz_problem.cpp)
+  fcregions_fuzz_target(fcregions_fuzz_options tests/fuzz/fuzz_options.cpp fcregions_cli_parse)
+  fcregions_fuzz_target(fcregions_fuzz_library tests/fuzz/fuzz_library.cpp fcregions_library_stores)
+  # Its run's object: problems/regular-12gon.json.
+  target_compile_definitions(fcregions_fuzz_library PRIVATE FCREGIONS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The three at once, for .ci/fuzz.
+  add_custom_target(fcregions_fuzzers DEPENDS fcregions_fuzz fcregions_fuzz_options fcregions_fuzz_library)
 endif()
 if(FCREGIONS_BUILD_BENCH)
   add_subdirectory(bench)
