@@ -1,7 +1,7 @@
 // The readers of a JSON Lines library (the resume of `library`, `query`)
 // refuse a line whose members are not what the program writes in one line
 // naming the file, the line and the field, exit status 2, and leave the
-// file alone. Each case is a find of tests/fuzz/fuzz_library.cpp (inputs in
+// file alone (the query reads fewer members than the resume checks). Each case is a find of tests/fuzz/fuzz_library.cpp (inputs in
 // tests/fuzz/library-regressions/); the "before" in the comments is the
 // binary of 762e063.
 
@@ -76,4 +76,18 @@ TEST_CASE("a library line with a member of a wrong type or an edge no object has
     CHECK(queried.err == "error: " + file + ": line 2: " + field + ": " + c.message + "\n");
     CHECK(queried.out.empty());
   }
+  // A quality without its torque_scale: no run's line (before: "BUG: [json.exception.out_of_range.403]
+  // key 'torque_scale' not found", exit 3). The query reads no torque_scale, and takes the line.
+  json bare = found;
+  bare["quality"].erase("torque_scale");
+  const std::string file = (dir / "bare-quality.jsonl").string();
+  std::ofstream(file) << lines[1] << "\n" << bare.dump() << "\n";
+  const std::string before = slurp(file);
+  const CliRun resumed = run_cli(run + " --out " + file);
+  CHECK(resumed.status == 2);
+  CHECK(resumed.err == "error: " + file +
+                           ": line 2.quality.torque_scale: is missing (a line with a quality records its object's, "
+                           "this run's 0.10000000000000012); use another --out\n");
+  CHECK(slurp(file) == before);
+  CHECK(run_cli("query " + file + " --top 0").status == 0);
 }

@@ -226,6 +226,23 @@ class JsonlStore : public LibraryStore {
     lock_ = std::move(next);
   }
 
+  // A line's quality records its object's torque_scale: another one is
+  // another object's, and none is no line's (the message once read it,
+  // json's out_of_range: a fuzz find).
+  void check_torque_scale(const json& line, const std::string& where) const {
+    const auto rho = line.find("quality");
+    if (rho == line.end() || !rho->is_object()) return;
+    const double mine = torque_scale(run_.object);
+    const auto scale = rho->find("torque_scale");
+    if (scale != rho->end() && *scale == mine) return;
+    const std::string why = scale == rho->end()
+                                ? "is missing (a line with a quality records its object's, this run's " +
+                                      json(mine).dump() + ")"
+                                : "is " + scale->dump() + ", this run's is " + json(mine).dump() +
+                                      " (another object's torque_scale)";
+    throw FileError(path_, InputError(where + ".quality.torque_scale", why + "; use another --out"));
+  }
+
   // The assignment index of a line of this run; throws naming the field
   // when it is not one.
   std::uint64_t check(const json& line, const std::string& where) const {
@@ -241,12 +258,7 @@ class JsonlStore : public LibraryStore {
         line.value("details", "full") != to_string(run_.details))
       throw FileError(path_, InputError(where, "was written for another run (its problem, method, friction or "
                                                "details differ); use another --out"));
-    if (const auto rho = line.find("quality"); rho != line.end() && rho->is_object() &&
-                                               rho->value("torque_scale", 0.0) != torque_scale(run_.object))
-      throw FileError(path_, InputError(where + ".quality.torque_scale",
-                                        "is " + rho->at("torque_scale").dump() + ", this run's is " +
-                                            json(torque_scale(run_.object)).dump() +
-                                            " (another object's torque_scale); use another --out"));
+    check_torque_scale(line, where);
     if (const double q = line_min_quality(line); q != run_.min_quality)
       throw FileError(path_, InputError(where, "was written for another run (its min_quality is " + json(q).dump() +
                                                ", this run's is " + json(run_.min_quality).dump() +
