@@ -34,7 +34,8 @@ endfunction()
 # The sources that parse what the fuzzers feed (set_source_files_properties
 # below gives them comparison tracing); paths under src/.
 set(FCREGIONS_FUZZ_PARSERS model/problem_json.cpp model/field_checks.cpp model/known_fields.cpp
-    io/result_json.cpp io/method_details_json.cpp)
+    io/result_json.cpp io/method_details_json.cpp cli/app.cpp cli/validators.cpp library/library_json.cpp
+    library/library_jsonl.cpp library/library_query_jsonl.cpp library/library_meta.cpp)
 
 include(cmake/Modules.cmake)
 
@@ -184,6 +185,23 @@ endforeach()
 target_include_directories(fcregions_internal INTERFACE ${GLPK_INCLUDE_DIR})
 target_link_libraries(fcregions_internal INTERFACE Eigen3::Eigen nlohmann_json::nlohmann_json NLopt::nlopt_cxx)
 
+# The command line's grammar (src/cli/app.hpp: the subcommands, their
+# options and validators, parsed without running anything): the CLI's and
+# the options fuzzer's, so that both parse the same way.
+add_library(fcregions_cli_parse STATIC
+  src/cli/app.cpp
+  src/cli/validators.cpp
+  src/cli/version.cpp
+)
+# `fcregions --version`: the commit, found now ("unknown" in a tarball), on version.cpp only.
+include(cmake/GitCommit.cmake)
+fcregions_git_commit(${PROJECT_SOURCE_DIR} FCREGIONS_GIT_COMMIT)
+set_source_files_properties(src/cli/version.cpp PROPERTIES COMPILE_DEFINITIONS
+  "FCREGIONS_VERSION=\"${PROJECT_VERSION}\";FCREGIONS_GIT_COMMIT=\"${FCREGIONS_GIT_COMMIT}\"")
+fcregions_target_settings(fcregions_cli_parse)
+target_include_directories(fcregions_cli_parse PUBLIC ${PROJECT_SOURCE_DIR}/src/cli)
+target_link_libraries(fcregions_cli_parse PUBLIC CLI11::CLI11 fcregions::fcregions fcregions_internal)
+
 add_executable(fcregions_cli
   src/cli/main.cpp
   src/cli/cmd_fc.cpp
@@ -194,18 +212,11 @@ add_executable(fcregions_cli
   src/cli/cmd_query.cpp
   src/cli/cmd_library_merge.cpp
   src/cli/cmd_tradeoff.cpp
-  src/cli/validators.cpp
-  src/cli/version.cpp
 )
 set_target_properties(fcregions_cli PROPERTIES OUTPUT_NAME fcregions)
-# `fcregions --version`: the commit, found now ("unknown" in a tarball), on version.cpp only.
-include(cmake/GitCommit.cmake)
-fcregions_git_commit(${PROJECT_SOURCE_DIR} FCREGIONS_GIT_COMMIT)
-set_source_files_properties(src/cli/version.cpp PROPERTIES COMPILE_DEFINITIONS
-  "FCREGIONS_VERSION=\"${PROJECT_VERSION}\";FCREGIONS_GIT_COMMIT=\"${FCREGIONS_GIT_COMMIT}\"")
 fcregions_target_settings(fcregions_cli)
-target_link_libraries(fcregions_cli PRIVATE fcregions_library_stores fcregions::fcregions fcregions_internal
-                                            CLI11::CLI11 SQLite::SQLite3)
+target_link_libraries(fcregions_cli PRIVATE fcregions_cli_parse fcregions_library_stores fcregions::fcregions
+                                            fcregions_internal CLI11::CLI11 SQLite::SQLite3)
 
 if(FCREGIONS_BUILD_TESTS)
   enable_testing()
@@ -217,11 +228,24 @@ if(FCREGIONS_FUZZ)
   # translation unit of other sanitizer flags.
   set_source_files_properties(${FCREGIONS_FUZZ_PARSERS} PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link
                                                                    SKIP_PRECOMPILE_HEADERS ON)
-  add_executable(fcregions_fuzz tests/fuzz/fuzz_problem.cpp)
-  fcregions_target_settings(fcregions_fuzz)
-  target_compile_options(fcregions_fuzz PRIVATE -fsanitize=fuzzer)
-  target_link_options(fcregions_fuzz PRIVATE -fsanitize=fuzzer)
-  target_link_libraries(fcregions_fuzz PRIVATE fcregions::fcregions fcregions_internal)
+  # The libFuzzer targets (.ci/fuzz runs each): a problem file through every
+  # method; the CLI's command line through its parser; a JSON Lines library
+  # through resume and query. Each links a static library, so it gets only
+  # the objects it uses.
+  function(fcregions_fuzz_target target source)
+    add_executable(${target} ${source})
+    fcregions_target_settings(${target})
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(${target} PRIVATE ${ARGN} fcregions::fcregions fcregions_internal)
+  endfunction()
+  fcregions_fuzz_target(fcregions_fuzz tests/fuzz/fuzz_problem.cpp)
+  fcregions_fuzz_target(fcregions_fuzz_options tests/fuzz/fuzz_options.cpp fcregions_cli_parse)
+  fcregions_fuzz_target(fcregions_fuzz_library tests/fuzz/fuzz_library.cpp fcregions_library_stores)
+  # Its run's object: problems/regular-12gon.json.
+  target_compile_definitions(fcregions_fuzz_library PRIVATE FCREGIONS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The three at once, for .ci/fuzz.
+  add_custom_target(fcregions_fuzzers DEPENDS fcregions_fuzz fcregions_fuzz_options fcregions_fuzz_library)
 endif()
 if(FCREGIONS_BUILD_BENCH)
   add_subdirectory(bench)
