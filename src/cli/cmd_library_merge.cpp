@@ -50,7 +50,7 @@ int run_library_merge(const std::string& out, const std::vector<std::string>& sh
               " FROM shard.assignments; INSERT INTO assignment_edges (edge, id, fingers) SELECT edge, id, fingers "
               "FROM shard.assignment_edges; COMMIT; DETACH DATABASE shard;");
     }
-    create_indices(db);
+    complete_schema(db);
     Statement total(db, "SELECT count(*) FROM assignments");
     total.step();
     rows = total.integer(0);

@@ -91,8 +91,10 @@ QueryAnswer query_sqlite(const LibraryQuery& query, const OnRow& on_row) {
   const std::map<std::size_t, std::size_t> on = fingers_on(query);
   // One row past the top says whether more match, without counting them.
   const bool limited = query.top > 0 && query.top < std::numeric_limits<std::int64_t>::max();
+  // The regions from the line: a library being written has no `regions` column yet (library_sqlite.hpp).
   std::string sql =
-      "SELECT line, edges, status, min_length, regions, pruned, json_extract(line, '$.quality.epsilon'), "
+      "SELECT line, edges, status, min_length, json_extract(line, '$.regions'), pruned, "
+      "json_extract(line, '$.quality.epsilon'), "
       "json_type(line, '$.quality.epsilon') IS NOT NULL FROM assignments" +
       where(query, on.size()) + " ORDER BY " + kRankOrder;
   if (limited) sql += " LIMIT " + std::to_string(query.top + 1);

@@ -41,19 +41,27 @@ FileError another_run(const std::string& path, const std::string& key, const Met
   return FileError(path, InputError("meta." + key, "was written for another run (" + what + "); use another --out"));
 }
 
-// Whether the table holds `regions` itself (libraries written before it
-// was a column generated from `line`).
-bool stores_regions(Database& db) {
+// What the table's `regions` column is: none (a library being written),
+// generated from `line` (a finished one), or stored (libraries written
+// before it was generated).
+enum class RegionsColumn { none, generated, stored };
+RegionsColumn regions_column(Database& db) {
   Statement column(db, "SELECT hidden FROM pragma_table_xinfo('assignments') WHERE name = 'regions'");
-  return column.step() && column.integer(0) == 0;
+  if (!column.step()) return RegionsColumn::none;
+  return column.integer(0) == 0 ? RegionsColumn::stored : RegionsColumn::generated;
 }
 
 class SqliteStore : public LibraryStore {
  public:
   // The lock first, and released last: closing a descriptor of the file
   // drops SQLite's own locks on it, so the lock's closes after SQLite's.
+  // The connection without SQLite's own mutex (NOMUTEX): one thread uses it
+  // at a time (this one, and from resume to finish the row writer's), and
+  // the mutex would be taken by every call, several per row.
   SqliteStore(const std::string& path, const LibraryRun& run)
-      : lock_(LibraryLock::of_path(path)), db_(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE), run_(run) {}
+      : lock_(LibraryLock::of_path(path)),
+        db_(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX),
+        run_(run) {}
 
   Resumed resume() override {
     Resumed r;
@@ -87,32 +95,47 @@ class SqliteStore : public LibraryStore {
       read_rows(r);
     }
     tally_ = r.tally;
-    stores_regions_ = stores_regions(db_);
+    const RegionsColumn regions = regions_column(db_);
+    // A generated column is computed by every insert (SQLite checks each
+    // column of a new row), which would parse every line once more: it is
+    // dropped while rows are added, and added back at the end (both change
+    // the schema only, not the rows).
+    if (regions == RegionsColumn::generated && !finished_) db_.exec("ALTER TABLE assignments DROP COLUMN regions");
+    stores_regions_ = regions == RegionsColumn::stored;
     writer_.emplace(db_, run_.method, run_.friction, stores_regions_);
     return r;
   }
 
+  // Runs on the workers' side, one at a time: the row is read off the line
+  // without converting its fields (no allocation once row_ has grown).
   void add(std::uint64_t index, const json& line, const std::string& text) override {
-    LibraryRow row;
-    row.id = static_cast<std::int64_t>(index);
-    row.edges = line.at("edges").dump();
-    row.status = line.at("status").get<std::string>();
-    row.certified = line.at("certified") == true;
-    row.found = row.status == "found" && row.certified;
-    row.pruned = line.at("pruned") == true;
-    row.min_length = line.at("min_length").get<double>();
-    row.line = text;
-    if (stores_regions_) row.regions = line.at("regions").dump();
-    const std::vector<std::size_t> edges = line.at("edges").get<std::vector<std::size_t>>();
-    for (std::size_t i = 0; i < edges.size();) {
-      std::size_t j = i;
-      while (j < edges.size() && edges[j] == edges[i]) ++j;
-      row.on_edge.emplace_back(static_cast<std::int64_t>(edges[i]), static_cast<std::int64_t>(j - i));
-      i = j;
+    const std::string& status = line.at("status").get_ref<const std::string&>();
+    row_.id = static_cast<std::int64_t>(index);
+    row_.status = status;
+    row_.certified = line.at("certified") == true;
+    row_.found = status == "found" && row_.certified;
+    row_.pruned = line.at("pruned") == true;
+    row_.min_length = line.at("min_length").get<double>();
+    row_.line = text;
+    if (stores_regions_) regions_ = line.at("regions").dump();
+    row_.regions = regions_;
+    // The edge list as its JSON (sorted numbers: "[3,3,7]"), and its runs of equal edges.
+    edges_.clear();
+    row_.on_edge.clear();
+    for (const json& edge : line.at("edges")) {
+      const auto e = edge.get<std::int64_t>();
+      edges_ += edges_.empty() ? '[' : ',';
+      edges_ += std::to_string(e);
+      if (!row_.on_edge.empty() && row_.on_edge.back().first == e)
+        ++row_.on_edge.back().second;
+      else
+        row_.on_edge.emplace_back(e, 1);
     }
-    tally_.add(row.pruned, row.status);
+    edges_ += edges_.empty() ? "[]" : "]";
+    row_.edges = edges_;
+    tally_.add(row_.pruned, status);
     ++rows_;
-    writer_->push(std::move(row));
+    writer_->push(row_);
   }
 
   void finish() override {
@@ -120,7 +143,7 @@ class SqliteStore : public LibraryStore {
     writer_.reset();
     const bool drops = run_.top > 0 && run_.top < rows_;
     if (finished_ && !drops) return;  // a finished run does nothing again
-    create_indices(db_);
+    complete_schema(db_);
     db_.exec("BEGIN");
     if (drops) {
       const std::string keep = "(SELECT id FROM assignments ORDER BY " + std::string(kRankOrder) + " LIMIT " +
@@ -164,6 +187,8 @@ class SqliteStore : public LibraryStore {
   Database db_;
   LibraryRun run_;
   std::optional<SqliteRowWriter> writer_;  // from resume to finish
+  LibraryRow row_;                         // add's, kept for the room its parts have grown
+  std::string edges_, regions_;            // the texts row_ views
   bool stores_regions_ = false;
   bool finished_ = false;  // the library is its run's, finished: nothing is added
   std::uint64_t rows_ = 0;  // in the table
@@ -212,10 +237,8 @@ CREATE TABLE IF NOT EXISTS assignments (
   min_length REAL NOT NULL,
   method TEXT NOT NULL,
   friction REAL NOT NULL,
-  -- the line's regions, a JSON array, read from the line (not stored twice)
-  regions TEXT GENERATED ALWAYS AS (json_extract(line, '$.regions')) VIRTUAL,
   line TEXT NOT NULL             -- the whole line, as the JSON Lines file has it
-);
+);  -- and regions, once the rows are in (complete_schema)
 CREATE TABLE IF NOT EXISTS assignment_edges (
   edge INTEGER NOT NULL, id INTEGER NOT NULL, fingers INTEGER NOT NULL,  -- `fingers` fingers of row id on edge
   PRIMARY KEY (id, edge)         -- in the order rows come: appended, not inserted
@@ -226,9 +249,14 @@ CREATE TABLE IF NOT EXISTS assignment_edges (
   db.exec("COMMIT");
 }
 
-void create_indices(Database& db) {
+void complete_schema(Database& db) {
   db.exec("BEGIN; CREATE INDEX IF NOT EXISTS assignments_rank ON assignments (" + std::string(kRankOrder) +
-          "); CREATE INDEX IF NOT EXISTS assignment_edges_edge ON assignment_edges (edge, fingers, id); COMMIT;");
+          "); CREATE INDEX IF NOT EXISTS assignment_edges_edge ON assignment_edges (edge, fingers, id);");
+  // The line's regions, a JSON array, read from the line (not stored twice).
+  if (regions_column(db) == RegionsColumn::none)
+    db.exec("ALTER TABLE assignments ADD COLUMN regions TEXT GENERATED ALWAYS AS (json_extract(line, '$.regions')) "
+            "VIRTUAL");
+  db.exec("COMMIT");
 }
 
 bool is_sqlite_path(const std::string& path) {

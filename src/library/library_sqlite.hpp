@@ -16,9 +16,13 @@ namespace fcregions {
 // written before meta held min_quality gets its object's min_quality, else 0.
 Meta read_meta(Database& db);
 // The tables, created if missing, and `meta` written, in one transaction.
+// `assignments` has no `regions` column yet: complete_schema adds it.
 void create_library(Database& db, const Meta& meta);
-// The rank index, when the rows are in (a run's end, a merge's).
-void create_indices(Database& db);
+// When the rows are in (a run's end, a merge's): the rank and edge indices,
+// and the `regions` column generated from `line`. Both would cost every
+// insert before (an index rewrites its pages; a generated column is
+// computed by every insert, parsing the line).
+void complete_schema(Database& db);
 
 // The rank order of rows, as ranks_before: found first, longer min_length,
 // then the assignment index (the edge lists' lexicographic order).

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "base/file_error.hpp"
 
@@ -57,7 +58,7 @@ class Statement {
     return check(sqlite3_bind_text(stmt_, i, value.data(), static_cast<int>(value.size()), SQLITE_TRANSIENT));
   }
   // The text is not copied: `value` must last until the statement has run (run()).
-  Statement& bind_lasting(int i, const std::string& value) {
+  Statement& bind_lasting(int i, std::string_view value) {
     return check(sqlite3_bind_text(stmt_, i, value.data(), static_cast<int>(value.size()), SQLITE_STATIC));
   }
   // True when a row is ready; false when done.

@@ -1,5 +1,7 @@
 #include "library/sqlite_row_writer.hpp"
 
+#include <algorithm>
+
 namespace fcregions {
 namespace {
 
@@ -9,7 +11,7 @@ namespace {
 // the rows; an interruption loses at most a batch.
 constexpr int kBatchRows = 4096;
 constexpr std::chrono::milliseconds kBatchTime{250};
-// The lines of the rows handed over and not yet inserted, in bytes: beyond
+// The texts of the rows handed over and not yet inserted, in bytes: beyond
 // this a worker waits for the thread (the memory a slow disk may take).
 constexpr std::size_t kWaitingBytes = std::size_t{64} << 20;
 // The thread is woken when this many rows wait, or looks every kLook: a
@@ -17,21 +19,58 @@ constexpr std::size_t kWaitingBytes = std::size_t{64} << 20;
 constexpr std::size_t kWakeRows = 4096;
 constexpr std::chrono::milliseconds kLook{125};
 
-std::string insert_sql(bool stores_regions) {
-  return std::string("INSERT INTO assignments (id, edges, status, found, certified, pruned, min_length, method, "
-                     "friction, line") +
-         (stores_regions ? ", regions" : "") + ") VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10" +
-         (stores_regions ? ", ?11" : "") + ")";
+// Rows are inserted kRowsPerInsert at a time, and rows of assignment_edges
+// kEdgesPerInsert at a time (the rest one by one): each run of a statement
+// opens its table's cursor and seeks the table's end once, which costs more
+// than a row (measured: a third of the thread's time with one row a run).
+constexpr std::size_t kRowsPerInsert = 16;
+constexpr std::size_t kEdgesPerInsert = 64;
+
+// INSERT INTO `table` (`columns`) VALUES with `rows` tuples of `width` parameters.
+std::string insert_sql(const std::string& table, const std::string& columns, int width, std::size_t rows) {
+  std::string sql = "INSERT INTO " + table + " (" + columns + ") VALUES ";
+  for (std::size_t r = 0; r < rows; ++r) {
+    sql += r == 0 ? "(" : ", (";
+    for (int c = 0; c < width; ++c) sql += c == 0 ? "?" : ", ?";
+    sql += ")";
+  }
+  return sql;
 }
+std::string insert_rows_sql(bool stores_regions, std::size_t rows) {
+  return insert_sql("assignments",
+                    std::string("id, edges, status, found, certified, pruned, min_length, method, friction, line") +
+                        (stores_regions ? ", regions" : ""),
+                    stores_regions ? 11 : 10, rows);
+}
+std::string insert_edges_sql(std::size_t rows) { return insert_sql("assignment_edges", "edge, id, fingers", 3, rows); }
 
 }  // namespace
+
+void RowBuffer::add(const LibraryRow& row) {
+  Row r{row.id, row.min_length, row.found, row.certified, row.pruned, 0, 0, 0, 0, 0, on_edge.size(), 0};
+  r.edges = text.size();
+  text += row.edges;
+  r.status = text.size();
+  text += row.status;
+  r.line = text.size();
+  text += row.line;
+  r.regions = text.size();
+  text += row.regions;
+  r.end = text.size();
+  for (const auto& [edge, fingers] : row.on_edge) on_edge.push_back({edge, row.id, fingers});
+  r.on_edge_end = on_edge.size();
+  rows.push_back(r);
+}
 
 SqliteRowWriter::SqliteRowWriter(Database& db, std::string method, double friction, bool stores_regions)
     : db_(db),
       method_(std::move(method)),
       friction_(friction),
-      insert_(db, insert_sql(stores_regions)),
-      insert_edge_(db, "INSERT INTO assignment_edges (edge, id, fingers) VALUES (?1, ?2, ?3)"),
+      stores_regions_(stores_regions),
+      insert_row_(db, insert_rows_sql(stores_regions, 1)),
+      insert_rows_(db, insert_rows_sql(stores_regions, kRowsPerInsert)),
+      insert_edge_(db, insert_edges_sql(1)),
+      insert_edges_(db, insert_edges_sql(kEdgesPerInsert)),
       thread_([this] { run(); }) {}
 
 SqliteRowWriter::~SqliteRowWriter() {
@@ -44,13 +83,12 @@ SqliteRowWriter::~SqliteRowWriter() {
   if (thread_.joinable()) thread_.join();
 }
 
-void SqliteRowWriter::push(LibraryRow&& row) {
+void SqliteRowWriter::push(const LibraryRow& row) {
   std::unique_lock<std::mutex> lock(mutex_);
-  changed_.wait(lock, [&] { return failure_ || waiting_bytes_ < kWaitingBytes; });
+  changed_.wait(lock, [&] { return failure_ || waiting_.text.size() < kWaitingBytes; });
   if (failure_) std::rethrow_exception(failure_);
-  waiting_bytes_ += row.line.size();
-  waiting_.push_back(std::move(row));
-  const bool wake = waiting_.size() >= kWakeRows;
+  waiting_.add(row);
+  const bool wake = waiting_.rows.size() >= kWakeRows;
   lock.unlock();
   if (wake) changed_.notify_all();
 }
@@ -65,21 +103,22 @@ void SqliteRowWriter::close() {
   if (failure_) std::rethrow_exception(failure_);
 }
 
-// Takes what waits, inserts it, and commits a batch when it is full, when
-// its time is up, and at the end.
+// Takes what waits (swapping buffers: the one it emptied goes back),
+// inserts it, and commits a batch when it is full, when its time is up,
+// and at the end.
 void SqliteRowWriter::run() {
   try {
+    RowBuffer taken;
     std::unique_lock<std::mutex> lock(mutex_);
-    while (!(closing_ && waiting_.empty())) {
-      if (waiting_.size() < kWakeRows && !closing_) {
-        changed_.wait_for(lock, kLook, [&] { return closing_ || waiting_.size() >= kWakeRows; });
+    while (!(closing_ && waiting_.rows.empty())) {
+      if (waiting_.rows.size() < kWakeRows && !closing_) {
+        changed_.wait_for(lock, kLook, [&] { return closing_ || waiting_.rows.size() >= kWakeRows; });
       }
-      std::deque<LibraryRow> taken;
-      taken.swap(waiting_);
-      waiting_bytes_ = 0;
+      taken.clear();
+      std::swap(taken, waiting_);
       lock.unlock();
       changed_.notify_all();  // room for the workers
-      for (const LibraryRow& row : taken) insert(row);
+      insert(taken);
       if (batch_ > 0 && std::chrono::steady_clock::now() - batch_start_ >= kBatchTime) commit();
       lock.lock();
     }
@@ -89,30 +128,65 @@ void SqliteRowWriter::run() {
     const std::lock_guard<std::mutex> lock(mutex_);
     failure_ = std::current_exception();
     waiting_.clear();
-    waiting_bytes_ = 0;
     changed_.notify_all();
   }
 }
 
-void SqliteRowWriter::insert(const LibraryRow& row) {
-  if (batch_ == 0) {
-    db_.exec("BEGIN");
-    batch_start_ = std::chrono::steady_clock::now();
+void SqliteRowWriter::insert(const RowBuffer& rows) {
+  for (std::size_t begin = 0; begin < rows.rows.size();) {
+    if (batch_ == 0) {
+      db_.exec("BEGIN");
+      batch_start_ = std::chrono::steady_clock::now();
+    }
+    // As many rows as the batch has room for, by whole statements where they fill one.
+    const std::size_t end = std::min(rows.rows.size(), begin + static_cast<std::size_t>(kBatchRows - batch_));
+    std::size_t k = begin;
+    for (; k + kRowsPerInsert <= end; k += kRowsPerInsert) {
+      for (std::size_t r = 0; r < kRowsPerInsert; ++r) bind_row(insert_rows_, static_cast<int>(r), rows, k + r);
+      insert_rows_.run();
+    }
+    for (; k < end; ++k) {
+      bind_row(insert_row_, 0, rows, k);
+      insert_row_.run();
+    }
+    insert_edges(rows, rows.rows[begin].on_edge_begin, rows.rows[end - 1].on_edge_end);
+    batch_ += static_cast<int>(end - begin);
+    begin = end;
+    if (batch_ >= kBatchRows) commit();
   }
-  insert_.bind(1, row.id)
-      .bind(2, row.edges)
-      .bind(3, row.status)
-      .bind(4, std::int64_t{row.found})
-      .bind(5, std::int64_t{row.certified})
-      .bind(6, std::int64_t{row.pruned})
-      .bind(7, row.min_length)
-      .bind(8, method_)
-      .bind(9, friction_)
-      .bind_lasting(10, row.line);
-  if (row.regions) insert_.bind(11, *row.regions);
-  insert_.run();
-  for (const auto& [edge, fingers] : row.on_edge) insert_edge_.bind(1, edge).bind(2, row.id).bind(3, fingers).run();
-  if (++batch_ >= kBatchRows) commit();
+}
+
+// The texts are not copied by the binding: the buffer outlasts the statement's run.
+void SqliteRowWriter::bind_row(Statement& insert, int tuple, const RowBuffer& rows, std::size_t k) {
+  const RowBuffer::Row& row = rows.rows[k];
+  const int at = tuple * (stores_regions_ ? 11 : 10);
+  insert.bind(at + 1, row.id)
+      .bind_lasting(at + 2, rows.view(row.edges, row.status))
+      .bind_lasting(at + 3, rows.view(row.status, row.line))
+      .bind(at + 4, std::int64_t{row.found})
+      .bind(at + 5, std::int64_t{row.certified})
+      .bind(at + 6, std::int64_t{row.pruned})
+      .bind(at + 7, row.min_length)
+      .bind_lasting(at + 8, method_)
+      .bind(at + 9, friction_)
+      .bind_lasting(at + 10, rows.view(row.line, row.regions));
+  if (stores_regions_) insert.bind_lasting(at + 11, rows.view(row.regions, row.end));
+}
+
+// The rows of assignment_edges of rows.on_edge[begin, end).
+void SqliteRowWriter::insert_edges(const RowBuffer& rows, std::size_t begin, std::size_t end) {
+  auto bind = [&](Statement& insert, int tuple, const RowBuffer::EdgeRow& e) {
+    insert.bind(3 * tuple + 1, e.edge).bind(3 * tuple + 2, e.id).bind(3 * tuple + 3, e.fingers);
+  };
+  std::size_t k = begin;
+  for (; k + kEdgesPerInsert <= end; k += kEdgesPerInsert) {
+    for (std::size_t r = 0; r < kEdgesPerInsert; ++r) bind(insert_edges_, static_cast<int>(r), rows.on_edge[k + r]);
+    insert_edges_.run();
+  }
+  for (; k < end; ++k) {
+    bind(insert_edge_, 0, rows.on_edge[k]);
+    insert_edge_.run();
+  }
 }
 
 void SqliteRowWriter::commit() {

@@ -5,15 +5,20 @@
 // database takes it. The thread commits in batches: after kBatchRows rows or
 // kBatchTime, whichever comes first, so an interruption loses at most a
 // batch (and the rows handed over and not yet inserted), never a torn row.
+//
+// Rows are handed over by copying their values into one buffer (RowBuffer),
+// which the thread swaps for the one it has emptied: once both have grown
+// to the size a batch needs, a row costs no allocation, and no memory one
+// thread allocates is freed by another (which glibc's malloc serialises
+// with the allocating thread's own allocations).
 
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
-#include <deque>
 #include <exception>
 #include <mutex>
-#include <optional>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -22,14 +27,41 @@
 
 namespace fcregions {
 
-// One row of `assignments` and its rows of `assignment_edges`.
+// One row of `assignments` and its rows of `assignment_edges`, as views:
+// push() copies them.
 struct LibraryRow {
   std::int64_t id = 0;
-  std::string edges, status, line;
+  std::string_view edges, status, line;
+  std::string_view regions;  // only for a table that stores them (older libraries)
   bool found = false, certified = false, pruned = false;
   double min_length = 0.0;
-  std::optional<std::string> regions;                         // for a table that stores them (older libraries)
   std::vector<std::pair<std::int64_t, std::int64_t>> on_edge;  // (edge, fingers on it)
+};
+
+// Rows handed over and not yet inserted: their texts one after the other in
+// `text`, the rest in `rows` and `on_edge`.
+struct RowBuffer {
+  struct Row {
+    std::int64_t id;
+    double min_length;
+    bool found, certified, pruned;
+    std::size_t edges, status, line, regions, end;  // where each text begins in `text`; `end`: where the last ends
+    std::size_t on_edge_begin, on_edge_end;
+  };
+  struct EdgeRow {
+    std::int64_t edge, id, fingers;
+  };
+  std::string text;
+  std::vector<Row> rows;
+  std::vector<EdgeRow> on_edge;
+
+  void add(const LibraryRow& row);
+  void clear() {
+    text.clear();
+    rows.clear();
+    on_edge.clear();
+  }
+  std::string_view view(std::size_t begin, std::size_t end) const { return {text.data() + begin, end - begin}; }
 };
 
 class SqliteRowWriter {
@@ -42,25 +74,27 @@ class SqliteRowWriter {
   SqliteRowWriter(const SqliteRowWriter&) = delete;
   SqliteRowWriter& operator=(const SqliteRowWriter&) = delete;
 
-  // Hands a row over; waits while too many wait already. Throws what the
+  // Copies a row in; waits while too many wait already. Throws what the
   // thread failed with (FileError: the disk is full, say).
-  void push(LibraryRow&& row);
+  void push(const LibraryRow& row);
   // Returns once every row handed over is committed; throws what the thread failed with.
   void close();
 
  private:
   void run();
-  void insert(const LibraryRow& row);
+  void insert(const RowBuffer& rows);
+  void bind_row(Statement& insert, int tuple, const RowBuffer& rows, std::size_t k);
+  void insert_edges(const RowBuffer& rows, std::size_t begin, std::size_t end);
   void commit();
 
   Database& db_;
   std::string method_;
   double friction_;
-  Statement insert_, insert_edge_;
+  bool stores_regions_;
+  Statement insert_row_, insert_rows_, insert_edge_, insert_edges_;  // one row, or many, a run
   std::mutex mutex_;
   std::condition_variable changed_;
-  std::deque<LibraryRow> waiting_;
-  std::size_t waiting_bytes_ = 0;
+  RowBuffer waiting_;  // guarded by mutex_
   bool closing_ = false;
   std::exception_ptr failure_;
   int batch_ = 0;  // rows in the open transaction (the thread's own)
