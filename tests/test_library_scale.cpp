@@ -481,6 +481,79 @@ TEST_CASE("sharded SQLite libraries merged equal the unsharded one; shards of an
   CHECK(temporaries_in(dir).empty());
 }
 
+TEST_CASE("a killed merge leaves nothing that the next merge does not remove, and that merge succeeds") {
+  const Baseline& all = baseline(kHexagon);
+  const fs::path dir = test::scratch_dir("library-merge-killed");
+  std::string shards;
+  for (int i = 1; i <= 3; ++i) {
+    const std::string shard = (dir / ("shard" + std::to_string(i) + ".sqlite")).string();
+    REQUIRE(run_cli(library_command(kHexagon, "--shard " + std::to_string(i) + "/3 --out " + shard)).status == 0);
+    shards += " " + shard;
+  }
+  const fs::path merged = dir / "merged.sqlite";
+  const std::string merge = "library-merge " + merged.string() + shards;
+  // Merges killed at random moments of their run (a merge takes some
+  // milliseconds: some die while they write), each one's leftovers there
+  // when the next starts.
+  std::mt19937 random(26);
+  std::uniform_int_distribution<int> moment(0, 20000);  // microseconds
+  for (int k = 0; k < 10; ++k) {
+    const pid_t pid = spawn_cli(merge);
+    REQUIRE(pid > 0);
+    std::this_thread::sleep_for(std::chrono::microseconds(moment(random)));
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    if (!WIFSIGNALED(status)) fs::remove(merged);  // it ended first: merge again
+  }
+  // What a merge killed while it writes leaves, for certain: a temporary
+  // holding part of a library, its journal, and (the merge's lock) an
+  // empty OUT; without and with that OUT.
+  for (const bool empty_out : {false, true}) {
+    INFO("an empty OUT there: " << empty_out);
+    fs::remove(merged);
+    if (empty_out) std::ofstream(merged.string()).flush();
+    fs::copy_file(dir / "shard1.sqlite", merged.string() + ".Kil1ed.tmp", fs::copy_options::overwrite_existing);
+    std::ofstream(merged.string() + ".Kil1ed.tmp-journal") << "journal";
+    const test::CliRun last = run_cli(merge);
+    INFO(last.err);
+    REQUIRE(last.status == 0);
+    CHECK(without_seconds(sqlite_lines(merged)) == without_seconds(all.lines));
+    std::vector<std::string> left;
+    for (const auto& entry : fs::directory_iterator(dir))
+      if (entry.path().filename().string().rfind("merged.sqlite.", 0) == 0) left.push_back(entry.path().string());
+    CHECK(left.empty());
+  }
+}
+
+TEST_CASE("a merge into a library that a run is writing is refused in one line, and the run ends as if alone") {
+  const Baseline& alone = baseline(kHexagon);
+  const fs::path dir = test::scratch_dir("library-merge-lock");
+  const std::string shard = (dir / "shard.sqlite").string();
+  REQUIRE(run_cli(library_command(kHexagon, "--shard 1/2 --out " + shard)).status == 0);
+  const fs::path out = dir / "lib.sqlite";
+  const std::string command = library_command(kHexagon, "--jobs 1 --out " + out.string());
+  pid_t run = -1;
+  for (int attempt = 0; attempt < 5 && run < 0; ++attempt) {  // a run may end before it is caught
+    fs::remove(out);
+    run = stopped_while_writing(command, out);
+  }
+  REQUIRE(run > 0);
+  const std::string before = slurp(out);
+  const test::CliRun merge = run_cli("library-merge " + out.string() + " " + shard);
+  CHECK(merge.status == 2);
+  CHECK(merge.err == "error: " + out.string() +
+                         ": is being written by another run, which holds its lock; wait for it to end, or merge into "
+                         "another file\n");
+  CHECK(slurp(out) == before);
+  ::kill(run, SIGCONT);
+  int status = 0;
+  ::waitpid(run, &status, 0);
+  CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 0));
+  CHECK(without_seconds(library_lines(out)) == without_seconds(alone.lines));
+  CHECK(temporaries_in(dir).empty());
+}
+
 TEST_CASE("an SQLite library of the earlier schema (regions stored, edges keyed by edge) resumes and finishes") {
   const Baseline& all = baseline(kHexagon);
   const fs::path dir = test::scratch_dir("library-old-schema");

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <random>
@@ -107,15 +108,16 @@ void write_whole(const std::string& path, const std::string& text) {
   out.commit();
 }
 
-void remove_stale_temporaries(const std::string& path) {
+void remove_stale_temporaries(const std::string& path, const std::vector<std::string>& companions) {
   const std::string name = std::filesystem::path(path).filename().string();
   const std::size_t length = name.size() + 1 + kMarkLength + std::strlen(kSuffix);
   auto is_temporary = [&](const std::string& file) {
-    if (file.size() != length || file.compare(0, name.size() + 1, name + ".") != 0 ||
-        file.compare(length - std::strlen(kSuffix), std::string::npos, kSuffix) != 0)
+    if (file.size() < length || file.compare(0, name.size() + 1, name + ".") != 0 ||
+        file.compare(length - std::strlen(kSuffix), std::strlen(kSuffix), kSuffix) != 0)
       return false;
-    const std::string mark = file.substr(name.size() + 1, kMarkLength);
-    return mark.find_first_not_of(kMarkLetters) == std::string::npos;
+    const std::string mark = file.substr(name.size() + 1, kMarkLength), tail = file.substr(length);
+    return mark.find_first_not_of(kMarkLetters) == std::string::npos &&
+           (tail.empty() || std::find(companions.begin(), companions.end(), tail) != companions.end());
   };
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator(folder_of(path), ec))

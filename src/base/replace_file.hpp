@@ -10,6 +10,7 @@
 // folder at PATH is refused (FileError, exit 2), before anything is written.
 
 #include <string>
+#include <vector>
 
 namespace fcregions {
 
@@ -47,9 +48,10 @@ class Replacement {
 // Writes `text` as the whole of `path` through a Replacement.
 void write_whole(const std::string& path, const std::string& text);
 
-// Removes the temporaries a killed writer of `path` left beside it. Only
-// for a writer that knows no other one is writing `path` (it holds the
-// file's lock, library/library_lock.hpp).
-void remove_stale_temporaries(const std::string& path);
+// Removes the temporaries a killed writer of `path` left beside it, and
+// the files named after them with one of `companions` appended (an SQLite
+// temporary's "-journal"). Only for a writer that knows no other one is
+// writing `path` (it holds the file's lock, library/library_lock.hpp).
+void remove_stale_temporaries(const std::string& path, const std::vector<std::string>& companions = {});
 
 }  // namespace fcregions

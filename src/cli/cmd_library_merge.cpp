@@ -7,14 +7,54 @@
 
 #include "base/replace_file.hpp"
 #include "commands.hpp"
+#include "library/library_lock.hpp"
 #include "library/library_sqlite.hpp"
 
 namespace fcregions::cli {
 
 using nlohmann::json;
 
+namespace {
+
+// What SQLite writes beside a database it changes: the merge's temporary
+// has a rollback journal while it is written.
+const std::vector<std::string> kSqliteCompanions = {"-journal", "-wal", "-shm"};
+
+// The empty file the lock created at OUT, removed (while the lock is still
+// held: declared after it) unless the merge was committed over it: a
+// refused merge leaves no OUT.
+class CreatedByLock {
+ public:
+  CreatedByLock(const std::string& path, bool created) : path_(path), created_(created) {}
+  ~CreatedByLock() {
+    std::error_code ec;
+    if (created_ && !committed_ && std::filesystem::is_regular_file(path_, ec) &&
+        std::filesystem::file_size(path_, ec) == 0)
+      std::filesystem::remove(path_, ec);
+  }
+  CreatedByLock(const CreatedByLock&) = delete;
+  CreatedByLock& operator=(const CreatedByLock&) = delete;
+  void committed() { committed_ = true; }
+
+ private:
+  std::string path_;
+  bool created_, committed_ = false;
+};
+
+}  // namespace
+
 int run_library_merge(const std::string& out, const std::vector<std::string>& shards) {
-  if (std::filesystem::exists(out)) throw FileError(out, InputError("", "exists; merge into a new file"));
+  // OUT's lock, as `library` takes it (library/library_lock.hpp): a merge
+  // into a library a run is writing is refused, and no run starts on OUT
+  // while it is merged. The lock creates OUT empty; an empty OUT (a killed
+  // merge's, or a run's that wrote nothing) is no library, and is replaced.
+  check_replaceable(out);  // before the lock creates it
+  const bool existed = std::filesystem::exists(out);
+  LibraryLock lock = LibraryLock::of_path(out, "merge into another file");
+  CreatedByLock created(out, !existed);
+  if (std::filesystem::file_size(out) > 0) throw FileError(out, InputError("", "exists; merge into a new file"));
+  // A killed merge's temporary, and its journal: under the lock, no merge is writing them.
+  remove_stale_temporaries(out, kSqliteCompanions);
   Meta merged;
   std::set<std::size_t> covered;  // 1-based shard numbers
   for (const std::string& shard : shards) {
@@ -35,7 +75,9 @@ int run_library_merge(const std::string& out, const std::vector<std::string>& sh
   merged["shards"] = complete ? "[1]" : json(covered).dump();
   if (complete) merged["shard_count"] = "1";
 
-  // Written beside, then renamed (base/replace_file.hpp): an interrupted merge leaves no OUT.
+  // Written beside, then renamed (base/replace_file.hpp): an interrupted
+  // merge leaves no library at OUT, only the lock's empty file and its
+  // temporary, which the next merge removes.
   Replacement file(out);
   std::int64_t rows = 0;
   {
@@ -55,7 +97,11 @@ int run_library_merge(const std::string& out, const std::vector<std::string>& sh
     total.step();
     rows = total.integer(0);
   }
+  // The lock moves to the merged file before it takes OUT's name.
+  LibraryLock merged_lock = LibraryLock::of_descriptor(file.fd(), out);
   file.commit();
+  created.committed();
+  lock = std::move(merged_lock);
   std::cerr << "library-merge: " << shards.size() << " files, " << rows << " assignments, shards "
             << json(covered).dump() << " of " << count << (complete ? " (complete)" : "") << "\n";
   return 0;

@@ -19,7 +19,7 @@ namespace {
 }
 
 // Takes the lock on `fd` or refuses the run: another one holds it.
-void lock_or_refuse(int fd, const std::string& path) {
+void lock_or_refuse(int fd, const std::string& path, const std::string& instead) {
   while (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     if (errno == EINTR) continue;
     const int error = errno;
@@ -27,7 +27,7 @@ void lock_or_refuse(int fd, const std::string& path) {
     errno = error;
     if (error != EWOULDBLOCK) fail(path, "cannot be locked");
     throw FileError(path, InputError("", "is being written by another run, which holds its lock; wait for it to "
-                                         "end, or use another --out"));
+                                         "end, or " + instead));
   }
 }
 
@@ -40,13 +40,13 @@ bool is_named(int fd, const std::string& path) {
 
 }  // namespace
 
-LibraryLock LibraryLock::of_path(const std::string& path) {
+LibraryLock LibraryLock::of_path(const std::string& path, const std::string& instead) {
   // A rename can only come from the run that holds the lock, and each one
   // ends that run's writing, so a few attempts suffice.
   for (int attempt = 0;; ++attempt) {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CREAT | O_CLOEXEC, 0666);
     if (fd < 0) fail(path, "cannot be written");
-    lock_or_refuse(fd, path);
+    lock_or_refuse(fd, path, instead);
     if (is_named(fd, path)) return LibraryLock(fd);
     ::close(fd);
     if (attempt == 100) throw FileError(path, InputError("", "cannot be locked: it keeps being replaced"));
@@ -56,7 +56,7 @@ LibraryLock LibraryLock::of_path(const std::string& path) {
 LibraryLock LibraryLock::of_descriptor(int fd, const std::string& path) {
   const int own = ::fcntl(fd, F_DUPFD_CLOEXEC, 0);
   if (own < 0) fail(path, "cannot be locked");
-  lock_or_refuse(own, path);
+  lock_or_refuse(own, path, "use another --out");
   return LibraryLock(own);
 }
 

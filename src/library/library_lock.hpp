@@ -19,7 +19,8 @@ class LibraryLock {
  public:
   LibraryLock() = default;
   // The lock on the file at `path`, created empty when there is none.
-  static LibraryLock of_path(const std::string& path);
+  // `instead` ends the refusal: what the user may do instead of waiting.
+  static LibraryLock of_path(const std::string& path, const std::string& instead = "use another --out");
   // The lock on an open file nobody else can have locked yet (a
   // replacement's temporary), to hold once it is renamed to `path`.
   static LibraryLock of_descriptor(int fd, const std::string& path);
