@@ -113,8 +113,8 @@ fcregions_module(tradeoff
   PUBLIC_HEADERS tradeoff.hpp
   DEPENDS pipeline)
 fcregions_module(library
-  SOURCES library/library.cpp library/library_json.cpp
-  HEADERS library/library_json.hpp
+  SOURCES library/library.cpp library/library_json.cpp library/library_options.cpp
+  HEADERS library/library_json.hpp library/library_options.hpp
   PUBLIC_HEADERS library.hpp
   DEPENDS pipeline)
 if(FCREGIONS_FIGURES)

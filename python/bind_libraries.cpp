@@ -8,7 +8,6 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -21,6 +20,7 @@
 #include "fcregions/problem.hpp"
 #include "fcregions/result.hpp"
 #include "library/library_json.hpp"
+#include "library/library_options.hpp"
 #include "model/problem_json.hpp"
 #include "shared.hpp"
 
@@ -29,9 +29,10 @@ namespace py = pybind11;
 namespace fcregions::python {
 namespace {
 
-// Enumerating more assignments would take more memory than a library run
-// should; the same limit as the CLI's `library` (src/cli/cmd_library.cpp).
-constexpr std::uint64_t kMaxAssignments = 10'000'000;
+// A rule of library/library_options.hpp, the CLI's own: its message, after the argument's name.
+void check(const std::string& field, const std::string& error) {
+  if (!error.empty()) throw InputError(field, error);
+}
 
 // The options of a library run, checked as the CLI checks its own.
 struct LibraryRun {
@@ -41,22 +42,15 @@ struct LibraryRun {
 
 LibraryRun library_run(const Problem& object, std::size_t fingers, std::optional<double> friction,
                        const std::string& method, unsigned jobs, const std::string& shard) {
-  if (fingers < 1) throw InputError("fingers", "must be at least 1");
-  if (assignment_count(object.polygon.size(), fingers) > kMaxAssignments)
-    throw InputError("fingers", std::to_string(fingers) + " fingers on " + std::to_string(object.polygon.size()) +
-                                    " edges make more than " + std::to_string(kMaxAssignments) + " assignments");
+  check("fingers", fingers_error(fingers, object.polygon.size()));
+  check("method", method_error(method));
+  if (friction) check("friction", friction_error(*friction));
+  check("shard", shard_error(shard));
   LibraryRun run;
-  const std::optional<Method> m = method_from_string(method);
-  if (!m) throw InputError("method", "'" + method + "' is not one of heuristic, optimize, lp, global");
-  run.options.method = *m;
-  if (friction && (!std::isfinite(*friction) || *friction < 0 || *friction > kMaxFriction))
-    throw InputError("friction", "must be a number from 0 to " + std::to_string(static_cast<int>(kMaxFriction)) +
-                                     " (the largest friction a problem accepts)");
+  run.options.method = *method_from_string(method);
   run.options.friction = friction;
   run.options.jobs = jobs;
-  const std::optional<Shard> s = shard_from_string(shard);
-  if (!s) throw InputError("shard", "'" + shard + "' is not I/K with 1 <= I <= K");
-  run.shard = *s;
+  run.shard = *shard_from_string(shard);
   return run;
 }
 
@@ -69,10 +63,9 @@ using LibraryLines = std::pair<std::vector<std::string>, std::vector<Assignment>
 LibraryLines library_lines(const ProblemPtr& object_ptr, std::size_t fingers, std::optional<double> friction,
                            const std::string& method, unsigned jobs, const std::string& shard,
                            const std::string& details_name, std::optional<double> min_quality) {
+  check("details", details_error(details_name));
+  if (min_quality) check("min_quality", min_quality_error(*min_quality));
   const std::optional<Details> details = details_from_string(details_name);
-  if (!details) throw InputError("details", "'" + details_name + "' is not one of none, summary, full");
-  if (min_quality && !(std::isfinite(*min_quality) && *min_quality >= 0))
-    throw InputError("min_quality", "must be a finite number >= 0");
   Problem object = *object_ptr;
   if (min_quality) object.min_quality = min_quality;
   const LibraryRun run = library_run(object, fingers, friction, method, jobs, shard);

@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "fcregions/library.hpp"
 #include "library/library_json.hpp"
+#include "library/library_options.hpp"
 #include "format.hpp"
 #include "library/library_store.hpp"
 #include "progress.hpp"
@@ -16,11 +17,6 @@ namespace {
 
 using nlohmann::json;
 
-// Enumerating more than this many assignments would take more memory than
-// a library run should; --shard does not help, since every shard enumerates
-// them all.
-constexpr std::uint64_t kMaxAssignments = 10'000'000;
-
 struct Options {
   LibraryOptions library;
   Shard shard;
@@ -28,13 +24,10 @@ struct Options {
 };
 
 // The options, checked by the parser one by one (main.cpp); here what
-// depends on the object: the number of assignments.
+// depends on the object: the number of assignments (library_options.hpp).
 Options parse_options(const LibraryArgs& args, const Problem& object) {
-  const std::uint64_t count = assignment_count(object.polygon.size(), args.fingers);
-  if (count > kMaxAssignments)
-    throw InputError("--fingers", std::to_string(args.fingers) + " fingers on " +
-                                      std::to_string(object.polygon.size()) + " edges make more than " +
-                                      std::to_string(kMaxAssignments) + " assignments");
+  if (const std::string error = fingers_error(args.fingers, object.polygon.size()); !error.empty())
+    throw InputError("--fingers", error);
   Options o;
   o.library.method = method_from_string(args.method).value();
   o.library.friction = args.friction;

@@ -8,7 +8,9 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "base/number_text.hpp"
 #include "fcregions/library.hpp"
+#include "library/library_options.hpp"
 #include "validators.hpp"
 #include "version.hpp"
 
@@ -55,11 +57,12 @@ CLI::Option* add_min_quality(CLI::App& command, Options& o, const std::string& h
 }
 
 // --method: one of the methods (and "all" when `with_all`).
-void add_method(CLI::App& command, std::string& method, bool with_all) {
+// `rule`, when given, checks it instead (library's: library/library_options.hpp).
+void add_method(CLI::App& command, std::string& method, bool with_all, const CLI::Validator* rule = nullptr) {
   const std::vector<std::string> names = method_names(with_all);
   std::string listed;
   for (const std::string& name : names) listed += (listed.empty() ? "" : ", ") + name;
-  command.add_option("--method", method, listed + " (default global)")->check(one_of(names));
+  command.add_option("--method", method, listed + " (default global)")->check(rule ? *rule : one_of(names));
 }
 
 // Each add_* declares one subcommand and its options.
@@ -124,7 +127,9 @@ Command add_subspaces(CLI::App& app, Options& o) {
 // library's options but --min-quality and --friction, which have no default of their own.
 void add_library_options(CLI::App& library, LibraryArgs& lib) {
   library.add_option("--fingers", lib.fingers, "number of fingers N")->required()->transform(whole_number(1));
-  add_method(library, lib.method, false);
+  // The rules Python's fcregions.library checks too (library/library_options.hpp).
+  const CLI::Validator method_rule = checked_by(method_error);
+  add_method(library, lib.method, false, &method_rule);
   library
       .add_option("--out", lib.out,
                   "FILE.jsonl (JSON Lines) or LIB.sqlite / LIB.db (SQLite, by extension), resumed when it exists "
@@ -133,11 +138,10 @@ void add_library_options(CLI::App& library, LibraryArgs& lib) {
   library.add_option("--jobs", lib.jobs, "worker threads (default 0: one per core)")
       ->transform(whole_number(0, kMaxJobs));
   library.add_option("--shard", lib.shard, "take slice I of K (1-based), e.g. 2/3")
-      ->check(accepted_by([](const std::string& s) { return shard_from_string(s).has_value(); },
-                          "I/K with 1 <= I <= K"));
+      ->check(checked_by(shard_error));
   library.add_option("--top", lib.top, "keep only the K best lines (default 0: all)")->transform(whole_number(0));
   library.add_option("--details", lib.details, "method details in each line: none, summary or full (default)")
-      ->check(one_of({"none", "summary", "full"}));
+      ->check(checked_by(details_error));
 }
 
 Command add_library(CLI::App& app, Options& o) {
@@ -148,9 +152,12 @@ Command add_library(CLI::App& app, Options& o) {
   add_library_options(*library, o.lib);
   const CLI::Option* friction =
       library->add_option("--friction", o.friction, "friction mu of every finger (default: the object's)")
-          ->check(number(0, kMaxFriction, "the largest friction a problem accepts"));
+          ->check(number_checked_by(friction_error, "NUMBER in 0.." + format_number(kMaxFriction)));
   const CLI::Option* min_quality =
-      add_min_quality(*library, o, "every grasp's Ferrari-Canny epsilon at least this (overrides min_quality)");
+      library
+          ->add_option("--min-quality", o.min_quality,
+                       "every grasp's Ferrari-Canny epsilon at least this (overrides min_quality)")
+          ->check(number_checked_by(min_quality_error, "NUMBER >= 0"));
   return {library, [&o, friction, min_quality] {
             o.lib.friction = given(friction, o.friction);
             o.lib.min_quality = given(min_quality, o.min_quality);

@@ -22,6 +22,17 @@ bool is_whole(const std::string& text) {
   return text.size() > sign && text.find_first_not_of("0123456789", sign) == std::string::npos;
 }
 
+// Reads `text` as a number into `value` (out of double's range: infinite);
+// returns "" or why it is not one.
+std::string read_number(const std::string& text, double& value) {
+  const std::size_t skip = !text.empty() && text[0] == '+' ? 1 : 0;
+  const auto [end, error] = std::from_chars(text.data() + skip, text.data() + text.size(), value);
+  if (text.size() == skip || error == std::errc::invalid_argument || end != text.data() + text.size())
+    return "'" + text + "' is not a number";
+  if (error != std::errc{}) value = text[0] == '-' ? -HUGE_VAL : HUGE_VAL;
+  return "";
+}
+
 }  // namespace
 
 CLI::Validator whole_number(std::int64_t lo, std::int64_t hi) {
@@ -48,12 +59,9 @@ CLI::Validator number(double lo, double hi, const std::string& why) {
     rule += " >= " + format_number(lo);
   if (!why.empty()) rule += " (" + why + ")";
   auto check = [lo, hi, rule](const std::string& text) -> std::string {
-    const std::size_t skip = !text.empty() && text[0] == '+' ? 1 : 0;
     double value = 0;
-    const auto [end, error] = std::from_chars(text.data() + skip, text.data() + text.size(), value);
-    if (text.size() == skip || error == std::errc::invalid_argument || end != text.data() + text.size())
-      return "'" + text + "' is not a number";
-    if (error != std::errc{} || !std::isfinite(value) || value < lo || value > hi) return rule;
+    if (const std::string error = read_number(text, value); !error.empty()) return error;
+    if (!std::isfinite(value) || value < lo || value > hi) return rule;
     return "";
   };
   const std::string range = std::isfinite(hi)   ? "NUMBER in " + format_number(lo) + ".." + format_number(hi)
@@ -78,6 +86,19 @@ CLI::Validator accepted_by(std::function<bool(const std::string&)> accepts, cons
     return accepts(text) ? "" : "'" + text + "' is not " + rule;
   };
   return CLI::Validator(check, "");
+}
+
+CLI::Validator checked_by(std::function<std::string(const std::string&)> check) {
+  return CLI::Validator([check](const std::string& text) { return check(text); }, "");
+}
+
+CLI::Validator number_checked_by(std::function<std::string(double)> check, const std::string& description) {
+  auto read_and_check = [check](const std::string& text) -> std::string {
+    double value = 0;
+    const std::string error = read_number(text, value);
+    return error.empty() ? check(value) : error;
+  };
+  return CLI::Validator(read_and_check, description);
 }
 
 CLI::Validator output_path() {

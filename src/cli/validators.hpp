@@ -31,6 +31,12 @@ CLI::Validator one_of(const std::vector<std::string>& names);
 // ("'3/2' is not I/K with 1 <= I <= K").
 CLI::Validator accepted_by(std::function<bool(const std::string&)> accepts, const std::string& rule);
 
+// A value that `check` accepts, its message the refusal: the rules the
+// front ends share (library/library_options.hpp).
+CLI::Validator checked_by(std::function<std::string(const std::string&)> check);
+// A number, read as number() reads it, that `check` accepts.
+CLI::Validator number_checked_by(std::function<std::string(double)> check, const std::string& description);
+
 // An output file's path: not empty; "-" is standard output.
 CLI::Validator output_path();
 
