@@ -38,6 +38,7 @@ __all__ = [
     "METHODS",
     "Closure",
     "InputError",
+    "PartialLibraryWarning",
     "Problem",
     "Result",
     "fc",
@@ -48,6 +49,14 @@ __all__ = [
     "solve",
     "tradeoff",
 ]
+
+class PartialLibraryWarning(UserWarning):
+    """query() of a partial library: shards missing, or lines (an
+    interrupted run, a shard, library --top), or a torn last line. The
+    message is the CLI's warning line without its "warning: " ("LIB: holds
+    shards [1] of 2: a partial library (library-merge joins the shards of a
+    run)"); the lines returned are those the library has."""
+
 
 #: The methods of solve(), as the CLI names them; "all" runs each in this order.
 METHODS: Tuple[str, ...] = tuple(_core.METHODS)
@@ -366,14 +375,17 @@ def query(
     worst quality (``quality.epsilon``) is at least this, as
     ``--min-quality`` does. Raises InputError (a ValueError) with
     the CLI's text for a file that is not an SQLite library (naming the
-    file) and for a min_length that is not finite. Releases the GIL while it
+    file) and for a min_length that is not finite. A partial library (its
+    run's shards or lines are not all there) is answered from what it holds,
+    with a PartialLibraryWarning for each of the warnings the CLI prints
+    (the same text, after the library's path). Releases the GIL while it
     reads.
     """
     wanted = [_count(edge, f"edges[{k}]") for k, edge in enumerate(edges)]
-    return [
-        json.loads(line)
-        for line in _core.query_lines(library_path, wanted, min_length, _count(top, "top"), min_quality)
-    ]
+    lines, partial = _core.query_lines(library_path, wanted, min_length, _count(top, "top"), min_quality)
+    for warning in partial:
+        warnings.warn(f"{os.fspath(library_path)}: {warning}", PartialLibraryWarning, stacklevel=3)
+    return [json.loads(line) for line in lines]
 
 
 @_strict

@@ -18,6 +18,8 @@ Json = Dict[str, Any]
 class InputError(ValueError):
     field: str
 
+class PartialLibraryWarning(UserWarning): ...
+
 class Closure(enum.IntEnum):
     NOT_FC = 0
     CRITICAL = 1

@@ -5,6 +5,7 @@ and library(details=D) equal `library --top K` and `library --details D`."""
 import json
 import math
 import sqlite3
+import warnings
 from collections import Counter
 
 import numpy as np
@@ -118,6 +119,32 @@ def test_files_that_are_not_libraries(tmp_path, libraries):
         assert str(e.value).startswith(f"{path}: ") and e.value.field == ""
     assert "is not an SQLite library (no meta table)" in str(e.value)
     assert not (tmp_path / "missing.sqlite").exists()
+
+
+def test_partial_libraries_warn_as_the_cli_does(tmp_path, libraries):
+    """A shard, a --top library and a JSON Lines file with a torn last line:
+    each warning the CLI prints is a PartialLibraryWarning with its text,
+    and the lines are the CLI's; a complete library warns of nothing."""
+    database, lines = libraries
+    shard, top = tmp_path / "shard.sqlite", tmp_path / "top.sqlite"
+    run_cli("library", TWELVE, *LIBRARY_ARGS, "--shard", "1/2", "--out", shard)
+    run_cli("library", TWELVE, *LIBRARY_ARGS, "--top", "5", "--out", top)
+    torn = tmp_path / "torn.jsonl"
+    torn.write_text("".join(json.dumps(line) + "\n" for line in lines[:-1]) + json.dumps(lines[-1])[:40])
+    for path in (shard, top, torn):
+        done = run_cli("query", path, "--top", "3", "--json")
+        cli_warnings = [line[len("warning: "):] for line in done.stderr.splitlines() if line.startswith("warning: ")]
+        assert cli_warnings, done.stderr  # the CLI does warn of these
+        with pytest.warns(fcregions.PartialLibraryWarning) as caught:
+            answer = fcregions.query(path, top=3)
+        assert [str(w.message) for w in caught] == cli_warnings
+        assert all(w.filename == __file__ for w in caught)  # the caller's line, not the package's
+        assert [without_seconds(line) for line in answer] == [
+            without_seconds(json.loads(line)) for line in done.stdout.splitlines()]
+    assert str(caught[0].message).startswith(f"{torn}: holds {len(lines) - 1} of the {len(lines)} assignments")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert len(fcregions.query(database, top=3)) == 3
 
 
 def test_bad_arguments_name_their_field(libraries):
