@@ -33,6 +33,8 @@ here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d "${TMPDIR:-/tmp}/fcregions-bench-formats.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 cd "$work"
+echo "machine: $(nproc) cores, $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1);" \
+  "load average at the start $(cut -d ' ' -f 1-3 /proc/loadavg)"
 /usr/bin/python3 "$here/make_star_object.py" 100 star100.json
 args=(library star100.json --fingers 4 --jobs 2 ${shard:+--shard "$shard"})
 

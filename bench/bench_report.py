@@ -332,6 +332,20 @@ def library_section(runs, cores):
             f"{one['wall'] / two['wall']:.2f} on {cores} cores.\n")
 
 
+def kept_formats_section(results):
+    """The "Library formats" section of the results file as it is: it is
+    measured by bench/bench_library_formats.sh (minutes per format, too long
+    for this report's run) and written by hand, so a report keeps it."""
+    if not results.exists():
+        return ""
+    text = results.read_text()
+    start = text.find("\n## Library formats\n")
+    if start < 0:
+        return ""
+    end = text.find("\n## ", start + 1)
+    return "\n" + text[start + 1:end if end >= 0 else len(text)].rstrip("\n") + "\n"
+
+
 def readme_table(runs, header, cores):
     sizes = [4, 8, 12, 16, 32, 64]
     near, alt, star = "nearregular-mu0.01", "alternate-mu0", "star-mu0.02"
@@ -429,7 +443,7 @@ def main():
            "## The paper's methods\n", methods_section(runs),
            "## Grasp quality and thresholds\n", quality_section(runs),
            "## Grasp library\n", library_section(runs, cores)]
-    results.write_text("\n".join(out))
+    results.write_text("\n".join(out) + kept_formats_section(results))
     print(readme_table(runs, header, cores))
 
 
