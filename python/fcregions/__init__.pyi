@@ -19,6 +19,7 @@ class InputError(ValueError):
     field: str
 
 class FileNotFoundInputError(InputError, FileNotFoundError): ...
+class PartialLibraryWarning(UserWarning): ...
 
 class Closure(enum.IntEnum):
     NOT_FC = 0

@@ -33,6 +33,17 @@ std::string exact_text(double value) {
   return (std::signbit(value) ? "-0x" : "0x") + std::string(digits, static_cast<std::size_t>(end - digits));
 }
 
+// Reads `text` as a number into `value` (out of double's range: infinite);
+// returns "" or why it is not one.
+std::string read_number(const std::string& text, double& value) {
+  const std::size_t skip = !text.empty() && text[0] == '+' ? 1 : 0;
+  const auto [end, error] = std::from_chars(text.data() + skip, text.data() + text.size(), value);
+  if (text.size() == skip || error == std::errc::invalid_argument || end != text.data() + text.size())
+    return "'" + text + "' is not a number";
+  if (error != std::errc{}) value = text[0] == '-' ? -HUGE_VAL : HUGE_VAL;
+  return "";
+}
+
 }  // namespace
 
 CLI::Validator whole_number(std::int64_t lo, std::int64_t hi) {
@@ -59,12 +70,9 @@ CLI::Validator number(double lo, double hi, const std::string& why) {
     rule += " >= " + format_number(lo);
   if (!why.empty()) rule += " (" + why + ")";
   auto check = [lo, hi, rule](std::string& text) -> std::string {
-    const std::size_t skip = !text.empty() && text[0] == '+' ? 1 : 0;
     double value = 0;
-    const auto [end, error] = std::from_chars(text.data() + skip, text.data() + text.size(), value);
-    if (text.size() == skip || error == std::errc::invalid_argument || end != text.data() + text.size())
-      return "'" + text + "' is not a number";
-    if (error != std::errc{} || !std::isfinite(value) || value < lo || value > hi) return rule;
+    if (const std::string error = read_number(text, value); !error.empty()) return error;
+    if (!std::isfinite(value) || value < lo || value > hi) return rule;
     text = exact_text(value);
     return "";
   };
@@ -90,6 +98,21 @@ CLI::Validator accepted_by(std::function<bool(const std::string&)> accepts, cons
     return accepts(text) ? "" : "'" + text + "' is not " + rule;
   };
   return CLI::Validator(check, "");
+}
+
+CLI::Validator checked_by(std::function<std::string(const std::string&)> check) {
+  return CLI::Validator([check](const std::string& text) { return check(text); }, "");
+}
+
+CLI::Validator number_checked_by(std::function<std::string(double)> check, const std::string& description) {
+  auto read_and_check = [check](std::string& text) -> std::string {
+    double value = 0;
+    if (const std::string error = read_number(text, value); !error.empty()) return error;
+    if (const std::string error = check(value); !error.empty()) return error;
+    if (std::isfinite(value)) text = exact_text(value);  // as number() does
+    return "";
+  };
+  return CLI::Validator(read_and_check, description);
 }
 
 CLI::Validator output_path() {
