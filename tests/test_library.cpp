@@ -82,6 +82,11 @@ const std::string k12gon = shipped_problem("regular-12gon.json");
 // down, as under the sanitizers, where every run costs ten times as much.
 std::size_t library_fingers() { return test::case_scale < 1 ? 3 : 4; }
 
+// The fingers of the --min-quality libraries: three (364 assignments, 180
+// pruned); two (78, 60 pruned, 6 with regions at q = 0.05) when the cases
+// are scaled down.
+std::size_t quality_fingers() { return test::case_scale < 1 ? 2 : 3; }
+
 std::string library_command(const std::string& extra) {
   return "library " + k12gon + " --fingers " + std::to_string(library_fingers()) + " --method " + kMethod + " " +
          extra;
@@ -441,17 +446,22 @@ TEST_CASE("library --min-quality q: every line records q, every found line has q
   const Problem object = load_object(k12gon);
   const double q = 0.05;
   const std::string file = (dir / "q.jsonl").string();
-  const std::string command = "library " + k12gon + " --fingers 3 --method heuristic";
+  const std::size_t fingers = quality_fingers();
+  const std::string by_heuristic = " --fingers " + std::to_string(fingers) + " --method heuristic";
+  const std::string command = "library " + k12gon + by_heuristic;
   static const test::CliRun run = run_cli(command + " --min-quality 0.05 --out " + file);
   INFO(run.err);
   REQUIRE(run.status == 0);
   static const std::string original = slurp(file);
   const std::vector<std::string> lines = lines_of(original);
-  REQUIRE(lines.size() == binomial(12 + 3 - 1, 3));
+  REQUIRE(lines.size() == binomial(12 + fingers - 1, fingers));
   // Some assignments keep q and some do not (the 12-gon with mu = 0.3).
   const std::size_t found = check_quality_lines(object, lines, q);
   CHECK(found > 0);
-  CHECK(found < lines.size() - 180);  // 180 of the 364 are pruned
+  const std::size_t pruned = static_cast<std::size_t>(
+      std::count_if(lines.begin(), lines.end(), [](const std::string& l) { return json::parse(l).at("pruned") == true; }));
+  CHECK(pruned == (fingers == 3 ? 180 : 60));
+  CHECK(found < lines.size() - pruned);
 
   SECTION("global, on two fingers") {
     const test::CliRun global = run_cli("library " + k12gon + " --fingers 2 --min-quality 0.1");
@@ -464,14 +474,14 @@ TEST_CASE("library --min-quality q: every line records q, every found line has q
     j["min_quality"] = q;
     const std::string object_file = (dir / "regular-12gon.json").string();
     std::ofstream(object_file) << j.dump();
-    const test::CliRun from_file = run_cli("library " + object_file + " --fingers 3 --method heuristic");
+    const test::CliRun from_file = run_cli("library " + object_file + by_heuristic);
     CHECK(from_file.status == 0);
     CHECK(without_seconds(from_file.out) == without_seconds(original));
     // Another torque scale is another run: its epsilons are of other wrenches.
     j.erase("min_quality");
     j["torque_scale"] = 0.2;
     std::ofstream(object_file) << j.dump();
-    const test::CliRun rho = run_cli("library " + object_file + " --fingers 3 --method heuristic --min-quality 0.05 "
+    const test::CliRun rho = run_cli("library " + object_file + by_heuristic + " --min-quality 0.05 "
                                      "--out " + file);
     CHECK(rho.status == 2);
     CHECK(std::count(rho.err.begin(), rho.err.end(), '\n') == 1);
@@ -482,7 +492,7 @@ TEST_CASE("library --min-quality q: every line records q, every found line has q
     std::ofstream(object_file) << j.dump();
     // --min-quality overrides it.
     const test::CliRun overridden =
-        run_cli("library " + object_file + " --fingers 3 --method heuristic --min-quality 0.02");
+        run_cli("library " + object_file + by_heuristic + " --min-quality 0.02");
     CHECK(overridden.status == 0);
     check_quality_lines(object, lines_of(overridden.out), 0.02);
   }
@@ -490,7 +500,7 @@ TEST_CASE("library --min-quality q: every line records q, every found line has q
   SECTION("the same q resumes every line; another q, or none, is refused in one line and the file kept") {
     const test::CliRun again = run_cli(command + " --min-quality 0.05 --out " + file);
     CHECK(again.status == 0);
-    CHECK_THAT(again.err, Catch::Contains("364 resumed, 0 solved"));
+    CHECK_THAT(again.err, Catch::Contains(std::to_string(lines.size()) + " resumed, 0 solved"));
     for (const char* other : {"", " --min-quality 0.1", " --min-quality 0"}) {
       INFO("other: '" << other << "'");
       const test::CliRun refused = run_cli(command + other + " --out " + file);
@@ -551,13 +561,15 @@ TEST_CASE("library --min-quality q: every line records q, every found line has q
 TEST_CASE("an SQLite library records min_quality in meta: another q is refused, an old meta means 0, query filters",
           "[library][quality]") {
   const fs::path dir = test::scratch_dir("library-quality-sqlite");
-  const std::string command = "library " + k12gon + " --fingers 3 --method heuristic";
+  const std::size_t fingers = quality_fingers();
+  const std::string command = "library " + k12gon + " --fingers " + std::to_string(fingers) + " --method heuristic";
   const std::string db = (dir / "q.sqlite").string(), jsonl = (dir / "q.jsonl").string();
   REQUIRE(run_cli(command + " --min-quality 0.05 --out " + db).status == 0);
   REQUIRE(run_cli(command + " --min-quality 0.05 --out " + jsonl).status == 0);
   const test::CliRun again = run_cli(command + " --min-quality 0.05 --out " + db);
   CHECK(again.status == 0);
-  CHECK_THAT(again.err, Catch::Contains("364 resumed, 0 solved"));
+  CHECK_THAT(again.err,
+             Catch::Contains(std::to_string(binomial(12 + fingers - 1, fingers)) + " resumed, 0 solved"));
   const test::CliRun refused = run_cli(command + " --out " + db);
   CHECK(refused.status == 2);
   CHECK(std::count(refused.err.begin(), refused.err.end(), '\n') == 1);
