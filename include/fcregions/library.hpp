@@ -101,9 +101,12 @@ std::vector<LibraryEntry> solve_library(const Problem& object, const std::vector
 
 // The streaming form that solve_library is built on, for libraries too
 // large to hold: solves assignment(k) for every k < count, in that order of
-// starting, and hands each entry with its k to `on_done`, one at a time
-// (calls never overlap), in completion order; nothing is kept. `assignment`
-// may be called from any worker thread, one call at a time per k.
+// starting, and hands each entry with its k to `on_done` on the worker that
+// solved it, in completion order; nothing is kept. Calls of `on_done` may
+// overlap (one per worker): what it shares, it serialises itself, so that
+// the work of turning an entry into output runs on every worker at once.
+// `assignment` may be called from any worker thread, one call at a time
+// per k.
 void solve_each(const Problem& object, std::size_t count, const std::function<Assignment(std::size_t)>& assignment,
                 const LibraryOptions& options, const std::function<void(std::size_t, LibraryEntry&&)>& on_done);
 

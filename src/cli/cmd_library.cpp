@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <iostream>
+#include <mutex>
 
 #include "commands.hpp"
 #include "fcregions/library.hpp"
@@ -67,18 +68,24 @@ int run_library(const LibraryArgs& args) {
 
   Tally tally = resumed.tally;
   std::vector<std::string> uncertified;  // fresh results that failed their certificate: never written
+  std::mutex mutex;                      // guards the store, the tally, the progress and uncertified
   {
     Progress progress(todo.size());
     solve_each(
         object, todo.size(), [&](std::size_t k) { return assignment_at(todo[k], n, args.fingers); }, options.library,
         [&](std::size_t k, LibraryEntry&& entry) {
+          // The line is made on the worker, outside the lock: of what a
+          // worker does for an assignment, only the store's part is serial.
+          const bool failed = entry.result.failed_certificate();
+          const json line = failed ? json(entry.edges) : to_json(entry, object, options.details);
+          const std::string text = line.dump();
+          const std::lock_guard<std::mutex> lock(mutex);
           progress.step();
-          if (entry.result.failed_certificate()) {
-            uncertified.push_back(json(entry.edges).dump());
+          if (failed) {
+            uncertified.push_back(text);
             return;
           }
-          const json line = to_json(entry, object, options.details);
-          store->add(todo[k], line, line.dump());
+          store->add(todo[k], line, text);
           tally.add(entry.pruned, to_string(entry.result.status));
         });
   }

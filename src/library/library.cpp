@@ -144,14 +144,12 @@ LibraryEntry solve_assignment(const Problem& object, const Assignment& edges, co
 void solve_each(const Problem& object, std::size_t count, const std::function<Assignment(std::size_t)>& assignment,
                 const LibraryOptions& options, const std::function<void(std::size_t, LibraryEntry&&)>& on_done) {
   std::atomic<std::size_t> next{0};
-  std::mutex mutex;  // guards on_done and failure
+  std::mutex mutex;  // guards failure
   std::exception_ptr failure;
   auto work = [&] {
     for (std::size_t k = next++; k < count; k = next++) {
       try {
-        LibraryEntry entry = solve_assignment(object, assignment(k), options);
-        const std::lock_guard<std::mutex> lock(mutex);
-        on_done(k, std::move(entry));
+        on_done(k, solve_assignment(object, assignment(k), options));
       } catch (...) {
         const std::lock_guard<std::mutex> lock(mutex);
         if (!failure) failure = std::current_exception();
@@ -181,11 +179,14 @@ std::vector<LibraryEntry> solve_library(const Problem& object, const std::vector
                                         const LibraryOptions& options,
                                         const std::function<void(const LibraryEntry&)>& on_done) {
   std::vector<LibraryEntry> entries(assignments.size());
+  std::mutex mutex;  // on_done's calls never overlap
   solve_each(
       object, assignments.size(), [&](std::size_t k) { return assignments[k]; }, options,
       [&](std::size_t k, LibraryEntry&& entry) {
-        entries[k] = std::move(entry);
-        if (on_done) on_done(entries[k]);
+        entries[k] = std::move(entry);  // each k once: no two workers write one element
+        if (!on_done) return;
+        const std::lock_guard<std::mutex> lock(mutex);
+        on_done(entries[k]);
       });
   std::sort(entries.begin(), entries.end(), [](const LibraryEntry& a, const LibraryEntry& b) {
     return ranks_before(rank_key(a), rank_key(b));
