@@ -82,7 +82,7 @@ target_include_directories(fcregions_python PRIVATE ${GLPK_INCLUDE_DIR})
 target_link_libraries(fcregions_python PRIVATE fcregions_library_stores fcregions::fcregions fcregions_internal ${GLPK_LIBRARY}
                                                SQLite::SQLite3)
 
-set(package_files __init__.py __init__.pyi _plot.py dask.py py.typed)
+set(package_files __init__.py __init__.pyi _outline.py _plot.py dask.py outline.py py.typed)
 foreach(file IN LISTS package_files)
   configure_file(fcregions/${file} ${package_dir}/${file} COPYONLY)
 endforeach()
@@ -116,7 +116,7 @@ if(FCREGIONS_BUILD_TESTS)
     fcregions_require(found ${package})
   endforeach()
   # One ctest test per file, so they run in parallel and each has its own time limit.
-  foreach(name problem solve results random fc library query tradeoff dask plot install exact_needles field_typos)
+  foreach(name problem solve results random fc library query tradeoff dask plot install exact_needles field_typos outline)
     add_test(NAME python_${name}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${name}.py)

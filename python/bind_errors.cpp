@@ -1,3 +1,4 @@
+// fcregions.ClosedRingWarning: a closed ring's repeated vertex dropped;
 // fcregions.InputError: bad input, a ValueError with the field path in
 // `field`, raised for every InputError (and FileInputError) thrown below;
 // fcregions.FileNotFoundInputError, an InputError and a FileNotFoundError,
@@ -29,6 +30,8 @@ namespace {
 // fcregions.InputError and fcregions.FileNotFoundInputError.
 py::handle input_error_type;
 py::handle file_not_found_type;
+// fcregions.ClosedRingWarning.
+py::handle closed_ring_warning_type;
 
 void raise_input_error(const std::string& message, const std::string& field) {
   py::object error = input_error_type(message);
@@ -68,6 +71,10 @@ class FileNotFoundInputError(InputError, FileNotFoundError):
 
 }  // namespace
 
+void warn_closed_ring(const std::string& message) {
+  if (PyErr_WarnEx(closed_ring_warning_type.ptr(), message.c_str(), 1) != 0) throw py::error_already_set();
+}
+
 void bind_errors(py::module_& m) {
   // Never freed, as every Python object a module keeps for its lifetime (see loads()).
   auto* input_error = new py::exception<InputError>(m, "InputError", PyExc_ValueError);
@@ -79,6 +86,16 @@ void bind_errors(py::module_& m) {
   // Kept for the module's lifetime, as InputError is.
   file_not_found_type = file_not_found_class(*input_error).release();
   m.attr("FileNotFoundInputError") = file_not_found_type;
+  // Kept for the module's lifetime, as InputError is.
+  closed_ring_warning_type = PyErr_NewExceptionWithDoc(
+      "fcregions.ClosedRingWarning",
+      "A polygon given as a closed ring (its last vertex the first again, as\n"
+      "shapely's exterior.coords and OpenCV's and scikit-image's contours\n"
+      "are): the repeated vertex was dropped, nothing else changed. The\n"
+      "message is the CLI's note without its 'note: '.",
+      PyExc_UserWarning, nullptr);
+  if (!closed_ring_warning_type) throw py::error_already_set();
+  m.attr("ClosedRingWarning") = closed_ring_warning_type;
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);

@@ -80,13 +80,16 @@ py::object loads(const json& j) {
   return (*json_loads)(dump(j));
 }
 
-Problem parse(const json& j, const std::string& name, Kind kind) {
-  return kind == Kind::problem ? parse_problem(j, name) : parse_object(j, name);
+Problem parse(const json& j, const std::string& name, Kind kind, const std::string& file) {
+  ReadNotes notes;
+  Problem p = kind == Kind::problem ? parse_problem(j, name, &notes) : parse_object(j, name, &notes);
+  if (notes.closed_ring) warn_closed_ring((file.empty() ? "" : file + ": ") + "polygon: " + *notes.closed_ring);
+  return p;
 }
 
 ProblemPtr load(const std::filesystem::path& path, Kind kind) {
   return std::make_shared<Problem>(with_file(
-      path, [&](const std::string& file) { return parse(read_json_file(file), path.stem().string(), kind); }));
+      path, [&](const std::string& file) { return parse(read_json_file(file), path.stem().string(), kind, file); }));
 }
 
 ProblemPtr problem_from_text(const std::string& text) {

@@ -91,7 +91,14 @@ pybind11::array_t<double> rows_array(std::size_t n, Row row) {
 // A problem, or an object (a problem whose fingers are ignored, library.hpp).
 enum class Kind { problem, object };
 
-Problem parse(const nlohmann::json& j, const std::string& name, Kind kind);
+// Reads a problem or object. What reading changed (a closed ring's
+// repeated vertex dropped) is said once as a fcregions.ClosedRingWarning,
+// its text "FILE: polygon: ..." (`file` empty: "polygon: ...").
+Problem parse(const nlohmann::json& j, const std::string& name, Kind kind, const std::string& file = "");
+
+// Issues a fcregions.ClosedRingWarning (bind_errors.cpp) with this text;
+// throws error_already_set when warnings are errors.
+void warn_closed_ring(const std::string& message);
 
 // Reads a problem or object file; an InputError becomes a FileInputError
 // naming the file.

@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 #include <cfloat>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "fcregions/problem.hpp"
@@ -275,4 +276,32 @@ TEST_CASE("an unknown field anywhere in a problem is an error naming its path, t
     CAPTURE(text);
     CHECK_THROWS_WITH(parse_problem_text(text, "t"), message);
   }
+}
+
+TEST_CASE("a closed ring loses its repeated last vertex, said once; a last vertex merely near the first stays") {
+  json closed = square();
+  closed["polygon"].push_back({-1, -1});  // shapely's exterior.coords, OpenCV's and scikit-image's contours
+  ReadNotes notes;
+  const Problem p = parse_problem(closed, "t", &notes);
+  CHECK(to_json(p) == to_json(parse_problem(square(), "t")));  // everything else unchanged
+  REQUIRE(notes.closed_ring);
+  CHECK(*notes.closed_ring ==
+        "the last vertex (4) repeats vertex 0 (a closed ring): it is dropped, leaving 4 vertices");
+  ReadNotes none;
+  parse_problem(square(), "t", &none);
+  CHECK_FALSE(none.closed_ring);
+  // The edge indices are those of the open ring: the closing edge 4 is gone.
+  closed["fingers"] = {1, 4};
+  CHECK(rejection(closed).second == "fingers[1]: 4 is out of range (the polygon has 4 edges)");
+  // A last vertex one ulp away is a real (short) fifth edge, valid as before.
+  json near = square();
+  near["polygon"].push_back({-1, std::nextafter(-1.0, 0.0)});
+  ReadNotes kept;
+  CHECK(parse_problem(near, "t", &kept).polygon.size() == 5);
+  CHECK_FALSE(kept.closed_ring);
+  // Only the one repeat goes: a ring closed twice still has a zero-length edge.
+  json twice = closed;
+  twice["fingers"] = {1, 3};
+  twice["polygon"].push_back({-1, -1});
+  CHECK(rejection(twice).second == "polygon: edge 4 has zero length (vertices 0 and 4 coincide)");
 }

@@ -27,7 +27,7 @@ from typing import Any, Callable, List, Optional, Sequence, Tuple, Union
 import numpy as np
 
 from . import _core
-from ._core import FileNotFoundInputError, InputError, Problem, Result
+from ._core import ClosedRingWarning, FileNotFoundInputError, InputError, Problem, Result
 
 __version__: str = _core.__version__
 
@@ -36,6 +36,7 @@ for _public in (InputError, Problem, Result):
 
 __all__ = [
     "METHODS",
+    "ClosedRingWarning",
     "Closure",
     "FileNotFoundInputError",
     "InputError",
@@ -408,3 +409,11 @@ def plot(result: Union[Result, dict], problem: Problem, ax: Any = None, *, cones
     from ._plot import plot as draw
 
     return draw(result, problem, ax, cones=cones)
+
+
+# Problem.from_contour and Problem.from_shapely (fcregions.outline, whose
+# code imports shapely, svgelements and scikit-image only when a call needs them).
+from . import _outline  # noqa: E402
+
+Problem.from_contour = staticmethod(_outline.from_contour)
+Problem.from_shapely = staticmethod(_outline.from_shapely)

@@ -18,6 +18,7 @@ Json = Dict[str, Any]
 class InputError(ValueError):
     field: str
 
+class ClosedRingWarning(UserWarning): ...
 class FileNotFoundInputError(InputError, FileNotFoundError): ...
 class PartialLibraryWarning(UserWarning): ...
 
@@ -48,6 +49,24 @@ class Problem:
     def from_json(text: str, name: str = ...) -> Problem: ...
     @staticmethod
     def from_dict(d: Json, name: str = ...) -> Problem: ...
+    @staticmethod
+    def from_contour(
+        points: npt.ArrayLike,
+        *,
+        tolerance: Optional[float] = ...,
+        fingers: Optional[Sequence[Union[int, Json]]] = ...,
+        friction: float = ...,
+        center_of_mass: Optional[npt.ArrayLike] = ...,
+        name: str = ...,
+        scale: float = ...,
+        flip_y: bool = ...,
+        meta: Any = ...,
+        **problem_args: Any,
+    ) -> Problem: ...
+    @staticmethod
+    def from_shapely(
+        polygon: Any, *, tolerance: Optional[float] = ..., center_of_mass: Optional[npt.ArrayLike] = ..., **kwargs: Any
+    ) -> Problem: ...
     def to_json(self, indent: Optional[int] = ...) -> str: ...
     def to_dict(self) -> Json: ...
     @property

@@ -17,8 +17,8 @@ import fcregions
 from conftest import ROOT, run_cli
 
 # What the package holds, however it was installed (python/CMakeLists.txt, setup.py).
-FILES = ["__init__.py", "__init__.pyi", "_core" + importlib.machinery.EXTENSION_SUFFIXES[0], "_plot.py", "dask.py",
-         "py.typed"]
+FILES = ["__init__.py", "__init__.pyi", "_core" + importlib.machinery.EXTENSION_SUFFIXES[0], "_outline.py", "_plot.py",
+         "dask.py", "outline.py", "py.typed"]
 
 
 def project_version() -> str:

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "read_input.hpp"
 #include "closure/closure_model.hpp"
 #include "pipeline/size_limits.hpp"
 #include "quality/quality.hpp"
@@ -119,7 +120,7 @@ int exit_status(const std::vector<json>& checked) {
 
 int run_check(const std::string& problem_file, const std::string& result_file, std::optional<double> min_quality,
               bool as_json) {
-  const Problem problem = with_file(problem_file, load_problem);
+  const Problem problem = read_problem(problem_file);
   // Without --min-quality, the problem's own threshold, when it sets one.
   if (!min_quality && problem.min_quality && *problem.min_quality > 0) min_quality = problem.min_quality;
   if (auto why = size_limits::closure_refusal(problem))

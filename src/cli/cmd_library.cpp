@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "read_input.hpp"
 #include "fcregions/library.hpp"
 #include "library/library_json.hpp"
 #include "library/library_options.hpp"
@@ -40,7 +41,7 @@ Options parse_options(const LibraryArgs& args, const Problem& object) {
 }  // namespace
 
 int run_library(const LibraryArgs& args) {
-  Problem object = with_file(args.object_file, load_object);
+  Problem object = read_object(args.object_file);
   // Only a q that differs from the object's changes it: the SQLite meta
   // records the object, and `--min-quality 0` is the same run as none.
   if (args.min_quality && *args.min_quality != object.min_quality.value_or(0.0)) object.min_quality = args.min_quality;

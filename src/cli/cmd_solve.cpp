@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "read_input.hpp"
 #include "fcregions/figure.hpp"
 #include "io/result_json.hpp"
 #include "fcregions/solve.hpp"
@@ -90,7 +91,7 @@ int run_solve(const SolveArgs& args) {
   // Standard output holds one document: the result file or the summary.
   if (args.out == "-" && args.json)
     throw InputError("--json", "cannot share standard output with --out - (the result file); give --out a file");
-  Problem problem = with_file(args.problem_file, load_problem);
+  Problem problem = read_problem(args.problem_file);
   if (args.min_quality) problem.min_quality = args.min_quality;
   if (!args.out.empty()) check_output(args.out);  // refused before solving: --out /dev/stdout
   std::vector<Method> methods;

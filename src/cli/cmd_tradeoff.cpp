@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "read_input.hpp"
 #include "fcregions/figure.hpp"
 #include "fcregions/tradeoff.hpp"
 #include "format.hpp"
@@ -30,7 +31,7 @@ int run_tradeoff(const std::string& problem_file, long long points, const std::s
   const Method method = method_from_string(method_name).value();  // --points and --method: checked by the parser
   const std::string out = out_file.empty() ? "-" : out_file;
   check_output(out);  // refused before solving: --out /dev/stdout
-  const Problem problem = with_file(problem_file, load_problem);
+  const Problem problem = read_problem(problem_file);
   const Tradeoff curve = with_file(problem_file, [&](const std::string&) {
     return tradeoff_curve(problem, method, static_cast<std::size_t>(points));
   });

@@ -10,16 +10,20 @@ namespace fcregions {
 
 using nlohmann::json;
 
-Problem parse_object(json j, const std::string& default_name) {
+Problem parse_object(json j, const std::string& default_name, ReadNotes* notes) {
   if (!j.is_object()) throw InputError("", "the object must be a JSON object");
   // The loader wants at least one valid finger; the object's own are ignored.
   j["fingers"] = json::array({{{"edge", 0}}});
-  Problem object = parse_problem(j, default_name);
+  Problem object = parse_problem(j, default_name, notes);
   object.fingers.clear();
   return object;
 }
 
 Problem load_object(const std::string& path) { return parse_object(read_json_file(path), file_stem(path)); }
+
+Problem load_object(const std::string& path, ReadNotes& notes) {
+  return parse_object(read_json_file(path), file_stem(path), &notes);
+}
 
 namespace {
 

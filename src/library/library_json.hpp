@@ -7,11 +7,15 @@
 #include <string>
 
 #include "fcregions/library.hpp"
+#include "model/problem_json.hpp"
 
 namespace fcregions {
 
 // An object from its JSON value (see load_object).
-Problem parse_object(nlohmann::json j, const std::string& default_name);
+// What it changed goes to `notes`, when given (model/problem_json.hpp).
+Problem parse_object(nlohmann::json j, const std::string& default_name, ReadNotes* notes = nullptr);
+// load_object, with what it changed in `notes`.
+Problem load_object(const std::string& path, ReadNotes& notes);
 
 // A library line as JSON (see library_line_text), written whatever the
 // entry's certificate says: callers skip failed ones first.

@@ -38,14 +38,34 @@ const json& required_field(const json& obj, const char* key, const std::string& 
   return *j;
 }
 
-// The vertices, unchecked beyond their type (validate() checks them).
-std::vector<Vec2> vertices(const json& j) {
+std::string too_many_vertices(std::size_t n) {
+  return "has " + std::to_string(n) + " vertices; at most " + std::to_string(kMaxVertices) + " are accepted";
+}
+
+// The vertices, unchecked beyond their type (validate() checks them). A
+// closed ring, whose last vertex is the first again, loses that repeated
+// vertex (in `notes`, when given, the sentence that says so). Equal means
+// exactly equal: the rings of shapely, OpenCV and scikit-image, and an
+// SVG path's closepath, repeat the first point by copying it, and a last
+// vertex that is the first exactly was always refused (an edge of zero
+// length), so no problem that was valid reads differently. A last vertex
+// merely close to the first is a short edge of a simple polygon, valid
+// as before: dropping it would move edge n-2's end and take edge n-1
+// away, which no tolerance makes harmless to a finger placed on them.
+std::vector<Vec2> vertices(const json& j, ReadNotes* notes) {
   if (!j.is_array()) throw InputError("polygon", "must be an array of points [x, y]");
-  if (j.size() > kMaxVertices)  // before reading them all
-    throw InputError("polygon", "has " + std::to_string(j.size()) + " vertices; at most " +
-                                    std::to_string(kMaxVertices) + " are accepted");
+  if (j.size() > kMaxVertices + 1)  // before reading them all (one more: a closed ring)
+    throw InputError("polygon", too_many_vertices(j.size()));
   std::vector<Vec2> out;
   for (std::size_t i = 0; i < j.size(); ++i) out.push_back(point(j[i], index_path("polygon", i)));
+  if (out.size() > 1 && out.back() == out.front()) {
+    out.pop_back();
+    if (notes)
+      notes->closed_ring = "the last vertex (" + std::to_string(out.size()) +
+                           ") repeats vertex 0 (a closed ring): it is dropped, leaving " +
+                           std::to_string(out.size()) + " vertices";
+  }
+  if (out.size() > kMaxVertices) throw InputError("polygon", too_many_vertices(out.size()));
   return out;
 }
 
@@ -213,7 +233,7 @@ void check_expected(const json& expected) {
 
 }  // namespace
 
-Problem parse_problem(const json& j, const std::string& default_name) {
+Problem parse_problem(const json& j, const std::string& default_name, ReadNotes* notes) {
   if (!j.is_object()) throw InputError("", "the problem must be a JSON object");
   check_known_fields(j, "", kProblemFields);
   if (const json* e = optional_field(j, "expected")) check_expected(*e);
@@ -222,7 +242,7 @@ Problem parse_problem(const json& j, const std::string& default_name) {
     if (!n->is_string()) throw InputError("name", "must be a string");
     name = n->get<std::string>();
   }
-  Polygon poly(vertices(required_field(j, "polygon", "")));  // throws InputError("polygon") when not simple
+  Polygon poly(vertices(required_field(j, "polygon", ""), notes));  // throws InputError("polygon") when not simple
   Vec2 com = poly.centroid();
   if (const json* c = optional_field(j, "center_of_mass")) com = point(*c, "center_of_mass");
   double mu = 0;
@@ -279,6 +299,10 @@ std::string file_stem(const std::string& path) {
 }
 
 Problem load_problem(const std::string& path) { return parse_problem(read_json_file(path), file_stem(path)); }
+
+Problem load_problem(const std::string& path, ReadNotes& notes) {
+  return parse_problem(read_json_file(path), file_stem(path), &notes);
+}
 
 Problem parse_problem_text(const std::string& text, const std::string& default_name) {
   return parse_problem(parse_json_text(text), default_name);
