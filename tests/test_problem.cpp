@@ -278,7 +278,7 @@ TEST_CASE("an unknown field anywhere in a problem is an error naming its path, t
   }
 }
 
-TEST_CASE("a closed ring loses its repeated last vertex, said once; a last vertex merely near the first stays") {
+TEST_CASE("a closed ring loses its repeated last vertex and says so once (a last vertex merely near the first stays)") {
   json closed = square();
   closed["polygon"].push_back({-1, -1});  // shapely's exterior.coords, OpenCV's and scikit-image's contours
   ReadNotes notes;

@@ -550,7 +550,18 @@ def convert(args: argparse.Namespace) -> str:
     d = outline_dict(points, tolerance=tolerance, scale=args.scale, flip_y=flip, fingers=args.fingers,
                      friction=args.friction, center_of_mass=args.center_of_mass, name=name, source=source)
     _problem(dict(d))  # the library's own checks, as solve and library will read the file
-    return json.dumps(d, indent=2, sort_keys=True) + "\n"
+    return file_text(d)
+
+
+def file_text(d: Dict[str, Any]) -> str:
+    """The file's JSON: keys sorted, indented by two spaces, a point per line."""
+    points = {"polygon": d["polygon"], "center_of_mass": d["center_of_mass"]}
+    text = json.dumps({**d, **{k: f"@{k}@" for k in points}}, indent=2, sort_keys=True)
+    rows = {"polygon": "[\n    " + ",\n    ".join(json.dumps(p) for p in d["polygon"]) + "\n  ]",
+            "center_of_mass": json.dumps(d["center_of_mass"])}
+    for key, value in rows.items():
+        text = text.replace(f'"@{key}@"', value, 1)
+    return text + "\n"
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:

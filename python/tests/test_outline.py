@@ -7,6 +7,8 @@ from __future__ import annotations
 
 import json
 import math
+import os
+import runpy
 import subprocess
 import sys
 import warnings
@@ -174,6 +176,9 @@ def test_the_shipped_outlines_import_within_their_tolerance_and_solve(tmp_path, 
     measured = hausdorff_below(ring, simple, tolerance)
     assert measured <= record["max_deviation"] * (1 + 1e-12) + 1e-12  # the bound holds
     assert record["max_deviation"] <= tolerance
+    # A problem file by the schema too (the loader has read it back already).
+    jsonschema = pytest.importorskip("jsonschema")
+    jsonschema.Draft202012Validator(json.loads((ROOT / "schema" / "problem.schema.json").read_text())).validate(d)
     # The fingers are on the written polygon's edges; the problem solves.
     result = fcregions.solve(fcregions.Problem.from_dict(d))
     assert result.status == "found" and result.certified
@@ -208,8 +213,22 @@ def test_the_module_runs_as_a_command(tmp_path):
     done = subprocess.run([sys.executable, "-m", "fcregions.outline", str(OUTLINES / "pill.svg"), "--out", str(out)],
                           capture_output=True, text=True, timeout=60)
     assert done.returncode == 0, done.stderr
-    assert done.stderr.startswith(f"outline: {out}: ")
+    assert done.stderr.startswith(f"outline: {out}: ")  # and nothing before it (no runpy warning)
     assert run_cli("library", out, "--fingers", "2", "--friction", "0.5", "--details", "none").returncode == 0
+
+
+def test_the_pebble_example_runs_as_the_readme_says(tmp_path, capsys, monkeypatch):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    monkeypatch.chdir(ROOT)
+    monkeypatch.setattr(sys, "argv", ["pebble.py", str(tmp_path / "pebble.png")])
+    runpy.run_path(str(ROOT / "python" / "examples" / "pebble.py"), run_name="__main__")
+    printed = capsys.readouterr().out.splitlines()
+    # The README's numbers: 15 vertices from 216, edges 6 and 13 best, regions 2.0259 long.
+    assert printed[0].startswith("15 vertices from 216 - within 0.0779")
+    assert printed[1] == "[6, 13] found 2.0259"
+    assert (tmp_path / "pebble.png").stat().st_size > 10000
 
 
 # --- bad input ------------------------------------------------------------------------
