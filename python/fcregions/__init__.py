@@ -415,5 +415,8 @@ def plot(result: Union[Result, dict], problem: Problem, ax: Any = None, *, cones
 # code imports shapely, svgelements and scikit-image only when a call needs them).
 from . import _outline  # noqa: E402
 
-Problem.from_contour = staticmethod(_outline.from_contour)
-Problem.from_shapely = staticmethod(_outline.from_shapely)
+Problem.from_contour = staticmethod(_strict(_outline.from_contour, where="Problem.from_contour"))
+Problem.from_shapely = staticmethod(_strict(
+    _outline.from_shapely,
+    ["polygon", *(n for n in inspect.signature(_outline.from_contour).parameters if n != "points")],
+    "Problem.from_shapely"))

@@ -61,11 +61,29 @@ class Problem:
         scale: float = ...,
         flip_y: bool = ...,
         meta: Any = ...,
-        **problem_args: Any,
+        min_gap: float = ...,
+        distances: Optional[Sequence[Json]] = ...,
+        hand: Optional[Json] = ...,
+        min_quality: Optional[float] = ...,
+        torque_scale: Optional[float] = ...,
     ) -> Problem: ...
     @staticmethod
     def from_shapely(
-        polygon: Any, *, tolerance: Optional[float] = ..., center_of_mass: Optional[npt.ArrayLike] = ..., **kwargs: Any
+        polygon: Any,
+        *,
+        tolerance: Optional[float] = ...,
+        fingers: Optional[Sequence[Union[int, Json]]] = ...,
+        friction: float = ...,
+        center_of_mass: Optional[npt.ArrayLike] = ...,
+        name: str = ...,
+        scale: float = ...,
+        flip_y: bool = ...,
+        meta: Any = ...,
+        min_gap: float = ...,
+        distances: Optional[Sequence[Json]] = ...,
+        hand: Optional[Json] = ...,
+        min_quality: Optional[float] = ...,
+        torque_scale: Optional[float] = ...,
     ) -> Problem: ...
     def to_json(self, indent: Optional[int] = ...) -> str: ...
     def to_dict(self) -> Json: ...

@@ -250,15 +250,8 @@ def outline_dict(
 def _problem(d: Dict[str, Any], meta: Any = None, **problem_args: Any) -> "_core.Problem":
     if meta is not None:
         d["meta"] = meta
-    return _core.Problem(
-        d["polygon"],
-        fingers=d.get("fingers"),
-        friction=d["friction"],
-        center_of_mass=d["center_of_mass"],
-        name=d["name"],
-        meta=d["meta"],
-        **problem_args,
-    )
+    return _core.Problem(d["polygon"], fingers=d.get("fingers"), friction=d["friction"],
+                         center_of_mass=d["center_of_mass"], name=d["name"], meta=d["meta"], **problem_args)
 
 
 def from_contour(
@@ -272,27 +265,23 @@ def from_contour(
     scale: float = 1.0,
     flip_y: bool = False,
     meta: Any = None,
-    **problem_args: Any,
+    min_gap: float = 0.0,
+    distances: Optional[Sequence[Any]] = None,
+    hand: Any = None,
+    min_quality: Optional[float] = None,
+    torque_scale: Optional[float] = None,
 ) -> "_core.Problem":
     """A Problem (an object without fingers) from a contour: an (n, 2)
     array or list of points, a closed ring (last point the first again) or
     an open one, either orientation, made counter-clockwise. With
     `tolerance`, simplified within it (GEOS Douglas-Peucker, checked). The
     centre of mass defaults to the centroid of the contour's area. `meta`
-    defaults to {"outline": ...}, the record outline_dict writes; other
-    keyword arguments (min_gap, distances, hand, min_quality,
-    torque_scale) go to Problem."""
-    d = outline_dict(
-        points,
-        tolerance=tolerance,
-        scale=scale,
-        flip_y=flip_y,
-        fingers=fingers,
-        friction=friction,
-        center_of_mass=center_of_mass,
-        name=name,
-    )
-    return _problem(d, meta, **problem_args)
+    defaults to {"outline": ...}, the record outline_dict writes; min_gap,
+    distances, hand, min_quality and torque_scale are Problem's."""
+    d = outline_dict(points, tolerance=tolerance, scale=scale, flip_y=flip_y, fingers=fingers, friction=friction,
+                     center_of_mass=center_of_mass, name=name)
+    return _problem(d, meta, min_gap=min_gap, distances=distances, hand=hand, min_quality=min_quality,
+                    torque_scale=torque_scale)
 
 
 def from_shapely(
@@ -303,7 +292,7 @@ def from_shapely(
     **kwargs: Any,
 ) -> "_core.Problem":
     """A Problem from a shapely Polygon's exterior, as from_contour takes
-    it (same keyword arguments). Holes are not edges fingers can touch, but
+    it (the same keyword arguments, `kwargs`). Holes are not edges fingers can touch, but
     they are not mass: the centre of mass defaults to the polygon's own
     centroid, holes removed."""
     if getattr(polygon, "geom_type", None) != "Polygon":

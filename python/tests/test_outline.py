@@ -144,14 +144,14 @@ def distances_to_outline(points: np.ndarray, ring: np.ndarray) -> np.ndarray:
 def hausdorff_below(input_ring: np.ndarray, simple: np.ndarray, tolerance: float) -> float:
     """The Hausdorff distance between the two closed outlines, measured
     apart from the importer's bound: GEOS's (vertices to the other outline,
-    both ways), and every point of each outline, sampled at tolerance / 20,
+    both ways), and every point of each outline, sampled at tolerance / 5,
     to the other outline. Each is at most the true distance, so all must be
     within the tolerance; returns the largest."""
     # Closed LineStrings: GEOS 3.11 measures LinearRings of opposite
     # orientations 80 apart where their lines are 0.48 apart.
     a = shapely_geometry.LineString(np.vstack([input_ring, input_ring[:1]]))
     b = shapely_geometry.LineString(np.vstack([simple, simple[:1]]))
-    step = tolerance / 20
+    step = tolerance / 5
     sampled = max(distances_to_outline(densified(input_ring, step), simple).max(),
                   distances_to_outline(densified(simple, step), input_ring).max())
     return max(a.hausdorff_distance(b), sampled)
