@@ -206,6 +206,10 @@ def test_the_svg_flips_and_the_image_keeps_its_top_up(tmp_path):
     # Rows 2..11 are y = 39 - row = 37..28 (centre 32.5), columns 3..19 centre 11: times 0.1.
     assert np.allclose(c, [1.1, 3.25], atol=1e-9)
     assert corner["meta"]["outline"]["tolerance"] == pytest.approx(0.1)  # one pixel by default
+    # Points as JSON, a closed ring clockwise: read counter-clockwise from the same first point, not flipped.
+    (tmp_path / "ring.json").write_text(json.dumps({"points": closed([[0, 0], [0, 2], [1, 2], [1, 0]])}))
+    ring = import_outline(tmp_path, tmp_path / "ring.json", "--tolerance", 0)
+    assert ring["polygon"] == [[0, 0], [1, 0], [1, 2], [0, 2]] and ring["center_of_mass"] == [0.5, 1.0]
 
 
 def test_the_module_runs_as_a_command(tmp_path):
