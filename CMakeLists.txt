@@ -52,8 +52,9 @@ fcregions_module(geometry
   DEPENDS base)
 fcregions_module(model
   SOURCES model/problem.cpp model/problem_json.cpp model/field_checks.cpp model/known_fields.cpp model/wrench.cpp
-          model/dependent_sets.cpp model/result.cpp
-  HEADERS model/problem_json.hpp model/field_checks.hpp model/known_fields.hpp model/wrench_vectors.hpp model/affine.hpp model/dependent_sets.hpp
+          model/dependent_sets.cpp model/result.cpp model/face.cpp
+          model/smooth_faces.cpp
+  HEADERS model/face.hpp model/smooth_faces.hpp model/problem_json.hpp model/field_checks.hpp model/known_fields.hpp model/wrench_vectors.hpp model/affine.hpp model/dependent_sets.hpp
   PUBLIC_HEADERS problem.hpp result.hpp
   DEPENDS geometry)
 fcregions_module(io
@@ -79,6 +80,12 @@ fcregions_module(quality
   SOURCES quality/quality.cpp quality/quality_frame.cpp quality/quality_bound.cpp
   HEADERS quality/quality.hpp quality/quality_frame.hpp quality/quality_bound.hpp
   DEPENDS closure)
+# Regions on faces: the edge problems of a problem on faces and the
+# certificate of every combination of pieces.
+fcregions_module(faces
+  SOURCES faces/face_problem.cpp faces/face_certificate.cpp
+  HEADERS faces/face_problem.hpp faces/face_certificate.hpp
+  DEPENDS quality)
 fcregions_module(subspaces
   SOURCES subspaces/subspaces.cpp subspaces/algorithm2.cpp subspaces/algorithm2_bounds.cpp
           subspaces/convex_polygon.cpp subspaces/placement.cpp subspaces/box_lp.cpp subspaces/grow.cpp
@@ -111,12 +118,12 @@ fcregions_module(global
 fcregions_module(pipeline
   SOURCES pipeline/solve.cpp pipeline/dispatch.cpp pipeline/dominance.cpp pipeline/size_limits.cpp
           pipeline/hand_limits.cpp pipeline/threshold.cpp pipeline/threshold_search.cpp
-          pipeline/threshold_starts.cpp pipeline/threshold_refine.cpp
-  HEADERS pipeline/dispatch.hpp pipeline/dominance.hpp pipeline/size_limits.hpp pipeline/hand_limits.hpp
+          pipeline/threshold_starts.cpp pipeline/threshold_refine.cpp pipeline/face_solve.cpp
+  HEADERS pipeline/face_solve.hpp pipeline/dispatch.hpp pipeline/dominance.hpp pipeline/size_limits.hpp pipeline/hand_limits.hpp
           pipeline/threshold.hpp pipeline/threshold_search.hpp pipeline/threshold_starts.hpp
           pipeline/threshold_refine.hpp
   PUBLIC_HEADERS solve.hpp
-  DEPENDS heuristic optimize lp global quality io)
+  DEPENDS heuristic optimize lp global quality io faces)
 fcregions_module(tradeoff
   SOURCES tradeoff/tradeoff.cpp tradeoff/tradeoff_json.cpp tradeoff/best_grasp.cpp tradeoff/grasp_search.cpp
           tradeoff/binding.cpp
@@ -212,6 +219,7 @@ add_executable(fcregions_cli
   src/cli/cmd_query.cpp
   src/cli/cmd_library_merge.cpp
   src/cli/cmd_tradeoff.cpp
+  src/cli/cmd_faces.cpp
 )
 set_target_properties(fcregions_cli PROPERTIES OUTPUT_NAME fcregions)
 fcregions_target_settings(fcregions_cli)

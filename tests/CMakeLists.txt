@@ -61,6 +61,7 @@ add_executable(fcregions_tests
   test_tradeoff.cpp
   test_tolerance_boundaries.cpp
   test_field_typos.cpp
+  test_faces.cpp
 )
 fcregions_target_settings(fcregions_tests)
 # The test files themselves only build inputs and compare answers; their

@@ -31,10 +31,15 @@ struct DistanceLimit {
 };
 
 struct Finger {
-  std::size_t edge = 0;
-  std::optional<Interval> reach;    // kinematic limit on the edge, clipped onto it
+  std::size_t edge = 0;             // the edge, or the first edge of the face
+  std::optional<Interval> reach;    // kinematic limit on the edge (on a face: an arc-length interval), clipped onto it
   std::optional<Disk> workspace;    // the contact must lie in this disk or annulus
   std::optional<double> friction;   // overrides Problem::friction
+  // A finger on a face (docs/formats.md, "Faces"): the consecutive edges
+  // edge, edge + 1, ..., face_last (indices mod n), its coordinate the arc
+  // length from vertex `edge`. Absent: the edge alone (a face of one edge is
+  // read as that edge, so it never carries one).
+  std::optional<std::size_t> face_last;
 };
 
 struct Problem {
@@ -55,6 +60,10 @@ struct Problem {
   // never read by the library, written back wherever the problem is
   // (problem_text, an SQLite library's object).
   std::optional<std::string> meta = std::nullopt;
+
+  // Whether some finger is on a face of more than one edge (Finger::face_last):
+  // solve() then runs the face driver (docs/theory.md, "Regions on faces").
+  bool has_faces() const;
 
   double friction_of(std::size_t finger) const {
     return fingers[finger].friction.value_or(friction);

@@ -238,6 +238,17 @@ struct ThresholdRegions {
 };
 std::string to_string(ThresholdRegions::Made m);
 
+// How the face driver found a result on faces (docs/theory.md, "Regions on
+// faces"): the method on every choice of one edge per finger worth running,
+// its best answer grown across the faces' vertices.
+struct FaceSearch {
+  double edge_combinations = 0;        // choices of one edge per finger
+  std::size_t solved = 0;              // of which the method ran on (the rest could not beat the best)
+  std::vector<std::size_t> seed_edges;  // found: the edges of the best single-edge answer, per finger
+  double seed_min_length = 0.0;        // found: its min length, before growing
+  std::size_t piece_combinations = 0;  // found: combinations of pieces the certificate checked
+};
+
 struct Result {
   std::string problem;
   std::string method;
@@ -252,7 +263,10 @@ struct Result {
   std::optional<BoxQuality> quality;
   std::optional<LengthBounds> bounds;  // found results with distance limits, global and lp; global with min_quality > 0
   std::optional<ThresholdRegions> threshold;  // found results with min_quality > 0
-  MethodDetails details;  // what produced the regions (above)
+  MethodDetails details;  // what produced the regions (above); on faces, the seed's counters only
+  // On faces (Problem::has_faces): the regions' `s` are arc lengths of the
+  // fingers' faces, and this says how they were found.
+  std::optional<FaceSearch> faces;
 
   double min_length() const;
   // Regions that failed their certificate: a bug. Nothing uncertified is

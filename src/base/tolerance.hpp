@@ -85,6 +85,13 @@ inline constexpr double kRegion = 1e-9;
 // kRegion * L as the length to beat, with the same strict >.
 inline bool is_region(double length, double L) { return length > kRegion * L; }
 
+// Resolution, relative to L, of the growth of regions across the vertices of
+// their faces (pipeline/face_solve.hpp): each bisection step costs the
+// two-corner certificate of every combination of pieces, and a region
+// longer by less than 1e-7 L is not worth those; 23 steps per metre of
+// face instead of the 30 that kConstraint would take.
+inline constexpr double kFaceGrowth = 1e-7;
+
 // Feasibility tolerance handed to the solvers of the region methods (GLPK's
 // primal and dual tolerances in the box LP, NLopt's constraint tolerance), on
 // problems scaled by L so that every coefficient is of order one. As in the

@@ -85,6 +85,15 @@ void add_subspaces(CLI::App& app, SubspacesArgs& a) {
   subspaces->add_flag("--json", a.json, "print {\"subspaces\": [...]} instead of a table");
 }
 
+void add_faces(CLI::App& app, FacesArgs& a) {
+  CLI::App* faces = app.add_subcommand("faces", "List the faces of a polygon: maximal chains of edges that turn little");
+  faces->add_option("PROBLEM", a.problem_file, "problem or object JSON file")->required();
+  faces->add_option("--max-turn", a.max_turn, "largest turning angle, in degrees, at a vertex inside a face")
+      ->required()
+      ->transform(number(0, 180));
+  faces->add_flag("--json", a.json, "print {\"faces\": [...]} instead of a table");
+}
+
 // library's options but --min-quality and --friction, which have no default of their own.
 void add_library_options(CLI::App& library, LibraryArgs& lib) {
   library.add_option("--fingers", lib.fingers, "number of fingers N")->required()->transform(whole_number(1));
@@ -168,6 +177,7 @@ void declare_app(CLI::App& app, CommandLine& line) {
   add_solve(app, line.solve);
   add_tradeoff(app, line.tradeoff);
   add_subspaces(app, line.subspaces);
+  add_faces(app, line.faces);
   add_library(app, line.library);
   add_query(app, line.query);
   add_library_merge(app, line.merge);

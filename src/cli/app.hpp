@@ -38,6 +38,12 @@ struct SubspacesArgs {
   bool json = false;
 };
 
+struct FacesArgs {
+  std::string problem_file;
+  double max_turn = 0.0;
+  bool json = false;
+};
+
 struct MergeArgs {
   std::string out;
   std::vector<std::string> shards;
@@ -52,6 +58,7 @@ struct CommandLine {
   SolveArgs solve;
   TradeoffArgs tradeoff;
   SubspacesArgs subspaces;
+  FacesArgs faces;
   LibraryArgs library;
   QueryArgs query;
   MergeArgs merge;

@@ -10,6 +10,7 @@
 #include "io/result_json.hpp"
 #include "format.hpp"
 #include "constraints/constraints.hpp"
+#include "faces/face_certificate.hpp"
 
 namespace fcregions::cli {
 namespace {
@@ -45,15 +46,18 @@ json certify(const GraspModel& model, const ClosureModel& closure, const std::ve
   return nullptr;
 }
 
+// A result without regions.
+json nothing_to_certify(const Result& result) {
+  json j = verdict("nothing_to_certify", {{"status", to_string(result.status)}});
+  if (result.status == Status::refused) j["reason"] = result.reason;
+  return j;
+}
+
 // Certifies one result, and that its worst quality reaches `min_quality`
 // when given.
 json check_one(const Problem& problem, const GraspModel& model, const ClosureModel& closure, const Result& result,
                std::optional<double> min_quality) {
-  if (result.status != Status::found) {
-    json j = verdict("nothing_to_certify", {{"status", to_string(result.status)}});
-    if (result.status == Status::refused) j["reason"] = result.reason;
-    return j;
-  }
+  if (result.status != Status::found) return nothing_to_certify(result);
   const std::vector<Interval> box = box_of(result.regions);
   if (auto why = constraint_violation(problem, box)) return verdict("outside_constraints", {{"reason", *why}});
   ClosureVerdict v;
@@ -68,6 +72,40 @@ json check_one(const Problem& problem, const GraspModel& model, const ClosureMod
                                  {"quality", q.epsilon}});
   if (v.margin) j["margin"] = *v.margin;
   return j;
+}
+
+// The same for a result on faces: every combination of its regions' pieces
+// (faces/face_certificate.hpp), with the first that fails and its grasp.
+json check_one_on_faces(const Problem& problem, const Result& result, std::optional<double> min_quality) {
+  if (result.status != Status::found) return nothing_to_certify(result);
+  const FaceCheck c = check_face_regions(problem, box_of(result.regions), FaceCheckLevel::full, min_quality.value_or(0.0));
+  if (c.independent) {
+    return verdict("certified", {{"closure", c.critical ? "critical" : "fc"}, {"min_length", result.min_length()},
+                                 {"quality", c.quality ? c.quality->epsilon : 0.0},
+                                 {"piece_combinations", c.combinations}});
+  }
+  json combination = json::array();
+  for (const FacePiece& p : c.combination) combination.push_back({{"edge", p.edge}, {"s", {p.s.lo, p.s.hi}}});
+  json j = verdict(c.failure, {{"reason", c.reason}});
+  if (!combination.empty()) j["combination"] = combination;
+  if (c.failure == "below_quality") {
+    j["grasp"] = c.grasp;
+    j["epsilon"] = c.below->epsilon;
+    j["direction"] = {c.below->direction[0], c.below->direction[1], c.below->direction[2]};
+  } else if (c.failure == "not_independent") {
+    j["counter_example"] = c.grasp;
+  }
+  return j;
+}
+
+// "on the pieces edge 3 s [0, 0.1], edge 7 s [0.2, 0.3]: " for a result on faces.
+std::string combination_text(const json& j) {
+  if (!j.contains("combination") || j.at("combination").empty()) return "";
+  std::string out = "on the pieces";
+  for (const json& p : j.at("combination"))
+    out += (out.size() > 13 ? ", edge " : " edge ") + std::to_string(p.at("edge").get<std::size_t>()) + " s [" +
+           format_list(p.at("s").get<std::vector<double>>()) + "]";
+  return out + " (the grasp in those edges' arc lengths): ";
 }
 
 // One line for a checked result, as check has always printed it; a bug's
@@ -86,18 +124,20 @@ void print_checked(const json& j, const std::string& label, const std::string& r
     std::cout << "nothing to certify: the result has status " << j.at("status").get<std::string>();
     if (j.contains("reason")) std::cout << " (" << j.at("reason").get<std::string>() << ")";
   } else if (verdict == "outside_constraints") {
-    std::cout << "not within the constraints: " << j.at("reason").get<std::string>();
+    std::cout << "not within the constraints: " << combination_text(j) << j.at("reason").get<std::string>();
   } else if (verdict == "not_independent") {
-    std::cout << "not independent: the grasp s = " << list("counter_example") << " is not FC ("
-              << j.at("reason").get<std::string>() << ")";
+    std::cout << "not independent: " << combination_text(j) << "the grasp s = " << list("counter_example")
+              << " is not FC (" << j.at("reason").get<std::string>() << ")";
   } else if (verdict == "below_quality") {
-    std::cout << "below the quality threshold: the grasp s = " << list("grasp") << " has epsilon " << number("epsilon")
+    std::cout << "below the quality threshold: " << combination_text(j) << "the grasp s = " << list("grasp") << " has epsilon " << number("epsilon")
               << " < " << format_number(*min_quality) << " (direction u = " << list("direction") << ")";
   } else {
     std::cout << "certified: every grasp in the regions is FC";
     if (j.at("closure") == "critical") std::cout << " (the region ends touch critical grasps)";
     std::cout << "  min length " << number("min_length");
     if (j.contains("margin")) std::cout << "  margin " << number("margin");
+    if (j.contains("piece_combinations"))
+      std::cout << "  (" << j.at("piece_combinations").get<std::size_t>() << " combinations of pieces)";
     std::cout << "  quality " << number("quality");
     if (min_quality) std::cout << " >= " << format_number(*min_quality);
   }
@@ -127,11 +167,12 @@ int run_check(const std::string& problem_file, const std::string& result_file, s
   // A result file holds one result, or an array of them (solve --method all).
   const std::vector<Result> results =
       with_file(result_file, [&](const std::string& f) { return load_result_file(f, problem); });
-  const GraspModel model = build_grasp_model(problem);
+  const GraspModel model = build_grasp_model(problem);  // on faces: of their first edges, unused
   const ClosureModel closure(model);
   std::vector<json> checked;
   for (const Result& r : results) {
-    checked.push_back(check_one(problem, model, closure, r, min_quality));
+    checked.push_back(problem.has_faces() ? check_one_on_faces(problem, r, min_quality)
+                                          : check_one(problem, model, closure, r, min_quality));
     if (!r.method.empty()) checked.back()["method"] = r.method;
   }
   if (as_json) {

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "model/face.hpp"
 #include "closure/closure_model.hpp"
 #include "pipeline/size_limits.hpp"
 #include "quality/quality.hpp"
@@ -52,6 +53,7 @@ void print_verdict(const ClosureVerdict& v, double epsilon) {
 
 int run_fc(const std::string& problem_file, const std::vector<std::string>& positions, bool json) {
   const Problem problem = with_file(problem_file, load_problem);
+  with_file(problem_file, [&](const std::string&) { require_edges_only(problem, "fc"); return 0; });
   if (auto why = size_limits::closure_refusal(problem))
     throw FileError(problem_file, InputError("fingers", why->reason));
   if (positions.size() != problem.fingers.size())

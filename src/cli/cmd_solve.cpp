@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "model/face.hpp"
 #include "fcregions/figure.hpp"
 #include "io/result_json.hpp"
 #include "fcregions/solve.hpp"
@@ -29,10 +30,16 @@ void print_summary(const Result& r, const Problem& problem) {
     std::cout << "  a lower bound under the distance limits; "
               << (r.bounds->kind == LengthBounds::Kind::proven ? "proven upper bound " : "relaxation bound (distance limits dropped) ")
               << format_number(r.bounds->upper) << ", gap " << format_number(r.bounds->upper - r.min_length()) << "\n";
-  for (const Region& g : r.regions)
-    std::cout << "  finger " << g.finger << "  edge " << problem.fingers[g.finger].edge << "  s ["
-              << format_number(g.s.lo) << ", " << format_number(g.s.hi) << "]  length "
+  for (const Region& g : r.regions) {
+    const Finger& f = problem.fingers[g.finger];
+    std::cout << "  finger " << g.finger;
+    if (f.face_last && *f.face_last != f.edge)
+      std::cout << "  face [" << f.edge << ", " << *f.face_last << "]";
+    else
+      std::cout << "  edge " << f.edge;
+    std::cout << "  s [" << format_number(g.s.lo) << ", " << format_number(g.s.hi) << "]  length "
               << format_number(g.s.length()) << "\n";
+  }
 }
 
 // The --method all table, one row per method, in aligned columns.
@@ -52,7 +59,7 @@ void print_comparison(const std::vector<Result>& results) {
 // result file's fields but the problem's name and the method's details.
 nlohmann::json summary_json(const Result& r, const Problem& problem) {
   static const char* const kFields[] = {"bounds",  "certified", "method",  "min_length", "quality", "reason",
-                                        "refusal", "regions",   "seconds", "status",     "threshold"};
+                                        "refusal", "regions",   "seconds", "status",     "threshold", "faces"};
   const nlohmann::json whole = to_json(r, problem);
   nlohmann::json j = nlohmann::json::object();
   for (const char* field : kFields)
@@ -92,6 +99,8 @@ int run_solve(const SolveArgs& args) {
     throw InputError("--json", "cannot share standard output with --out - (the result file); give --out a file");
   Problem problem = with_file(args.problem_file, load_problem);
   if (args.min_quality) problem.min_quality = args.min_quality;
+  if (!args.svg.empty())
+    with_file(args.problem_file, [&](const std::string&) { require_edges_only(problem, "--svg"); return 0; });
   if (!args.out.empty()) check_output(args.out);  // refused before solving: --out /dev/stdout
   std::vector<Method> methods;
   if (args.method == "all")

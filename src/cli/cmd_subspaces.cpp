@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "model/face.hpp"
 #include "model/dependent_sets.hpp"
 #include "pipeline/size_limits.hpp"
 #include "subspaces/subspaces.hpp"
@@ -69,6 +70,7 @@ void print_table(const std::vector<Subspace>& shown, const std::vector<double>& 
 
 int run_subspaces(const std::string& problem_file, bool json) {
   const Problem problem = with_file(problem_file, load_problem);
+  with_file(problem_file, [&](const std::string&) { require_edges_only(problem, "subspaces"); return 0; });
   // Listing the subspaces costs what the paper's methods cost to visit them.
   if (auto why = size_limits::refusal(problem, Method::lp))
     throw FileError(problem_file, InputError("fingers", why->reason));

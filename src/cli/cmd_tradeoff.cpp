@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "model/face.hpp"
 #include "fcregions/figure.hpp"
 #include "fcregions/tradeoff.hpp"
 #include "format.hpp"
@@ -31,6 +32,7 @@ int run_tradeoff(const std::string& problem_file, long long points, const std::s
   const std::string out = out_file.empty() ? "-" : out_file;
   check_output(out);  // refused before solving: --out /dev/stdout
   const Problem problem = with_file(problem_file, load_problem);
+  with_file(problem_file, [&](const std::string&) { require_edges_only(problem, "tradeoff"); return 0; });
   const Tradeoff curve = with_file(problem_file, [&](const std::string&) {
     return tradeoff_curve(problem, method, static_cast<std::size_t>(points));
   });

@@ -39,6 +39,10 @@ struct SolveArgs {
 };
 int run_solve(const SolveArgs& args);
 int run_subspaces(const std::string& problem_file, bool json);
+// The faces of the problem's (or object's) polygon whose turning angle at
+// every inner vertex is at most max_turn_degrees (model/smooth_faces.hpp);
+// json: {"problem", "max_turn", "faces": [{face, edges, length, turn}]}.
+int run_faces(const std::string& problem_file, double max_turn_degrees, bool json);
 // The trade-off curve (tradeoff.hpp) with `points` >= 2 points: its JSON on
 // stdout (out_file empty or "-"), or in out_file with a table on stdout; the
 // figure in svg_file. 0 when some point found regions, 1 when none did and

@@ -24,6 +24,7 @@ int run(const CommandLine& c) {
     return run_tradeoff(t.problem_file, t.points, t.method, t.out, t.svg);
   }
   if (c.command == "subspaces") return run_subspaces(c.subspaces.problem_file, c.subspaces.json);
+  if (c.command == "faces") return run_faces(c.faces.problem_file, c.faces.max_turn, c.faces.json);
   if (c.command == "library") return run_library(c.library);
   if (c.command == "query") return run_query(c.query);
   if (c.command == "library-merge") return run_library_merge(c.merge.out, c.merge.shards);

@@ -5,6 +5,7 @@
 #include <iterator>
 
 #include "io/method_details_json.hpp"
+#include "model/face.hpp"
 #include "model/field_checks.hpp"
 #include "model/known_fields.hpp"
 #include "model/problem_json.hpp"
@@ -14,18 +15,38 @@ namespace fcregions {
 
 using nlohmann::json;
 
+namespace {
+
+// A region on an edge: {finger, edge, s, from, to, length}; on a face
+// {finger, face, s, from, to, length, pieces}, s and length in the face's
+// arc length, each piece {edge, s} in its edge's.
+json region_json(const Region& r, const Problem& problem) {
+  const Finger& f = problem.fingers[r.finger];
+  const Face face = face_of(problem.polygon, f);
+  const Vec2 from = face_point(problem.polygon, face, r.s.lo), to = face_point(problem.polygon, face, r.s.hi);
+  const bool on_face = f.face_last && *f.face_last != f.edge;
+  json j = {{"finger", r.finger}};
+  if (on_face)
+    j["face"] = {f.edge, *f.face_last};
+  else
+    j["edge"] = f.edge;
+  j["s"] = {r.s.lo, r.s.hi};
+  j["from"] = {from.x(), from.y()};
+  j["to"] = {to.x(), to.y()};
+  j["length"] = r.s.length();
+  if (!on_face) return j;
+  json pieces = json::array();
+  for (const FacePiece& p : face_pieces(face, problem.polygon, r.s))
+    pieces.push_back({{"edge", p.edge}, {"s", {p.s.lo, p.s.hi}}});
+  j["pieces"] = pieces;
+  return j;
+}
+
+}  // namespace
+
 json to_json(const Result& result, const Problem& problem) {
   json regions = json::array();
-  for (const Region& r : result.regions) {
-    const Edge& e = problem.polygon.edge(problem.fingers[r.finger].edge);
-    const Vec2 from = e.point_at(r.s.lo), to = e.point_at(r.s.hi);
-    regions.push_back({{"finger", r.finger},
-                       {"edge", problem.fingers[r.finger].edge},
-                       {"s", {r.s.lo, r.s.hi}},
-                       {"from", {from.x(), from.y()}},
-                       {"to", {to.x(), to.y()}},
-                       {"length", r.s.length()}});
-  }
+  for (const Region& r : result.regions) regions.push_back(region_json(r, problem));
   json j = {{"problem", result.problem},
             {"method", result.method},
             {"status", to_string(result.status)}};
@@ -51,6 +72,15 @@ json to_json(const Result& result, const Problem& problem) {
     j["threshold"] = {{"min_quality", result.threshold->min_quality},
                       {"regions", to_string(result.threshold->made)},
                       {"cuts", result.threshold->cuts}};
+  if (result.faces) {
+    const FaceSearch& f = *result.faces;
+    j["faces"] = {{"edge_combinations", f.edge_combinations}, {"solved", f.solved}};
+    if (result.status == Status::found) {
+      j["faces"]["seed_edges"] = f.seed_edges;
+      j["faces"]["seed_min_length"] = f.seed_min_length;
+      j["faces"]["piece_combinations"] = f.piece_combinations;
+    }
+  }
   j["seconds"] = result.seconds;
   const json details = details_json(result.details);
   for (auto it = details.begin(); it != details.end(); ++it) j[it.key()] = it.value();
@@ -147,7 +177,8 @@ std::string optional_string(const json& j, const char* key) {
 const std::vector<std::string>& top_level_fields(const json& method) {
   static const auto lists = [] {
     const std::vector<std::string> common = {"problem", "method",    "status",  "reason", "refusal",   "min_length",
-                                             "regions", "certified", "quality", "bounds", "threshold", "seconds"};
+                                             "regions", "certified", "quality", "bounds", "threshold", "seconds",
+                                             "faces"};
     std::array<std::vector<std::string>, std::size(kAllMethods) + 1> out;
     out.fill(common);
     for (std::size_t k = 0; k < std::size(kAllMethods); ++k)
@@ -168,7 +199,7 @@ void check_result_fields(const json& j, const std::vector<std::string>& extra) {
   if (!j.is_object()) return;
   const auto method = j.find("method");
   check_known_fields(j, "", top_level_fields(method == j.end() ? json() : *method), extra);
-  static const std::vector<std::string> region = {"finger", "edge", "s", "from", "to", "length"};
+  static const std::vector<std::string> region = {"finger", "edge", "face", "s", "from", "to", "length", "pieces"};
   if (const auto regions = j.find("regions"); regions != j.end() && regions->is_array())
     for (std::size_t k = 0; k < regions->size(); ++k)
       check_known_fields((*regions)[k], index_path("regions", k), region);
@@ -176,7 +207,8 @@ void check_result_fields(const json& j, const std::vector<std::string>& extra) {
       {"quality", {"epsilon", "grasp", "direction", "torque_scale"}},
       {"bounds", {"lower", "upper", "gap", "upper_is"}},
       {"threshold", {"min_quality", "regions", "cuts"}},
-      {"refusal", {"count", "value", "limit"}}};
+      {"refusal", {"count", "value", "limit"}},
+      {"faces", {"edge_combinations", "solved", "seed_edges", "seed_min_length", "piece_combinations"}}};
   for (const auto& [key, names] : objects)
     if (const auto it = j.find(key); it != j.end()) check_known_fields(*it, key, names);
 }
@@ -197,6 +229,26 @@ std::optional<std::string> result_file_text(const std::vector<Result>& results, 
   }
   return (results.size() == 1 ? out[0] : out).dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
+
+namespace {
+
+// A region's `edge` or `face`, when given, must be the finger's own; its
+// `pieces` are written from `s`, so they are not read.
+void check_region_place(const json& jr, const std::string& path, const Finger& f, std::size_t i) {
+  const bool on_face = f.face_last && *f.face_last != f.edge;
+  const std::string place = on_face ? "[" + std::to_string(f.edge) + ", " + std::to_string(*f.face_last) + "]"
+                                    : std::to_string(f.edge);
+  const json expected = on_face ? json{f.edge, *f.face_last} : json(f.edge);
+  for (const char* key : {"edge", "face"}) {
+    const auto it = jr.find(key);
+    if (it == jr.end()) continue;
+    if ((key == std::string("face")) != on_face || *it != expected)
+      throw InputError(path + "." + key, it->dump() + " is not where finger " + std::to_string(i) +
+                                             " is in the problem (" + (on_face ? "face " : "edge ") + place + ")");
+  }
+}
+
+}  // namespace
 
 Result parse_result(const json& j, const Problem& problem) {
   if (!j.is_object()) throw InputError("", "the result must be a JSON object");
@@ -236,15 +288,14 @@ Result parse_result(const json& j, const Problem& problem) {
     if (s == jr.end() || !s->is_array() || s->size() != 2 || !(*s)[0].is_number() || !(*s)[1].is_number())
       throw InputError(path + ".s", "must be an interval [s0, s1] of numbers");
     const double lo = (*s)[0].get<double>(), hi = (*s)[1].get<double>();
-    const double length = problem.polygon.edge(problem.fingers[i].edge).length;
+    const Finger& f = problem.fingers[i];
+    const bool on_face = f.face_last && *f.face_last != f.edge;
+    const double length = face_of(problem.polygon, f).length;
     const double slack = tol::kClip * length;
     if (!std::isfinite(lo) || !std::isfinite(hi) || lo >= hi || lo < -slack || hi > length + slack)
-      throw InputError(path + ".s", "must be an interval [s0 < s1] on the edge, whose length is " +
-                                        std::to_string(length));
-    const auto edge = jr.find("edge");
-    if (edge != jr.end() && (!edge->is_number_unsigned() || edge->get<std::size_t>() != problem.fingers[i].edge))
-      throw InputError(path + ".edge", edge->dump() + " is not the edge of finger " + std::to_string(i) +
-                                           " in the problem (" + std::to_string(problem.fingers[i].edge) + ")");
+      throw InputError(path + ".s", std::string("must be an interval [s0 < s1] on the ") + (on_face ? "face" : "edge") +
+                                        ", whose length is " + std::to_string(length));
+    check_region_place(jr, path, f, i);
     r.regions[i] = Region{i, {std::max(lo, 0.0), std::min(hi, length)}};
   }
   if (const auto q = j.find("quality"); q != j.end()) r.quality = parse_quality(*q, n);

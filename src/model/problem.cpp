@@ -6,6 +6,7 @@
 
 #include "base/number_text.hpp"
 #include "geometry/kinematics.hpp"
+#include "model/face.hpp"
 #include "model/field_checks.hpp"
 
 namespace fcregions {
@@ -40,7 +41,35 @@ void validate_distance(const DistanceLimit& d, std::size_t fingers, const std::s
     throw InputError(path, "min " + exact_number(*d.min) + " exceeds max " + exact_number(*d.max));
 }
 
+// A finger's edge, or its face [first, last]: indices in range, a chain that
+// does not fold back; and its reach within the edge or face.
+void validate_place(const Finger& f, const Polygon& polygon, const std::string& path) {
+  const std::size_t n = polygon.size();
+  if (f.face_last) {
+    if (f.edge >= n) throw InputError(path + ".face[0]", out_of_range(std::to_string(f.edge), n));
+    if (*f.face_last >= n) throw InputError(path + ".face[1]", out_of_range(std::to_string(*f.face_last), n));
+    if (std::optional<std::string> why = face_shape_error(polygon, f.edge, *f.face_last))
+      throw InputError(path + ".face", "[" + std::to_string(f.edge) + ", " + std::to_string(*f.face_last) + "] " + *why);
+  } else if (f.edge >= n) {
+    throw InputError(path + ".edge", out_of_range(std::to_string(f.edge), n));
+  }
+  if (!f.reach) return;
+  const double a = f.reach->lo, b = f.reach->hi, length = face_of(polygon, f).length;
+  require_finite(a, path + ".reach[0]");
+  require_finite(b, path + ".reach[1]");
+  const char* place = f.face_last ? "face" : "edge";
+  if (a < 0 || b > length)
+    throw InputError(path + ".reach", "[" + exact_number(a) + ", " + exact_number(b) + "] leaves the " + place +
+                                          ", whose length is " + exact_number(length));
+  if (!(a < b))
+    throw InputError(path + ".reach", "[" + exact_number(a) + ", " + exact_number(b) + "] is empty (need a < b)");
+}
+
 }  // namespace
+
+bool Problem::has_faces() const {
+  return std::any_of(fingers.begin(), fingers.end(), [](const Finger& f) { return f.face_last && *f.face_last != f.edge; });
+}
 
 std::optional<Interval> Problem::allowed(std::size_t i) const {
   const Finger& f = fingers[i];
@@ -87,17 +116,7 @@ void validate(const Problem& p) {
   for (std::size_t i = 0; i < p.fingers.size(); ++i) {
     const Finger& f = p.fingers[i];
     const std::string path = index_path("fingers", i);
-    if (f.edge >= p.polygon.size()) throw InputError(path + ".edge", out_of_range(std::to_string(f.edge), p.polygon.size()));
-    if (f.reach) {
-      const double a = f.reach->lo, b = f.reach->hi, length = p.polygon.edge(f.edge).length;
-      require_finite(a, path + ".reach[0]");
-      require_finite(b, path + ".reach[1]");
-      if (a < 0 || b > length)
-        throw InputError(path + ".reach", "[" + exact_number(a) + ", " + exact_number(b) +
-                                              "] leaves the edge, whose length is " + exact_number(length));
-      if (!(a < b))
-        throw InputError(path + ".reach", "[" + exact_number(a) + ", " + exact_number(b) + "] is empty (need a < b)");
-    }
+    validate_place(f, p.polygon, path);
     if (f.workspace) {
       require_finite(f.workspace->center, path + ".workspace.center");
       require_non_negative(f.workspace->radius, path + ".workspace.radius");

@@ -6,6 +6,7 @@
 
 #include "base/number_text.hpp"
 #include "base/tolerance.hpp"
+#include "model/face.hpp"
 #include "model/field_checks.hpp"
 #include "model/known_fields.hpp"
 
@@ -73,8 +74,8 @@ Disk workspace(const json& w, const std::string& path) {
   return d;
 }
 
-// A finger: an object {edge, reach, workspace, friction}, or its edge alone
-// (`2` is `{"edge": 2}`).
+// A finger: an object {edge or face, reach, workspace, friction}, or its edge
+// alone (`2` is `{"edge": 2}`).
 Finger finger(const json& j, const std::string& path, std::size_t edges) {
   Finger f;
   if (j.is_number_integer()) {
@@ -82,8 +83,19 @@ Finger finger(const json& j, const std::string& path, std::size_t edges) {
     return f;
   }
   if (!j.is_object()) throw InputError(path, "must be an object {edge, ...} or an edge index");
-  check_known_fields(j, path, {"edge", "reach", "workspace", "friction"});
-  f.edge = edge_index(required_field(j, "edge", path), field_path(path, "edge"), edges);
+  check_known_fields(j, path, {"edge", "face", "reach", "workspace", "friction"});
+  const json* face = optional_field(j, "face");
+  if (face && optional_field(j, "edge"))
+    throw InputError(field_path(path, "face"), "and `edge` are both given: a finger is on an edge or on a face");
+  if (face) {
+    const std::string fpath = field_path(path, "face");
+    if (!face->is_array() || face->size() != 2) throw InputError(fpath, "must be a pair of edge indices [first, last]");
+    f.edge = edge_index((*face)[0], index_path(fpath, 0), edges);
+    const std::size_t last = edge_index((*face)[1], index_path(fpath, 1), edges);
+    if (last != f.edge) f.face_last = last;  // a face of one edge is that edge
+  } else {
+    f.edge = edge_index(required_field(j, "edge", path), field_path(path, "edge"), edges);
+  }
   if (const json* r = optional_field(j, "reach")) f.reach = reach(*r, field_path(path, "reach"));
   if (const json* w = optional_field(j, "workspace")) f.workspace = workspace(*w, field_path(path, "workspace"));
   if (const json* mu = optional_field(j, "friction")) f.friction = number(*mu, field_path(path, "friction"));
@@ -186,7 +198,7 @@ void expand_hand(const json& j, std::vector<Finger>& fingers, std::vector<Distan
 // edge's length) is cut onto it.
 void clip_reach(Finger& f, const Polygon& polygon) {
   if (!f.reach || f.edge >= polygon.size()) return;
-  const double length = polygon.edge(f.edge).length, slack = tol::kClip * length;
+  const double length = face_of(polygon, f).length, slack = tol::kClip * length;
   if (f.reach->lo < 0 && f.reach->lo >= -slack) f.reach->lo = 0.0;
   if (f.reach->hi > length && f.reach->hi <= length + slack) f.reach->hi = length;
 }
@@ -289,7 +301,7 @@ json to_json(const Problem& p) {
   for (const Vec2& v : p.polygon.vertices()) poly.push_back({v.x(), v.y()});
   json fingers = json::array();
   for (const Finger& f : p.fingers) {
-    json jf = {{"edge", f.edge}};
+    json jf = f.face_last && *f.face_last != f.edge ? json{{"face", {f.edge, *f.face_last}}} : json{{"edge", f.edge}};
     if (f.reach) jf["reach"] = {f.reach->lo, f.reach->hi};
     if (f.workspace)
       jf["workspace"] = {{"center", {f.workspace->center.x(), f.workspace->center.y()}},

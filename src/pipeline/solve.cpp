@@ -13,6 +13,7 @@
 #include "io/method_details_json.hpp"
 #include "methods/method.hpp"
 #include "pipeline/dispatch.hpp"
+#include "pipeline/face_solve.hpp"
 #include "pipeline/dominance.hpp"
 #include "pipeline/hand_limits.hpp"
 #include "pipeline/size_limits.hpp"
@@ -97,6 +98,10 @@ void fill_found(Result& result, const Problem& problem, const ClosureModel& clos
 
 Result solve(const Problem& problem, Method method) {
   validate(problem);  // a problem built in code gets the loader's checks
+  return problem.has_faces() ? solve_on_faces(problem, method) : solve_on_edges(problem, method);
+}
+
+Result solve_on_edges(const Problem& problem, Method method) {
   const auto start = std::chrono::steady_clock::now();
   Result result;
   result.problem = problem.name;

@@ -1,0 +1,319 @@
+// Regions on faces (issue 28): the disk's closed form, faces against single
+// edges, random faces on fine polygons checked by an enumeration of pieces
+// written here (not model/face's) with the LP certificate and by sampled
+// grasps with the reference test, and the formats and bad input of faces.
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "fcregions/closure.hpp"
+#include "fcregions/solve.hpp"
+#include "io/result_json.hpp"
+#include "support/random_problems.hpp"
+#include "support/reference_closure.hpp"
+#include "support/run_cli.hpp"
+
+using namespace fcregions;
+using namespace fcregions::test;
+
+namespace {
+
+const double kPi = std::acos(-1.0);
+
+// A finger's face walked edge by edge: its edges and the arc length at
+// which each begins.
+struct Walk {
+  std::vector<std::size_t> edges;
+  std::vector<double> starts;
+  double length = 0.0;
+};
+
+Walk walk(const Problem& p, std::size_t i) {
+  const Finger& f = p.fingers[i];
+  const std::size_t n = p.polygon.size();
+  Walk w;
+  for (std::size_t e = f.edge;; e = (e + 1) % n) {
+    w.edges.push_back(e);
+    w.starts.push_back(w.length);
+    w.length += p.polygon.edge(e).length;
+    if (e == f.face_last.value_or(f.edge)) break;
+  }
+  return w;
+}
+
+// The closed pieces of the open region (lo, hi): every edge whose open span
+// meets it, with the part of [lo, hi] on it in the edge's arc length.
+std::vector<std::pair<std::size_t, Interval>> pieces_of(const Problem& p, const Walk& w, Interval s) {
+  std::vector<std::pair<std::size_t, Interval>> out;
+  for (std::size_t k = 0; k < w.edges.size(); ++k) {
+    const double a = w.starts[k], length = p.polygon.edge(w.edges[k]).length, b = a + length;
+    if (s.hi <= a || s.lo >= b) continue;
+    out.push_back({w.edges[k], {std::max(s.lo - a, 0.0), std::min(s.hi - a, length)}});
+  }
+  return out;
+}
+
+// The problem with every finger on the given edge, no reach.
+Problem on_edges(const Problem& p, const std::vector<std::size_t>& edges) {
+  Problem q = p;
+  for (std::size_t i = 0; i < edges.size(); ++i) q.fingers[i] = Finger{edges[i], std::nullopt, std::nullopt, std::nullopt};
+  return q;
+}
+
+// Every combination of the regions' pieces is an independent box by the LP
+// certificate; returns the number of combinations.
+std::size_t require_every_combination_certified(const Problem& p, const std::vector<Region>& regions) {
+  std::vector<std::vector<std::pair<std::size_t, Interval>>> pieces;
+  for (std::size_t i = 0; i < regions.size(); ++i) pieces.push_back(pieces_of(p, walk(p, i), regions[i].s));
+  std::vector<std::size_t> at(pieces.size(), 0);
+  std::size_t count = 0;
+  while (true) {
+    std::vector<std::size_t> edges;
+    std::vector<Interval> box;
+    for (std::size_t i = 0; i < at.size(); ++i) {
+      edges.push_back(pieces[i][at[i]].first);
+      box.push_back(pieces[i][at[i]].second);
+    }
+    const ClosureVerdict v = certify_box(build_grasp_model(on_edges(p, edges)), box);
+    INFO("combination " << count << ", finger 0 on edge " << edges[0]);
+    REQUIRE(v.closure != Closure::not_fc);
+    ++count;
+    std::size_t i = at.size();
+    while (i > 0 && ++at[i - 1] == pieces[i - 1].size()) at[--i] = 0;
+    if (i == 0) return count;
+  }
+}
+
+// The wrenches (force, torque / L) of finger i at arc length s of its face,
+// from the edge's geometry: the friction cone's two edges n +- mu d, normalised.
+void add_wrenches(const Problem& p, const Walk& w, double s, double u, std::vector<Eigen::Vector3d>& out) {
+  std::size_t k = 0;
+  while (k + 1 < w.edges.size() && (s > w.starts[k + 1] || (s == w.starts[k + 1] && u < 0.5))) ++k;
+  const Edge& e = p.polygon.edge(w.edges[k]);
+  const Vec2 at = e.point_at(std::clamp(s - w.starts[k], 0.0, e.length)), arm = at - p.center_of_mass;
+  for (double sign : {-1.0, 1.0}) {
+    const Vec2 f = (e.inward + sign * p.friction * e.direction) / std::hypot(1.0, p.friction);
+    out.emplace_back(f.x(), f.y(), cross(arm, f) / p.length_scale());
+  }
+}
+
+// `count` grasps drawn uniformly from the open regions are FC by the
+// reference test (tests/support/reference_closure.hpp).
+void require_sampled_grasps_fc(Rng& rng, const Problem& p, const std::vector<Region>& regions, int count) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int g = 0; g < count; ++g) {
+    std::vector<Eigen::Vector3d> w;
+    std::vector<double> grasp;
+    for (std::size_t i = 0; i < regions.size(); ++i) {
+      grasp.push_back(regions[i].s.lo + unit(rng) * regions[i].s.length());
+      add_wrenches(p, walk(p, i), grasp.back(), unit(rng), w);
+    }
+    INFO("grasp " << grasp[0] << " " << grasp[1]);
+    REQUIRE(reference_margin(w) > 0);
+  }
+}
+
+// The best min length of global over every choice of one edge per finger
+// of the faces, each solved on its own; 0 when none has regions.
+double best_single_edges(const Problem& p) {
+  std::vector<Walk> walks;
+  for (std::size_t i = 0; i < p.fingers.size(); ++i) walks.push_back(walk(p, i));
+  std::vector<std::size_t> at(walks.size(), 0);
+  double best = 0.0;
+  while (true) {
+    std::vector<std::size_t> edges;
+    for (std::size_t i = 0; i < at.size(); ++i) edges.push_back(walks[i].edges[at[i]]);
+    const Result r = solve(on_edges(p, edges), Method::global);
+    if (r.status == Status::found) best = std::max(best, r.min_length());
+    std::size_t i = at.size();
+    while (i > 0 && ++at[i - 1] == walks[i - 1].edges.size()) at[--i] = 0;
+    if (i == 0) return best;
+  }
+}
+
+Problem disk_problem(const std::vector<Finger>& fingers) {
+  return Problem{"disk-256", Polygon(regular_polygon(256)), Vec2(0.0, 0.0), 0.3, fingers, 0.0, std::nullopt};
+}
+
+Finger on_face(std::size_t first, std::size_t last) {
+  Finger f;
+  f.edge = first;
+  f.face_last = last;
+  return f;
+}
+
+// Two fingers on faces of 40 edges about vertex 0 (angle 0) and vertex 128
+// (angle pi) of the 256-gon, and global's result there (solved once).
+const Problem& disk_faces() {
+  static const Problem p = disk_problem({on_face(236, 19), on_face(108, 147)});
+  return p;
+}
+const Result& disk_faces_result() {
+  static const Result r = solve(disk_faces(), Method::global);
+  return r;
+}
+
+// A fine star-shaped outline: a smooth radius r(t) = 1 + a sin(3 t + b),
+// a in [0, 0.25], sampled at n sorted random angles.
+std::vector<Vec2> smooth_star(Rng& rng, std::size_t n) {
+  std::uniform_real_distribution<double> amplitude(0.0, 0.25), phase(0.0, 2 * kPi), jitter(-0.35, 0.35);
+  const double a = amplitude(rng), b = phase(rng);
+  std::vector<Vec2> v;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = (i + 0.5 + jitter(rng)) * 2 * kPi / n, r = 1 + a * std::sin(3 * t + b);
+    v.emplace_back(r * std::cos(t), r * std::sin(t));
+  }
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("faces: two fingers on antipodal faces of a 256-gon hold arcs of 2 atan(mu) each, one edge without faces") {
+  // The closed form, on the unit circle. Contacts at angles t1 and t2 push
+  // along the inward normals (towards the centre) with friction mu. Two
+  // fingers are FC iff the segment joining the contacts lies inside both
+  // friction cones (their forces can then cancel along it, and squeeze
+  // against any torque). The chord from t1 to t2 meets the radius at either
+  // end at the angle |t1 - t2 - pi| / 2 (an isosceles triangle with the
+  // centre, apex angle pi - |t1 - t2 - pi|), so the grasp is FC iff
+  // |t1 - t2 - pi| < 2 atan(mu). With regions t1 in c1 +- L1/2 and t2 in
+  // c2 +- L2/2, the difference t1 - t2 - pi runs over (c1 - c2 - pi) +-
+  // (L1 + L2)/2, so every grasp holds iff |c1 - c2 - pi| + (L1 + L2)/2 <=
+  // 2 atan(mu): the max-min is L1 = L2 = 2 atan(mu) = 0.5829 at mu = 0.3,
+  // on antipodal centres. The 256-gon's edges are within 3e-5 of the arcs'
+  // lengths and its normals within pi/256 of the circle's, hence 2 %.
+  const double expected = 2 * std::atan(0.3);
+  const Problem& faces = disk_faces();
+  const Result& r = disk_faces_result();
+  REQUIRE(r.status == Status::found);
+  REQUIRE(r.certified);
+  for (const Region& g : r.regions) {
+    CAPTURE(g.finger, g.s.lo, g.s.hi);
+    CHECK(std::abs(g.s.length() - expected) <= 0.02 * expected);
+  }
+  require_every_combination_certified(faces, r.regions);
+  Rng rng(28);
+  require_sampled_grasps_fc(rng, faces, r.regions, 1000);
+  // On single edges (antipodal ones, 0 and 128): at most the edge.
+  const Result single = solve(disk_problem({Finger{0, {}, {}, {}}, Finger{128, {}, {}, {}}}), Method::global);
+  REQUIRE(single.status == Status::found);
+  const double edge = faces.polygon.edge(0).length;
+  CHECK(single.min_length() <= edge);
+  CHECK(single.min_length() >= edge * (1 - 1e-12));
+  CHECK(r.min_length() > 20 * edge);
+}
+
+TEST_CASE("faces: random faces on fine polygons are certified piece by piece, never shorter than single edges") {
+  Rng rng(2828);
+  std::uniform_int_distribution<std::size_t> vertices(60, 300);
+  std::uniform_real_distribution<double> friction(0.3, 0.8), unit(0.0, 1.0);
+  int found = 0, longer = 0;
+  const int n_cases = sample_cases(8);
+  for (int k = 0; k < n_cases; ++k) {
+    const std::size_t n = vertices(rng), m = 2 + k % 2;
+    Polygon polygon(k % 4 < 2 ? random_convex_polygon(rng, n) : smooth_star(rng, n));
+    std::vector<Finger> fingers;
+    const std::size_t start = rng() % n, most = m == 2 ? 8 : 4;
+    for (std::size_t i = 0; i < m; ++i) {
+      const std::size_t size = 2 + rng() % (most - 1), centre = (start + i * n / m + rng() % 5) % n;
+      fingers.push_back(on_face((centre + n - size / 2) % n, (centre + n - size / 2 + size - 1) % n));
+    }
+    const Problem p{"random-faces", polygon, polygon.centroid(), friction(rng), fingers, 0.0, std::nullopt};
+    INFO("case " << k << ":\n" << problem_text(p));
+    const Result r = solve(p, Method::global);
+    const double single = best_single_edges(p);
+    if (single == 0) {
+      REQUIRE(r.status == Status::none);
+      continue;
+    }
+    REQUIRE(r.status == Status::found);
+    REQUIRE(r.certified);
+    ++found;
+    CHECK(r.min_length() >= single - 1e-9 * p.length_scale());
+    if (r.min_length() > 1.5 * single) ++longer;
+    require_every_combination_certified(p, r.regions);
+    require_sampled_grasps_fc(rng, p, r.regions, 1000);
+  }
+  // Tests that can fail: regions are found, and some cross vertices.
+  CHECK(found >= n_cases / 2);
+  CHECK(longer >= 1);
+}
+
+TEST_CASE("faces: a face of one edge is the edge, and a result on an edge grows no new members") {
+  const Problem p = parse_problem_text(
+      R"({"polygon": [[0,0],[1,0],[1,1],[0,1]], "friction": 0.5, "fingers": [{"face": [0, 0]}, 2]})", "square");
+  REQUIRE(!p.fingers[0].face_last);
+  REQUIRE(!p.has_faces());
+  const Result r = solve(p, Method::global);
+  const nlohmann::json j = to_json(r, p);
+  CHECK(!j.contains("faces"));
+  for (const auto& region : j.at("regions")) {
+    CHECK(region.contains("edge"));
+    CHECK(!region.contains("face"));
+    CHECK(!region.contains("pieces"));
+  }
+  CHECK(problem_text(p).find("\"face\"") == std::string::npos);
+}
+
+TEST_CASE("faces: a result on faces carries face, arc length and pieces, and reads back") {
+  const Problem p = disk_problem({on_face(250, 6), on_face(122, 134)});
+  const Result r = solve(p, Method::global);
+  REQUIRE(r.status == Status::found);
+  const nlohmann::json j = to_json(r, p);
+  const nlohmann::json& region = j.at("regions").at(0);
+  CHECK(region.at("face") == nlohmann::json{250, 6});
+  CHECK(!region.contains("edge"));
+  const nlohmann::json& pieces = region.at("pieces");
+  REQUIRE(pieces.size() >= 2);
+  double total = 0;
+  for (const auto& piece : pieces) total += piece.at("s")[1].get<double>() - piece.at("s")[0].get<double>();
+  CHECK(total == Approx(region.at("length").get<double>()).epsilon(1e-12));
+  const std::vector<Result> back = parse_result_file_text(j.dump(), p);
+  CHECK(back.at(0).regions.at(1).s.lo == r.regions.at(1).s.lo);
+  // The problem text keeps the faces.
+  const Problem again = parse_problem_text(problem_text(p), "again");
+  CHECK(again.fingers.at(0).face_last == std::optional<std::size_t>(6));
+}
+
+TEST_CASE("faces: bad faces name their field") {
+  auto field_of = [](const std::string& fingers) {
+    const std::string text = R"({"polygon": [[0,0],[2,0],[3,1],[2,2],[0,2],[-1,1]], "friction": 0.5, "fingers": )" +
+                             fingers + "}";
+    try {
+      parse_problem_text(text, "bad");
+    } catch (const InputError& e) {
+      return e.field();
+    }
+    FAIL("accepted: " << fingers);
+    return std::string();
+  };
+  CHECK(field_of(R"([{"face": [0, 6]}, 3])") == "fingers[0].face[1]");
+  CHECK(field_of(R"([{"face": [-1, 2]}, 3])") == "fingers[0].face[0]");
+  CHECK(field_of(R"([{"face": [0, 1], "edge": 0}, 3])") == "fingers[0].face");
+  CHECK(field_of(R"([{"face": [1, 0]}, 3])") == "fingers[0].face");     // every edge: a ring
+  CHECK(field_of(R"([{"face": [0, 4]}, 3])") == "fingers[0].face");     // turns by 240 degrees
+  CHECK(field_of(R"([{"face": [0, 1], "reach": [0, 4]}, 3])") == "fingers[0].reach");  // the face is 2 + sqrt 2 long
+  CHECK(field_of(R"([{"face": [0]}, 3])") == "fingers[0].face");
+  CHECK(field_of(R"([{"face": [0, 1], "pieces": 2}, 3])") == "fingers[0].pieces");
+}
+
+TEST_CASE("faces: check certifies a result on faces, and names the combination and grasp that fail") {
+  const std::filesystem::path dir = scratch_dir("faces-check");
+  { std::ofstream(dir / "disk.json") << problem_text(disk_faces()); }
+  { std::ofstream(dir / "r.json") << result_file_text({disk_faces_result()}, disk_faces()).value(); }
+  const CliRun ok = run_cli("check " + (dir / "disk.json").string() + " " + (dir / "r.json").string());
+  CHECK(ok.status == 0);
+  CHECK(ok.out.find("combinations of pieces") != std::string::npos);
+  // Finger 0's region widened to the whole face, 0.98 long: L1 + L2 > 4 atan(mu), not independent.
+  nlohmann::json j = nlohmann::json::parse(slurp(dir / "r.json"));
+  j["regions"][0]["s"] = {0.0, 0.98};
+  j["regions"][0].erase("pieces");
+  { std::ofstream(dir / "bad.json") << j.dump(); }
+  const CliRun bad = run_cli("check " + (dir / "disk.json").string() + " " + (dir / "bad.json").string());
+  CHECK(bad.status == 1);
+  CHECK(bad.out.find("not independent: on the pieces edge ") != std::string::npos);
+  CHECK(bad.out.find("the grasp s = ") != std::string::npos);
+}
