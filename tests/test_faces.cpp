@@ -317,3 +317,57 @@ TEST_CASE("faces: check certifies a result on faces, and names the combination a
   CHECK(bad.out.find("not independent: on the pieces edge ") != std::string::npos);
   CHECK(bad.out.find("the grasp s = ") != std::string::npos);
 }
+
+TEST_CASE("faces: `faces --max-turn` cuts a rounded rectangle at its sharp vertices, and a smooth ring into faces of 180 degrees") {
+  // Four quarter circles of 16 edges (radius 0.5, corners of a 4 x 2
+  // rectangle) joined by four flat sides: 68 edges. A vertex inside an arc
+  // turns by 90/16 = 5.625 degrees, one where an arc meets a side by half of
+  // it, 2.8125 (the side is the arc's tangent there).
+  std::vector<Vec2> v;
+  const double corners[4][3] = {{1.5, 0.5, 0}, {-1.5, 0.5, 90}, {-1.5, -0.5, 180}, {1.5, -0.5, 270}};
+  for (const auto& c : corners)
+    for (int k = 0; k <= 16; ++k) {
+      const double t = (c[2] + 90.0 * k / 16) * kPi / 180;
+      v.emplace_back(c[0] + 0.5 * std::cos(t), c[1] + 0.5 * std::sin(t));
+    }
+  const std::filesystem::path dir = scratch_dir("faces-rounded");
+  {
+    std::ofstream(dir / "object.json")
+        << problem_text(Problem{"rounded", Polygon(v), Vec2(0.0, 0.0), 0.3, {Finger{}}, 0.0, std::nullopt});
+  }
+  auto faces_of_run = [&](const std::string& degrees) {
+    const CliRun run = run_cli("faces " + (dir / "object.json").string() + " --max-turn " + degrees + " --json");
+    REQUIRE(run.status == 0);
+    return nlohmann::json::parse(run.out).at("faces");
+  };
+  // Below 5.625 degrees: every arc vertex cuts; a side keeps the arc edge on
+  // either side of it. 4 faces of 3 edges and 4 x 14 single arc edges.
+  const nlohmann::json fine = faces_of_run("5");
+  CHECK(fine.size() == 60);
+  std::size_t three = 0, edges = 0;
+  for (const auto& f : fine) {
+    three += f.at("edges") == 3;
+    edges += f.at("edges").get<std::size_t>();
+  }
+  CHECK(three == 4);
+  CHECK(edges == 68);
+  // At 10 degrees no vertex cuts: the ring, 360 degrees, cut greedily from
+  // its sharpest vertex into faces of at most 180 degrees (two, here), every
+  // edge in one face; the turns of the faces and of the vertices between
+  // them make the whole turn.
+  const nlohmann::json ring = faces_of_run("10");
+  REQUIRE(ring.size() == 2);
+  double turned = 0;
+  edges = 0;
+  const Polygon polygon(v);
+  for (const auto& f : ring) {
+    CHECK(std::abs(f.at("turn").get<double>()) <= 180 + 1e-9);
+    turned += f.at("turn").get<double>();
+    edges += f.at("edges").get<std::size_t>();
+    const std::size_t first = f.at("face")[0];
+    const Vec2 a = polygon.edge((first + 67) % 68).direction, b = polygon.edge(first).direction;
+    turned += std::atan2(cross(a, b), a.dot(b)) * 180 / kPi;
+  }
+  CHECK(edges == 68);
+  CHECK(turned == Approx(360).margin(1e-9));
+}

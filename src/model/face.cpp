@@ -26,8 +26,9 @@ Face face_of(const Polygon& polygon, const Finger& finger) {
 Vec2 face_point(const Polygon& polygon, const Face& face, double s) {
   std::size_t k = 0;
   while (k + 1 < face.edges.size() && s > face.starts[k + 1]) ++k;
-  const Edge& e = polygon.edge(face.edges[k]);
-  return e.point_at(std::clamp(s - face.starts[k], 0.0, e.length));
+  // Not clamped onto the edge: on a face of one edge this is the edge's
+  // point_at(s) exactly, as results have always written it.
+  return polygon.edge(face.edges[k]).point_at(s - face.starts[k]);
 }
 
 std::vector<FacePiece> face_pieces(const Face& face, const Polygon& polygon, Interval s) {

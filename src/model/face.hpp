@@ -36,7 +36,8 @@ std::size_t face_size(std::size_t first, std::size_t last, std::size_t n);
 // The finger's face: its edges from `edge` to face_last, or its edge alone.
 Face face_of(const Polygon& polygon, const Finger& finger);
 
-// The point at arc length s of the face (clamped onto it).
+// The point at arc length s of the face: on the first edge whose span holds s
+// (its point_at, not clamped, beyond the face's ends).
 Vec2 face_point(const Polygon& polygon, const Face& face, double s);
 
 // The closed pieces of the region `s` (an arc-length interval of the face):

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fcregions/closure.hpp"
+#include "model/face.hpp"
 #include "model/problem_json.hpp"
 #include "io/result_json.hpp"
 #include "fcregions/solve.hpp"
@@ -15,6 +16,16 @@ namespace {
 // Keeps each input's work bounded so the fuzzer explores instead of waiting.
 constexpr std::size_t kMaxFuzzVertices = 40;
 constexpr std::size_t kMaxFuzzFingers = 6;
+// Choices of one edge per finger on faces: each may cost a run of every
+// method, so a handful keeps one input within the fuzzer's time.
+constexpr double kMaxFuzzEdgeCombinations = 64;
+
+double edge_combinations(const fcregions::Problem& problem) {
+  double count = 1;
+  for (const fcregions::Finger& f : problem.fingers)
+    count *= static_cast<double>(fcregions::face_of(problem.polygon, f).edges.size());
+  return count;
+}
 
 }  // namespace
 
@@ -24,6 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const fcregions::Problem problem = fcregions::parse_problem(j, "fuzz");
     if (problem.polygon.size() > kMaxFuzzVertices || problem.fingers.size() > kMaxFuzzFingers) return 0;
+    if (edge_combinations(problem) > kMaxFuzzEdgeCombinations) return 0;
     for (fcregions::Method m : fcregions::kAllMethods) {
       const fcregions::Result r = fcregions::solve(problem, m);
       if (r.status == fcregions::Status::found && !r.certified) __builtin_trap();
