@@ -59,7 +59,7 @@ std::vector<std::pair<std::size_t, Interval>> pieces_of(const Problem& p, const 
 // The problem with every finger on the given edge, no reach.
 Problem on_edges(const Problem& p, const std::vector<std::size_t>& edges) {
   Problem q = p;
-  for (std::size_t i = 0; i < edges.size(); ++i) q.fingers[i] = Finger{edges[i], std::nullopt, std::nullopt, std::nullopt};
+  for (std::size_t i = 0; i < edges.size(); ++i) q.fingers[i] = Finger{edges[i], std::nullopt, std::nullopt, std::nullopt, std::nullopt};
   return q;
 }
 
@@ -198,7 +198,7 @@ TEST_CASE("faces: two fingers on antipodal faces of a 256-gon hold arcs of 2 ata
   Rng rng(28);
   require_sampled_grasps_fc(rng, faces, r.regions, 1000);
   // On single edges (antipodal ones, 0 and 128): at most the edge.
-  const Result single = solve(disk_problem({Finger{0, {}, {}, {}}, Finger{128, {}, {}, {}}}), Method::global);
+  const Result single = solve(disk_problem({Finger{0, {}, {}, {}, {}}, Finger{128, {}, {}, {}, {}}}), Method::global);
   REQUIRE(single.status == Status::found);
   const double edge = faces.polygon.edge(0).length;
   CHECK(single.min_length() <= edge);

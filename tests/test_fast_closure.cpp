@@ -207,7 +207,7 @@ TEST_CASE("nearly antiparallel forces decide like their limit on either side of 
                     Polygon({{0, 0}, {1, 0}, {1 + eps, 1}, {0, 1}}),
                     Vec2(0.5, 0.5),
                     0.5,
-                    {Finger{1, {}, {}, {}}, Finger{3, {}, {}, {}}, Finger{0, {}, {}, {}}},
+                    {Finger{1, {}, {}, {}, {}}, Finger{3, {}, {}, {}, {}}, Finger{0, {}, {}, {}, {}}},
                     0.0,
                     std::nullopt};
     const GraspModel model = build_grasp_model(p);

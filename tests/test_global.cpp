@@ -145,7 +145,7 @@ Problem near_degenerate_problem(Rng& rng, int k) {
   v[moved] += delta * 1.5 * Vec2(std::cos(turn), std::sin(turn));
   // Fingers on the two edges at the moved vertex and on their opposites.
   std::vector<Finger> fingers;
-  for (std::size_t e : {moved + n - 1, moved, moved + half - 1, moved + half}) fingers.push_back(Finger{e % n, {}, {}, {}});
+  for (std::size_t e : {moved + n - 1, moved, moved + half - 1, moved + half}) fingers.push_back(Finger{e % n, {}, {}, {}, {}});
   const double mu = k % 2 == 0 ? 0.0 : 0.1 + unit(rng);
   Polygon poly(v);
   const Vec2 com = poly.centroid() + 0.05 * Vec2(unit(rng) - 0.5, unit(rng) - 0.5);

@@ -70,8 +70,8 @@ namespace {
 // on the opposite edge so that the forces span the plane.
 Problem crowded_edge(const std::vector<std::optional<Interval>>& reaches) {
   std::vector<Finger> fingers;
-  for (const std::optional<Interval>& reach : reaches) fingers.push_back(Finger{0, reach, std::nullopt, std::nullopt});
-  fingers.push_back(Finger{2, std::nullopt, std::nullopt, std::nullopt});
+  for (const std::optional<Interval>& reach : reaches) fingers.push_back(Finger{0, reach, std::nullopt, std::nullopt, std::nullopt});
+  fingers.push_back(Finger{2, std::nullopt, std::nullopt, std::nullopt, std::nullopt});
   return Problem{"crowded", Polygon({{0, 0}, {3, 0}, {3, 3}, {0, 3}}), Vec2(1.5, 1.5), 0.5, fingers, 0.0,
                  std::nullopt};
 }

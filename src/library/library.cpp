@@ -120,7 +120,7 @@ std::vector<Assignment> shard_of(const std::vector<Assignment>& all, const Shard
 Problem assignment_problem(const Problem& object, const Assignment& edges, std::optional<double> friction) {
   Problem p = object;
   p.fingers.clear();
-  for (std::size_t e : edges) p.fingers.push_back(Finger{e, std::nullopt, std::nullopt, std::nullopt});
+  for (std::size_t e : edges) p.fingers.push_back(Finger{e, std::nullopt, std::nullopt, std::nullopt, std::nullopt});
   if (friction) p.friction = *friction;
   return p;
 }

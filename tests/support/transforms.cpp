@@ -15,7 +15,7 @@ Problem stretched(const Problem& p, double factor) {
   Problem q = p;
   q.polygon = Polygon(std::move(vertices));
   q.center_of_mass = Vec2(p.center_of_mass.x(), factor * p.center_of_mass.y());
-  for (Finger& f : q.fingers) f = Finger{f.edge, std::nullopt, std::nullopt, std::nullopt};
+  for (Finger& f : q.fingers) f = Finger{f.edge, std::nullopt, std::nullopt, std::nullopt, std::nullopt};
   q.min_gap *= factor;
   q.torque_scale.reset();
   return q;
