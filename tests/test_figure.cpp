@@ -430,3 +430,41 @@ TEST_CASE("an optimize result that kept the heuristic's box says so in the legen
   // The one legend row more: more glyphs, the rest the same.
   CHECK(test::slurp(dir / "kept.svg").size() > test::slurp(dir / "unmarked.svg").size());
 }
+
+TEST_CASE("a figure draws a region on a face along its face, across the vertices") {
+  // Two fingers on antipodal faces of 40 edges of a 256-gon (tests/test_faces.cpp):
+  // regions 0.577 long, 23 edges each. Drawn whole they differ from the same
+  // regions cut to a hundredth of their length about their middles by their
+  // arcs (and the legend's numbers); two such cuts, at the middles and a
+  // little off, differ by the legend's numbers and specks only.
+  const double pi = std::acos(-1.0);
+  std::vector<Vec2> v;
+  for (int i = 0; i < 256; ++i) v.emplace_back(std::cos(2 * pi * i / 256), std::sin(2 * pi * i / 256));
+  std::vector<Finger> fingers(2);
+  fingers[0].edge = 236, fingers[0].face_last = 19;
+  fingers[1].edge = 108, fingers[1].face_last = 147;
+  const Problem problem{"disk-faces", Polygon(v), Vec2(0.0, 0.0), 0.3, fingers, 0.0, std::nullopt};
+  const Result whole = solve(problem, Method::global);
+  REQUIRE(whole.status == Status::found);
+  REQUIRE(whole.min_length() > 0.5);
+  auto cut = [&](double shift) {
+    Result r = whole;
+    for (Region& g : r.regions) {
+      const double mid = (g.s.lo + g.s.hi) / 2 + shift * g.s.length(), half = g.s.length() / 200;
+      g.s = {mid - half, mid + half};
+    }
+    return r;
+  };
+  const fs::path dir = test::scratch_dir("figure-faces");
+  const FigureOptions options{800, 600};
+  write_figure(problem, whole, (dir / "whole.png").string(), options);
+  write_figure(problem, cut(0), (dir / "cut.png").string(), options);
+  write_figure(problem, cut(0.1), (dir / "cut-off.png").string(), options);
+  write_figure(problem, whole, (dir / "whole.svg").string(), options);
+  CHECK(check_svg(dir / "whole.svg").parsed);
+  const Image a = read_png(dir / "whole.png"), b = read_png(dir / "cut.png"), c = read_png(dir / "cut-off.png");
+  const double arcs = difference(a.get(), b.get()), specks = difference(b.get(), c.get());
+  CAPTURE(arcs, specks);
+  CHECK(arcs > 3 * specks);
+  CHECK(arcs > 0.002);
+}

@@ -3,7 +3,6 @@
 #include <optional>
 
 #include "commands.hpp"
-#include "model/face.hpp"
 #include "fcregions/figure.hpp"
 #include "io/result_json.hpp"
 #include "fcregions/solve.hpp"
@@ -99,8 +98,6 @@ int run_solve(const SolveArgs& args) {
     throw InputError("--json", "cannot share standard output with --out - (the result file); give --out a file");
   Problem problem = with_file(args.problem_file, load_problem);
   if (args.min_quality) problem.min_quality = args.min_quality;
-  if (!args.svg.empty())
-    with_file(args.problem_file, [&](const std::string&) { require_edges_only(problem, "--svg"); return 0; });
   if (!args.out.empty()) check_output(args.out);  // refused before solving: --out /dev/stdout
   std::vector<Method> methods;
   if (args.method == "all")

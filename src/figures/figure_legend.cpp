@@ -12,6 +12,7 @@
 #include "figures/figure_construction.hpp"
 #include "figures/figure_limits.hpp"
 #include "figures/figure_quality.hpp"
+#include "model/face.hpp"
 
 namespace fcregions::figure {
 
@@ -69,7 +70,10 @@ double draw_summary(const Scene& scene, double bottom) {
     paint.colour(finger_colour(i));
     paint.width(6);
     paint.segment({x, y}, {x + 18 * u, y});
-    std::string s = "F" + std::to_string(i) + "  edge " + std::to_string(problem.fingers[i].edge);
+    const Finger& f = problem.fingers[i];
+    std::string s = "F" + std::to_string(i) + (on_face(f) ? "  face [" + std::to_string(f.edge) + ", " +
+                                                                 std::to_string(*f.face_last) + "]"
+                                                           : "  edge " + std::to_string(f.edge));
     if (i < result.regions.size())
       s += "  [" + format_number(result.regions[i].s.lo, 4) + ", " + format_number(result.regions[i].s.hi, 4) + "]";
     paint.colour(kInk);

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "base/number_text.hpp"
+#include "model/face.hpp"
 
 namespace fcregions::figure {
 
@@ -48,6 +49,8 @@ void draw_cones(const Scene& scene) {
   const Painter& paint = scene.paint();
   const double length = 46 * paint.u();
   for (const Region& r : scene.result().regions) {
+    // On a face the model's forces are its first edge's: no cones drawn.
+    if (on_face(scene.problem().fingers[r.finger])) continue;
     std::vector<Vec2> forces;
     for (const Primitive& p : scene.model().primitives)
       if (p.finger == r.finger) forces.push_back(View::direction(p.force));
@@ -72,29 +75,47 @@ void draw_cones(const Scene& scene) {
   }
 }
 
+namespace {
+
+// A region (or a whole face) as its pieces, each along its own edge: on an
+// edge, the one segment from s0 to s1.
+void draw_pieces(const Scene& scene, std::size_t finger, Interval s) {
+  const Problem& problem = scene.problem();
+  for (const FacePiece& p : face_pieces(face_of(problem.polygon, problem.fingers[finger]), problem.polygon, s)) {
+    const Edge& e = problem.polygon.edge(p.edge);
+    scene.paint().segment(scene.view()(e.point_at(p.s.lo)), scene.view()(e.point_at(p.s.hi)));
+  }
+}
+
+}  // namespace
+
 void draw_regions(const Scene& scene) {
   const Painter& paint = scene.paint();
   const Problem& problem = scene.problem();
-  if (scene.result().regions.empty()) {  // no regions: show which edges the fingers are on
+  if (scene.result().regions.empty()) {  // no regions: show which edges (faces) the fingers are on
     for (std::size_t i = 0; i < problem.fingers.size(); ++i) {
-      const double length = problem.polygon.edge(problem.fingers[i].edge).length;
+      const double length = face_of(problem.polygon, problem.fingers[i]).length;
       paint.colour(finger_colour(i), 0.35);
       paint.width(4);
-      paint.segment(scene.at(i, 0), scene.at(i, length));
+      draw_pieces(scene, i, {0.0, length});
       finger_label(scene, i, scene.at(i, length / 2), 0.5);
     }
     return;
   }
   for (const Region& r : scene.result().regions) {
-    const Vec2 a = scene.at(r.finger, r.s.lo), b = scene.at(r.finger, r.s.hi), out = scene.outward(r.finger);
+    const Vec2 a = scene.at(r.finger, r.s.lo), b = scene.at(r.finger, r.s.hi);
     const Rgb c = finger_colour(r.finger);
     paint.colour(c);
     paint.width(7);
     cairo_set_line_cap(paint.cr(), CAIRO_LINE_CAP_BUTT);
-    paint.segment(a, b);
+    draw_pieces(scene, r.finger, r.s);
     paint.width(1.5);
-    for (const Vec2& end : {a, b}) paint.segment(end - 6 * paint.u() * out, end + 6 * paint.u() * out);
-    finger_label(scene, r.finger, (a + b) / 2, 1.0);
+    for (double s : {r.s.lo, r.s.hi}) {
+      const Vec2 end = scene.at(r.finger, s), out = scene.outward(r.finger, s);
+      paint.segment(end - 6 * paint.u() * out, end + 6 * paint.u() * out);
+    }
+    const bool along_face = on_face(problem.fingers[r.finger]);
+    finger_label(scene, r.finger, along_face ? scene.at(r.finger, (r.s.lo + r.s.hi) / 2) : (a + b) / 2, 1.0);
   }
 }
 

@@ -1,5 +1,7 @@
 #include "figures/figure_scene.hpp"
 
+#include "model/face.hpp"
+
 #include <algorithm>
 
 namespace fcregions::figure {
@@ -38,11 +40,19 @@ View Scene::fit() const {
 }
 
 Vec2 Scene::at(std::size_t finger, double s) const {
-  return view_(problem_.polygon.edge(problem_.fingers[finger].edge).point_at(s));
+  // face_point on an edge finger is the edge's point_at(s), exactly.
+  return view_(face_point(problem_.polygon, face_of(problem_.polygon, problem_.fingers[finger]), s));
 }
 
 Vec2 Scene::outward(std::size_t finger) const {
   return -View::direction(problem_.polygon.edge(problem_.fingers[finger].edge).inward);
+}
+
+Vec2 Scene::outward(std::size_t finger, double s) const {
+  const Face face = face_of(problem_.polygon, problem_.fingers[finger]);
+  std::size_t k = 0;
+  while (k + 1 < face.edges.size() && s > face.starts[k + 1]) ++k;
+  return -View::direction(problem_.polygon.edge(face.edges[k]).inward);
 }
 
 }  // namespace fcregions::figure

@@ -33,10 +33,11 @@ class Scene {
   const Layout& layout() const { return layout_; }
   const View& view() const { return view_; }
 
-  // The device point at s along the finger's edge, and the edge's outward
-  // unit normal in device coordinates.
+  // The device point at s along the finger's edge (or face), and the edge's
+  // (on a face: the edge's at s) outward unit normal in device coordinates.
   Vec2 at(std::size_t finger, double s) const;
   Vec2 outward(std::size_t finger) const;
+  Vec2 outward(std::size_t finger, double s) const;
   // Beyond the canvas from any point on it, in device units.
   double far() const { return 4 * (layout_.width + layout_.height); }
 

@@ -69,7 +69,7 @@ void require_edges_only(const Problem& problem, const std::string& what) {
     const Finger& f = problem.fingers[i];
     if (f.face_last && *f.face_last != f.edge)
       throw InputError("fingers[" + std::to_string(i) + "].face",
-                       what + " does not take faces: give each finger an edge (solve and check take faces)");
+                       what + " does not take faces: give each finger an edge (solve, check and figures take faces)");
   }
 }
 

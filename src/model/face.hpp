@@ -30,6 +30,9 @@ struct Face {
   double length = 0.0;             // the face's arc length
 };
 
+// Whether the finger is on a face of more than one edge.
+inline bool on_face(const Finger& finger) { return finger.face_last && *finger.face_last != finger.edge; }
+
 // The number of edges of the face [first, last] on a polygon of n edges.
 std::size_t face_size(std::size_t first, std::size_t last, std::size_t n);
 
