@@ -256,6 +256,16 @@ TEST_CASE("faces: a face of one edge is the edge, and a result on an edge grows 
     CHECK(!region.contains("pieces"));
   }
   CHECK(problem_text(p).find("\"face\"") == std::string::npos);
+  // Pieces belong to regions on faces: on an edge they are bad input.
+  nlohmann::json bad = j;
+  bad["regions"][0]["pieces"] = nlohmann::json::array();
+  std::string field;
+  try {
+    parse_result_file_text(bad.dump(), p);
+  } catch (const InputError& e) {
+    field = e.field();
+  }
+  CHECK(field == "regions[0].pieces");
 }
 
 TEST_CASE("faces: a result on faces carries face, arc length and pieces, and reads back") {

@@ -239,6 +239,8 @@ void check_region_place(const json& jr, const std::string& path, const Finger& f
   const std::string place = on_face ? "[" + std::to_string(f.edge) + ", " + std::to_string(*f.face_last) + "]"
                                     : std::to_string(f.edge);
   const json expected = on_face ? json{f.edge, *f.face_last} : json(f.edge);
+  if (!on_face && jr.contains("pieces"))
+    throw InputError(path + ".pieces", "is only for a region on a face; finger " + std::to_string(i) + " is on edge " + place);
   for (const char* key : {"edge", "face"}) {
     const auto it = jr.find(key);
     if (it == jr.end()) continue;
