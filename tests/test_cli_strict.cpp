@@ -161,10 +161,10 @@ TEST_CASE("a command that does not exist is named as such") {
   // before: "error: A subcommand is required (see fcregions --help)"
   check_refused("report x",
                 "error: 'report' is not a command; the commands are fc, check, solve, tradeoff, subspaces, "
-                "library, query, library-merge");
+                "faces, library, query, library-merge");
   check_refused("solv " + shipped_problem("square-pinwheel.json"),
-                "error: 'solv' is not a command; the commands are fc, check, solve, tradeoff, subspaces, library, "
-                "query, library-merge");
+                "error: 'solv' is not a command; the commands are fc, check, solve, tradeoff, subspaces, faces, "
+                "library, query, library-merge");
 }
 
 TEST_CASE("out - is standard output for solve, tradeoff and library, and no file named - is written") {

@@ -144,7 +144,9 @@ TEST_CASE("the suggestion is the nearest known name, within two edits (one for n
 
 TEST_CASE("every field of a problem file, misspelt by one letter, is refused naming it and suggesting it", "[typos]") {
   const json doc = read_json_file(fixture("problem.json"));
-  const int checked = check_misspellings(doc, {"meta"}, [](const json& j) { parse_problem(j, "every-field"); });
+  int checked = check_misspellings(doc, {"meta"}, [](const json& j) { parse_problem(j, "every-field"); });
+  checked += check_misspellings(read_json_file(fixture("faces.json")), {},
+                                [](const json& j) { parse_problem(j, "every-field-faces"); });
   CHECK(checked > 150);
 }
 
@@ -163,6 +165,9 @@ TEST_CASE("every field of a result file, misspelt by one letter, is refused nami
   const Problem eight = load_problem(std::string(FCREGIONS_SOURCE_DIR) + "/tests/schema/eight-fingers-one-edge.json");
   checked += check_misspellings(read_json_file(fixture("refused.json")), {},
                                 [&](const json& j) { parse_result_file_text(j.dump(), eight); });
+  const Problem faces = load_problem(fixture("faces.json"));
+  checked += check_misspellings(read_json_file(fixture("faces-result.json")), {},
+                                [&](const json& j) { parse_result_file_text(j.dump(), faces); });
   CHECK(checked > 600);
 }
 

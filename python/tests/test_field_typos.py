@@ -169,8 +169,8 @@ def schema_properties(schema):
 @pytest.mark.parametrize(
     "schema,files",
     [
-        ("problem.schema.json", ["problem.json", "object.json"]),
-        ("result.schema.json", ["result.json", "refused.json"]),
+        ("problem.schema.json", ["problem.json", "object.json", "faces.json"]),
+        ("result.schema.json", ["result.json", "refused.json", "faces-result.json"]),
         ("library-line.schema.json", ["library.jsonl"]),
     ],
 )

@@ -201,8 +201,14 @@ void check_result_fields(const json& j, const std::vector<std::string>& extra) {
   check_known_fields(j, "", top_level_fields(method == j.end() ? json() : *method), extra);
   static const std::vector<std::string> region = {"finger", "edge", "face", "s", "from", "to", "length", "pieces"};
   if (const auto regions = j.find("regions"); regions != j.end() && regions->is_array())
-    for (std::size_t k = 0; k < regions->size(); ++k)
-      check_known_fields((*regions)[k], index_path("regions", k), region);
+    for (std::size_t k = 0; k < regions->size(); ++k) {
+      const json& r = (*regions)[k];
+      check_known_fields(r, index_path("regions", k), region);
+      if (const auto pieces = r.is_object() ? r.find("pieces") : r.end(); r.is_object() && pieces != r.end() &&
+                                                                           pieces->is_array())
+        for (std::size_t p = 0; p < pieces->size(); ++p)
+          check_known_fields((*pieces)[p], index_path(index_path("regions", k) + ".pieces", p), {"edge", "s"});
+    }
   static const std::pair<const char*, std::vector<std::string>> objects[] = {
       {"quality", {"epsilon", "grasp", "direction", "torque_scale"}},
       {"bounds", {"lower", "upper", "gap", "upper_is"}},

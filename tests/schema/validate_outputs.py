@@ -276,7 +276,7 @@ def check_examples(c, schemas, source):
     """The complete examples that tests/test_field_typos.cpp misspells validate against their schemas."""
     where = os.path.join(source, "tests", "fixtures", "every-field")
     for name, kind in [("problem.json", "problem"), ("object.json", "object"), ("result.json", "result"),
-                       ("refused.json", "result")]:
+                       ("refused.json", "result"), ("faces.json", "problem"), ("faces-result.json", "result")]:
         errors = schemas.errors(kind, load_json(os.path.join(where, name)))
         c.check(not errors, "%s does not match its schema (%s): %s" % (name, kind, errors))
     with open(os.path.join(where, "library.jsonl"), encoding="utf-8") as f:
