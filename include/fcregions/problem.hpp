@@ -105,7 +105,9 @@ inline constexpr double kMaxFriction = 1e4;
 // (the loaders call it): the polygon (at most kMaxVertices finite
 // vertices; Polygon is simple by construction), a finite centre of mass at a finite distance from it,
 // friction in [0, kMaxFriction], at least one finger, each on an existing
-// edge with its reach inside that edge (0 <= a < b <= length) and its
+// edge with its reach inside that edge (0 <= a < b <= length), or on a face
+// of existing edges that neither holds every edge nor turns by more than
+// 180 degrees (model/face.hpp) with its reach inside the face, and its
 // workspace finite with 0 <= inner_radius <= radius, min_gap >= 0, the
 // distance limits on two distinct existing fingers with finite bounds
 // 0 <= min <= max (at least one given), torque_scale, when given,
