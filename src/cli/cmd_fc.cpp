@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "read_input.hpp"
+#include "model/face.hpp"
 #include "closure/closure_model.hpp"
 #include "pipeline/size_limits.hpp"
 #include "quality/quality.hpp"
@@ -53,6 +54,7 @@ void print_verdict(const ClosureVerdict& v, double epsilon) {
 
 int run_fc(const std::string& problem_file, const std::vector<std::string>& positions, bool json) {
   const Problem problem = read_problem(problem_file);
+  with_file(problem_file, [&](const std::string&) { require_edges_only(problem, "fc"); return 0; });
   if (auto why = size_limits::closure_refusal(problem))
     throw FileError(problem_file, InputError("fingers", why->reason));
   if (positions.size() != problem.fingers.size())
