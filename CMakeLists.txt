@@ -158,6 +158,18 @@ fcregions_module(library_stores NOT_IN_LIBRARY
           library/sqlite_row_writer.hpp
   DEPENDS library
   LIBRARIES SQLite::SQLite3)
+# The HTML reports (docs/formats.md, "Reports"): a library's, from its
+# stores' readers, with the figures; for the CLI, not in libfcregions.a.
+fcregions_module(report NOT_IN_LIBRARY
+  SOURCES report/svg_writer.cpp report/plot_axes.cpp report/object_chart.cpp report/histogram_chart.cpp
+          report/scatter_chart.cpp report/html_page.cpp report/report_style.cpp report/library_data.cpp
+          report/library_summary.cpp report/library_blob.cpp report/library_script.cpp report/library_report.cpp
+          report/strip_chart.cpp report/comparison.cpp report/comparison_json.cpp report/inline_svg.cpp
+          report/comparison_report.cpp report/glyph_pool.cpp
+  HEADERS report/svg_writer.hpp report/plot_axes.hpp report/charts.hpp report/html_page.hpp
+          report/library_data.hpp report/library_report.hpp report/comparison.hpp
+          report/glyph_pool.hpp
+  DEPENDS library_stores figures)
 
 get_property(fcregions_objects GLOBAL PROPERTY FCREGIONS_MODULE_OBJECTS)
 add_library(fcregions STATIC ${fcregions_objects})
@@ -212,10 +224,12 @@ add_executable(fcregions_cli
   src/cli/cmd_query.cpp
   src/cli/cmd_library_merge.cpp
   src/cli/cmd_tradeoff.cpp
+  src/cli/cmd_report.cpp
+  src/cli/cmd_compare.cpp
 )
 set_target_properties(fcregions_cli PROPERTIES OUTPUT_NAME fcregions)
 fcregions_target_settings(fcregions_cli)
-target_link_libraries(fcregions_cli PRIVATE fcregions_cli_parse fcregions_library_stores fcregions::fcregions
+target_link_libraries(fcregions_cli PRIVATE fcregions_cli_parse fcregions_report fcregions_library_stores fcregions::fcregions
                                             fcregions_internal CLI11::CLI11 SQLite::SQLite3)
 
 if(FCREGIONS_BUILD_TESTS)

@@ -332,14 +332,15 @@ def library_section(runs, cores):
             f"{one['wall'] / two['wall']:.2f} on {cores} cores.\n")
 
 
-def kept_formats_section(results):
-    """The "Library formats" section of the results file as it is: it is
-    measured by bench/bench_library_formats.sh (minutes per format, too long
-    for this report's run) and written by hand, so a report keeps it."""
+def kept_section(results, title):
+    """A section of the results file as it is: "Library formats" is measured
+    by bench/bench_library_formats.sh (minutes per format, too long for this
+    report's run), "HTML report" by bench/bench_html_report.py; both are
+    written by hand, so a report keeps them."""
     if not results.exists():
         return ""
     text = results.read_text()
-    start = text.find("\n## Library formats\n")
+    start = text.find(f"\n## {title}\n")
     if start < 0:
         return ""
     end = text.find("\n## ", start + 1)
@@ -443,7 +444,7 @@ def main():
            "## The paper's methods\n", methods_section(runs),
            "## Grasp quality and thresholds\n", quality_section(runs),
            "## Grasp library\n", library_section(runs, cores)]
-    results.write_text("\n".join(out) + kept_formats_section(results))
+    results.write_text("\n".join(out) + kept_section(results, "Library formats") + kept_section(results, "HTML report"))
     print(readme_table(runs, header, cores))
 
 

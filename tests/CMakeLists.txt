@@ -61,6 +61,8 @@ add_executable(fcregions_tests
   test_tradeoff.cpp
   test_tolerance_boundaries.cpp
   test_field_typos.cpp
+  test_report.cpp
+  test_compare.cpp
 )
 fcregions_target_settings(fcregions_tests)
 # The test files themselves only build inputs and compare answers; their
@@ -117,5 +119,15 @@ if(GIT_FOUND)
   add_test(NAME version_git_commit
            COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/git-commit-test
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/version/git_commit.cmake)
+endif()
+# The library report in headless Chromium (tests/browser/report_in_browser.py):
+# not in the sanitizer build (the page, not the library, is under test), and
+# skipped (exit 77, naming what is missing) without Chromium, its driver or Selenium.
+if(FCREGIONS_SYSTEM_PYTHON AND FCREGIONS_FIGURES AND NOT FCREGIONS_SANITIZE)
+  add_test(NAME browser_library_report
+           COMMAND ${FCREGIONS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_in_browser.py
+                   --cli $<TARGET_FILE:fcregions_cli> --source ${PROJECT_SOURCE_DIR}
+                   --scratch ${CMAKE_CURRENT_BINARY_DIR}/browser)
+  set_tests_properties(browser_library_report PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 add_subdirectory(layers)

@@ -78,6 +78,10 @@ bool figures_available();
 // OutputError when the file cannot be written.
 void write_figure(const Problem& problem, const Result& result, const std::string& path,
                   const FigureOptions& options = {});
+// The same drawing as SVG text (what write_figure writes to a .svg file),
+// for a page that holds figures inline (the HTML report). OutputError
+// without figures.
+std::string figure_svg(const Problem& problem, const Result& result, const FigureOptions& options = {});
 
 // The figure: min length against q, the raw lower bounds as dots, the
 // envelopes as lines (upper dashed), the knees labelled with what binds

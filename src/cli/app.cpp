@@ -140,6 +140,27 @@ void add_library_merge(CLI::App& app, MergeArgs& a) {
   merge->add_option("SHARD", a.shards, "SQLite libraries of shards of one run")->required();
 }
 
+void add_report(CLI::App& app, ReportArgs& a) {
+  CLI::App* report = app.add_subcommand("report", "Write an HTML report of a library (SQLite or JSON Lines)");
+  report->add_option("LIBRARY", a.library, "LIB.sqlite or LIB.db (SQLite), else a JSON Lines library")->required();
+  report->add_option("--html", a.html, "the report, one self-contained HTML file; - for stdout")
+      ->required()
+      ->check(accepted_by([](const std::string& s) { return !s.empty(); }, "a file, or - for stdout"));
+  report->add_option_function<std::string>(
+      "--object", [&a](const std::string& value) { a.object = value; },
+      "the object file the library was run on (default: the one an SQLite library records)");
+  report->add_option("--top", a.top, "draw the K best lines with regions (default 50)")
+      ->transform(whole_number(0, kMaxReportFigures));
+}
+
+void add_compare(CLI::App& app, CompareArgs& a) {
+  CLI::App* compare = app.add_subcommand("compare", "Every method on every problem: tables, JSON and an HTML report");
+  compare->add_option("PROBLEM", a.problems, "problem JSON files")->required();
+  const auto file_or_stdout = accepted_by([](const std::string& s) { return !s.empty(); }, "a file, or - for stdout");
+  compare->add_option("--html", a.html, "the HTML report, one self-contained file; - for stdout")->check(file_or_stdout);
+  compare->add_option("--json", a.json, "the comparison as JSON; - for stdout")->check(file_or_stdout);
+}
+
 // The first word that is not an option names the command (the app's own
 // options, --help and --version, take no value); when it names none, what
 // to say, else "".
@@ -171,6 +192,8 @@ void declare_app(CLI::App& app, CommandLine& line) {
   add_library(app, line.library);
   add_query(app, line.query);
   add_library_merge(app, line.merge);
+  add_report(app, line.report);
+  add_compare(app, line.compare);
 }
 
 void parse_command_line(CLI::App& app, CommandLine& line, int argc, const char* const* argv) {

@@ -55,6 +55,8 @@ struct CommandLine {
   LibraryArgs library;
   QueryArgs query;
   MergeArgs merge;
+  ReportArgs report;
+  CompareArgs compare;
 };
 
 // Declares the whole command line on `app`: its description, --version,

@@ -7,6 +7,7 @@
 #include "io/result_json.hpp"
 #include "fcregions/solve.hpp"
 #include "format.hpp"
+#include "method_table.hpp"
 #include "write_whole.hpp"
 
 namespace fcregions::cli {
@@ -35,19 +36,6 @@ void print_summary(const Result& r, const Problem& problem) {
               << format_number(g.s.length()) << "\n";
 }
 
-// The --method all table, one row per method, in aligned columns.
-void print_comparison(const std::vector<Result>& results) {
-  constexpr std::size_t kMethod = 9, kStatus = 7, kLength = 12, kMs = 10;  // "heuristic", "refused"
-  std::cout << align_left("method", kMethod) << "  " << align_left("status", kStatus) << "  "
-            << align_right("min length", kLength) << "  " << align_right("ms", kMs) << "  certified\n";
-  for (const Result& r : results) {
-    const std::string length = r.status == Status::refused ? "-" : format_number(r.min_length(), 8);
-    std::cout << align_left(r.method, kMethod) << "  " << align_left(to_string(r.status), kStatus) << "  "
-              << align_right(length, kLength) << "  " << align_right(format_number(r.seconds * 1e3, 3), kMs) << "  "
-              << (r.status != Status::found ? "-" : r.certified ? "yes" : "NO") << "\n";
-  }
-}
-
 // One result of the summary as JSON (docs/formats.md, "solve --json"): the
 // result file's fields but the problem's name and the method's details.
 nlohmann::json summary_json(const Result& r, const Problem& problem) {
@@ -65,7 +53,7 @@ nlohmann::json summary_json(const Result& r, const Problem& problem) {
 void print_results(const std::vector<Result>& results, const Problem& problem, bool as_json) {
   if (!as_json) {
     for (const Result& r : results) print_summary(r, problem);
-    if (results.size() > 1) print_comparison(results);
+    if (results.size() > 1) print_method_table(results);
     return;
   }
   nlohmann::json list = nlohmann::json::array();

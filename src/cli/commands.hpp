@@ -20,6 +20,8 @@ namespace fcregions::cli {
 // more worker threads than any machine this is run on has cores.
 inline constexpr long long kMaxTradeoffPoints = 1000;
 inline constexpr unsigned kMaxJobs = 1024;
+// Figures in one report (each some tens of kB of SVG).
+inline constexpr std::uint64_t kMaxReportFigures = 1000;
 
 // json: the verdict as one JSON object on stdout (docs/formats.md, "fc --json").
 int run_fc(const std::string& problem_file, const std::vector<std::string>& positions, bool json);
@@ -69,6 +71,24 @@ struct QueryArgs {
   bool json = false;       // the matching lines, as JSON Lines
 };
 int run_query(const QueryArgs& args);
+
+// An HTML report of a library (docs/formats.md, "Library reports").
+struct ReportArgs {
+  std::string library;                // an SQLite library (.sqlite, .db) or a JSON Lines one
+  std::optional<std::string> object;  // the object file; default: the one the library records
+  std::string html;                   // the page; "-": stdout
+  std::uint64_t top = 50;             // figures for the `top` best lines with regions
+};
+int run_report(const ReportArgs& args);
+
+// Every method on every problem (docs/formats.md, "Comparison reports"): a
+// table per problem on stdout (unless a report goes there), the JSON and the
+// HTML report where asked.
+struct CompareArgs {
+  std::vector<std::string> problems;
+  std::string html, json;  // "-": stdout; empty: none
+};
+int run_compare(const CompareArgs& args);
 
 // Merges SQLite shards of one run into a new library `out`.
 int run_library_merge(const std::string& out, const std::vector<std::string>& shards);

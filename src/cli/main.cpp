@@ -26,6 +26,8 @@ int run(const CommandLine& c) {
   if (c.command == "subspaces") return run_subspaces(c.subspaces.problem_file, c.subspaces.json);
   if (c.command == "library") return run_library(c.library);
   if (c.command == "query") return run_query(c.query);
+  if (c.command == "report") return run_report(c.report);
+  if (c.command == "compare") return run_compare(c.compare);
   if (c.command == "library-merge") return run_library_merge(c.merge.out, c.merge.shards);
   throw std::logic_error("no command '" + c.command + "'");
 }

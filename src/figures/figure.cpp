@@ -52,4 +52,9 @@ void write_figure(const Problem& problem, const Result& result, const std::strin
                         [&](cairo_t* cr) { draw(Scene(problem, result, cr, options)); });
 }
 
+std::string figure_svg(const Problem& problem, const Result& result, const FigureOptions& options) {
+  return figure::paint_to_svg(options.width, options.height,
+                              [&](cairo_t* cr) { draw(Scene(problem, result, cr, options)); });
+}
+
 }  // namespace fcregions

@@ -66,4 +66,25 @@ void paint_to_file(const std::string& path, int width, int height, const std::fu
   check(cairo_surface_status(surface.get()), path);
 }
 
+std::string paint_to_svg(int width, int height, const std::function<void(cairo_t*)>& draw) {
+  using Surface = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
+  using Context = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
+  std::string svg;
+  auto append = [](void* closure, const unsigned char* data, unsigned int length) {
+    static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+    return CAIRO_STATUS_SUCCESS;
+  };
+  Surface surface(cairo_svg_surface_create_for_stream(append, &svg, width, height), cairo_surface_destroy);
+  check(cairo_surface_status(surface.get()), "an SVG figure");
+  cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PX);
+  {
+    Context cr(cairo_create(surface.get()), cairo_destroy);
+    draw(cr.get());
+    check(cairo_status(cr.get()), "an SVG figure");
+  }
+  cairo_surface_finish(surface.get());
+  check(cairo_surface_status(surface.get()), "an SVG figure");
+  return svg;
+}
+
 }  // namespace fcregions::figure

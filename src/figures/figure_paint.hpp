@@ -136,6 +136,10 @@ double round_down_nicely(double x);
 // write the file.
 void paint_to_file(const std::string& path, int width, int height, const std::function<void(cairo_t*)>& draw);
 
+// The same drawing as SVG text (px units), held in memory; throws
+// OutputError when cairo fails.
+std::string paint_to_svg(int width, int height, const std::function<void(cairo_t*)>& draw);
+
 // Words of `s` broken into lines no wider than `width` device units.
 std::vector<std::string> wrap(const Painter& p, const std::string& s, double size, double width);
 

@@ -11,6 +11,10 @@ void write_figure(const Problem&, const Result&, const std::string& path, const 
   throw OutputError(path + ": this fcregions was built without figures (FCREGIONS_FIGURES=OFF; they need cairo)");
 }
 
+std::string figure_svg(const Problem&, const Result&, const FigureOptions&) {
+  throw OutputError("this fcregions was built without figures (FCREGIONS_FIGURES=OFF; they need cairo)");
+}
+
 void write_tradeoff_figure(const Tradeoff&, const std::string& path, int, int) {
   throw OutputError(path + ": this fcregions was built without figures (FCREGIONS_FIGURES=OFF; they need cairo)");
 }

@@ -94,6 +94,7 @@ void check_values(const CLI::App& app, const CommandLine& c) {
     for (std::size_t e : c.query.edges) require(e <= static_cast<std::size_t>(INT64_MAX));
   }
   if (k == "library-merge") require(!c.merge.out.empty() && c.merge.out != "-" && !c.merge.shards.empty());
+  if (k == "report") require(!c.report.html.empty() && c.report.top <= kMaxReportFigures);
 }
 
 // The texts given to option `name` after the command's word, in order
@@ -151,6 +152,7 @@ void check_as_written(const std::vector<std::string>& words, const CommandLine& 
     check_number(words, "--min-quality", c.query.min_quality);
   }
   if (k == "solve") check_number(words, "--min-quality", c.solve.min_quality);
+  if (k == "report") check_whole(words, "--top", std::vector<std::uint64_t>{c.report.top});
   if (k == "check") check_number(words, "--min-quality", c.check.min_quality);
 }
 

@@ -35,7 +35,10 @@ fcregions_layer_probe(the_library_cannot_include_the_stores library library/libr
 fcregions_layer_probe(the_pipeline_cannot_include_the_library pipeline fcregions/library.hpp refused)
 fcregions_layer_probe(no_module_includes_the_umbrella figures fcregions/fcregions.hpp refused)
 fcregions_layer_probe(the_library_stores_cannot_include_the_cli library_stores cli/commands.hpp refused)
+fcregions_layer_probe(the_library_stores_cannot_include_the_report library_stores report/library_report.hpp refused)
+fcregions_layer_probe(the_figures_cannot_include_the_report figures report/svg_writer.hpp refused)
 # Controls: includes the layers allow.
+fcregions_layer_probe(the_report_may_include_the_stores report library/library_query.hpp allowed)
 fcregions_layer_probe(a_method_may_include_the_model heuristic model/affine.hpp allowed)
 fcregions_layer_probe(global_may_include_the_subspaces global subspaces/grow.hpp allowed)
 fcregions_layer_probe(the_pipeline_may_include_every_method pipeline methods/optimize.hpp allowed)
