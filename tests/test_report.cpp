@@ -58,7 +58,10 @@ TEST_CASE("a library report holds every line as the library has it, and figures 
   const auto r = run_cli("report " + library.string() + " --object " + object + " --top 5 --html " + page.string());
   REQUIRE(r.status == 0);
   const std::string html = slurp(page);
-  const json data = embedded(html, "data"), figures = embedded(html, "figures");
+  const json data = embedded(html, "data");
+  json figures = json::array();
+  for (int k = 0; html.find("id=\"figure-" + std::to_string(k) + "\"") != std::string::npos; ++k)
+    figures.push_back(embedded(html, "figure-" + std::to_string(k)));
   const std::vector<json> lines = jsonl(library);  // ranked: a finished library file is
   REQUIRE(lines.size() == 78);
   REQUIRE(data["fingers"] == 2);

@@ -88,15 +88,19 @@ std::string charts_section(const LibraryData& data) {
   return s + "</div>\n";
 }
 
-// The figures' SVG texts as a JSON array, their glyphs in `pool`.
-std::string figures_blob(const LibraryData& data, const LibraryReportOptions& options, GlyphPool& pool) {
-  nlohmann::json figures = nlohmann::json::array();
+// Each figure's SVG text as a JSON string of its own script element
+// (figure-0, figure-1, ...: the page parses one when its row is clicked),
+// its glyphs in `pool`.
+std::string figure_scripts(const LibraryData& data, const LibraryReportOptions& options, GlyphPool& pool) {
+  std::string out;
   for (std::size_t k = 0; k < data.drawn.size(); ++k) {
     const DrawnLine& line = data.drawn[k];
     const std::string svg = figure_svg(line.problem, line.result, options.figure);
-    figures.push_back(pool.take(inline_svg(svg, "f" + std::to_string(k) + "-")));
+    out += json_script("figure-" + std::to_string(k),
+                       nlohmann::json(pool.take(inline_svg(svg, "f" + std::to_string(k) + "-")))
+                           .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   }
-  return figures.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  return out;
 }
 
 }  // namespace
@@ -115,8 +119,8 @@ std::string library_report_html(const LibraryData& data, const LibraryReportOpti
   body += assignments_section(data) + charts_section(data);
   if (!figures_available()) body += "<p class=\"note\">This fcregions was built without figures: none are drawn.</p>\n";
   GlyphPool pool;
-  const std::string figures = figures_blob(data, options, pool);
-  body += pool.defs() + json_script("data", library_blob(data)) + json_script("figures", figures);
+  const std::string figures = figure_scripts(data, options, pool);
+  body += pool.defs() + json_script("data", library_blob(data)) + figures;
   return html_page("fcregions library report: " + data.object.name, body, library_script());
 }
 

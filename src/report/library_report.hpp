@@ -24,7 +24,8 @@ std::string library_report_html(const LibraryData& data, const LibraryReportOpti
 // p pruned, r refused); "length", "quality" (null without) and "ms" (the
 // line's solve time in milliseconds) a number a line; "regions", the lo and hi of each finger's region of each
 // line with regions, one after the other; "figures", the rank (0-based) of
-// each drawn line.
+// each drawn line, whose figure is the JSON string of the page's
+// <script type="application/json" id="figure-K"> (K its place in "figures").
 std::string library_blob(const LibraryData& data);
 
 // The numbers the summary shows, over the lines held.

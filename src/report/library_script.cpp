@@ -11,7 +11,8 @@ const char* library_script() {
 "use strict";
 (function () {
   const D = JSON.parse(document.getElementById("data").textContent);
-  const F = JSON.parse(document.getElementById("figures").textContent);
+  // Figure j's SVG, parsed from its own script element when first shown.
+  const figure = (j) => JSON.parse(document.getElementById("figure-" + j).textContent);
   const n = D.status.length, N = D.fingers, PAGE = 50;
   const STATUS = { f: "found", n: "none", p: "none (pruned)", r: "refused" };
   // Where each line's regions start in D.regions (-1: none).
@@ -103,6 +104,7 @@ const char* library_script() {
   }
   function order() {
     const c = columns[state.column], d = state.direction;
+    if (state.column === 0 && d > 0) return;  // the filters keep rank order
     state.rows.sort((a, b) => d * c.cmp(a, b) || a - b);  // ties in rank order
   }
   function sortBy(k) {
@@ -148,7 +150,7 @@ const char* library_script() {
     title.textContent = "rank " + (i + 1) + ": edges [" + D.edges.slice(N * i, N * i + N).join(", ") + "], " +
       STATUS[D.status[i]] + (D.status[i] === "f" ? ", min length " + D.length[i] : "");
     if (figureOf.has(i)) {
-      panel.innerHTML = F[figureOf.get(i)];
+      panel.innerHTML = figure(figureOf.get(i));
       panel.dataset.rank = String(i + 1);
     } else {
       panel.innerHTML = '<p class="note">' + (D.status[i] === "f"
