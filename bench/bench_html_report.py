@@ -50,13 +50,14 @@ def main():
     writes = [timed([cli, "report", library, "--html", page]) for _ in range(args.repeats)]
     size = os.path.getsize(page)
     driver = browser_or_skip()
-    ready, loads, sorts, filters = [], [], [], []
+    ready, loads, sorts, filters, read = [], [], [], [], []
     try:
         for _ in range(args.repeats):
             start = time.perf_counter()
             driver.get("file://" + page)
             loads.append(time.perf_counter() - start)
             ready.append(float(driver.find_element("tag name", "body").get_attribute("data-ready")) / 1000)
+            read.append(driver.execute_script("return performance.getEntriesByType('navigation')[0].responseEnd") / 1000)
             lines = page_count(driver)
             start = time.perf_counter()
             click_header(driver, "min length")
@@ -82,6 +83,8 @@ def main():
           f"{', '.join(f'{t:.2f}' for t in writes)} | |")
     print(f"| time to interactive (navigation to the script's end, `performance.now()`) | {med(ready):.2f} s | "
           f"{', '.join(f'{t:.2f}' for t in ready)} | < 2 s |")
+    print(f"| of which the file's read (navigation to `responseEnd`) | {med(read):.2f} s | "
+          f"{', '.join(f'{t:.2f}' for t in read)} | |")
     print(f"| `driver.get` (until the load event) | {med(loads):.2f} s | {', '.join(f'{t:.2f}' for t in loads)} | |")
     print(f"| sort by min length (click to rendered) | {med(sorts):.3f} s | {', '.join(f'{t:.3f}' for t in sorts)} | |")
     print(f"| filter edge 7 ({kept} lines kept) | {med(filters):.3f} s | {', '.join(f'{t:.3f}' for t in filters)} | |")
