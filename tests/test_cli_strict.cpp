@@ -159,12 +159,12 @@ TEST_CASE("an edge or a number of fingers that no assignment of the library has 
 
 TEST_CASE("a command that does not exist is named as such") {
   // before: "error: A subcommand is required (see fcregions --help)"
-  check_refused("report x",
-                "error: 'report' is not a command; the commands are fc, check, solve, tradeoff, subspaces, "
-                "library, query, library-merge");
+  check_refused("summary x",
+                "error: 'summary' is not a command; the commands are fc, check, solve, tradeoff, subspaces, "
+                "library, query, library-merge, report, compare");
   check_refused("solv " + shipped_problem("square-pinwheel.json"),
                 "error: 'solv' is not a command; the commands are fc, check, solve, tradeoff, subspaces, library, "
-                "query, library-merge");
+                "query, library-merge, report, compare");
 }
 
 TEST_CASE("out - is standard output for solve, tradeoff and library, and no file named - is written") {
