@@ -131,7 +131,7 @@ fcregions_module(library
 if(FCREGIONS_FIGURES)
   set(fcregions_figure_sources figures/figure.cpp figures/figure_paint.cpp figures/figure_scene.cpp
       figures/figure_object.cpp figures/figure_construction.cpp figures/figure_limits.cpp
-      figures/figure_quality.cpp figures/figure_legend.cpp figures/tradeoff_figure.cpp)
+      figures/figure_quality.cpp figures/figure_legend.cpp figures/figure_navigation.cpp figures/tradeoff_figure.cpp)
 else()
   set(fcregions_figure_sources figures/figure_unavailable.cpp)
 endif()
@@ -139,7 +139,7 @@ fcregions_module(figures
   SOURCES figures/construction.cpp figures/fixed_ends.cpp ${fcregions_figure_sources}
   HEADERS figures/figure_paint.hpp figures/figure_scene.hpp figures/figure_object.hpp
           figures/figure_construction.hpp figures/figure_limits.hpp figures/figure_quality.hpp
-          figures/figure_legend.hpp
+          figures/figure_legend.hpp figures/figure_navigation.hpp
   PUBLIC_HEADERS figure.hpp
   DEPENDS tradeoff)
 if(FCREGIONS_FIGURES)

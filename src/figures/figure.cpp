@@ -7,6 +7,7 @@
 #include "figures/figure_construction.hpp"
 #include "figures/figure_legend.hpp"
 #include "figures/figure_limits.hpp"
+#include "figures/figure_navigation.hpp"
 #include "figures/figure_object.hpp"
 #include "figures/figure_paint.hpp"
 #include "figures/figure_quality.hpp"
@@ -28,12 +29,15 @@ void draw(const Scene& scene) {
   fill_polygon(scene);
   draw_step4_region(scene);
   outline_polygon(scene);
+  draw_vertex_numbers(scene);
+  draw_s_arrows(scene);
   draw_workspaces(scene);
   draw_lines_of_action(scene);
   draw_cones(scene);
   draw_distance_limits(scene);
   draw_regions(scene);
   draw_fixed_ends(scene);
+  draw_end_values(scene);
   draw_centre_of_mass(scene);
   draw_worst_grasp(scene);
   draw_concurrency_points(scene);
