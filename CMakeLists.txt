@@ -158,8 +158,9 @@ fcregions_module(library_stores NOT_IN_LIBRARY
           library/sqlite_row_writer.hpp
   DEPENDS library
   LIBRARIES SQLite::SQLite3)
-# The HTML reports (docs/formats.md, "Reports"): a library's, from its
-# stores' readers, with the figures; for the CLI, not in libfcregions.a.
+# The HTML reports (docs/formats.md, "Library reports" and "Comparison
+# reports"): a library's, from its stores' readers, and a comparison of the
+# methods, with the figures; for the CLI, not in libfcregions.a.
 fcregions_module(report NOT_IN_LIBRARY
   SOURCES report/svg_writer.cpp report/plot_axes.cpp report/object_chart.cpp report/histogram_chart.cpp
           report/scatter_chart.cpp report/html_page.cpp report/report_style.cpp report/library_data.cpp

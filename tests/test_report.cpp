@@ -7,7 +7,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "fcregions/figure.hpp"
@@ -119,11 +118,12 @@ TEST_CASE("a library report fetches nothing: no external script, style, font or 
   REQUIRE(r.status == 0);
   REQUIRE(r.out.rfind("<!DOCTYPE html>", 0) == 0);
   // Every URL in the page is an XML namespace name (an identifier, never fetched).
-  const std::regex url(R"((https?|ftp)://[^"'\\ )<]*)");
-  for (auto it = std::sregex_iterator(r.out.begin(), r.out.end(), url); it != std::sregex_iterator(); ++it) {
-    const std::string u = it->str();
-    INFO(u);
-    CHECK((u == "http://www.w3.org/2000/svg" || u == "http://www.w3.org/1999/xlink"));
+  for (const char* scheme : {"http://", "https://", "ftp://"}) {
+    for (std::size_t at = r.out.find(scheme); at != std::string::npos; at = r.out.find(scheme, at + 1)) {
+      const std::string u = r.out.substr(at, r.out.find_first_of("\\\"' )<", at) - at);
+      INFO(u);
+      CHECK((u == "http://www.w3.org/2000/svg" || u == "http://www.w3.org/1999/xlink"));
+    }
   }
   for (const char* fetches : {"<link", " src=", "@import", "url(http", "@font-face"}) {
     INFO(fetches);

@@ -108,7 +108,8 @@ class Schemas:
         self.schemas = {}
         store = {}
         base = "file://" + os.path.abspath(schema_dir) + "/"
-        for name in ["problem", "result", "library-line", "subspaces", "tradeoff", "fc", "check", "solve-summary"]:
+        for name in ["problem", "result", "library-line", "subspaces", "tradeoff", "fc", "check", "solve-summary",
+                     "compare"]:
             schema = load_json(os.path.join(schema_dir, name + ".schema.json"))
             jsonschema.Draft202012Validator.check_schema(schema)
             self.schemas[name] = schema
@@ -541,6 +542,16 @@ def load_json_line(path):
         return parse_json(f.readline())
 
 
+def check_compare(c, schemas, cli, source, work):
+    """`fcregions compare --json` over two shipped problems validates against compare.schema.json."""
+    out = os.path.join(work, "compare.json")
+    problems = [os.path.join(source, "problems", name) for name in ("fig5a-quadrilateral.json", "square-pinwheel.json")]
+    rc, _, err = run(cli, ["compare", *problems, "--json", out])
+    if c.check(rc == 0, "compare --json: exit %d, %s" % (rc, err.strip())):
+        errors = schemas.errors("compare", load_json(out))
+        c.check(not errors, "compare --json does not match compare.schema.json: %s" % errors)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--cli", required=True, help="the fcregions executable")
@@ -557,6 +568,7 @@ def main():
         check_fuzz_inputs(c, schemas, args.cli, args.source, work)
         check_library(c, schemas, args.cli, args.source, work)
         check_tradeoff(c, schemas, args.cli, args.source, work)
+        check_compare(c, schemas, args.cli, args.source, work)
         try:  # the broken copies are made from outputs of the runs above
             check_schemas_reject(c, schemas, work)
         except OSError as e:
