@@ -90,7 +90,7 @@ TEST_CASE("a library report holds every line as the library has it, and figures 
       const std::size_t finger = region["finger"];
       for (std::size_t end = 0; end < 2; ++end) {
         const double s = region["s"][end];
-        CHECK(std::abs(data["regions"][region_at + 2 * finger + end].get<double>() - s) <= 5e-5 * std::abs(s) + 1e-300);
+        CHECK(std::abs(data["regions"][region_at + 2 * finger + end].get<double>() - s) <= 5e-4 * std::abs(s) + 1e-300);
       }
     }
     region_at += 4;

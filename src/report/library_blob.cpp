@@ -1,4 +1,5 @@
 // The lines of a library report as its script reads them (library_report.hpp).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -43,15 +44,17 @@ std::string library_blob(const LibraryData& data) {
   out += ",\"status\":\"";
   for (const LineSummary& line : data.lines) out += line.status;
   out += "\"";
-  // Lengths to 7 digits, what the table shows; quality to 4, milliseconds to 2.
+  // Lengths to 7 digits, what the table shows; quality and region ends to 4; whole microseconds.
   array(out, "length", data.lines, [&](const LineSummary& line, bool& first) { comma(first), number(out, line.min_length, 7); });
   array(out, "quality", data.lines, [&](const LineSummary& line, bool& first) {
     comma(first);
     line.quality ? number(out, *line.quality, 4) : void(out += "null");
   });
-  array(out, "ms", data.lines, [&](const LineSummary& line, bool& first) { comma(first), number(out, 1e3 * line.seconds, 2); });
+  array(out, "us", data.lines, [&](const LineSummary& line, bool& first) {
+    comma(first), out += std::to_string(std::llround(1e6 * std::max(line.seconds, 0.0)));
+  });
   array(out, "regions", data.lines, [&](const LineSummary& line, bool& first) {
-    for (const Interval& r : line.regions) comma(first), number(out, r.lo, 5), out += ",", number(out, r.hi, 5);
+    for (const Interval& r : line.regions) comma(first), number(out, r.lo, 4), out += ",", number(out, r.hi, 4);
   });
   out += ",\"figures\":[";
   for (std::size_t k = 0; k < data.drawn.size(); ++k) out += (k ? "," : "") + std::to_string(data.drawn[k].rank);

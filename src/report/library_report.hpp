@@ -21,8 +21,8 @@ std::string library_report_html(const LibraryData& data, const LibraryReportOpti
 // The lines as the page's script reads them, one JSON object of columns
 // (so that 10^5 lines stay a few MB): "fingers"; "edges", every line's
 // edges one after the other; "status", one letter a line (f found, n none,
-// p pruned, r refused); "length", "quality" (null without) and "ms" (the
-// line's solve time in milliseconds) a number a line; "regions", the lo and hi of each finger's region of each
+// p pruned, r refused); "length", "quality" (null without) and "us" (the
+// line's solve time in whole microseconds) a number a line; "regions", the lo and hi of each finger's region of each
 // line with regions, one after the other; "figures", the rank (0-based) of
 // each drawn line, whose figure is the JSON string of the page's
 // <script type="application/json" id="figure-K"> (K its place in "figures").

@@ -44,7 +44,7 @@ const char* library_script() {
     { name: "min length", cmp: (a, b) => D.length[a] - D.length[b], cell: (i) => D.length[i], n: true },
     { name: "quality", cmp: (a, b) => num(D.quality[a]) - num(D.quality[b]),
       cell: (i) => (D.quality[i] === null ? "–" : D.quality[i]), n: true },
-    { name: "ms", cmp: (a, b) => D.ms[a] - D.ms[b], cell: (i) => D.ms[i], n: true },
+    { name: "µs", cmp: (a, b) => D.us[a] - D.us[b], cell: (i) => D.us[i], n: true },
     { name: "regions", cmp: (a, b) => lexicographic(a, b, (i) => regionsAt[i], D.regions, 2 * N),
       cell: regionsText },
   ];
