@@ -116,7 +116,7 @@ if(FCREGIONS_BUILD_TESTS)
     fcregions_require(found ${package})
   endforeach()
   # One ctest test per file, so they run in parallel and each has its own time limit.
-  foreach(name problem solve results random fc library query tradeoff dask plot install exact_needles field_typos)
+  foreach(name problem solve results random fc library query tradeoff dask plot install exact_needles field_typos threads)
     add_test(NAME python_${name}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${name}.py)

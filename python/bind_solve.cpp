@@ -132,6 +132,10 @@ void add_outcome(ResultClass& result) {
   result
       .def_property_readonly(
           "problem", [](const PyResult& r) { return r.result.problem; }, "The problem's name, as in the result file.")
+      .def_property_readonly(
+          "solved", [](const PyResult& r) { return r.problem; },
+          "The Problem this result answers (for a library line: the object with a\n"
+          "finger on each of the line's edges, see line_result).")
       .def_property_readonly("method", [](const PyResult& r) { return r.result.method; })
       .def_property_readonly(
           "status", [](const PyResult& r) { return to_string(r.result.status); }, "'found', 'none' or 'refused'.")

@@ -44,7 +44,9 @@ __all__ = [
     "Result",
     "fc",
     "fc_many",
+    "draw",
     "library",
+    "line_result",
     "plot",
     "query",
     "solve",
@@ -363,7 +365,8 @@ def query(
     min_length: Optional[float] = None,
     top: int = 0,
     min_quality: Optional[float] = None,
-) -> List[dict]:
+    object: Union[Problem, PathLike, dict, None] = None,
+) -> Union[List[dict], List[Result]]:
     """The lines of an SQLite library (``fcregions library OBJECT --out
     LIB.sqlite``) that match, best first, as dicts: the lines that
     ``fcregions query LIB.sqlite --edge E... --min-length X --top K --json``
@@ -381,30 +384,75 @@ def query(
     run's shards or lines are not all there) is answered from what it holds,
     with a PartialLibraryWarning for each of the warnings the CLI prints
     (the same text, after the library's path). Releases the GIL while it
-    reads.
+    reads. object: the object the library was run on (a Problem, file or
+    dict): then each line comes back as a Result (see line_result).
     """
     wanted = [_count(edge, f"edges[{k}]") for k, edge in enumerate(edges)]
     lines, partial = _core.query_lines(library_path, wanted, min_length, _count(top, "top"), min_quality)
     for warning in partial:
         warnings.warn(f"{os.fspath(library_path)}: {warning}", PartialLibraryWarning, stacklevel=3)
-    return [json.loads(line) for line in lines]
+    found = [json.loads(line) for line in lines]
+    if object is None:
+        return found
+    obj = _object(object)
+    return [line_result(line, obj) for line in found]
+
+
+# What a library line adds to the result file of its assignment (docs/formats.md, "Library files").
+_LINE_FIELDS = ("edges", "friction", "pruned", "details", "min_quality")
 
 
 @_strict
-def plot(result: Union[Result, dict], problem: Problem, ax: Any = None, *, cones: bool = True) -> Any:
+def line_result(line: dict, object: Union[Problem, PathLike, dict]) -> Result:
+    """The Result of a library line (of library(), query() or a library
+    file) run on `object`: the result of the line's assignment problem, the
+    object with one plain finger on each of the line's `edges`, with its
+    `friction` and its run's `min_quality` (docs/formats.md, "Library
+    files"), read by Result.from_dict; its `solved` is that problem. A line
+    kept with details "full" (the default) comes back whole:
+    ``line_result(line, obj).to_dict()`` is the line without the fields a
+    line adds. InputError naming the field when the line is not one of this
+    object's.
+    """
+    obj = _object(object)
+    spec = dict(obj.to_dict(), fingers=list(line["edges"]), friction=line["friction"])
+    spec.pop("min_quality", None)
+    if "min_quality" in line:
+        spec["min_quality"] = line["min_quality"]
+    problem = Problem.from_dict(spec)
+    return Result.from_dict({k: v for k, v in line.items() if k not in _LINE_FIELDS}, problem)
+
+
+@_strict
+def plot(result: Union[Result, dict], problem: Optional[Problem] = None, ax: Any = None, *, cones: bool = True) -> Any:
     """Draws the problem and the result's regions on a matplotlib axis
     (a new figure's when ax is None) and returns the axis.
 
     result: a Result, a result file's dict (one result), or a line of
     library() (or of a library file) with `problem` the object it was run
     on: its fingers are then on the line's `edges`, with its `friction`.
-    ValueError when the result does not fit the problem.
+    problem: by default (and when it is an object, without fingers) a
+    Result's own (Result.solved). ValueError when the result does not fit
+    the problem.
 
     Shows the polygon with its edge numbers, the centre of mass, each
     finger's region labelled F0, F1, ..., and, with cones=True, the friction
     cones (or inward normals) at both ends of every region. Needs matplotlib,
     imported only here.
     """
-    from ._plot import plot as draw
+    from ._plot import plot as draw_one
 
-    return draw(result, problem, ax, cones=cones)
+    return draw_one(result, problem, ax, cones=cones)
+
+
+@_strict
+def draw(lines: Sequence[Union[dict, Result]], object: Optional[Problem] = None, top: int = 6, *, columns: int = 3,
+         cones: bool = True) -> Any:
+    """A grid of plots of the `top` best lines of a library (library() or
+    query() lines, ranked best first, or their Results), one per axis, and
+    returns the matplotlib figure. object: what the library was run on
+    (a Problem, file or dict; needed for dicts). Needs matplotlib.
+    """
+    from ._plot import draw as draw_grid
+
+    return draw_grid(list(lines)[:_count(top, "top")], None if object is None else _object(object), columns, cones)

@@ -34,6 +34,8 @@ def _what_to_draw(result: Any, problem: Any) -> Tuple[dict, List[dict], float]:
     otherwise the problem's."""
     d = result if isinstance(result, dict) else result.to_dict()
     spec = problem.to_dict()
+    if not spec["fingers"] and not isinstance(result, dict):  # an object: the Result's own fingers
+        spec = result.solved.to_dict()
     if "edges" in d:
         fingers = [{"edge": edge} for edge in d["edges"]]
         friction = d.get("friction", spec["friction"])
@@ -47,6 +49,10 @@ def _what_to_draw(result: Any, problem: Any) -> Tuple[dict, List[dict], float]:
 
 
 def plot(result: Any, problem: Any, ax: Any = None, *, cones: bool = True) -> Any:
+    if problem is None:
+        if isinstance(result, dict):
+            raise ValueError("plot: a dict needs the problem (or object) it answers")
+        problem = result.solved
     d, fingers, friction = _what_to_draw(result, problem)
     if ax is None:
         _, ax = plt.subplots()
@@ -98,3 +104,23 @@ def plot(result: Any, problem: Any, ax: Any = None, *, cones: bool = True) -> An
     ax.margins(0.08)
     ax.autoscale_view()
     return ax
+
+
+def draw(lines: List[Any], obj: Any, columns: int, cones: bool) -> Any:
+    """A figure with one plot per line, `columns` to a row, each titled with
+    its rank and edges."""
+    if not lines:
+        raise ValueError("draw: no lines to draw")
+    rows = -(-len(lines) // columns)
+    columns = min(columns, len(lines))
+    figure, axes = plt.subplots(rows, columns, figsize=(3.2 * columns, 3.2 * rows), squeeze=False)
+    for k, (ax, line) in enumerate(zip(axes.flat, lines)):
+        plot(line, obj, ax, cones=cones)
+        d = line if isinstance(line, dict) else line.to_dict()
+        edges = d["edges"] if isinstance(line, dict) else line.solved.finger_edges.tolist()
+        length = f", min length {d['min_length']:.4g}" if d["status"] == "found" else f": {d['status']}"
+        ax.set_title(f"#{k + 1}: edges {edges}{length}", fontsize=9)
+    for ax in axes.flat[len(lines):]:
+        ax.set_axis_off()
+    figure.tight_layout()
+    return figure

@@ -87,6 +87,37 @@ def test_plot_draws_a_library_line_and_a_result_file_dict():
     plt.close("all")
 
 
+def test_a_line_result_plots_on_its_own_and_draw_makes_a_grid():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    obj = fcregions._core.load_object(ROOT / "problems" / "regular-12gon.json")
+    lines = fcregions.library(obj, 2, friction=0.3, method="lp")
+    result = fcregions.line_result(lines[0], obj)
+    ends = [[tuple(r["from"]), tuple(r["to"])] for r in lines[0]["regions"]]
+    assert thick_lines(fcregions.plot(result)) == thick_lines(fcregions.plot(result, obj)) == ends
+    for drawn in (lines, [fcregions.line_result(line, obj) for line in lines[:4]]):
+        figure = fcregions.draw(drawn, obj, top=4, columns=3)
+        axes = figure.axes
+        assert len(axes) == 6 and [ax.axison for ax in axes] == [True] * 4 + [False] * 2
+        for k, (ax, line) in enumerate(zip(axes, lines[:4])):
+            assert thick_lines(ax) == [[tuple(r["from"]), tuple(r["to"])] for r in line["regions"]]
+            assert ax.get_title().startswith(f"#{k + 1}: edges {line['edges']}")
+    with pytest.raises(ValueError, match="needs the problem"):
+        fcregions.plot(lines[0])
+    plt.close("all")
+
+
+def test_the_library_grid_example_runs(tmp_path):
+    figure = tmp_path / "grid.png"
+    done = subprocess.run([sys.executable, ROOT / "python" / "examples" / "library_grid.py", figure],
+                          capture_output=True, text=True, timeout=120, env=dict(os.environ, MPLBACKEND="Agg"))
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.startswith("56 assignments; best: [") and figure.stat().st_size > 10000
+
+
 def test_the_example_runs_and_is_the_one_in_the_docs(tmp_path):
     example = ROOT / "python" / "examples" / "square.py"
     docs = (ROOT / "docs" / "python.md").read_text()

@@ -100,6 +100,31 @@ def test_every_line_and_keywords(libraries):
     assert all(line["edges"].count(3) >= 2 and line["min_length"] >= 0.01 for line in best)
 
 
+# What a library line adds to its assignment's result file (docs/formats.md, "Library files").
+LINE_ONLY = {"edges", "friction", "pruned", "details", "min_quality"}
+
+
+def test_lines_come_back_as_results(libraries):
+    """query(object=...) returns each line as the Result of its assignment
+    problem (the object with a plain finger on each of the line's edges, of
+    the line's friction), whose file is the line without what lines add."""
+    database, lines = libraries
+    twelve = fcregions._core.load_object(TWELVE)
+    asked = dict(edges=[3], min_length=0.01, top=20)
+    results = fcregions.query(database, **asked, object=TWELVE)
+    assert len(results) == 20 and all(isinstance(r, fcregions.Result) and r.success for r in results)
+    for result, line in zip(results, fcregions.query(database, **asked)):
+        assert result == fcregions.line_result(line, twelve)
+        assert result.solved.finger_edges.tolist() == line["edges"] and result.solved.friction == line["friction"]
+        assert result.to_dict() == {k: v for k, v in line.items() if k not in LINE_ONLY}
+    for line in lines[::91]:  # pruned lines (status none) and found ones
+        assert fcregions.line_result(line, twelve).to_dict() == {k: v for k, v in line.items() if k not in LINE_ONLY}
+    assert {line["status"] for line in lines[::91]} == {"found", "none"}
+    square = fcregions._core.load_object(ROOT / "problems" / "square-friction-mu0.5.json")
+    with pytest.raises(fcregions.InputError, match="out of range"):
+        fcregions.line_result(lines[0], square)  # edges the square does not have
+
+
 def cli_error(*args):
     done = run_cli("query", *args, check=False)
     assert done.returncode == 2
