@@ -11,7 +11,8 @@ Prints a markdown report on stdout:
 2. fc_many against a Python loop over fc, and against a loop over
    fc_many on one row (grasps per second).
 3. Threads: the same batch of solves on 1 and 2 threads (the GIL is
-   released during a solve), and fc_many split over threads.
+   released during a solve), and fc_many split over threads, with the
+   load average it ran under (--threads: this section alone).
 
 Medians of many single calls (time.perf_counter_ns around each), so a
 busy machine's outliers do not move them much; ratios come from one run.
@@ -96,10 +97,29 @@ def grasps(rows: int) -> None:
     print()
 
 
+def side_by_side(run: Callable[[int], object], repeats: int = 5) -> dict:
+    """Median wall time of run(1) and run(2) (threads), the two taken in turn,
+    so that whatever else loads the machine weighs on both alike."""
+    wall: dict = {1: [], 2: []}
+    for n in (1, 2):
+        run(n)  # warm-up
+    for _ in range(repeats):
+        for n in (1, 2):
+            start = time.perf_counter_ns()
+            run(n)
+            wall[n].append((time.perf_counter_ns() - start) * 1e-9)
+    return {n: statistics.median(times) for n, times in wall.items()}
+
+
+def load() -> str:
+    return ", ".join(f"{x:.2f}" for x in os.getloadavg())
+
+
 def threads(batch: int) -> None:
     print("## Threads\n")
-    print("The same work on 1 and 2 threads (`concurrent.futures.ThreadPoolExecutor`); wall time,")
-    print(f"median of 3 runs. This machine has {os.cpu_count()} cores, shared with whatever else runs.\n")
+    print("The same work on 1 and 2 threads (`concurrent.futures.ThreadPoolExecutor`, made before the")
+    print("clock starts); wall time, median of 5 runs of each, taken in turn. This machine has")
+    print(f"{os.cpu_count()} cores, shared with whatever else runs: load average (1, 5, 15 min) {load()} before.\n")
     print("| work | 1 thread | 2 threads | speed-up |")
     print("|---|---:|---:|---:|")
     shipped = [fcregions.Problem.load(PROBLEMS / f"{name}.json")
@@ -112,31 +132,32 @@ def threads(batch: int) -> None:
         f"{batch} `global` solves (shipped problems)": (shipped, "global"),
         f"{batch} `global` solves (16-gon, 16 fingers, mu = 0.3)": ([sixteen], "global"),
     }
+    pools = {n: concurrent.futures.ThreadPoolExecutor(n) for n in (1, 2)}
     for label, (problems, method) in work.items():
         jobs = [problems[k % len(problems)] for k in range(batch)]
         solve = functools.partial(fcregions.solve, method=method)
-        wall = {}
-        for n in (1, 2):
-            with concurrent.futures.ThreadPoolExecutor(n) as pool:
-                wall[n] = statistics.median(per_call(lambda: list(pool.map(solve, jobs)), 3))
+        wall = side_by_side(lambda n: list(pools[n].map(solve, jobs)))
         print(f"| {label} | {wall[1] * 1e3:.1f} ms | {wall[2] * 1e3:.1f} ms | {wall[1] / wall[2]:.2f} |")
     problem = shipped[2]
     S = np.random.default_rng(2).uniform(0, 1, (200_000, len(problem))) * problem.edge_lengths[problem.finger_edges]
-    wall = {}
-    for n in (1, 2):
-        parts = np.array_split(S, n)
-        with concurrent.futures.ThreadPoolExecutor(n) as pool:
-            wall[n] = statistics.median(per_call(lambda: list(pool.map(lambda q: fcregions.fc_many(problem, q), parts)), 3))
+    parts = {n: np.array_split(S, n) for n in (1, 2)}
+    wall = side_by_side(lambda n: list(pools[n].map(lambda q: fcregions.fc_many(problem, q), parts[n])))
     print(f"| `fc_many` of {len(S):,} grasps, split in one part per thread | {wall[1] * 1e3:.1f} ms "
           f"| {wall[2] * 1e3:.1f} ms | {wall[1] / wall[2]:.2f} |")
-    print()
+    for pool in pools.values():
+        pool.shutdown()
+    print(f"\nLoad average after: {load()}.\n")
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer repetitions (a smoke test, noisy)")
+    parser.add_argument("--threads", action="store_true", help="only the threads section")
     args = parser.parse_args()
     repeats, rows, batch = (200, 2000, 30) if args.quick else (3000, 20000, 300)
+    if args.threads:
+        threads(batch)
+        return
     print("# fcregions from Python\n")
     print(f"fcregions {fcregions.__version__}, Python {platform.python_version()} ({sys.executable}), "
           f"numpy {np.__version__}, {platform.machine()}, {os.cpu_count()} cores, "

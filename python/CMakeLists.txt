@@ -115,8 +115,16 @@ if(FCREGIONS_BUILD_TESTS)
     endif()
     fcregions_require(found ${package})
   endforeach()
-  # One ctest test per file, so they run in parallel and each has its own time limit.
-  foreach(name problem solve results random fc library query tradeoff dask plot install exact_needles field_typos threads)
+  # The suite runs against the installed package (.ci/python-install, which CI runs), not here:
+  # ctest has only test_install.py (`cmake --install`), unless FCREGIONS_PYTHON_CTEST is ON,
+  # which registers every file, one ctest test each, run against this build tree.
+  option(FCREGIONS_PYTHON_CTEST "Register the whole Python suite in ctest, against the build tree" OFF)
+  set(fcregions_python_tests install)
+  if(FCREGIONS_PYTHON_CTEST)
+    list(APPEND fcregions_python_tests problem solve results random fc library query tradeoff dask plot exact_needles
+         field_typos threads)
+  endif()
+  foreach(name IN LISTS fcregions_python_tests)
     add_test(NAME python_${name}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${name}.py)

@@ -55,6 +55,18 @@ def test_the_tests_run_against_the_pip_installed_package():
     assert fcregions.__version__ == importlib.metadata.version("fcregions") == project_version()
 
 
+@pytest.mark.skipif("FCREGIONS_INSTALLED_TWIN" not in os.environ, reason="run by .ci/python-install")
+def test_the_pip_install_and_the_wheel_hold_the_same_bytes():
+    """.ci/python-install --split shares the suite's files between the pip
+    install and the wheel's: that is the suite passing against each because
+    their packages are the same files, byte for byte (the module too)."""
+    mine = pathlib.Path(fcregions.__file__).parent
+    twin = pathlib.Path(os.environ["FCREGIONS_INSTALLED_TWIN"]) / "fcregions"
+    assert twin != mine
+    for name in FILES:
+        assert (mine / name).read_bytes() == (twin / name).read_bytes(), name
+
+
 def test_the_version_is_the_projects_and_the_clis():
     assert fcregions.__version__ == project_version()
     assert run_cli("--version").stdout.split()[:2] == ["fcregions", fcregions.__version__]
