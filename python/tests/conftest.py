@@ -1,15 +1,14 @@
 """Shared helpers of the Python tests: the CLI they compare with, the shipped
 problems, and the random problem generator.
 
-Run by ctest (python/CMakeLists.txt) with PYTHONPATH=<build>/python and
-FCREGIONS_CLI=<build>/fcregions; by hand:
+Run by .ci/python-install (CI: --split) from outside the source tree,
+without PYTHONPATH, against the package pip installed into a virtual
+environment and the wheel installed into another (it says where with
+FCREGIONS_INSTALLED, test_install.py checks); against a build tree, by hand:
 PYTHONPATH=build/python FCREGIONS_CLI=build/fcregions /usr/bin/python3 -m pytest python/tests
-
-They import whichever fcregions the interpreter finds: .ci/python-install runs
-them from outside the source tree, without PYTHONPATH, against the package
-pip installed into a virtual environment (and says where with
-FCREGIONS_INSTALLED, test_install.py). Only the problems come from the source
-tree (ROOT, found from this file).
+(or by ctest, configured with -DFCREGIONS_PYTHON_CTEST=ON). They import
+whichever fcregions the interpreter finds; only the problems come from the
+source tree (ROOT, found from this file).
 """
 
 from __future__ import annotations
