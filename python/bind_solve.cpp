@@ -21,6 +21,7 @@
 #include "fcregions/solve.hpp"
 #include "io/method_details_json.hpp"
 #include "io/result_json.hpp"
+#include "model/face.hpp"
 #include "model/problem_json.hpp"
 #include "shared.hpp"
 
@@ -185,7 +186,7 @@ void add_regions(ResultClass& result) {
                               [&](std::size_t k) { return std::pair(regions[k].s.lo, regions[k].s.hi); });
           },
           "(N, 2) array: row i is finger i's region [lo, hi] of arc length on its\n"
-          "edge; (0, 2) when none.")
+          "edge (on a face, from the face's first vertex); (0, 2) when none.")
       .def_property_readonly(
           "edges",
           [](const PyResult& r) {
@@ -194,7 +195,7 @@ void add_regions(ResultClass& result) {
               edges.push_back(static_cast<std::int64_t>(r.problem->fingers[g.finger].edge));
             return vector_array(edges);
           },
-          "(N,) array: the edge of each region.")
+          "(N,) array: the edge of each region (on a face, the face's first edge).")
       .def_property_readonly(
           "endpoints",
           [](const PyResult& r) {
@@ -203,8 +204,10 @@ void add_regions(ResultClass& result) {
             auto out = a.mutable_unchecked<3>();
             for (py::ssize_t k = 0; k < n; ++k) {
               const Region& g = r.result.regions[static_cast<std::size_t>(k)];
-              const Edge& e = r.problem->polygon.edge(r.problem->fingers[g.finger].edge);
-              const Vec2 ends[] = {e.point_at(g.s.lo), e.point_at(g.s.hi)};
+              // On a face, s is the face's arc length (an edge is a face of one edge).
+              const Polygon& polygon = r.problem->polygon;
+              const Face face = face_of(polygon, r.problem->fingers[g.finger]);
+              const Vec2 ends[] = {face_point(polygon, face, g.s.lo), face_point(polygon, face, g.s.hi)};
               for (py::ssize_t end = 0; end < 2; ++end) {
                 out(k, end, 0) = ends[end].x();
                 out(k, end, 1) = ends[end].y();

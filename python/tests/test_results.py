@@ -123,3 +123,21 @@ def test_a_process_pool_solves_and_returns_results():
         here = solve_lp(problem)
         assert without_seconds(result.to_dict()) == without_seconds(here.to_dict()), problem.name
         assert result.endpoints.shape == (len(problem), 2, 2) if result else result.endpoints.shape == (0, 2, 2)
+
+
+def test_the_end_points_of_regions_on_faces_are_the_files_from_and_to():
+    # A 24-gon inscribed in the unit circle, two fingers on antipodal faces
+    # of five edges each: the regions run across vertices, so a region's s
+    # (the face's arc length) is not on its first edge.
+    import math
+
+    n = 24
+    polygon = [[math.cos(2 * math.pi * k / n), math.sin(2 * math.pi * k / n)] for k in range(n)]
+    problem = fcregions.Problem.from_dict(
+        {"polygon": polygon, "friction": 0.3, "fingers": [{"face": [22, 2]}, {"face": [10, 14]}]})
+    r = fcregions.solve(problem)
+    assert r.success and r.certified
+    regions = r.to_dict()["regions"]
+    assert any(len(region["pieces"]) > 1 for region in regions)
+    for i, region in enumerate(regions):
+        assert r.endpoints[i].tolist() == [region["from"], region["to"]]
