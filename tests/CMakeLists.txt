@@ -11,6 +11,7 @@ add_library(fcregions_test_support STATIC
   support/run_cli.cpp
   support/independent_search.cpp
   support/wrench_hull.cpp
+  support/refuted_box.cpp
 )
 fcregions_target_settings(fcregions_test_support)
 target_include_directories(fcregions_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -61,6 +62,9 @@ add_executable(fcregions_tests
   test_tradeoff.cpp
   test_tolerance_boundaries.cpp
   test_field_typos.cpp
+  test_certificate_margins.cpp
+  test_certificate_oracle.cpp
+  test_quality_oracle.cpp
 )
 fcregions_target_settings(fcregions_tests)
 # The test files themselves only build inputs and compare answers; their

@@ -25,8 +25,13 @@ namespace {
 // edge of the critical band (+-kMargin * L), where rounding decides.
 constexpr double kAgree = 1e-11;
 
+// The critical band's half-width relative to L, as a literal (1e-9, the
+// tol::kMargin of today): the comparisons below do not move with the
+// constant; test_certificate_margins.cpp pins the band itself.
+constexpr double kBand = 1e-9;
+
 bool near_band_edge(double margin, double L) {
-  return std::abs(std::abs(margin) - tol::kMargin * L) <= kAgree * L;
+  return std::abs(std::abs(margin) - kBand * L) <= kAgree * L;
 }
 
 // The k-th problem of the grasp sweeps: the general sweep, and every third
@@ -58,7 +63,7 @@ void check_grasp(const GraspModel& model, const ClosureModel& fast, const Proble
   const double L = model.length_scale;
   CHECK_THAT(fast.margin(s), Catch::Matchers::WithinAbs(*lp.margin, kAgree * L));
   if (!near_band_edge(*lp.margin, L)) CHECK(quick == lp.closure);
-  a.near_critical += std::abs(*lp.margin) <= 2 * tol::kMargin * L;
+  a.near_critical += std::abs(*lp.margin) <= 2 * kBand * L;
   a.fc += lp.closure == Closure::fc;
   a.not_fc += lp.closure == Closure::not_fc;
 }
@@ -76,7 +81,7 @@ TEST_CASE("the fast test and its margin agree with the LP test on random and nea
     const double L = model.length_scale;
     for (int g = 0; g < 20; ++g) check_grasp(model, fast, p, random_grasp(rng, p), a);
     for (int g = 0; g < 25; ++g)
-      check_grasp(model, fast, p, grasp_near_critical(rng, p, model, 2 * tol::kMargin * L * unit(rng)), a);
+      check_grasp(model, fast, p, grasp_near_critical(rng, p, model, 2 * kBand * L * unit(rng)), a);
     for (int g = 0; g < 5; ++g) check_grasp(model, fast, p, grasp_on_concurrency(rng, p, model), a);
   }
   CHECK(a.compared >= cases(2000) * 50);

@@ -20,6 +20,7 @@
 #include "base/tolerance.hpp"
 #include "support/closed_forms.hpp"
 #include "support/random_problems.hpp"
+#include "support/refuted_box.hpp"
 #include "support/shipped_problems.hpp"
 #include "support/transforms.hpp"
 #include "constraints/constraints.hpp"
@@ -308,7 +309,7 @@ TEST_CASE("at least three shipped problems beat lp by more than 5 % and carry bo
   CHECK(count >= 3);
 }
 
-TEST_CASE("every box 0.1 % longer than the optimum near it fails the LP certificate with a counter-example") {
+TEST_CASE("every box 0.1 % longer than the optimum near it fails both certificates with a counter-example") {
   std::vector<Problem> problems;
   for (const std::string& file : shipped_problem_files())
     if (Problem p = load_problem(file); !hand_limits::active(p)) problems.push_back(std::move(p));  // as above
@@ -341,15 +342,7 @@ TEST_CASE("every box 0.1 % longer than the optimum near it fails the LP certific
       const std::optional<std::vector<Interval>> box = longer_box_near(rng, p, near, 1.001 * z);
       if (!box) continue;
       ++boxes;
-      const ClosureVerdict v = certify_box(model, *box);
-      REQUIRE(v.closure == Closure::not_fc);
-      REQUIRE(v.counter_example.size() == box->size());
-      for (std::size_t i = 0; i < box->size(); ++i) {
-        CHECK(v.counter_example[i] >= (*box)[i].lo);
-        CHECK(v.counter_example[i] <= (*box)[i].hi);
-      }
-      CHECK(grasp_verdict(model, v.counter_example).closure != Closure::fc);
-      CHECK(fast.test(v.counter_example) != Closure::fc);
+      check_refuted(fast, *box, "a box 0.1 % longer than the optimum");
     }
     CHECK(boxes >= 1000);
     ++tested;
@@ -523,6 +516,7 @@ TEST_CASE("regions are grown until no end can move out without breaking a constr
     if (r.status == Status::none) continue;
     INFO(describe(p, {}));
     const GraspModel model = build_grasp_model(p);
+    const ClosureModel closure(model);
     // Far beyond the critical band for every set whose weight on the finger
     // is not tiny (the band is 1e-9 * L).
     const double step = 1e-4 * model.length_scale;
@@ -531,7 +525,9 @@ TEST_CASE("regions are grown until no end can move out without breaking a constr
         std::vector<Interval> box = box_of(r.regions);
         (direction < 0 ? box[i].lo : box[i].hi) += direction * step;
         CAPTURE(i, direction);
+        // Each certificate on its own.
         CHECK((constraint_violation(p, box) || certify_box(model, box).closure == Closure::not_fc));
+        CHECK((constraint_violation(p, box) || closure.certify(box).closure == Closure::not_fc));
         ++ends;
       }
   }

@@ -18,6 +18,8 @@
 #include "base/tolerance.hpp"
 #include "support/independent_search.hpp"
 #include "support/random_problems.hpp"
+#include "support/refuted_box.hpp"
+#include "support/run_cli.hpp"
 #include "support/shipped_problems.hpp"
 #include "constraints/constraints.hpp"
 
@@ -34,23 +36,17 @@ namespace {
 constexpr double kShippedReach = 1e-5;
 
 // Every box near `near` whose regions are all at least 1.001 * z long fails
-// the LP certificate, with a counter-example grasp inside it that is not FC.
+// both certificates, each with a counter-example grasp inside it that is
+// not FC (support/refuted_box.hpp).
 // Returns how many such boxes were drawn.
 int check_longer_boxes_fail(Rng& rng, const Problem& p, const std::vector<Interval>& near, double z, int boxes) {
-  const GraspModel model = build_grasp_model(p);
+  const ClosureModel closure(build_grasp_model(p));
   int drawn = 0;
   for (int attempt = 0; attempt < 50 * boxes && drawn < boxes; ++attempt) {
     const std::optional<std::vector<Interval>> box = longer_box_near(rng, p, near, 1.001 * z);
     if (!box) continue;
     ++drawn;
-    const ClosureVerdict v = certify_box(model, *box);
-    REQUIRE(v.closure == Closure::not_fc);
-    REQUIRE(v.counter_example.size() == box->size());
-    for (std::size_t i = 0; i < box->size(); ++i) {
-      CHECK(v.counter_example[i] >= (*box)[i].lo);
-      CHECK(v.counter_example[i] <= (*box)[i].hi);
-    }
-    CHECK(grasp_verdict(model, v.counter_example).closure != Closure::fc);
+    check_refuted(closure, *box, "a box 0.1 % longer than the optimum");
   }
   return drawn;
 }
@@ -135,6 +131,29 @@ TEST_CASE("a certified independent search confirms the expected optimum of every
   CHECK(checked == 3);
 }
 
+// The figures' problems carry lp's and optimize's own answer as their
+// expected value (their notes say so): the certified search, which uses
+// none of the methods, brackets it from below, and no box 0.1 % longer near
+// the search's box is independent, so on these problems the best subspace
+// holds the whole FC-space's optimum and the files' values are confirmed
+// by a computation that shares nothing with lp or optimize.
+TEST_CASE("a certified independent search confirms the expected optimum of problems/fig5a, fig5b and fig5c") {
+  for (const char* name : {"fig5a-quadrilateral.json", "fig5b-trapezoid.json", "fig5c-triangle-friction.json"}) {
+    INFO(name);
+    const nlohmann::json j = read_json_file(shipped_problem(name));
+    const Problem p = parse_problem(j, "");
+    const double expected = j["expected"]["lp"]["min_length"];
+    Rng rng(2025);
+    const std::optional<CertifiedBox> search = certified_search(p, rng);
+    REQUIRE(search);
+    CAPTURE(expected, search->length);
+    CHECK(certify_box(build_grasp_model(p), search->box).closure == Closure::fc);
+    CHECK(search->length < expected);
+    CHECK(search->length >= (1 - kShippedReach) * expected);
+    CHECK(check_longer_boxes_fail(rng, p, search->box, expected, 100) == 100);
+  }
+}
+
 TEST_CASE("global reaches the certified search on random problems with fingers sharing edges and min_gap > 0") {
   Rng rng(8128);
   // The search stops short of the optimum by this much or less, relative, in
@@ -143,7 +162,7 @@ TEST_CASE("global reaches the certified search on random problems with fingers s
   constexpr double kReach = 1e-4;
   SearchOptions options;
   options.starts = 12;
-  int found = 0, with_gap = 0, reached = 0;
+  int found = 0, with_gap = 0, reached = 0, longer = 0;
   const int total = cases(80);
   for (int k = 0; k < total; ++k) {
     const Problem p = shared_edge_problem(rng, k);
@@ -167,9 +186,11 @@ TEST_CASE("global reaches the certified search on random problems with fingers s
       CHECK(r.min_length() >= search->length);
       reached += search->length >= (1 - kReach) * r.min_length();
     }
-    check_longer_boxes_fail(search_rng, p, box, r.min_length(), 200);
+    longer += check_longer_boxes_fail(search_rng, p, box, r.min_length(), 200);
   }
-  CAPTURE(total, found, with_gap, reached);
+  CAPTURE(total, found, with_gap, reached, longer);
+  // The longer boxes were drawn (the constraints leave room for most).
+  CHECK(longer >= found * 100);
   CHECK(found >= total / 4);
   CHECK(with_gap >= found / 3);
   CHECK(reached >= found * 3 / 4);

@@ -79,10 +79,11 @@ TEST_CASE("the lines through X and through Y make sigma and epsilon vanish at th
       const Vec2 y = a.point_y(step5);
       const std::vector<Interval> regions = a.directional_regions(*x, y);
       INFO(describe(problem, step1) << "  Y " << y << "  " << details_json(subspace_details(model, s)).dump());
-      // Concurrent lines make the critical value to within the band that
-      // counts as critical everywhere (tol::kMargin).
-      CHECK_THAT(s.sigma.at(corner(regions, a.side(), true)), WithinAbs(0.0, tol::kMargin * L));
-      CHECK_THAT(s.epsilon.at(corner(regions, a.side(), false)), WithinAbs(0.0, tol::kMargin * L));
+      // Concurrent lines make the critical value 0 up to rounding: 1e-9 L, a
+      // literal (the width of closure.hpp's critical band today), so that the
+      // allowed error does not move with tol::kMargin.
+      CHECK_THAT(s.sigma.at(corner(regions, a.side(), true)), WithinAbs(0.0, 1e-9 * L));
+      CHECK_THAT(s.epsilon.at(corner(regions, a.side(), false)), WithinAbs(0.0, 1e-9 * L));
       ++checked;
     }
   }

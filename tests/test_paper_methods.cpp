@@ -169,9 +169,13 @@ TEST_CASE("optimize and lp agree and the heuristic never beats them on random pr
 
 TEST_CASE("optimize and lp agree on problems with parallel edges and shared edges") {
   Rng rng(77);
+  int found = 0;
   for (int c = 0; c < cases(80); ++c) {
     Problem problem = degenerate_problem(rng, 2 + c % 5, c % 2 == 0);
     problem.min_gap = c % 3 == 0 ? 0.05 * problem.length_scale() : 0.0;  // a third
-    check_methods_agree(problem);
+    found += check_methods_agree(problem);
   }
+  // Not vacuous: a quarter of them at least have regions.
+  INFO(found << " of " << cases(80) << " have regions");
+  CHECK(found >= cases(80) / 4);
 }

@@ -13,6 +13,7 @@
 #include "fcregions/closure.hpp"
 #include "model/problem_json.hpp"
 #include "fcregions/solve.hpp"
+#include "support/refuted_box.hpp"
 #include "support/shipped_problems.hpp"
 
 using namespace fcregions;
@@ -43,9 +44,7 @@ TEST_CASE("every shipped problem loads and meets the expectations it carries") {
       ++boxes;
     }
     for (const auto& box : expected.value("not_independent", nlohmann::json::array())) {
-      const ClosureVerdict v = certify_box(model, box_from(box));
-      CHECK(v.closure == Closure::not_fc);
-      CHECK(grasp_verdict(model, v.counter_example).closure != Closure::fc);
+      test::check_refuted(ClosureModel(model), box_from(box), "a not_independent box");
       ++boxes;
     }
     for (Method m : kAllMethods) {

@@ -86,7 +86,7 @@ bool some_subset_spans(const GraspModel& model, const std::vector<double>& t, st
   return any_subset(w.size(), size, [&](const std::vector<std::size_t>& c) {
     std::vector<Eigen::Vector3d> sub;
     for (std::size_t i : c) sub.push_back(w[i]);
-    return reference_margin(sub) > tol::kMargin;
+    return reference_margin(sub) > 1e-9;  // a literal: the reference does not move with tol::kMargin
   });
 }
 

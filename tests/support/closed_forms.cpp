@@ -40,3 +40,11 @@ double pinwheel_length(double q) {
 }
 
 }  // namespace fcregions::test
+
+namespace fcregions::test {
+
+double square_opposite_margin(double w, double mu, double t0, double t1) {
+  return (mu * w - std::abs(t0 + t1 - w)) / (2 * std::sqrt(1 + mu * mu));
+}
+
+}  // namespace fcregions::test

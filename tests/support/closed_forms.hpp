@@ -36,3 +36,28 @@ Problem triangle_two_fingers_per_edge();
 double pinwheel_length(double q);
 
 }  // namespace fcregions::test
+
+namespace fcregions::test {
+
+// The margin (closure.hpp: -max(m*_B, m*_C), in the problem's length units)
+// of the grasp (t0, t1) of square_opposite_fingers(w, mu), with
+// D = t0 + t1 - w = y0 - y1 the height of the right finger over the left:
+//   margin = (mu w - |D|) / (2 sqrt(1 + mu^2)).
+// Derivation: the primitive forces are c (-1, +-mu) at (w, y0) and
+// c (1, +-mu) at (0, y1), c = 1 / sqrt(1 + mu^2); about the centre
+// (w/2, w/2) their torques are c ((w/2)(+-mu) + y0 - w/2) and
+// c (-(w/2)(+-mu) - y1 + w/2). Case (B) is min over y of
+// max_j (y . f_j + tau_j); by LP duality it is the largest weighted mean of
+// the tau_j over weights lambda >= 0 summing to 1 whose forces cancel
+// (lambda_1 + lambda_2 = lambda_3 + lambda_4 and
+// lambda_1 - lambda_2 + lambda_3 - lambda_4 = 0, the first and fourth being
+// (-1, mu) and (1, -mu)): a mean of the antiparallel pairs {1, 4} and
+// {2, 3}, whose means are c (mu w + D) / 2 and c (-mu w + D) / 2, so (B)
+// is c (mu w + D) / 2, and (C), the same with -tau, is c (mu w - D) / 2.
+// The grasp is FC iff both are positive: |D| < mu w, as above. The low
+// corner of a box (both lower ends) has the least D, so it is where a pure
+// counter-clockwise torque (case (B)) fails first; the high corner is where
+// a clockwise one does.
+double square_opposite_margin(double w, double mu, double t0, double t1);
+
+}  // namespace fcregions::test
