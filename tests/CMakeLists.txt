@@ -65,6 +65,7 @@ add_executable(fcregions_tests
   test_certificate_margins.cpp
   test_certificate_oracle.cpp
   test_quality_oracle.cpp
+  test_constraint_boxes.cpp
 )
 fcregions_target_settings(fcregions_tests)
 # The test files themselves only build inputs and compare answers; their

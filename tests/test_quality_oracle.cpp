@@ -101,7 +101,9 @@ void check_square(const Problem& p, double scale, bool clockwise) {
 }
 
 // Random boxes: about an FC grasp, each region a random share (up to 30 %)
-// of the finger's allowed interval at a random offset.
+// of the finger's allowed interval at a random offset. Families: 0
+// friction, 1 frictionless, 2 shared edges, 3 star-shaped, 4 clockwise,
+// 5 degenerate directions (degenerate_problem), 6 kinematic limits.
 void check_random(int family, std::uint64_t seed) {
   Rng rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -116,8 +118,12 @@ void check_random(int family, std::uint64_t seed) {
     if (family == 1) o.fingers = 4 + static_cast<std::size_t>(attempts % 2);
     o.shared_edges = family == 2;
     o.convex = family != 3;
-    Problem p = random_problem(rng, o);
+    o.kinematic_limits = family == 6;
+    Problem p = family == 5 ? degenerate_problem(rng, 2 + attempts % 3, attempts % 2 == 0) : random_problem(rng, o);
     if (family == 4) p = reversed(p);
+    bool reachable = true;
+    for (std::size_t i = 0; i < p.fingers.size(); ++i) reachable = reachable && p.allowed(i).has_value();
+    if (!reachable) continue;
     const GraspModel model = build_grasp_model(p);
     const std::vector<double> c = random_grasp(rng, p);
     if (qhull_epsilon(model, c) < 1e-3) continue;
@@ -160,6 +166,13 @@ TEST_CASE("box quality is qhull's corner minimum on random boxes: star-shaped po
 }
 TEST_CASE("box quality is qhull's corner minimum on random boxes: clockwise polygons", "[quality]") {
   check_random(4, 2715);
+}
+TEST_CASE("box quality is qhull's corner minimum on random boxes: parallel edges, several fingers per edge",
+          "[quality]") {
+  check_random(5, 2716);
+}
+TEST_CASE("box quality is qhull's corner minimum on random boxes: reach intervals and workspaces", "[quality]") {
+  check_random(6, 2717);
 }
 
 // Wrenches with forces at the angles `degrees` (unit) and torques `torques`.
