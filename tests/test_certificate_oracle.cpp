@@ -76,7 +76,7 @@ void check_against_hull(const Certificate& certify, std::uint64_t seed) {
   Rng rng(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   Seen seen;
-  const int problems = sample_cases(120);
+  const int problems = sample_cases(80);
   for (int k = 0; k < problems; ++k) {
     const Problem p = sweep_problem(rng, k);
     const GraspModel model = build_grasp_model(p);

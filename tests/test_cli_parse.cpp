@@ -47,3 +47,25 @@ TEST_CASE("a number option gets the double nearest its text even just past the m
   CHECK((*zero == 0 && std::signbit(*zero)));
   CHECK_FALSE(parsed({"query", "lib.jsonl"}).query.min_length);
 }
+
+// --min-quality of solve and check: a number from 0 up (number(0),
+// validators.hpp), so below 0 is refused at parse time by its rule, however
+// little below, and 0 and above are read as they are.
+TEST_CASE("solve --min-quality refuses every number below 0 and reads 0 and above") {
+  for (const char* text : {"-1", "-1e-300", "-4.9e-324"}) {
+    CAPTURE(text);
+    CHECK_THROWS_WITH(parsed({"solve", "p.json", "--min-quality", text}),
+                      Catch::Contains("must be a finite number >= 0"));
+  }
+  CHECK(parsed({"solve", "p.json", "--min-quality", "0"}).solve.min_quality == 0.0);
+  CHECK(parsed({"solve", "p.json", "--min-quality", "0.25"}).solve.min_quality == 0.25);
+}
+
+TEST_CASE("check --min-quality refuses every number below 0 and reads 0 and above") {
+  for (const char* text : {"-1", "-1e-300", "-4.9e-324"}) {
+    CAPTURE(text);
+    CHECK_THROWS_WITH(parsed({"check", "p.json", "r.json", "--min-quality", text}),
+                      Catch::Contains("must be a finite number >= 0"));
+  }
+  CHECK(parsed({"check", "p.json", "r.json", "--min-quality", "0.5"}).check.min_quality == 0.5);
+}

@@ -272,7 +272,12 @@ TEST_CASE("a maximum opening across a square: every method's regions within min(
           if (std::abs(r.min_length() - expected) <= 1e-9 * w) ++reached;
         }
       }
-  WARN(reached << " of " << runs << " method runs reach the closed form");
+  // Not vacuous: 60 of the 72 runs reach the closed form today (global and
+  // lp in every case, the others where their box is centred); fewer is a
+  // method that stopped reaching it.
+  INFO(reached << " of " << runs << " method runs reach the closed form");
+  CHECK(runs == 72);
+  CHECK(reached >= 60);
   // D < w: the edges are w apart, no grasp at all.
   Problem p = test::square_opposite_fingers(2.0, 0.5);
   p.distances.push_back({0, 1, std::nullopt, 1.9});
