@@ -272,8 +272,7 @@ TEST_CASE("a maximum opening across a square: every method's regions within min(
           if (std::abs(r.min_length() - expected) <= 1e-9 * w) ++reached;
         }
       }
-  // Not vacuous: 60 of the 72 runs reach the closed form today (global and
-  // lp in every case, the others where their box is centred); fewer is a
+  // Not vacuous: 60 of the 72 runs reach the closed form today; fewer is a
   // method that stopped reaching it.
   INFO(reached << " of " << runs << " method runs reach the closed form");
   CHECK(runs == 72);
