@@ -91,14 +91,33 @@ std::string sense(Corner corner) {
   return corner == Corner::low ? "a pure counter-clockwise torque" : "a pure clockwise torque";
 }
 
+// One grasp under test: its problem, the unit square's grasp t at margin
+// delta * L on the side `corner`, and the state it must have.
+struct Level {
+  Level(const FacingSquare& family, double delta, Corner corner)
+      : problem(family.problem()),
+        model(build_grasp_model(problem)),
+        closure(model),
+        L(model.length_scale),
+        mu(family.mu),
+        t(grasp_at(mu, delta, corner)),
+        want(expected_state(delta)) {}
+  Problem problem;
+  GraspModel model;
+  ClosureModel closure;
+  double L, mu;
+  std::vector<double> t;
+  Closure want;
+};
+
 void check_grasp(const FacingSquare& family, double delta, Corner corner) {
-  const Problem problem = family.problem();
-  const GraspModel model = build_grasp_model(problem);
-  const ClosureModel closure(model);
-  const double L = model.length_scale, mu = family.mu;
-  const std::vector<double> t = grasp_at(mu, delta, corner);
+  const Level level(family, delta, corner);
+  const GraspModel& model = level.model;
+  const ClosureModel& closure = level.closure;
+  const double L = level.L, mu = level.mu;
+  const std::vector<double>& t = level.t;
   const std::vector<double> s = family.grasp(t);
-  const Closure want = expected_state(delta);
+  const Closure want = level.want;
   INFO("grasp (" << s[0] << ", " << s[1] << ") of the unit-square grasp (" << t[0] << ", " << t[1]
                  << "), margin " << delta << " L, L = " << L);
   // The closed form itself, in the problem's units.
@@ -113,15 +132,14 @@ void check_grasp(const FacingSquare& family, double delta, Corner corner) {
 }
 
 void check_box(const FacingSquare& family, double delta, Corner corner) {
-  const Problem problem = family.problem();
-  const GraspModel model = build_grasp_model(problem);
-  const ClosureModel closure(model);
-  const double L = model.length_scale, mu = family.mu;
-  const std::vector<double> t = grasp_at(mu, delta, corner);
-  const std::vector<Interval> unit_box = box_at(t, mu, corner);
+  const Level level(family, delta, corner);
+  const GraspModel& model = level.model;
+  const ClosureModel& closure = level.closure;
+  const double L = level.L, mu = level.mu;
+  const std::vector<Interval> unit_box = box_at(level.t, mu, corner);
   const std::vector<Interval> box = family.box(unit_box);
-  const std::vector<double> corner_grasp = family.grasp(t);
-  const Closure want = expected_state(delta);
+  const std::vector<double> corner_grasp = family.grasp(level.t);
+  const Closure want = level.want;
   INFO("box [" << box[0].lo << ", " << box[0].hi << "] x [" << box[1].lo << ", " << box[1].hi << "], its "
                << (corner == Corner::low ? "low" : "high") << " corner at margin " << delta << " L, L = " << L);
   // The other corner: D within 1e-5 of 0, margin near mu / (2 sqrt(1 + mu^2)).
@@ -153,7 +171,7 @@ void check_box(const FacingSquare& family, double delta, Corner corner) {
     }
     CHECK(grasp_verdict(model, lp.counter_example).closure == Closure::not_fc);
   }
-  CHECK(passes_certificates(problem, closure, box) == (want != Closure::not_fc));
+  CHECK(passes_certificates(level.problem, closure, box) == (want != Closure::not_fc));
 }
 
 void check_level(const FacingSquare& family, double delta) {
@@ -166,97 +184,28 @@ void check_level(const FacingSquare& family, double delta) {
 }  // namespace
 
 // One test case per problem and margin: each is a separate way for a
-// tolerance to be wrong.
-TEST_CASE("unit square: margin 3e-9 L is FC by every test", "[tolerance][certificate]") { check_level(kUnit, 3e-9); }
-TEST_CASE("unit square: margin 1e-7 L is FC by every test", "[tolerance][certificate]") { check_level(kUnit, 1e-7); }
-TEST_CASE("unit square: margin 5e-7 L is FC by every test", "[tolerance][certificate]") { check_level(kUnit, 5e-7); }
-TEST_CASE("unit square: margin 5e-10 L is critical by every test", "[tolerance][certificate]") {
-  check_level(kUnit, 5e-10);
-}
-TEST_CASE("unit square: margin -5e-10 L is critical by every test", "[tolerance][certificate]") {
-  check_level(kUnit, -5e-10);
-}
-TEST_CASE("unit square: margin -3e-9 L is not FC by every test", "[tolerance][certificate]") {
-  check_level(kUnit, -3e-9);
-}
-TEST_CASE("unit square: margin -1e-7 L is not FC by every test", "[tolerance][certificate]") {
-  check_level(kUnit, -1e-7);
-}
-TEST_CASE("unit square: margin -5e-7 L is not FC by every test", "[tolerance][certificate]") {
-  check_level(kUnit, -5e-7);
-}
+// tolerance to be wrong (Catch2 names them apart by __COUNTER__).
+#define FACING_SQUARE_LEVELS(family, label)                                                                      \
+  TEST_CASE(label ": margin 3e-9 L is FC by every test", "[tolerance][certificate]") { check_level(family, 3e-9); } \
+  TEST_CASE(label ": margin 1e-7 L is FC by every test", "[tolerance][certificate]") { check_level(family, 1e-7); } \
+  TEST_CASE(label ": margin 5e-7 L is FC by every test", "[tolerance][certificate]") { check_level(family, 5e-7); } \
+  TEST_CASE(label ": margin 5e-10 L is critical by every test", "[tolerance][certificate]") {                      \
+    check_level(family, 5e-10);                                                                                     \
+  }                                                                                                                 \
+  TEST_CASE(label ": margin -5e-10 L is critical by every test", "[tolerance][certificate]") {                     \
+    check_level(family, -5e-10);                                                                                    \
+  }                                                                                                                 \
+  TEST_CASE(label ": margin -3e-9 L is not FC by every test", "[tolerance][certificate]") {                        \
+    check_level(family, -3e-9);                                                                                     \
+  }                                                                                                                 \
+  TEST_CASE(label ": margin -1e-7 L is not FC by every test", "[tolerance][certificate]") {                        \
+    check_level(family, -1e-7);                                                                                     \
+  }                                                                                                                 \
+  TEST_CASE(label ": margin -5e-7 L is not FC by every test", "[tolerance][certificate]") {                        \
+    check_level(family, -5e-7);                                                                                     \
+  }
 
-TEST_CASE("turned clockwise square x40: margin 3e-9 L is FC by every test", "[tolerance][certificate]") {
-  check_level(kTurnedClockwise, 3e-9);
-}
-TEST_CASE("turned clockwise square x40: margin 1e-7 L is FC by every test", "[tolerance][certificate]") {
-  check_level(kTurnedClockwise, 1e-7);
-}
-TEST_CASE("turned clockwise square x40: margin 5e-7 L is FC by every test", "[tolerance][certificate]") {
-  check_level(kTurnedClockwise, 5e-7);
-}
-TEST_CASE("turned clockwise square x40: margin 5e-10 L is critical by every test", "[tolerance][certificate]") {
-  check_level(kTurnedClockwise, 5e-10);
-}
-TEST_CASE("turned clockwise square x40: margin -5e-10 L is critical by every test", "[tolerance][certificate]") {
-  check_level(kTurnedClockwise, -5e-10);
-}
-TEST_CASE("turned clockwise square x40: margin -3e-9 L is not FC by every test", "[tolerance][certificate]") {
-  check_level(kTurnedClockwise, -3e-9);
-}
-TEST_CASE("turned clockwise square x40: margin -1e-7 L is not FC by every test", "[tolerance][certificate]") {
-  check_level(kTurnedClockwise, -1e-7);
-}
-TEST_CASE("turned clockwise square x40: margin -5e-7 L is not FC by every test", "[tolerance][certificate]") {
-  check_level(kTurnedClockwise, -5e-7);
-}
-
-TEST_CASE("square x1e-3, mu 0.2: margin 3e-9 L is FC by every test", "[tolerance][certificate]") {
-  check_level(kTiny, 3e-9);
-}
-TEST_CASE("square x1e-3, mu 0.2: margin 1e-7 L is FC by every test", "[tolerance][certificate]") {
-  check_level(kTiny, 1e-7);
-}
-TEST_CASE("square x1e-3, mu 0.2: margin 5e-7 L is FC by every test", "[tolerance][certificate]") {
-  check_level(kTiny, 5e-7);
-}
-TEST_CASE("square x1e-3, mu 0.2: margin 5e-10 L is critical by every test", "[tolerance][certificate]") {
-  check_level(kTiny, 5e-10);
-}
-TEST_CASE("square x1e-3, mu 0.2: margin -5e-10 L is critical by every test", "[tolerance][certificate]") {
-  check_level(kTiny, -5e-10);
-}
-TEST_CASE("square x1e-3, mu 0.2: margin -3e-9 L is not FC by every test", "[tolerance][certificate]") {
-  check_level(kTiny, -3e-9);
-}
-TEST_CASE("square x1e-3, mu 0.2: margin -1e-7 L is not FC by every test", "[tolerance][certificate]") {
-  check_level(kTiny, -1e-7);
-}
-TEST_CASE("square x1e-3, mu 0.2: margin -5e-7 L is not FC by every test", "[tolerance][certificate]") {
-  check_level(kTiny, -5e-7);
-}
-
-TEST_CASE("clockwise square, mu 0.8: margin 3e-9 L is FC by every test", "[tolerance][certificate]") {
-  check_level(kClockwise, 3e-9);
-}
-TEST_CASE("clockwise square, mu 0.8: margin 1e-7 L is FC by every test", "[tolerance][certificate]") {
-  check_level(kClockwise, 1e-7);
-}
-TEST_CASE("clockwise square, mu 0.8: margin 5e-7 L is FC by every test", "[tolerance][certificate]") {
-  check_level(kClockwise, 5e-7);
-}
-TEST_CASE("clockwise square, mu 0.8: margin 5e-10 L is critical by every test", "[tolerance][certificate]") {
-  check_level(kClockwise, 5e-10);
-}
-TEST_CASE("clockwise square, mu 0.8: margin -5e-10 L is critical by every test", "[tolerance][certificate]") {
-  check_level(kClockwise, -5e-10);
-}
-TEST_CASE("clockwise square, mu 0.8: margin -3e-9 L is not FC by every test", "[tolerance][certificate]") {
-  check_level(kClockwise, -3e-9);
-}
-TEST_CASE("clockwise square, mu 0.8: margin -1e-7 L is not FC by every test", "[tolerance][certificate]") {
-  check_level(kClockwise, -1e-7);
-}
-TEST_CASE("clockwise square, mu 0.8: margin -5e-7 L is not FC by every test", "[tolerance][certificate]") {
-  check_level(kClockwise, -5e-7);
-}
+FACING_SQUARE_LEVELS(kUnit, "unit square")
+FACING_SQUARE_LEVELS(kTurnedClockwise, "turned clockwise square x40")
+FACING_SQUARE_LEVELS(kTiny, "square x1e-3, mu 0.2")
+FACING_SQUARE_LEVELS(kClockwise, "clockwise square, mu 0.8")
