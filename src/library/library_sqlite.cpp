@@ -56,8 +56,8 @@ class SqliteStore : public LibraryStore {
   // The lock first, and released last: closing a descriptor of the file
   // drops SQLite's own locks on it, so the lock's closes after SQLite's.
   // The connection without SQLite's own mutex (NOMUTEX): one thread uses it
-  // at a time (the library's workers call add() one at a time), and the
-  // mutex would be taken by every call, several per row.
+  // at a time (this one, and from resume to finish the row writer's), and
+  // the mutex would be taken by every call, several per row.
   SqliteStore(const std::string& path, const LibraryRun& run)
       : lock_(LibraryLock::of_path(path)),
         db_(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX),

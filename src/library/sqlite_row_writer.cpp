@@ -11,14 +11,18 @@ namespace {
 // the rows; an interruption loses at most a batch.
 constexpr int kBatchRows = 4096;
 constexpr std::chrono::milliseconds kBatchTime{250};
-// Rows are copied into a buffer and inserted kInsertRows at a time: the
-// statements' runs come in a burst, with their pages still in the cache.
-constexpr std::size_t kInsertRows = 256;
+// The texts of the rows handed over and not yet inserted, in bytes: beyond
+// this a worker waits for the thread (the memory a slow disk may take).
+constexpr std::size_t kWaitingBytes = std::size_t{64} << 20;
+// The thread is woken when this many rows wait, or looks every kLook: a
+// wake-up per row would cost a switch of threads per row.
+constexpr std::size_t kWakeRows = 4096;
+constexpr std::chrono::milliseconds kLook{125};
 
 // Rows are inserted kRowsPerInsert at a time, and rows of assignment_edges
 // kEdgesPerInsert at a time (the rest one by one): each run of a statement
 // opens its table's cursor and seeks the table's end once, which costs more
-// than a row (measured: a third of the inserts' time with one row a run).
+// than a row (measured: a third of the thread's time with one row a run).
 constexpr std::size_t kRowsPerInsert = 16;
 constexpr std::size_t kEdgesPerInsert = 64;
 
@@ -66,20 +70,66 @@ SqliteRowWriter::SqliteRowWriter(Database& db, std::string method, double fricti
       insert_row_(db, insert_rows_sql(stores_regions, 1)),
       insert_rows_(db, insert_rows_sql(stores_regions, kRowsPerInsert)),
       insert_edge_(db, insert_edges_sql(1)),
-      insert_edges_(db, insert_edges_sql(kEdgesPerInsert)) {}
+      insert_edges_(db, insert_edges_sql(kEdgesPerInsert)),
+      thread_([this] { run(); }) {}
+
+SqliteRowWriter::~SqliteRowWriter() {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    waiting_.clear();
+    closing_ = true;
+  }
+  changed_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
 
 void SqliteRowWriter::push(const LibraryRow& row) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait(lock, [&] { return failure_ || waiting_.text.size() < kWaitingBytes; });
+  if (failure_) std::rethrow_exception(failure_);
   waiting_.add(row);
-  if (waiting_.rows.size() < kInsertRows) return;
-  insert(waiting_);
-  waiting_.clear();
-  if (batch_ > 0 && std::chrono::steady_clock::now() - batch_start_ >= kBatchTime) commit();
+  const bool wake = waiting_.rows.size() >= kWakeRows;
+  lock.unlock();
+  if (wake) changed_.notify_all();
 }
 
 void SqliteRowWriter::close() {
-  insert(waiting_);
-  waiting_.clear();
-  commit();
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    closing_ = true;
+  }
+  changed_.notify_all();
+  if (thread_.joinable()) thread_.join();
+  if (failure_) std::rethrow_exception(failure_);
+}
+
+// Takes what waits (swapping buffers: the one it emptied goes back),
+// inserts it, and commits a batch when it is full, when its time is up,
+// and at the end.
+void SqliteRowWriter::run() {
+  try {
+    RowBuffer taken;
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (!(closing_ && waiting_.rows.empty())) {
+      if (waiting_.rows.size() < kWakeRows && !closing_) {
+        changed_.wait_for(lock, kLook, [&] { return closing_ || waiting_.rows.size() >= kWakeRows; });
+      }
+      taken.clear();
+      std::swap(taken, waiting_);
+      lock.unlock();
+      changed_.notify_all();  // room for the workers
+      insert(taken);
+      if (batch_ > 0 && std::chrono::steady_clock::now() - batch_start_ >= kBatchTime) commit();
+      lock.lock();
+    }
+    lock.unlock();
+    commit();
+  } catch (...) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    failure_ = std::current_exception();
+    waiting_.clear();
+    changed_.notify_all();
+  }
 }
 
 void SqliteRowWriter::insert(const RowBuffer& rows) {

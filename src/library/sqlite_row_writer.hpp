@@ -1,23 +1,25 @@
 #pragma once
-// The rows of an SQLite library (docs/library.md, "SQLite libraries"),
-// inserted on the side of the worker that solved them, as a JSON Lines file
-// appends its lines (the library's workers call push() one at a time). A
-// row's values are copied into a buffer (RowBuffer), and the buffer is
-// inserted kInsertRows rows at a time, by statements of many rows each;
-// the rows are committed in batches, after kBatchRows rows or kBatchTime,
-// whichever comes first, so an interruption loses at most a batch, never a
-// torn row. Once the buffer has grown to its size a row costs no
-// allocation.
+// The rows of an SQLite library, inserted by a thread of their own
+// (docs/library.md, "SQLite libraries"): the workers that solve assignments
+// hand a row over and go on, instead of waiting, one at a time, while the
+// database takes it. The thread commits in batches: after kBatchRows rows or
+// kBatchTime, whichever comes first, so an interruption loses at most a
+// batch (and the rows handed over and not yet inserted), never a torn row.
 //
-// (An earlier version inserted on a thread of its own, so that workers never
-// waited for the database: on two cores busy with two workers that third
-// thread made the run slower, not faster; bench/RESULTS.md, "Library
-// formats".)
+// Rows are handed over by copying their values into one buffer (RowBuffer),
+// which the thread swaps for the one it has emptied: once both have grown
+// to the size a batch needs, a row costs no allocation, and no memory one
+// thread allocates is freed by another (which glibc's malloc serialises
+// with the allocating thread's own allocations).
 
 #include <chrono>
+#include <condition_variable>
 #include <cstdint>
+#include <exception>
+#include <mutex>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -67,18 +69,19 @@ class SqliteRowWriter {
   // Inserts into `db`, which no one else uses until close(); `method` and
   // `friction` are every row's.
   SqliteRowWriter(Database& db, std::string method, double friction, bool stores_regions);
+  // Stops the thread: rows not committed are lost, as at an interruption.
+  ~SqliteRowWriter();
   SqliteRowWriter(const SqliteRowWriter&) = delete;
   SqliteRowWriter& operator=(const SqliteRowWriter&) = delete;
 
-  // Copies a row in; inserts the rows waiting once kInsertRows wait, and
-  // commits the batch when it is full or its time is up. Throws FileError
-  // (the disk is full, say).
+  // Copies a row in; waits while too many wait already. Throws what the
+  // thread failed with (FileError: the disk is full, say).
   void push(const LibraryRow& row);
-  // Inserts the rows waiting and commits. (Rows not committed when the
-  // writer is destroyed without close() are lost, as at an interruption.)
+  // Returns once every row handed over is committed; throws what the thread failed with.
   void close();
 
  private:
+  void run();
   void insert(const RowBuffer& rows);
   void bind_row(Statement& insert, int tuple, const RowBuffer& rows, std::size_t k);
   void insert_edges(const RowBuffer& rows, std::size_t begin, std::size_t end);
@@ -89,9 +92,14 @@ class SqliteRowWriter {
   double friction_;
   bool stores_regions_;
   Statement insert_row_, insert_rows_, insert_edge_, insert_edges_;  // one row, or many, a run
-  RowBuffer waiting_;  // rows copied in, not yet inserted
-  int batch_ = 0;      // rows in the open transaction
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  RowBuffer waiting_;  // guarded by mutex_
+  bool closing_ = false;
+  std::exception_ptr failure_;
+  int batch_ = 0;  // rows in the open transaction (the thread's own)
   std::chrono::steady_clock::time_point batch_start_;
+  std::thread thread_;  // last: started once the rest is ready
 };
 
 }  // namespace fcregions
