@@ -17,7 +17,17 @@ class Database {
  public:
   // SQLITE_OPEN_READONLY, or READWRITE | CREATE.
   Database(const std::string& path, int flags) : path_(path) {
-    if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) fail("cannot be opened");
+    if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
+      // A handle that failed to open is still SQLite's to release, and a
+      // throwing constructor runs no destructor.
+      try {
+        fail("cannot be opened");
+      } catch (...) {
+        sqlite3_close_v2(db_);
+        db_ = nullptr;
+        throw;
+      }
+    }
     sqlite3_busy_timeout(db_, kBusyMilliseconds);
   }
   ~Database() { sqlite3_close_v2(db_); }
