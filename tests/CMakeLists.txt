@@ -69,6 +69,8 @@ add_executable(fcregions_tests
   test_certificate_oracle.cpp
   test_quality_oracle.cpp
   test_constraint_boxes.cpp
+  test_support_oracle.cpp
+  test_constraint_results.cpp
 )
 fcregions_target_settings(fcregions_tests)
 # The test files themselves only build inputs and compare answers; their

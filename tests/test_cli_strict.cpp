@@ -76,14 +76,27 @@ void check_refused(const std::string& args, const std::string& message) {
   CHECK(r.out.empty());
 }
 
+
+// Each command's options out of range: refused by the parser, naming the
+// option, exit 2, nothing written.
+using Refusals = std::vector<std::pair<std::string, std::string>>;
+void check_all_refused(const Refusals& cases) {
+  for (const auto& [args, message] : cases) check_refused(args, message);
+  CHECK_FALSE(fs::exists(dir() / "never.jsonl"));
+  CHECK_FALSE(fs::exists("-"));
+}
+
+std::string library_args() { return "library " + twelve() + " --out " + (dir() / "never.jsonl").string() + " --fingers "; }
+const std::string& pinwheel() {
+  static const std::string p = shipped_problem("square-pinwheel.json");
+  return p;
+}
+
 }  // namespace
 
-TEST_CASE("every option out of range is refused by the parser, naming the option, and nothing is written") {
-  const std::string out = (dir() / "never.jsonl").string();
-  const std::string lib = "library " + twelve() + " --out " + out + " --fingers ";
-  const std::string pinwheel = shipped_problem("square-pinwheel.json");
-  const std::string db = library("lib.sqlite");
-  const std::pair<std::string, std::string> cases[] = {
+TEST_CASE("library's options out of range are refused by the parser, naming the option, and nothing is written") {
+  const std::string lib = library_args();
+  check_all_refused({
       // before: "--fingers: 18446744073709551615 fingers on 12 edges make more than 10000000 assignments"
       {lib + "-1", "error: --fingers: must be at least 1"},
       {lib + "2.5", "error: --fingers: '2.5' is not a whole number"},
@@ -95,11 +108,21 @@ TEST_CASE("every option out of range is refused by the parser, naming the option
       {lib + "2 --jobs -1", "error: --jobs: must be from 0 to 1024"},
       {lib + "2 --friction nan",
        "error: --friction: must be a number from 0 to 10000 (the largest friction a problem accepts)"},
-      {lib + "2 --min-quality -1", "error: --min-quality: must be a finite number >= 0"},
       {lib + "2 --shard 3/2", "error: --shard: '3/2' is not I/K with 1 <= I <= K"},
       {lib + "2 --details some", "error: --details: 'some' is not one of none, summary, full"},
       {lib + "2 --method all", "error: --method: 'all' is not one of heuristic, optimize, lp, global"},
       {"library " + twelve() + " --fingers 2 --out ''", "error: --out: must not be empty (- is standard output)"},
+  });
+}
+
+TEST_CASE("library's quality threshold below 0 is refused by the parser, and nothing is written") {
+  check_all_refused({{library_args() + "2 --min-quality -1", "error: --min-quality: must be a finite number >= 0"},
+                     {library_args() + "2 --min-quality -1e-300", "error: --min-quality: must be a finite number >= 0"}});
+}
+
+TEST_CASE("query's options out of range are refused by the parser, naming the option") {
+  const std::string db = library("lib.sqlite");
+  check_all_refused({
       // before: "LIB.sqlite: datatype mismatch"
       {"query " + db + " --top -3", "error: --top: must be at least 0"},
       // before: "query: 0 of 0 matching assignments", exit 1
@@ -108,27 +131,55 @@ TEST_CASE("every option out of range is refused by the parser, naming the option
       {"query " + db + " --edge 0x8", "error: --edge: '0x8' is not a whole number"},
       {"query " + db + " --min-length nan", "error: --min-length: must be a finite number"},
       {"query " + db + " --min-quality inf", "error: --min-quality: must be a finite number"},
-      {"solve " + pinwheel + " --method fastest",
-       "error: --method: 'fastest' is not one of heuristic, optimize, lp, global, all"},
-      {"solve " + pinwheel + " --min-quality -1", "error: --min-quality: must be a finite number >= 0"},
-      {"solve " + pinwheel + " --svg figure.txt", "error: --svg: 'figure.txt' does not end in .svg, .png or .pdf"},
-      // before: exit 0, nothing written
-      {"solve " + pinwheel + " --out ''", "error: --out: must not be empty (- is standard output)"},
-      {"check " + pinwheel + " " + pinwheel + " --min-quality nan",
-       "error: --min-quality: must be a finite number >= 0"},
-      // before: runs for ever
-      {"tradeoff " + pinwheel + " --points 99999999999999", "error: --points: must be from 2 to 1000"},
-      {"tradeoff " + pinwheel + " --points 1", "error: --points: must be from 2 to 1000"},
-      {"tradeoff " + pinwheel + " --method all",
-       "error: --method: 'all' is not one of heuristic, optimize, lp, global"},
-      {"tradeoff " + pinwheel + " -o ''", "error: --out: must not be empty (- is standard output)"},
-      // before: merged into a file named "-"
-      {"library-merge - " + db, "error: OUT: '-' is not a file (an SQLite library cannot go to standard output)"},
-  };
-  for (const auto& [args, message] : cases) check_refused(args, message);
-  CHECK_FALSE(fs::exists(out));
-  CHECK_FALSE(fs::exists("-"));
+  });
 }
+
+TEST_CASE("solve's options out of range are refused by the parser, naming the option, and nothing is written") {
+  check_all_refused({
+      {"solve " + pinwheel() + " --method fastest",
+       "error: --method: 'fastest' is not one of heuristic, optimize, lp, global, all"},
+      {"solve " + pinwheel() + " --svg figure.txt", "error: --svg: 'figure.txt' does not end in .svg, .png or .pdf"},
+      // before: exit 0, nothing written
+      {"solve " + pinwheel() + " --out ''", "error: --out: must not be empty (- is standard output)"},
+  });
+}
+
+TEST_CASE("solve's quality threshold below 0 is refused by the parser, and nothing is written") {
+  check_all_refused({{"solve " + pinwheel() + " --min-quality -1", "error: --min-quality: must be a finite number >= 0"},
+                     {"solve " + pinwheel() + " --min-quality -0.5 --out " + (dir() / "never.jsonl").string(),
+                      "error: --min-quality: must be a finite number >= 0"}});
+}
+
+TEST_CASE("check's quality threshold out of range is refused by the parser, naming the option") {
+  check_all_refused({{"check " + pinwheel() + " " + pinwheel() + " --min-quality nan",
+                      "error: --min-quality: must be a finite number >= 0"},
+                     {"check " + pinwheel() + " " + pinwheel() + " --min-quality -2",
+                      "error: --min-quality: must be a finite number >= 0"}});
+}
+
+TEST_CASE("tradeoff's options out of range are refused by the parser, naming the option, and nothing is written") {
+  check_all_refused({
+      // before: runs for ever
+      {"tradeoff " + pinwheel() + " --points 99999999999999", "error: --points: must be from 2 to 1000"},
+      {"tradeoff " + pinwheel() + " --points 1", "error: --points: must be from 2 to 1000"},
+      {"tradeoff " + pinwheel() + " --method all",
+       "error: --method: 'all' is not one of heuristic, optimize, lp, global"},
+      {"tradeoff " + pinwheel() + " -o ''", "error: --out: must not be empty (- is standard output)"},
+  });
+}
+
+TEST_CASE("faces' turning angle outside 0 to 180 degrees is refused by the parser, naming the option") {
+  check_all_refused({{"faces " + pinwheel() + " --max-turn -1", "error: --max-turn: must be a number from 0 to 180"},
+                     {"faces " + pinwheel() + " --max-turn 180.5",
+                      "error: --max-turn: must be a number from 0 to 180"}});
+}
+
+TEST_CASE("library-merge refuses standard output as its output") {
+  // before: merged into a file named "-"
+  check_all_refused({{"library-merge - " + library("lib.sqlite"),
+                      "error: OUT: '-' is not a file (an SQLite library cannot go to standard output)"}});
+}
+
 
 TEST_CASE("a whole number is read in decimal: 010 is ten, not CLI11's octal eight") {
   // before: `query LIB --edge 010` answered for edge 8

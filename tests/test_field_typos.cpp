@@ -219,43 +219,115 @@ TEST_CASE("every key of an SQLite library's meta, misspelt by one letter, is ref
   CHECK(test::run_cli("query " + db).status == 0);  // restored
 }
 
-TEST_CASE("the command refuses a misspelt field in one line naming the file and the field, exit 2, nothing written",
-          "[typos][cli]") {
-  const fs::path dir = test::scratch_dir("typos-cli");
-  auto write = [&](const std::string& name, const json& j) {
-    const std::string path = (dir / name).string();
-    std::ofstream(path) << j.dump(2) << "\n";
-    return path;
-  };
-  json problem = read_json_file(fixture("problem.json"));
-  problem["fingers"][1]["frcition"] = problem["fingers"][1]["friction"];
-  problem["fingers"][1].erase("friction");
-  const std::string bad_problem = write("problem.json", problem), out = (dir / "result.json").string();
-  const test::CliRun solve = test::run_cli("solve " + bad_problem + " --out " + out);
-  CHECK(solve.status == 2);
-  CHECK(solve.err == "error: " + bad_problem + ": fingers[1].frcition: unknown field (did you mean \"friction\"?)\n");
-  CHECK_FALSE(fs::exists(out));
+namespace {
 
-  json result = read_json_file(fixture("result.json"));
-  result[3]["bounding_sets"][1]["torqeu"] = result[3]["bounding_sets"][1]["torque"];
-  result[3]["bounding_sets"][1].erase("torque");
-  const std::string bad_result = write("bad-result.json", result);
-  const test::CliRun check = test::run_cli("check " + fixture("problem.json") + " " + bad_result);
-  CHECK(check.status == 2);
-  CHECK(check.err ==
-        "error: " + bad_result + ": [3].bounding_sets[1].torqeu: unknown field (did you mean \"torque\"?)\n");
+const fs::path& typo_dir() {
+  static const fs::path d = test::scratch_dir("typos-cli");
+  return d;
+}
 
-  // A library file with a misspelt field in a line is left as it was.
-  const std::string object = test::shipped_problem("regular-12gon.json"), lib = (dir / "lib.jsonl").string();
-  const std::string library = "library " + object + " --fingers 2 --method heuristic --out " + lib;
-  REQUIRE(test::run_cli(library).status == 0);
+std::string write_json(const std::string& name, const json& j) {
+  const std::string path = (typo_dir() / name).string();
+  std::ofstream(path) << j.dump(2) << "\n";
+  return path;
+}
+
+// The problem fixture with fingers[1].friction misspelt "frcition".
+std::string misspelt_problem() {
+  static const std::string path = [] {
+    json problem = read_json_file(fixture("problem.json"));
+    problem["fingers"][1]["frcition"] = problem["fingers"][1]["friction"];
+    problem["fingers"][1].erase("friction");
+    return write_json("problem.json", problem);
+  }();
+  return path;
+}
+
+// The 12-gon's object file with friction misspelt "frcition".
+std::string misspelt_object() {
+  static const std::string path = [] {
+    json object = read_json_file(test::shipped_problem("regular-12gon.json"));
+    object["frcition"] = object.value("friction", 0.5);
+    object.erase("friction");
+    return write_json("object.json", object);
+  }();
+  return path;
+}
+
+const std::string kObjectFrcition = ": frcition: unknown field (did you mean \"friction\"?)\n";
+const std::string kFrcition = ": fingers[1].frcition: unknown field (did you mean \"friction\"?)\n";
+
+// `command` exits 2 with exactly `message` on stderr.
+void check_one_line(const std::string& command, const std::string& message) {
+  INFO("fcregions " << command);
+  const test::CliRun run = test::run_cli(command);
+  CHECK(run.status == 2);
+  CHECK(run.err == message);
+}
+
+std::string library_command(const std::string& lib) {
+  return "library " + test::shipped_problem("regular-12gon.json") + " --fingers 2 --method heuristic --out " + lib;
+}
+
+// A JSON Lines library of the 12-gon whose first line's min_length is
+// misspelt "min_lenght".
+std::string misspelt_library(const std::string& name) {
+  const std::string lib = (typo_dir() / name).string();
+  REQUIRE(test::run_cli(library_command(lib)).status == 0);
   std::string text = test::slurp(lib);
   const std::size_t at = text.find("\"min_length\"");
   REQUIRE(at != std::string::npos);
   text.replace(at, 12, "\"min_lenght\"");
   std::ofstream(lib) << text;
-  const test::CliRun resumed = test::run_cli(library);
-  CHECK(resumed.status == 2);
-  CHECK(resumed.err == "error: " + lib + ": line 1.min_lenght: unknown field (did you mean \"min_length\"?)\n");
+  return lib;
+}
+
+}  // namespace
+
+TEST_CASE("solve refuses a misspelt field in one line naming the file and the field, exit 2, nothing written",
+          "[typos][cli]") {
+  const std::string out = (typo_dir() / "result.json").string();
+  check_one_line("solve " + misspelt_problem() + " --out " + out, "error: " + misspelt_problem() + kFrcition);
+  CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("check refuses a misspelt field of a result file in one line naming the file and the field", "[typos][cli]") {
+  json result = read_json_file(fixture("result.json"));
+  result[3]["bounding_sets"][1]["torqeu"] = result[3]["bounding_sets"][1]["torque"];
+  result[3]["bounding_sets"][1].erase("torque");
+  const std::string bad_result = write_json("bad-result.json", result);
+  check_one_line("check " + fixture("problem.json") + " " + bad_result,
+                 "error: " + bad_result + ": [3].bounding_sets[1].torqeu: unknown field (did you mean \"torque\"?)\n");
+  check_one_line("check " + misspelt_problem() + " " + fixture("result.json"), "error: " + misspelt_problem() + kFrcition);
+}
+
+TEST_CASE("fc, subspaces and tradeoff refuse a misspelt field of a problem in one line", "[typos][cli]") {
+  check_one_line("fc " + misspelt_problem() + " 0.1 0.1 0.1", "error: " + misspelt_problem() + kFrcition);
+  check_one_line("subspaces " + misspelt_problem(), "error: " + misspelt_problem() + kFrcition);
+  check_one_line("tradeoff " + misspelt_problem() + " --points 2", "error: " + misspelt_problem() + kFrcition);
+}
+
+TEST_CASE("compare refuses a misspelt field of a problem in one line, and writes nothing", "[typos][cli]") {
+  const std::string out = (typo_dir() / "compare.json").string();
+  check_one_line("compare " + test::shipped_problem("square-pinwheel.json") + " " + misspelt_problem() + " --json " + out,
+                 "error: " + misspelt_problem() + kFrcition);
+  CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("library refuses a misspelt field of its object file in one line, and writes nothing", "[typos][cli]") {
+  const std::string lib = (typo_dir() / "never.jsonl").string();
+  check_one_line("library " + misspelt_object() + " --fingers 2 --out " + lib,
+                 "error: " + misspelt_object() + kObjectFrcition);
+  CHECK_FALSE(fs::exists(lib));
+}
+
+TEST_CASE("faces refuses a misspelt field of its object file in one line", "[typos][cli]") {
+  check_one_line("faces " + misspelt_object() + " --max-turn 10", "error: " + misspelt_object() + kObjectFrcition);
+}
+
+TEST_CASE("library leaves a library file with a misspelt field in a line as it was, in one line naming it",
+          "[typos][cli]") {
+  const std::string lib = misspelt_library("resumed.jsonl"), text = test::slurp(lib);
+  check_one_line(library_command(lib), "error: " + lib + ": line 1.min_lenght: unknown field (did you mean \"min_length\"?)\n");
   CHECK(test::slurp(lib) == text);
 }

@@ -25,10 +25,13 @@ using namespace fcregions::test;
 
 namespace {
 
-// qhull's quality of the grasp t (wrenches scaled by L, which is the
+// qhull's quality of the grasp t with torques over rho (by default L, the
 // quality's rho when the problem sets no torque_scale), 0 when not FC.
-double qhull_epsilon(const GraspModel& model, const std::vector<double>& t) {
-  return std::max(0.0, hull_quality(scaled_wrenches(model, t)));
+double qhull_epsilon(const GraspModel& model, const std::vector<double>& t, double rho = 0) {
+  std::vector<Eigen::Vector3d> w = scaled_wrenches(model, t);
+  if (rho > 0)
+    for (Eigen::Vector3d& x : w) x.z() *= model.length_scale / rho;
+  return std::max(0.0, hull_quality(w));
 }
 
 std::string show(const std::vector<Interval>& box) {
@@ -46,8 +49,8 @@ struct Binding {
 // corner it reports against qhull's quality there; which extreme corner
 // qhull finds worst is counted.
 void check_box(const Problem& p, const std::vector<Interval>& box, Binding& binding) {
-  REQUIRE(!p.torque_scale);
   const GraspModel model = build_grasp_model(p);
+  const double rho = p.torque_scale.value_or(model.length_scale);
   const ClosureModel closure(model);
   const std::size_t n = box.size();
   double least = INFINITY;
@@ -59,14 +62,14 @@ void check_box(const Problem& p, const std::vector<Interval>& box, Binding& bind
   for (std::size_t mask = 0; mask < (std::size_t{1} << n); ++mask) {
     std::vector<double> t(n);
     for (std::size_t i = 0; i < n; ++i) t[i] = mask >> i & 1 ? box[i].hi : box[i].lo;
-    least = std::min(least, qhull_epsilon(model, t));
+    least = std::min(least, qhull_epsilon(model, t, rho));
   }
-  const BoxQuality q = box_quality(closure, model.length_scale, box);
+  const BoxQuality q = box_quality(closure, rho, box);
   INFO(describe(p, lows) << "  box " << show(box) << "  box_quality " << q.epsilon << "  qhull corner minimum "
                          << least);
   CHECK_THAT(q.epsilon, Catch::Matchers::WithinAbs(least, 1e-9));
-  CHECK_THAT(qhull_epsilon(model, q.grasp), Catch::Matchers::WithinAbs(least, 1e-9));
-  const double at_low = qhull_epsilon(model, lows), at_high = qhull_epsilon(model, highs);
+  CHECK_THAT(qhull_epsilon(model, q.grasp, rho), Catch::Matchers::WithinAbs(least, 1e-9));
+  const double at_low = qhull_epsilon(model, lows, rho), at_high = qhull_epsilon(model, highs, rho);
   if (least > 1e-6 && std::abs(at_low - at_high) > 1e-6) (at_low < at_high ? binding.low : binding.high) += 1;
 }
 
@@ -103,8 +106,10 @@ void check_square(const Problem& p, double scale, bool clockwise) {
 // Random boxes: about an FC grasp, each region a random share (up to 30 %)
 // of the finger's allowed interval at a random offset. Families: 0
 // friction, 1 frictionless, 2 shared edges, 3 star-shaped, 4 clockwise,
-// 5 degenerate directions (degenerate_problem), 6 kinematic limits.
-void check_random(int family, std::uint64_t seed) {
+// 5 degenerate directions (degenerate_problem), 6 kinematic limits; with a
+// `torque_divisor`, the problem's torque_scale is L / torque_divisor (tall
+// wrench hulls, whose hemispheres bind on the equator more often).
+void check_random(int family, std::uint64_t seed, double torque_divisor = 0) {
   Rng rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   Binding binding;
@@ -121,6 +126,7 @@ void check_random(int family, std::uint64_t seed) {
     o.kinematic_limits = family == 6;
     Problem p = family == 5 ? degenerate_problem(rng, 2 + attempts % 3, attempts % 2 == 0) : random_problem(rng, o);
     if (family == 4) p = reversed(p);
+    if (torque_divisor > 0) p.torque_scale = p.length_scale() / torque_divisor;
     bool reachable = true;
     for (std::size_t i = 0; i < p.fingers.size(); ++i) reachable = reachable && p.allowed(i).has_value();
     if (!reachable) continue;
@@ -173,6 +179,18 @@ TEST_CASE("box quality is qhull's corner minimum on random boxes: parallel edges
 }
 TEST_CASE("box quality is qhull's corner minimum on random boxes: reach intervals and workspaces", "[quality]") {
   check_random(6, 2717);
+}
+TEST_CASE("box quality is qhull's corner minimum on random boxes: friction, torque scale L / 5", "[quality]") {
+  check_random(0, 2718, 5);
+}
+TEST_CASE("box quality is qhull's corner minimum on random boxes: frictionless, torque scale L / 5", "[quality]") {
+  check_random(1, 2719, 5);
+}
+TEST_CASE("box quality is qhull's corner minimum on random boxes: shared edges, torque scale L / 5", "[quality]") {
+  check_random(2, 2720, 5);
+}
+TEST_CASE("box quality is qhull's corner minimum on random boxes: star-shaped, torque scale L / 20", "[quality]") {
+  check_random(3, 2721, 20);
 }
 
 // Wrenches with forces at the angles `degrees` (unit) and torques `torques`.
