@@ -331,3 +331,12 @@ TEST_CASE("library leaves a library file with a misspelt field in a line as it w
   check_one_line(library_command(lib), "error: " + lib + ": line 1.min_lenght: unknown field (did you mean \"min_length\"?)\n");
   CHECK(test::slurp(lib) == text);
 }
+
+TEST_CASE("query and report refuse a JSON Lines library with a misspelt field in a line, in one line naming it",
+          "[typos][cli]") {
+  const std::string lib = misspelt_library("read.jsonl"), html = (typo_dir() / "report.html").string();
+  const std::string message = "error: " + lib + ": line 1: min_lenght: unknown field (did you mean \"min_length\"?)\n";
+  check_one_line("query " + lib, message);
+  check_one_line("report " + lib + " --html " + html, message);
+  CHECK_FALSE(fs::exists(html));
+}

@@ -52,6 +52,7 @@ class Scan {
     if (line.is_discarded()) throw FileError(query_.library, InputError(where, "is not JSON"));
     RankKey key;
     try {
+      check_line_fields(line);  // a misspelt field is an error here as when the library resumes
       key = rank_key(line);
     } catch (const InputError& e) {
       throw FileError(query_.library, InputError(where, e.what()));
