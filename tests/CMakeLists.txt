@@ -71,6 +71,7 @@ add_executable(fcregions_tests
   test_constraint_boxes.cpp
   test_support_oracle.cpp
   test_constraint_results.cpp
+  test_exact_frictionless.cpp
 )
 fcregions_target_settings(fcregions_tests)
 # The test files themselves only build inputs and compare answers; their
