@@ -12,6 +12,7 @@ add_library(fcregions_test_support STATIC
   support/independent_search.cpp
   support/wrench_hull.cpp
   support/refuted_box.cpp
+  support/face_checks.cpp
 )
 fcregions_target_settings(fcregions_test_support)
 target_include_directories(fcregions_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
