@@ -36,6 +36,7 @@ add_executable(fcregions_tests
   test_library.cpp
   test_library_scale.cpp
   test_library_readers.cpp
+  test_library_faces.cpp
   test_replace_file.cpp
   test_polygon.cpp
   test_problem.cpp

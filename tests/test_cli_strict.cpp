@@ -374,7 +374,7 @@ TEST_CASE("query warns on a partial library: a missing shard, missing lines, a t
   std::ofstream(mixed) << lines[0] << "\n" << other.dump() << "\n";
   check_refused("query " + mixed, "error: " + mixed +
                                       ": line 2: is of another run than line 1 (its problem, method, "
-                                      "friction, details, min_quality or number of fingers differ)");
+                                      "friction, details, min_quality, number of fingers or --faces differ)");
 }
 
 TEST_CASE("the solve --method all table is aligned: each column starts or ends where its header does") {

@@ -153,7 +153,7 @@ TEST_CASE("exactly the assignments whose forces cannot span the plane are pruned
     std::vector<double> angles;
     for (std::size_t e : edges)
       for (double side : {-1.0, 1.0}) angles.push_back((30.0 * e + 195.0) * kDegree + side * phi);
-    const LibraryEntry entry = solve_assignment(object, edges, LibraryOptions{Method::global, std::nullopt, 1});
+    const LibraryEntry entry = solve_assignment(object, edges, LibraryOptions{Method::global, std::nullopt, 1, {}, std::nullopt});
     INFO(json(edges).dump());
     CHECK(entry.pruned == !directions_span(angles));
     if (entry.pruned) {
@@ -169,7 +169,7 @@ TEST_CASE("an assignment too large for the method is a refused line, not a faile
   // Eight fingers on edge 0 can be ordered in 8! ways; with one on the
   // opposite edge the forces span the plane, so it is not pruned.
   const Assignment edges{0, 0, 0, 0, 0, 0, 0, 0, 6};
-  const LibraryEntry entry = solve_assignment(object, edges, LibraryOptions{Method::lp, std::nullopt, 1});
+  const LibraryEntry entry = solve_assignment(object, edges, LibraryOptions{Method::lp, std::nullopt, 1, {}, std::nullopt});
   CHECK_FALSE(entry.pruned);
   CHECK(entry.result.status == Status::refused);
   CHECK_THAT(entry.result.reason, Catch::Contains("ordered in 40320 ways"));
@@ -181,7 +181,7 @@ TEST_CASE("an assignment too large for the method is a refused line, not a faile
   CHECK_FALSE(key.found);
   CHECK(key.edges == edges);
   // The global method takes the eight as one order: they are interchangeable.
-  const LibraryEntry global = solve_assignment(object, edges, LibraryOptions{Method::global, std::nullopt, 1});
+  const LibraryEntry global = solve_assignment(object, edges, LibraryOptions{Method::global, std::nullopt, 1, {}, std::nullopt});
   CHECK(global.result.status != Status::refused);
   CHECK_FALSE(global.result.failed_certificate());
 }
@@ -195,7 +195,7 @@ TEST_CASE("a given friction replaces the object's for every finger") {
   CHECK(assignment_problem(object, {1}, std::nullopt).friction_of(0) == object.friction);
   // Frictionless, three fingers cannot be FC: everything is pruned or none.
   for (const Assignment& edges : edge_assignments(12, 3))
-    CHECK(solve_assignment(object, edges, LibraryOptions{Method::global, 0.0, 1}).result.status == Status::none);
+    CHECK(solve_assignment(object, edges, LibraryOptions{Method::global, 0.0, 1, {}, std::nullopt}).result.status == Status::none);
 }
 
 TEST_CASE("the 12-gon library of four friction fingers: every assignment once, ranked, found ones certified") {

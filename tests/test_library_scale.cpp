@@ -211,7 +211,7 @@ TEST_CASE("the streamed library file is the in-memory ranking of solve_library, 
     INFO(method);
     std::vector<std::string> expected;
     for (const LibraryEntry& e :
-         solve_library(object, edge_assignments(12, 3), LibraryOptions{*method_from_string(method), std::nullopt, 1}))
+         solve_library(object, edge_assignments(12, 3), LibraryOptions{*method_from_string(method), std::nullopt, 1, {}, std::nullopt}))
       expected.push_back(to_json(e, object).dump());
     const std::string file = (dir / (std::string(method) + ".jsonl")).string();
     const test::CliRun run = run_cli("library " + k12gon + " --fingers 3 --jobs 2 --method " + method + " --out " + file);

@@ -13,6 +13,12 @@
 // no FC grasp anywhere on their edges (docs/theory.md Lemma 1: part (i) does not
 // depend on the positions); they are pruned before any solving and reported
 // as `status: none`.
+//
+// With faces (`library --faces DEG`, docs/library.md "Faces") the places are
+// the faces of `fcregions faces --max-turn DEG` instead of the edges, in
+// order of their first edge: an assignment is a multiset of N faces, written
+// as its sorted list of face numbers, and everything above holds with faces
+// for edges (a face of one edge is that edge, solved as one).
 
 #include <cstdint>
 #include <functional>
@@ -60,13 +66,28 @@ Problem load_object(const std::string& path);
 
 // The object with one plain finger (no reach, no workspace) on each edge of
 // `edges`, in that order; `friction` replaces the object's friction when set.
-Problem assignment_problem(const Problem& object, const Assignment& edges, std::optional<double> friction);
+// With `faces` (library_faces), `edges` are face numbers: finger i is
+// faces[edges[i]].
+Problem assignment_problem(const Problem& object, const Assignment& edges, std::optional<double> friction,
+                           const std::vector<Finger>& faces = {});
+
+// The faces of `fcregions faces --max-turn max_turn_degrees` (every edge on
+// one of them), in order of their first edge, each as a plain finger on it
+// (Finger::edge its first edge, face_last its last; none for a face of one edge).
+std::vector<Finger> library_faces(const Polygon& polygon, double max_turn_degrees);
 
 struct LibraryOptions {
   Method method = Method::global;
   std::optional<double> friction;  // overrides the object's
   unsigned jobs = 0;               // worker threads; 0: one per core
+  // library --faces DEG: the places fingers are assigned to are these
+  // faces (library_faces(polygon, DEG)) instead of the edges; empty: the edges.
+  std::vector<Finger> faces;
+  std::optional<double> max_turn;  // the DEG they were found with, recorded in every line
 };
+
+// The places an assignment takes fingers from: the object's edges, or the faces.
+std::size_t place_count(const Problem& object, const LibraryOptions& options);
 
 // How much of each method's details a library line keeps (docs/formats.md,
 // "Library files"): all of them; only the counters (every detail that is a
@@ -76,10 +97,14 @@ std::optional<Details> details_from_string(const std::string& text);
 std::string to_string(Details details);
 
 struct LibraryEntry {
-  Assignment edges;
+  Assignment edges;       // edge numbers, or (with faces) face numbers
   double friction = 0.0;  // the mu every finger had
   bool pruned = false;    // forces cannot span the plane: not solved
   Result result;
+  // With faces: each finger (on its face, as LibraryOptions::faces has it)
+  // and the run's DEG; empty and none on edges.
+  std::vector<Finger> faces;
+  std::optional<double> max_turn;
 };
 
 // Prunes or solves one assignment. One that the method refuses as too large
@@ -111,7 +136,8 @@ void solve_each(const Problem& object, std::size_t count, const std::function<As
                 const LibraryOptions& options, const std::function<void(std::size_t, LibraryEntry&&)>& on_done);
 
 // One line of the library file (JSON Lines, without the newline): the result
-// file's JSON, plus "edges", "friction" and "pruned", with the method's
+// file's JSON, plus "edges" (with faces: "assigned_faces", each finger's face
+// [first, last], and "max_turn"), "friction" and "pruned", with the method's
 // details as `details` says (and, unless full, "details" naming the level,
 // so a file says what it holds; the quality then keeps only its epsilon and
 // torque_scale), and "min_quality" when the object's is above 0 (every
@@ -122,7 +148,8 @@ std::optional<std::string> library_line_text(const LibraryEntry& entry, const Pr
                                              Details details = Details::full);
 
 // What a library file is ranked by: entries with certified regions first,
-// then larger min_length, then the edge list (unique, so the order is total).
+// then larger min_length, then the edge list (unique, so the order is total;
+// with faces the face numbers, or in a line their first edges: the same order).
 struct RankKey {
   bool found = false;
   double min_length = 0.0;

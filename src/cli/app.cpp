@@ -116,7 +116,8 @@ void add_library_options(CLI::App& library, LibraryArgs& lib) {
 
 void add_library(CLI::App& app, LibraryArgs& a) {
   CLI::App* library = app.add_subcommand(
-      "library", "Solve every assignment of N fingers to the object's edges, into JSON Lines or SQLite (.sqlite)");
+      "library",
+      "Solve every assignment of N fingers to the object's edges (or faces), into JSON Lines or SQLite (.sqlite)");
   library->add_option("OBJECT", a.object_file, "object JSON file (a problem file; its fingers are ignored)")
       ->required();
   add_library_options(*library, a);
@@ -125,12 +126,17 @@ void add_library(CLI::App& app, LibraryArgs& a) {
   add_optional(*library, "--min-quality", a.min_quality,
                "every grasp's Ferrari-Canny epsilon at least this (overrides min_quality)")
       ->transform(number_checked_by(min_quality_error, "NUMBER >= 0"));
+  add_optional(*library, "--faces", a.faces,
+               "assign fingers to the faces of `faces --max-turn DEG` instead of edges (docs/library.md)")
+      ->transform(number_checked_by(max_turn_error, "DEG in 0..180"));
 }
 
 void add_query(CLI::App& app, QueryArgs& a) {
   CLI::App* query = app.add_subcommand("query", "Print the best assignments of a library (SQLite or JSON Lines)");
   query->add_option("LIBRARY", a.library, "LIB.sqlite or LIB.db (SQLite), else a JSON Lines library")->required();
-  query->add_option("--edge", a.edges, "a finger on this edge; repeat for more fingers or edges")
+  query->add_option("--edge", a.edges,
+                    "a finger on this edge (of a library --faces: on the face that holds it); repeat for more fingers "
+                    "or edges")
       ->transform(whole_number(0));
   add_optional(*query, "--min-length", a.min_length, "only assignments whose shortest region is this long")
       ->transform(number());

@@ -9,6 +9,7 @@
 #include "read_input.hpp"
 #include "fcregions/library.hpp"
 #include "library/library_json.hpp"
+#include "library/library_meta.hpp"
 #include "library/library_options.hpp"
 #include "format.hpp"
 #include "library/library_store.hpp"
@@ -28,9 +29,14 @@ struct Options {
 // The options, checked by the parser one by one (main.cpp); here what
 // depends on the object: the number of assignments (library_options.hpp).
 Options parse_options(const LibraryArgs& args, const Problem& object) {
-  if (const std::string error = fingers_error(args.fingers, object.polygon.size()); !error.empty())
-    throw InputError("--fingers", error);
   Options o;
+  if (args.faces) {
+    o.library.faces = library_faces(object.polygon, *args.faces);
+    o.library.max_turn = args.faces;
+  }
+  const std::size_t places = place_count(object, o.library);
+  if (const std::string error = fingers_error(args.fingers, places, args.faces ? "faces" : "edges"); !error.empty())
+    throw InputError("--fingers", error);
   o.library.method = method_from_string(args.method).value();
   o.library.friction = args.friction;
   o.library.jobs = args.jobs;
@@ -48,7 +54,7 @@ int run_library(const LibraryArgs& args) {
   if (args.min_quality && *args.min_quality != object.min_quality.value_or(0.0)) object.min_quality = args.min_quality;
   const Options options = parse_options(args, object);
   const auto start = std::chrono::steady_clock::now();
-  const std::size_t n = object.polygon.size();
+  const std::size_t n = place_count(object, options.library);  // edges, or faces
   const LibraryRun run{object,
                        args.fingers,
                        args.method,
@@ -57,7 +63,9 @@ int run_library(const LibraryArgs& args) {
                        options.details,
                        options.shard,
                        assignment_count(n, args.fingers),
-                       args.top};
+                       args.top,
+                       options.library.faces,
+                       options.library.max_turn};
   // "-": JSON Lines on stdout, which the store writes at the end (its empty path).
   const std::unique_ptr<LibraryStore> store = is_sqlite_path(args.out) ? sqlite_store(args.out, run)
                                               : jsonl_store(args.out == "-" ? "" : args.out, run);
@@ -78,8 +86,8 @@ int run_library(const LibraryArgs& args) {
           // The line is made on the worker, outside the lock: of what a
           // worker does for an assignment, only the store's part is serial.
           const bool failed = entry.result.failed_certificate();
-          const json line = failed ? json(entry.edges) : to_json(entry, object, options.details);
-          const std::string text = line.dump();
+          const json line = failed ? json() : to_json(entry, object, options.details);
+          const std::string text = failed ? assignment_text(run, todo[k]) : line.dump();
           const std::lock_guard<std::mutex> lock(mutex);
           progress.step();
           if (failed) {
@@ -94,6 +102,7 @@ int run_library(const LibraryArgs& args) {
 
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cerr << "library: " << mine << " assignments";
+  if (args.faces) std::cerr << " on " << n << " faces (--faces " << format_number(*args.faces) << ")";
   if (options.shard.count > 1) std::cerr << " (shard " << to_string(options.shard) << " of " << run.assignments << ")";
   std::cerr << ", " << tally.pruned << " pruned, " << tally.found << " with regions, "
             << tally.lines - tally.pruned - tally.found - tally.refused << " without";

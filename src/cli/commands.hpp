@@ -63,6 +63,7 @@ struct LibraryArgs {
   std::string shard = "1/1";
   std::uint64_t top = 0;          // keep the best `top` lines; 0: all
   std::string details = "full";   // none, summary or full
+  std::optional<double> faces;    // --faces DEG: fingers on the faces of `faces --max-turn DEG`, not on edges
 };
 int run_library(const LibraryArgs& args);
 

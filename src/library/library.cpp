@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <exception>
 #include <limits>
 #include <mutex>
@@ -13,6 +14,8 @@
 #include "fcregions/closure.hpp"
 #include "fcregions/problem.hpp"
 #include "fcregions/solve.hpp"
+#include "model/face.hpp"
+#include "model/smooth_faces.hpp"
 
 namespace fcregions {
 
@@ -117,23 +120,62 @@ std::vector<Assignment> shard_of(const std::vector<Assignment>& all, const Shard
   return mine;
 }
 
-Problem assignment_problem(const Problem& object, const Assignment& edges, std::optional<double> friction) {
+Problem assignment_problem(const Problem& object, const Assignment& edges, std::optional<double> friction,
+                           const std::vector<Finger>& faces) {
   Problem p = object;
   p.fingers.clear();
-  for (std::size_t e : edges) p.fingers.push_back(Finger{e, std::nullopt, std::nullopt, std::nullopt, std::nullopt});
+  for (std::size_t e : edges)
+    p.fingers.push_back(faces.empty() ? Finger{e, std::nullopt, std::nullopt, std::nullopt, std::nullopt} : faces[e]);
   if (friction) p.friction = *friction;
   return p;
 }
 
+std::vector<Finger> library_faces(const Polygon& polygon, double max_turn_degrees) {
+  std::vector<Finger> faces;
+  for (const FaceSpan& span : smooth_faces(polygon, max_turn_degrees * std::acos(-1.0) / 180)) {
+    Finger f{span.first, std::nullopt, std::nullopt, std::nullopt, std::nullopt};
+    if (span.last != span.first) f.face_last = span.last;
+    faces.push_back(f);
+  }
+  return faces;
+}
+
+std::size_t place_count(const Problem& object, const LibraryOptions& options) {
+  return options.faces.empty() ? object.polygon.size() : options.faces.size();
+}
+
+namespace {
+
+// The problem whose forces are every force of `problem`'s fingers anywhere
+// on their faces: a finger on each edge of each face. When its forces cannot
+// positively span the plane, no grasp of `problem` has forces that can.
+Problem every_edge_of_the_faces(const Problem& problem) {
+  if (!problem.has_faces()) return problem;
+  Problem every = problem;
+  every.fingers.clear();
+  for (std::size_t i = 0; i < problem.fingers.size(); ++i)
+    for (std::size_t e : face_of(problem.polygon, problem.fingers[i]).edges)
+      every.fingers.push_back(Finger{e, std::nullopt, std::nullopt, problem.fingers[i].friction, std::nullopt});
+  return every;
+}
+
+}  // namespace
+
 LibraryEntry solve_assignment(const Problem& object, const Assignment& edges, const LibraryOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  const Problem problem = assignment_problem(object, edges, options.friction);
-  LibraryEntry entry{edges, problem.friction, false, {}};
-  if (forces_span_plane(build_grasp_model(problem)) != Closure::fc) {
+  const Problem problem = assignment_problem(object, edges, options.friction, options.faces);
+  LibraryEntry entry{edges, problem.friction, false, {}, {}, std::nullopt};
+  if (!options.faces.empty()) {
+    entry.faces = problem.fingers;
+    entry.max_turn = options.max_turn;
+  }
+  if (forces_span_plane(build_grasp_model(every_edge_of_the_faces(problem))) != Closure::fc) {
     entry.pruned = true;
     entry.result.problem = problem.name;
     entry.result.method = to_string(options.method);
-    entry.result.reason = "pruned: the finger forces on these edges cannot positively span the plane";
+    entry.result.reason = problem.has_faces()  // a face of one edge is an edge
+                              ? "pruned: the finger forces on these faces cannot positively span the plane"
+                              : "pruned: the finger forces on these edges cannot positively span the plane";
     entry.result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return entry;
   }

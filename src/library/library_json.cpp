@@ -37,7 +37,9 @@ bool is_counter(const json& value) {
 }  // namespace
 
 json to_json(const LibraryEntry& entry, const Problem& object, Details details) {
-  json line = to_json(entry.result, assignment_problem(object, entry.edges, std::nullopt));
+  Problem solved = assignment_problem(object, entry.edges, std::nullopt);
+  if (!entry.faces.empty()) solved.fingers = entry.faces;
+  json line = to_json(entry.result, solved);
   const json method_details = details_json(entry.result.details);
   if (details != Details::full) {
     for (auto it = method_details.begin(); it != method_details.end(); ++it)
@@ -48,7 +50,14 @@ json to_json(const LibraryEntry& entry, const Problem& object, Details details) 
     line["details"] = to_string(details);
   }
   if (const double q = object.min_quality.value_or(0.0); q > 0) line["min_quality"] = q;
-  line["edges"] = entry.edges;
+  if (entry.faces.empty()) {
+    line["edges"] = entry.edges;
+  } else {
+    json faces = json::array();
+    for (const Finger& f : entry.faces) faces.push_back({f.edge, f.face_last.value_or(f.edge)});
+    line["assigned_faces"] = faces;
+    line["max_turn"] = entry.max_turn.value_or(0.0);
+  }
   line["friction"] = entry.friction;
   line["pruned"] = entry.pruned;
   return line;
@@ -74,7 +83,8 @@ bool failed_certificate(const json& line) {
 }
 
 void check_line_fields(const json& line) {
-  static const std::vector<std::string> line_fields = {"edges", "friction", "pruned", "details", "min_quality"};
+  static const std::vector<std::string> line_fields = {"edges",   "assigned_faces", "max_turn",   "friction",
+                                                       "pruned",  "details",        "min_quality"};
   check_result_fields(line, line_fields);
   parse_details(line);
 }
@@ -97,27 +107,68 @@ void check_member_types(const json& line) {
 
 }  // namespace
 
+namespace {
+
+// An edge index as a line holds it: no object has more edges than vertices,
+// and the query counts edges as the largest index + 1, which must not wrap around.
+std::size_t edge_index(const json& e, const char* field, const std::string& what) {
+  if (!e.is_number_unsigned()) throw InputError(field, what);
+  if (e.get<std::uint64_t>() >= kMaxVertices)
+    throw InputError(field, e.dump() + " is not an edge index: an object has at most " + std::to_string(kMaxVertices) +
+                                " edges");
+  return e.get<std::size_t>();
+}
+
+// The first edges of a line's `assigned_faces`, each checked to be a face [first, last].
+std::vector<std::size_t> face_firsts(const json& line) {
+  const std::string what = "must be a non-empty array of faces [first, last]";
+  const json& faces = line.at("assigned_faces");
+  if (!faces.is_array() || faces.empty()) throw InputError("assigned_faces", what);
+  std::vector<std::size_t> firsts;
+  for (const json& f : faces) {
+    if (!f.is_array() || f.size() != 2) throw InputError("assigned_faces", what);
+    firsts.push_back(edge_index(f[0], "assigned_faces", what));
+    edge_index(f[1], "assigned_faces", what);
+  }
+  const auto turn = line.find("max_turn");
+  if (turn == line.end() || !turn->is_number() || !(*turn >= 0.0 && *turn <= 180.0))
+    throw InputError("max_turn", "must be a number from 0 to 180 on a line with assigned_faces");
+  return firsts;
+}
+
+}  // namespace
+
+const char* assignment_field(const json& line) { return line.contains("assigned_faces") ? "assigned_faces" : "edges"; }
+
 RankKey rank_key(const json& line) {
   if (!line.is_object()) throw InputError("", "must be a JSON object");
   check_member_types(line);
   const Status status = parse_status(line);
   const auto min_length = line.find("min_length");
   if (min_length == line.end() || !min_length->is_number()) throw InputError("min_length", "must be a number");
-  const auto edges = line.find("edges");
-  if (edges == line.end() || !edges->is_array() || edges->empty())
-    throw InputError("edges", "must be a non-empty array of edge indices");
   RankKey key{status == Status::found && !failed_certificate(line), min_length->get<double>(), {}};
-  for (const json& e : *edges) {
-    if (!e.is_number_unsigned()) throw InputError("edges", "must be a non-empty array of edge indices");
-    // No object has more edges than vertices, and the query counts edges
-    // as the largest index + 1, which must not wrap around.
-    if (e.get<std::uint64_t>() >= kMaxVertices)
-      throw InputError("edges", e.dump() + " is not an edge index: an object has at most " +
-                                    std::to_string(kMaxVertices) + " edges");
-    key.edges.push_back(e.get<std::size_t>());
+  const bool on_faces = line.contains("assigned_faces");
+  if (on_faces && line.contains("edges"))
+    throw InputError("edges", "a line has either edges or (library --faces) assigned_faces, not both");
+  if (on_faces) {
+    key.edges = face_firsts(line);
+  } else {
+    const auto edges = line.find("edges");
+    const std::string what = "must be a non-empty array of edge indices";
+    if (edges == line.end() || !edges->is_array() || edges->empty()) throw InputError("edges", what);
+    for (const json& e : *edges) key.edges.push_back(edge_index(e, "edges", what));
   }
-  if (!std::is_sorted(key.edges.begin(), key.edges.end())) throw InputError("edges", "must be sorted");
+  if (!std::is_sorted(key.edges.begin(), key.edges.end())) throw InputError(assignment_field(line), "must be sorted");
   return key;
+}
+
+std::vector<FaceSpan> line_places(const json& line) {
+  std::vector<FaceSpan> places;
+  if (const auto faces = line.find("assigned_faces"); faces != line.end())
+    for (const json& f : *faces) places.push_back({f[0].get<std::size_t>(), f[1].get<std::size_t>()});
+  else
+    for (const json& e : line.at("edges")) places.push_back({e.get<std::size_t>(), e.get<std::size_t>()});
+  return places;
 }
 
 }  // namespace fcregions

@@ -8,6 +8,7 @@
 
 #include "fcregions/library.hpp"
 #include "model/problem_json.hpp"
+#include "model/smooth_faces.hpp"
 
 namespace fcregions {
 
@@ -38,6 +39,18 @@ void check_line_fields(const nlohmann::json& line);
 // more, included), or when a member the readers take (problem, method,
 // details, pruned, quality.torque_scale) has another type than to_json
 // writes.
+// A line of library --faces has, for `edges`, `assigned_faces` (each
+// finger's face [first, last], sorted by first edge: the key's `edges` are
+// the first edges) and `max_turn`.
 RankKey rank_key(const nlohmann::json& line);
+
+// The name of the member that holds a line's assignment: "edges", or
+// "assigned_faces" on a line of library --faces.
+const char* assignment_field(const nlohmann::json& line);
+
+// The faces of a line's assignment, one per finger, in its order: [e, e]
+// for each of its `edges`, or its `assigned_faces`. For a line that
+// rank_key accepts.
+std::vector<FaceSpan> line_places(const nlohmann::json& line);
 
 }  // namespace fcregions

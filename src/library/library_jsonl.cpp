@@ -13,6 +13,7 @@
 #include <functional>
 
 #include "base/file_error.hpp"
+#include "base/number_text.hpp"
 #include "base/replace_file.hpp"
 #include "library/library_json.hpp"
 #include "library/library_lock.hpp"
@@ -181,16 +182,18 @@ class JsonlStore : public LibraryStore {
       const json line = json::parse(row, nullptr, false);
       if (line.is_discarded()) throw FileError(path_, InputError(where, "is not JSON"));
       const std::uint64_t index = check(line, where);
+      const std::string assignment = line[assignment_field(line)].dump();
       if (r.done[index])
-        throw FileError(path_, InputError(where + ".edges", line["edges"].dump() + " appears twice"));
+        throw FileError(path_, InputError(where + "." + assignment_field(line), assignment + " appears twice"));
       r.done[index] = true;
       if (failed_certificate(line)) {
-        r.uncertified.push_back(where + " " + line["edges"].dump());
+        r.uncertified.push_back(where + " " + assignment);
         r.done[index] = false;
         dropped_ = true;
         continue;
       }
-      const Placed placed{line_key(rank_key(line), run_.object.polygon.size()), begin, row.size()};
+      const RankKey key = rank_key(line);
+      const Placed placed{{key.min_length, index, key.found}, begin, row.size()};
       if (!lines_.empty() && !ranks_before(lines_.back().key, placed.key)) ranked_ = false;
       lines_.push_back(placed);
       r.tally.add(line.value("pruned", false), line.value("status", ""));
@@ -246,10 +249,9 @@ class JsonlStore : public LibraryStore {
   // The assignment index of a line of this run; throws naming the field
   // when it is not one.
   std::uint64_t check(const json& line, const std::string& where) const {
-    RankKey key;
     try {
       check_line_fields(line);
-      key = rank_key(line);
+      rank_key(line);
     } catch (const InputError& error) {
       throw FileError(path_, at(where, error));
     }
@@ -258,18 +260,33 @@ class JsonlStore : public LibraryStore {
         line.value("details", "full") != to_string(run_.details))
       throw FileError(path_, InputError(where, "was written for another run (its problem, method, friction or "
                                                "details differ); use another --out"));
+    check_max_turn(line, where);
     check_torque_scale(line, where);
     if (const double q = line_min_quality(line); q != run_.min_quality)
       throw FileError(path_, InputError(where, "was written for another run (its min_quality is " + json(q).dump() +
                                                ", this run's is " + json(run_.min_quality).dump() +
                                                "); use another --out"));
-    const std::size_t n = run_.object.polygon.size();
-    const bool assignment = key.edges.size() == run_.fingers && key.edges.back() < n;
-    if (!assignment || !run_.in_shard(assignment_index(key.edges, n)))
-      throw FileError(path_, InputError(where + ".edges", json(key.edges).dump() +
-                                                              " is not an assignment of this run (check "
-                                                              "--fingers and --shard)"));
-    return assignment_index(key.edges, n);
+    const char* field = assignment_field(line);
+    const std::optional<Assignment> a = run_assignment(run_, line_places(line), line.contains("assigned_faces"));
+    if (!a || a->size() != run_.fingers || !run_.in_shard(assignment_index(*a, run_.places())))
+      throw FileError(path_, InputError(where + "." + field,
+                                        line[field].dump() + " is not an assignment of this run (check --fingers" +
+                                            (run_.faces.empty() ? " and --shard)" : ", --shard and --faces)")));
+    return assignment_index(*a, run_.places());
+  }
+
+  // A line of library --faces records its DEG: lines on edges and lines on
+  // faces, or on faces of another DEG, are other runs'.
+  void check_max_turn(const json& line, const std::string& where) const {
+    const auto turn = line.find("max_turn");
+    const json mine = run_.max_turn ? json(*run_.max_turn) : json();
+    if (turn == line.end() ? mine.is_null() : *turn == mine) return;
+    auto run_of = [](const json& deg) {
+      return deg.is_number() ? "--faces " + exact_number(deg.get<double>()) : std::string("on edges");
+    };
+    throw FileError(path_, InputError(where, "was written for another run (" +
+                                                 run_of(turn == line.end() ? json() : *turn) + ", this run's is " +
+                                                 run_of(mine) + "); use another --out"));
   }
 
   std::string path_;

@@ -1,5 +1,6 @@
 #include "library/library_meta.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -37,7 +38,7 @@ std::optional<Finished> finished_from(const json& j) {
 }  // namespace
 
 Meta run_meta(const LibraryRun& run) {
-  return {{"format", kLibraryFormat},
+  Meta meta = {{"format", kLibraryFormat},
           {"object", to_json(run.object).dump()},
           {"fingers", std::to_string(run.fingers)},
           {"method", run.method},
@@ -46,6 +47,36 @@ Meta run_meta(const LibraryRun& run) {
           {"details", to_string(run.details)},
           {"shard_count", std::to_string(run.shard.count)},
           {"shards", json::array({run.shard.index + 1}).dump()}};
+  // Only a run on faces has it: libraries on edges keep the meta they had.
+  if (run.max_turn) meta["max_turn"] = json(*run.max_turn).dump();
+  return meta;
+}
+
+std::optional<Assignment> run_assignment(const LibraryRun& run, const std::vector<FaceSpan>& places, bool on_faces) {
+  if (on_faces != !run.faces.empty()) return std::nullopt;
+  Assignment assignment;
+  for (const FaceSpan& p : places) {
+    if (!on_faces) {
+      if (p.first >= run.places()) return std::nullopt;
+      assignment.push_back(p.first);
+      continue;
+    }
+    // The faces are in order of their first edge.
+    const auto face = std::lower_bound(run.faces.begin(), run.faces.end(), p.first,
+                                       [](const Finger& f, std::size_t first) { return f.edge < first; });
+    if (face == run.faces.end() || face->edge != p.first || face->face_last.value_or(face->edge) != p.last)
+      return std::nullopt;
+    assignment.push_back(static_cast<std::size_t>(face - run.faces.begin()));
+  }
+  return assignment;
+}
+
+std::string assignment_text(const LibraryRun& run, std::uint64_t index) {
+  const Assignment a = assignment_at(index, run.places(), run.fingers);
+  if (run.faces.empty()) return json(a).dump();
+  json faces = json::array();
+  for (std::size_t k : a) faces.push_back({run.faces[k].edge, run.faces[k].face_last.value_or(run.faces[k].edge)});
+  return faces.dump();
 }
 
 std::string differing_key(const Meta& a, const Meta& b, const std::string& ignored) {

@@ -17,8 +17,9 @@ namespace fcregions {
 inline constexpr const char* kLibraryFormat = "fcregions library 1";
 
 // What run a library's lines belong to. Keys: format, object (the object's
-// JSON), fingers, method, friction, min_quality, details, shard_count and
-// shards (the 1-based shards the rows cover, a JSON array).
+// JSON), fingers, method, friction, min_quality, details, shard_count,
+// shards (the 1-based shards the rows cover, a JSON array) and, only for a
+// run on faces, max_turn (library --faces DEG).
 using Meta = std::map<std::string, std::string>;
 Meta run_meta(const LibraryRun& run);
 // The first key (in key order) whose value differs, or "" when none does, ignoring `ignored`.

@@ -8,12 +8,18 @@
 
 namespace fcregions {
 
-std::string fingers_error(std::size_t fingers, std::size_t edge_count) {
+std::string fingers_error(std::size_t fingers, std::size_t edge_count, const std::string& places) {
   if (fingers < 1) return "must be at least 1";
   if (assignment_count(edge_count, fingers) > kMaxLibraryAssignments)
-    return std::to_string(fingers) + " fingers on " + std::to_string(edge_count) + " edges make more than " +
+    return std::to_string(fingers) + " fingers on " + std::to_string(edge_count) + " " + places + " make more than " +
            std::to_string(kMaxLibraryAssignments) + " assignments";
   return "";
+}
+
+std::string max_turn_error(double degrees) {
+  return std::isfinite(degrees) && degrees >= 0 && degrees <= 180
+             ? ""
+             : "must be a number from 0 to 180 (degrees of turning at a vertex inside a face)";
 }
 
 std::string method_error(const std::string& name) {

@@ -19,8 +19,10 @@ namespace fcregions {
 inline constexpr std::uint64_t kMaxLibraryAssignments = 10'000'000;
 
 // At least 1 finger, and at most kMaxLibraryAssignments assignments of them
-// to `edge_count` edges.
-std::string fingers_error(std::size_t fingers, std::size_t edge_count);
+// to `edge_count` edges (`places`: "faces" for library --faces).
+std::string fingers_error(std::size_t fingers, std::size_t edge_count, const std::string& places = "edges");
+// --faces DEG: a turning angle from 0 to 180 degrees (faces --max-turn's range).
+std::string max_turn_error(double degrees);
 // One of the methods' names (a library runs one method: not "all").
 std::string method_error(const std::string& name);
 // A friction from 0 to kMaxFriction.

@@ -17,6 +17,17 @@ std::map<std::size_t, std::size_t> fingers_on(const LibraryQuery& query) {
   return on;
 }
 
+std::optional<std::map<std::size_t, std::size_t>> fingers_on_places(
+    const std::map<std::size_t, std::size_t>& on, const std::function<std::optional<std::size_t>(std::size_t)>& place_of) {
+  std::map<std::size_t, std::size_t> by_place;
+  for (const auto& [edge, count] : on) {
+    const std::optional<std::size_t> place = place_of(edge);
+    if (!place) return std::nullopt;
+    by_place[*place] += count;
+  }
+  return by_place;
+}
+
 void check_edges(const LibraryQuery& query, std::size_t fingers, std::size_t edge_count, const std::string& edges) {
   if (query.edges.size() > fingers)
     throw InputError(query.edges_field, "asks for " + std::to_string(query.edges.size()) +

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "base/file_error.hpp"
@@ -36,7 +38,8 @@ std::optional<double> quality_of(const json& line) {
 // What identifies the run a line belongs to: lines of two runs are not one library.
 std::string run_of(const json& line, std::size_t fingers) {
   return json{line.value("problem", ""),     line.value("method", ""), line.value("friction", json()),
-              line.value("details", "full"), line_min_quality(line),   fingers}
+              line.value("details", "full"), line_min_quality(line),   fingers,
+              line.value("max_turn", json())}
       .dump();
 }
 
@@ -64,10 +67,12 @@ class Scan {
     } else if (run != run_) {
       throw FileError(query_.library, InputError(where, "is of another run than line " + std::to_string(first_) +
                                                             " (its problem, method, friction, details, "
-                                                            "min_quality or number of fingers differ)"));
+                                                            "min_quality, number of fingers or --faces differ)"));
     }
     ++lines_;
     edge_count_ = std::max(edge_count_, key.edges.back() + 1);
+    if (line.contains("assigned_faces"))
+      for (const FaceSpan& f : line_places(line)) faces_.insert({f.first, f.last});
     if (matches(line, key)) {
       matches_.push_back({key.found, key.min_length, edges_.size(), offset, text.size()});
       edges_.insert(edges_.end(), key.edges.begin(), key.edges.end());
@@ -93,6 +98,8 @@ class Scan {
   }
 
   std::uint64_t lines() const { return lines_; }
+  // The faces the lines of a library of `library --faces` use; none on edges.
+  const std::set<std::pair<std::size_t, std::size_t>>& faces() const { return faces_; }
   std::size_t fingers() const { return fingers_; }
   std::size_t edge_count() const { return edge_count_; }
 
@@ -103,8 +110,16 @@ class Scan {
       const std::optional<double> q = quality_of(line);
       if (!q || !(*q >= *query_.min_quality)) return false;  // lines without regions have no quality
     }
-    for (const auto& [edge, count] : on_)
-      if (static_cast<std::size_t>(std::count(key.edges.begin(), key.edges.end(), edge)) < count) return false;
+    if (on_.empty()) return true;
+    const std::vector<FaceSpan> places = line_places(line);  // [e, e] for each edge of a line on edges
+    const auto want = fingers_on_places(on_, [&](std::size_t e) -> std::optional<std::size_t> {
+      for (const FaceSpan& p : places)
+        if (holds(p, e)) return p.first;
+      return std::nullopt;
+    });
+    if (!want) return false;
+    for (const auto& [first, count] : *want)
+      if (static_cast<std::size_t>(std::count(key.edges.begin(), key.edges.end(), first)) < count) return false;
     return true;
   }
 
@@ -115,12 +130,13 @@ class Scan {
   std::string run_;
   std::uint64_t lines_ = 0, first_ = 0;
   std::size_t fingers_ = 0, edge_count_ = 0;
+  std::set<std::pair<std::size_t, std::size_t>> faces_;
 };
 
 QueryRow row_of(std::string text) {
   const json line = json::parse(text);
   QueryRow row{std::move(text),
-               line.at("edges").dump(),
+               line.at(assignment_field(line)).dump(),
                line.at("status").get<std::string>(),
                line.at("min_length").get<double>(),
                line.value("regions", json::array()).dump(),
@@ -134,14 +150,27 @@ std::vector<std::string> partial(const Scan& scan, bool torn) {
   std::vector<std::string> warnings;
   if (scan.lines() == 0) warnings.push_back("holds no lines");
   if (scan.lines() > 0) {
-    const std::string of = std::to_string(scan.fingers()) + " fingers on " + std::to_string(scan.edge_count()) +
-                           " edges (as many as its lines use)";
-    const std::string lines = missing_lines(scan.lines(), assignment_count(scan.edge_count(), scan.fingers()), of,
+    const bool on_faces = !scan.faces().empty();
+    const std::size_t places = on_faces ? scan.faces().size() : scan.edge_count();
+    const std::string of = std::to_string(scan.fingers()) + " fingers on " + std::to_string(places) +
+                           (on_faces ? " faces" : " edges") + " (as many as its lines use)";
+    const std::string lines = missing_lines(scan.lines(), assignment_count(places, scan.fingers()), of,
                                             "an interrupted run, a shard, or library --top");
     if (!lines.empty()) warnings.push_back(lines);
   }
   if (torn) warnings.push_back("its last line is cut short (an interrupted run) and is left out");
   return warnings;
+}
+
+// check_edges for a library of `library --faces`, which names no object: an
+// edge is one of its lines' faces'.
+void check_face_edges(const LibraryQuery& query, std::size_t fingers,
+                      const std::set<std::pair<std::size_t, std::size_t>>& faces) {
+  check_edges(query, fingers, std::numeric_limits<std::size_t>::max(), "");
+  for (std::size_t e : query.edges)
+    if (std::none_of(faces.begin(), faces.end(), [e](const auto& f) { return holds({f.first, f.second}, e); }))
+      throw InputError(query.edges_field, std::to_string(e) + " is on none of the faces the library's lines use (" +
+                                              json(faces).dump() + ")");
 }
 
 }  // namespace
@@ -161,7 +190,9 @@ QueryAnswer query_jsonl(const LibraryQuery& query, const OnRow& on_row) {
     if (!text.empty()) scan.take(text, offset, number);
   }
   if (in.bad()) throw FileError(query.library, InputError("", "cannot be read"));
-  if (scan.lines() > 0)
+  if (!scan.faces().empty())
+    check_face_edges(query, scan.fingers(), scan.faces());
+  else if (scan.lines() > 0)
     check_edges(query, scan.fingers(), scan.edge_count(),
                 "the library's assignments, whose lines use edges 0 to " + std::to_string(scan.edge_count() - 1));
   QueryAnswer answer;

@@ -5,9 +5,11 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "library/library_query.hpp"
+#include "model/smooth_faces.hpp"
 
 namespace fcregions {
 
@@ -18,6 +20,19 @@ QueryAnswer query_jsonl(const LibraryQuery& query, const OnRow& on_row);
 
 // Each distinct edge the query names, and how many fingers it must hold at least.
 std::map<std::size_t, std::size_t> fingers_on(const LibraryQuery& query);
+
+// The fingers the query asks for, by the place that holds each edge it
+// names: the edge itself on a library on edges; on a library of
+// `library --faces`, the face (its first edge) that holds it, as
+// `place_of(edge)` says, so that two named edges of one face ask for two
+// fingers on it. Nothing when some edge is on no place.
+std::optional<std::map<std::size_t, std::size_t>> fingers_on_places(
+    const std::map<std::size_t, std::size_t>& on, const std::function<std::optional<std::size_t>(std::size_t)>& place_of);
+
+// Whether the face `span` holds edge e (a face [first, last] with last < first wraps around vertex 0).
+inline bool holds(const FaceSpan& span, std::size_t e) {
+  return span.first <= span.last ? span.first <= e && e <= span.last : e >= span.first || e <= span.last;
+}
 
 // Throws InputError(query.edges_field, ...) when the query asks for more
 // fingers than the library's assignments have, or for an edge of none of

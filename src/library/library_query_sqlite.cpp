@@ -4,7 +4,10 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "library/library_json.hpp"
+#include "library/library_options.hpp"
 #include "library/library_query_readers.hpp"
+#include "model/face.hpp"
 #include "library/library_sqlite.hpp"
 
 namespace fcregions {
@@ -12,11 +15,35 @@ namespace {
 
 using nlohmann::json;
 
-// What a library's assignments are: `fingers` fingers on `edge_count` edges.
+// What a library's assignments are: `fingers` fingers on `edge_count`
+// edges, or (library --faces) on the faces that `face_of` names by their
+// first edge, for each edge.
 struct Shape {
   std::size_t edge_count = 0;
   std::size_t fingers = 0;
+  std::size_t faces = 0;                // 0: on edges
+  std::vector<std::size_t> face_of;     // with faces: the first edge of the face of each edge
+  std::size_t places() const { return faces > 0 ? faces : edge_count; }
 };
+
+// The faces of a run of library --faces: every edge's face, by its first edge.
+void find_faces(Shape& shape, const json& object, const std::string& max_turn, const std::string& path) {
+  const json deg = json::parse(max_turn, nullptr, false);
+  if (!deg.is_number() || !max_turn_error(deg.get<double>()).empty())
+    throw FileError(path, InputError("meta.max_turn", "is not a number from 0 to 180"));
+  const Problem p = [&] {
+    try {
+      return parse_object(object, "object");
+    } catch (const InputError& e) {
+      throw FileError(path, InputError("meta.object", e.what()));
+    }
+  }();
+  const std::vector<Finger> faces = library_faces(p.polygon, deg.get<double>());
+  shape.faces = faces.size();
+  shape.face_of.assign(shape.edge_count, 0);
+  for (const Finger& f : faces)
+    for (std::size_t e : face_of(p.polygon, f).edges) shape.face_of[e] = f.edge;
+}
 
 // The shape of the run the library's meta records.
 Shape shape_of(const Meta& meta, const std::string& path) {
@@ -25,7 +52,9 @@ Shape shape_of(const Meta& meta, const std::string& path) {
   if (!object.is_object() || !object.contains("polygon") || !object["polygon"].is_array() ||
       object["polygon"].empty() || fingers == 0)
     throw FileError(path, InputError("meta.object", "is not an object with a polygon"));
-  return {object["polygon"].size(), fingers};
+  Shape shape{object["polygon"].size(), fingers, 0, {}};
+  if (const auto turn = meta.find("max_turn"); turn != meta.end()) find_faces(shape, object, turn->second, path);
+  return shape;
 }
 
 // Rows of assignment indices [0, total) that shard `index` (0-based) of `count` takes.
@@ -42,7 +71,7 @@ std::vector<std::string> partial(Database& db, const Meta& meta, const Shape& sh
   if (shards.size() < count)
     warnings.push_back("holds shards " + meta.at("shards") + " of " + std::to_string(count) +
                        ": a partial library (library-merge joins the shards of a run)");
-  const std::uint64_t total = assignment_count(shape.edge_count, shape.fingers);
+  const std::uint64_t total = assignment_count(shape.places(), shape.fingers);
   std::uint64_t expected = 0;
   for (std::uint64_t shard : shards) expected += shard_rows(total, shard - 1, count);
   Statement rows(db, "SELECT count(*) FROM assignments");
@@ -88,7 +117,11 @@ QueryAnswer query_sqlite(const LibraryQuery& query, const OnRow& on_row) {
   QueryAnswer answer;
   answer.warnings = partial(db, meta, shape);
 
-  const std::map<std::size_t, std::size_t> on = fingers_on(query);
+  // On faces, each edge asks for a finger on its face (by the face's first edge).
+  const std::map<std::size_t, std::size_t> on =
+      *fingers_on_places(fingers_on(query), [&](std::size_t e) -> std::optional<std::size_t> {
+        return shape.faces > 0 ? shape.face_of[e] : e;
+      });
   // One row past the top says whether more match, without counting them.
   const bool limited = query.top > 0 && query.top < std::numeric_limits<std::int64_t>::max();
   // The regions from the line: a library being written has no `regions` column yet (library_sqlite.hpp).

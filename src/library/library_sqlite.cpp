@@ -32,12 +32,14 @@ constexpr int kCheckpointPages = 1024;
 constexpr int kCacheKiB = 65536;
 
 // The keys of `meta`, as run_meta writes them, and the finished run's record.
-const std::vector<std::string> kMetaKeys = {"format",      "object",  "fingers",     "method", "friction",
-                                            "min_quality", "details", "shard_count", "shards", "finished"};
+const std::vector<std::string> kMetaKeys = {"format",  "object",      "fingers", "method",   "friction", "min_quality",
+                                            "details", "shard_count", "shards",  "max_turn", "finished"};
 
 // The message of a library whose meta is another run's.
 FileError another_run(const std::string& path, const std::string& key, const Meta& have, const Meta& want) {
-  const std::string what = key == "object" ? "another object" : key + " is " + have.at(key) + ", this run's is " + want.at(key);
+  // max_turn is only on runs on faces: one side may lack it.
+  auto value = [&](const Meta& m) { return m.count(key) ? m.at(key) : std::string("absent (a library on edges)"); };
+  const std::string what = key == "object" ? "another object" : key + " is " + value(have) + ", this run's is " + value(want);
   return FileError(path, InputError("meta." + key, "was written for another run (" + what + "); use another --out"));
 }
 
@@ -119,19 +121,28 @@ class SqliteStore : public LibraryStore {
     row_.line = text;
     if (stores_regions_) regions_ = line.at("regions").dump();
     row_.regions = regions_;
-    // The edge list as its JSON (sorted numbers: "[3,3,7]"), and its runs of equal edges.
+    // The edge list as its JSON (sorted numbers: "[3,3,7]"), and its runs
+    // of equal edges; with faces, the faces' list and their first edges.
     edges_.clear();
     row_.on_edge.clear();
-    for (const json& edge : line.at("edges")) {
-      const auto e = edge.get<std::int64_t>();
-      edges_ += edges_.empty() ? '[' : ',';
-      edges_ += std::to_string(e);
+    auto on = [this](std::int64_t e) {
       if (!row_.on_edge.empty() && row_.on_edge.back().first == e)
         ++row_.on_edge.back().second;
       else
         row_.on_edge.emplace_back(e, 1);
+    };
+    if (run_.faces.empty()) {
+      for (const json& edge : line.at("edges")) {
+        const auto e = edge.get<std::int64_t>();
+        edges_ += edges_.empty() ? '[' : ',';
+        edges_ += std::to_string(e);
+        on(e);
+      }
+      edges_ += edges_.empty() ? "[]" : "]";
+    } else {
+      edges_ = line.at("assigned_faces").dump();
+      for (const json& face : line.at("assigned_faces")) on(face[0].get<std::int64_t>());
     }
-    edges_ += edges_.empty() ? "[]" : "]";
     row_.edges = edges_;
     tally_.add(row_.pruned, status);
     ++rows_;
@@ -169,7 +180,7 @@ class SqliteStore : public LibraryStore {
                                                                      ", not an assignment of this run"));
         const std::string status = rows.text(2);
         if (status == "found" && rows.integer(3) == 0) {
-          r.uncertified.push_back("row " + json(assignment_at(id, run_.object.polygon.size(), run_.fingers)).dump());
+          r.uncertified.push_back("row " + assignment_text(run_, id));
           continue;
         }
         r.done[id] = true;
@@ -229,7 +240,7 @@ void create_library(Database& db, const Meta& meta) {
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL) WITHOUT ROWID;
 CREATE TABLE IF NOT EXISTS assignments (
   id INTEGER PRIMARY KEY,        -- assignment_index(edges): the lexicographic position
-  edges TEXT NOT NULL,           -- the sorted edge list, a JSON array
+  edges TEXT NOT NULL,           -- the sorted edge list, a JSON array (library --faces: of faces [first, last])
   status TEXT NOT NULL,          -- found, none or refused
   found INTEGER NOT NULL,        -- 1: status found and certified
   certified INTEGER NOT NULL,
@@ -240,7 +251,7 @@ CREATE TABLE IF NOT EXISTS assignments (
   line TEXT NOT NULL             -- the whole line, as the JSON Lines file has it
 );  -- and regions, once the rows are in (complete_schema)
 CREATE TABLE IF NOT EXISTS assignment_edges (
-  edge INTEGER NOT NULL, id INTEGER NOT NULL, fingers INTEGER NOT NULL,  -- `fingers` fingers of row id on edge
+  edge INTEGER NOT NULL, id INTEGER NOT NULL, fingers INTEGER NOT NULL,  -- `fingers` fingers of row id on edge (or on the face it begins)
   PRIMARY KEY (id, edge)         -- in the order rows come: appended, not inserted
 ) WITHOUT ROWID;
 )");

@@ -6,11 +6,13 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "fcregions/library.hpp"
+#include "model/smooth_faces.hpp"
 
 namespace fcregions {
 
@@ -25,8 +27,14 @@ struct LibraryRun {
   Shard shard;
   std::uint64_t assignments = 0;  // of the whole space, every shard's
   std::uint64_t top = 0;          // --top: the lines kept at the end (0: all)
+  // library --faces DEG: the faces fingers are assigned to (library_faces)
+  // and DEG; empty and none: the edges.
+  std::vector<Finger> faces = {};
+  std::optional<double> max_turn = std::nullopt;
 
   bool in_shard(std::uint64_t index) const { return index % shard.count == shard.index; }
+  // The places an assignment takes fingers from: edges, or faces.
+  std::size_t places() const { return faces.empty() ? object.polygon.size() : faces.size(); }
 };
 
 // A line as the stores rank it: the order of ranks_before, with the edge
@@ -89,5 +97,14 @@ bool is_sqlite_path(const std::string& path);
 
 // The LineKey of a line that rank_key accepts.
 LineKey line_key(const RankKey& key, std::size_t edge_count);
+
+// The assignment (place numbers, library.hpp) of a line's places
+// (line_places) in `run`: nothing when one is not a place of the run (an
+// edge the object lacks, a face that is not one of the run's, a face on a
+// run on edges or an edge on a run on faces, as `on_faces` says the line is).
+std::optional<Assignment> run_assignment(const LibraryRun& run, const std::vector<FaceSpan>& places, bool on_faces);
+// Assignment `index` of the run as its lines write it: "[3,3,7]", or with
+// faces "[[0,33],[0,33],[34,67]]".
+std::string assignment_text(const LibraryRun& run, std::uint64_t index);
 
 }  // namespace fcregions

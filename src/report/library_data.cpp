@@ -120,6 +120,9 @@ Read read_lines(const std::string& library, std::size_t top) {
   query.top = 0;
   const QueryAnswer answer = query_library(query, [&](const QueryRow& row) {
     const json line = json::parse(row.line);
+    if (line.contains("assigned_faces"))  // its table and figures name edges
+      throw FileError(library, InputError("assigned_faces", "is a line of library --faces, which report does not "
+                                                            "take yet (query reads it)"));
     if (read.lines.empty()) {
       read.problem = line.value("problem", "");
       read.method = line.value("method", "");

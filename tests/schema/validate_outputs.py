@@ -29,8 +29,10 @@ Needs Debian's python3-jsonschema (draft 2020-12). What it checks (docs/formats.
   (--fingers 2 with each method; --fingers 3 in two shards, merged by
   concatenation and a rerun) and on problems/fig5c-triangle-friction.json
   (--fingers 8 --method heuristic: found, pruned and refused lines), and on
-  the 12-gon with --min-quality 0.05 at every --details, validates against
-  library-line.schema.json, and the files are complete and ranked;
+  the 12-gon with --min-quality 0.05 at every --details, and of `library
+  --faces` (problems/objects/rounded-rectangle.json at every --details, the
+  12-gon at --faces 0) validates against library-line.schema.json, and the
+  files are complete and ranked;
 - `fcregions subspaces P --json` for every problem validates against
   subspaces.schema.json;
 - the file of `fcregions tradeoff P --points 3 -o F` for a few problems
@@ -334,7 +336,19 @@ def ranks_before(a, b):
         return fa
     if a["min_length"] != b["min_length"]:
         return a["min_length"] > b["min_length"]
-    return a["edges"] < b["edges"]
+    return assignment(a) < assignment(b)
+
+
+def assignment(line):
+    """A line's assignment as it ranks: its edges, or (library --faces) the first edges of its assigned_faces."""
+    return line["edges"] if "edges" in line else [face[0] for face in line["assigned_faces"]]
+
+
+def region_places(line):
+    """What a line's regions should name, finger by finger: each edge, or each face (an edge for a face of one)."""
+    if "edges" in line:
+        return line["edges"]
+    return [first if first == last else [first, last] for first, last in line["assigned_faces"]]
 
 
 def check_object(c, schemas, path):
@@ -353,13 +367,15 @@ def check_library_file(c, schemas, path, what, count=None, object_name=None, met
     for k, line in enumerate(lines):
         errors = schemas.errors("library-line", line)
         c.check(not errors, "%s: line %d does not match library-line.schema.json: %s" % (what, k + 1, errors))
-        c.check(line.get("edges") == sorted(line.get("edges", [])), "%s: line %d: edges not sorted" % (what, k + 1))
-        c.check([g.get("edge") for g in line.get("regions", [])] in ([], line.get("edges")),
-                "%s: line %d: regions do not name the edges" % (what, k + 1))
+        if errors:
+            continue
+        c.check(assignment(line) == sorted(assignment(line)), "%s: line %d: edges not sorted" % (what, k + 1))
+        c.check([g.get("face", g.get("edge")) for g in line.get("regions", [])] in ([], region_places(line)),
+                "%s: line %d: regions do not name the edges (faces)" % (what, k + 1))
         c.check(object_name is None or line.get("problem") == object_name, "%s: line %d: problem" % (what, k + 1))
         c.check(method is None or line.get("method") == method, "%s: line %d: method" % (what, k + 1))
     if count is not None:
-        c.check(len(lines) == count and len({tuple(l["edges"]) for l in lines}) == count,
+        c.check(len(lines) == count and len({json.dumps(l.get("edges", l.get("assigned_faces"))) for l in lines}) == count,
                 "%s: %d lines, want %d distinct assignments" % (what, len(lines), count))
     c.check(all(not ranks_before(later, earlier) for earlier, later in zip(lines, lines[1:])),
             "%s: lines are not ranked best first" % what)
@@ -413,6 +429,24 @@ def check_library(c, schemas, cli, source, work):
         kinds = {(l["status"], l["pruned"]) for l in lines}
         c.check(kinds == {("found", False), ("none", True), ("refused", False)},
                 "library triangle --fingers 8: line kinds %s, want found, pruned and refused" % sorted(kinds))
+    check_faces_library(c, schemas, cli, source, work)
+
+
+def check_faces_library(c, schemas, cli, source, work):
+    """Lines of library --faces: the rounded rectangle (two faces of 35 and 33 edges at 10 degrees) at every
+    --details, and the 12-gon on faces of one edge."""
+    rounded = os.path.join(source, "problems", "objects", "rounded-rectangle.json")
+    check_object(c, schemas, rounded)
+    runs = [(rounded, "2", "10", details) for details in ("full", "summary", "none")]
+    runs.append((os.path.join(source, "problems", "regular-12gon.json"), "2", "0", "full"))
+    for path, fingers, deg, details in runs:
+        out = fresh(os.path.join(work, "lib-faces-%s-%s.jsonl" % (deg, details)))
+        where = "library %s --fingers %s --faces %s --details %s" % (os.path.basename(path), fingers, deg, details)
+        rc, _, err = run(cli, ["library", path, "--fingers", fingers, "--faces", deg, "--details", details,
+                               "--out", out])
+        if c.check(rc == 0, "%s: exit %d, %s" % (where, rc, err.strip())):
+            lines = check_library_file(c, schemas, out, where, 3 if path == rounded else 78)
+            c.check(all(l.get("max_turn") == float(deg) for l in lines), "%s: a line without its max_turn" % where)
 
 
 TRADEOFF_PROBLEMS = ["square-pinwheel.json", "fig5c-triangle-friction.json", "square-friction-workspace.json",
