@@ -40,13 +40,20 @@ struct LibraryRun {
   Shard shard;
 };
 
+// faces: library --faces DEG (the argument `faces`).
 LibraryRun library_run(const Problem& object, std::size_t fingers, std::optional<double> friction,
-                       const std::string& method, unsigned jobs, const std::string& shard) {
-  check("fingers", fingers_error(fingers, object.polygon.size()));
+                       const std::string& method, unsigned jobs, const std::string& shard,
+                       std::optional<double> faces = std::nullopt) {
+  LibraryRun run;
+  if (faces) {
+    check("faces", max_turn_error(*faces));
+    run.options.faces = library_faces(object.polygon, *faces);
+    run.options.max_turn = faces;
+  }
+  check("fingers", fingers_error(fingers, place_count(object, run.options), faces ? "faces" : "edges"));
   check("method", method_error(method));
   if (friction) check("friction", friction_error(*friction));
   check("shard", shard_error(shard));
-  LibraryRun run;
   run.options.method = *method_from_string(method);
   run.options.friction = friction;
   run.options.jobs = jobs;
@@ -56,22 +63,24 @@ LibraryRun library_run(const Problem& object, std::size_t fingers, std::optional
 
 // The ranked lines of the library of `object` (one JSON text each), as
 // `fcregions library` writes them, and the assignments whose regions failed
-// their certificate (a bug; the CLI writes no line for them either).
+// their certificate (a bug; the CLI writes no line for them either; with
+// faces, their face numbers).
 using LibraryLines = std::pair<std::vector<std::string>, std::vector<Assignment>>;
 
 // min_quality, when given, overrides the object's (library --min-quality).
 LibraryLines library_lines(const ProblemPtr& object_ptr, std::size_t fingers, std::optional<double> friction,
                            const std::string& method, unsigned jobs, const std::string& shard,
-                           const std::string& details_name, std::optional<double> min_quality) {
+                           const std::string& details_name, std::optional<double> min_quality,
+                           std::optional<double> faces) {
   check("details", details_error(details_name));
   if (min_quality) check("min_quality", min_quality_error(*min_quality));
   const std::optional<Details> details = details_from_string(details_name);
   Problem object = *object_ptr;
   if (min_quality) object.min_quality = min_quality;
-  const LibraryRun run = library_run(object, fingers, friction, method, jobs, shard);
+  const LibraryRun run = library_run(object, fingers, friction, method, jobs, shard, faces);
   py::gil_scoped_release release;
   free_glpk_at_thread_exit();  // when the work runs on this thread (one job)
-  const std::vector<Assignment> mine = shard_of(edge_assignments(object.polygon.size(), fingers), run.shard);
+  const std::vector<Assignment> mine = shard_of(edge_assignments(place_count(object, run.options), fingers), run.shard);
   std::vector<std::string> lines;
   std::vector<Assignment> uncertified;
   for (const LibraryEntry& entry : solve_library(object, mine, run.options)) {
@@ -98,14 +107,14 @@ std::vector<std::string> rank_lines(std::vector<std::string> lines) {
 void bind_libraries(py::module_& m) {
   m.def("assignment_count", &assignment_count, py::arg("edge_count"), py::arg("fingers"));
   m.def("library_lines", &library_lines, py::arg("object"), py::arg("fingers"), py::arg("friction"), py::arg("method"),
-        py::arg("jobs"), py::arg("shard"), py::arg("details") = "full", py::arg("min_quality") = py::none());
+        py::arg("jobs"), py::arg("shard"), py::arg("details") = "full", py::arg("min_quality") = py::none(),
+        py::arg("faces") = py::none());
   m.def("rank_lines", &rank_lines, py::arg("lines"));
   m.def(
       "check_library_options",
-      [](const ProblemPtr& object, std::size_t fingers, std::optional<double> friction, const std::string& method) {
-        library_run(*object, fingers, friction, method, 1, "1/1");
-      },
-      py::arg("object"), py::arg("fingers"), py::arg("friction"), py::arg("method"));
+      [](const ProblemPtr& object, std::size_t fingers, std::optional<double> friction, const std::string& method,
+         std::optional<double> faces) { library_run(*object, fingers, friction, method, 1, "1/1", faces); },
+      py::arg("object"), py::arg("fingers"), py::arg("friction"), py::arg("method"), py::arg("faces") = py::none());
   m.def(
       "load_object", [](const std::filesystem::path& path) { return load(path, Kind::object); }, py::arg("path"));
   m.def(

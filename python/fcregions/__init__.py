@@ -334,6 +334,7 @@ def library(
     top: int = 0,
     details: str = "full",
     min_quality: Optional[float] = None,
+    faces: Optional[float] = None,
 ) -> List[dict]:
     """Solves every assignment of `fingers` interchangeable fingers to the
     object's edges, as ``fcregions library`` does (docs/library.md).
@@ -347,14 +348,18 @@ def library(
     the counters) or "none", as ``--details`` does. min_quality: every grasp
     in each line's regions has Ferrari-Canny quality at least this,
     overriding the object's min_quality, as ``--min-quality`` does (each
-    line then carries ``min_quality``; docs/quality.md section 7).
+    line then carries ``min_quality``; docs/quality.md section 7). faces:
+    a turning angle DEG in degrees (0 to 180): the fingers are assigned to
+    the faces of ``fcregions faces --max-turn DEG`` instead of to edges, as
+    ``library --faces DEG`` does (each line then has ``assigned_faces`` and
+    ``max_turn`` for ``edges``; docs/library.md, "Faces").
     Returns the library's lines, ranked best first, as dicts equal to the
     CLI's lines. Like the CLI, it leaves out regions that failed their
     certificate (a bug), with a RuntimeWarning.
     """
     obj = _object(problem)
     keep = _count(top, "top")
-    lines, uncertified = _core.library_lines(obj, fingers, friction, method, jobs, shard, details, min_quality)
+    lines, uncertified = _core.library_lines(obj, fingers, friction, method, jobs, shard, details, min_quality, faces)
     _warn_uncertified(uncertified, method, obj.name)
     return [json.loads(line) for line in (lines[:keep] if keep else lines)]
 
@@ -400,14 +405,22 @@ def query(
 
 
 # What a library line adds to the result file of its assignment (docs/formats.md, "Library files").
-_LINE_FIELDS = ("edges", "friction", "pruned", "details", "min_quality")
+_LINE_FIELDS = ("edges", "assigned_faces", "max_turn", "friction", "pruned", "details", "min_quality")
+
+
+def _line_fingers(line: dict) -> List[Any]:
+    """The fingers of a library line's assignment: its `edges`, or (library --faces) its `assigned_faces`."""
+    if "assigned_faces" in line:
+        return [{"edge": first} if first == last else {"face": [first, last]} for first, last in line["assigned_faces"]]
+    return list(line["edges"])
 
 
 @_strict
 def line_result(line: dict, object: Union[Problem, PathLike, dict]) -> Result:
     """The Result of a library line (of library(), query() or a library
     file) run on `object`: the result of the line's assignment problem, the
-    object with one plain finger on each of the line's `edges`, with its
+    object with one plain finger on each of the line's `edges` (or, a line
+    of ``library(..., faces=DEG)``, on each face of its `assigned_faces`), with its
     `friction` and its run's `min_quality` (docs/formats.md, "Library
     files"), read by Result.from_dict; its `solved` is that problem. A line
     kept with details "full" (the default) comes back whole:
@@ -416,7 +429,7 @@ def line_result(line: dict, object: Union[Problem, PathLike, dict]) -> Result:
     object's.
     """
     obj = _object(object)
-    spec = dict(obj.to_dict(), fingers=list(line["edges"]), friction=line["friction"])
+    spec = dict(obj.to_dict(), fingers=_line_fingers(line), friction=line["friction"])
     spec.pop("min_quality", None)
     if "min_quality" in line:
         spec["min_quality"] = line["min_quality"]

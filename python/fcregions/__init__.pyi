@@ -188,6 +188,7 @@ def library(
     top: int = ...,
     details: str = ...,
     min_quality: Optional[float] = ...,
+    faces: Optional[float] = ...,
 ) -> List[Json]: ...
 def query(
     library_path: PathLike,

@@ -36,8 +36,9 @@ def _what_to_draw(result: Any, problem: Any) -> Tuple[dict, List[dict], float]:
     spec = problem.to_dict()
     if not spec["fingers"] and not isinstance(result, dict):  # an object: the Result's own fingers
         spec = result.solved.to_dict()
-    if "edges" in d:
-        fingers = [{"edge": edge} for edge in d["edges"]]
+    if "edges" in d or "assigned_faces" in d:  # a library line (with faces: of library --faces)
+        fingers = [{"edge": first, "face": [first, last]} for first, last in d["assigned_faces"]] \
+            if "assigned_faces" in d else [{"edge": edge} for edge in d["edges"]]
         friction = d.get("friction", spec["friction"])
     else:
         fingers, friction = spec["fingers"], spec["friction"]
@@ -117,7 +118,7 @@ def draw(lines: List[Any], obj: Any, columns: int, cones: bool) -> Any:
     for k, (ax, line) in enumerate(zip(axes.flat, lines)):
         plot(line, obj, ax, cones=cones)
         d = line if isinstance(line, dict) else line.to_dict()
-        edges = d["edges"] if isinstance(line, dict) else line.solved.finger_edges.tolist()
+        edges = d.get("assigned_faces", d.get("edges")) if isinstance(line, dict) else line.solved.finger_edges.tolist()
         length = f", min length {d['min_length']:.4g}" if d["status"] == "found" else f": {d['status']}"
         ax.set_title(f"#{k + 1}: edges {edges}{length}", fontsize=9)
     for ax in axes.flat[len(lines):]:

@@ -81,3 +81,21 @@ def test_library_min_quality_equals_the_cli():
         with pytest.raises(fcregions.InputError) as e:
             fcregions.library(TRIANGLE, 3, min_quality=bad)
         assert str(e.value) == "min_quality: must be a finite number >= 0"
+
+
+ROUNDED = ROOT / "problems" / "objects" / "rounded-rectangle.json"
+
+
+def test_library_on_faces_equals_the_cli_and_its_lines_come_back_as_results():
+    expected = cli_library(ROUNDED, "--fingers", "2", "--faces", "10", "--jobs", "1")
+    got = fcregions.library(ROUNDED, 2, jobs=1, faces=10)
+    assert [without_seconds(line) for line in got] == [without_seconds(line) for line in expected]
+    assert len(got) == 3 and all("assigned_faces" in line and line["max_turn"] == 10.0 for line in got)
+    best = got[0]
+    assert best["status"] == "found" and best["certified"]
+    result = fcregions.line_result(best, ROUNDED)
+    assert result.to_dict()["regions"] == best["regions"]
+    for bad in (-1.0, 180.5, float("nan")):
+        with pytest.raises(fcregions.InputError) as e:
+            fcregions.library(ROUNDED, 2, faces=bad)
+        assert str(e.value) == "faces: must be a number from 0 to 180 (degrees of turning at a vertex inside a face)"
