@@ -49,6 +49,12 @@ def _what_to_draw(result: Any, problem: Any) -> Tuple[dict, List[dict], float]:
     return d, fingers, friction
 
 
+def _along(vertices: Any, edge: int, t: float) -> Any:
+    """The point at arc length t along `edge` from its first vertex."""
+    a, b = vertices[edge], vertices[(edge + 1) % len(vertices)]
+    return a + t / np.linalg.norm(b - a) * (b - a)
+
+
 def plot(result: Any, problem: Any, ax: Any = None, *, cones: bool = True) -> Any:
     if problem is None:
         if isinstance(result, dict):
@@ -78,22 +84,25 @@ def plot(result: Any, problem: Any, ax: Any = None, *, cones: bool = True) -> An
     for i, finger in enumerate(fingers):
         color = f"C{i % 10}"
         edge = finger["edge"]
-        normal = normals[edge]
         if not regions:  # no regions: the fingers' edges, lightly
             a, b = vertices[edge], vertices[(edge + 1) % len(vertices)]
             ax.plot([a[0], b[0]], [a[1], b[1]], color=color, alpha=0.35, linewidth=4, zorder=2)
             continue
         region = regions[i]
-        ends = np.array([region["from"], region["to"]])
-        ax.plot(ends[:, 0], ends[:, 1], color=color, linewidth=5, solid_capstyle="butt", zorder=3)
-        middle = ends.mean(axis=0) - 1.8 * _LABEL * scale * normal
+        # On a face, along the boundary through its pieces (each edge's part), else from `from` to `to`.
+        pieces = region.get("pieces", [{"edge": edge, "s": region["s"]}])
+        path = np.array([_along(vertices, p["edge"], t) for p in pieces for t in p["s"]])
+        path[0], path[-1] = region["from"], region["to"]  # the file's own end points
+        ax.plot(path[:, 0], path[:, 1], color=color, linewidth=5, solid_capstyle="butt", zorder=3)
+        middle = path[len(path) // 2 - 1: len(path) // 2 + 1].mean(axis=0) - 1.8 * _LABEL * scale * normals[
+            pieces[(len(pieces) - 1) // 2]["edge"]]
         ax.text(middle[0], middle[1], f"F{i}", color=color, ha="center", va="center", fontsize=10, weight="bold")
         labels.append(middle)
         if cones:
             half_angle = math.atan(finger.get("friction", friction))
-            for end in ends:
+            for end, piece in ((path[0], pieces[0]), (path[-1], pieces[-1])):
                 for angle in {-half_angle, half_angle}:
-                    tip = end + _CONE * scale * _rotate(normal, angle)
+                    tip = end + _CONE * scale * _rotate(normals[piece["edge"]], angle)
                     ax.plot([end[0], tip[0]], [end[1], tip[1]], color=color, linewidth=0.8, zorder=2)
 
     title = f"{d['problem']}  {d['method']}: {d['status']}"
@@ -120,7 +129,7 @@ def draw(lines: List[Any], obj: Any, columns: int, cones: bool) -> Any:
         d = line if isinstance(line, dict) else line.to_dict()
         edges = d.get("assigned_faces", d.get("edges")) if isinstance(line, dict) else line.solved.finger_edges.tolist()
         length = f", min length {d['min_length']:.4g}" if d["status"] == "found" else f": {d['status']}"
-        ax.set_title(f"#{k + 1}: edges {edges}{length}", fontsize=9)
+        ax.set_title(f"#{k + 1}: {'faces' if 'assigned_faces' in d else 'edges'} {edges}{length}", fontsize=9)
     for ax in axes.flat[len(lines):]:
         ax.set_axis_off()
     figure.tight_layout()

@@ -128,3 +128,21 @@ def test_the_example_runs_and_is_the_one_in_the_docs(tmp_path):
                           env=dict(os.environ, MPLBACKEND="Agg"))
     assert done.returncode == 0, done.stderr
     assert done.stdout.startswith("found 1.") and figure.stat().st_size > 10000
+
+
+def test_plot_draws_regions_on_faces_along_the_boundary():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rounded = ROOT / "problems" / "objects" / "rounded-rectangle.json"
+    best = fcregions.library(rounded, 2, jobs=1, faces=10)[0]
+    ax = fcregions.plot(best, fcregions._core.load_object(rounded))
+    thick = [line for line in ax.get_lines() if line.get_linewidth() == 5]
+    # Through both ends of every piece: a region across k vertices is k + 1 pieces.
+    assert [len(line.get_xydata()) for line in thick] == [2 * len(r.get("pieces", [0])) for r in best["regions"]]
+    assert any(len(r.get("pieces", [])) > 1 for r in best["regions"])
+    for line, region in zip(thick, best["regions"]):
+        assert tuple(line.get_xydata()[0]) == tuple(region["from"]) and tuple(line.get_xydata()[-1]) == tuple(region["to"])
+    plt.close(ax.figure)
