@@ -96,7 +96,7 @@ TEST_CASE("library --faces 0 on the 12-gon (every face one edge) is its library 
   }
 }
 
-TEST_CASE("library --faces 10 on a rounded rectangle: every line certified, independently; query lists the best") {
+TEST_CASE("library --faces 10 on a rounded rectangle: every line certified, independently, and query lists the best") {
   // Corners of 16 edges turn by 5.625 degrees at each inner vertex and half
   // that where they meet the flat sides, so at 10 degrees the outline is one
   // smooth ring, cut into faces of at most 180 degrees of turning
@@ -193,7 +193,7 @@ TEST_CASE("a library on edges and one on faces are other runs: resuming one with
   }
 }
 
-TEST_CASE("--faces out of 0 to 180 degrees, not a number, or with too many assignments is bad input naming it") {
+TEST_CASE("library --faces out of 0 to 180 degrees, not a number, or with too many assignments is bad input naming it") {
   const fs::path dir = test::scratch_dir("library-faces-bad");
   const std::string out = (dir / "never.jsonl").string();
   for (const char* flags : {"--faces -1", "--faces 180.5", "--faces ten", "--faces nan", "--faces inf", "--faces",
