@@ -132,7 +132,8 @@ Problem assignment_problem(const Problem& object, const Assignment& edges, std::
 
 std::vector<Finger> library_faces(const Polygon& polygon, double max_turn_degrees) {
   std::vector<Finger> faces;
-  for (const FaceSpan& span : smooth_faces(polygon, max_turn_degrees * std::acos(-1.0) / 180)) {
+  const double degree = std::acos(-1.0) / 180;  // as `fcregions faces` turns degrees into radians, to the bit
+  for (const FaceSpan& span : smooth_faces(polygon, max_turn_degrees * degree)) {
     Finger f{span.first, std::nullopt, std::nullopt, std::nullopt, std::nullopt};
     if (span.last != span.first) f.face_last = span.last;
     faces.push_back(f);
