@@ -174,6 +174,10 @@ TEST_CASE("library --faces 10 on a rounded rectangle: every line certified, inde
       CHECK(lines_of(on.out).size() == want);
     }
   }
+  // report draws edges: a library on faces is refused in one line, not misdrawn.
+  const test::CliRun report = run_cli("report " + sqlite + " --html " + (dir / "report.html").string());
+  CHECK(report.status == 2);
+  CHECK_THAT(report.err, Catch::Contains("assigned_faces: is a line of library --faces"));
 }
 
 TEST_CASE("a library on edges and one on faces are other runs: resuming one with the other is refused") {
