@@ -12,6 +12,7 @@ add_library(fcregions_test_support STATIC
   support/independent_search.cpp
   support/wrench_hull.cpp
   support/refuted_box.cpp
+  support/face_checks.cpp
 )
 fcregions_target_settings(fcregions_test_support)
 target_include_directories(fcregions_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -35,6 +36,7 @@ add_executable(fcregions_tests
   test_library.cpp
   test_library_scale.cpp
   test_library_readers.cpp
+  test_library_faces.cpp
   test_replace_file.cpp
   test_polygon.cpp
   test_problem.cpp
