@@ -138,7 +138,8 @@ fcregions_module(library
 if(FCREGIONS_FIGURES)
   set(fcregions_figure_sources figures/figure.cpp figures/figure_paint.cpp figures/figure_scene.cpp
       figures/figure_object.cpp figures/figure_construction.cpp figures/figure_limits.cpp
-      figures/figure_quality.cpp figures/figure_legend.cpp figures/figure_navigation.cpp figures/tradeoff_figure.cpp)
+      figures/figure_quality.cpp figures/figure_legend.cpp figures/figure_navigation.cpp figures/figure_hand.cpp
+      figures/tradeoff_figure.cpp)
 else()
   set(fcregions_figure_sources figures/figure_unavailable.cpp)
 endif()
@@ -146,7 +147,7 @@ fcregions_module(figures
   SOURCES figures/construction.cpp figures/fixed_ends.cpp ${fcregions_figure_sources}
   HEADERS figures/figure_paint.hpp figures/figure_scene.hpp figures/figure_object.hpp
           figures/figure_construction.hpp figures/figure_limits.hpp figures/figure_quality.hpp
-          figures/figure_legend.hpp figures/figure_navigation.hpp
+          figures/figure_legend.hpp figures/figure_navigation.hpp figures/figure_hand.hpp
   PUBLIC_HEADERS figure.hpp
   DEPENDS tradeoff)
 if(FCREGIONS_FIGURES)
@@ -235,6 +236,7 @@ add_executable(fcregions_cli
   src/cli/cmd_faces.cpp
   src/cli/cmd_report.cpp
   src/cli/cmd_compare.cpp
+  src/cli/figure_args.cpp
 )
 set_target_properties(fcregions_cli PROPERTIES OUTPUT_NAME fcregions)
 fcregions_target_settings(fcregions_cli)

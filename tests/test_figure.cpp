@@ -13,6 +13,10 @@
 
 #include "fcregions/figure.hpp"
 #include "fcregions/solve.hpp"
+#include "figures/figure_hand.hpp"
+#include "figures/figure_legend.hpp"
+#include "figures/figure_limits.hpp"
+#include "figures/figure_scene.hpp"
 #include "support/closed_forms.hpp"
 #include "support/run_cli.hpp"
 #include "support/shipped_problems.hpp"
@@ -467,4 +471,194 @@ TEST_CASE("a figure draws a region on a face along its face, across the vertices
   CAPTURE(arcs, specks);
   CHECK(arcs > 3 * specks);
   CHECK(arcs > 0.002);
+}
+
+namespace {
+
+// A drawing context on a canvas of the default size, for a Scene.
+struct Canvas {
+  Image surface{cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 960, 720), cairo_surface_destroy};
+  std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr{cairo_create(surface.get()), cairo_destroy};
+};
+
+Problem hand_problem() { return load_problem(test::shipped_problem("hand-three-fingers-l-shape.json")); }
+
+}  // namespace
+
+TEST_CASE("a figure's canvas is its size in px, and a PNG has dpi / 96 pixels a px", "[figure][cli]") {
+  const fs::path dir = test::scratch_dir("figure-size");
+  SECTION("write_figure: SVG in px whatever the dpi, a PNG scaled") {
+    const Problem problem = test::square_pinwheel();
+    const Result result = pinwheel_result(test::pinwheel_regions());
+    for (double dpi : {48.0, 96.0, 192.0}) {
+      INFO("dpi " << dpi);
+      write_figure(problem, result, (dir / "f.svg").string(), {600, 450, dpi});
+      const SvgCheck svg = check_svg(dir / "f.svg");
+      CHECK(svg.width == "600px");  // vector: no dpi
+      CHECK(svg.height == "450px");
+      write_figure(problem, result, (dir / "f.png").string(), {600, 450, dpi});
+      const Image png = read_png(dir / "f.png");
+      CHECK(cairo_image_surface_get_width(png.get()) == int(600 * dpi / 96));
+      CHECK(cairo_image_surface_get_height(png.get()) == int(450 * dpi / 96));
+      CHECK(ink(png.get()) > 0.1);  // the drawing scaled with it: the polygon's fill alone covers more
+    }
+  }
+  const std::string square = test::shipped_problem("square-pinwheel.json");
+  SECTION("solve --size --dpi, tradeoff --size") {
+    const test::CliRun solved = test::run_cli("solve " + square + " --svg " + (dir / "s.png").string() +
+                                              " --size 640x480 --dpi 144");
+    REQUIRE(solved.status == 0);
+    const Image png = read_png(dir / "s.png");
+    CHECK(cairo_image_surface_get_width(png.get()) == 960);
+    CHECK(cairo_image_surface_get_height(png.get()) == 720);
+    const std::string curve = test::shipped_problem("square-friction-mu0.5.json");
+    const test::CliRun traded = test::run_cli("tradeoff " + curve + " --points 2 --out " + (dir / "t.json").string() +
+                                              " --svg " + (dir / "t.svg").string() + " --size 700x500");
+    REQUIRE(traded.status == 0);
+    CHECK(check_svg(dir / "t.svg").width == "700px");
+    CHECK(check_svg(dir / "t.svg").height == "500px");
+  }
+  SECTION("out of range: one line naming the option, exit 2") {
+    const std::string png = " --svg " + (dir / "bad.png").string();
+    for (const auto& [args, option] : std::vector<std::pair<std::string, std::string>>{
+             {" --size 640", "--size"},
+             {" --size 100x480", "--size"},
+             {" --size 640x9000", "--size"},
+             {" --size 640x-480", "--size"},
+             {" --dpi 0", "--dpi"},
+             {" --dpi 2000", "--dpi"},
+             {" --size 8000x8000 --dpi 1200", "--dpi"}}) {  // a PNG of 10^5 pixels a side
+      INFO(args);
+      const test::CliRun run = test::run_cli("solve " + square + png + args);
+      CHECK(run.status == 2);
+      CHECK(run.err.find(option) != std::string::npos);
+      CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
+      CHECK_FALSE(fs::exists(dir / "bad.png"));
+    }
+  }
+}
+
+TEST_CASE("the hand's figure frames the object, its regions and fingers; the annuli leave the frame, marked",
+          "[figure][kinematics]") {
+  const Problem p = hand_problem();
+  const Result r = solve(p, Method::global);
+  REQUIRE(r.status == Status::found);
+  const fs::path dir = test::scratch_dir("figure-frame");
+  write_figure(p, r, (dir / "hand.png").string());
+  const Image png = read_png(dir / "hand.png");
+  // The polygon's fill (0.93 grey: 238 in each channel, as cairo rounds it) bounds the object
+  // on the canvas; the drawing area is left of the legend column, which
+  // starts at 960 - 0.3 * 960 = 672.
+  // A row or column of the object holds 20 pixels of the fill or more (an
+  // anti-aliased dash may hit the grey in a pixel or two anywhere).
+  std::vector<int> rows(720), columns(672);
+  for (int y = 0; y < 720; ++y)
+    for (int x = 0; x < 672; ++x)
+      if ((pixel(png.get(), x, y) & 0xffffff) == 0xeeeeee) ++rows[y], ++columns[x];
+  const auto span = [](const std::vector<int>& counts, int& lo, int& hi) {
+    lo = int(counts.size()), hi = -1;
+    for (int k = 0; k < int(counts.size()); ++k)
+      if (counts[k] >= 20) lo = std::min(lo, k), hi = std::max(hi, k);
+  };
+  int x0, x1, y0, y1;
+  span(columns, x0, x1);
+  span(rows, y0, y1);
+  REQUIRE(x1 > x0);
+  // The object is 4 x 4 and the frame holds it with the bases (0.5 to 1.5
+  // beyond it) and the elbows (to 1.13 and 0.63 beyond, by the law of
+  // cosines: 6.6 x 6.1 in all, fitted into the 560 x 584 px the margins
+  // leave, so the L is 338 px: 47% of the height). At least 40%, where the
+  // annuli (14 x 11.5) left it 160 px, a fifth.
+  const double share = double(y1 - y0) / 720;
+  INFO("the object spans " << (x1 - x0) << " x " << (y1 - y0) << " px");
+  CHECK(share > 0.4);
+  CHECK(share < 0.5);  // and the bases and elbows are in the frame too
+
+  Canvas canvas;
+  const figure::Scene scene(p, r, canvas.cr.get(), {});
+  std::size_t leaving = 0;
+  for (const Finger& f : p.fingers) {
+    const Vec2 c = scene.view()(f.workspace->center);
+    CHECK(scene.visible(c));  // the bases are framed
+    const double outer = f.workspace->radius * scene.view().scale();
+    leaving += figure::circle_in_frame(scene, c, outer) == figure::InFrame::leaves;
+  }
+  CHECK(leaving == 3);  // every outer circle, radius 4 about a base beyond the object
+}
+
+TEST_CASE("where a circle crosses the frame: closed forms", "[figure]") {
+  // Centre (100, 100), radius 50, canvas 120 x 1000: the side x = 120 at
+  // y = 100 +- sqrt(50^2 - 20^2); a tangent circle touches once.
+  const std::vector<Vec2> cut = figure::frame_crossings({100, 100}, 50, 120, 1000);
+  REQUIRE(cut.size() == 2);
+  const double h = std::sqrt(2500.0 - 400.0);
+  CHECK(cut[0].isApprox(Vec2(120, 100 - h)));
+  CHECK(cut[1].isApprox(Vec2(120, 100 + h)));
+  CHECK(figure::frame_crossings({100, 100}, 20, 120, 1000).size() == 1);  // tangent to x = 120
+  CHECK(figure::frame_crossings({100, 100}, 10, 120, 1000).empty());
+  CHECK(figure::frame_crossings({100, 100}, 5000, 120, 1000).empty());  // the canvas inside the circle
+}
+
+TEST_CASE("the hand's links: base, elbow and fingertip, links of the hand block's lengths", "[figure][kinematics]") {
+  const Problem p = hand_problem();
+  const Result r = solve(p, Method::global);
+  const std::vector<figure::Chain> chains = figure::hand_chains(p, r);
+  // The file's hand block: bases (-0.5, 2), (5.5, 0.75), (0.75, 5.5), links 2.5 and 1.5.
+  const std::vector<Vec2> bases{{-0.5, 2}, {5.5, 0.75}, {0.75, 5.5}};
+  REQUIRE(chains.size() == 3);
+  const double rounding = 1e-12;  // a few roundings of numbers near 5
+  for (std::size_t i = 0; i < 3; ++i) {
+    INFO("finger " << i);
+    const figure::Chain& c = chains[i];
+    CHECK(c.finger == i);
+    CHECK((c.base - bases[i]).norm() < rounding);
+    CHECK(std::abs((c.elbow - c.base).norm() - 2.5) < rounding);
+    CHECK(std::abs((c.tip - c.elbow).norm() - 1.5) < rounding);
+    const Edge& e = p.polygon.edge(p.fingers[i].edge);
+    CHECK((c.tip - e.point_at((r.regions[i].s.lo + r.regions[i].s.hi) / 2)).norm() < rounding);
+    // Bent away from the object: the elbow farther from the centre of mass
+    // than its mirror image in the base-tip line.
+    const Vec2 u = (c.tip - c.base) / (c.tip - c.base).norm(), rel = c.elbow - c.base;
+    const Vec2 mirror = c.base + 2 * rel.dot(u) * u - rel;
+    CHECK((c.elbow - p.center_of_mass).norm() > (mirror - p.center_of_mass).norm());
+  }
+  CHECK(figure::hand_chains(test::square_pinwheel(), pinwheel_result(test::pinwheel_regions())).empty());
+  // A disk is any reach, not a chain; a tip out of reach has none.
+  Problem disk = p;
+  disk.fingers[0].workspace->inner_radius = 0;
+  CHECK_FALSE(figure::chain_to(disk, 0, {0, 0.5}, p.center_of_mass));
+  CHECK_FALSE(figure::chain_to(p, 0, {10, 10}, p.center_of_mass));
+}
+
+TEST_CASE("the legend lists what the canvas shows, and only that", "[figure]") {
+  Canvas canvas;
+  SECTION("the hand: cones, annuli leaving the frame, bases, links, the distance limit, the fixed end") {
+    const Problem p = hand_problem();
+    Result r = solve(p, Method::global);
+    r.details = {};  // the construction's lines are the pinwheel's below
+    const figure::Scene scene(p, r, canvas.cr.get(), {});
+    CHECK(figure::key_texts(scene) == std::vector<std::string>{
+                                          "friction cones at region ends", "workspace annuli",
+                                          "where a workspace circle leaves the frame",
+                                          "finger bases (workspace centres)",
+                                          "hand links: base, elbow, tip",
+                                          "distance limits between fingers", "region end fixed by a limit"});
+  }
+  SECTION("a concurrency point beyond the frame is not listed; its lines, across the canvas, are") {
+    const Problem problem = test::square_pinwheel();
+    for (const auto& [x, listed] : std::vector<std::pair<Vec2, bool>>{{{1, 1}, true}, {{1e3, 1e3}, false}}) {
+      INFO("X at " << x.x() << ", " << x.y());
+      Result r = pinwheel_result(test::pinwheel_regions());
+      HeuristicDetails& d = r.details.emplace<HeuristicDetails>();
+      d.subspace = pinwheel_subspace();
+      d.choices = Algorithm2Choices{{}, x, std::nullopt, Vec2(-1, std::numeric_limits<double>::quiet_NaN()), std::nullopt};  // no Y
+      const figure::Scene scene(problem, r, canvas.cr.get(), {});
+      const std::vector<std::string> key = figure::key_texts(scene);
+      REQUIRE(scene.construction().points.size() == 1);
+      CHECK(scene.visible(scene.view()(x)) == listed);
+      CHECK(std::count(key.begin(), key.end(), "X: where they meet") == (listed ? 1 : 0));
+      CHECK(std::count_if(key.begin(), key.end(), [](const std::string& s) { return s.rfind("X: lines of action", 0) == 0; }) == 1);
+      CHECK(std::none_of(key.begin(), key.end(), [](const std::string& s) { return s.find("workspace") != std::string::npos; }));
+    }
+  }
 }

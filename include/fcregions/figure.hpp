@@ -9,6 +9,7 @@
 // fitted to the canvas, so a 1 mm part and a 10 m one look alike; a scale
 // bar gives the size. One code path (cairo) writes SVG, PNG and PDF.
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,10 +24,17 @@ enum class FigureFormat { svg, png, pdf };
 // By the file's extension (case-insensitive); nothing for any other.
 std::optional<FigureFormat> figure_format(const std::string& path);
 
+// The canvas: width x height in px (SVG; points for PDF). A PNG has dpi /
+// 96 pixels per px, the drawing scaled to fit; SVG and PDF are vector and
+// take no dpi (96 px to the inch, CSS's).
 struct FigureOptions {
-  int width = 960;   // pixels (points for SVG and PDF)
+  int width = 960;
   int height = 720;
+  double dpi = 96;
 };
+constexpr double kReferenceDpi = 96;
+// A PNG's pixels along a side of `px` px at `dpi` (rounded to nearest).
+inline int png_pixels(int px, double dpi) { return static_cast<int>(std::lround(px * dpi / kReferenceDpi)); }
 
 // The construction a method reports in Result::details, in object
 // coordinates: Algorithm 2's X and Y with the lines of action of f_h, f_k, f_i
@@ -87,6 +95,8 @@ std::string figure_svg(const Problem& problem, const Result& result, const Figur
 // envelopes as lines (upper dashed), the knees labelled with what binds
 // (figure.hpp's formats; OutputError without figures or when the file
 // cannot be written, InputError for an unknown extension).
-void write_tradeoff_figure(const Tradeoff& curve, const std::string& path, int width = 960, int height = 600);
+// options.width and height default to 960 x 600 here.
+void write_tradeoff_figure(const Tradeoff& curve, const std::string& path,
+                           const FigureOptions& options = {960, 600, kReferenceDpi});
 
 }  // namespace fcregions

@@ -37,6 +37,19 @@ void add_method(CLI::App& command, std::string& method, bool with_all, const CLI
   command.add_option("--method", method, listed + " (default global)")->check(rule ? *rule : one_of(names));
 }
 
+// --size of a command that draws (figure_args.hpp), `default_size` for the
+// help; and --dpi where it writes files (a PNG).
+void add_figure_options(CLI::App& command, FigureArgs& into, const std::string& default_size, bool dpi = true) {
+  command.add_option("--size", into.size, "the figure's canvas WxH in px (default " + default_size + ")")
+      ->transform(canvas_size(kMinFigureSide, kMaxFigureSide));
+  if (!dpi) return;
+  command
+      .add_option("--dpi", into.dpi,
+                  "a PNG's pixels per inch, 96 px to the inch: its pixels are WxH x dpi/96 (default 96; SVG and "
+                  "PDF are vector and take none)")
+      ->transform(number(kMinDpi, kMaxDpi));
+}
+
 // Each add_* declares one subcommand and its options.
 void add_fc(CLI::App& app, FcArgs& a) {
   CLI::App* fc = app.add_subcommand("fc", "Test one grasp exactly: is it force-closure, its margin and quality");
@@ -63,6 +76,7 @@ void add_solve(CLI::App& app, SolveArgs& a) {
       ->check(output_path());
   solve->add_option("--svg", a.svg, "draw the regions (Fig. 5 of the paper); .svg, .png or .pdf by extension")
       ->check(figure_path());
+  add_figure_options(*solve, a.figure, "960x720");
   add_min_quality(*solve, a.min_quality, "every grasp's Ferrari-Canny epsilon at least this (overrides min_quality)");
   solve->add_flag("--json", a.json, "print the summary as one JSON object (docs/formats.md)");
 }
@@ -77,6 +91,7 @@ void add_tradeoff(CLI::App& app, TradeoffArgs& a) {
   tradeoff->add_option("-o,--out", a.out, "write the curve's JSON here and print a table (default -: standard output)")
       ->check(output_path());
   tradeoff->add_option("--svg", a.svg, "draw the curve; .svg, .png or .pdf by extension")->check(figure_path());
+  add_figure_options(*tradeoff, a.figure, "960x600");
 }
 
 void add_subspaces(CLI::App& app, SubspacesArgs& a) {
@@ -160,6 +175,7 @@ void add_report(CLI::App& app, ReportArgs& a) {
       "the object file the library was run on (default: the one an SQLite library records)");
   report->add_option("--top", a.top, "draw the K best lines with regions (default 50)")
       ->transform(whole_number(0, kMaxReportFigures));
+  add_figure_options(*report, a.figure, "960x720", false);  // inline SVG
 }
 
 void add_compare(CLI::App& app, CompareArgs& a) {

@@ -31,6 +31,7 @@ struct TradeoffArgs {
   long long points = 9;
   std::string method = "global";
   std::string out, svg;  // out empty or "-": standard output
+  FigureArgs figure;     // --svg's canvas
 };
 
 struct SubspacesArgs {

@@ -88,6 +88,7 @@ int run_solve(const SolveArgs& args) {
   Problem problem = read_problem(args.problem_file);
   if (args.min_quality) problem.min_quality = args.min_quality;
   if (!args.out.empty()) check_output(args.out);  // refused before solving: --out /dev/stdout
+  const FigureOptions figure = figure_options(args.figure, args.svg, {});
   std::vector<Method> methods;
   if (args.method == "all")
     methods.assign(std::begin(kAllMethods), std::end(kAllMethods));
@@ -113,7 +114,7 @@ int run_solve(const SolveArgs& args) {
     for (const Result& r : results)
       if (r.min_length() > best->min_length()) best = &r;
     try {
-      write_figure(problem, *best, args.svg);
+      write_figure(problem, *best, args.svg, figure);
     } catch (const std::runtime_error& e) {
       std::cerr << "error: " << e.what() << "\n";
       return 2;

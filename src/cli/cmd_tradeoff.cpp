@@ -28,10 +28,11 @@ void print_table(const Tradeoff& curve) {
 }  // namespace
 
 int run_tradeoff(const std::string& problem_file, long long points, const std::string& method_name,
-                 const std::string& out_file, const std::string& svg_file) {
+                 const std::string& out_file, const std::string& svg_file, const FigureArgs& figure_args) {
   const Method method = method_from_string(method_name).value();  // --points and --method: checked by the parser
   const std::string out = out_file.empty() ? "-" : out_file;
   check_output(out);  // refused before solving: --out /dev/stdout
+  const FigureOptions figure = figure_options(figure_args, svg_file, {960, 600, kReferenceDpi});
   const Problem problem = read_problem(problem_file);
   with_file(problem_file, [&](const std::string&) { require_edges_only(problem, "tradeoff"); return 0; });
   const Tradeoff curve = with_file(problem_file, [&](const std::string&) {
@@ -44,7 +45,7 @@ int run_tradeoff(const std::string& problem_file, long long points, const std::s
   }
   if (!svg_file.empty()) {
     try {
-      write_tradeoff_figure(curve, svg_file);
+      write_tradeoff_figure(curve, svg_file, figure);
     } catch (const std::runtime_error& e) {
       std::cerr << "error: " << e.what() << "\n";
       return 2;

@@ -12,6 +12,7 @@
 
 #include "base/file_error.hpp"
 #include "fcregions/problem.hpp"
+#include "figure_args.hpp"
 
 namespace fcregions::cli {
 
@@ -36,6 +37,7 @@ struct SolveArgs {
   std::string method = "global";  // a method's name, or "all"
   std::string out;                // the result file; "-": stdout, instead of the summary; empty: none
   std::string svg;
+  FigureArgs figure;                  // --svg's canvas
   std::optional<double> min_quality;  // overrides the problem's min_quality
   bool json = false;                  // the summary as one JSON object (docs/formats.md, "solve --json")
 };
@@ -50,7 +52,7 @@ int run_faces(const std::string& problem_file, double max_turn_degrees, bool jso
 // figure in svg_file. 0 when some point found regions, 1 when none did and
 // some answered `none`, 4 when every point was refused.
 int run_tradeoff(const std::string& problem_file, long long points, const std::string& method,
-                 const std::string& out_file, const std::string& svg_file);
+                 const std::string& out_file, const std::string& svg_file, const FigureArgs& figure);
 
 struct LibraryArgs {
   std::string object_file;
@@ -82,6 +84,7 @@ struct ReportArgs {
   std::optional<std::string> object;  // the object file; default: the one the library records
   std::string html;                   // the page; "-": stdout
   std::uint64_t top = 50;             // figures for the `top` best lines with regions
+  FigureArgs figure;                  // their canvas (the page scales each to its column)
 };
 int run_report(const ReportArgs& args);
 

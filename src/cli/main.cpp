@@ -21,7 +21,7 @@ int run(const CommandLine& c) {
   if (c.command == "solve") return run_solve(c.solve);
   if (c.command == "tradeoff") {
     const TradeoffArgs& t = c.tradeoff;
-    return run_tradeoff(t.problem_file, t.points, t.method, t.out, t.svg);
+    return run_tradeoff(t.problem_file, t.points, t.method, t.out, t.svg, t.figure);
   }
   if (c.command == "subspaces") return run_subspaces(c.subspaces.problem_file, c.subspaces.json);
   if (c.command == "faces") return run_faces(c.faces.problem_file, c.faces.max_turn, c.faces.json);

@@ -122,6 +122,21 @@ CLI::Validator output_path() {
   return CLI::Validator(check, "");
 }
 
+CLI::Validator canvas_size(int lo, int hi) {
+  const CLI::Validator side = whole_number(lo, hi);
+  const std::string rule = "each side from " + std::to_string(lo) + " to " + std::to_string(hi);
+  auto check = [side](std::string& text) -> std::string {
+    const std::size_t x = text.find_first_of("xX");
+    if (x == std::string::npos) return "'" + text + "' is not WxH (e.g. 1200x900)";
+    std::string w = text.substr(0, x), h = text.substr(x + 1);
+    for (std::string* part : {&w, &h})
+      if (const std::string error = side(*part); !error.empty()) return "'" + text + "': a side " + error;
+    text = w + "x" + h;
+    return "";
+  };
+  return CLI::Validator(check, "WxH, " + rule);
+}
+
 CLI::Validator figure_path() {
   auto check = [](const std::string& text) -> std::string {
     if (!figure_format(text)) return "'" + text + "' does not end in .svg, .png or .pdf";

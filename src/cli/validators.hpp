@@ -41,6 +41,10 @@ CLI::Validator number_checked_by(std::function<std::string(double)> check, const
 // An output file's path: not empty; "-" is standard output.
 CLI::Validator output_path();
 
+// A canvas size "WxH" (e.g. 1200x900), each side a whole number of px
+// from `lo` to `hi`; handed on as its plain digits.
+CLI::Validator canvas_size(int lo, int hi);
+
 // A figure's path: .svg, .png or .pdf, in a build with figures.
 CLI::Validator figure_path();
 

@@ -5,6 +5,7 @@
 #include <cairo.h>
 
 #include "figures/figure_construction.hpp"
+#include "figures/figure_hand.hpp"
 #include "figures/figure_legend.hpp"
 #include "figures/figure_limits.hpp"
 #include "figures/figure_navigation.hpp"
@@ -32,6 +33,7 @@ void draw(const Scene& scene) {
   draw_vertex_numbers(scene);
   draw_s_arrows(scene);
   draw_workspaces(scene);
+  draw_hand(scene);
   draw_lines_of_action(scene);
   draw_cones(scene);
   draw_distance_limits(scene);
@@ -52,7 +54,7 @@ bool figures_available() { return true; }
 
 void write_figure(const Problem& problem, const Result& result, const std::string& path,
                   const FigureOptions& options) {
-  figure::paint_to_file(path, options.width, options.height,
+  figure::paint_to_file(path, options.width, options.height, options.dpi,
                         [&](cairo_t* cr) { draw(Scene(problem, result, cr, options)); });
 }
 

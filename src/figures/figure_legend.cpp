@@ -10,6 +10,7 @@
 
 #include "base/number_text.hpp"
 #include "figures/figure_construction.hpp"
+#include "figures/figure_hand.hpp"
 #include "figures/figure_limits.hpp"
 #include "figures/figure_quality.hpp"
 #include "model/face.hpp"
@@ -100,6 +101,45 @@ void draw_key(const Scene& scene, const std::vector<KeyEntry>& entries, double y
   }
 }
 
+using Key = std::function<void(const std::string&, std::function<void(Vec2, Vec2)>)>;
+
+// The workspaces' lines of the key: their circles where the canvas shows
+// some, the mark where they leave it, the circles it does not show, and the
+// bases it shows.
+void workspace_entries(const Scene& scene, const Key& key) {
+  const Painter& paint = scene.paint();
+  bool disks = false, annuli = false, leaves = false, bases = false;
+  std::string beyond;
+  for (std::size_t i = 0; i < scene.problem().fingers.size(); ++i) {
+    const std::optional<Disk>& w = scene.problem().fingers[i].workspace;
+    if (!w) continue;
+    const Vec2 c = scene.view()(w->center);
+    bases |= scene.visible(c);
+    bool shown = false, gone = false;
+    for (double radius : {w->radius, w->inner_radius}) {
+      if (radius <= 0) continue;
+      const InFrame in = circle_in_frame(scene, c, radius * scene.view().scale());
+      shown |= in != InFrame::beyond;
+      leaves |= in == InFrame::leaves;
+      gone |= in == InFrame::beyond;
+    }
+    if (shown) (w->inner_radius > 0 ? annuli : disks) = true;
+    if (gone) beyond += (beyond.empty() ? "F" : ", F") + std::to_string(i);
+  }
+  auto dashed = [&paint](Vec2 a, Vec2 b) {
+    workspace_pen(paint, kMuted);
+    paint.segment(a, b);
+    paint.solid();
+  };
+  if (disks || annuli)
+    key(disks && annuli ? "workspace disks and annuli" : disks ? "workspace disks" : "workspace annuli", dashed);
+  if (leaves)
+    key("where a workspace circle leaves the frame",
+        [&paint](Vec2 a, Vec2 b) { leaves_mark(paint, (a + b) / 2, Vec2(1, 0), kMuted); });
+  if (!beyond.empty()) key("workspace circles beyond the frame: " + beyond, [](Vec2, Vec2) {});
+  if (bases) key("finger bases (workspace centres)", [&paint](Vec2 a, Vec2 b) { base_mark(paint, (a + b) / 2, kMuted); });
+}
+
 // One entry per kind of mark the figure has.
 std::vector<KeyEntry> key_entries(const Scene& scene) {
   const Painter& paint = scene.paint();
@@ -119,9 +159,9 @@ std::vector<KeyEntry> key_entries(const Scene& scene) {
       paint.segment(a, b + Vec2(0, -4 * u));
       paint.segment(a, b + Vec2(0, 4 * u));
     });
-  bool points = false;
+  std::string shown;  // the concurrency points on the visible canvas
   for (const ConcurrencyPoint& c : scene.construction().points) {
-    points |= c.point.has_value();
+    if (c.point && scene.visible(scene.view()(*c.point))) shown += (shown.empty() ? "" : ", ") + c.name;
     std::string forces;
     for (const LineOfAction& l : c.lines) forces += (forces.empty() ? "" : ", ") + l.force;
     key(c.name + ": lines of action of " + forces, [&paint, name = c.name](Vec2 a, Vec2 b) {
@@ -130,23 +170,17 @@ std::vector<KeyEntry> key_entries(const Scene& scene) {
       paint.solid();
     });
   }
-  if (points) key("X, Y: where they meet", [&paint, cr](Vec2 a, Vec2 b) {
+  if (!shown.empty()) key(shown + ": where they meet", [&paint, cr](Vec2 a, Vec2 b) {
     paint.colour(kInk);
     paint.dot((a + b) / 2, 4);
     cairo_fill(cr);
   });
-  bool disks = false, annuli = false;
-  for (const Finger& f : scene.problem().fingers)
-    if (f.workspace) (f.workspace->inner_radius > 0 ? annuli : disks) = true;
-  if (disks || annuli) {
-    key(disks && annuli ? "workspace disks and annuli" : disks ? "workspace disks" : "workspace annuli",
-        [&paint](Vec2 a, Vec2 b) {
-          workspace_pen(paint, kMuted);
-          paint.segment(a, b);
-          paint.solid();
-        });
-    key("finger bases (workspace centres)", [&paint](Vec2 a, Vec2 b) { base_mark(paint, (a + b) / 2, kMuted); });
-  }
+  workspace_entries(scene, key);
+  if (!scene.chains().empty())
+    key("hand links: base, elbow, tip", [&paint](Vec2 a, Vec2 b) {
+      link_pen(paint, 7);  // the palette's grey
+      paint.segment(a, b);
+    });
   if (!scene.problem().distances.empty())
     key("distance limits between fingers", [&paint](Vec2 a, Vec2 b) { distance_line(paint, a, b); });
   if (!scene.fixed().empty()) key("region end fixed by a limit", [&paint, u](Vec2 a, Vec2 b) {
@@ -168,6 +202,12 @@ std::vector<KeyEntry> key_entries(const Scene& scene) {
 }
 
 }  // namespace
+
+std::vector<std::string> key_texts(const Scene& scene) {
+  std::vector<std::string> texts;
+  for (const KeyEntry& e : key_entries(scene)) texts.push_back(e.text);
+  return texts;
+}
 
 void draw_legend(const Scene& scene) {
   const Painter& paint = scene.paint();

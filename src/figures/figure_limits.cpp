@@ -1,5 +1,6 @@
 #include "figures/figure_limits.hpp"
 
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -20,6 +21,38 @@ void base_mark(const Painter& paint, const Vec2& at, const Rgb& colour) {
   cairo_fill(paint.cr());
 }
 
+std::vector<Vec2> frame_crossings(const Vec2& c, double r, double w, double h) {
+  std::vector<Vec2> out;
+  // The circle on the line x = at (vertical) or y = at, within [0, span] along it.
+  auto on_line = [&](bool vertical, double at, double span) {
+    const double across = vertical ? c.x() : c.y(), along = vertical ? c.y() : c.x();
+    const double h2 = r * r - (at - across) * (at - across);
+    if (h2 < 0) return;
+    for (double sign : {-1.0, 1.0}) {
+      if (sign > 0 && h2 == 0) break;  // tangent: one point
+      const double t = along + sign * std::sqrt(h2);
+      if (t >= 0 && t <= span) out.push_back(vertical ? Vec2(at, t) : Vec2(t, at));
+    }
+  };
+  on_line(true, 0, h);
+  on_line(true, w, h);
+  on_line(false, 0, w);
+  on_line(false, h, w);
+  return out;
+}
+
+InFrame circle_in_frame(const Scene& scene, const Vec2& c, double r) {
+  const double w = scene.layout().legend_x, h = scene.layout().height;
+  if (!frame_crossings(c, r, w, h).empty()) return InFrame::leaves;
+  return scene.visible(c + Vec2(r, 0)) ? InFrame::inside : InFrame::beyond;
+}
+
+void leaves_mark(const Painter& paint, const Vec2& at, const Vec2& radial, const Rgb& colour) {
+  paint.colour(colour);
+  paint.width(2.5);
+  paint.segment(at - 8 * paint.u() * radial, at + 8 * paint.u() * radial);
+}
+
 void draw_workspaces(const Scene& scene) {
   const Painter& paint = scene.paint();
   for (std::size_t i = 0; i < scene.problem().fingers.size(); ++i) {
@@ -28,11 +61,14 @@ void draw_workspaces(const Scene& scene) {
     const Vec2 c = scene.view()(disk->center);
     for (double radius : {disk->radius, disk->inner_radius}) {
       if (radius <= 0) continue;
+      const double r = radius * scene.view().scale();
       cairo_new_path(paint.cr());
-      cairo_arc(paint.cr(), c.x(), c.y(), radius * scene.view().scale(), 0, 2 * kPi);
+      cairo_arc(paint.cr(), c.x(), c.y(), r, 0, 2 * kPi);
       workspace_pen(paint, finger_colour(i));
       cairo_stroke(paint.cr());
       paint.solid();
+      for (const Vec2& p : frame_crossings(c, r, scene.layout().legend_x, scene.layout().height))
+        leaves_mark(paint, p, (p - c) / r, finger_colour(i));
     }
     base_mark(paint, c, finger_colour(i));
   }

@@ -45,19 +45,23 @@ void check(cairo_status_t status, const std::string& path) {
 
 }  // namespace
 
-void paint_to_file(const std::string& path, int width, int height, const std::function<void(cairo_t*)>& draw) {
+void paint_to_file(const std::string& path, int width, int height, double dpi,
+                   const std::function<void(cairo_t*)>& draw) {
   using Surface = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
   using Context = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
   const std::optional<FigureFormat> format = figure_format(path);
   if (!format) throw InputError("path", path + " does not end in .svg, .png or .pdf");
   Surface surface(*format == FigureFormat::svg   ? cairo_svg_surface_create(path.c_str(), width, height)
                   : *format == FigureFormat::pdf ? cairo_pdf_surface_create(path.c_str(), width, height)
-                                                 : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height),
+                                                 : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, png_pixels(width, dpi),
+                                                                              png_pixels(height, dpi)),
                   cairo_surface_destroy);
   check(cairo_surface_status(surface.get()), path);
   if (*format == FigureFormat::svg) cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PX);
   {
     Context cr(cairo_create(surface.get()), cairo_destroy);
+    if (*format == FigureFormat::png)
+      cairo_scale(cr.get(), double(png_pixels(width, dpi)) / width, double(png_pixels(height, dpi)) / height);
     draw(cr.get());
     check(cairo_status(cr.get()), path);
   }

@@ -131,10 +131,12 @@ class Painter {
 double round_down_nicely(double x);
 
 // Draws with `draw` onto a width x height canvas written to `path` in the
-// format of its extension (SVG in px, PNG, PDF). Throws InputError (field
+// format of its extension (SVG in px, PNG of png_pixels at `dpi`, the
+// drawing scaled to it, PDF). Throws InputError (field
 // "path") for an unknown extension and OutputError when cairo cannot
 // write the file.
-void paint_to_file(const std::string& path, int width, int height, const std::function<void(cairo_t*)>& draw);
+void paint_to_file(const std::string& path, int width, int height, double dpi,
+                   const std::function<void(cairo_t*)>& draw);
 
 // The same drawing as SVG text (px units), held in memory; throws
 // OutputError when cairo fails.

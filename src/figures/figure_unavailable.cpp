@@ -15,7 +15,7 @@ std::string figure_svg(const Problem&, const Result&, const FigureOptions&) {
   throw OutputError("this fcregions was built without figures (FCREGIONS_FIGURES=OFF; they need cairo)");
 }
 
-void write_tradeoff_figure(const Tradeoff&, const std::string& path, int, int) {
+void write_tradeoff_figure(const Tradeoff&, const std::string& path, const FigureOptions&) {
   throw OutputError(path + ": this fcregions was built without figures (FCREGIONS_FIGURES=OFF; they need cairo)");
 }
 

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "base/number_text.hpp"
+#include "fcregions/figure.hpp"
 #include "fcregions/tradeoff.hpp"
 #include "figures/figure_paint.hpp"
 
@@ -201,8 +202,9 @@ class CurvePlot {
 
 }  // namespace
 
-void write_tradeoff_figure(const Tradeoff& curve, const std::string& path, int width, int height) {
-  figure::paint_to_file(path, width, height, [&](cairo_t* cr) { CurvePlot(curve, cr, width, height).draw(); });
+void write_tradeoff_figure(const Tradeoff& curve, const std::string& path, const FigureOptions& options) {
+  figure::paint_to_file(path, options.width, options.height, options.dpi,
+                        [&](cairo_t* cr) { CurvePlot(curve, cr, options.width, options.height).draw(); });
 }
 
 }  // namespace fcregions
