@@ -59,10 +59,12 @@ endforeach()
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/fcregions)
 # NO_EXTRAS: no link-time optimisation (the work is in the static library, built without it).
 # fcregions.query runs the library's query of an SQLite library (src/library/library_query.cpp,
-# in the module library_stores), linked into the module.
+# in the module library_stores), and fcregions.compare the CLI's comparison (the module report),
+# both linked into the module.
 pybind11_add_module(fcregions_python MODULE NO_EXTRAS
   _core.cpp
   _query.cpp
+  bind_compare.cpp
   bind_errors.cpp
   bind_fc.cpp
   bind_libraries.cpp
@@ -79,7 +81,7 @@ target_precompile_headers(fcregions_python PRIVATE <pybind11/pybind11.h> <pybind
 target_compile_definitions(fcregions_python PRIVATE FCREGIONS_VERSION="${PROJECT_VERSION}")
 # glp_free_env() for the threads Python starts (see shared.hpp).
 target_include_directories(fcregions_python PRIVATE ${GLPK_INCLUDE_DIR})
-target_link_libraries(fcregions_python PRIVATE fcregions_library_stores fcregions::fcregions fcregions_internal ${GLPK_LIBRARY}
+target_link_libraries(fcregions_python PRIVATE fcregions_report fcregions_library_stores fcregions::fcregions fcregions_internal ${GLPK_LIBRARY}
                                                SQLite::SQLite3)
 
 set(package_files __init__.py __init__.pyi _outline.py _plot.py dask.py outline.py py.typed)

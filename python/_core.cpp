@@ -31,4 +31,5 @@ PYBIND11_MODULE(_core, m) {
   python::bind_fc(m);
   python::bind_libraries(m);
   python::bind_query(m);
+  python::bind_compare(m);
 }

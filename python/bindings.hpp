@@ -22,5 +22,7 @@ void bind_fc(pybind11::module_& m);
 void bind_libraries(pybind11::module_& m);
 // The query of an SQLite library (_query.cpp).
 void bind_query(pybind11::module_& m);
+// Every method on every problem, as `fcregions compare` (bind_compare.cpp).
+void bind_compare(pybind11::module_& m);
 
 }  // namespace fcregions::python

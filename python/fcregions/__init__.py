@@ -43,6 +43,7 @@ __all__ = [
     "PartialLibraryWarning",
     "Problem",
     "Result",
+    "compare",
     "fc",
     "fc_many",
     "draw",
@@ -279,6 +280,33 @@ def solve(
                                     f"result failed its certificate, so {os.fspath(out)} was not written", p.name))
         _write_atomically(out, text)
     return results if method == "all" else results[0]
+
+
+@_strict
+def compare(problems: Sequence[Union[Problem, PathLike]], *, html: Optional[PathLike] = None) -> dict:
+    """Every method on every problem, as ``fcregions compare PROBLEM...
+    --json`` writes it (docs/formats.md, "Comparison reports"): a dict
+    ``{"problems": [{"problem", "file", "results": [{method, status,
+    min_length, seconds, certified}], "ratio_to_global": {method: ratio or
+    None}}]}``, made by the CLI's own code, so that every number but the
+    timings equals the CLI's. ``file`` is the path as given, "" for a
+    Problem. html: also write the HTML report there, as ``--html`` does.
+
+    Results that fail their certificate are a bug: nothing is written and
+    RuntimeError is raised (the CLI exits 3). Raises InputError for bad
+    input. Releases the GIL while it solves.
+    """
+    if isinstance(problems, (str, os.PathLike, Problem)):
+        raise TypeError("problems: expected a sequence of Problems or paths, not one")
+    loaded = [_problem(p) for p in problems]
+    files = ["" if isinstance(p, Problem) else os.fspath(p) for p in problems]
+    text, page, uncertified = _core.compare_texts(loaded, files, html is not None)
+    if uncertified:
+        raise RuntimeError(_bug(f"results failed their certificate ({'; '.join(uncertified)}), so nothing was written",
+                                ", ".join(p.name for p in loaded)))
+    if html is not None:
+        _write_atomically(html, page)
+    return json.loads(text)
 
 
 @_strict

@@ -6,14 +6,16 @@
 
 namespace fcregions::report {
 
+ProblemComparison compare_problem(const Problem& problem, const std::string& file) {
+  ProblemComparison c{file, problem, {}};
+  for (Method m : kAllMethods) c.results.push_back(solve(c.problem, m));
+  return c;
+}
+
 std::vector<ProblemComparison> compare_problems(const std::vector<std::string>& files) {
   std::vector<ProblemComparison> out;
-  for (const std::string& file : files) {
-    ProblemComparison c{file, with_file(file, load_problem), {}};
-    for (Method m : kAllMethods)
-      c.results.push_back(with_file(file, [&](const std::string&) { return solve(c.problem, m); }));
-    out.push_back(std::move(c));
-  }
+  for (const std::string& file : files)
+    out.push_back(with_file(file, [&](const std::string&) { return compare_problem(load_problem(file), file); }));
   return out;
 }
 

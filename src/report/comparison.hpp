@@ -18,6 +18,9 @@ struct ProblemComparison {
   std::vector<Result> results;  // kAllMethods' order: heuristic, optimize, lp, global
 };
 
+// Solves `problem` (loaded from `file`, or "" for one built in code) with
+// every method, in order (Python's fcregions.compare).
+ProblemComparison compare_problem(const Problem& problem, const std::string& file);
 // Loads each problem file and solves it with every method, in order.
 // Throws FileError naming the file for bad input.
 std::vector<ProblemComparison> compare_problems(const std::vector<std::string>& files);
