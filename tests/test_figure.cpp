@@ -538,7 +538,7 @@ TEST_CASE("a figure's canvas is its size in px, and a PNG has dpi / 96 pixels a 
   }
 }
 
-TEST_CASE("the hand's figure frames the object, its regions and fingers; the annuli leave the frame, marked",
+TEST_CASE("the hand's figure frames the object, its regions and fingers, and the annuli leave it, marked",
           "[figure][kinematics]") {
   const Problem p = hand_problem();
   const Result r = solve(p, Method::global);
