@@ -504,7 +504,7 @@ TEST_CASE("a figure's canvas is its size in px, and a PNG has dpi / 96 pixels a 
     }
   }
   const std::string square = test::shipped_problem("square-pinwheel.json");
-  SECTION("solve --size --dpi, tradeoff --size") {
+  SECTION("solve --size --dpi, tradeoff --size, compare --size") {
     const test::CliRun solved = test::run_cli("solve " + square + " --svg " + (dir / "s.png").string() +
                                               " --size 640x480 --dpi 144");
     REQUIRE(solved.status == 0);
@@ -517,6 +517,15 @@ TEST_CASE("a figure's canvas is its size in px, and a PNG has dpi / 96 pixels a 
     REQUIRE(traded.status == 0);
     CHECK(check_svg(dir / "t.svg").width == "700px");
     CHECK(check_svg(dir / "t.svg").height == "500px");
+    const test::CliRun compared = test::run_cli("compare " + test::shipped_problem("fig5a-quadrilateral.json") +
+                                                " --html " + (dir / "c.html").string() + " --size 600x450");
+    REQUIRE(compared.status == 0);
+    const std::string page = test::slurp(dir / "c.html");
+    std::size_t figures = 0;  // the paper method's and global's, inline
+    for (std::size_t at = page.find("width=\"600px\" height=\"450px\""); at != std::string::npos;
+         at = page.find("width=\"600px\" height=\"450px\"", at + 1))
+      ++figures;
+    CHECK(figures == 2);
   }
   SECTION("out of range: one line naming the option, exit 2") {
     const std::string png = " --svg " + (dir / "bad.png").string();

@@ -184,6 +184,7 @@ void add_compare(CLI::App& app, CompareArgs& a) {
   const auto file_or_stdout = accepted_by([](const std::string& s) { return !s.empty(); }, "a file, or - for stdout");
   compare->add_option("--html", a.html, "the HTML report, one self-contained file; - for stdout")->check(file_or_stdout);
   compare->add_option("--json", a.json, "the comparison as JSON; - for stdout")->check(file_or_stdout);
+  add_figure_options(*compare, a.figure, "480x360", false);  // inline SVG
 }
 
 // The first word that is not an option names the command (the app's own

@@ -16,6 +16,7 @@ int run_compare(const CompareArgs& args) {
   if (!args.json.empty()) check_output(args.json);
   if (args.html == "-" && args.json == "-")
     throw InputError("--json", "cannot share standard output with --html -; give one of them a file");
+  const FigureOptions figure = figure_options(args.figure, "", {480, 360, kReferenceDpi});  // inline SVG: no PNG
   const std::vector<report::ProblemComparison> comparisons = report::compare_problems(args.problems);
   bool failed = false;
   for (const report::ProblemComparison& c : comparisons)
@@ -35,7 +36,7 @@ int run_compare(const CompareArgs& args) {
       print_method_table(c.results, &ratios);
     }
   if (!args.json.empty()) write_output(args.json, report::comparison_json(comparisons));
-  if (!args.html.empty()) write_output(args.html, report::comparison_html(comparisons));
+  if (!args.html.empty()) write_output(args.html, report::comparison_html(comparisons, figure));
   return 0;
 }
 

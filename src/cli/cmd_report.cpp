@@ -11,7 +11,7 @@ namespace fcregions::cli {
 
 int run_report(const ReportArgs& args) {
   check_output(args.html);
-  const report::LibraryReportOptions options{figure_options(args.figure, "inline.svg", {})};
+  const report::LibraryReportOptions options{figure_options(args.figure, "", {})};  // inline SVG: no PNG
   // Without figures (a build without cairo) no line is drawn.
   const std::size_t top = figures_available() ? static_cast<std::size_t>(args.top) : 0;
   const report::LibraryData data = report::read_library_data(args.library, args.object, top);

@@ -94,6 +94,7 @@ int run_report(const ReportArgs& args);
 struct CompareArgs {
   std::vector<std::string> problems;
   std::string html, json;  // "-": stdout; empty: none
+  FigureArgs figure;       // the report's figures' canvas
 };
 int run_compare(const CompareArgs& args);
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "fcregions/figure.hpp"
 #include "fcregions/problem.hpp"
 #include "fcregions/result.hpp"
 
@@ -37,8 +38,10 @@ const Result& global_of(const ProblemComparison& c);
 std::string comparison_json(const std::vector<ProblemComparison>& comparisons);
 
 // The HTML page: the table, the strip plot of the ratios, each problem's
-// best paper method's figure beside global's.
-std::string comparison_html(const std::vector<ProblemComparison>& comparisons);
+// best paper method's figure beside global's, each on a canvas of `figure`
+// (compare --size).
+std::string comparison_html(const std::vector<ProblemComparison>& comparisons,
+                            const FigureOptions& figure = {480, 360, kReferenceDpi});
 
 // An SVG text made fit to sit inline beside others: its XML declaration
 // dropped and every id (and each reference to one) prefixed with `prefix`,

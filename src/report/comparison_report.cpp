@@ -49,28 +49,29 @@ const Result* best_paper_result(const ProblemComparison& c) {
   return best;
 }
 
-std::string figure_of(const ProblemComparison& c, const Result* r, const std::string& id, GlyphPool& pool) {
+std::string figure_of(const ProblemComparison& c, const Result* r, const std::string& id, const FigureOptions& figure,
+                      GlyphPool& pool) {
   if (!r || r->status != Status::found || !figures_available())
     return "<figure><p class=\"note\">no regions to draw</p></figure>";
-  return "<figure>" + pool.take(inline_svg(figure_svg(c.problem, *r, {480, 360}), id + "-")) + "<figcaption>" +
+  return "<figure>" + pool.take(inline_svg(figure_svg(c.problem, *r, figure), id + "-")) + "<figcaption>" +
          escape_xml(r->method) + ": min length " + short_number(r->min_length(), 6) + "</figcaption></figure>";
 }
 
-std::string figures(const std::vector<ProblemComparison>& comparisons) {
+std::string figures(const std::vector<ProblemComparison>& comparisons, const FigureOptions& figure) {
   GlyphPool pool;
   std::string s;
   for (std::size_t k = 0; k < comparisons.size(); ++k) {
     const ProblemComparison& c = comparisons[k];
     s += "<h3>" + escape_xml(c.problem.name) + " <span class=\"note\">" + escape_xml(c.file) +
-         "</span></h3>\n<div class=\"row\">" + figure_of(c, best_paper_result(c), "p" + std::to_string(k) + "a", pool) +
-         figure_of(c, &global_of(c), "p" + std::to_string(k) + "g", pool) + "</div>\n";
+         "</span></h3>\n<div class=\"row\">" + figure_of(c, best_paper_result(c), "p" + std::to_string(k) + "a", figure, pool) +
+         figure_of(c, &global_of(c), "p" + std::to_string(k) + "g", figure, pool) + "</div>\n";
   }
   return pool.defs() + s;
 }
 
 }  // namespace
 
-std::string comparison_html(const std::vector<ProblemComparison>& comparisons) {
+std::string comparison_html(const std::vector<ProblemComparison>& comparisons, const FigureOptions& figure) {
   std::string body = "<h1>Methods compared on " + std::to_string(comparisons.size()) +
                      " problems</h1>\n<p class=\"note\">written by fcregions compare: every method on every problem, "
                      "as solve --method all gives them.</p>\n<h2>Results</h2>\n" +
@@ -81,7 +82,7 @@ std::string comparison_html(const std::vector<ProblemComparison>& comparisons) {
                      "<h2>The best single subspace against the whole FC-space</h2>\n<p class=\"note\">Left: the "
                      "longest of heuristic, optimize and lp (each within one convex FC-subspace); right: "
                      "global.</p>\n" +
-                     figures(comparisons);
+                     figures(comparisons, figure);
   return html_page("fcregions method comparison", body, "document.body.dataset.ready = String(performance.now());\n");
 }
 
