@@ -168,3 +168,17 @@ TEST_CASE("an SQLite library's report takes its object from the library's meta")
     CHECK(html.find(key) != std::string::npos);
   }
 }
+
+TEST_CASE("report --size: each drawn line's figure on that canvas") {
+  const fs::path dir = scratch_dir("report_size");
+  const fs::path library = pairs_library(dir);
+  const auto r = run_cli("report " + library.string() + " --object " + shipped_problem("regular-12gon.json") +
+                         " --top 2 --size 600x450 --html -");
+  REQUIRE(r.status == 0);
+  // Each figure is a JSON string in the page: its quotes escaped.
+  const std::string canvas = "width=\\\"600px\\\" height=\\\"450px\\\"";
+  std::size_t figures = 0;
+  for (std::size_t at = r.out.find(canvas); at != std::string::npos; at = r.out.find(canvas, at + 1)) ++figures;
+  CHECK(figures == 2);
+  CHECK(r.out.find("width=\\\"960px\\\"") == std::string::npos);
+}
