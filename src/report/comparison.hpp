@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "fcregions/figure.hpp"
 #include "fcregions/problem.hpp"
 #include "fcregions/result.hpp"
 
@@ -18,6 +19,9 @@ struct ProblemComparison {
   std::vector<Result> results;  // kAllMethods' order: heuristic, optimize, lp, global
 };
 
+// Solves `problem` (loaded from `file`, or "" for one built in code) with
+// every method, in order (Python's fcregions.compare).
+ProblemComparison compare_problem(const Problem& problem, const std::string& file);
 // Loads each problem file and solves it with every method, in order.
 // Throws FileError naming the file for bad input.
 std::vector<ProblemComparison> compare_problems(const std::vector<std::string>& files);
@@ -34,8 +38,10 @@ const Result& global_of(const ProblemComparison& c);
 std::string comparison_json(const std::vector<ProblemComparison>& comparisons);
 
 // The HTML page: the table, the strip plot of the ratios, each problem's
-// best paper method's figure beside global's.
-std::string comparison_html(const std::vector<ProblemComparison>& comparisons);
+// best paper method's figure beside global's, each on a canvas of `figure`
+// (compare --size).
+std::string comparison_html(const std::vector<ProblemComparison>& comparisons,
+                            const FigureOptions& figure = {480, 360, kReferenceDpi});
 
 // An SVG text made fit to sit inline beside others: its XML declaration
 // dropped and every id (and each reference to one) prefixed with `prefix`,
