@@ -99,10 +99,10 @@ TEST_CASE("the hexagon with fingers on alternate edges has the closed-form optim
   CHECK_THAT(r.min_length(), WithinAbs(closed, 1e-12 * closed));
 }
 
-TEST_CASE("a certified independent search confirms the expected optimum of every problems/global-*.json") {
+TEST_CASE("a certified independent search confirms the expected optimum of every problems/global-*.json and fig5c") {
   int checked = 0;
   for (const std::string& file : shipped_problem_files()) {
-    if (file.find("/global-") == std::string::npos) continue;
+    if (file.find("/global-") == std::string::npos && file.find("/fig5c-") == std::string::npos) continue;
     INFO(file);
     const nlohmann::json j = read_json_file(file);
     const Problem p = parse_problem(j, "");
@@ -128,7 +128,7 @@ TEST_CASE("a certified independent search confirms the expected optimum of every
     CHECK(check_longer_boxes_fail(rng, p, box_of(r.regions), expected, 300) == 300);
     ++checked;
   }
-  CHECK(checked == 3);
+  CHECK(checked == 4);
 }
 
 // Two of the figures' problems carry lp's and optimize's own answer as their
@@ -138,7 +138,9 @@ TEST_CASE("a certified independent search confirms the expected optimum of every
 // holds the whole FC-space's optimum and the files' values are confirmed by
 // a computation that shares nothing with lp or optimize. (Not fig5c: there
 // the search finds 0.966 over the whole FC-space, above the best
-// subspace's 0.790, so it confirms nothing of lp's value.)
+// subspace's 0.790, so it confirms nothing of lp's value; it confirms
+// global's, above, and lp's 0.790 is the value on which GLPK and NLopt
+// agree.)
 TEST_CASE("a certified independent search confirms the expected optimum of problems/fig5a and fig5b") {
   for (const char* name : {"fig5a-quadrilateral.json", "fig5b-trapezoid.json"}) {
     INFO(name);
