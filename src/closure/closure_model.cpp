@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <mutex>
 
 #include "model/dependent_sets.hpp"
 #include "base/tolerance.hpp"
@@ -11,21 +12,12 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-TorqueRow flat(const AffineForm& form) {
-  TorqueRow row;
-  row.constant = form.constant;
-  std::size_t slot = 0;
-  for (std::size_t i = 0; i < form.coef.size(); ++i) {
-    if (form.coef[i] == 0) continue;
-    // A set has at most three forces, hence at most three fingers.
-    row.coef[slot] = form.coef[i];
-    row.finger[slot] = static_cast<std::uint32_t>(i);
-    ++slot;
-  }
-  return row;
-}
-
 }  // namespace
+
+struct ClosureModel::DenseSets {
+  std::once_flag once;
+  std::vector<DependentSet> sets;
+};
 
 double TorqueRow::coefficient(std::size_t i) const {
   double c = 0;
@@ -36,15 +28,21 @@ double TorqueRow::coefficient(std::size_t i) const {
 
 ClosureModel::ClosureModel(const GraspModel& model)
     : model_(model),
-      sets_(dependent_sets(model)),
+      dense_(std::make_shared<DenseSets>()),
       span_(forces_span_plane(model)),
       tolerance_(tol::kMargin * model.length_scale) {
-  rows_.reserve(sets_.size());
-  cone_rows_.reserve(sets_.size());
-  for (const DependentSet& v : sets_) {
-    rows_.push_back(flat(v.torque));
-    cone_rows_.push_back(flat(v.cone_torque));
-  }
+  DependentRows rows = dependent_rows(model);
+  members_ = std::move(rows.members);
+  rows_ = std::move(rows.torque);
+  cone_rows_ = std::move(rows.cone);
+}
+
+std::size_t ClosureModel::set_count() const { return rows_.size(); }
+const SetMembers& ClosureModel::members(std::size_t k) const { return members_[k]; }
+
+const std::vector<DependentSet>& ClosureModel::sets() const {
+  std::call_once(dense_->once, [this] { dense_->sets = dependent_sets(model_); });
+  return dense_->sets;
 }
 
 ClosureModel::ClosureModel(const ClosureModel&) = default;

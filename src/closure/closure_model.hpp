@@ -18,6 +18,7 @@
 // compare it with tol::kMargin * L: within that band of zero the answer is
 // `critical`.
 
+#include <memory>
 #include <vector>
 
 #include "fcregions/closure.hpp"
@@ -27,6 +28,7 @@ namespace fcregions {
 // The minimal positively dependent sets and their torques T_v, stored flat
 // (internal types: src/dependent_sets.hpp).
 struct DependentSet;
+struct SetMembers;
 struct TorqueRow;
 
 // The grasp model with its minimal positively dependent sets and their
@@ -62,8 +64,14 @@ class ClosureModel {
   double best_cw(const std::vector<double>& t) const;
 
   const GraspModel& model() const { return model_; }
-  const std::vector<DependentSet>& sets() const { return sets_; }
-  const std::vector<TorqueRow>& torques() const { return rows_; }  // rows_[k] is sets()[k].torque
+  // The number of sets, and set k's members (indices into model().primitives).
+  std::size_t set_count() const;
+  const SetMembers& members(std::size_t k) const;
+  // The sets with their dense forms, in the same order (dependent_sets()):
+  // built on the first call (2 N doubles a set), for the tests and
+  // diagnostics; the library reads members() and the rows below.
+  const std::vector<DependentSet>& sets() const;
+  const std::vector<TorqueRow>& torques() const { return rows_; }  // rows_[k] is sets()[k].torque, flat
   // The same from the cone edges (sets()[k].cone_torque): a positive
   // multiple of each row without the rounding of cos phi, for the pair LP.
   const std::vector<TorqueRow>& cone_torques() const { return cone_rows_; }
@@ -71,9 +79,12 @@ class ClosureModel {
   double tolerance() const { return tolerance_; }  // tol::kMargin * L
 
  private:
+  struct DenseSets;  // sets(), built once (thread-safe); copies share it
+
   GraspModel model_;
-  std::vector<DependentSet> sets_;
+  std::vector<SetMembers> members_;
   std::vector<TorqueRow> rows_, cone_rows_;
+  std::shared_ptr<DenseSets> dense_;
   Closure span_;
   double tolerance_;
 };

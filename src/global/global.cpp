@@ -67,11 +67,10 @@ std::vector<Candidate> candidates(const PairLp& lp, std::size_t count, bool ccw,
 // (through both contacts) for an antiparallel pair.
 BoundingSet bounding_set(const Problem& problem, const ClosureModel& closure, std::size_t set,
                          const std::vector<double>& grasp, BoundingRole role) {
-  const DependentSet& v = closure.sets()[set];
   BoundingSet out;
   out.role = role;
   std::vector<Vec2> contacts, directions;
-  for (std::size_t m : v.members) {
+  for (std::size_t m : closure.members(set)) {
     const Primitive& p = closure.model().primitives[m];
     out.forces.push_back(label(p));
     contacts.push_back(problem.polygon.edge(problem.fingers[p.finger].edge).point_at(grasp[p.finger]));
@@ -95,9 +94,14 @@ BoundingSet bounding_set(const Problem& problem, const ClosureModel& closure, st
 
 }  // namespace
 
-bool within_one_subspace(const GraspModel& model, const DependentSet& v, const DependentSet& w) {
-  std::vector<std::size_t> forces = v.members;
-  for (std::size_t m : w.members)
+namespace {
+
+// Whether the union of two sets' members (ranges of primitive indices) is
+// within one subspace (within_one_subspace).
+template <class V, class W>
+bool members_within_one_subspace(const GraspModel& model, const V& v, const W& w) {
+  std::vector<std::size_t> forces(v.begin(), v.end());
+  for (std::size_t m : w)
     if (std::find(forces.begin(), forces.end(), m) == forces.end()) forces.push_back(m);
   if (forces.size() > 4) return false;
   GraspModel four = model;
@@ -106,22 +110,28 @@ bool within_one_subspace(const GraspModel& model, const DependentSet& v, const D
   return forces_span_plane(four) == Closure::fc;
 }
 
+}  // namespace
+
+bool within_one_subspace(const GraspModel& model, const DependentSet& v, const DependentSet& w) {
+  return members_within_one_subspace(model, v.members, w.members);
+}
+
 namespace {
 
 // The pairs of one order (its PairLp) whose box beats `incumbent`: the best
 // of them goes into `best`, and `incumbent` rises to its length.
 void search_order(const ClosureModel& closure, const PairLp& lp, GlobalScope scope, double& incumbent,
                   std::optional<GlobalOptimum>& best, GlobalStats& stats) {
-  const std::vector<DependentSet>& sets = closure.sets();
   if (lp.length_cap() <= incumbent) return;
-  const std::vector<Candidate> ccw = candidates(lp, sets.size(), true, incumbent);
-  const std::vector<Candidate> cw = candidates(lp, sets.size(), false, incumbent);
+  const std::vector<Candidate> ccw = candidates(lp, closure.set_count(), true, incumbent);
+  const std::vector<Candidate> cw = candidates(lp, closure.set_count(), false, incumbent);
   for (const Candidate& v : ccw) {
     if (v.bound <= incumbent) break;
     for (const Candidate& w : cw) {
       if (w.bound <= incumbent) break;
       if (w.set == v.set) continue;
-      if (scope == GlobalScope::single_subspace && !within_one_subspace(closure.model(), sets[v.set], sets[w.set]))
+      if (scope == GlobalScope::single_subspace && !members_within_one_subspace(closure.model(), closure.members(v.set),
+                                                                         closure.members(w.set)))
         continue;
       ++stats.pairs_solved;
       // The closed form bounds the pair's optimum (it is the optimum
@@ -181,7 +191,7 @@ std::optional<GlobalOptimum> global_optimum(const Problem& problem, const Closur
                                             const std::vector<Interval>& allowed, GlobalScope scope) {
   std::optional<GlobalOptimum> best;
   GlobalStats stats;
-  stats.sets = closure.sets().size();
+  stats.sets = closure.set_count();
   double incumbent = tol::kRegion * closure.model().length_scale;
   for (EdgeOrder& order : edge_orders(problem, allowed)) {
     ++stats.edge_orders;

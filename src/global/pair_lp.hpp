@@ -85,10 +85,10 @@ class PairLp {
   };
   // d T / d x_i in the frame, >= 0 by docs/theory.md section 3 (kappa = o cos phi);
   // max() only guards the rounding of cos phi for enormous friction. Looked
-  // up in the sets' dense forms: the closed form does it by finger.
+  // up by finger in the set's flat row: the closed form does it by finger.
   double frame(double coefficient) const { return std::max(0.0, orientation_ * coefficient); }
   double coefficient(std::size_t set, std::size_t finger) const {
-    return frame(closure_->sets()[set].cone_torque.coef[finger]);
+    return frame(closure_->cone_torques()[set].coefficient(finger));
   }
   // Whether a box keeps every chain's order, min_gap apart.
   bool keeps_order(const PairBox& box) const;

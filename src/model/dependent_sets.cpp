@@ -42,35 +42,156 @@ bool weights_of(const Vec2* f, std::size_t n, double* w) {
   return true;
 }
 
-// T_v from the members' cone edges (problem.hpp), a positive multiple of the
-// torque from unit forces: weights (1, |g_a| / |g_b|) for a pair (so (1, 1)
-// when both fingers have the same friction), the cross products of the
-// cone edges for a triple, and the whole form scaled by a power of two (no
-// rounding) so that its largest coefficient lies in [0.5, 1).
-AffineForm cone_torque(const GraspModel& model, const std::size_t* members, std::size_t count) {
-  const std::vector<Primitive>& prims = model.primitives;
-  double w[3] = {1.0, 1.0, 1.0};
+// The weights of T_v from the members' cone edges (problem.hpp), whose
+// torque is a positive multiple of the one from unit forces: (1, |g_a| / |g_b|)
+// for a pair (so (1, 1) when both fingers have the same friction), the
+// cross products of the cone edges for a triple.
+void cone_weights(const std::vector<Primitive>& prims, const std::size_t* members, std::size_t count, double* w) {
+  w[0] = w[1] = w[2] = 1.0;
   if (count == 2) {
     w[1] = prims[members[0]].cone_length / prims[members[1]].cone_length;
-  } else {
-    const Vec2 g[3] = {prims[members[0]].cone_edge, prims[members[1]].cone_edge, prims[members[2]].cone_edge};
-    for (std::size_t k = 0; k < 3; ++k) w[k] = accurate_cross(g[(k + 1) % 3], g[(k + 2) % 3]);
-    const double sign = w[0] > 0 ? 1.0 : -1.0;
-    for (double& x : w) x *= sign;
+    return;
   }
+  const Vec2 g[3] = {prims[members[0]].cone_edge, prims[members[1]].cone_edge, prims[members[2]].cone_edge};
+  for (std::size_t k = 0; k < 3; ++k) w[k] = accurate_cross(g[(k + 1) % 3], g[(k + 2) % 3]);
+  const double sign = w[0] > 0 ? 1.0 : -1.0;
+  for (std::size_t k = 0; k < 3; ++k) w[k] *= sign;
+}
+
+// The power of two (an exponent) that brings the largest |coefficient| into
+// [0.5, 1): scaling by it rounds nothing.
+template <class Range>
+int unit_exponent(const Range& coefficients) {
+  double largest = 0;
+  for (double c : coefficients) largest = std::max(largest, std::abs(c));
+  int exponent = 0;
+  std::frexp(largest, &exponent);
+  return exponent;
+}
+
+// T_v from the cone edges, scaled by unit_exponent: a positive multiple of
+// the torque from unit forces, exact on axis-parallel dyadic data.
+AffineForm cone_torque(const GraspModel& model, const std::size_t* members, std::size_t count) {
+  const std::vector<Primitive>& prims = model.primitives;
+  double w[3];
+  cone_weights(prims, members, count, w);
   AffineForm form{0.0, std::vector<double>(model.finger_count, 0.0)};
   for (std::size_t k = 0; k < count; ++k) {
     const Primitive& p = prims[members[k]];
     form.constant += w[k] * p.cone_tau0;
     form.coef[p.finger] += w[k] * model.orientation;
   }
-  double largest = 0;
-  for (double c : form.coef) largest = std::max(largest, std::abs(c));
-  int exponent = 0;
-  std::frexp(largest, &exponent);
+  const int exponent = unit_exponent(form.coef);
   form.constant = std::ldexp(form.constant, -exponent);
   for (double& c : form.coef) c = std::ldexp(c, -exponent);
   return form;
+}
+
+// The row with its zero coefficients' slots removed (unused slots hold
+// coefficient 0 and finger 0).
+TorqueRow drop_zero_slots(const TorqueRow& row) {
+  TorqueRow out;
+  out.constant = row.constant;
+  std::size_t slot = 0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (row.coef[k] == 0) continue;
+    out.coef[slot] = row.coef[k];
+    out.finger[slot++] = row.finger[k];
+  }
+  return out;
+}
+
+// The flat row of sum_k term[k] t[finger of member k] + constant, each
+// finger's terms summed in the members' order from 0, as the dense form
+// sums them; the members are increasing, so one finger's are consecutive.
+// A coefficient that sums to 0 gets no slot (as ClosureModel's rows had).
+TorqueRow flat_row(const std::vector<Primitive>& prims, const std::size_t* members, std::size_t count,
+                   double constant, const double* term) {
+  TorqueRow row;
+  row.constant = constant;
+  std::size_t slots = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    const auto finger = static_cast<std::uint32_t>(prims[members[k]].finger);
+    if (slots == 0 || row.finger[slots - 1] != finger) {
+      row.finger[slots] = finger;
+      row.coef[slots++] = 0.0;
+    }
+    row.coef[slots - 1] += term[k];
+  }
+  return drop_zero_slots(row);
+}
+
+// A set's T_v and its cone form as flat rows, the same numbers as the flat
+// forms of DependentSet::torque and cone_torque.
+void set_rows(const GraspModel& model, const std::size_t* members, std::size_t count, const double* weights,
+              TorqueRow& torque, TorqueRow& cone) {
+  const std::vector<Primitive>& prims = model.primitives;
+  double term[3], constant = 0.0;
+  for (std::size_t k = 0; k < count; ++k) {
+    constant += weights[k] * prims[members[k]].tau0;
+    term[k] = weights[k] * prims[members[k]].kappa;
+  }
+  torque = flat_row(prims, members, count, constant, term);
+  double w[3];
+  cone_weights(prims, members, count, w);
+  constant = 0.0;
+  for (std::size_t k = 0; k < count; ++k) {
+    constant += w[k] * prims[members[k]].cone_tau0;
+    term[k] = w[k] * model.orientation;
+  }
+  cone = flat_row(prims, members, count, constant, term);
+  const int exponent = unit_exponent(cone.coef);
+  cone.constant = std::ldexp(cone.constant, -exponent);
+  for (double& c : cone.coef) c = std::ldexp(c, -exponent);
+  cone = drop_zero_slots(cone);
+}
+
+// Which side of each other force every force lies on: side[x * n + y] is
+// the sign of f_x x f_y where its plain cross product is farther than
+// kSideSlack beyond tol::kAngle from 0, and 0 where it is within
+// kAngle - kSideSlack (then direction_sine, within a few ulps of it, is
+// within kAngle too: parallel lines). A triple is dependent only when the
+// sines of its cycle (b, c), (c, a), (a, b) have one strict sign, each
+// beyond kAngle (weights_of): one whose sides are not all one non-zero
+// sign cannot be, and is skipped before weights_of runs. The sets found are
+// weights_of's exactly; the sides only skip candidates it would reject.
+// kSideSlack: the plain cross product of two unit vectors is within a few
+// ulps of 1 (about 4.4e-16) of the accurate one; 1e-14 covers it 20 times.
+constexpr double kSideSlack = 1e-14;
+std::vector<std::int8_t> sides(const std::vector<Primitive>& prims) {
+  const std::size_t n = prims.size();
+  std::vector<std::int8_t> side(n * n, 0);
+  for (std::size_t x = 0; x < n; ++x)
+    for (std::size_t y = 0; y < n; ++y) {
+      const double c = cross(prims[x].force, prims[y].force);
+      if (std::abs(c) > tol::kAngle - kSideSlack) side[x * n + y] = c > 0 ? 1 : -1;
+    }
+  return side;
+}
+
+// Calls add(members, count, weights) for every minimal positively
+// dependent set, in lexicographic order of members (the pair {a, b}, then
+// the triples {a, b, c}).
+template <class Add>
+void for_each_set(const GraspModel& model, Add&& add) {
+  const auto& prims = model.primitives;
+  const std::size_t n = prims.size();
+  const std::vector<std::int8_t> side = sides(prims);
+  double weights[3];
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = a + 1; b < n; ++b) {
+      Vec2 forces[3] = {prims[a].force, prims[b].force, {}};
+      std::size_t members[3] = {a, b, 0};
+      if (weights_of(forces, 2, weights)) add(members, 2, weights);
+      const std::int8_t ab = side[a * n + b];
+      if (ab == 0) continue;
+      for (std::size_t c = b + 1; c < n; ++c) {
+        if (side[b * n + c] != ab || side[c * n + a] != ab) continue;
+        forces[2] = prims[c].force;
+        members[2] = c;
+        if (weights_of(forces, 3, weights)) add(members, 3, weights);
+      }
+    }
 }
 
 }  // namespace
@@ -83,17 +204,8 @@ std::vector<double> dependence_weights(const std::vector<Vec2>& f) {
 
 std::vector<DependentSet> dependent_sets(const GraspModel& model) {
   const auto& prims = model.primitives;
-  const std::size_t n = prims.size();
   std::vector<DependentSet> sets;
-  auto add = [&](std::initializer_list<std::size_t> candidate) {
-    std::size_t members[3], count = 0;
-    Vec2 forces[3];
-    for (std::size_t m : candidate) {
-      members[count] = m;
-      forces[count++] = prims[m].force;
-    }
-    double weights[3];
-    if (!weights_of(forces, count, weights)) return;
+  for_each_set(model, [&](const std::size_t* members, std::size_t count, const double* weights) {
     DependentSet set{std::vector<std::size_t>(members, members + count), std::vector<double>(weights, weights + count),
                      AffineForm{0.0, std::vector<double>(model.finger_count, 0.0)},
                      cone_torque(model, members, count)};
@@ -103,13 +215,22 @@ std::vector<DependentSet> dependent_sets(const GraspModel& model) {
       set.torque.coef[p.finger] += weights[k] * p.kappa;
     }
     sets.push_back(std::move(set));
-  };
-  for (std::size_t a = 0; a < n; ++a)
-    for (std::size_t b = a + 1; b < n; ++b) {
-      add({a, b});
-      for (std::size_t c = b + 1; c < n; ++c) add({a, b, c});
-    }
+  });
   return sets;
+}
+
+DependentRows dependent_rows(const GraspModel& model) {
+  DependentRows rows;
+  for_each_set(model, [&](const std::size_t* members, std::size_t count, const double* weights) {
+    SetMembers m;
+    for (std::size_t k = 0; k < count; ++k) m.index[k] = static_cast<std::uint32_t>(members[k]);
+    m.count = static_cast<std::uint32_t>(count);
+    rows.members.push_back(m);
+    rows.torque.emplace_back();
+    rows.cone.emplace_back();
+    set_rows(model, members, count, weights, rows.torque.back(), rows.cone.back());
+  });
+  return rows;
 }
 
 }  // namespace fcregions

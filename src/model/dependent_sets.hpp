@@ -71,4 +71,24 @@ struct TorqueRow {
 // lexicographic order of members (pairs and triples interleaved).
 std::vector<DependentSet> dependent_sets(const GraspModel& model);
 
+// A set's members stored flat (indices into GraspModel::primitives,
+// increasing): what the fast test, the certificate, growing and global read,
+// without the dense forms of DependentSet (2 N doubles a set: 89 MB of them
+// for the 87 360 sets of a 64-finger hand with friction).
+struct SetMembers {
+  std::array<std::uint32_t, 3> index{};
+  std::uint32_t count = 0;
+  const std::uint32_t* begin() const { return index.data(); }
+  const std::uint32_t* end() const { return index.data() + count; }
+};
+
+// The same sets, in the same order, flat: members(k), and torque[k] /
+// cone[k] equal to the flat forms of dependent_sets()[k].torque and
+// .cone_torque bit for bit (the same sums in the same order).
+struct DependentRows {
+  std::vector<SetMembers> members;
+  std::vector<TorqueRow> torque, cone;
+};
+DependentRows dependent_rows(const GraspModel& model);
+
 }  // namespace fcregions

@@ -27,21 +27,60 @@ double room(const Problem& problem, const std::vector<Interval>& box, std::size_
   return std::max(limit, 0.0);
 }
 
-// Largest move of finger i's coordinate in `corner` keeping
-// max_v T_v >= 0 (need = +1) or min_w T_w <= 0 (need = -1). A set within
-// the critical band counts as exactly 0 there: at an optimum the binding
-// set sits at 0 up to rounding, and a set that does not involve finger i
-// must still let it move.
-double torque_room(const ClosureModel& closure, const std::vector<double>& corner, std::size_t i, int need) {
-  double best = 0;
-  for (const TorqueRow& v : closure.torques()) {
-    const double value = need * v.at(corner);
-    if (value < -closure.tolerance()) continue;
-    const double slope = std::abs(v.coefficient(i));
-    best = std::max(best, slope == 0 ? kInf : std::max(value, 0.0) / slope);
+// The torques of every set at one corner of the box (the low corner for
+// need = +1, the high one for need = -1), times need, kept up to date as
+// the ends move: a move of finger i's end there changes only the sets that
+// use finger i, which are evaluated again on the new corner (the same
+// numbers a fresh pass gives). So a pass of growing reads each set a few
+// times, not once per finger's end.
+class CornerTorques {
+ public:
+  CornerTorques(const ClosureModel& closure, const std::vector<double>& corner, int need)
+      : closure_(closure), need_(need), using_(closure.model().finger_count) {
+    const std::vector<TorqueRow>& rows = closure.torques();
+    value_.resize(rows.size());
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      value_[k] = need * rows[k].at(corner);
+      alive_ += counts(value_[k]);
+      for (std::size_t slot = 0; slot < 3; ++slot)
+        if (rows[k].coef[slot] != 0) using_[rows[k].finger[slot]].push_back(k);
+    }
   }
-  return best;
-}
+
+  // Largest move of finger i's coordinate keeping max_v T_v >= 0
+  // (need = +1) or min_w T_w <= 0 (need = -1). A set within the critical
+  // band counts as exactly 0 there: at an optimum the binding set sits at 0
+  // up to rounding, and a set that does not involve finger i (slope 0: no
+  // limit) must still let it move.
+  double room(std::size_t i) const {
+    double best = 0;
+    std::size_t alive_using = 0;
+    for (std::size_t k : using_[i]) {
+      if (!counts(value_[k])) continue;
+      ++alive_using;
+      best = std::max(best, std::max(value_[k], 0.0) / std::abs(closure_.torques()[k].coefficient(i)));
+    }
+    return alive_ > alive_using ? kInf : best;
+  }
+
+  // Finger i's coordinate of the corner has moved: `corner` is the new one.
+  void moved(std::size_t i, const std::vector<double>& corner) {
+    for (std::size_t k : using_[i]) {
+      alive_ -= counts(value_[k]);
+      value_[k] = need_ * closure_.torques()[k].at(corner);
+      alive_ += counts(value_[k]);
+    }
+  }
+
+ private:
+  bool counts(double value) const { return !(value < -closure_.tolerance()); }
+
+  const ClosureModel& closure_;
+  int need_;
+  std::vector<double> value_;                  // need * T_k at the corner
+  std::vector<std::vector<std::size_t>> using_;  // by finger: the sets using it
+  std::size_t alive_ = 0;                      // sets that count (not below the band)
+};
 
 }  // namespace
 
@@ -49,13 +88,15 @@ std::vector<Interval> grow_regions(const Problem& problem, const ClosureModel& c
                                    std::vector<Interval> box) {
   if (closure.forces_span() != Closure::fc) return box;
   const int o = closure.model().orientation;
+  CornerTorques low(closure, closure.low_corner(box), +1), high(closure, closure.high_corner(box), -1);
   for (std::size_t i = 0; i < box.size(); ++i) {
     // The low corner holds finger i's lower end when o = +1, its upper end otherwise.
     for (int need : {+1, -1}) {
       const int direction = need * -o;  // outwards from the box at that end
-      const std::vector<double> corner = need > 0 ? closure.low_corner(box) : closure.high_corner(box);
-      const double step = std::min(room(problem, box, i, direction), torque_room(closure, corner, i, need));
+      CornerTorques& torques = need > 0 ? low : high;
+      const double step = std::min(room(problem, box, i, direction), torques.room(i));
       (direction < 0 ? box[i].lo : box[i].hi) += direction * step;
+      torques.moved(i, need > 0 ? closure.low_corner(box) : closure.high_corner(box));
     }
   }
   return box;
