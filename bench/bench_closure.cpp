@@ -91,7 +91,7 @@ void register_benchmarks() {
     for (const auto* set : {&grasps.fc, &grasps.not_fc})
       for (const Grasp& t : *set) agree += test::hull_force_closure(*model, t) == (set == &grasps.fc);
     agree /= static_cast<double>(grasps.fc.size() + grasps.not_fc.size());
-    const double sets = static_cast<double>(closure->sets().size());
+    const double sets = static_cast<double>(closure->set_count());
     for (const auto& [cls, grasp_list] : {std::pair{"fc", grasps.fc}, std::pair{"not_fc", grasps.not_fc}}) {
       const auto& list = grasp_list;  // a lambda cannot capture a structured binding before C++20 (clang refuses)
       const std::string tail = std::string(cls) + "/" + in.tag();

@@ -94,7 +94,7 @@ void register_phases(const Instance& in, const Result& global) {
     for (auto _ : s) benchmark::DoNotOptimize(build_grasp_model(p).primitives.data());
   });
   add("sets", [model](benchmark::State& s) {
-    for (auto _ : s) benchmark::DoNotOptimize(ClosureModel(model).sets().data());
+    for (auto _ : s) benchmark::DoNotOptimize(ClosureModel(model).set_count());
   });
   const auto closure = std::make_shared<const ClosureModel>(model);
   add("bounds", [closure, allowed, order = first_order(p), gap = p.min_gap](benchmark::State& s) {

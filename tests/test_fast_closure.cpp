@@ -298,3 +298,57 @@ TEST_CASE("the weights of a nearly collinear dependent triple keep their relativ
   }
   WARN("largest relative weight error: " << worst);
 }
+
+namespace {
+
+// Every pair and triple of primitives, in lexicographic order, that
+// dependence_weights accepts: the enumeration without the side signs that
+// let ClosureModel skip candidates.
+std::vector<std::vector<std::size_t>> every_dependent_set(const GraspModel& model) {
+  std::vector<std::vector<std::size_t>> out;
+  const auto& prims = model.primitives;
+  for (std::size_t a = 0; a < prims.size(); ++a)
+    for (std::size_t b = a + 1; b < prims.size(); ++b) {
+      if (!dependence_weights({prims[a].force, prims[b].force}).empty()) out.push_back({a, b});
+      for (std::size_t c = b + 1; c < prims.size(); ++c)
+        if (!dependence_weights({prims[a].force, prims[b].force, prims[c].force}).empty()) out.push_back({a, b, c});
+    }
+  return out;
+}
+
+// The flat sets of `closure` against the brute-force list and the dense
+// forms of dependent_sets(), bit for bit.
+void check_flat_sets(const Problem& p) {
+  const GraspModel model = build_grasp_model(p);
+  const ClosureModel closure(model);
+  const std::vector<std::vector<std::size_t>> expected = every_dependent_set(model);
+  INFO(describe(p, {}));
+  REQUIRE(closure.set_count() == expected.size());
+  const std::vector<DependentSet>& dense = closure.sets();
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    const SetMembers& m = closure.members(k);
+    CHECK(std::vector<std::size_t>(m.begin(), m.end()) == expected[k]);
+    CHECK(dense[k].members == expected[k]);
+    CHECK(closure.torques()[k].constant == dense[k].torque.constant);
+    CHECK(closure.cone_torques()[k].constant == dense[k].cone_torque.constant);
+    for (std::size_t i = 0; i < model.finger_count; ++i) {
+      CHECK(closure.torques()[k].coefficient(i) == dense[k].torque.coef[i]);
+      CHECK(closure.cone_torques()[k].coefficient(i) == dense[k].cone_torque.coef[i]);
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("the flat dependent sets are every pair and triple the exact test accepts, with the dense forms' torques") {
+  // Random, degenerate (parallel and antiparallel forces, mu = tan(pi/n))
+  // and tilted-square problems on both sides of tol::kAngle: the side
+  // signs skip only candidates the exact test rejects.
+  Rng rng(321);
+  for (int k = 0; k < cases(40); ++k) check_flat_sets(sweep_problem(rng, k));
+  for (int k = 0; k < cases(20); ++k) check_flat_sets(degenerate_problem(rng, 3 + k % 4, k % 2 == 1));
+  for (double eps : {0.0, 1e-14, 9.9e-13, 1e-12, 1.01e-12, 3e-12, 1e-8})
+    check_flat_sets(Problem{"tilted-square", Polygon({{0, 0}, {1, 0}, {1 + eps, 1}, {0, 1}}), Vec2(0.5, 0.5), 0.5,
+                            {Finger{1, {}, {}, {}, {}}, Finger{3, {}, {}, {}, {}}, Finger{0, {}, {}, {}, {}}},
+                            0.0, std::nullopt});
+}

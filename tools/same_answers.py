@@ -11,6 +11,10 @@ summary; exits 1 when any answer differs.
   /usr/bin/python3 tools/same_answers.py OLD_BINARY NEW_BINARY [--jobs N]
 
 Use it around a change that must not change any answer (a refactoring).
+With --ties, a result whose regions differ but whose status, certified
+flag (true), min_length and quality epsilon are the same to the last bit
+counts as a tie broken differently (printed "tie", not a failure): for a
+change of the order in which equal candidates are visited.
 """
 import argparse
 import concurrent.futures
@@ -45,7 +49,13 @@ def user_fields(result):
             "regions": regions, "min_length": result.get("min_length"), "quality": result.get("quality")}
 
 
-def compare(problem, old, new):
+def tie(x, y):
+    """Whether two results are certified boxes of the same min length and quality, to the bit."""
+    fields = lambda r: (r.get("status"), r.get("certified"), r.get("min_length"), (r.get("quality") or {}).get("epsilon"))
+    return x.get("certified") is True and fields(x) == fields(y)
+
+
+def compare(problem, old, new, ties=False):
     with tempfile.TemporaryDirectory() as tmp:
         a = solve(old, problem, pathlib.Path(tmp, "a.json"))
         b = solve(new, problem, pathlib.Path(tmp, "b.json"))
@@ -58,13 +68,17 @@ def compare(problem, old, new):
     rb = b[1] if isinstance(b[1], list) else [b[1]]
     if len(ra) != len(rb):
         return name, f"{len(ra)} results -> {len(rb)}"
+    tied = []
     for x, y in zip(ra, rb):
+        if ties and without_timings(x) != without_timings(y) and tie(x, y):
+            tied.append(x.get("method"))
+            continue
         if user_fields(x) != user_fields(y):
             return name, f"{x.get('method')}: {user_fields(x)} -> {user_fields(y)}"
         if without_timings(x) != without_timings(y):
             keys = sorted(k for k in set(x) | set(y) if without_timings(x.get(k)) != without_timings(y.get(k)))
             return name, f"{x.get('method')}: other fields differ: {', '.join(keys)}"
-    return name, None
+    return name, (None if not tied else "tie: " + ", ".join(tied))
 
 
 def main():
@@ -72,14 +86,19 @@ def main():
     parser.add_argument("old")
     parser.add_argument("new")
     parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--ties", action="store_true", help="accept certified results of equal min length")
     args = parser.parse_args()
     problems = sorted(p for p in (ROOT / "problems").rglob("*.json"))
-    differ = 0
+    differ = tied = 0
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
-        for name, why in pool.map(lambda p: compare(p, args.old, args.new), problems):
-            print(f"{'same' if why is None else 'DIFFERS'}  {name}" + ("" if why is None else f": {why}"), flush=True)
-            differ += why is not None
-    print(f"{len(problems) - differ} of {len(problems)} problems: the same answers, to the last bit"
+        for name, why in pool.map(lambda p: compare(p, args.old, args.new, args.ties), problems):
+            is_tie = why is not None and why.startswith("tie: ")
+            label = "same" if why is None else "tie" if is_tie else "DIFFERS"
+            print(f"{label}  {name}" + ("" if why is None else f": {why}"), flush=True)
+            differ += why is not None and not is_tie
+            tied += is_tie
+    print(f"{len(problems) - differ - tied} of {len(problems)} problems: the same answers, to the last bit"
+          + (f"; {tied} ties broken differently (certified, same min length and quality)" if tied else "")
           + ("" if not differ else f"; {differ} differ"))
     return 1 if differ else 0
 

@@ -50,16 +50,52 @@ struct Candidate {
   double bound;
 };
 
-// Sets whose bound beats `floor`, best first.
-std::vector<Candidate> candidates(const PairLp& lp, std::size_t count, bool ccw, double floor) {
-  std::vector<Candidate> out;
-  for (std::size_t k = 0; k < count; ++k) {
-    const double bound = ccw ? lp.ccw_bound(k) : lp.cw_bound(k);
-    if (bound > floor) out.push_back({k, bound});
+// The sets whose bound beats `floor`, best first (equal bounds by index),
+// made on demand: a heap of them, O(D), from which the k-th best is popped
+// only when a loop reads that far. The loops of search_order stop at the
+// first bound that does not beat the incumbent (docs/theory.md section 8),
+// usually after a few sets: sorting all D of them (O(D log D), 87 360 at
+// N = 64) was most of global_optimum's time.
+class BoundOrder {
+  // Pops after which the rest is sorted in one go: with chains (no
+  // dominated sets, section 8 step 3) the w loop can read thousands of
+  // sets, and a pop costs more than its share of a sort.
+  static constexpr std::size_t kPopsBeforeSort = 256;
+
+ public:
+  BoundOrder(const PairLp& lp, std::size_t count, bool ccw, double floor) {
+    for (std::size_t k = 0; k < count; ++k) {
+      const double bound = ccw ? lp.ccw_bound(k) : lp.cw_bound(k);
+      if (bound > floor) heap_.push_back({k, bound});
+    }
+    std::make_heap(heap_.begin(), heap_.end(), worse);
   }
-  std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.bound > b.bound; });
-  return out;
-}
+
+  // The k-th best (from 0), nothing past the last.
+  std::optional<Candidate> at(std::size_t k) {
+    while (sorted_.size() <= k && !heap_.empty()) {
+      if (sorted_.size() >= kPopsBeforeSort) {  // a long read: sort the rest at once
+        std::sort(heap_.begin(), heap_.end(), [](const Candidate& a, const Candidate& b) { return worse(b, a); });
+        sorted_.insert(sorted_.end(), heap_.begin(), heap_.end());
+        heap_.clear();
+        break;
+      }
+      std::pop_heap(heap_.begin(), heap_.end(), worse);
+      sorted_.push_back(heap_.back());
+      heap_.pop_back();
+    }
+    if (k < sorted_.size()) return sorted_[k];
+    return std::nullopt;
+  }
+
+ private:
+  // A strict total order: a lower bound, or an equal one and a later set.
+  static bool worse(const Candidate& a, const Candidate& b) {
+    return a.bound < b.bound || (a.bound == b.bound && a.set > b.set);
+  }
+
+  std::vector<Candidate> heap_, sorted_;
+};
 
 // One bounding set at a corner grasp: its forces, its torque there, and
 // where its lines of action meet (exactly when the torque is 0): a point for
@@ -123,15 +159,16 @@ namespace {
 void search_order(const ClosureModel& closure, const PairLp& lp, GlobalScope scope, double& incumbent,
                   std::optional<GlobalOptimum>& best, GlobalStats& stats) {
   if (lp.length_cap() <= incumbent) return;
-  const std::vector<Candidate> ccw = candidates(lp, closure.set_count(), true, incumbent);
-  const std::vector<Candidate> cw = candidates(lp, closure.set_count(), false, incumbent);
-  for (const Candidate& v : ccw) {
-    if (v.bound <= incumbent) break;
-    for (const Candidate& w : cw) {
-      if (w.bound <= incumbent) break;
-      if (w.set == v.set) continue;
-      if (scope == GlobalScope::single_subspace && !members_within_one_subspace(closure.model(), closure.members(v.set),
-                                                                         closure.members(w.set)))
+  BoundOrder ccw(lp, closure.set_count(), true, incumbent), cw(lp, closure.set_count(), false, incumbent);
+  for (std::size_t i = 0;; ++i) {
+    const std::optional<Candidate> v = ccw.at(i);
+    if (!v || v->bound <= incumbent) break;
+    for (std::size_t j = 0;; ++j) {
+      const std::optional<Candidate> w = cw.at(j);
+      if (!w || w->bound <= incumbent) break;
+      if (w->set == v->set) continue;
+      if (scope == GlobalScope::single_subspace &&
+          !members_within_one_subspace(closure.model(), closure.members(v->set), closure.members(w->set)))
         continue;
       ++stats.pairs_solved;
       // The closed form bounds the pair's optimum (it is the optimum
@@ -140,18 +177,18 @@ void search_order(const ClosureModel& closure, const PairLp& lp, GlobalScope sco
       // solved, and the incumbent rises only to a length that a box attains.
       const double tie =
           lp.has_order_constraints() ? kPairTieUlps * std::numeric_limits<double>::epsilon() / 2 * incumbent : 0.0;
-      if (lp.closed_form(v.set, w.set) > incumbent + tie) {
-        std::optional<PairBox> box = lp.solve(v.set, w.set);
+      if (lp.closed_form(v->set, w->set) > incumbent + tie) {
+        std::optional<PairBox> box = lp.solve(v->set, w->set);
         // Without a box, the pair ran the simplex exactly when it has order constraints.
         stats.simplex_solves += box ? box->by_simplex : lp.has_order_constraints();
         if (box && box->length > incumbent) {
           incumbent = box->length;
-          best = GlobalOptimum{std::move(*box), v.set, w.set, {}};
+          best = GlobalOptimum{std::move(*box), v->set, w->set, {}};
         }
       }
       // Without order constraints and without a common finger, the pair's
       // optimum is min(v.bound, w.bound), which no later w can beat.
-      if (!lp.has_order_constraints() && lp.disjoint(v.set, w.set)) break;
+      if (!lp.has_order_constraints() && lp.disjoint(v->set, w->set)) break;
     }
   }
 }
