@@ -33,16 +33,12 @@ std::vector<EdgeOrder> edge_orders(const Problem& problem, const std::vector<Int
   if (!shared) return {{}};
   std::vector<std::size_t> edges;
   for (const Finger& finger : f) edges.push_back(finger.edge);
-  std::vector<EdgeOrder> orders = same_edge_orders(edges);
-  auto redundant = [&](const EdgeOrder& order) {
-    for (const std::vector<std::size_t>& chain : order)
-      for (std::size_t a = 0; a < chain.size(); ++a)
-        for (std::size_t b = a + 1; b < chain.size(); ++b)
-          if (chain[a] > chain[b] && interchangeable(problem, allowed, chain[a], chain[b])) return true;
-    return false;
-  };
-  orders.erase(std::remove_if(orders.begin(), orders.end(), redundant), orders.end());
-  return orders;
+  return same_edge_orders(edges, [&](const std::vector<std::size_t>& chain) {
+    for (std::size_t a = 0; a < chain.size(); ++a)
+      for (std::size_t b = a + 1; b < chain.size(); ++b)
+        if (chain[a] > chain[b] && interchangeable(problem, allowed, chain[a], chain[b])) return false;
+    return true;
+  });
 }
 
 struct Candidate {

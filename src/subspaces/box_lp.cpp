@@ -71,10 +71,16 @@ EdgeOrder same_edge_groups(const std::vector<std::size_t>& edges) {
 }
 
 std::vector<EdgeOrder> same_edge_orders(const std::vector<std::size_t>& edges) {
+  return same_edge_orders(edges, [](const std::vector<std::size_t>&) { return true; });
+}
+
+std::vector<EdgeOrder> same_edge_orders(const std::vector<std::size_t>& edges,
+                                        const std::function<bool(const std::vector<std::size_t>&)>& keep) {
   std::vector<EdgeOrder> orders{{}};
   for (std::vector<std::size_t> group : same_edge_groups(edges)) {
     std::vector<EdgeOrder> next;
     do {
+      if (!keep(group)) continue;
       for (EdgeOrder order : orders) {
         order.push_back(group);
         next.push_back(std::move(order));

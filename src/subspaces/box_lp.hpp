@@ -23,6 +23,7 @@
 // the best of them. Lengths are scaled by the length scale L inside, so
 // every coefficient GLPK sees is of order one.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,6 +43,12 @@ EdgeOrder same_edge_groups(const std::vector<std::size_t>& edges);
 // Every EdgeOrder: the product over shared edges of all orders of their
 // fingers. One empty order when no edge is shared.
 std::vector<EdgeOrder> same_edge_orders(const std::vector<std::size_t>& edges);
+// The same, keeping only the orders of which every chain passes `keep`, in
+// the same order as the filtered list: the chains are filtered edge by
+// edge, so the product never holds an order that is dropped (2^16 of them,
+// one kept, for 16 edges of two interchangeable fingers).
+std::vector<EdgeOrder> same_edge_orders(const std::vector<std::size_t>& edges,
+                                        const std::function<bool(const std::vector<std::size_t>&)>& keep);
 
 // The largest common length z of regions laid along one edge in `chain`
 // order, each inside its finger's interval of `within` (increasing along the
