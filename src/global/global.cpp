@@ -60,6 +60,7 @@ class BoundOrder {
 
  public:
   BoundOrder(const PairLp& lp, std::size_t count, bool ccw, double floor) {
+    heap_.reserve(count);
     for (std::size_t k = 0; k < count; ++k) {
       const double bound = ccw ? lp.ccw_bound(k) : lp.cw_bound(k);
       if (bound > floor) heap_.push_back({k, bound});

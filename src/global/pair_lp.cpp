@@ -38,6 +38,9 @@ PairLp::PairLp(const ClosureModel& closure, const std::vector<Interval>& allowed
     cap_ = std::min(cap_, chain_capacity(in_frame, chain, gap_));
     chains_.push_back(std::move(chain));
   }
+  rows_.reserve(closure.cone_torques().size());
+  ccw_bound_.reserve(closure.cone_torques().size());
+  cw_bound_.reserve(closure.cone_torques().size());
   for (const TorqueRow& r : closure.cone_torques()) {
     FrameRow f{r, 0.0, 0.0};
     for (double& c : f.row.coef) {

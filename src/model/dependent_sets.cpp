@@ -221,6 +221,15 @@ std::vector<DependentSet> dependent_sets(const GraspModel& model) {
 
 DependentRows dependent_rows(const GraspModel& model) {
   DependentRows rows;
+  // Room for about as many sets as the binding instances have (a quarter
+  // of the triples: 87 360 of 341 376 at 128 forces), so the rows are not
+  // moved as they grow (a fifth of the constructor's time, measured); at
+  // most 2^18 sets' room (29 MB) ahead, whatever the hand.
+  const std::size_t n = model.primitives.size();
+  const std::size_t expected = std::min<std::size_t>(n * n * n / 24 + n, std::size_t{1} << 18);
+  rows.members.reserve(expected);
+  rows.torque.reserve(expected);
+  rows.cone.reserve(expected);
   for_each_set(model, [&](const std::size_t* members, std::size_t count, const double* weights) {
     SetMembers m;
     for (std::size_t k = 0; k < count; ++k) m.index[k] = static_cast<std::uint32_t>(members[k]);
