@@ -444,7 +444,8 @@ def main():
            "## The paper's methods\n", methods_section(runs),
            "## Grasp quality and thresholds\n", quality_section(runs),
            "## Grasp library\n", library_section(runs, cores)]
-    results.write_text("\n".join(out) + kept_section(results, "Library formats") + kept_section(results, "HTML report"))
+    results.write_text("\n".join(out) + kept_section(results, "Library formats") + kept_section(results, "HTML report")
+                       + kept_section(results, "global at scale (issue 32)"))
     print(readme_table(runs, header, cores))
 
 
