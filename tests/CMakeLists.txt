@@ -59,6 +59,7 @@ add_executable(fcregions_tests
   test_kinematic_limits.cpp
   test_hand.cpp
   test_quality_regions.cpp
+  test_quality_exact.cpp
   test_tradeoff.cpp
   test_tolerance_boundaries.cpp
   test_field_typos.cpp

@@ -72,6 +72,7 @@ json to_json(const Result& result, const Problem& problem) {
     j["threshold"] = {{"min_quality", result.threshold->min_quality},
                       {"regions", to_string(result.threshold->made)},
                       {"cuts", result.threshold->cuts}};
+  if (result.threshold && result.threshold->nodes > 0) j["threshold"]["nodes"] = result.threshold->nodes;
   if (result.faces) {
     const FaceSearch& f = *result.faces;
     j["faces"] = {{"edge_combinations", f.edge_combinations}, {"solved", f.solved}};
@@ -151,6 +152,10 @@ ThresholdRegions parse_threshold(const json& j) {
   const auto cuts = j.find("cuts");
   if (cuts == j.end() || !cuts->is_number_unsigned()) throw InputError("threshold.cuts", "must be an integer >= 0");
   t.cuts = cuts->get<std::size_t>();
+  if (const auto nodes = j.find("nodes"); nodes != j.end()) {
+    if (!nodes->is_number_unsigned()) throw InputError("threshold.nodes", "must be an integer >= 0");
+    t.nodes = nodes->get<std::size_t>();
+  }
   return t;
 }
 
@@ -212,7 +217,7 @@ void check_result_fields(const json& j, const std::vector<std::string>& extra) {
   static const std::pair<const char*, std::vector<std::string>> objects[] = {
       {"quality", {"epsilon", "grasp", "direction", "torque_scale"}},
       {"bounds", {"lower", "upper", "gap", "upper_is"}},
-      {"threshold", {"min_quality", "regions", "cuts"}},
+      {"threshold", {"min_quality", "regions", "cuts", "nodes"}},
       {"refusal", {"count", "value", "limit"}},
       {"faces", {"edge_combinations", "solved", "seed_edges", "seed_min_length", "piece_combinations"}}};
   for (const auto& [key, names] : objects)

@@ -7,6 +7,7 @@
 #include "global/global.hpp"
 #include "methods/heuristic.hpp"
 #include "methods/optimize.hpp"
+#include "pipeline/dispatch.hpp"
 #include "subspaces/grow.hpp"
 
 namespace fcregions {
@@ -55,8 +56,8 @@ Seeds global_seeds(const SolveContext& context) { return Seeds{run_optimize(cont
 
 std::optional<MethodOutcome> threshold_seed(Method method, const Problem& problem, const ClosureModel& closure,
                                             const std::vector<Interval>& allowed, bool kinematic) {
-  if (method != Method::global || kinematic) return std::nullopt;
-  return run_optimize(SolveContext{problem, closure, allowed});
+  if (method != Method::global) return std::nullopt;
+  return run_on_problem(Method::optimize, problem, closure, allowed, kinematic);
 }
 
 }  // namespace fcregions

@@ -50,8 +50,9 @@ MethodOutcome longer_of(const Problem& problem, const ClosureModel& closure, boo
 // global's seeds on a context: optimize's and the heuristic's answers there.
 Seeds global_seeds(const SolveContext& context);
 
-// The outcome the threshold stage also starts from: optimize's, for global
-// without kinematic limits; nothing otherwise.
+// The outcome the threshold stage also starts from: optimize's for global
+// (with kinematic limits, over their combinations, as solve() runs it), so
+// that global never ends below optimize; nothing otherwise.
 std::optional<MethodOutcome> threshold_seed(Method method, const Problem& problem, const ClosureModel& closure,
                                             const std::vector<Interval>& allowed, bool kinematic);
 

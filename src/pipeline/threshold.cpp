@@ -4,6 +4,7 @@
 
 #include "base/number_text.hpp"
 #include "base/tolerance.hpp"
+#include "pipeline/threshold_exact.hpp"
 #include "pipeline/threshold_refine.hpp"
 #include "pipeline/threshold_search.hpp"
 #include "pipeline/threshold_starts.hpp"
@@ -19,10 +20,11 @@ namespace {
 std::optional<std::vector<Interval>> longest_grown(const ThresholdSearch& search, Method method, bool kinematic,
                                                    ThresholdStarts& starts, ThresholdRegions::Made& made_best) {
   std::optional<std::vector<Interval>> best;
+  (void)kinematic;
   for (auto& [b, made] : starts.found) {
-    if (!kinematic) b = search.grow(b);
+    b = search.grow(b);
     // Refined by the facets that bind, and grown again (optimize, global).
-    if ((method == Method::optimize || method == Method::global) && !kinematic) {
+    if (method == Method::optimize || method == Method::global) {
       const std::vector<Interval> refined = search.grow(refine(search, b));
       if (tol::longer(min_length(refined), min_length(b), search.frame().length_scale())) {
         b = refined;
@@ -35,6 +37,21 @@ std::optional<std::vector<Interval>> longest_grown(const ThresholdSearch& search
     }
   }
   return best;
+}
+
+// Global's exact stage (threshold_exact.hpp) from the best box so far: its
+// box when longer (grown), its bound when lower.
+void close_bracket(const ThresholdSearch& search, std::optional<std::vector<Interval>>& best, ThresholdOutcome& out) {
+  const bool kept = best && search.keeps(*best);
+  const ExactThreshold exact = exact_threshold(search, kept ? min_length(*best) : 0.0);
+  out.record.nodes = exact.nodes;
+  if (exact.box && (!kept || min_length(*exact.box) > min_length(*best))) {
+    const std::vector<Interval> grown = search.grow(*exact.box);
+    best = search.keeps(grown) ? grown : *exact.box;
+    out.record.made = ThresholdRegions::Made::improved;
+  }
+  out.upper = std::min(out.upper.value_or(exact.upper), exact.upper);
+  out.record.closed = exact.closed;
 }
 
 }  // namespace
@@ -58,10 +75,11 @@ ThresholdOutcome meet_threshold(const Problem& problem, const ClosureModel& clos
     return out;
   }
   ThresholdStarts starts = threshold_starts(search, method, outcome, kinematic, also, out);
-  const std::optional<std::vector<Interval>> best = longest_grown(search, method, kinematic, starts, out.record.made);
+  std::optional<std::vector<Interval>> best = longest_grown(search, method, kinematic, starts, out.record.made);
+  if (method == Method::global) close_bracket(search, best, out);
   // Optimal when the bracket has closed to the resolution of every length
   // check (tolerance.hpp: kConstraint).
-  if (best && out.upper && !tol::longer(*out.upper, min_length(*best), frame.length_scale()))
+  if (best && out.upper && (out.record.closed || !tol::longer(*out.upper, min_length(*best), frame.length_scale())))
     out.record.made = ThresholdRegions::Made::optimal;
   if (!best || !tol::is_region(min_length(*best), frame.length_scale()) || !search.keeps(*best)) {
     out.reason = "no regions of positive length whose every grasp has quality " + exact_number(q) +

@@ -8,6 +8,7 @@
 
 #include "constraints/constraints.hpp"
 #include "methods/method.hpp"
+#include "pipeline/hand_limits.hpp"
 #include "solvers/nlopt_program.hpp"
 
 namespace fcregions {
@@ -32,6 +33,9 @@ std::vector<double> cobyla(const Objective& f, const Objective& g, std::vector<d
 
 }  // namespace
 
+ThresholdSearch::ThresholdSearch(const Problem& problem, const QualityFrame& frame)
+    : problem_(&problem), frame_(&frame), kinematic_(hand_limits::active(problem)) {}
+
 bool ThresholdSearch::keeps(const std::vector<Interval>& box) const {
   return !constraint_violation(*problem_, box) && frame_->keeps(frame_->low(box), frame_->high(box));
 }
@@ -49,7 +53,12 @@ double ThresholdSearch::length_at(const std::vector<double>& a, const EdgeOrder&
   };
   const double at0 = frame_->down(a).value;
   if (at0 < q) return (at0 - q) * frame_->length_scale();
-  const double t = smallest_keeping([&](double s) { return frame_->down(b(cap - s)).value >= q; }, 0.0, cap);
+  // The box [a, a + z] grows with z: its quality and every constraint can
+  // only break once (annulus pieces and distance limits included).
+  auto holds = [&](double z) {
+    return frame_->down(b(z)).value >= q && (!kinematic_ || !constraint_violation(*problem_, frame_->box(a, b(z))));
+  };
+  const double t = smallest_keeping([&](double s) { return holds(cap - s); }, 0.0, cap);
   return cap - t;
 }
 

@@ -18,7 +18,7 @@ using EdgeOrder = std::vector<std::pair<std::size_t, std::size_t>>;
 
 class ThresholdSearch {
  public:
-  ThresholdSearch(const Problem& problem, const QualityFrame& frame) : problem_(&problem), frame_(&frame) {}
+  ThresholdSearch(const Problem& problem, const QualityFrame& frame);
 
   const Problem& problem() const { return *problem_; }
   const QualityFrame& frame() const { return *frame_; }
@@ -28,7 +28,8 @@ class ThresholdSearch {
 
   // The longest z for the low corner a: within the allowed intervals, the
   // order of the fingers sharing an edge (as in `order`, min_gap apart),
-  // and c_down(a + z) >= q; negative when no z >= 0 qualifies, by how far.
+  // c_down(a + z) >= q and the annulus pieces and distance limits;
+  // negative when no z >= 0 qualifies, by how far.
   double length_at(const std::vector<double>& a, const EdgeOrder& order) const;
 
   // From a box that keeps q: NLopt over the low corner a, maximising
@@ -46,6 +47,7 @@ class ThresholdSearch {
  private:
   const Problem* problem_;
   const QualityFrame* frame_;
+  bool kinematic_;  // annuli or distance limits (hand_limits::active): length_at checks them too
 };
 
 }  // namespace fcregions

@@ -122,7 +122,7 @@ void add_bounded(const ThresholdSearch& search, const MethodOutcome& outcome, bo
   });
   const QualityBound bound =
       bound_min_length(search.frame(), starts.floor, {longest == starts.found.end() ? box : longest->first},
-                       [&](const std::vector<Interval>& b) { return !kinematic && search.keeps(b); });
+                       [&](const std::vector<Interval>& b) { return search.keeps(b); });
   out.record.cuts = bound.cuts;
   out.upper = std::min(kinematic ? outcome.unfitted : min_length(box), bound.upper);
   if (bound.found && min_length(*bound.found) > starts.floor) add(starts, *bound.found, ThresholdRegions::Made::improved);
@@ -137,8 +137,7 @@ ThresholdStarts threshold_starts(const ThresholdSearch& search, Method method, c
   std::vector<const MethodOutcome*> outcomes{&outcome};
   if (also && also->box) outcomes.push_back(also);
   const std::vector<std::vector<Interval>> shrunk = add_shrunk(search, outcomes, starts);
-  if ((method == Method::optimize || method == Method::global) && !kinematic)
-    add_improved(search, shrunk, outcomes, starts);
+  if (method == Method::optimize || method == Method::global) add_improved(search, shrunk, outcomes, starts);
   if (method == Method::global) add_bounded(search, outcome, kinematic, starts, out);
   return starts;
 }

@@ -29,6 +29,7 @@ class QualityFrame {
   std::size_t size() const { return lo_.size(); }
   double threshold() const { return q_; }
   double length_scale() const { return closure_->model().length_scale; }
+  const ClosureModel& closure() const { return *closure_; }
   // Finger i's allowed interval in the frame.
   double lo(std::size_t i) const { return lo_[i]; }
   double hi(std::size_t i) const { return hi_[i]; }

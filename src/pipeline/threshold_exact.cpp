@@ -1,0 +1,206 @@
+#include "pipeline/threshold_exact.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <queue>
+
+#include "base/tolerance.hpp"
+#include "geometry/kinematics.hpp"
+
+namespace fcregions {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Halvings of the bisection for a node's bound: 2^-60 of a length is below
+// its rounding.
+constexpr int kBoundSteps = 60;
+
+struct Node {
+  double ub;
+  std::vector<double> p, q;  // the node's low corners: P <= A <= Q
+  std::vector<bool> deciding;  // the fingers of the facets and caps that decide ub
+  bool operator<(const Node& other) const { return ub < other.ub; }
+};
+
+class Exact {
+ public:
+  explicit Exact(const ThresholdSearch& search)
+      : search_(search), frame_(search.frame()), problem_(search.problem()), q_(frame_.threshold()),
+        n_(frame_.size()), o_(frame_.closure().model().orientation),
+        slack_(tol::kConstraint * frame_.length_scale()) {
+    for (std::size_t i = 0; i < n_; ++i) {
+      std::vector<std::pair<double, double>> pieces;
+      for (const Interval& r : problem_.allowed_pieces(i))
+        pieces.push_back(o_ > 0 ? std::pair{r.lo, r.hi} : std::pair{-r.hi, -r.lo});
+      pieces_.push_back(std::move(pieces));
+    }
+  }
+
+  ExactThreshold run(double incumbent, std::size_t budget) {
+    ExactThreshold out;
+    out.lower = incumbent;
+    std::vector<double> lo, hi;
+    for (std::size_t i = 0; i < n_; ++i) lo.push_back(frame_.lo(i)), hi.push_back(frame_.hi(i));
+    std::priority_queue<Node> open;
+    push(open, bound(lo, hi), out);
+    while (!open.empty() && !closed(open.top().ub, out.lower)) {
+      if (out.nodes >= budget) break;
+      Node node = open.top();
+      open.pop();
+      ++out.nodes;
+      consider(node, out);
+      const std::size_t k = split_finger(node);
+      if (!(node.q[k] > node.p[k])) continue;  // a point: its bound is its own box, considered
+      const double mid = node.p[k] + (node.q[k] - node.p[k]) / 2;
+      Node low_half = node, high_half = node;
+      low_half.q[k] = mid;
+      high_half.p[k] = mid;
+      push(open, bound(low_half.p, low_half.q), out);
+      push(open, bound(high_half.p, high_half.q), out);
+    }
+    out.upper = open.empty() ? out.lower : std::max(out.lower, open.top().ub);
+    out.closed = closed(out.upper, out.lower);
+    return out;
+  }
+
+ private:
+  static bool closed(double upper, double lower) { return upper <= lower + kExactGap * lower; }
+
+  void push(std::priority_queue<Node>& open, Node node, const ExactThreshold& out) const {
+    if (node.ub > out.lower && !closed(node.ub, out.lower)) open.push(std::move(node));
+  }
+
+  // The box of the node's point where c_up first reaches q on P -> Q, as
+  // long as it keeps q and every constraint; the incumbent when longer.
+  void consider(const Node& node, ExactThreshold& out) const {
+    auto at = [&](double s) {
+      std::vector<double> a = node.p;
+      for (std::size_t i = 0; i < n_; ++i) a[i] += s * (node.q[i] - node.p[i]);
+      return a;
+    };
+    const std::vector<double> a = at(smallest_keeping([&](double s) { return frame_.up(at(s)).value >= q_; }, 0.0, 1.0));
+    double cap = kInf;
+    for (std::size_t i = 0; i < n_; ++i) cap = std::min(cap, frame_.hi(i) - a[i]);
+    if (!(cap > 0)) return;
+    auto box = [&](double z) {
+      std::vector<double> b = a;
+      for (double& v : b) v += z;
+      return frame_.box(a, b);
+    };
+    if (!search_.keeps(box(0))) return;
+    const double z = cap - smallest_keeping([&](double s) { return search_.keeps(box(cap - s)); }, 0.0, cap);
+    const std::vector<Interval> found = box(z);
+    if (z > out.lower && search_.keeps(found)) {
+      out.lower = z;
+      out.box = found;
+    }
+  }
+
+  // The node's cap from the allowed pieces and the shared edges' order;
+  // the fingers that decide it into `deciding`.
+  double cap(const std::vector<double>& p, const std::vector<double>& q, std::vector<bool>& deciding) const {
+    std::vector<double> each(n_, -kInf);
+    for (std::size_t i = 0; i < n_; ++i)
+      for (const auto& [lo, hi] : pieces_[i])
+        if (lo <= q[i] && hi >= p[i]) each[i] = std::max(each[i], hi - std::max(p[i], lo));
+    for (std::size_t i = 0; i < n_; ++i)
+      for (std::size_t j = i + 1; j < n_; ++j)
+        if (problem_.fingers[i].edge == problem_.fingers[j].edge) {
+          const double order = std::max(q[j] - p[i], q[i] - p[j]) - problem_.min_gap;
+          each[i] = std::min(each[i], order);
+          each[j] = std::min(each[j], order);
+        }
+    const double c = *std::min_element(each.begin(), each.end());
+    for (std::size_t i = 0; i < n_; ++i)
+      if (each[i] == c) deciding[i] = true;
+    return c;
+  }
+
+  // Whether every distance limit holds on the core [Q, P + z] of the
+  // node's boxes of length z, for the limits whose two fingers have one.
+  bool core_keeps(const std::vector<double>& p, const std::vector<double>& q, double z) const {
+    for (const DistanceLimit& d : problem_.distances) {
+      if (!(q[d.i] <= p[d.i] + z && q[d.j] <= p[d.j] + z)) continue;
+      auto arc = [&](std::size_t i) { return o_ > 0 ? Interval{q[i], p[i] + z} : Interval{-(p[i] + z), -q[i]}; };
+      const Edge& e_i = problem_.polygon.edge(problem_.fingers[d.i].edge);
+      const Edge& e_j = problem_.polygon.edge(problem_.fingers[d.j].edge);
+      if (d.max && kinematics::max_distance(e_i, arc(d.i), e_j, arc(d.j)).distance > *d.max + slack_) return false;
+      if (d.min && kinematics::min_distance(e_i, arc(d.i), e_j, arc(d.j)).distance < *d.min - slack_) return false;
+    }
+    return true;
+  }
+
+  // The fingers of the facet on which the support s of the wrenches at x
+  // attains its minimum (none on the equator).
+  void mark_facet(const std::vector<double>& x, const Support& s, std::vector<bool>& deciding) const {
+    if (s.direction.z() == 0) return;
+    const std::vector<Eigen::Vector3d> w = frame_.wrenches(x);
+    const auto& primitives = frame_.closure().model().primitives;
+    for (std::size_t j = 0; j < w.size() && j < primitives.size(); ++j)
+      if (s.direction.dot(w[j]) >= s.value - tol::kBindingQuality) deciding[primitives[j].finger] = true;
+  }
+
+  // The node [p, q] with its bound (module comment); ub = 0 when no box
+  // of it keeps q.
+  Node bound(std::vector<double> p, std::vector<double> q) const {
+    Node node{0.0, std::move(p), std::move(q), std::vector<bool>(n_, false)};
+    const Support up = frame_.up(node.q);
+    if (up.value < q_) return node;
+    const double c = cap(node.p, node.q, node.deciding);
+    auto shifted = [&](double z) {
+      std::vector<double> b = node.p;
+      for (double& v : b) v += z;
+      return b;
+    };
+    auto ok = [&](double z) { return frame_.down(shifted(z)).value >= q_ && core_keeps(node.p, node.q, z); };
+    if (!(c >= 0) || !ok(0)) return node;
+    double lo = 0, hi = c;
+    if (ok(hi)) {
+      lo = hi;
+    } else {
+      for (int step = 0; step < kBoundSteps && hi - lo > 0; ++step) {
+        const double mid = lo + (hi - lo) / 2;
+        if (!(mid > lo && mid < hi)) break;
+        (ok(mid) ? lo : hi) = mid;
+      }
+      for (std::size_t i = 0; i < n_; ++i) node.deciding[i] = false;  // the cap does not decide
+      if (!core_keeps(node.p, node.q, hi))
+        for (const DistanceLimit& d : problem_.distances) node.deciding[d.i] = node.deciding[d.j] = true;
+    }
+    node.ub = hi;  // the side that fails (or the cap): no box of the node is longer
+    mark_facet(node.q, up, node.deciding);
+    mark_facet(shifted(lo), frame_.down(shifted(lo)), node.deciding);
+    return node;
+  }
+
+  // The widest finger among those that decide the node's bound, else the
+  // widest of all.
+  std::size_t split_finger(const Node& node) const {
+    std::size_t best = 0;
+    double width = -1;
+    for (const bool only_deciding : {true, false}) {
+      for (std::size_t i = 0; i < n_; ++i)
+        if ((!only_deciding || node.deciding[i]) && node.q[i] - node.p[i] > width)
+          best = i, width = node.q[i] - node.p[i];
+      if (width > 0) break;
+    }
+    return best;
+  }
+
+  const ThresholdSearch& search_;
+  const QualityFrame& frame_;
+  const Problem& problem_;
+  const double q_;
+  const std::size_t n_;
+  const int o_;
+  const double slack_;
+  std::vector<std::vector<std::pair<double, double>>> pieces_;  // each finger's allowed pieces, frame coordinates
+};
+
+}  // namespace
+
+ExactThreshold exact_threshold(const ThresholdSearch& search, double incumbent, std::size_t budget) {
+  return Exact(search).run(incumbent, budget);
+}
+
+}  // namespace fcregions

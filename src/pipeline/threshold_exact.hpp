@@ -1,0 +1,48 @@
+#pragma once
+// The exact threshold stage of global (docs/quality.md section 7.4):
+// branch and bound over the low corner A of equal-length boxes [A, A + z],
+// on the monotone structure of the two corner qualities. Internal.
+//
+// A node is a box [P, Q] of low corners. Every A in it has
+// c_up(A) <= c_up(Q) and c_down(A + z) <= c_down(P + z) (Lemma 2), and
+// every constraint of its boxes is implied by one of a box that all of
+// them contain or are contained in, so
+//   ub(P, Q) = 0 when c_up(Q) < q, else the largest z with
+//              c_down(P + z) >= q and the node's caps (allowed intervals,
+//              shared edges' order, annulus pieces, distance limits on the
+//              core [Q, P + z] every box of the node contains)
+// bounds the length of every box of the node that keeps q. A point of the
+// node (where c_up first reaches q on the segment P -> Q) gives a box that
+// keeps q, checked exactly: a lower bound. Nodes are split in half along
+// the widest finger of the facets and caps that decide ub, best first;
+// the search ends when the best open bound is within kExactGap of the
+// best box (closed), or at the node budget (the bracket is reported).
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "pipeline/threshold_search.hpp"
+
+namespace fcregions {
+
+// The relative gap (upper - lower) / lower at which the bracket counts as
+// closed: the 1e-9, far above the rounding of the corner qualities
+// (tol::kHullPlane, 1e-12) and of the bisections (2^-52 of a length).
+inline constexpr double kExactGap = 1e-9;
+// Nodes of one search: each costs two bisections of about 50 hemisphere
+// minima (1 to 15 us each up to 8 fingers), so the budget is about 0.2 s.
+inline constexpr std::size_t kExactNodes = 4000;
+
+struct ExactThreshold {
+  std::optional<std::vector<Interval>> box;  // the longest box found that keeps q, within every constraint
+  double lower = 0.0;                        // its min length (or the incumbent's)
+  double upper = 0.0;                        // no box that keeps q within the constraints is longer
+  bool closed = false;                       // upper - lower <= kExactGap * lower
+  std::size_t nodes = 0;
+};
+
+// `incumbent`: the min length of a box known to keep q (0 if none).
+ExactThreshold exact_threshold(const ThresholdSearch& search, double incumbent, std::size_t budget = kExactNodes);
+
+}  // namespace fcregions
