@@ -236,7 +236,6 @@ struct ThresholdRegions {
   Made made = Made::shrunk;
   std::size_t cuts = 0;  // global: the directions of the relaxation behind Result::bounds
   std::size_t nodes = 0;  // global: the nodes of the exact branch and bound (docs/quality.md section 7.4)
-  bool closed = false;    // global: the bracket closed to 1e-9 relative (not written: `optimal` says it)
 };
 std::string to_string(ThresholdRegions::Made m);
 

@@ -51,7 +51,6 @@ void close_bracket(const ThresholdSearch& search, std::optional<std::vector<Inte
     out.record.made = ThresholdRegions::Made::improved;
   }
   out.upper = std::min(out.upper.value_or(exact.upper), exact.upper);
-  out.record.closed = exact.closed;
 }
 
 }  // namespace
@@ -77,9 +76,8 @@ ThresholdOutcome meet_threshold(const Problem& problem, const ClosureModel& clos
   ThresholdStarts starts = threshold_starts(search, method, outcome, kinematic, also, out);
   std::optional<std::vector<Interval>> best = longest_grown(search, method, kinematic, starts, out.record.made);
   if (method == Method::global) close_bracket(search, best, out);
-  // Optimal when the bracket has closed to the resolution of every length
-  // check (tolerance.hpp: kConstraint).
-  if (best && out.upper && (out.record.closed || !tol::longer(*out.upper, min_length(*best), frame.length_scale())))
+  // Optimal when the bracket has closed to kExactGap relative.
+  if (best && out.upper && *out.upper - min_length(*best) <= kExactGap * min_length(*best))
     out.record.made = ThresholdRegions::Made::optimal;
   if (!best || !tol::is_region(min_length(*best), frame.length_scale()) || !search.keeps(*best)) {
     out.reason = "no regions of positive length whose every grasp has quality " + exact_number(q) +

@@ -11,9 +11,26 @@ namespace fcregions {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Halvings of the bisection for a node's bound: 2^-60 of a length is below
-// its rounding.
-constexpr int kBoundSteps = 60;
+// Halvings of the bisection for a node's bound and its point: 2^-45 of a
+// length is 3e-14 of it, far below kExactGap.
+constexpr int kBoundSteps = 45;
+// Halvings of the bisections that reduce a node: each keeps the side that
+// is sure (nothing feasible is cut off), so fewer only leave it wider.
+constexpr int kReduceSteps = 20;
+
+// The last point of [lo, hi] where `keeps` holds, for a predicate true up
+// to some point and false beyond, given keeps(lo); `sure_side`: the first
+// point where it failed (hi when it never did), which no true point passes.
+template <class Keeps>
+double last_keeping(Keeps keeps, double lo, double hi, int steps, bool sure_side) {
+  if (keeps(hi)) return hi;
+  for (int step = 0; step < steps; ++step) {
+    const double mid = lo + (hi - lo) / 2;
+    if (!(mid > lo && mid < hi)) break;
+    (keeps(mid) ? lo : hi) = mid;
+  }
+  return sure_side ? hi : lo;
+}
 
 struct Node {
   double ub;
@@ -42,7 +59,7 @@ class Exact {
     std::vector<double> lo, hi;
     for (std::size_t i = 0; i < n_; ++i) lo.push_back(frame_.lo(i)), hi.push_back(frame_.hi(i));
     std::priority_queue<Node> open;
-    push(open, bound(lo, hi), out);
+    push(open, make_node(lo, hi, out.lower), out);
     while (!open.empty() && !closed(open.top().ub, out.lower)) {
       if (out.nodes >= budget) break;
       Node node = open.top();
@@ -55,8 +72,8 @@ class Exact {
       Node low_half = node, high_half = node;
       low_half.q[k] = mid;
       high_half.p[k] = mid;
-      push(open, bound(low_half.p, low_half.q), out);
-      push(open, bound(high_half.p, high_half.q), out);
+      push(open, make_node(low_half.p, low_half.q, out.lower), out);
+      push(open, make_node(high_half.p, high_half.q, out.lower), out);
     }
     out.upper = open.empty() ? out.lower : std::max(out.lower, open.top().ub);
     out.closed = closed(out.upper, out.lower);
@@ -78,7 +95,8 @@ class Exact {
       for (std::size_t i = 0; i < n_; ++i) a[i] += s * (node.q[i] - node.p[i]);
       return a;
     };
-    const std::vector<double> a = at(smallest_keeping([&](double s) { return frame_.up(at(s)).value >= q_; }, 0.0, 1.0));
+    const std::vector<double> a =
+        at(1 - last_keeping([&](double d) { return frame_.up(at(1 - d)).value >= q_; }, 0.0, 1.0, kBoundSteps, false));
     double cap = kInf;
     for (std::size_t i = 0; i < n_; ++i) cap = std::min(cap, frame_.hi(i) - a[i]);
     if (!(cap > 0)) return;
@@ -88,12 +106,49 @@ class Exact {
       return frame_.box(a, b);
     };
     if (!search_.keeps(box(0))) return;
-    const double z = cap - smallest_keeping([&](double s) { return search_.keeps(box(cap - s)); }, 0.0, cap);
+    const double z = last_keeping([&](double s) { return search_.keeps(box(s)); }, 0.0, cap, kBoundSteps, false);
     const std::vector<Interval> found = box(z);
     if (z > out.lower && search_.keeps(found)) {
       out.lower = z;
       out.box = found;
     }
+  }
+
+  // The node [p, q] reduced (monotonic optimisation's reduction) to the
+  // low corners A of boxes longer than `lower` that keep q: up(A) >= q
+  // needs up(Q with A_i) >= q, so A_i is at least where that starts;
+  // down(A + z) >= q with z > lower needs down(P with A_i, + lower) >= q,
+  // so A_i is at most where that ends; and A_i <= hi_i - lower. Then its
+  // bound; ub = 0 when the reduction empties it.
+  Node make_node(std::vector<double> p, std::vector<double> q, double lower) const {
+    for (std::size_t i = 0; i < n_; ++i) q[i] = std::min(q[i], frame_.hi(i) - lower);
+    auto empty = [&] { return Node{0.0, p, q, std::vector<bool>(n_, false)}; };
+    if (!reducible(p, q) || frame_.up(q).value < q_) return empty();
+    for (std::size_t i = 0; i < n_ && reducible(p, q); ++i) {
+      std::vector<double> x = q;
+      // up(x) >= q_ from x_i = q_i down to some point: the last keeping
+      // point, going down, is where A_i must start.
+      const double width = q[i] - p[i];
+      p[i] = q[i] - last_keeping([&](double d) { x[i] = q[i] - d; return frame_.up(x).value >= q_; }, 0.0, width,
+                                 kReduceSteps, true);
+    }
+    std::vector<double> shifted = p;
+    for (double& v : shifted) v += lower;
+    if (!reducible(p, q) || frame_.down(shifted).value < q_) return empty();
+    for (std::size_t i = 0; i < n_ && reducible(p, q); ++i) {
+      std::vector<double> x = p;
+      for (double& v : x) v += lower;
+      const double base = p[i];
+      q[i] = base + last_keeping([&](double d) { x[i] = base + d + lower; return frame_.down(x).value >= q_; }, 0.0,
+                                 q[i] - base, kReduceSteps, true);
+    }
+    if (!reducible(p, q)) return empty();
+    return bound(std::move(p), std::move(q));
+  }
+  static bool reducible(const std::vector<double>& p, const std::vector<double>& q) {
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (!(p[i] <= q[i])) return false;
+    return true;
   }
 
   // The node's cap from the allowed pieces and the shared edges' order;

@@ -31,8 +31,9 @@ namespace fcregions {
 // (tol::kHullPlane, 1e-12) and of the bisections (2^-52 of a length).
 inline constexpr double kExactGap = 1e-9;
 // Nodes of one search: each costs two bisections of about 50 hemisphere
-// minima (1 to 15 us each up to 8 fingers), so the budget is about 0.2 s.
-inline constexpr std::size_t kExactNodes = 4000;
+// minima and a reduction of 2N bisections of 20 (1 to 15 us each up to 8
+// fingers): about 0.3 ms a node, so the budget is about 0.6 s.
+inline constexpr std::size_t kExactNodes = 2000;
 
 struct ExactThreshold {
   std::optional<std::vector<Interval>> box;  // the longest box found that keeps q, within every constraint

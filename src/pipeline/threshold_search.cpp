@@ -37,7 +37,21 @@ ThresholdSearch::ThresholdSearch(const Problem& problem, const QualityFrame& fra
     : problem_(&problem), frame_(&frame), kinematic_(hand_limits::active(problem)) {}
 
 bool ThresholdSearch::keeps(const std::vector<Interval>& box) const {
-  return !constraint_violation(*problem_, box) && frame_->keeps(frame_->low(box), frame_->high(box));
+  // Annulus pieces and distance limits without the checker's slack: a box
+  // grown onto a limit stays within it, and below the bounds proven on
+  // the limits themselves.
+  return !constraint_violation(*problem_, box) && (!kinematic_ || within_hand_limits(box)) &&
+         frame_->keeps(frame_->low(box), frame_->high(box));
+}
+
+bool ThresholdSearch::within_hand_limits(const std::vector<Interval>& box) const {
+  for (std::size_t i = 0; i < box.size(); ++i) {
+    const std::vector<Interval> pieces = problem_->allowed_pieces(i);
+    if (std::none_of(pieces.begin(), pieces.end(),
+                     [&](const Interval& piece) { return box[i].lo >= piece.lo && box[i].hi <= piece.hi; }))
+      return false;
+  }
+  return !distances_violation(*problem_, box, 0.0);
 }
 
 double ThresholdSearch::length_at(const std::vector<double>& a, const EdgeOrder& order) const {

@@ -45,6 +45,10 @@ class ThresholdSearch {
   EdgeOrder order_of(const std::vector<double>& a) const;
 
  private:
+  // Every region in one annulus piece and every distance limit kept, with
+  // no slack.
+  bool within_hand_limits(const std::vector<Interval>& box) const;
+
   const Problem* problem_;
   const QualityFrame* frame_;
   bool kinematic_;  // annuli or distance limits (hand_limits::active): length_at checks them too
