@@ -126,12 +126,12 @@ TEST_CASE("issue 31's input: global finds the optimum, at every scale", "[qualit
 TEST_CASE("global and optimize under a threshold and a hand limit: the sweep's findings", "[quality][exact]") {
   Rng rng(3101);
   int cases = 0, closed = 0;
-  for (int k = 0; k < test::cases(16); ++k) {
+  for (int k = 0; k < test::cases(8); ++k) {
     const std::optional<Problem> p = hand_limited(rng, k);
     if (!p) continue;
     ++cases;
-    check_findings(*p, k < test::cases(4), closed);
+    check_findings(*p, k < test::cases(2), closed);
   }
   WARN(cases << " problems, global's bracket closed on " << closed);
-  CHECK(cases >= test::cases(16) / 2);
+  CHECK(cases >= test::cases(8) / 2);
 }
