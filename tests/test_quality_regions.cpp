@@ -15,6 +15,7 @@
 #include "methods/optimize.hpp"
 #include "quality/quality.hpp"
 #include "pipeline/threshold.hpp"
+#include "pipeline/threshold_exact.hpp"
 #include "io/result_json.hpp"
 #include "fcregions/solve.hpp"
 #include "base/tolerance.hpp"
@@ -111,13 +112,13 @@ TEST_CASE("global with min_quality brackets the pinwheel's closed form", "[quali
     CHECK(r.bounds->kind == LengthBounds::Kind::proven);
     CHECK(r.bounds->upper >= z - 1e-12);
     CHECK(r.min_length() <= r.bounds->upper);
-    // Measured: the lower bound reaches the symmetric box, and the bound
-    // closes on it (upper - z: 1.7e-11 at q = 0.02, 4.5e-14 at 0.05, 0 at
-    // 0.1, 1.3e-13 at 0.2, 1.6e-10 at 0.3).
+    // The exact stage (docs/quality.md section 7.4) closes the bracket on
+    // it (measured: both ends within 2.3e-16 of z).
     CHECK(r.min_length() >= z - 1e-9);
-    CHECK(r.bounds->upper <= z + 1e-9);
+    CHECK(r.bounds->upper <= z * (1 + kExactGap));
     WARN("q = " << q << ": lower - z = " << r.min_length() - z << ", upper - z = " << r.bounds->upper - z);
     REQUIRE(r.threshold);
+    CHECK(r.threshold->made == ThresholdRegions::Made::optimal);
     CHECK(r.threshold->min_quality == q);
     // optimize reaches it too; no method passes the proven bound (heuristic
     // and lp only shrink their boxes, which may hold no grasp of quality q).
@@ -188,11 +189,13 @@ TEST_CASE("global with min_quality brackets two facing friction fingers' closed 
         REQUIRE(r.bounds);
         CHECK(r.bounds->upper >= z - 1e-12 * w);  // the centred box keeps q
         CHECK(r.min_length() <= r.bounds->upper + same_length(p));
-        // Measured: the lower bound reaches the centred box (within 1.7e-14
-        // w), the bound is above it by 1.03e-3 w at most (mu = 0.3, q small)
-        // and by rounding only at mu = 2.
+        // The exact stage closes the bracket on the centred box (measured:
+        // both ends within 6.7e-16 of z; before it, the bound was above z
+        // by up to 1.03e-3 w).
         CHECK(r.min_length() >= z - 1e-9 * w);
-        CHECK(r.bounds->upper <= z + 2e-3 * w);
+        CHECK(r.bounds->upper <= z * (1 + kExactGap));
+        REQUIRE(r.threshold);
+        CHECK(r.threshold->made == ThresholdRegions::Made::optimal);
         WARN("w " << w << " mu " << mu << " q " << q << ": lower - z = " << r.min_length() - z
                   << ", upper - z = " << r.bounds->upper - z);
       }
