@@ -31,9 +31,12 @@ namespace fcregions {
 // Rounds of constraint generation and node expansions of all its searches
 // together (each costs a pass over the cuts, about 2 us with 100 cuts on 3
 // fingers): the bound stays proven whichever stops it; the budgets keep its
-// time bounded, to about 0.1 s (docs/quality.md section 7.3).
-inline constexpr std::size_t kMaxCutRounds = 100;
-inline constexpr std::size_t kMaxExpansions = 40000;
+// time bounded, to about 10 ms. The exact stage after it (issue 31,
+// docs/quality.md section 7.4) closes what it leaves open: with 100 rounds
+// and 40 000 expansions, global took 0.36 s instead of 0.055 s on
+// fig5a-quadrilateral at q = 0.05, for the same closed bracket.
+inline constexpr std::size_t kMaxCutRounds = 20;
+inline constexpr std::size_t kMaxExpansions = 4000;
 // Nodes meeting every cut that one round refines, longest first: symmetric
 // problems have many of equal length, which one cut each would take as
 // many rounds to remove.
