@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
 
 #include "base/tolerance.hpp"
 #include "closure/closure_model.hpp"
@@ -14,6 +15,7 @@
 #include "geometry/kinematics.hpp"
 #include "pipeline/threshold_exact.hpp"
 #include "quality/quality.hpp"
+#include "support/independent_search.hpp"
 #include "support/random_problems.hpp"
 #include "support/transforms.hpp"
 
@@ -134,4 +136,63 @@ TEST_CASE("global and optimize under a threshold and a hand limit: the sweep's f
   }
   WARN(cases << " problems, global's bracket closed on " << closed);
   CHECK(cases >= test::cases(8) / 2);
+}
+
+TEST_CASE("seeded threshold sweep: certified, above a certified random search, closed on 95 %",
+          "[.][sweep]") {
+  // Hidden (a sweep: `fcregions_tests "[sweep]" --cases 1` runs 300
+  // problems, a few minutes): 2 to 6 fingers, friction and frictionless,
+  // every fourth with a distance limit or an annulus (hand_limited), the
+  // rest thresholded at a fraction of the best centre epsilon.
+  Rng rng(3131);
+  test::SearchOptions options;
+  options.starts = 4;
+  int cases = 0, closed = 0;
+  for (int k = 0; k < test::cases(300); ++k) {
+    std::optional<Problem> p;
+    if (k % 4 == 3) {
+      p = hand_limited(rng, k);
+    } else {
+      test::RandomProblemOptions o;
+      o.fingers = 2 + k % 5;
+      o.friction = k % 3 == 0 ? 0.0 : 0.2 + 0.2 * (k % 4);
+      o.convex = k % 5 != 4;
+      Problem q = test::random_problem(rng, o);
+      const Result plain = solve(q, Method::global);
+      if (plain.status == Status::found) {
+        std::vector<double> c;
+        for (const Region& g : plain.regions) c.push_back((g.s.lo + g.s.hi) / 2);
+        const double best = grasp_quality(build_grasp_model(q), torque_scale(q), c).epsilon;
+        if (best > 1e-6) {
+          q.min_quality = best * (0.2 + 0.2 * (k % 4));
+          p = q;
+        }
+      }
+    }
+    if (!p) continue;
+    INFO(problem_text(*p));
+    const Result global = solve(*p, Method::global);
+    if (global.status != Status::found) continue;
+    ++cases;
+    const double q = *p->min_quality;
+    const ClosureModel closure(build_grasp_model(*p));
+    const std::vector<Interval> box = box_of(global.regions);
+    CHECK(global.certified);
+    CHECK(box_quality(closure, torque_scale(*p), box).epsilon >= q);
+    std::uniform_real_distribution<double> unit(0, 1);
+    for (int g = 0; g < 1000; ++g) {
+      std::vector<double> t;
+      for (const Interval& s : box) t.push_back(s.lo + unit(rng) * s.length());
+      CHECK(grasp_quality(closure.model(), torque_scale(*p), t).epsilon >= q - tol::kHullPlane);
+    }
+    const std::optional<test::CertifiedBox> search = test::certified_search(*p, rng, options);
+    if (search && search->length > 0) CHECK(global.min_length() >= search->length - same_length(*p));
+    const bool ok = global.bounds && global.bounds->upper - global.min_length() <= kExactGap * global.min_length();
+    closed += ok;
+    if (!ok)
+      WARN("open: k " << k << ", gap " << (global.bounds ? global.bounds->upper - global.min_length() : -1)
+                      << ", lower " << global.min_length() << ", nodes " << global.threshold->nodes);
+  }
+  WARN(cases << " problems found, closed to 1e-9 relative on " << closed);
+  CHECK(closed >= 0.95 * cases);
 }
