@@ -87,8 +87,11 @@ class Exact {
     if (node.ub > out.lower && !closed(node.ub, out.lower)) open.push(std::move(node));
   }
 
-  // The box of the node's point where c_up first reaches q on P -> Q, as
-  // long as it keeps q and every constraint; the incumbent when longer.
+  // The boxes of the node's point where c_up first reaches q on P -> Q,
+  // and of that point raised to the start of each finger's longest piece
+  // in the node (where the cap of an annulus piece is met: c_up only
+  // rises), as long as they keep q and every constraint; the incumbent
+  // when longer.
   void consider(const Node& node, ExactThreshold& out) const {
     auto at = [&](double s) {
       std::vector<double> a = node.p;
@@ -97,6 +100,20 @@ class Exact {
     };
     const std::vector<double> a =
         at(1 - last_keeping([&](double d) { return frame_.up(at(1 - d)).value >= q_; }, 0.0, 1.0, kBoundSteps, false));
+    consider_point(a, out);
+    std::vector<double> raised = a;
+    for (std::size_t i = 0; i < n_; ++i) {
+      double longest = -kInf;
+      for (const auto& [lo, hi] : pieces_[i])
+        if (lo <= node.q[i] && hi >= node.p[i] && hi - std::max(node.p[i], lo) > longest)
+          longest = hi - std::max(node.p[i], lo), raised[i] = std::min(node.q[i], std::max(a[i], lo));
+    }
+    if (raised != a) consider_point(raised, out);
+  }
+
+  // The longest box [a, a + z] that keeps q and every constraint, as the
+  // incumbent when longer.
+  void consider_point(const std::vector<double>& a, ExactThreshold& out) const {
     double cap = kInf;
     for (std::size_t i = 0; i < n_; ++i) cap = std::min(cap, frame_.hi(i) - a[i]);
     if (!(cap > 0)) return;
