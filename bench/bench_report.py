@@ -335,8 +335,10 @@ def library_section(runs, cores):
 def kept_section(results, title):
     """A section of the results file as it is: "Library formats" is measured
     by bench/bench_library_formats.sh (minutes per format, too long for this
-    report's run), "HTML report" by bench/bench_html_report.py; both are
-    written by hand, so a report keeps them."""
+    report's run), "HTML report" by bench/bench_html_report.py, "Python:
+    threads" by bench/bench_python.py, the two issues' sections by their own
+    scripts (bench_global_peers.py, bench_two_binaries.py) or by hand; all
+    are written apart from this report's run, so a report keeps them."""
     if not results.exists():
         return ""
     text = results.read_text()
@@ -444,8 +446,9 @@ def main():
            "## The paper's methods\n", methods_section(runs),
            "## Grasp quality and thresholds\n", quality_section(runs),
            "## Grasp library\n", library_section(runs, cores)]
-    results.write_text("\n".join(out) + kept_section(results, "Library formats") + kept_section(results, "HTML report")
-                       + kept_section(results, "global at scale (issue 32)"))
+    kept = ["Library formats", "HTML report", "Python: threads", "global at scale (issue 32)",
+            "Issue 31: global with min_quality, before and after the exact stage"]
+    results.write_text("\n".join(out) + "".join(kept_section(results, title) for title in kept))
     print(readme_table(runs, header, cores))
 
 

@@ -8,6 +8,7 @@
 
 #include "constraints/constraints.hpp"
 #include "methods/method.hpp"
+#include "pipeline/hand_limits.hpp"
 #include "solvers/nlopt_program.hpp"
 
 namespace fcregions {
@@ -32,8 +33,25 @@ std::vector<double> cobyla(const Objective& f, const Objective& g, std::vector<d
 
 }  // namespace
 
+ThresholdSearch::ThresholdSearch(const Problem& problem, const QualityFrame& frame)
+    : problem_(&problem), frame_(&frame), kinematic_(hand_limits::active(problem)) {}
+
 bool ThresholdSearch::keeps(const std::vector<Interval>& box) const {
-  return !constraint_violation(*problem_, box) && frame_->keeps(frame_->low(box), frame_->high(box));
+  // Annulus pieces and distance limits without the checker's slack: a box
+  // grown onto a limit stays within it, and below the bounds proven on
+  // the limits themselves.
+  return !constraint_violation(*problem_, box) && (!kinematic_ || within_hand_limits(box)) &&
+         frame_->keeps(frame_->low(box), frame_->high(box));
+}
+
+bool ThresholdSearch::within_hand_limits(const std::vector<Interval>& box) const {
+  for (std::size_t i = 0; i < box.size(); ++i) {
+    const std::vector<Interval> pieces = problem_->allowed_pieces(i);
+    if (std::none_of(pieces.begin(), pieces.end(),
+                     [&](const Interval& piece) { return box[i].lo >= piece.lo && box[i].hi <= piece.hi; }))
+      return false;
+  }
+  return !distances_violation(*problem_, box, 0.0);
 }
 
 double ThresholdSearch::length_at(const std::vector<double>& a, const EdgeOrder& order) const {
@@ -49,7 +67,12 @@ double ThresholdSearch::length_at(const std::vector<double>& a, const EdgeOrder&
   };
   const double at0 = frame_->down(a).value;
   if (at0 < q) return (at0 - q) * frame_->length_scale();
-  const double t = smallest_keeping([&](double s) { return frame_->down(b(cap - s)).value >= q; }, 0.0, cap);
+  // The box [a, a + z] grows with z: its quality and every constraint can
+  // only break once (annulus pieces and distance limits included).
+  auto holds = [&](double z) {
+    return frame_->down(b(z)).value >= q && (!kinematic_ || !constraint_violation(*problem_, frame_->box(a, b(z))));
+  };
+  const double t = smallest_keeping([&](double s) { return holds(cap - s); }, 0.0, cap);
   return cap - t;
 }
 

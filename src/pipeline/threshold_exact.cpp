@@ -1,0 +1,278 @@
+#include "pipeline/threshold_exact.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <queue>
+
+#include "base/tolerance.hpp"
+#include "geometry/kinematics.hpp"
+
+namespace fcregions {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Halvings of the bisection for a node's bound and its point: 2^-45 of a
+// length is 3e-14 of it, far below kExactGap.
+constexpr int kBoundSteps = 45;
+// Halvings of the bisections that reduce a node: each keeps the side that
+// is sure (nothing feasible is cut off), so fewer only leave it wider.
+constexpr int kReduceSteps = 20;
+
+// The last point of [lo, hi] where `keeps` holds, for a predicate true up
+// to some point and false beyond, given keeps(lo); `sure_side`: the first
+// point where it failed (hi when it never did), which no true point passes.
+template <class Keeps>
+double last_keeping(Keeps keeps, double lo, double hi, int steps, bool sure_side) {
+  if (keeps(hi)) return hi;
+  for (int step = 0; step < steps; ++step) {
+    const double mid = lo + (hi - lo) / 2;
+    if (!(mid > lo && mid < hi)) break;
+    (keeps(mid) ? lo : hi) = mid;
+  }
+  return sure_side ? hi : lo;
+}
+
+struct Node {
+  double ub;
+  std::vector<double> p, q;  // the node's low corners: P <= A <= Q
+  std::vector<bool> deciding;  // the fingers of the facets and caps that decide ub
+  bool operator<(const Node& other) const { return ub < other.ub; }
+};
+
+class Exact {
+ public:
+  explicit Exact(const ThresholdSearch& search)
+      : search_(search), frame_(search.frame()), problem_(search.problem()), q_(frame_.threshold()),
+        n_(frame_.size()), o_(frame_.closure().model().orientation),
+        slack_(tol::kConstraint * frame_.length_scale()) {
+    for (std::size_t i = 0; i < n_; ++i) {
+      std::vector<std::pair<double, double>> pieces;
+      for (const Interval& r : problem_.allowed_pieces(i))
+        pieces.push_back(o_ > 0 ? std::pair{r.lo, r.hi} : std::pair{-r.hi, -r.lo});
+      pieces_.push_back(std::move(pieces));
+    }
+  }
+
+  ExactThreshold run(double incumbent, std::size_t budget) {
+    ExactThreshold out;
+    out.lower = incumbent;
+    std::vector<double> lo, hi;
+    for (std::size_t i = 0; i < n_; ++i) lo.push_back(frame_.lo(i)), hi.push_back(frame_.hi(i));
+    std::priority_queue<Node> open;
+    push(open, make_node(lo, hi, out.lower), out);
+    while (!open.empty() && !closed(open.top().ub, out.lower)) {
+      if (out.nodes >= budget) break;
+      Node node = open.top();
+      open.pop();
+      ++out.nodes;
+      consider(node, out);
+      const std::size_t k = split_finger(node);
+      if (!(node.q[k] > node.p[k])) continue;  // a point: its bound is its own box, considered
+      const double mid = node.p[k] + (node.q[k] - node.p[k]) / 2;
+      Node low_half = node, high_half = node;
+      low_half.q[k] = mid;
+      high_half.p[k] = mid;
+      push(open, make_node(low_half.p, low_half.q, out.lower), out);
+      push(open, make_node(high_half.p, high_half.q, out.lower), out);
+    }
+    out.upper = open.empty() ? out.lower : std::max(out.lower, open.top().ub);
+    out.closed = closed(out.upper, out.lower);
+    return out;
+  }
+
+ private:
+  static bool closed(double upper, double lower) { return upper <= lower + kExactGap * lower; }
+
+  void push(std::priority_queue<Node>& open, Node node, const ExactThreshold& out) const {
+    if (node.ub > out.lower && !closed(node.ub, out.lower)) open.push(std::move(node));
+  }
+
+  // The boxes of the node's point where c_up first reaches q on P -> Q,
+  // and of that point raised to the start of each finger's longest piece
+  // in the node (where the cap of an annulus piece is met: c_up only
+  // rises), as long as they keep q and every constraint; the incumbent
+  // when longer.
+  void consider(const Node& node, ExactThreshold& out) const {
+    auto at = [&](double s) {
+      std::vector<double> a = node.p;
+      for (std::size_t i = 0; i < n_; ++i) a[i] += s * (node.q[i] - node.p[i]);
+      return a;
+    };
+    const std::vector<double> a =
+        at(1 - last_keeping([&](double d) { return frame_.up(at(1 - d)).value >= q_; }, 0.0, 1.0, kBoundSteps, false));
+    consider_point(a, out);
+    std::vector<double> raised = a;
+    for (std::size_t i = 0; i < n_; ++i) {
+      double longest = -kInf;
+      for (const auto& [lo, hi] : pieces_[i])
+        if (lo <= node.q[i] && hi >= node.p[i] && hi - std::max(node.p[i], lo) > longest)
+          longest = hi - std::max(node.p[i], lo), raised[i] = std::min(node.q[i], std::max(a[i], lo));
+    }
+    if (raised != a) consider_point(raised, out);
+  }
+
+  // The longest box [a, a + z] that keeps q and every constraint, as the
+  // incumbent when longer.
+  void consider_point(const std::vector<double>& a, ExactThreshold& out) const {
+    double cap = kInf;
+    for (std::size_t i = 0; i < n_; ++i) cap = std::min(cap, frame_.hi(i) - a[i]);
+    if (!(cap > 0)) return;
+    auto box = [&](double z) {
+      std::vector<double> b = a;
+      for (double& v : b) v += z;
+      return frame_.box(a, b);
+    };
+    if (!search_.keeps(box(0))) return;
+    const double z = last_keeping([&](double s) { return search_.keeps(box(s)); }, 0.0, cap, kBoundSteps, false);
+    const std::vector<Interval> found = box(z);
+    if (z > out.lower && search_.keeps(found)) {
+      out.lower = z;
+      out.box = found;
+    }
+  }
+
+  // The node [p, q] reduced (monotonic optimisation's reduction) to the
+  // low corners A of boxes longer than `lower` that keep q: up(A) >= q
+  // needs up(Q with A_i) >= q, so A_i is at least where that starts;
+  // down(A + z) >= q with z > lower needs down(P with A_i, + lower) >= q,
+  // so A_i is at most where that ends; and A_i <= hi_i - lower. Then its
+  // bound; ub = 0 when the reduction empties it.
+  Node make_node(std::vector<double> p, std::vector<double> q, double lower) const {
+    for (std::size_t i = 0; i < n_; ++i) q[i] = std::min(q[i], frame_.hi(i) - lower);
+    auto empty = [&] { return Node{0.0, p, q, std::vector<bool>(n_, false)}; };
+    if (!reducible(p, q) || frame_.up(q).value < q_) return empty();
+    for (std::size_t i = 0; i < n_ && reducible(p, q); ++i) {
+      std::vector<double> x = q;
+      // up(x) >= q_ from x_i = q_i down to some point: the last keeping
+      // point, going down, is where A_i must start.
+      const double width = q[i] - p[i];
+      p[i] = q[i] - last_keeping([&](double d) { x[i] = q[i] - d; return frame_.up(x).value >= q_; }, 0.0, width,
+                                 kReduceSteps, true);
+    }
+    std::vector<double> shifted = p;
+    for (double& v : shifted) v += lower;
+    if (!reducible(p, q) || frame_.down(shifted).value < q_) return empty();
+    for (std::size_t i = 0; i < n_ && reducible(p, q); ++i) {
+      std::vector<double> x = p;
+      for (double& v : x) v += lower;
+      const double base = p[i];
+      q[i] = base + last_keeping([&](double d) { x[i] = base + d + lower; return frame_.down(x).value >= q_; }, 0.0,
+                                 q[i] - base, kReduceSteps, true);
+    }
+    if (!reducible(p, q)) return empty();
+    return bound(std::move(p), std::move(q));
+  }
+  static bool reducible(const std::vector<double>& p, const std::vector<double>& q) {
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (!(p[i] <= q[i])) return false;
+    return true;
+  }
+
+  // The node's cap from the allowed pieces and the shared edges' order;
+  // the fingers that decide it into `deciding`.
+  double cap(const std::vector<double>& p, const std::vector<double>& q, std::vector<bool>& deciding) const {
+    std::vector<double> each(n_, -kInf);
+    for (std::size_t i = 0; i < n_; ++i)
+      for (const auto& [lo, hi] : pieces_[i])
+        if (lo <= q[i] && hi >= p[i]) each[i] = std::max(each[i], hi - std::max(p[i], lo));
+    for (std::size_t i = 0; i < n_; ++i)
+      for (std::size_t j = i + 1; j < n_; ++j)
+        if (problem_.fingers[i].edge == problem_.fingers[j].edge) {
+          const double order = std::max(q[j] - p[i], q[i] - p[j]) - problem_.min_gap;
+          each[i] = std::min(each[i], order);
+          each[j] = std::min(each[j], order);
+        }
+    const double c = *std::min_element(each.begin(), each.end());
+    for (std::size_t i = 0; i < n_; ++i)
+      if (each[i] == c) deciding[i] = true;
+    return c;
+  }
+
+  // Whether every distance limit holds on the core [Q, P + z] of the
+  // node's boxes of length z, for the limits whose two fingers have one.
+  bool core_keeps(const std::vector<double>& p, const std::vector<double>& q, double z) const {
+    for (const DistanceLimit& d : problem_.distances) {
+      if (!(q[d.i] <= p[d.i] + z && q[d.j] <= p[d.j] + z)) continue;
+      auto arc = [&](std::size_t i) { return o_ > 0 ? Interval{q[i], p[i] + z} : Interval{-(p[i] + z), -q[i]}; };
+      const Edge& e_i = problem_.polygon.edge(problem_.fingers[d.i].edge);
+      const Edge& e_j = problem_.polygon.edge(problem_.fingers[d.j].edge);
+      if (d.max && kinematics::max_distance(e_i, arc(d.i), e_j, arc(d.j)).distance > *d.max + slack_) return false;
+      if (d.min && kinematics::min_distance(e_i, arc(d.i), e_j, arc(d.j)).distance < *d.min - slack_) return false;
+    }
+    return true;
+  }
+
+  // The fingers of the facet on which the support s of the wrenches at x
+  // attains its minimum (none on the equator).
+  void mark_facet(const std::vector<double>& x, const Support& s, std::vector<bool>& deciding) const {
+    if (s.direction.z() == 0) return;
+    const std::vector<Eigen::Vector3d> w = frame_.wrenches(x);
+    const auto& primitives = frame_.closure().model().primitives;
+    for (std::size_t j = 0; j < w.size() && j < primitives.size(); ++j)
+      if (s.direction.dot(w[j]) >= s.value - tol::kBindingQuality) deciding[primitives[j].finger] = true;
+  }
+
+  // The node [p, q] with its bound (module comment); ub = 0 when no box
+  // of it keeps q.
+  Node bound(std::vector<double> p, std::vector<double> q) const {
+    Node node{0.0, std::move(p), std::move(q), std::vector<bool>(n_, false)};
+    const Support up = frame_.up(node.q);
+    if (up.value < q_) return node;
+    const double c = cap(node.p, node.q, node.deciding);
+    auto shifted = [&](double z) {
+      std::vector<double> b = node.p;
+      for (double& v : b) v += z;
+      return b;
+    };
+    auto ok = [&](double z) { return frame_.down(shifted(z)).value >= q_ && core_keeps(node.p, node.q, z); };
+    if (!(c >= 0) || !ok(0)) return node;
+    double lo = 0, hi = c;
+    if (ok(hi)) {
+      lo = hi;
+    } else {
+      for (int step = 0; step < kBoundSteps && hi - lo > 0; ++step) {
+        const double mid = lo + (hi - lo) / 2;
+        if (!(mid > lo && mid < hi)) break;
+        (ok(mid) ? lo : hi) = mid;
+      }
+      for (std::size_t i = 0; i < n_; ++i) node.deciding[i] = false;  // the cap does not decide
+      if (!core_keeps(node.p, node.q, hi))
+        for (const DistanceLimit& d : problem_.distances) node.deciding[d.i] = node.deciding[d.j] = true;
+    }
+    node.ub = hi;  // the side that fails (or the cap): no box of the node is longer
+    mark_facet(node.q, up, node.deciding);
+    mark_facet(shifted(lo), frame_.down(shifted(lo)), node.deciding);
+    return node;
+  }
+
+  // The widest finger among those that decide the node's bound, else the
+  // widest of all.
+  std::size_t split_finger(const Node& node) const {
+    std::size_t best = 0;
+    double width = -1;
+    for (const bool only_deciding : {true, false}) {
+      for (std::size_t i = 0; i < n_; ++i)
+        if ((!only_deciding || node.deciding[i]) && node.q[i] - node.p[i] > width)
+          best = i, width = node.q[i] - node.p[i];
+      if (width > 0) break;
+    }
+    return best;
+  }
+
+  const ThresholdSearch& search_;
+  const QualityFrame& frame_;
+  const Problem& problem_;
+  const double q_;
+  const std::size_t n_;
+  const int o_;
+  const double slack_;
+  std::vector<std::vector<std::pair<double, double>>> pieces_;  // each finger's allowed pieces, frame coordinates
+};
+
+}  // namespace
+
+ExactThreshold exact_threshold(const ThresholdSearch& search, double incumbent, std::size_t budget) {
+  return Exact(search).run(incumbent, budget);
+}
+
+}  // namespace fcregions
