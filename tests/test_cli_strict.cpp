@@ -24,6 +24,7 @@ namespace {
 
 using fcregions::test::CliRun;
 using fcregions::test::run_cli;
+using fcregions::test::lines_of;
 using fcregions::test::shipped_problem;
 using fcregions::test::slurp;
 using nlohmann::json;
@@ -47,13 +48,6 @@ std::string library(const std::string& name, const std::string& flags = "") {
     REQUIRE(r.status == 0);
   }
   return path;
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
 }
 
 // A library line or a result without its timings, which differ between runs.

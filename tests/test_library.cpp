@@ -24,6 +24,7 @@ using namespace fcregions;
 using fcregions::test::run_cli;
 using fcregions::test::shipped_problem;
 using fcregions::test::slurp;
+using fcregions::test::complete_lines_of;
 namespace fs = std::filesystem;
 using nlohmann::json;
 
@@ -45,18 +46,10 @@ std::uint64_t binomial(std::size_t n, std::size_t k) {
   return c[n][k];
 }
 
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::size_t begin = 0;
-  for (std::size_t end; (end = text.find('\n', begin)) != std::string::npos; begin = end + 1)
-    lines.push_back(text.substr(begin, end - begin));
-  return lines;
-}
-
 // The lines with "seconds" (wall time, the one field that may differ) removed.
 std::vector<std::string> without_seconds(const std::string& text) {
   std::vector<std::string> out;
-  for (const std::string& line : lines_of(text)) {
+  for (const std::string& line : complete_lines_of(text)) {
     json j = json::parse(line);
     j.erase("seconds");
     out.push_back(j.dump());
@@ -206,7 +199,7 @@ TEST_CASE("the 12-gon library of four friction fingers: every assignment once, r
   static const test::CliRun run = run_cli(library_command("--jobs 1 --out " + (dir / "all.jsonl").string()));
   INFO(run.err);
   REQUIRE(run.status == 0);
-  const std::vector<std::string> lines = lines_of(slurp(dir / "all.jsonl"));
+  const std::vector<std::string> lines = complete_lines_of(slurp(dir / "all.jsonl"));
   REQUIRE(lines.size() == assignments);
   std::set<Assignment> seen;
   std::size_t pruned = 0, found = 0;
@@ -251,7 +244,7 @@ TEST_CASE("the 12-gon library of four friction fingers: every assignment once, r
       const std::string flag = "--shard " + std::to_string(i) + "/3 --out " + shard.string();
       REQUIRE(run_cli(library_command(flag)).status == 0);
       const std::string text = slurp(shard);
-      total += lines_of(text).size();
+      total += complete_lines_of(text).size();
       merged += text;
     }
     CHECK(total == lines.size());
@@ -279,7 +272,7 @@ TEST_CASE("the 12-gon library of four friction fingers: every assignment once, r
     const std::string after = slurp(dir / "resumed.jsonl");
     CHECK(without_seconds(after) == without_seconds(text));
     // The resumed lines are the old ones, byte for byte, times included.
-    const std::vector<std::string> after_lines = lines_of(after);
+    const std::vector<std::string> after_lines = complete_lines_of(after);
     const std::set<std::string> now(after_lines.begin(), after_lines.end());
     for (std::size_t k = 0; k < kept; ++k) CHECK(now.count(lines[k]));
     for (const auto& entry : fs::directory_iterator(dir)) CHECK(entry.path().extension() != ".tmp");
@@ -316,7 +309,7 @@ TEST_CASE("the 12-gon library is certified line by line with lp and with global,
     const test::CliRun run = run_cli("library " + k12gon + " --fingers " + std::to_string(fingers) + " --method " + method);
     INFO(run.err);
     CHECK(run.status == 0);
-    const std::vector<std::string> lines = lines_of(run.out);
+    const std::vector<std::string> lines = complete_lines_of(run.out);
     CHECK(lines.size() == binomial(12 + fingers - 1, fingers));
     std::size_t uncertified = 0;
     for (const std::string& line : lines) {
@@ -351,7 +344,7 @@ TEST_CASE("a resumed line whose regions failed their certificate is solved again
   const std::string command = "library " + k12gon + " --fingers 2 --out " + file;
   REQUIRE(run_cli(command).status == 0);
   const std::string original = slurp(file);
-  const std::vector<std::string> lines = lines_of(original);
+  const std::vector<std::string> lines = complete_lines_of(original);
   REQUIRE(lines.size() == binomial(12 + 2 - 1, 2));
   // Hand-write what a buggy run would have left: the best line, found but
   // not certified (certified false, or no certified field at all).
@@ -453,7 +446,7 @@ TEST_CASE("library --min-quality q: every line records q, every found line has q
   INFO(run.err);
   REQUIRE(run.status == 0);
   static const std::string original = slurp(file);
-  const std::vector<std::string> lines = lines_of(original);
+  const std::vector<std::string> lines = complete_lines_of(original);
   REQUIRE(lines.size() == binomial(12 + fingers - 1, fingers));
   // Some assignments keep q and some do not (the 12-gon with mu = 0.3).
   const std::size_t found = check_quality_lines(object, lines, q);
@@ -466,7 +459,7 @@ TEST_CASE("library --min-quality q: every line records q, every found line has q
   SECTION("global, on two fingers") {
     const test::CliRun global = run_cli("library " + k12gon + " --fingers 2 --min-quality 0.1");
     CHECK(global.status == 0);
-    CHECK(check_quality_lines(object, lines_of(global.out), 0.1) > 0);
+    CHECK(check_quality_lines(object, complete_lines_of(global.out), 0.1) > 0);
   }
 
   SECTION("an object file's min_quality is the run's, as --min-quality gives it") {
@@ -494,7 +487,7 @@ TEST_CASE("library --min-quality q: every line records q, every found line has q
     const test::CliRun overridden =
         run_cli("library " + object_file + by_heuristic + " --min-quality 0.02");
     CHECK(overridden.status == 0);
-    check_quality_lines(object, lines_of(overridden.out), 0.02);
+    check_quality_lines(object, complete_lines_of(overridden.out), 0.02);
   }
 
   SECTION("the same q resumes every line; another q, or none, is refused in one line and the file kept") {
@@ -542,7 +535,7 @@ TEST_CASE("library --min-quality q: every line records q, every found line has q
       INFO(details);
       const test::CliRun compact = run_cli(command + " --min-quality 0.05 --details " + details);
       CHECK(compact.status == 0);
-      const std::vector<std::string> short_lines = lines_of(compact.out);
+      const std::vector<std::string> short_lines = complete_lines_of(compact.out);
       REQUIRE(short_lines.size() == lines.size());
       for (std::size_t k = 0; k < lines.size(); ++k) {
         const json full = json::parse(lines[k]), line = json::parse(short_lines[k]);
@@ -577,7 +570,7 @@ TEST_CASE("an SQLite library records min_quality in meta: another q is refused, 
                                           "this run's is 0.0)"));
 
   SECTION("query --min-quality: the lines whose epsilon is at least X, as a scan of the JSON Lines file says") {
-    const std::vector<std::string> lines = lines_of(slurp(jsonl));
+    const std::vector<std::string> lines = complete_lines_of(slurp(jsonl));
     for (const double x : {0.0, 0.05, 0.06, 0.08, 1.0}) {
       INFO("x " << x);
       std::vector<std::string> expected;

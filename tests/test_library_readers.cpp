@@ -18,16 +18,10 @@ namespace {
 
 using fcregions::test::CliRun;
 using fcregions::test::run_cli;
+using fcregions::test::lines_of;
 using fcregions::test::shipped_problem;
 using fcregions::test::slurp;
 using nlohmann::json;
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
 
 }  // namespace
 

@@ -33,6 +33,7 @@ using namespace fcregions;
 using fcregions::test::run_cli;
 using fcregions::test::shipped_problem;
 using fcregions::test::slurp;
+using fcregions::test::complete_lines_of;
 namespace fs = std::filesystem;
 using nlohmann::json;
 
@@ -40,14 +41,6 @@ namespace {
 
 const std::string k12gon = shipped_problem("regular-12gon.json");
 const std::string kHexagon = shipped_problem("global-hexagon-alternate-edges.json");
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::size_t begin = 0;
-  for (std::size_t end; (end = text.find('\n', begin)) != std::string::npos; begin = end + 1)
-    lines.push_back(text.substr(begin, end - begin));
-  return lines;
-}
 
 // The lines with "seconds" (wall time, the one field that may differ) removed.
 std::vector<std::string> without_seconds(const std::vector<std::string>& lines) {
@@ -59,7 +52,7 @@ std::vector<std::string> without_seconds(const std::vector<std::string>& lines) 
   }
   return out;
 }
-std::vector<std::string> without_seconds(const std::string& text) { return without_seconds(lines_of(text)); }
+std::vector<std::string> without_seconds(const std::string& text) { return without_seconds(complete_lines_of(text)); }
 
 // The heuristic builds the 12-gon library of four fingers in about a second,
 // the hexagon's in a tenth of one.
@@ -86,7 +79,7 @@ const Baseline& baseline(const std::string& object) {
   b.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   INFO(run.err);
   REQUIRE(run.status == 0);
-  b.lines = lines_of(slurp(b.file));
+  b.lines = complete_lines_of(slurp(b.file));
   return built.emplace(object, b).first->second;
 }
 
@@ -234,7 +227,7 @@ TEST_CASE("the library file equals the one the previous, in-memory implementatio
   // fixture predates: it is compared without it.
   const std::string fixture =
       slurp(fs::path(FCREGIONS_SOURCE_DIR) / "tests" / "fixtures" / "library-regular-12gon-2-global.jsonl");
-  REQUIRE(lines_of(fixture).size() == 78);
+  REQUIRE(complete_lines_of(fixture).size() == 78);
   const test::CliRun run = run_cli("library " + k12gon + " --fingers 2 --method global");
   REQUIRE(run.status == 0);
   std::vector<std::string> without_quality;
@@ -441,7 +434,7 @@ TEST_CASE("an SQLite library holds the JSON Lines library, query answers equal a
       CHECK(without_seconds(q.out) == expected);
       // The table has its header and a row per match (asked of every fourth
       // query: its rows are the JSON's).
-      if (trial % 4 == 0) CHECK(lines_of(run_cli("query " + db.string() + args).out).size() == expected.size() + 1);
+      if (trial % 4 == 0) CHECK(complete_lines_of(run_cli("query " + db.string() + args).out).size() == expected.size() + 1);
     }
   }
 }
@@ -622,7 +615,7 @@ TEST_CASE("a library run killed at twenty random moments and resumed equals an u
     const std::string text = library_lines(out);
     // Every assignment once, and the lines the uninterrupted run's.
     std::set<std::string> edges;
-    for (const std::string& line : lines_of(text)) edges.insert(json::parse(line).at("edges").dump());
+    for (const std::string& line : complete_lines_of(text)) edges.insert(json::parse(line).at("edges").dump());
     CHECK(edges.size() == assignments);
     CHECK(without_seconds(text) == expected);
     CHECK(temporaries_in(dir).empty());

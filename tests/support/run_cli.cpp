@@ -25,6 +25,21 @@ std::string slurp(const fs::path& path) {
   return ss.str();
 }
 
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::vector<std::string> complete_lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::size_t begin = 0;
+  for (std::size_t end; (end = text.find('\n', begin)) != std::string::npos; begin = end + 1)
+    lines.push_back(text.substr(begin, end - begin));
+  return lines;
+}
+
 CliRun run_cli(const std::string& args) {
   const fs::path dir = fs::temp_directory_path() / ("fcregions-run-" + std::to_string(::getpid()));
   fs::create_directories(dir);
