@@ -232,7 +232,7 @@ enum class Family { convex, star, clockwise, scaled, tiny, relabelled, every_fin
 void check_boxes(Limit limit, Family family, std::uint64_t seed) {
   Rng rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const int wanted = cases(300);
+  const int wanted = sample_cases(300);  // shares of it are asserted below
   int refused = 0, accepted = 0;
   for (int k = 0; refused + accepted < wanted && k < 10 * wanted; ++k) {
     Problem p = hand_problem(rng, limit, k, family != Family::star);

@@ -207,7 +207,7 @@ TEST_CASE("frictionless lattice grasps: the LP and the fast test agree with the 
   Rng rng(6101);
   std::array<int, 4> seen{};
   int checked = 0;
-  const int wanted = cases(3000);
+  const int wanted = sample_cases(3000);  // shares of it are asserted below
   for (int k = 0; checked < wanted && k < 100 * wanted; ++k) {
     const auto g = random_lattice_grasp(rng);
     if (!g) continue;
