@@ -33,7 +33,7 @@ TEST_CASE("a number option gets the double nearest its text even just past the m
   const double low = 0.1, high = std::nextafter(low, 1.0);
   const std::string text = "0.10000000000000001249000902703301107976585626602172851562510";
   CHECK(parsed({"query", "lib.jsonl", "--min-length", text}).query.min_length == high);
-  CHECK(parsed({"query", "lib.jsonl", "--min-quality", "-" + text}).query.min_quality == -high);
+  CHECK(parsed({"query", "lib.jsonl", "--min-quality", "+" + text}).query.min_quality == high);
   CHECK(parsed({"solve", "p.json", "--min-quality", text}).solve.min_quality == high);
   CHECK(parsed({"check", "p.json", "r.json", "--min-quality=+" + text}).check.min_quality == high);
   const CommandLine library =

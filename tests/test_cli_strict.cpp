@@ -123,9 +123,16 @@ TEST_CASE("query's options out of range are refused by the parser, naming the op
       {"query " + db + " --edge -1", "error: --edge: must be at least 0"},
       // before: "Could not convert: --edge = 08"
       {"query " + db + " --edge 0x8", "error: --edge: '0x8' is not a whole number"},
-      {"query " + db + " --min-length nan", "error: --min-length: must be a finite number"},
-      {"query " + db + " --min-quality inf", "error: --min-quality: must be a finite number"},
+      {"query " + db + " --min-length nan", "error: --min-length: must be a finite number >= 0"},
+      {"query " + db + " --min-quality inf", "error: --min-quality: must be a finite number >= 0"},
   });
+}
+
+TEST_CASE("query's length and quality bounds below 0 are refused by the parser, naming the option") {
+  const std::string db = library("lib.sqlite");
+  // before: accepted, as if no bound were given
+  check_all_refused({{"query " + db + " --min-length -0.5", "error: --min-length: must be a finite number >= 0"},
+                     {"query " + db + " --min-quality -1e-9", "error: --min-quality: must be a finite number >= 0"}});
 }
 
 TEST_CASE("solve's options out of range are refused by the parser, naming the option, and nothing is written") {

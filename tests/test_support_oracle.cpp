@@ -106,10 +106,11 @@ std::string show(const Wrenches& w) {
 
 // Random unit forces with random torques; with `pairs`, every force twice
 // (two fingers on one edge: one force, two torques).
-Wrenches random_set(Rng& rng, bool pairs) {
+// With `tall`, torques of up to 10 and six to ten forces.
+Wrenches random_set(Rng& rng, bool pairs, bool tall = false) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const int forces = 3 + static_cast<int>(unit(rng) * 5);
-  const double torque = std::vector<double>{0.3, 1.0, 3.0}[static_cast<std::size_t>(unit(rng) * 3) % 3];
+  const int forces = (tall ? 6 : 3) + static_cast<int>(unit(rng) * 5);
+  const double torque = tall ? 10.0 : std::vector<double>{0.3, 1.0, 3.0}[static_cast<std::size_t>(unit(rng) * 3) % 3];
   Wrenches w;
   for (int k = 0; k < forces; ++k) {
     const double a = 2 * kPi * unit(rng);
@@ -174,8 +175,8 @@ int check_against_oracle(const std::vector<Wrenches>& sets, Hemisphere h) {
   return equator;
 }
 
-auto synthetic(bool pairs) {
-  return [pairs](Rng& rng, int) { return random_set(rng, pairs); };
+auto synthetic(bool pairs, bool tall = false) {
+  return [pairs, tall](Rng& rng, int) { return random_set(rng, pairs, tall); };
 }
 
 }  // namespace
@@ -199,6 +200,16 @@ TEST_CASE("the upper hemisphere's minimum is qhull's or the equator's: pairs of 
 
 TEST_CASE("the lower hemisphere's minimum is qhull's or the equator's: pairs of one force", "[quality]") {
   check_against_oracle(fc_sets(4104, sample_cases(200), synthetic(true)), Hemisphere::down);
+}
+
+TEST_CASE("the upper hemisphere's minimum is qhull's or the equator's: tall wrench sets", "[quality]") {
+  const int n = sample_cases(200);
+  CHECK(check_against_oracle(fc_sets(4119, n, synthetic(false, true)), Hemisphere::up) >= n / 10);
+}
+
+TEST_CASE("the lower hemisphere's minimum is qhull's or the equator's: tall wrench sets", "[quality]") {
+  const int n = sample_cases(200);
+  CHECK(check_against_oracle(fc_sets(4120, n, synthetic(false, true)), Hemisphere::down) >= n / 10);
 }
 
 TEST_CASE("the whole sphere's minimum is qhull's nearest facet: pairs of one force", "[quality]") {
@@ -343,6 +354,20 @@ TEST_CASE("a wrench 1e-7 or 1e-8 beyond a hemisphere's binding facet raises its 
 
 TEST_CASE("a wrench 1e-7 or 1e-8 beyond the nearest facet raises a grasp's quality", "[quality]") {
   check_pushed_out(4115, Hemisphere::whole, grasp_set);
+}
+
+TEST_CASE("a wrench 1e-7 or 1e-8 beyond the nearest facet raises the quality: tall wrench sets", "[quality]") {
+  check_pushed_out(4121, Hemisphere::whole, synthetic(false, true));
+}
+
+TEST_CASE("a wrench 1e-7 or 1e-8 beyond the nearest facet raises a frictionless grasp's quality", "[quality]") {
+  check_pushed_out(4124, Hemisphere::whole, frictionless_star_set);
+}
+
+TEST_CASE("a wrench 1e-7 or 1e-8 beyond a hemisphere's binding facet raises a frictionless grasp's minimum",
+          "[quality]") {
+  check_pushed_out(4125, Hemisphere::up, frictionless_star_set);
+  check_pushed_out(4126, Hemisphere::down, frictionless_star_set);
 }
 
 TEST_CASE("a wrench 1e-7 or 1e-8 beyond a hemisphere's binding facet raises a grasp's minimum", "[quality]") {

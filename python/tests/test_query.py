@@ -174,12 +174,12 @@ def test_partial_libraries_warn_as_the_cli_does(tmp_path, libraries):
 
 def test_bad_arguments_name_their_field(libraries):
     database, _ = libraries
-    for x in (math.nan, math.inf, -math.inf):
+    for x in (math.nan, math.inf, -math.inf, -0.5):
         with pytest.raises(ValueError) as e:  # InputError is a ValueError
             fcregions.query(database, min_length=x)
-        assert str(e.value) == "min_length: must be a finite number" and e.value.field == "min_length"
+        assert str(e.value) == "min_length: must be a finite number >= 0" and e.value.field == "min_length"
         # The CLI's text, but for the option's spelling.
-        assert cli_error(database, "--min-length", repr(x)) == "error: --min-length: must be a finite number"
+        assert cli_error(database, "--min-length", repr(x)) == "error: --min-length: must be a finite number >= 0"
     with pytest.raises(fcregions.InputError) as e:
         fcregions.query(database, edges=[2, -1])
     assert str(e.value) == "edges[1]: must be at least 0, got -1" and e.value.field == "edges[1]"

@@ -153,10 +153,11 @@ void add_query(CLI::App& app, QueryArgs& a) {
                     "a finger on this edge (of a library --faces: on the face that holds it); repeat for more fingers "
                     "or edges")
       ->transform(whole_number(0));
+  // Lengths and epsilon are >= 0: a negative bound is a typo, not "all".
   add_optional(*query, "--min-length", a.min_length, "only assignments whose shortest region is this long")
-      ->transform(number());
+      ->transform(number(0));
   add_optional(*query, "--min-quality", a.min_quality, "only assignments whose regions' worst epsilon is this high")
-      ->transform(number());
+      ->transform(number(0));
   query->add_option("--top", a.top, "print the K best matches (default 10; 0: all)")->transform(whole_number(0));
   query->add_flag("--json", a.json, "print the matching library lines (JSON Lines)");
 }

@@ -47,9 +47,10 @@ std::string missing_lines(std::uint64_t held, std::uint64_t expected, const std:
 }
 
 QueryAnswer query_library(const LibraryQuery& query, const OnRow& on_row) {
-  if (query.min_length && !std::isfinite(*query.min_length)) throw InputError("min_length", "must be a finite number");
-  if (query.min_quality && !std::isfinite(*query.min_quality))
-    throw InputError("min_quality", "must be a finite number");
+  // Lengths and epsilon are >= 0: a negative bound is a typo, not "all" (as the CLI's parser says).
+  auto bound = [](const std::optional<double>& x) { return !x || (std::isfinite(*x) && *x >= 0); };
+  if (!bound(query.min_length)) throw InputError("min_length", "must be a finite number >= 0");
+  if (!bound(query.min_quality)) throw InputError("min_quality", "must be a finite number >= 0");
   return is_sqlite_path(query.library) ? query_sqlite(query, on_row) : query_jsonl(query, on_row);
 }
 
