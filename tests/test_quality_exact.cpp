@@ -196,3 +196,126 @@ TEST_CASE("seeded threshold sweep: certified, above a certified random search, c
   WARN(cases << " problems found, closed to 1e-9 relative on " << closed);
   CHECK(closed >= 0.95 * cases);
 }
+
+// Issue 31's third closed form: two friction fingers facing each other
+// across a rectangle of width W (between the fingers) and height G, the
+// centre of mass moved off the middle by e along the line between them, a
+// torque scale rho of the test's choosing. Unlike the square of
+// test_quality_regions.cpp the two lever arms differ, K1 = (W/2 - e) / rho
+// (right finger) and K2 = (W/2 + e) / rho (left), and the region length is
+// capped by G instead of the width.
+//
+// Derivation (c = cos phi, s = sin phi, mu = tan phi, Y = y / rho). The
+// right finger at (W/2, y) pushes along (-c, +-s) with torque
+// (W/2 - e)(+-s) + c y, the left one at (-W/2, y') along (c, +-s) with
+// torque -(W/2 + e)(+-s) - c y'; scaled by rho the four wrenches are
+//   R+- = (-c, +-s, +-s K1 + c Y),  L+- = (c, +-s, -+s K2 - c Y').
+// At Y = Y' = 0 they span a tetrahedron. Its facet through R+, R-, L+ has
+// the normal (R+ - R-) x (L+ - R+) ~ (0, 1, K1) x (2c, 0, -s (K1 + K2))
+// = (-s (K1 + K2), 2 c K1, -2 c), and n . R+ = n . R- = n . L+ = c s (K1 + K2);
+// the reflection (x, y, tau) -> (x, -y, -tau), which swaps R+ with R- and
+// L+ with L-, gives the facet through R+, R-, L- with tau component +2 c.
+// The facets through L+, L-, R+- are the same with K1 and K2 swapped. So
+// each hemisphere (tau > 0, tau < 0) has one facet with norm
+//   N_i = sqrt(s^2 (K1 + K2)^2 + 4 c^2 (1 + K_i^2)), i = 1, 2,
+// both at offset c s (K1 + K2) and both with |n_tau| = 2 c. (At e = 0,
+// K1 = K2 = K, the distance c s (K1 + K2) / N is the square's
+// c s K / sqrt(K^2 + c^2).) The equator (forces alone) gives min(s, c),
+// which is above every facet's distance: c s (K1 + K2) / N <= c and
+// <= s (K1 + K2) / (2 K_max) <= s.
+// The box of regions y in [-h, h] on both fingers: its low corner (R at
+// -h, L at +h) has every torque moved by -c H (H = h / rho), which moves
+// the two up-facets' planes towards the origin by 2 c^2 H / N_i; the high
+// corner does the same to the down-facets (the reflection). With the
+// box's quality min(eps+(low), eps-(high)) (docs/quality.md section 7):
+//   eps(h) = c (s (K1 + K2) - 2 c H) / N,   N = N_i of K_max = max(K1, K2),
+// and eps(h) >= q iff
+//   2 h <= z(q) = rho (s (K1 + K2) - q N / c) / c,   K1 + K2 = W / rho,
+// capped by the edge's length G. The threshold's optimum is min(G, z(q)):
+// at the cap no region is longer than its edge; below it, the centred box
+// (the problem is symmetric under y -> -y, which maps the low corner to the
+// high one). That the centred box is the best of all boxes is not derived
+// here: global's closed bracket proves it for e = 0 (any rho, W != G, the
+// cap); for e != 0 global finds the centred box's length but its bracket
+// stays open (the test below).
+double lever_quality(double W, double e, double rho, double mu, double h) {
+  const double c = 1 / std::hypot(1.0, mu), s = mu * c, K1 = (W / 2 - e) / rho, K2 = (W / 2 + e) / rho;
+  const double N = std::hypot(s * (K1 + K2), 2 * c * std::hypot(1.0, std::max(K1, K2)));
+  return c * (s * (K1 + K2) - 2 * c * h / rho) / N;
+}
+
+// The optimum under q: min(G, z(q)) above.
+double lever_optimum(double W, double G, double e, double rho, double mu, double q) {
+  const double c = 1 / std::hypot(1.0, mu), s = mu * c, K1 = (W / 2 - e) / rho, K2 = (W / 2 + e) / rho;
+  const double N = std::hypot(s * (K1 + K2), 2 * c * std::hypot(1.0, std::max(K1, K2)));
+  return std::min(G, rho * (s * (K1 + K2) - q * N / c) / c);
+}
+
+// The rectangle of width W, height G, centre of mass at (e, 0), torque
+// scale rho and friction mu, with a finger on each vertical edge (right:
+// s = y + G/2, left: s = G/2 - y).
+Problem levers(double W, double G, double e, double rho, double mu) {
+  const double a = W / 2, b = G / 2;
+  Finger right, left;
+  right.edge = 1;
+  left.edge = 3;
+  return Problem{"levers", Polygon({{-a, -b}, {a, -b}, {a, b}, {-a, b}}), Vec2(e, 0), mu, {right, left}, 0.0, rho};
+}
+
+// Regions y in [-h, h] on both fingers of levers(W, G, ...).
+std::vector<Interval> centred_box(double G, double h) { return {{G / 2 - h, G / 2 + h}, {G / 2 - h, G / 2 + h}}; }
+
+TEST_CASE("global under a threshold reaches the closed form of two facing fingers on a rectangle with any lever arms",
+          "[quality][exact]") {
+  struct Case {
+    double W, G, e, rho, mu;
+  };
+  // Tall and flat rectangles, the centre of mass to the right or the left,
+  // rho below and above the half width; mu < 1 and > 1. At fraction 0.4
+  // the second one's z(q) = 1.8 is capped by its edge, G = 1.
+  const Case cases[] = {{2.0, 3.0, 0.3, 0.7, 0.5}, {2.0, 1.0, -0.25, 1.6, 1.5}, {1.0, 2.5, 0.1, 0.4, 1.2},
+                        {3.0, 1.2, -0.6, 2.5, 0.3}};
+  const double fractions[] = {0.8, 0.4};  // q, of the midpoint grasp's epsilon
+  for (const Case& k : cases) {
+    CAPTURE(k.W, k.G, k.e, k.rho, k.mu);
+    // The box quality's closed form, unequal arms, wherever the box is FC.
+    const Problem lever = levers(k.W, k.G, k.e, k.rho, k.mu);
+    const ClosureModel closure(build_grasp_model(lever));
+    for (const double h : {0.0, 0.1 * k.G, 0.3 * k.G})
+      if (lever_quality(k.W, k.e, k.rho, k.mu, h) > 0) {
+        CAPTURE(h);
+        CHECK(std::abs(box_quality(closure, k.rho, centred_box(k.G, h)).epsilon -
+                       lever_quality(k.W, k.e, k.rho, k.mu, h)) <= 1e-14);
+      }
+    // The optimum under q, closed, with equal arms (e = 0: the exact stage
+    // does not close unequal ones, below).
+    Problem p = levers(k.W, k.G, 0.0, k.rho, k.mu);
+    for (int f = 0; f < std::min(2, test::cases(2)); ++f) {
+      const double q = fractions[f] * lever_quality(k.W, 0.0, k.rho, k.mu, 0);
+      const double z = lever_optimum(k.W, k.G, 0.0, k.rho, k.mu, q);
+      CAPTURE(q, z);
+      p.min_quality = q;
+      const Result r = solve(p, Method::global);
+      REQUIRE(r.status == Status::found);
+      REQUIRE(r.threshold);
+      CHECK(r.threshold->made == ThresholdRegions::Made::optimal);
+      REQUIRE(r.bounds);
+      CHECK(std::abs(r.min_length() - z) <= kExactGap * z);
+      CHECK(std::abs(r.bounds->upper - z) <= kExactGap * z);
+    }
+  }
+  // Unequal arms: global's box is the closed form's, and its proven bound
+  // is above it, but the bracket stays open (measured: the 2 000-node
+  // budget, upper - z = 2.5e-6 here, 1.2e-5 relative; with e = 0 the same
+  // rectangle closes in 33 nodes). One solve: 0.35 s.
+  const Case& k = cases[0];
+  Problem p = levers(k.W, k.G, k.e, k.rho, k.mu);
+  p.min_quality = fractions[0] * lever_quality(k.W, k.e, k.rho, k.mu, 0);
+  const double z = lever_optimum(k.W, k.G, k.e, k.rho, k.mu, *p.min_quality);
+  const Result r = solve(p, Method::global);
+  REQUIRE(r.status == Status::found);
+  REQUIRE(r.bounds);
+  CHECK(std::abs(r.min_length() - z) <= kExactGap * z);
+  CHECK(r.bounds->upper >= z * (1 - kExactGap));
+  WARN("unequal arms: lower - z = " << r.min_length() - z << ", upper - z = " << r.bounds->upper - z);
+}
