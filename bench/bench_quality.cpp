@@ -12,12 +12,18 @@
 //   threshold/q=0/<instance>             solve(problem, global), N = 4, 8, 12
 //   threshold/q=half/<instance>          the same with min_quality q half the
 //                                        epsilon of the centre grasp above
+//   threshold/q=0.02/<instance>,         the same at the fixed thresholds of
+//   threshold/q=0.05/<instance>          kFixedThresholds (issue 31: q > 0
+//                                        against q = 0, same run)
 // Counters: epsilon (both must agree), primitives P; for threshold:
-// min_length, upper (global's proven bound; q = 0: the optimum itself), q.
+// found (0: none at that q), min_length, upper (global's proven bound;
+// q = 0: the optimum itself), optimal (1: the bracket closed,
+// threshold.regions "optimal"), q.
 
 #include <benchmark/benchmark.h>
 
 #include <memory>
+#include <sstream>
 
 #include "bench_instances.hpp"
 #include "bench_run.hpp"
@@ -45,21 +51,33 @@ double qhull_box_epsilon(const GraspModel& model, double rho, const std::vector<
   return e;
 }
 
+// The thresholds every instance is also solved at besides q = 0 and half
+// its centre grasp's epsilon (issue 31 asks for 0.02 and 0.05).
+constexpr double kFixedThresholds[] = {0.02, 0.05};
+
 // global with and without a threshold, timed by the result's own `seconds`
-// like bench_global.
-void register_threshold(const Instance& in, double q) {
+// like bench_global. `label` names q in the benchmark (0, half, 0.02, ...).
+// With `must_find`, an instance where global finds no certified regions is
+// an error; otherwise (a fixed q the instance may not reach) it is measured
+// as it is, with found = 0.
+void register_threshold(const Instance& in, double q, const std::string& label, bool must_find) {
   Problem p = in.problem;
   p.min_quality = q;
   const Result first = solve(p, Method::global);
-  if (first.status != Status::found || !first.certified)
+  const bool found = first.status == Status::found && first.certified;
+  if (must_find && !found)
     throw std::runtime_error(in.tag() + ": global found no certified regions at q = " + std::to_string(q));
-  const std::string name = std::string("threshold/") + (q > 0 ? "q=half/" : "q=0/") + in.tag();
+  const bool optimal = q == 0 ? found : first.threshold && first.threshold->made == ThresholdRegions::Made::optimal;
+  const std::string name = "threshold/q=" + label + "/" + in.tag();
   bench::repeat(benchmark::RegisterBenchmark(name.c_str(),
-                                             [p, q, first](benchmark::State& s) {
+                                             [p, q, first, found, optimal](benchmark::State& s) {
                                                for (auto _ : s) s.SetIterationTime(solve(p, Method::global).seconds);
-                                               s.counters["min_length"] = first.min_length();
+                                               s.counters["found"] = found;
+                                               s.counters["min_length"] = found ? first.min_length() : 0;
                                                s.counters["upper"] = first.bounds ? first.bounds->upper
-                                                                                  : first.min_length();
+                                                                     : found       ? first.min_length()
+                                                                                   : 0;
+                                               s.counters["optimal"] = optimal;
                                                s.counters["q"] = q;
                                              })
                     ->UseManualTime(),
@@ -72,8 +90,13 @@ void register_benchmarks() {
     std::vector<double> centre;
     for (const Region& r : global.regions) centre.push_back((r.s.lo + r.s.hi) / 2);
     const double eps = grasp_quality(build_grasp_model(in.problem), torque_scale(in.problem), centre).epsilon;
-    register_threshold(in, 0.0);
-    register_threshold(in, eps / 2);
+    register_threshold(in, 0.0, "0", true);
+    register_threshold(in, eps / 2, "half", true);
+    for (const double q : kFixedThresholds) {
+      std::ostringstream label;
+      label << q;
+      register_threshold(in, q, label.str(), false);
+    }
   }
   for (const Instance& in : bench::binding_instances({4, 8, 16})) {
     const Result global = solve(in.problem, Method::global);

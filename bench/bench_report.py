@@ -4,6 +4,9 @@ RUNS (one file per bench program, plus machine.txt, load.txt and
 programs.txt), writes RESULTS (markdown) and prints the README's table.
 
     /usr/bin/python3 bench/bench_report.py RUNS RESULTS.md
+    /usr/bin/python3 bench/bench_report.py --threshold RUNS RESULTS.md
+        (only the section "q > 0 against q = 0 (issue 31)", from a run of
+        bench_quality's threshold benchmarks: bench/bench_threshold.sh)
 
 Every time is the median over the repetitions of a benchmark. Methods
 (global, lp, the paper's) are timed by the `seconds` each result reports
@@ -322,6 +325,64 @@ def quality_section(runs):
                          "min length, q > 0", "upper, q > 0", "gap"], rows)
 
 
+THRESHOLD_TITLE = "q > 0 against q = 0 (issue 31)"
+FIXED_THRESHOLDS = ["0.02", "0.05"]  # bench_quality.cpp's kFixedThresholds
+
+
+def threshold_rows(runs):
+    """One row per instance and fixed q: global at q = 0 and at q, side by
+    side in one run of bench_quality."""
+    rows = []
+    for family in runs.families("threshold/q=0"):
+        for n in runs.sizes("threshold/q=0", family):
+            zero = runs.get("threshold/q=0", family, n)
+            for q in FIXED_THRESHOLDS:
+                e = runs.get(f"threshold/q={q}", family, n)
+                if not e:
+                    continue
+                found = e["found"] > 0
+                gap = (e["upper"] - e["min_length"]) / e["min_length"] if found else None
+                rows.append([f"`{family}`", n, q, fmt(zero["wall"]), fmt(e["wall"]), ratio(e["wall"], zero["wall"]),
+                             number(zero["min_length"]), number(e["min_length"]) if found else "none",
+                             number(e["upper"]) if found else "—",
+                             ("yes" if e["optimal"] > 0 else "no") if found else "—",
+                             "—" if gap is None else f"{gap:.2g}"])
+    return rows
+
+
+def threshold_section(runs, load_line=""):
+    """The section THRESHOLD_TITLE: global at q = 0.02 and 0.05 against
+    q = 0 on the binding instances with N = 4, 8, 12."""
+    rows = threshold_rows(runs)
+    if not rows:
+        return ""
+    ratios = [float(r[5]) for r in rows if r[5] != "—"]
+    text = ("`global` with `min_quality` q = 0.02 and 0.05 against q = 0 on the binding instances with N = 4, 8, 12 "
+            "(`bench_quality`, `threshold/q=...`, one run, medians; wall = the result's `seconds`). optimal: the "
+            "bracket closed (`threshold.regions` \"optimal\", min length within 1e-9 relative of the proven "
+            "upper bound); gap = (upper − min length) / min length; none: no region set keeps q. "
+            + (load_line + " " if load_line else "") +
+            "Reproduce: `bench/bench_threshold.sh` (this section only) or `bench/bench_report.sh`.\n\n")
+    text += table(["instance", "N", "q", "q = 0", "q > 0", "q > 0 / q = 0", "min length, q = 0",
+                   "min length, q > 0", "upper, q > 0", "optimal", "gap"], rows)
+    if ratios:
+        text += (f"\nRatio q > 0 / q = 0: median {statistics.median(ratios):.3g}, max {max(ratios):.3g} over "
+                 f"{len(ratios)} rows; {sum(1 for r in rows if r[9] == 'yes')} of "
+                 f"{sum(1 for r in rows if r[9] != '—')} found results closed.\n")
+    return text
+
+
+def replace_section(text, title, body):
+    """`text` (a results file) with the section `## title` replaced by
+    `body`, or `body` appended as that section when it has none."""
+    section = f"## {title}\n\n{body.rstrip()}\n"
+    start = text.find(f"\n## {title}\n")
+    if start < 0:
+        return text.rstrip("\n") + "\n\n" + section
+    end = text.find("\n## ", start + 1)
+    return text[:start + 1] + section + (text[end:] if end >= 0 else "")
+
+
 def library_section(runs, cores):
     one, two = runs.other.get("library/object-24gon/jobs=1"), runs.other.get("library/object-24gon/jobs=2")
     if not one or not two:
@@ -411,7 +472,26 @@ def readme_table(runs, header, cores):
     return text + ("\n" + lib if lib else "")
 
 
+def threshold_only(runs_dir, results):
+    """`--threshold RUNS RESULTS.md`: rewrites only the section
+    THRESHOLD_TITLE of RESULTS.md from a run of bench_quality alone
+    (bench/bench_threshold.sh), the rest of the file as it is."""
+    runs = Runs(runs_dir)
+    info, samples, _, _ = machine(runs)
+    load_line = (f"Run {info.get('start')} – {info.get('end')}, commit `{info.get('commit', 'unknown').split()[-1]}`, "
+                 f"{info.get('cores')} cores shared, 1-minute load (min / median / max of 5 s samples) "
+                 f"{load_summary(samples)}.")
+    body = threshold_section(runs, load_line)
+    if not body:
+        raise SystemExit(f"{runs_dir}: no threshold/q=... benchmarks")
+    results.write_text(replace_section(results.read_text() if results.exists() else "", THRESHOLD_TITLE, body))
+    print(body)
+
+
 def main():
+    if sys.argv[1] == "--threshold":
+        threshold_only(sys.argv[2], pathlib.Path(sys.argv[3]))
+        return
     runs_dir, results = sys.argv[1], pathlib.Path(sys.argv[2])
     runs = Runs(runs_dir)
     info, samples, duration, loads = machine(runs)
@@ -445,6 +525,7 @@ def main():
            "## Algorithm 1\n", subspaces_section(runs),
            "## The paper's methods\n", methods_section(runs),
            "## Grasp quality and thresholds\n", quality_section(runs),
+           f"## {THRESHOLD_TITLE}\n", threshold_section(runs, load_line + "."),
            "## Grasp library\n", library_section(runs, cores)]
     kept = ["Library formats", "HTML report", "Python: threads", "global at scale (issue 32)",
             "Issue 31: global with min_quality, before and after the exact stage"]

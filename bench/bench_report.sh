@@ -37,9 +37,8 @@ if [ -z "$runs" ]; then
     echo "start $(date -u +%Y-%m-%dT%H:%M:%SZ)"
   } >"$runs/machine.txt"
   # The 1-minute load average every 5 s while the programs run.
-  (while true; do echo "$(date +%s) $(cut -d ' ' -f 1 /proc/loadavg)"; sleep 5; done) >"$runs/load.txt" &
-  sampler=$!
-  trap 'kill "$sampler" 2>/dev/null' EXIT
+  . bench/bench_load.sh
+  start_load_sampler "$runs/load.txt"
   for name in bench_global bench_closure bench_baseline bench_subspaces bench_methods bench_quality bench_library; do
     echo "running $name ..." >&2
     echo "$name $(date +%s)" >>"$runs/programs.txt"
