@@ -307,7 +307,10 @@ TEST_CASE("global under a threshold reaches the closed form of two facing finger
   // Unequal arms: global's box is the closed form's, and its proven bound
   // is above it, but the bracket stays open (measured: the 2 000-node
   // budget, upper - z = 2.5e-6 here, 1.2e-5 relative; with e = 0 the same
-  // rectangle closes in 33 nodes). One solve: 0.35 s.
+  // rectangle closes in 33 nodes). One solve, 0.35 s (the whole node
+  // budget, several seconds under the sanitizers): not in the sanitizer
+  // stage's tenth of the cases.
+  if (test::cases(10) < 10) return;
   const Case& k = cases[0];
   Problem p = levers(k.W, k.G, k.e, k.rho, k.mu);
   p.min_quality = fractions[0] * lever_quality(k.W, k.e, k.rho, k.mu, 0);
