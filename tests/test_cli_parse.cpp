@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app.hpp"
+#include "base/number_text.hpp"
 
 namespace {
 
@@ -68,4 +69,67 @@ TEST_CASE("check --min-quality refuses every number below 0 and reads 0 and abov
                       Catch::Contains("must be a finite number >= 0"));
   }
   CHECK(parsed({"check", "p.json", "r.json", "--min-quality", "0.5"}).check.min_quality == 0.5);
+}
+
+namespace {
+
+// The double just below and just above `x`.
+double below(double x) { return std::nextafter(x, -HUGE_VAL); }
+double above(double x) { return std::nextafter(x, HUGE_VAL); }
+
+// Every value of `values`, written exactly as the last word after
+// `words`, is refused by its range rule (the message names the rule).
+void check_refused(std::vector<std::string> words, const std::vector<double>& values, const std::string& rule) {
+  for (double v : values) {
+    std::vector<std::string> line = words;
+    line.push_back(fcregions::exact_number(v));
+    CAPTURE(line.back());
+    CHECK_THROWS_WITH(parsed(line), Catch::Contains(rule));
+  }
+}
+
+std::vector<std::string> with(std::vector<std::string> words, double value) {
+  words.push_back(fcregions::exact_number(value));
+  return words;
+}
+
+}  // namespace
+
+// The ranges of the number options are inclusive to the last double: the
+// ends themselves are read, the doubles next to them outside are refused.
+// The ends are the documented ones (docs/library.md, docs/formats.md), not
+// the constants of the code.
+TEST_CASE("faces --max-turn reads 0 and 180 degrees and refuses the doubles just outside them") {
+  const std::vector<std::string> words{"faces", "p.json", "--max-turn"};
+  CHECK(parsed(with(words, 0.0)).faces.max_turn == 0.0);
+  CHECK(parsed(with(words, 180.0)).faces.max_turn == 180.0);
+  check_refused(words, {below(0.0), above(180.0), -1, 360}, "must be a number from 0 to 180");
+}
+
+TEST_CASE("solve --dpi reads 24 and 1200 and refuses the doubles just outside them") {
+  const std::vector<std::string> words{"solve", "p.json", "--svg", "f.png", "--dpi"};
+  CHECK(parsed(with(words, 24.0)).solve.figure.dpi == 24.0);
+  CHECK(parsed(with(words, 1200.0)).solve.figure.dpi == 1200.0);
+  check_refused(words, {below(24.0), above(1200.0), 0, -96}, "must be a number from 24 to 1200");
+}
+
+TEST_CASE("tradeoff --dpi reads 24 and 1200 and refuses the doubles just outside them") {
+  const std::vector<std::string> words{"tradeoff", "p.json", "--svg", "f.png", "--dpi"};
+  CHECK(parsed(with(words, 24.0)).tradeoff.figure.dpi == 24.0);
+  CHECK(parsed(with(words, 1200.0)).tradeoff.figure.dpi == 1200.0);
+  check_refused(words, {below(24.0), above(1200.0), 1e6}, "must be a number from 24 to 1200");
+}
+
+TEST_CASE("query --min-length refuses every number below 0 and reads 0 and above") {
+  const std::vector<std::string> words{"query", "lib.jsonl", "--min-length"};
+  CHECK(parsed(with(words, 0.0)).query.min_length == 0.0);
+  CHECK(parsed(with(words, 2.5)).query.min_length == 2.5);
+  check_refused(words, {below(0.0), -1e-300, -1}, "must be a finite number >= 0");
+}
+
+TEST_CASE("query --min-quality refuses every number below 0 and reads 0 and above") {
+  const std::vector<std::string> words{"query", "lib.jsonl", "--min-quality"};
+  CHECK(parsed(with(words, 0.0)).query.min_quality == 0.0);
+  CHECK(parsed(with(words, 0.125)).query.min_quality == 0.125);
+  check_refused(words, {below(0.0), -1e-300, -1}, "must be a finite number >= 0");
 }

@@ -260,7 +260,7 @@ TEST_CASE("library --top K keeps the K best lines, on stdout, in a JSON Lines fi
   }
 }
 
-TEST_CASE("a finished run solves nothing again, with or without --top; a run that wants more than a --top run kept "
+TEST_CASE("a finished run solves nothing again, with or without --top, and a run that wants more than a --top run kept "
           "solves what it dropped") {
   const Baseline& all = baseline(kHexagon);
   const fs::path dir = test::scratch_dir("library-finished");
@@ -297,7 +297,7 @@ TEST_CASE("a finished run solves nothing again, with or without --top; a run tha
   }
 }
 
-TEST_CASE("library --details summary and none drop the method's constructions; a file of one level is another run's "
+TEST_CASE("library --details summary and none drop the method's constructions, and a file of one level is another run's "
           "for the others") {
   const Baseline& all = baseline(kHexagon);
   const fs::path dir = test::scratch_dir("library-details");
@@ -439,7 +439,7 @@ TEST_CASE("an SQLite library holds the JSON Lines library, query answers equal a
   }
 }
 
-TEST_CASE("sharded SQLite libraries merged equal the unsharded one; shards of another run are refused") {
+TEST_CASE("sharded SQLite libraries merged equal the unsharded one, and shards of another run are refused") {
   const Baseline& all = baseline(kHexagon);
   const fs::path dir = test::scratch_dir("library-merge");
   std::vector<std::string> shards;

@@ -50,7 +50,7 @@ TEST_CASE("a replaced file holds the new text whole, with a new file's mode, and
   }
 }
 
-TEST_CASE("two replacements of one file write temporaries of their own beside it; the last committed is the file") {
+TEST_CASE("two replacements of one file write temporaries of their own beside it, and the last committed is the file") {
   const fs::path dir = test::scratch_dir("replace-two");
   const std::string path = (dir / "out.json").string();
   Replacement a(path), b(path);
