@@ -282,3 +282,25 @@ TEST_CASE("solve --out writes the regions' worst quality, which check accepts") 
   CHECK(j["quality"]["direction"].size() == 3);
   CHECK(run_cli("check " + problem + " " + out.string()).status == 0);
 }
+
+// Two fingers on the bottom edge of the unit square (min_gap 0.2 between
+// their regions) and one on the top. check refuses regions 0.15 apart as
+// outside the constraints, whatever their force closure; 0.25 apart they
+// are within them (the verdict is then about force closure alone).
+TEST_CASE("check refuses regions on a shared edge closer than min_gap, and takes them min_gap apart") {
+  const fs::path problem = write("gap-problem.json", R"({"polygon": [[0,0],[1,0],[1,1],[0,1]], "friction": 0.5,
+      "min_gap": 0.2, "fingers": [{"edge": 0}, {"edge": 0}, {"edge": 2}]})");
+  auto result = [](double second_lo) {
+    return R"({"status": "found", "regions": [{"finger": 0, "s": [0.1, 0.3]}, {"finger": 1, "s": [)" +
+           std::to_string(second_lo) + R"(, 0.8]}, {"finger": 2, "s": [0.3, 0.6]}]})";
+  };
+  const fs::path close = write("gap-close.json", result(0.45)), apart = write("gap-apart.json", result(0.55));
+  const CliRun refused = run_cli("check " + problem.string() + " " + close.string());
+  CHECK(refused.status == 1);
+  CHECK_THAT(refused.out, Catch::StartsWith("not within the constraints") &&
+                              Catch::Contains("fingers 0 and 1 share edge 0 and their regions are closer than min_gap"));
+  const CliRun as_json = run_cli("check " + problem.string() + " " + close.string() + " --json");
+  CHECK(nlohmann::json::parse(as_json.out)["results"][0]["verdict"] == "outside_constraints");
+  const CliRun within = run_cli("check " + problem.string() + " " + apart.string() + " --json");
+  CHECK(nlohmann::json::parse(within.out)["results"][0]["verdict"] != "outside_constraints");
+}

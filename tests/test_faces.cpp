@@ -289,3 +289,29 @@ TEST_CASE("faces: `faces --max-turn` cuts a rounded rectangle at its sharp verti
   CHECK(edges == 68);
   CHECK(turned == Approx(360).margin(1e-9));
 }
+
+// Two fingers on one face of the 256-gon (edges 0.0245 long), min_gap 0.005:
+// regions [0.100, 0.105] and [0.107, 0.112] both lie on the face's fifth
+// edge (edge 240, from arc length 4 x 0.0245 = 0.098), 0.002 apart, and are
+// refused; the second moved to [0.1115, 0.1165], 0.0065 apart, is certified.
+TEST_CASE("faces: check refuses two regions on one edge of a face closer than min_gap, and certifies them apart") {
+  const std::filesystem::path dir = scratch_dir("faces-gap");
+  Problem p = disk_problem({on_face(236, 19), on_face(236, 19), on_face(108, 147)});
+  p.min_gap = 0.005;
+  { std::ofstream(dir / "p.json") << problem_text(p); }
+  auto result = [&](const char* name, double second_lo) {
+    nlohmann::json r = {{"status", "found"},
+                        {"regions", {{{"finger", 0}, {"s", {0.100, 0.105}}},
+                                     {{"finger", 1}, {"s", {second_lo, second_lo + 0.005}}},
+                                     {{"finger", 2}, {"s", {0.48, 0.50}}}}}};
+    std::ofstream(dir / name) << r.dump();
+    return (dir / name).string();
+  };
+  const CliRun close = run_cli("check " + (dir / "p.json").string() + " " + result("close.json", 0.107));
+  CHECK(close.status == 1);
+  CHECK_THAT(close.out, Catch::StartsWith("not within the constraints: on the pieces edge 240") &&
+                            Catch::Contains("fingers 0 and 1 share edge 240 and their regions are closer than min_gap"));
+  const CliRun apart = run_cli("check " + (dir / "p.json").string() + " " + result("apart.json", 0.1115));
+  CHECK(apart.status == 0);
+  CHECK_THAT(apart.out, Catch::StartsWith("certified"));
+}

@@ -139,6 +139,15 @@ Wrenches grasp_set(Rng& rng, int k) {
   return grasp_wrenches(rng, o, 4);
 }
 
+// Random grasps as grasp_set's at rho = L.
+Wrenches flat_grasp_set(Rng& rng, int k) {
+  RandomProblemOptions o;
+  o.fingers = 2 + static_cast<std::size_t>(k % 4);
+  o.friction = 0.3 + (k % 7) * 0.2;
+  o.shared_edges = k % 2 == 0;
+  return grasp_wrenches(rng, o, 1);
+}
+
 // Frictionless grasps on star-shaped polygons at rho = L / 10.
 Wrenches frictionless_star_set(Rng& rng, int k) {
   RandomProblemOptions o;
@@ -373,6 +382,20 @@ TEST_CASE("a wrench 1e-7 or 1e-8 beyond a hemisphere's binding facet raises a fr
 TEST_CASE("a wrench 1e-7 or 1e-8 beyond a hemisphere's binding facet raises a grasp's minimum", "[quality]") {
   check_pushed_out(4116, Hemisphere::up, grasp_set);
   check_pushed_out(4117, Hemisphere::down, grasp_set);
+}
+
+// Grasps at a torque scale four times grasp_set's (rho = L): flatter hulls,
+// whose binding facets face nearer the torque axis, where a plane's slack
+// is all on the torque of the wrench pushed out.
+TEST_CASE("a wrench 1e-7 or 1e-8 beyond the nearest facet raises a grasp's quality at a torque scale of L",
+          "[quality]") {
+  check_pushed_out(4127, Hemisphere::whole, flat_grasp_set);
+}
+
+TEST_CASE("a wrench 1e-7 or 1e-8 beyond a hemisphere's binding facet raises a grasp's minimum at a torque scale of L",
+          "[quality]") {
+  check_pushed_out(4128, Hemisphere::up, flat_grasp_set);
+  check_pushed_out(4129, Hemisphere::down, flat_grasp_set);
 }
 
 TEST_CASE("grasp quality is qhull's on grasps whose fingers share edges, at a small torque scale", "[quality]") {
