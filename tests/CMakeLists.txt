@@ -98,8 +98,9 @@ set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 # solvers/glpk_simplex.hpp, the library's private way of running GLPK, is tested directly.
 target_link_libraries(fcregions_tests PRIVATE ${GLPK_LIBRARY})
 target_link_libraries(fcregions_tests PRIVATE fcregions::fcregions fcregions_internal Catch2::Catch2)
-# test_library.cpp edits an SQLite library's meta as an older build wrote it.
-target_link_libraries(fcregions_tests PRIVATE SQLite::SQLite3)
+# test_library.cpp edits an SQLite library's meta as an older build wrote it;
+# test_library_scale.cpp sorts the SQLite row writer's buffer.
+target_link_libraries(fcregions_tests PRIVATE SQLite::SQLite3 fcregions_library_stores)
 if(FCREGIONS_FIGURES)
   target_sources(fcregions_tests PRIVATE test_figure.cpp)
   target_link_libraries(fcregions_tests PRIVATE EXPAT::EXPAT ${CAIRO_LIBRARY})  # test_figure reads SVG and PNG back

@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +26,7 @@
 
 #include "fcregions/library.hpp"
 #include "library/library_json.hpp"
+#include "library/sqlite_row_writer.hpp"
 #include "io/result_json.hpp"
 #include "support/random_problems.hpp"
 #include "support/run_cli.hpp"
@@ -653,4 +655,54 @@ TEST_CASE("a second run writing a library that a run is writing is refused in on
     CHECK(after.status == 0);
     CHECK_THAT(after.err, Catch::Contains("126 resumed, 0 solved"));
   }
+}
+
+TEST_CASE("the SQLite row writer's buffer sorts its rows by id, each with its own texts and rows of assignment_edges") {
+  // Rows handed over out of order, as two workers finish them: row id k has
+  // the texts "e<k>", "s<k>", "l<k>" and k % 3 + 1 rows of assignment_edges
+  // (edge 10 k + j, j + 1 fingers).
+  const std::vector<std::int64_t> ids = {7, 2, 9, 3, 0, 8};
+  RowBuffer buffer;
+  std::vector<std::string> texts;  // the views' storage, for each row
+  texts.reserve(3 * ids.size());
+  for (std::int64_t id : ids) {
+    LibraryRow row;
+    row.id = id;
+    const std::string k = std::to_string(id);
+    texts.push_back("e" + k);
+    row.edges = texts.back();
+    texts.push_back("s" + k);
+    row.status = texts.back();
+    texts.push_back("l" + k);
+    row.line = texts.back();
+    row.min_length = 0.5 * static_cast<double>(id);
+    for (std::int64_t j = 0; j <= id % 3; ++j) row.on_edge.emplace_back(10 * id + j, j + 1);
+    buffer.add(row);
+  }
+  std::vector<RowBuffer::EdgeRow> spare;
+  buffer.sort_by_id(spare);
+  std::vector<std::int64_t> sorted = ids;
+  std::sort(sorted.begin(), sorted.end());
+  REQUIRE(buffer.rows.size() == sorted.size());
+  std::size_t next_edge = 0;  // each row's rows of assignment_edges follow the previous row's
+  for (std::size_t r = 0; r < sorted.size(); ++r) {
+    const RowBuffer::Row& row = buffer.rows[r];
+    const std::int64_t id = sorted[r];
+    const std::string k = std::to_string(id);
+    CHECK(row.id == id);
+    CHECK(row.min_length == 0.5 * static_cast<double>(id));
+    CHECK(buffer.view(row.edges, row.status) == "e" + k);
+    CHECK(buffer.view(row.status, row.line) == "s" + k);
+    CHECK(buffer.view(row.line, row.regions) == "l" + k);
+    CHECK(row.on_edge_begin == next_edge);
+    REQUIRE(row.on_edge_end - row.on_edge_begin == static_cast<std::size_t>(id % 3 + 1));
+    for (std::size_t e = row.on_edge_begin; e < row.on_edge_end; ++e) {
+      const auto j = static_cast<std::int64_t>(e - row.on_edge_begin);
+      CHECK(buffer.on_edge[e].id == id);
+      CHECK(buffer.on_edge[e].edge == 10 * id + j);
+      CHECK(buffer.on_edge[e].fingers == j + 1);
+    }
+    next_edge = row.on_edge_end;
+  }
+  CHECK(next_edge == buffer.on_edge.size());
 }

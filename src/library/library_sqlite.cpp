@@ -27,9 +27,13 @@ constexpr int kPageBytes = 65536;
 // of 4 KiB is 4 MB (a page rewritten by many commits reaches the database
 // once per checkpoint, and each checkpoint flushes to the disk).
 constexpr int kCheckpointPages = 1024;
-// The page cache, in KiB: a thousand pages, for the paths to the last
-// leaves that rows are appended to (SQLite's default is 2000 KiB: 31 pages).
-constexpr int kCacheKiB = 65536;
+// The page cache, in KiB: 128 pages, room for a batch's (SqliteRowWriter:
+// 4096 rows of about a kilobyte, and their rows of assignment_edges) and the
+// paths to the last leaves they are appended to. Rows are appended, so the
+// cache is not read again; a larger one only costs memory that each new page
+// touches for the first time (measured: with 64 MiB, a thousand pages, the
+// row writer took half as long again, bench/RESULTS.md "Library formats").
+constexpr int kCacheKiB = 8192;
 
 // The keys of `meta`, as run_meta writes them, and the finished run's record.
 const std::vector<std::string> kMetaKeys = {"format",  "object",      "fingers", "method",   "friction", "min_quality",

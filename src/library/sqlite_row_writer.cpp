@@ -62,6 +62,25 @@ void RowBuffer::add(const LibraryRow& row) {
   rows.push_back(r);
 }
 
+// Rows come in about the order of their ids (the workers take assignments
+// in that order, and finish them in another); inserted in that order, each
+// row is appended to the last leaf of each table, and a full leaf is left
+// full (SQLite starts a new one). A row inserted before the last of a full
+// leaf splits it instead, spreading the cells over the leaf's neighbours:
+// that moves and rewrites three pages, and leaves them partly empty.
+void RowBuffer::sort_by_id(std::vector<EdgeRow>& spare) {
+  std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.id < b.id; });
+  spare.clear();
+  for (Row& r : rows) {
+    const std::size_t begin = spare.size();
+    spare.insert(spare.end(), on_edge.begin() + static_cast<std::ptrdiff_t>(r.on_edge_begin),
+                 on_edge.begin() + static_cast<std::ptrdiff_t>(r.on_edge_end));
+    r.on_edge_begin = begin;
+    r.on_edge_end = spare.size();
+  }
+  std::swap(on_edge, spare);
+}
+
 SqliteRowWriter::SqliteRowWriter(Database& db, std::string method, double friction, bool stores_regions)
     : db_(db),
       method_(std::move(method)),
@@ -104,7 +123,7 @@ void SqliteRowWriter::close() {
 }
 
 // Takes what waits (swapping buffers: the one it emptied goes back),
-// inserts it, and commits a batch when it is full, when its time is up,
+// inserts it in the order of the ids (RowBuffer::sort_by_id), and commits a batch when it is full, when its time is up,
 // and at the end.
 void SqliteRowWriter::run() {
   try {
@@ -118,6 +137,7 @@ void SqliteRowWriter::run() {
       std::swap(taken, waiting_);
       lock.unlock();
       changed_.notify_all();  // room for the workers
+      taken.sort_by_id(sorted_edges_);
       insert(taken);
       if (batch_ > 0 && std::chrono::steady_clock::now() - batch_start_ >= kBatchTime) commit();
       lock.lock();

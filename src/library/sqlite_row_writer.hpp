@@ -56,6 +56,9 @@ struct RowBuffer {
   std::vector<EdgeRow> on_edge;
 
   void add(const LibraryRow& row);
+  // Puts the rows in the order of their ids, and their rows of `on_edge`
+  // with them (`spare` is room for it, kept between calls).
+  void sort_by_id(std::vector<EdgeRow>& spare);
   void clear() {
     text.clear();
     rows.clear();
@@ -95,6 +98,7 @@ class SqliteRowWriter {
   std::mutex mutex_;
   std::condition_variable changed_;
   RowBuffer waiting_;  // guarded by mutex_
+  std::vector<RowBuffer::EdgeRow> sorted_edges_;  // the thread's, for RowBuffer::sort_by_id
   bool closing_ = false;
   std::exception_ptr failure_;
   int batch_ = 0;  // rows in the open transaction (the thread's own)
