@@ -38,32 +38,35 @@ PairLp::PairLp(const ClosureModel& closure, const std::vector<Interval>& allowed
     cap_ = std::min(cap_, chain_capacity(in_frame, chain, gap_));
     chains_.push_back(std::move(chain));
   }
-  rows_.reserve(closure.cone_torques().size());
-  ccw_bound_.reserve(closure.cone_torques().size());
-  cw_bound_.reserve(closure.cone_torques().size());
-  for (const TorqueRow& r : closure.cone_torques()) {
-    FrameRow f{r, 0.0, 0.0};
-    for (double& c : f.row.coef) {
-      c = frame(c);
-      f.slope += c;
-    }
-    f.at_lo = f.row.at(lo_);
-    ccw_bound_.push_back(std::min(cap_, largest_root(f.row.at(hi_), f.slope)));
-    cw_bound_.push_back(std::min(cap_, largest_root(-f.at_lo, f.slope)));
-    rows_.push_back(f);
+  const std::vector<TorqueRow>& rows = closure.cone_torques();
+  ccw_bound_.resize(rows.size());
+  cw_bound_.resize(rows.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const FrameRow f = frame_row(k);
+    ccw_bound_[k] = std::min(cap_, largest_root(f.row.at(hi_), f.slope));
+    cw_bound_[k] = std::min(cap_, largest_root(-f.at_lo, f.slope));
   }
 }
 
+PairLp::FrameRow PairLp::frame_row(std::size_t k) const {
+  FrameRow f{closure_->cone_torques()[k], 0.0, 0.0};
+  for (double& c : f.row.coef) {
+    c = frame(c);
+    f.slope += c;
+  }
+  f.at_lo = f.row.at(lo_);
+  return f;
+}
+
 bool PairLp::disjoint(std::size_t v, std::size_t w) const {
-  const TorqueRow& V = rows_[v].row;
+  const TorqueRow V = frame_row(v).row;
   for (std::size_t k = 0; k < 3; ++k)
     if (V.coef[k] > 0 && coefficient(w, V.finger[k]) > 0) return false;
   return true;
 }
 
 double PairLp::closed_form(std::size_t v, std::size_t w) const {
-  const FrameRow& V = rows_[v];
-  const FrameRow& W = rows_[w];
+  const FrameRow V = frame_row(v), W = frame_row(w);
   double z = std::min(ccw_bound_[v], cw_bound_[w]);  // theta = 0, and theta -> infinity
   for (std::size_t k = 0; k < 3; ++k) {
     const double c = V.row.coef[k], d = c > 0 ? coefficient(w, V.row.finger[k]) : 0.0;
@@ -99,8 +102,7 @@ PairBox PairLp::to_arc_length(const std::vector<double>& low_ends, double z) con
 // where placing by T_w alone would move T_v by e * c_i / d_i (docs/theory.md
 // section 6).
 PairBox PairLp::closed_form_box(std::size_t v, std::size_t w, double z) const {
-  const FrameRow& V = rows_[v];
-  const FrameRow& W = rows_[w];
+  const FrameRow V = frame_row(v), W = frame_row(w);
   std::vector<double> a = lo_;
   struct Shared {
     std::size_t finger;
@@ -184,8 +186,7 @@ std::optional<PairBox> PairLp::solve_by_simplex(std::size_t v, std::size_t w) co
       A(r, n) = 1.0;
       b(r) = (lo_[q] - lo_[p] - gap_) / L;
     }
-  const FrameRow& V = rows_[v];
-  const FrameRow& W = rows_[w];
+  const FrameRow V = frame_row(v), W = frame_row(w);
   for (std::size_t k = 0; k < 3; ++k) {
     A(r, V.row.finger[k]) -= V.row.coef[k];      // T_v(a) >= 0
     A(r + 1, W.row.finger[k]) += W.row.coef[k];  // T_w(a + z) <= 0

@@ -78,6 +78,10 @@ class PairLp {
   // the cone rows (closure.cone_torques()): the closed form and the simplex
   // are unchanged by a positive factor of a row, and those rows are exact
   // where the data are (friction 0.5 on a square gives exactly 0.5 w).
+  // Made when a pair reads it (frame_row), not stored: the bounds read every
+  // set once, the pairs only a few hundred, and a stored copy of every row
+  // (64 bytes a set, 5.6 MB at 87 360 sets) cost more in page faults than
+  // the few multiplications it saves.
   struct FrameRow {
     TorqueRow row;
     double slope = 0.0;     // sum of coef
@@ -90,6 +94,7 @@ class PairLp {
   double coefficient(std::size_t set, std::size_t finger) const {
     return frame(closure_->cone_torques()[set].coefficient(finger));
   }
+  FrameRow frame_row(std::size_t set) const;
   // Whether a box keeps every chain's order, min_gap apart.
   bool keeps_order(const PairBox& box) const;
   PairBox to_arc_length(const std::vector<double>& low_ends, double z) const;
@@ -102,7 +107,6 @@ class PairLp {
   std::vector<std::vector<std::size_t>> chains_;  // shared-edge fingers by increasing frame coordinate
   double gap_;
   double cap_;
-  std::vector<FrameRow> rows_;
   std::vector<double> ccw_bound_, cw_bound_;
 };
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace fcregions {
@@ -36,15 +37,21 @@ double room(const Problem& problem, const std::vector<Interval>& box, std::size_
 class CornerTorques {
  public:
   CornerTorques(const ClosureModel& closure, const std::vector<double>& corner, int need)
-      : closure_(closure), need_(need), using_(closure.model().finger_count) {
+      : closure_(closure), need_(need), first_(closure.model().finger_count + 1, 0) {
     const std::vector<TorqueRow>& rows = closure.torques();
     value_.resize(rows.size());
     for (std::size_t k = 0; k < rows.size(); ++k) {
       value_[k] = need * rows[k].at(corner);
       alive_ += counts(value_[k]);
       for (std::size_t slot = 0; slot < 3; ++slot)
-        if (rows[k].coef[slot] != 0) using_[rows[k].finger[slot]].push_back(k);
+        if (rows[k].coef[slot] != 0) ++first_[rows[k].finger[slot] + 1];
     }
+    for (std::size_t i = 1; i < first_.size(); ++i) first_[i] += first_[i - 1];
+    using_.resize(first_.back());
+    std::vector<std::size_t> next(first_.begin(), first_.end() - 1);
+    for (std::size_t k = 0; k < rows.size(); ++k)
+      for (std::size_t slot = 0; slot < 3; ++slot)
+        if (rows[k].coef[slot] != 0) using_[next[rows[k].finger[slot]]++] = static_cast<std::uint32_t>(k);
   }
 
   // Largest move of finger i's coordinate keeping max_v T_v >= 0
@@ -55,7 +62,7 @@ class CornerTorques {
   double room(std::size_t i) const {
     double best = 0;
     std::size_t alive_using = 0;
-    for (std::size_t k : using_[i]) {
+    for (std::size_t k : sets_using(i)) {
       if (!counts(value_[k])) continue;
       ++alive_using;
       best = std::max(best, std::max(value_[k], 0.0) / std::abs(closure_.torques()[k].coefficient(i)));
@@ -65,7 +72,7 @@ class CornerTorques {
 
   // Finger i's coordinate of the corner has moved: `corner` is the new one.
   void moved(std::size_t i, const std::vector<double>& corner) {
-    for (std::size_t k : using_[i]) {
+    for (std::size_t k : sets_using(i)) {
       alive_ -= counts(value_[k]);
       value_[k] = need_ * closure_.torques()[k].at(corner);
       alive_ += counts(value_[k]);
@@ -75,10 +82,22 @@ class CornerTorques {
  private:
   bool counts(double value) const { return !(value < -closure_.tolerance()); }
 
+  // The sets using finger i, in increasing order.
+  struct Span {
+    const std::uint32_t *from, *to;
+    const std::uint32_t* begin() const { return from; }
+    const std::uint32_t* end() const { return to; }
+  };
+  Span sets_using(std::size_t i) const { return {using_.data() + first_[i], using_.data() + first_[i + 1]}; }
+
   const ClosureModel& closure_;
   int need_;
   std::vector<double> value_;                  // need * T_k at the corner
-  std::vector<std::vector<std::size_t>> using_;  // by finger: the sets using it
+  // By finger, the sets using it, flat: finger i's are
+  // using_[first_[i] .. first_[i + 1]) (one array, counted then filled,
+  // instead of a vector a finger grown by push_back: no reallocations).
+  std::vector<std::size_t> first_;
+  std::vector<std::uint32_t> using_;
   std::size_t alive_ = 0;                      // sets that count (not below the band)
 };
 
