@@ -38,6 +38,7 @@ add_executable(fcregions_tests
   test_library_readers.cpp
   test_library_faces.cpp
   test_replace_file.cpp
+  test_large_array.cpp
   test_polygon.cpp
   test_problem.cpp
   test_closure.cpp

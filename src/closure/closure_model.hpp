@@ -21,6 +21,7 @@
 #include <memory>
 #include <vector>
 
+#include "base/large_array.hpp"
 #include "fcregions/closure.hpp"
 
 namespace fcregions {
@@ -71,10 +72,10 @@ class ClosureModel {
   // built on the first call (2 N doubles a set), for the tests and
   // diagnostics; the library reads members() and the rows below.
   const std::vector<DependentSet>& sets() const;
-  const std::vector<TorqueRow>& torques() const { return rows_; }  // rows_[k] is sets()[k].torque, flat
+  const LargeArray<TorqueRow>& torques() const { return rows_; }  // rows_[k] is sets()[k].torque, flat
   // The same from the cone edges (sets()[k].cone_torque): a positive
   // multiple of each row without the rounding of cos phi, for the pair LP.
-  const std::vector<TorqueRow>& cone_torques() const { return cone_rows_; }
+  const LargeArray<TorqueRow>& cone_torques() const { return cone_rows_; }
   Closure forces_span() const { return span_; }
   double tolerance() const { return tolerance_; }  // tol::kMargin * L
 
@@ -82,8 +83,8 @@ class ClosureModel {
   struct DenseSets;  // sets(), built once (thread-safe); copies share it
 
   GraspModel model_;
-  std::vector<SetMembers> members_;
-  std::vector<TorqueRow> rows_, cone_rows_;
+  LargeArray<SetMembers> members_;
+  LargeArray<TorqueRow> rows_, cone_rows_;
   std::shared_ptr<DenseSets> dense_;
   Closure span_;
   double tolerance_;

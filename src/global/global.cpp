@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "model/dependent_sets.hpp"
+#include "base/large_array.hpp"
 #include "subspaces/grow.hpp"
 #include "methods/polish.hpp"
 #include "fcregions/result.hpp"
@@ -91,7 +92,7 @@ class BoundOrder {
     return a.bound < b.bound || (a.bound == b.bound && a.set > b.set);
   }
 
-  std::vector<Candidate> heap_, sorted_;
+  LargeArray<Candidate> heap_, sorted_;
 };
 
 // One bounding set at a corner grasp: its forces, its torque there, and

@@ -38,14 +38,16 @@ PairLp::PairLp(const ClosureModel& closure, const std::vector<Interval>& allowed
     cap_ = std::min(cap_, chain_capacity(in_frame, chain, gap_));
     chains_.push_back(std::move(chain));
   }
-  const std::vector<TorqueRow>& rows = closure.cone_torques();
-  ccw_bound_.resize(rows.size());
-  cw_bound_.resize(rows.size());
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    const FrameRow f = frame_row(k);
-    ccw_bound_[k] = std::min(cap_, largest_root(f.row.at(hi_), f.slope));
-    cw_bound_[k] = std::min(cap_, largest_root(-f.at_lo, f.slope));
-  }
+}
+
+double PairLp::ccw_bound(std::size_t v) const {
+  const FrameRow f = frame_row(v);
+  return std::min(cap_, largest_root(f.row.at(hi_), f.slope));
+}
+
+double PairLp::cw_bound(std::size_t w) const {
+  const FrameRow f = frame_row(w);
+  return std::min(cap_, largest_root(-f.at_lo, f.slope));
 }
 
 PairLp::FrameRow PairLp::frame_row(std::size_t k) const {
@@ -67,7 +69,7 @@ bool PairLp::disjoint(std::size_t v, std::size_t w) const {
 
 double PairLp::closed_form(std::size_t v, std::size_t w) const {
   const FrameRow V = frame_row(v), W = frame_row(w);
-  double z = std::min(ccw_bound_[v], cw_bound_[w]);  // theta = 0, and theta -> infinity
+  double z = std::min(ccw_bound(v), cw_bound(w));  // theta = 0, and theta -> infinity
   for (std::size_t k = 0; k < 3; ++k) {
     const double c = V.row.coef[k], d = c > 0 ? coefficient(w, V.row.finger[k]) : 0.0;
     if (d == 0) continue;

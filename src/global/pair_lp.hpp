@@ -52,8 +52,10 @@ class PairLp {
   double length_cap() const { return cap_; }
   // Bounds from one set alone: no box certified by (v, w) is longer than
   // min(ccw_bound(v), cw_bound(w)); both include length_cap().
-  double ccw_bound(std::size_t v) const { return ccw_bound_[v]; }
-  double cw_bound(std::size_t w) const { return cw_bound_[w]; }
+  // Computed on each call from the set's row (a few flops): global reads
+  // each once, into its bound order, and stores them there.
+  double ccw_bound(std::size_t v) const;
+  double cw_bound(std::size_t w) const;
   // Whether v and w use no common finger: then, without order constraints,
   // the optimum of the pair is min(ccw_bound(v), cw_bound(w)).
   bool disjoint(std::size_t v, std::size_t w) const;
@@ -81,7 +83,7 @@ class PairLp {
   // Made when a pair reads it (frame_row), not stored: the bounds read every
   // set once, the pairs only a few hundred, and a stored copy of every row
   // (64 bytes a set, 5.6 MB at 87 360 sets) cost more in page faults than
-  // the few multiplications it saves.
+  // the few multiplications it saves; the bounds likewise (ccw_bound).
   struct FrameRow {
     TorqueRow row;
     double slope = 0.0;     // sum of coef
@@ -107,7 +109,6 @@ class PairLp {
   std::vector<std::vector<std::size_t>> chains_;  // shared-edge fingers by increasing frame coordinate
   double gap_;
   double cap_;
-  std::vector<double> ccw_bound_, cw_bound_;
 };
 
 }  // namespace fcregions

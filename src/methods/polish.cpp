@@ -73,7 +73,7 @@ class CertifiedProgram : public RegionProgram {
 std::pair<std::size_t, std::size_t> certifying_pair(const ClosureModel& closure, const std::vector<Interval>& box) {
   const std::vector<double> low = closure.low_corner(box), high = closure.high_corner(box);
   std::size_t v = 0, w = 0;
-  const std::vector<TorqueRow>& rows = closure.torques();
+  const LargeArray<TorqueRow>& rows = closure.torques();
   for (std::size_t k = 1; k < rows.size(); ++k) {
     if (rows[k].at(low) > rows[v].at(low)) v = k;
     if (rows[k].at(high) < rows[w].at(high)) w = k;

@@ -30,6 +30,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "base/large_array.hpp"
 #include "model/affine.hpp"
 #include "fcregions/problem.hpp"
 
@@ -86,8 +87,8 @@ struct SetMembers {
 // cone[k] equal to the flat forms of dependent_sets()[k].torque and
 // .cone_torque bit for bit (the same sums in the same order).
 struct DependentRows {
-  std::vector<SetMembers> members;
-  std::vector<TorqueRow> torque, cone;
+  LargeArray<SetMembers> members;
+  LargeArray<TorqueRow> torque, cone;
 };
 DependentRows dependent_rows(const GraspModel& model);
 

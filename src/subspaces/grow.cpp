@@ -1,5 +1,6 @@
 #include "subspaces/grow.hpp"
 #include "model/dependent_sets.hpp"
+#include "base/large_array.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -28,6 +29,37 @@ double room(const Problem& problem, const std::vector<Interval>& box, std::size_
   return std::max(limit, 0.0);
 }
 
+// By finger, the sets using it (a non-zero coefficient), in increasing
+// order, flat: finger i's are set_[first_[i] .. first_[i + 1]), counted
+// then filled (not a vector a finger grown by push_back), and built once
+// for both corners.
+class SetsByFinger {
+ public:
+  explicit SetsByFinger(const ClosureModel& closure) : first_(closure.model().finger_count + 1, 0) {
+    const LargeArray<TorqueRow>& rows = closure.torques();
+    for (const TorqueRow& row : rows)
+      for (std::size_t slot = 0; slot < 3; ++slot)
+        if (row.coef[slot] != 0) ++first_[row.finger[slot] + 1];
+    for (std::size_t i = 1; i < first_.size(); ++i) first_[i] += first_[i - 1];
+    set_.resize(first_.back());
+    std::vector<std::size_t> next(first_.begin(), first_.end() - 1);
+    for (std::size_t k = 0; k < rows.size(); ++k)
+      for (std::size_t slot = 0; slot < 3; ++slot)
+        if (rows[k].coef[slot] != 0) set_[next[rows[k].finger[slot]]++] = static_cast<std::uint32_t>(k);
+  }
+
+  struct Span {
+    const std::uint32_t *from, *to;
+    const std::uint32_t* begin() const { return from; }
+    const std::uint32_t* end() const { return to; }
+  };
+  Span of(std::size_t i) const { return {set_.data() + first_[i], set_.data() + first_[i + 1]}; }
+
+ private:
+  std::vector<std::size_t> first_;
+  LargeArray<std::uint32_t> set_;
+};
+
 // The torques of every set at one corner of the box (the low corner for
 // need = +1, the high one for need = -1), times need, kept up to date as
 // the ends move: a move of finger i's end there changes only the sets that
@@ -36,22 +68,14 @@ double room(const Problem& problem, const std::vector<Interval>& box, std::size_
 // times, not once per finger's end.
 class CornerTorques {
  public:
-  CornerTorques(const ClosureModel& closure, const std::vector<double>& corner, int need)
-      : closure_(closure), need_(need), first_(closure.model().finger_count + 1, 0) {
-    const std::vector<TorqueRow>& rows = closure.torques();
-    value_.resize(rows.size());
-    for (std::size_t k = 0; k < rows.size(); ++k) {
-      value_[k] = need * rows[k].at(corner);
-      alive_ += counts(value_[k]);
-      for (std::size_t slot = 0; slot < 3; ++slot)
-        if (rows[k].coef[slot] != 0) ++first_[rows[k].finger[slot] + 1];
+  CornerTorques(const ClosureModel& closure, const SetsByFinger& sets, const std::vector<double>& corner, int need)
+      : closure_(closure), sets_(sets), need_(need) {
+    const LargeArray<TorqueRow>& rows = closure.torques();
+    value_.reserve(rows.size());
+    for (const TorqueRow& row : rows) {
+      value_.push_back(need * row.at(corner));
+      alive_ += counts(value_.back());
     }
-    for (std::size_t i = 1; i < first_.size(); ++i) first_[i] += first_[i - 1];
-    using_.resize(first_.back());
-    std::vector<std::size_t> next(first_.begin(), first_.end() - 1);
-    for (std::size_t k = 0; k < rows.size(); ++k)
-      for (std::size_t slot = 0; slot < 3; ++slot)
-        if (rows[k].coef[slot] != 0) using_[next[rows[k].finger[slot]]++] = static_cast<std::uint32_t>(k);
   }
 
   // Largest move of finger i's coordinate keeping max_v T_v >= 0
@@ -62,7 +86,7 @@ class CornerTorques {
   double room(std::size_t i) const {
     double best = 0;
     std::size_t alive_using = 0;
-    for (std::size_t k : sets_using(i)) {
+    for (std::size_t k : sets_.of(i)) {
       if (!counts(value_[k])) continue;
       ++alive_using;
       best = std::max(best, std::max(value_[k], 0.0) / std::abs(closure_.torques()[k].coefficient(i)));
@@ -72,7 +96,7 @@ class CornerTorques {
 
   // Finger i's coordinate of the corner has moved: `corner` is the new one.
   void moved(std::size_t i, const std::vector<double>& corner) {
-    for (std::size_t k : sets_using(i)) {
+    for (std::size_t k : sets_.of(i)) {
       alive_ -= counts(value_[k]);
       value_[k] = need_ * closure_.torques()[k].at(corner);
       alive_ += counts(value_[k]);
@@ -82,23 +106,11 @@ class CornerTorques {
  private:
   bool counts(double value) const { return !(value < -closure_.tolerance()); }
 
-  // The sets using finger i, in increasing order.
-  struct Span {
-    const std::uint32_t *from, *to;
-    const std::uint32_t* begin() const { return from; }
-    const std::uint32_t* end() const { return to; }
-  };
-  Span sets_using(std::size_t i) const { return {using_.data() + first_[i], using_.data() + first_[i + 1]}; }
-
   const ClosureModel& closure_;
+  const SetsByFinger& sets_;
   int need_;
-  std::vector<double> value_;                  // need * T_k at the corner
-  // By finger, the sets using it, flat: finger i's are
-  // using_[first_[i] .. first_[i + 1]) (one array, counted then filled,
-  // instead of a vector a finger grown by push_back: no reallocations).
-  std::vector<std::size_t> first_;
-  std::vector<std::uint32_t> using_;
-  std::size_t alive_ = 0;                      // sets that count (not below the band)
+  LargeArray<double> value_;  // need * T_k at the corner
+  std::size_t alive_ = 0;      // sets that count (not below the band)
 };
 
 }  // namespace
@@ -107,7 +119,8 @@ std::vector<Interval> grow_regions(const Problem& problem, const ClosureModel& c
                                    std::vector<Interval> box) {
   if (closure.forces_span() != Closure::fc) return box;
   const int o = closure.model().orientation;
-  CornerTorques low(closure, closure.low_corner(box), +1), high(closure, closure.high_corner(box), -1);
+  const SetsByFinger sets(closure);
+  CornerTorques low(closure, sets, closure.low_corner(box), +1), high(closure, sets, closure.high_corner(box), -1);
   for (std::size_t i = 0; i < box.size(); ++i) {
     // The low corner holds finger i's lower end when o = +1, its upper end otherwise.
     for (int need : {+1, -1}) {
