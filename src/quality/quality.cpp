@@ -23,13 +23,6 @@ bool in_hemisphere(const Eigen::Vector3d& u, Hemisphere hemisphere) {
   return true;
 }
 
-// Every wrench on the inner side of the plane u . w = offset (u . w <= offset).
-bool supports(const std::vector<Eigen::Vector3d>& wrenches, const Eigen::Vector3d& u, double offset) {
-  for (const Eigen::Vector3d& w : wrenches)
-    if (u.dot(w) > offset) return false;
-  return true;
-}
-
 // The wrenches that can be vertices of the hull: of those sharing one force
 // (fingers on one edge with one friction), the least and the largest torque
 // only. The others lie on the segment between these two, so every plane
@@ -54,6 +47,76 @@ double largest_norm(const std::vector<Eigen::Vector3d>& wrenches) {
   for (const Eigen::Vector3d& w : wrenches) r = std::max(r, w.norm());
   return r;
 }
+
+// A screen on the planes of min_support, before the exact test: a side of
+// the plane through w_i with normal `normal` (not yet normalised) is closed
+// when its offset is surely not below the best so far, or when a wrench
+// surely lies beyond it by more than the slack; the exact test would refuse
+// it either way, so the answer is the exact test's, bit for bit. "Surely":
+// by kScreenMargin * R (R the largest |w|) beyond the bound, in squares
+// with kScreenRelative of headroom, so that no square root is taken.
+// The exact test computes its offset and its sides within ~10 eps R of the
+// true values (three-term dot products of a unit normal with wrenches of
+// norm <= R, after one division), and the screen's own squares within a
+// few eps relative; kScreenMargin = 1e-12 (450 times 10 eps) and
+// kScreenRelative = 1e-12 cover both many times over, and cost nothing:
+// a plane within 1e-12 R of the bound is simply tested exactly.
+// The wrench that refused a side last is tried first: on a convex hull
+// the same few wrenches refuse most planes.
+class PlaneScreen {
+  static constexpr double kScreenMargin = 1e-12;
+  static constexpr double kScreenRelative = 1e-12;
+  // Below this |normal|^2 (nearly collinear wrenches) the squares could
+  // underflow and lose their relative accuracy: such planes go to the exact
+  // test unscreened. Wrenches have norm at least 1 (unit forces), so
+  // bound^2 * n2 stays above 1e-224, far from the subnormals.
+  static constexpr double kScreenSmallest = 1e-200;
+
+ public:
+  PlaneScreen(const std::vector<Eigen::Vector3d>& wrenches, double largest, double slack)
+      : wrenches_(wrenches), margin_(kScreenMargin * largest), slack_(slack) {}
+
+  // Which sides (open[0]: the normal, open[1]: its opposite) the exact
+  // test must still see; false when none.
+  bool any_open(const Eigen::Vector3d& normal, std::size_t i, double best, bool open[2]) {
+    const double n2 = normal.squaredNorm();
+    const double q = normal.dot(wrenches_[i]);
+    if (!(n2 > kScreenSmallest)) return open[0] = open[1] = true;
+    for (int s = 0; s < 2; ++s) {
+      const double side = s == 0 ? 1.0 : -1.0;
+      open[s] = !(surely_not_below(side * q, n2, best) || surely_beyond(normal, q, n2, side));
+    }
+    return open[0] || open[1];
+  }
+
+  // The exact test of min_support: every wrench on the inner side of the
+  // plane u . w = offset; the first that is not becomes the side's witness.
+  bool supports(const Eigen::Vector3d& u, double offset, double side) {
+    for (std::size_t m = 0; m < wrenches_.size(); ++m)
+      if (u.dot(wrenches_[m]) > offset) {
+        witness_[side > 0 ? 0 : 1] = m;
+        return false;
+      }
+    return true;
+  }
+
+ private:
+  // side * offset >= best + margin, from the unnormalised offset p = side * q.
+  bool surely_not_below(double p, double n2, double best) const {
+    const double bound = best + margin_;
+    return bound > 0 && p > 0 && p * p > bound * bound * n2 * (1 + kScreenRelative);
+  }
+  // The side's witness lies beyond the plane by more than slack + margin.
+  bool surely_beyond(const Eigen::Vector3d& normal, double q, double n2, double side) const {
+    const double r = side * (normal.dot(wrenches_[witness_[side > 0 ? 0 : 1]]) - q);
+    const double bound = slack_ + margin_;
+    return r > 0 && r * r > bound * bound * n2 * (1 + kScreenRelative);
+  }
+
+  const std::vector<Eigen::Vector3d>& wrenches_;
+  double margin_, slack_;
+  std::size_t witness_[2] = {0, 0};
+};
 
 }  // namespace
 
@@ -87,24 +150,32 @@ Support min_support(const std::vector<Eigen::Vector3d>& all, Hemisphere hemisphe
   // Candidates (docs/quality.md, Theorem 1): the equator, and every plane
   // through three wrenches that supports all of them, oriented either way,
   // whose normal lies in the hemisphere. A plane can only help when its
-  // offset is below the best so far, so most are never tested.
+  // offset is below the best so far, so most are never tested; and most
+  // of the others are refused by the screen below before the plane is
+  // normalised.
   const std::vector<Eigen::Vector3d> wrenches = extreme_torques(all);
   Support best = equator_support(wrenches);
-  const double slack = tol::kHullPlane * largest_norm(wrenches);
+  const double largest = largest_norm(wrenches);
+  const double slack = tol::kHullPlane * largest;
+  PlaneScreen screen(wrenches, largest, slack);
   const std::size_t n = wrenches.size();
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j)
       for (std::size_t k = j + 1; k < n; ++k) {
         const Eigen::Vector3d a = wrenches[j] - wrenches[i], b = wrenches[k] - wrenches[i];
-        Eigen::Vector3d u = a.cross(b);
+        const Eigen::Vector3d normal = a.cross(b);
+        bool open[2];
+        if (!screen.any_open(normal, i, best.value, open)) continue;
+        Eigen::Vector3d u = normal;
         const double length = u.norm();
         if (!(length > 0)) continue;  // collinear or repeated wrenches: no plane
         u /= length;
         const double offset = u.dot(wrenches[i]);
         for (const double side : {1.0, -1.0}) {
+          if (!open[side > 0 ? 0 : 1]) continue;
           const Eigen::Vector3d v = side * u;
           const double d = side * offset;
-          if (d < best.value && in_hemisphere(v, hemisphere) && supports(wrenches, v, d + slack)) best = {d, v};
+          if (d < best.value && in_hemisphere(v, hemisphere) && screen.supports(v, d + slack, side)) best = {d, v};
         }
       }
   return best;
