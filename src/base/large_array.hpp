@@ -28,9 +28,12 @@ namespace fcregions {
 // The size of a transparent huge page on x86-64 and most arm64 kernels; on
 // others the alignment is merely larger than needed.
 inline constexpr std::size_t kHugePageBytes = std::size_t{1} << 21;
-// Blocks from half a huge page on take whole huge pages: rounding a smaller
-// one up would zero more memory than its own faults cost.
-inline constexpr std::size_t kLargeArrayBytes = kHugePageBytes / 2;
+// Blocks from a quarter of a huge page on take whole huge pages: zeroing
+// the 2 MiB page costs less than the 128 or more faults of 4 KiB pages
+// (measured: growing's two arrays of 0.7 MB, one double a set, were a third
+// of its time at 87 360 sets in ordinary pages); a much smaller block
+// would zero far more memory than it uses.
+inline constexpr std::size_t kLargeArrayBytes = kHugePageBytes / 4;
 
 template <class T>
 struct LargeArrayAllocator {
