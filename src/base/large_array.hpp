@@ -7,9 +7,10 @@
 // Why: such an array is written once, right after it is allocated, and
 // every fresh 4 KiB page costs a page fault on first touch. On the 64-finger
 // bench instances those faults were a third of `global`'s CPU time (perf:
-// 4 700 minor faults a solve). A block of kLargeArrayBytes or more is
-// therefore rounded up to whole huge pages, aligned to one and marked
-// MADV_HUGEPAGE (Linux), so that it faults in 2 MiB at a time. The hint changes no value: where it is refused or
+// about 6 800 minor faults a CLI solve before these arrays, 500 after). A
+// block of kLargeArrayBytes or more is therefore rounded up to whole huge
+// pages, aligned to one and marked MADV_HUGEPAGE (Linux), so that it faults
+// in 2 MiB at a time. The hint changes no value: where it is refused or
 // unknown, the block is ordinary memory. Smaller blocks are plain
 // operator new.
 
