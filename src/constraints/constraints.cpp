@@ -91,17 +91,20 @@ std::optional<std::string> constraint_violation(const Problem& problem, const st
     return "there are " + std::to_string(box.size()) + " regions for " + std::to_string(n) + " fingers";
   for (std::size_t i = 0; i < n; ++i) {
     const std::optional<Interval> allowed = problem.allowed(i);
-    const std::string who = "finger " + std::to_string(i);
-    const std::string region =
-        who + "'s region [" + std::to_string(box[i].lo) + ", " + std::to_string(box[i].hi) + "]";
+    // The texts only for a box that breaks a constraint: the threshold
+    // searches ask this of thousands of boxes that keep them.
+    const auto who = [&] { return "finger " + std::to_string(i); };
+    const auto region = [&] {
+      return who() + "'s region [" + std::to_string(box[i].lo) + ", " + std::to_string(box[i].hi) + "]";
+    };
     // A non-finite or reversed end is a method's bug; NaN would slip through
     // every comparison below.
     if (!std::isfinite(box[i].lo) || !std::isfinite(box[i].hi))
-      return region + " has an end that is not a finite number";
-    if (box[i].lo > box[i].hi) return region + " has its ends reversed";
-    if (!allowed) return who + " has no allowed position (its workspace misses its edge)";
+      return region() + " has an end that is not a finite number";
+    if (box[i].lo > box[i].hi) return region() + " has its ends reversed";
+    if (!allowed) return who() + " has no allowed position (its workspace misses its edge)";
     if (box[i].lo < allowed->lo - slack || box[i].hi > allowed->hi + slack)
-      return region + " leaves its allowed interval [" + std::to_string(allowed->lo) + ", " +
+      return region() + " leaves its allowed interval [" + std::to_string(allowed->lo) + ", " +
              std::to_string(allowed->hi) + "]";
   }
   for (std::size_t i = 0; i < n; ++i)

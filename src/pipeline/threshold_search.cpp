@@ -70,7 +70,7 @@ double ThresholdSearch::length_at(const std::vector<double>& a, const EdgeOrder&
   // The box [a, a + z] grows with z: its quality and every constraint can
   // only break once (annulus pieces and distance limits included).
   auto holds = [&](double z) {
-    return frame_->down(b(z)).value >= q && (!kinematic_ || !constraint_violation(*problem_, frame_->box(a, b(z))));
+    return frame_->down_keeps(b(z)) && (!kinematic_ || !constraint_violation(*problem_, frame_->box(a, b(z))));
   };
   const double t = smallest_keeping([&](double s) { return holds(cap - s); }, 0.0, cap);
   return cap - t;

@@ -70,9 +70,8 @@ std::vector<Interval> shrink(const QualityFrame& frame, const std::vector<Interv
     for (std::size_t i = 0; i < x.size(); ++i) x[i] += s * (c[i] - from[i]);
     return x;
   };
-  const double q = frame.threshold();
-  const double sa = smallest_keeping([&](double s) { return frame.up(towards(a, s)).value >= q; }, 0.0, 1.0);
-  const double sb = smallest_keeping([&](double s) { return frame.down(towards(b, s)).value >= q; }, 0.0, 1.0);
+  const double sa = smallest_keeping([&](double s) { return frame.up_keeps(towards(a, s)); }, 0.0, 1.0);
+  const double sb = smallest_keeping([&](double s) { return frame.down_keeps(towards(b, s)); }, 0.0, 1.0);
   return frame.box(towards(a, sa), towards(b, sb));
 }
 

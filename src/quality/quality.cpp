@@ -110,6 +110,32 @@ Support min_support(const std::vector<Eigen::Vector3d>& all, Hemisphere hemisphe
   return best;
 }
 
+bool planes_reach(const std::vector<Eigen::Vector3d>& all, Hemisphere hemisphere, double q) {
+  // min_support's value is the least of the equator and of every candidate
+  // plane's offset, whatever the order they are met in; so no candidate
+  // below q may support the wrenches. Planes at q or above need no support
+  // test, and the first one found below q settles it.
+  const std::vector<Eigen::Vector3d> wrenches = extreme_torques(all);
+  const double slack = tol::kHullPlane * largest_norm(wrenches);
+  const std::size_t n = wrenches.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      for (std::size_t k = j + 1; k < n; ++k) {
+        const Eigen::Vector3d a = wrenches[j] - wrenches[i], b = wrenches[k] - wrenches[i];
+        Eigen::Vector3d u = a.cross(b);
+        const double length = u.norm();
+        if (!(length > 0)) continue;
+        u /= length;
+        const double offset = u.dot(wrenches[i]);
+        for (const double side : {1.0, -1.0}) {
+          const Eigen::Vector3d v = side * u;
+          const double d = side * offset;
+          if (d < q && in_hemisphere(v, hemisphere) && supports(wrenches, v, d + slack)) return false;
+        }
+      }
+  return true;
+}
+
 GraspQuality grasp_quality(const GraspModel& model, double rho, const std::vector<double>& t) {
   const Support s = min_support(quality_wrenches(model, rho, t), Hemisphere::whole);
   return {std::max(0.0, s.value), to_direction(s.direction)};

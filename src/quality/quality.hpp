@@ -81,6 +81,15 @@ struct Support {
 };
 Support min_support(const std::vector<Eigen::Vector3d>& wrenches, Hemisphere hemisphere);
 
+// Whether no candidate plane of min_support (through three wrenches,
+// supporting them all, its normal in the hemisphere) is below q: then
+// min_support(wrenches, hemisphere).value >= q iff
+// equator_support(wrenches).value >= q, which is the same for every grasp
+// on the same edges and so decided once. Only the planes below q are
+// tested, and the first that supports ends it: the threshold searches'
+// predicate, far cheaper than the minimum itself.
+bool planes_reach(const std::vector<Eigen::Vector3d>& wrenches, Hemisphere hemisphere, double q);
+
 // min of h over the equator u_tau = 0: the force-only support, cos(G / 2)
 // with G the widest angular gap between consecutive force directions (the
 // distance from the origin to the nearest edge of the hull of the forces

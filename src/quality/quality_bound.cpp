@@ -151,7 +151,6 @@ enum class Step { cut, keeps, stuck };
 // first such box into out.found).
 Step refine(const QualityFrame& frame, Cuts& cuts, const Search& search,
             const std::function<bool(const std::vector<Interval>&)>& feasible, QualityBound& out) {
-  const double q = frame.threshold();
   auto add_up = [&](const std::vector<double>& a, bool violated) { return add_cut(frame, cuts, a, true, violated); };
   auto add_down = [&](const std::vector<double>& b, bool violated) { return add_cut(frame, cuts, b, false, violated); };
   const double z = search.length();
@@ -169,11 +168,11 @@ Step refine(const QualityFrame& frame, Cuts& cuts, const Search& search,
     for (std::size_t i = 0; i < a.size(); ++i) a[i] += s * (top[i] - low[i]);
     return a;
   };
-  const double s = smallest_keeping([&](double t) { return frame.up(at(t)).value >= q; }, 0.0, 1.0);
+  const double s = smallest_keeping([&](double t) { return frame.up_keeps(at(t)); }, 0.0, 1.0);
   const std::vector<double> a = at(s);
   std::vector<double> b = a;
   for (double& x : b) x += z;
-  if (frame.down(b).value >= q) {
+  if (frame.down_keeps(b)) {
     const std::vector<Interval> box = frame.box(a, b);
     if (!feasible(box)) return Step::stuck;  // it breaks the order constraints the relaxation drops
     if (!out.found) out.found = box;      // the nodes come longest first

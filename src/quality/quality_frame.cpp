@@ -29,6 +29,9 @@ QualityFrame::QualityFrame(const ClosureModel& closure, double rho, double q, co
     lo_.push_back(o_ > 0 ? a.lo : -a.hi);
     hi_.push_back(o_ > 0 ? a.hi : -a.lo);
   }
+  // The forces, hence the equator, are the same at every grasp on these
+  // edges (docs/quality.md section 2): decided once, at the low corner.
+  equator_reaches_ = equator_support(wrenches(lo_)).value >= q_;
 }
 
 std::vector<double> QualityFrame::grasp(const std::vector<double>& x) const {
@@ -44,6 +47,14 @@ std::vector<Eigen::Vector3d> QualityFrame::wrenches(const std::vector<double>& x
 Support QualityFrame::up(const std::vector<double>& x) const { return min_support(wrenches(x), Hemisphere::up); }
 
 Support QualityFrame::down(const std::vector<double>& x) const { return min_support(wrenches(x), Hemisphere::down); }
+
+bool QualityFrame::up_keeps(const std::vector<double>& x) const {
+  return equator_reaches_ && planes_reach(wrenches(x), Hemisphere::up, q_);
+}
+
+bool QualityFrame::down_keeps(const std::vector<double>& x) const {
+  return equator_reaches_ && planes_reach(wrenches(x), Hemisphere::down, q_);
+}
 
 std::vector<Interval> QualityFrame::box(const std::vector<double>& a, const std::vector<double>& b) const {
   std::vector<Interval> out;

@@ -38,11 +38,14 @@ class QualityFrame {
   // direction attaining each (quality/quality.hpp; not clipped at 0).
   Support up(const std::vector<double>& x) const;
   Support down(const std::vector<double>& x) const;
+  // Whether up(x).value >= q and down(x).value >= q (planes_reach).
+  bool up_keeps(const std::vector<double>& x) const;
+  bool down_keeps(const std::vector<double>& x) const;
   // The primitive wrenches at x (quality_wrenches).
   std::vector<Eigen::Vector3d> wrenches(const std::vector<double>& x) const;
   // Whether the box [a, b] (frame corners) has worst quality >= q.
   bool keeps(const std::vector<double>& a, const std::vector<double>& b) const {
-    return up(a).value >= q_ && down(b).value >= q_;
+    return up_keeps(a) && down_keeps(b);
   }
 
   // Arc-length box of the frame corners a <= b, and the frame corners of a box.
@@ -66,6 +69,7 @@ class QualityFrame {
   double q_;
   int o_;
   std::vector<double> lo_, hi_;
+  bool equator_reaches_ = false;  // the equator's support is >= q (the same for every grasp)
 };
 
 }  // namespace fcregions
