@@ -138,37 +138,41 @@ TEST_CASE("global and optimize under a threshold and a hand limit: the sweep's f
   CHECK(cases >= test::cases(8) / 2);
 }
 
-TEST_CASE("seeded threshold sweep: certified, above a certified random search, closed on 95 %",
-          "[.][sweep]") {
-  // Hidden (a sweep: `fcregions_tests "[sweep]" --cases 1` runs 300
-  // problems, a few minutes): 2 to 6 fingers, friction and frictionless,
-  // every fourth with a distance limit or an annulus (hand_limited), the
-  // rest thresholded at a fraction of the best centre epsilon.
+namespace {
+
+// The seeded threshold sweep's problem k (Rng(3131) drawn in order): 2 to 6
+// fingers, friction and frictionless, every fourth with a distance limit
+// or an annulus (hand_limited), the rest thresholded at a fraction of the
+// best centre epsilon; nothing when global finds no force closure.
+std::optional<Problem> sweep_problem(Rng& rng, int k) {
+  if (k % 4 == 3) return hand_limited(rng, k);
+  test::RandomProblemOptions o;
+  o.fingers = 2 + k % 5;
+  o.friction = k % 3 == 0 ? 0.0 : 0.2 + 0.2 * (k % 4);
+  o.convex = k % 5 != 4;
+  Problem q = test::random_problem(rng, o);
+  const Result plain = solve(q, Method::global);
+  if (plain.status != Status::found) return std::nullopt;
+  std::vector<double> c;
+  for (const Region& g : plain.regions) c.push_back((g.s.lo + g.s.hi) / 2);
+  const double best = grasp_quality(build_grasp_model(q), torque_scale(q), c).epsilon;
+  if (!(best > 1e-6)) return std::nullopt;
+  q.min_quality = best * (0.2 + 0.2 * (k % 4));
+  return q;
+}
+
+// The sweep's must-shows on its first `count` problems: every result of
+// global certified (box_quality >= q and 1 000 sampled grasps), never
+// below a certified random search (4 starts), the bracket closed to
+// kExactGap relative on at least 95 % of the found results; the open ones
+// are listed (k, gap, lower, nodes).
+void sweep(int count) {
   Rng rng(3131);
   test::SearchOptions options;
   options.starts = 4;
   int cases = 0, closed = 0;
-  for (int k = 0; k < test::cases(300); ++k) {
-    std::optional<Problem> p;
-    if (k % 4 == 3) {
-      p = hand_limited(rng, k);
-    } else {
-      test::RandomProblemOptions o;
-      o.fingers = 2 + k % 5;
-      o.friction = k % 3 == 0 ? 0.0 : 0.2 + 0.2 * (k % 4);
-      o.convex = k % 5 != 4;
-      Problem q = test::random_problem(rng, o);
-      const Result plain = solve(q, Method::global);
-      if (plain.status == Status::found) {
-        std::vector<double> c;
-        for (const Region& g : plain.regions) c.push_back((g.s.lo + g.s.hi) / 2);
-        const double best = grasp_quality(build_grasp_model(q), torque_scale(q), c).epsilon;
-        if (best > 1e-6) {
-          q.min_quality = best * (0.2 + 0.2 * (k % 4));
-          p = q;
-        }
-      }
-    }
+  for (int k = 0; k < count; ++k) {
+    const std::optional<Problem> p = sweep_problem(rng, k);
     if (!p) continue;
     INFO(problem_text(*p));
     const Result global = solve(*p, Method::global);
@@ -194,7 +198,24 @@ TEST_CASE("seeded threshold sweep: certified, above a certified random search, c
                       << ", lower " << global.min_length() << ", nodes " << global.threshold->nodes);
   }
   WARN(cases << " problems found, closed to 1e-9 relative on " << closed);
+  CHECK(cases >= count / 2);
   CHECK(closed >= 0.95 * cases);
+}
+
+}  // namespace
+
+TEST_CASE("seeded threshold sweep on its first 60 problems: certified and above a certified random search and closed on 95 %",
+          "[quality][exact]") {
+  // About 7 s (measured: 50 found, 48 closed, k 12 and 27 open at the
+  // 4 000-node budget); the sanitizer stage's tenth runs the first 6.
+  sweep(test::cases(60));
+}
+
+TEST_CASE("seeded threshold sweep: certified, above a certified random search, closed on 95 %",
+          "[.][sweep]") {
+  // Hidden (a sweep: `fcregions_tests "[sweep]" --cases 1` runs 300
+  // problems, about a minute; bench/RESULTS.md has its numbers).
+  sweep(test::cases(300));
 }
 
 // Issue 31's third closed form: two friction fingers facing each other

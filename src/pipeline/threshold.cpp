@@ -1,6 +1,7 @@
 #include "pipeline/threshold.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include "base/number_text.hpp"
 #include "base/tolerance.hpp"
@@ -43,7 +44,8 @@ std::optional<std::vector<Interval>> longest_grown(const ThresholdSearch& search
 // box when longer (grown), its bound when lower.
 void close_bracket(const ThresholdSearch& search, std::optional<std::vector<Interval>>& best, ThresholdOutcome& out) {
   const bool kept = best && search.keeps(*best);
-  const ExactThreshold exact = exact_threshold(search, kept ? min_length(*best) : 0.0);
+  const ExactThreshold exact = exact_threshold(search, kept ? min_length(*best) : 0.0,
+                                               out.upper.value_or(std::numeric_limits<double>::infinity()));
   out.record.nodes = exact.nodes;
   if (exact.box && (!kept || min_length(*exact.box) > min_length(*best))) {
     const std::vector<Interval> grown = search.grow(*exact.box);

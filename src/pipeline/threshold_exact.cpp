@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include <queue>
 
 #include "base/tolerance.hpp"
 #include "geometry/kinematics.hpp"
+#include "methods/method.hpp"
+#include "pipeline/threshold_refine.hpp"
 
 namespace fcregions {
 namespace {
@@ -17,6 +20,9 @@ constexpr int kBoundSteps = 45;
 // Halvings of the bisections that reduce a node: each keeps the side that
 // is sure (nothing feasible is cut off), so fewer only leave it wider.
 constexpr int kReduceSteps = 20;
+// The first node whose box is polished (polish_due): the searches that
+// close within a few nodes (most) pay for none.
+constexpr std::size_t kPolishFrom = 16;
 
 // The last point of [lo, hi] where `keeps` holds, for a predicate true up
 // to some point and false beyond, given keeps(lo); `sure_side`: the first
@@ -51,21 +57,27 @@ class Exact {
         pieces.push_back(o_ > 0 ? std::pair{r.lo, r.hi} : std::pair{-r.hi, -r.lo});
       pieces_.push_back(std::move(pieces));
     }
+    for (std::size_t i = 0; i < n_; ++i)
+      for (std::size_t j = i + 1; j < n_; ++j)
+        if (twins(i, j)) twins_.push_back({i, j});
   }
 
-  ExactThreshold run(double incumbent, std::size_t budget) {
+  ExactThreshold run(double incumbent, double known, std::size_t budget) {
     ExactThreshold out;
     out.lower = incumbent;
     std::vector<double> lo, hi;
     for (std::size_t i = 0; i < n_; ++i) lo.push_back(frame_.lo(i)), hi.push_back(frame_.hi(i));
     std::priority_queue<Node> open;
     push(open, make_node(lo, hi, out.lower), out);
-    while (!open.empty() && !closed(open.top().ub, out.lower)) {
+    // Ended by the known bound only when it meets the best box: within
+    // kExactGap of it, the search may still tighten the bound.
+    while (!open.empty() && !closed(open.top().ub, out.lower) && !(known <= out.lower)) {
       if (out.nodes >= budget) break;
       Node node = open.top();
       open.pop();
       ++out.nodes;
-      consider(node, out);
+      const std::optional<std::vector<Interval>> own = consider(node, out);
+      if (own && polish_due(out.nodes)) polish(*own, out);
       const std::size_t k = split_finger(node);
       if (!(node.q[k] > node.p[k])) continue;  // a point: its bound is its own box, considered
       const double mid = node.p[k] + (node.q[k] - node.p[k]) / 2;
@@ -75,7 +87,7 @@ class Exact {
       push(open, make_node(low_half.p, low_half.q, out.lower), out);
       push(open, make_node(high_half.p, high_half.q, out.lower), out);
     }
-    out.upper = open.empty() ? out.lower : std::max(out.lower, open.top().ub);
+    out.upper = std::max(out.lower, std::min(known, open.empty() ? out.lower : open.top().ub));
     out.closed = closed(out.upper, out.lower);
     return out;
   }
@@ -91,16 +103,17 @@ class Exact {
   // and of that point raised to the start of each finger's longest piece
   // in the node (where the cap of an annulus piece is met: c_up only
   // rises), as long as they keep q and every constraint; the incumbent
-  // when longer.
-  void consider(const Node& node, ExactThreshold& out) const {
+  // when longer. The longer of the two is returned (none when neither
+  // keeps q).
+  std::optional<std::vector<Interval>> consider(const Node& node, ExactThreshold& out) const {
     auto at = [&](double s) {
       std::vector<double> a = node.p;
       for (std::size_t i = 0; i < n_; ++i) a[i] += s * (node.q[i] - node.p[i]);
       return a;
     };
     const std::vector<double> a =
-        at(1 - last_keeping([&](double d) { return frame_.up(at(1 - d)).value >= q_; }, 0.0, 1.0, kBoundSteps, false));
-    consider_point(a, out);
+        at(1 - last_keeping([&](double d) { return frame_.up_keeps(at(1 - d)); }, 0.0, 1.0, kBoundSteps, false));
+    std::optional<std::vector<Interval>> own = consider_point(a, out);
     std::vector<double> raised = a;
     for (std::size_t i = 0; i < n_; ++i) {
       double longest = -kInf;
@@ -108,27 +121,52 @@ class Exact {
         if (lo <= node.q[i] && hi >= node.p[i] && hi - std::max(node.p[i], lo) > longest)
           longest = hi - std::max(node.p[i], lo), raised[i] = std::min(node.q[i], std::max(a[i], lo));
     }
-    if (raised != a) consider_point(raised, out);
+    if (raised == a) return own;
+    std::optional<std::vector<Interval>> other = consider_point(raised, out);
+    if (other && (!own || min_length(*other) > min_length(*own))) return other;
+    return own;
+  }
+
+  // Whether the node just opened is one whose box is polished: the 16th,
+  // 32nd, ... (powers of two), so that a search that closes early polishes
+  // at most a few and one that runs the whole budget log2 of it.
+  static bool polish_due(std::size_t nodes) {
+    return nodes >= kPolishFrom && (nodes & (nodes - 1)) == 0;
+  }
+
+  // The local steps of the other starts (threshold.hpp: NLopt over the low
+  // corner, then the facet refinement) from a node's own box, as the
+  // incumbent when longer: the best-first order leads to the region of
+  // the optimum long before its bound shrinks there, and a local step
+  // reaches the optimum's box that the node's single point only nears.
+  void polish(const std::vector<Interval>& box, ExactThreshold& out) const {
+    const std::vector<Interval> polished = refine(search_, search_.improve(box));
+    if (min_length(polished) > out.lower && search_.keeps(polished)) {
+      out.lower = min_length(polished);
+      out.box = polished;
+    }
   }
 
   // The longest box [a, a + z] that keeps q and every constraint, as the
-  // incumbent when longer.
-  void consider_point(const std::vector<double>& a, ExactThreshold& out) const {
+  // incumbent when longer; returned (none when no such box).
+  std::optional<std::vector<Interval>> consider_point(const std::vector<double>& a, ExactThreshold& out) const {
     double cap = kInf;
     for (std::size_t i = 0; i < n_; ++i) cap = std::min(cap, frame_.hi(i) - a[i]);
-    if (!(cap > 0)) return;
+    if (!(cap > 0)) return std::nullopt;
     auto box = [&](double z) {
       std::vector<double> b = a;
       for (double& v : b) v += z;
       return frame_.box(a, b);
     };
-    if (!search_.keeps(box(0))) return;
+    if (!search_.keeps(box(0))) return std::nullopt;
     const double z = last_keeping([&](double s) { return search_.keeps(box(s)); }, 0.0, cap, kBoundSteps, false);
     const std::vector<Interval> found = box(z);
-    if (z > out.lower && search_.keeps(found)) {
+    if (!search_.keeps(found)) return std::nullopt;
+    if (z > out.lower) {
       out.lower = z;
       out.box = found;
     }
+    return found;
   }
 
   // The node [p, q] reduced (monotonic optimisation's reduction) to the
@@ -139,29 +177,56 @@ class Exact {
   // bound; ub = 0 when the reduction empties it.
   Node make_node(std::vector<double> p, std::vector<double> q, double lower) const {
     for (std::size_t i = 0; i < n_; ++i) q[i] = std::min(q[i], frame_.hi(i) - lower);
+    order_twins(p, q, lower);
     auto empty = [&] { return Node{0.0, p, q, std::vector<bool>(n_, false)}; };
-    if (!reducible(p, q) || frame_.up(q).value < q_) return empty();
+    if (!reducible(p, q) || !frame_.up_keeps(q)) return empty();
     for (std::size_t i = 0; i < n_ && reducible(p, q); ++i) {
       std::vector<double> x = q;
       // up(x) >= q_ from x_i = q_i down to some point: the last keeping
       // point, going down, is where A_i must start.
       const double width = q[i] - p[i];
-      p[i] = q[i] - last_keeping([&](double d) { x[i] = q[i] - d; return frame_.up(x).value >= q_; }, 0.0, width,
+      p[i] = q[i] - last_keeping([&](double d) { x[i] = q[i] - d; return frame_.up_keeps(x); }, 0.0, width,
                                  kReduceSteps, true);
     }
     std::vector<double> shifted = p;
     for (double& v : shifted) v += lower;
-    if (!reducible(p, q) || frame_.down(shifted).value < q_) return empty();
+    if (!reducible(p, q) || !frame_.down_keeps(shifted)) return empty();
     for (std::size_t i = 0; i < n_ && reducible(p, q); ++i) {
       std::vector<double> x = p;
       for (double& v : x) v += lower;
       const double base = p[i];
-      q[i] = base + last_keeping([&](double d) { x[i] = base + d + lower; return frame_.down(x).value >= q_; }, 0.0,
+      q[i] = base + last_keeping([&](double d) { x[i] = base + d + lower; return frame_.down_keeps(x); }, 0.0,
                                  q[i] - base, kReduceSteps, true);
     }
     if (!reducible(p, q)) return empty();
     return bound(std::move(p), std::move(q));
   }
+  // Whether fingers i and j can trade places: one edge, the whole of it
+  // allowed to both (no reach, workspace or face), one friction, and no
+  // distance limit on either. Then swapping their regions maps every box
+  // to one of the same lengths, constraints and wrenches, so the search
+  // keeps to the boxes with A_i <= A_j (on one edge: i's region first).
+  bool twins(std::size_t i, std::size_t j) const {
+    const Finger &a = problem_.fingers[i], &b = problem_.fingers[j];
+    auto plain = [&](const Finger& f) { return !f.reach && !f.workspace && !f.face_last; };
+    auto limited = [&](std::size_t k) {
+      return std::any_of(problem_.distances.begin(), problem_.distances.end(),
+                         [&](const DistanceLimit& d) { return d.i == k || d.j == k; });
+    };
+    return a.edge == b.edge && plain(a) && plain(b) && problem_.friction_of(i) == problem_.friction_of(j) &&
+           !limited(i) && !limited(j);
+  }
+
+  // The node cut to twins in order: A_i + z + min_gap <= A_j (less the
+  // checker's slack) with z > lower.
+  void order_twins(std::vector<double>& p, std::vector<double>& q, double lower) const {
+    const double apart = lower + problem_.min_gap - slack_;
+    for (const auto& [i, j] : twins_) {
+      q[i] = std::min(q[i], q[j] - apart);
+      p[j] = std::max(p[j], p[i] + apart);
+    }
+  }
+
   static bool reducible(const std::vector<double>& p, const std::vector<double>& q) {
     for (std::size_t i = 0; i < p.size(); ++i)
       if (!(p[i] <= q[i])) return false;
@@ -178,7 +243,8 @@ class Exact {
     for (std::size_t i = 0; i < n_; ++i)
       for (std::size_t j = i + 1; j < n_; ++j)
         if (problem_.fingers[i].edge == problem_.fingers[j].edge) {
-          const double order = std::max(q[j] - p[i], q[i] - p[j]) - problem_.min_gap;
+          const bool in_order = std::find(twins_.begin(), twins_.end(), std::pair{i, j}) != twins_.end();
+          const double order = (in_order ? q[j] - p[i] : std::max(q[j] - p[i], q[i] - p[j])) - problem_.min_gap;
           each[i] = std::min(each[i], order);
           each[j] = std::min(each[j], order);
         }
@@ -224,7 +290,7 @@ class Exact {
       for (double& v : b) v += z;
       return b;
     };
-    auto ok = [&](double z) { return frame_.down(shifted(z)).value >= q_ && core_keeps(node.p, node.q, z); };
+    auto ok = [&](double z) { return frame_.down_keeps(shifted(z)) && core_keeps(node.p, node.q, z); };
     if (!(c >= 0) || !ok(0)) return node;
     double lo = 0, hi = c;
     if (ok(hi)) {
@@ -267,12 +333,13 @@ class Exact {
   const int o_;
   const double slack_;
   std::vector<std::vector<std::pair<double, double>>> pieces_;  // each finger's allowed pieces, frame coordinates
+  std::vector<std::pair<std::size_t, std::size_t>> twins_;      // fingers i < j that can trade places (twins)
 };
 
 }  // namespace
 
-ExactThreshold exact_threshold(const ThresholdSearch& search, double incumbent, std::size_t budget) {
-  return Exact(search).run(incumbent, budget);
+ExactThreshold exact_threshold(const ThresholdSearch& search, double incumbent, double known, std::size_t budget) {
+  return Exact(search).run(incumbent, known, budget);
 }
 
 }  // namespace fcregions

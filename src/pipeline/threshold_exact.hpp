@@ -19,6 +19,7 @@
 // best box (closed), or at the node budget (the bracket is reported).
 
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -31,9 +32,12 @@ namespace fcregions {
 // (tol::kHullPlane, 1e-12) and of the bisections (2^-52 of a length).
 inline constexpr double kExactGap = 1e-9;
 // Nodes of one search: each costs two bisections of about 50 hemisphere
-// minima and a reduction of 2N bisections of 20 (1 to 15 us each up to 8
-// fingers): about 0.3 ms a node, so the budget is about 0.6 s.
-inline constexpr std::size_t kExactNodes = 2000;
+// tests and a reduction of 2N bisections of 20 (planes_reach, 1 to 10 us
+// each up to 8 fingers): about 0.1 ms a node at 4 fingers (measured on the
+// seeded sweep's open problems, bench/RESULTS.md), so the budget is about
+// 0.5 s there. 4 000 rather than 2 000: the sweep's problems that close
+// between the two (2 414, 3 416 and 3 676 nodes) close.
+inline constexpr std::size_t kExactNodes = 4000;
 
 struct ExactThreshold {
   std::optional<std::vector<Interval>> box;  // the longest box found that keeps q, within every constraint
@@ -43,7 +47,11 @@ struct ExactThreshold {
   std::size_t nodes = 0;
 };
 
-// `incumbent`: the min length of a box known to keep q (0 if none).
-ExactThreshold exact_threshold(const ThresholdSearch& search, double incumbent, std::size_t budget = kExactNodes);
+// `incumbent`: the min length of a box known to keep q (0 if none);
+// `known`: a bound proven otherwise (no box that keeps q is longer), which
+// ends the search as soon as the best box meets it.
+ExactThreshold exact_threshold(const ThresholdSearch& search, double incumbent,
+                               double known = std::numeric_limits<double>::infinity(),
+                               std::size_t budget = kExactNodes);
 
 }  // namespace fcregions
