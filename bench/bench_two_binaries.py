@@ -7,6 +7,11 @@ exponent of each family (least-squares slope of log time over log N, from
 N = 8 on) for both binaries.
 
     /usr/bin/python3 bench/bench_two_binaries.py OLD NEW [--repeats 5]
+        [--min-quality Q] [--fingers 4,8]
+
+--min-quality solves each instance at that threshold too (`--min-quality
+Q`: issue 31's q > 0; a result with no regions has min length none);
+--fingers keeps the instances with those N only.
 
 Both binaries must give the same min length on every instance (else exit 1):
 this compares times, tools/same_answers.py compares answers.
@@ -25,8 +30,9 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 NAME = re.compile(r"(?P<family>.+)-N(?P<n>\d+)\.json")
 
 
-def seconds(binary, problem, out):
-    subprocess.run([binary, "solve", str(problem), "--method", "global", "--out", str(out)], check=True,
+def seconds(binary, problem, out, min_quality=None):
+    extra = [] if min_quality is None else ["--min-quality", repr(min_quality)]
+    subprocess.run([binary, "solve", str(problem), "--method", "global", "--out", str(out)] + extra, check=True,
                    capture_output=True)
     result = json.loads(out.read_text())
     return result["seconds"], result.get("min_length")
@@ -51,18 +57,23 @@ def main():
     parser.add_argument("old")
     parser.add_argument("new")
     parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--min-quality", type=float, default=None)
+    parser.add_argument("--fingers", default=None, help="comma-separated N to keep (default: every instance)")
     args = parser.parse_args()
+    keep = None if args.fingers is None else {int(n) for n in args.fingers.split(",")}
     rows, by_family, differ = [], {}, False
     with tempfile.TemporaryDirectory() as tmp:
         out = pathlib.Path(tmp, "result.json")
         for problem in sorted((ROOT / "problems" / "bench").glob("*-N*.json"),
                               key=lambda p: (NAME.fullmatch(p.name)["family"], int(NAME.fullmatch(p.name)["n"]))):
             m = NAME.fullmatch(problem.name)
+            if keep is not None and int(m["n"]) not in keep:
+                continue
             times = {"old": [], "new": []}
             lengths = {}
             for _ in range(args.repeats):
                 for which, binary in (("old", args.old), ("new", args.new)):
-                    t, lengths[which] = seconds(binary, problem, out)
+                    t, lengths[which] = seconds(binary, problem, out, args.min_quality)
                     times[which].append(t)
             old, new = statistics.median(times["old"]), statistics.median(times["new"])
             differ |= lengths["old"] != lengths["new"]
