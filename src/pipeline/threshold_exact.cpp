@@ -71,7 +71,7 @@ class Exact {
     push(open, make_node(lo, hi, out.lower), out);
     // Ended by the known bound only when it meets the best box: within
     // kExactGap of it, the search may still tighten the bound.
-    while (!open.empty() && !closed(open.top().ub, out.lower) && !(known <= out.lower)) {
+    while (!open.empty() && !closed(open.top().ub, out.lower) && !(known <= out.lower * (1 + kKnownMeets))) {
       if (out.nodes >= budget) break;
       Node node = open.top();
       open.pop();

@@ -31,6 +31,12 @@ namespace fcregions {
 // closed: the 1e-9, far above the rounding of the corner qualities
 // (tol::kHullPlane, 1e-12) and of the bisections (2^-52 of a length).
 inline constexpr double kExactGap = 1e-9;
+// The relative margin within which the bound known before the search
+// (docs/quality.md section 7.2) meets the best box and ends it: that bound is proven only to the
+// rounding of its hemisphere tests (tol::kHullPlane, 1e-12) and of its
+// bisections, so a search below it would tighten nothing that is proven.
+// (star-mu0.02-N8 at q = 0.02: a known gap of 1.7e-16 ran the whole budget.)
+inline constexpr double kKnownMeets = 1e-12;
 // Nodes of one search: each costs two bisections of about 50 hemisphere
 // tests and a reduction of 2N bisections of 20 (planes_reach, 1 to 10 us
 // each up to 8 fingers): about 0.1 ms a node at 4 fingers (measured on the
@@ -49,7 +55,7 @@ struct ExactThreshold {
 
 // `incumbent`: the min length of a box known to keep q (0 if none);
 // `known`: a bound proven otherwise (no box that keeps q is longer), which
-// ends the search as soon as the best box meets it.
+// ends the search as soon as the best box meets it (kKnownMeets).
 ExactThreshold exact_threshold(const ThresholdSearch& search, double incumbent,
                                double known = std::numeric_limits<double>::infinity(),
                                std::size_t budget = kExactNodes);
