@@ -32,8 +32,11 @@ NAME = re.compile(r"(?P<family>.+)-N(?P<n>\d+)\.json")
 
 def seconds(binary, problem, out, min_quality=None):
     extra = [] if min_quality is None else ["--min-quality", repr(min_quality)]
-    subprocess.run([binary, "solve", str(problem), "--method", "global", "--out", str(out)] + extra, check=True,
-                   capture_output=True)
+    # Exit 1: no regions (a threshold the instance does not reach), still a result.
+    done = subprocess.run([binary, "solve", str(problem), "--method", "global", "--out", str(out)] + extra,
+                          capture_output=True)
+    if done.returncode not in (0, 1):
+        raise subprocess.CalledProcessError(done.returncode, done.args, done.stdout, done.stderr)
     result = json.loads(out.read_text())
     return result["seconds"], result.get("min_length")
 

@@ -69,10 +69,12 @@ class Exact {
     for (std::size_t i = 0; i < n_; ++i) lo.push_back(frame_.lo(i)), hi.push_back(frame_.hi(i));
     std::priority_queue<Node> open;
     push(open, make_node(lo, hi, out.lower), out);
-    // Ended by the known bound only when it meets the best box: within
-    // kExactGap of it, the search may still tighten the bound.
-    while (!open.empty() && !closed(open.top().ub, out.lower) && !(known <= out.lower * (1 + kKnownMeets))) {
-      if (out.nodes >= budget) break;
+    // Once the known bound meets the best box the search only gets
+    // kMetNodes more (a few nodes may still tighten it to the last bits),
+    // none when it is the best box's length: nothing is left to tighten.
+    auto met = [&] { return known <= out.lower * (1 + kKnownMeets); };
+    while (!open.empty() && !closed(open.top().ub, out.lower) && !(known <= out.lower)) {
+      if (out.nodes >= (met() ? std::min(budget, kMetNodes) : budget)) break;
       Node node = open.top();
       open.pop();
       ++out.nodes;

@@ -15,8 +15,11 @@
 // node (where c_up first reaches q on the segment P -> Q) gives a box that
 // keeps q, checked exactly: a lower bound. Nodes are split in half along
 // the widest finger of the facets and caps that decide ub, best first;
-// the search ends when the best open bound is within kExactGap of the
-// best box (closed), or at the node budget (the bracket is reported).
+// two fingers that can trade places (twins) are searched in one order
+// only, and the box of every power-of-two node is polished by the stage's
+// local steps (improve, refine); the search ends when the best open bound
+// is within kExactGap of the best box (closed), when a bound known before
+// meets the best box, or at the node budget (the bracket is reported).
 
 #include <cstddef>
 #include <limits>
@@ -32,11 +35,14 @@ namespace fcregions {
 // (tol::kHullPlane, 1e-12) and of the bisections (2^-52 of a length).
 inline constexpr double kExactGap = 1e-9;
 // The relative margin within which the bound known before the search
-// (docs/quality.md section 7.2) meets the best box and ends it: that bound is proven only to the
-// rounding of its hemisphere tests (tol::kHullPlane, 1e-12) and of its
-// bisections, so a search below it would tighten nothing that is proven.
-// (star-mu0.02-N8 at q = 0.02: a known gap of 1.7e-16 ran the whole budget.)
+// (docs/quality.md section 7.2) meets the best box: that bound is proven
+// only to the rounding of its hemisphere tests (tol::kHullPlane, 1e-12) and
+// of its bisections. Then the search ends after kMetNodes nodes (the
+// shipped problems whose known bound met their box closed within 7, some
+// tightening the bound's last bits); star-mu0.02-N8 at q = 0.02, a known
+// gap of 1.7e-16, had run the whole budget without tightening it.
 inline constexpr double kKnownMeets = 1e-12;
+inline constexpr std::size_t kMetNodes = 16;
 // Nodes of one search: each costs two bisections of about 50 hemisphere
 // tests and a reduction of 2N bisections of 20 (planes_reach, 1 to 10 us
 // each up to 8 fingers): about 0.1 ms a node at 4 fingers (measured on the
@@ -55,7 +61,7 @@ struct ExactThreshold {
 
 // `incumbent`: the min length of a box known to keep q (0 if none);
 // `known`: a bound proven otherwise (no box that keeps q is longer), which
-// ends the search as soon as the best box meets it (kKnownMeets).
+// ends the search soon after the best box meets it (kKnownMeets, kMetNodes).
 ExactThreshold exact_threshold(const ThresholdSearch& search, double incumbent,
                                double known = std::numeric_limits<double>::infinity(),
                                std::size_t budget = kExactNodes);
