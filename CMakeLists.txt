@@ -126,8 +126,8 @@ fcregions_module(pipeline
   DEPENDS heuristic optimize lp global quality io faces)
 fcregions_module(tradeoff
   SOURCES tradeoff/tradeoff.cpp tradeoff/tradeoff_json.cpp tradeoff/best_grasp.cpp tradeoff/grasp_search.cpp
-          tradeoff/binding.cpp
-  HEADERS tradeoff/grasp_search.hpp tradeoff/binding.hpp
+          tradeoff/binding.cpp tradeoff/q_max_bound.cpp
+  HEADERS tradeoff/grasp_search.hpp tradeoff/binding.hpp tradeoff/q_max_bound.hpp
   PUBLIC_HEADERS tradeoff.hpp
   DEPENDS pipeline)
 fcregions_module(library

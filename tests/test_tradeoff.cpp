@@ -18,6 +18,7 @@
 #include "io/result_json.hpp"
 #include "base/tolerance.hpp"
 #include "fcregions/tradeoff.hpp"
+#include "pipeline/threshold_exact.hpp"
 #include "support/closed_forms.hpp"
 #include "support/random_problems.hpp"
 #include "support/run_cli.hpp"
@@ -142,12 +143,14 @@ std::optional<std::vector<double>> feasible_grasp(Rng& rng, const Problem& p) {
 }
 
 // q_max is the epsilon of a feasible grasp, at least that of every
-// sampled feasible grasp; just above it (1e-6 relative) the method finds
-// nothing (tradeoff_curve's probes restart the search where it does).
+// sampled feasible grasp, and its proven upper bound is above both; just
+// above it (1e-6 relative) the method finds nothing (tradeoff_curve's
+// probes restart the search where it does).
 void check_q_max(Rng& rng, const Problem& p, const BestGrasp& best, Method method) {
   INFO(problem_text(p));
   const GraspModel model = build_grasp_model(p);
   const double rho = torque_scale(p);
+  CHECK(best.upper >= best.epsilon);
   if (best.epsilon > 0) {
     REQUIRE(best.grasp.size() == p.fingers.size());
     CHECK(grasp_quality(model, rho, best.grasp).epsilon == best.epsilon);
@@ -157,7 +160,9 @@ void check_q_max(Rng& rng, const Problem& p, const BestGrasp& best, Method metho
     const auto t = feasible_grasp(rng, p);
     if (!t) continue;
     ++sampled;
-    CHECK(grasp_quality(model, rho, *t).epsilon <= best.epsilon);
+    const double epsilon = grasp_quality(model, rho, *t).epsilon;
+    CHECK(epsilon <= best.epsilon);
+    CHECK(epsilon <= best.upper);
   }
   // A problem with no feasible grasp (a workspace that misses its edge)
   // gives none to either sampling.
@@ -185,6 +190,9 @@ TEST_CASE("the trade-off curve reproduces the pinwheel's closed form at each poi
   // epsilon b / sqrt(1 + 4 b^2), b = 1 / rho = 1 / sqrt(2) (docs/quality.md
   // section 5): 1 / sqrt(6).
   CHECK(curve.q_max.epsilon >= 1 / std::sqrt(6.0) - 1e-12);
+  // The proven bound closes on it here (measured: within 1e-9 relative).
+  CHECK(curve.q_max.upper >= 1 / std::sqrt(6.0) - 1e-12);
+  CHECK(curve.q_max.upper - curve.q_max.epsilon <= kExactGap * curve.q_max.epsilon);
   for (const TradeoffPoint& pt : curve.points) {
     CAPTURE(pt.q);
     if (pt.q == 0) {

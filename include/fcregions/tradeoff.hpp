@@ -30,14 +30,17 @@ namespace fcregions {
 // searches within the allowed pieces from the best of the box's centre
 // and corners and seeded random grasps, then NLopt's Subplex and a compass
 // search again from the best few. A best-found value, a lower bound on the
-// true maximum: nothing proves that no grasp does better. tradeoff_curve
-// also probes it with solve() just above it (tradeoff.cpp).
+// true maximum. tradeoff_curve also probes it with solve() just above it
+// (tradeoff.cpp) and proves an upper bound on the maximum (`upper`).
 struct BestGrasp {
   double epsilon = 0.0;
   std::vector<double> grasp;  // one arc length per finger; empty when no feasible grasp was met
   std::size_t sampled = 0;    // feasible grasps evaluated before the searches
   std::size_t searches = 0;   // compass searches run before the Subplex runs
   std::size_t probes = 0;     // tradeoff_curve: probes that found regions above a previous q_max
+  // tradeoff_curve: proven, no grasp within the allowed intervals (so no
+  // feasible grasp) has a larger epsilon (docs/quality.md section 8).
+  double upper = 0.0;
 };
 BestGrasp best_single_grasp(const Problem& problem, const std::vector<Interval>& box = {});
 

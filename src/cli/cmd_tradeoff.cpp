@@ -15,7 +15,7 @@ namespace {
 void print_table(const Tradeoff& curve) {
   std::cout << curve.problem << "  " << curve.method << ": q_max " << format_number(curve.q_max.epsilon)
             << " (best grasp found, " << curve.q_max.sampled << " sampled, " << curve.q_max.searches
-            << " searches)\n";
+            << " searches; proven at most " << format_number(curve.q_max.upper) << ")\n";
   std::cout << "         q  status       lower       upper  lower env.  upper env.  binds\n";
   for (const TradeoffPoint& p : curve.points) {
     auto cell = [](const std::optional<double>& x) { return align_right(x ? format_number(*x, 6) : "-", 10); };

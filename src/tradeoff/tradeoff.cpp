@@ -8,6 +8,7 @@
 #include "fcregions/solve.hpp"
 #include "quality/quality.hpp"
 #include "tradeoff/binding.hpp"
+#include "tradeoff/q_max_bound.hpp"
 
 namespace fcregions {
 namespace {
@@ -117,6 +118,7 @@ Tradeoff tradeoff_curve(const Problem& problem, Method method, std::size_t point
   curve.method = to_string(method);
   const Result first = solve(plain, method);
   curve.q_max = probed_q_max(problem, method, first);
+  curve.q_max.upper = q_max_upper(problem, curve.q_max.epsilon).upper;
   const ClosureModel closure(build_grasp_model(problem));
   const double rho = torque_scale(problem);
   for (std::size_t k = 0; k < points; ++k) {

@@ -48,7 +48,8 @@ std::optional<std::string> tradeoff_text(const Tradeoff& curve, const Problem& p
                       {"is", "best_found"},
                       {"sampled", curve.q_max.sampled},
                       {"searches", curve.q_max.searches},
-                      {"probes", curve.q_max.probes}};
+                      {"probes", curve.q_max.probes},
+                      {"upper", curve.q_max.upper}};
   const json j = {{"problem", curve.problem}, {"method", curve.method}, {"q_max", q_max},
                   {"points", points},         {"knees", knees}};
   return j.dump(2) + "\n";
