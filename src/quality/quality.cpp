@@ -146,15 +146,17 @@ Support equator_support(const std::vector<Eigen::Vector3d>& wrenches) {
   return {std::cos(gap / 2), {std::cos(middle), std::sin(middle), 0.0}};
 }
 
-Support min_support(const std::vector<Eigen::Vector3d>& all, Hemisphere hemisphere) {
-  // Candidates (docs/quality.md, Theorem 1): the equator, and every plane
-  // through three wrenches that supports all of them, oriented either way,
-  // whose normal lies in the hemisphere. A plane can only help when its
-  // offset is below the best so far, so most are never tested; and most
-  // of the others are refused by the screen below before the plane is
-  // normalised.
-  const std::vector<Eigen::Vector3d> wrenches = extreme_torques(all);
-  Support best = equator_support(wrenches);
+namespace {
+
+// The candidate planes of min_support (docs/quality.md, Theorem 1): every
+// plane through three of the wrenches, oriented either way, whose normal
+// lies in the hemisphere, whose offset d is below bound() and which
+// supports every wrench (with the slack of kHullPlane); each is handed to
+// found(d, u), which returns true to stop the scan. Most constructions are
+// refused by the screen before the plane is normalised. Returns whether
+// found stopped it.
+template <class Bound, class Found>
+bool scan_planes(const std::vector<Eigen::Vector3d>& wrenches, Hemisphere hemisphere, Bound bound, Found found) {
   const double largest = largest_norm(wrenches);
   const double slack = tol::kHullPlane * largest;
   PlaneScreen screen(wrenches, largest, slack);
@@ -165,7 +167,7 @@ Support min_support(const std::vector<Eigen::Vector3d>& all, Hemisphere hemisphe
         const Eigen::Vector3d a = wrenches[j] - wrenches[i], b = wrenches[k] - wrenches[i];
         const Eigen::Vector3d normal = a.cross(b);
         bool open[2];
-        if (!screen.any_open(normal, i, best.value, open)) continue;
+        if (!screen.any_open(normal, i, bound(), open)) continue;
         Eigen::Vector3d u = normal;
         const double length = u.norm();
         if (!(length > 0)) continue;  // collinear or repeated wrenches: no plane
@@ -175,10 +177,36 @@ Support min_support(const std::vector<Eigen::Vector3d>& all, Hemisphere hemisphe
           if (!open[side > 0 ? 0 : 1]) continue;
           const Eigen::Vector3d v = side * u;
           const double d = side * offset;
-          if (d < best.value && in_hemisphere(v, hemisphere) && screen.supports(v, d + slack, side)) best = {d, v};
+          if (d < bound() && in_hemisphere(v, hemisphere) && screen.supports(v, d + slack, side) && found(d, v))
+            return true;
         }
       }
+  return false;
+}
+
+}  // namespace
+
+Support min_support(const std::vector<Eigen::Vector3d>& all, Hemisphere hemisphere) {
+  // Candidates: the equator and the planes of scan_planes. A plane can only
+  // help when its offset is below the best so far, so most are never tested.
+  const std::vector<Eigen::Vector3d> wrenches = extreme_torques(all);
+  Support best = equator_support(wrenches);
+  scan_planes(
+      wrenches, hemisphere, [&] { return best.value; },
+      [&](double d, const Eigen::Vector3d& v) {
+        best = {d, v};
+        return false;
+      });
   return best;
+}
+
+bool planes_reach(const std::vector<Eigen::Vector3d>& all, Hemisphere hemisphere, double q) {
+  // min_support's value is the least of the equator and of every candidate
+  // plane's offset, whatever the order they are met in; so no candidate
+  // below q may support the wrenches. Planes at q or above need no support
+  // test, and the first one found below q settles it.
+  return !scan_planes(
+      extreme_torques(all), hemisphere, [q] { return q; }, [](double, const Eigen::Vector3d&) { return true; });
 }
 
 GraspQuality grasp_quality(const GraspModel& model, double rho, const std::vector<double>& t) {
