@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "faces/face_certificate.hpp"
 #include "fcregions/closure.hpp"
 #include "fcregions/solve.hpp"
 #include "io/result_json.hpp"
@@ -314,4 +315,29 @@ TEST_CASE("faces: check refuses two regions on one edge of a face closer than mi
   const CliRun apart = run_cli("check " + (dir / "p.json").string() + " " + result("apart.json", 0.1115));
   CHECK(apart.status == 0);
   CHECK_THAT(apart.out, Catch::StartsWith("certified"));
+}
+
+// The certificate checks every combination of the regions' pieces: on the
+// disk's two faces of 40 edges of 0.0245, global's regions (arcs of about
+// 0.58) cross some 24 edges each, and the count of combinations checked is
+// the product of the pieces enumerated here (support/face_checks, not
+// model/face's code), each region's pieces counted.
+TEST_CASE("faces: the certificate checks the product of the regions' pieces, every piece of every region") {
+  const Problem& p = disk_faces();
+  const Result& r = disk_faces_result();
+  REQUIRE(r.status == Status::found);
+  std::vector<Interval> box;
+  std::size_t product = 1;
+  for (const Region& region : r.regions) {
+    box.push_back(region.s);
+    const std::size_t pieces = pieces_of(p, walk(p, region.finger), region.s).size();
+    CAPTURE(region.finger, region.s.lo, region.s.hi, pieces);
+    CHECK(pieces >= 20);
+    product *= pieces;
+  }
+  for (const FaceCheckLevel level : {FaceCheckLevel::corners, FaceCheckLevel::full}) {
+    const FaceCheck check = check_face_regions(p, box, level, 0.0);
+    CHECK(check.independent);
+    CHECK(check.combinations == product);
+  }
 }

@@ -14,6 +14,8 @@
 #include "fcregions/solve.hpp"
 #include "geometry/kinematics.hpp"
 #include "pipeline/threshold_exact.hpp"
+#include "pipeline/threshold_search.hpp"
+#include "quality/quality_frame.hpp"
 #include "quality/quality.hpp"
 #include "support/independent_search.hpp"
 #include "support/random_problems.hpp"
@@ -342,4 +344,33 @@ TEST_CASE("global under a threshold reaches the closed form of two facing finger
   CHECK(std::abs(r.min_length() - z) <= kExactGap * z);
   CHECK(r.bounds->upper >= z * (1 - kExactGap));
   WARN("unequal arms: lower - z = " << r.min_length() - z << ", upper - z = " << r.bounds->upper - z);
+}
+
+// The exact stage on its own (pipeline/threshold_exact.hpp), started with no
+// incumbent and no bound known before: its branch and bound alone must find
+// the closed form of two facing fingers with centred mass (e = 0, where the
+// centred box is optimal: global's closed bracket above) and close on it.
+// Through `solve` the stage starts from the other stages' box, which hides
+// a bound that prunes too much; here nothing does.
+TEST_CASE("the exact threshold stage alone, from no incumbent, closes on two facing fingers' closed form",
+          "[quality][exact]") {
+  struct Case {
+    double W, G, rho, mu;
+  };
+  const Case cases[] = {{2.0, 3.0, 0.7, 0.5}, {2.0, 1.0, 1.6, 1.5}, {1.0, 2.5, 0.4, 1.2}, {3.0, 1.2, 2.5, 0.3}};
+  for (const Case& k : cases)
+    for (const double fraction : {0.8, 0.4}) {
+      const double q = fraction * lever_quality(k.W, 0.0, k.rho, k.mu, 0.0);
+      const double z = lever_optimum(k.W, k.G, 0.0, k.rho, k.mu, q);
+      const Problem p = levers(k.W, k.G, 0.0, k.rho, k.mu);
+      const ClosureModel closure(build_grasp_model(p));
+      const QualityFrame frame(closure, k.rho, q, {{0.0, k.G}, {0.0, k.G}});
+      const ThresholdSearch search(p, frame);
+      const ExactThreshold exact = exact_threshold(search, 0.0);
+      CAPTURE(k.W, k.G, k.rho, k.mu, q, z, exact.lower, exact.upper, exact.nodes);
+      CHECK(exact.closed);
+      REQUIRE(exact.box);
+      CHECK(std::abs(exact.lower - z) <= kExactGap * z);
+      CHECK(exact.upper >= z * (1 - kExactGap));
+    }
 }
