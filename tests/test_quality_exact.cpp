@@ -37,6 +37,16 @@ Problem issue_problem() {
                             "issue-31");
 }
 
+// The centre grasp of a result's regions, and its epsilon on p.
+std::vector<double> centres(const Result& r) {
+  std::vector<double> c;
+  for (const Region& g : r.regions) c.push_back((g.s.lo + g.s.hi) / 2);
+  return c;
+}
+double centre_epsilon(const Problem& p, const Result& r) {
+  return grasp_quality(build_grasp_model(p), torque_scale(p), centres(r)).epsilon;
+}
+
 // Random problem k with a hand limit that binds somewhere and a threshold
 // some grasp reaches: a distance maximum between fingers 0 and 1 (k even)
 // a little above their distance at the centre of global's force-closure
@@ -51,8 +61,7 @@ std::optional<Problem> hand_limited(Rng& rng, int k) {
   Problem p = test::random_problem(rng, options);
   const Result plain = solve(p, Method::global);
   if (plain.status != Status::found) return std::nullopt;
-  std::vector<double> centre;
-  for (const Region& r : plain.regions) centre.push_back((r.s.lo + r.s.hi) / 2);
+  const std::vector<double> centre = centres(plain);
   const Edge& e0 = p.polygon.edge(p.fingers[0].edge);
   if (k % 2 == 0) {
     const Edge& e1 = p.polygon.edge(p.fingers[1].edge);
@@ -65,10 +74,7 @@ std::optional<Problem> hand_limited(Rng& rng, int k) {
   double best = 0;
   for (Method m : kAllMethods) {
     const Result r = solve(p, m);
-    if (r.status != Status::found) continue;
-    std::vector<double> c;
-    for (const Region& g : r.regions) c.push_back((g.s.lo + g.s.hi) / 2);
-    best = std::max(best, grasp_quality(build_grasp_model(p), torque_scale(p), c).epsilon);
+    if (r.status == Status::found) best = std::max(best, centre_epsilon(p, r));
   }
   if (!(best > 1e-6)) return std::nullopt;
   p.min_quality = best * (0.3 + 0.15 * (k % 4));
@@ -155,9 +161,7 @@ std::optional<Problem> sweep_problem(Rng& rng, int k) {
   Problem q = test::random_problem(rng, o);
   const Result plain = solve(q, Method::global);
   if (plain.status != Status::found) return std::nullopt;
-  std::vector<double> c;
-  for (const Region& g : plain.regions) c.push_back((g.s.lo + g.s.hi) / 2);
-  const double best = grasp_quality(build_grasp_model(q), torque_scale(q), c).epsilon;
+  const double best = centre_epsilon(q, plain);
   if (!(best > 1e-6)) return std::nullopt;
   q.min_quality = best * (0.2 + 0.2 * (k % 4));
   return q;
