@@ -169,10 +169,11 @@ std::optional<Problem> sweep_problem(Rng& rng, int k) {
 
 // The sweep's must-shows on its first `count` problems: every result of
 // global certified (box_quality >= q and 1 000 sampled grasps), never
-// below a certified random search (4 starts), the bracket closed to
-// kExactGap relative on at least 95 % of the found results; the open ones
-// are listed (k, gap, lower, nodes).
-void sweep(int count) {
+// below a certified random search (4 starts), and, when `share` (the whole
+// sample was run: a share of a few problems says nothing), the bracket
+// closed to kExactGap relative on at least 95 % of the found results; the
+// open ones are listed (k, gap, lower, nodes).
+void sweep(int count, bool share) {
   Rng rng(3131);
   test::SearchOptions options;
   options.starts = 4;
@@ -205,7 +206,7 @@ void sweep(int count) {
   }
   WARN(cases << " problems found, closed to 1e-9 relative on " << closed);
   CHECK(cases >= count / 2);
-  CHECK(closed >= 0.95 * cases);
+  if (share) CHECK(closed >= 0.95 * cases);
 }
 
 }  // namespace
@@ -213,15 +214,19 @@ void sweep(int count) {
 TEST_CASE("seeded threshold sweep on its first 60 problems: certified and above a certified random search and closed on 95 %",
           "[quality][exact]") {
   // About 7 s (measured: 50 found, 48 closed, k 12 and 27 open at the
-  // 4 000-node budget); the sanitizer stage's tenth runs the first 6.
-  sweep(test::cases(60));
+  // 4 000-node budget). The sanitizer stage's tenth runs the first 15
+  // (test::sample_cases) for the certificates and the search, not the share:
+  // k 3, open, is among them (4 found of the first 6, 3 closed).
+  const int count = test::sample_cases(60);
+  sweep(count, count >= 60);
 }
 
 TEST_CASE("seeded threshold sweep: certified, above a certified random search, closed on 95 %",
           "[.][sweep]") {
   // Hidden (a sweep: `fcregions_tests "[sweep]" --cases 1` runs 300
   // problems, about a minute; bench/RESULTS.md has its numbers).
-  sweep(test::cases(300));
+  const int count = test::cases(300);
+  sweep(count, count >= 60);
 }
 
 // Issue 31's third closed form: two friction fingers facing each other
