@@ -68,6 +68,8 @@ add_executable(fcregions_tests
   test_tolerance_boundaries.cpp
   test_field_typos.cpp
   test_faces.cpp
+  test_face_certificate.cpp
+  test_exact_stage.cpp
   test_report.cpp
   test_compare.cpp
   test_certificate_margins.cpp

@@ -43,17 +43,6 @@ double best_single_edges(const Problem& p) {
   }
 }
 
-Problem disk_problem(const std::vector<Finger>& fingers) {
-  return Problem{"disk-256", Polygon(regular_polygon(256)), Vec2(0.0, 0.0), 0.3, fingers, 0.0, std::nullopt};
-}
-
-Finger on_face(std::size_t first, std::size_t last) {
-  Finger f;
-  f.edge = first;
-  f.face_last = last;
-  return f;
-}
-
 // Two fingers on faces of 40 edges about vertex 0 (angle 0) and vertex 128
 // (angle pi) of the 256-gon, and global's result there (solved once).
 const Problem& disk_faces() {

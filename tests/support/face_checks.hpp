@@ -6,6 +6,7 @@
 // tested by the reference test (support/reference_closure.hpp).
 
 #include <Eigen/Dense>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -31,9 +32,42 @@ std::vector<std::pair<std::size_t, Interval>> pieces_of(const Problem& p, const 
 // The problem with every finger on the given edge, no reach.
 Problem on_edges(const Problem& p, const std::vector<std::size_t>& edges);
 
+// A finger on the face of edges first..last, nothing else set.
+Finger on_face(std::size_t first, std::size_t last);
+
+// The fingers on the regular 256-gon inscribed in the unit circle (vertex k
+// at angle 2 pi k / 256), centre of mass at its centre, mu 0.3.
+Problem disk_problem(const std::vector<Finger>& fingers);
+
+// Visits every combination of one piece (pieces_of) per finger of the box,
+// as the pieces' edges and their parts in edge coordinates; stops when
+// `visit` returns false. Returns the number of combinations visited.
+std::size_t for_each_piece_combination(
+    const Problem& p, const std::vector<Interval>& box,
+    const std::function<bool(const std::vector<std::size_t>& edges, const std::vector<Interval>& local)>& visit);
+
 // Every combination of the regions' pieces is an independent box by the LP
 // certificate (REQUIREd); returns the number of combinations.
 std::size_t require_every_combination_certified(const Problem& p, const std::vector<Region>& regions);
+
+// The verdict of the enumeration above without REQUIREs: whether the LP
+// certificate finds no grasp that is not FC on any combination, and the
+// edges of the first combination where it does.
+struct PiecesVerdict {
+  bool independent = true;
+  std::size_t combinations = 0;
+  std::vector<std::size_t> failing_edges;
+};
+PiecesVerdict lp_on_every_combination(const Problem& p, const std::vector<Interval>& box);
+
+// The least box quality (box_quality on each combination's edge problem)
+// over every combination of the box's pieces.
+double worst_combination_quality(const Problem& p, const std::vector<Interval>& box);
+
+// The reference margin (support/reference_closure.hpp) of the grasp `s`
+// (edge coordinates) with finger i on edges[i]: from the edges' geometry,
+// independent of the grasp model. Positive iff FC.
+double reference_margin_on_edges(const Problem& p, const std::vector<std::size_t>& edges, const std::vector<double>& s);
 
 // `count` grasps drawn uniformly from the open regions are FC by the
 // reference test (REQUIREd). Every finger has the problem's friction.
