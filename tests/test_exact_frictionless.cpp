@@ -144,7 +144,11 @@ Problem to_problem(const LatticeGrasp& g) {
   std::vector<Vec2> v;
   for (const Lattice& x : g.vertices) v.emplace_back(double(x[0]), double(x[1]));
   std::vector<Finger> fingers;
-  for (std::size_t e : g.edges) fingers.push_back(Finger{e});
+  for (std::size_t e : g.edges) {
+    Finger f;
+    f.edge = e;
+    fingers.push_back(f);
+  }
   return Problem{"lattice", Polygon(v), Vec2(double(g.com[0]), double(g.com[1])), 0.0, fingers, 0.0, std::nullopt};
 }
 

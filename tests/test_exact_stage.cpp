@@ -89,18 +89,9 @@ void check_against_optimize(const Problem& p, Counts& counts) {
   if (e.closed) CHECK(e.lower >= other.min_length() - same_length(p) - kExactGap * e.lower);
 }
 
-// p with a threshold some grasp reaches: a fraction (k picks it) of the
-// epsilon of the centre grasp of global's force-closure regions; nothing
-// when it finds none or that epsilon is tiny.
-std::optional<Problem> thresholded(Problem p, int k) {
-  const Result plain = solve(p, Method::global);
-  if (plain.status != Status::found) return std::nullopt;
-  std::vector<double> centre;
-  for (const Region& r : plain.regions) centre.push_back((r.s.lo + r.s.hi) / 2);
-  const double best = grasp_quality(build_grasp_model(p), torque_scale(p), centre).epsilon;
-  if (!(best > 1e-6)) return std::nullopt;
-  p.min_quality = best * (0.3 + 0.15 * (k % 4));
-  return p;
+// p with a threshold some grasp reaches (k picks the fraction).
+std::optional<Problem> thresholded(const Problem& p, int k) {
+  return test::with_reachable_threshold(p, 0.3 + 0.15 * (k % 4));
 }
 
 // `count` seeded problems of one kind (`make`), each thresholded and

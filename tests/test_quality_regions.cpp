@@ -76,15 +76,7 @@ std::optional<Problem> thresholded(Rng& rng, int k, std::size_t fingers, bool ki
   options.friction = k % 3 == 0 ? 0.0 : 0.2 + 0.6 * (k % 5) / 4.0;
   options.convex = k % 4 != 3;
   options.kinematic_limits = kinematic_limits;
-  Problem p = test::random_problem(rng, options);
-  const Result plain = solve(p, Method::global);
-  if (plain.status != Status::found) return std::nullopt;
-  std::vector<double> centre;
-  for (const Region& r : plain.regions) centre.push_back((r.s.lo + r.s.hi) / 2);
-  const double best = grasp_quality(build_grasp_model(p), torque_scale(p), centre).epsilon;
-  if (!(best > 1e-6)) return std::nullopt;
-  p.min_quality = best * (0.2 + 0.6 * (k % 4) / 3.0);
-  return p;
+  return test::with_reachable_threshold(test::random_problem(rng, options), 0.2 + 0.6 * (k % 4) / 3.0);
 }
 
 // Lengths that agree up to the slack with which regions are compared with

@@ -8,6 +8,8 @@
 #include "model/problem_json.hpp"
 #include "fcregions/result.hpp"
 #include "constraints/constraints.hpp"
+#include "fcregions/solve.hpp"
+#include "quality/quality.hpp"
 
 namespace fcregions::test {
 namespace {
@@ -217,6 +219,17 @@ std::optional<std::vector<Interval>> longer_box_near(Rng& rng, const Problem& pr
 
 std::string describe(const Problem& problem, const std::vector<double>& grasp) {
   return "problem: " + to_json(problem).dump() + "  grasp: " + nlohmann::json(grasp).dump();
+}
+
+std::optional<Problem> with_reachable_threshold(Problem p, double fraction) {
+  const Result plain = solve(p, Method::global);
+  if (plain.status != Status::found) return std::nullopt;
+  std::vector<double> centre;
+  for (const Region& r : plain.regions) centre.push_back((r.s.lo + r.s.hi) / 2);
+  const double best = grasp_quality(build_grasp_model(p), torque_scale(p), centre).epsilon;
+  if (!(best > 1e-6)) return std::nullopt;
+  p.min_quality = best * fraction;
+  return p;
 }
 
 }  // namespace fcregions::test

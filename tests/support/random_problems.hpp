@@ -43,6 +43,11 @@ struct RandomProblemOptions {
 // shared_edges).
 Problem random_problem(Rng& rng, const RandomProblemOptions& options);
 
+// p with min_quality `fraction` of the epsilon of the centre grasp of
+// global's force-closure regions (a threshold some grasp reaches); nothing
+// when global finds none or that epsilon is below 1e-6.
+std::optional<Problem> with_reachable_threshold(Problem p, double fraction);
+
 // A random grasp: finger i uniformly on its allowed interval (or its edge).
 std::vector<double> random_grasp(Rng& rng, const Problem& problem);
 
