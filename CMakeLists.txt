@@ -118,10 +118,11 @@ fcregions_module(global
 fcregions_module(pipeline
   SOURCES pipeline/solve.cpp pipeline/dispatch.cpp pipeline/dominance.cpp pipeline/size_limits.cpp
           pipeline/hand_limits.cpp pipeline/threshold.cpp pipeline/threshold_search.cpp
-          pipeline/threshold_starts.cpp pipeline/threshold_refine.cpp pipeline/threshold_exact.cpp pipeline/face_solve.cpp
+          pipeline/threshold_starts.cpp pipeline/threshold_refine.cpp pipeline/threshold_exact.cpp pipeline/threshold_first.cpp
+          pipeline/face_solve.cpp
   HEADERS pipeline/face_solve.hpp pipeline/dispatch.hpp pipeline/dominance.hpp pipeline/size_limits.hpp pipeline/hand_limits.hpp
           pipeline/threshold.hpp pipeline/threshold_search.hpp pipeline/threshold_starts.hpp
-          pipeline/threshold_refine.hpp pipeline/threshold_exact.hpp
+          pipeline/threshold_refine.hpp pipeline/threshold_exact.hpp pipeline/threshold_first.hpp
   PUBLIC_HEADERS solve.hpp
   DEPENDS heuristic optimize lp global quality io faces)
 fcregions_module(tradeoff

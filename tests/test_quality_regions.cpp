@@ -113,7 +113,8 @@ TEST_CASE("global with min_quality brackets the pinwheel's closed form", "[quali
     CHECK(r.bounds->upper >= z - 1e-12);
     CHECK(r.min_length() <= r.bounds->upper);
     // The exact stage (docs/quality.md section 7.4) closes the bracket on
-    // it (measured: both ends within 2.3e-16 of z).
+    // it (measured: the box within 6.1e-12 below z, the bound within
+    // 3e-10 above it, since global runs the exact stage first).
     CHECK(r.min_length() >= z - 1e-9);
     CHECK(r.bounds->upper <= z * (1 + kExactGap));
     WARN("q = " << q << ": lower - z = " << r.min_length() - z << ", upper - z = " << r.bounds->upper - z);

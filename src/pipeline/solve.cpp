@@ -142,8 +142,8 @@ Result solve_on_edges(const Problem& problem, Method method) {
   // within it) by the threshold stage, pipeline/threshold.hpp.
   std::optional<ThresholdOutcome> threshold;
   if (min_quality(problem) > 0 && !constraint_violation(problem, *outcome.box)) {
-    const std::optional<MethodOutcome> seed = threshold_seed(method, problem, closure, allowed, kinematic);
-    threshold = meet_threshold(problem, closure, allowed, method, outcome, kinematic, seed ? &*seed : nullptr);
+    const ThresholdSeed seed = [&] { return threshold_seed(method, problem, closure, allowed, kinematic); };
+    threshold = meet_threshold(problem, closure, allowed, method, outcome, kinematic, seed);
     if (!threshold->box) {
       result.reason = std::move(threshold->reason);
       result.details = counters_only(result.details);  // no construction drew regions

@@ -1,11 +1,11 @@
 #include "pipeline/threshold.hpp"
 
 #include <algorithm>
-#include <limits>
 
 #include "base/number_text.hpp"
 #include "base/tolerance.hpp"
 #include "pipeline/threshold_exact.hpp"
+#include "pipeline/threshold_first.hpp"
 #include "pipeline/threshold_refine.hpp"
 #include "pipeline/threshold_search.hpp"
 #include "pipeline/threshold_starts.hpp"
@@ -40,26 +40,55 @@ std::optional<std::vector<Interval>> longest_grown(const ThresholdSearch& search
   return best;
 }
 
-// Global's exact stage (threshold_exact.hpp) from the best box so far: its
-// box when longer (grown), its bound when lower.
-void close_bracket(const ThresholdSearch& search, std::optional<std::vector<Interval>>& best, ThresholdOutcome& out) {
-  const bool kept = best && search.keeps(*best);
-  const ExactThreshold exact = exact_threshold(search, kept ? min_length(*best) : 0.0,
-                                               out.upper.value_or(std::numeric_limits<double>::infinity()));
-  out.record.nodes = exact.nodes;
-  if (exact.box && (!kept || min_length(*exact.box) > min_length(*best))) {
-    const std::vector<Interval> grown = search.grow(*exact.box);
-    best = search.keeps(grown) ? grown : *exact.box;
+// The exact stage's box grown when that keeps q (the exact stage keeps to
+// equal lengths; growing lifts the regions longer than the min).
+std::vector<Interval> grown(const ThresholdSearch& search, const std::vector<Interval>& box) {
+  const std::vector<Interval> g = search.grow(box);
+  return search.keeps(g) ? g : box;
+}
+
+// Global's exact stage (threshold_exact.hpp) from the best box so far and
+// the first stage's (threshold_first.hpp), with the nodes the first left
+// and under its bound: its box when longer (grown), its bound when lower.
+void close_bracket(const ThresholdSearch& search, std::optional<std::vector<Interval>>& best, ThresholdOutcome& out,
+                   const ExactThreshold& first) {
+  if (first.box && (!best || min_length(*first.box) > min_length(*best))) {
+    best = grown(search, *first.box);
     out.record.made = ThresholdRegions::Made::improved;
   }
-  out.upper = std::min(out.upper.value_or(exact.upper), exact.upper);
+  const bool kept = best && search.keeps(*best);
+  const double known = std::min(first.upper, out.upper.value_or(first.upper));
+  const ExactThreshold exact = exact_threshold(search, kept ? min_length(*best) : 0.0, known,
+                                               kExactNodes - std::min(kExactNodes, first.nodes));
+  out.record.nodes = first.nodes + exact.nodes;
+  if (exact.box && (!kept || min_length(*exact.box) > min_length(*best))) {
+    best = grown(search, *exact.box);
+    out.record.made = ThresholdRegions::Made::improved;
+  }
+  out.upper = std::min(known, exact.upper);
+}
+
+// Global's first stage (threshold_first.hpp) under the force-closure
+// optimum (section 7.2: a box that keeps q > 0 is FC; with annuli or
+// distance limits global's unfitted bound); when it closes, its box
+// (grown) and bound are the answer, into `best` and `out`.
+FirstStage first_stage(const ThresholdSearch& search, const MethodOutcome& outcome, bool kinematic,
+                       std::optional<std::vector<Interval>>& best, ThresholdOutcome& out) {
+  FirstStage first = exact_first(search, kinematic ? outcome.unfitted : min_length(*outcome.box));
+  if (!first.exact.closed) return first;
+  out.record.nodes = first.exact.nodes;
+  out.record.cuts = first.cuts;
+  out.upper = first.exact.upper;
+  if (first.exact.box) best = grown(search, *first.exact.box);
+  out.record.made = ThresholdRegions::Made::improved;
+  return first;
 }
 
 }  // namespace
 
 ThresholdOutcome meet_threshold(const Problem& problem, const ClosureModel& closure,
                                 const std::vector<Interval>& allowed, Method method, const MethodOutcome& outcome,
-                                bool kinematic, const MethodOutcome* also) {
+                                bool kinematic, const ThresholdSeed& also) {
   const std::vector<Interval>& box = *outcome.box;
   const double q = min_quality(problem), rho = torque_scale(problem);
   const QualityFrame frame(closure, rho, q, allowed);
@@ -75,16 +104,26 @@ ThresholdOutcome meet_threshold(const Problem& problem, const ClosureModel& clos
                  ": the forces alone resist a unit force in the worst direction with " + exact_number(equator);
     return out;
   }
-  ThresholdStarts starts = threshold_starts(search, method, outcome, kinematic, also, out);
-  std::optional<std::vector<Interval>> best = longest_grown(search, method, kinematic, starts, out.record.made);
-  if (method == Method::global) close_bracket(search, best, out);
+  // global: the exact stage first; when it closes none of the starts run
+  // (nor optimize's seed for them).
+  std::optional<std::vector<Interval>> best;
+  const FirstStage first = method == Method::global ? first_stage(search, outcome, kinematic, best, out) : FirstStage{};
+  ThresholdStarts starts;
+  if (!first.exact.closed) {
+    const std::optional<MethodOutcome> seed = also ? also() : std::nullopt;
+    starts = threshold_starts(search, method, outcome, kinematic, seed ? &*seed : nullptr, out);
+    best = longest_grown(search, method, kinematic, starts, out.record.made);
+    if (method == Method::global) close_bracket(search, best, out, first.exact);
+  }
   // Optimal when the bracket has closed to kExactGap relative.
   if (best && out.upper && *out.upper - min_length(*best) <= kExactGap * min_length(*best))
     out.record.made = ThresholdRegions::Made::optimal;
   if (!best || !tol::is_region(min_length(*best), frame.length_scale()) || !search.keeps(*best)) {
     out.reason = "no regions of positive length whose every grasp has quality " + exact_number(q) +
-                 " were found: the best grasp of the method's force-closure box has quality " +
-                 exact_number(std::max(0.0, starts.best_epsilon));
+                 (first.exact.closed
+                      ? " exist: the exact search bounds their min length by " + exact_number(first.exact.upper)
+                      : " were found: the best grasp of the method's force-closure box has quality " +
+                            exact_number(std::max(0.0, starts.best_epsilon)));
     return out;
   }
   out.box = best;

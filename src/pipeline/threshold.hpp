@@ -17,12 +17,19 @@
 //   method's own optimum at q = 0, and the longest box of the relaxation
 //   that keeps q when it beats the others (exact when it is the
 //   relaxation's optimum).
+// - first (global, before all of these): the exact branch and bound of
+//   threshold_exact.hpp from no incumbent under the force-closure optimum,
+//   then the relaxation above its box (threshold_first.hpp); when the
+//   bracket closes its box (grown) is the answer and none of the above
+//   run. Otherwise they do, and the exact stage resumes from the best box
+//   of all with the nodes left.
 // Every box found is then grown, each region on its own as far as the box
 // keeps q and the constraints (not with annuli or distance limits, whose
 // boxes are only shrunk: a sub-box keeps them), for optimize and global
 // refined by COBYLA with each binding facet of the corner hulls as its own
 // smooth constraint and grown again, and the longest is the answer.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +42,10 @@
 
 namespace fcregions {
 
+
+// Optimize's outcome on the same problem, for global's starts (dominance.hpp,
+// threshold_seed): called only when the starts run.
+using ThresholdSeed = std::function<std::optional<MethodOutcome>()>;
 
 struct ThresholdOutcome {
   std::optional<std::vector<Interval>> box;  // within the constraints, every grasp of quality >= q
@@ -50,10 +61,12 @@ struct ThresholdOutcome {
 // the problem has annuli or distance limits (hand_limits::active):
 // shrink only, and the box is not grown. `also`: for global, optimize's
 // outcome on the same problem, whose boxes are starts too (so that global
-// ends at least as long as optimize). Of every box found, the longest once
-// grown is the answer.
+// ends at least as long as optimize), computed only when the starts run
+// (when the first stage closes, global's box is within kExactGap of a bound
+// on optimize's too). Of every box found, the longest once grown is the
+// answer.
 ThresholdOutcome meet_threshold(const Problem& problem, const ClosureModel& closure,
                                 const std::vector<Interval>& allowed, Method method, const MethodOutcome& outcome,
-                                bool kinematic, const MethodOutcome* also = nullptr);
+                                bool kinematic, const ThresholdSeed& also = {});
 
 }  // namespace fcregions

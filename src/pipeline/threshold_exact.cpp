@@ -89,7 +89,8 @@ class Exact {
       push(open, make_node(low_half.p, low_half.q, out.lower), out);
       push(open, make_node(high_half.p, high_half.q, out.lower), out);
     }
-    out.upper = std::max(out.lower, std::min(known, open.empty() ? out.lower : open.top().ub));
+    const double open_bound = open.empty() ? out.lower : open.top().ub;
+    out.upper = std::max(out.lower, std::min(known, std::max(open_bound, dropped_)));
     out.closed = closed(out.upper, out.lower);
     return out;
   }
@@ -97,8 +98,15 @@ class Exact {
  private:
   static bool closed(double upper, double lower) { return upper <= lower + kExactGap * lower; }
 
-  void push(std::priority_queue<Node>& open, Node node, const ExactThreshold& out) const {
-    if (node.ub > out.lower && !closed(node.ub, out.lower)) open.push(std::move(node));
+  // A node that can hold a longer box than the best is searched; one whose
+  // bound is within kExactGap of the best box is not, but its bound is kept
+  // in dropped_ (the reported bound stays proven, not just within the gap).
+  void push(std::priority_queue<Node>& open, Node node, const ExactThreshold& out) {
+    if (!(node.ub > out.lower)) return;
+    if (closed(node.ub, out.lower))
+      dropped_ = std::max(dropped_, node.ub);
+    else
+      open.push(std::move(node));
   }
 
   // The boxes of the node's point where c_up first reaches q on P -> Q,
@@ -336,6 +344,7 @@ class Exact {
   const double slack_;
   std::vector<std::vector<std::pair<double, double>>> pieces_;  // each finger's allowed pieces, frame coordinates
   std::vector<std::pair<std::size_t, std::size_t>> twins_;      // fingers i < j that can trade places (twins)
+  double dropped_ = 0.0;  // the largest bound of the nodes not searched for being within kExactGap of the best
 };
 
 }  // namespace
