@@ -14,11 +14,13 @@
 namespace fcregions {
 
 // Nodes of the first search: the binding instances of problems/bench/ at
-// 4 and 8 fingers close in 16 to 80 (bench/RESULTS.md, issue 31), at 0.1
-// to 1 ms a node against tens to hundreds of ms for the starts; 128 rather
-// than 64 or 32: nearregular-mu0.01-N8 at q = 0.05 closes at 76 (with
-// fewer it fell back to the starts and cost twice as long). What it
-// leaves open the starts and the rest of kExactNodes take up.
+// 4 and 8 fingers and q = 0.02, 0.05 close in 16 to 79, or with the
+// relaxation after 128 (bench/RESULTS.md, issue 31), at 0.1 to 1 ms a
+// node against tens to hundreds of ms for the starts. 128 rather than 64
+// or 32: nearregular-mu0.01-N8 at q = 0.05 closes only with the
+// relaxation after 128 (with 64 or 32 it fell back to the starts, 0.45 s
+// against 0.22 s). What it leaves open the starts and the rest of
+// kExactNodes take up.
 inline constexpr std::size_t kFirstNodes = 128;
 
 struct FirstStage {
