@@ -53,7 +53,10 @@ LibraryRun run_of(const std::string& object_file, const std::string& library_fil
                        line_min_quality(line),
                        Details::full,
                        Shard{},
-                       assignment_count(object.polygon.size(), fingers)};
+                       assignment_count(object.polygon.size(), fingers),
+                       0,
+                       {},
+                       std::nullopt};
   return run;
 }
 

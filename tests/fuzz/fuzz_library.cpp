@@ -80,7 +80,7 @@ std::optional<std::string> text_of(const json& line, const char* key) {
 LibraryRun run_of(const std::string& text, std::uint64_t top) {
   const fcregions::Problem& object = fixture().object;
   LibraryRun run{object, 2, "heuristic", object.friction, object.min_quality.value_or(0.0),
-                 fcregions::Details::full, fcregions::Shard{}, 0, top};
+                 fcregions::Details::full, fcregions::Shard{}, 0, top, {}, std::nullopt};
   const json first = json::parse(text.substr(0, text.find('\n')), nullptr, false);
   if (first.is_object()) {
     if (const auto edges = first.find("edges"); edges != first.end() && edges->is_array() && !edges->empty() &&
