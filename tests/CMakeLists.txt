@@ -16,7 +16,9 @@ add_library(fcregions_test_support STATIC
 )
 fcregions_target_settings(fcregions_test_support)
 target_include_directories(fcregions_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(fcregions_test_support PUBLIC
+# The paths only tests/support is compiled with (support/run_cli.hpp: the test
+# files ask it, so they compile the same in every checkout).
+target_compile_definitions(fcregions_test_support PRIVATE
   FCREGIONS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FCREGIONS_CLI="$<TARGET_FILE:fcregions_cli>")
 # qhull (Debian's libqhull-dev, tests and benchmarks only): the independent hull of support/wrench_hull.cpp.

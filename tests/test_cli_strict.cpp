@@ -320,13 +320,13 @@ TEST_CASE("the version option prints the version and the git commit the build wa
   // The commit git names for the source tree, or "unknown" outside a checkout (a tarball).
   std::string expected = "unknown", top;
   const std::string git =
-      "git -C " + std::string(FCREGIONS_SOURCE_DIR) + " rev-parse --show-toplevel --short=12 HEAD 2>/dev/null";
+      "git -C " + fcregions::test::source_dir() + " rev-parse --show-toplevel --short=12 HEAD 2>/dev/null";
   if (std::FILE* p = ::popen(git.c_str(), "r")) {
     char buffer[4096];
     std::string text;
     while (std::fgets(buffer, sizeof buffer, p)) text += buffer;
     const std::vector<std::string> words = lines_of(text);
-    if (::pclose(p) == 0 && words.size() == 2 && fs::equivalent(fs::path(words[0]), fs::path(FCREGIONS_SOURCE_DIR)))
+    if (::pclose(p) == 0 && words.size() == 2 && fs::equivalent(fs::path(words[0]), fs::path(fcregions::test::source_dir())))
       expected = words[1];
   }
   CHECK(m[1] == expected);

@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kFixtures = fs::path(FCREGIONS_SOURCE_DIR) / "tests" / "fixtures" / "every-field";
+const fs::path kFixtures = fs::path(test::source_dir()) / "tests" / "fixtures" / "every-field";
 
 std::string fixture(const std::string& name) { return (kFixtures / name).string(); }
 
@@ -162,7 +162,7 @@ TEST_CASE("every field of a result file, misspelt by one letter, is refused nami
   const json results = read_json_file(fixture("result.json"));
   REQUIRE(results.size() == 4);
   int checked = check_misspellings(results, {}, [&](const json& j) { parse_result_file_text(j.dump(), problem); });
-  const Problem eight = load_problem(std::string(FCREGIONS_SOURCE_DIR) + "/tests/schema/eight-fingers-one-edge.json");
+  const Problem eight = load_problem(test::source_dir() + "/tests/schema/eight-fingers-one-edge.json");
   checked += check_misspellings(read_json_file(fixture("refused.json")), {},
                                 [&](const json& j) { parse_result_file_text(j.dump(), eight); });
   const Problem faces = load_problem(fixture("faces.json"));

@@ -23,6 +23,7 @@
 #include "support/refuted_box.hpp"
 #include "support/shipped_problems.hpp"
 #include "support/transforms.hpp"
+#include "support/run_cli.hpp"
 #include "constraints/constraints.hpp"
 
 using namespace fcregions;
@@ -384,7 +385,7 @@ TEST_CASE("the closed-form box meets both coupling constraints on near-degenerat
   const std::vector<std::string> inputs = {
       R"({"polygon": [[1,0],[0,1],[-0.99999999995,0],[0,-1]], "fingers": [{"edge":0},{"edge":1},{"edge":2},{"edge":3}]})",
       R"({"polygon": [[1,0],[0,1],[-0.9999999999,0],[0,-1]], "fingers": [{"edge":0},{"edge":1},{"edge":2},{"edge":3}]})",
-      read_json_file(std::string(FCREGIONS_SOURCE_DIR) + "/tests/fuzz/regressions/global-closed-form-uncertified.json")
+      read_json_file(test::source_dir() + "/tests/fuzz/regressions/global-closed-form-uncertified.json")
           .dump()};
   for (const std::string& text : inputs) {
     const Problem p = parse_problem(nlohmann::json::parse(text), "near-degenerate");
@@ -572,7 +573,7 @@ TEST_CASE("pairs that tie with the incumbent are not solved again: one simplex r
   // closed-form bound an ulp above it (docs/theory.md section 6). Without
   // the tie rule every one of them ran the simplex; the brute force below
   // still does, and global must give its optimum up to kPairTieUlps.
-  const Problem p = load_problem(std::string(FCREGIONS_SOURCE_DIR) + "/problems/bench/star-mu0.02-N16.json");
+  const Problem p = load_problem(test::source_dir() + "/problems/bench/star-mu0.02-N16.json");
   const std::optional<std::vector<Interval>> allowed = allowed_intervals(p);
   REQUIRE(allowed);
   const ClosureModel closure(build_grasp_model(p));

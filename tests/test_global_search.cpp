@@ -85,7 +85,7 @@ TEST_CASE("the hexagon with fingers on alternate edges has the closed-form optim
   // others on the whole edge cube, so z* = 2 h mu, attained by the regions
   // [1/2 - h mu, 1/2 + h mu], critical at both corners.
   const nlohmann::json j =
-      read_json_file(std::string(FCREGIONS_SOURCE_DIR) + "/problems/global-hexagon-alternate-edges.json");
+      read_json_file(test::source_dir() + "/problems/global-hexagon-alternate-edges.json");
   const Problem p = parse_problem(j, "");
   const double h = std::sqrt(3.0) / 2, mu = p.friction, closed = 2 * h * mu;
   CHECK_THAT(j["expected"]["global"]["min_length"].get<double>(), WithinAbs(closed, 1e-15));

@@ -509,7 +509,7 @@ TEST_CASE("library --min-quality q: every line records q, every found line has q
     // The q = 0 fixture of the previous implementation (no quality, no
     // min_quality) resumes whole at q = 0 and is refused at q > 0.
     const std::string old_file = (dir / "old.jsonl").string();
-    fs::copy_file(fs::path(FCREGIONS_SOURCE_DIR) / "tests" / "fixtures" / "library-regular-12gon-2-global.jsonl",
+    fs::copy_file(fs::path(test::source_dir()) / "tests" / "fixtures" / "library-regular-12gon-2-global.jsonl",
                   old_file);
     const std::string pairs = "library " + k12gon + " --fingers 2 --out " + old_file;
     const test::CliRun resumed = run_cli(pairs);

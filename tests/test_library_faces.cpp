@@ -39,7 +39,7 @@ std::vector<json> lines_of(const std::string& text) {
 // script (problems/objects/make_rounded_rectangle.py) into `dir`.
 std::string rounded_rectangle(std::size_t k, const fs::path& dir) {
   const std::string path = (dir / ("rounded-rectangle-" + std::to_string(k) + ".json")).string();
-  const std::string script = (fs::path(FCREGIONS_SOURCE_DIR) / "problems" / "objects" / "make_rounded_rectangle.py").string();
+  const std::string script = (fs::path(test::source_dir()) / "problems" / "objects" / "make_rounded_rectangle.py").string();
   REQUIRE(std::system(("/usr/bin/python3 " + script + " " + std::to_string(k) + " " + path).c_str()) == 0);
   return path;
 }
@@ -103,7 +103,7 @@ TEST_CASE("library --faces 10 on a rounded rectangle: every line certified, inde
   // (model/smooth_faces.hpp): two faces, each of more than one edge.
   const fs::path dir = test::scratch_dir("library-faces");
   const std::string object_file =
-      (fs::path(FCREGIONS_SOURCE_DIR) / "problems" / "objects" / "rounded-rectangle.json").string();
+      (fs::path(test::source_dir()) / "problems" / "objects" / "rounded-rectangle.json").string();
   const Problem object = load_object(object_file);
   const std::string jsonl = (dir / "lib.jsonl").string(), sqlite = (dir / "lib.sqlite").string();
   const test::CliRun a = run_cli("library " + object_file + " --fingers 3 --faces 10 --jobs 2 --out " + sqlite);
@@ -216,5 +216,5 @@ TEST_CASE("library --faces out of 0 to 180 degrees, not a number, or with too ma
 TEST_CASE("the shipped rounded rectangle is its script's output") {
   const fs::path dir = test::scratch_dir("library-faces-script");
   CHECK(test::slurp(rounded_rectangle(16, dir)) ==
-        test::slurp(fs::path(FCREGIONS_SOURCE_DIR) / "problems" / "objects" / "rounded-rectangle.json"));
+        test::slurp(fs::path(test::source_dir()) / "problems" / "objects" / "rounded-rectangle.json"));
 }

@@ -141,7 +141,7 @@ ino_t inode_of(const fs::path& path) {
 
 // Starts `fcregions ARGS` (output discarded) and returns its process id.
 pid_t spawn_cli(const std::string& args) {
-  const std::string command = "exec " + std::string(FCREGIONS_CLI) + " " + args + " >/dev/null 2>&1 </dev/null";
+  const std::string command = "exec " + test::cli_path() + " " + args + " >/dev/null 2>&1 </dev/null";
   const pid_t pid = ::fork();
   if (pid == 0) {
     ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
@@ -228,7 +228,7 @@ TEST_CASE("the library file equals the one the previous, in-memory implementatio
   // in another order. Lines carry `quality` since (issue 11), which the
   // fixture predates: it is compared without it.
   const std::string fixture =
-      slurp(fs::path(FCREGIONS_SOURCE_DIR) / "tests" / "fixtures" / "library-regular-12gon-2-global.jsonl");
+      slurp(fs::path(test::source_dir()) / "tests" / "fixtures" / "library-regular-12gon-2-global.jsonl");
   REQUIRE(complete_lines_of(fixture).size() == 78);
   const test::CliRun run = run_cli("library " + k12gon + " --fingers 2 --method global");
   REQUIRE(run.status == 0);

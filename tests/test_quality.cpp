@@ -19,6 +19,7 @@
 #include "support/random_problems.hpp"
 #include "support/transforms.hpp"
 #include "support/wrench_hull.hpp"
+#include "support/run_cli.hpp"
 
 using namespace fcregions;
 using test::Rng;
@@ -305,7 +306,7 @@ TEST_CASE("torque_scale is read, validated and written back", "[quality]") {
 
 TEST_CASE("solve reports the worst quality of its regions, and the result file keeps it", "[quality]") {
   for (const char* name : {"square-pinwheel.json", "square-friction-mu0.5.json", "global-triangle-three-friction.json"}) {
-    const Problem p = load_problem(std::string(FCREGIONS_SOURCE_DIR) + "/problems/" + name);
+    const Problem p = load_problem(test::source_dir() + "/problems/" + name);
     CAPTURE(name);
     for (Method m : kAllMethods) {
       const Result r = solve(p, m);

@@ -11,6 +11,7 @@
 #include "fcregions/problem.hpp"
 #include "io/result_json.hpp"
 #include "fcregions/solve.hpp"
+#include "support/run_cli.hpp"
 
 using namespace fcregions;
 
@@ -32,7 +33,7 @@ std::string rejected_field(const std::string& text, const Problem& p) {
 TEST_CASE("a result file's text reads back as its results, region ends exact") {
   for (const char* name : {"fig5a-quadrilateral.json", "square-friction-mu0.5.json"}) {
     CAPTURE(name);
-    const Problem p = load_problem(std::string(FCREGIONS_SOURCE_DIR) + "/problems/" + name);
+    const Problem p = load_problem(test::source_dir() + "/problems/" + name);
     std::vector<Result> results;
     for (Method m : kAllMethods) results.push_back(solve(p, m));
     const std::optional<std::string> text = result_file_text(results, p);
@@ -54,18 +55,18 @@ TEST_CASE("a result file's text reads back as its results, region ends exact") {
 }
 
 TEST_CASE("a bad result file names its field, prefixed by the entry in an array") {
-  const Problem p = load_problem(std::string(FCREGIONS_SOURCE_DIR) + "/problems/square-friction-mu0.5.json");
+  const Problem p = load_problem(test::source_dir() + "/problems/square-friction-mu0.5.json");
   CHECK(rejected_field(R"({"status": "found"})", p) == "regions");
   CHECK(rejected_field(R"([{"status": "none"}, {"status": "found"}])", p) == "[1].regions");
   CHECK(rejected_field(R"([{"status": "maybe"}])", p) == "[0].status");
   CHECK_THROWS_WITH(parse_result_file_text("[]", p), "is an empty array: there is no result to check");
   CHECK_THROWS_WITH(parse_result_file_text("{", p), Catch::StartsWith("is not valid JSON: "));
-  CHECK_THROWS_WITH(load_result_file(std::string(FCREGIONS_SOURCE_DIR) + "/no-such-file.json", p), "cannot be read");
+  CHECK_THROWS_WITH(load_result_file(test::source_dir() + "/no-such-file.json", p), "cannot be read");
 }
 
 TEST_CASE("a result read back with one malformed member of its details is an error naming it, not details dropped",
           "[details]") {
-  const Problem p = load_problem(std::string(FCREGIONS_SOURCE_DIR) + "/problems/square-friction-mu0.5.json");
+  const Problem p = load_problem(test::source_dir() + "/problems/square-friction-mu0.5.json");
   std::vector<Result> results;
   for (Method m : kAllMethods) results.push_back(solve(p, m));
   const nlohmann::json file = nlohmann::json::parse(*result_file_text(results, p));

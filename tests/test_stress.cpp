@@ -15,6 +15,7 @@
 #include "support/closed_forms.hpp"
 #include "support/random_problems.hpp"
 #include "support/transforms.hpp"
+#include "support/run_cli.hpp"
 #include "constraints/constraints.hpp"
 
 using namespace fcregions;
@@ -187,7 +188,7 @@ TEST_CASE("random friction problems stretched into needles get certified regions
   // eps K relative, which torques of order K turned into margin errors of
   // order one, and global's box failed the certifying LP
   // (tests/fuzz/regressions/global-uncertified-needle-five-fingers-mu1.json).
-  const Problem find = load_problem(std::string(FCREGIONS_SOURCE_DIR) +
+  const Problem find = load_problem(test::source_dir() +
                                     "/tests/fuzz/regressions/global-uncertified-needle-five-fingers-mu1.json");
   for (const Result& r : solve_all_soundly(find)) CHECK(r.status == Status::found);
   Rng rng(20261219);
@@ -225,7 +226,7 @@ TEST_CASE("every input the fuzzer ever broke something with is a valid problem, 
   // A regression that became bad input would test the loader, not the bug
   // it was kept for: those belong in tests/fuzz/seeds.
   int replayed = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(FCREGIONS_SOURCE_DIR) / "tests" /
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(test::source_dir()) / "tests" /
                                                                 "fuzz" / "regressions")) {
     INFO(entry.path().string());
     solve_all_soundly(load_problem(entry.path().string()));

@@ -40,17 +40,20 @@ std::vector<std::string> complete_lines_of(const std::string& text) {
   return lines;
 }
 
+std::string source_dir() { return FCREGIONS_SOURCE_DIR; }
+std::string cli_path() { return FCREGIONS_CLI; }
+
 CliRun run_cli(const std::string& args) {
   const fs::path dir = fs::temp_directory_path() / ("fcregions-run-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const std::string cmd = std::string(FCREGIONS_CLI) + " " + args + " >" + (dir / "stdout").string() + " 2>" +
+  const std::string cmd = cli_path() + " " + args + " >" + (dir / "stdout").string() + " 2>" +
                           (dir / "stderr").string() + " </dev/null";
   const int raw = std::system(cmd.c_str());
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(dir / "stdout"), slurp(dir / "stderr")};
 }
 
 std::string shipped_problem(const std::string& name) {
-  return (fs::path(FCREGIONS_SOURCE_DIR) / "problems" / name).string();
+  return (fs::path(source_dir()) / "problems" / name).string();
 }
 
 }  // namespace fcregions::test

@@ -26,6 +26,13 @@ std::vector<std::string> lines_of(const std::string& text);
 // Only the lines a newline ends (a torn last line left out).
 std::vector<std::string> complete_lines_of(const std::string& text);
 
+// The source tree and this build's fcregions binary. Only tests/support is
+// compiled with their paths (FCREGIONS_SOURCE_DIR, FCREGIONS_CLI): the test
+// files do not depend on where the checkout lies, so a compiler cache
+// reuses them across clones (CI builds each in a fresh one).
+std::string source_dir();
+std::string cli_path();
+
 // problems/NAME in the source tree.
 std::string shipped_problem(const std::string& name);
 
