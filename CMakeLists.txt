@@ -43,7 +43,7 @@ include(cmake/Modules.cmake)
 # picture). DEPENDS names the modules directly below that a module uses.
 fcregions_module(base
   SOURCES base/error.cpp base/nearest_name.cpp base/replace_file.cpp
-  HEADERS base/tolerance.hpp base/number_text.hpp base/file_error.hpp base/nearest_name.hpp base/replace_file.hpp base/large_array.hpp
+  HEADERS base/tolerance.hpp base/number_text.hpp base/file_error.hpp base/nearest_name.hpp base/replace_file.hpp base/large_array.hpp base/radix_sort.hpp
   PUBLIC_HEADERS error.hpp)
 fcregions_module(geometry
   SOURCES geometry/geometry.cpp geometry/kinematics.cpp

@@ -40,6 +40,7 @@ add_executable(fcregions_tests
   test_replace_file.cpp
   test_suite_names.cpp
   test_large_array.cpp
+  test_radix_sort.cpp
   test_polygon.cpp
   test_problem.cpp
   test_closure.cpp

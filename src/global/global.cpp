@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include "model/dependent_sets.hpp"
 #include "base/large_array.hpp"
+#include "base/radix_sort.hpp"
 #include "subspaces/grow.hpp"
 #include "methods/polish.hpp"
 #include "fcregions/result.hpp"
@@ -52,7 +55,16 @@ struct Candidate {
 // only when a loop reads that far. The loops of search_order stop at the
 // first bound that does not beat the incumbent (docs/theory.md section 8),
 // usually after a few sets: sorting all D of them (O(D log D), 87 360 at
-// N = 64) was most of global_optimum's time.
+// N = 64) was most of global_optimum's time. A loop that reads on past
+// kPopsBeforeSort (the star family's w loop reads 71 307 of 81 440 sets at
+// N = 64: with order constraints no pair stops it) has the rest sorted in
+// place, and reads it there: no second copy of the D sets (its fresh pages
+// and the copy were 2-5 % of that CLI solve under perf). The rest is sorted
+// by radix (base/radix_sort.hpp; std::sort of those 81 440 was 7 % of the
+// solve; the radix sort takes 1.6-1.9 ms where it took 3.5 ms): by set,
+// then stably by bound, which is the order of `worse` exactly. `worse` is a
+// strict total order, so every correct sort of it gives one sequence: the
+// pops', std::sort's and this one.
 class BoundOrder {
   // Pops after which the rest is sorted in one go: with chains (no
   // dominated sets, section 8 step 3) the w loop can read thousands of
@@ -60,29 +72,31 @@ class BoundOrder {
   static constexpr std::size_t kPopsBeforeSort = 256;
 
  public:
-  BoundOrder(const PairLp& lp, std::size_t count, bool ccw, double floor) {
+  BoundOrder(const PairLp& lp, std::size_t count, bool ccw, double floor) : floor_(floor) {
     heap_.reserve(count);
     for (std::size_t k = 0; k < count; ++k) {
       const double bound = ccw ? lp.ccw_bound(k) : lp.cw_bound(k);
       if (bound > floor) heap_.push_back({k, bound});
     }
     std::make_heap(heap_.begin(), heap_.end(), worse);
+    popped_.reserve(std::min(heap_.size(), kPopsBeforeSort));
   }
 
-  // The k-th best (from 0), nothing past the last.
+  // The k-th best (from 0), nothing past the last: the popped ones first,
+  // then, once sorted, the rest where it lies.
   std::optional<Candidate> at(std::size_t k) {
-    while (sorted_.size() <= k && !heap_.empty()) {
-      if (sorted_.size() >= kPopsBeforeSort) {  // a long read: sort the rest at once
-        std::sort(heap_.begin(), heap_.end(), [](const Candidate& a, const Candidate& b) { return worse(b, a); });
-        sorted_.insert(sorted_.end(), heap_.begin(), heap_.end());
-        heap_.clear();
+    while (popped_.size() <= k && !rest_sorted_ && !heap_.empty()) {
+      if (popped_.size() >= kPopsBeforeSort) {  // a long read: sort the rest at once
+        sort_rest(floor_);
+        rest_sorted_ = true;
         break;
       }
       std::pop_heap(heap_.begin(), heap_.end(), worse);
-      sorted_.push_back(heap_.back());
+      popped_.push_back(heap_.back());
       heap_.pop_back();
     }
-    if (k < sorted_.size()) return sorted_[k];
+    if (k < popped_.size()) return popped_[k];
+    if (rest_sorted_ && k - popped_.size() < heap_.size()) return heap_[k - popped_.size()];
     return std::nullopt;
   }
 
@@ -92,7 +106,34 @@ class BoundOrder {
     return a.bound < b.bound || (a.bound == b.bound && a.set > b.set);
   }
 
-  LargeArray<Candidate> heap_, sorted_;
+  // The heap's candidates best first: by ascending set, then stably by
+  // descending bound, so that equal bounds keep ascending sets (ties are
+  // common: on the star family's symmetric hands runs of equal bounds made
+  // std::sort of each run cost more than the whole radix sort). Every bound
+  // here beats a floor >= 0 (the incumbent, from kRegion * L up), so it is
+  // positive (or +inf), never NaN nor -0, and on positive doubles the order
+  // of their bit patterns as unsigned integers is the order of the numbers:
+  // equal bounds have equal bits, and ~bits puts the larger first. A
+  // negative floor (none today) would allow -0 == +0 with different bits:
+  // it takes std::sort.
+  void sort_rest(double floor) {
+    if (!(floor >= 0)) {
+      std::sort(heap_.begin(), heap_.end(), [](const Candidate& a, const Candidate& b) { return worse(b, a); });
+      return;
+    }
+    LargeArray<Candidate> scratch;
+    radix_sort(heap_, scratch, [](const Candidate& c) { return static_cast<std::uint64_t>(c.set); });
+    radix_sort(heap_, scratch, [](const Candidate& c) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &c.bound, sizeof bits);
+      return ~bits;
+    });
+  }
+
+  LargeArray<Candidate> heap_;     // a heap, or once rest_sorted_ the rest, best first
+  std::vector<Candidate> popped_;  // the first pops, best first (at most kPopsBeforeSort)
+  bool rest_sorted_ = false;
+  double floor_;  // every candidate's bound beats it
 };
 
 // One bounding set at a corner grasp: its forces, its torque there, and
