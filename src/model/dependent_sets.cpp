@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <initializer_list>
 
 #include "base/tolerance.hpp"
@@ -69,6 +71,36 @@ int unit_exponent(const Range& coefficients) {
   return exponent;
 }
 
+// x * 2^-exponent, exactly std::ldexp(x, -exponent): when 2^-exponent is
+// a normal double (|exponent| <= kPlainScaleExponent), the product is the
+// exact value rounded once, as ldexp returns it (no rounding at all unless
+// it is subnormal); other exponents take ldexp. One multiplication a value
+// instead of a libm call: the four ldexp calls a set were 2-3 % of a CLI
+// solve at N = 64 under perf.
+constexpr int kPlainScaleExponent = 1022;
+class PowerOfTwoScale {
+ public:
+  explicit PowerOfTwoScale(int exponent)
+      : exponent_(exponent),
+        plain_(exponent >= -kPlainScaleExponent && exponent <= kPlainScaleExponent),
+        factor_(plain_ ? power_of_two(-exponent) : 0.0) {}
+  double operator()(double x) const { return plain_ ? x * factor_ : std::ldexp(x, -exponent_); }
+
+ private:
+  // 2^e for a normal e (|e| <= 1022) from its bits: biased exponent e + 1023,
+  // mantissa 0 (std::ldexp(1.0, e) exactly, without the libm call).
+  static double power_of_two(int e) {
+    const std::uint64_t bits = static_cast<std::uint64_t>(e + 1023) << 52;
+    double x;
+    std::memcpy(&x, &bits, sizeof x);
+    return x;
+  }
+
+  int exponent_;
+  bool plain_;
+  double factor_;
+};
+
 // T_v from the cone edges, scaled by unit_exponent: a positive multiple of
 // the torque from unit forces, exact on axis-parallel dyadic data.
 AffineForm cone_torque(const GraspModel& model, const std::size_t* members, std::size_t count) {
@@ -81,9 +113,9 @@ AffineForm cone_torque(const GraspModel& model, const std::size_t* members, std:
     form.constant += w[k] * p.cone_tau0;
     form.coef[p.finger] += w[k] * model.orientation;
   }
-  const int exponent = unit_exponent(form.coef);
-  form.constant = std::ldexp(form.constant, -exponent);
-  for (double& c : form.coef) c = std::ldexp(c, -exponent);
+  const PowerOfTwoScale scale(unit_exponent(form.coef));
+  form.constant = scale(form.constant);
+  for (double& c : form.coef) c = scale(c);
   return form;
 }
 
@@ -140,9 +172,9 @@ void set_rows(const GraspModel& model, const std::size_t* members, std::size_t c
     term[k] = w[k] * model.orientation;
   }
   cone = flat_row(prims, members, count, constant, term);
-  const int exponent = unit_exponent(cone.coef);
-  cone.constant = std::ldexp(cone.constant, -exponent);
-  for (double& c : cone.coef) c = std::ldexp(c, -exponent);
+  const PowerOfTwoScale scale(unit_exponent(cone.coef));
+  cone.constant = scale(cone.constant);
+  for (double& c : cone.coef) c = scale(c);
   cone = drop_zero_slots(cone);
 }
 
