@@ -61,7 +61,7 @@ struct Candidate {
 // place, and reads it there: no second copy of the D sets (its fresh pages
 // and the copy were 2-5 % of that CLI solve under perf). The rest is sorted
 // by radix (base/radix_sort.hpp; std::sort of those 81 440 was 7 % of the
-// solve; the radix sort takes 1.6-1.9 ms where it took 3.5 ms): by set,
+// solve; the radix sort takes about 2 ms where it took 3.5 ms): by set,
 // then stably by bound, which is the order of `worse` exactly. `worse` is a
 // strict total order, so every correct sort of it gives one sequence: the
 // pops', std::sort's and this one.
