@@ -80,6 +80,7 @@ add_executable(fcregions_tests
   test_quality_oracle.cpp
   test_constraint_boxes.cpp
   test_support_oracle.cpp
+  test_hull_surface.cpp
   test_constraint_results.cpp
   test_exact_frictionless.cpp
 )

@@ -96,14 +96,6 @@ Oracle hemisphere_oracle(const Wrenches& w, Hemisphere h) {
   return o;
 }
 
-std::string show(const Wrenches& w) {
-  std::ostringstream os;
-  os.precision(17);
-  os << "wrenches";
-  for (const Eigen::Vector3d& x : w) os << " (" << x.x() << ", " << x.y() << ", " << x.z() << ")";
-  return os.str();
-}
-
 // Random unit forces with random torques; with `pairs`, every force twice
 // (two fingers on one edge: one force, two torques).
 // With `tall`, torques of up to 10 and six to ten forces.
@@ -111,13 +103,7 @@ Wrenches random_set(Rng& rng, bool pairs, bool tall = false) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const int forces = (tall ? 6 : 3) + static_cast<int>(unit(rng) * 5);
   const double torque = tall ? 10.0 : std::vector<double>{0.3, 1.0, 3.0}[static_cast<std::size_t>(unit(rng) * 3) % 3];
-  Wrenches w;
-  for (int k = 0; k < forces; ++k) {
-    const double a = 2 * kPi * unit(rng);
-    for (int copy = 0; copy < (pairs ? 2 : 1); ++copy)
-      w.emplace_back(std::cos(a), std::sin(a), torque * (2 * unit(rng) - 1));
-  }
-  return w;
+  return random_wrenches(rng, forces, torque, pairs ? 2 : 1);
 }
 
 // The primitive wrenches of a random grasp of a random problem with
@@ -176,7 +162,7 @@ int check_against_oracle(const std::vector<Wrenches>& sets, Hemisphere h) {
   for (const Wrenches& w : sets) {
     const Oracle o = hemisphere_oracle(w, h);
     const Support s = min_support(w, h);
-    INFO(show(w) << "\nmin_support " << s.value << ", oracle " << o.value);
+    INFO(wrench_text(w) << "\nmin_support " << s.value << ", oracle " << o.value);
     REQUIRE_THAT(s.value, Catch::Matchers::WithinAbs(o.value, kAgree * largest_norm(w)));
     CHECK(in(s.direction, h));
     equator += o.on_equator;
@@ -274,7 +260,7 @@ void check_against_grid(const Wrenches& w, Hemisphere h, const std::vector<Eigen
   const Support s = min_support(w, h);
   // h is Lipschitz in u with constant max |w_j|, and every direction of H is
   // within `step` of a grid point in H (the equator row is in both halves).
-  INFO(show(w) << "\nmin_support " << s.value << ", grid minimum " << least);
+  INFO(wrench_text(w) << "\nmin_support " << s.value << ", grid minimum " << least);
   CHECK(s.value <= least + kAgree * largest_norm(w));
   CHECK(s.value >= least - step * largest_norm(w));
 }
@@ -329,7 +315,7 @@ void check_pushed_out(std::uint64_t seed, Hemisphere h, Make make) {
       ++used;
       const Oracle o = hemisphere_oracle(*out, h);
       const Support s = min_support(*out, h);
-      INFO(show(*out) << "\neta " << eta << ": min_support " << s.value << ", oracle " << o.value
+      INFO(wrench_text(*out) << "\neta " << eta << ": min_support " << s.value << ", oracle " << o.value
                       << ", before the wrench was added " << hemisphere_oracle(w, h).value);
       REQUIRE_THAT(s.value, Catch::Matchers::WithinAbs(o.value, kAgree * largest_norm(*out)));
     }

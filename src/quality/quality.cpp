@@ -3,11 +3,13 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <tuple>
 
 #include "closure/closure_model.hpp"
 #include "base/tolerance.hpp"
 #include "model/wrench_vectors.hpp"
+#include "quality/hull_surface.hpp"
 
 namespace fcregions {
 namespace {
@@ -148,45 +150,149 @@ Support equator_support(const std::vector<Eigen::Vector3d>& wrenches) {
 
 namespace {
 
-// The candidate planes of min_support (docs/quality.md, Theorem 1): every
-// plane through three of the wrenches, oriented either way, whose normal
-// lies in the hemisphere, whose offset d is below bound() and which
-// supports every wrench (with the slack of kHullPlane); each is handed to
-// found(d, u), which returns true to stop the scan. Most constructions are
-// refused by the screen before the plane is normalised. Returns whether
-// found stopped it.
+// One triple's planes, as the scan of min_support tries them: the plane
+// through w_i, w_j, w_k (i < j < k), oriented either way, whose normal lies
+// in the hemisphere, whose offset d is below bound() and which supports
+// every wrench (with the slack of kHullPlane), is handed to found(d, u),
+// whose true return stops the scan. Most constructions are refused by the
+// screen before the plane is normalised. Returns whether found stopped it.
 template <class Bound, class Found>
-bool scan_planes(const std::vector<Eigen::Vector3d>& wrenches, Hemisphere hemisphere, Bound bound, Found found) {
+bool try_triple(const std::vector<Eigen::Vector3d>& wrenches, const Triple& t, Hemisphere hemisphere,
+                PlaneScreen& screen, double slack, Bound& bound, Found& found) {
+  const auto [i, j, k] = t;
+  const Eigen::Vector3d a = wrenches[j] - wrenches[i], b = wrenches[k] - wrenches[i];
+  const Eigen::Vector3d normal = a.cross(b);
+  bool open[2];
+  if (!screen.any_open(normal, i, bound(), open)) return false;
+  Eigen::Vector3d u = normal;
+  const double length = u.norm();
+  if (!(length > 0)) return false;  // collinear or repeated wrenches: no plane
+  u /= length;
+  const double offset = u.dot(wrenches[i]);
+  for (const double side : {1.0, -1.0}) {
+    if (!open[side > 0 ? 0 : 1]) continue;
+    const Eigen::Vector3d v = side * u;
+    const double d = side * offset;
+    if (d < bound() && in_hemisphere(v, hemisphere) && screen.supports(v, d + slack, side) && found(d, v))
+      return true;
+  }
+  return false;
+}
+
+// Wrenches within this distance (relative to the largest |w|) of a surface
+// triangle's plane count as on its facet: every triple among them is a
+// candidate, as the full scan would try it. 1000 times kHullPlane, so that
+// the triples the scan accepts on a flat or nearly flat facet (within
+// kHullPlane of supporting, their wrenches within a few kHullPlane of the
+// facet) are all there, and far below any real gap between facets.
+constexpr double kOnFacet = 1e-9;
+
+// Every triple of the wrenches `on`, ascending.
+void add_every_triple(std::vector<std::size_t>& on, std::vector<Triple>& triples) {
+  std::sort(on.begin(), on.end());
+  for (std::size_t a = 0; a < on.size(); ++a)
+    for (std::size_t b = a + 1; b < on.size(); ++b)
+      for (std::size_t c = b + 1; c < on.size(); ++c) triples.push_back({on[a], on[b], on[c]});
+}
+
+// The triples on the cylinder's side: of two forces next to each other
+// in angle, the wrenches of either (two of one force when fingers share
+// it, so three or four wrenches on a vertical plane, u_tau = 0, in both
+// hemispheres). Their offset is the equator's minimum or more in exact
+// arithmetic (the chord of the widest gap attains it), so they matter only
+// as the full scan meets them: rounded, one can come out an ulp below
+// equator_support.
+void add_side_triples(const std::vector<Eigen::Vector3d>& w, const std::vector<std::size_t>& order,
+                      std::vector<Triple>& triples) {
+  // Where each run of one force starts in the angular order.
+  std::vector<std::size_t> starts;
+  for (std::size_t k = 0; k < order.size(); ++k)
+    if (k == 0 || w[order[k - 1]].head<2>() != w[order[k]].head<2>()) starts.push_back(k);
+  if (starts.size() < 2) return;
+  std::vector<std::size_t> on;
+  for (std::size_t r = 0; r < starts.size(); ++r) {
+    const std::size_t next = (r + 1) % starts.size();
+    const std::size_t end = next + 1 < starts.size() ? starts[next + 1] : order.size();
+    if ((r + 1 < starts.size() ? starts[r + 1] : order.size()) - starts[r] + end - starts[next] < 3) continue;
+    on.assign(order.begin() + static_cast<std::ptrdiff_t>(starts[r]),
+              order.begin() + static_cast<std::ptrdiff_t>(r + 1 < starts.size() ? starts[r + 1] : order.size()));
+    on.insert(on.end(), order.begin() + static_cast<std::ptrdiff_t>(starts[next]),
+              order.begin() + static_cast<std::ptrdiff_t>(end));
+    add_every_triple(on, triples);
+  }
+}
+
+// The triples of the surface's facets in the hemisphere (both surfaces for
+// the whole sphere), every triple of wrenches on one facet, ascending;
+// nothing when the wrap cannot stand in for the full scan: fewer than three
+// distinct forces, or a triangle that rounding bent (its plane not pointing
+// to its side, or some wrench beyond it by more than the slack).
+std::optional<std::vector<Triple>> facet_triples(const std::vector<Eigen::Vector3d>& w, Hemisphere hemisphere,
+                                                 double largest, double slack) {
+  std::vector<Triple> triples;
+  std::vector<std::size_t> on;
+  std::vector<std::vector<std::size_t>> facets;  // the wrenches of each flat facet met (more than three)
+  const std::vector<std::size_t> order = angular_order(w);
+  for (const bool upper : {true, false}) {
+    if (hemisphere == (upper ? Hemisphere::down : Hemisphere::up)) continue;
+    const std::vector<Triple> surface = hull_surface(w, order, upper);
+    if (surface.empty()) return std::nullopt;
+    for (const auto& [i, j, k] : surface) {
+      Eigen::Vector3d u = (w[j] - w[i]).cross(w[k] - w[i]);
+      u.normalize();
+      if (upper != (u.z() > 0)) u = -u;
+      if (!(upper ? u.z() > 0 : u.z() < 0)) return std::nullopt;
+      const double d = u.dot(w[i]);
+      on.clear();
+      for (std::size_t m = 0; m < w.size(); ++m) {
+        const double side = u.dot(w[m]) - d;
+        if (side > slack) return std::nullopt;
+        if (side >= -kOnFacet * largest) on.push_back(m);
+      }
+      // A flat facet's triangles share its wrenches: their triples once.
+      if (on.size() > 3 && std::find(facets.begin(), facets.end(), on) != facets.end()) continue;
+      if (on.size() > 3) facets.push_back(on);
+      add_every_triple(on, triples);
+    }
+  }
+  add_side_triples(w, order, triples);
+  std::sort(triples.begin(), triples.end());
+  triples.erase(std::unique(triples.begin(), triples.end()), triples.end());
+  return triples;
+}
+
+// The candidate planes of min_support (docs/quality.md, Theorem 1): those
+// of try_triple, over the triples of the hull's facets in the hemisphere
+// (facet_triples), else over every triple i < j < k, in ascending order
+// either way. Returns whether found stopped it.
+// The fewest wrenches for which PlaneSource::fastest takes the facets: on
+// random sets (hemisphere up) the facets cost 1.6 times less than the scan
+// at 8 wrenches and 1.9 times more at 6 (one machine, -O3).
+constexpr std::size_t kFacetsFrom = 8;
+
+template <class Bound, class Found>
+bool scan_planes(const std::vector<Eigen::Vector3d>& wrenches, Hemisphere hemisphere, Bound bound, Found found,
+                 PlaneSource source = PlaneSource::fastest) {
   const double largest = largest_norm(wrenches);
   const double slack = tol::kHullPlane * largest;
   PlaneScreen screen(wrenches, largest, slack);
+  if (source == PlaneSource::facets || (source == PlaneSource::fastest && wrenches.size() >= kFacetsFrom))
+    if (const std::optional<std::vector<Triple>> triples = facet_triples(wrenches, hemisphere, largest, slack)) {
+      for (const Triple& t : *triples)
+        if (try_triple(wrenches, t, hemisphere, screen, slack, bound, found)) return true;
+      return false;
+    }
   const std::size_t n = wrenches.size();
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j)
-      for (std::size_t k = j + 1; k < n; ++k) {
-        const Eigen::Vector3d a = wrenches[j] - wrenches[i], b = wrenches[k] - wrenches[i];
-        const Eigen::Vector3d normal = a.cross(b);
-        bool open[2];
-        if (!screen.any_open(normal, i, bound(), open)) continue;
-        Eigen::Vector3d u = normal;
-        const double length = u.norm();
-        if (!(length > 0)) continue;  // collinear or repeated wrenches: no plane
-        u /= length;
-        const double offset = u.dot(wrenches[i]);
-        for (const double side : {1.0, -1.0}) {
-          if (!open[side > 0 ? 0 : 1]) continue;
-          const Eigen::Vector3d v = side * u;
-          const double d = side * offset;
-          if (d < bound() && in_hemisphere(v, hemisphere) && screen.supports(v, d + slack, side) && found(d, v))
-            return true;
-        }
-      }
+      for (std::size_t k = j + 1; k < n; ++k)
+        if (try_triple(wrenches, {i, j, k}, hemisphere, screen, slack, bound, found)) return true;
   return false;
 }
 
 }  // namespace
 
-Support min_support(const std::vector<Eigen::Vector3d>& all, Hemisphere hemisphere) {
+Support min_support(const std::vector<Eigen::Vector3d>& all, Hemisphere hemisphere, PlaneSource source) {
   // Candidates: the equator and the planes of scan_planes. A plane can only
   // help when its offset is below the best so far, so most are never tested.
   const std::vector<Eigen::Vector3d> wrenches = extreme_torques(all);
@@ -196,7 +302,8 @@ Support min_support(const std::vector<Eigen::Vector3d>& all, Hemisphere hemisphe
       [&](double d, const Eigen::Vector3d& v) {
         best = {d, v};
         return false;
-      });
+      },
+      source);
   return best;
 }
 

@@ -21,12 +21,16 @@
 // eps_down(B) that of h_B over u_tau <= 0: two corners decide it, as they
 // decide force closure.
 //
-// Cost: O(P^4) time and O(P) memory for P primitive wrenches (P <= 2N): each
-// of the C(P, 3) planes through three wrenches is tested against the P
-// wrenches, skipping planes that cannot lower the current minimum, plus a
-// sort of the P force angles. No convex hull is built, so coplanar,
-// collinear and duplicate wrenches (frictionless fingers, parallel edges,
-// fingers sharing an edge) need no special case.
+// Cost: O(P^2) time and O(P) memory for P primitive wrenches (P <= 2N): the
+// wrenches lie on the unit cylinder (unit forces), so the facets of their
+// hull facing a hemisphere are a triangulation of the polygon of force
+// directions, wrapped in O(P^2) orientation tests at worst, and each
+// facet's plane is tested against the P wrenches. Where rounding bends the
+// wrap (a facet's plane not supporting the wrenches), the candidates are
+// every plane through three wrenches, C(P, 3) planes each tested against
+// the P wrenches: O(P^4). Either way the planes are tested as the full scan
+// tests them, so coplanar, collinear and duplicate wrenches (frictionless
+// fingers, parallel edges, fingers sharing an edge) need no special case.
 
 #include <Eigen/Core>
 #include <vector>
@@ -79,7 +83,15 @@ struct Support {
   double value = 0.0;
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();
 };
-Support min_support(const std::vector<Eigen::Vector3d>& wrenches, Hemisphere hemisphere);
+// Where the candidate planes come from: the triples of the hull's facets
+// in the hemisphere (hull_surface.hpp; the full scan's answer, from O(P^2)
+// work), or every triple of wrenches (the O(P^4) scan itself, which the
+// facets fall back on when rounding bends their wrap, and the tests'
+// reference); `fastest`: the facets from 8 wrenches on, below that the
+// scan (C(7, 3) = 35 planes cost less than sorting the forces by angle).
+enum class PlaneSource { fastest, facets, every_triple };
+Support min_support(const std::vector<Eigen::Vector3d>& wrenches, Hemisphere hemisphere,
+                    PlaneSource source = PlaneSource::fastest);
 
 // Whether no candidate plane of min_support (through three wrenches,
 // supporting them all, its normal in the hemisphere) is below q: then

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "model/dependent_sets.hpp"
@@ -230,6 +231,25 @@ std::optional<Problem> with_reachable_threshold(Problem p, double fraction) {
   if (!(best > 1e-6)) return std::nullopt;
   p.min_quality = best * fraction;
   return p;
+}
+
+std::vector<Eigen::Vector3d> random_wrenches(Rng& rng, int forces, double torque, int copies) {
+  constexpr double kTwoPi = 6.28318530717958647692;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Eigen::Vector3d> w;
+  for (int k = 0; k < forces; ++k) {
+    const double a = kTwoPi * unit(rng);
+    for (int copy = 0; copy < copies; ++copy) w.emplace_back(std::cos(a), std::sin(a), torque * (2 * unit(rng) - 1));
+  }
+  return w;
+}
+
+std::string wrench_text(const std::vector<Eigen::Vector3d>& w) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "wrenches";
+  for (const Eigen::Vector3d& x : w) os << " (" << x.x() << ", " << x.y() << ", " << x.z() << ")";
+  return os.str();
 }
 
 }  // namespace fcregions::test

@@ -3,8 +3,10 @@
 // random engine; a failing case prints its problem as JSON (to_json) and
 // grasp, which pastes back into a problem file.
 
+#include <Eigen/Core>
 #include <optional>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "fcregions/problem.hpp"
@@ -50,6 +52,13 @@ std::optional<Problem> with_reachable_threshold(Problem p, double fraction);
 
 // A random grasp: finger i uniformly on its allowed interval (or its edge).
 std::vector<double> random_grasp(Rng& rng, const Problem& problem);
+
+// Random primitive wrenches (f_x, f_y, tau): `forces` unit forces at
+// uniform random angles, each `copies` times (two fingers on one edge: one
+// force, two torques), every torque uniform in [-torque, torque].
+std::vector<Eigen::Vector3d> random_wrenches(Rng& rng, int forces, double torque, int copies);
+// The wrenches to 17 digits, for a failing case's message.
+std::string wrench_text(const std::vector<Eigen::Vector3d>& w);
 
 // Degenerate force directions on purpose: a regular polygon with 4, 6 or 8
 // vertices (parallel edges, so antiparallel normals), fingers on random
