@@ -59,12 +59,18 @@ void require_same(const Wrenches& w,
     REQUIRE(facets.value == every.value);
     REQUIRE(facets.direction == every.direction);
     if (h == Hemisphere::whole) continue;
-    // planes_reach(q): no candidate plane below q supports. When a plane,
-    // not the equator, gives the minimum, that is "the minimum >= q".
-    if (!(every.value < equator_support(w).value)) continue;
+    // planes_reach(q): no candidate plane below q supports; the same from
+    // both sources at thresholds about the minimum and between the
+    // equator and the facets. When a plane, not the equator, gives the
+    // minimum, that is "the minimum >= q".
+    const double equator = equator_support(w).value;
+    for (const double q : {std::nextafter(every.value, -INFINITY), every.value, std::nextafter(every.value, INFINITY),
+                           every.value + 1e-6, equator, (every.value + equator) / 2, every.value + 0.1})
+      REQUIRE(planes_reach(w, h, q, PlaneSource::facets) == planes_reach(w, h, q, PlaneSource::every_triple));
+    if (!(every.value < equator)) continue;
     for (const double q : {std::nextafter(every.value, -INFINITY), every.value, std::nextafter(every.value, INFINITY),
                            every.value + 1e-6})
-      REQUIRE(planes_reach(w, h, q) == (every.value >= q));
+      REQUIRE(planes_reach(w, h, q, PlaneSource::facets) == (every.value >= q));
   }
 }
 

@@ -157,7 +157,7 @@ namespace {
 // whose true return stops the scan. Most constructions are refused by the
 // screen before the plane is normalised. Returns whether found stopped it.
 template <class Bound, class Found>
-bool try_triple(const std::vector<Eigen::Vector3d>& wrenches, const Triple& t, Hemisphere hemisphere,
+[[gnu::always_inline]] inline bool try_triple(const std::vector<Eigen::Vector3d>& wrenches, const Triple& t, Hemisphere hemisphere,
                 PlaneScreen& screen, double slack, Bound& bound, Found& found) {
   const auto [i, j, k] = t;
   const Eigen::Vector3d a = wrenches[j] - wrenches[i], b = wrenches[k] - wrenches[i];
@@ -222,66 +222,101 @@ void add_side_triples(const std::vector<Eigen::Vector3d>& w, const std::vector<s
   }
 }
 
-// The triples of the surface's facets in the hemisphere (both surfaces for
-// the whole sphere), every triple of wrenches on one facet, ascending;
-// nothing when the wrap cannot stand in for the full scan: fewer than three
-// distinct forces, or a triangle that rounding bent (its plane not pointing
-// to its side, or some wrench beyond it by more than the slack).
-std::optional<std::vector<Triple>> facet_triples(const std::vector<Eigen::Vector3d>& w, Hemisphere hemisphere,
-                                                 double largest, double slack) {
+// The wraps of the surfaces facing the hemisphere (both for the whole
+// sphere), from one angular order; `triangles` empty when a side has none
+// (fewer than three distinct forces).
+struct Surfaces {
+  std::vector<std::size_t> order;
+  std::vector<Triple> triangles;
+  std::size_t upper = 0;  // triangles[0, upper) are the upper surface's, the rest the lower's
+};
+
+Surfaces surfaces(const std::vector<Eigen::Vector3d>& w, Hemisphere hemisphere) {
+  Surfaces s{angular_order(w), {}, 0};
+  for (const bool upper : {true, false}) {
+    if (hemisphere == (upper ? Hemisphere::down : Hemisphere::up)) continue;
+    const std::vector<Triple> side = hull_surface(w, s.order, upper);
+    if (side.empty()) return {};
+    s.triangles.insert(s.triangles.end(), side.begin(), side.end());
+    if (upper) s.upper = side.size();
+  }
+  return s;
+}
+
+// The triples of the surfaces' facets, every triple of wrenches on one
+// facet, ascending; nothing when the wrap cannot stand in for the full
+// scan: a triangle that rounding bent (its plane not pointing to its
+// side, or some wrench beyond it by more than the slack). With
+// `without_triangles`, a triangle with no other wrench on its facet is
+// left out (the caller has tried it).
+std::optional<std::vector<Triple>> facet_triples(const std::vector<Eigen::Vector3d>& w, const Surfaces& s,
+                                                 double largest, double slack, bool without_triangles) {
   std::vector<Triple> triples;
   std::vector<std::size_t> on;
   std::vector<std::vector<std::size_t>> facets;  // the wrenches of each flat facet met (more than three)
-  const std::vector<std::size_t> order = angular_order(w);
-  for (const bool upper : {true, false}) {
-    if (hemisphere == (upper ? Hemisphere::down : Hemisphere::up)) continue;
-    const std::vector<Triple> surface = hull_surface(w, order, upper);
-    if (surface.empty()) return std::nullopt;
-    for (const auto& [i, j, k] : surface) {
-      Eigen::Vector3d u = (w[j] - w[i]).cross(w[k] - w[i]);
-      u.normalize();
-      if (upper != (u.z() > 0)) u = -u;
-      if (!(upper ? u.z() > 0 : u.z() < 0)) return std::nullopt;
-      const double d = u.dot(w[i]);
-      on.clear();
-      for (std::size_t m = 0; m < w.size(); ++m) {
-        const double side = u.dot(w[m]) - d;
-        if (side > slack) return std::nullopt;
-        if (side >= -kOnFacet * largest) on.push_back(m);
-      }
-      // A flat facet's triangles share its wrenches: their triples once.
-      if (on.size() > 3 && std::find(facets.begin(), facets.end(), on) != facets.end()) continue;
-      if (on.size() > 3) facets.push_back(on);
-      add_every_triple(on, triples);
+  for (std::size_t t = 0; t < s.triangles.size(); ++t) {
+    const bool upper = t < s.upper;
+    const auto& [i, j, k] = s.triangles[t];
+    Eigen::Vector3d u = (w[j] - w[i]).cross(w[k] - w[i]);
+    u.normalize();
+    if (upper != (u.z() > 0)) u = -u;
+    if (!(upper ? u.z() > 0 : u.z() < 0)) return std::nullopt;
+    const double d = u.dot(w[i]);
+    on.clear();
+    for (std::size_t m = 0; m < w.size(); ++m) {
+      const double side = u.dot(w[m]) - d;
+      if (side > slack) return std::nullopt;
+      if (side >= -kOnFacet * largest) on.push_back(m);
     }
+    if (on.size() == 3 && without_triangles) continue;
+    // A flat facet's triangles share its wrenches: their triples once.
+    if (on.size() > 3 && std::find(facets.begin(), facets.end(), on) != facets.end()) continue;
+    if (on.size() > 3) facets.push_back(on);
+    add_every_triple(on, triples);
   }
-  add_side_triples(w, order, triples);
+  add_side_triples(w, s.order, triples);
   std::sort(triples.begin(), triples.end());
   triples.erase(std::unique(triples.begin(), triples.end()), triples.end());
   return triples;
 }
 
+// The fewest wrenches for which PlaneSource::fastest takes the facets. At
+// 8 wrenches (four fingers with friction) the two cost about the same on
+// the benchmark instances' grasps and the scan 1.6 times less on the
+// regular 24-gon with two fingers on one edge (its screen refuses most of
+// the 56 planes at once); from 10 on the facets cost less on every set
+// measured (1.2-1.9 times at 10 and 12, 3.4-4.8 at 16, 32 at 64 on
+// random sets; one machine, -O3).
+constexpr std::size_t kFacetsFrom = 10;
+
 // The candidate planes of min_support (docs/quality.md, Theorem 1): those
 // of try_triple, over the triples of the hull's facets in the hemisphere
 // (facet_triples), else over every triple i < j < k, in ascending order
-// either way. Returns whether found stopped it.
-// The fewest wrenches for which PlaneSource::fastest takes the facets: on
-// random sets (hemisphere up) the facets cost 1.6 times less than the scan
-// at 8 wrenches and 1.9 times more at 6 (one machine, -O3).
-constexpr std::size_t kFacetsFrom = 8;
-
+// either way. With `first_found` (planes_reach, whose found stops at the
+// first plane it is given), the wrap's own triangles are tried before
+// anything else: a plane that try_triple accepts is one the full scan
+// accepts too, so stopping there gives the scan's answer, and most answers
+// come before the facets' other triples are made. Returns whether found
+// stopped it.
 template <class Bound, class Found>
 bool scan_planes(const std::vector<Eigen::Vector3d>& wrenches, Hemisphere hemisphere, Bound bound, Found found,
-                 PlaneSource source = PlaneSource::fastest) {
+                 PlaneSource source, bool first_found) {
   const double largest = largest_norm(wrenches);
   const double slack = tol::kHullPlane * largest;
   PlaneScreen screen(wrenches, largest, slack);
-  if (source == PlaneSource::facets || (source == PlaneSource::fastest && wrenches.size() >= kFacetsFrom))
-    if (const std::optional<std::vector<Triple>> triples = facet_triples(wrenches, hemisphere, largest, slack)) {
-      for (const Triple& t : *triples)
-        if (try_triple(wrenches, t, hemisphere, screen, slack, bound, found)) return true;
-      return false;
+  if (source == PlaneSource::facets || (source == PlaneSource::fastest && wrenches.size() >= kFacetsFrom)) {
+    const Surfaces s = surfaces(wrenches, hemisphere);
+    if (!s.triangles.empty()) {
+      if (first_found)
+        for (const Triple& t : s.triangles)
+          if (try_triple(wrenches, t, hemisphere, screen, slack, bound, found)) return true;
+      if (const std::optional<std::vector<Triple>> triples = facet_triples(wrenches, s, largest, slack, first_found)) {
+        for (const Triple& t : *triples)
+          if (try_triple(wrenches, t, hemisphere, screen, slack, bound, found)) return true;
+        return false;
+      }
     }
+  }
   const std::size_t n = wrenches.size();
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j)
@@ -303,17 +338,18 @@ Support min_support(const std::vector<Eigen::Vector3d>& all, Hemisphere hemisphe
         best = {d, v};
         return false;
       },
-      source);
+      source, false);
   return best;
 }
 
-bool planes_reach(const std::vector<Eigen::Vector3d>& all, Hemisphere hemisphere, double q) {
+bool planes_reach(const std::vector<Eigen::Vector3d>& all, Hemisphere hemisphere, double q, PlaneSource source) {
   // min_support's value is the least of the equator and of every candidate
   // plane's offset, whatever the order they are met in; so no candidate
   // below q may support the wrenches. Planes at q or above need no support
   // test, and the first one found below q settles it.
   return !scan_planes(
-      extreme_torques(all), hemisphere, [q] { return q; }, [](double, const Eigen::Vector3d&) { return true; });
+      extreme_torques(all), hemisphere, [q] { return q; }, [](double, const Eigen::Vector3d&) { return true; },
+      source, true);
 }
 
 GraspQuality grasp_quality(const GraspModel& model, double rho, const std::vector<double>& t) {

@@ -87,8 +87,9 @@ struct Support {
 // in the hemisphere (hull_surface.hpp; the full scan's answer, from O(P^2)
 // work), or every triple of wrenches (the O(P^4) scan itself, which the
 // facets fall back on when rounding bends their wrap, and the tests'
-// reference); `fastest`: the facets from 8 wrenches on, below that the
-// scan (C(7, 3) = 35 planes cost less than sorting the forces by angle).
+// reference); `fastest`: the facets from 10 wrenches on, below that the
+// scan (its C(9, 3) = 84 planes cost about as much as sorting the forces
+// by angle and wrapping them).
 enum class PlaneSource { fastest, facets, every_triple };
 Support min_support(const std::vector<Eigen::Vector3d>& wrenches, Hemisphere hemisphere,
                     PlaneSource source = PlaneSource::fastest);
@@ -100,7 +101,8 @@ Support min_support(const std::vector<Eigen::Vector3d>& wrenches, Hemisphere hem
 // on the same edges and so decided once. Only the planes below q are
 // tested, and the first that supports ends it: the threshold searches'
 // predicate, far cheaper than the minimum itself.
-bool planes_reach(const std::vector<Eigen::Vector3d>& wrenches, Hemisphere hemisphere, double q);
+bool planes_reach(const std::vector<Eigen::Vector3d>& wrenches, Hemisphere hemisphere, double q,
+                  PlaneSource source = PlaneSource::fastest);
 
 // min of h over the equator u_tau = 0: the force-only support, cos(G / 2)
 // with G the widest angular gap between consecutive force directions (the
