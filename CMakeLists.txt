@@ -46,8 +46,8 @@ fcregions_module(base
   HEADERS base/tolerance.hpp base/number_text.hpp base/file_error.hpp base/nearest_name.hpp base/replace_file.hpp base/large_array.hpp base/radix_sort.hpp
   PUBLIC_HEADERS error.hpp)
 fcregions_module(geometry
-  SOURCES geometry/geometry.cpp geometry/kinematics.cpp
-  HEADERS geometry/kinematics.hpp geometry/directions.hpp
+  SOURCES geometry/geometry.cpp geometry/kinematics.cpp geometry/hull_surface.cpp
+  HEADERS geometry/kinematics.hpp geometry/directions.hpp geometry/hull_surface.hpp
   PUBLIC_HEADERS geometry.hpp
   DEPENDS base)
 fcregions_module(model
@@ -77,8 +77,8 @@ fcregions_module(closure
   PUBLIC_HEADERS closure.hpp
   DEPENDS constraints solvers)
 fcregions_module(quality
-  SOURCES quality/quality.cpp quality/hull_surface.cpp quality/quality_frame.cpp quality/quality_bound.cpp
-  HEADERS quality/quality.hpp quality/hull_surface.hpp quality/quality_frame.hpp quality/quality_bound.hpp
+  SOURCES quality/quality.cpp quality/quality_frame.cpp quality/quality_bound.cpp
+  HEADERS quality/quality.hpp quality/quality_frame.hpp quality/quality_bound.hpp
   DEPENDS closure)
 # Regions on faces: the edge problems of a problem on faces and the
 # certificate of every combination of pieces.

@@ -81,6 +81,7 @@ add_executable(fcregions_tests
   test_constraint_boxes.cpp
   test_support_oracle.cpp
   test_hull_surface.cpp
+  test_certificate_envelope.cpp
   test_constraint_results.cpp
   test_exact_frictionless.cpp
 )

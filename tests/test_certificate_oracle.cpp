@@ -25,19 +25,6 @@ namespace {
 
 using Certificate = std::function<ClosureVerdict(const GraspModel&, const ClosureModel&, const std::vector<Interval>&)>;
 
-// A box around t, region i of length L 10^u (u uniform in [-6, -1]) at a
-// random offset, cut to finger i's allowed interval.
-std::vector<Interval> box_around(Rng& rng, const Problem& p, const std::vector<double>& t, double L) {
-  std::uniform_real_distribution<double> decade(-6.0, -1.0), unit(0.0, 1.0);
-  std::vector<Interval> box;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const double length = L * std::pow(10.0, decade(rng)), before = unit(rng) * length;
-    const Interval allowed = *p.allowed(i);
-    box.push_back({std::max(allowed.lo, t[i] - before), std::min(allowed.hi, t[i] - before + length)});
-  }
-  return box;
-}
-
 // The grasps the oracle looks at: corners (bit i of k: finger i at its
 // upper end), then inner points.
 std::vector<std::vector<double>> samples(Rng& rng, const std::vector<Interval>& box, std::vector<bool>& corner) {

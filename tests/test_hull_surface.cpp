@@ -1,4 +1,4 @@
-// The hull's surface (quality/hull_surface.hpp) as min_support's source of
+// The hull's surface (geometry/hull_surface.hpp) as min_support's source of
 // candidate planes, against the full scan over every triple of wrenches
 // (PlaneSource::every_triple), which needs no geometry at all: the same
 // value and the same direction, bit for bit, and the same answer of
@@ -22,7 +22,7 @@
 
 #include "closure/closure_model.hpp"
 #include "fcregions/solve.hpp"
-#include "quality/hull_surface.hpp"
+#include "geometry/hull_surface.hpp"
 #include "quality/quality.hpp"
 #include "support/random_problems.hpp"
 #include "support/run_cli.hpp"

@@ -1,18 +1,100 @@
 #include "closure/closure_model.hpp"
 
 #include <algorithm>
+#include <Eigen/Geometry>
 #include <limits>
 #include <mutex>
+#include <optional>
 
 #include "model/dependent_sets.hpp"
+#include "model/wrench_vectors.hpp"
 #include "base/tolerance.hpp"
+#include "geometry/hull_surface.hpp"
 
 namespace fcregions {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// Rounding allowed for on the envelope's numbers, relative to the larger
+// of L and the largest |torque|: each is a sum of a few products of numbers
+// of that size (a few eps of it); 1e-12 leaves hundreds of times that, and
+// is 1000 times below the band kMargin (1e-9 L) that the verdicts compare
+// with, so only grasps within 1e-12 of a band's edge go to the full scan.
+constexpr double kEnvelopeRounding = 1e-12;
+
+// The fewest sets for which certify() asks the hull's surface first: a
+// scan of both corners costs about 1 ns a set, the surface about 1 us at
+// four to eight fingers (0.96 against 0.73 us at the 166 sets of
+// nearregular-mu0.01-N8; 7.8 against 358 us at its 87 360 at N = 64).
+constexpr std::size_t kEnvelopeFromSets = 512;
+
+// The set whose members are key[0, count) (ascending), if it is one:
+// binary search in the lexicographic order of the sets' members
+// (dependent_sets.hpp: the pair {a, b} before the triples {a, b, c}).
+std::optional<std::size_t> find_set(const LargeArray<SetMembers>& members, const std::uint32_t* key,
+                                    std::size_t count) {
+  std::size_t lo = 0, hi = members.size();
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if (std::lexicographical_compare(members[mid].begin(), members[mid].end(), key, key + count)) lo = mid + 1;
+    else hi = mid;
+  }
+  if (lo == members.size() || members[lo].count != count || !std::equal(key, key + count, members[lo].begin()))
+    return std::nullopt;
+  return lo;
+}
+
+// The set of the triangle above the origin: the triple itself, or, when
+// the origin lies on one of its sides (an antiparallel pair, which the
+// triple then is not minimal beside), the pair of that side with the
+// largest sign * T at t.
+std::optional<std::size_t> triangle_set(const LargeArray<SetMembers>& members, const LargeArray<TorqueRow>& rows,
+                                        const Triple& t, const std::vector<double>& at, double sign) {
+  const std::uint32_t key[3] = {static_cast<std::uint32_t>(t[0]), static_cast<std::uint32_t>(t[1]),
+                                static_cast<std::uint32_t>(t[2])};
+  if (const std::optional<std::size_t> triple = find_set(members, key, 3)) return triple;
+  std::optional<std::size_t> best;
+  for (std::size_t skip = 0; skip < 3; ++skip) {
+    std::uint32_t pair[2];
+    for (std::size_t k = 0, m = 0; k < 3; ++k)
+      if (k != skip) pair[m++] = key[k];
+    const std::optional<std::size_t> set = find_set(members, pair, 2);
+    if (set && (!best || sign * rows[*set].at(at.data()) > sign * rows[*best].at(at.data()))) best = set;
+  }
+  return best;
+}
+
 }  // namespace
+
+std::optional<double> ClosureModel::envelope_bound(const std::vector<double>& t, double sign, double& value) const {
+  std::vector<Eigen::Vector3d> w = wrenches(model_, t);
+  double size = model_.length_scale;
+  for (Eigen::Vector3d& x : w) {
+    x.z() *= sign;
+    size = std::max(size, std::abs(x.z()));
+  }
+  const std::optional<Triple> above = surface_above_origin(w, true);
+  if (!above) return std::nullopt;
+  const std::optional<std::size_t> set = triangle_set(members_, rows_, *above, t, sign);
+  if (!set) return std::nullopt;
+  // Every dependent set's T at t is the height at the origin of the plane
+  // through its lifted wrenches (f, sign * tau): below that of the
+  // triangle's plane plus the most any wrench rises above that plane. A
+  // rise beyond rounding is a wrap that rounding bent: the scan decides
+  // (and the margin stays the best set's, not a bound on it).
+  const auto& [a, b, c] = *above;
+  Eigen::Vector3d n = (w[b] - w[a]).cross(w[c] - w[a]);
+  if (n.z() < 0) n = -n;
+  if (!(n.z() > 0)) return std::nullopt;
+  double rise = 0;
+  for (const Eigen::Vector3d& x : w) rise = std::max(rise, n.dot(x - w[a]) / n.z());
+  const double slack = kEnvelopeRounding * size;
+  if (rise > slack) return std::nullopt;
+  const double at_origin = n.dot(w[a]) / n.z();
+  value = sign * rows_[*set].at(t.data());
+  return std::max(value, at_origin) + rise + slack;
+}
 
 struct ClosureModel::DenseSets {
   std::once_flag once;
@@ -101,6 +183,12 @@ std::vector<double> ClosureModel::high_corner(const std::vector<Interval>& box) 
 }
 
 ClosureVerdict ClosureModel::certify(const std::vector<Interval>& box) const {
+  if (set_count() >= kEnvelopeFromSets && span_ == Closure::fc)
+    if (std::optional<ClosureVerdict> v = certify_by_envelope(box)) return *std::move(v);
+  return certify_by_scan(box);
+}
+
+ClosureVerdict ClosureModel::certify_by_scan(const std::vector<Interval>& box) const {
   ClosureVerdict v;
   if (span_ != Closure::fc) {
     v.closure = Closure::not_fc;
@@ -110,7 +198,12 @@ ClosureVerdict ClosureModel::certify(const std::vector<Interval>& box) const {
   }
   v.forces_span = true;
   const std::vector<double> low = low_corner(box), high = high_corner(box);
-  const double ccw = best_ccw(low), cw = best_cw(high);
+  fill_verdict(best_ccw(low), best_cw(high), low, high, v);
+  return v;
+}
+
+void ClosureModel::fill_verdict(double ccw, double cw, const std::vector<double>& low, const std::vector<double>& high,
+                                ClosureVerdict& v) const {
   v.margin = std::min(ccw, -cw);
   v.closure = classify(*v.margin, tolerance_);
   if (v.closure == Closure::not_fc) {
@@ -121,6 +214,29 @@ ClosureVerdict ClosureModel::certify(const std::vector<Interval>& box) const {
   } else if (v.closure == Closure::critical) {
     v.reason = "critical: the lines of action of some forces are concurrent";
   }
+}
+
+std::optional<ClosureVerdict> ClosureModel::certify_by_envelope(const std::vector<Interval>& box) const {
+  if (span_ != Closure::fc) return std::nullopt;
+  // max_v T_v(low) in [ccw, ccw_bound], min_w T_w(high) in [cw_bound, cw]
+  // (cw's numbers from the mirror image, sign -1). The verdict, and which
+  // corner fails, are the scan's when they are the same at both ends of
+  // those brackets.
+  const std::vector<double> low = low_corner(box), high = high_corner(box);
+  double ccw = 0, minus_cw = 0;
+  const std::optional<double> ccw_bound = envelope_bound(low, 1.0, ccw);
+  if (!ccw_bound) return std::nullopt;
+  const std::optional<double> minus_cw_bound = envelope_bound(high, -1.0, minus_cw);
+  if (!minus_cw_bound) return std::nullopt;
+  const double cw = -minus_cw, cw_bound = -*minus_cw_bound;
+  const Closure at_least = classify(std::min(ccw, -cw), tolerance_);
+  const Closure at_most = classify(std::min(*ccw_bound, -cw_bound), tolerance_);
+  if (at_least != at_most) return std::nullopt;
+  const bool ccw_fails = ccw < -tolerance_, ccw_may_fail = *ccw_bound < -tolerance_;
+  if (at_least == Closure::not_fc && ccw_fails != ccw_may_fail) return std::nullopt;  // which corner fails
+  ClosureVerdict v;
+  v.forces_span = true;
+  fill_verdict(ccw, cw, low, high, v);
   return v;
 }
 

@@ -19,6 +19,7 @@
 // `critical`.
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "base/large_array.hpp"
@@ -51,8 +52,19 @@ class ClosureModel {
   double margin(const std::vector<double>& t) const;
   // Two-corner certificate of a box, with its margin (the smaller corner
   // margin, equal to the LP certificate's); a counter-example corner when
-  // not_fc.
+  // not_fc. From 512 sets on it asks the hull's surface first
+  // (certify_by_envelope), else and when that cannot decide it scans every
+  // set at both corners (certify_by_scan): the same verdict and
+  // counter-example either way, the margin the same up to rounding.
   ClosureVerdict certify(const std::vector<Interval>& box) const;
+  ClosureVerdict certify_by_scan(const std::vector<Interval>& box) const;
+  // The certificate from the triangle of the hull's surface above the
+  // origin at each corner (docs/theory.md section 12): one set's T there
+  // and a bound no set passes, O(P) a level of the wrap instead of O(D);
+  // nothing when that cannot decide as the scan would (a bent wrap, the
+  // origin beyond both chords of a triangle by rounding, a corner within
+  // rounding of a band's edge).
+  std::optional<ClosureVerdict> certify_by_envelope(const std::vector<Interval>& box) const;
 
   // The corner of `box` where every T_v is smallest (lower ends when the
   // polygon is counter-clockwise) and the opposite one.
@@ -81,6 +93,13 @@ class ClosureModel {
 
  private:
   struct DenseSets;  // sets(), built once (thread-safe); copies share it
+
+  // With sign +1: a bound on max_v T_v(t), and in `value` the T of one set
+  // (so the best is in [value, bound]); with sign -1 the same of -min_w T_w(t).
+  // Nothing when the surface cannot say.
+  std::optional<double> envelope_bound(const std::vector<double>& t, double sign, double& value) const;
+  void fill_verdict(double ccw, double cw, const std::vector<double>& low, const std::vector<double>& high,
+                    ClosureVerdict& v) const;
 
   GraspModel model_;
   LargeArray<SetMembers> members_;

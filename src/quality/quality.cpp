@@ -9,7 +9,7 @@
 #include "closure/closure_model.hpp"
 #include "base/tolerance.hpp"
 #include "model/wrench_vectors.hpp"
-#include "quality/hull_surface.hpp"
+#include "geometry/hull_surface.hpp"
 
 namespace fcregions {
 namespace {

@@ -244,6 +244,17 @@ std::vector<Eigen::Vector3d> random_wrenches(Rng& rng, int forces, double torque
   return w;
 }
 
+std::vector<Interval> box_around(Rng& rng, const Problem& p, const std::vector<double>& t, double L) {
+  std::uniform_real_distribution<double> decade(-6.0, -1.0), unit(0.0, 1.0);
+  std::vector<Interval> box;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double length = L * std::pow(10.0, decade(rng)), before = unit(rng) * length;
+    const Interval allowed = *p.allowed(i);
+    box.push_back({std::max(allowed.lo, t[i] - before), std::min(allowed.hi, t[i] - before + length)});
+  }
+  return box;
+}
+
 std::string wrench_text(const std::vector<Eigen::Vector3d>& w) {
   std::ostringstream os;
   os.precision(17);

@@ -91,6 +91,9 @@ Problem near_regular_problem(Rng& rng, std::size_t fingers, double friction, dou
 // so that its torque makes the margin `margin` (its lines of action are then
 // concurrent within |margin|), as far as the allowed intervals permit.
 std::vector<double> grasp_near_critical(Rng& rng, const Problem& problem, const GraspModel& model, double margin);
+// A box around the grasp t, region i of length L 10^u (u uniform in
+// [-6, -1]) at a random offset, cut to finger i's allowed interval.
+std::vector<Interval> box_around(Rng& rng, const Problem& p, const std::vector<double>& t, double L);
 
 // A random box near `box` whose every region is at least `min_length` long:
 // each shorter region lengthened (to 1 - 1.01 times min_length) about a

@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <optional>
 #include <vector>
 
 namespace fcregions {
@@ -36,5 +37,16 @@ std::vector<std::size_t> angular_order(const std::vector<Eigen::Vector3d>& wrenc
 // support.
 std::vector<Triple> hull_surface(const std::vector<Eigen::Vector3d>& wrenches, const std::vector<std::size_t>& order,
                                  bool upper);
+
+// The triangle of the upper (or lower) surface above (below) the origin of
+// the force plane, as indices into `wrenches`, ascending: the wrap of
+// hull_surface descending only into the sub-polygon that holds the origin
+// (O(P) a level), the closed triangle (the origin may lie on one of its
+// sides, a chord through two antiparallel forces). Nothing when fewer than
+// three force directions are distinct, the origin is not strictly inside
+// the polygon, or rounding puts it beyond both chords of a triangle.
+// Rounding can pick a triangle of a bent wrap: the caller tests its plane
+// (docs/theory.md section 12).
+std::optional<Triple> surface_above_origin(const std::vector<Eigen::Vector3d>& wrenches, bool upper);
 
 }  // namespace fcregions
