@@ -131,3 +131,33 @@ TEST_CASE("the envelope certificate is the scan's on global's regions of the ben
   CHECK(count.decided == count.asked);
   CHECK(count.asked >= 20);
 }
+
+TEST_CASE("the envelope's fast test is the scan's on grasps near the boundary", "[certificate]") {
+  Rng rng(9103);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int asked = 0, decided = 0, not_fc = 0;
+  for (int k = 0; k < sample_cases(200); ++k) {
+    const Problem p = k % 3 == 2 ? degenerate_problem(rng, 2 + static_cast<std::size_t>(k % 5), k % 2 == 0)
+                                 : sweep_problem(rng, k);
+    const GraspModel model = build_grasp_model(p);
+    const ClosureModel closure(model);
+    if (closure.forces_span() != Closure::fc || !reachable(p)) continue;
+    for (int g = 0; g < 4; ++g) {
+      // Near the boundary (within 1e-6 L), or at random.
+      const std::vector<double> t = g % 2 == 0 ? grasp_near_critical(rng, p, model, 1e-6 * model.length_scale * unit(rng))
+                                               : random_grasp(rng, p);
+      const Closure scan = classify(closure.margin(t), closure.tolerance());
+      INFO(problem_text(p) << describe(p, t));
+      REQUIRE(closure.test(t) == scan);
+      ++asked;
+      not_fc += scan == Closure::not_fc;
+      if (const std::optional<Closure> e = closure.test_by_envelope(t)) {
+        ++decided;
+        REQUIRE(*e == scan);
+      }
+    }
+  }
+  INFO("asked " << asked << ", decided " << decided << ", not fc " << not_fc);
+  CHECK(decided >= asked * 9 / 10);
+  CHECK(not_fc >= asked / 10);
+}

@@ -29,6 +29,11 @@ constexpr double kEnvelopeRounding = 1e-12;
 // nearregular-mu0.01-N8; 7.8 against 358 us at its 87 360 at N = 64).
 constexpr std::size_t kEnvelopeFromSets = 512;
 
+// The fast test's switch to the surface: after this many sets per
+// primitive wrench (see test()); measured 64: the surface at 128 wrenches
+// took 8 us, a set about 1 ns.
+constexpr std::size_t kSetsPerWrench = 64;
+
 // The set whose members are key[0, count) (ascending), if it is one:
 // binary search in the lexicographic order of the sets' members
 // (dependent_sets.hpp: the pair {a, b} before the triples {a, b, c}).
@@ -159,13 +164,36 @@ Closure ClosureModel::test(const std::vector<double>& t) const {
   if (span_ != Closure::fc) return span_;
   const double* x = t.data();
   double ccw = -kInf, cw = kInf;
-  for (const TorqueRow& r : rows_) {
-    const double v = r.at(x);
+  // A grasp that the first switch_at sets leave open (most often one that
+  // is not FC, which reads every set) asks the hull's surface, when at
+  // least as many sets are left: the surface costs about as much as
+  // reading kSetsPerWrench sets a wrench (8 us, or 8 000 sets, at the 128
+  // wrenches of 64 fingers with friction), so an FC grasp that the scan
+  // settles soon never pays it, and no grasp pays more than twice what
+  // the cheaper of the two would have cost (the rent-or-buy rule).
+  const std::size_t switch_at = kSetsPerWrench * model_.primitives.size();
+  for (std::size_t k = 0; k < rows_.size(); ++k) {
+    const double v = rows_[k].at(x);
     ccw = std::max(ccw, v);
     cw = std::min(cw, v);
     if (ccw > tolerance_ && cw < -tolerance_) return Closure::fc;  // nothing later can change it
+    if (k + 1 == switch_at && rows_.size() >= 2 * switch_at)
+      if (const std::optional<Closure> c = test_by_envelope(t)) return *c;
   }
   return classify(std::min(ccw, -cw), tolerance_);
+}
+
+std::optional<Closure> ClosureModel::test_by_envelope(const std::vector<double>& t) const {
+  if (span_ != Closure::fc) return span_;
+  double ccw = 0, minus_cw = 0;
+  const std::optional<double> ccw_bound = envelope_bound(t, 1.0, ccw);
+  if (!ccw_bound) return std::nullopt;
+  const std::optional<double> minus_cw_bound = envelope_bound(t, -1.0, minus_cw);
+  if (!minus_cw_bound) return std::nullopt;
+  const Closure at_least = classify(std::min(ccw, minus_cw), tolerance_);
+  const Closure at_most = classify(std::min(*ccw_bound, *minus_cw_bound), tolerance_);
+  if (at_least != at_most) return std::nullopt;
+  return at_least;
 }
 
 std::vector<double> ClosureModel::low_corner(const std::vector<Interval>& box) const {

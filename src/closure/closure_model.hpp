@@ -45,8 +45,16 @@ class ClosureModel {
   ClosureModel& operator=(ClosureModel&&) noexcept;
   ~ClosureModel();
 
-  // Exact three-state test of the grasp with finger i at arc length t[i].
+  // Exact three-state test of the grasp with finger i at arc length t[i]:
+  // the sets in turn until both senses are settled (an FC grasp stops
+  // early); a grasp that the first 64 P sets leave open (P primitive
+  // wrenches), with as many left, asks the hull's surface
+  // (test_by_envelope), and the scan goes on only where that cannot decide.
   Closure test(const std::vector<double>& t) const;
+  // The same verdict from the triangles of the hull's surface above and
+  // below the origin (docs/theory.md section 12), or nothing when they
+  // cannot decide as the scan would.
+  std::optional<Closure> test_by_envelope(const std::vector<double>& t) const;
   // The grasp's margin (see above); -inf when no set is dependent. Only
   // meaningful when forces_span() is fc.
   double margin(const std::vector<double>& t) const;
