@@ -115,7 +115,29 @@ if(FCREGIONS_FIGURES)
   target_link_libraries(fcregions_tests PRIVATE EXPAT::EXPAT ${CAIRO_LIBRARY})  # test_figure reads SVG and PNG back
   target_include_directories(fcregions_tests PRIVATE ${CAIRO_INCLUDE_DIR})
 endif()
-catch_discover_tests(fcregions_tests PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+# One ctest a test case, or (FCREGIONS_TESTS_PER_FILE, the sanitizer build's:
+# .ci/setup-sanitize) one a test file, its cases selected by Catch2's file-name
+# tag (not the hidden ones, which discovery leaves out too). A sanitized process costs about 0.1 s to start and to check for leaks
+# at exit (0.01 s unsanitized), 50 s over the 500 test cases; and a file's
+# cases then share what they build once a process (test_library_scale's
+# baseline libraries). The two files longest under the sanitizers start first
+# (COST), so that neither is the last to end.
+option(FCREGIONS_TESTS_PER_FILE "One ctest per test file instead of per test case" OFF)
+set(fcregions_test_environment "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+if(FCREGIONS_TESTS_PER_FILE)
+  get_target_property(fcregions_test_sources fcregions_tests SOURCES)
+  foreach(source IN LISTS fcregions_test_sources)
+    get_filename_component(stem "${source}" NAME_WE)
+    if(NOT stem MATCHES "^test_")
+      continue()
+    endif()
+    add_test(NAME ${stem} COMMAND fcregions_tests "-#" "[#${stem}]~[.]")
+    set_tests_properties(${stem} PROPERTIES ENVIRONMENT "${fcregions_test_environment}")
+  endforeach()
+  set_tests_properties(test_quality_regions test_library_scale PROPERTIES COST 1000)
+else()
+  catch_discover_tests(fcregions_tests PROPERTIES ENVIRONMENT "${fcregions_test_environment}")
+endif()
 
 # Shipped problems and every file the CLI writes against schema/ (docs/formats.md), with Debian's
 # python3-jsonschema: /usr/bin/python3 explicitly, since a python3 earlier on PATH may lack it.
