@@ -51,52 +51,52 @@ struct Candidate {
 };
 
 // The sets whose bound beats `floor`, best first (equal bounds by index),
-// made on demand: a heap of them, O(D), from which the k-th best is popped
-// only when a loop reads that far. The loops of search_order stop at the
-// first bound that does not beat the incumbent (docs/theory.md section 8),
-// usually after a few sets: sorting all D of them (O(D log D), 87 360 at
-// N = 64) was most of global_optimum's time. A loop that reads on past
-// kPopsBeforeSort (the star family's w loop reads 71 307 of 81 440 sets at
-// N = 64: with order constraints no pair stops it) has the rest sorted in
-// place, and reads it there: no second copy of the D sets (its fresh pages
-// and the copy were 2-5 % of that CLI solve under perf). The rest is sorted
-// by radix (base/radix_sort.hpp; std::sort of those 81 440 was 7 % of the
-// solve; the radix sort takes about 2 ms where it took 3.5 ms): by set,
-// then stably by bound, which is the order of `worse` exactly. `worse` is a
-// strict total order, so every correct sort of it gives one sequence: the
-// pops', std::sort's and this one.
+// made on demand. The loops of search_order stop at the first bound that
+// does not beat the incumbent (docs/theory.md section 8), usually after a
+// few sets: sorting all D of them (O(D log D), 87 360 at N = 64) was most
+// of global_optimum's time, and a heap of all D (make_heap, then a pop a
+// read) still a fifth of a solve at N = 64. So the kPopsBeforeSort best are
+// picked in one pass (select_best) and served from a heap of their own; a
+// loop that reads on past them (the star family's w loop reads 71 307 of
+// 81 440 sets at N = 64: with order constraints no pair stops it) has the
+// rest sorted in place, and reads it there: no second copy of the D sets
+// (its fresh pages and the copy were 2-5 % of that CLI solve under perf).
+// The rest is sorted by radix (base/radix_sort.hpp; std::sort of those
+// 81 440 was 7 % of the solve; the radix sort takes about 2 ms where it
+// took 3.5 ms): by set, then stably by bound, which is the order of `worse`
+// exactly. `worse` is a strict total order, so every correct selection and
+// sort of it gives one sequence: the pops', std::sort's and this one.
 class BoundOrder {
-  // Pops after which the rest is sorted in one go: with chains (no
-  // dominated sets, section 8 step 3) the w loop can read thousands of
-  // sets, and a pop costs more than its share of a sort.
+  // The best served from a heap before the rest is sorted in one go: with
+  // chains (no dominated sets, section 8 step 3) the w loop can read
+  // thousands of sets, and a pop costs more than its share of a sort.
   static constexpr std::size_t kPopsBeforeSort = 256;
 
  public:
   BoundOrder(const PairLp& lp, std::size_t count, bool ccw, double floor) : floor_(floor) {
-    heap_.reserve(count);
+    rest_.reserve(count);
     for (std::size_t k = 0; k < count; ++k) {
       const double bound = ccw ? lp.ccw_bound(k) : lp.cw_bound(k);
-      if (bound > floor) heap_.push_back({k, bound});
+      if (bound > floor) rest_.push_back({k, bound});
     }
-    std::make_heap(heap_.begin(), heap_.end(), worse);
-    popped_.reserve(std::min(heap_.size(), kPopsBeforeSort));
+    select_best();
+    popped_.reserve(best_.size());
   }
 
-  // The k-th best (from 0), nothing past the last: the popped ones first,
+  // The k-th best (from 0), nothing past the last: the best popped first,
   // then, once sorted, the rest where it lies.
   std::optional<Candidate> at(std::size_t k) {
-    while (popped_.size() <= k && !rest_sorted_ && !heap_.empty()) {
-      if (popped_.size() >= kPopsBeforeSort) {  // a long read: sort the rest at once
-        sort_rest(floor_);
-        rest_sorted_ = true;
-        break;
-      }
-      std::pop_heap(heap_.begin(), heap_.end(), worse);
-      popped_.push_back(heap_.back());
-      heap_.pop_back();
+    while (popped_.size() <= k && !best_.empty()) {
+      std::pop_heap(best_.begin(), best_.end(), worse);
+      popped_.push_back(best_.back());
+      best_.pop_back();
     }
     if (k < popped_.size()) return popped_[k];
-    if (rest_sorted_ && k - popped_.size() < heap_.size()) return heap_[k - popped_.size()];
+    if (!rest_sorted_) {  // a long read: sort the rest at once
+      sort_rest(floor_);
+      rest_sorted_ = true;
+    }
+    if (k - popped_.size() < rest_.size()) return rest_[k - popped_.size()];
     return std::nullopt;
   }
 
@@ -106,32 +106,56 @@ class BoundOrder {
     return a.bound < b.bound || (a.bound == b.bound && a.set > b.set);
   }
 
-  // The heap's candidates best first: by ascending set, then stably by
-  // descending bound, so that equal bounds keep ascending sets (ties are
-  // common: on the star family's symmetric hands runs of equal bounds made
-  // std::sort of each run cost more than the whole radix sort). Every bound
-  // here beats a floor >= 0 (the incumbent, from kRegion * L up), so it is
-  // positive (or +inf), never NaN nor -0, and on positive doubles the order
-  // of their bit patterns as unsigned integers is the order of the numbers:
-  // equal bounds have equal bits, and ~bits puts the larger first. A
-  // negative floor (none today) would allow -0 == +0 with different bits:
-  // it takes std::sort.
+  // Moves the kPopsBeforeSort best of rest_ into best_, a heap of `worse`,
+  // in one pass: a heap of the best so far whose root is the worst of them,
+  // which each better candidate replaces; about one comparison a candidate
+  // (make_heap of all D took several, in sift-downs across 1.4 MB). The
+  // others stay in rest_, compacted in place, in no particular order.
+  void select_best() {
+    const std::size_t keep = std::min(rest_.size(), kPopsBeforeSort);
+    best_.assign(rest_.begin(), rest_.begin() + static_cast<std::ptrdiff_t>(keep));
+    const auto better = [](const Candidate& a, const Candidate& b) { return worse(b, a); };
+    std::make_heap(best_.begin(), best_.end(), better);  // its root: the worst kept
+    std::size_t out = 0;
+    for (std::size_t k = keep; k < rest_.size(); ++k) {
+      Candidate c = rest_[k];
+      if (worse(best_.front(), c)) {
+        std::pop_heap(best_.begin(), best_.end(), better);
+        std::swap(c, best_.back());
+        std::push_heap(best_.begin(), best_.end(), better);
+      }
+      rest_[out++] = c;
+    }
+    rest_.resize(out);
+    std::make_heap(best_.begin(), best_.end(), worse);
+  }
+
+  // rest_ best first: by ascending set, then stably by descending bound,
+  // so that equal bounds keep ascending sets (ties are common: on the star
+  // family's symmetric hands runs of equal bounds made std::sort of each
+  // run cost more than the whole radix sort). Every bound here beats a
+  // floor >= 0 (the incumbent, from kRegion * L up), so it is positive (or
+  // +inf), never NaN nor -0, and on positive doubles the order of their bit
+  // patterns as unsigned integers is the order of the numbers: equal bounds
+  // have equal bits, and ~bits puts the larger first. A negative floor (none
+  // today) would allow -0 == +0 with different bits: it takes std::sort.
   void sort_rest(double floor) {
     if (!(floor >= 0)) {
-      std::sort(heap_.begin(), heap_.end(), [](const Candidate& a, const Candidate& b) { return worse(b, a); });
+      std::sort(rest_.begin(), rest_.end(), [](const Candidate& a, const Candidate& b) { return worse(b, a); });
       return;
     }
     LargeArray<Candidate> scratch;
-    radix_sort(heap_, scratch, [](const Candidate& c) { return static_cast<std::uint64_t>(c.set); });
-    radix_sort(heap_, scratch, [](const Candidate& c) {
+    radix_sort(rest_, scratch, [](const Candidate& c) { return static_cast<std::uint64_t>(c.set); });
+    radix_sort(rest_, scratch, [](const Candidate& c) {
       std::uint64_t bits;
       std::memcpy(&bits, &c.bound, sizeof bits);
       return ~bits;
     });
   }
 
-  LargeArray<Candidate> heap_;     // a heap, or once rest_sorted_ the rest, best first
-  std::vector<Candidate> popped_;  // the first pops, best first (at most kPopsBeforeSort)
+  std::vector<Candidate> best_;    // a heap of the kPopsBeforeSort best not yet popped
+  LargeArray<Candidate> rest_;     // the others; once rest_sorted_, best first
+  std::vector<Candidate> popped_;  // the best popped, best first
   bool rest_sorted_ = false;
   double floor_;  // every candidate's bound beats it
 };

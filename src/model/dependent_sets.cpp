@@ -155,8 +155,9 @@ TorqueRow flat_row(const std::vector<Primitive>& prims, const std::size_t* membe
 
 // A set's T_v and its cone form as flat rows, the same numbers as the flat
 // forms of DependentSet::torque and cone_torque.
+// `w` holds the set's cone weights (cone_weights).
 void set_rows(const GraspModel& model, const std::size_t* members, std::size_t count, const double* weights,
-              TorqueRow& torque, TorqueRow& cone) {
+              const double* w, TorqueRow& torque, TorqueRow& cone) {
   const std::vector<Primitive>& prims = model.primitives;
   double term[3], constant = 0.0;
   for (std::size_t k = 0; k < count; ++k) {
@@ -164,8 +165,6 @@ void set_rows(const GraspModel& model, const std::size_t* members, std::size_t c
     term[k] = weights[k] * prims[members[k]].kappa;
   }
   torque = flat_row(prims, members, count, constant, term);
-  double w[3];
-  cone_weights(prims, members, count, w);
   constant = 0.0;
   for (std::size_t k = 0; k < count; ++k) {
     constant += w[k] * prims[members[k]].cone_tau0;
@@ -178,50 +177,94 @@ void set_rows(const GraspModel& model, const std::size_t* members, std::size_t c
   cone = drop_zero_slots(cone);
 }
 
-// Which side of each other force every force lies on: side[x * n + y] is
-// the sign of f_x x f_y where its plain cross product is farther than
+// Which side of each other force every force lies on: side(x, y) is the
+// sign of f_x x f_y where its plain cross product is farther than
 // kSideSlack beyond tol::kAngle from 0, and 0 where it is within
 // kAngle - kSideSlack (then direction_sine, within a few ulps of it, is
 // within kAngle too: parallel lines). A triple is dependent only when the
 // sines of its cycle (b, c), (c, a), (a, b) have one strict sign, each
 // beyond kAngle (weights_of): one whose sides are not all one non-zero
-// sign cannot be, and is skipped before weights_of runs. The sets found are
-// weights_of's exactly; the sides only skip candidates it would reject.
+// sign cannot be, and is skipped before its weights are computed. The sets
+// found are weights_of's exactly; the sides only skip candidates it would
+// reject.
 // kSideSlack: the plain cross product of two unit vectors is within a few
 // ulps of 1 (about 4.4e-16) of the accurate one; 1e-14 covers it 20 times.
 constexpr double kSideSlack = 1e-14;
-std::vector<std::int8_t> sides(const std::vector<Primitive>& prims) {
-  const std::size_t n = prims.size();
-  std::vector<std::int8_t> side(n * n, 0);
-  for (std::size_t x = 0; x < n; ++x)
-    for (std::size_t y = 0; y < n; ++y) {
-      const double c = cross(prims[x].force, prims[y].force);
-      if (std::abs(c) > tol::kAngle - kSideSlack) side[x * n + y] = c > 0 ? 1 : -1;
-    }
-  return side;
-}
 
-// Calls add(members, count, weights) for every minimal positively
-// dependent set, in lexicographic order of members (the pair {a, b}, then
-// the triples {a, b, c}).
+// The numbers of each ordered pair of primitives (x, y) that the triples
+// read, at [x * n + y]: the side above, direction_sine and accurate_cross of
+// the forces, accurate_cross of the cone edges. Computed once a pair
+// instead of once a triple holding it (up to n - 2 of them): the same
+// functions of the same two vectors, so the weights below are weights_of's
+// and cone_weights' to the bit.
+struct PairNumbers {
+  struct Pair {
+    double sine, cross, cone_cross;
+  };
+
+  explicit PairNumbers(const std::vector<Primitive>& prims) : n(prims.size()), side(n * n, 0), pair(n * n) {
+    for (std::size_t x = 0; x < n; ++x)
+      for (std::size_t y = 0; y < n; ++y) {
+        const Vec2 &f = prims[x].force, &g = prims[y].force;
+        const double plain = fcregions::cross(f, g);
+        if (std::abs(plain) > tol::kAngle - kSideSlack) side[x * n + y] = plain > 0 ? 1 : -1;
+        pair[x * n + y] = {direction_sine(f, g), accurate_cross(f, g),
+                           accurate_cross(prims[x].cone_edge, prims[y].cone_edge)};
+      }
+  }
+
+  // weights_of and cone_weights of the triple whose cycle of pairs (b, c),
+  // (c, a), (a, b) is at `cycle`: false when it is not dependent.
+  bool triple_weights(const std::size_t cycle[3], double* w, double* cone_w) const {
+    const Pair* p[3] = {&pair[cycle[0]], &pair[cycle[1]], &pair[cycle[2]]};
+    const double sign = p[0]->sine > 0 ? 1.0 : -1.0;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double s = sign * p[k]->sine;
+      if (!(s > 0) || tol::lines_parallel(s)) return false;
+    }
+    double sum = 0;
+    for (std::size_t k = 0; k < 3; ++k) {
+      w[k] = sign * p[k]->cross;
+      sum += w[k];
+    }
+    for (std::size_t k = 0; k < 3; ++k) w[k] /= sum;
+    for (std::size_t k = 0; k < 3; ++k) cone_w[k] = p[k]->cone_cross;
+    const double cone_sign = cone_w[0] > 0 ? 1.0 : -1.0;
+    for (std::size_t k = 0; k < 3; ++k) cone_w[k] *= cone_sign;
+    return true;
+  }
+
+  std::size_t n;
+  std::vector<std::int8_t> side;
+  std::vector<Pair> pair;
+};
+
+// Calls add(members, count, weights, cone_weights) for every minimal
+// positively dependent set, in lexicographic order of members (the pair
+// {a, b}, then the triples {a, b, c}); the weights are weights_of's, the
+// cone weights cone_weights'.
 template <class Add>
 void for_each_set(const GraspModel& model, Add&& add) {
   const auto& prims = model.primitives;
   const std::size_t n = prims.size();
-  const std::vector<std::int8_t> side = sides(prims);
-  double weights[3];
+  const PairNumbers pairs(prims);
+  double weights[3], cone_w[3];
   for (std::size_t a = 0; a < n; ++a)
     for (std::size_t b = a + 1; b < n; ++b) {
-      Vec2 forces[3] = {prims[a].force, prims[b].force, {}};
       std::size_t members[3] = {a, b, 0};
-      if (weights_of(forces, 2, weights)) add(members, 2, weights);
-      const std::int8_t ab = side[a * n + b];
+      // antiparallel(f_a, f_b), as weights_of tests a pair.
+      if (prims[a].force.dot(prims[b].force) < 0 && tol::lines_parallel(pairs.pair[a * n + b].sine)) {
+        weights[0] = weights[1] = 0.5;
+        cone_weights(prims, members, 2, cone_w);
+        add(members, 2, weights, cone_w);
+      }
+      const std::int8_t ab = pairs.side[a * n + b];
       if (ab == 0) continue;
       for (std::size_t c = b + 1; c < n; ++c) {
-        if (side[b * n + c] != ab || side[c * n + a] != ab) continue;
-        forces[2] = prims[c].force;
+        if (pairs.side[b * n + c] != ab || pairs.side[c * n + a] != ab) continue;
+        const std::size_t cycle[3] = {b * n + c, c * n + a, a * n + b};
         members[2] = c;
-        if (weights_of(forces, 3, weights)) add(members, 3, weights);
+        if (pairs.triple_weights(cycle, weights, cone_w)) add(members, 3, weights, cone_w);
       }
     }
 }
@@ -237,7 +280,7 @@ std::vector<double> dependence_weights(const std::vector<Vec2>& f) {
 std::vector<DependentSet> dependent_sets(const GraspModel& model) {
   const auto& prims = model.primitives;
   std::vector<DependentSet> sets;
-  for_each_set(model, [&](const std::size_t* members, std::size_t count, const double* weights) {
+  for_each_set(model, [&](const std::size_t* members, std::size_t count, const double* weights, const double*) {
     DependentSet set{std::vector<std::size_t>(members, members + count), std::vector<double>(weights, weights + count),
                      AffineForm{0.0, std::vector<double>(model.finger_count, 0.0)},
                      cone_torque(model, members, count)};
@@ -262,14 +305,15 @@ DependentRows dependent_rows(const GraspModel& model) {
   rows.members.reserve(expected);
   rows.torque.reserve(expected);
   rows.cone.reserve(expected);
-  for_each_set(model, [&](const std::size_t* members, std::size_t count, const double* weights) {
+  for_each_set(model, [&](const std::size_t* members, std::size_t count, const double* weights,
+                          const double* cone_w) {
     SetMembers m;
     for (std::size_t k = 0; k < count; ++k) m.index[k] = static_cast<std::uint32_t>(members[k]);
     m.count = static_cast<std::uint32_t>(count);
     rows.members.push_back(m);
     rows.torque.emplace_back();
     rows.cone.emplace_back();
-    set_rows(model, members, count, weights, rows.torque.back(), rows.cone.back());
+    set_rows(model, members, count, weights, cone_w, rows.torque.back(), rows.cone.back());
   });
   return rows;
 }
