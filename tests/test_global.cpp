@@ -14,6 +14,8 @@
 #include "fcregions/closure.hpp"
 #include "model/dependent_sets.hpp"
 #include "global/global.hpp"
+#include "subspaces/grow.hpp"
+#include "base/large_array.hpp"
 #include "pipeline/hand_limits.hpp"
 #include "pipeline/size_limits.hpp"
 #include "model/problem_json.hpp"
@@ -533,6 +535,75 @@ TEST_CASE("regions are grown until no end can move out without breaking a constr
       }
   }
   CHECK(ends > cases(150));
+}
+
+namespace {
+
+// docs/theory.md section 9 read literally, as a reference for grow_regions:
+// each end in turn moves out by the least of its constraint room and its
+// independence room, both from a fresh pass over every set at the current
+// corner (O(N D)); no bookkeeping carried from one end to the next.
+std::vector<Interval> grown_by_fresh_passes(const Problem& p, const ClosureModel& closure, std::vector<Interval> box) {
+  if (closure.forces_span() != Closure::fc) return box;  // no grasp is FC: nothing to grow
+  const int o = closure.model().orientation;
+  const LargeArray<TorqueRow>& rows = closure.torques();
+  for (std::size_t i = 0; i < box.size(); ++i)
+    for (int need : {+1, -1}) {
+      const int direction = need * -o;
+      const Interval allowed = *p.allowed(i);  // every finger has one (the test case skips the others)
+      double limit = direction < 0 ? box[i].lo - allowed.lo : allowed.hi - box[i].hi;
+      for (std::size_t j = 0; j < box.size(); ++j) {
+        if (j == i || p.fingers[j].edge != p.fingers[i].edge) continue;
+        const bool below = box[j].lo + box[j].hi < box[i].lo + box[i].hi;
+        if (direction < 0 && below) limit = std::min(limit, box[i].lo - box[j].hi - p.min_gap);
+        if (direction > 0 && !below) limit = std::min(limit, box[j].lo - box[i].hi - p.min_gap);
+      }
+      const std::vector<double> corner = need > 0 ? closure.low_corner(box) : closure.high_corner(box);
+      std::size_t alive = 0, alive_using = 0;
+      double best = 0;
+      for (const TorqueRow& row : rows) {
+        const double value = need * row.at(corner);
+        if (value < -closure.tolerance()) continue;
+        ++alive;
+        if (row.coefficient(i) == 0) continue;
+        ++alive_using;
+        best = std::max(best, std::max(value, 0.0) / std::abs(row.coefficient(i)));
+      }
+      const double step = std::min(std::max(limit, 0.0), alive > alive_using ? INFINITY : best);
+      (direction < 0 ? box[i].lo : box[i].hi) += direction * step;
+    }
+  return box;
+}
+
+}  // namespace
+
+TEST_CASE("growing the regions gives what fresh passes over every set give, to the last bit") {
+  // grow_regions keeps only the sets that count at each corner and updates
+  // them as ends move; the reference reads every set again for every end.
+  Rng rng(1415);
+  int grown = 0;
+  for (int k = 0; k < cases(150); ++k) {
+    const Problem p = method_sweep_problem(rng, k);
+    std::vector<Interval> allowed;
+    for (std::size_t i = 0; i < p.fingers.size() && p.allowed(i); ++i) allowed.push_back(*p.allowed(i));
+    if (allowed.size() < p.fingers.size()) continue;  // a finger with nowhere to go: solve() answers none
+    const ClosureModel closure(build_grasp_model(p));
+    const std::optional<GlobalOptimum> optimum = global_optimum(p, closure, allowed);
+    if (!optimum) continue;
+    INFO(describe(p, {}));
+    const std::vector<Interval> fast = grow_regions(p, closure, optimum->best.box);
+    const std::vector<Interval> reference = grown_by_fresh_passes(p, closure, optimum->best.box);
+    REQUIRE(fast.size() == reference.size());
+    for (std::size_t i = 0; i < fast.size(); ++i) {
+      CAPTURE(i);
+      CHECK(fast[i].lo == reference[i].lo);
+      CHECK(fast[i].hi == reference[i].hi);
+    }
+    for (std::size_t i = 0; i < fast.size(); ++i)
+      grown += fast[i].lo != optimum->best.box[i].lo || fast[i].hi != optimum->best.box[i].hi;
+  }
+  WARN(grown << " regions grown");
+  CHECK(grown > cases(150));
 }
 
 TEST_CASE("a clockwise polygon gets the same optimum as its counter-clockwise twin") {

@@ -29,53 +29,29 @@ double room(const Problem& problem, const std::vector<Interval>& box, std::size_
   return std::max(limit, 0.0);
 }
 
-// By finger, the sets using it (a non-zero coefficient), in increasing
-// order, flat: finger i's are set_[first_[i] .. first_[i + 1]), counted
-// then filled (not a vector a finger grown by push_back), and built once
-// for both corners.
-class SetsByFinger {
- public:
-  explicit SetsByFinger(const ClosureModel& closure) : first_(closure.model().finger_count + 1, 0) {
-    const LargeArray<TorqueRow>& rows = closure.torques();
-    for (const TorqueRow& row : rows)
-      for (std::size_t slot = 0; slot < 3; ++slot)
-        if (row.coef[slot] != 0) ++first_[row.finger[slot] + 1];
-    for (std::size_t i = 1; i < first_.size(); ++i) first_[i] += first_[i - 1];
-    set_.resize(first_.back());
-    std::vector<std::size_t> next(first_.begin(), first_.end() - 1);
-    for (std::size_t k = 0; k < rows.size(); ++k)
-      for (std::size_t slot = 0; slot < 3; ++slot)
-        if (rows[k].coef[slot] != 0) set_[next[rows[k].finger[slot]]++] = static_cast<std::uint32_t>(k);
-  }
-
-  struct Span {
-    const std::uint32_t *from, *to;
-    const std::uint32_t* begin() const { return from; }
-    const std::uint32_t* end() const { return to; }
-  };
-  Span of(std::size_t i) const { return {set_.data() + first_[i], set_.data() + first_[i + 1]}; }
-
- private:
-  std::vector<std::size_t> first_;
-  LargeArray<std::uint32_t> set_;
-};
-
-// The torques of every set at one corner of the box (the low corner for
-// need = +1, the high one for need = -1), times need, kept up to date as
-// the ends move: a move of finger i's end there changes only the sets that
-// use finger i, which are evaluated again on the new corner (the same
-// numbers a fresh pass gives). So a pass of growing reads each set a few
-// times, not once per finger's end.
+// The torques at one corner of the box (the low corner for need = +1, the
+// high one for need = -1), times need, of the sets that count there (not
+// below the critical band), kept up to date as the ends move. Moving an end
+// outwards only lowers need * T of every set (docs/theory.md section 9),
+// and so does its rounding (each term c * t and each sum of them is
+// rounded monotonically): a set below the band never counts again, and is
+// never read after the first pass. At an optimum few sets count at a
+// corner (on nearregular-mu0.01 at N = 64, 13 of the 87 360 sets have a
+// ccw bound that reaches the optimum, which one counting there must).
+// A move of finger i's end changes only the sets that use finger i, which
+// are evaluated again on the new corner (the same numbers a fresh pass
+// gives).
 class CornerTorques {
  public:
-  CornerTorques(const ClosureModel& closure, const SetsByFinger& sets, const std::vector<double>& corner, int need)
-      : closure_(closure), sets_(sets), need_(need) {
+  CornerTorques(const ClosureModel& closure, const std::vector<double>& corner, int need)
+      : closure_(closure), need_(need) {
     const LargeArray<TorqueRow>& rows = closure.torques();
-    value_.reserve(rows.size());
-    for (const TorqueRow& row : rows) {
-      value_.push_back(need * row.at(corner));
-      alive_ += counts(value_.back());
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const double value = need * rows[k].at(corner);
+      if (counts(value)) live_.push_back({static_cast<std::uint32_t>(k), value});
     }
+    alive_ = live_.size();
+    by_finger(closure.model().finger_count);
   }
 
   // Largest move of finger i's coordinate keeping max_v T_v >= 0
@@ -86,31 +62,54 @@ class CornerTorques {
   double room(std::size_t i) const {
     double best = 0;
     std::size_t alive_using = 0;
-    for (std::size_t k : sets_.of(i)) {
-      if (!counts(value_[k])) continue;
+    for (std::size_t k = first_[i]; k < first_[i + 1]; ++k) {
+      const Live& set = live_[using_[k]];
+      if (!counts(set.value)) continue;
       ++alive_using;
-      best = std::max(best, std::max(value_[k], 0.0) / std::abs(closure_.torques()[k].coefficient(i)));
+      best = std::max(best, std::max(set.value, 0.0) / std::abs(closure_.torques()[set.index].coefficient(i)));
     }
     return alive_ > alive_using ? kInf : best;
   }
 
   // Finger i's coordinate of the corner has moved: `corner` is the new one.
   void moved(std::size_t i, const std::vector<double>& corner) {
-    for (std::size_t k : sets_.of(i)) {
-      alive_ -= counts(value_[k]);
-      value_[k] = need_ * closure_.torques()[k].at(corner);
-      alive_ += counts(value_[k]);
+    for (std::size_t k = first_[i]; k < first_[i + 1]; ++k) {
+      Live& set = live_[using_[k]];
+      alive_ -= counts(set.value);
+      set.value = need_ * closure_.torques()[set.index].at(corner);
+      alive_ += counts(set.value);
     }
   }
 
  private:
+  struct Live {
+    std::uint32_t index;  // into closure.torques()
+    double value;         // need * T there
+  };
+
   bool counts(double value) const { return !(value < -closure_.tolerance()); }
 
+  // By finger, the live sets using it (a non-zero coefficient), flat:
+  // finger i's are using_[first_[i] .. first_[i + 1]), counted then filled.
+  void by_finger(std::size_t fingers) {
+    first_.assign(fingers + 1, 0);
+    const LargeArray<TorqueRow>& rows = closure_.torques();
+    for (const Live& set : live_)
+      for (std::size_t slot = 0; slot < 3; ++slot)
+        if (rows[set.index].coef[slot] != 0) ++first_[rows[set.index].finger[slot] + 1];
+    for (std::size_t i = 1; i < first_.size(); ++i) first_[i] += first_[i - 1];
+    using_.resize(first_.back());
+    std::vector<std::size_t> next(first_.begin(), first_.end() - 1);
+    for (std::size_t k = 0; k < live_.size(); ++k)
+      for (std::size_t slot = 0; slot < 3; ++slot)
+        if (rows[live_[k].index].coef[slot] != 0) using_[next[rows[live_[k].index].finger[slot]]++] = k;
+  }
+
   const ClosureModel& closure_;
-  const SetsByFinger& sets_;
   int need_;
-  LargeArray<double> value_;  // need * T_k at the corner
-  std::size_t alive_ = 0;      // sets that count (not below the band)
+  std::vector<Live> live_;        // the sets that counted at the first corner, by increasing index
+  std::size_t alive_ = 0;         // of them, those that count now
+  std::vector<std::size_t> first_, using_;
 };
 
 }  // namespace
@@ -119,8 +118,7 @@ std::vector<Interval> grow_regions(const Problem& problem, const ClosureModel& c
                                    std::vector<Interval> box) {
   if (closure.forces_span() != Closure::fc) return box;
   const int o = closure.model().orientation;
-  const SetsByFinger sets(closure);
-  CornerTorques low(closure, sets, closure.low_corner(box), +1), high(closure, sets, closure.high_corner(box), -1);
+  CornerTorques low(closure, closure.low_corner(box), +1), high(closure, closure.high_corner(box), -1);
   for (std::size_t i = 0; i < box.size(); ++i) {
     // The low corner holds finger i's lower end when o = +1, its upper end otherwise.
     for (int need : {+1, -1}) {
