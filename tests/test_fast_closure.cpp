@@ -329,6 +329,9 @@ void check_flat_sets(const Problem& p) {
     const SetMembers& m = closure.members(k);
     CHECK(std::vector<std::size_t>(m.begin(), m.end()) == expected[k]);
     CHECK(dense[k].members == expected[k]);
+    std::vector<Vec2> forces;
+    for (std::size_t m : expected[k]) forces.push_back(model.primitives[m].force);
+    CHECK(dense[k].weights == dependence_weights(forces));  // the pair tables' weights, weights_of's bits
     CHECK(closure.torques()[k].constant == dense[k].torque.constant);
     CHECK(closure.cone_torques()[k].constant == dense[k].cone_torque.constant);
     for (std::size_t i = 0; i < model.finger_count; ++i) {
@@ -347,6 +350,13 @@ TEST_CASE("the flat dependent sets are every pair and triple the exact test acce
   Rng rng(321);
   for (int k = 0; k < cases(40); ++k) check_flat_sets(sweep_problem(rng, k));
   for (int k = 0; k < cases(20); ++k) check_flat_sets(degenerate_problem(rng, 3 + k % 4, k % 2 == 1));
+  // More than 64 forces: the side screen's bit rows span several words.
+  for (std::size_t n : {33, 40, 50}) {
+    std::vector<Finger> fingers;
+    for (std::size_t e = 0; e < n; ++e) fingers.push_back(Finger{e, {}, {}, {}, {}});
+    check_flat_sets(Problem{"regular", Polygon(regular_polygon(n, 0.1)), Vec2(0.01, -0.02), 0.05, fingers, 0.0,
+                            std::nullopt});
+  }
   for (double eps : {0.0, 1e-14, 9.9e-13, 1e-12, 1.01e-12, 3e-12, 1e-8})
     check_flat_sets(Problem{"tilted-square", Polygon({{0, 0}, {1, 0}, {1 + eps, 1}, {0, 1}}), Vec2(0.5, 0.5), 0.5,
                             {Finger{1, {}, {}, {}, {}}, Finger{3, {}, {}, {}, {}}, Finger{0, {}, {}, {}, {}}},

@@ -202,7 +202,8 @@ struct PairNumbers {
     double sine, cross, cone_cross;
   };
 
-  explicit PairNumbers(const std::vector<Primitive>& prims) : n(prims.size()), side(n * n, 0), pair(n * n) {
+  explicit PairNumbers(const std::vector<Primitive>& prims)
+      : n(prims.size()), words((n + 63) / 64), side(n * n, 0), pair(n * n), to(2 * n * words, 0), from(2 * n * words, 0) {
     for (std::size_t x = 0; x < n; ++x)
       for (std::size_t y = 0; y < n; ++y) {
         const Vec2 &f = prims[x].force, &g = prims[y].force;
@@ -210,7 +211,26 @@ struct PairNumbers {
         if (std::abs(plain) > tol::kAngle - kSideSlack) side[x * n + y] = plain > 0 ? 1 : -1;
         pair[x * n + y] = {direction_sine(f, g), accurate_cross(f, g),
                            accurate_cross(prims[x].cone_edge, prims[y].cone_edge)};
+        if (side[x * n + y] == 0) continue;
+        const std::size_t sign = side[x * n + y] > 0 ? 0 : 1;
+        to[(sign * n + x) * words + y / 64] |= std::uint64_t{1} << (y % 64);
+        from[(sign * n + y) * words + x / 64] |= std::uint64_t{1} << (x % 64);
       }
+  }
+
+  // Calls visit(c) for every c > b with side(b, c) == side(c, a) == s, in
+  // increasing order: the triples that pass the side screen, read from
+  // the bit rows (two words a pair at 128 forces) instead of testing every c.
+  template <class Visit>
+  void for_each_third(std::size_t a, std::size_t b, std::int8_t s, Visit&& visit) const {
+    const std::size_t sign = s > 0 ? 0 : 1;
+    const std::uint64_t* out_of_b = &to[(sign * n + b) * words];
+    const std::uint64_t* into_a = &from[(sign * n + a) * words];
+    for (std::size_t w = (b + 1) / 64; w < words; ++w) {
+      std::uint64_t bits = out_of_b[w] & into_a[w];
+      if (w == (b + 1) / 64) bits &= ~std::uint64_t{0} << ((b + 1) % 64);
+      for (; bits != 0; bits &= bits - 1) visit(w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits)));
+    }
   }
 
   // weights_of and cone_weights of the triple whose cycle of pairs (b, c),
@@ -234,9 +254,13 @@ struct PairNumbers {
     return true;
   }
 
-  std::size_t n;
+  std::size_t n, words;
   std::vector<std::int8_t> side;
   std::vector<Pair> pair;
+  // Bit rows of the sides: to[(0 * n + x) * words ...] holds the y with
+  // side(x, y) = +1, (1 * n + x) those with -1; from[(. * n + y) ...] the x
+  // with side(x, y) = +1 or -1.
+  std::vector<std::uint64_t> to, from;
 };
 
 // Calls add(members, count, weights, cone_weights) for every minimal
@@ -260,12 +284,11 @@ void for_each_set(const GraspModel& model, Add&& add) {
       }
       const std::int8_t ab = pairs.side[a * n + b];
       if (ab == 0) continue;
-      for (std::size_t c = b + 1; c < n; ++c) {
-        if (pairs.side[b * n + c] != ab || pairs.side[c * n + a] != ab) continue;
+      pairs.for_each_third(a, b, ab, [&](std::size_t c) {
         const std::size_t cycle[3] = {b * n + c, c * n + a, a * n + b};
         members[2] = c;
         if (pairs.triple_weights(cycle, weights, cone_w)) add(members, 3, weights, cone_w);
-      }
+      });
     }
 }
 
