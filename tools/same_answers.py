@@ -14,7 +14,9 @@ Use it around a change that must not change any answer (a refactoring).
 With --ties, a result whose regions differ but whose status, certified
 flag (true), min_length and quality epsilon are the same to the last bit
 counts as a tie broken differently (printed "tie", not a failure): for a
-change of the order in which equal candidates are visited.
+change of the order in which equal candidates are visited. With --stats,
+the search statistics (`search`: sets, pairs solved, ...) may differ: for a
+change that prunes more and must find the same answer.
 """
 import argparse
 import concurrent.futures
@@ -35,11 +37,11 @@ def solve(binary, problem, out):
     return run.returncode, json.loads(text) if text else None, run.stderr.strip()
 
 
-def without_timings(value):
+def without_timings(value, ignored=TIMINGS):
     if isinstance(value, dict):
-        return {k: without_timings(v) for k, v in value.items() if k not in TIMINGS}
+        return {k: without_timings(v, ignored) for k, v in value.items() if k not in ignored}
     if isinstance(value, list):
-        return [without_timings(v) for v in value]
+        return [without_timings(v, ignored) for v in value]
     return value
 
 
@@ -55,7 +57,8 @@ def tie(x, y):
     return x.get("certified") is True and fields(x) == fields(y)
 
 
-def compare(problem, old, new, ties=False):
+def compare(problem, old, new, ties=False, stats=False):
+    ignored = TIMINGS | ({"search"} if stats else set())
     with tempfile.TemporaryDirectory() as tmp:
         a = solve(old, problem, pathlib.Path(tmp, "a.json"))
         b = solve(new, problem, pathlib.Path(tmp, "b.json"))
@@ -75,8 +78,9 @@ def compare(problem, old, new, ties=False):
             continue
         if user_fields(x) != user_fields(y):
             return name, f"{x.get('method')}: {user_fields(x)} -> {user_fields(y)}"
-        if without_timings(x) != without_timings(y):
-            keys = sorted(k for k in set(x) | set(y) if without_timings(x.get(k)) != without_timings(y.get(k)))
+        if without_timings(x, ignored) != without_timings(y, ignored):
+            keys = sorted(k for k in set(x) | set(y)
+                          if k not in ignored and without_timings(x.get(k), ignored) != without_timings(y.get(k), ignored))
             return name, f"{x.get('method')}: other fields differ: {', '.join(keys)}"
     return name, (None if not tied else "tie: " + ", ".join(tied))
 
@@ -87,11 +91,12 @@ def main():
     parser.add_argument("new")
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--ties", action="store_true", help="accept certified results of equal min length")
+    parser.add_argument("--stats", action="store_true", help="let the search statistics differ")
     args = parser.parse_args()
     problems = sorted(p for p in (ROOT / "problems").rglob("*.json"))
     differ = tied = 0
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
-        for name, why in pool.map(lambda p: compare(p, args.old, args.new, args.ties), problems):
+        for name, why in pool.map(lambda p: compare(p, args.old, args.new, args.ties, args.stats), problems):
             is_tie = why is not None and why.startswith("tie: ")
             label = "same" if why is None else "tie" if is_tie else "DIFFERS"
             print(f"{label}  {name}" + ("" if why is None else f": {why}"), flush=True)

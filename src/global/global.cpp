@@ -57,9 +57,9 @@ struct Candidate {
 // of global_optimum's time, and a heap of all D (make_heap, then a pop a
 // read) still a fifth of a solve at N = 64. So the kPopsBeforeSort best are
 // picked in one pass (select_best) and served from a heap of their own; a
-// loop that reads on past them (the star family's w loop reads 71 307 of
-// 81 440 sets at N = 64: with order constraints no pair stops it) has the
-// rest sorted in place, and reads it there: no second copy of the D sets
+// loop that reads on past them (with order constraints no dominated set
+// stops the w loop: it can read thousands) has the rest sorted in place,
+// and reads it there: no second copy of the D sets
 // (its fresh pages and the copy were 2-5 % of that CLI solve under perf).
 // The rest is sorted by radix (base/radix_sort.hpp; std::sort of those
 // 81 440 was 7 % of the solve; the radix sort takes about 2 ms where it
@@ -223,24 +223,31 @@ void search_order(const ClosureModel& closure, const PairLp& lp, GlobalScope sco
                   std::optional<GlobalOptimum>& best, GlobalStats& stats) {
   if (lp.length_cap() <= incumbent) return;
   BoundOrder ccw(lp, closure.set_count(), true, incumbent), cw(lp, closure.set_count(), false, incumbent);
+  // The closed form bounds the pair's optimum (it is the optimum without
+  // order constraints); only a pair whose bound beats the incumbent by more
+  // than `tie` (kPairTieUlps with order constraints, else nothing) is
+  // solved, and the incumbent rises only to a length that a box attains.
+  // The closed form is the least of terms that include both sets' bounds
+  // (PairLp::closed_form), so a set whose bound does not beat the incumbent
+  // by more than `tie` solves no pair, nor does any set after it: the loops
+  // stop there (with order constraints, where no dominated set ends the w
+  // loop, star-mu0.02 at N = 64 read 71 307 sets for one v within 4 ulps
+  // of the incumbent, none of whose pairs could be solved).
+  const auto tie = [&] {
+    return lp.has_order_constraints() ? kPairTieUlps * std::numeric_limits<double>::epsilon() / 2 * incumbent : 0.0;
+  };
   for (std::size_t i = 0;; ++i) {
     const std::optional<Candidate> v = ccw.at(i);
-    if (!v || v->bound <= incumbent) break;
+    if (!v || v->bound <= incumbent + tie()) break;
     for (std::size_t j = 0;; ++j) {
       const std::optional<Candidate> w = cw.at(j);
-      if (!w || w->bound <= incumbent) break;
+      if (!w || w->bound <= incumbent + tie() || v->bound <= incumbent + tie()) break;
       if (w->set == v->set) continue;
       if (scope == GlobalScope::single_subspace &&
           !members_within_one_subspace(closure.model(), closure.members(v->set), closure.members(w->set)))
         continue;
       ++stats.pairs_solved;
-      // The closed form bounds the pair's optimum (it is the optimum
-      // without order constraints); only a pair whose bound beats the
-      // incumbent (by more than kPairTieUlps with order constraints) is
-      // solved, and the incumbent rises only to a length that a box attains.
-      const double tie =
-          lp.has_order_constraints() ? kPairTieUlps * std::numeric_limits<double>::epsilon() / 2 * incumbent : 0.0;
-      if (lp.closed_form(v->set, w->set) > incumbent + tie) {
+      if (lp.closed_form(v->set, w->set) > incumbent + tie()) {
         std::optional<PairBox> box = lp.solve(v->set, w->set);
         // Without a box, the pair ran the simplex exactly when it has order constraints.
         stats.simplex_solves += box ? box->by_simplex : lp.has_order_constraints();
