@@ -102,14 +102,19 @@ class CornerTorques {
     std::vector<std::size_t> next(first_.begin(), first_.end() - 1);
     for (std::size_t k = 0; k < live_.size(); ++k)
       for (std::size_t slot = 0; slot < 3; ++slot)
-        if (rows[live_[k].index].coef[slot] != 0) using_[next[rows[live_[k].index].finger[slot]]++] = k;
+        if (rows[live_[k].index].coef[slot] != 0)
+          using_[next[rows[live_[k].index].finger[slot]]++] = static_cast<std::uint32_t>(k);
   }
 
+  // In LargeArrays: on the star family's high corner most of the 81 440
+  // sets count, and ordinary pages for these arrays doubled a CLI solve's
+  // page faults (553 -> 1 346 at N = 64).
   const ClosureModel& closure_;
   int need_;
-  std::vector<Live> live_;        // the sets that counted at the first corner, by increasing index
-  std::size_t alive_ = 0;         // of them, those that count now
-  std::vector<std::size_t> first_, using_;
+  LargeArray<Live> live_;              // the sets that counted at the first corner, by increasing index
+  std::size_t alive_ = 0;              // of them, those that count now
+  std::vector<std::size_t> first_;     // by finger, where its entries of using_ start
+  LargeArray<std::uint32_t> using_;    // indices into live_
 };
 
 }  // namespace
