@@ -330,7 +330,7 @@ void check_flat_sets(const Problem& p) {
     CHECK(std::vector<std::size_t>(m.begin(), m.end()) == expected[k]);
     CHECK(dense[k].members == expected[k]);
     std::vector<Vec2> forces;
-    for (std::size_t m : expected[k]) forces.push_back(model.primitives[m].force);
+    for (std::size_t member : expected[k]) forces.push_back(model.primitives[member].force);
     CHECK(dense[k].weights == dependence_weights(forces));  // the pair tables' weights, weights_of's bits
     CHECK(closure.torques()[k].constant == dense[k].torque.constant);
     CHECK(closure.cone_torques()[k].constant == dense[k].cone_torque.constant);

@@ -582,7 +582,7 @@ TEST_CASE("growing the regions gives what fresh passes over every set give, to t
   // them as ends move; the reference reads every set again for every end.
   Rng rng(1415);
   int grown = 0;
-  for (int k = 0; k < cases(150); ++k) {
+  for (int k = 0; k < sample_cases(150); ++k) {
     const Problem p = method_sweep_problem(rng, k);
     std::vector<Interval> allowed;
     for (std::size_t i = 0; i < p.fingers.size() && p.allowed(i); ++i) allowed.push_back(*p.allowed(i));
@@ -603,7 +603,7 @@ TEST_CASE("growing the regions gives what fresh passes over every set give, to t
       grown += fast[i].lo != optimum->best.box[i].lo || fast[i].hi != optimum->best.box[i].hi;
   }
   WARN(grown << " regions grown");
-  CHECK(grown > cases(150));
+  CHECK(grown > sample_cases(150));  // about two regions grown a problem
 }
 
 TEST_CASE("a clockwise polygon gets the same optimum as its counter-clockwise twin") {
