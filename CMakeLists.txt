@@ -244,6 +244,25 @@ fcregions_target_settings(fcregions_cli)
 target_link_libraries(fcregions_cli PRIVATE fcregions_cli_parse fcregions_report fcregions_library_stores fcregions::fcregions
                                             fcregions_internal CLI11::CLI11 SQLite::SQLite3)
 
+# Under the sanitizers, the modules whose time is Eigen's fixed-size
+# arithmetic (3-vectors and small matrices in tight loops) keep
+# AddressSanitizer and UndefinedBehaviorSanitizer's arithmetic checks
+# (signed overflow, shifts, division, float casts, bounds of arrays) but
+# not the five checks on pointers and objects: pointer-overflow,
+# object-size, alignment, null and vptr. Those turned every inlined Eigen
+# accessor into an out-of-line call (39 Eigen functions left out of line in
+# quality.cpp at -O1, none without them), which made the threshold tests
+# 2.5 times slower (test_quality_regions alone 50.8 s against 21.4 s with
+# geometry, closure and quality so built; the whole sanitizer stage, these
+# modules so built, 130 s against 158 s); what they
+# would catch here, AddressSanitizer catches too (an access out of bounds,
+# a null dereference as a SEGV with its stack), and these modules have no
+# virtual calls.
+if(FCREGIONS_SANITIZE)
+  foreach(module geometry closure quality subspaces global heuristic optimize lp pipeline tradeoff solvers)
+    target_compile_options(fcregions_${module} PRIVATE -fno-sanitize=pointer-overflow,object-size,alignment,null,vptr)
+  endforeach()
+endif()
 if(FCREGIONS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
