@@ -78,7 +78,7 @@ fcregions_module(closure
   DEPENDS constraints solvers)
 fcregions_module(quality
   SOURCES quality/quality.cpp quality/quality_frame.cpp quality/quality_bound.cpp
-  HEADERS quality/quality.hpp quality/quality_frame.hpp quality/quality_bound.hpp
+  HEADERS quality/quality.hpp quality/quality_frame.hpp quality/quality_bound.hpp quality/boundary_search.hpp
   DEPENDS closure)
 # Regions on faces: the edge problems of a problem on faces and the
 # certificate of every combination of pieces.

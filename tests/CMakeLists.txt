@@ -73,6 +73,7 @@ add_executable(fcregions_tests
   test_faces.cpp
   test_face_certificate.cpp
   test_exact_stage.cpp
+  test_boundary_search.cpp
   test_report.cpp
   test_compare.cpp
   test_certificate_margins.cpp

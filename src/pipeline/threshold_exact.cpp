@@ -9,6 +9,7 @@
 #include "geometry/kinematics.hpp"
 #include "methods/method.hpp"
 #include "pipeline/threshold_refine.hpp"
+#include "quality/boundary_search.hpp"
 
 namespace fcregions {
 namespace {
@@ -23,20 +24,6 @@ constexpr int kReduceSteps = 20;
 // The first node whose box is polished (polish_due): the searches that
 // close within a few nodes (most) pay for none.
 constexpr std::size_t kPolishFrom = 16;
-
-// The last point of [lo, hi] where `keeps` holds, for a predicate true up
-// to some point and false beyond, given keeps(lo); `sure_side`: the first
-// point where it failed (hi when it never did), which no true point passes.
-template <class Keeps>
-double last_keeping(Keeps keeps, double lo, double hi, int steps, bool sure_side) {
-  if (keeps(hi)) return hi;
-  for (int step = 0; step < steps; ++step) {
-    const double mid = lo + (hi - lo) / 2;
-    if (!(mid > lo && mid < hi)) break;
-    (keeps(mid) ? lo : hi) = mid;
-  }
-  return sure_side ? hi : lo;
-}
 
 struct Node {
   double ub;
@@ -121,8 +108,12 @@ class Exact {
       for (std::size_t i = 0; i < n_; ++i) a[i] += s * (node.q[i] - node.p[i]);
       return a;
     };
+    std::vector<double> along(n_);
+    for (std::size_t i = 0; i < n_; ++i) along[i] = node.q[i] - node.p[i];
+    // c_up rises along P -> Q.
     const std::vector<double> a =
-        at(1 - last_keeping([&](double d) { return frame_.up_keeps(at(1 - d)); }, 0.0, 1.0, kBoundSteps, false));
+        at(rising_boundary([&](double s) { return frame_.up_probe(node.p, along, s); }, 0.0, 1.0, kBoundSteps)
+               .second);
     std::optional<std::vector<Interval>> own = consider_point(a, out);
     std::vector<double> raised = a;
     for (std::size_t i = 0; i < n_; ++i) {
@@ -162,6 +153,12 @@ class Exact {
   std::optional<std::vector<Interval>> consider_point(const std::vector<double>& a, ExactThreshold& out) const {
     double cap = kInf;
     for (std::size_t i = 0; i < n_; ++i) cap = std::min(cap, frame_.hi(i) - a[i]);
+    // Fingers on one edge keep their order min_gap apart: a linear limit,
+    // met exactly here rather than by the bisection.
+    for (std::size_t i = 0; i < n_; ++i)
+      for (std::size_t j = i + 1; j < n_; ++j)
+        if (problem_.fingers[i].edge == problem_.fingers[j].edge)
+          cap = std::min(cap, std::abs(a[j] - a[i]) - problem_.min_gap);
     if (!(cap > 0)) return std::nullopt;
     auto box = [&](double z) {
       std::vector<double> b = a;
@@ -169,7 +166,15 @@ class Exact {
       return frame_.box(a, b);
     };
     if (!search_.keeps(box(0))) return std::nullopt;
-    const double z = last_keeping([&](double s) { return search_.keeps(box(s)); }, 0.0, cap, kBoundSteps, false);
+    // c_up(a) keeps q (box(0)); c_down(a + z) falls with z.
+    const std::vector<double> ones(n_, 1.0);
+    const double z = falling_boundary(
+                         [&](double s) {
+                           if (!search_.within_constraints(box(s))) return Probe{false, s};
+                           return frame_.down_probe(a, ones, s);
+                         },
+                         0.0, cap, kBoundSteps)
+                         .second;
     const std::vector<Interval> found = box(z);
     if (!search_.keeps(found)) return std::nullopt;
     if (z > out.lower) {
@@ -191,22 +196,24 @@ class Exact {
     auto empty = [&] { return Node{0.0, p, q, std::vector<bool>(n_, false)}; };
     if (!reducible(p, q) || !frame_.up_keeps(q)) return empty();
     for (std::size_t i = 0; i < n_ && reducible(p, q); ++i) {
-      std::vector<double> x = q;
-      // up(x) >= q_ from x_i = q_i down to some point: the last keeping
-      // point, going down, is where A_i must start.
-      const double width = q[i] - p[i];
-      p[i] = q[i] - last_keeping([&](double d) { x[i] = q[i] - d; return frame_.up_keeps(x); }, 0.0, width,
-                                 kReduceSteps, true);
+      // up(Q with A_i) >= q_ from A_i = q_i down to some point: A_i starts there.
+      std::vector<double> base = q, along(n_, 0.0);
+      base[i] = 0;
+      along[i] = 1;
+      p[i] = rising_boundary([&](double t) { return frame_.up_probe(base, along, t); }, p[i], q[i], kReduceSteps)
+                 .first;
     }
     std::vector<double> shifted = p;
     for (double& v : shifted) v += lower;
     if (!reducible(p, q) || !frame_.down_keeps(shifted)) return empty();
     for (std::size_t i = 0; i < n_ && reducible(p, q); ++i) {
-      std::vector<double> x = p;
-      for (double& v : x) v += lower;
-      const double base = p[i];
-      q[i] = base + last_keeping([&](double d) { x[i] = base + d + lower; return frame_.down_keeps(x); }, 0.0,
-                                 q[i] - base, kReduceSteps, true);
+      // down(P with A_i, + lower) >= q_ from A_i = p_i up to some point: A_i ends there.
+      std::vector<double> base = p, along(n_, 0.0);
+      for (double& v : base) v += lower;
+      base[i] = lower;
+      along[i] = 1;
+      q[i] = falling_boundary([&](double t) { return frame_.down_probe(base, along, t); }, p[i], q[i], kReduceSteps)
+                 .first;
     }
     if (!reducible(p, q)) return empty();
     return bound(std::move(p), std::move(q));
@@ -300,24 +307,21 @@ class Exact {
       for (double& v : b) v += z;
       return b;
     };
-    auto ok = [&](double z) { return frame_.down_keeps(shifted(z)) && core_keeps(node.p, node.q, z); };
-    if (!(c >= 0) || !ok(0)) return node;
-    double lo = 0, hi = c;
-    if (ok(hi)) {
-      lo = hi;
-    } else {
-      for (int step = 0; step < kBoundSteps && hi - lo > 0; ++step) {
-        const double mid = lo + (hi - lo) / 2;
-        if (!(mid > lo && mid < hi)) break;
-        (ok(mid) ? lo : hi) = mid;
-      }
+    const std::vector<double> ones(n_, 1.0);
+    auto probe = [&](double z) {
+      const Probe down = frame_.down_probe(node.p, ones, z);
+      return down.holds ? Probe{core_keeps(node.p, node.q, z), z} : down;
+    };
+    if (!(c >= 0) || !probe(0).holds) return node;
+    const auto [fails, holds] = falling_boundary(probe, 0.0, c, kBoundSteps);
+    if (holds < c) {
       for (std::size_t i = 0; i < n_; ++i) node.deciding[i] = false;  // the cap does not decide
-      if (!core_keeps(node.p, node.q, hi))
+      if (!core_keeps(node.p, node.q, fails))
         for (const DistanceLimit& d : problem_.distances) node.deciding[d.i] = node.deciding[d.j] = true;
     }
-    node.ub = hi;  // the side that fails (or the cap): no box of the node is longer
+    node.ub = holds < c ? fails : c;  // the side that fails (or the cap): no box of the node is longer
     mark_facet(node.q, up, node.deciding);
-    mark_facet(shifted(lo), frame_.down(shifted(lo)), node.deciding);
+    mark_facet(shifted(holds), frame_.down(shifted(holds)), node.deciding);
     return node;
   }
 

@@ -9,12 +9,16 @@
 #include "constraints/constraints.hpp"
 #include "methods/method.hpp"
 #include "pipeline/hand_limits.hpp"
+#include "quality/boundary_search.hpp"
 #include "solvers/nlopt_program.hpp"
 
 namespace fcregions {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Halvings for length_at: 2^-64 of the cap is below the rounding of any
+// length in it, so its bisections end at adjacent doubles.
+constexpr int kLengthSteps = 64;
 
 using Objective = std::function<double(const std::vector<double>&)>;
 
@@ -40,8 +44,11 @@ bool ThresholdSearch::keeps(const std::vector<Interval>& box) const {
   // Annulus pieces and distance limits without the checker's slack: a box
   // grown onto a limit stays within it, and below the bounds proven on
   // the limits themselves.
-  return !constraint_violation(*problem_, box) && (!kinematic_ || within_hand_limits(box)) &&
-         frame_->keeps(frame_->low(box), frame_->high(box));
+  return within_constraints(box) && frame_->keeps(frame_->low(box), frame_->high(box));
+}
+
+bool ThresholdSearch::within_constraints(const std::vector<Interval>& box) const {
+  return !constraint_violation(*problem_, box) && (!kinematic_ || within_hand_limits(box));
 }
 
 bool ThresholdSearch::within_hand_limits(const std::vector<Interval>& box) const {
@@ -60,20 +67,20 @@ double ThresholdSearch::length_at(const std::vector<double>& a, const EdgeOrder&
   for (const auto& [i, j] : order) cap = std::min(cap, a[j] - a[i] - problem_->min_gap);
   if (cap < 0) return cap;
   const double q = frame_->threshold();
-  auto b = [&](double z) {
-    std::vector<double> x = a;
-    for (double& v : x) v += z;
-    return x;
-  };
   const double at0 = frame_->down(a).value;
   if (at0 < q) return (at0 - q) * frame_->length_scale();
   // The box [a, a + z] grows with z: its quality and every constraint can
   // only break once (annulus pieces and distance limits included).
-  auto holds = [&](double z) {
-    return frame_->down_keeps(b(z)) && (!kinematic_ || !constraint_violation(*problem_, frame_->box(a, b(z))));
+  const std::vector<double> ones(a.size(), 1.0);
+  auto probe = [&](double z) {
+    if (kinematic_) {
+      std::vector<double> b = a;
+      for (double& v : b) v += z;
+      if (constraint_violation(*problem_, frame_->box(a, b))) return Probe{false, z};
+    }
+    return frame_->down_probe(a, ones, z);
   };
-  const double t = smallest_keeping([&](double s) { return holds(cap - s); }, 0.0, cap);
-  return cap - t;
+  return falling_boundary(probe, 0.0, cap, kLengthSteps).second;
 }
 
 std::vector<Interval> ThresholdSearch::improve(const std::vector<Interval>& box) const {

@@ -25,6 +25,8 @@ class ThresholdSearch {
 
   // Whether the box is within the constraints and keeps q.
   bool keeps(const std::vector<Interval>& box) const;
+  // The first half of keeps: whether the box is within the constraints.
+  bool within_constraints(const std::vector<Interval>& box) const;
 
   // The longest z for the low corner a: within the allowed intervals, the
   // order of the fingers sharing an edge (as in `order`, min_gap apart),

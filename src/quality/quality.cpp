@@ -343,13 +343,24 @@ Support min_support(const std::vector<Eigen::Vector3d>& all, Hemisphere hemisphe
 }
 
 bool planes_reach(const std::vector<Eigen::Vector3d>& all, Hemisphere hemisphere, double q, PlaneSource source) {
+  return !plane_below(all, hemisphere, q, source);
+}
+
+std::optional<Support> plane_below(const std::vector<Eigen::Vector3d>& all, Hemisphere hemisphere, double q,
+                                   PlaneSource source) {
   // min_support's value is the least of the equator and of every candidate
   // plane's offset, whatever the order they are met in; so no candidate
   // below q may support the wrenches. Planes at q or above need no support
   // test, and the first one found below q settles it.
-  return !scan_planes(
-      extreme_torques(all), hemisphere, [q] { return q; }, [](double, const Eigen::Vector3d&) { return true; },
+  std::optional<Support> below;
+  scan_planes(
+      extreme_torques(all), hemisphere, [q] { return q; },
+      [&](double d, const Eigen::Vector3d& v) {
+        below = Support{d, v};
+        return true;
+      },
       source, true);
+  return below;
 }
 
 GraspQuality grasp_quality(const GraspModel& model, double rho, const std::vector<double>& t) {

@@ -33,6 +33,7 @@
 // fingers, parallel edges, fingers sharing an edge) need no special case.
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "fcregions/problem.hpp"
@@ -103,6 +104,13 @@ Support min_support(const std::vector<Eigen::Vector3d>& wrenches, Hemisphere hem
 // predicate, far cheaper than the minimum itself.
 bool planes_reach(const std::vector<Eigen::Vector3d>& wrenches, Hemisphere hemisphere, double q,
                   PlaneSource source = PlaneSource::fastest);
+
+// The first candidate plane of planes_reach below q that supports the
+// wrenches (its offset and normal), none when planes_reach holds: a
+// direction of the hemisphere along which every wrench is within
+// tol::kHullPlane * max_j |w_j| of an offset below q.
+std::optional<Support> plane_below(const std::vector<Eigen::Vector3d>& wrenches, Hemisphere hemisphere, double q,
+                                   PlaneSource source = PlaneSource::fastest);
 
 // min of h over the equator u_tau = 0: the force-only support, cos(G / 2)
 // with G the widest angular gap between consecutive force directions (the

@@ -8,10 +8,12 @@
 // threshold methods (pipeline/threshold.hpp, quality_bound.hpp) stand on it.
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "closure/closure_model.hpp"
 #include "fcregions/problem.hpp"
+#include "quality/boundary_search.hpp"
 #include "quality/quality.hpp"
 
 namespace fcregions {
@@ -41,6 +43,20 @@ class QualityFrame {
   // Whether up(x).value >= q and down(x).value >= q (planes_reach).
   bool up_keeps(const std::vector<double>& x) const;
   bool down_keeps(const std::vector<double>& x) const;
+  // Probes for boundary_search.hpp along a path x(s) = base + s * dir of
+  // frame coordinates, dir >= 0, on which c_up rises and c_down falls:
+  // up_probe holds iff up_keeps(x(s)), down_probe iff down_keeps(x(s)).
+  // A miss's cut is the first s (up; the last s, down) at which some
+  // finger moving along dir reaches its threshold (up_thresholds,
+  // down_thresholds) for a direction along which every wrench at x(s) is
+  // below q: short of it every wrench stays below q along that direction.
+  // Its guess is the s at which the plane missed, moving with its three
+  // wrenches (or with a flat facet's, all moving alike), reaches q.
+  Probe up_probe(const std::vector<double>& base, const std::vector<double>& dir, double s) const;
+  Probe down_probe(const std::vector<double>& base, const std::vector<double>& dir, double s) const;
+  // How fast each primitive wrench's torque component moves per unit of
+  // its finger's frame coordinate (o kappa / rho > 0).
+  double torque_rate(std::size_t primitive) const;
   // The primitive wrenches at x (quality_wrenches).
   std::vector<Eigen::Vector3d> wrenches(const std::vector<double>& x) const;
   // Whether the box [a, b] (frame corners) has worst quality >= q.
@@ -64,6 +80,29 @@ class QualityFrame {
   std::vector<double> down_thresholds(const Eigen::Vector3d& u) const;
 
  private:
+  // Whether x keeps q on a hemisphere (as up_keeps, down_keeps) and when
+  // not, a direction along which every wrench at x is below q, when the
+  // plane found shows one (none for the equator, or a plane within
+  // rounding of q), with that plane's offset.
+  struct Miss {
+    bool keeps = false;
+    std::optional<Eigen::Vector3d> direction;
+    double offset = 0.0;
+  };
+  Miss miss(const std::vector<Eigen::Vector3d>& w, Hemisphere hemisphere) const;
+  // up_probe (hemisphere up) and down_probe.
+  Probe probe(const std::vector<double>& base, const std::vector<double>& dir, double s, Hemisphere hemisphere) const;
+  // How far along dir (raising the missed side's quality) the missed plane
+  // of the wrenches w reaches q: Newton on its own offset as its wrenches
+  // move, from the plane found and else from the nearest one
+  // (min_support); none when the plane holds other than three wrenches
+  // that move apart, or Newton does not settle.
+  std::optional<double> plane_reaches(const std::vector<Eigen::Vector3d>& w, const std::vector<double>& dir,
+                                      const Miss& miss, Hemisphere hemisphere) const;
+  // plane_reaches for the plane of normal u and offset d.
+  std::optional<double> plane_root(const std::vector<Eigen::Vector3d>& w, const std::vector<double>& dir,
+                                   const Eigen::Vector3d& u, double d) const;
+
   const ClosureModel* closure_;
   double rho_;
   double q_;
