@@ -16,8 +16,9 @@ namespace fcregions {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Halvings for length_at: 2^-64 of the cap is below the rounding of any
-// length in it, so its bisections end at adjacent doubles.
+// Halvings for length_at and grow: 2^-64 of the cap or the room is below
+// the rounding of any length in it, so their bisections end at adjacent
+// doubles.
 constexpr int kLengthSteps = 64;
 
 using Objective = std::function<double(const std::vector<double>&)>;
@@ -118,13 +119,23 @@ std::vector<Interval> ThresholdSearch::grow(std::vector<Interval> box) const {
     for (const bool low_end : {true, false}) {
       const double room = low_end ? box[i].lo - allowed.lo : allowed.hi - box[i].hi;
       if (!(room > 0)) continue;
-      auto moved = [&](double step) {
-        std::vector<Interval> b = box;
-        (low_end ? b[i].lo : b[i].hi) += low_end ? -step : step;
-        return b;
+      // In the frame the end is the low corner's coordinate moving down
+      // (c_up falls) or the high corner's moving up (c_down falls); the
+      // box is made from the frame point each probe judges.
+      const bool low_corner = low_end == (frame_->orientation() > 0);
+      const std::vector<double> a = frame_->low(box), b = frame_->high(box);
+      std::vector<double> along(box.size(), 0.0);
+      along[i] = low_corner ? -1.0 : 1.0;
+      auto moved = [&](double t) {
+        std::vector<double> x = low_corner ? a : b;
+        x[i] += t * along[i];
+        return low_corner ? frame_->box(x, b) : frame_->box(a, x);
       };
-      const double t = smallest_keeping([&](double s) { return keeps(moved(room - s)); }, 0.0, room);
-      box = moved(room - t);
+      auto probe = [&](double t) {
+        if (!within_constraints(moved(t))) return Probe{false, t};
+        return low_corner ? frame_->up_probe(a, along, t) : frame_->down_probe(b, along, t);
+      };
+      box = moved(falling_boundary(probe, 0.0, room, kLengthSteps).second);
     }
   }
   return box;

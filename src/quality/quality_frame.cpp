@@ -136,23 +136,26 @@ Probe QualityFrame::down_probe(const std::vector<double>& base, const std::vecto
 Probe QualityFrame::probe(const std::vector<double>& base, const std::vector<double>& dir, double s,
                           Hemisphere hemisphere) const {
   const bool up = hemisphere == Hemisphere::up;
+  // c_up rises along dir >= 0 and falls along dir <= 0; c_down the reverse.
+  const bool forward = std::any_of(dir.begin(), dir.end(), [](double d) { return d > 0; });
+  const bool rising = up == forward;
   std::vector<double> x = base, raise = dir;
-  for (std::size_t i = 0; i < x.size(); ++i) x[i] += s * dir[i], raise[i] = up ? dir[i] : -dir[i];
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] += s * dir[i], raise[i] = rising ? dir[i] : -dir[i];
   const std::vector<Eigen::Vector3d> w = wrenches(x);
   const Miss m = miss(w, hemisphere);
   if (m.keeps || !m.direction) return {m.keeps, s};
-  // Finger i reaches its threshold at base_i + s' dir_i = reach_i: on the
-  // up side every s' short of the least such s' misses along the
-  // direction, on the down side every s' beyond the greatest.
+  // Finger i reaches its threshold at base_i + s' dir_i = reach_i: where
+  // the path rises, every s' short of the least such s' misses along the
+  // direction; where it falls, every s' beyond the greatest.
   const std::vector<double> reach = up ? up_thresholds(*m.direction) : down_thresholds(*m.direction);
-  double cut = up ? kInf : -kInf;
+  double cut = rising ? kInf : -kInf;
   for (std::size_t i = 0; i < x.size(); ++i) {
-    if (!(dir[i] > 0)) continue;
+    if (dir[i] == 0) continue;
     const double at = (reach[i] - base[i]) / dir[i];
-    cut = up ? std::min(cut, at) : std::max(cut, at);
+    cut = rising ? std::min(cut, at) : std::max(cut, at);
   }
   const std::optional<double> step = plane_reaches(w, raise, m, hemisphere);
-  return {false, cut, step ? (up ? s + *step : s - *step) : kNaN};
+  return {false, cut, step ? (rising ? s + *step : s - *step) : kNaN};
 }
 
 std::optional<double> QualityFrame::plane_reaches(const std::vector<Eigen::Vector3d>& w,

@@ -32,6 +32,8 @@ class QualityFrame {
   double threshold() const { return q_; }
   double length_scale() const { return closure_->model().length_scale; }
   const ClosureModel& closure() const { return *closure_; }
+  // The polygon's orientation o: frame coordinates are o times arc lengths.
+  int orientation() const { return o_; }
   // Finger i's allowed interval in the frame.
   double lo(std::size_t i) const { return lo_[i]; }
   double hi(std::size_t i) const { return hi_[i]; }
@@ -44,10 +46,11 @@ class QualityFrame {
   bool up_keeps(const std::vector<double>& x) const;
   bool down_keeps(const std::vector<double>& x) const;
   // Probes for boundary_search.hpp along a path x(s) = base + s * dir of
-  // frame coordinates, dir >= 0, on which c_up rises and c_down falls:
-  // up_probe holds iff up_keeps(x(s)), down_probe iff down_keeps(x(s)).
-  // A miss's cut is the first s (up; the last s, down) at which some
-  // finger moving along dir reaches its threshold (up_thresholds,
+  // frame coordinates, every dir_i >= 0 (c_up rises along it and c_down
+  // falls) or every dir_i <= 0 (the reverse): up_probe holds iff
+  // up_keeps(x(s)), down_probe iff down_keeps(x(s)). A miss's cut is the
+  // first s (where the side rises; the last s where it falls) at which
+  // some moving finger reaches its threshold (up_thresholds,
   // down_thresholds) for a direction along which every wrench at x(s) is
   // below q: short of it every wrench stays below q along that direction.
   // Its guess is the s at which the plane missed, moving with its three
