@@ -36,6 +36,12 @@ struct Probe {
 template <class ProbeAt>
 std::pair<double, double> rising_boundary(ProbeAt probe, double lo, double hi, int steps) {
   const double resolution = std::ldexp(hi - lo, -steps);
+  // The point resolution / 2 from x towards y, or the next double when
+  // that is too close to tell from x.
+  auto near = [&](double x, double y) {
+    const double step = x < y ? x + resolution / 2 : x - resolution / 2;
+    return step != x ? step : std::nextafter(x, y);
+  };
   double next = lo;
   bool guessed = false, at_cut = false;  // whether `next` is a guess, a cut
   for (int probes = 0; probes < 2 * steps && hi - lo > resolution; ++probes) {
@@ -54,10 +60,10 @@ std::pair<double, double> rising_boundary(ProbeAt probe, double lo, double hi, i
     if (!p.holds && p.guess > next && p.guess >= lo && p.guess < hi) {
       next = p.guess;
       guessed = true;
-    } else if (p.holds && was_guess && hi - resolution / 2 > lo) {
-      next = hi - resolution / 2;  // just short of a guess that holds
-    } else if (!p.holds && was_guess && lo + resolution / 2 < hi) {
-      next = lo + resolution / 2;  // just past a guess that missed by its rounding
+    } else if (p.holds && was_guess && near(hi, lo) > lo) {
+      next = near(hi, lo);  // just short of a guess that holds
+    } else if (!p.holds && was_guess && near(lo, hi) < hi) {
+      next = near(lo, hi);  // just past a guess that missed by its rounding
     } else if (!p.holds && lo > next && (!was_cut || lo - next >= before / 4)) {
       next = lo;
       at_cut = true;
