@@ -141,7 +141,9 @@ LibraryData read_library_data(const std::string& library, const std::optional<st
                               std::size_t top) {
   Read read = read_lines(library, top);
   Meta meta = meta_of(library);
-  LibraryData data{library, object_of(library, meta, object_file), read.problem, read.method, read.min_quality};
+  // Every member named (-Wmissing-field-initializers); the rest are set below.
+  LibraryData data{library, object_of(library, meta, object_file), read.problem, read.method, read.min_quality,
+                   0, 0, {}, {}, {}, {}};
   data.meta = std::move(meta);
   data.lines = std::move(read.lines);
   data.warnings = std::move(read.warnings);
