@@ -578,8 +578,27 @@ std::vector<Interval> grown_by_fresh_passes(const Problem& p, const ClosureModel
 }  // namespace
 
 TEST_CASE("growing the regions gives what fresh passes over every set give, to the last bit") {
-  // grow_regions keeps only the sets that count at each corner and updates
-  // them as ends move; the reference reads every set again for every end.
+  // grow_regions reads, per end, only the sets that counted when last read,
+  // until one that does not use the finger; the reference reads every set
+  // again for every end. The bench instances: on the star family's high
+  // corner most sets count, on nearregular's a dozen.
+  for (const char* name : {"star-mu0.02-N16", "star-mu0.02-N32", "nearregular-mu0.01-N32", "alternate-mu0-N16"}) {
+    const Problem p = load_problem(test::source_dir() + "/problems/bench/" + name + ".json");
+    std::vector<Interval> allowed;
+    for (std::size_t i = 0; i < p.fingers.size(); ++i) allowed.push_back(*p.allowed(i));
+    const ClosureModel closure(build_grasp_model(p));
+    const std::optional<GlobalOptimum> optimum = global_optimum(p, closure, allowed);
+    REQUIRE(optimum);
+    const std::vector<Interval> fast = grow_regions(p, closure, optimum->best.box);
+    const std::vector<Interval> reference = grown_by_fresh_passes(p, closure, optimum->best.box);
+    INFO(name);
+    REQUIRE(fast.size() == reference.size());
+    for (std::size_t i = 0; i < fast.size(); ++i) {
+      CAPTURE(i);
+      CHECK(fast[i].lo == reference[i].lo);
+      CHECK(fast[i].hi == reference[i].hi);
+    }
+  }
   Rng rng(1415);
   int grown = 0;
   for (int k = 0; k < sample_cases(150); ++k) {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <utility>
 
 #include "model/dependent_sets.hpp"
 #include "base/large_array.hpp"
@@ -55,36 +56,44 @@ struct Candidate {
 // does not beat the incumbent (docs/theory.md section 8), usually after a
 // few sets: sorting all D of them (O(D log D), 87 360 at N = 64) was most
 // of global_optimum's time, and a heap of all D (make_heap, then a pop a
-// read) still a fifth of a solve at N = 64. So the kPopsBeforeSort best are
-// picked in one pass (select_best) and served from a heap of their own; a
-// loop that reads on past them (with order constraints no dominated set
-// stops the w loop: it can read thousands) has the rest sorted in place,
-// and reads it there: no second copy of the D sets
-// (its fresh pages and the copy were 2-5 % of that CLI solve under perf).
-// The rest is sorted by radix (base/radix_sort.hpp; std::sort of those
-// 81 440 was 7 % of the solve; the radix sort takes about 2 ms where it
-// took 3.5 ms): by set, then stably by bound, which is the order of `worse`
-// exactly. `worse` is a strict total order, so every correct selection and
-// sort of it gives one sequence: the pops', std::sort's and this one.
+// read) still a fifth of a solve at N = 64. So the kPopsBeforeSort best of
+// both orders are picked in one read of every set's row (`of`: a heap of
+// the best so far whose root, the worst kept, each better candidate
+// replaces; about one comparison a candidate) and served from a heap of
+// their own. The others are not kept: only a loop that reads on past the
+// best (with order constraints no dominated set stops the w loop: it can
+// read thousands) has them made, by a second read of the rows, and sorted
+// (writing every candidate of both orders, 2.8 MB at N = 64, was a tenth
+// of a solve there). The rest is sorted by radix (base/radix_sort.hpp;
+// std::sort of those 81 440 was 7 % of the solve; the radix sort takes
+// about 2 ms where it took 3.5 ms): by set, then stably by bound, which is
+// the order of `worse` exactly. `worse` is a strict total order, so every
+// correct selection and sort of it gives one sequence: the pops',
+// std::sort's and this one; and the rest, the candidates worse than the
+// worst kept, are exactly those not kept.
 class BoundOrder {
-  // The best served from a heap before the rest is sorted in one go: with
-  // chains (no dominated sets, section 8 step 3) the w loop can read
-  // thousands of sets, and a pop costs more than its share of a sort.
+  // The best served from a heap before the rest is made and sorted in one
+  // go: with chains (no dominated sets, section 8 step 3) the w loop can
+  // read thousands of sets, and a pop costs more than its share of a sort.
   static constexpr std::size_t kPopsBeforeSort = 256;
 
  public:
-  BoundOrder(const PairLp& lp, std::size_t count, bool ccw, double floor) : floor_(floor) {
-    rest_.reserve(count);
+  // Both orders of `lp`'s `count` sets (which must outlive them).
+  static std::pair<BoundOrder, BoundOrder> of(const PairLp& lp, std::size_t count, double floor) {
+    std::pair<BoundOrder, BoundOrder> out{BoundOrder(lp, count, true, floor), BoundOrder(lp, count, false, floor)};
     for (std::size_t k = 0; k < count; ++k) {
-      const double bound = ccw ? lp.ccw_bound(k) : lp.cw_bound(k);
-      if (bound > floor) rest_.push_back({k, bound});
+      double ccw, cw;
+      lp.bounds(k, ccw, cw);
+      out.first.offer({k, ccw});
+      out.second.offer({k, cw});
     }
-    select_best();
-    popped_.reserve(best_.size());
+    out.first.serve();
+    out.second.serve();
+    return out;
   }
 
   // The k-th best (from 0), nothing past the last: the best popped first,
-  // then, once sorted, the rest where it lies.
+  // then, once made and sorted, the rest.
   std::optional<Candidate> at(std::size_t k) {
     while (popped_.size() <= k && !best_.empty()) {
       std::pop_heap(best_.begin(), best_.end(), worse);
@@ -92,7 +101,8 @@ class BoundOrder {
       best_.pop_back();
     }
     if (k < popped_.size()) return popped_[k];
-    if (!rest_sorted_) {  // a long read: sort the rest at once
+    if (!rest_sorted_) {  // a long read: make the rest and sort it at once
+      make_rest();
       sort_rest(floor_);
       rest_sorted_ = true;
     }
@@ -101,33 +111,58 @@ class BoundOrder {
   }
 
  private:
-  // A strict total order: a lower bound, or an equal one and a later set.
-  static bool worse(const Candidate& a, const Candidate& b) {
-    return a.bound < b.bound || (a.bound == b.bound && a.set > b.set);
+  BoundOrder(const PairLp& lp, std::size_t count, bool ccw, double floor)
+      : lp_(&lp), count_(count), ccw_(ccw), floor_(floor) {
+    best_.reserve(kPopsBeforeSort);
   }
 
-  // Moves the kPopsBeforeSort best of rest_ into best_, a heap of `worse`,
-  // in one pass: a heap of the best so far whose root is the worst of them,
-  // which each better candidate replaces; about one comparison a candidate
-  // (make_heap of all D took several, in sift-downs across 1.4 MB). The
-  // others stay in rest_, compacted in place, in no particular order.
-  void select_best() {
-    const std::size_t keep = std::min(rest_.size(), kPopsBeforeSort);
-    best_.assign(rest_.begin(), rest_.begin() + static_cast<std::ptrdiff_t>(keep));
-    const auto better = [](const Candidate& a, const Candidate& b) { return worse(b, a); };
-    std::make_heap(best_.begin(), best_.end(), better);  // its root: the worst kept
-    std::size_t out = 0;
-    for (std::size_t k = keep; k < rest_.size(); ++k) {
-      Candidate c = rest_[k];
-      if (worse(best_.front(), c)) {
-        std::pop_heap(best_.begin(), best_.end(), better);
-        std::swap(c, best_.back());
-        std::push_heap(best_.begin(), best_.end(), better);
-      }
-      rest_[out++] = c;
+  // A strict total order: a lower bound, or an equal one and a later set.
+  // Function objects, which the heap algorithms inline (a function passed
+  // by name is called through its pointer).
+  struct Worse {
+    bool operator()(const Candidate& a, const Candidate& b) const {
+      return a.bound < b.bound || (a.bound == b.bound && a.set > b.set);
     }
-    rest_.resize(out);
+  };
+  struct Better {
+    bool operator()(const Candidate& a, const Candidate& b) const { return Worse{}(b, a); }
+  };
+  static constexpr Worse worse{};
+  static constexpr Better better{};
+
+  // One set, in index order: kept while fewer than kPopsBeforeSort are,
+  // then in place of the worst kept when better (best_ is then a heap of
+  // `better`, its root the worst kept).
+  void offer(const Candidate& c) {
+    if (!(c.bound > floor_)) return;
+    if (best_.size() < kPopsBeforeSort) {
+      best_.push_back(c);
+      if (best_.size() == kPopsBeforeSort) std::make_heap(best_.begin(), best_.end(), better);
+      return;
+    }
+    has_rest_ = true;
+    if (worse(best_.front(), c)) {
+      std::pop_heap(best_.begin(), best_.end(), better);
+      best_.back() = c;
+      std::push_heap(best_.begin(), best_.end(), better);
+    }
+  }
+
+  // After the last offer: best_ becomes a heap of `worse`, for popping.
+  void serve() {
+    if (has_rest_) worst_kept_ = best_.front();
     std::make_heap(best_.begin(), best_.end(), worse);
+  }
+
+  // The candidates not kept: those beating the floor and worse than the
+  // worst kept, in index order.
+  void make_rest() {
+    if (!has_rest_) return;
+    rest_.reserve(count_);
+    for (std::size_t k = 0; k < count_; ++k) {
+      const Candidate c{k, ccw_ ? lp_->ccw_bound(k) : lp_->cw_bound(k)};
+      if (c.bound > floor_ && worse(c, worst_kept_)) rest_.push_back(c);
+    }
   }
 
   // rest_ best first: by ascending set, then stably by descending bound,
@@ -141,7 +176,7 @@ class BoundOrder {
   // today) would allow -0 == +0 with different bits: it takes std::sort.
   void sort_rest(double floor) {
     if (!(floor >= 0)) {
-      std::sort(rest_.begin(), rest_.end(), [](const Candidate& a, const Candidate& b) { return worse(b, a); });
+      std::sort(rest_.begin(), rest_.end(), better);
       return;
     }
     LargeArray<Candidate> scratch;
@@ -153,11 +188,16 @@ class BoundOrder {
     });
   }
 
+  const PairLp* lp_;
+  std::size_t count_;
+  bool ccw_;
+  double floor_;                   // every candidate's bound beats it
   std::vector<Candidate> best_;    // a heap of the kPopsBeforeSort best not yet popped
-  LargeArray<Candidate> rest_;     // the others; once rest_sorted_, best first
   std::vector<Candidate> popped_;  // the best popped, best first
+  bool has_rest_ = false;          // more than kPopsBeforeSort beat the floor
+  Candidate worst_kept_{0, 0.0};   // then the worst of the best
+  LargeArray<Candidate> rest_;     // the others, once made: best first
   bool rest_sorted_ = false;
-  double floor_;  // every candidate's bound beats it
 };
 
 // One bounding set at a corner grasp: its forces, its torque there, and
@@ -222,7 +262,7 @@ namespace {
 void search_order(const ClosureModel& closure, const PairLp& lp, GlobalScope scope, double& incumbent,
                   std::optional<GlobalOptimum>& best, GlobalStats& stats) {
   if (lp.length_cap() <= incumbent) return;
-  BoundOrder ccw(lp, closure.set_count(), true, incumbent), cw(lp, closure.set_count(), false, incumbent);
+  auto [ccw, cw] = BoundOrder::of(lp, closure.set_count(), incumbent);
   // The closed form bounds the pair's optimum (it is the optimum without
   // order constraints); only a pair whose bound beats the incumbent by more
   // than `tie` (kPairTieUlps with order constraints, else nothing) is

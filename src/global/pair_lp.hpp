@@ -56,6 +56,8 @@ class PairLp {
   // each once, into its bound order, and stores them there.
   double ccw_bound(std::size_t v) const;
   double cw_bound(std::size_t w) const;
+  // Both bounds of set k at once.
+  void bounds(std::size_t k, double& ccw, double& cw) const;
   // Whether v and w use no common finger: then, without order constraints,
   // the optimum of the pair is min(ccw_bound(v), cw_bound(w)).
   bool disjoint(std::size_t v, std::size_t w) const;

@@ -66,6 +66,13 @@ template <class Range>
 int unit_exponent(const Range& coefficients) {
   double largest = 0;
   for (double c : coefficients) largest = std::max(largest, std::abs(c));
+  // std::frexp's exponent read from the bits where `largest` is normal
+  // (biased exponent 1 to 2046: largest = m 2^e with m in [0.5, 1) for
+  // e = biased - 1022); zero, subnormals and the rest take the call.
+  std::uint64_t bits;
+  std::memcpy(&bits, &largest, sizeof bits);
+  const int biased = static_cast<int>((bits >> 52) & 0x7ff);
+  if (biased >= 1 && biased <= 2046) return biased - 1022;
   int exponent = 0;
   std::frexp(largest, &exponent);
   return exponent;
@@ -119,38 +126,58 @@ AffineForm cone_torque(const GraspModel& model, const std::size_t* members, std:
   return form;
 }
 
-// The row with its zero coefficients' slots removed (unused slots hold
-// coefficient 0 and finger 0).
-TorqueRow drop_zero_slots(const TorqueRow& row) {
-  TorqueRow out;
-  out.constant = row.constant;
-  std::size_t slot = 0;
-  for (std::size_t k = 0; k < 3; ++k) {
-    if (row.coef[k] == 0) continue;
-    out.coef[slot] = row.coef[k];
-    out.finger[slot++] = row.finger[k];
+// A flat row being built, in named scalars: the compiler keeps them in
+// registers, and the row is written to its place once (a row built slot by
+// slot where it is stored, at indices known only at run time, had each
+// coefficient written and read back; one returned by value and copied,
+// 8- and 4-byte stores read back by 16-byte loads, which the store buffer
+// cannot forward: each about a third of the sets' time at N = 64, perf).
+struct RowSlots {
+  double constant = 0.0, c0 = 0.0, c1 = 0.0, c2 = 0.0;
+  std::uint32_t f0 = 0, f1 = 0, f2 = 0;
+
+  // Removes the zero coefficients' slots, keeping the others' order (unused
+  // slots hold coefficient 0 and finger 0).
+  void drop_zero_slots() {
+    if (c2 == 0) f2 = 0;
+    if (c1 == 0) c1 = c2, f1 = f2, c2 = 0.0, f2 = 0;
+    if (c0 == 0) c0 = c1, f0 = f1, c1 = c2, f1 = f2, c2 = 0.0, f2 = 0;
   }
-  return out;
-}
+
+  void write(TorqueRow& row) const {
+    row.constant = constant;
+    row.coef = {c0, c1, c2};
+    row.finger = {f0, f1, f2};
+  }
+};
 
 // The flat row of sum_k term[k] t[finger of member k] + constant, each
 // finger's terms summed in the members' order from 0, as the dense form
 // sums them; the members are increasing, so one finger's are consecutive.
 // A coefficient that sums to 0 gets no slot (as ClosureModel's rows had).
-TorqueRow flat_row(const std::vector<Primitive>& prims, const std::size_t* members, std::size_t count,
-                   double constant, const double* term) {
-  TorqueRow row;
+// Inlined, so that the slots stay in registers (RowSlots).
+[[gnu::always_inline]] inline RowSlots flat_row(const std::vector<Primitive>& prims, const std::size_t* members, std::size_t count,
+                  double constant, const double* term) {
+  const auto finger = [&](std::size_t k) { return static_cast<std::uint32_t>(prims[members[k]].finger); };
+  RowSlots row;
   row.constant = constant;
-  std::size_t slots = 0;
-  for (std::size_t k = 0; k < count; ++k) {
-    const auto finger = static_cast<std::uint32_t>(prims[members[k]].finger);
-    if (slots == 0 || row.finger[slots - 1] != finger) {
-      row.finger[slots] = finger;
-      row.coef[slots++] = 0.0;
+  row.f0 = finger(0);
+  row.c0 = 0.0 + term[0];
+  std::size_t slots = 1;
+  for (std::size_t k = 1; k < count; ++k) {  // count <= 3: the slots by name
+    const std::uint32_t f = finger(k);
+    if (slots == 1 && f == row.f0) {
+      row.c0 += term[k];
+    } else if (slots == 1) {
+      row.f1 = f, row.c1 = 0.0 + term[k], slots = 2;
+    } else if (slots == 2 && f == row.f1) {
+      row.c1 += term[k];
+    } else {
+      row.f2 = f, row.c2 = 0.0 + term[k], slots = 3;
     }
-    row.coef[slots - 1] += term[k];
   }
-  return drop_zero_slots(row);
+  row.drop_zero_slots();
+  return row;
 }
 
 // A set's T_v and its cone form as flat rows, the same numbers as the flat
@@ -164,17 +191,20 @@ void set_rows(const GraspModel& model, const std::size_t* members, std::size_t c
     constant += weights[k] * prims[members[k]].tau0;
     term[k] = weights[k] * prims[members[k]].kappa;
   }
-  torque = flat_row(prims, members, count, constant, term);
+  flat_row(prims, members, count, constant, term).write(torque);
   constant = 0.0;
   for (std::size_t k = 0; k < count; ++k) {
     constant += w[k] * prims[members[k]].cone_tau0;
     term[k] = w[k] * model.orientation;
   }
-  cone = flat_row(prims, members, count, constant, term);
-  const PowerOfTwoScale scale(unit_exponent(cone.coef));
-  cone.constant = scale(cone.constant);
-  for (double& c : cone.coef) c = scale(c);
-  cone = drop_zero_slots(cone);
+  RowSlots c = flat_row(prims, members, count, constant, term);
+  const PowerOfTwoScale scale(unit_exponent(std::array<double, 3>{c.c0, c.c1, c.c2}));
+  c.constant = scale(c.constant);
+  c.c0 = scale(c.c0);
+  c.c1 = scale(c.c1);
+  c.c2 = scale(c.c2);
+  c.drop_zero_slots();
+  c.write(cone);
 }
 
 // Which side of each other force every force lies on: side(x, y) is the
@@ -330,10 +360,10 @@ DependentRows dependent_rows(const GraspModel& model) {
   rows.cone.reserve(expected);
   for_each_set(model, [&](const std::size_t* members, std::size_t count, const double* weights,
                           const double* cone_w) {
-    SetMembers m;
+    rows.members.emplace_back();
+    SetMembers& m = rows.members.back();  // in place (RowSlots says why)
     for (std::size_t k = 0; k < count; ++k) m.index[k] = static_cast<std::uint32_t>(members[k]);
     m.count = static_cast<std::uint32_t>(count);
-    rows.members.push_back(m);
     rows.torque.emplace_back();
     rows.cone.emplace_back();
     set_rows(model, members, count, weights, cone_w, rows.torque.back(), rows.cone.back());

@@ -29,92 +29,82 @@ double room(const Problem& problem, const std::vector<Interval>& box, std::size_
   return std::max(limit, 0.0);
 }
 
-// The torques at one corner of the box (the low corner for need = +1, the
-// high one for need = -1), times need, of the sets that count there (not
-// below the critical band), kept up to date as the ends move. Moving an end
-// outwards only lowers need * T of every set (docs/theory.md section 9),
-// and so does its rounding (each term c * t and each sum of them is
-// rounded monotonically): a set below the band never counts again, and is
-// never read after the first pass. At an optimum few sets count at a
-// corner (on nearregular-mu0.01 at N = 64, 13 of the 87 360 sets have a
-// ccw bound that reaches the optimum, which one counting there must).
-// A move of finger i's end changes only the sets that use finger i, which
-// are evaluated again on the new corner (the same numbers a fresh pass
-// gives).
+// The sets that count at one corner of the box (the low corner for
+// need = +1, the high one for need = -1): need * T not below the critical
+// band. Moving an end outwards only lowers need * T of every set
+// (docs/theory.md section 9), and so does its rounding (each term c * t
+// and each sum of them is rounded monotonically): a set below the band
+// never counts again, and is never read after it is found there. A set is
+// read at the corner as it is when asked (T_v reads only its own fingers'
+// ends, so that is the number a fresh pass gives), not kept up to date as
+// the ends move: finger i is unbounded as soon as one set that counts does
+// not use it, and the sets are asked in index order until one is found.
+// So a corner costs one pass over every set, then, per end, the sets that
+// count and use that finger ahead of the first that does not (on the star
+// family's high corner most of the 81 440 sets count at N = 64: updating
+// each on every move of its fingers was a third of a solve), and a whole
+// read only where every set that counts uses the finger (at an optimum
+// few sets count at a corner: on nearregular-mu0.01 at N = 64, 13 of the
+// 87 360 sets have a ccw bound that reaches the optimum, which one
+// counting there must).
 class CornerTorques {
  public:
   CornerTorques(const ClosureModel& closure, const std::vector<double>& corner, int need)
-      : closure_(closure), need_(need) {
-    const LargeArray<TorqueRow>& rows = closure.torques();
-    for (std::size_t k = 0; k < rows.size(); ++k) {
-      const double value = need * rows[k].at(corner);
-      if (counts(value)) live_.push_back({static_cast<std::uint32_t>(k), value});
-    }
-    alive_ = live_.size();
-    by_finger(closure.model().finger_count);
+      : rows_(closure.torques()), need_(need), band_(closure.tolerance()) {
+    for (std::size_t k = 0; k < rows_.size(); ++k)
+      if (counts(need * rows_[k].at(corner))) live_.push_back(static_cast<std::uint32_t>(k));
   }
 
-  // Largest move of finger i's coordinate keeping max_v T_v >= 0
-  // (need = +1) or min_w T_w <= 0 (need = -1). A set within the critical
-  // band counts as exactly 0 there: at an optimum the binding set sits at 0
-  // up to rounding, and a set that does not involve finger i (slope 0: no
-  // limit) must still let it move.
-  double room(std::size_t i) const {
+  // Largest move of finger i's coordinate from `corner` (the corner now)
+  // keeping max_v T_v >= 0 (need = +1) or min_w T_w <= 0 (need = -1). A
+  // set within the critical band counts as exactly 0 there: at an optimum
+  // the binding set sits at 0 up to rounding, and a set that does not
+  // involve finger i (slope 0: no limit) must still let it move.
+  double room(std::size_t i, const std::vector<double>& corner) {
     double best = 0;
-    std::size_t alive_using = 0;
-    for (std::size_t k = first_[i]; k < first_[i + 1]; ++k) {
-      const Live& set = live_[using_[k]];
-      if (!counts(set.value)) continue;
-      ++alive_using;
-      best = std::max(best, std::max(set.value, 0.0) / std::abs(closure_.torques()[set.index].coefficient(i)));
+    for (std::size_t k = first_; k < live_.size(); ++k) {
+      if (live_[k] == kDropped) continue;
+      const TorqueRow& row = rows_[live_[k]];
+      const double value = need_ * row.at(corner);
+      if (!counts(value)) {
+        drop(k);
+        continue;
+      }
+      const double slope = row.coefficient(i);
+      if (slope == 0) return kInf;
+      best = std::max(best, std::max(value, 0.0) / std::abs(slope));
     }
-    return alive_ > alive_using ? kInf : best;
-  }
-
-  // Finger i's coordinate of the corner has moved: `corner` is the new one.
-  void moved(std::size_t i, const std::vector<double>& corner) {
-    for (std::size_t k = first_[i]; k < first_[i + 1]; ++k) {
-      Live& set = live_[using_[k]];
-      alive_ -= counts(set.value);
-      set.value = need_ * closure_.torques()[set.index].at(corner);
-      alive_ += counts(set.value);
-    }
+    compact();  // a whole read: the dropped go
+    return best;
   }
 
  private:
-  struct Live {
-    std::uint32_t index;  // into closure.torques()
-    double value;         // need * T there
-  };
+  static constexpr std::uint32_t kDropped = std::numeric_limits<std::uint32_t>::max();
 
-  bool counts(double value) const { return !(value < -closure_.tolerance()); }
+  bool counts(double value) const { return !(value < -band_); }
 
-  // By finger, the live sets using it (a non-zero coefficient), flat:
-  // finger i's are using_[first_[i] .. first_[i + 1]), counted then filled.
-  void by_finger(std::size_t fingers) {
-    first_.assign(fingers + 1, 0);
-    const LargeArray<TorqueRow>& rows = closure_.torques();
-    for (const Live& set : live_)
-      for (std::size_t slot = 0; slot < 3; ++slot)
-        if (rows[set.index].coef[slot] != 0) ++first_[rows[set.index].finger[slot] + 1];
-    for (std::size_t i = 1; i < first_.size(); ++i) first_[i] += first_[i - 1];
-    using_.resize(first_.back());
-    std::vector<std::size_t> next(first_.begin(), first_.end() - 1);
-    for (std::size_t k = 0; k < live_.size(); ++k)
-      for (std::size_t slot = 0; slot < 3; ++slot)
-        if (rows[live_[k].index].coef[slot] != 0)
-          using_[next[rows[live_[k].index].finger[slot]]++] = static_cast<std::uint32_t>(k);
+  // Set live_[k] stopped counting: the read starts past it when it was the
+  // first; else it is marked, and skipped until the next whole read.
+  void drop(std::size_t k) {
+    live_[k] = kDropped;
+    while (first_ < live_.size() && live_[first_] == kDropped) ++first_;
   }
 
-  // In LargeArrays: on the star family's high corner most of the 81 440
-  // sets count, and ordinary pages for these arrays doubled a CLI solve's
-  // page faults (553 -> 1 346 at N = 64).
-  const ClosureModel& closure_;
+  void compact() {
+    live_.erase(std::remove(live_.begin() + static_cast<std::ptrdiff_t>(first_), live_.end(), kDropped),
+                live_.end());
+    live_.erase(live_.begin(), live_.begin() + static_cast<std::ptrdiff_t>(first_));
+    first_ = 0;
+  }
+
+  // In a LargeArray: on the star family's high corner most of the 81 440
+  // sets count, and ordinary pages doubled a CLI solve's page faults
+  // (553 -> 1 346 at N = 64).
+  const LargeArray<TorqueRow>& rows_;
   int need_;
-  LargeArray<Live> live_;              // the sets that counted at the first corner, by increasing index
-  std::size_t alive_ = 0;              // of them, those that count now
-  std::vector<std::size_t> first_;     // by finger, where its entries of using_ start
-  LargeArray<std::uint32_t> using_;    // indices into live_
+  double band_;                      // tol::kMargin * L
+  LargeArray<std::uint32_t> live_;   // the sets that counted when last read, by increasing index
+  std::size_t first_ = 0;            // live_ before it holds only dropped sets
 };
 
 }  // namespace
@@ -129,9 +119,10 @@ std::vector<Interval> grow_regions(const Problem& problem, const ClosureModel& c
     for (int need : {+1, -1}) {
       const int direction = need * -o;  // outwards from the box at that end
       CornerTorques& torques = need > 0 ? low : high;
-      const double step = std::min(room(problem, box, i, direction), torques.room(i));
+      const double step =
+          std::min(room(problem, box, i, direction),
+                   torques.room(i, need > 0 ? closure.low_corner(box) : closure.high_corner(box)));
       (direction < 0 ? box[i].lo : box[i].hi) += direction * step;
-      torques.moved(i, need > 0 ? closure.low_corner(box) : closure.high_corner(box));
     }
   }
   return box;
