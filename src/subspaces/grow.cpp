@@ -51,6 +51,7 @@ class CornerTorques {
  public:
   CornerTorques(const ClosureModel& closure, const std::vector<double>& corner, int need)
       : rows_(closure.torques()), need_(need), band_(closure.tolerance()) {
+    live_.reserve(rows_.size());  // address space only: the pages come as they are written
     for (std::size_t k = 0; k < rows_.size(); ++k)
       if (counts(need * rows_[k].at(corner))) live_.push_back(static_cast<std::uint32_t>(k));
   }
