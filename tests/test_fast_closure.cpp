@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 
 #include "fcregions/closure.hpp"
 #include "model/dependent_sets.hpp"
@@ -265,6 +266,40 @@ TEST_CASE("reversing the vertex order swaps the corners and changes no certifica
     if (here.margin && there.margin)
       CHECK_THAT(*there.margin, Catch::Matchers::WithinAbs(*here.margin, 1e-12 * fast.model().length_scale));
   }
+}
+
+TEST_CASE("a dependent triple's weights are the circumcentre's, none above one half") {
+  // docs/theory.md section 12, Lemma 4: unit forces put the origin at the
+  // circumcentre of their triangle, whose barycentric coordinates are
+  // proportional to (sin 2A, sin 2B, sin 2C), A, B, C the triangle's angles
+  // (computed here from its sides, independently of the cross products
+  // dependence_weights takes); an acute triangle gives each at most 1/2.
+  Rng rng(4412);
+  std::uniform_real_distribution<double> angle(-3.14159265358979323846, 3.14159265358979323846);
+  int dependent = 0;
+  double largest = 0;
+  for (int k = 0; k < cases(20000); ++k) {
+    const double a = angle(rng), b = angle(rng), c = angle(rng);
+    const std::vector<Vec2> f{{std::cos(a), std::sin(a)}, {std::cos(b), std::sin(b)}, {std::cos(c), std::sin(c)}};
+    const std::vector<double> w = dependence_weights(f);
+    if (w.empty()) continue;
+    ++dependent;
+    CAPTURE(a, b, c);
+    double sin2[3], sum = 0;
+    for (std::size_t j = 0; j < 3; ++j) {
+      const Vec2 p = f[(j + 1) % 3] - f[j], q = f[(j + 2) % 3] - f[j];
+      const double corner = std::atan2(std::abs(cross(p, q)), p.dot(q));  // the angle at f[j]
+      sin2[j] = std::sin(2 * corner);
+      sum += sin2[j];
+    }
+    for (std::size_t j = 0; j < 3; ++j) {
+      CHECK(w[j] == Approx(sin2[j] / sum).epsilon(0).margin(1e-9));
+      CHECK(w[j] <= 0.5 + 4 * std::numeric_limits<double>::epsilon());
+      largest = std::max(largest, w[j]);
+    }
+  }
+  CHECK(dependent > cases(20000) / 8);  // a quarter of random triples hold the origin
+  CHECK(largest > 0.49);                // and the bound is approached (a near-right triangle)
 }
 
 TEST_CASE("the weights of a nearly collinear dependent triple keep their relative accuracy") {
