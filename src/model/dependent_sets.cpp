@@ -156,8 +156,8 @@ struct RowSlots {
 // sums them; the members are increasing, so one finger's are consecutive.
 // A coefficient that sums to 0 gets no slot (as ClosureModel's rows had).
 // Inlined, so that the slots stay in registers (RowSlots).
-[[gnu::always_inline]] inline RowSlots flat_row(const std::vector<Primitive>& prims, const std::size_t* members, std::size_t count,
-                  double constant, const double* term) {
+[[gnu::always_inline]] inline RowSlots flat_row(const std::vector<Primitive>& prims, const std::size_t* members,
+                                                std::size_t count, double constant, const double* term) {
   const auto finger = [&](std::size_t k) { return static_cast<std::uint32_t>(prims[members[k]].finger); };
   RowSlots row;
   row.constant = constant;
