@@ -98,18 +98,28 @@ TorqueLpResult torque_lp(const GraspModel& model, const ForceFrame& frame, doubl
   glp_add_cols(lp.get(), 3 + n);
   for (int c = 1; c <= 2; ++c) glp_set_col_bnds(lp.get(), c, GLP_FR, 0, 0);
   glp_set_obj_coef(lp.get(), 3, 1.0);
+  // The simplex starts from the basis of the rows, every column at a bound
+  // or, when free, at 0: y = 0, m at its own lower bound, and t at the
+  // corner where the optimum lies. Every t_i enters its rows as
+  // sign * kappa t_i, and kappa has the polygon's orientation for every
+  // force (docs/theory.md section 3), so a larger t tightens every row when
+  // sign * orientation > 0: then the low corner, else the high one (started
+  // at the low corner, that LP moved every finger to its upper bound, a
+  // pivot each: 69 pivots at N = 64 against 3, most of the certificate's
+  // time). A lower bound on m at which that point satisfies every row makes
+  // the start feasible, so GLPK has no feasibility phase to end: with
+  // tolerances of kSolver that phase can stop a hair above them and call
+  // this always-feasible LP infeasible (a turned square at friction 5 did).
+  // From the high corner the bound holds at the low corner too, so the
+  // standard basis that simplex() retries from is feasible as well. The
+  // point is feasible, so the optimum is at least its m, and the bound
+  // cuts nothing off.
+  const bool start_high = sign * model.orientation < 0;
   for (int i = 0; i < n; ++i) {
     const double lo = box[i].lo / L, hi = box[i].hi / L;
     glp_set_col_bnds(lp.get(), 4 + i, lo < hi ? GLP_DB : GLP_FX, lo, std::max(lo, hi));
+    if (lo < hi && start_high) glp_set_col_stat(lp.get(), 4 + i, GLP_NU);
   }
-  // The simplex starts from the basis of the rows, every column at its lower
-  // bound or, when free, at 0: y = 0, t = the box's low corner, m at its own
-  // lower bound. A lower bound on m at which that point satisfies every row
-  // makes the start feasible, so GLPK has no feasibility phase to end: with
-  // tolerances of kSolver that phase can stop a hair above them and call
-  // this always-feasible LP infeasible (a turned square at friction 5 did).
-  // The point is feasible, so the optimum is at least its m, and the bound
-  // cuts nothing off.
   double m_floor = std::numeric_limits<double>::infinity();
   // The largest right-hand side less the torque term over the box, for the
   // bound on y below.
@@ -117,6 +127,7 @@ TorqueLpResult torque_lp(const GraspModel& model, const ForceFrame& frame, doubl
   for (const Primitive& p : model.primitives) {
     const Interval& t = box[p.finger];
     m_floor = std::min(m_floor, -sign * p.torque(t.lo) / L);
+    if (start_high) m_floor = std::min(m_floor, -sign * p.torque(t.hi) / L);
     top = std::max({top, -sign * p.torque(t.lo) / L, -sign * p.torque(t.hi) / L});
   }
   m_floor -= 1.0;
