@@ -43,7 +43,7 @@ include(cmake/Modules.cmake)
 # picture). DEPENDS names the modules directly below that a module uses.
 fcregions_module(base
   SOURCES base/error.cpp base/nearest_name.cpp base/replace_file.cpp
-  HEADERS base/tolerance.hpp base/number_text.hpp base/file_error.hpp base/nearest_name.hpp base/replace_file.hpp base/large_array.hpp base/radix_sort.hpp
+  HEADERS base/tolerance.hpp base/number_text.hpp base/file_error.hpp base/nearest_name.hpp base/replace_file.hpp base/large_array.hpp base/radix_sort.hpp base/lazy.hpp
   PUBLIC_HEADERS error.hpp)
 fcregions_module(geometry
   SOURCES geometry/geometry.cpp geometry/kinematics.cpp geometry/hull_surface.cpp
@@ -52,9 +52,9 @@ fcregions_module(geometry
   DEPENDS base)
 fcregions_module(model
   SOURCES model/problem.cpp model/problem_json.cpp model/field_checks.cpp model/known_fields.cpp model/wrench.cpp
-          model/dependent_sets.cpp model/result.cpp model/face.cpp
+          model/dependent_sets.cpp model/set_finder.cpp model/result.cpp model/face.cpp
           model/smooth_faces.cpp
-  HEADERS model/face.hpp model/smooth_faces.hpp model/problem_json.hpp model/field_checks.hpp model/known_fields.hpp model/wrench_vectors.hpp model/affine.hpp model/dependent_sets.hpp
+  HEADERS model/face.hpp model/smooth_faces.hpp model/problem_json.hpp model/field_checks.hpp model/known_fields.hpp model/wrench_vectors.hpp model/affine.hpp model/dependent_sets.hpp model/set_numbers.hpp model/side_table.hpp model/set_finder.hpp
   PUBLIC_HEADERS problem.hpp result.hpp
   DEPENDS geometry)
 fcregions_module(io
@@ -112,8 +112,8 @@ fcregions_module(lp
   HEADERS methods/lp.hpp
   DEPENDS method subspaces)
 fcregions_module(global
-  SOURCES global/global.cpp global/pair_lp.cpp
-  HEADERS global/global.hpp global/pair_lp.hpp
+  SOURCES global/global.cpp global/pair_lp.cpp global/bound_order.cpp
+  HEADERS global/global.hpp global/pair_lp.hpp global/bound_order.hpp global/set_table.hpp
   DEPENDS method subspaces)
 fcregions_module(pipeline
   SOURCES pipeline/solve.cpp pipeline/dispatch.cpp pipeline/dominance.cpp pipeline/size_limits.cpp

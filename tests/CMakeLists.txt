@@ -83,6 +83,8 @@ add_executable(fcregions_tests
   test_support_oracle.cpp
   test_hull_surface.cpp
   test_certificate_envelope.cpp
+  test_set_finder.cpp
+  test_global_on_demand.cpp
   test_constraint_results.cpp
   test_exact_frictionless.cpp
 )

@@ -3,11 +3,12 @@
 #include <algorithm>
 #include <Eigen/Geometry>
 #include <limits>
-#include <mutex>
 #include <optional>
 
 #include "model/dependent_sets.hpp"
+#include "model/set_finder.hpp"
 #include "model/wrench_vectors.hpp"
+#include "base/lazy.hpp"
 #include "base/tolerance.hpp"
 #include "geometry/hull_surface.hpp"
 
@@ -34,43 +35,25 @@ constexpr std::size_t kEnvelopeFromSets = 512;
 // took 8 us, a set about 1 ns.
 constexpr std::size_t kSetsPerWrench = 64;
 
-// The set whose members are key[0, count) (ascending), if it is one:
-// binary search in the lexicographic order of the sets' members
-// (dependent_sets.hpp: the pair {a, b} before the triples {a, b, c}).
-std::optional<std::size_t> find_set(const LargeArray<SetMembers>& members, const std::uint32_t* key,
-                                    std::size_t count) {
-  std::size_t lo = 0, hi = members.size();
-  while (lo < hi) {
-    const std::size_t mid = lo + (hi - lo) / 2;
-    if (std::lexicographical_compare(members[mid].begin(), members[mid].end(), key, key + count)) lo = mid + 1;
-    else hi = mid;
-  }
-  if (lo == members.size() || members[lo].count != count || !std::equal(key, key + count, members[lo].begin()))
-    return std::nullopt;
-  return lo;
-}
-
-// The set of the triangle above the origin: the triple itself, or, when
-// the origin lies on one of its sides (an antiparallel pair, which the
-// triple then is not minimal beside), the pair of that side with the
-// largest sign * T at t.
-std::optional<std::size_t> triangle_set(const LargeArray<SetMembers>& members, const LargeArray<TorqueRow>& rows,
-                                        const Triple& t, const std::vector<double>& at, double sign) {
-  const std::uint32_t key[3] = {static_cast<std::uint32_t>(t[0]), static_cast<std::uint32_t>(t[1]),
-                                static_cast<std::uint32_t>(t[2])};
-  if (const std::optional<std::size_t> triple = find_set(members, key, 3)) return triple;
-  std::optional<std::size_t> best;
-  for (std::size_t skip = 0; skip < 3; ++skip) {
-    std::uint32_t pair[2];
-    for (std::size_t k = 0, m = 0; k < 3; ++k)
-      if (k != skip) pair[m++] = key[k];
-    const std::optional<std::size_t> set = find_set(members, pair, 2);
-    if (set && (!best || sign * rows[*set].at(at.data()) > sign * rows[*best].at(at.data()))) best = set;
-  }
-  return best;
-}
+// The sets that reach a value are found on demand only while the pairs
+// that may hold them close at most P^3 / kReachingShare triples (P
+// primitives; each triple counted from up to three of its pairs), about a
+// quarter of the sets in general position (P^3 / 24; counting the sets
+// would cost O(P^2) of its own): a set found on demand costs about 100 ns
+// (its pairs' sines computed for it alone, a sort), one of the enumeration
+// of every set about 15 ns with its reads, so past that the enumeration is
+// cheaper.
+constexpr std::size_t kReachingShare = 4 * 24;
 
 }  // namespace
+
+struct ClosureModel::Made {
+  Lazy<std::vector<DependentSet>> dense;
+  Lazy<DependentRows> rows;
+  Lazy<SetFinder> finder;
+  Lazy<std::size_t> count;
+  Lazy<std::vector<std::size_t>> order;
+};
 
 std::optional<double> ClosureModel::envelope_bound(const std::vector<double>& t, double sign, double& value) const {
   std::vector<Eigen::Vector3d> w = wrenches(model_, t);
@@ -79,9 +62,10 @@ std::optional<double> ClosureModel::envelope_bound(const std::vector<double>& t,
     x.z() *= sign;
     size = std::max(size, std::abs(x.z()));
   }
-  const std::optional<Triple> above = surface_above_origin(w, true);
+  const std::vector<std::size_t>& order = made_->order.get([&] { return angular_order(w); });  // the forces' alone
+  const std::optional<Triple> above = surface_above_origin(w, order, true);
   if (!above) return std::nullopt;
-  const std::optional<std::size_t> set = triangle_set(members_, rows_, *above, t, sign);
+  const std::optional<SetRow> set = triangle_set(model_, *above, t, sign);
   if (!set) return std::nullopt;
   // Every dependent set's T at t is the height at the origin of the plane
   // through its lifted wrenches (f, sign * tau): below that of the
@@ -97,14 +81,13 @@ std::optional<double> ClosureModel::envelope_bound(const std::vector<double>& t,
   const double slack = kEnvelopeRounding * size;
   if (rise > slack) return std::nullopt;
   const double at_origin = n.dot(w[a]) / n.z();
-  value = sign * rows_[*set].at(t.data());
+  value = sign * set->torque.at(t.data());
   return std::max(value, at_origin) + rise + slack;
 }
 
-struct ClosureModel::DenseSets {
-  std::once_flag once;
-  std::vector<DependentSet> sets;
-};
+const SetFinder& ClosureModel::finder() const {
+  return made_->finder.get([this] { return SetFinder(model_); });
+}
 
 double TorqueRow::coefficient(std::size_t i) const {
   double c = 0;
@@ -115,21 +98,47 @@ double TorqueRow::coefficient(std::size_t i) const {
 
 ClosureModel::ClosureModel(const GraspModel& model)
     : model_(model),
-      dense_(std::make_shared<DenseSets>()),
+      made_(std::make_shared<Made>()),
       span_(forces_span_plane(model)),
-      tolerance_(tol::kMargin * model.length_scale) {
-  DependentRows rows = dependent_rows(model);
-  members_ = std::move(rows.members);
-  rows_ = std::move(rows.torque);
-  cone_rows_ = std::move(rows.cone);
+      tolerance_(tol::kMargin * model.length_scale) {}
+
+const DependentRows& ClosureModel::rows() const {
+  return made_->rows.get([this] {
+    // The finder's side table when it has one (made on demand first).
+    return made_->finder.made() ? dependent_rows(model_, made_->finder.made_value().sides()) : dependent_rows(model_);
+  });
 }
 
-std::size_t ClosureModel::set_count() const { return rows_.size(); }
-const SetMembers& ClosureModel::members(std::size_t k) const { return members_[k]; }
+bool ClosureModel::has_rows() const { return made_->rows.made(); }
+
+std::size_t ClosureModel::set_count() const {
+  if (made_->rows.made()) return made_->rows.made_value().members.size();
+  return made_->count.get([this] { return finder().count(); });
+}
+const SetMembers& ClosureModel::members(std::size_t k) const { return rows().members[k]; }
+const LargeArray<TorqueRow>& ClosureModel::torques() const { return rows().torque; }
+const LargeArray<TorqueRow>& ClosureModel::cone_torques() const { return rows().cone; }
+
+std::optional<DependentRows> ClosureModel::reaching(const std::vector<double>& t, double sign, double floor) const {
+  if (made_->rows.made()) return std::nullopt;
+  return finder().reaching(t, sign, floor, reaching_limit());
+}
+
+bool ClosureModel::selective(const std::vector<double>& t, double sign, double floor) const {
+  return !made_->rows.made() && finder().selective(t, sign, floor, reaching_limit());
+}
+
+std::size_t ClosureModel::reaching_limit() const {
+  const std::size_t p = model_.primitives.size();
+  return p * p * p / kReachingShare;
+}
+
+std::optional<SetRow> ClosureModel::top_set(const std::vector<double>& t, double sign) const {
+  return finder().top(t, sign);
+}
 
 const std::vector<DependentSet>& ClosureModel::sets() const {
-  std::call_once(dense_->once, [this] { dense_->sets = dependent_sets(model_); });
-  return dense_->sets;
+  return made_->dense.get([this] { return dependent_sets(model_); });
 }
 
 ClosureModel::ClosureModel(const ClosureModel&) = default;
@@ -140,19 +149,19 @@ ClosureModel::~ClosureModel() = default;
 
 double ClosureModel::best_ccw(const std::vector<double>& t) const {
   double best = -kInf;
-  for (const TorqueRow& r : rows_) best = std::max(best, r.at(t.data()));
+  for (const TorqueRow& r : torques()) best = std::max(best, r.at(t.data()));
   return best;
 }
 
 double ClosureModel::best_cw(const std::vector<double>& t) const {
   double best = kInf;
-  for (const TorqueRow& r : rows_) best = std::min(best, r.at(t.data()));
+  for (const TorqueRow& r : torques()) best = std::min(best, r.at(t.data()));
   return best;
 }
 
 double ClosureModel::margin(const std::vector<double>& t) const {
   double ccw = -kInf, cw = kInf;
-  for (const TorqueRow& r : rows_) {
+  for (const TorqueRow& r : torques()) {
     const double v = r.at(t.data());
     ccw = std::max(ccw, v);
     cw = std::min(cw, v);
@@ -172,12 +181,13 @@ Closure ClosureModel::test(const std::vector<double>& t) const {
   // settles soon never pays it, and no grasp pays more than twice what
   // the cheaper of the two would have cost (the rent-or-buy rule).
   const std::size_t switch_at = kSetsPerWrench * model_.primitives.size();
-  for (std::size_t k = 0; k < rows_.size(); ++k) {
-    const double v = rows_[k].at(x);
+  const LargeArray<TorqueRow>& rows = torques();
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const double v = rows[k].at(x);
     ccw = std::max(ccw, v);
     cw = std::min(cw, v);
     if (ccw > tolerance_ && cw < -tolerance_) return Closure::fc;  // nothing later can change it
-    if (k + 1 == switch_at && rows_.size() >= 2 * switch_at)
+    if (k + 1 == switch_at && rows.size() >= 2 * switch_at)
       if (const std::optional<Closure> c = test_by_envelope(t)) return *c;
   }
   return classify(std::min(ccw, -cw), tolerance_);

@@ -28,13 +28,20 @@
 namespace fcregions {
 
 // The minimal positively dependent sets and their torques T_v, stored flat
-// (internal types: src/dependent_sets.hpp).
+// (internal types: model/dependent_sets.hpp, model/set_finder.hpp).
 struct DependentSet;
+struct DependentRows;
 struct SetMembers;
+struct SetRow;
 struct TorqueRow;
+class SetFinder;
 
 // The grasp model with its minimal positively dependent sets and their
 // torques: everything the fast test and the two-corner certificate read.
+// Every set is made only when something reads them all (rows(), and what
+// reads rows: test, margin, the scan); the number of sets, the
+// certificate from the hull's surface and the sets that reach a value at
+// one grasp (reaching, top_set) are found without them (model/set_finder.hpp).
 class ClosureModel {
  public:
   explicit ClosureModel(const GraspModel& model);
@@ -85,23 +92,46 @@ class ClosureModel {
   double best_cw(const std::vector<double>& t) const;
 
   const GraspModel& model() const { return model_; }
-  // The number of sets, and set k's members (indices into model().primitives).
+  // The number of sets (counted, not made), and set k's members (indices
+  // into model().primitives).
   std::size_t set_count() const;
   const SetMembers& members(std::size_t k) const;
+  // Every set with sign * T_v(t) >= floor by its torque row, in the order of
+  // rows(), the rows the same to the bit, found on demand (set_finder.hpp);
+  // nothing when rows() has been made already, or the surface is not
+  // selective there (the candidates would number more than an eighth of
+  // the sets): then reading rows() is as cheap.
+  std::optional<DependentRows> reaching(const std::vector<double>& t, double sign, double floor) const;
+  // Whether reaching(t, sign, floor) would find them on demand (the count
+  // of candidates alone).
+  bool selective(const std::vector<double>& t, double sign, double floor) const;
+  // The set of the triangle of the hull's surface above (sign +1) or below
+  // (-1) the origin at t: the largest (smallest) T_v there, up to a wrap
+  // that rounding bent; nothing when the surface gives none.
+  std::optional<SetRow> top_set(const std::vector<double>& t, double sign) const;
+  // Every set, flat, made on the first call (thread-safe; copies share it).
+  const DependentRows& rows() const;
+  // Whether rows() has been made (something read every set).
+  bool has_rows() const;
   // The sets with their dense forms, in the same order (dependent_sets()):
   // built on the first call (2 N doubles a set), for the tests and
   // diagnostics; the library reads members() and the rows below.
   const std::vector<DependentSet>& sets() const;
-  const LargeArray<TorqueRow>& torques() const { return rows_; }  // rows_[k] is sets()[k].torque, flat
+  const LargeArray<TorqueRow>& torques() const;  // torques()[k] is sets()[k].torque, flat
   // The same from the cone edges (sets()[k].cone_torque): a positive
   // multiple of each row without the rounding of cos phi, for the pair LP.
-  const LargeArray<TorqueRow>& cone_torques() const { return cone_rows_; }
+  const LargeArray<TorqueRow>& cone_torques() const;
   Closure forces_span() const { return span_; }
   double tolerance() const { return tolerance_; }  // tol::kMargin * L
 
  private:
-  struct DenseSets;  // sets(), built once (thread-safe); copies share it
+  // What is made on first use, once (thread-safe; copies share it): the
+  // dense sets, every set's rows, the finder, the count of the sets, the
+  // primitives' angular order.
+  struct Made;
 
+  const SetFinder& finder() const;
+  std::size_t reaching_limit() const;
   // With sign +1: a bound on max_v T_v(t), and in `value` the T of one set
   // (so the best is in [value, bound]); with sign -1 the same of -min_w T_w(t).
   // Nothing when the surface cannot say.
@@ -110,9 +140,7 @@ class ClosureModel {
                     ClosureVerdict& v) const;
 
   GraspModel model_;
-  LargeArray<SetMembers> members_;
-  LargeArray<TorqueRow> rows_, cone_rows_;
-  std::shared_ptr<DenseSets> dense_;
+  std::shared_ptr<Made> made_;
   Closure span_;
   double tolerance_;
 };

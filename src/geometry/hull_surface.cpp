@@ -107,7 +107,12 @@ std::vector<Triple> hull_surface(const std::vector<Eigen::Vector3d>& wrenches, c
 }
 
 std::optional<Triple> surface_above_origin(const std::vector<Eigen::Vector3d>& wrenches, bool upper) {
-  const std::vector<std::size_t> polygon = polygon_of_forces(wrenches, angular_order(wrenches), upper);
+  return surface_above_origin(wrenches, angular_order(wrenches), upper);
+}
+
+std::optional<Triple> surface_above_origin(const std::vector<Eigen::Vector3d>& wrenches,
+                                           const std::vector<std::size_t>& order, bool upper) {
+  const std::vector<std::size_t> polygon = polygon_of_forces(wrenches, order, upper);
   const std::size_t n = polygon.size();
   if (n < 3) return std::nullopt;
   const double sign = upper ? 1.0 : -1.0;

@@ -48,5 +48,9 @@ std::vector<Triple> hull_surface(const std::vector<Eigen::Vector3d>& wrenches, c
 // Rounding can pick a triangle of a bent wrap: the caller tests its plane
 // (docs/theory.md section 12).
 std::optional<Triple> surface_above_origin(const std::vector<Eigen::Vector3d>& wrenches, bool upper);
+// The same from the wrenches' angular_order, which depends on their forces
+// alone: a caller asking at many grasps of one model computes it once.
+std::optional<Triple> surface_above_origin(const std::vector<Eigen::Vector3d>& wrenches,
+                                           const std::vector<std::size_t>& order, bool upper);
 
 }  // namespace fcregions

@@ -8,8 +8,8 @@
 #include <utility>
 
 #include "model/dependent_sets.hpp"
-#include "base/large_array.hpp"
-#include "base/radix_sort.hpp"
+#include "global/bound_order.hpp"
+#include "global/set_table.hpp"
 #include "subspaces/grow.hpp"
 #include "methods/polish.hpp"
 #include "fcregions/result.hpp"
@@ -46,177 +46,23 @@ std::vector<EdgeOrder> edge_orders(const Problem& problem, const std::vector<Int
   });
 }
 
-struct Candidate {
-  std::size_t set;
-  double bound;
-};
-
-// The sets whose bound beats `floor`, best first (equal bounds by index),
-// made on demand. The loops of search_order stop at the first bound that
-// does not beat the incumbent (docs/theory.md section 8), usually after a
-// few sets: sorting all D of them (O(D log D), 87 360 at N = 64) was most
-// of global_optimum's time, and a heap of all D (make_heap, then a pop a
-// read) still a fifth of a solve at N = 64. So the kPopsBeforeSort best of
-// both orders are picked in one read of every set's row (`of`: a heap of
-// the best so far whose root, the worst kept, each better candidate
-// replaces; about one comparison a candidate) and served from a heap of
-// their own. The others are not kept: only a loop that reads on past the
-// best (with order constraints no dominated set stops the w loop: it can
-// read thousands) has them made, by a second read of the rows, and sorted
-// (writing every candidate of both orders, 2.8 MB at N = 64, was a tenth
-// of a solve there). The rest is sorted by radix (base/radix_sort.hpp;
-// std::sort of those 81 440 was 7 % of the solve; the radix sort takes
-// about 2 ms where it took 3.5 ms): by set, then stably by bound, which is
-// the order of `worse` exactly. `worse` is a strict total order, so every
-// correct selection and sort of it gives one sequence: the pops',
-// std::sort's and this one; and the rest, the candidates worse than the
-// worst kept, are exactly those not kept.
-class BoundOrder {
-  // The best served from a heap before the rest is made and sorted in one
-  // go: with chains (no dominated sets, section 8 step 3) the w loop can
-  // read thousands of sets, and a pop costs more than its share of a sort.
-  static constexpr std::size_t kPopsBeforeSort = 256;
-
- public:
-  // Both orders of `lp`'s `count` sets (which must outlive them).
-  static std::pair<BoundOrder, BoundOrder> of(const PairLp& lp, std::size_t count, double floor) {
-    std::pair<BoundOrder, BoundOrder> out{BoundOrder(lp, count, true, floor), BoundOrder(lp, count, false, floor)};
-    for (std::size_t k = 0; k < count; ++k) {
-      double ccw, cw;
-      lp.bounds(k, ccw, cw);
-      out.first.offer({k, ccw});
-      out.second.offer({k, cw});
-    }
-    out.first.serve();
-    out.second.serve();
-    return out;
-  }
-
-  // The k-th best (from 0), nothing past the last: the best popped first,
-  // then, once made and sorted, the rest.
-  std::optional<Candidate> at(std::size_t k) {
-    while (popped_.size() <= k && !best_.empty()) {
-      std::pop_heap(best_.begin(), best_.end(), worse);
-      popped_.push_back(best_.back());
-      best_.pop_back();
-    }
-    if (k < popped_.size()) return popped_[k];
-    if (!rest_sorted_) {  // a long read: make the rest and sort it at once
-      make_rest();
-      sort_rest(floor_);
-      rest_sorted_ = true;
-    }
-    if (k - popped_.size() < rest_.size()) return rest_[k - popped_.size()];
-    return std::nullopt;
-  }
-
- private:
-  BoundOrder(const PairLp& lp, std::size_t count, bool ccw, double floor)
-      : lp_(&lp), count_(count), ccw_(ccw), floor_(floor) {
-    best_.reserve(kPopsBeforeSort);
-  }
-
-  // A strict total order: a lower bound, or an equal one and a later set.
-  // Function objects, which the heap algorithms inline (a function passed
-  // by name is called through its pointer).
-  struct Worse {
-    bool operator()(const Candidate& a, const Candidate& b) const {
-      return a.bound < b.bound || (a.bound == b.bound && a.set > b.set);
-    }
-  };
-  struct Better {
-    bool operator()(const Candidate& a, const Candidate& b) const { return Worse{}(b, a); }
-  };
-  static constexpr Worse worse{};
-  static constexpr Better better{};
-
-  // One set, in index order: kept while fewer than kPopsBeforeSort are,
-  // then in place of the worst kept when better (best_ is then a heap of
-  // `better`, its root the worst kept).
-  void offer(const Candidate& c) {
-    if (!(c.bound > floor_)) return;
-    if (best_.size() < kPopsBeforeSort) {
-      best_.push_back(c);
-      if (best_.size() == kPopsBeforeSort) std::make_heap(best_.begin(), best_.end(), better);
-      return;
-    }
-    has_rest_ = true;
-    if (worse(best_.front(), c)) {
-      std::pop_heap(best_.begin(), best_.end(), better);
-      best_.back() = c;
-      std::push_heap(best_.begin(), best_.end(), better);
-    }
-  }
-
-  // After the last offer: best_ becomes a heap of `worse`, for popping.
-  void serve() {
-    if (has_rest_) worst_kept_ = best_.front();
-    std::make_heap(best_.begin(), best_.end(), worse);
-  }
-
-  // The candidates not kept: those beating the floor and worse than the
-  // worst kept, in index order.
-  void make_rest() {
-    if (!has_rest_) return;
-    rest_.reserve(count_);
-    for (std::size_t k = 0; k < count_; ++k) {
-      const Candidate c{k, ccw_ ? lp_->ccw_bound(k) : lp_->cw_bound(k)};
-      if (c.bound > floor_ && worse(c, worst_kept_)) rest_.push_back(c);
-    }
-  }
-
-  // rest_ best first: by ascending set, then stably by descending bound,
-  // so that equal bounds keep ascending sets (ties are common: on the star
-  // family's symmetric hands runs of equal bounds made std::sort of each
-  // run cost more than the whole radix sort). Every bound here beats a
-  // floor >= 0 (the incumbent, from kRegion * L up), so it is positive (or
-  // +inf), never NaN nor -0, and on positive doubles the order of their bit
-  // patterns as unsigned integers is the order of the numbers: equal bounds
-  // have equal bits, and ~bits puts the larger first. A negative floor (none
-  // today) would allow -0 == +0 with different bits: it takes std::sort.
-  void sort_rest(double floor) {
-    if (!(floor >= 0)) {
-      std::sort(rest_.begin(), rest_.end(), better);
-      return;
-    }
-    LargeArray<Candidate> scratch;
-    radix_sort(rest_, scratch, [](const Candidate& c) { return static_cast<std::uint64_t>(c.set); });
-    radix_sort(rest_, scratch, [](const Candidate& c) {
-      std::uint64_t bits;
-      std::memcpy(&bits, &c.bound, sizeof bits);
-      return ~bits;
-    });
-  }
-
-  const PairLp* lp_;
-  std::size_t count_;
-  bool ccw_;
-  double floor_;                   // every candidate's bound beats it
-  std::vector<Candidate> best_;    // a heap of the kPopsBeforeSort best not yet popped
-  std::vector<Candidate> popped_;  // the best popped, best first
-  bool has_rest_ = false;          // more than kPopsBeforeSort beat the floor
-  Candidate worst_kept_{0, 0.0};   // then the worst of the best
-  LargeArray<Candidate> rest_;     // the others, once made: best first
-  bool rest_sorted_ = false;
-};
-
 // One bounding set at a corner grasp: its forces, its torque there, and
 // where its lines of action meet (exactly when the torque is 0): a point for
 // a triple (the two most transversal lines meet there), the common line
 // (through both contacts) for an antiparallel pair.
-BoundingSet bounding_set(const Problem& problem, const ClosureModel& closure, std::size_t set,
+BoundingSet bounding_set(const Problem& problem, const ClosureModel& closure, const SetRow& set,
                          const std::vector<double>& grasp, BoundingRole role) {
   BoundingSet out;
   out.role = role;
   std::vector<Vec2> contacts, directions;
-  for (std::size_t m : closure.members(set)) {
+  for (std::size_t m : set.members) {
     const Primitive& p = closure.model().primitives[m];
     out.forces.push_back(label(p));
     contacts.push_back(problem.polygon.edge(problem.fingers[p.finger].edge).point_at(grasp[p.finger]));
     directions.push_back(p.force);
   }
   out.grasp = grasp;
-  out.torque = closure.torques()[set].at(grasp);
+  out.torque = set.torque.at(grasp);
   if (contacts.size() == 2) {
     out.line = std::array<Vec2, 2>{contacts[0], contacts[1]};
     return out;
@@ -257,12 +103,33 @@ bool within_one_subspace(const GraspModel& model, const DependentSet& v, const D
 
 namespace {
 
-// The pairs of one order (its PairLp) whose box beats `incumbent`: the best
-// of them goes into `best`, and `incumbent` rises to its length.
-void search_order(const ClosureModel& closure, const PairLp& lp, GlobalScope scope, double& incumbent,
-                  std::optional<GlobalOptimum>& best, GlobalStats& stats) {
-  if (lp.length_cap() <= incumbent) return;
-  auto [ccw, cw] = BoundOrder::of(lp, closure.set_count(), incumbent);
+// The sets a search reads, and how: every set's rows read once into a
+// BoundOrder, or, from kOnDemandFromPrimitives primitive forces on (about
+// 10 000 sets in general position, P^3 / 24), only those with a bound the
+// loops reach, found band by band (OnDemandOrder) into a SetTable. Below
+// that, making every set costs no more than the surface's bands and the
+// sets made for them (nearregular-mu0.01 at N = 32, 10 910 sets: the same
+// time either way; at N = 16 the bands were 15 % slower).
+constexpr std::size_t kOnDemandFromPrimitives = 64;
+
+class SearchSets {
+ public:
+  explicit SearchSets(const ClosureModel& closure)
+      : on_demand_(closure.model().primitives.size() >= kOnDemandFromPrimitives &&
+                   closure.model().primitives.size() < kMaxKeyedPrimitive) {}
+
+  bool on_demand() const { return on_demand_; }
+  SetTable& table() { return table_; }
+
+ private:
+  bool on_demand_;
+  SetTable table_;
+};
+
+// The loops over v (ccw order) and w (cw order) of one order's pairs.
+template <class Order>
+void pair_loops(const GraspModel& model, const DependentRows& sets, const PairLp& lp, Order& ccw, Order& cw,
+                GlobalScope scope, double& incumbent, std::optional<GlobalOptimum>& best, GlobalStats& stats) {
   // The closed form bounds the pair's optimum (it is the optimum without
   // order constraints); only a pair whose bound beats the incumbent by more
   // than `tie` (kPairTieUlps with order constraints, else nothing) is
@@ -273,27 +140,28 @@ void search_order(const ClosureModel& closure, const PairLp& lp, GlobalScope sco
   // stop there (with order constraints, where no dominated set ends the w
   // loop, star-mu0.02 at N = 64 read 71 307 sets for one v within 4 ulps
   // of the incumbent, none of whose pairs could be solved).
-  const auto tie = [&] {
-    return lp.has_order_constraints() ? kPairTieUlps * std::numeric_limits<double>::epsilon() / 2 * incumbent : 0.0;
+  const auto stop = [&] {
+    return incumbent +
+           (lp.has_order_constraints() ? kPairTieUlps * std::numeric_limits<double>::epsilon() / 2 * incumbent : 0.0);
   };
   for (std::size_t i = 0;; ++i) {
-    const std::optional<Candidate> v = ccw.at(i);
-    if (!v || v->bound <= incumbent + tie()) break;
+    const std::optional<Candidate> v = ccw.at(i, stop());
+    if (!v || v->bound <= stop()) break;
     for (std::size_t j = 0;; ++j) {
-      const std::optional<Candidate> w = cw.at(j);
-      if (!w || w->bound <= incumbent + tie() || v->bound <= incumbent + tie()) break;
+      const std::optional<Candidate> w = cw.at(j, stop());
+      if (!w || w->bound <= stop() || v->bound <= stop()) break;
       if (w->set == v->set) continue;
       if (scope == GlobalScope::single_subspace &&
-          !members_within_one_subspace(closure.model(), closure.members(v->set), closure.members(w->set)))
+          !members_within_one_subspace(model, sets.members[v->set], sets.members[w->set]))
         continue;
       ++stats.pairs_solved;
-      if (lp.closed_form(v->set, w->set) > incumbent + tie()) {
+      if (lp.closed_form(v->set, w->set) > stop()) {
         std::optional<PairBox> box = lp.solve(v->set, w->set);
         // Without a box, the pair ran the simplex exactly when it has order constraints.
         stats.simplex_solves += box ? box->by_simplex : lp.has_order_constraints();
         if (box && box->length > incumbent) {
           incumbent = box->length;
-          best = GlobalOptimum{std::move(*box), v->set, w->set, {}};
+          best = GlobalOptimum{std::move(*box), set_row(sets, v->set), set_row(sets, w->set), {}};
         }
       }
       // Without order constraints and without a common finger, the pair's
@@ -301,6 +169,27 @@ void search_order(const ClosureModel& closure, const PairLp& lp, GlobalScope sco
       if (!lp.has_order_constraints() && lp.disjoint(v->set, w->set)) break;
     }
   }
+}
+
+// The pairs of one order of the shared-edge fingers whose box beats
+// `incumbent`: the best of them goes into `best`, and `incumbent` rises to
+// its length. On demand while both orders' first bands are found so.
+void search_order(const ClosureModel& closure, SearchSets& sets, const std::vector<Interval>& allowed,
+                  EdgeOrder order, double min_gap, GlobalScope scope, double& incumbent,
+                  std::optional<GlobalOptimum>& best, GlobalStats& stats) {
+  if (sets.on_demand()) {
+    const PairLp lp(closure, sets.table().rows(), allowed, order, min_gap);
+    if (lp.length_cap() <= incumbent) return;
+    OnDemandOrder ccw(closure, lp, sets.table(), true, incumbent), cw(closure, lp, sets.table(), false, incumbent);
+    if (ccw.start(incumbent) && cw.start(incumbent)) {
+      pair_loops(closure.model(), sets.table().rows(), lp, ccw, cw, scope, incumbent, best, stats);
+      return;
+    }
+  }
+  const PairLp lp(closure, closure.rows(), allowed, std::move(order), min_gap);
+  if (lp.length_cap() <= incumbent) return;
+  auto [ccw, cw] = BoundOrder::of(lp, closure.set_count(), incumbent);
+  pair_loops(closure.model(), closure.rows(), lp, ccw, cw, scope, incumbent, best, stats);
 }
 
 // Orders of the shared-edge fingers beyond which best_of_each_order gives
@@ -322,11 +211,12 @@ std::vector<std::vector<Interval>> best_of_each_order(const Problem& problem, co
   std::vector<std::vector<Interval>> out;
   if (orders.size() < 2 || orders.size() > kMaxOrderStarts) return out;
   GlobalStats stats;
+  SearchSets sets(closure);
   for (EdgeOrder& order : orders) {
     double incumbent = tol::kRegion * closure.model().length_scale;
     std::optional<GlobalOptimum> best;
-    search_order(closure, PairLp(closure, allowed, std::move(order), problem.min_gap), GlobalScope::whole_fc_space,
-                 incumbent, best, stats);
+    search_order(closure, sets, allowed, std::move(order), problem.min_gap, GlobalScope::whole_fc_space, incumbent,
+                 best, stats);
     if (best) out.push_back(std::move(best->best.box));
   }
   return out;
@@ -338,12 +228,13 @@ std::optional<GlobalOptimum> global_optimum(const Problem& problem, const Closur
                                             const std::vector<Interval>& allowed, GlobalScope scope) {
   std::optional<GlobalOptimum> best;
   GlobalStats stats;
-  stats.sets = closure.set_count();
   double incumbent = tol::kRegion * closure.model().length_scale;
+  SearchSets sets(closure);
   for (EdgeOrder& order : edge_orders(problem, allowed)) {
     ++stats.edge_orders;
-    search_order(closure, PairLp(closure, allowed, std::move(order), problem.min_gap), scope, incumbent, best, stats);
+    search_order(closure, sets, allowed, std::move(order), problem.min_gap, scope, incumbent, best, stats);
   }
+  stats.sets = closure.set_count();  // after the search: the rows' size if it made them, else counted
   if (best) best->stats = stats;
   return best;
 }

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "model/dependent_sets.hpp"
+#include "model/set_finder.hpp"
 #include "global/pair_lp.hpp"
 #include "methods/method.hpp"
 
@@ -46,8 +47,8 @@ struct GlobalStats {
 
 struct GlobalOptimum {
   PairBox best;                    // regions of equal length, before growing
-  std::size_t ccw_set = 0;         // v: T_v >= 0 at the low corner (index into ClosureModel::sets())
-  std::size_t cw_set = 0;          // w: T_w <= 0 at the high corner
+  SetRow ccw_set;                  // v: T_v >= 0 at the low corner
+  SetRow cw_set;                   // w: T_w <= 0 at the high corner
   GlobalStats stats;
 };
 

@@ -21,7 +21,12 @@ double largest_root(double num, double den) {
 }  // namespace
 
 PairLp::PairLp(const ClosureModel& closure, const std::vector<Interval>& allowed, EdgeOrder order, double min_gap)
+    : PairLp(closure, closure.rows(), allowed, std::move(order), min_gap) {}
+
+PairLp::PairLp(const ClosureModel& closure, const DependentRows& sets, const std::vector<Interval>& allowed,
+               EdgeOrder order, double min_gap)
     : closure_(&closure),
+      sets_(&sets),
       orientation_(closure.model().orientation),
       scale_(closure.model().length_scale),
       gap_(min_gap),
@@ -56,8 +61,9 @@ double PairLp::cw_bound(std::size_t w) const {
 // the bit), without making the row: global reads every set's bounds, and
 // a FrameRow returned by value and read back was a fifth of a solve at
 // N = 64 (perf).
-void PairLp::bounds(std::size_t k, double& ccw, double& cw) const {
-  const TorqueRow& row = closure_->cone_torques()[k];
+void PairLp::bounds(std::size_t k, double& ccw, double& cw) const { bounds(sets_->cone[k], ccw, cw); }
+
+void PairLp::bounds(const TorqueRow& row, double& ccw, double& cw) const {
   const double c0 = frame(row.coef[0]), c1 = frame(row.coef[1]), c2 = frame(row.coef[2]);
   double slope = 0.0;
   slope += c0;
@@ -70,7 +76,7 @@ void PairLp::bounds(std::size_t k, double& ccw, double& cw) const {
 }
 
 PairLp::FrameRow PairLp::frame_row(std::size_t k) const {
-  FrameRow f{closure_->cone_torques()[k], 0.0, 0.0};
+  FrameRow f{sets_->cone[k], 0.0, 0.0};
   for (double& c : f.row.coef) {
     c = frame(c);
     f.slope += c;
@@ -178,8 +184,8 @@ std::optional<PairBox> PairLp::solve(std::size_t v, std::size_t w) const {
   // the closed form's box outside a coupling constraint beyond the
   // certificate's tolerance, the simplex decides the pair.
   const double tol = closure_->tolerance();
-  if (box && (closure_->torques()[v].at(closure_->low_corner(box->box)) < -tol ||
-              closure_->torques()[w].at(closure_->high_corner(box->box)) > tol))
+  if (box && (sets_->torque[v].at(closure_->low_corner(box->box)) < -tol ||
+              sets_->torque[w].at(closure_->high_corner(box->box)) > tol))
     return solve_by_simplex(v, w);
   return box;
 }

@@ -45,8 +45,11 @@ struct PairBox {
 class PairLp {
  public:
   // `allowed[i]`: finger i's allowed interval. Set indices below refer to
-  // closure.sets() (and closure.torques()); `closure` must outlive this.
+  // `sets` (every set, closure.rows(), in the first form); `closure` and
+  // `sets` must outlive this, and `sets` may grow meanwhile.
   PairLp(const ClosureModel& closure, const std::vector<Interval>& allowed, EdgeOrder order, double min_gap);
+  PairLp(const ClosureModel& closure, const DependentRows& sets, const std::vector<Interval>& allowed, EdgeOrder order,
+         double min_gap);
 
   // The largest length the kinematic constraints alone allow.
   double length_cap() const { return cap_; }
@@ -56,8 +59,12 @@ class PairLp {
   // each once, into its bound order, and stores them there.
   double ccw_bound(std::size_t v) const;
   double cw_bound(std::size_t w) const;
-  // Both bounds of set k at once.
+  // Both bounds of set k at once, and of a set given by its cone row.
   void bounds(std::size_t k, double& ccw, double& cw) const;
+  void bounds(const TorqueRow& cone, double& ccw, double& cw) const;
+  // The allowed intervals in the frame (lower and upper ends).
+  const std::vector<double>& frame_lo() const { return lo_; }
+  const std::vector<double>& frame_hi() const { return hi_; }
   // Whether v and w use no common finger: then, without order constraints,
   // the optimum of the pair is min(ccw_bound(v), cw_bound(w)).
   bool disjoint(std::size_t v, std::size_t w) const;
@@ -96,7 +103,7 @@ class PairLp {
   // up by finger in the set's flat row: the closed form does it by finger.
   double frame(double coefficient) const { return std::max(0.0, orientation_ * coefficient); }
   double coefficient(std::size_t set, std::size_t finger) const {
-    return frame(closure_->cone_torques()[set].coefficient(finger));
+    return frame(sets_->cone[set].coefficient(finger));
   }
   FrameRow frame_row(std::size_t set) const;
   // Whether a box keeps every chain's order, min_gap apart.
@@ -105,6 +112,7 @@ class PairLp {
   PairBox closed_form_box(std::size_t v, std::size_t w, double z) const;
 
   const ClosureModel* closure_;
+  const DependentRows* sets_;
   int orientation_;
   double scale_;  // the length scale L
   std::vector<double> lo_, hi_;  // allowed intervals in the frame

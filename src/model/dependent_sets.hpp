@@ -83,6 +83,15 @@ struct SetMembers {
   const std::uint32_t* end() const { return index.data() + count; }
 };
 
+// The lexicographic order of members as an integer: a, b and c + 1 (0 for a
+// pair, which comes before the triples that begin with it); for members
+// below kMaxKeyedPrimitive.
+inline constexpr std::uint32_t kMaxKeyedPrimitive = std::uint32_t{1} << 20;
+inline std::uint64_t set_key(const SetMembers& m) {
+  return (std::uint64_t{m.index[0]} << 42) | (std::uint64_t{m.index[1]} << 21) |
+         (m.count == 3 ? std::uint64_t{m.index[2]} + 1 : 0);
+}
+
 // The same sets, in the same order, flat: members(k), and torque[k] /
 // cone[k] equal to the flat forms of dependent_sets()[k].torque and
 // .cone_torque bit for bit (the same sums in the same order).
@@ -91,5 +100,8 @@ struct DependentRows {
   LargeArray<TorqueRow> torque, cone;
 };
 DependentRows dependent_rows(const GraspModel& model);
+// The same with the model's side table already made (side_table.hpp).
+struct SideTable;
+DependentRows dependent_rows(const GraspModel& model, const SideTable& sides);
 
 }  // namespace fcregions

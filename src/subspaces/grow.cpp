@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 
 namespace fcregions {
 namespace {
@@ -47,13 +48,26 @@ double room(const Problem& problem, const std::vector<Interval>& box, std::size_
 // few sets count at a corner: on nearregular-mu0.01 at N = 64, 13 of the
 // 87 360 sets have a ccw bound that reaches the optimum, which one
 // counting there must).
+// The sets that count at the corner come from ClosureModel::reaching when
+// it finds them on demand (few count at an optimum's corners), else from
+// one read of every set.
 class CornerTorques {
  public:
   CornerTorques(const ClosureModel& closure, const std::vector<double>& corner, int need)
-      : rows_(closure.torques()), need_(need), band_(closure.tolerance()) {
-    live_.reserve(rows_.size());  // address space only: the pages come as they are written
-    for (std::size_t k = 0; k < rows_.size(); ++k)
-      if (counts(need * rows_[k].at(corner))) live_.push_back(static_cast<std::uint32_t>(k));
+      : need_(need), band_(closure.tolerance()) {
+    if (std::optional<DependentRows> found = closure.reaching(corner, need, -band_)) {
+      found_ = std::move(found->torque);
+      rows_ = &found_;
+      live_.resize(found_.size());
+      for (std::size_t k = 0; k < found_.size(); ++k) live_[k] = static_cast<std::uint32_t>(k);
+      return;
+    }
+    rows_ = &closure.torques();
+    const TorqueRow* rows = rows_->data();  // a local: the pushes below cannot move it
+    const std::size_t count = rows_->size();
+    live_.reserve(count);  // address space only: the pages come as they are written
+    for (std::size_t k = 0; k < count; ++k)
+      if (counts(need * rows[k].at(corner))) live_.push_back(static_cast<std::uint32_t>(k));
   }
 
   // Largest move of finger i's coordinate from `corner` (the corner now)
@@ -65,7 +79,7 @@ class CornerTorques {
     double best = 0;
     for (std::size_t k = first_; k < live_.size(); ++k) {
       if (live_[k] == kDropped) continue;
-      const TorqueRow& row = rows_[live_[k]];
+      const TorqueRow& row = (*rows_)[live_[k]];
       const double value = need_ * row.at(corner);
       if (!counts(value)) {
         drop(k);
@@ -101,7 +115,8 @@ class CornerTorques {
   // In a LargeArray: on the star family's high corner most of the 81 440
   // sets count, and ordinary pages doubled a CLI solve's page faults
   // (553 -> 1 346 at N = 64).
-  const LargeArray<TorqueRow>& rows_;
+  const LargeArray<TorqueRow>* rows_;  // found_, or every set's
+  LargeArray<TorqueRow> found_;
   int need_;
   double band_;                      // tol::kMargin * L
   LargeArray<std::uint32_t> live_;   // the sets that counted when last read, by increasing index

@@ -1,0 +1,99 @@
+#include "global/bound_order.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace fcregions {
+namespace {
+
+
+// Newton steps towards the largest bound: each moves to the top set's
+// bound at the last point, which the largest bound is at least; a few
+// suffice (the steps stop when the top set's bound does not rise).
+constexpr int kNewtonSteps = 16;
+
+// The first band reaches this fraction of the way from the largest bound
+// down to the floor; each next one four times as far.
+constexpr double kFirstBand = 1.0 / 64;
+
+}  // namespace
+
+// The grasp (arc lengths) at frame point hi - z (ccw) or lo + z (cw).
+std::vector<double> OnDemandOrder::grasp(double z) const {
+  const std::vector<double>& ends = ccw_ ? lp_->frame_hi() : lp_->frame_lo();
+  const int o = closure_->model().orientation;
+  std::vector<double> t(ends.size());
+  for (std::size_t i = 0; i < ends.size(); ++i) t[i] = o * (ccw_ ? ends[i] - z : ends[i] + z);
+  return t;
+}
+
+double OnDemandOrder::bound(const TorqueRow& cone) const {
+  double ccw, cw;
+  lp_->bounds(cone, ccw, cw);
+  return ccw_ ? ccw : cw;
+}
+
+// The largest bound, or about it (a wrap that rounding bent may name a set
+// below the top): `from` when the top set's bound does not beat it.
+double OnDemandOrder::top_bound(double from) const {
+  double z = from;
+  for (int step = 0; step < kNewtonSteps && z < lp_->length_cap(); ++step) {
+    const std::optional<SetRow> top = closure_->top_set(grasp(z), sign());
+    if (!top) break;
+    const double b = bound(top->cone);
+    if (!(b > z)) break;
+    z = b;
+  }
+  return z;
+}
+
+// The largest bound, and whether the surface is selective for the first
+// band below it (no set is made yet).
+bool OnDemandOrder::start(double stop) {
+  const double base = std::max(floor_, stop);
+  top_ = top_bound(base);
+  width_ = (top_ - base) * kFirstBand;
+  const double lower = std::max(base, top_ - width_);
+  return !(lower < lp_->length_cap()) || closure_->selective(grasp(lower), sign(), -closure_->tolerance());
+}
+
+std::optional<Candidate> OnDemandOrder::at(std::size_t k, double stop) {
+  while (served_.size() <= k) {
+    // Every set not served has a bound of at most upper_: the loops stop
+    // at the first of them when that is not above `stop`.
+    if (exhausted_ || !(upper_ > stop)) return std::nullopt;
+    next_band(stop);
+  }
+  return served_[k];
+}
+
+// The sets with a bound in (lower, upper_], lower = top_ - width_ (or the
+// base, the loops' stop or the floor, when that is higher: the last band),
+// sorted into served_; the band after it reaches four times as far. A band
+// the surface is not selective for is read from every set.
+void OnDemandOrder::next_band(double stop) {
+  const double base = std::max(floor_, stop);
+  double lower = top_ - width_;
+  if (!(lower > base)) {  // also when the top is unknown or not above base
+    lower = base;
+    exhausted_ = true;
+  }
+  std::vector<Candidate> band;
+  if (lower < lp_->length_cap()) {  // no bound exceeds the cap
+    const std::optional<DependentRows> found = closure_->reaching(grasp(lower), sign(), -closure_->tolerance());
+    const DependentRows& rows = found ? *found : closure_->rows();
+    for (std::size_t k = 0; k < rows.members.size(); ++k) {
+      const double b = bound(rows.cone[k]);
+      if (b > lower && b <= upper_) band.push_back({table_->add(rows, k), b});
+    }
+  }
+  const SetTable& table = *table_;
+  std::sort(band.begin(), band.end(), [&](const Candidate& a, const Candidate& b) {
+    return a.bound > b.bound || (a.bound == b.bound && table.key(a.set) < table.key(b.set));
+  });
+  served_.insert(served_.end(), band.begin(), band.end());
+  upper_ = lower;
+  width_ *= 4;
+}
+
+}  // namespace fcregions

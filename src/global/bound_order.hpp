@@ -1,0 +1,226 @@
+#pragma once
+// The dependent sets in the order global's loops read them (docs/theory.md
+// section 8): by decreasing bound (PairLp::ccw_bound or cw_bound), equal
+// bounds in the order of the sets' members, only those whose bound beats a
+// floor, made as the loops read on. Two ways to the same sequence:
+// BoundOrder reads every set's row (ClosureModel::rows()); OnDemandOrder
+// finds them band by band from the top without making the others
+// (ClosureModel::reaching, docs/theory.md section 12).
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "base/large_array.hpp"
+#include "base/radix_sort.hpp"
+#include "closure/closure_model.hpp"
+#include "global/pair_lp.hpp"
+#include "global/set_table.hpp"
+
+namespace fcregions {
+
+struct Candidate {
+  std::size_t set;  // index into the sets the loops' PairLp reads
+  double bound;
+};
+
+
+// The sets whose bound beats `floor`, best first (equal bounds by index),
+// made on demand. The loops of search_order stop at the first bound that
+// does not beat the incumbent (docs/theory.md section 8), usually after a
+// few sets: sorting all D of them (O(D log D), 87 360 at N = 64) was most
+// of global_optimum's time, and a heap of all D (make_heap, then a pop a
+// read) still a fifth of a solve at N = 64. So the kPopsBeforeSort best of
+// both orders are picked in one read of every set's row (`of`: a heap of
+// the best so far whose root, the worst kept, each better candidate
+// replaces; about one comparison a candidate) and served from a heap of
+// their own. The others are not kept: only a loop that reads on past the
+// best (with order constraints no dominated set stops the w loop: it can
+// read thousands) has them made, by a second read of the rows, and sorted
+// (writing every candidate of both orders, 2.8 MB at N = 64, was a tenth
+// of a solve there). The rest is sorted by radix (base/radix_sort.hpp;
+// std::sort of those 81 440 was 7 % of the solve; the radix sort takes
+// about 2 ms where it took 3.5 ms): by set, then stably by bound, which is
+// the order of `worse` exactly. `worse` is a strict total order, so every
+// correct selection and sort of it gives one sequence: the pops',
+// std::sort's and this one; and the rest, the candidates worse than the
+// worst kept, are exactly those not kept.
+class BoundOrder {
+  // The best served from a heap before the rest is made and sorted in one
+  // go: with chains (no dominated sets, section 8 step 3) the w loop can
+  // read thousands of sets, and a pop costs more than its share of a sort.
+  static constexpr std::size_t kPopsBeforeSort = 256;
+
+ public:
+  // Both orders of `lp`'s `count` sets (which must outlive them).
+  static std::pair<BoundOrder, BoundOrder> of(const PairLp& lp, std::size_t count, double floor) {
+    std::pair<BoundOrder, BoundOrder> out{BoundOrder(lp, count, true, floor), BoundOrder(lp, count, false, floor)};
+    for (std::size_t k = 0; k < count; ++k) {
+      double ccw, cw;
+      lp.bounds(k, ccw, cw);
+      out.first.offer({k, ccw});
+      out.second.offer({k, cw});
+    }
+    out.first.serve();
+    out.second.serve();
+    return out;
+  }
+
+  // The k-th best (from 0), nothing past the last: the best popped first,
+  // then, once made and sorted, the rest. (`stop` is OnDemandOrder's.)
+  std::optional<Candidate> at(std::size_t k, double /*stop*/ = 0) {
+    while (popped_.size() <= k && !best_.empty()) {
+      std::pop_heap(best_.begin(), best_.end(), worse);
+      popped_.push_back(best_.back());
+      best_.pop_back();
+    }
+    if (k < popped_.size()) return popped_[k];
+    if (!rest_sorted_) {  // a long read: make the rest and sort it at once
+      make_rest();
+      sort_rest(floor_);
+      rest_sorted_ = true;
+    }
+    if (k - popped_.size() < rest_.size()) return rest_[k - popped_.size()];
+    return std::nullopt;
+  }
+
+ private:
+  BoundOrder(const PairLp& lp, std::size_t count, bool ccw, double floor)
+      : lp_(&lp), count_(count), ccw_(ccw), floor_(floor) {
+    best_.reserve(kPopsBeforeSort);
+  }
+
+  // A strict total order: a lower bound, or an equal one and a later set.
+  // Function objects, which the heap algorithms inline (a function passed
+  // by name is called through its pointer).
+  struct Worse {
+    bool operator()(const Candidate& a, const Candidate& b) const {
+      return a.bound < b.bound || (a.bound == b.bound && a.set > b.set);
+    }
+  };
+  struct Better {
+    bool operator()(const Candidate& a, const Candidate& b) const { return Worse{}(b, a); }
+  };
+  static constexpr Worse worse{};
+  static constexpr Better better{};
+
+  // One set, in index order: kept while fewer than kPopsBeforeSort are,
+  // then in place of the worst kept when better (best_ is then a heap of
+  // `better`, its root the worst kept).
+  void offer(const Candidate& c) {
+    if (!(c.bound > floor_)) return;
+    if (best_.size() < kPopsBeforeSort) {
+      best_.push_back(c);
+      if (best_.size() == kPopsBeforeSort) std::make_heap(best_.begin(), best_.end(), better);
+      return;
+    }
+    has_rest_ = true;
+    if (worse(best_.front(), c)) {
+      std::pop_heap(best_.begin(), best_.end(), better);
+      best_.back() = c;
+      std::push_heap(best_.begin(), best_.end(), better);
+    }
+  }
+
+  // After the last offer: best_ becomes a heap of `worse`, for popping.
+  void serve() {
+    if (has_rest_) worst_kept_ = best_.front();
+    std::make_heap(best_.begin(), best_.end(), worse);
+  }
+
+  // The candidates not kept: those beating the floor and worse than the
+  // worst kept, in index order.
+  void make_rest() {
+    if (!has_rest_) return;
+    rest_.reserve(count_);
+    for (std::size_t k = 0; k < count_; ++k) {
+      const Candidate c{k, ccw_ ? lp_->ccw_bound(k) : lp_->cw_bound(k)};
+      if (c.bound > floor_ && worse(c, worst_kept_)) rest_.push_back(c);
+    }
+  }
+
+  // rest_ best first: by ascending set, then stably by descending bound,
+  // so that equal bounds keep ascending sets (ties are common: on the star
+  // family's symmetric hands runs of equal bounds made std::sort of each
+  // run cost more than the whole radix sort). Every bound here beats a
+  // floor >= 0 (the incumbent, from kRegion * L up), so it is positive (or
+  // +inf), never NaN nor -0, and on positive doubles the order of their bit
+  // patterns as unsigned integers is the order of the numbers: equal bounds
+  // have equal bits, and ~bits puts the larger first. A negative floor (none
+  // today) would allow -0 == +0 with different bits: it takes std::sort.
+  void sort_rest(double floor) {
+    if (!(floor >= 0)) {
+      std::sort(rest_.begin(), rest_.end(), better);
+      return;
+    }
+    LargeArray<Candidate> scratch;
+    radix_sort(rest_, scratch, [](const Candidate& c) { return static_cast<std::uint64_t>(c.set); });
+    radix_sort(rest_, scratch, [](const Candidate& c) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &c.bound, sizeof bits);
+      return ~bits;
+    });
+  }
+
+  const PairLp* lp_;
+  std::size_t count_;
+  bool ccw_;
+  double floor_;                   // every candidate's bound beats it
+  std::vector<Candidate> best_;    // a heap of the kPopsBeforeSort best not yet popped
+  std::vector<Candidate> popped_;  // the best popped, best first
+  bool has_rest_ = false;          // more than kPopsBeforeSort beat the floor
+  Candidate worst_kept_{0, 0.0};   // then the worst of the best
+  LargeArray<Candidate> rest_;     // the others, once made: best first
+  bool rest_sorted_ = false;
+};
+
+
+// The same sequence for the sets of a SetTable, found in bands of bound
+// (lower, upper] from the top down: a band is every set whose bound is above
+// `lower` (the sets reaching 0, less the critical band for the rounding
+// of a bound, at the grasp hi - lower in the frame for ccw, lo + lower for
+// cw: docs/theory.md section 12), less those already served, sorted. The
+// first band's lower end is just below the largest bound (found by Newton
+// steps on the surface's top set); each next one four times as far below
+// it, but never below the loops' stop: at(k, stop) is asked with the bound
+// the loops stop at (the incumbent and its tie), which only rises, so once
+// a band reaches it every set not served has a bound the loops would stop
+// at, and none is made. `lp` gives the bounds of a row (PairLp::bounds of
+// a TorqueRow) and the intervals; its sets are the table's.
+class OnDemandOrder {
+  static constexpr double kNoBound = std::numeric_limits<double>::infinity();
+
+ public:
+  OnDemandOrder(const ClosureModel& closure, const PairLp& lp, SetTable& table, bool ccw, double floor)
+      : closure_(&closure), lp_(&lp), table_(&table), ccw_(ccw), floor_(floor) {}
+
+  // Finds the largest bound; false when the surface is not selective for
+  // the first band below it (ClosureModel::selective: then every set had
+  // better be read at once, by a BoundOrder). Before at().
+  bool start(double stop);
+  std::optional<Candidate> at(std::size_t k, double stop);
+
+ private:
+  std::vector<double> grasp(double z) const;
+  double bound(const TorqueRow& cone) const;
+  double top_bound(double from) const;
+  void next_band(double stop);
+  double sign() const { return ccw_ ? 1.0 : -1.0; }
+
+  const ClosureModel* closure_;
+  const PairLp* lp_;
+  SetTable* table_;
+  bool ccw_;
+  double floor_;                   // every candidate's bound beats it
+  bool exhausted_ = false;
+  double top_ = 0.0;               // about the largest bound (Newton's)
+  double width_ = 0.0;             // how far below top_ the last band reaches
+  double upper_ = kNoBound;        // the sets with bounds above it have been served
+  std::vector<Candidate> served_;  // best first
+};
+
+}  // namespace fcregions

@@ -1,0 +1,164 @@
+// global with its sets found on demand (OnDemandOrder, ClosureModel::reaching;
+// docs/theory.md section 12) against global reading every set (the same
+// search on a ClosureModel whose rows() were made first, which makes both
+// take the full read): the same optimum, box and bounding sets to the bit,
+// the same statistics (the pairs visited are the same pairs, in the same
+// order), and the same grown regions. On random problems from 32 fingers
+// with friction and 64 without (where global finds sets on demand), convex
+// and star-shaped, with shared edges, min_gap and kinematic limits, on
+// regular polygons (ties everywhere, mu = tan(pi / n)) and on the bench
+// instances at 32 and 64 fingers.
+
+#include <catch2/catch.hpp>
+#include <cstring>
+#include <filesystem>
+
+#include "closure/closure_model.hpp"
+#include "global/global.hpp"
+#include "subspaces/grow.hpp"
+#include "support/random_problems.hpp"
+#include "support/run_cli.hpp"
+
+using namespace fcregions;
+using namespace fcregions::test;
+
+namespace {
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+bool same_row(const TorqueRow& a, const TorqueRow& b) {
+  return same_bits(a.constant, b.constant) && std::memcmp(a.coef.data(), b.coef.data(), sizeof a.coef) == 0 &&
+         a.finger == b.finger;
+}
+
+bool same_set(const SetRow& a, const SetRow& b) {
+  return a.members.count == b.members.count && std::equal(a.members.begin(), a.members.end(), b.members.begin()) &&
+         same_row(a.torque, b.torque) && same_row(a.cone, b.cone);
+}
+
+void require_same_boxes(const std::vector<Interval>& a, const std::vector<Interval>& b) {
+  REQUIRE(a.size() == b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    CAPTURE(i);
+    CHECK(same_bits(a[i].lo, b[i].lo));
+    CHECK(same_bits(a[i].hi, b[i].hi));
+  }
+}
+
+// Whether global found its sets on demand: the rows were never all made.
+struct Outcome {
+  bool on_demand = false;
+  bool found = false;
+};
+
+Outcome check_same_search(const Problem& p) {
+  INFO(problem_text(p));
+  std::vector<Interval> allowed;
+  for (std::size_t i = 0; i < p.fingers.size(); ++i) {
+    const std::optional<Interval> a = p.allowed(i);
+    if (!a) return {};
+    allowed.push_back(*a);
+  }
+  const GraspModel model = build_grasp_model(p);
+  const ClosureModel fresh(model), every(model);
+  const std::size_t count = every.rows().members.size();  // every set made: global reads them all
+  const std::optional<GlobalOptimum> a = global_optimum(p, fresh, allowed);
+  Outcome out;
+  out.on_demand = !fresh.has_rows();
+  const std::optional<GlobalOptimum> b = global_optimum(p, every, allowed);
+  REQUIRE(a.has_value() == b.has_value());
+  if (!a) return out;
+  out.found = true;
+  CHECK(same_bits(a->best.length, b->best.length));
+  require_same_boxes(a->best.box, b->best.box);
+  CHECK(a->best.by_simplex == b->best.by_simplex);
+  CHECK(same_set(a->ccw_set, b->ccw_set));
+  CHECK(same_set(a->cw_set, b->cw_set));
+  CHECK(a->stats.sets == count);
+  CHECK(b->stats.sets == count);
+  CHECK(a->stats.pairs_solved == b->stats.pairs_solved);
+  CHECK(a->stats.simplex_solves == b->stats.simplex_solves);
+  CHECK(a->stats.edge_orders == b->stats.edge_orders);
+  // Growing from the corners' sets found on demand, or from every set.
+  const ClosureModel fresh_again(model);
+  require_same_boxes(grow_regions(p, fresh_again, a->best.box), grow_regions(p, every, b->best.box));
+  // Counted without the rows, or read from them: the same number.
+  CHECK(ClosureModel(model).set_count() == count);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("global finds the same optimum, sets and statistics on demand as from every set", "[global]") {
+  Rng rng(6401);
+  int on_demand = 0, found = 0, asked = 0;
+  for (int k = 0; k < sample_cases(24); ++k) {
+    RandomProblemOptions o;
+    const bool friction = k % 3 != 2;
+    o.fingers = friction ? 32 + static_cast<std::size_t>(k % 5) : 64 + static_cast<std::size_t>(k % 3);
+    o.friction = friction ? 0.01 + 0.05 * (k % 4) : 0.0;
+    o.convex = k % 2 == 0;
+    o.min_vertices = o.fingers;
+    o.max_vertices = o.fingers + 8;
+    o.kinematic_limits = k % 4 == 1;
+    o.shared_edges = k % 6 == 3;
+    const Outcome r = check_same_search(random_problem(rng, o));
+    ++asked;
+    on_demand += r.on_demand;
+    found += r.found;
+  }
+  // Jittered regular polygons, a finger with little friction on every
+  // edge: the family where few sets reach the optimum's bounds.
+  for (int k = 0; k < sample_cases(8); ++k) {
+    const std::size_t n = 32 + static_cast<std::size_t>(k % 3) * 16;
+    std::uniform_real_distribution<double> shake(-0.1 / n, 0.1 / n);  // 1.6 % of an edge
+    std::vector<Vec2> v = regular_polygon(n, 0.37 * k);
+    for (Vec2& x : v) x += Vec2(shake(rng), shake(rng));
+    std::vector<Finger> f;
+    for (std::size_t e = 0; e < n; ++e) f.push_back(Finger{e, {}, {}, {}, {}});
+    Polygon poly(v);
+    const Vec2 com = poly.centroid();
+    const Outcome r = check_same_search(Problem{"near-regular", std::move(poly), com, 0.01 + 0.02 * (k % 3), f,
+                                                k % 4 == 3 ? 0.01 : 0.0, std::nullopt});
+    ++asked;
+    on_demand += r.on_demand;
+    found += r.found;
+  }
+  // Regular polygons: equal bounds everywhere (ties broken by the sets'
+  // order), antiparallel forces, and mu = tan(pi / n).
+  for (std::size_t n : {64, 66, 72}) {
+    std::vector<Finger> fingers;
+    for (std::size_t e = 0; e < n; e += 2) fingers.push_back(Finger{e, {}, {}, {}, {}});
+    for (double mu : {0.0, std::tan(3.14159265358979323846 / n), 0.05}) {
+      std::vector<Finger> f = fingers;
+      if (mu == 0.0)
+        for (std::size_t e = 1; e < n; e += 2) f.push_back(Finger{e, {}, {}, {}, {}});
+      const Outcome r = check_same_search(
+          Problem{"regular", Polygon(regular_polygon(n, 0.1)), Vec2(0.003, -0.002), mu, f, 0.0, std::nullopt});
+      ++asked;
+      on_demand += r.on_demand;
+      found += r.found;
+    }
+  }
+  INFO("asked " << asked << ", found " << found << ", on demand " << on_demand);
+  CHECK(found >= asked / 2);
+  CHECK(on_demand >= sample_cases(8) / 2);
+}
+
+TEST_CASE("global finds the same optimum on demand on the bench instances from 32 fingers", "[global]") {
+  namespace fs = std::filesystem;
+  int instances = 0, on_demand = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(source_dir()) / "problems" / "bench")) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() != ".json" || name.rfind("object-", 0) == 0) continue;
+    const Problem p = load_problem(entry.path().string());
+    if (build_grasp_model(p).primitives.size() < 64) continue;
+    INFO(name);
+    const Outcome r = check_same_search(p);
+    CHECK(r.found);
+    on_demand += r.on_demand;
+    ++instances;
+  }
+  CHECK(instances >= 6);
+  CHECK(on_demand >= 2);  // nearregular-mu0.01 at N = 32 and 64
+}
