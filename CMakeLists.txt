@@ -52,9 +52,9 @@ fcregions_module(geometry
   DEPENDS base)
 fcregions_module(model
   SOURCES model/problem.cpp model/problem_json.cpp model/field_checks.cpp model/known_fields.cpp model/wrench.cpp
-          model/dependent_sets.cpp model/set_finder.cpp model/result.cpp model/face.cpp
+          model/dependent_sets.cpp model/set_finder.cpp model/set_cursor.cpp model/result.cpp model/face.cpp
           model/smooth_faces.cpp
-  HEADERS model/face.hpp model/smooth_faces.hpp model/problem_json.hpp model/field_checks.hpp model/known_fields.hpp model/wrench_vectors.hpp model/affine.hpp model/dependent_sets.hpp model/set_numbers.hpp model/side_table.hpp model/set_finder.hpp
+  HEADERS model/face.hpp model/smooth_faces.hpp model/problem_json.hpp model/field_checks.hpp model/known_fields.hpp model/wrench_vectors.hpp model/affine.hpp model/dependent_sets.hpp model/set_numbers.hpp model/side_table.hpp model/set_finder.hpp model/set_cursor.hpp
   PUBLIC_HEADERS problem.hpp result.hpp
   DEPENDS geometry)
 fcregions_module(io

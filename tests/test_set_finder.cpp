@@ -3,7 +3,8 @@
 // the same set, rows to the bit, for given members; and at a grasp, for
 // both senses and floors from the critical band to the best sets' values,
 // exactly the sets whose row reaches the floor, in the same order, with
-// the same rows. On random, degenerate (regular polygons, mu = tan(pi / n),
+// the same rows; and the cursor (set_cursor.hpp), every set in order, rows
+// to the bit. On random, degenerate (regular polygons, mu = tan(pi / n),
 // fingers sharing edges) and tilted-square problems on both sides of
 // tol::kAngle, and on the benchmark instances up to 64 fingers, at random
 // grasps, near-critical ones and the corners of global's regions.
@@ -16,7 +17,9 @@
 #include "fcregions/closure.hpp"
 #include "fcregions/solve.hpp"
 #include "model/dependent_sets.hpp"
+#include "model/set_cursor.hpp"
 #include "model/set_finder.hpp"
+#include "model/side_table.hpp"
 #include "support/random_problems.hpp"
 #include "support/run_cli.hpp"
 
@@ -77,6 +80,20 @@ void check_finder(const Problem& p, Rng& rng, const std::vector<std::vector<doub
   const DependentRows all = dependent_rows(model);
   const SetFinder finder(model);
   REQUIRE(finder.count() == all.members.size());
+  {
+    // The cursor gives every set in order, its rows to the bit.
+    const SideTable sides(model.primitives);
+    SetCursor cursor(model, sides);
+    for (std::size_t k = 0; k < all.members.size(); ++k) {
+      const std::optional<SetRow> row = cursor.next();
+      REQUIRE(row);
+      REQUIRE(same_members(row->members, all.members[k]));
+      REQUIRE(same_bits(row->torque, all.torque[k]));
+      REQUIRE(same_bits(row->cone, all.cone[k]));
+    }
+    REQUIRE_FALSE(cursor.next());
+    CHECK(cursor.made() == all.members.size());
+  }
   const std::size_t step = std::max<std::size_t>(1, all.members.size() / 300);
   for (std::size_t k = 0; k < all.members.size(); k += step) {
     const std::optional<SetRow> row = finder.set(all.members[k].begin(), all.members[k].count);

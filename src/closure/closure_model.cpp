@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "model/dependent_sets.hpp"
+#include "model/set_cursor.hpp"
 #include "model/set_finder.hpp"
 #include "model/wrench_vectors.hpp"
 #include "base/lazy.hpp"
@@ -110,6 +111,8 @@ const DependentRows& ClosureModel::rows() const {
 }
 
 bool ClosureModel::has_rows() const { return made_->rows.made(); }
+
+SetCursor ClosureModel::cursor() const { return SetCursor(model_, finder().sides()); }
 
 std::size_t ClosureModel::set_count() const {
   if (made_->rows.made()) return made_->rows.made_value().members.size();

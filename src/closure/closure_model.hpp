@@ -34,6 +34,7 @@ struct DependentRows;
 struct SetMembers;
 struct SetRow;
 struct TorqueRow;
+class SetCursor;
 class SetFinder;
 
 // The grasp model with its minimal positively dependent sets and their
@@ -109,6 +110,9 @@ class ClosureModel {
   // (-1) the origin at t: the largest (smallest) T_v there, up to a wrap
   // that rounding bent; nothing when the surface gives none.
   std::optional<SetRow> top_set(const std::vector<double>& t, double sign) const;
+  // Every set one at a time, in the order of rows(), made as they are
+  // (set_cursor.hpp): for a reader of the first few sets of that order.
+  SetCursor cursor() const;
   // Every set, flat, made on the first call (thread-safe; copies share it).
   const DependentRows& rows() const;
   // Whether rows() has been made (something read every set).

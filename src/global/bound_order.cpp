@@ -52,19 +52,44 @@ double OnDemandOrder::top_bound(double from) const {
 bool OnDemandOrder::start(double stop) {
   const double base = std::max(floor_, stop);
   top_ = top_bound(base);
+  if (top_ >= lp_->length_cap() && !closure_->has_rows()) {
+    ties_.emplace(closure_->cursor());
+    return true;
+  }
   width_ = (top_ - base) * kFirstBand;
   const double lower = std::max(base, top_ - width_);
   return !(lower < lp_->length_cap()) || closure_->selective(grasp(lower), sign(), -closure_->tolerance());
 }
 
 std::optional<Candidate> OnDemandOrder::at(std::size_t k, double stop) {
+  const double cap = lp_->length_cap();
   while (served_.size() <= k) {
+    if (ties_) {
+      if (!(cap > stop)) return std::nullopt;  // no bound exceeds the cap
+      if (next_tie()) continue;
+      // The sets at the cap are served: the bands below it follow.
+      ties_.reset();
+      upper_ = std::nextafter(cap, 0.0);
+      width_ = (cap - std::max(floor_, stop)) * kFirstBand;
+    }
     // Every set not served has a bound of at most upper_: the loops stop
     // at the first of them when that is not above `stop`.
     if (exhausted_ || !(upper_ > stop)) return std::nullopt;
     next_band(stop);
   }
   return served_[k];
+}
+
+bool OnDemandOrder::next_tie() {
+  const double cap = lp_->length_cap();
+  while (const std::optional<SetRow> set = ties_->next()) {
+    const double b = bound(set->cone);
+    if (b >= cap && b > floor_) {
+      served_.push_back({table_->add(*set), b});
+      return true;
+    }
+  }
+  return false;
 }
 
 // The sets with a bound in (lower, upper_], lower = top_ - width_ (or the

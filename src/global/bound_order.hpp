@@ -20,6 +20,7 @@
 #include "closure/closure_model.hpp"
 #include "global/pair_lp.hpp"
 #include "global/set_table.hpp"
+#include "model/set_cursor.hpp"
 
 namespace fcregions {
 
@@ -189,8 +190,12 @@ class BoundOrder {
 // it, but never below the loops' stop: at(k, stop) is asked with the bound
 // the loops stop at (the incumbent and its tie), which only rises, so once
 // a band reaches it every set not served has a bound the loops would stop
-// at, and none is made. `lp` gives the bounds of a row (PairLp::bounds of
-// a TorqueRow) and the intervals; its sets are the table's.
+// at, and none is made. When the largest bound is the length cap, the
+// sets whose bound is the cap (all tied: often thousands, of which the
+// loops read a few) come first, in the order of their members, from the
+// model's cursor as far as the loops read, and the bands below the cap
+// after them. `lp` gives the bounds of a row (PairLp::bounds of a
+// TorqueRow) and the intervals; its sets are the table's.
 class OnDemandOrder {
   static constexpr double kNoBound = std::numeric_limits<double>::infinity();
 
@@ -209,6 +214,8 @@ class OnDemandOrder {
   double bound(const TorqueRow& cone) const;
   double top_bound(double from) const;
   void next_band(double stop);
+  // The next set whose bound is the cap, from the cursor; false past the last.
+  bool next_tie();
   double sign() const { return ccw_ ? 1.0 : -1.0; }
 
   const ClosureModel* closure_;
@@ -221,6 +228,7 @@ class OnDemandOrder {
   double width_ = 0.0;             // how far below top_ the last band reaches
   double upper_ = kNoBound;        // the sets with bounds above it have been served
   std::vector<Candidate> served_;  // best first
+  std::optional<SetCursor> ties_;  // while the sets at the cap are served
 };
 
 }  // namespace fcregions

@@ -16,22 +16,27 @@ namespace fcregions {
 
 class SetTable {
  public:
-  // The index of set k of `rows` here, added when it is new.
+  // The index of set k of `rows` here, or of `set`, added when it is new.
   std::size_t add(const DependentRows& rows, std::size_t k) {
-    const auto [it, added] = index_.try_emplace(set_key(rows.members[k]), rows_.members.size());
-    if (added) {
-      rows_.members.push_back(rows.members[k]);
-      rows_.torque.push_back(rows.torque[k]);
-      rows_.cone.push_back(rows.cone[k]);
-      keys_.push_back(it->first);
-    }
-    return it->second;
+    return add(rows.members[k], rows.torque[k], rows.cone[k]);
   }
+  std::size_t add(const SetRow& set) { return add(set.members, set.torque, set.cone); }
 
   const DependentRows& rows() const { return rows_; }
   std::uint64_t key(std::size_t index) const { return keys_[index]; }
 
  private:
+  std::size_t add(const SetMembers& members, const TorqueRow& torque, const TorqueRow& cone) {
+    const auto [it, added] = index_.try_emplace(set_key(members), rows_.members.size());
+    if (added) {
+      rows_.members.push_back(members);
+      rows_.torque.push_back(torque);
+      rows_.cone.push_back(cone);
+      keys_.push_back(it->first);
+    }
+    return it->second;
+  }
+
   DependentRows rows_;
   std::vector<std::uint64_t> keys_;
   std::unordered_map<std::uint64_t, std::size_t> index_;

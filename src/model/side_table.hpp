@@ -74,6 +74,11 @@ struct SideView {
     return count_closing(a, b, s, 0, ~std::uint64_t{0});
   }
 
+  // Word w of the bit row of the c with side(b, c) == side(c, a) == s.
+  std::uint64_t closing_word(std::size_t a, std::size_t b, std::int8_t s, std::size_t w) const {
+    return row(to, s, b)[w] & row(from, s, a)[w];
+  }
+
   std::size_t n, words;
   const std::int8_t* side;  // side(x, y) at [x * n + y]
   // Bit rows of the sides: to[(0 * n + x) * words ...] holds the y with

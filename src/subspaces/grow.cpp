@@ -1,5 +1,6 @@
 #include "subspaces/grow.hpp"
 #include "model/dependent_sets.hpp"
+#include "model/set_cursor.hpp"
 #include "base/large_array.hpp"
 
 #include <algorithm>
@@ -49,17 +50,24 @@ double room(const Problem& problem, const std::vector<Interval>& box, std::size_
 // 87 360 sets have a ccw bound that reaches the optimum, which one
 // counting there must).
 // The sets that count at the corner come from ClosureModel::reaching when
-// it finds them on demand (few count at an optimum's corners), else from
-// one read of every set.
+// it finds them on demand (few count at an optimum's corners); else, while
+// the model's sets have not all been made, from its cursor, in index order
+// as far as the reads go (a set made at the corner as it is then counts
+// exactly when it would still be in the list: a set that stops counting
+// never counts again); else from one read of every set.
 class CornerTorques {
  public:
   CornerTorques(const ClosureModel& closure, const std::vector<double>& corner, int need)
       : need_(need), band_(closure.tolerance()) {
+    rows_ = &found_;
     if (std::optional<DependentRows> found = closure.reaching(corner, need, -band_)) {
       found_ = std::move(found->torque);
-      rows_ = &found_;
       live_.resize(found_.size());
       for (std::size_t k = 0; k < found_.size(); ++k) live_[k] = static_cast<std::uint32_t>(k);
+      return;
+    }
+    if (!closure.has_rows()) {
+      cursor_.emplace(closure.cursor());
       return;
     }
     rows_ = &closure.torques();
@@ -86,6 +94,21 @@ class CornerTorques {
         continue;
       }
       const double slope = row.coefficient(i);
+      if (slope == 0) return kInf;
+      best = std::max(best, std::max(value, 0.0) / std::abs(slope));
+    }
+    // Past the sets made so far: the cursor's next ones that count now.
+    while (cursor_) {
+      const std::optional<SetRow> set = cursor_->next();
+      if (!set) {
+        cursor_.reset();
+        break;
+      }
+      const double value = need_ * set->torque.at(corner);
+      if (!counts(value)) continue;
+      live_.push_back(static_cast<std::uint32_t>(found_.size()));
+      found_.push_back(set->torque);
+      const double slope = set->torque.coefficient(i);
       if (slope == 0) return kInf;
       best = std::max(best, std::max(value, 0.0) / std::abs(slope));
     }
@@ -116,7 +139,8 @@ class CornerTorques {
   // sets count, and ordinary pages doubled a CLI solve's page faults
   // (553 -> 1 346 at N = 64).
   const LargeArray<TorqueRow>* rows_;  // found_, or every set's
-  LargeArray<TorqueRow> found_;
+  LargeArray<TorqueRow> found_;        // the sets found on demand, or made by the cursor so far
+  std::optional<SetCursor> cursor_;    // while it has sets left
   int need_;
   double band_;                      // tol::kMargin * L
   LargeArray<std::uint32_t> live_;   // the sets that counted when last read, by increasing index
