@@ -101,7 +101,7 @@ struct DependentRows {
 };
 DependentRows dependent_rows(const GraspModel& model);
 // The same with the model's side table already made (side_table.hpp).
-struct SideTable;
+class SideTable;
 DependentRows dependent_rows(const GraspModel& model, const SideTable& sides);
 
 }  // namespace fcregions

@@ -198,8 +198,8 @@ std::optional<DependentRows> SetFinder::reaching(const std::vector<double>& t, d
     made.torque.push_back(row->torque);
     made.cone.push_back(row->cone);
   };
-  for (const auto& [i, j] : found->pairs) {
-    const std::size_t x = order[i], y = order[j];
+  for (const std::pair<std::size_t, std::size_t>& ranks : found->pairs) {
+    const std::size_t j = ranks.second, x = order[ranks.first], y = order[j];
     const std::uint32_t pair[2] = {index32(std::min(x, y)), index32(std::max(x, y))};
     keep(set(pair, 2));
     const std::int8_t s = sides.at(x, y);
