@@ -1,5 +1,6 @@
 #include "model/set_cursor.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "base/tolerance.hpp"
@@ -10,16 +11,15 @@ SetCursor::SetCursor(const GraspModel& model, const SideTable& sides)
     : model_(&model),
       sides_(sides.view()),
       n_(model.primitives.size()),
-      pairs_(new PairNumber[n_ * n_]),
-      known_((n_ * n_ + 63) / 64, 0) {}
+      into_a_(n_),
+      known_(n_, false) {}
 
-const PairNumber& SetCursor::pair(std::size_t x, std::size_t y) {
-  const std::size_t k = x * n_ + y;
-  if (!(known_[k / 64] >> (k % 64) & 1)) {
-    pairs_[k] = pair_number(model_->primitives[x], model_->primitives[y]);
-    known_[k / 64] |= std::uint64_t{1} << (k % 64);
+const PairNumber& SetCursor::into_a(std::size_t c) {
+  if (!known_[c]) {
+    into_a_[c] = pair_number(model_->primitives[c], model_->primitives[a_]);
+    known_[c] = true;
   }
-  return pairs_[k];
+  return into_a_[c];
 }
 
 // The pair {a, b} itself, when antiparallel: a side beyond kAngle +
@@ -28,7 +28,7 @@ bool SetCursor::pair_set(SetRow& out) {
   const std::vector<Primitive>& prims = model_->primitives;
   const Primitive &pa = prims[a_], &pb = prims[b_];
   const bool clear = sides_.at(a_, b_) != 0 && std::abs(fcregions::cross(pa.force, pb.force)) > tol::kAngle + kSideSlack;
-  if (clear || !antiparallel_pair(pa, pb, pair(a_, b_).sine)) return false;
+  if (clear || !antiparallel_pair(pa, pb, ab_.sine)) return false;
   const std::size_t m[2] = {a_, b_};
   double weights[2] = {0.5, 0.5}, cone_w[3];
   cone_weights(prims, m, 2, cone_w);
@@ -39,7 +39,9 @@ bool SetCursor::pair_set(SetRow& out) {
 }
 
 bool SetCursor::triple_set(std::size_t c, SetRow& out) {
-  const PairNumber* const p[3] = {&pair(b_, c), &pair(c, a_), &pair(a_, b_)};
+  const std::vector<Primitive>& prims = model_->primitives;
+  const PairNumber bc = pair_number(prims[b_], prims[c]);
+  const PairNumber* const p[3] = {&bc, &into_a(c), &ab_};
   double weights[3], cone_w[3];
   if (!triple_weights(p, weights, cone_w)) return false;
   const std::size_t m[3] = {a_, b_, c};
@@ -50,6 +52,7 @@ bool SetCursor::triple_set(std::size_t c, SetRow& out) {
 }
 
 void SetCursor::start_triples() {
+  ab_ = pair_number(model_->primitives[a_], model_->primitives[b_]);
   side_ = sides_.at(a_, b_);
   w_ = (b_ + 1) / 64;
   bits_ = side_ != 0 && w_ < sides_.words ? sides_.closing_word(a_, b_, side_, w_) & (~std::uint64_t{0} << ((b_ + 1) % 64))
@@ -65,6 +68,7 @@ std::optional<SetRow> SetCursor::next() {
       ++a_;
       b_ = a_ + 1;
       pair_tried_ = false;
+      std::fill(known_.begin(), known_.end(), false);
       continue;
     }
     if (!pair_tried_) {

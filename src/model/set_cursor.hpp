@@ -4,11 +4,14 @@
 // (set_numbers.hpp), so to the bit the same rows: for a reader that wants
 // the first few sets of that order with some property, where the property
 // does not narrow them down by much (docs/theory.md section 12.1: many sets
-// tied at the length cap, or counting at a corner). Each pair of primitives'
-// numbers is computed the first time a set needs it.
+// tied at the length cap, or counting at a corner). A triple {a, b, c}
+// reads the numbers of its pairs (b, c), (c, a) and (a, b): those of
+// (c, a) are kept for the current a, those of (a, b) for the current b,
+// and (b, c)'s computed for the triple (a table of every pair, filled as
+// read, cost a fresh process more in page faults than it saved: n^2
+// entries, 390 KB at 128 forces, touched a row a page).
 
 #include <cstdint>
-#include <memory>
 #include <optional>
 #include <vector>
 
@@ -29,7 +32,7 @@ class SetCursor {
   std::size_t made() const { return made_; }
 
  private:
-  const PairNumber& pair(std::size_t x, std::size_t y);
+  const PairNumber& into_a(std::size_t c);  // (c, a)'s numbers
   bool pair_set(SetRow& out);
   bool triple_set(std::size_t c, SetRow& out);
   void start_triples();
@@ -37,8 +40,9 @@ class SetCursor {
   const GraspModel* model_;
   SideView sides_;
   std::size_t n_;
-  std::unique_ptr<PairNumber[]> pairs_;  // pair(x, y) at [x * n + y], once known
-  std::vector<std::uint64_t> known_;     // which of them are
+  std::vector<PairNumber> into_a_;  // (c, a)'s numbers at [c], for the current a, once known
+  std::vector<bool> known_;         // which of them are
+  PairNumber ab_{};                 // (a, b)'s
   // Where the enumeration is: the pair (a, b), whether its own set was
   // tried, and the bits of the thirds c > b left in word w.
   std::size_t a_ = 0, b_ = 1, w_ = 0;

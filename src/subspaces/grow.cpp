@@ -68,6 +68,8 @@ class CornerTorques {
     }
     if (!closure.has_rows()) {
       cursor_.emplace(closure.cursor());
+      found_.reserve(kCursorRows);
+      live_.reserve(kCursorRows);
       return;
     }
     rows_ = &closure.torques();
@@ -117,6 +119,10 @@ class CornerTorques {
   }
 
  private:
+  // Room made at once for the sets that count from the cursor (a few
+  // thousand on the star family's high corner, 3 014 at N = 64: grown by
+  // doubling, each move a fresh block and its page faults).
+  static constexpr std::size_t kCursorRows = 4096;
   static constexpr std::uint32_t kDropped = std::numeric_limits<std::uint32_t>::max();
 
   bool counts(double value) const { return !(value < -band_); }
