@@ -43,6 +43,8 @@ class SetTable {
 };
 
 // Set k of `rows`, on its own.
-inline SetRow set_row(const DependentRows& rows, std::size_t k) { return {rows.members[k], rows.torque[k], rows.cone[k]}; }
+inline SetRow set_row(const DependentRows& rows, std::size_t k) {
+  return {rows.members[k], rows.torque[k], rows.cone[k]};
+}
 
 }  // namespace fcregions

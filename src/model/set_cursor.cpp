@@ -27,7 +27,7 @@ const PairNumber& SetCursor::into_a(std::size_t c) {
 bool SetCursor::pair_set(SetRow& out) {
   const std::vector<Primitive>& prims = model_->primitives;
   const Primitive &pa = prims[a_], &pb = prims[b_];
-  const bool clear = sides_.at(a_, b_) != 0 && std::abs(fcregions::cross(pa.force, pb.force)) > tol::kAngle + kSideSlack;
+  const bool clear = sides_.at(a_, b_) != 0 && beyond_angle(pa.force, pb.force);
   if (clear || !antiparallel_pair(pa, pb, ab_.sine)) return false;
   const std::size_t m[2] = {a_, b_};
   double weights[2] = {0.5, 0.5}, cone_w[3];
@@ -55,8 +55,9 @@ void SetCursor::start_triples() {
   ab_ = pair_number(model_->primitives[a_], model_->primitives[b_]);
   side_ = sides_.at(a_, b_);
   w_ = (b_ + 1) / 64;
-  bits_ = side_ != 0 && w_ < sides_.words ? sides_.closing_word(a_, b_, side_, w_) & (~std::uint64_t{0} << ((b_ + 1) % 64))
-                                          : 0;
+  bits_ = 0;
+  if (side_ != 0 && w_ < sides_.words)
+    bits_ = sides_.closing_word(a_, b_, side_, w_) & (~std::uint64_t{0} << ((b_ + 1) % 64));
 }
 
 // for_each_set's loops (dependent_sets.cpp), one set at a time: for each

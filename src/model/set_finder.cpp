@@ -43,7 +43,9 @@ SetMembers members_of(const std::size_t* m, std::size_t count) {
 }  // namespace
 
 SetFinder::SetFinder(const GraspModel& model)
-    : model_(model), sides_(model.primitives), order_(angular_order(lifted(std::vector<double>(model.finger_count, 0.0), 1.0))) {}
+    : model_(model),
+      sides_(model.primitives),
+      order_(angular_order(lifted(std::vector<double>(model.finger_count, 0.0), 1.0))) {}
 
 // The pairs by their sine where the side table does not rule them out; the
 // triples from the bit rows, every screened triple dependent
@@ -55,7 +57,7 @@ std::size_t SetFinder::count() const {
   const std::vector<Primitive>& prims = model_.primitives;
   const std::size_t n = prims.size();
   const auto clear_of_angle = [&](std::size_t x, std::size_t y) {
-    return sides.at(x, y) != 0 && std::abs(fcregions::cross(prims[x].force, prims[y].force)) > tol::kAngle + kSideSlack;
+    return sides.at(x, y) != 0 && beyond_angle(prims[x].force, prims[y].force);
   };
   std::size_t count = 0;
   for (std::size_t a = 0; a < n; ++a)
@@ -207,9 +209,10 @@ std::optional<DependentRows> SetFinder::reaching(const std::vector<double>& t, d
     sides.for_each_closing(x, y, s, [&](std::size_t c) {
       if (rank[c] <= j) return;
       const Vec2 &fx = prims[x].force, &fy = prims[y].force, &fc = prims[c].force;
-      const double wx = s * fcregions::cross(fy, fc), wy = s * fcregions::cross(fc, fx), wc = s * fcregions::cross(fx, fy);
-      const double sum = wx + wy + wc;
-      if (sum > kPlainSum && (wx * w[x].z() + wy * w[y].z() + wc * w[c].z()) / sum < floor - kPlainMargin * size) return;
+      const double wx = s * fcregions::cross(fy, fc), wy = s * fcregions::cross(fc, fx);
+      const double wc = s * fcregions::cross(fx, fy), sum = wx + wy + wc;
+      const double plain_t = (wx * w[x].z() + wy * w[y].z() + wc * w[c].z()) / sum;
+      if (sum > kPlainSum && plain_t < floor - kPlainMargin * size) return;
       std::uint32_t m[3] = {index32(x), index32(y), index32(c)};
       std::sort(m, m + 3);
       keep(set(m, 3));

@@ -32,6 +32,12 @@ namespace fcregions {
 // (about 4.4e-16) of the accurate one; 1e-14 covers it 20 times.
 inline constexpr double kSideSlack = 1e-14;
 
+// Whether a plain cross product of two unit vectors is beyond kAngle by
+// more than kSideSlack: then their sine is beyond kAngle too, on the same
+// side, and no test near kAngle can go the other way.
+inline bool beyond_angle(double plain_cross) { return std::abs(plain_cross) > tol::kAngle + kSideSlack; }
+inline bool beyond_angle(const Vec2& f, const Vec2& g) { return beyond_angle(fcregions::cross(f, g)); }
+
 // The number of bits set, without a library call (a build for any x86-64
 // has no popcnt instruction, and __builtin_popcountll calls libgcc's
 // table-driven __popcountdi2: 3 % of a solve at N = 64, perf).
@@ -121,14 +127,18 @@ struct SideView {
 class SideTable {
  public:
   explicit SideTable(const std::vector<Primitive>& prims)
-      : n_(prims.size()), words_((n_ + 63) / 64), side_(n_ * n_, 0), to_(2 * n_ * words_, 0), from_(2 * n_ * words_, 0) {
+      : n_(prims.size()),
+        words_((n_ + 63) / 64),
+        side_(n_ * n_, 0),
+        to_(2 * n_ * words_, 0),
+        from_(2 * n_ * words_, 0) {
     for (std::size_t x = 0; x < n_; ++x)
       for (std::size_t y = x + 1; y < n_; ++y) {
         const double plain = fcregions::cross(prims[x].force, prims[y].force);  // -cross(f_y, f_x), exactly
         if (!(std::abs(plain) > tol::kAngle - kSideSlack)) continue;
         // Within kSideSlack of kAngle the sine may fall on either side of
         // it: the triples holding such a pair are decided by their sines.
-        if (!(std::abs(plain) > tol::kAngle + kSideSlack)) marginal_ += 2;
+        if (!beyond_angle(plain)) marginal_ += 2;
         set(x, y, plain > 0 ? 1 : -1);
         set(y, x, plain > 0 ? -1 : 1);
       }
