@@ -26,8 +26,9 @@
 // Every box found is then grown, each region on its own as far as the box
 // keeps q and the constraints (not with annuli or distance limits, whose
 // boxes are only shrunk: a sub-box keeps them), for optimize and global
-// refined by COBYLA with each binding facet of the corner hulls as its own
-// smooth constraint and grown again, and the longest is the answer.
+// refined with each binding facet of the corner hulls as its own smooth
+// constraint (threshold_refine.hpp: linear programs in a trust region) and
+// grown again, and the longest is the answer.
 
 #include <functional>
 #include <optional>

@@ -21,9 +21,23 @@ constexpr int kBoundSteps = 45;
 // Halvings of the bisections that reduce a node: each keeps the side that
 // is sure (nothing feasible is cut off), so fewer only leave it wider.
 constexpr int kReduceSteps = 20;
-// The first node whose box is polished (polish_due): the searches that
-// close within a few nodes (most) pay for none.
-constexpr std::size_t kPolishFrom = 16;
+// How much longer than the best box the reductions seek boxes, relative:
+// where the best box is the optimum to a few ulps, a node at the optimum
+// is emptied by its reduction only when the best box is at least as long
+// as the floating-point optimum, and one a few ulps short left a node
+// whose bound then closed only linearly (star-mu0.02-N8 at q = 0.05, 36
+// ulps: 128 nodes where the optimum to the last bit took 19). Four orders
+// below kExactGap, so a closed bracket is still closed; the bound reported
+// is at least this far above the best box.
+constexpr double kReduceMargin = 1e-13;
+// The nodes whose box is polished (polish_due): every other one of the
+// first kPolishEarly, then the 64th, 128th, ... (powers of two). The facet
+// refinement costs about what a node does, and the best-first order
+// reaches the optimum's region within a few nodes, where the polish finds
+// the optimum's box that the nodes' own points only near; a search that
+// runs on for hundreds of nodes has found its box by then, and its nodes
+// only bring the bound down.
+constexpr std::size_t kPolishEarly = 32;
 
 struct Node {
   double ub;
@@ -55,7 +69,7 @@ class Exact {
     std::vector<double> lo, hi;
     for (std::size_t i = 0; i < n_; ++i) lo.push_back(frame_.lo(i)), hi.push_back(frame_.hi(i));
     std::priority_queue<Node> open;
-    push(open, make_node(lo, hi, out.lower), out);
+    push(open, make_node(lo, hi, reduction(out)), out);
     // Once the known bound meets the best box the search only gets
     // kMetNodes more (a few nodes may still tighten it to the last bits),
     // none when it is the best box's length: nothing is left to tighten.
@@ -73,8 +87,8 @@ class Exact {
       Node low_half = node, high_half = node;
       low_half.q[k] = mid;
       high_half.p[k] = mid;
-      push(open, make_node(low_half.p, low_half.q, out.lower), out);
-      push(open, make_node(high_half.p, high_half.q, out.lower), out);
+      push(open, make_node(low_half.p, low_half.q, reduction(out)), out);
+      push(open, make_node(high_half.p, high_half.q, reduction(out)), out);
     }
     const double open_bound = open.empty() ? out.lower : open.top().ub;
     out.upper = std::max(out.lower, std::min(known, std::max(open_bound, dropped_)));
@@ -84,6 +98,15 @@ class Exact {
 
  private:
   static bool closed(double upper, double lower) { return upper <= lower + kExactGap * lower; }
+
+  // The length the reductions seek boxes longer than: the best box's, and
+  // kReduceMargin more, kept in dropped_ (the bound reported covers the
+  // boxes between them, so it stays proven).
+  double reduction(const ExactThreshold& out) {
+    const double length = out.lower + kReduceMargin * out.lower;
+    dropped_ = std::max(dropped_, length);
+    return length;
+  }
 
   // A node that can hold a longer box than the best is searched; one whose
   // bound is within kExactGap of the best box is not, but its bound is kept
@@ -128,20 +151,20 @@ class Exact {
     return own;
   }
 
-  // Whether the node just opened is one whose box is polished: the 16th,
-  // 32nd, ... (powers of two), so that a search that closes early polishes
-  // at most a few and one that runs the whole budget log2 of it.
+  // Whether the node just opened (the nodes-th) is one whose box is polished.
   static bool polish_due(std::size_t nodes) {
-    return nodes >= kPolishFrom && (nodes & (nodes - 1)) == 0;
+    return (nodes <= kPolishEarly && nodes % 2 == 1) || (nodes & (nodes - 1)) == 0;
   }
 
-  // The local steps of the other starts (threshold.hpp: NLopt over the low
-  // corner, then the facet refinement) from a node's own box, as the
-  // incumbent when longer: the best-first order leads to the region of
+  // The facet refinement (threshold_refine.hpp) from a node's own box, as
+  // the incumbent when longer: the best-first order leads to the region of
   // the optimum long before its bound shrinks there, and a local step
   // reaches the optimum's box that the node's single point only nears.
+  // (NLopt over the low corner first, as the other starts take, was a
+  // third of a search's time at N = 8 and found no longer box on the bench
+  // instances.)
   void polish(const std::vector<Interval>& box, ExactThreshold& out) const {
-    const std::vector<Interval> polished = refine(search_, search_.improve(box));
+    const std::vector<Interval> polished = refine(search_, box);
     if (min_length(polished) > out.lower && search_.keeps(polished)) {
       out.lower = min_length(polished);
       out.box = polished;

@@ -2,17 +2,17 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <optional>
 #include <utility>
 #include <Eigen/Geometry>
-#include <nlopt.hpp>
 
 #include "base/tolerance.hpp"
 #include "methods/method.hpp"
 #include "quality/quality_frame.hpp"
-#include "solvers/nlopt_program.hpp"
+#include "solvers/simplex.hpp"
 
 namespace fcregions {
 namespace {
@@ -22,6 +22,33 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Rounds of the facet refinement: each adds a facet or a longer box; a
 // handful suffice where it gains at all (docs/quality.md section 7.3).
 constexpr int kRefineRounds = 30;
+// How far inside q the ascent keeps each facet it linearises, in wrench
+// units (unit forces, torques over rho, offsets of order one): above the
+// rounding of a plane's offset (a few 1e-16), so that the points Newton's
+// steps converge to land inside the curved facets, and so small that the
+// box is shorter than the optimum by about as little, less than the exact
+// stage's kReduceMargin (1e-13 relative, threshold_exact.cpp): a box 1e-12
+// short (an inset of 1e-12) left the stage a node at the optimum to bisect
+// for 128 nodes on star-mu0.02-N8 at q = 0.05.
+constexpr double kFacetInset = 1e-14;
+// The ascent stops when a step gains, or the trust region is, below this
+// fraction of the length scale (the rounding of coordinates is a few
+// 1e-16 of it), or after kAscentSteps steps (most ascents take 3 to 20; one
+// that mends a facet whose slope vanishes there converges only linearly).
+constexpr double kAscentStop = 1e-13;
+constexpr int kAscentSteps = 60;
+// The weight of a point's distance outside the facets against its length
+// in the ascent's merit: above the multipliers of the facets that bind
+// (order one where the facets are normalised by their gradients).
+constexpr double kPenalty = 10.0;
+// What a unit of a finger's movement costs a step against a unit of
+// length: it only breaks the ties between steps of one gain (so a finger
+// that gains nothing stays where it is), three orders above the small
+// simplex's tolerance on reduced costs (1e-12) so that it is seen; it
+// blocks only a move of 1e9 times what it gains. (At 1e-3 it blocked
+// star-mu0.02-N8's optimum, reached by moving one finger 2 240 times the
+// gain.)
+constexpr double kStepCost = 1e-9;
 
 // A facet of a grasp's hull: the plane through three primitive wrenches,
 // oriented away from the origin as it was when it was met.
@@ -36,6 +63,25 @@ struct Facet {
         (w[primitives[1]] - w[primitives[0]]).cross(w[primitives[2]] - w[primitives[0]]);
     const double length = normal.norm();
     return length > 0 ? sign * normal.dot(w[primitives[0]]) / length : -kInf;
+  }
+
+  // The offset's derivatives by the torque components of its three
+  // wrenches: moving vertex k along the torque axis by d moves the plane
+  // by lambda_k n_tau d, lambda the barycentric coordinates of the
+  // origin's foot on it and n its unit normal (the derivative Newton's
+  // facet_root uses, quality_frame.cpp). Zeros for collinear wrenches.
+  std::array<double, 3> slopes(const std::vector<Eigen::Vector3d>& w) const {
+    const Eigen::Vector3d &p0 = w[primitives[0]], &p1 = w[primitives[1]], &p2 = w[primitives[2]];
+    const Eigen::Vector3d m = (p1 - p0).cross(p2 - p0);
+    const double area2 = m.squaredNorm();
+    if (!(area2 > 0)) return {0.0, 0.0, 0.0};
+    const Eigen::Vector3d n = sign * m / std::sqrt(area2);
+    const Eigen::Vector3d foot = n.dot(p0) * n;
+    const std::array<const Eigen::Vector3d*, 3> p{&p0, &p1, &p2};
+    std::array<double, 3> out{};
+    for (int k = 0; k < 3; ++k)
+      out[k] = m.dot((*p[(k + 1) % 3] - foot).cross(*p[(k + 2) % 3] - foot)) / area2 * n.z();
+    return out;
   }
 };
 
@@ -69,6 +115,7 @@ class FacetRefinement {
         order_(search.order_of(frame_.low(box))), q_(frame_.threshold()),
         slack_(tol::kConstraint * frame_.length_scale()) {
     x_.push_back(min_length(box));
+    from_ = x_;
   }
 
   // The end of the refinement, as refine() returns it.
@@ -101,8 +148,8 @@ class FacetRefinement {
     const auto [a, b] = corners(v);
     return v[n_] > 0 && search_.keeps(frame_.box(a, b));
   }
-  // The bounds of COBYLA's variables: A within the allowed intervals, z
-  // from 0 to the span of them all.
+  // The bounds of the ascent's variables: A within the allowed intervals,
+  // z from 0 to the span of them all.
   void bounds() {
     for (std::size_t i = 0; i < n_; ++i) {
       lower_.push_back(frame_.lo(i));
@@ -115,14 +162,16 @@ class FacetRefinement {
 
   // One round; false when it ends the refinement.
   bool step() {
-    const std::vector<double> end = cobyla_end();
+    const std::vector<double> end = ascent_end(from_);
+    from_ = end;
     if (keeps_at(end) && end[n_] > x_[n_] + slack_) {
       x_ = end;
       meet(x_);
       return true;
     }
     if (meet(end)) return true;
-    // COBYLA's tolerance: back along the step until it keeps q.
+    // The exact test failed with no new facet (a plane within its slack,
+    // tol::kHullPlane, of one met): back along the step until it keeps q.
     std::optional<std::vector<double>> kept;
     for (double s = 0.5; s > 1e-6 && !kept; s /= 2) {
       std::vector<double> mid = x_;
@@ -135,33 +184,184 @@ class FacetRefinement {
     return true;
   }
 
-  // Where COBYLA ends from x, maximising z under the constraints (<= 0): q
-  // minus each facet's offset, then A_i + z - hi_i, then A_i + z + min_gap
-  // - A_j for consecutive fingers on an edge.
-  std::vector<double> cobyla_end() const {
-    nlopt::opt opt = nlopt_program::cobyla(lower_, upper_, x_[n_] / 16);
-    opt.set_max_objective([](unsigned size, const double* v, double*, void*) { return v[size - 1]; }, nullptr);
-    opt.add_inequality_mconstraint(constraints, const_cast<FacetRefinement*>(this),
-                                   std::vector<double>(up_.size() + down_.size() + n_ + order_.size(), 0.0));
-    return nlopt_program::optimize_from(opt, x_);
+  // One constraint g(v) <= 0 of the refined program, linearised at v.
+  struct Linear {
+    double value = 0.0;
+    std::vector<double> gradient;
+    bool facet = false;  // a facet's (curved), not a linear row
+  };
+
+  // Every constraint at v = (A, z) with its gradient: q minus each facet's
+  // offset (the up facets at A, the down ones at A + z), then
+  // A_i + z - hi_i, then A_i + z + min_gap - A_j for consecutive fingers
+  // on an edge.
+  std::vector<Linear> linearised(const std::vector<double>& v) const {
+    const auto [a, b] = corners(v);
+    const std::vector<Eigen::Vector3d> wa = frame_.wrenches(a), wb = frame_.wrenches(b);
+    std::vector<Linear> out;
+    auto facet = [&](const Facet& f, const std::vector<Eigen::Vector3d>& w, bool down) {
+      Linear c{q_ - f.offset(w), std::vector<double>(n_ + 1, 0.0), true};
+      const std::array<double, 3> slope = f.slopes(w);
+      for (int k = 0; k < 3; ++k) {
+        const std::size_t j = f.primitives[k];
+        const double d = slope[k] * frame_.torque_rate(j);
+        c.gradient[frame_.closure().model().primitives[j].finger] -= d;
+        if (down) c.gradient[n_] -= d;
+      }
+      out.push_back(std::move(c));
+    };
+    for (const Facet& f : up_) facet(f, wa, false);
+    for (const Facet& f : down_) facet(f, wb, true);
+    auto row = [&](double value, std::size_t plus, std::optional<std::size_t> minus) {
+      Linear c{value, std::vector<double>(n_ + 1, 0.0), false};
+      c.gradient[plus] = 1.0;
+      c.gradient[n_] = 1.0;
+      if (minus) c.gradient[*minus] = -1.0;
+      out.push_back(std::move(c));
+    };
+    for (std::size_t i = 0; i < n_; ++i) row(b[i] - frame_.hi(i), i, std::nullopt);
+    for (const auto& [i, j] : order_) row(b[i] + search_.problem().min_gap - a[j], i, j);
+    return out;
   }
-  static void constraints(unsigned m, double* result, unsigned size, const double* v, double*, void* raw) {
-    const FacetRefinement& d = *static_cast<const FacetRefinement*>(raw);
-    std::vector<double> a(v, v + d.n_), b = a;
-    for (double& e : b) e += v[d.n_];
-    const std::vector<Eigen::Vector3d> wa = d.frame_.wrenches(a), wb = d.frame_.wrenches(b);
-    unsigned k = 0;
-    for (const Facet& f : d.up_) result[k++] = d.q_ - f.offset(wa);
-    for (const Facet& f : d.down_) result[k++] = d.q_ - f.offset(wb);
-    for (std::size_t i = 0; i < d.n_; ++i) result[k++] = b[i] - d.frame_.hi(i);
-    for (const auto& [i, j] : d.order_) result[k++] = b[i] + d.search_.problem().min_gap - a[j];
-    (void)m, (void)size;
+
+  // How far v is outside the facets met, as a length: the sum over the
+  // facets it breaks of how far each is below q, over its gradient's norm.
+  double violation(const std::vector<Linear>& rows) const {
+    double out = 0.0;
+    for (const Linear& row : rows)
+      if (row.facet && row.value > 0) {
+        double norm = 0.0;
+        for (double g : row.gradient) norm += g * g;
+        out += norm > 0 ? row.value / std::sqrt(norm) : kInf;
+      }
+    return out;
+  }
+
+  // The step d from v within the trust region |d_k| <= radius and the
+  // variables' bounds that maximises d_z less kStepCost times its length
+  // (|d|_1 over the fingers: a finger that the bound does not need stays
+  // where it is, rather than going to a corner of the region where the
+  // curvature of the facets it moves breaks them) under the constraints
+  // linearised at v, each facet kept kFacetInset inside q. None when the
+  // small simplex proves no optimum (the linearised facets out of reach).
+  std::optional<std::vector<double>> linear_step(const std::vector<double>& v, const std::vector<Linear>& rows,
+                                                 double radius) const {
+    const double L = frame_.length_scale();
+    // d_k = L (up_k - down_k), up, down >= 0: columns k and vars + k.
+    const auto vars = static_cast<Eigen::Index>(n_ + 1), m = static_cast<Eigen::Index>(rows.size());
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * vars + m, 2 * vars);
+    Eigen::VectorXd b(2 * vars + m), c(2 * vars);
+    for (Eigen::Index k = 0; k < vars; ++k) {
+      A(k, k) = 1.0;
+      b(k) = std::max(0.0, std::min(radius, upper_[k] - v[k])) / L;
+      A(vars + k, vars + k) = 1.0;
+      b(vars + k) = std::max(0.0, std::min(radius, v[k] - lower_[k])) / L;
+      c(k) = -kStepCost;
+      c(vars + k) = -kStepCost;
+    }
+    c(n_) += 1.0;
+    c(vars + n_) -= 1.0;
+    for (Eigen::Index r = 0; r < m; ++r) {
+      const Linear& row = rows[r];
+      // A facet's row in wrench units (order one), a linear row in units of L.
+      const double unit = row.facet ? L : 1.0;
+      for (Eigen::Index k = 0; k < vars; ++k) {
+        A(2 * vars + r, k) = row.gradient[k] * unit;
+        A(2 * vars + r, vars + k) = -row.gradient[k] * unit;
+      }
+      b(2 * vars + r) = row.facet ? -row.value - kFacetInset : -row.value / L;
+    }
+    const SimplexResult lp = simplex_maximize(A, b, c);
+    if (lp.status != SimplexStatus::optimal) return std::nullopt;
+    std::vector<double> d(n_ + 1);
+    for (Eigen::Index k = 0; k < vars; ++k) d[k] = (lp.x(k) - lp.x(vars + k)) * L;
+    return d;
+  }
+
+  // A point of the ascent, its constraints linearised there, how far it
+  // is outside the facets and its merit, v_z - kPenalty * that.
+  struct Point {
+    std::vector<double> v;
+    std::vector<Linear> rows;
+    double breaks = 0.0, merit = 0.0;
+  };
+  Point point(std::vector<double> v) const {
+    Point p{std::move(v), {}, 0.0, 0.0};
+    p.rows = linearised(p.v);
+    p.breaks = violation(p.rows);
+    p.merit = p.v[n_] - kPenalty * p.breaks;
+    return p;
+  }
+  // The point v + d, d = linear_step(v, rows, radius) (its largest
+  // coordinate in `reach`); none without a step. Where it breaks curved
+  // facets and loses merit, the step the same program takes from there
+  // corrects it to second order (the second-order correction of SQP
+  // methods: Newton on the facets broken), returned when the two together
+  // raise the merit.
+  std::optional<Point> trial(const Point& p, double radius, double& reach) const {
+    auto moved = [&](const Point& from, const std::vector<double>& d) {
+      std::vector<double> v = from.v;
+      for (std::size_t k = 0; k <= n_; ++k) v[k] += d[k];
+      return point(std::move(v));
+    };
+    const std::optional<std::vector<double>> d = linear_step(p.v, p.rows, radius);
+    if (!d) return std::nullopt;
+    reach = 0.0;
+    for (double e : *d) reach = std::max(reach, std::abs(e));
+    const double stop = kAscentStop * frame_.length_scale();
+    // Nothing to gain inside the facets: the linearised program's optimum.
+    if (!(reach > stop) || (p.breaks == 0 && !((*d)[n_] > stop))) return std::nullopt;
+    Point next = moved(p, *d);
+    if (next.merit > p.merit || !(next.breaks > 0)) return next;
+    if (const std::optional<std::vector<double>> back = linear_step(next.v, next.rows, radius)) {
+      Point corrected = moved(next, *back);
+      if (corrected.merit > p.merit) return corrected;
+    }
+    return next;
+  }
+
+  // Where the ascent ends from `start`: sequential linear programs in a trust
+  // region (linear_step), which at a vertex of the constraints is
+  // Newton's method on the ones that bind. Its points may be outside the
+  // curved facets by the linearisation's error (second order in the
+  // step): a trial is kept when it raises the merit (the radius doubled
+  // when the step reached it), else the radius is cut to a quarter of the
+  // step; it ends when a kept point inside every facet gains less than
+  // kAscentStop. The inset brings the points that converge inside every
+  // facet; the longest point inside them all is returned (x_ when none is
+  // longer). COBYLA, which stood here, took 60 to 260 evaluations a run
+  // and ended a hair outside.
+  std::vector<double> ascent_end(const std::vector<double>& start) const {
+    const double stop = kAscentStop * frame_.length_scale();
+    Point p = point(start);
+    std::vector<double> best = x_;
+    double radius = upper_[n_] / 4;
+    for (int step = 0; step < kAscentSteps && radius > stop; ++step) {
+      double reach = 0.0;
+      std::optional<Point> next = trial(p, radius, reach);
+      if (!next) break;
+      if (!(next->merit > p.merit)) {
+        radius = reach / 4;
+        continue;
+      }
+      const double gain = next->merit - p.merit;
+      if (reach >= radius / 2) radius *= 2;
+      p = std::move(*next);
+      if (p.breaks > 0) continue;
+      if (p.v[n_] > best[n_]) best = p.v;
+      if (gain <= stop) break;
+    }
+    return best;
   }
 
   const ThresholdSearch& search_;
   const QualityFrame& frame_;
   const std::size_t n_;
   std::vector<double> x_;  // A, then z
+  // Where the next round's ascent starts: where the last one ended (which
+  // broke a facet not met then, now met: Newton from there mends it in a
+  // step or two), first x_.
+  std::vector<double> from_;
   const EdgeOrder order_;
   const double q_, slack_;
   std::vector<Facet> up_, down_;  // the facets met so far, at A and at A + z

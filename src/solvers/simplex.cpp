@@ -28,13 +28,16 @@ constexpr double kCheck = 1e-10;
 // entries ~1e-11): GLPK decides. Beyond it the LP is infeasible.
 constexpr double kDoubtful = 1e-4;
 
-// Tableau of m rows over columns [x (n) | slacks (m) | artificials (m) | rhs];
-// row m is the objective row, holding reduced costs (maximise: an entering
-// column has a positive entry).
+// Tableau of m rows over columns [x (n) | slacks (m) | artificials (a) | rhs],
+// one artificial for each of the a rows whose right-hand side is negative
+// (the others start with their slack basic); row m is the objective row,
+// holding reduced costs (maximise: an entering column has a positive entry).
 class Tableau {
  public:
   Tableau(const Eigen::MatrixXd& A, const Eigen::VectorXd& b)
-      : m_(A.rows()), n_(A.cols()), t_(Eigen::MatrixXd::Zero(m_ + 1, n_ + 2 * m_ + 1)), basis_(m_) {
+      : m_(A.rows()), n_(A.cols()), a_((b.array() < 0).count()),
+        t_(Eigen::MatrixXd::Zero(m_ + 1, n_ + m_ + a_ + 1)), basis_(m_) {
+    Eigen::Index artificial = n_ + m_;
     for (Eigen::Index i = 0; i < m_; ++i) {
       // Row i: A_i x + s_i = b_i; negated when b_i < 0 so that the right-hand
       // side is >= 0, with an artificial variable as its first basic one.
@@ -45,8 +48,8 @@ class Tableau {
       if (sign > 0) {
         basis_[i] = n_ + i;
       } else {
-        t_(i, n_ + m_ + i) = 1.0;
-        basis_[i] = n_ + m_ + i;
+        t_(i, artificial) = 1.0;
+        basis_[i] = artificial++;
       }
     }
   }
@@ -54,10 +57,10 @@ class Tableau {
   // Phase 1: minimise the sum of artificials; returns that sum (0 up to
   // kPivot when the LP is feasible, and the basis is then feasible).
   double phase_one() {
-    Eigen::VectorXd cost = Eigen::VectorXd::Zero(n_ + 2 * m_);
-    for (Eigen::Index i = 0; i < m_; ++i) cost(n_ + m_ + i) = -1.0;
+    Eigen::VectorXd cost = Eigen::VectorXd::Zero(n_ + m_ + a_);
+    cost.tail(a_).setConstant(-1.0);
     set_objective(cost);
-    iterate(n_ + 2 * m_);
+    iterate(n_ + m_ + a_);
     // The objective row's right-hand side is minus the objective: here the
     // sum of the artificials.
     const double residual = t_(m_, rhs());
@@ -78,7 +81,7 @@ class Tableau {
 
   // Phase 2 over the original columns; false when unbounded.
   bool phase_two(const Eigen::VectorXd& c) {
-    Eigen::VectorXd cost = Eigen::VectorXd::Zero(n_ + 2 * m_);
+    Eigen::VectorXd cost = Eigen::VectorXd::Zero(n_ + m_ + a_);
     cost.head(n_) = c;
     set_objective(cost);
     return iterate(n_ + m_);
@@ -96,12 +99,12 @@ class Tableau {
   Eigen::VectorXd duals() const { return -t_.row(m_).segment(n_, m_).transpose(); }
 
  private:
-  Eigen::Index rhs() const { return n_ + 2 * m_; }
+  Eigen::Index rhs() const { return n_ + m_ + a_; }
 
   // Objective row = cost expressed in the non-basic variables (value in rhs).
   void set_objective(const Eigen::VectorXd& cost) {
     t_.row(m_).setZero();
-    t_.row(m_).head(n_ + 2 * m_) = cost.transpose();
+    t_.row(m_).head(n_ + m_ + a_) = cost.transpose();
     for (Eigen::Index i = 0; i < m_; ++i)
       if (cost(basis_[i]) != 0) t_.row(m_) -= cost(basis_[i]) * t_.row(i);
   }
@@ -158,7 +161,7 @@ class Tableau {
     return leave;
   }
 
-  Eigen::Index m_, n_;
+  Eigen::Index m_, n_, a_;
   Eigen::MatrixXd t_;
   std::vector<Eigen::Index> basis_;
 };
