@@ -169,19 +169,12 @@ class FacetRefinement {
       meet(x_);
       return true;
     }
-    if (meet(end)) return true;
-    // The exact test failed with no new facet (a plane within its slack,
-    // tol::kHullPlane, of one met): back along the step until it keeps q.
-    std::optional<std::vector<double>> kept;
-    for (double s = 0.5; s > 1e-6 && !kept; s /= 2) {
-      std::vector<double> mid = x_;
-      for (std::size_t i = 0; i <= n_; ++i) mid[i] += s * (end[i] - x_[i]);
-      if (keeps_at(mid) && mid[n_] > x_[n_] + slack_) kept = mid;
-    }
-    if (!kept) return false;
-    x_ = *kept;
-    meet(x_);
-    return true;
+    // With no new facet the end fails the exact test only by a plane
+    // within its slack (tol::kHullPlane) of one met: the refinement ends.
+    // (Halving the step back towards the last kept point until it kept q,
+    // as when COBYLA ended a hair outside, found no longer box on the bench
+    // instances and cost a tenth of their threshold solves.)
+    return meet(end);
   }
 
   // One constraint g(v) <= 0 of the refined program, linearised at v.

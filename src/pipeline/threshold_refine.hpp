@@ -25,10 +25,9 @@ namespace fcregions {
 // second-order correction where a step breaks a curved facet (Newton's
 // method on the facets that bind at a vertex). Its end is checked
 // exactly: kept when it keeps q and is longer; otherwise the facets that
-// bind there join the set and the next round starts from that end (or,
-// with none new, the step towards it is halved until it keeps q). Up to
-// kRefineRounds rounds (threshold_refine.cpp). The longest box met when
-// longer, else the box.
+// bind there join the set and the next round starts from that end (with
+// none new, the refinement ends). Up to kRefineRounds rounds
+// (threshold_refine.cpp). The longest box met when longer, else the box.
 std::vector<Interval> refine(const ThresholdSearch& search, const std::vector<Interval>& box);
 
 }  // namespace fcregions
