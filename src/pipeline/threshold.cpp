@@ -74,7 +74,7 @@ void close_bracket(const ThresholdSearch& search, std::optional<std::vector<Inte
 // (grown) and bound are the answer, into `best` and `out`.
 FirstStage first_stage(const ThresholdSearch& search, const MethodOutcome& outcome, bool kinematic,
                        std::optional<std::vector<Interval>>& best, ThresholdOutcome& out) {
-  FirstStage first = exact_first(search, kinematic ? outcome.unfitted : min_length(*outcome.box));
+  FirstStage first = exact_first(search, kinematic ? outcome.unfitted : min_length(*outcome.box), *outcome.box);
   if (!first.exact.closed) return first;
   out.record.nodes = first.exact.nodes;
   out.record.cuts = first.cuts;

@@ -1,12 +1,15 @@
 #pragma once
 // Global's exact stage before the starts (docs/quality.md section 7.4,
-// "First"): the branch and bound of threshold_exact.hpp from no incumbent,
-// under the force-closure optimum, for a few nodes, then, when it is still
+// "First"): the branch and bound of threshold_exact.hpp from the
+// force-closure optimum's box shrunk until it keeps q and refined (or from
+// no incumbent), under the force-closure optimum, for a few nodes, then,
+// when it is still
 // open, the direction relaxation of section 7.2 above the box it found.
 // When that closes the bracket its box is the answer and none of the
 // starts' NLopt runs (threshold_starts.hpp) are needed. Internal.
 
 #include <cstddef>
+#include <vector>
 
 #include "pipeline/threshold_exact.hpp"
 #include "pipeline/threshold_search.hpp"
@@ -29,7 +32,9 @@ struct FirstStage {
 };
 
 // `known`: a proven bound on the min length of every box that keeps q
-// (global's force-closure optimum, section 7.2).
-FirstStage exact_first(const ThresholdSearch& search, double known);
+// (global's force-closure optimum, section 7.2); `fc_box`: the box of that
+// optimum, whose shrunk and refined version (about its centre, when the
+// centre keeps q) is the search's first incumbent.
+FirstStage exact_first(const ThresholdSearch& search, double known, const std::vector<Interval>& fc_box);
 
 }  // namespace fcregions

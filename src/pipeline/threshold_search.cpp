@@ -1,6 +1,7 @@
 #include "pipeline/threshold_search.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -20,6 +21,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // the rounding of any length in it, so their bisections end at adjacent
 // doubles.
 constexpr int kLengthSteps = 64;
+// The rungs of grow's ladder, as powers of two below the room: the first
+// at 2^-48 of it (below which a move is beyond any length's rounding).
+constexpr int kGrowRungs[] = {48, 36, 24, 12};
 
 using Objective = std::function<double(const std::vector<double>&)>;
 
@@ -135,7 +139,22 @@ std::vector<Interval> ThresholdSearch::grow(std::vector<Interval> box) const {
         if (!within_constraints(moved(t))) return Probe{false, t};
         return low_corner ? frame_->up_probe(a, along, t) : frame_->down_probe(b, along, t);
       };
-      box = moved(falling_boundary(probe, 0.0, room, kLengthSteps).second);
+      // A ladder of probes from the end outwards first: at the optimum most
+      // ends cannot move, or by less than a rounding, where a bisection
+      // over the whole room took 50 to 100 probes (its first probes miss
+      // on planes far from the one that binds, whose cuts and guesses are
+      // poor); from the rung below the boundary it takes a few.
+      double lo = 0.0, hi = room;
+      int steps = kLengthSteps;
+      for (const int rung : kGrowRungs) {
+        const double t = std::ldexp(room, -rung);
+        if (!probe(t).holds) {
+          hi = t, steps = kLengthSteps - rung;  // the same resolution, room * 2^-kLengthSteps
+          break;
+        }
+        lo = t;
+      }
+      box = moved(falling_boundary(probe, lo, hi, steps).second);
     }
   }
   return box;
