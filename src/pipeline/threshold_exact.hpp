@@ -16,8 +16,11 @@
 // keeps q, checked exactly: a lower bound. Nodes are split in half along
 // the widest finger of the facets and caps that decide ub, best first;
 // two fingers that can trade places (twins) are searched in one order
-// only, and the box of every power-of-two node is polished by the stage's
-// local steps (improve, refine); the search ends when the best open bound
+// only, and the boxes of the early nodes (every other one of the first 32)
+// and of every power-of-two node are polished by the facet refinement
+// (threshold_refine.hpp); the reductions seek boxes kReduceMargin longer
+// than the best (the bound reported covers the difference); the search
+// ends when the best open bound
 // is within kExactGap of the best box (closed), when a bound known before
 // meets the best box, or at the node budget (the bracket is reported).
 
