@@ -57,18 +57,19 @@ std::vector<Interval> shrunk_about_centres(const Problem& p, const std::vector<I
   return out;
 }
 
-namespace {
-
-// Why the box breaks a limit of the problem that allowed() does not
-// express: a region in no single piece of its finger's allowed set, or a
-// distance limit. Expects a box that passes constraint_violation's other
-// checks (one finite, ordered region per finger).
-std::optional<std::string> hand_violation(const Problem& problem, const std::vector<Interval>& box) {
-  const double slack = tol::kConstraint * problem.length_scale();
+ConstraintCheck::ConstraintCheck(const Problem& problem)
+    : problem_(&problem), slack_(tol::kConstraint * problem.length_scale()) {
   for (std::size_t i = 0; i < problem.fingers.size(); ++i) {
-    const std::vector<Interval> pieces = problem.allowed_pieces(i);
+    allowed_.push_back(problem.allowed(i));
+    pieces_.push_back(problem.allowed_pieces(i));
+  }
+}
+
+std::optional<std::string> ConstraintCheck::hand_violation(const std::vector<Interval>& box) const {
+  for (std::size_t i = 0; i < pieces_.size(); ++i) {
+    const std::vector<Interval>& pieces = pieces_[i];
     const auto holds = [&](const Interval& piece) {
-      return box[i].lo >= piece.lo - slack && box[i].hi <= piece.hi + slack;
+      return box[i].lo >= piece.lo - slack_ && box[i].hi <= piece.hi + slack_;
     };
     if (std::none_of(pieces.begin(), pieces.end(), holds)) {
       std::string list;
@@ -78,19 +79,21 @@ std::optional<std::string> hand_violation(const Problem& problem, const std::vec
              "] lies in no piece of its allowed set {" + list + "} (its workspace is an annulus)";
     }
   }
-  return distances_violation(problem, box, slack);
+  return distances_violation(*problem_, box, slack_);
 }
 
-}  // namespace
-
-
 std::optional<std::string> constraint_violation(const Problem& problem, const std::vector<Interval>& box) {
-  const double slack = tol::kConstraint * problem.length_scale();
+  return ConstraintCheck(problem).violation(box);
+}
+
+std::optional<std::string> ConstraintCheck::violation(const std::vector<Interval>& box) const {
+  const Problem& problem = *problem_;
+  const double slack = slack_;
   const std::size_t n = problem.fingers.size();
   if (box.size() != n)
     return "there are " + std::to_string(box.size()) + " regions for " + std::to_string(n) + " fingers";
   for (std::size_t i = 0; i < n; ++i) {
-    const std::optional<Interval> allowed = problem.allowed(i);
+    const std::optional<Interval>& allowed = allowed_[i];
     // The texts only for a box that breaks a constraint: the threshold
     // searches ask this of thousands of boxes that keep them.
     const auto who = [&] { return "finger " + std::to_string(i); };
@@ -116,7 +119,7 @@ std::optional<std::string> constraint_violation(const Problem& problem, const st
                std::to_string(problem.fingers[i].edge) + " and their regions are " +
                (gap < 0 ? "overlapping" : "closer than min_gap");
     }
-  return hand_violation(problem, box);  // annulus pieces and distance limits
+  return hand_violation(box);  // annulus pieces and distance limits
 }
 
 std::optional<std::vector<Interval>> fit_distances(const Problem& problem, const std::vector<Interval>& box) {

@@ -20,6 +20,26 @@ namespace fcregions {
 // than min_gap), or nothing when it keeps them. Lengths are compared with tol::kConstraint * L of slack.
 std::optional<std::string> constraint_violation(const Problem& problem, const std::vector<Interval>& box);
 
+// The same check with what it needs of the problem computed once (the
+// allowed intervals and pieces, the slack), for the threshold searches
+// that ask it of thousands of boxes: constraint_violation(problem, box) is
+// ConstraintCheck(problem).violation(box). `problem` must outlive it.
+class ConstraintCheck {
+ public:
+  explicit ConstraintCheck(const Problem& problem);
+  std::optional<std::string> violation(const std::vector<Interval>& box) const;
+
+ private:
+  // A region in no single piece of its finger's allowed set, or a distance
+  // limit broken (a box that passes the other checks).
+  std::optional<std::string> hand_violation(const std::vector<Interval>& box) const;
+
+  const Problem* problem_;
+  double slack_;  // tol::kConstraint * L
+  std::vector<std::optional<Interval>> allowed_;
+  std::vector<std::vector<Interval>> pieces_;
+};
+
 // Why the box breaks one of the problem's distance limits (the first
 // broken, naming the grasp (s_i, s_j) that breaks it and its distance),
 // allowing `slack`; nothing when it keeps them all.

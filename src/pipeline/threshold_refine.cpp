@@ -22,6 +22,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Rounds of the facet refinement: each adds a facet or a longer box; a
 // handful suffice where it gains at all (docs/quality.md section 7.3).
 constexpr int kRefineRounds = 30;
+// How far a round's end that misses q by its slack is moved back towards
+// the last kept point, as powers of two of the step: 2^-44 of it is a few
+// 1e-14 of a length, below the exact stage's kReduceMargin.
+constexpr int kBackOff[] = {44, 32, 20};
 // How far inside q the ascent keeps each facet it linearises, in wrench
 // units (unit forces, torques over rho, offsets of order one): above the
 // rounding of a plane's offset (a few 1e-16), so that the points Newton's
@@ -169,12 +173,24 @@ class FacetRefinement {
       meet(x_);
       return true;
     }
+    if (meet(end)) return true;
     // With no new facet the end fails the exact test only by a plane
-    // within its slack (tol::kHullPlane) of one met: the refinement ends.
-    // (Halving the step back towards the last kept point until it kept q,
-    // as when COBYLA ended a hair outside, found no longer box on the bench
-    // instances and cost a tenth of their threshold solves.)
-    return meet(end);
+    // within its slack (tol::kHullPlane) of one met, or by one of several
+    // wrenches tied along the support (four fingers of one torque at the
+    // pole on alternate-mu0-N8, whose planes differ by 1e-13): the point a
+    // hair back towards the last kept one, when it keeps q, ends the
+    // refinement. (Halving the step back, as when COBYLA ended a hair
+    // outside, found no longer box on the bench instances and cost a tenth
+    // of their threshold solves.)
+    for (const int back : kBackOff) {
+      std::vector<double> near = end;
+      for (std::size_t i = 0; i <= n_; ++i) near[i] -= std::ldexp(end[i] - x_[i], -back);
+      if (keeps_at(near) && near[n_] > x_[n_] + slack_) {
+        x_ = near;
+        break;
+      }
+    }
+    return false;
   }
 
   // One constraint g(v) <= 0 of the refined program, linearised at v.

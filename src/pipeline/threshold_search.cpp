@@ -17,10 +17,14 @@ namespace fcregions {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Halvings for length_at and grow: 2^-64 of the cap or the room is below
-// the rounding of any length in it, so their bisections end at adjacent
-// doubles.
+// Halvings for length_at: 2^-64 of the cap is below the rounding of any
+// length in it, so its bisection ends at adjacent doubles.
 constexpr int kLengthSteps = 64;
+// grow's resolution, 2^-40 of an end's room (a few 1e-13 of it): the
+// regions beyond the min length need no more (the min length, the
+// objective, is decided to kExactGap = 1e-9), and the searches to
+// 2^-64 spent 30 to 80 probes an end where it moved by 1e-8 to 1e-6.
+constexpr int kGrowSteps = 40;
 // The rungs of grow's ladder, as powers of two below the room: the first
 // at 2^-48 of it (below which a move is beyond any length's rounding).
 constexpr int kGrowRungs[] = {48, 36, 24, 12};
@@ -43,7 +47,7 @@ std::vector<double> cobyla(const Objective& f, const Objective& g, std::vector<d
 }  // namespace
 
 ThresholdSearch::ThresholdSearch(const Problem& problem, const QualityFrame& frame)
-    : problem_(&problem), frame_(&frame), kinematic_(hand_limits::active(problem)) {}
+    : problem_(&problem), frame_(&frame), check_(problem), kinematic_(hand_limits::active(problem)) {}
 
 bool ThresholdSearch::keeps(const std::vector<Interval>& box) const {
   // Annulus pieces and distance limits without the checker's slack: a box
@@ -53,7 +57,7 @@ bool ThresholdSearch::keeps(const std::vector<Interval>& box) const {
 }
 
 bool ThresholdSearch::within_constraints(const std::vector<Interval>& box) const {
-  return !constraint_violation(*problem_, box) && (!kinematic_ || within_hand_limits(box));
+  return !check_.violation(box) && (!kinematic_ || within_hand_limits(box));
 }
 
 bool ThresholdSearch::within_hand_limits(const std::vector<Interval>& box) const {
@@ -81,7 +85,7 @@ double ThresholdSearch::length_at(const std::vector<double>& a, const EdgeOrder&
     if (kinematic_) {
       std::vector<double> b = a;
       for (double& v : b) v += z;
-      if (constraint_violation(*problem_, frame_->box(a, b))) return Probe{false, z};
+      if (check_.violation(frame_->box(a, b))) return Probe{false, z};
     }
     return frame_->down_probe(a, ones, z);
   };
@@ -117,6 +121,36 @@ std::vector<Interval> ThresholdSearch::improve(const std::vector<Interval>& box)
   return keeps(out) ? out : box;
 }
 
+namespace {
+
+// How far an end may move, up to `room`, keeping what `probe` tests (it
+// holds at 0 and, being monotone, up to some boundary), to the rounding of
+// the end's coordinate (`scale`: its magnitude; 2^-52 of it, finer moves
+// leave it as it is) or 2^-kGrowSteps of the room. The whole room first
+// (one probe, where nothing stops the end), then a ladder of probes from
+// the end outwards: at an optimum most ends cannot move, or by less than a
+// rounding, where a search over the whole room took 50 to 100 probes (its
+// first probes miss on planes far from the one that binds, whose cuts and
+// guesses are poor); from the rung below the boundary it takes a few.
+template <class ProbeAt>
+double end_boundary(ProbeAt probe, double room, double scale) {
+  if (probe(room).holds) return room;
+  double lo = 0.0, hi = room;
+  for (const int rung : kGrowRungs) {
+    const double t = std::ldexp(room, -rung);
+    if (!probe(t).holds) {
+      hi = t;
+      break;
+    }
+    lo = t;
+  }
+  const double resolution = std::max(std::ldexp(room, -kGrowSteps), scale * std::numeric_limits<double>::epsilon());
+  const int steps = std::clamp(static_cast<int>(std::ceil(std::log2((hi - lo) / resolution))), 1, kGrowSteps);
+  return falling_boundary(probe, lo, hi, steps).second;
+}
+
+}  // namespace
+
 std::vector<Interval> ThresholdSearch::grow(std::vector<Interval> box) const {
   for (std::size_t i = 0; i < box.size(); ++i) {
     const Interval allowed = *problem_->allowed(i);
@@ -139,22 +173,8 @@ std::vector<Interval> ThresholdSearch::grow(std::vector<Interval> box) const {
         if (!within_constraints(moved(t))) return Probe{false, t};
         return low_corner ? frame_->up_probe(a, along, t) : frame_->down_probe(b, along, t);
       };
-      // A ladder of probes from the end outwards first: at the optimum most
-      // ends cannot move, or by less than a rounding, where a bisection
-      // over the whole room took 50 to 100 probes (its first probes miss
-      // on planes far from the one that binds, whose cuts and guesses are
-      // poor); from the rung below the boundary it takes a few.
-      double lo = 0.0, hi = room;
-      int steps = kLengthSteps;
-      for (const int rung : kGrowRungs) {
-        const double t = std::ldexp(room, -rung);
-        if (!probe(t).holds) {
-          hi = t, steps = kLengthSteps - rung;  // the same resolution, room * 2^-kLengthSteps
-          break;
-        }
-        lo = t;
-      }
-      box = moved(falling_boundary(probe, lo, hi, steps).second);
+      const double coordinate = (low_corner ? a : b)[i];
+      box = moved(end_boundary(probe, room, std::abs(coordinate) + room));
     }
   }
   return box;

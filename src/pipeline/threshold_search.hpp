@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "constraints/constraints.hpp"
 #include "fcregions/problem.hpp"
 #include "quality/quality_frame.hpp"
 
@@ -53,6 +54,7 @@ class ThresholdSearch {
 
   const Problem* problem_;
   const QualityFrame* frame_;
+  ConstraintCheck check_;  // constraint_violation, its data made once
   bool kinematic_;  // annuli or distance limits (hand_limits::active): length_at checks them too
 };
 
