@@ -23,6 +23,12 @@ std::optional<std::vector<Interval>> longest_grown(const ThresholdSearch& search
   std::optional<std::vector<Interval>> best;
   (void)kinematic;
   for (auto& [b, made] : starts.found) {
+    // A start outside the constraints without their slack (a force-closure
+    // box on a distance limit, shrunk by nothing where q does not bind at
+    // its corners) is no answer: it was the answer when it tied with a box
+    // that keeps them (a random problem with a distance limit, global
+    // `none` where optimize found 0.459).
+    if (!search.keeps(b)) continue;
     b = search.grow(b);
     // Refined by the facets that bind, and grown again (optimize, global).
     if (method == Method::optimize || method == Method::global) {
