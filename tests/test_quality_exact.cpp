@@ -133,6 +133,27 @@ TEST_CASE("issue 31's input: global finds the optimum, at every scale", "[qualit
   CHECK(std::abs(global.min_length() - p.polygon.edge(4).length) <= same_length(p));
 }
 
+TEST_CASE("a start on a distance limit and outside it without the slack is not the answer of global", "[quality][exact]") {
+  // The sweep's findings at --cases 10 (k 46): the force-closure box sits
+  // on the distance limit, q does not bind at its corners, so its shrunk
+  // box is itself, outside the limit without the checker's slack, and it
+  // tied with a start inside it: global answered none.
+  const Problem p = parse_problem_text(
+      R"({"center_of_mass": [-0.008987253490573638, -0.08213612495000994],
+    "distances": [{"fingers": [0, 1], "max": 2.3362468827809724}], "fingers": [{"edge": 2}, {"edge": 6}, {"edge": 5}],
+    "friction": 0.7, "min_gap": 0.13631038239317356, "min_quality": 0.23730651176018697,
+    "polygon": [[1.2421245226300799, 0.188988769057596], [0.22065981687842817, 1.0634397488896918],
+    [-0.961328198916678, 0.6994422651839816], [-1.2533832352833068, -0.12297621066532122],
+    [-0.4856549660630645, -0.9968523306599072], [0.2678117837434133, -1.0554724534847915],
+    [1.0611537678725522, -0.5841546846547591]]})",
+      "distance-limit-start");
+  int closed = 0;
+  check_findings(p, false, closed);
+  const Result global = solve(p, Method::global);
+  REQUIRE(global.status == Status::found);
+  CHECK(global.certified);
+}
+
 TEST_CASE("global and optimize under a threshold and a hand limit: the sweep's findings", "[quality][exact]") {
   Rng rng(3101);
   int cases = 0, closed = 0;
