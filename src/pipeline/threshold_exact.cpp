@@ -43,6 +43,7 @@ struct Node {
   double ub;
   std::vector<double> p, q;  // the node's low corners: P <= A <= Q
   std::vector<bool> deciding;  // the fingers of the facets and caps that decide ub
+  double reduced = 0.0;  // the best box's length when the node was reduced
   bool operator<(const Node& other) const { return ub < other.ub; }
 };
 
@@ -69,7 +70,7 @@ class Exact {
     std::vector<double> lo, hi;
     for (std::size_t i = 0; i < n_; ++i) lo.push_back(frame_.lo(i)), hi.push_back(frame_.hi(i));
     std::priority_queue<Node> open;
-    push(open, make_node(lo, hi, reduction(out)), out);
+    push(open, reduced(lo, hi, out), out);
     // Once the known bound meets the best box the search only gets
     // kMetNodes more (a few nodes may still tighten it to the last bits),
     // none when it is the best box's length: nothing is left to tighten.
@@ -78,6 +79,16 @@ class Exact {
       if (out.nodes >= (met() ? std::min(budget, kMetNodes) : budget)) break;
       Node node = open.top();
       open.pop();
+      // A node reduced under a shorter best box than there is now is
+      // reduced again before it is split (its bound can only fall): nodes
+      // made before the best box reached the optimum's region kept bounds
+      // their reduction would now lower (a random problem with an annulus,
+      // where the optimum was found only at node 200: 3 872 nodes left the
+      // bound 2e-2 above it).
+      if (node.reduced < out.lower) {
+        push(open, reduced(std::move(node.p), std::move(node.q), out), out);
+        continue;
+      }
       ++out.nodes;
       const std::optional<std::vector<Interval>> own = consider(node, out);
       if (own && polish_due(out.nodes)) polish(*own, out);
@@ -87,8 +98,8 @@ class Exact {
       Node low_half = node, high_half = node;
       low_half.q[k] = mid;
       high_half.p[k] = mid;
-      push(open, make_node(low_half.p, low_half.q, reduction(out)), out);
-      push(open, make_node(high_half.p, high_half.q, reduction(out)), out);
+      push(open, reduced(std::move(low_half.p), std::move(low_half.q), out), out);
+      push(open, reduced(std::move(high_half.p), std::move(high_half.q), out), out);
     }
     const double open_bound = open.empty() ? out.lower : open.top().ub;
     out.upper = std::max(out.lower, std::min(known, std::max(open_bound, dropped_)));
@@ -98,6 +109,13 @@ class Exact {
 
  private:
   static bool closed(double upper, double lower) { return upper <= lower + kExactGap * lower; }
+
+  // The node [p, q] reduced under the best box so far (make_node).
+  Node reduced(std::vector<double> p, std::vector<double> q, const ExactThreshold& out) {
+    Node node = make_node(std::move(p), std::move(q), reduction(out));
+    node.reduced = out.lower;
+    return node;
+  }
 
   // The length the reductions seek boxes longer than: the best box's, and
   // kReduceMargin more, kept in dropped_ (the bound reported covers the

@@ -152,12 +152,21 @@ class FacetRefinement {
     const auto [a, b] = corners(v);
     return v[n_] > 0 && search_.keeps(frame_.box(a, b));
   }
-  // The bounds of the ascent's variables: A within the allowed intervals,
-  // z from 0 to the span of them all.
+  // The bounds of the ascent's variables: A within the allowed piece each
+  // finger's region is in at x_ (the allowed interval, or with an annulus
+  // the piece of it outside the hole: a region must lie in one, and the
+  // ascent keeps to the one it starts in), z from 0 to the span of them
+  // all; the pieces' upper ends for the rows A_i + z <= hi_i.
   void bounds() {
+    const int o = frame_.orientation();
     for (std::size_t i = 0; i < n_; ++i) {
-      lower_.push_back(frame_.lo(i));
-      upper_.push_back(frame_.hi(i));
+      double lo = frame_.lo(i), hi = frame_.hi(i);
+      for (const Interval& piece : search_.problem().allowed_pieces(i)) {
+        const double a = o > 0 ? piece.lo : -piece.hi, b = o > 0 ? piece.hi : -piece.lo;
+        if (a <= x_[i] && x_[i] + x_[n_] <= b) lo = std::max(lo, a), hi = std::min(hi, b);
+      }
+      lower_.push_back(lo);
+      upper_.push_back(hi);
     }
     lower_.push_back(0.0);
     upper_.push_back(*std::max_element(upper_.begin(), upper_.end()) -
@@ -202,8 +211,8 @@ class FacetRefinement {
 
   // Every constraint at v = (A, z) with its gradient: q minus each facet's
   // offset (the up facets at A, the down ones at A + z), then
-  // A_i + z - hi_i, then A_i + z + min_gap - A_j for consecutive fingers
-  // on an edge.
+  // A_i + z - hi_i (hi_i the upper end of finger i's piece, upper_), then
+  // A_i + z + min_gap - A_j for consecutive fingers on an edge.
   std::vector<Linear> linearised(const std::vector<double>& v) const {
     const auto [a, b] = corners(v);
     const std::vector<Eigen::Vector3d> wa = frame_.wrenches(a), wb = frame_.wrenches(b);
@@ -228,7 +237,7 @@ class FacetRefinement {
       if (minus) c.gradient[*minus] = -1.0;
       out.push_back(std::move(c));
     };
-    for (std::size_t i = 0; i < n_; ++i) row(b[i] - frame_.hi(i), i, std::nullopt);
+    for (std::size_t i = 0; i < n_; ++i) row(b[i] - upper_[i], i, std::nullopt);
     for (const auto& [i, j] : order_) row(b[i] + search_.problem().min_gap - a[j], i, j);
     return out;
   }

@@ -20,8 +20,9 @@ namespace fcregions {
 // (likewise c_down at A + z); the minimum of them is what stalls a local
 // method on c_up itself. So z is maximised with each facet met so far as
 // its own smooth constraint (its plane at least q from the origin, its
-// gradient in closed form), and the allowed intervals and the order of
-// shared edges as linear ones: linear programs in a trust region, with a
+// gradient in closed form), and the allowed intervals (with an annulus,
+// the piece each region starts in) and the order of shared edges as
+// linear ones: linear programs in a trust region, with a
 // second-order correction where a step breaks a curved facet (Newton's
 // method on the facets that bind at a vertex). Its end is checked
 // exactly: kept when it keeps q and is longer; otherwise the facets that
