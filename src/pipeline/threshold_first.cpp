@@ -22,8 +22,8 @@ constexpr int kShrinkSteps = 45;
 // The force-closure box shrunk about its centre until it keeps q (each
 // corner moving towards the centre, along which its quality is monotone:
 // docs/quality.md, Lemma 2), then refined by the facets that bind
-// (threshold_refine.hpp); none when the centre misses q or the box the
-// constraints.
+// (threshold_refine.hpp); none when the centre misses q or the shrunk box
+// leaves the constraints (their hand limits without slack).
 std::optional<std::vector<Interval>> centre_start(const ThresholdSearch& search, const std::vector<Interval>& box) {
   const QualityFrame& frame = search.frame();
   const std::vector<double> a = frame.low(box), b = frame.high(box);
