@@ -77,8 +77,8 @@ fcregions_module(closure
   PUBLIC_HEADERS closure.hpp
   DEPENDS constraints solvers)
 fcregions_module(quality
-  SOURCES quality/quality.cpp quality/quality_frame.cpp quality/quality_bound.cpp
-  HEADERS quality/quality.hpp quality/quality_frame.hpp quality/quality_bound.hpp quality/boundary_search.hpp
+  SOURCES quality/quality.cpp quality/quality_frame.cpp quality/quality_bound.cpp quality/ball_bound.cpp
+  HEADERS quality/quality.hpp quality/quality_frame.hpp quality/quality_bound.hpp quality/boundary_search.hpp quality/ball_bound.hpp
   DEPENDS closure)
 # Regions on faces: the edge problems of a problem on faces and the
 # certificate of every combination of pieces.

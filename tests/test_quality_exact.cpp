@@ -190,7 +190,7 @@ std::optional<Problem> sweep_problem(Rng& rng, int k) {
 
 // The sweep's must-shows on its first `count` problems: every result of
 // global certified (box_quality >= q and 1 000 sampled grasps), never
-// below a certified random search (4 starts), and, when `share` (the whole
+// below a certified random search (4 starts), nor its proven bound, and, when `share` (the whole
 // sample was run: a share of a few problems says nothing), the bracket
 // closed to kExactGap relative on at least 95 % of the found results; the
 // open ones are listed (k, gap, lower, nodes).
@@ -218,7 +218,11 @@ void sweep(int count, bool share) {
       CHECK(grasp_quality(closure.model(), torque_scale(*p), t).epsilon >= q - tol::kHullPlane);
     }
     const std::optional<test::CertifiedBox> search = test::certified_search(*p, rng, options);
-    if (search && search->length > 0) CHECK(global.min_length() >= search->length - same_length(*p));
+    if (search && search->length > 0) {
+      CHECK(global.min_length() >= search->length - same_length(*p));
+      // The proven bound is not below a box that keeps q either.
+      if (global.bounds) CHECK(global.bounds->upper >= search->length - same_length(*p));
+    }
     const bool ok = global.bounds && global.bounds->upper - global.min_length() <= kExactGap * global.min_length();
     closed += ok;
     if (!ok)

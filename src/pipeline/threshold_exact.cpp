@@ -9,6 +9,7 @@
 #include "geometry/kinematics.hpp"
 #include "methods/method.hpp"
 #include "pipeline/threshold_refine.hpp"
+#include "quality/ball_bound.hpp"
 #include "quality/boundary_search.hpp"
 
 namespace fcregions {
@@ -52,7 +53,7 @@ class Exact {
   explicit Exact(const ThresholdSearch& search)
       : search_(search), frame_(search.frame()), problem_(search.problem()), q_(frame_.threshold()),
         n_(frame_.size()), o_(frame_.closure().model().orientation),
-        slack_(tol::kConstraint * frame_.length_scale()) {
+        slack_(tol::kConstraint * frame_.length_scale()), ball_(frame_) {
     for (std::size_t i = 0; i < n_; ++i) {
       std::vector<std::pair<double, double>> pieces;
       for (const Interval& r : problem_.allowed_pieces(i))
@@ -362,7 +363,16 @@ class Exact {
     }
     node.ub = holds < c ? fails : c;  // the side that fails (or the cap): no box of the node is longer
     mark_facet(node.q, up, node.deciding);
-    mark_facet(shifted(holds), frame_.down(shifted(holds)), node.deciding);
+    const Support down = frame_.down(shifted(holds));
+    mark_facet(shifted(holds), down, node.deciding);
+    // The ball's bound (quality/ball_bound.hpp), from the directions where
+    // the ball is nearest the hull at the node's corners: tight to second
+    // order where the corners' bound is to first.
+    BallBoundResult ball = ball_.bound(node.p, node.q, node.ub, up.direction, down.direction);
+    if (ball.length < node.ub) {
+      node.ub = ball.length;
+      node.deciding = std::move(ball.deciding);
+    }
     return node;
   }
 
@@ -387,6 +397,7 @@ class Exact {
   const std::size_t n_;
   const int o_;
   const double slack_;
+  const BallBound ball_;
   std::vector<std::vector<std::pair<double, double>>> pieces_;  // each finger's allowed pieces, frame coordinates
   std::vector<std::pair<std::size_t, std::size_t>> twins_;      // fingers i < j that can trade places (twins)
   double dropped_ = 0.0;  // the largest bound of the nodes not searched for being within kExactGap of the best

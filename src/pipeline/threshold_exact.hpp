@@ -11,10 +11,13 @@
 //              c_down(P + z) >= q and the node's caps (allowed intervals,
 //              shared edges' order, annulus pieces, distance limits on the
 //              core [Q, P + z] every box of the node contains)
-// bounds the length of every box of the node that keeps q. A point of the
+// bounds the length of every box of the node that keeps q, and so does the
+// ball's bound (quality/ball_bound.hpp: one cut of a point of the q-ball
+// on each hemisphere, tight to second order in the node's width where ub
+// is to first); the node's bound is the smaller. A point of the
 // node (where c_up first reaches q on the segment P -> Q) gives a box that
 // keeps q, checked exactly: a lower bound. Nodes are split in half along
-// the widest finger of the facets and caps that decide ub, best first;
+// the widest finger of the facets, caps or cuts that decide it, best first;
 // two fingers that can trade places (twins) are searched in one order
 // only, and the boxes of the early nodes (every other one of the first 32)
 // and of every power-of-two node are polished by the facet refinement
@@ -50,8 +53,9 @@ inline constexpr std::size_t kMetNodes = 16;
 // tests and a reduction of 2N bisections of 20 (planes_reach, 1 to 10 us
 // each up to 8 fingers): about 0.1 ms a node at 4 fingers (measured on the
 // seeded sweep's open problems, bench/RESULTS.md), so the budget is about
-// 0.5 s there. 4 000 rather than 2 000: the sweep's problems that close
-// between the two (2 414, 3 416 and 3 676 nodes) close.
+// 0.5 s there. 4 000 rather than 2 000: before the ball's bound, the
+// sweep's problems that closed between the two (2 414, 3 416 and 3 676
+// nodes) closed; with it every one of the sweep's closes in at most 171.
 inline constexpr std::size_t kExactNodes = 4000;
 
 struct ExactThreshold {

@@ -16,15 +16,13 @@
 
 namespace fcregions {
 
-// Nodes of the first search: the binding instances of problems/bench/ at
-// 4 and 8 fingers and q = 0.02, 0.05 close in 16 to 79, or with the
-// relaxation after 128 (bench/RESULTS.md, issue 31), at 0.1 to 1 ms a
-// node against tens to hundreds of ms for the starts. 128 rather than 64
-// or 32: nearregular-mu0.01-N8 at q = 0.05 closes only with the
-// relaxation after 128 (with 64 or 32 it fell back to the starts, 0.45 s
-// against 0.22 s). What it leaves open the starts and the rest of
-// kExactNodes take up.
-inline constexpr std::size_t kFirstNodes = 128;
+// Nodes of the first search. With the ball's bound (quality/ball_bound.hpp)
+// it closes where the starts' NLopt runs used to be most of the time:
+// star-mu0.02-N4 at q = 0.008 closes in 132 nodes, 9.7 ms, where with 128
+// nodes the relaxation and the starts ran (60 ms); the seeded sweep closes
+// every problem in at most 171 nodes. What it leaves open the starts and the rest
+// of kExactNodes take up.
+inline constexpr std::size_t kFirstNodes = 1024;
 
 struct FirstStage {
   ExactThreshold exact;  // closed when the bracket closed (to kExactGap); its box and bound otherwise
