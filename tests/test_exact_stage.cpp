@@ -43,7 +43,7 @@ ExactThreshold exact_alone(const Problem& p, std::size_t budget = kExactNodes) {
   const ClosureModel closure(build_grasp_model(p));
   const QualityFrame frame(closure, torque_scale(p), *p.min_quality, allowed);
   const ThresholdSearch search(p, frame);
-  return exact_threshold(search, 0.0, std::numeric_limits<double>::infinity(), budget);
+  return exact_threshold(search, std::nullopt, std::numeric_limits<double>::infinity(), budget);
 }
 
 // Lengths that agree up to the slack of every length check.

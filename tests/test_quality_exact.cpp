@@ -400,7 +400,7 @@ TEST_CASE("the exact threshold stage alone, from no incumbent, closes on two fac
       const ClosureModel closure(build_grasp_model(p));
       const QualityFrame frame(closure, k.rho, q, {{0.0, k.G}, {0.0, k.G}});
       const ThresholdSearch search(p, frame);
-      const ExactThreshold exact = exact_threshold(search, 0.0);
+      const ExactThreshold exact = exact_threshold(search, std::nullopt);
       CAPTURE(k.W, k.G, k.rho, k.mu, q, z, exact.lower, exact.upper, exact.nodes);
       CHECK(exact.closed);
       REQUIRE(exact.box);

@@ -64,7 +64,7 @@ void close_bracket(const ThresholdSearch& search, std::optional<std::vector<Inte
   }
   const bool kept = best && search.keeps(*best);
   const double known = std::min(first.upper, out.upper.value_or(first.upper));
-  const ExactThreshold exact = exact_threshold(search, kept ? min_length(*best) : 0.0, known,
+  const ExactThreshold exact = exact_threshold(search, kept ? best : std::nullopt, known,
                                                kExactNodes - std::min(kExactNodes, first.nodes));
   out.record.nodes = first.nodes + exact.nodes;
   if (exact.box && (!kept || min_length(*exact.box) > min_length(*best))) {

@@ -65,9 +65,12 @@ class Exact {
         if (twins(i, j)) twins_.push_back({i, j});
   }
 
-  ExactThreshold run(double incumbent, double known, std::size_t budget) {
+  ExactThreshold run(const std::optional<std::vector<Interval>>& incumbent, double known, std::size_t budget) {
     ExactThreshold out;
-    out.lower = incumbent;
+    if (incumbent) {
+      out.lower = min_length(*incumbent);
+      note_best(*incumbent);
+    }
     std::vector<double> lo, hi;
     for (std::size_t i = 0; i < n_; ++i) lo.push_back(frame_.lo(i)), hi.push_back(frame_.hi(i));
     std::priority_queue<Node> open;
@@ -144,7 +147,7 @@ class Exact {
   // rises), as long as they keep q and every constraint; the incumbent
   // when longer. The longer of the two is returned (none when neither
   // keeps q).
-  std::optional<std::vector<Interval>> consider(const Node& node, ExactThreshold& out) const {
+  std::optional<std::vector<Interval>> consider(const Node& node, ExactThreshold& out) {
     auto at = [&](double s) {
       std::vector<double> a = node.p;
       for (std::size_t i = 0; i < n_; ++i) a[i] += s * (node.q[i] - node.p[i]);
@@ -170,6 +173,13 @@ class Exact {
     return own;
   }
 
+  // The directions in which the ball is nearest the hull at the best box's
+  // corners, for the ball's bound of every node made after it.
+  void note_best(const std::vector<Interval>& box) {
+    best_up_ = frame_.up(frame_.low(box)).direction;
+    best_down_ = frame_.down(frame_.high(box)).direction;
+  }
+
   // Whether the node just opened (the nodes-th) is one whose box is polished.
   static bool polish_due(std::size_t nodes) {
     return (nodes <= kPolishEarly && nodes % 2 == 1) || (nodes & (nodes - 1)) == 0;
@@ -182,17 +192,18 @@ class Exact {
   // (NLopt over the low corner first, as the other starts take, was a
   // third of a search's time at N = 8 and found no longer box on the bench
   // instances.)
-  void polish(const std::vector<Interval>& box, ExactThreshold& out) const {
+  void polish(const std::vector<Interval>& box, ExactThreshold& out) {
     const std::vector<Interval> polished = refine(search_, box);
     if (min_length(polished) > out.lower && search_.keeps(polished)) {
       out.lower = min_length(polished);
       out.box = polished;
+      note_best(polished);
     }
   }
 
   // The longest box [a, a + z] that keeps q and every constraint, as the
   // incumbent when longer; returned (none when no such box).
-  std::optional<std::vector<Interval>> consider_point(const std::vector<double>& a, ExactThreshold& out) const {
+  std::optional<std::vector<Interval>> consider_point(const std::vector<double>& a, ExactThreshold& out) {
     double cap = kInf;
     for (std::size_t i = 0; i < n_; ++i) cap = std::min(cap, frame_.hi(i) - a[i]);
     // Fingers on one edge keep their order min_gap apart: a linear limit,
@@ -222,6 +233,7 @@ class Exact {
     if (z > out.lower) {
       out.lower = z;
       out.box = found;
+      note_best(found);
     }
     return found;
   }
@@ -368,10 +380,15 @@ class Exact {
     // The ball's bound (quality/ball_bound.hpp), from the directions where
     // the ball is nearest the hull at the node's corners: tight to second
     // order where the corners' bound is to first.
-    BallBoundResult ball = ball_.bound(node.p, node.q, node.ub, up.direction, down.direction);
-    if (ball.length < node.ub) {
-      node.ub = ball.length;
-      node.deciding = std::move(ball.deciding);
+    // And from those at the best box's corners (note_best): near the
+    // optimum they are where the ball touches the hull at the optimum.
+    for (const auto& [u_up, u_down] : {std::pair{up.direction, down.direction}, std::pair{best_up_, best_down_}}) {
+      if (!(node.ub > 0)) break;
+      BallBoundResult ball = ball_.bound(node.p, node.q, node.ub, u_up, u_down);
+      if (ball.length < node.ub) {
+        node.ub = ball.length;
+        node.deciding = std::move(ball.deciding);
+      }
     }
     return node;
   }
@@ -400,12 +417,14 @@ class Exact {
   const BallBound ball_;
   std::vector<std::vector<std::pair<double, double>>> pieces_;  // each finger's allowed pieces, frame coordinates
   std::vector<std::pair<std::size_t, std::size_t>> twins_;      // fingers i < j that can trade places (twins)
+  Eigen::Vector3d best_up_ = Eigen::Vector3d::Zero(), best_down_ = Eigen::Vector3d::Zero();  // note_best
   double dropped_ = 0.0;  // the largest bound of the nodes not searched for being within kExactGap of the best
 };
 
 }  // namespace
 
-ExactThreshold exact_threshold(const ThresholdSearch& search, double incumbent, double known, std::size_t budget) {
+ExactThreshold exact_threshold(const ThresholdSearch& search, const std::optional<std::vector<Interval>>& incumbent,
+                               double known, std::size_t budget) {
   return Exact(search).run(incumbent, known, budget);
 }
 

@@ -66,10 +66,11 @@ struct ExactThreshold {
   std::size_t nodes = 0;
 };
 
-// `incumbent`: the min length of a box known to keep q (0 if none);
+// `incumbent`: a box known to keep q (within the constraints), the first
+// best box;
 // `known`: a bound proven otherwise (no box that keeps q is longer), which
 // ends the search soon after the best box meets it (kKnownMeets, kMetNodes).
-ExactThreshold exact_threshold(const ThresholdSearch& search, double incumbent,
+ExactThreshold exact_threshold(const ThresholdSearch& search, const std::optional<std::vector<Interval>>& incumbent,
                                double known = std::numeric_limits<double>::infinity(),
                                std::size_t budget = kExactNodes);
 

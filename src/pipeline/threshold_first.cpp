@@ -52,7 +52,7 @@ std::optional<std::vector<Interval>> centre_start(const ThresholdSearch& search,
 
 FirstStage exact_first(const ThresholdSearch& search, double known, const std::vector<Interval>& fc_box) {
   const std::optional<std::vector<Interval>> start = centre_start(search, fc_box);
-  FirstStage first{exact_threshold(search, start ? min_length(*start) : 0.0, known, kFirstNodes)};
+  FirstStage first{exact_threshold(search, start, known, kFirstNodes)};
   ExactThreshold& e = first.exact;
   // The search reports a box only when it finds one longer than its incumbent.
   if (start && !e.box) e.box = start;
