@@ -55,7 +55,7 @@ inline constexpr std::size_t kMetNodes = 16;
 // seeded sweep's open problems, bench/RESULTS.md), so the budget is about
 // 0.5 s there. 4 000 rather than 2 000: before the ball's bound, the
 // sweep's problems that closed between the two (2 414, 3 416 and 3 676
-// nodes) closed; with it every one of the sweep's closes in at most 171.
+// nodes) closed; with it every one of the sweep's closes in at most 43.
 inline constexpr std::size_t kExactNodes = 4000;
 
 struct ExactThreshold {

@@ -17,11 +17,11 @@
 namespace fcregions {
 
 // Nodes of the first search. With the ball's bound (quality/ball_bound.hpp)
-// it closes where the starts' NLopt runs used to be most of the time:
-// star-mu0.02-N4 at q = 0.008 closes in 132 nodes, 9.7 ms, where with 128
-// nodes the relaxation and the starts ran (60 ms); the seeded sweep closes
-// every problem in at most 171 nodes. What it leaves open the starts and the rest
-// of kExactNodes take up.
+// it closes where the starts' NLopt runs used to take most of the time:
+// star-mu0.02-N4 at q = 0.008 closes in 3 nodes, 1.4 ms, where with a
+// budget of 128 and the corner bound alone the relaxation and the starts
+// ran (60 ms); the seeded sweep closes every problem in at most 43 nodes.
+// What it leaves open the starts and the rest of kExactNodes take up.
 inline constexpr std::size_t kFirstNodes = 1024;
 
 struct FirstStage {
