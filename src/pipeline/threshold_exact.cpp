@@ -43,7 +43,7 @@ constexpr std::size_t kPolishEarly = 32;
 struct Node {
   double ub;
   std::vector<double> p, q;  // the node's low corners: P <= A <= Q
-  std::vector<bool> deciding;  // the fingers of the facets and caps that decide ub
+  std::vector<bool> deciding;  // the fingers of the facets, caps or cuts that decide ub
   double reduced = 0.0;  // the best box's length when the node was reduced
   bool operator<(const Node& other) const { return ub < other.ub; }
 };
@@ -173,11 +173,10 @@ class Exact {
     return own;
   }
 
-  // The directions in which the ball is nearest the hull at the best box's
+  // The cuts of the ball where it is nearest the hull at the best box's
   // corners, for the ball's bound of every node made after it.
   void note_best(const std::vector<Interval>& box) {
-    best_up_ = frame_.up(frame_.low(box)).direction;
-    best_down_ = frame_.down(frame_.high(box)).direction;
+    best_cuts_ = ball_.cuts(frame_.up(frame_.low(box)).direction, frame_.down(frame_.high(box)).direction);
   }
 
   // Whether the node just opened (the nodes-th) is one whose box is polished.
@@ -377,14 +376,16 @@ class Exact {
     mark_facet(node.q, up, node.deciding);
     const Support down = frame_.down(shifted(holds));
     mark_facet(shifted(holds), down, node.deciding);
-    // The ball's bound (quality/ball_bound.hpp), from the directions where
-    // the ball is nearest the hull at the node's corners: tight to second
-    // order where the corners' bound is to first.
-    // And from those at the best box's corners (note_best): near the
-    // optimum they are where the ball touches the hull at the optimum.
-    for (const auto& [u_up, u_down] : {std::pair{up.direction, down.direction}, std::pair{best_up_, best_down_}}) {
+    // The ball's bound (quality/ball_bound.hpp) from the directions where
+    // the ball is nearest the hull at the node's corners, and from those
+    // at the best box's corners (note_best: near the optimum, where it
+    // touches the hull at the optimum): near an optimum it is the optimum,
+    // or above it by a small slope times the width, where the bound above
+    // exceeds it by about its own slope.
+    const BallCuts own = ball_.cuts(up.direction, down.direction);
+    for (const BallCuts* cuts : {&own, &best_cuts_}) {
       if (!(node.ub > 0)) break;
-      BallBoundResult ball = ball_.bound(node.p, node.q, node.ub, u_up, u_down);
+      BallBoundResult ball = ball_.bound(node.p, node.q, node.ub, *cuts);
       if (ball.length < node.ub) {
         node.ub = ball.length;
         node.deciding = std::move(ball.deciding);
@@ -417,7 +418,7 @@ class Exact {
   const BallBound ball_;
   std::vector<std::vector<std::pair<double, double>>> pieces_;  // each finger's allowed pieces, frame coordinates
   std::vector<std::pair<std::size_t, std::size_t>> twins_;      // fingers i < j that can trade places (twins)
-  Eigen::Vector3d best_up_ = Eigen::Vector3d::Zero(), best_down_ = Eigen::Vector3d::Zero();  // note_best
+  BallCuts best_cuts_;  // note_best
   double dropped_ = 0.0;  // the largest bound of the nodes not searched for being within kExactGap of the best
 };
 

@@ -13,8 +13,9 @@
 //              core [Q, P + z] every box of the node contains)
 // bounds the length of every box of the node that keeps q, and so does the
 // ball's bound (quality/ball_bound.hpp: one cut of a point of the q-ball
-// on each hemisphere, tight to second order in the node's width where ub
-// is to first); the node's bound is the smaller. A point of the
+// on each hemisphere, the optimum itself about an optimum where one facet
+// binds on each side, where ub exceeds it by about its slope times the
+// node's width); the node's bound is the smaller. A point of the
 // node (where c_up first reaches q on the segment P -> Q) gives a box that
 // keeps q, checked exactly: a lower bound. Nodes are split in half along
 // the widest finger of the facets, caps or cuts that decide it, best first;

@@ -14,12 +14,18 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 // that would keep a step from settling (every step is an upper bound).
 constexpr int kNewtonSteps = 32;
 // The error of a triangle's barycentric weights by Cramer's rule, in units
-// of eps / |det|: each numerator is a cross product of differences of unit
-// vectors and y_f (|y_f| <= q <= 1), correct to a few ulps of its terms (at
-// most 4 each). A weight computed within that below 0 may be 0 (y_f on an
-// edge), so the triangle counts as holding y_f and the weight is taken as
-// 0; the cut is loosened by what the weights' errors can move its sum.
-constexpr double kWeightUlps = 16;
+// of eps / |det|: the numerator and the determinant are each a cross
+// product of differences of vectors of norm <= 1 (unit forces, |y_f| <= q
+// <= 1), correct to about 16 ulps, and a weight's error is about the
+// numerator's plus the weight (<= 1) times the determinant's, over |det|.
+// A weight computed within that below 0 may be 0 (y_f on an edge), so the
+// triangle counts as holding y_f and the weight is taken as 0; the cut is
+// loosened by what the weights' errors can move its sum.
+constexpr double kWeightUlps = 32;
+// The sphere's radius below q, relative: the direction's normalisation
+// rounds |y| by a few ulps, and a point outside the ball by d would need
+// its cut loosened by d / u_tau, unbounded on steep facets.
+constexpr double kRadiusUlps = 4;
 
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -30,7 +36,10 @@ class PairCuts {
            const std::vector<double>& hi)
       : up_(up), down_(down), p_(p), q_(q), hi_(hi) {
     if (down_)
-      for (std::size_t k = 0; k < down_->terms; ++k) sigma_ += down_->coef[k], down_at_p_ += down_->coef[k] * p_[down_->finger[k]];
+      for (std::size_t k = 0; k < down_->terms; ++k) {
+        sigma_ += down_->coef[k];
+        down_at_p_ += down_->coef[k] * p_[down_->finger[k]];
+      }
     if (up_) {
       for (std::size_t k = 0; k < up_->terms; ++k) order_[k] = k;
       // The fractional knapsack raises first the fingers that cost the
@@ -67,7 +76,8 @@ class PairCuts {
 
   // The high corner's coefficient of the low corner's k-th finger.
   double cost(std::size_t k) const { return down_ ? down_->of(up_->finger[k]) : 0.0; }
-  // How far finger i's low end can rise at z, min(q_i, hi_i - z) - p_i, and that's left derivative.
+  // How far finger i's low end can rise at z, min(q_i, hi_i - z) - p_i,
+  // and its left derivative.
   double room(std::size_t i, double z) const { return std::min(q_[i], hi_[i] - z) - p_[i]; }
   double room_slope(std::size_t i, double z) const { return hi_[i] - z < q_[i] ? -1.0 : 0.0; }
 
@@ -83,8 +93,9 @@ class PairCuts {
   }
 
   // The high corner's cut's room at z under the cheapest low corner that
-  // meets the low corner's cut: concave in z (the knapsack's cost is convex
-  // in the rooms, which are concave in z), nonincreasing.
+  // meets the low corner's cut: concave and nonincreasing in z (the
+  // knapsack's cost is convex and nonincreasing in the rooms, which are
+  // concave in z).
   Value slack(double z) const {
     double spent = 0.0, slope = 0.0;
     if (up_ && need_ > 0) {
@@ -164,7 +175,17 @@ BallBound::BallBound(const QualityFrame& frame) : frame_(frame) {
   }
 }
 
-std::vector<BallCut> BallBound::cuts(const Eigen::Vector3d& y, bool low) const {
+BallCuts BallBound::cuts(const Eigen::Vector3d& up, const Eigen::Vector3d& down) const {
+  BallCuts out;
+  if (!(up.norm() > 0) || !(down.norm() > 0) || !up.allFinite() || !down.allFinite()) return out;
+  const double radius = frame_.threshold() * (1 - kRadiusUlps * kEps);
+  out.usable = true;
+  out.low = cuts_of(radius * up.normalized(), Hemisphere::up);
+  out.high = cuts_of(radius * down.normalized(), Hemisphere::down);
+  return out;
+}
+
+std::vector<BallCut> BallBound::cuts_of(const Eigen::Vector3d& y, Hemisphere side) const {
   const Eigen::Vector2d yf = y.head<2>();
   std::vector<BallCut> out;
   const std::size_t n = force_.size();
@@ -184,7 +205,8 @@ std::vector<BallCut> BallBound::cuts(const Eigen::Vector3d& y, bool low) const {
         double sum0 = 0.0;
         const std::size_t js[3] = {a, b, c};
         for (int k = 0; k < 3; ++k) {
-          const double lambda = std::clamp(weight[k], 0.0, 1.0);
+          const double lambda = std::min(weight[k], 1.0);
+          if (!(lambda > 0)) continue;  // no term: the cut's coefficients are > 0
           const std::size_t f = finger_[js[k]];
           std::size_t t = 0;
           while (t < cut.terms && cut.finger[t] != f) ++t;
@@ -195,39 +217,41 @@ std::vector<BallCut> BallBound::cuts(const Eigen::Vector3d& y, bool low) const {
         // The weights are known to `error` each, and the sums to a few ulps
         // of their terms: the cut is loosened by what both can move it.
         const double slack = (3 * error + 8 * kEps) * torque_ + 8 * kEps * y.norm();
-        cut.rhs = low ? y.z() - sum0 - slack : y.z() - sum0 + slack;
+        cut.rhs = side == Hemisphere::up ? y.z() - sum0 - slack : y.z() - sum0 + slack;
         out.push_back(cut);
       }
   return out;
 }
 
 BallBoundResult BallBound::bound(const std::vector<double>& p, const std::vector<double>& q, double zmax,
-                                 const Eigen::Vector3d& up, const Eigen::Vector3d& down) const {
+                                 const BallCuts& cuts) const {
   const std::size_t n = p.size();
   BallBoundResult result{zmax, std::vector<bool>(n, false)};
-  if (!(up.norm() > 0) || !(down.norm() > 0)) return result;
-  // Points of the sphere of radius q: every box of quality at least q puts
-  // them into the hull (the box's quality is known to kHullPlane, as every
-  // bound of the threshold stage is, docs/quality.md section 7.4).
-  const double radius = frame_.threshold();
-  std::vector<BallCut> lows = cuts(radius * up.normalized(), true), highs = cuts(radius * down.normalized(), false);
+  if (!cuts.usable) return result;
   std::vector<double> hi(n);
   for (std::size_t i = 0; i < n; ++i) hi[i] = frame_.hi(i);
-  for (BallCut& c : lows) c.length = longest_under_cuts(&c, nullptr, p, q, hi, zmax);
-  for (BallCut& c : highs) c.length = longest_under_cuts(nullptr, &c, p, q, hi, zmax);
-  auto longer = [](const BallCut& a, const BallCut& b) { return a.length > b.length; };
+  // Each cut's own longest box, which bounds every pair it is in; the
+  // pairs in the order of those.
+  using Alone = std::pair<double, const BallCut*>;
+  std::vector<Alone> lows, highs;
+  for (const BallCut& c : cuts.low) lows.push_back({longest_under_cuts(&c, nullptr, p, q, hi, zmax), &c});
+  for (const BallCut& c : cuts.high) highs.push_back({longest_under_cuts(nullptr, &c, p, q, hi, zmax), &c});
+  auto longer = [](const Alone& a, const Alone& b) { return a.first > b.first; };
   std::sort(lows.begin(), lows.end(), longer);
   std::sort(highs.begin(), highs.end(), longer);
-  // The pairs in the order of the cuts' own lengths, each bounding its
-  // pairs: a pair beats the best so far only when both cuts do.
+  // A pair beats the best so far only when both its cuts do.
   double best = 0.0;
   const BallCut *best_low = nullptr, *best_high = nullptr;
-  for (const BallCut& v : lows) {
-    if (!(v.length > best)) break;
-    for (const BallCut& w : highs) {
-      if (!(w.length > best)) break;
-      const double z = longest_under_cuts(&v, &w, p, q, hi, zmax);
-      if (z > best) best = z, best_low = &v, best_high = &w;
+  for (const auto& [low_length, v] : lows) {
+    if (!(low_length > best)) break;
+    for (const auto& [high_length, w] : highs) {
+      if (!(high_length > best)) break;
+      const double z = longest_under_cuts(v, w, p, q, hi, zmax);
+      if (z > best) {
+        best = z;
+        best_low = v;
+        best_high = w;
+      }
       if (best >= zmax) return result;
     }
   }

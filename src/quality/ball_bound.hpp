@@ -12,10 +12,12 @@
 // holds. The longest box of the node under one cut of each is a small
 // linear program, solved exactly below; the largest over the pairs of cuts
 // bounds every box of the node that keeps q. Where the ball touches the
-// hull near a facet, the cut of that facet is the facet's condition to
-// first order, so the bound is tight to second order in the node's width
-// (the corner bound of threshold_exact.cpp only to first). Internal: the
-// exact threshold stage (pipeline/threshold_exact.hpp) stands on it.
+// hull on a facet, the cut of that facet is the facet's condition to first
+// order: about an optimum where one facet binds on each side the bound is
+// the optimum itself, where two meet on a side it exceeds it by a small
+// slope times the node's width (the corner bound of threshold_exact.cpp by
+// about its own slope). Internal: the exact threshold stage
+// (pipeline/threshold_exact.hpp) stands on it.
 
 #include <array>
 #include <cstddef>
@@ -23,18 +25,18 @@
 
 #include <Eigen/Core>
 
+#include "quality/quality.hpp"
 #include "quality/quality_frame.hpp"
 
 namespace fcregions {
 
 // sum_k coef[k] x[finger[k]] >= rhs (a low corner's cut) or <= rhs (a high
-// corner's), coef >= 0; at most three fingers (a triangle of forces).
+// corner's), every coef > 0; at most three fingers (a triangle of forces).
 struct BallCut {
   std::array<std::size_t, 3> finger{};
   std::array<double, 3> coef{};
   std::size_t terms = 0;
   double rhs = 0.0;
-  double length = 0.0;  // the longest box of the node that this cut alone allows
   // The coefficient of finger i (0 when the cut does not hold it).
   double of(std::size_t i) const;
 };
@@ -42,10 +44,19 @@ struct BallCut {
 // The longest z in [0, zmax] for which some low corner A with p <= A <= q
 // and A + z <= hi (every coordinate) has up's sum >= up.rhs and down's sum
 // at A + z <= down.rhs; either cut may be absent (nullptr). -1 when none,
-// not even z = 0. Exact up to rounding, and never below the optimum by
-// more than rounding: every step is an upper bound on it (section 7.6).
+// not even z = 0. Exact up to rounding; every step of its search is an
+// upper bound on it (section 7.6), so it is one however the search ends.
 double longest_under_cuts(const BallCut* up, const BallCut* down, const std::vector<double>& p,
                           const std::vector<double>& q, const std::vector<double>& hi, double zmax);
+
+// The cuts of a point of the sphere of radius q on each hemisphere: one of
+// `low` holds at the low corner of every box of quality >= q, one of
+// `high` at its high corner. Not `usable` when a direction was not a
+// direction (zero or not finite): then they bound nothing.
+struct BallCuts {
+  bool usable = false;
+  std::vector<BallCut> low, high;
+};
 
 struct BallBoundResult {
   double length;                // the bound; zmax when it bounds nothing shorter
@@ -56,17 +67,19 @@ class BallBound {
  public:
   explicit BallBound(const QualityFrame& frame);
 
-  // The bound on the boxes [A, A + z] of the node p <= A <= q within the
-  // frame's intervals, z <= zmax, that keep q, from the ball points at the
-  // unit directions `up` (u_tau >= 0) and `down` (u_tau <= 0): the
-  // hemisphere minima's directions at the node's corners, where the ball
-  // touches the hull nearest.
-  BallBoundResult bound(const std::vector<double>& p, const std::vector<double>& q, double zmax,
-                        const Eigen::Vector3d& up, const Eigen::Vector3d& down) const;
+  // The cuts of the points q up and q down of the sphere (up: a direction
+  // with u_tau >= 0, down with u_tau <= 0, unit or not): where the ball is
+  // nearest the hull, the hemisphere minima's directions, they are tightest.
+  BallCuts cuts(const Eigen::Vector3d& up, const Eigen::Vector3d& down) const;
+  // The cuts of the point y of the ball on one hemisphere's side (section
+  // 7.6): one for each triangle of primitive forces that holds y_f.
+  std::vector<BallCut> cuts_of(const Eigen::Vector3d& y, Hemisphere side) const;
 
-  // The cuts of the ball point y: one for each triangle of primitive
-  // forces that holds y_f (section 7.6); `low` for the low corner's.
-  std::vector<BallCut> cuts(const Eigen::Vector3d& y, bool low) const;
+  // The bound on the boxes [A, A + z] of the node p <= A <= q within the
+  // frame's intervals, z <= zmax, that keep q: the longest box under one
+  // low cut and one high cut, over every pair (zmax when not usable).
+  BallBoundResult bound(const std::vector<double>& p, const std::vector<double>& q, double zmax,
+                        const BallCuts& cuts) const;
 
  private:
   const QualityFrame& frame_;
