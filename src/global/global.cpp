@@ -126,7 +126,17 @@ class SearchSets {
   SetTable table_;
 };
 
-// The loops over v (ccw order) and w (cw order) of one order's pairs.
+// The pairs of one order, about best first: the two orders of sets (v,
+// ccw; w, cw) read as one, the set with the larger bound next (but one of
+// each first), each paired with every set of the other order read before
+// it; a pair's bound is the smaller of its two sets' (docs/theory.md
+// section 8). An unread set can beat the incumbent only with a set of the
+// other order, so an order is read on while its next bound and the other's
+// best both beat it, and the walk ends when neither order is. It reads the
+// pairs whose bound beats the incumbent of their turn, in about the order
+// of their bounds (before, the w loop of the first v ran on to its first set
+// without a common finger: 98 of the 731 pairs on nearregular-mu0.01 at
+// N = 8, where 100 have a bound above the optimum).
 template <class Order>
 void pair_loops(const GraspModel& model, const DependentRows& sets, const PairLp& lp, Order& ccw, Order& cw,
                 GlobalScope scope, double& incumbent, std::optional<GlobalOptimum>& best, GlobalStats& stats) {
@@ -135,38 +145,62 @@ void pair_loops(const GraspModel& model, const DependentRows& sets, const PairLp
   // than `tie` (kPairTieUlps with order constraints, else nothing) is
   // solved, and the incumbent rises only to a length that a box attains.
   // The closed form is the least of terms that include both sets' bounds
-  // (PairLp::closed_form), so a set whose bound does not beat the incumbent
-  // by more than `tie` solves no pair, nor does any set after it: the loops
-  // stop there (with order constraints, where no dominated set ends the w
-  // loop, star-mu0.02 at N = 64 read 71 307 sets for one v within 4 ulps
-  // of the incumbent, none of whose pairs could be solved).
+  // (PairLp::closed_form), so a pair whose bound does not beat the
+  // incumbent by more than `tie` is not solved (with order constraints
+  // star-mu0.02 at N = 64 had read 71 307 sets for one v within 4 ulps of
+  // the incumbent, none of whose pairs could be solved).
   const auto stop = [&] {
     return incumbent +
            (lp.has_order_constraints() ? kPairTieUlps * std::numeric_limits<double>::epsilon() / 2 * incumbent : 0.0);
   };
-  for (std::size_t i = 0;; ++i) {
-    const std::optional<Candidate> v = ccw.at(i, stop());
-    if (!v || v->bound <= stop()) break;
-    for (std::size_t j = 0;; ++j) {
-      const std::optional<Candidate> w = cw.at(j, stop());
-      if (!w || w->bound <= stop() || v->bound <= stop()) break;
-      if (w->set == v->set) continue;
-      if (scope == GlobalScope::single_subspace &&
-          !members_within_one_subspace(model, sets.members[v->set], sets.members[w->set]))
-        continue;
-      ++stats.pairs_solved;
-      if (lp.closed_form(v->set, w->set) > stop()) {
-        std::optional<PairBox> box = lp.solve(v->set, w->set);
-        // Without a box, the pair ran the simplex exactly when it has order constraints.
-        stats.simplex_solves += box ? box->by_simplex : lp.has_order_constraints();
-        if (box && box->length > incumbent) {
-          incumbent = box->length;
-          best = GlobalOptimum{std::move(*box), set_row(sets, v->set), set_row(sets, w->set), {}};
-        }
+  // Without order constraints and without a common finger a pair's optimum
+  // is its bound: no pair of at most that bound beats it (`attained`).
+  double attained = -std::numeric_limits<double>::infinity();
+  const auto beats = [&](double bound) { return bound > std::max(stop(), attained); };
+  const auto pair = [&](const Candidate& v, const Candidate& w, double bound) {
+    if (v.set == w.set) return;
+    if (scope == GlobalScope::single_subspace &&
+        !members_within_one_subspace(model, sets.members[v.set], sets.members[w.set]))
+      return;
+    ++stats.pairs_solved;
+    if (lp.closed_form(v.set, w.set) > stop()) {
+      std::optional<PairBox> box = lp.solve(v.set, w.set);
+      // Without a box, the pair ran the simplex exactly when it has order constraints.
+      stats.simplex_solves += box ? box->by_simplex : lp.has_order_constraints();
+      if (box && box->length > incumbent) {
+        incumbent = box->length;
+        best = GlobalOptimum{std::move(*box), set_row(sets, v.set), set_row(sets, w.set), {}};
       }
-      // Without order constraints and without a common finger, the pair's
-      // optimum is min(v.bound, w.bound), which no later w can beat.
-      if (!lp.has_order_constraints() && lp.disjoint(v->set, w->set)) break;
+    }
+    if (!lp.has_order_constraints() && lp.disjoint(v.set, w.set)) attained = std::max(attained, bound);
+  };
+  constexpr double kNone = -std::numeric_limits<double>::infinity();
+  std::vector<Candidate> read_ccw, read_cw;  // each in its order: bounds non-increasing
+  std::optional<Candidate> v = ccw.at(0, stop()), w = cw.at(0, stop());
+  const auto first = [&](const std::vector<Candidate>& read, const std::optional<Candidate>& next) {
+    return !read.empty() ? read.front().bound : next ? next->bound : kNone;
+  };
+  while (true) {
+    const bool ccw_on = v && beats(std::min(v->bound, first(read_cw, w)));
+    const bool cw_on = w && beats(std::min(w->bound, first(read_ccw, v)));
+    if (!ccw_on && !cw_on) return;
+    const bool from_ccw =
+        ccw_on && (!cw_on || (read_ccw.empty() != read_cw.empty() ? read_ccw.empty() : v->bound >= w->bound));
+    const Candidate next = from_ccw ? *v : *w;
+    for (const Candidate& other : from_ccw ? read_cw : read_ccw) {
+      const double bound = std::min(next.bound, other.bound);  // non-increasing along `other`
+      if (!beats(bound)) break;
+      if (from_ccw)
+        pair(next, other, bound);
+      else
+        pair(other, next, bound);
+    }
+    if (from_ccw) {
+      read_ccw.push_back(next);
+      v = ccw.at(read_ccw.size(), stop());
+    } else {
+      read_cw.push_back(next);
+      w = cw.at(read_cw.size(), stop());
     }
   }
 }
