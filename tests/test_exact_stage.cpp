@@ -106,10 +106,13 @@ void sweep(std::uint64_t seed, int count, const std::function<std::optional<Prob
     if (const std::optional<Problem> p = make(rng, k)) check_against_optimize(*p, counts);
   WARN(counts.problems << " of " << n << " problems with regions under q; the stage alone found a box on "
                        << counts.found << ", closed on " << counts.closed);
-  // A share of a reduced sample (the sanitizer stage's four) says nothing.
+  // A share of a reduced sample (the sanitizer stage's four) says nothing:
+  // nor that none of its two or three closes, where a quarter do (under a
+  // distance limit; which problems are drawn follows global's force-closure
+  // boxes, and a tie broken otherwise draws others).
   CHECK(counts.problems >= (n == count ? n / 2 : 1));
   CHECK(counts.found == counts.problems);
-  CHECK(counts.closed >= 1);
+  if (n == count) CHECK(counts.closed >= 1);
 }
 
 // A random problem of `fingers` fingers (friction mu, 0: frictionless).
