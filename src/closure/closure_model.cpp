@@ -127,6 +127,11 @@ std::optional<DependentRows> ClosureModel::reaching(const std::vector<double>& t
   return finder().reaching(t, sign, floor, reaching_limit());
 }
 
+bool ClosureModel::each_reaching(const std::vector<double>& t, double sign, double floor,
+                                 const std::function<void(const SetRow&)>& found) const {
+  return !made_->rows.made() && finder().each_reaching(t, sign, floor, reaching_limit(), found);
+}
+
 bool ClosureModel::selective(const std::vector<double>& t, double sign, double floor) const {
   return !made_->rows.made() && finder().selective(t, sign, floor, reaching_limit());
 }

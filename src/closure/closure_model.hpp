@@ -18,6 +18,7 @@
 // compare it with tol::kMargin * L: within that band of zero the answer is
 // `critical`.
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -103,6 +104,10 @@ class ClosureModel {
   // selective there (the candidates would number more than an eighth of
   // the sets): then reading rows() is as cheap.
   std::optional<DependentRows> reaching(const std::vector<double>& t, double sign, double floor) const;
+  // The same sets handed to `found` as they are made, in no set order;
+  // false (no set made) where reaching gives nothing.
+  bool each_reaching(const std::vector<double>& t, double sign, double floor,
+                     const std::function<void(const SetRow&)>& found) const;
   // Whether reaching(t, sign, floor) would find them on demand (the count
   // of candidates alone).
   bool selective(const std::vector<double>& t, double sign, double floor) const;

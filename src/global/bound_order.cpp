@@ -64,6 +64,12 @@ bool OnDemandOrder::start(double stop) {
 std::optional<Candidate> OnDemandOrder::at(std::size_t k, double stop) {
   const double cap = lp_->length_cap();
   while (served_.size() <= k) {
+    if (band_next_ < band_.size()) {
+      const Pending& p = band_[band_next_++];
+      const std::optional<SetRow> row = set_row_of(closure_->model(), p.members.begin(), p.members.count);
+      served_.push_back({table_->add(*row), p.bound});
+      continue;
+    }
     if (ties_) {
       if (!(cap > stop)) return std::nullopt;  // no bound exceeds the cap
       if (next_tie()) continue;
@@ -94,8 +100,9 @@ bool OnDemandOrder::next_tie() {
 
 // The sets with a bound in (lower, upper_], lower = top_ - width_ (or the
 // base, the loops' stop or the floor, when that is higher: the last band),
-// sorted into served_; the band after it reaches four times as far. A band
-// the surface is not selective for is read from every set.
+// sorted into band_ (served from there as the walk asks); the band after
+// it reaches four times as far. A band the surface is not selective for is
+// read from every set.
 void OnDemandOrder::next_band(double stop) {
   const double base = std::max(floor_, stop);
   double lower = top_ - width_;
@@ -103,20 +110,22 @@ void OnDemandOrder::next_band(double stop) {
     lower = base;
     exhausted_ = true;
   }
-  std::vector<Candidate> band;
+  band_.clear();
+  band_next_ = 0;
   if (lower < lp_->length_cap()) {  // no bound exceeds the cap
-    const std::optional<DependentRows> found = closure_->reaching(grasp(lower), sign(), -closure_->tolerance());
-    const DependentRows& rows = found ? *found : closure_->rows();
-    for (std::size_t k = 0; k < rows.members.size(); ++k) {
-      const double b = bound(rows.cone[k]);
-      if (b > lower && b <= upper_) band.push_back({table_->add(rows, k), b});
+    const auto offer = [&](const SetMembers& members, const TorqueRow& cone) {
+      const double b = bound(cone);
+      if (b > lower && b <= upper_) band_.push_back({b, set_key(members), members});
+    };
+    if (!closure_->each_reaching(grasp(lower), sign(), -closure_->tolerance(),
+                                 [&](const SetRow& set) { offer(set.members, set.cone); })) {
+      const DependentRows& rows = closure_->rows();
+      for (std::size_t k = 0; k < rows.members.size(); ++k) offer(rows.members[k], rows.cone[k]);
     }
   }
-  const SetTable& table = *table_;
-  std::sort(band.begin(), band.end(), [&](const Candidate& a, const Candidate& b) {
-    return a.bound > b.bound || (a.bound == b.bound && table.key(a.set) < table.key(b.set));
+  std::sort(band_.begin(), band_.end(), [](const Pending& a, const Pending& b) {
+    return a.bound > b.bound || (a.bound == b.bound && a.key < b.key);
   });
-  served_.insert(served_.end(), band.begin(), band.end());
   upper_ = lower;
   width_ *= 4;
 }

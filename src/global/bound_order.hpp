@@ -229,6 +229,17 @@ class OnDemandOrder {
   double upper_ = kNoBound;        // the sets with bounds above it have been served
   std::vector<Candidate> served_;  // best first
   std::optional<SetCursor> ties_;  // while the sets at the cap are served
+  // The last band's sets not yet served, best first, each made and added
+  // to the table only when served: on the symmetric families the first
+  // band holds a thousand sets tied within rounding (1 136 at star-mu0.02,
+  // N = 64), of which the walk reads one.
+  struct Pending {
+    double bound;
+    std::uint64_t key;   // set_key: ties by the order of every set's enumeration
+    SetMembers members;  // its row is set_row_of them (the model's rows are the same to the bit)
+  };
+  std::vector<Pending> band_;
+  std::size_t band_next_ = 0;
 };
 
 }  // namespace fcregions

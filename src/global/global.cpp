@@ -126,6 +126,50 @@ class SearchSets {
   SetTable table_;
 };
 
+// One order of sets as the walk of pair_loops reads it: the sets read
+// (bounds non-increasing) and the next one, asked of the order only when
+// the walk needs its bound (an on-demand order may have to find a band of
+// sets, or run its cursor down every set tied at the cap, to give it).
+template <class Order>
+class OrderReader {
+  static constexpr double kNone = -std::numeric_limits<double>::infinity();
+
+ public:
+  explicit OrderReader(Order& order) : order_(&order) {}
+
+  const std::vector<Candidate>& read() const { return read_; }
+  // The next set (none past the last whose bound beats `stop`), fetched on the first ask.
+  const std::optional<Candidate>& next(double stop) {
+    if (!fetched_) {
+      next_ = order_->at(read_.size(), stop);
+      fetched_ = true;
+    }
+    return next_;
+  }
+  // At least the bound of every set not read, without fetching: the next
+  // one's once fetched, else the last read's (+inf before the first).
+  double unread_at_most() const {
+    if (fetched_) return next_ ? next_->bound : kNone;
+    return read_.empty() ? std::numeric_limits<double>::infinity() : read_.back().bound;
+  }
+  // The order's largest bound (its first set's; kNone without one).
+  double best(double stop) {
+    if (!read_.empty()) return read_.front().bound;
+    return next(stop) ? next_->bound : kNone;
+  }
+  // The next set is read.
+  void take() {
+    read_.push_back(*next_);
+    fetched_ = false;
+  }
+
+ private:
+  Order* order_;
+  std::vector<Candidate> read_;
+  std::optional<Candidate> next_;
+  bool fetched_ = false;
+};
+
 // The pairs of one order, about best first: the two orders of sets (v,
 // ccw; w, cw) read as one, the set with the larger bound next (but one of
 // each first), each paired with every set of the other order read before
@@ -174,19 +218,33 @@ void pair_loops(const GraspModel& model, const DependentRows& sets, const PairLp
     }
     if (!lp.has_order_constraints() && lp.disjoint(v.set, w.set)) attained = std::max(attained, bound);
   };
-  constexpr double kNone = -std::numeric_limits<double>::infinity();
-  std::vector<Candidate> read_ccw, read_cw;  // each in its order: bounds non-increasing
-  std::optional<Candidate> v = ccw.at(0, stop()), w = cw.at(0, stop());
-  const auto first = [&](const std::vector<Candidate>& read, const std::optional<Candidate>& next) {
-    return !read.empty() ? read.front().bound : next ? next->bound : kNone;
+  OrderReader<Order> ccw_reader{ccw}, cw_reader{cw};
+  // Whether `a` is read on: every pair with an unread set of `a` has a
+  // bound of at most min(a's next bound, b's best), and a's next is
+  // fetched only when the last one read (at least it) and b's best beat
+  // the incumbent (b's first is fetched for that when b has none read).
+  const auto on = [&](OrderReader<Order>& a, OrderReader<Order>& b) {
+    if (!beats(a.unread_at_most())) return false;
+    const double other = b.best(stop());
+    return beats(other) && a.next(stop()) && beats(std::min(a.next(stop())->bound, other));
   };
-  while (true) {
-    const bool ccw_on = v && beats(std::min(v->bound, first(read_cw, w)));
-    const bool cw_on = w && beats(std::min(w->bound, first(read_ccw, v)));
-    if (!ccw_on && !cw_on) return;
-    const bool from_ccw =
-        ccw_on && (!cw_on || (read_ccw.empty() != read_cw.empty() ? read_ccw.empty() : v->bound >= w->bound));
-    const Candidate next = from_ccw ? *v : *w;
+  const std::vector<Candidate>&read_ccw = ccw_reader.read(), &read_cw = cw_reader.read();
+  // The order read next: one set of each first (the other order's next is
+  // then not asked for), then the one with the larger next bound.
+  const auto next_order = [&]() -> OrderReader<Order>* {
+    if (read_ccw.empty() != read_cw.empty()) {
+      OrderReader<Order>& unread = read_ccw.empty() ? ccw_reader : cw_reader;
+      OrderReader<Order>& other = read_ccw.empty() ? cw_reader : ccw_reader;
+      return on(unread, other) ? &unread : on(other, unread) ? &other : nullptr;
+    }
+    const bool ccw_on = on(ccw_reader, cw_reader), cw_on = on(cw_reader, ccw_reader);
+    if (ccw_on && cw_on)
+      return ccw_reader.next(stop())->bound >= cw_reader.next(stop())->bound ? &ccw_reader : &cw_reader;
+    return ccw_on ? &ccw_reader : cw_on ? &cw_reader : nullptr;
+  };
+  while (OrderReader<Order>* const reader = next_order()) {
+    const bool from_ccw = reader == &ccw_reader;
+    const Candidate next = *reader->next(stop());
     for (const Candidate& other : from_ccw ? read_cw : read_ccw) {
       const double bound = std::min(next.bound, other.bound);  // non-increasing along `other`
       if (!beats(bound)) break;
@@ -195,13 +253,7 @@ void pair_loops(const GraspModel& model, const DependentRows& sets, const PairLp
       else
         pair(other, next, bound);
     }
-    if (from_ccw) {
-      read_ccw.push_back(next);
-      v = ccw.at(read_ccw.size(), stop());
-    } else {
-      read_cw.push_back(next);
-      w = cw.at(read_cw.size(), stop());
-    }
+    reader->take();
   }
 }
 

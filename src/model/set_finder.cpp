@@ -182,25 +182,19 @@ bool SetFinder::selective(const std::vector<double>& t, double sign, double floo
   return shallow(t, sign, floor, limit).has_value();
 }
 
-std::optional<DependentRows> SetFinder::reaching(const std::vector<double>& t, double sign, double floor,
-                                                 std::size_t limit) const {
-  const std::optional<Shallow> found = shallow(t, sign, floor, limit);
-  if (!found) return std::nullopt;
+bool SetFinder::each_reaching(const std::vector<double>& t, double sign, double floor, std::size_t limit,
+                              const std::function<void(const SetRow&)>& found) const {
+  const std::optional<Shallow> shallow_pairs = shallow(t, sign, floor, limit);
+  if (!shallow_pairs) return false;
   const std::vector<Primitive>& prims = model_.primitives;
-  const std::vector<Eigen::Vector3d>& w = found->w;
-  const std::vector<std::size_t>&order = found->order, &rank = found->rank;
-  const double size = found->size;
+  const std::vector<Eigen::Vector3d>& w = shallow_pairs->w;
+  const std::vector<std::size_t>&order = shallow_pairs->order, &rank = shallow_pairs->rank;
+  const double size = shallow_pairs->size;
   const SideView sides = sides_.view();
-  DependentRows made;
-  std::vector<std::pair<std::uint64_t, std::size_t>> keys;  // (lexicographic key, index into made)
   const auto keep = [&](const std::optional<SetRow>& row) {
-    if (!row || !(sign * row->torque.at(t) >= floor)) return;
-    keys.emplace_back(set_key(row->members), made.members.size());
-    made.members.push_back(row->members);
-    made.torque.push_back(row->torque);
-    made.cone.push_back(row->cone);
+    if (row && sign * row->torque.at(t) >= floor) found(*row);
   };
-  for (const std::pair<std::size_t, std::size_t>& ranks : found->pairs) {
+  for (const std::pair<std::size_t, std::size_t>& ranks : shallow_pairs->pairs) {
     const std::size_t j = ranks.second, x = order[ranks.first], y = order[j];
     const std::uint32_t pair[2] = {index32(std::min(x, y)), index32(std::max(x, y))};
     keep(set(pair, 2));
@@ -218,15 +212,23 @@ std::optional<DependentRows> SetFinder::reaching(const std::vector<double>& t, d
       keep(set(m, 3));
     });
   }
-  std::sort(keys.begin(), keys.end());
+  return true;
+}
+
+std::optional<DependentRows> SetFinder::reaching(const std::vector<double>& t, double sign, double floor,
+                                                 std::size_t limit) const {
+  std::vector<std::pair<std::uint64_t, SetRow>> made;  // (lexicographic key, set)
+  if (!each_reaching(t, sign, floor, limit, [&](const SetRow& row) { made.emplace_back(set_key(row.members), row); }))
+    return std::nullopt;
+  std::sort(made.begin(), made.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   DependentRows out;
-  out.members.reserve(keys.size());
-  out.torque.reserve(keys.size());
-  out.cone.reserve(keys.size());
-  for (const auto& [key, k] : keys) {
-    out.members.push_back(made.members[k]);
-    out.torque.push_back(made.torque[k]);
-    out.cone.push_back(made.cone[k]);
+  out.members.reserve(made.size());
+  out.torque.reserve(made.size());
+  out.cone.reserve(made.size());
+  for (const auto& [key, row] : made) {
+    out.members.push_back(row.members);
+    out.torque.push_back(row.torque);
+    out.cone.push_back(row.cone);
   }
   return out;
 }

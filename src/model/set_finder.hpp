@@ -19,6 +19,7 @@
 // Immutable once made (a const SetFinder may be read by many threads).
 
 #include <cstdint>
+#include <functional>
 #include <utility>
 #include <optional>
 #include <vector>
@@ -69,6 +70,11 @@ class SetFinder {
   // bit rows before any is made): reading every set is then as cheap.
   std::optional<DependentRows> reaching(const std::vector<double>& t, double sign, double floor,
                                         std::size_t limit) const;
+  // The same sets handed to `found` one at a time as they are made, in no
+  // set order, without storing them; false (and no set made) where
+  // reaching gives nothing.
+  bool each_reaching(const std::vector<double>& t, double sign, double floor, std::size_t limit,
+                     const std::function<void(const SetRow&)>& found) const;
   // Whether reaching(t, sign, floor, limit) would find them (the count of
   // candidates, no set made).
   bool selective(const std::vector<double>& t, double sign, double floor, std::size_t limit) const;
