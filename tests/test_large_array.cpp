@@ -31,3 +31,31 @@ TEST_CASE("LargeArray's small blocks are ordinary and its copies equal", "[large
   large.shrink_to_fit();
   CHECK(small == LargeArray<double>(10, 1.5));
 }
+
+TEST_CASE("LargeArray reuses a big block its thread freed, and only of the same size", "[large_array]") {
+  const std::size_t n = 3 * kHugePageBytes / sizeof(double);  // 6 MiB: kept when freed
+  const void* first = nullptr;
+  {
+    LargeArray<double> a(n, 1.0);
+    first = a.data();
+  }
+  {
+    LargeArray<double> b(n, 2.0);  // the same size: the block just freed, written afresh
+    CHECK(b.data() == first);
+    CHECK(b.front() == 2.0);
+    CHECK(b.back() == 2.0);
+    LargeArray<double> c(n, 3.0);  // the block is taken: another one
+    CHECK(c.data() != first);
+    CHECK(c.back() == 3.0);
+  }
+  // A block beyond kKeptBlockBytes is freed, not kept; a different size
+  // never gets a kept block.
+  LargeBlocks blocks;
+  CHECK_FALSE(blocks.keep(nullptr, LargeBlocks::kKeptBlockBytes + kHugePageBytes));
+  int token = 0;
+  for (std::size_t k = 0; k < LargeBlocks::kKeptBlocks; ++k) CHECK(blocks.keep(&token, kHugePageBytes));
+  CHECK_FALSE(blocks.keep(&token, kHugePageBytes));  // full
+  CHECK(blocks.take(2 * kHugePageBytes) == nullptr);
+  for (std::size_t k = 0; k < LargeBlocks::kKeptBlocks; ++k) CHECK(blocks.take(kHugePageBytes) == &token);
+  CHECK(blocks.take(kHugePageBytes) == nullptr);
+}

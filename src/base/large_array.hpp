@@ -12,7 +12,8 @@
 // pages, aligned to one and marked MADV_HUGEPAGE (Linux), so that it faults
 // in 2 MiB at a time. The hint changes no value: where it is refused or
 // unknown, the block is ordinary memory. Smaller blocks are plain
-// operator new.
+// operator new. A thread keeps the last few big blocks it freed for its
+// next arrays of the same size (LargeBlocks, below).
 
 #include <cstddef>
 #include <cstdint>
@@ -36,6 +37,62 @@ inline constexpr std::size_t kHugePageBytes = std::size_t{1} << 21;
 // would zero far more memory than it uses.
 inline constexpr std::size_t kLargeArrayBytes = kHugePageBytes / 4;
 
+// Whole huge pages for `bytes`.
+inline std::size_t huge_pages_for(std::size_t bytes) {
+  return (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+}
+
+// The large blocks a thread freed last, kept for its next arrays of the
+// same size: a solve makes its arrays afresh, and a fresh block costs its
+// pages' faults and zeroing again (a third of global's CPU on the
+// frictionless 64-finger bench instance when called in a loop, as a grasp
+// library's generation does: 2 MiB zeroed a page, and the unmap). At most
+// kKeptBlocks blocks of at most kKeptBlockBytes each are kept (64 MiB a
+// thread at worst; the arrays of a 64-finger hand with friction take 2 to
+// 6 MiB each); they are freed when the thread ends.
+class LargeBlocks {
+ public:
+  static constexpr std::size_t kKeptBlocks = 8;
+  static constexpr std::size_t kKeptBlockBytes = std::size_t{8} << 20;
+
+  LargeBlocks() = default;
+  LargeBlocks(const LargeBlocks&) = delete;
+  LargeBlocks& operator=(const LargeBlocks&) = delete;
+  ~LargeBlocks() {
+    for (std::size_t k = 0; k < count_; ++k) std::free(blocks_[k].data);
+  }
+
+  // The kept block of exactly `bytes` (whole huge pages) freed last, or null.
+  void* take(std::size_t bytes) {
+    for (std::size_t k = count_; k-- > 0;)
+      if (blocks_[k].bytes == bytes) {
+        void* data = blocks_[k].data;
+        blocks_[k] = blocks_[--count_];
+        return data;
+      }
+    return nullptr;
+  }
+  // Whether the block was kept (else the caller frees it).
+  bool keep(void* data, std::size_t bytes) {
+    if (count_ == kKeptBlocks || bytes > kKeptBlockBytes) return false;
+    blocks_[count_++] = {data, bytes};
+    return true;
+  }
+
+ private:
+  struct Block {
+    void* data;
+    std::size_t bytes;
+  };
+  Block blocks_[kKeptBlocks] = {};
+  std::size_t count_ = 0;
+};
+
+inline LargeBlocks& large_blocks() {
+  thread_local LargeBlocks blocks;
+  return blocks;
+}
+
 template <class T>
 struct LargeArrayAllocator {
   using value_type = T;
@@ -48,7 +105,8 @@ struct LargeArrayAllocator {
     if (n > (SIZE_MAX - kHugePageBytes) / sizeof(T)) throw std::bad_alloc();
     const std::size_t bytes = n * sizeof(T);
     if (bytes < kLargeArrayBytes) return static_cast<T*>(::operator new(bytes));
-    const std::size_t rounded = (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+    const std::size_t rounded = huge_pages_for(bytes);
+    if (void* kept = large_blocks().take(rounded)) return static_cast<T*>(kept);
     void* block = std::aligned_alloc(kHugePageBytes, rounded);
     if (!block) throw std::bad_alloc();
 #if defined(MADV_HUGEPAGE)
@@ -58,9 +116,10 @@ struct LargeArrayAllocator {
   }
 
   void deallocate(T* p, std::size_t n) noexcept {
-    if (n * sizeof(T) < kLargeArrayBytes)
+    const std::size_t bytes = n * sizeof(T);
+    if (bytes < kLargeArrayBytes)
       ::operator delete(p);
-    else
+    else if (!large_blocks().keep(p, huge_pages_for(bytes)))
       std::free(p);
   }
 
