@@ -70,6 +70,14 @@ class CornerTorques {
       cursor_.emplace(closure.cursor());
       found_.reserve(kCursorRows);
       live_.reserve(kCursorRows);
+      // The surface's set at the corner first, when it counts: room(i) is
+      // infinite as soon as a set that counts does not use finger i, which
+      // this one settles for all but its own fingers at once (room is a
+      // maximum over the sets that count: one read twice changes nothing).
+      if (const std::optional<SetRow> top = closure.top_set(corner, need); top && counts(need * top->torque.at(corner))) {
+        live_.push_back(0);
+        found_.push_back(top->torque);
+      }
       return;
     }
     rows_ = &closure.torques();
