@@ -243,15 +243,67 @@ Surfaces surfaces(const std::vector<Eigen::Vector3d>& w, Hemisphere hemisphere) 
   return s;
 }
 
+// Wrenches on one facet from which its triples are made as they are read
+// rather than stored and sorted: the 64 coplanar wrenches of
+// easy-alternate-mu0.1's top facet (N = 64) have 41 664, whose sort was
+// nearly all of the quality's 18 ms.
+constexpr std::size_t kStreamedFacet = 16;
+
+// The triples of facet_triples, read in ascending order, each once: `few`
+// (sorted, unique) merged with every triple of each large facet's
+// wrenches (each list ascending), made as the merge reaches them.
+struct FacetTriples {
+  std::vector<Triple> few;
+  std::vector<std::vector<std::size_t>> large;
+
+  // Calls visit(t) on each triple in ascending order until it returns true;
+  // returns whether one did.
+  template <class Visit>
+  bool each(Visit visit) const {
+    // Each large facet's next triple, as positions (a < b < c) in its list.
+    std::vector<std::array<std::size_t, 3>> at(large.size(), {0, 1, 2});
+    const auto triple = [&](std::size_t f) {
+      const std::vector<std::size_t>& on = large[f];
+      return Triple{on[at[f][0]], on[at[f][1]], on[at[f][2]]};
+    };
+    const auto done = [&](std::size_t f) { return at[f][0] + 2 >= large[f].size(); };
+    const auto advance = [&](std::size_t f) {
+      std::array<std::size_t, 3>& p = at[f];
+      const std::size_t n = large[f].size();
+      if (++p[2] < n) return;
+      if (++p[1] + 1 < n) {
+        p[2] = p[1] + 1;
+        return;
+      }
+      ++p[0];
+      p[1] = p[0] + 1;
+      p[2] = p[0] + 2;
+    };
+    std::size_t next_few = 0;
+    while (true) {
+      std::optional<Triple> least;
+      if (next_few < few.size()) least = few[next_few];
+      for (std::size_t f = 0; f < large.size(); ++f)
+        if (!done(f) && (!least || triple(f) < *least)) least = triple(f);
+      if (!least) return false;
+      if (visit(*least)) return true;
+      while (next_few < few.size() && few[next_few] == *least) ++next_few;
+      for (std::size_t f = 0; f < large.size(); ++f)
+        while (!done(f) && triple(f) == *least) advance(f);
+    }
+  }
+};
+
 // The triples of the surfaces' facets, every triple of wrenches on one
 // facet, ascending; nothing when the wrap cannot stand in for the full
 // scan: a triangle that rounding bent (its plane not pointing to its
 // side, or some wrench beyond it by more than the slack). With
 // `without_triangles`, a triangle with no other wrench on its facet is
 // left out (the caller has tried it).
-std::optional<std::vector<Triple>> facet_triples(const std::vector<Eigen::Vector3d>& w, const Surfaces& s,
-                                                 double largest, double slack, bool without_triangles) {
-  std::vector<Triple> triples;
+std::optional<FacetTriples> facet_triples(const std::vector<Eigen::Vector3d>& w, const Surfaces& s, double largest,
+                                          double slack, bool without_triangles) {
+  FacetTriples out;
+  std::vector<Triple>& triples = out.few;
   std::vector<std::size_t> on;
   std::vector<std::vector<std::size_t>> facets;  // the wrenches of each flat facet met (more than three)
   for (std::size_t t = 0; t < s.triangles.size(); ++t) {
@@ -272,12 +324,15 @@ std::optional<std::vector<Triple>> facet_triples(const std::vector<Eigen::Vector
     // A flat facet's triangles share its wrenches: their triples once.
     if (on.size() > 3 && std::find(facets.begin(), facets.end(), on) != facets.end()) continue;
     if (on.size() > 3) facets.push_back(on);
-    add_every_triple(on, triples);
+    if (on.size() >= kStreamedFacet)
+      out.large.push_back(on);  // ascending: the wrenches in index order
+    else
+      add_every_triple(on, triples);
   }
   add_side_triples(w, s.order, triples);
   std::sort(triples.begin(), triples.end());
   triples.erase(std::unique(triples.begin(), triples.end()), triples.end());
-  return triples;
+  return out;
 }
 
 // The fewest wrenches for which PlaneSource::fastest takes the facets. At
@@ -310,11 +365,9 @@ bool scan_planes(const std::vector<Eigen::Vector3d>& wrenches, Hemisphere hemisp
       if (first_found)
         for (const Triple& t : s.triangles)
           if (try_triple(wrenches, t, hemisphere, screen, slack, bound, found)) return true;
-      if (const std::optional<std::vector<Triple>> triples = facet_triples(wrenches, s, largest, slack, first_found)) {
-        for (const Triple& t : *triples)
-          if (try_triple(wrenches, t, hemisphere, screen, slack, bound, found)) return true;
-        return false;
-      }
+      if (const std::optional<FacetTriples> triples = facet_triples(wrenches, s, largest, slack, first_found))
+        return triples->each(
+            [&](const Triple& t) { return try_triple(wrenches, t, hemisphere, screen, slack, bound, found); });
     }
   }
   const std::size_t n = wrenches.size();
