@@ -7,6 +7,10 @@
 //       that the instance binds; counters: min_length, shortest_allowed
 //       (the shortest allowed interval), the search summary
 //       of details.search (sets, pairs_solved, simplex_solves, edge_orders).
+//   global_certified/<family>/N=<n>  the same call without the quality
+//       (SolveOptions::quality false): the regions and their two
+//       certificates, what a caller that does not ask for epsilon pays
+//       (bench_global_peers.py's main column).
 //   lp/<family>/N=<n>      the same for lp, at N = 4, 8, 12, 16, 32 where
 //       lp does not refuse the problem (pipeline/size_limits.hpp); counter min_length.
 //   phase_<step>/<family>/N=<n>  the steps of a global solve one by one,
@@ -47,11 +51,12 @@ double shortest_allowed(const Problem& p) {
   return shortest;
 }
 
-void register_solve(const Instance& in, Method method, const Result& first) {
-  const std::string name = to_string(method) + "/" + in.tag();
+void register_solve(const Instance& in, Method method, const Result& first, SolveOptions options = {},
+                    const std::string& what = "") {
+  const std::string name = (what.empty() ? to_string(method) : what) + "/" + in.tag();
   bench::repeat(benchmark::RegisterBenchmark(name.c_str(),
-                                             [p = in.problem, method, first](benchmark::State& s) {
-                                               for (auto _ : s) s.SetIterationTime(solve(p, method).seconds);
+                                             [p = in.problem, method, first, options](benchmark::State& s) {
+                                               for (auto _ : s) s.SetIterationTime(solve(p, method, options).seconds);
                                                s.counters["min_length"] = first.min_length();
                                                s.counters["shortest_allowed"] = shortest_allowed(p);
                                                const auto* global = std::get_if<GlobalDetails>(&first.details);
@@ -113,6 +118,7 @@ void register_benchmarks() {
     const Result global = solve(in.problem, Method::global);
     bench::require_binding(in, global);
     register_solve(in, Method::global, global);
+    register_solve(in, Method::global, global, SolveOptions{false}, "global_certified");
     if (std::find(kLpSizes.begin(), kLpSizes.end(), in.fingers) != kLpSizes.end() &&
         !size_limits::refusal(in.problem, Method::lp))
       register_solve(in, Method::lp, solve(in.problem, Method::lp));

@@ -8,9 +8,12 @@ and global's fitted scaling exponent per family.
     bench/bench_global_peers.py RUNS     (RUNS holds bench_global.json and
                                           bench_baseline.json)
 
-Times are CPU time; global's and lp's are whole solve() calls, their two
-certificates and the quality included (bench_report.py's convention), and
-global's wall time (the result's `seconds`) is shown too.
+Times are CPU time; global's and lp's are whole solve() calls with their
+two certificates: global's without the quality (SolveOptions::quality
+false, `global_certified`: the peers compute none), and with it as
+bench_report.py's convention has it (the quality included), lp's with it;
+global's wall time (the result's `seconds`) is shown too. The ratios are
+to global without the quality.
 """
 import sys
 
@@ -24,23 +27,25 @@ def main():
         if family.startswith("easy"):
             continue
         for n in runs.sizes("global", family):
-            g = runs.get("global", family, n)
+            g, q = runs.get("global_certified", family, n), runs.get("global", family, n)
             c, r = runs.get("search_zones/centre", family, n), runs.get("search_zones/random", family, n)
             lp = runs.get("lp", family, n)
             per = r["per_prototype"] if r else None
-            rows.append([f"`{family}`", n, fmt(g["wall"]), fmt(g["cpu"]),
+            rows.append([f"`{family}`", n, fmt(q["wall"]), fmt(g["cpu"]), fmt(q["cpu"]),
                          fmt(c["cpu"]) if c else "—", ratio(c["cpu"], g["cpu"]) if c else "—",
                          fmt(per), ratio(per, g["cpu"]) if r else "—",
                          fmt(r["cpu"]) if r else "—", ratio(r["cpu"], g["cpu"]) if r else "—",
                          fmt(lp["cpu"]) if lp else "—", ratio(lp["cpu"], g["cpu"]) if lp else "—",
-                         number(g["min_length"]), f"{c['min_length'] / g['min_length']:.3f}" if c else "—",
-                         f"{r['min_length'] / g['min_length']:.3f}" if r else "—"])
-    print(table(["instance", "N", "global (wall)", "global (CPU)", "zones, 1 prototype (centre)", "/ global",
-                 "zones, per random prototype", "/ global", "zones, 200 prototypes", "/ global", "lp (CPU)",
-                 "/ global", "global min length", "zones 1 / global", "zones 200 / global"], rows))
-    fits = [[f"`{f}`", fitted(runs, "global", f, "wall"), fitted(runs, "global", f, "cpu")]
+                         number(q["min_length"]), f"{c['min_length'] / q['min_length']:.3f}" if c else "—",
+                         f"{r['min_length'] / q['min_length']:.3f}" if r else "—"])
+    print(table(["instance", "N", "global (wall)", "global (CPU, certificates)", "global (CPU, and quality)",
+                 "zones, 1 prototype (centre)", "/ global", "zones, per random prototype", "/ global",
+                 "zones, 200 prototypes", "/ global", "lp (CPU)", "/ global", "global min length",
+                 "zones 1 / global", "zones 200 / global"], rows))
+    fits = [[f"`{f}`", fitted(runs, "global", f, "wall"), fitted(runs, "global_certified", f, "cpu"),
+             fitted(runs, "global", f, "cpu")]
             for f in runs.families("global") if not f.startswith("easy")]
-    print(table(["family", "global (wall)", "global (CPU)"], fits))
+    print(table(["family", "global (wall)", "global (CPU, certificates)", "global (CPU, and quality)"], fits))
 
 
 if __name__ == "__main__":

@@ -327,3 +327,33 @@ TEST_CASE("solve reports the worst quality of its regions, and the result file k
     }
   }
 }
+
+TEST_CASE("solve computes the quality only when asked for, or when min_quality holds the regions to it", "[quality]") {
+  for (const char* name : {"square-pinwheel.json", "square-friction-mu0.5.json", "global-triangle-three-friction.json",
+                           "bench/star-mu0.02-N8.json"}) {
+    const Problem p = load_problem(test::source_dir() + "/problems/" + name);
+    CAPTURE(name);
+    for (Method m : kAllMethods) {
+      CAPTURE(to_string(m));
+      const Result with = solve(p, m), without = solve(p, m, SolveOptions{false});
+      // The same answer, certified alike, without the quality.
+      REQUIRE(without.status == with.status);
+      CHECK(without.certified == with.certified);
+      REQUIRE(without.regions.size() == with.regions.size());
+      for (std::size_t i = 0; i < with.regions.size(); ++i) {
+        CHECK(without.regions[i].s.lo == with.regions[i].s.lo);
+        CHECK(without.regions[i].s.hi == with.regions[i].s.hi);
+      }
+      CHECK(!without.quality);
+      CHECK(to_json(without, p).count("quality") == 0);
+      CHECK(bool(with.quality) == (with.status == Status::found));
+    }
+    if (p.fingers.size() > 4) continue;  // the threshold stage is slow at N = 8
+    Problem held = p;
+    held.min_quality = 0.02;
+    const Result r = solve(held, Method::global, SolveOptions{false});
+    if (r.status != Status::found) continue;
+    REQUIRE(r.quality);  // the regions are held to min_quality: it is computed
+    CHECK(r.quality->epsilon >= 0.02);
+  }
+}

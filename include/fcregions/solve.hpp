@@ -26,5 +26,20 @@ namespace fcregions {
 // where the method owes an answer (a bug; error.hpp).
 Result solve(const Problem& problem, Method method);
 
+// What solve() computes beyond the regions and their two certificates.
+struct SolveOptions {
+  // The result's quality, the worst Ferrari-Canny epsilon over the regions
+  // (Result::quality, docs/quality.md): two hemisphere minima over the
+  // wrenches at the box's corners, 2 to 15 % of a global call (26 to 90 us
+  // at N = 64). Without it a found result has no quality, except under
+  // min_quality > 0 (the regions are held to it) and on faces (their
+  // certificate computes it). The CLI and the Python package always ask
+  // for it: the result file has it.
+  bool quality = true;
+};
+
+// solve() with options; solve(problem, method) is solve(problem, method, {}).
+Result solve(const Problem& problem, Method method, const SolveOptions& options);
+
 
 }  // namespace fcregions

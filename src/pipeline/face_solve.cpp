@@ -64,7 +64,8 @@ SingleEdges best_single_edges(const Problem& problem, const std::vector<Face>& f
   SingleEdges out;
   for (const Choice& c : choices(problem, faces)) {
     if (out.best && !tol::longer(c.bound, out.best->min_length(), problem.length_scale())) break;
-    Result r = solve_on_edges(*edge_problem(problem, faces, c.at), method);
+    // Each choice's quality is never read: the grown regions' certificate gives theirs.
+    Result r = solve_on_edges(*edge_problem(problem, faces, c.at), method, SolveOptions{false});
     ++search.solved;
     if (r.status == Status::found && r.certified) {
       if (!out.best || tol::longer(r.min_length(), out.best->min_length(), problem.length_scale())) {

@@ -8,11 +8,12 @@
 
 #include "fcregions/problem.hpp"
 #include "fcregions/result.hpp"
+#include "fcregions/solve.hpp"
 
 namespace fcregions {
 
 // solve() on a validated problem without faces.
-Result solve_on_edges(const Problem& problem, Method method);
+Result solve_on_edges(const Problem& problem, Method method, const SolveOptions& options);
 
 // solve() on a validated problem with faces. Refused (count
 // "edge_combinations") beyond kMaxEdgeCombinations choices of an edge per finger.

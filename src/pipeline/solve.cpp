@@ -83,12 +83,12 @@ std::optional<std::string> too_short(const Problem& problem, const std::vector<I
 template <class Finish>
 void fill_found(Result& result, const Problem& problem, const ClosureModel& closure, Method method,
                 const MethodOutcome& outcome, const std::optional<ThresholdOutcome>& threshold,
-                const std::vector<Interval>& box, Finish finish) {
+                const std::vector<Interval>& box, bool quality, Finish finish) {
   result.status = Status::found;
   for (std::size_t i = 0; i < box.size(); ++i) result.regions.push_back({i, box[i]});
   finish(result);
   result.certified = passes_certificates(problem, closure, box);  // not part of the method's time
-  if (result.certified) result.quality = box_quality(closure, torque_scale(problem), box);
+  if (result.certified && (quality || threshold)) result.quality = box_quality(closure, torque_scale(problem), box);
   // Regions below the threshold are not an answer (box_quality, exact).
   if (threshold) result.certified = result.quality && result.quality->epsilon >= min_quality(problem);
   result.bounds = length_bounds(problem, method, outcome, threshold, result.min_length());
@@ -96,12 +96,14 @@ void fill_found(Result& result, const Problem& problem, const ClosureModel& clos
 
 }  // namespace
 
-Result solve(const Problem& problem, Method method) {
+Result solve(const Problem& problem, Method method) { return solve(problem, method, SolveOptions{}); }
+
+Result solve(const Problem& problem, Method method, const SolveOptions& options) {
   validate(problem);  // a problem built in code gets the loader's checks
-  return problem.has_faces() ? solve_on_faces(problem, method) : solve_on_edges(problem, method);
+  return problem.has_faces() ? solve_on_faces(problem, method) : solve_on_edges(problem, method, options);
 }
 
-Result solve_on_edges(const Problem& problem, Method method) {
+Result solve_on_edges(const Problem& problem, Method method, const SolveOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Result result;
   result.problem = problem.name;
@@ -157,7 +159,7 @@ Result solve_on_edges(const Problem& problem, Method method) {
     result.details = counters_only(result.details);
     return finish(result);
   }
-  fill_found(result, problem, closure, method, outcome, threshold, box, finish);
+  fill_found(result, problem, closure, method, outcome, threshold, box, options.quality, finish);
   return result;
 }
 
