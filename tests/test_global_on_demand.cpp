@@ -3,11 +3,12 @@
 // search on a ClosureModel whose rows() were made first, which makes both
 // take the full read): the same optimum, box and bounding sets to the bit,
 // the same statistics (the pairs visited are the same pairs, in the same
-// order), and the same grown regions. On random problems from 32 fingers
-// with friction and 64 without (where global finds sets on demand), convex
+// order), and the same grown regions. On random problems from 12 fingers
+// with friction and 24 without (24 primitive forces, from which global finds
+// sets on demand), convex
 // and star-shaped, with shared edges, min_gap and kinematic limits, on
 // regular polygons (ties everywhere, mu = tan(pi / n)) and on the bench
-// instances at 32 and 64 fingers.
+// instances from 24 primitive forces.
 
 #include <catch2/catch.hpp>
 #include <cstring>
@@ -95,7 +96,7 @@ TEST_CASE("global finds the same optimum, sets and statistics on demand as from 
   for (int k = 0; k < sample_cases(24); ++k) {
     RandomProblemOptions o;
     const bool friction = k % 3 != 2;
-    o.fingers = friction ? 32 + static_cast<std::size_t>(k % 5) : 64 + static_cast<std::size_t>(k % 3);
+    o.fingers = friction ? 12 + 5 * static_cast<std::size_t>(k % 5) : 24 + 20 * static_cast<std::size_t>(k % 3);
     o.friction = friction ? 0.01 + 0.05 * (k % 4) : 0.0;
     o.convex = k % 2 == 0;
     o.min_vertices = o.fingers;
@@ -110,7 +111,7 @@ TEST_CASE("global finds the same optimum, sets and statistics on demand as from 
   // Jittered regular polygons, a finger with little friction on every
   // edge: the family where few sets reach the optimum's bounds.
   for (int k = 0; k < sample_cases(8); ++k) {
-    const std::size_t n = 32 + static_cast<std::size_t>(k % 3) * 16;
+    const std::size_t n = 12 + static_cast<std::size_t>(k % 4) * 16;
     std::uniform_real_distribution<double> shake(-0.1 / n, 0.1 / n);  // 1.6 % of an edge
     std::vector<Vec2> v = regular_polygon(n, 0.37 * k);
     for (Vec2& x : v) x += Vec2(shake(rng), shake(rng));
@@ -126,7 +127,7 @@ TEST_CASE("global finds the same optimum, sets and statistics on demand as from 
   }
   // Regular polygons: equal bounds everywhere (ties broken by the sets'
   // order), antiparallel forces, and mu = tan(pi / n).
-  for (std::size_t n : {64, 66, 72}) {
+  for (std::size_t n : {24, 40, 64, 66, 72}) {
     std::vector<Finger> fingers;
     for (std::size_t e = 0; e < n; e += 2) fingers.push_back(Finger{e, {}, {}, {}, {}});
     for (double mu : {0.0, std::tan(3.14159265358979323846 / n), 0.05}) {
@@ -145,20 +146,20 @@ TEST_CASE("global finds the same optimum, sets and statistics on demand as from 
   CHECK(on_demand >= sample_cases(8) / 2);
 }
 
-TEST_CASE("global finds the same optimum on demand on the bench instances from 32 fingers", "[global]") {
+TEST_CASE("global finds the same optimum on demand on the bench instances from 24 primitive forces", "[global]") {
   namespace fs = std::filesystem;
   int instances = 0, on_demand = 0;
   for (const auto& entry : fs::directory_iterator(fs::path(source_dir()) / "problems" / "bench")) {
     const std::string name = entry.path().filename().string();
     if (entry.path().extension() != ".json" || name.rfind("object-", 0) == 0) continue;
     const Problem p = load_problem(entry.path().string());
-    if (build_grasp_model(p).primitives.size() < 64) continue;
+    if (build_grasp_model(p).primitives.size() < 24) continue;
     INFO(name);
     const Outcome r = check_same_search(p);
     CHECK(r.found);
     on_demand += r.on_demand;
     ++instances;
   }
-  CHECK(instances >= 6);
-  CHECK(on_demand >= 2);  // nearregular-mu0.01 at N = 32 and 64
+  CHECK(instances >= 12);
+  CHECK(on_demand >= 4);  // nearregular-mu0.01 at N = 12, 32 and 64, star-mu0.02 at 16 to 64
 }

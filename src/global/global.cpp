@@ -105,12 +105,16 @@ namespace {
 
 // The sets a search reads, and how: every set's rows read once into a
 // BoundOrder, or, from kOnDemandFromPrimitives primitive forces on (about
-// 10 000 sets in general position, P^3 / 24), only those with a bound the
+// 580 sets in general position, P^3 / 24), only those with a bound the
 // loops reach, found band by band (OnDemandOrder) into a SetTable. Below
 // that, making every set costs no more than the surface's bands and the
-// sets made for them (nearregular-mu0.01 at N = 32, 10 910 sets: the same
-// time either way; at N = 16 the bands were 15 % slower).
-constexpr std::size_t kOnDemandFromPrimitives = 64;
+// sets made for them. Measured (whole calls without the quality, minima of
+// 3 000): from 24 on, star-mu0.02 at N = 16 takes 51 us instead of 85 and
+// nearregular-mu0.01 at N = 12 52 instead of 67, while nearregular at
+// N = 16, alternate-mu0.1 at 12 and alternate-mu0 at 32 (whose second band
+// reads every set) lose 1 to 3 %; from 16 on, nearregular at N = 8 lost
+// 17 % and star at N = 8 9 %.
+constexpr std::size_t kOnDemandFromPrimitives = 24;
 
 class SearchSets {
  public:
