@@ -581,9 +581,10 @@ TEST_CASE("growing the regions gives what fresh passes over every set give, to t
   // grow_regions reads, per end, only the sets that counted when last read,
   // until one that does not use the finger; the reference reads every set
   // again for every end. The bench instances: on the star family's high
-  // corner most sets count, on nearregular's a dozen; from 64 primitives
-  // (star at N = 64, the easy instance) grow_regions reads a corner where
-  // most sets count from the cursor, starting with the surface's set there.
+  // corner most sets count, on nearregular's a dozen; where the search made
+  // no rows (sets on demand, from 24 primitives: star at N = 16 to 64, the
+  // easy instance) grow_regions reads a corner where most sets count from
+  // the cursor, starting with the surface's set there.
   for (const char* name : {"star-mu0.02-N16", "star-mu0.02-N32", "nearregular-mu0.01-N32", "alternate-mu0-N16",
                            "star-mu0.02-N64", "easy-alternate-mu0.1-N64", "nearregular-mu0.01-N64"}) {
     const Problem p = load_problem(test::source_dir() + "/problems/bench/" + name + ".json");

@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 #include <cstdint>
+#include <cstdlib>
+#include <vector>
 
 #include "base/large_array.hpp"
 
@@ -33,12 +35,15 @@ TEST_CASE("LargeArray's small blocks are ordinary and its copies equal", "[large
 }
 
 TEST_CASE("LargeArray reuses a big block its thread freed, and only of the same size", "[large_array]") {
+  if (!kKeepsLargeBlocks) return;  // AddressSanitizer: nothing is kept
+  large_blocks().release();
   const std::size_t n = 3 * kHugePageBytes / sizeof(double);  // 6 MiB: kept when freed
   const void* first = nullptr;
   {
     LargeArray<double> a(n, 1.0);
     first = a.data();
   }
+  CHECK(large_blocks().kept() == 1);
   {
     LargeArray<double> b(n, 2.0);  // the same size: the block just freed, written afresh
     CHECK(b.data() == first);
@@ -47,15 +52,32 @@ TEST_CASE("LargeArray reuses a big block its thread freed, and only of the same 
     LargeArray<double> c(n, 3.0);  // the block is taken: another one
     CHECK(c.data() != first);
     CHECK(c.back() == 3.0);
+    LargeArray<double> other(2 * kHugePageBytes / sizeof(double), 4.0);  // 4 MiB: another size never gets it
+    CHECK(other.data() != first);
   }
-  // A block beyond kKeptBlockBytes is freed, not kept; a different size
-  // never gets a kept block.
+  CHECK(large_blocks().kept() == 3);
+  large_blocks().release();
+  CHECK(large_blocks().kept() == 0);
+}
+
+TEST_CASE("LargeBlocks keeps the last blocks freed, the oldest freed for a new one", "[large_array]") {
+  if (!kKeepsLargeBlocks) return;
   LargeBlocks blocks;
+  // A block beyond kKeptBlockBytes is not kept: its owner frees it.
   CHECK_FALSE(blocks.keep(nullptr, LargeBlocks::kKeptBlockBytes + kHugePageBytes));
-  int token = 0;
-  for (std::size_t k = 0; k < LargeBlocks::kKeptBlocks; ++k) CHECK(blocks.keep(&token, kHugePageBytes));
-  CHECK_FALSE(blocks.keep(&token, kHugePageBytes));  // full
-  CHECK(blocks.take(2 * kHugePageBytes) == nullptr);
-  for (std::size_t k = 0; k < LargeBlocks::kKeptBlocks; ++k) CHECK(blocks.take(kHugePageBytes) == &token);
-  CHECK(blocks.take(kHugePageBytes) == nullptr);
+  std::vector<void*> made;
+  for (std::size_t k = 0; k < LargeBlocks::kKeptBlocks + 2; ++k) {
+    made.push_back(std::malloc(16));  // stand-ins the cache may free
+    REQUIRE(blocks.keep(made.back(), (k % 2 + 1) * kHugePageBytes));
+  }
+  CHECK(blocks.kept() == LargeBlocks::kKeptBlocks);  // the two oldest were freed
+  CHECK(blocks.take(3 * kHugePageBytes) == nullptr);
+  // The newest of a size first: made[9] (2 huge pages), then made[7], ...
+  CHECK(blocks.take(2 * kHugePageBytes) == made[LargeBlocks::kKeptBlocks + 1]);
+  CHECK(blocks.take(kHugePageBytes) == made[LargeBlocks::kKeptBlocks]);
+  CHECK(blocks.take(2 * kHugePageBytes) == made[LargeBlocks::kKeptBlocks - 1]);
+  std::free(made[LargeBlocks::kKeptBlocks + 1]);
+  std::free(made[LargeBlocks::kKeptBlocks]);
+  std::free(made[LargeBlocks::kKeptBlocks - 1]);
+  CHECK(blocks.kept() == LargeBlocks::kKeptBlocks - 3);  // the rest freed with `blocks`
 }

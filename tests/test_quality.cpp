@@ -15,6 +15,7 @@
 #include "io/result_json.hpp"
 #include "fcregions/solve.hpp"
 #include "model/wrench_vectors.hpp"
+#include "support/face_checks.hpp"
 #include "support/closed_forms.hpp"
 #include "support/random_problems.hpp"
 #include "support/transforms.hpp"
@@ -352,8 +353,14 @@ TEST_CASE("solve computes the quality only when asked for, or when min_quality h
     Problem held = p;
     held.min_quality = 0.02;
     const Result r = solve(held, Method::global, SolveOptions{false});
-    if (r.status != Status::found) continue;
+    REQUIRE(r.status == Status::found);  // each of the three keeps regions at 0.02
     REQUIRE(r.quality);  // the regions are held to min_quality: it is computed
     CHECK(r.quality->epsilon >= 0.02);
   }
+  // On faces the grown regions' certificate computes it: the result has it.
+  const Problem faces = test::disk_problem({test::on_face(236, 19), test::on_face(108, 147)});
+  const Result on_faces = solve(faces, Method::global, SolveOptions{false});
+  REQUIRE(on_faces.status == Status::found);
+  CHECK(on_faces.quality);
+  CHECK(on_faces.min_length() == solve(faces, Method::global).min_length());
 }

@@ -15,6 +15,7 @@
 // operator new. A thread keeps the last few big blocks it freed for its
 // next arrays of the same size (LargeBlocks, below).
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -46,10 +47,24 @@ inline std::size_t huge_pages_for(std::size_t bytes) {
 // same size: a solve makes its arrays afresh, and a fresh block costs its
 // pages' faults and zeroing again (a third of global's CPU on the
 // frictionless 64-finger bench instance when called in a loop, as a grasp
-// library's generation does: 2 MiB zeroed a page, and the unmap). At most
-// kKeptBlocks blocks of at most kKeptBlockBytes each are kept (64 MiB a
-// thread at worst; the arrays of a 64-finger hand with friction take 2 to
-// 6 MiB each); they are freed when the thread ends.
+// library's generation does: 2 MiB zeroed a page, and the unmap). The last
+// kKeptBlocks blocks of at most kKeptBlockBytes each are kept, the oldest
+// freed when another comes (64 MiB a thread at worst; the arrays of a
+// 64-finger hand with friction take 2 to 6 MiB each); they are freed when
+// the thread ends. Under AddressSanitizer nothing is kept, so that a use of
+// a freed array is still caught.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kKeepsLargeBlocks = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+inline constexpr bool kKeepsLargeBlocks = false;
+#else
+inline constexpr bool kKeepsLargeBlocks = true;
+#endif
+#else
+inline constexpr bool kKeepsLargeBlocks = true;
+#endif
+
 class LargeBlocks {
  public:
   static constexpr std::size_t kKeptBlocks = 8;
@@ -58,8 +73,11 @@ class LargeBlocks {
   LargeBlocks() = default;
   LargeBlocks(const LargeBlocks&) = delete;
   LargeBlocks& operator=(const LargeBlocks&) = delete;
+  // Frees what is kept; a block freed after this (by an array that
+  // outlives the thread's cache) goes straight back to the system.
   ~LargeBlocks() {
-    for (std::size_t k = 0; k < count_; ++k) std::free(blocks_[k].data);
+    release();
+    dead_ = true;
   }
 
   // The kept block of exactly `bytes` (whole huge pages) freed last, or null.
@@ -67,17 +85,30 @@ class LargeBlocks {
     for (std::size_t k = count_; k-- > 0;)
       if (blocks_[k].bytes == bytes) {
         void* data = blocks_[k].data;
-        blocks_[k] = blocks_[--count_];
+        std::copy(blocks_ + k + 1, blocks_ + count_, blocks_ + k);  // the rest keep their age order
+        --count_;
         return data;
       }
     return nullptr;
   }
-  // Whether the block was kept (else the caller frees it).
+  // Whether the block is kept (else the caller frees it); when kKeptBlocks
+  // are, the oldest is freed for it.
   bool keep(void* data, std::size_t bytes) {
-    if (count_ == kKeptBlocks || bytes > kKeptBlockBytes) return false;
+    if (!kKeepsLargeBlocks || dead_ || bytes > kKeptBlockBytes) return false;
+    if (count_ == kKeptBlocks) {
+      std::free(blocks_[0].data);
+      std::copy(blocks_ + 1, blocks_ + count_, blocks_);
+      --count_;
+    }
     blocks_[count_++] = {data, bytes};
     return true;
   }
+  // Frees every kept block.
+  void release() {
+    for (std::size_t k = 0; k < count_; ++k) std::free(blocks_[k].data);
+    count_ = 0;
+  }
+  std::size_t kept() const { return count_; }
 
  private:
   struct Block {
@@ -86,6 +117,7 @@ class LargeBlocks {
   };
   Block blocks_[kKeptBlocks] = {};
   std::size_t count_ = 0;
+  bool dead_ = false;
 };
 
 inline LargeBlocks& large_blocks() {

@@ -105,7 +105,8 @@ class ClosureModel {
   // the sets): then reading rows() is as cheap.
   std::optional<DependentRows> reaching(const std::vector<double>& t, double sign, double floor) const;
   // The same sets handed to `found` as they are made, in no set order;
-  // false (no set made) where reaching gives nothing.
+  // false (no set made) where reaching gives nothing: also once rows() has
+  // been made, when the caller reads those instead.
   bool each_reaching(const std::vector<double>& t, double sign, double floor,
                      const std::function<void(const SetRow&)>& found) const;
   // Whether reaching(t, sign, floor) would find them on demand (the count

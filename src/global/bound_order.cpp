@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "fcregions/error.hpp"
+
 namespace fcregions {
 namespace {
 
@@ -67,6 +69,8 @@ std::optional<Candidate> OnDemandOrder::at(std::size_t k, double stop) {
     if (band_next_ < band_.size()) {
       const Pending& p = band_[band_next_++];
       const std::optional<SetRow> row = set_row_of(closure_->model(), p.members.begin(), p.members.count);
+      // The members are a set's: each_reaching or rows() made it from them.
+      if (!row) throw InternalError("bound order: a band's members make no set");
       served_.push_back({table_->add(*row), p.bound});
       continue;
     }

@@ -5,7 +5,7 @@
 // floor, made as the loops read on. Two ways to the same sequence:
 // BoundOrder reads every set's row (ClosureModel::rows()); OnDemandOrder
 // finds them band by band from the top without making the others
-// (ClosureModel::reaching, docs/theory.md section 12).
+// (ClosureModel::each_reaching, docs/theory.md section 12).
 
 #include <algorithm>
 #include <cstdint>

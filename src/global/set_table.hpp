@@ -1,5 +1,5 @@
 #pragma once
-// The dependent sets global has made so far (on demand, ClosureModel::reaching),
+// The dependent sets global has made so far (on demand, OnDemandOrder),
 // each once, with its rows: the pair LPs read them by their index here. A
 // set's key (set_key) orders sets as the enumeration of every set does (the
 // lexicographic order of their members), which breaks ties between equal

@@ -41,20 +41,21 @@ double room(const Problem& problem, const std::vector<Interval>& box, std::size_
 // ends, so that is the number a fresh pass gives), not kept up to date as
 // the ends move: finger i is unbounded as soon as one set that counts does
 // not use it, and the sets are asked in index order until one is found.
-// So a corner costs one pass over every set, then, per end, the sets that
-// count and use that finger ahead of the first that does not (on the star
-// family's high corner most of the 81 440 sets count at N = 64: updating
-// each on every move of its fingers was a third of a solve), and a whole
-// read only where every set that counts uses the finger (at an optimum
-// few sets count at a corner: on nearregular-mu0.01 at N = 64, 13 of the
-// 87 360 sets have a ccw bound that reaches the optimum, which one
-// counting there must).
-// The sets that count at the corner come from ClosureModel::reaching when
-// it finds them on demand (few count at an optimum's corners); else, while
-// the model's sets have not all been made, from its cursor, in index order
-// as far as the reads go (a set made at the corner as it is then counts
-// exactly when it would still be in the list: a set that stops counting
-// never counts again); else from one read of every set.
+// So an end reads the sets that count and use that finger ahead of the
+// first that does not (on the star family's high corner most of the 81 440
+// sets count at N = 64: updating each on every move of its fingers was a
+// third of a solve), and a whole read only where every set that counts
+// uses the finger (at an optimum few sets count at a corner: on
+// nearregular-mu0.01 at N = 64, 13 of the 87 360 sets have a ccw bound
+// that reaches the optimum, which one counting there must).
+// The sets come from ClosureModel::reaching when it finds them on demand
+// (few count at an optimum's corners); else, in index order as far as the
+// reads go, from the model's cursor while its sets have not all been made,
+// or from its rows (a set read at the corner as it is then counts exactly
+// when it would still be in a list made at the start: a set that stops
+// counting never counts again). A read of every set at the start had been
+// most of the growth where the rows were made and most sets count: on
+// alternate-mu0 at N = 64 all 10 416 at both corners.
 class CornerTorques {
  public:
   CornerTorques(const ClosureModel& closure, const std::vector<double>& corner, int need)
@@ -66,26 +67,22 @@ class CornerTorques {
       for (std::size_t k = 0; k < found_.size(); ++k) live_[k] = static_cast<std::uint32_t>(k);
       return;
     }
-    if (!closure.has_rows()) {
-      cursor_.emplace(closure.cursor());
-      found_.reserve(kCursorRows);
-      live_.reserve(kCursorRows);
-      // The surface's set at the corner first, when it counts: room(i) is
-      // infinite as soon as a set that counts does not use finger i, which
-      // this one settles for all but its own fingers at once (room is a
-      // maximum over the sets that count: one read twice changes nothing).
-      if (const std::optional<SetRow> top = closure.top_set(corner, need); top && counts(need * top->torque.at(corner))) {
-        live_.push_back(0);
-        found_.push_back(top->torque);
-      }
+    if (closure.has_rows()) {
+      rows_ = &closure.torques();
+      unread_end_ = rows_->size();
       return;
     }
-    rows_ = &closure.torques();
-    const TorqueRow* rows = rows_->data();  // a local: the pushes below cannot move it
-    const std::size_t count = rows_->size();
-    live_.reserve(count);  // address space only: the pages come as they are written
-    for (std::size_t k = 0; k < count; ++k)
-      if (counts(need * rows[k].at(corner))) live_.push_back(static_cast<std::uint32_t>(k));
+    cursor_.emplace(closure.cursor());
+    found_.reserve(kCursorRows);
+    live_.reserve(kCursorRows);
+    // The surface's set at the corner first, when it counts: room(i) is
+    // infinite as soon as a set that counts does not use finger i, which
+    // this one settles for all but its own fingers at once (room is a
+    // maximum over the sets that count: one read twice changes nothing).
+    if (const std::optional<SetRow> top = closure.top_set(corner, need); top && counts(need * top->torque.at(corner))) {
+      live_.push_back(0);
+      found_.push_back(top->torque);
+    }
   }
 
   // Largest move of finger i's coordinate from `corner` (the corner now)
@@ -107,20 +104,12 @@ class CornerTorques {
       if (slope == 0) return kInf;
       best = std::max(best, std::max(value, 0.0) / std::abs(slope));
     }
-    // Past the sets made so far: the cursor's next ones that count now.
-    while (cursor_) {
-      const std::optional<SetRow> set = cursor_->next();
-      if (!set) {
-        cursor_.reset();
-        break;
-      }
-      const double value = need_ * set->torque.at(corner);
-      if (!counts(value)) continue;
-      live_.push_back(static_cast<std::uint32_t>(found_.size()));
-      found_.push_back(set->torque);
-      const double slope = set->torque.coefficient(i);
+    // Past the sets read so far: the next ones that count now.
+    while (read_on(corner)) {
+      const TorqueRow& row = (*rows_)[live_.back()];
+      const double slope = row.coefficient(i);
       if (slope == 0) return kInf;
-      best = std::max(best, std::max(value, 0.0) / std::abs(slope));
+      best = std::max(best, std::max(need_ * row.at(corner), 0.0) / std::abs(slope));
     }
     compact();  // a whole read: the dropped go
     return best;
@@ -134,6 +123,29 @@ class CornerTorques {
   static constexpr std::uint32_t kDropped = std::numeric_limits<std::uint32_t>::max();
 
   bool counts(double value) const { return !(value < -band_); }
+
+  // The next set not read yet that counts at `corner`, appended to live_
+  // (from the cursor, into found_, or from the model's rows); false past
+  // the last.
+  bool read_on(const std::vector<double>& corner) {
+    for (; next_row_ < unread_end_; ++next_row_)
+      if (counts(need_ * (*rows_)[next_row_].at(corner))) {
+        live_.push_back(static_cast<std::uint32_t>(next_row_++));
+        return true;
+      }
+    while (cursor_) {
+      const std::optional<SetRow> set = cursor_->next();
+      if (!set) {
+        cursor_.reset();
+        break;
+      }
+      if (!counts(need_ * set->torque.at(corner))) continue;
+      live_.push_back(static_cast<std::uint32_t>(found_.size()));
+      found_.push_back(set->torque);
+      return true;
+    }
+    return false;
+  }
 
   // Set live_[k] stopped counting: the read starts past it when it was the
   // first; else it is marked, and skipped until the next whole read.
@@ -155,6 +167,7 @@ class CornerTorques {
   const LargeArray<TorqueRow>* rows_;  // found_, or every set's
   LargeArray<TorqueRow> found_;        // the sets found on demand, or made by the cursor so far
   std::optional<SetCursor> cursor_;    // while it has sets left
+  std::size_t next_row_ = 0, unread_end_ = 0;  // the model's rows [next_row_, unread_end_) are unread
   int need_;
   double band_;                      // tol::kMargin * L
   LargeArray<std::uint32_t> live_;   // the sets that counted when last read, by increasing index
@@ -173,9 +186,11 @@ std::vector<Interval> grow_regions(const Problem& problem, const ClosureModel& c
     for (int need : {+1, -1}) {
       const int direction = need * -o;  // outwards from the box at that end
       CornerTorques& torques = need > 0 ? low : high;
+      // An end at its limit stays (room is never negative): its sets are not read.
+      const double limit = room(problem, box, i, direction);
+      if (!(limit > 0)) continue;
       const double step =
-          std::min(room(problem, box, i, direction),
-                   torques.room(i, need > 0 ? closure.low_corner(box) : closure.high_corner(box)));
+          std::min(limit, torques.room(i, need > 0 ? closure.low_corner(box) : closure.high_corner(box)));
       (direction < 0 ? box[i].lo : box[i].hi) += direction * step;
     }
   }
