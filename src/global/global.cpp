@@ -211,7 +211,7 @@ void pair_loops(const GraspModel& model, const DependentRows& sets, const PairLp
         !members_within_one_subspace(model, sets.members[v.set], sets.members[w.set]))
       return;
     ++stats.pairs_solved;
-    if (lp.closed_form(v.set, w.set) > stop()) {
+    if (lp.closed_form(v.set, w.set, v.bound, w.bound) > stop()) {
       std::optional<PairBox> box = lp.solve(v.set, w.set);
       // Without a box, the pair ran the simplex exactly when it has order constraints.
       stats.simplex_solves += box ? box->by_simplex : lp.has_order_constraints();

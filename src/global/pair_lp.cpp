@@ -86,23 +86,30 @@ PairLp::FrameRow PairLp::frame_row(std::size_t k) const {
 }
 
 bool PairLp::disjoint(std::size_t v, std::size_t w) const {
-  const TorqueRow V = frame_row(v).row;
+  const TorqueRow& V = sets_->cone[v];
   for (std::size_t k = 0; k < 3; ++k)
-    if (V.coef[k] > 0 && coefficient(w, V.finger[k]) > 0) return false;
+    if (frame(V.coef[k]) > 0 && coefficient(w, V.finger[k]) > 0) return false;
   return true;
 }
 
 double PairLp::closed_form(std::size_t v, std::size_t w) const {
+  return closed_form(v, w, ccw_bound(v), cw_bound(w));
+}
+
+double PairLp::closed_form(std::size_t v, std::size_t w, double ccw_bound_v, double cw_bound_w) const {
   const FrameRow V = frame_row(v), W = frame_row(w);
-  double z = std::min(ccw_bound(v), cw_bound(w));  // theta = 0, and theta -> infinity
+  double z = std::min(ccw_bound_v, cw_bound_w);  // theta = 0, and theta -> infinity
+  // w's coefficients of v's fingers, read once (the loops below read each up to four times).
+  double dw[3];
+  for (std::size_t j = 0; j < 3; ++j) dw[j] = coefficient(w, V.row.finger[j]);
   for (std::size_t k = 0; k < 3; ++k) {
-    const double c = V.row.coef[k], d = c > 0 ? coefficient(w, V.row.finger[k]) : 0.0;
+    const double c = V.row.coef[k], d = c > 0 ? dw[k] : 0.0;
     if (d == 0) continue;
     const double theta = c / d;
     double num = V.at_lo - theta * W.at_lo, den = theta * W.slope;
     for (std::size_t j = 0; j < 3; ++j) {
       const std::size_t i = V.row.finger[j];
-      const double e = V.row.coef[j] - theta * coefficient(w, i);
+      const double e = V.row.coef[j] - theta * dw[j];
       if (e <= 0) continue;
       num += e * (hi_[i] - lo_[i]);
       den += e;

@@ -73,6 +73,10 @@ class PairLp {
   // The closed form above: the exact optimum of the pair without order
   // constraints, an upper bound with them. Negative when no box exists.
   double closed_form(std::size_t v, std::size_t w) const;
+  // The same from the two bounds, ccw_bound(v) and cw_bound(w), as the
+  // caller has them (the search's orders carry them: computed again they
+  // were a sixth of a small solve).
+  double closed_form(std::size_t v, std::size_t w, double ccw_bound_v, double cw_bound_w) const;
   // That optimum with a box of its length, built in closed form (order
   // constraints ignored); nothing when it is negative.
   std::optional<PairBox> solve_by_closed_form(std::size_t v, std::size_t w) const;
