@@ -88,6 +88,7 @@ add_executable(fcregions_tests
   test_constraint_results.cpp
   test_exact_frictionless.cpp
   test_ball_bound.cpp
+  test_lp_start.cpp
 )
 fcregions_target_settings(fcregions_tests)
 # The test files themselves only build inputs and compare answers; their

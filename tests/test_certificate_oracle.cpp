@@ -7,13 +7,15 @@
 // random) has the origin strictly inside its hull; if a sampled grasp
 // (those corners and 8 inner points) is clearly not FC (the origin 1e-7
 // outside the hull, in the hull's units of wrenches scaled by L), the
-// certificate says not FC. Each certificate asked on its own.
+// certificate says not FC. Each certificate asked on its own, the LP from
+// its usual start and from the sets that decided the corners.
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <functional>
 
 #include "closure/closure_model.hpp"
+#include "closure/deciding_sets.hpp"
 #include "fcregions/closure.hpp"
 #include "support/random_problems.hpp"
 #include "support/wrench_hull.hpp"
@@ -118,4 +120,13 @@ TEST_CASE("the LP certificate agrees with qhull on random boxes straddling the b
   check_against_hull([](const GraspModel& model, const ClosureModel&,
                         const std::vector<Interval>& box) { return certify_box(model, box); },
                      2702);
+}
+
+TEST_CASE("the LP certificate started from the deciding sets agrees with qhull on random boxes straddling the boundary",
+          "[certificate]") {
+  check_against_hull([](const GraspModel& model, const ClosureModel& closure, const std::vector<Interval>& box) {
+    DecidingSets deciding;
+    closure.certify(box, &deciding);
+    return certify_box(model, box, deciding);
+  }, 2703);
 }

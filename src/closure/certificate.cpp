@@ -1,5 +1,6 @@
 #include "closure/certificate.hpp"
 
+#include "closure/deciding_sets.hpp"
 #include "constraints/constraints.hpp"
 #include "fcregions/closure.hpp"
 
@@ -7,9 +8,12 @@ namespace fcregions {
 
 bool passes_certificates(const Problem& problem, const ClosureModel& closure, const std::vector<Interval>& box) {
   // The certificates only see boxes within the constraints (one finite,
-  // ordered, allowed interval per finger), so no NaN reaches them.
-  return !constraint_violation(problem, box) && closure.certify(box).closure != Closure::not_fc &&
-         certify_box(closure.model(), box).closure != Closure::not_fc;
+  // ordered, allowed interval per finger), so no NaN reaches them. The LP
+  // starts from the sets that decided the corners (deciding_sets.hpp).
+  if (constraint_violation(problem, box)) return false;
+  DecidingSets deciding;
+  return closure.certify(box, &deciding).closure != Closure::not_fc &&
+         certify_box(closure.model(), box, deciding).closure != Closure::not_fc;
 }
 
 }  // namespace fcregions

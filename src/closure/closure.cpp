@@ -5,11 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <memory>
 #include <optional>
 
 #include "base/tolerance.hpp"
+#include "closure/deciding_sets.hpp"
 #include "geometry/directions.hpp"
+#include "solvers/glpk_problems.hpp"
 #include "solvers/glpk_simplex.hpp"
 
 namespace fcregions {
@@ -84,20 +85,40 @@ double spanning_depth(const GraspModel& model, const ForceFrame& frame) {
   return shortest * std::cos(gap / 2);
 }
 
+// The basis of a dependent triple's rows at their bounds: y and m basic
+// (they solve the three rows as equations: the forces of a dependent triple
+// are not collinear, so the three rows (f, 1) are independent), every
+// other row basic, every t at the bound torque_lp put it. At the corner
+// where the optimum lies, the triple with the largest -sign * (the LP's
+// right-hand side) there, T_v for case (B) and -T_w for (C), is the dual's
+// optimal vertex (closure_model.hpp: the LP's dual is the maximum over the
+// normalised dependent weights), so that basis is optimal; GLPK checks it
+// as it would any other (its own factorisation, its primal and dual
+// feasibility within kSolver) and pivots on where it is not.
+void start_at_set(glp_prob* lp, const SetMembers& set, int rows) {
+  for (std::uint32_t m : set)
+    if (static_cast<int>(m) >= rows) return;
+  for (int c = 1; c <= 3; ++c) glp_set_col_stat(lp, c, GLP_BS);
+  for (std::uint32_t m : set) glp_set_row_stat(lp, static_cast<int>(m) + 1, GLP_NU);
+}
+
 // Case (B) (sign = +1) or (C) (sign = -1) of closure.hpp, in coordinates
 // scaled by the length scale L and by `frame` so that every coefficient is of
-// order one.
+// order one; from the basis of `start` when it is a triple (deciding_sets.hpp).
 TorqueLpResult torque_lp(const GraspModel& model, const ForceFrame& frame, double depth,
-                         const std::vector<Interval>& box, int sign) {
+                         const std::vector<Interval>& box, int sign, const SetMembers& start) {
   const double L = model.length_scale;
   const int n = static_cast<int>(model.finger_count);
   const int rows = static_cast<int>(model.primitives.size());
-  // Columns: 1 = y_x, 2 = y_y, 3 = m, 4 + i = t_i / L.
-  std::unique_ptr<glp_prob, decltype(&glp_delete_prob)> lp(glp_create_prob(), glp_delete_prob);
-  glp_set_obj_dir(lp.get(), GLP_MAX);
-  glp_add_cols(lp.get(), 3 + n);
-  for (int c = 1; c <= 2; ++c) glp_set_col_bnds(lp.get(), c, GLP_FR, 0, 0);
-  glp_set_obj_coef(lp.get(), 3, 1.0);
+  // Columns: 1 = y_x, 2 = y_y, 3 = m, 4 + i = t_i / L. The thread's kept
+  // problem: every bound, coefficient and status is set here.
+  glp_prob* const lp = glpk::kept_problem(rows + 2, 3 + n);
+  glp_set_obj_dir(lp, GLP_MAX);
+  for (int c = 1; c <= 3 + n; ++c) glp_set_obj_coef(lp, c, c == 3 ? 1.0 : 0.0);
+  for (int c = 1; c <= 2; ++c) {
+    glp_set_col_bnds(lp, c, GLP_FR, 0, 0);
+    glp_set_col_stat(lp, c, GLP_NF);
+  }
   // The simplex starts from the basis of the rows, every column at a bound
   // or, when free, at 0: y = 0, m at its own lower bound, and t at the
   // corner where the optimum lies. Every t_i enters its rows as
@@ -117,8 +138,8 @@ TorqueLpResult torque_lp(const GraspModel& model, const ForceFrame& frame, doubl
   const bool start_high = sign * model.orientation < 0;
   for (int i = 0; i < n; ++i) {
     const double lo = box[i].lo / L, hi = box[i].hi / L;
-    glp_set_col_bnds(lp.get(), 4 + i, lo < hi ? GLP_DB : GLP_FX, lo, std::max(lo, hi));
-    if (lo < hi && start_high) glp_set_col_stat(lp.get(), 4 + i, GLP_NU);
+    glp_set_col_bnds(lp, 4 + i, lo < hi ? GLP_DB : GLP_FX, lo, std::max(lo, hi));
+    glp_set_col_stat(lp, 4 + i, !(lo < hi) ? GLP_NS : start_high ? GLP_NU : GLP_NL);
   }
   double m_floor = std::numeric_limits<double>::infinity();
   // The largest right-hand side less the torque term over the box, for the
@@ -131,10 +152,11 @@ TorqueLpResult torque_lp(const GraspModel& model, const ForceFrame& frame, doubl
     top = std::max({top, -sign * p.torque(t.lo) / L, -sign * p.torque(t.hi) / L});
   }
   m_floor -= 1.0;
-  glp_set_col_bnds(lp.get(), 3, GLP_LO, m_floor, 0);
-  glp_add_rows(lp.get(), rows + 2);
+  glp_set_col_bnds(lp, 3, GLP_LO, m_floor, 0);
+  glp_set_col_stat(lp, 3, GLP_NL);
   std::vector<int> ia{0}, ja{0};
   std::vector<double> ar{0.0};
+  ia.reserve(4 * rows + 3), ja.reserve(4 * rows + 3), ar.reserve(4 * rows + 3);
   auto put = [&](int r, int c, double v) { ia.push_back(r); ja.push_back(c); ar.push_back(v); };
   // Every point with m >= m_floor has f_j . y <= top - m_floor for all j,
   // and max_j f_j . y >= depth |y|, so |y| <= (top - m_floor) / depth there:
@@ -145,7 +167,8 @@ TorqueLpResult torque_lp(const GraspModel& model, const ForceFrame& frame, doubl
   const double y_bound = (top - m_floor) / depth;
   for (int c = 1; c <= 2; ++c) {
     put(rows + c, c, 1.0);
-    glp_set_row_bnds(lp.get(), rows + c, GLP_DB, -y_bound, y_bound);
+    glp_set_row_bnds(lp, rows + c, GLP_DB, -y_bound, y_bound);
+    glp_set_row_stat(lp, rows + c, GLP_BS);
   }
   for (int r = 1; r <= rows; ++r) {
     const Primitive& p = model.primitives[r - 1];
@@ -154,22 +177,25 @@ TorqueLpResult torque_lp(const GraspModel& model, const ForceFrame& frame, doubl
     put(r, 2, f.y());
     put(r, 3, 1.0);
     put(r, 4 + static_cast<int>(p.finger), sign * p.kappa);
-    glp_set_row_bnds(lp.get(), r, GLP_UP, 0, -sign * p.tau0 / L);
+    glp_set_row_bnds(lp, r, GLP_UP, 0, -sign * p.tau0 / L);
+    glp_set_row_stat(lp, r, GLP_BS);
   }
-  glp_load_matrix(lp.get(), static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
+  glp_load_matrix(lp, static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
+  if (start.count == 3) start_at_set(lp, start, rows);
   TorqueLpResult out;
-  out.run = glpk::simplex(lp.get());
-  if (out.run.outcome != glpk::Outcome::optimal) return out;
-  const Vec2 y = frame.direction(glp_get_col_prim(lp.get(), 1), glp_get_col_prim(lp.get(), 2));
-  out.y_norm = y.norm();
-  out.t.resize(n);
-  for (int i = 0; i < n; ++i)
-    out.t[i] = std::clamp(glp_get_col_prim(lp.get(), 4 + i) * L, box[i].lo, box[i].hi);
-  // Recompute m at the solver's (y, t) so that a positive value is a genuine
-  // separating direction, not an artefact of the solver's feasibility slack.
-  out.m = std::numeric_limits<double>::infinity();
-  for (const Primitive& p : model.primitives)
-    out.m = std::min(out.m, -(p.force.dot(y) + sign * p.torque(out.t[p.finger]) / L));
+  out.run = glpk::simplex(lp);
+  if (out.run.outcome == glpk::Outcome::optimal) {
+    const Vec2 y = frame.direction(glp_get_col_prim(lp, 1), glp_get_col_prim(lp, 2));
+    out.y_norm = y.norm();
+    out.t.resize(n);
+    for (int i = 0; i < n; ++i) out.t[i] = std::clamp(glp_get_col_prim(lp, 4 + i) * L, box[i].lo, box[i].hi);
+    // Recompute m at the solver's (y, t) so that a positive value is a genuine
+    // separating direction, not an artefact of the solver's feasibility slack.
+    out.m = std::numeric_limits<double>::infinity();
+    for (const Primitive& p : model.primitives)
+      out.m = std::min(out.m, -(p.force.dot(y) + sign * p.torque(out.t[p.finger]) / L));
+  }
+  if (out.run.attempts > 1) glp_unscale_prob(lp);  // the retry scaled it
   return out;
 }
 
@@ -238,6 +264,10 @@ Closure forces_span_plane(const GraspModel& model) {
 }
 
 ClosureVerdict certify_box(const GraspModel& model, const std::vector<Interval>& box) {
+  return certify_box(model, box, DecidingSets{});
+}
+
+ClosureVerdict certify_box(const GraspModel& model, const std::vector<Interval>& box, const DecidingSets& start) {
   ClosureVerdict v;
   const Closure span = forces_span_plane(model);
   if (span != Closure::fc) {
@@ -260,7 +290,10 @@ ClosureVerdict certify_box(const GraspModel& model, const std::vector<Interval>&
   std::vector<double> worst_t;
   double y_norm = 0.0;
   for (int sign : {+1, -1}) {
-    const TorqueLpResult r = torque_lp(model, *frame, depth, box, sign);
+    const SetMembers& from = sign > 0 ? start.ccw : start.cw;
+    TorqueLpResult r = torque_lp(model, *frame, depth, box, sign, from);
+    if (r.run.outcome != glpk::Outcome::optimal && from.count != 0)
+      r = torque_lp(model, *frame, depth, box, sign, SetMembers{});
     // The LP is feasible from its first basis and every variable is
     // bounded, so anything but an optimum is a run that proved nothing: no
     // verdict.

@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 
+#include "closure/deciding_sets.hpp"
 #include "model/dependent_sets.hpp"
 #include "model/set_cursor.hpp"
 #include "model/set_finder.hpp"
@@ -56,7 +57,8 @@ struct ClosureModel::Made {
   Lazy<std::vector<std::size_t>> order;
 };
 
-std::optional<double> ClosureModel::envelope_bound(const std::vector<double>& t, double sign, double& value) const {
+std::optional<double> ClosureModel::envelope_bound(const std::vector<double>& t, double sign, double& value,
+                                                   SetMembers* members) const {
   std::vector<Eigen::Vector3d> w = wrenches(model_, t);
   double size = model_.length_scale;
   for (Eigen::Vector3d& x : w) {
@@ -83,6 +85,7 @@ std::optional<double> ClosureModel::envelope_bound(const std::vector<double>& t,
   if (rise > slack) return std::nullopt;
   const double at_origin = n.dot(w[a]) / n.z();
   value = sign * set->torque.at(t.data());
+  if (members) *members = set->members;
   return std::max(value, at_origin) + rise + slack;
 }
 
@@ -228,13 +231,13 @@ std::vector<double> ClosureModel::high_corner(const std::vector<Interval>& box) 
   return t;
 }
 
-ClosureVerdict ClosureModel::certify(const std::vector<Interval>& box) const {
+ClosureVerdict ClosureModel::certify(const std::vector<Interval>& box, DecidingSets* deciding) const {
   if (set_count() >= kEnvelopeFromSets && span_ == Closure::fc)
-    if (std::optional<ClosureVerdict> v = certify_by_envelope(box)) return *std::move(v);
-  return certify_by_scan(box);
+    if (std::optional<ClosureVerdict> v = certify_by_envelope(box, deciding)) return *std::move(v);
+  return certify_by_scan(box, deciding);
 }
 
-ClosureVerdict ClosureModel::certify_by_scan(const std::vector<Interval>& box) const {
+ClosureVerdict ClosureModel::certify_by_scan(const std::vector<Interval>& box, DecidingSets* deciding) const {
   ClosureVerdict v;
   if (span_ != Closure::fc) {
     v.closure = Closure::not_fc;
@@ -244,7 +247,22 @@ ClosureVerdict ClosureModel::certify_by_scan(const std::vector<Interval>& box) c
   }
   v.forces_span = true;
   const std::vector<double> low = low_corner(box), high = high_corner(box);
-  fill_verdict(best_ccw(low), best_cw(high), low, high, v);
+  if (!deciding) {
+    fill_verdict(best_ccw(low), best_cw(high), low, high, v);
+    return v;
+  }
+  // best_ccw(low) and best_cw(high), and the first set reaching each.
+  const LargeArray<TorqueRow>& rows = torques();
+  double ccw = -kInf, cw = kInf;
+  std::size_t at_ccw = rows.size(), at_cw = rows.size();
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    if (const double x = rows[k].at(low.data()); x > ccw) ccw = x, at_ccw = k;
+    if (const double x = rows[k].at(high.data()); x < cw) cw = x, at_cw = k;
+  }
+  *deciding = DecidingSets{};
+  if (at_ccw < rows.size()) deciding->ccw = members(at_ccw);
+  if (at_cw < rows.size()) deciding->cw = members(at_cw);
+  fill_verdict(ccw, cw, low, high, v);
   return v;
 }
 
@@ -262,7 +280,8 @@ void ClosureModel::fill_verdict(double ccw, double cw, const std::vector<double>
   }
 }
 
-std::optional<ClosureVerdict> ClosureModel::certify_by_envelope(const std::vector<Interval>& box) const {
+std::optional<ClosureVerdict> ClosureModel::certify_by_envelope(const std::vector<Interval>& box,
+                                                                DecidingSets* deciding) const {
   if (span_ != Closure::fc) return std::nullopt;
   // max_v T_v(low) in [ccw, ccw_bound], min_w T_w(high) in [cw_bound, cw]
   // (cw's numbers from the mirror image, sign -1). The verdict, and which
@@ -270,9 +289,10 @@ std::optional<ClosureVerdict> ClosureModel::certify_by_envelope(const std::vecto
   // those brackets.
   const std::vector<double> low = low_corner(box), high = high_corner(box);
   double ccw = 0, minus_cw = 0;
-  const std::optional<double> ccw_bound = envelope_bound(low, 1.0, ccw);
+  DecidingSets sets;
+  const std::optional<double> ccw_bound = envelope_bound(low, 1.0, ccw, &sets.ccw);
   if (!ccw_bound) return std::nullopt;
-  const std::optional<double> minus_cw_bound = envelope_bound(high, -1.0, minus_cw);
+  const std::optional<double> minus_cw_bound = envelope_bound(high, -1.0, minus_cw, &sets.cw);
   if (!minus_cw_bound) return std::nullopt;
   const double cw = -minus_cw, cw_bound = -*minus_cw_bound;
   const Closure at_least = classify(std::min(ccw, -cw), tolerance_);
@@ -283,6 +303,7 @@ std::optional<ClosureVerdict> ClosureModel::certify_by_envelope(const std::vecto
   ClosureVerdict v;
   v.forces_span = true;
   fill_verdict(ccw, cw, low, high, v);
+  if (deciding) *deciding = sets;
   return v;
 }
 

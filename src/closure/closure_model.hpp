@@ -30,6 +30,7 @@ namespace fcregions {
 
 // The minimal positively dependent sets and their torques T_v, stored flat
 // (internal types: model/dependent_sets.hpp, model/set_finder.hpp).
+struct DecidingSets;
 struct DependentSet;
 struct DependentRows;
 struct SetMembers;
@@ -72,16 +73,19 @@ class ClosureModel {
   // not_fc. From 512 sets on it asks the hull's surface first
   // (certify_by_envelope), else and when that cannot decide it scans every
   // set at both corners (certify_by_scan): the same verdict and
-  // counter-example either way, the margin the same up to rounding.
-  ClosureVerdict certify(const std::vector<Interval>& box) const;
-  ClosureVerdict certify_by_scan(const std::vector<Interval>& box) const;
+  // counter-example either way, the margin the same up to rounding. With
+  // `deciding`, the sets it read the corners' numbers from go there (the LP
+  // certificate's start: deciding_sets.hpp).
+  ClosureVerdict certify(const std::vector<Interval>& box, DecidingSets* deciding = nullptr) const;
+  ClosureVerdict certify_by_scan(const std::vector<Interval>& box, DecidingSets* deciding = nullptr) const;
   // The certificate from the triangle of the hull's surface above the
   // origin at each corner (docs/theory.md section 12): one set's T there
   // and a bound no set passes, O(P) a level of the wrap instead of O(D);
   // nothing when that cannot decide as the scan would (a bent wrap, the
   // origin beyond both chords of a triangle by rounding, a corner within
   // rounding of a band's edge).
-  std::optional<ClosureVerdict> certify_by_envelope(const std::vector<Interval>& box) const;
+  std::optional<ClosureVerdict> certify_by_envelope(const std::vector<Interval>& box,
+                                                    DecidingSets* deciding = nullptr) const;
 
   // The corner of `box` where every T_v is smallest (lower ends when the
   // polygon is counter-clockwise) and the opposite one.
@@ -143,9 +147,11 @@ class ClosureModel {
   const SetFinder& finder() const;
   std::size_t reaching_limit() const;
   // With sign +1: a bound on max_v T_v(t), and in `value` the T of one set
-  // (so the best is in [value, bound]); with sign -1 the same of -min_w T_w(t).
-  // Nothing when the surface cannot say.
-  std::optional<double> envelope_bound(const std::vector<double>& t, double sign, double& value) const;
+  // (so the best is in [value, bound]), whose members go to `set` when
+  // given; with sign -1 the same of -min_w T_w(t). Nothing when the surface
+  // cannot say.
+  std::optional<double> envelope_bound(const std::vector<double>& t, double sign, double& value,
+                                       SetMembers* set = nullptr) const;
   void fill_verdict(double ccw, double cw, const std::vector<double>& low, const std::vector<double>& high,
                     ClosureVerdict& v) const;
 

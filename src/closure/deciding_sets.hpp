@@ -1,0 +1,28 @@
+#pragma once
+// The sets that decide a box's two corners, as the two-corner certificate
+// found them, and the LP certificate started from them (docs/theory.md
+// section 4): the certifying LP of case (B) is optimal at the box's low
+// corner with the rows of the set with the largest T there active, and
+// that of case (C) at the high corner with the set of the smallest T, so
+// the basis they make is optimal (a run of GLPK proves it without pivots)
+// whenever the two-corner certificate read the same numbers.
+
+#include <vector>
+
+#include "fcregions/closure.hpp"
+#include "model/dependent_sets.hpp"
+
+namespace fcregions {
+
+struct DecidingSets {
+  SetMembers ccw;  // a set with the largest T_v at the low corner (count 0: none known)
+  SetMembers cw;   // a set with the smallest T_w at the high corner
+};
+
+// certify_box (fcregions/closure.hpp), each LP started from the basis of
+// its corner's set when that is a triple. A start that does not end in a
+// proven optimum is dropped for the usual one: the verdict never rests on
+// the sets, only GLPK's run does.
+ClosureVerdict certify_box(const GraspModel& model, const std::vector<Interval>& box, const DecidingSets& start);
+
+}  // namespace fcregions
