@@ -161,5 +161,8 @@ TEST_CASE("global finds the same optimum on demand on the bench instances from 2
     ++instances;
   }
   CHECK(instances >= 12);
-  CHECK(on_demand >= 4);  // nearregular-mu0.01 at N = 12, 32 and 64, star-mu0.02 at 16 to 64
+  // 9 of the 12: nearregular-mu0.01 at N = 12 to 64 (at 16 its second band
+  // is narrowed until the surface is selective for it: 8 without),
+  // star-mu0.02 at 16 to 64 and two of the frictionless.
+  CHECK(on_demand >= 9);
 }

@@ -18,6 +18,10 @@ constexpr int kNewtonSteps = 16;
 // down to the floor; each next one four times as far.
 constexpr double kFirstBand = 1.0 / 64;
 
+// How many times a band the surface is not selective for is halved (its
+// lower end moved half way up) before every set is read for it.
+constexpr int kBandHalvings = 3;
+
 }  // namespace
 
 // The grasp (arc lengths) at frame point hi - z (ccw) or lo + z (cw).
@@ -105,8 +109,9 @@ bool OnDemandOrder::next_tie() {
 // The sets with a bound in (lower, upper_], lower = top_ - width_ (or the
 // base, the loops' stop or the floor, when that is higher: the last band),
 // sorted into band_ (served from there as the walk asks); the band after
-// it reaches four times as far. A band the surface is not selective for is
-// read from every set.
+// it reaches four times as far from top_ as this one did. A band the
+// surface is not selective for is narrowed (kBandHalvings), and read from
+// every set when it still is not.
 void OnDemandOrder::next_band(double stop) {
   const double base = std::max(floor_, stop);
   double lower = top_ - width_;
@@ -121,11 +126,25 @@ void OnDemandOrder::next_band(double stop) {
       const double b = bound(cone);
       if (b > lower && b <= upper_) band_.push_back({b, set_key(members), members});
     };
-    if (!closure_->each_reaching(grasp(lower), sign(), -closure_->tolerance(),
-                                 [&](const SetRow& set) { offer(set.members, set.cone); })) {
+    const auto reaching = [&] {
+      return closure_->each_reaching(grasp(lower), sign(), -closure_->tolerance(),
+                                     [&](const SetRow& set) { offer(set.members, set.cone); });
+    };
+    // A band the surface is not selective for (each_reaching then makes no
+    // set) is narrowed from below, its lower end moved half way up, up to
+    // kBandHalvings times, before every set is read for it.
+    const double top = std::min(upper_, top_);
+    bool found = reaching();
+    for (int h = 0; !found && h < kBandHalvings && lower < top; ++h) {
+      lower += (top - lower) / 2;
+      exhausted_ = false;
+      found = reaching();
+    }
+    if (!found) {
       const DependentRows& rows = closure_->rows();
       for (std::size_t k = 0; k < rows.members.size(); ++k) offer(rows.members[k], rows.cone[k]);
     }
+    width_ = top_ - lower;  // as far as this band reached
   }
   std::sort(band_.begin(), band_.end(), [](const Pending& a, const Pending& b) {
     return a.bound > b.bound || (a.bound == b.bound && a.key < b.key);
