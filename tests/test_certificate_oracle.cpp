@@ -128,5 +128,5 @@ TEST_CASE("the LP certificate started from the deciding sets agrees with qhull o
     DecidingSets deciding;
     closure.certify(box, &deciding);
     return certify_box(model, box, deciding);
-  }, 2703);
+  }, 2702);  // the problems and boxes of the usual start's case
 }

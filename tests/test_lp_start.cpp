@@ -6,9 +6,12 @@
 // a start that is not optimal (the set of the *smallest* T at the corner)
 // or names no set of the model ends the same way. And the thread's kept
 // GLPK problem (solvers/glpk_problems.hpp): threads that free their
-// environment, or do not, and models of other sizes in turn leave every
-// verdict as a fresh problem gives it (AddressSanitizer would see a
-// problem used after its environment was freed).
+// environment after each LP or only at their exit (before or after the
+// kept problem goes), and models of other sizes in turn, leave every
+// verdict as the main thread's (AddressSanitizer would see a problem used
+// after its environment was freed, LeakSanitizer an environment left).
+
+#include <glpk.h>
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -127,20 +130,37 @@ TEST_CASE("the thread's kept GLPK problem: threads that free their environment a
   REQUIRE(cases.size() >= 8);
   std::vector<ClosureVerdict> here;
   for (const auto& [model, box] : cases) here.push_back(certify_box(model, box));
-  const auto run = [&](bool free_between, std::vector<ClosureVerdict>& out) {
-    for (const auto& [model, box] : cases) {
-      out.push_back(certify_box(model, box));
-      if (free_between) glpk::free_environment();
+  // Thread a frees its environment after every LP (free_environment, as
+  // the library's workers do at their end); thread b frees it only at its
+  // exit, by a thread_local made before its first LP, so destroyed after
+  // the kept problem's (the problem goes while the environment is there);
+  // thread c by one made after its first LP, destroyed first, through
+  // free_environment (as the Python module's threads do): either order.
+  struct FreeEnvironmentAtExit {
+    bool forget_kept;
+    ~FreeEnvironmentAtExit() {
+      if (forget_kept)
+        glpk::free_environment();
+      else
+        glp_free_env();
     }
   };
-  std::vector<ClosureVerdict> freeing, keeping;
-  std::thread a(run, true, std::ref(freeing));
-  a.join();
-  std::thread b(run, false, std::ref(keeping));
-  b.join();
+  const auto run = [&](int how, std::vector<ClosureVerdict>& out) {
+    if (how == 1) thread_local const FreeEnvironmentAtExit at_exit{false};
+    for (const auto& [model, box] : cases) {
+      out.push_back(certify_box(model, box));
+      if (how == 0) glpk::free_environment();
+      if (how == 2) thread_local const FreeEnvironmentAtExit at_exit{true};
+    }
+  };
+  std::vector<ClosureVerdict> freeing, at_exit_after, at_exit_before;
+  for (auto [how, out] : {std::pair{0, &freeing}, std::pair{1, &at_exit_after}, std::pair{2, &at_exit_before}}) {
+    std::thread t(run, how, std::ref(*out));
+    t.join();
+  }
   for (std::size_t k = 0; k < cases.size(); ++k) {
     INFO("case " << k);
-    for (const std::vector<ClosureVerdict>* other : {&freeing, &keeping}) {
+    for (const std::vector<ClosureVerdict>* other : {&freeing, &at_exit_after, &at_exit_before}) {
       REQUIRE(other->size() == cases.size());
       CHECK((*other)[k].closure == here[k].closure);
       CHECK((*other)[k].solver_failed == here[k].solver_failed);
