@@ -62,8 +62,8 @@ fcregions_module(io
   HEADERS io/result_json.hpp io/method_details_json.hpp
   DEPENDS model)
 fcregions_module(solvers
-  SOURCES solvers/simplex.cpp solvers/nlopt_program.cpp solvers/region_program.cpp solvers/glpk_problems.cpp
-  HEADERS solvers/simplex.hpp solvers/glpk_simplex.hpp solvers/glpk_problems.hpp solvers/nlopt_program.hpp solvers/region_program.hpp
+  SOURCES solvers/simplex.cpp solvers/nlopt_program.cpp solvers/region_program.cpp
+  HEADERS solvers/simplex.hpp solvers/glpk_simplex.hpp solvers/nlopt_program.hpp solvers/region_program.hpp
   DEPENDS model
   LIBRARIES NLopt::nlopt_cxx)
 target_include_directories(fcregions_solvers PUBLIC ${GLPK_INCLUDE_DIR})

@@ -7,7 +7,6 @@
 
 #include "library/library_json.hpp"
 #include "model/problem_json.hpp"
-#include "solvers/glpk_problems.hpp"
 
 namespace py = pybind11;
 using nlohmann::json;
@@ -30,7 +29,7 @@ struct GlpkEnvironment {
   GlpkEnvironment() = default;
   GlpkEnvironment(const GlpkEnvironment&) = delete;
   GlpkEnvironment& operator=(const GlpkEnvironment&) = delete;
-  ~GlpkEnvironment() { fcregions::glpk::free_environment(); }
+  ~GlpkEnvironment() { glp_free_env(); }
 };
 
 }  // namespace

@@ -15,7 +15,11 @@
 #include <filesystem>
 
 #include "closure/closure_model.hpp"
+#include "global/bound_order.hpp"
 #include "global/global.hpp"
+#include "global/pair_lp.hpp"
+#include "global/set_table.hpp"
+#include "subspaces/box_lp.hpp"
 #include "subspaces/grow.hpp"
 #include "support/random_problems.hpp"
 #include "support/run_cli.hpp"
@@ -165,4 +169,79 @@ TEST_CASE("global finds the same optimum on demand on the bench instances from 2
   // is narrowed until the surface is selective for it: 8 without),
   // star-mu0.02 at 16 to 64 and two of the frictionless.
   CHECK(on_demand >= 9);
+}
+
+namespace {
+
+// One order's sequence (bound bits, set key) from every set read
+// (BoundOrder) and found on demand band by band (OnDemandOrder), from one
+// floor; false when the surface declines the first band (the search would
+// read every set then).
+bool same_sequence(const Problem& p, bool ccw, double floor) {
+  std::vector<Interval> allowed;
+  for (std::size_t i = 0; i < p.fingers.size(); ++i) allowed.push_back(*p.allowed(i));
+  std::vector<std::size_t> edges;
+  for (const Finger& f : p.fingers) edges.push_back(f.edge);
+  const EdgeOrder order = same_edge_orders(edges).front();
+  const GraspModel model = build_grasp_model(p);
+  const ClosureModel every(model), fresh(model);
+  const DependentRows& rows = every.rows();
+  const PairLp full_lp(every, rows, allowed, order, p.min_gap);
+  auto orders = BoundOrder::of(full_lp, rows.members.size(), floor);
+  BoundOrder& full = ccw ? orders.first : orders.second;
+  SetTable table;
+  const PairLp lp(fresh, table.rows(), allowed, order, p.min_gap);
+  OnDemandOrder bands(fresh, lp, table, ccw, floor);
+  if (!bands.start(floor)) return false;
+  for (std::size_t k = 0;; ++k) {
+    CAPTURE(k);
+    const std::optional<Candidate> want = full.at(k), got = bands.at(k, floor);
+    REQUIRE(want.has_value() == got.has_value());
+    if (!want) break;
+    REQUIRE(same_bits(want->bound, got->bound));
+    REQUIRE(set_key(rows.members[want->set]) == table.key(got->set));
+  }
+  return true;
+}
+
+}  // namespace
+
+// Floors from an ulp below the largest bound down to a thousandth of it:
+// where the first band is a few ulps wide, where a band the surface is not
+// selective for is narrowed, and where the last band reaches the floor (the
+// narrowing had looped on these before it left the last band alone and
+// kept the bands' reach; the four random problems with shared edges and
+// reach limits are ones it hung on).
+TEST_CASE("the bands give the full order's sequence from floors near and far below the largest bound", "[global]") {
+  namespace fs = std::filesystem;
+  std::vector<Problem> problems;
+  for (const char* name : {"nearregular-mu0.01-N16", "nearregular-mu0.01-N32", "star-mu0.02-N16"})
+    problems.push_back(load_problem((fs::path(source_dir()) / "problems" / "bench" / (std::string(name) + ".json")).string()));
+  for (const auto& entry : fs::directory_iterator(fs::path(source_dir()) / "tests" / "fixtures" / "bands"))
+    problems.push_back(load_problem(entry.path().string()));
+  int compared = 0;
+  for (const Problem& p : problems) {
+    INFO(p.name);
+    const GraspModel model = build_grasp_model(p);
+    const ClosureModel every(model);
+    std::vector<Interval> allowed;
+    for (std::size_t i = 0; i < p.fingers.size(); ++i) allowed.push_back(*p.allowed(i));
+    std::vector<std::size_t> edges;
+    for (const Finger& f : p.fingers) edges.push_back(f.edge);
+    const PairLp lp(every, every.rows(), allowed, same_edge_orders(edges).front(), p.min_gap);
+    for (bool ccw : {true, false}) {
+      auto orders = BoundOrder::of(lp, every.rows().members.size(), 0.0);
+      const std::optional<Candidate> first = (ccw ? orders.first : orders.second).at(0);
+      REQUIRE(first.has_value());
+      const double top = first->bound, ulp = std::nextafter(top, 2 * top) - top;
+      std::vector<double> floors;
+      for (int k : {1, 3, 16, 31, 64, 1000}) floors.push_back(top - k * ulp);
+      for (double f : {0.99, 0.9, 0.5, 0.05, 1e-3}) floors.push_back(top * f);
+      for (double floor : floors) {
+        CAPTURE(ccw, floor, top);
+        compared += same_sequence(p, ccw, floor);
+      }
+    }
+  }
+  CHECK(compared >= 40);
 }

@@ -2,26 +2,19 @@
 // (closure/deciding_sets.hpp) against its usual start from the rows' basis:
 // the same verdict and, up to the simplex's tolerance, the same margin on
 // random boxes straddling the boundary of the FC-space (the sets from the
-// scan of every set, and from the hull's surface where that decides);
-// a start that is not optimal (the set of the *smallest* T at the corner)
-// or names no set of the model ends the same way. And the thread's kept
-// GLPK problem (solvers/glpk_problems.hpp): threads that free their
-// environment after each LP or only at their exit (before or after the
-// kept problem goes), and models of other sizes in turn, leave every
-// verdict as the main thread's (AddressSanitizer would see a problem used
-// after its environment was freed, LeakSanitizer an environment left).
-
-#include <glpk.h>
+// scan of every set, and from the hull's surface where that decides); the
+// started runs end without a pivot (the basis is the optimum's), where the
+// usual start pivots and the corners' sets swapped (each LP started from
+// the other corner's set) would too; a start that is not optimal (the set
+// of the *smallest* T at the corner) still ends at the same verdict.
 
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <thread>
 
 #include "base/tolerance.hpp"
 #include "closure/closure_model.hpp"
 #include "closure/deciding_sets.hpp"
 #include "model/dependent_sets.hpp"
-#include "solvers/glpk_problems.hpp"
 #include "support/random_problems.hpp"
 
 using namespace fcregions;
@@ -57,7 +50,9 @@ void same_verdict(const ClosureVerdict& a, const ClosureVerdict& b, double L) {
 }
 
 struct Seen {
-  int boxes = 0, fc = 0, not_fc = 0, envelope = 0, started = 0;
+  int boxes = 0, fc = 0, not_fc = 0, envelope = 0;
+  int started = 0, started_without_pivots = 0;  // LPs started from a triple
+  int usual_pivots = 0, swapped_pivots = 0;     // of the usual start's LPs and of swapped starts
 };
 
 void check_starts(Rng& rng, const Problem& p, Seen& seen) {
@@ -82,8 +77,19 @@ void check_starts(Rng& rng, const Problem& p, Seen& seen) {
     closure.certify_by_scan(box, &deciding);
     REQUIRE(deciding.ccw.count >= 2);
     REQUIRE(deciding.cw.count >= 2);
-    seen.started += deciding.ccw.count == 3 || deciding.cw.count == 3;
-    same_verdict(usual, certify_box(model, box, deciding), L);
+    CertificateRuns runs, usual_runs, swapped_runs;
+    same_verdict(usual, certify_box(model, box, deciding, &runs), L);
+    certify_box(model, box, DecidingSets{}, &usual_runs);
+    const DecidingSets swapped{deciding.cw, deciding.ccw};
+    same_verdict(usual, certify_box(model, box, swapped, &swapped_runs), L);
+    for (int k = 0; k < 2; ++k) {
+      CHECK(!usual_runs.lp[k].started);
+      if (!runs.lp[k].started) continue;
+      ++seen.started;
+      seen.started_without_pivots += runs.lp[k].pivots == 0;
+      seen.usual_pivots += usual_runs.lp[k].pivots;
+      seen.swapped_pivots += swapped_runs.lp[k].pivots;
+    }
     DecidingSets from_surface;
     if (closure.certify_by_envelope(box, &from_surface)) {
       ++seen.envelope;
@@ -107,64 +113,18 @@ TEST_CASE("the LP certificate started from the deciding sets gives the usual sta
   for (int k = 0; k < problems; ++k) check_starts(rng, sweep_problem(rng, k), seen);
   for (int k = 0; k < sample_cases(40); ++k) check_starts(rng, near_regular_problem(rng, 8, 0.3, 0.01), seen);
   INFO("boxes " << seen.boxes << ", fc " << seen.fc << ", not fc " << seen.not_fc << ", from the surface "
-                << seen.envelope << ", started from a triple " << seen.started);
+                << seen.envelope << "; LPs started from a triple " << seen.started << ", of which without a pivot "
+                << seen.started_without_pivots << "; their pivots from the usual start " << seen.usual_pivots
+                << ", from the swapped sets " << seen.swapped_pivots);
   CHECK(seen.boxes >= problems * 2);
   CHECK(seen.fc >= seen.boxes / 10);
   CHECK(seen.not_fc >= seen.boxes / 10);
-  CHECK(seen.started >= seen.boxes / 2);
   CHECK(seen.envelope >= seen.boxes / 2);
-}
-
-TEST_CASE("the thread's kept GLPK problem: threads that free their environment and models of other sizes",
-          "[certificate]") {
-  Rng rng(3302);
-  std::vector<std::pair<GraspModel, std::vector<Interval>>> cases;
-  for (int k = 0; k < 12; ++k) {
-    const Problem p = sweep_problem(rng, k);
-    bool reachable = true;
-    for (std::size_t i = 0; i < p.fingers.size(); ++i) reachable = reachable && p.allowed(i).has_value();
-    if (!reachable) continue;
-    const GraspModel model = build_grasp_model(p);
-    cases.emplace_back(model, box_around(rng, p, random_grasp(rng, p), model.length_scale));
-  }
-  REQUIRE(cases.size() >= 8);
-  std::vector<ClosureVerdict> here;
-  for (const auto& [model, box] : cases) here.push_back(certify_box(model, box));
-  // Thread a frees its environment after every LP (free_environment, as
-  // the library's workers do at their end); thread b frees it only at its
-  // exit, by a thread_local made before its first LP, so destroyed after
-  // the kept problem's (the problem goes while the environment is there);
-  // thread c by one made after its first LP, destroyed first, through
-  // free_environment (as the Python module's threads do): either order.
-  struct FreeEnvironmentAtExit {
-    bool forget_kept;
-    ~FreeEnvironmentAtExit() {
-      if (forget_kept)
-        glpk::free_environment();
-      else
-        glp_free_env();
-    }
-  };
-  const auto run = [&](int how, std::vector<ClosureVerdict>& out) {
-    if (how == 1) thread_local const FreeEnvironmentAtExit at_exit{false};
-    for (const auto& [model, box] : cases) {
-      out.push_back(certify_box(model, box));
-      if (how == 0) glpk::free_environment();
-      if (how == 2) thread_local const FreeEnvironmentAtExit at_exit{true};
-    }
-  };
-  std::vector<ClosureVerdict> freeing, at_exit_after, at_exit_before;
-  for (auto [how, out] : {std::pair{0, &freeing}, std::pair{1, &at_exit_after}, std::pair{2, &at_exit_before}}) {
-    std::thread t(run, how, std::ref(*out));
-    t.join();
-  }
-  for (std::size_t k = 0; k < cases.size(); ++k) {
-    INFO("case " << k);
-    for (const std::vector<ClosureVerdict>* other : {&freeing, &at_exit_after, &at_exit_before}) {
-      REQUIRE(other->size() == cases.size());
-      CHECK((*other)[k].closure == here[k].closure);
-      CHECK((*other)[k].solver_failed == here[k].solver_failed);
-      if (here[k].margin && (*other)[k].margin) CHECK(*(*other)[k].margin == *here[k].margin);
-    }
-  }
+  // The corners' triples make the optimum's basis: no pivot (where rounding
+  // made another set the optimum, a few), against two or more an LP from
+  // the usual start or from the other corner's set.
+  CHECK(seen.started >= seen.boxes);
+  CHECK(seen.started_without_pivots >= seen.started * 99 / 100);
+  CHECK(seen.usual_pivots >= 2 * seen.started);
+  CHECK(seen.swapped_pivots >= seen.started);
 }

@@ -5,12 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <optional>
 
 #include "base/tolerance.hpp"
 #include "closure/deciding_sets.hpp"
 #include "geometry/directions.hpp"
-#include "solvers/glpk_problems.hpp"
 #include "solvers/glpk_simplex.hpp"
 
 namespace fcregions {
@@ -20,6 +20,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 struct TorqueLpResult {
   glpk::Run run;               // proves an optimum, or nothing
+  bool started = false;        // from the basis of the start's triple
   double m = 0.0;              // optimum, relative to the length scale
   double y_norm = 0.0;         // |y| at the optimum, in the problem's frame
   std::vector<double> t;       // optimal contact positions (problem units)
@@ -95,24 +96,29 @@ double spanning_depth(const GraspModel& model, const ForceFrame& frame) {
 // normalised dependent weights), so that basis is optimal; GLPK checks it
 // as it would any other (its own factorisation, its primal and dual
 // feasibility within kSolver) and pivots on where it is not.
-void start_at_set(glp_prob* lp, const SetMembers& set, int rows) {
+// False (nothing set) when `set` is not a triple of the LP's rows.
+bool start_at_set(glp_prob* lp, const SetMembers& set, int rows) {
+  if (set.count != 3) return false;
   for (std::uint32_t m : set)
-    if (static_cast<int>(m) >= rows) return;
+    if (static_cast<int>(m) >= rows) return false;
   for (int c = 1; c <= 3; ++c) glp_set_col_stat(lp, c, GLP_BS);
   for (std::uint32_t m : set) glp_set_row_stat(lp, static_cast<int>(m) + 1, GLP_NU);
+  return true;
 }
 
 // Case (B) (sign = +1) or (C) (sign = -1) of closure.hpp, in coordinates
 // scaled by the length scale L and by `frame` so that every coefficient is of
 // order one; from the basis of `start` when it is a triple (deciding_sets.hpp).
-TorqueLpResult torque_lp(const GraspModel& model, const ForceFrame& frame, double depth,
+// `lp` is a problem of the LP's shape: made for the first LP of a
+// certificate, and filled again for the others (every bound, coefficient
+// and status is set here; a problem made afresh for each LP cost 1.7 of
+// the 4.4 us an LP took at 8 primitive wrenches).
+TorqueLpResult torque_lp(glp_prob* lp, const GraspModel& model, const ForceFrame& frame, double depth,
                          const std::vector<Interval>& box, int sign, const SetMembers& start) {
   const double L = model.length_scale;
   const int n = static_cast<int>(model.finger_count);
   const int rows = static_cast<int>(model.primitives.size());
-  // Columns: 1 = y_x, 2 = y_y, 3 = m, 4 + i = t_i / L. The thread's kept
-  // problem: every bound, coefficient and status is set here.
-  glp_prob* const lp = glpk::kept_problem(rows + 2, 3 + n);
+  // Columns: 1 = y_x, 2 = y_y, 3 = m, 4 + i = t_i / L.
   glp_set_obj_dir(lp, GLP_MAX);
   for (int c = 1; c <= 3 + n; ++c) glp_set_obj_coef(lp, c, c == 3 ? 1.0 : 0.0);
   for (int c = 1; c <= 2; ++c) {
@@ -181,8 +187,8 @@ TorqueLpResult torque_lp(const GraspModel& model, const ForceFrame& frame, doubl
     glp_set_row_stat(lp, r, GLP_BS);
   }
   glp_load_matrix(lp, static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
-  if (start.count == 3) start_at_set(lp, start, rows);
   TorqueLpResult out;
+  out.started = start_at_set(lp, start, rows);
   out.run = glpk::simplex(lp);
   if (out.run.outcome == glpk::Outcome::optimal) {
     const Vec2 y = frame.direction(glp_get_col_prim(lp, 1), glp_get_col_prim(lp, 2));
@@ -195,7 +201,7 @@ TorqueLpResult torque_lp(const GraspModel& model, const ForceFrame& frame, doubl
     for (const Primitive& p : model.primitives)
       out.m = std::min(out.m, -(p.force.dot(y) + sign * p.torque(out.t[p.finger]) / L));
   }
-  if (out.run.attempts > 1) glp_unscale_prob(lp);  // the retry scaled it
+  if (out.run.attempts > 1) glp_unscale_prob(lp);  // the retry scaled it, for the next LP
   return out;
 }
 
@@ -267,7 +273,8 @@ ClosureVerdict certify_box(const GraspModel& model, const std::vector<Interval>&
   return certify_box(model, box, DecidingSets{});
 }
 
-ClosureVerdict certify_box(const GraspModel& model, const std::vector<Interval>& box, const DecidingSets& start) {
+ClosureVerdict certify_box(const GraspModel& model, const std::vector<Interval>& box, const DecidingSets& start,
+                           CertificateRuns* runs) {
   ClosureVerdict v;
   const Closure span = forces_span_plane(model);
   if (span != Closure::fc) {
@@ -289,11 +296,16 @@ ClosureVerdict certify_box(const GraspModel& model, const std::vector<Interval>&
   double worst = -std::numeric_limits<double>::infinity();
   std::vector<double> worst_t;
   double y_norm = 0.0;
+  // One problem for both LPs (and a rerun), each filling it again.
+  const glpk::ProblemPtr lp(glp_create_prob(), glp_delete_prob);
+  glp_add_rows(lp.get(), static_cast<int>(model.primitives.size()) + 2);
+  glp_add_cols(lp.get(), 3 + static_cast<int>(model.finger_count));
   for (int sign : {+1, -1}) {
     const SetMembers& from = sign > 0 ? start.ccw : start.cw;
-    TorqueLpResult r = torque_lp(model, *frame, depth, box, sign, from);
-    if (r.run.outcome != glpk::Outcome::optimal && from.count != 0)
-      r = torque_lp(model, *frame, depth, box, sign, SetMembers{});
+    TorqueLpResult r = torque_lp(lp.get(), model, *frame, depth, box, sign, from);
+    if (r.run.outcome != glpk::Outcome::optimal && r.started)  // the usual start has not been tried
+      r = torque_lp(lp.get(), model, *frame, depth, box, sign, SetMembers{});
+    if (runs) runs->lp[sign > 0 ? 0 : 1] = {r.started, r.run.pivots};
     // The LP is feasible from its first basis and every variable is
     // bounded, so anything but an optimum is a run that proved nothing: no
     // verdict.

@@ -19,10 +19,22 @@ struct DecidingSets {
   SetMembers cw;   // a set with the smallest T_w at the high corner
 };
 
+// How the two LPs of a certificate ran (case (B), then (C)): from the
+// start's triple or not, and the simplex iterations of the run that counts.
+struct CertificateRuns {
+  struct Lp {
+    bool started = false;
+    int pivots = 0;
+  };
+  Lp lp[2];
+};
+
 // certify_box (fcregions/closure.hpp), each LP started from the basis of
-// its corner's set when that is a triple. A start that does not end in a
-// proven optimum is dropped for the usual one: the verdict never rests on
-// the sets, only GLPK's run does.
-ClosureVerdict certify_box(const GraspModel& model, const std::vector<Interval>& box, const DecidingSets& start);
+// its corner's set when that is a triple. A started run that does not end
+// in a proven optimum (GLPK's own retry included, glpk_simplex.hpp) is run
+// again from the usual start: the verdict never rests on the sets, only on
+// GLPK's run. `runs`, when given, says how they ran.
+ClosureVerdict certify_box(const GraspModel& model, const std::vector<Interval>& box, const DecidingSets& start,
+                           CertificateRuns* runs = nullptr);
 
 }  // namespace fcregions

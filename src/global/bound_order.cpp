@@ -109,13 +109,13 @@ bool OnDemandOrder::next_tie() {
 // The sets with a bound in (lower, upper_], lower = top_ - width_ (or the
 // base, the loops' stop or the floor, when that is higher: the last band),
 // sorted into band_ (served from there as the walk asks); the band after
-// it reaches four times as far from top_ as this one did. A band the
-// surface is not selective for is narrowed (kBandHalvings), and read from
-// every set when it still is not.
+// it reaches four times as far. A band the surface is not selective for is
+// narrowed (kBandHalvings), and read from every set when it still is not.
 void OnDemandOrder::next_band(double stop) {
   const double base = std::max(floor_, stop);
   double lower = top_ - width_;
-  if (!(lower > base)) {  // also when the top is unknown or not above base
+  const bool last = !(lower > base);  // also when the top is unknown or not above base
+  if (last) {
     lower = base;
     exhausted_ = true;
   }
@@ -131,25 +131,30 @@ void OnDemandOrder::next_band(double stop) {
                                      [&](const SetRow& set) { offer(set.members, set.cone); });
     };
     // A band the surface is not selective for (each_reaching then makes no
-    // set) is narrowed from below, its lower end moved half way up, up to
-    // kBandHalvings times, before every set is read for it.
+    // set) has its lower end moved half way up, up to kBandHalvings times,
+    // before every set is read for it; not the last band (down to the
+    // base), which would only leave the rest for more bands. The next band
+    // reaches as far as it would have (width_ is not narrowed), so the
+    // bands still reach the base in as many steps.
     const double top = std::min(upper_, top_);
     bool found = reaching();
-    for (int h = 0; !found && h < kBandHalvings && lower < top; ++h) {
-      lower += (top - lower) / 2;
-      exhausted_ = false;
+    for (int h = 0; !found && !last && h < kBandHalvings; ++h) {
+      const double half_way = lower + (top - lower) / 2;
+      if (!(half_way > lower && half_way < top)) break;
+      lower = half_way;
       found = reaching();
     }
     if (!found) {
       const DependentRows& rows = closure_->rows();
       for (std::size_t k = 0; k < rows.members.size(); ++k) offer(rows.members[k], rows.cone[k]);
     }
-    width_ = top_ - lower;  // as far as this band reached
   }
   std::sort(band_.begin(), band_.end(), [](const Pending& a, const Pending& b) {
     return a.bound > b.bound || (a.bound == b.bound && a.key < b.key);
   });
-  upper_ = lower;
+  // Every set above upper_ has been served: a band above the cap (none of
+  // its bounds) leaves upper_ where the ties at the cap put it.
+  upper_ = std::min(upper_, lower);
   width_ *= 4;
 }
 

@@ -142,6 +142,8 @@ class OrderReader {
   explicit OrderReader(Order& order) : order_(&order) {}
 
   const std::vector<Candidate>& read() const { return read_; }
+  // The read sets' rows in the pair LP's frame, made once each (rows()[k] is read()[k]'s).
+  const std::vector<PairLp::FrameRow>& rows() const { return rows_; }
   // The next set (none past the last whose bound beats `stop`), fetched on the first ask.
   const std::optional<Candidate>& next(double stop) {
     if (!fetched_) {
@@ -161,15 +163,17 @@ class OrderReader {
     if (!read_.empty()) return read_.front().bound;
     return next(stop) ? next_->bound : kNone;
   }
-  // The next set is read.
-  void take() {
+  // The next set is read; `row` is its frame row.
+  void take(PairLp::FrameRow row) {
     read_.push_back(*next_);
+    rows_.push_back(std::move(row));
     fetched_ = false;
   }
 
  private:
   Order* order_;
   std::vector<Candidate> read_;
+  std::vector<PairLp::FrameRow> rows_;
   std::optional<Candidate> next_;
   bool fetched_ = false;
 };
@@ -205,13 +209,14 @@ void pair_loops(const GraspModel& model, const DependentRows& sets, const PairLp
   // is its bound: no pair of at most that bound beats it (`attained`).
   double attained = -std::numeric_limits<double>::infinity();
   const auto beats = [&](double bound) { return bound > std::max(stop(), attained); };
-  const auto pair = [&](const Candidate& v, const Candidate& w, double bound) {
+  const auto pair = [&](const Candidate& v, const PairLp::FrameRow& v_row, const Candidate& w,
+                        const PairLp::FrameRow& w_row, double bound) {
     if (v.set == w.set) return;
     if (scope == GlobalScope::single_subspace &&
         !members_within_one_subspace(model, sets.members[v.set], sets.members[w.set]))
       return;
     ++stats.pairs_solved;
-    if (lp.closed_form(v.set, w.set, v.bound, w.bound) > stop()) {
+    if (lp.closed_form(v_row, w.set, w_row, v.bound, w.bound) > stop()) {
       std::optional<PairBox> box = lp.solve(v.set, w.set);
       // Without a box, the pair ran the simplex exactly when it has order constraints.
       stats.simplex_solves += box ? box->by_simplex : lp.has_order_constraints();
@@ -220,7 +225,7 @@ void pair_loops(const GraspModel& model, const DependentRows& sets, const PairLp
         best = GlobalOptimum{std::move(*box), set_row(sets, v.set), set_row(sets, w.set), {}};
       }
     }
-    if (!lp.has_order_constraints() && lp.disjoint(v.set, w.set)) attained = std::max(attained, bound);
+    if (!lp.has_order_constraints() && lp.disjoint(v_row, w.set)) attained = std::max(attained, bound);
   };
   OrderReader<Order> ccw_reader{ccw}, cw_reader{cw};
   // Whether `a` is read on: every pair with an unread set of `a` has a
@@ -249,15 +254,18 @@ void pair_loops(const GraspModel& model, const DependentRows& sets, const PairLp
   while (OrderReader<Order>* const reader = next_order()) {
     const bool from_ccw = reader == &ccw_reader;
     const Candidate next = *reader->next(stop());
-    for (const Candidate& other : from_ccw ? read_cw : read_ccw) {
-      const double bound = std::min(next.bound, other.bound);  // non-increasing along `other`
+    PairLp::FrameRow next_row = lp.frame_row(next.set);
+    const OrderReader<Order>& other = from_ccw ? cw_reader : ccw_reader;
+    for (std::size_t k = 0; k < other.read().size(); ++k) {
+      const Candidate& o = other.read()[k];
+      const double bound = std::min(next.bound, o.bound);  // non-increasing along `other`
       if (!beats(bound)) break;
       if (from_ccw)
-        pair(next, other, bound);
+        pair(next, next_row, o, other.rows()[k], bound);
       else
-        pair(other, next, bound);
+        pair(o, other.rows()[k], next, next_row, bound);
     }
-    reader->take();
+    reader->take(std::move(next_row));
   }
 }
 

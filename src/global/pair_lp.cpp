@@ -85,10 +85,11 @@ PairLp::FrameRow PairLp::frame_row(std::size_t k) const {
   return f;
 }
 
-bool PairLp::disjoint(std::size_t v, std::size_t w) const {
-  const TorqueRow& V = sets_->cone[v];
+bool PairLp::disjoint(std::size_t v, std::size_t w) const { return disjoint(frame_row(v), w); }
+
+bool PairLp::disjoint(const FrameRow& V, std::size_t w) const {
   for (std::size_t k = 0; k < 3; ++k)
-    if (frame(V.coef[k]) > 0 && coefficient(w, V.finger[k]) > 0) return false;
+    if (V.row.coef[k] > 0 && coefficient(w, V.row.finger[k]) > 0) return false;
   return true;
 }
 
@@ -97,7 +98,11 @@ double PairLp::closed_form(std::size_t v, std::size_t w) const {
 }
 
 double PairLp::closed_form(std::size_t v, std::size_t w, double ccw_bound_v, double cw_bound_w) const {
-  const FrameRow V = frame_row(v), W = frame_row(w);
+  return closed_form(frame_row(v), w, frame_row(w), ccw_bound_v, cw_bound_w);
+}
+
+double PairLp::closed_form(const FrameRow& V, std::size_t w, const FrameRow& W, double ccw_bound_v,
+                           double cw_bound_w) const {
   double z = std::min(ccw_bound_v, cw_bound_w);  // theta = 0, and theta -> infinity
   // w's coefficients of v's fingers, read once (the loops below read each up to four times).
   double dw[3];

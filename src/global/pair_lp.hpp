@@ -51,6 +51,17 @@ class PairLp {
   PairLp(const ClosureModel& closure, const DependentRows& sets, const std::vector<Interval>& allowed, EdgeOrder order,
          double min_gap);
 
+  // A set's row in the frame: T = constant + sum coef[k] * x[finger[k]],
+  // coef >= 0 (see below), with its slope and its value at the frame's
+  // lower ends. The search makes it once for each set it reads, for every
+  // pair the set is in.
+  struct FrameRow {
+    TorqueRow row;
+    double slope = 0.0;  // sum of coef
+    double at_lo = 0.0;  // T(lo)
+  };
+  FrameRow frame_row(std::size_t set) const;
+
   // The largest length the kinematic constraints alone allow.
   double length_cap() const { return cap_; }
   // Bounds from one set alone: no box certified by (v, w) is longer than
@@ -68,6 +79,7 @@ class PairLp {
   // Whether v and w use no common finger: then, without order constraints,
   // the optimum of the pair is min(ccw_bound(v), cw_bound(w)).
   bool disjoint(std::size_t v, std::size_t w) const;
+  bool disjoint(const FrameRow& v_row, std::size_t w) const;
   bool has_order_constraints() const { return !chains_.empty(); }
 
   // The closed form above: the exact optimum of the pair without order
@@ -77,6 +89,9 @@ class PairLp {
   // caller has them (the search's orders carry them: computed again they
   // were a sixth of a small solve).
   double closed_form(std::size_t v, std::size_t w, double ccw_bound_v, double cw_bound_w) const;
+  // The same from the two sets' frame rows (frame_row(v), frame_row(w)).
+  double closed_form(const FrameRow& v_row, std::size_t w, const FrameRow& w_row, double ccw_bound_v,
+                     double cw_bound_w) const;
   // That optimum with a box of its length, built in closed form (order
   // constraints ignored); nothing when it is negative.
   std::optional<PairBox> solve_by_closed_form(std::size_t v, std::size_t w) const;
@@ -93,15 +108,11 @@ class PairLp {
   // the cone rows (closure.cone_torques()): the closed form and the simplex
   // are unchanged by a positive factor of a row, and those rows are exact
   // where the data are (friction 0.5 on a square gives exactly 0.5 w).
-  // Made when a pair reads it (frame_row), not stored: the bounds read every
-  // set once, the pairs only a few hundred, and a stored copy of every row
-  // (64 bytes a set, 5.6 MB at 87 360 sets) cost more in page faults than
-  // the few multiplications it saves; the bounds likewise (ccw_bound).
-  struct FrameRow {
-    TorqueRow row;
-    double slope = 0.0;     // sum of coef
-    double at_lo = 0.0;     // T(lo)
-  };
+  // Made when a pair reads it (frame_row), not stored for every set: the
+  // bounds read every set once, the pairs only a few hundred, and a stored
+  // copy of every row (64 bytes a set, 5.6 MB at 87 360 sets) cost more in
+  // page faults than the few multiplications it saves; the bounds likewise
+  // (ccw_bound). The search keeps those of the sets it has read (FrameRow).
   // d T / d x_i in the frame, >= 0 by docs/theory.md section 3 (kappa = o cos phi);
   // max() only guards the rounding of cos phi for enormous friction. Looked
   // up by finger in the set's flat row: the closed form does it by finger.
@@ -109,7 +120,6 @@ class PairLp {
   double coefficient(std::size_t set, std::size_t finger) const {
     return frame(sets_->cone[set].coefficient(finger));
   }
-  FrameRow frame_row(std::size_t set) const;
   // Whether a box keeps every chain's order, min_gap apart.
   bool keeps_order(const PairBox& box) const;
   PairBox to_arc_length(const std::vector<double>& low_ends, double z) const;

@@ -16,7 +16,6 @@
 #include "fcregions/solve.hpp"
 #include "model/face.hpp"
 #include "model/smooth_faces.hpp"
-#include "solvers/glpk_problems.hpp"
 
 namespace fcregions {
 
@@ -212,7 +211,7 @@ void solve_each(const Problem& object, std::size_t count, const std::function<As
     for (unsigned w = 0; w < jobs; ++w)
       workers.emplace_back([&] {
         work();
-        glpk::free_environment();  // this thread's GLPK environment (thread-local)
+        glp_free_env();  // this thread's GLPK environment (thread-local)
       });
     for (std::thread& t : workers) t.join();
   }

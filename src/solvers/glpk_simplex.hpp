@@ -55,6 +55,7 @@ struct Run {
   int status = 0;        // glp_get_status
   Outcome outcome = Outcome::failed;
   int attempts = 0;      // 1, or 2 when the first proved nothing
+  int pivots = 0;        // simplex iterations of every attempt
 };
 
 // "glp_simplex returned 8 (the pivot limit), status 3, ...": why a run proved nothing.
@@ -84,8 +85,10 @@ inline Run simplex(glp_prob* lp, int pivot_limit = 0) {
                                 : kPivotsPerDimension * (glp_get_num_rows(lp) + glp_get_num_cols(lp));
   parm.tm_lim = kTimeLimitMs;
   Run run;
+  const int pivots_before = glp_get_it_cnt(lp);
   for (run.attempts = 1;; ++run.attempts) {
     run.simplex_code = glp_simplex(lp, &parm);
+    run.pivots = glp_get_it_cnt(lp) - pivots_before;
     run.status = glp_get_status(lp);
     run.outcome = outcome(run.simplex_code, run.status);
     if (run.outcome != Outcome::failed || run.attempts == 2) return run;
