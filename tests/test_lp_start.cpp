@@ -16,6 +16,7 @@
 #include "closure/deciding_sets.hpp"
 #include "model/dependent_sets.hpp"
 #include "support/random_problems.hpp"
+#include "support/transforms.hpp"
 
 using namespace fcregions;
 using namespace fcregions::test;
@@ -110,13 +111,18 @@ TEST_CASE("the LP certificate started from the deciding sets gives the usual sta
   Rng rng(3301);
   Seen seen;
   const int problems = sample_cases(400);
-  for (int k = 0; k < problems; ++k) check_starts(rng, sweep_problem(rng, k), seen);
+  // Each also listed clockwise: the corners and every t's starting bound swap.
+  for (int k = 0; k < problems; ++k) {
+    const Problem p = sweep_problem(rng, k);
+    check_starts(rng, p, seen);
+    check_starts(rng, reversed(p), seen);
+  }
   for (int k = 0; k < sample_cases(40); ++k) check_starts(rng, near_regular_problem(rng, 8, 0.3, 0.01), seen);
   INFO("boxes " << seen.boxes << ", fc " << seen.fc << ", not fc " << seen.not_fc << ", from the surface "
                 << seen.envelope << "; LPs started from a triple " << seen.started << ", of which without a pivot "
                 << seen.started_without_pivots << "; their pivots from the usual start " << seen.usual_pivots
                 << ", from the swapped sets " << seen.swapped_pivots);
-  CHECK(seen.boxes >= problems * 2);
+  CHECK(seen.boxes >= problems * 4);
   CHECK(seen.fc >= seen.boxes / 10);
   CHECK(seen.not_fc >= seen.boxes / 10);
   CHECK(seen.envelope >= seen.boxes / 2);

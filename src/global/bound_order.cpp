@@ -114,7 +114,9 @@ bool OnDemandOrder::next_tie() {
 void OnDemandOrder::next_band(double stop) {
   const double base = std::max(floor_, stop);
   double lower = top_ - width_;
-  const bool last = !(lower > base);  // also when the top is unknown or not above base
+  // Also when the top is unknown or not above base, and when the reach is
+  // not positive (a floor above the cap, which the search never asks).
+  const bool last = !(lower > base) || !(width_ > 0);
   if (last) {
     lower = base;
     exhausted_ = true;
@@ -133,12 +135,13 @@ void OnDemandOrder::next_band(double stop) {
     // A band the surface is not selective for (each_reaching then makes no
     // set) has its lower end moved half way up, up to kBandHalvings times,
     // before every set is read for it; not the last band (down to the
-    // base), which would only leave the rest for more bands. The next band
-    // reaches as far as it would have (width_ is not narrowed), so the
+    // base), which would only leave the rest for more bands, nor once every
+    // set has been made (each_reaching then declines at once). The next
+    // band reaches as far as it would have (width_ is not narrowed), so the
     // bands still reach the base in as many steps.
     const double top = std::min(upper_, top_);
     bool found = reaching();
-    for (int h = 0; !found && !last && h < kBandHalvings; ++h) {
+    for (int h = 0; !found && !last && !closure_->has_rows() && h < kBandHalvings; ++h) {
       const double half_way = lower + (top - lower) / 2;
       if (!(half_way > lower && half_way < top)) break;
       lower = half_way;
