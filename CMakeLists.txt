@@ -16,6 +16,9 @@ include(cmake/Dependencies.cmake)
 function(fcregions_target_settings target)
   target_compile_features(${target} PUBLIC cxx_std_17)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+  # No a * b + c fused into one fma unless the code says so: the copies for
+  # FMA processors (base/fma_clones.hpp) must compute what the others do.
+  target_compile_options(${target} PRIVATE -ffp-contract=off)
   if(FCREGIONS_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=undefined
                                               -fno-omit-frame-pointer)
@@ -43,7 +46,7 @@ include(cmake/Modules.cmake)
 # picture). DEPENDS names the modules directly below that a module uses.
 fcregions_module(base
   SOURCES base/error.cpp base/nearest_name.cpp base/replace_file.cpp
-  HEADERS base/tolerance.hpp base/number_text.hpp base/file_error.hpp base/nearest_name.hpp base/replace_file.hpp base/large_array.hpp base/radix_sort.hpp base/lazy.hpp
+  HEADERS base/tolerance.hpp base/number_text.hpp base/file_error.hpp base/nearest_name.hpp base/replace_file.hpp base/large_array.hpp base/radix_sort.hpp base/lazy.hpp base/fma_clones.hpp
   PUBLIC_HEADERS error.hpp)
 fcregions_module(geometry
   SOURCES geometry/geometry.cpp geometry/kinematics.cpp geometry/hull_surface.cpp

@@ -6,16 +6,22 @@
 // started runs end without a pivot (the basis is the optimum's), where the
 // usual start pivots and the corners' sets swapped (each LP started from
 // the other corner's set) would too; a start that is not optimal (the set
-// of the *smallest* T at the corner) still ends at the same verdict.
+// of the *smallest* T at the corner) still ends at the same verdict. Each
+// LP from the deciding sets is solved on that set's rows first (a
+// relaxation, rows below its optimum added), and almost always decided
+// there without the full LP.
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
 
 #include "base/tolerance.hpp"
 #include "closure/closure_model.hpp"
 #include "closure/deciding_sets.hpp"
 #include "model/dependent_sets.hpp"
+#include "fcregions/solve.hpp"
 #include "support/random_problems.hpp"
+#include "support/run_cli.hpp"
 #include "support/transforms.hpp"
 
 using namespace fcregions;
@@ -54,6 +60,8 @@ struct Seen {
   int boxes = 0, fc = 0, not_fc = 0, envelope = 0;
   int started = 0, started_without_pivots = 0;  // LPs started from a triple
   int usual_pivots = 0, swapped_pivots = 0;     // of the usual start's LPs and of swapped starts
+  int lps = 0, on_set_rows = 0;                 // LPs from the deciding sets, decided without every row
+  std::size_t set_rows = 0;                     // the rows those had in all
 };
 
 void check_starts(Rng& rng, const Problem& p, Seen& seen) {
@@ -85,6 +93,12 @@ void check_starts(Rng& rng, const Problem& p, Seen& seen) {
     same_verdict(usual, certify_box(model, box, swapped, &swapped_runs), L);
     for (int k = 0; k < 2; ++k) {
       CHECK(!usual_runs.lp[k].started);
+      CHECK(usual_runs.lp[k].rows == model.primitives.size());
+      ++seen.lps;
+      if (runs.lp[k].rows < model.primitives.size()) {
+        ++seen.on_set_rows;
+        seen.set_rows += runs.lp[k].rows;
+      }
       if (!runs.lp[k].started) continue;
       ++seen.started;
       seen.started_without_pivots += runs.lp[k].pivots == 0;
@@ -121,7 +135,8 @@ TEST_CASE("the LP certificate started from the deciding sets gives the usual sta
   INFO("boxes " << seen.boxes << ", fc " << seen.fc << ", not fc " << seen.not_fc << ", from the surface "
                 << seen.envelope << "; LPs started from a triple " << seen.started << ", of which without a pivot "
                 << seen.started_without_pivots << "; their pivots from the usual start " << seen.usual_pivots
-                << ", from the swapped sets " << seen.swapped_pivots);
+                << ", from the swapped sets " << seen.swapped_pivots << "; LPs from the deciding sets " << seen.lps
+                << ", decided on the set's rows " << seen.on_set_rows << " (" << seen.set_rows << " rows)");
   CHECK(seen.boxes >= problems * 4);
   CHECK(seen.fc >= seen.boxes / 10);
   CHECK(seen.not_fc >= seen.boxes / 10);
@@ -133,4 +148,36 @@ TEST_CASE("the LP certificate started from the deciding sets gives the usual sta
   CHECK(seen.started_without_pivots >= seen.started * 99 / 100);
   CHECK(seen.usual_pivots >= 2 * seen.started);
   CHECK(seen.swapped_pivots >= seen.started);
+  // The deciding set's rows, and a few more for a pair's, give the full
+  // LP's optimum: the full LP is solved only where they do not.
+  CHECK(seen.on_set_rows >= seen.lps * 9 / 10);
+  CHECK(seen.set_rows <= 5 * static_cast<std::size_t>(seen.on_set_rows));
+}
+
+TEST_CASE("the LP certificate of global's regions on the bench instances is decided on the corners' sets' rows",
+          "[certificate]") {
+  namespace fs = std::filesystem;
+  int instances = 0, pairs = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(source_dir()) / "problems" / "bench")) {
+    if (entry.path().extension() != ".json" || entry.path().filename().string().rfind("object-", 0) == 0) continue;
+    INFO(entry.path().filename().string());
+    const Problem p = load_problem(entry.path().string());
+    const Result r = solve(p, Method::global);
+    REQUIRE(r.status == Status::found);
+    std::vector<Interval> box;
+    for (const Region& g : r.regions) box.push_back(g.s);
+    const GraspModel model = build_grasp_model(p);
+    const ClosureModel closure(model);
+    DecidingSets deciding;
+    closure.certify(box, &deciding);
+    CertificateRuns runs;
+    const ClosureVerdict usual = certify_box(model, box);
+    same_verdict(usual, certify_box(model, box, deciding, &runs), model.length_scale);
+    CHECK(usual.closure != Closure::not_fc);
+    for (int k = 0; k < 2; ++k) CHECK(runs.lp[k].rows < model.primitives.size());
+    pairs += (deciding.ccw.count == 2) + (deciding.cw.count == 2);
+    ++instances;
+  }
+  CHECK(instances >= 20);
+  CHECK(pairs >= 10);  // antiparallel pairs decide many of these corners
 }

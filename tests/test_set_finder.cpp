@@ -19,6 +19,7 @@
 #include "model/dependent_sets.hpp"
 #include "model/set_cursor.hpp"
 #include "model/set_finder.hpp"
+#include "model/set_numbers.hpp"
 #include "model/side_table.hpp"
 #include "support/random_problems.hpp"
 #include "support/run_cli.hpp"
@@ -140,8 +141,64 @@ TEST_CASE("the sets found on demand are the enumeration's, counted, by members a
                            {Finger{1, {}, {}, {}, {}}, Finger{3, {}, {}, {}, {}}, Finger{0, {}, {}, {}, {}}},
                            0.0, std::nullopt},
                    rng, {}, tally);
+  // Many parallel forces, where the count's sides of 0 come in classes:
+  // up to ten fingers on one edge of a square (classes of equal forces,
+  // every three of them a triangle of sides 0), those on the opposite edge
+  // antiparallel to them, 40 fingers (80 forces with friction: two words a
+  // bit row), and tilted by eps around kAngle.
+  for (double eps : {0.0, 1e-12, 1.001e-12, 1e-6})
+    for (double mu : {0.0, 0.2})
+      for (std::size_t per_edge : {3, 4, 10}) {
+        std::vector<Finger> fingers;
+        for (std::size_t e = 0; e < 4; ++e)
+          for (std::size_t k = 0; k < (e == 1 ? 1 : per_edge); ++k) fingers.push_back(Finger{e, {}, {}, {}, {}});
+        check_finder(Problem{"parallel-square", Polygon({{0, 0}, {1, 0}, {1 + eps, 1}, {0, 1}}), Vec2(0.5, 0.5), mu,
+                             fingers, 0.0, std::nullopt},
+                     rng, {}, tally);
+      }
   INFO("asked " << tally.asked << ", answered " << tally.answered);
   CHECK(tally.answered >= tally.asked * 9 / 10);
+}
+
+// set_row_of, and the enumeration's pair numbers, run in copies for FMA
+// processors where the machine has FMA (base/fma_clones.hpp). This file is
+// built for the baseline x86-64, so here std::fma is libm's: the same
+// operations inline give the rows the copies must give, to the bit.
+TEST_CASE("the sets' FMA copies give the rows of the baseline code", "[sets]") {
+  Rng rng(7303);
+  std::vector<Problem> problems;
+  for (int k = 0; k < cases(60); ++k)
+    problems.push_back(k % 3 == 0 ? degenerate_problem(rng, 2 + k % 6, k % 2 == 1) : sweep_problem(rng, k));
+  for (const char* name : {"star-mu0.02-N16", "nearregular-mu0.01-N16", "alternate-mu0-N32"})
+    problems.push_back(load_problem(source_dir() + "/problems/bench/" + name + ".json"));
+  std::size_t triples = 0;
+  for (const Problem& p : problems) {
+    INFO(problem_text(p));
+    const GraspModel model = build_grasp_model(p);
+    const DependentRows all = dependent_rows(model);
+    const std::vector<Primitive>& prims = model.primitives;
+    for (std::size_t s = 0; s < all.members.size(); ++s) {
+      const SetMembers& m = all.members[s];
+      if (m.count != 3) continue;
+      const std::size_t a = m.index[0], b = m.index[1], c = m.index[2];
+      const PairNumber cycle[3] = {pair_number(prims[b], prims[c]), pair_number(prims[c], prims[a]),
+                                   pair_number(prims[a], prims[b])};
+      const PairNumber* const numbers[3] = {&cycle[0], &cycle[1], &cycle[2]};
+      double weights[3], cone_w[3];
+      REQUIRE(triple_weights(numbers, weights, cone_w));
+      const std::size_t members[3] = {a, b, c};
+      TorqueRow torque, cone;
+      set_rows(model, members, 3, weights, cone_w, torque, cone);
+      CHECK(same_bits(torque, all.torque[s]));
+      CHECK(same_bits(cone, all.cone[s]));
+      const std::optional<SetRow> row = set_row_of(model, m.begin(), 3);
+      REQUIRE(row);
+      CHECK(same_bits(row->torque, torque));
+      CHECK(same_bits(row->cone, cone));
+      ++triples;
+    }
+  }
+  CHECK(triples > 3000);
 }
 
 TEST_CASE("the sets found on demand are the enumeration's at the corners of global's regions", "[sets]") {

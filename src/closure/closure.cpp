@@ -21,9 +21,11 @@ constexpr double kPi = 3.14159265358979323846;
 struct TorqueLpResult {
   glpk::Run run;               // proves an optimum, or nothing
   bool started = false;        // from the basis of the start's triple
-  double m = 0.0;              // optimum, relative to the length scale
+  double m = 0.0;              // optimum, relative to the length scale: the least of `values`
   double y_norm = 0.0;         // |y| at the optimum, in the problem's frame
   std::vector<double> t;       // optimal contact positions (problem units)
+  std::vector<double> values;  // each primitive's row, -(f . y + sign tau(t) / L), at the optimum
+  std::size_t rows = 0;        // the LP's rows of primitives (all, or a set's and those added)
 };
 
 // Coordinates of the force plane in which the forces' second moment is the
@@ -96,28 +98,36 @@ double spanning_depth(const GraspModel& model, const ForceFrame& frame) {
 // normalised dependent weights), so that basis is optimal; GLPK checks it
 // as it would any other (its own factorisation, its primal and dual
 // feasibility within kSolver) and pivots on where it is not.
-// False (nothing set) when `set` is not a triple of the LP's rows.
-bool start_at_set(glp_prob* lp, const SetMembers& set, int rows) {
+// False (nothing set) when `set` is not a triple of the LP's rows (`rows`:
+// the primitive of each).
+bool start_at_set(glp_prob* lp, const SetMembers& set, const std::vector<std::uint32_t>& rows) {
   if (set.count != 3) return false;
-  for (std::uint32_t m : set)
-    if (static_cast<int>(m) >= rows) return false;
+  int at[3];
+  for (std::size_t k = 0; k < 3; ++k) {
+    const auto row = std::find(rows.begin(), rows.end(), set.index[k]);
+    if (row == rows.end()) return false;
+    at[k] = static_cast<int>(row - rows.begin()) + 1;
+  }
   for (int c = 1; c <= 3; ++c) glp_set_col_stat(lp, c, GLP_BS);
-  for (std::uint32_t m : set) glp_set_row_stat(lp, static_cast<int>(m) + 1, GLP_NU);
+  for (int r : at) glp_set_row_stat(lp, r, GLP_NU);
   return true;
 }
 
 // Case (B) (sign = +1) or (C) (sign = -1) of closure.hpp, in coordinates
 // scaled by the length scale L and by `frame` so that every coefficient is of
 // order one; from the basis of `start` when it is a triple (deciding_sets.hpp).
-// `lp` is a problem of the LP's shape: made for the first LP of a
-// certificate, and filled again for the others (every bound, coefficient
-// and status is set here; a problem made afresh for each LP cost 1.7 of
-// the 4.4 us an LP took at 8 primitive wrenches).
+// The rows of the primitives `rows` (every one, or a set's: then a
+// relaxation, torque_lp_of_set), and the two that bound y. `lp` is a
+// problem of the LP's shape: made for the first LP of a certificate, and
+// filled again for the others (every bound, coefficient and status is set
+// here; a problem made afresh for each LP cost 1.7 of the 4.4 us an LP took
+// at 8 primitive wrenches).
 TorqueLpResult torque_lp(glp_prob* lp, const GraspModel& model, const ForceFrame& frame, double depth,
-                         const std::vector<Interval>& box, int sign, const SetMembers& start) {
+                         const std::vector<Interval>& box, int sign, const std::vector<std::uint32_t>& primitives,
+                         const SetMembers& start) {
   const double L = model.length_scale;
   const int n = static_cast<int>(model.finger_count);
-  const int rows = static_cast<int>(model.primitives.size());
+  const int rows = static_cast<int>(primitives.size());
   // Columns: 1 = y_x, 2 = y_y, 3 = m, 4 + i = t_i / L.
   glp_set_obj_dir(lp, GLP_MAX);
   for (int c = 1; c <= 3 + n; ++c) glp_set_obj_coef(lp, c, c == 3 ? 1.0 : 0.0);
@@ -177,7 +187,7 @@ TorqueLpResult torque_lp(glp_prob* lp, const GraspModel& model, const ForceFrame
     glp_set_row_stat(lp, rows + c, GLP_BS);
   }
   for (int r = 1; r <= rows; ++r) {
-    const Primitive& p = model.primitives[r - 1];
+    const Primitive& p = model.primitives[primitives[r - 1]];
     const Vec2 f = frame.force(p.force);
     put(r, 1, f.x());
     put(r, 2, f.y());
@@ -188,21 +198,65 @@ TorqueLpResult torque_lp(glp_prob* lp, const GraspModel& model, const ForceFrame
   }
   glp_load_matrix(lp, static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
   TorqueLpResult out;
-  out.started = start_at_set(lp, start, rows);
+  out.rows = primitives.size();
+  out.started = start_at_set(lp, start, primitives);
   out.run = glpk::simplex(lp);
   if (out.run.outcome == glpk::Outcome::optimal) {
     const Vec2 y = frame.direction(glp_get_col_prim(lp, 1), glp_get_col_prim(lp, 2));
     out.y_norm = y.norm();
     out.t.resize(n);
     for (int i = 0; i < n; ++i) out.t[i] = std::clamp(glp_get_col_prim(lp, 4 + i) * L, box[i].lo, box[i].hi);
-    // Recompute m at the solver's (y, t) so that a positive value is a genuine
-    // separating direction, not an artefact of the solver's feasibility slack.
+    // Recompute m at the solver's (y, t), over every primitive, so that a
+    // positive value is a genuine separating direction, not an artefact of
+    // the solver's feasibility slack.
     out.m = std::numeric_limits<double>::infinity();
-    for (const Primitive& p : model.primitives)
-      out.m = std::min(out.m, -(p.force.dot(y) + sign * p.torque(out.t[p.finger]) / L));
+    out.values.reserve(model.primitives.size());
+    for (const Primitive& p : model.primitives) {
+      out.values.push_back(-(p.force.dot(y) + sign * p.torque(out.t[p.finger]) / L));
+      out.m = std::min(out.m, out.values.back());
+    }
   }
   if (out.run.attempts > 1) glp_unscale_prob(lp);  // the retry scaled it, for the next LP
   return out;
+}
+
+// The certifying LP on a set's rows first (docs/theory.md section 4,
+// "On the deciding set's rows"): its optimum is at least the full LP's (a
+// relaxation: fewer rows, the same y bounds), and where every other
+// primitive's row holds at the solver's (y, t) (t at the LP's corner for
+// fingers without a row) that point is feasible for the full LP, so the
+// two optima are one and the result is the full LP's. Else the rows below
+// the optimum's m are added, the lowest kRowsARound at a time, and the
+// smaller LP solved again, up to kMaxSetRows rows; nothing when that ends
+// without a proven optimum, and the caller solves the full LP. At 128
+// primitive wrenches the full LP's rows made each run cost about 28 us
+// with no pivot at all (GLPK's setup and factorisation of the basis).
+constexpr std::size_t kRowsARound = 2;
+constexpr std::size_t kMaxSetRows = 16;
+
+std::optional<TorqueLpResult> torque_lp_of_set(const GraspModel& model, const ForceFrame& frame, double depth,
+                                               const std::vector<Interval>& box, int sign, const SetMembers& set) {
+  if (set.count < 2) return std::nullopt;
+  std::vector<std::uint32_t> rows(set.begin(), set.end());
+  for (std::uint32_t m : rows)
+    if (m >= model.primitives.size()) return std::nullopt;
+  while (true) {
+    const glpk::ProblemPtr lp(glp_create_prob(), glp_delete_prob);
+    glp_add_rows(lp.get(), static_cast<int>(rows.size()) + 2);
+    glp_add_cols(lp.get(), 3 + static_cast<int>(model.finger_count));
+    TorqueLpResult r = torque_lp(lp.get(), model, frame, depth, box, sign, rows, set);
+    if (r.run.outcome != glpk::Outcome::optimal) return std::nullopt;
+    double in_lp = std::numeric_limits<double>::infinity();
+    for (std::uint32_t m : rows) in_lp = std::min(in_lp, r.values[m]);
+    std::vector<std::pair<double, std::uint32_t>> below;
+    for (std::uint32_t j = 0; j < r.values.size(); ++j)
+      if (r.values[j] < in_lp && std::find(rows.begin(), rows.end(), j) == rows.end()) below.emplace_back(r.values[j], j);
+    if (below.empty()) return r;  // r.m, the least of every row, is the LP's optimum
+    if (rows.size() >= kMaxSetRows) return std::nullopt;
+    std::sort(below.begin(), below.end());
+    for (std::size_t k = 0; k < below.size() && k < kRowsARound && rows.size() < kMaxSetRows; ++k)
+      rows.push_back(below[k].second);
+  }
 }
 
 bool box_is_point(const std::vector<Interval>& box) {
@@ -296,16 +350,26 @@ ClosureVerdict certify_box(const GraspModel& model, const std::vector<Interval>&
   double worst = -std::numeric_limits<double>::infinity();
   std::vector<double> worst_t;
   double y_norm = 0.0;
-  // One problem for both LPs (and a rerun), each filling it again.
-  const glpk::ProblemPtr lp(glp_create_prob(), glp_delete_prob);
-  glp_add_rows(lp.get(), static_cast<int>(model.primitives.size()) + 2);
-  glp_add_cols(lp.get(), 3 + static_cast<int>(model.finger_count));
+  // One problem of every row for both LPs (and a rerun), each filling it
+  // again; made only when the set's rows do not decide (torque_lp_of_set).
+  std::vector<std::uint32_t> every_row(model.primitives.size());
+  for (std::uint32_t j = 0; j < every_row.size(); ++j) every_row[j] = j;
+  glpk::ProblemPtr lp(nullptr, glp_delete_prob);
+  const auto full_lp = [&](int sign, const SetMembers& from) {
+    if (!lp) {
+      lp.reset(glp_create_prob());
+      glp_add_rows(lp.get(), static_cast<int>(model.primitives.size()) + 2);
+      glp_add_cols(lp.get(), 3 + static_cast<int>(model.finger_count));
+    }
+    return torque_lp(lp.get(), model, *frame, depth, box, sign, every_row, from);
+  };
   for (int sign : {+1, -1}) {
     const SetMembers& from = sign > 0 ? start.ccw : start.cw;
-    TorqueLpResult r = torque_lp(lp.get(), model, *frame, depth, box, sign, from);
+    std::optional<TorqueLpResult> of_set = torque_lp_of_set(model, *frame, depth, box, sign, from);
+    TorqueLpResult r = of_set ? std::move(*of_set) : full_lp(sign, from);
     if (r.run.outcome != glpk::Outcome::optimal && r.started)  // the usual start has not been tried
-      r = torque_lp(lp.get(), model, *frame, depth, box, sign, SetMembers{});
-    if (runs) runs->lp[sign > 0 ? 0 : 1] = {r.started, r.run.pivots};
+      r = full_lp(sign, SetMembers{});
+    if (runs) runs->lp[sign > 0 ? 0 : 1] = {r.started, r.run.pivots, r.rows};
     // The LP is feasible from its first basis and every variable is
     // bounded, so anything but an optimum is a run that proved nothing: no
     // verdict.

@@ -135,10 +135,6 @@ bool ClosureModel::each_reaching(const std::vector<double>& t, double sign, doub
   return !made_->rows.made() && finder().each_reaching(t, sign, floor, reaching_limit(), found);
 }
 
-bool ClosureModel::selective(const std::vector<double>& t, double sign, double floor) const {
-  return !made_->rows.made() && finder().selective(t, sign, floor, reaching_limit());
-}
-
 std::size_t ClosureModel::reaching_limit() const {
   const std::size_t p = model_.primitives.size();
   return p * p * p / kReachingShare;

@@ -113,9 +113,6 @@ class ClosureModel {
   // been made, when the caller reads those instead.
   bool each_reaching(const std::vector<double>& t, double sign, double floor,
                      const std::function<void(const SetRow&)>& found) const;
-  // Whether reaching(t, sign, floor) would find them on demand (the count
-  // of candidates alone).
-  bool selective(const std::vector<double>& t, double sign, double floor) const;
   // The set of the triangle of the hull's surface above (sign +1) or below
   // (-1) the origin at t: the largest (smallest) T_v there, up to a wrap
   // that rounding bent; nothing when the surface gives none.

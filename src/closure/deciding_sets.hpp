@@ -20,20 +20,25 @@ struct DecidingSets {
 };
 
 // How the two LPs of a certificate ran (case (B), then (C)): from the
-// start's triple or not, and the simplex iterations of the run that counts.
+// start's triple or not, the simplex iterations of the run that counts, and
+// its rows of primitives (every one, or the start's set's and those added).
 struct CertificateRuns {
   struct Lp {
     bool started = false;
     int pivots = 0;
+    std::size_t rows = 0;
   };
   Lp lp[2];
 };
 
-// certify_box (fcregions/closure.hpp), each LP started from the basis of
-// its corner's set when that is a triple. A started run that does not end
-// in a proven optimum (GLPK's own retry included, glpk_simplex.hpp) is run
-// again from the usual start: the verdict never rests on the sets, only on
-// GLPK's run. `runs`, when given, says how they ran.
+// certify_box (fcregions/closure.hpp), each LP solved on the rows of its
+// corner's set first (a relaxation; rows below its optimum added), started
+// from that set's basis when it is a triple, and on every row when the
+// set's rows do not give the full LP's optimum. A started run that does not
+// end in a proven optimum (GLPK's own retry included, glpk_simplex.hpp) is
+// run again from the usual start: the verdict never rests on the sets, only
+// on GLPK's runs and every row's value at the point they give. `runs`, when
+// given, says how they ran.
 ClosureVerdict certify_box(const GraspModel& model, const std::vector<Interval>& box, const DecidingSets& start,
                            CertificateRuns* runs = nullptr);
 

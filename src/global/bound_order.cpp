@@ -53,8 +53,8 @@ double OnDemandOrder::top_bound(double from) const {
   return z;
 }
 
-// The largest bound, and whether the surface is selective for the first
-// band below it (no set is made yet).
+// The largest bound, and the first band below it when the surface is
+// selective for it (false, and no set made, when it is not).
 bool OnDemandOrder::start(double stop) {
   const double base = std::max(floor_, stop);
   top_ = top_bound(base);
@@ -63,8 +63,7 @@ bool OnDemandOrder::start(double stop) {
     return true;
   }
   width_ = (top_ - base) * kFirstBand;
-  const double lower = std::max(base, top_ - width_);
-  return !(lower < lp_->length_cap()) || closure_->selective(grasp(lower), sign(), -closure_->tolerance());
+  return next_band(stop, false);
 }
 
 std::optional<Candidate> OnDemandOrder::at(std::size_t k, double stop) {
@@ -89,7 +88,7 @@ std::optional<Candidate> OnDemandOrder::at(std::size_t k, double stop) {
     // Every set not served has a bound of at most upper_: the loops stop
     // at the first of them when that is not above `stop`.
     if (exhausted_ || !(upper_ > stop)) return std::nullopt;
-    next_band(stop);
+    next_band(stop, true);
   }
   return served_[k];
 }
@@ -110,8 +109,10 @@ bool OnDemandOrder::next_tie() {
 // base, the loops' stop or the floor, when that is higher: the last band),
 // sorted into band_ (served from there as the walk asks); the band after
 // it reaches four times as far. A band the surface is not selective for is
-// narrowed (kBandHalvings), and read from every set when it still is not.
-void OnDemandOrder::next_band(double stop) {
+// narrowed (kBandHalvings), and read from every set when it still is not;
+// the first (`read_all` false) is neither: false, and nothing made, so that
+// the order is read from every set at once (BoundOrder).
+bool OnDemandOrder::next_band(double stop, bool read_all) {
   const double base = std::max(floor_, stop);
   double lower = top_ - width_;
   // Also when the top is unknown or not above base, and when the reach is
@@ -141,6 +142,7 @@ void OnDemandOrder::next_band(double stop) {
     // bands still reach the base in as many steps.
     const double top = std::min(upper_, top_);
     bool found = reaching();
+    if (!found && !read_all) return false;
     for (int h = 0; !found && !last && !closure_->has_rows() && h < kBandHalvings; ++h) {
       const double half_way = lower + (top - lower) / 2;
       if (!(half_way > lower && half_way < top)) break;
@@ -159,6 +161,7 @@ void OnDemandOrder::next_band(double stop) {
   // its bounds) leaves upper_ where the ties at the cap put it.
   upper_ = std::min(upper_, lower);
   width_ *= 4;
+  return true;
 }
 
 }  // namespace fcregions

@@ -203,9 +203,10 @@ class OnDemandOrder {
   OnDemandOrder(const ClosureModel& closure, const PairLp& lp, SetTable& table, bool ccw, double floor)
       : closure_(&closure), lp_(&lp), table_(&table), ccw_(ccw), floor_(floor) {}
 
-  // Finds the largest bound; false when the surface is not selective for
-  // the first band below it (ClosureModel::selective: then every set had
-  // better be read at once, by a BoundOrder). Before at().
+  // Finds the largest bound and the first band below it; false when the
+  // surface is not selective for that band (ClosureModel::each_reaching
+  // declines: then every set had better be read at once, by a BoundOrder).
+  // Before at().
   bool start(double stop);
   std::optional<Candidate> at(std::size_t k, double stop);
 
@@ -213,7 +214,7 @@ class OnDemandOrder {
   std::vector<double> grasp(double z) const;
   double bound(const TorqueRow& cone) const;
   double top_bound(double from) const;
-  void next_band(double stop);
+  bool next_band(double stop, bool read_all);
   // The next set whose bound is the cap, from the cursor; false past the last.
   bool next_tie();
   double sign() const { return ccw_ ? 1.0 : -1.0; }

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <initializer_list>
 
+#include "base/fma_clones.hpp"
 #include "base/tolerance.hpp"
 #include "geometry/directions.hpp"
 #include "model/set_numbers.hpp"
@@ -69,12 +70,18 @@ AffineForm cone_torque(const GraspModel& model, const std::size_t* members, std:
 // pair instead of once a triple holding it (up to n - 2 of them): the same
 // functions of the same two vectors, so the weights are weights_of's and
 // cone_weights' to the bit.
+// Six fma a pair (three accurate_cross): FMA copies (base/fma_clones.hpp).
+FCREGIONS_FMA_CLONES std::vector<PairNumber> every_pair_number(const std::vector<Primitive>& prims) {
+  const std::size_t n = prims.size();
+  std::vector<PairNumber> pair(n * n);
+  for (std::size_t x = 0; x < n; ++x)
+    for (std::size_t y = 0; y < n; ++y) pair[x * n + y] = pair_number(prims[x], prims[y]);
+  return pair;
+}
+
 struct PairNumbers {
   PairNumbers(const std::vector<Primitive>& prims, const SideTable& table)
-      : sides(table.view()), n(prims.size()), pair(n * n) {
-    for (std::size_t x = 0; x < n; ++x)
-      for (std::size_t y = 0; y < n; ++y) pair[x * n + y] = pair_number(prims[x], prims[y]);
-  }
+      : sides(table.view()), n(prims.size()), pair(every_pair_number(prims)) {}
 
   // triple_weights of the triple whose cycle of pairs (b, c), (c, a), (a, b)
   // is at `cycle`.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/fma_clones.hpp"
 #include "base/tolerance.hpp"
 
 namespace fcregions {
@@ -62,7 +63,7 @@ void SetCursor::start_triples() {
 
 // for_each_set's loops (dependent_sets.cpp), one set at a time: for each
 // pair a < b its own set, then its triples {a, b, c}, c > b increasing.
-std::optional<SetRow> SetCursor::next() {
+FCREGIONS_FMA_CLONES std::optional<SetRow> SetCursor::next() {
   SetRow out;
   while (a_ < n_) {
     if (b_ >= n_) {

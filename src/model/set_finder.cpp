@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "base/fma_clones.hpp"
 #include "base/tolerance.hpp"
 #include "model/set_numbers.hpp"
 
@@ -40,6 +41,32 @@ SetMembers members_of(const std::size_t* m, std::size_t count) {
   return out;
 }
 
+// The end of the ranks a third member c of a set with first members of
+// ranks i < j may have when the set reaches the floor (depth[] by rank,
+// `reach` as in shallow, `sine` = |f_x x f_y| by the plain cross product).
+// T = alpha - sum lambda d, and with d_y >= d_x the sum is at least
+// lambda_c d_c + (1 - lambda_c) d_x, so lambda_c (d_c - d_x) <= reach / 2 -
+// d_x; and lambda_c = |f_x x f_y| / (the sum of the three |cross
+// products|, each at most 1 for unit vectors) >= sine / 3. Hence d_c <= d_x
+// + 3 (reach / 2 - d_x) / sine. The sine is taken kSineSlack lower (a
+// plain cross product of unit vectors is within about 4.4e-16 of the
+// exact one), the factor 3 (1 + kUnitSlack) for the vectors' lengths; the
+// depths' own rounding is inside reach's slack, which the factor 3 / sine
+// scales with d_c's room. No limit when the sine is not above the slack.
+constexpr double kSineSlack = 1e-15;
+constexpr double kUnitSlack = 1e-12;
+
+std::size_t third_ranks_end(const std::vector<double>& depth, std::size_t i, std::size_t j, double reach,
+                            double sine) {
+  const double d_x = depth[i], room = reach / 2 - d_x, lower_sine = sine - kSineSlack;
+  if (!(lower_sine > 0) || !(room >= 0)) return depth.size();
+  const double deepest = d_x + 3 * (1 + kUnitSlack) * room / lower_sine;
+  if (!std::isfinite(deepest)) return depth.size();
+  return static_cast<std::size_t>(std::upper_bound(depth.begin() + static_cast<std::ptrdiff_t>(j) + 1, depth.end(),
+                                                   deepest) -
+                                  depth.begin());
+}
+
 }  // namespace
 
 SetFinder::SetFinder(const GraspModel& model)
@@ -47,39 +74,98 @@ SetFinder::SetFinder(const GraspModel& model)
       sides_(model.primitives),
       order_(angular_order(lifted(std::vector<double>(model.finger_count, 0.0), 1.0))) {}
 
-// The pairs by their sine where the side table does not rule them out; the
-// triples from the bit rows, every screened triple dependent
+// The triples that pass the side screen are the cyclic triples of the
+// sides (side(a, b) = side(b, c) = side(c, a) != 0), counted without
+// visiting them (docs/theory.md section 12.1, "the count"): with x -> y
+// for side(x, y) = +1, every triple whose three sides are not 0 is cyclic
+// or has one member with two out-edges in it, and sum_x C(out_x, 2) counts
+// those members once each and once more each (x, {y, z}) with side(y, z) =
+// 0. The triples with a side 0 come from the pairs with side 0 (parallel
+// lines: few), by inclusion and exclusion. Every screened triple is a set
 // (triple_weights) unless one of its pairs' plain cross products is within
-// kSideSlack of kAngle (SideTable::marginal): only those are decided one by
-// one.
+// kSideSlack of kAngle (SideTable::marginal): only those triples are
+// decided one by one, each from the first such pair it holds. The pairs are
+// the antiparallel pairs among those with side 0 or within kSideSlack.
 std::size_t SetFinder::count() const {
   const SideView sides = sides_.view();
   const std::vector<Primitive>& prims = model_.primitives;
   const std::size_t n = prims.size();
+  const auto antiparallel = [&](std::size_t x, std::size_t y) {
+    return antiparallel_pair(prims[x], prims[y], direction_sine(prims[x].force, prims[y].force));
+  };
+  const auto row_count = [&](const std::uint64_t* a, const std::uint64_t* b, std::size_t first) {
+    std::size_t c = 0;
+    for (std::size_t w = first / 64; w < sides.words; ++w) {
+      std::uint64_t bits = a[w] & b[w];
+      if (w == first / 64) bits &= ~std::uint64_t{0} << (first % 64);
+      c += bit_count(bits);
+    }
+    return c;
+  };
+  // The y != x with side(x, y) = 0, as bit rows.
+  std::vector<std::uint64_t> zero(n * sides.words);
+  for (std::size_t x = 0; x < n; ++x)
+    for (std::size_t w = 0; w < sides.words; ++w) {
+      std::uint64_t bits = ~(sides.out_of(x, 1)[w] | sides.out_of(x, -1)[w]);
+      if (w == n / 64) bits &= (std::uint64_t{1} << (n % 64)) - 1;  // no y past the last
+      if (w == x / 64) bits &= ~(std::uint64_t{1} << (x % 64));
+      zero[x * sides.words + w] = bits;
+    }
+  const auto pairs_of = [](std::uint64_t k) { return k < 2 ? 0 : k * (k - 1) / 2; };
+  std::uint64_t out_pairs = 0, zero_pairs = 0, zero_wedges = 0, zero_triangles = 0, zero_out = 0;
+  std::size_t count = 0;
+  for (std::size_t x = 0; x < n; ++x) {
+    const std::uint64_t* zx = &zero[x * sides.words];
+    std::uint64_t out = 0, zeros = 0;
+    for (std::size_t w = 0; w < sides.words; ++w) {
+      out += bit_count(sides.out_of(x, 1)[w]);
+      zeros += bit_count(zx[w]);
+    }
+    out_pairs += pairs_of(out);
+    zero_wedges += pairs_of(zeros);
+    for (std::size_t w = (x + 1) / 64; w < sides.words; ++w) {
+      std::uint64_t bits = zx[w];
+      if (w == (x + 1) / 64) bits &= ~std::uint64_t{0} << ((x + 1) % 64);
+      for (; bits != 0; bits &= bits - 1) {
+        const std::size_t y = w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits));
+        ++zero_pairs;
+        zero_out += row_count(sides.into(x, 1), sides.into(y, 1), 0);
+        zero_triangles += row_count(zx, &zero[y * sides.words], y + 1);
+        if (antiparallel(x, y)) ++count;
+      }
+    }
+  }
+  const std::uint64_t m = n;
+  const std::uint64_t triples = m < 3 ? 0 : m * (m - 1) * (m - 2) / 6;
+  // Triples with no side 0: all less those with one, two or three.
+  const std::uint64_t no_zero = triples + zero_wedges - zero_pairs * (m < 2 ? 0 : m - 2) - zero_triangles;
+  count += static_cast<std::size_t>(no_zero + zero_out - out_pairs);
+  if (sides.marginal == 0) return count;
   const auto clear_of_angle = [&](std::size_t x, std::size_t y) {
     return sides.at(x, y) != 0 && beyond_angle(prims[x].force, prims[y].force);
   };
-  std::size_t count = 0;
   for (std::size_t a = 0; a < n; ++a)
     for (std::size_t b = a + 1; b < n; ++b) {
       const std::int8_t s = sides.at(a, b);
-      // A side beyond kAngle + kSideSlack: the sine is beyond kAngle, no pair.
-      if ((s == 0 || (sides.marginal > 0 && !clear_of_angle(a, b))) &&
-          antiparallel_pair(prims[a], prims[b], direction_sine(prims[a].force, prims[b].force)))
-        ++count;
-      if (s == 0) continue;
-      count += sides.count_thirds(a, b, s);
-      if (sides.marginal == 0) continue;
-      sides.for_each_third(a, b, s, [&](std::size_t c) {
-        if (clear_of_angle(a, b) && clear_of_angle(b, c) && clear_of_angle(c, a)) return;
-        const std::uint32_t m[3] = {index32(a), index32(b), index32(c)};
-        if (!set(m, 3)) --count;
+      if (s == 0 || clear_of_angle(a, b)) continue;
+      if (antiparallel(a, b)) ++count;
+      sides.for_each_closing(a, b, s, [&](std::size_t c) {
+        std::uint32_t mem[3] = {index32(a), index32(b), index32(c)};
+        std::sort(mem, mem + 3);
+        // Decided from the first of its pairs (m0, m1), (m0, m2), (m1, m2) within kSideSlack.
+        const std::uint32_t pairs[3][2] = {{mem[0], mem[1]}, {mem[0], mem[2]}, {mem[1], mem[2]}};
+        for (const auto& pair : pairs)
+          if (!clear_of_angle(pair[0], pair[1])) {
+            if (pair[0] != a || pair[1] != b) return;
+            break;
+          }
+        if (!set(mem, 3)) --count;
       });
     }
   return count;
 }
 
-std::optional<SetRow> set_row_of(const GraspModel& model, const std::uint32_t* members, std::size_t count) {
+FCREGIONS_FMA_CLONES std::optional<SetRow> set_row_of(const GraspModel& model, const std::uint32_t* members, std::size_t count) {
   const std::vector<Primitive>& prims = model.primitives;
   const std::size_t m[3] = {members[0], members[1], count == 3 ? members[2] : 0};
   double weights[3], cone_w[3];
@@ -167,6 +253,9 @@ std::optional<SetFinder::Shallow> SetFinder::shallow(const std::vector<double>& 
   std::sort(out.order.begin(), out.order.end(),
             [&](std::size_t x, std::size_t y) { return depth[x] < depth[y] || (depth[x] == depth[y] && x < y); });
   for (std::size_t r = 0; r < n; ++r) out.rank[out.order[r]] = r;
+  out.depth.resize(n);
+  for (std::size_t r = 0; r < n; ++r) out.depth[r] = depth[out.order[r]];
+  out.reach = reach;
   const std::vector<std::size_t>& order = out.order;
   std::size_t closing = 0;
   for (std::size_t i = 0; i < n && 2 * depth[order[i]] <= reach; ++i)
@@ -178,39 +267,55 @@ std::optional<SetFinder::Shallow> SetFinder::shallow(const std::vector<double>& 
   return out;
 }
 
-bool SetFinder::selective(const std::vector<double>& t, double sign, double floor, std::size_t limit) const {
-  return shallow(t, sign, floor, limit).has_value();
-}
-
 bool SetFinder::each_reaching(const std::vector<double>& t, double sign, double floor, std::size_t limit,
                               const std::function<void(const SetRow&)>& found) const {
   const std::optional<Shallow> shallow_pairs = shallow(t, sign, floor, limit);
   if (!shallow_pairs) return false;
   const std::vector<Primitive>& prims = model_.primitives;
+  const std::size_t n = prims.size();
   const std::vector<Eigen::Vector3d>& w = shallow_pairs->w;
-  const std::vector<std::size_t>&order = shallow_pairs->order, &rank = shallow_pairs->rank;
+  const std::vector<std::size_t>& order = shallow_pairs->order;
+  const std::vector<double>& depth = shallow_pairs->depth;
   const double size = shallow_pairs->size;
   const SideView sides = sides_.view();
+  // below[r]: the bit row of the primitives of rank below r.
+  std::vector<std::uint64_t> below((n + 1) * sides.words, 0);
+  for (std::size_t r = 0; r < n; ++r) {
+    std::copy_n(&below[r * sides.words], sides.words, &below[(r + 1) * sides.words]);
+    below[(r + 1) * sides.words + order[r] / 64] |= std::uint64_t{1} << (order[r] % 64);
+  }
   const auto keep = [&](const std::optional<SetRow>& row) {
     if (row && sign * row->torque.at(t) >= floor) found(*row);
   };
   for (const std::pair<std::size_t, std::size_t>& ranks : shallow_pairs->pairs) {
-    const std::size_t j = ranks.second, x = order[ranks.first], y = order[j];
-    const std::uint32_t pair[2] = {index32(std::min(x, y)), index32(std::max(x, y))};
-    keep(set(pair, 2));
+    const std::size_t i = ranks.first, j = ranks.second, x = order[i], y = order[j];
     const std::int8_t s = sides.at(x, y);
+    // A pair clear of kAngle is not parallel, so no antiparallel pair.
+    if (s == 0 || !beyond_angle(prims[x].force, prims[y].force)) {
+      const std::uint32_t pair[2] = {index32(std::min(x, y)), index32(std::max(x, y))};
+      keep(set(pair, 2));
+    }
     if (s == 0) continue;
-    sides.for_each_closing(x, y, s, [&](std::size_t c) {
-      if (rank[c] <= j) return;
-      const Vec2 &fx = prims[x].force, &fy = prims[y].force, &fc = prims[c].force;
-      const double wx = s * fcregions::cross(fy, fc), wy = s * fcregions::cross(fc, fx);
-      const double wc = s * fcregions::cross(fx, fy), sum = wx + wy + wc;
-      const double plain_t = (wx * w[x].z() + wy * w[y].z() + wc * w[c].z()) / sum;
-      if (sum > kPlainSum && plain_t < floor - kPlainMargin * size) return;
-      std::uint32_t m[3] = {index32(x), index32(y), index32(c)};
-      std::sort(m, m + 3);
-      keep(set(m, 3));
-    });
+    // The thirds: of rank above j, and not deeper than a set reaching the
+    // floor allows (ranks below `end`, docs/theory.md section 12.1).
+    const std::size_t end = third_ranks_end(depth, i, j, shallow_pairs->reach,
+                                            std::abs(fcregions::cross(prims[x].force, prims[y].force)));
+    if (end <= j + 1) continue;
+    const std::uint64_t* upto = &below[end * sides.words];
+    const std::uint64_t* past_j = &below[(j + 1) * sides.words];
+    for (std::size_t word = 0; word < sides.words; ++word)
+      for (std::uint64_t bits = sides.closing_word(x, y, s, word) & upto[word] & ~past_j[word]; bits != 0;
+           bits &= bits - 1) {
+        const std::size_t c = word * 64 + static_cast<std::size_t>(__builtin_ctzll(bits));
+        const Vec2 &fx = prims[x].force, &fy = prims[y].force, &fc = prims[c].force;
+        const double wx = s * fcregions::cross(fy, fc), wy = s * fcregions::cross(fc, fx);
+        const double wc = s * fcregions::cross(fx, fy), sum = wx + wy + wc;
+        const double plain_t = (wx * w[x].z() + wy * w[y].z() + wc * w[c].z()) / sum;
+        if (sum > kPlainSum && plain_t < floor - kPlainMargin * size) continue;
+        std::uint32_t m[3] = {index32(x), index32(y), index32(c)};
+        std::sort(m, m + 3);
+        keep(set(m, 3));
+      }
   }
   return true;
 }

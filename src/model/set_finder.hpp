@@ -52,7 +52,8 @@ class SetFinder {
   explicit SetFinder(const GraspModel& model);
 
   // The number of sets dependent_rows makes (the same test, counted from
-  // the side table's bit rows: O(P^2)).
+  // the side table's bit rows without visiting the triples: O(P^2 / 64)
+  // and the pairs of parallel forces, docs/theory.md section 12.1).
   std::size_t count() const;
   const SideTable& sides() const { return sides_; }
 
@@ -75,14 +76,13 @@ class SetFinder {
   // reaching gives nothing.
   bool each_reaching(const std::vector<double>& t, double sign, double floor, std::size_t limit,
                      const std::function<void(const SetRow&)>& found) const;
-  // Whether reaching(t, sign, floor, limit) would find them (the count of
-  // candidates, no set made).
-  bool selective(const std::vector<double>& t, double sign, double floor, std::size_t limit) const;
 
  private:
   struct Shallow {
     std::vector<Eigen::Vector3d> w;             // the lifted primitives
     std::vector<std::size_t> order, rank;       // by depth, and each one's place in it
+    std::vector<double> depth;                  // depth[r]: that of order[r]
+    double reach = 0;                           // the most a set's two first members' depths may sum to
     std::vector<std::pair<std::size_t, std::size_t>> pairs;  // ranks i < j of a set's possible first two
     double size = 0;                            // of the torques
   };

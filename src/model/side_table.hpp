@@ -1,6 +1,6 @@
 #pragma once
-// Which side of each other force every force lies on, as a table and as
-// bit rows: the screen that both the enumeration of every dependent set
+// Which side of each other force every force lies on, as bit rows (for
+// each force, the forces at +1 and those at -1): the screen that both the enumeration of every dependent set
 // (dependent_sets.cpp) and the search for the sets reaching a value
 // (set_finder.cpp) pass a triple through before its weights are computed,
 // and from which the number of sets is counted without making them.
@@ -19,6 +19,7 @@
 // reversed, for the reversed cycle: it does not depend on which member is
 // named first.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -53,7 +54,12 @@ inline std::size_t bit_count(std::uint64_t x) {
 // after every store of the rows it was writing: 3 % of the enumeration at
 // N = 64).
 struct SideView {
-  std::int8_t at(std::size_t x, std::size_t y) const { return side[x * n + y]; }
+  // side(x, y): its bits in the two rows of x.
+  std::int8_t at(std::size_t x, std::size_t y) const {
+    const std::size_t word = x * words + y / 64, bit = y % 64;
+    return static_cast<std::int8_t>(static_cast<int>((to[word] >> bit) & 1) -
+                                    static_cast<int>((to[n * words + word] >> bit) & 1));
+  }
 
   // Calls visit(c) for every c > b with side(b, c) == side(c, a) == s, in
   // increasing order: the triples {a, b, c} that pass the screen (when
@@ -82,27 +88,28 @@ struct SideView {
 
   // Word w of the bit row of the c with side(b, c) == side(c, a) == s.
   std::uint64_t closing_word(std::size_t a, std::size_t b, std::int8_t s, std::size_t w) const {
-    return row(to, s, b)[w] & row(from, s, a)[w];
+    return out_of(b, s)[w] & into(a, s)[w];
   }
 
+  // The bit row of the y with side(x, y) == s (s = +1 or -1).
+  const std::uint64_t* out_of(std::size_t x, std::int8_t s) const { return to + ((s > 0 ? 0 : 1) * n + x) * words; }
+  // The bit row of the y with side(y, x) == s: side(y, x) = -side(x, y), so
+  // the row of the y with side(x, y) == -s.
+  const std::uint64_t* into(std::size_t x, std::int8_t s) const { return out_of(x, static_cast<std::int8_t>(-s)); }
+
   std::size_t n, words;
-  const std::int8_t* side;  // side(x, y) at [x * n + y]
   // Bit rows of the sides: to[(0 * n + x) * words ...] holds the y with
-  // side(x, y) = +1, (1 * n + x) those with -1; from[(. * n + y) ...] the x
-  // with side(x, y) = +1 or -1.
-  const std::uint64_t *to, *from;
+  // side(x, y) = +1, (1 * n + x) those with -1.
+  const std::uint64_t* to;
   std::size_t marginal;  // ordered pairs with a side whose |plain| is within kSideSlack of kAngle
 
  private:
-  const std::uint64_t* row(const std::uint64_t* bits, std::int8_t s, std::size_t x) const {
-    return bits + ((s > 0 ? 0 : 1) * n + x) * words;
-  }
 
   std::size_t count_closing(std::size_t a, std::size_t b, std::int8_t s, std::size_t first_word,
                             std::uint64_t first_mask) const {
     std::size_t count = 0;
-    const std::uint64_t* out_of_b = row(to, s, b);
-    const std::uint64_t* into_a = row(from, s, a);
+    const std::uint64_t* out_of_b = out_of(b, s);
+    const std::uint64_t* into_a = into(a, s);
     for (std::size_t w = first_word; w < words; ++w) {
       std::uint64_t bits = out_of_b[w] & into_a[w];
       if (w == first_word) bits &= first_mask;
@@ -114,8 +121,8 @@ struct SideView {
   template <class Visit>
   void for_each_closing(std::size_t a, std::size_t b, std::int8_t s, std::size_t first_word, std::uint64_t first_mask,
                         Visit& visit) const {
-    const std::uint64_t* out_of_b = row(to, s, b);
-    const std::uint64_t* into_a = row(from, s, a);
+    const std::uint64_t* out_of_b = out_of(b, s);
+    const std::uint64_t* into_a = into(a, s);
     for (std::size_t w = first_word; w < words; ++w) {
       std::uint64_t bits = out_of_b[w] & into_a[w];
       if (w == first_word) bits &= first_mask;
@@ -126,37 +133,56 @@ struct SideView {
 
 class SideTable {
  public:
+  // Each pair's plain cross product once, f_x x f_y for x < y (side(y, x)
+  // is its sign reversed: the cross product of (y, x) is its exact
+  // negation, the same two products). Row x's bits past x are gathered in
+  // registers, those of each later row y at x set there. (The two entries
+  // of an int8 table as well and a second set of bit rows by column, every
+  // bit read and written back, had cost 2.7 ns a pair, 22 us at 128 forces.)
   explicit SideTable(const std::vector<Primitive>& prims)
-      : n_(prims.size()),
-        words_((n_ + 63) / 64),
-        side_(n_ * n_, 0),
-        to_(2 * n_ * words_, 0),
-        from_(2 * n_ * words_, 0) {
-    for (std::size_t x = 0; x < n_; ++x)
-      for (std::size_t y = x + 1; y < n_; ++y) {
-        const double plain = fcregions::cross(prims[x].force, prims[y].force);  // -cross(f_y, f_x), exactly
-        if (!(std::abs(plain) > tol::kAngle - kSideSlack)) continue;
-        // Within kSideSlack of kAngle the sine may fall on either side of
-        // it: the triples holding such a pair are decided by their sines.
-        if (!beyond_angle(plain)) marginal_ += 2;
-        set(x, y, plain > 0 ? 1 : -1);
-        set(y, x, plain > 0 ? -1 : 1);
+      : n_(prims.size()), words_((n_ + 63) / 64), to_(2 * n_ * words_, 0) {
+    // Locals throughout: a member counted through `this` was stored back
+    // at every pair (the bit rows' stores may alias it).
+    std::size_t marginal = 0;
+    const std::size_t n = n_, words = words_;
+    std::uint64_t* const to = to_.data();
+    std::vector<Vec2> forces;
+    forces.reserve(n);
+    for (const Primitive& p : prims) forces.push_back(p.force);
+    for (std::size_t x = 0; x < n; ++x) {
+      const Vec2 f = forces[x];
+      const std::size_t x_word = x / 64;
+      const std::uint64_t x_bit = std::uint64_t{1} << (x % 64);
+      for (std::size_t w = x_word; w < words; ++w) {
+        std::uint64_t plus = 0, minus = 0;
+        for (std::size_t y = std::max(x + 1, w * 64); y < std::min(n, w * 64 + 64); ++y) {
+          // Not parallel beyond kAngle - kSideSlack; within kSideSlack of
+          // kAngle (marginal) the sine may fall on either side of it: the
+          // triples holding such a pair are decided by their sines.
+          const double plain = fcregions::cross(f, forces[y]);
+          if (!(std::abs(plain) > tol::kAngle - kSideSlack)) continue;
+          marginal += beyond_angle(plain) ? 0 : 2;
+          const std::uint64_t bit = std::uint64_t{1} << (y % 64);
+          if (plain > 0) {
+            plus |= bit;
+            to[(n + y) * words + x_word] |= x_bit;  // side(y, x) = -1
+          } else {
+            minus |= bit;
+            to[y * words + x_word] |= x_bit;
+          }
+        }
+        to[x * words + w] |= plus;
+        to[(n + x) * words + w] |= minus;
       }
+    }
+    marginal_ = marginal;
   }
 
-  SideView view() const { return {n_, words_, side_.data(), to_.data(), from_.data(), marginal_}; }
+  SideView view() const { return {n_, words_, to_.data(), marginal_}; }
 
  private:
-  void set(std::size_t x, std::size_t y, std::int8_t s) {
-    side_[x * n_ + y] = s;
-    const std::size_t sign = s > 0 ? 0 : 1;
-    to_[(sign * n_ + x) * words_ + y / 64] |= std::uint64_t{1} << (y % 64);
-    from_[(sign * n_ + y) * words_ + x / 64] |= std::uint64_t{1} << (x % 64);
-  }
-
   std::size_t n_, words_;
-  std::vector<std::int8_t> side_;
-  std::vector<std::uint64_t> to_, from_;
+  std::vector<std::uint64_t> to_;
   std::size_t marginal_ = 0;
 };
 
