@@ -245,3 +245,46 @@ TEST_CASE("the bands give the full order's sequence from floors near and far bel
   }
   CHECK(compared >= 40);
 }
+
+// BoundOrder's sequence is that of every candidate sorted by the total
+// order (bound, then set index): the best picked through a buffer cut back
+// at twice kPopsBeforeSort, popped from a heap, then the rest sorted by
+// radix. On instances with thousands of sets tied within rounding
+// (alternate-mu0) and with few ties, from the floor 0 and from one that
+// leaves fewer sets than the buffer holds.
+TEST_CASE("the bound order is every candidate sorted", "[global]") {
+  namespace fs = std::filesystem;
+  for (const char* name : {"alternate-mu0-N32", "alternate-mu0-N64", "nearregular-mu0.01-N16", "star-mu0.02-N32"}) {
+    INFO(name);
+    const Problem p = load_problem((fs::path(source_dir()) / "problems" / "bench" / (std::string(name) + ".json")).string());
+    const GraspModel model = build_grasp_model(p);
+    const ClosureModel every(model);
+    std::vector<Interval> allowed;
+    for (std::size_t i = 0; i < p.fingers.size(); ++i) allowed.push_back(*p.allowed(i));
+    std::vector<std::size_t> edges;
+    for (const Finger& f : p.fingers) edges.push_back(f.edge);
+    const std::size_t count = every.rows().members.size();
+    const PairLp lp(every, every.rows(), allowed, same_edge_orders(edges).front(), p.min_gap);
+    for (bool ccw : {true, false}) {
+      std::vector<Candidate> all;
+      for (std::size_t k = 0; k < count; ++k) all.push_back({k, ccw ? lp.ccw_bound(k) : lp.cw_bound(k)});
+      std::sort(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) {
+        return a.bound > b.bound || (a.bound == b.bound && a.set < b.set);
+      });
+      for (double floor : {0.0, all[std::min<std::size_t>(all.size() - 1, 300)].bound}) {
+        CAPTURE(ccw, floor);
+        auto orders = BoundOrder::of(lp, count, floor);
+        BoundOrder& order = ccw ? orders.first : orders.second;
+        std::size_t k = 0;
+        for (; k < all.size() && all[k].bound > floor; ++k) {
+          const std::optional<Candidate> got = order.at(k);
+          REQUIRE(got);
+          REQUIRE(got->set == all[k].set);
+          REQUIRE(same_bits(got->bound, all[k].bound));
+        }
+        CHECK_FALSE(order.at(k));
+        if (floor == 0.0) CHECK(k > 2 * 256);  // past the buffer (twice kPopsBeforeSort)
+      }
+    }
+  }
+}

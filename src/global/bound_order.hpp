@@ -36,10 +36,10 @@ struct Candidate {
 // few sets: sorting all D of them (O(D log D), 87 360 at N = 64) was most
 // of global_optimum's time, and a heap of all D (make_heap, then a pop a
 // read) still a fifth of a solve at N = 64. So the kPopsBeforeSort best of
-// both orders are picked in one read of every set's row (`of`: a heap of
-// the best so far whose root, the worst kept, each better candidate
-// replaces; about one comparison a candidate) and served from a heap of
-// their own. The others are not kept: only a loop that reads on past the
+// both orders are picked in one read of every set's row (`of`: a buffer of
+// those that beat the worst of the best so far, cut back to the best when
+// full; about one comparison a candidate) and served from a heap of their
+// own. The others are not kept: only a loop that reads on past the
 // best (with order constraints no dominated set stops the w loop: it can
 // read thousands) has them made, by a second read of the rows, and sorted
 // (writing every candidate of both orders, 2.8 MB at N = 64, was a tenth
@@ -48,8 +48,9 @@ struct Candidate {
 // about 2 ms where it took 3.5 ms): by set, then stably by bound, which is
 // the order of `worse` exactly. `worse` is a strict total order, so every
 // correct selection and sort of it gives one sequence: the pops',
-// std::sort's and this one; and the rest, the candidates worse than the
-// worst kept, are exactly those not kept.
+// std::sort's and this one (and the buffer keeps what a heap of the best
+// kept); and the rest, the candidates worse than the worst kept, are exactly
+// those not kept.
 class BoundOrder {
   // The best served from a heap before the rest is made and sorted in one
   // go: with chains (no dominated sets, section 8 step 3) the w loop can
@@ -92,7 +93,7 @@ class BoundOrder {
  private:
   BoundOrder(const PairLp& lp, std::size_t count, bool ccw, double floor)
       : lp_(&lp), count_(count), ccw_(ccw), floor_(floor) {
-    best_.reserve(kPopsBeforeSort);
+    best_.reserve(2 * kPopsBeforeSort);
   }
 
   // A strict total order: a lower bound, or an equal one and a later set.
@@ -109,27 +110,36 @@ class BoundOrder {
   static constexpr Worse worse{};
   static constexpr Better better{};
 
-  // One set, in index order: kept while fewer than kPopsBeforeSort are,
-  // then in place of the worst kept when better (best_ is then a heap of
-  // `better`, its root the worst kept).
+  // One set, in index order: kept when it beats the kPopsBeforeSort-th
+  // best of those offered before (cut_, once more than that many have
+  // been), into a buffer that is cut back to the kPopsBeforeSort best
+  // whenever it holds twice as many. `worse` is a strict total order, so
+  // the best kept at the end are the ones a heap of them (as before) kept:
+  // a candidate costs one comparison, and a buffer's cut O(kPopsBeforeSort)
+  // every kPopsBeforeSort candidates kept. (A heap whose root, the worst
+  // kept, each better candidate replaced cost two sift-downs a
+  // replacement: where thousands of sets tie within rounding, a quarter
+  // of the orders' read, 60 of 400 us on alternate-mu0 at N = 64.)
   void offer(const Candidate& c) {
     if (!(c.bound > floor_)) return;
-    if (best_.size() < kPopsBeforeSort) {
-      best_.push_back(c);
-      if (best_.size() == kPopsBeforeSort) std::make_heap(best_.begin(), best_.end(), better);
-      return;
-    }
+    if (has_rest_ && !worse(cut_, c)) return;
+    best_.push_back(c);
+    if (best_.size() == 2 * kPopsBeforeSort) cut();
+  }
+
+  // best_ back to its kPopsBeforeSort best; cut_ the worst of them.
+  void cut() {
+    const auto last = best_.begin() + static_cast<std::ptrdiff_t>(kPopsBeforeSort) - 1;
+    std::nth_element(best_.begin(), last, best_.end(), better);
+    cut_ = *last;
+    best_.resize(kPopsBeforeSort);
     has_rest_ = true;
-    if (worse(best_.front(), c)) {
-      std::pop_heap(best_.begin(), best_.end(), better);
-      best_.back() = c;
-      std::push_heap(best_.begin(), best_.end(), better);
-    }
   }
 
   // After the last offer: best_ becomes a heap of `worse`, for popping.
   void serve() {
-    if (has_rest_) worst_kept_ = best_.front();
+    if (best_.size() > kPopsBeforeSort) cut();
+    if (has_rest_) worst_kept_ = cut_;
     std::make_heap(best_.begin(), best_.end(), worse);
   }
 
@@ -171,10 +181,11 @@ class BoundOrder {
   std::size_t count_;
   bool ccw_;
   double floor_;                   // every candidate's bound beats it
-  std::vector<Candidate> best_;    // a heap of the kPopsBeforeSort best not yet popped
+  std::vector<Candidate> best_;    // while offered, the buffer; then a heap of the kPopsBeforeSort best not yet popped
   std::vector<Candidate> popped_;  // the best popped, best first
   bool has_rest_ = false;          // more than kPopsBeforeSort beat the floor
-  Candidate worst_kept_{0, 0.0};   // then the worst of the best
+  Candidate cut_{0, 0.0};          // then, while offered, the worst of the best kept at the last cut
+  Candidate worst_kept_{0, 0.0};   // and after, the worst of the best
   LargeArray<Candidate> rest_;     // the others, once made: best first
   bool rest_sorted_ = false;
 };
