@@ -92,16 +92,16 @@ class BoundOrder {
 
  private:
   BoundOrder(const PairLp& lp, std::size_t count, bool ccw, double floor)
-      : lp_(&lp), count_(count), ccw_(ccw), floor_(floor) {
-    best_.reserve(2 * kPopsBeforeSort);
-  }
+      : lp_(&lp), count_(count), ccw_(ccw), floor_(floor), best_(2 * kPopsBeforeSort), cut_{0, floor} {}
 
   // A strict total order: a lower bound, or an equal one and a later set.
   // Function objects, which the heap algorithms inline (a function passed
   // by name is called through its pointer).
+  // Without a branch (`|` and `&` of the comparisons): where sets tie
+  // within rounding, which of two bounds is larger is a coin's toss.
   struct Worse {
     bool operator()(const Candidate& a, const Candidate& b) const {
-      return a.bound < b.bound || (a.bound == b.bound && a.set > b.set);
+      return (a.bound < b.bound) | ((a.bound == b.bound) & (a.set > b.set));
     }
   };
   struct Better {
@@ -112,33 +112,35 @@ class BoundOrder {
 
   // One set, in index order: kept when it beats the kPopsBeforeSort-th
   // best of those offered before (cut_, once more than that many have
-  // been), into a buffer that is cut back to the kPopsBeforeSort best
-  // whenever it holds twice as many. `worse` is a strict total order, so
-  // the best kept at the end are the ones a heap of them (as before) kept:
-  // a candidate costs one comparison, and a buffer's cut O(kPopsBeforeSort)
-  // every kPopsBeforeSort candidates kept. (A heap whose root, the worst
-  // kept, each better candidate replaced cost two sift-downs a
-  // replacement: where thousands of sets tie within rounding, a quarter
-  // of the orders' read, 60 of 400 us on alternate-mu0 at N = 64.)
+  // been; before, {0, floor}, which a candidate beats exactly when its
+  // bound beats the floor), into a buffer that is cut back to the
+  // kPopsBeforeSort best whenever it holds twice as many. `worse` is a
+  // strict total order, so the best kept at the end are the ones a heap of
+  // them (as before) kept: a candidate costs one comparison and a store,
+  // kept or not, and a buffer's cut O(kPopsBeforeSort) every
+  // kPopsBeforeSort candidates kept. (A heap whose root, the worst kept,
+  // each better candidate replaced cost two sift-downs a replacement: where
+  // thousands of sets tie within rounding, a quarter of the orders' read,
+  // 60 of 400 us on alternate-mu0 at N = 64.)
   void offer(const Candidate& c) {
-    if (!(c.bound > floor_)) return;
-    if (has_rest_ && !worse(cut_, c)) return;
-    best_.push_back(c);
-    if (best_.size() == 2 * kPopsBeforeSort) cut();
+    best_[kept_] = c;
+    kept_ += worse(cut_, c);
+    if (kept_ == 2 * kPopsBeforeSort) cut();
   }
 
-  // best_ back to its kPopsBeforeSort best; cut_ the worst of them.
+  // The buffer back to its kPopsBeforeSort best; cut_ the worst of them.
   void cut() {
     const auto last = best_.begin() + static_cast<std::ptrdiff_t>(kPopsBeforeSort) - 1;
-    std::nth_element(best_.begin(), last, best_.end(), better);
+    std::nth_element(best_.begin(), last, best_.begin() + static_cast<std::ptrdiff_t>(kept_), better);
     cut_ = *last;
-    best_.resize(kPopsBeforeSort);
+    kept_ = kPopsBeforeSort;
     has_rest_ = true;
   }
 
   // After the last offer: best_ becomes a heap of `worse`, for popping.
   void serve() {
-    if (best_.size() > kPopsBeforeSort) cut();
+    if (kept_ > kPopsBeforeSort) cut();
+    best_.resize(kept_);
     if (has_rest_) worst_kept_ = cut_;
     std::make_heap(best_.begin(), best_.end(), worse);
   }
@@ -182,10 +184,11 @@ class BoundOrder {
   bool ccw_;
   double floor_;                   // every candidate's bound beats it
   std::vector<Candidate> best_;    // while offered, the buffer; then a heap of the kPopsBeforeSort best not yet popped
+  std::size_t kept_ = 0;           // while offered, the buffer's candidates
+  Candidate cut_;                  // what a candidate must beat to be kept (see offer)
   std::vector<Candidate> popped_;  // the best popped, best first
   bool has_rest_ = false;          // more than kPopsBeforeSort beat the floor
-  Candidate cut_{0, 0.0};          // then, while offered, the worst of the best kept at the last cut
-  Candidate worst_kept_{0, 0.0};   // and after, the worst of the best
+  Candidate worst_kept_{0, 0.0};   // then the worst of the best
   LargeArray<Candidate> rest_;     // the others, once made: best first
   bool rest_sorted_ = false;
 };
