@@ -181,3 +181,31 @@ TEST_CASE("the LP certificate of global's regions on the bench instances is deci
   CHECK(instances >= 20);
   CHECK(pairs >= 10);  // antiparallel pairs decide many of these corners
 }
+
+// A reviewer's case: a friction-one square turned by 0.387 rad, started
+// from rows that decide nothing ({0, 8} and {0, 9, 10}). From that nearly
+// singular basis GLPK's point on the rows {0, 9, 10} fell short of its own
+// objective, and the LP on the set's rows called the critical box FC with
+// a margin of 0.086. GLPK's optimum and m at its point must agree
+// (kStartSlack), else the full LP decides from the usual start.
+TEST_CASE("the LP on a start's rows is not taken where GLPK's point is not its optimum", "[certificate]") {
+  const double c = 0.9260972821783515, s = 0.37728480481179044;
+  std::vector<Finger> fingers;
+  for (std::size_t e : {0, 2, 0, 0, 1, 1}) fingers.push_back(Finger{e, {}, {}, {}, {}});
+  const Problem p{"turned-square", Polygon({{c, s}, {-s, c}, {-c, -s}, {s, -c}}),
+                  Vec2(-1.1102230246251565e-16, -5.551115123125783e-17), 0.9999999999999999, fingers,
+                  0.12422393591618201, std::nullopt};
+  const GraspModel model = build_grasp_model(p);
+  const std::vector<Interval> box = {{1.4140420078610041, 1.4142135623730949}, {1.413367875655122, 1.4142135623730949},
+                                     {1.4141219599574788, 1.4142135623730949}, {1.3748292934071646, 1.4142135623730949},
+                                     {0.50892743969350607, 0.50946814280519781},
+                                     {0.32183454359154501, 0.32267860646406066}};
+  DecidingSets rows;
+  rows.ccw.index = {0, 8, 0};
+  rows.ccw.count = 2;
+  rows.cw.index = {0, 9, 10};
+  rows.cw.count = 3;
+  const ClosureVerdict usual = certify_box(model, box);
+  REQUIRE(usual.closure == Closure::critical);
+  same_verdict(usual, certify_box(model, box, rows), model.length_scale);
+}

@@ -21,7 +21,8 @@ constexpr double kPi = 3.14159265358979323846;
 struct TorqueLpResult {
   glpk::Run run;               // proves an optimum, or nothing
   bool started = false;        // from the basis of the start's triple
-  double m = 0.0;              // optimum, relative to the length scale: the least of `values`
+  double objective = 0.0;      // GLPK's optimum of the LP solved (m, relative to the length scale)
+  double m = 0.0;              // m recomputed at the solver's point: the least of `values`
   double y_norm = 0.0;         // |y| at the optimum, in the problem's frame
   std::vector<double> t;       // optimal contact positions (problem units)
   std::vector<double> values;  // each primitive's row, -(f . y + sign tau(t) / L), at the optimum
@@ -202,6 +203,7 @@ TorqueLpResult torque_lp(glp_prob* lp, const GraspModel& model, const ForceFrame
   out.started = start_at_set(lp, start, primitives);
   out.run = glpk::simplex(lp);
   if (out.run.outcome == glpk::Outcome::optimal) {
+    out.objective = glp_get_obj_val(lp);
     const Vec2 y = frame.direction(glp_get_col_prim(lp, 1), glp_get_col_prim(lp, 2));
     out.y_norm = y.norm();
     out.t.resize(n);
@@ -220,17 +222,29 @@ TorqueLpResult torque_lp(glp_prob* lp, const GraspModel& model, const ForceFrame
   return out;
 }
 
+// How far GLPK's optimum may lie above m recomputed at its point, over
+// the LP's own rows, for the two to be one optimum: GLPK keeps its rows
+// within kSolver of their bounds on data of order one, so a few times
+// that. More means a point GLPK's run did not really solve (a nearly
+// singular start basis: a reviewer's started LPs on rows that decided
+// nothing gave 0.086 for -6e-17): then the LP is solved on every row from
+// the usual start.
+constexpr double kStartSlack = 10 * tol::kSolver;
+
 // The certifying LP on a set's rows first (docs/theory.md section 4,
 // "On the deciding set's rows"): its optimum is at least the full LP's (a
-// relaxation: fewer rows, the same y bounds), and where every other
-// primitive's row holds at the solver's (y, t) (t at the LP's corner for
-// fingers without a row) that point is feasible for the full LP, so the
-// two optima are one and the result is the full LP's. Else the rows below
-// the optimum's m are added, the lowest kRowsARound at a time, and the
-// smaller LP solved again, up to kMaxSetRows rows; nothing when that ends
-// without a proven optimum, and the caller solves the full LP. At 128
-// primitive wrenches the full LP's rows made each run cost about 28 us
-// with no pivot at all (GLPK's setup and factorisation of the basis).
+// relaxation: fewer rows, the same y bounds), GLPK's objective an upper
+// bound on the full LP's optimum; where every other primitive's row holds
+// at the solver's (y, t) (t where GLPK left the columns of fingers without
+// a row: at a bound) that point is feasible for the full LP, and m there
+// (the least of every row, recomputed) a lower bound. Within kStartSlack of
+// each other they pin the full LP's optimum, and the result is taken as its.
+// Else the rows below the optimum's m are added, the lowest kRowsARound at
+// a time, and the smaller LP solved again (a fresh problem: rarely more than
+// once), up to kMaxSetRows rows; nothing when that ends without a proven
+// optimum, or GLPK's objective and m disagree, and the caller solves the
+// full LP. At 128 primitive wrenches the full LP's rows made each run cost
+// about 28 us with no pivot at all (GLPK's setup and factorisation).
 constexpr std::size_t kRowsARound = 2;
 constexpr std::size_t kMaxSetRows = 16;
 
@@ -248,10 +262,12 @@ std::optional<TorqueLpResult> torque_lp_of_set(const GraspModel& model, const Fo
     if (r.run.outcome != glpk::Outcome::optimal) return std::nullopt;
     double in_lp = std::numeric_limits<double>::infinity();
     for (std::uint32_t m : rows) in_lp = std::min(in_lp, r.values[m]);
+    if (!(r.objective - in_lp <= kStartSlack)) return std::nullopt;
     std::vector<std::pair<double, std::uint32_t>> below;
     for (std::uint32_t j = 0; j < r.values.size(); ++j)
-      if (r.values[j] < in_lp && std::find(rows.begin(), rows.end(), j) == rows.end()) below.emplace_back(r.values[j], j);
-    if (below.empty()) return r;  // r.m, the least of every row, is the LP's optimum
+      if (r.values[j] < in_lp && std::find(rows.begin(), rows.end(), j) == rows.end())
+        below.emplace_back(r.values[j], j);
+    if (below.empty()) return r;  // r.m = in_lp, within kStartSlack of GLPK's bound on the full LP
     if (rows.size() >= kMaxSetRows) return std::nullopt;
     std::sort(below.begin(), below.end());
     for (std::size_t k = 0; k < below.size() && k < kRowsARound && rows.size() < kMaxSetRows; ++k)
@@ -367,7 +383,10 @@ ClosureVerdict certify_box(const GraspModel& model, const std::vector<Interval>&
     const SetMembers& from = sign > 0 ? start.ccw : start.cw;
     std::optional<TorqueLpResult> of_set = torque_lp_of_set(model, *frame, depth, box, sign, from);
     TorqueLpResult r = of_set ? std::move(*of_set) : full_lp(sign, from);
-    if (r.run.outcome != glpk::Outcome::optimal && r.started)  // the usual start has not been tried
+    // A started run that proved nothing, or whose point is not its optimum's
+    // (kStartSlack): the usual start has not been tried.
+    if (r.started && !of_set &&
+        (r.run.outcome != glpk::Outcome::optimal || !(r.objective - r.m <= kStartSlack)))
       r = full_lp(sign, SetMembers{});
     if (runs) runs->lp[sign > 0 ? 0 : 1] = {r.started, r.run.pivots, r.rows};
     // The LP is feasible from its first basis and every variable is

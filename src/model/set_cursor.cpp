@@ -39,7 +39,8 @@ bool SetCursor::pair_set(SetRow& out) {
   return true;
 }
 
-bool SetCursor::triple_set(std::size_t c, SetRow& out) {
+// The pair numbers (three accurate_cross each) in FMA copies (base/fma_clones.hpp).
+FCREGIONS_FMA_CLONES bool SetCursor::triple_set(std::size_t c, SetRow& out) {
   const std::vector<Primitive>& prims = model_->primitives;
   const PairNumber bc = pair_number(prims[b_], prims[c]);
   const PairNumber* const p[3] = {&bc, &into_a(c), &ab_};
@@ -52,7 +53,7 @@ bool SetCursor::triple_set(std::size_t c, SetRow& out) {
   return true;
 }
 
-void SetCursor::start_triples() {
+FCREGIONS_FMA_CLONES void SetCursor::start_triples() {
   ab_ = pair_number(model_->primitives[a_], model_->primitives[b_]);
   side_ = sides_.at(a_, b_);
   w_ = (b_ + 1) / 64;
@@ -63,7 +64,7 @@ void SetCursor::start_triples() {
 
 // for_each_set's loops (dependent_sets.cpp), one set at a time: for each
 // pair a < b its own set, then its triples {a, b, c}, c > b increasing.
-FCREGIONS_FMA_CLONES std::optional<SetRow> SetCursor::next() {
+std::optional<SetRow> SetCursor::next() {
   SetRow out;
   while (a_ < n_) {
     if (b_ >= n_) {

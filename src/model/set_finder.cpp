@@ -165,7 +165,8 @@ std::size_t SetFinder::count() const {
   return count;
 }
 
-FCREGIONS_FMA_CLONES std::optional<SetRow> set_row_of(const GraspModel& model, const std::uint32_t* members, std::size_t count) {
+FCREGIONS_FMA_CLONES std::optional<SetRow> set_row_of(const GraspModel& model, const std::uint32_t* members,
+                                                      std::size_t count) {
   const std::vector<Primitive>& prims = model.primitives;
   const std::size_t m[3] = {members[0], members[1], count == 3 ? members[2] : 0};
   double weights[3], cone_w[3];
@@ -248,11 +249,9 @@ std::optional<SetFinder::Shallow> SetFinder::shallow(const std::vector<double>& 
   // The primitives by depth (ties by index): a set is made from its two
   // first members in this order, and so once.
   out.order.resize(n);
-  out.rank.resize(n);
   std::iota(out.order.begin(), out.order.end(), std::size_t{0});
   std::sort(out.order.begin(), out.order.end(),
             [&](std::size_t x, std::size_t y) { return depth[x] < depth[y] || (depth[x] == depth[y] && x < y); });
-  for (std::size_t r = 0; r < n; ++r) out.rank[out.order[r]] = r;
   out.depth.resize(n);
   for (std::size_t r = 0; r < n; ++r) out.depth[r] = depth[out.order[r]];
   out.reach = reach;

@@ -80,7 +80,7 @@ class SetFinder {
  private:
   struct Shallow {
     std::vector<Eigen::Vector3d> w;             // the lifted primitives
-    std::vector<std::size_t> order, rank;       // by depth, and each one's place in it
+    std::vector<std::size_t> order;             // the primitives by depth (ties by index)
     std::vector<double> depth;                  // depth[r]: that of order[r]
     double reach = 0;                           // the most a set's two first members' depths may sum to
     std::vector<std::pair<std::size_t, std::size_t>> pairs;  // ranks i < j of a set's possible first two

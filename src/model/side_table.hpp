@@ -77,11 +77,7 @@ struct SideView {
     for_each_closing(a, b, s, 0, ~std::uint64_t{0}, visit);
   }
 
-  // The number of c > b that for_each_third visits, and of every c that
-  // for_each_closing visits.
-  std::size_t count_thirds(std::size_t a, std::size_t b, std::int8_t s) const {
-    return count_closing(a, b, s, (b + 1) / 64, ~std::uint64_t{0} << ((b + 1) % 64));
-  }
+  // The number of c that for_each_closing visits.
   std::size_t count_closing(std::size_t a, std::size_t b, std::int8_t s) const {
     return count_closing(a, b, s, 0, ~std::uint64_t{0});
   }
@@ -104,7 +100,6 @@ struct SideView {
   std::size_t marginal;  // ordered pairs with a side whose |plain| is within kSideSlack of kAngle
 
  private:
-
   std::size_t count_closing(std::size_t a, std::size_t b, std::int8_t s, std::size_t first_word,
                             std::uint64_t first_mask) const {
     std::size_t count = 0;
