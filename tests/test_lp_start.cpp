@@ -94,7 +94,7 @@ void check_starts(Rng& rng, const Problem& p, Seen& seen) {
     for (int k = 0; k < 2; ++k) {
       CHECK(!usual_runs.lp[k].started);
       CHECK(usual_runs.lp[k].rows == model.primitives.size());
-      ++seen.lps;
+      if (model.primitives.size() >= kSetRowsFrom) ++seen.lps;
       if (runs.lp[k].rows < model.primitives.size()) {
         ++seen.on_set_rows;
         seen.set_rows += runs.lp[k].rows;
@@ -174,7 +174,8 @@ TEST_CASE("the LP certificate of global's regions on the bench instances is deci
     const ClosureVerdict usual = certify_box(model, box);
     same_verdict(usual, certify_box(model, box, deciding, &runs), model.length_scale);
     CHECK(usual.closure != Closure::not_fc);
-    for (int k = 0; k < 2; ++k) CHECK(runs.lp[k].rows < model.primitives.size());
+    for (int k = 0; k < 2; ++k)
+      CHECK((runs.lp[k].rows < model.primitives.size()) == (model.primitives.size() >= kSetRowsFrom));
     pairs += (deciding.ccw.count == 2) + (deciding.cw.count == 2);
     ++instances;
   }

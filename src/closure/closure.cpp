@@ -250,7 +250,7 @@ constexpr std::size_t kMaxSetRows = 16;
 
 std::optional<TorqueLpResult> torque_lp_of_set(const GraspModel& model, const ForceFrame& frame, double depth,
                                                const std::vector<Interval>& box, int sign, const SetMembers& set) {
-  if (set.count < 2) return std::nullopt;
+  if (set.count < 2 || model.primitives.size() < kSetRowsFrom) return std::nullopt;
   std::vector<std::uint32_t> rows(set.begin(), set.end());
   for (std::uint32_t m : rows)
     if (m >= model.primitives.size()) return std::nullopt;

@@ -31,10 +31,18 @@ struct CertificateRuns {
   Lp lp[2];
 };
 
+// From this many primitive wrenches on, each LP is solved on its set's rows
+// first; below, the full LP, one GLPK problem for both signs, costs less
+// than a problem made for the set's rows (whole solves, minima of 4 000:
+// alternate-mu0 at N = 4, 4 wrenches, 12.4 us on every row against 13.0 on
+// the set's; alternate-mu0.1 at N = 3, 6, 13.9 against 14.3; at 8 the
+// set's rows win, alternate-mu0 at N = 8 16.1 against 17.2).
+inline constexpr std::size_t kSetRowsFrom = 8;
+
 // certify_box (fcregions/closure.hpp), each LP solved on the rows of its
-// corner's set first (a relaxation; rows below its optimum added), started
-// from that set's basis when it is a triple, and on every row when the
-// set's rows do not give the full LP's optimum. A started run that does not
+// corner's set first (from kSetRowsFrom wrenches; a relaxation, rows below
+// its optimum added), started from that set's basis when it is a triple,
+// and on every row when the set's rows do not give the full LP's optimum. A started run that does not
 // end in a proven optimum (GLPK's own retry included, glpk_simplex.hpp) is
 // run again from the usual start: the verdict never rests on the sets, only
 // on GLPK's runs and every row's value at the point they give. `runs`, when
