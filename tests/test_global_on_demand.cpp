@@ -173,16 +173,26 @@ TEST_CASE("global finds the same optimum on demand on the bench instances from 2
 
 namespace {
 
+// Problem p's allowed intervals and its first order of the shared-edge fingers.
+std::vector<Interval> allowed_of(const Problem& p) {
+  std::vector<Interval> allowed;
+  for (std::size_t i = 0; i < p.fingers.size(); ++i) allowed.push_back(*p.allowed(i));
+  return allowed;
+}
+
+EdgeOrder first_order(const Problem& p) {
+  std::vector<std::size_t> edges;
+  for (const Finger& f : p.fingers) edges.push_back(f.edge);
+  return same_edge_orders(edges).front();
+}
+
 // One order's sequence (bound bits, set key) from every set read
 // (BoundOrder) and found on demand band by band (OnDemandOrder), from one
 // floor; false when the surface declines the first band (the search would
 // read every set then).
 bool same_sequence(const Problem& p, bool ccw, double floor) {
-  std::vector<Interval> allowed;
-  for (std::size_t i = 0; i < p.fingers.size(); ++i) allowed.push_back(*p.allowed(i));
-  std::vector<std::size_t> edges;
-  for (const Finger& f : p.fingers) edges.push_back(f.edge);
-  const EdgeOrder order = same_edge_orders(edges).front();
+  const std::vector<Interval> allowed = allowed_of(p);
+  const EdgeOrder order = first_order(p);
   const GraspModel model = build_grasp_model(p);
   const ClosureModel every(model), fresh(model);
   const DependentRows& rows = every.rows();
@@ -224,11 +234,7 @@ TEST_CASE("the bands give the full order's sequence from floors near and far bel
     INFO(p.name);
     const GraspModel model = build_grasp_model(p);
     const ClosureModel every(model);
-    std::vector<Interval> allowed;
-    for (std::size_t i = 0; i < p.fingers.size(); ++i) allowed.push_back(*p.allowed(i));
-    std::vector<std::size_t> edges;
-    for (const Finger& f : p.fingers) edges.push_back(f.edge);
-    const PairLp lp(every, every.rows(), allowed, same_edge_orders(edges).front(), p.min_gap);
+    const PairLp lp(every, every.rows(), allowed_of(p), first_order(p), p.min_gap);
     for (bool ccw : {true, false}) {
       auto orders = BoundOrder::of(lp, every.rows().members.size(), 0.0);
       const std::optional<Candidate> first = (ccw ? orders.first : orders.second).at(0);
@@ -259,12 +265,8 @@ TEST_CASE("the bound order is every candidate sorted", "[global]") {
     const Problem p = load_problem((fs::path(source_dir()) / "problems" / "bench" / (std::string(name) + ".json")).string());
     const GraspModel model = build_grasp_model(p);
     const ClosureModel every(model);
-    std::vector<Interval> allowed;
-    for (std::size_t i = 0; i < p.fingers.size(); ++i) allowed.push_back(*p.allowed(i));
-    std::vector<std::size_t> edges;
-    for (const Finger& f : p.fingers) edges.push_back(f.edge);
     const std::size_t count = every.rows().members.size();
-    const PairLp lp(every, every.rows(), allowed, same_edge_orders(edges).front(), p.min_gap);
+    const PairLp lp(every, every.rows(), allowed_of(p), first_order(p), p.min_gap);
     for (bool ccw : {true, false}) {
       std::vector<Candidate> all;
       for (std::size_t k = 0; k < count; ++k) all.push_back({k, ccw ? lp.ccw_bound(k) : lp.cw_bound(k)});
