@@ -222,14 +222,26 @@ TorqueLpResult torque_lp(glp_prob* lp, const GraspModel& model, const ForceFrame
   return out;
 }
 
-// How far GLPK's optimum may lie above m recomputed at its point, over
-// the LP's own rows, for the two to be one optimum: GLPK keeps its rows
+// How far GLPK's optimum may lie from m recomputed at its point, over the
+// LP's own rows, for the two to be one optimum: GLPK keeps its rows
 // within kSolver of their bounds on data of order one, so a few times
 // that. More means a point GLPK's run did not really solve (a nearly
 // singular start basis: a reviewer's started LPs on rows that decided
 // nothing gave 0.086 for -6e-17): then the LP is solved on every row from
 // the usual start.
 constexpr double kStartSlack = 10 * tol::kSolver;
+
+// Whether GLPK's optimum and m recomputed at its point over the LP's rows
+// (`m`) are one: within kStartSlack, and the recomputation's own rounding
+// (m is read from f . y in the problem's frame, known to about
+// kLpRoundingUlps eps |y|, as certify_box's band has it), either way: an
+// objective below m (a feasible point above GLPK's "optimum") is as wrong
+// as one above it.
+bool one_optimum(const TorqueLpResult& r, double m) {
+  const double slack =
+      kStartSlack + tol::kLpRoundingUlps * std::numeric_limits<double>::epsilon() * r.y_norm;
+  return std::abs(r.objective - m) <= slack;
+}
 
 // The certifying LP on a set's rows first (docs/theory.md section 4,
 // "On the deciding set's rows"): its optimum is at least the full LP's (a
@@ -262,12 +274,12 @@ std::optional<TorqueLpResult> torque_lp_of_set(const GraspModel& model, const Fo
     if (r.run.outcome != glpk::Outcome::optimal) return std::nullopt;
     double in_lp = std::numeric_limits<double>::infinity();
     for (std::uint32_t m : rows) in_lp = std::min(in_lp, r.values[m]);
-    if (!(r.objective - in_lp <= kStartSlack)) return std::nullopt;
+    if (!one_optimum(r, in_lp)) return std::nullopt;
     std::vector<std::pair<double, std::uint32_t>> below;
     for (std::uint32_t j = 0; j < r.values.size(); ++j)
       if (r.values[j] < in_lp && std::find(rows.begin(), rows.end(), j) == rows.end())
         below.emplace_back(r.values[j], j);
-    if (below.empty()) return r;  // r.m = in_lp, within kStartSlack of GLPK's bound on the full LP
+    if (below.empty()) return r;  // r.m = in_lp: one_optimum with GLPK's bound on the full LP
     if (rows.size() >= kMaxSetRows) return std::nullopt;
     std::sort(below.begin(), below.end());
     for (std::size_t k = 0; k < below.size() && k < kRowsARound && rows.size() < kMaxSetRows; ++k)
@@ -385,8 +397,7 @@ ClosureVerdict certify_box(const GraspModel& model, const std::vector<Interval>&
     TorqueLpResult r = of_set ? std::move(*of_set) : full_lp(sign, from);
     // A started run that proved nothing, or whose point is not its optimum's
     // (kStartSlack): the usual start has not been tried.
-    if (r.started && !of_set &&
-        (r.run.outcome != glpk::Outcome::optimal || !(r.objective - r.m <= kStartSlack)))
+    if (r.started && !of_set && (r.run.outcome != glpk::Outcome::optimal || !one_optimum(r, r.m)))
       r = full_lp(sign, SetMembers{});
     if (runs) runs->lp[sign > 0 ? 0 : 1] = {r.started, r.run.pivots, r.rows};
     // The LP is feasible from its first basis and every variable is

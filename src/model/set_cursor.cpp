@@ -15,7 +15,7 @@ SetCursor::SetCursor(const GraspModel& model, const SideTable& sides)
       into_a_(n_),
       known_(n_, false) {}
 
-const PairNumber& SetCursor::into_a(std::size_t c) {
+FCREGIONS_FMA_CLONES const PairNumber& SetCursor::into_a(std::size_t c) {
   if (!known_[c]) {
     into_a_[c] = pair_number(model_->primitives[c], model_->primitives[a_]);
     known_[c] = true;
