@@ -114,6 +114,24 @@ bool start_at_set(glp_prob* lp, const SetMembers& set, const std::vector<std::ui
   return true;
 }
 
+// `lp` with the rows of `rows` primitives and the two that bound y, and the
+// columns (y, m, t) of `model`: one problem serves every LP of a
+// certificate (the set's rows, the full LP, a rerun), since torque_lp sets
+// every bound, coefficient and status. Made afresh for each LP on a set's
+// rows, the problem and its factorisation's storage had been a third of
+// GLPK's time at 24 primitive wrenches.
+void shape_for(glp_prob* lp, const GraspModel& model, std::size_t rows) {
+  const int want = static_cast<int>(rows) + 2, have = glp_get_num_rows(lp);
+  if (have < want) glp_add_rows(lp, want - have);
+  if (have > want) {
+    std::vector<int> gone{0};  // GLPK's lists start at 1
+    for (int r = want + 1; r <= have; ++r) gone.push_back(r);
+    glp_del_rows(lp, have - want, gone.data());
+  }
+  const int columns = 3 + static_cast<int>(model.finger_count);
+  if (glp_get_num_cols(lp) < columns) glp_add_cols(lp, columns - glp_get_num_cols(lp));
+}
+
 // Case (B) (sign = +1) or (C) (sign = -1) of closure.hpp, in coordinates
 // scaled by the length scale L and by `frame` so that every coefficient is of
 // order one; from the basis of `start` when it is a triple (deciding_sets.hpp).
@@ -252,25 +270,24 @@ bool one_optimum(const TorqueLpResult& r, double m) {
 // (the least of every row, recomputed) a lower bound. Within kStartSlack of
 // each other they pin the full LP's optimum, and the result is taken as its.
 // Else the rows below the optimum's m are added, the lowest kRowsARound at
-// a time, and the smaller LP solved again (a fresh problem: rarely more than
-// once), up to kMaxSetRows rows; nothing when that ends without a proven
+// a time, and the smaller LP solved again (rarely more than once), up to
+// kMaxSetRows rows; nothing when that ends without a proven
 // optimum, or GLPK's objective and m disagree, and the caller solves the
 // full LP. At 128 primitive wrenches the full LP's rows made each run cost
 // about 28 us with no pivot at all (GLPK's setup and factorisation).
 constexpr std::size_t kRowsARound = 2;
 constexpr std::size_t kMaxSetRows = 16;
 
-std::optional<TorqueLpResult> torque_lp_of_set(const GraspModel& model, const ForceFrame& frame, double depth,
-                                               const std::vector<Interval>& box, int sign, const SetMembers& set) {
+std::optional<TorqueLpResult> torque_lp_of_set(glp_prob* lp, const GraspModel& model, const ForceFrame& frame,
+                                               double depth, const std::vector<Interval>& box, int sign,
+                                               const SetMembers& set) {
   if (set.count < 2 || model.primitives.size() < kSetRowsFrom) return std::nullopt;
   std::vector<std::uint32_t> rows(set.begin(), set.end());
   for (std::uint32_t m : rows)
     if (m >= model.primitives.size()) return std::nullopt;
   while (true) {
-    const glpk::ProblemPtr lp(glp_create_prob(), glp_delete_prob);
-    glp_add_rows(lp.get(), static_cast<int>(rows.size()) + 2);
-    glp_add_cols(lp.get(), 3 + static_cast<int>(model.finger_count));
-    TorqueLpResult r = torque_lp(lp.get(), model, frame, depth, box, sign, rows, set);
+    shape_for(lp, model, rows.size());
+    TorqueLpResult r = torque_lp(lp, model, frame, depth, box, sign, rows, set);
     if (r.run.outcome != glpk::Outcome::optimal) return std::nullopt;
     double in_lp = std::numeric_limits<double>::infinity();
     for (std::uint32_t m : rows) in_lp = std::min(in_lp, r.values[m]);
@@ -378,22 +395,17 @@ ClosureVerdict certify_box(const GraspModel& model, const std::vector<Interval>&
   double worst = -std::numeric_limits<double>::infinity();
   std::vector<double> worst_t;
   double y_norm = 0.0;
-  // One problem of every row for both LPs (and a rerun), each filling it
-  // again; made only when the set's rows do not decide (torque_lp_of_set).
+  // One problem for every LP of the certificate (shape_for).
   std::vector<std::uint32_t> every_row(model.primitives.size());
   for (std::uint32_t j = 0; j < every_row.size(); ++j) every_row[j] = j;
-  glpk::ProblemPtr lp(nullptr, glp_delete_prob);
+  const glpk::ProblemPtr lp(glp_create_prob(), glp_delete_prob);
   const auto full_lp = [&](int sign, const SetMembers& from) {
-    if (!lp) {
-      lp.reset(glp_create_prob());
-      glp_add_rows(lp.get(), static_cast<int>(model.primitives.size()) + 2);
-      glp_add_cols(lp.get(), 3 + static_cast<int>(model.finger_count));
-    }
+    shape_for(lp.get(), model, every_row.size());
     return torque_lp(lp.get(), model, *frame, depth, box, sign, every_row, from);
   };
   for (int sign : {+1, -1}) {
     const SetMembers& from = sign > 0 ? start.ccw : start.cw;
-    std::optional<TorqueLpResult> of_set = torque_lp_of_set(model, *frame, depth, box, sign, from);
+    std::optional<TorqueLpResult> of_set = torque_lp_of_set(lp.get(), model, *frame, depth, box, sign, from);
     TorqueLpResult r = of_set ? std::move(*of_set) : full_lp(sign, from);
     // A started run that proved nothing, or whose point is not its optimum's
     // (kStartSlack): the usual start has not been tried.

@@ -57,16 +57,30 @@ std::vector<Interval> shrunk_about_centres(const Problem& p, const std::vector<I
   return out;
 }
 
+// A solve() asks this of its box three times (the growth, the length test,
+// the certificate), so what is read of the problem is kept small: a
+// finger without a workspace has one piece, its allowed interval, which
+// violation() has checked before hand_violation() (its pieces are not
+// made), and the fingers' edges are copied out, for the pairs on one edge.
 ConstraintCheck::ConstraintCheck(const Problem& problem)
     : problem_(&problem), slack_(tol::kConstraint * problem.length_scale()) {
-  for (std::size_t i = 0; i < problem.fingers.size(); ++i) {
+  const std::size_t n = problem.fingers.size();
+  allowed_.reserve(n);
+  pieces_.resize(n);
+  edges_.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
     allowed_.push_back(problem.allowed(i));
-    pieces_.push_back(problem.allowed_pieces(i));
+    if (problem.fingers[i].workspace) pieces_[i] = problem.allowed_pieces(i);
+    edges_.push_back(problem.fingers[i].edge);
   }
+  std::vector<std::size_t> sorted = edges_;
+  std::sort(sorted.begin(), sorted.end());
+  shared_edge_ = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
 }
 
 std::optional<std::string> ConstraintCheck::hand_violation(const std::vector<Interval>& box) const {
   for (std::size_t i = 0; i < pieces_.size(); ++i) {
+    if (!problem_->fingers[i].workspace) continue;  // one piece: the allowed interval, checked
     const std::vector<Interval>& pieces = pieces_[i];
     const auto holds = [&](const Interval& piece) {
       return box[i].lo >= piece.lo - slack_ && box[i].hi <= piece.hi + slack_;
@@ -110,9 +124,9 @@ std::optional<std::string> ConstraintCheck::violation(const std::vector<Interval
       return region() + " leaves its allowed interval [" + std::to_string(allowed->lo) + ", " +
              std::to_string(allowed->hi) + "]";
   }
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < n && shared_edge_; ++i)
     for (std::size_t j = i + 1; j < n; ++j) {
-      if (problem.fingers[i].edge != problem.fingers[j].edge) continue;
+      if (edges_[i] != edges_[j]) continue;
       const double gap = std::max(box[j].lo - box[i].hi, box[i].lo - box[j].hi);
       if (gap < problem.min_gap - slack)
         return "fingers " + std::to_string(i) + " and " + std::to_string(j) + " share edge " +

@@ -37,7 +37,9 @@ class ConstraintCheck {
   const Problem* problem_;
   double slack_;  // tol::kConstraint * L
   std::vector<std::optional<Interval>> allowed_;
-  std::vector<std::vector<Interval>> pieces_;
+  std::vector<std::vector<Interval>> pieces_;  // of the fingers with a workspace
+  std::vector<std::size_t> edges_;             // each finger's edge
+  bool shared_edge_ = false;                   // whether two fingers share one
 };
 
 // Why the box breaks one of the problem's distance limits (the first

@@ -86,7 +86,8 @@ bool active(const Problem& problem) {
 
 double combination_count(const Problem& problem) {
   double n = 1;
-  for (std::size_t i = 0; i < problem.fingers.size(); ++i) n *= static_cast<double>(problem.allowed_pieces(i).size());
+  for (std::size_t i = 0; i < problem.fingers.size(); ++i)  // without a workspace, one piece (not made)
+    if (problem.fingers[i].workspace) n *= static_cast<double>(problem.allowed_pieces(i).size());
   return n;
 }
 

@@ -1,8 +1,10 @@
 #include "pipeline/size_limits.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <map>
+#include <tuple>
 #include <utility>
+#include <vector>
 
 #include "pipeline/hand_limits.hpp"
 #include "base/number_text.hpp"
@@ -37,22 +39,29 @@ struct Orders {
 };
 
 Orders orders(const Problem& problem) {
-  using Ends = std::optional<std::pair<double, double>>;  // the allowed interval, if any
-  std::map<std::size_t, std::map<std::pair<double, Ends>, int>> per_edge;
+  // Each finger's class on its edge: its friction and its allowed interval
+  // (none sorts first). Sorted, the fingers of one edge come together in the
+  // order of their classes, each class together: the order in which a map
+  // of the edges, and of each edge's classes, had visited them (the same
+  // products, rounded the same way), without a node a finger (solve() asks
+  // this every call).
+  using Class = std::tuple<std::size_t, double, bool, double, double>;  // edge, friction, has interval, lo, hi
+  std::vector<Class> classes;
+  classes.reserve(problem.fingers.size());
   for (std::size_t i = 0; i < problem.fingers.size(); ++i) {
     const std::optional<Interval> allowed = problem.allowed(i);
-    const Ends ends = allowed ? Ends{{allowed->lo, allowed->hi}} : std::nullopt;
-    ++per_edge[problem.fingers[i].edge][{problem.friction_of(i), ends}];
+    classes.emplace_back(problem.fingers[i].edge, problem.friction_of(i), allowed.has_value(),
+                         allowed ? allowed->lo : 0.0, allowed ? allowed->hi : 0.0);
   }
+  std::sort(classes.begin(), classes.end());
   Orders o;
-  for (const auto& [edge, classes] : per_edge) {
-    int k = 0;
-    for (const auto& [c, m] : classes)
-      for (int j = 1; j <= m; ++j) {
-        ++k;
-        o.all *= k;
-        o.distinguishable *= static_cast<double>(k) / j;
-      }
+  int k = 0, j = 0;  // fingers so far on this edge, and in this class
+  for (std::size_t x = 0; x < classes.size(); ++x) {
+    const bool same_edge = x > 0 && std::get<0>(classes[x]) == std::get<0>(classes[x - 1]);
+    k = same_edge ? k + 1 : 1;
+    j = same_edge && classes[x] == classes[x - 1] ? j + 1 : 1;
+    o.all *= k;
+    o.distinguishable *= static_cast<double>(k) / j;
   }
   return o;
 }

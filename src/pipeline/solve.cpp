@@ -117,8 +117,10 @@ Result solve_on_edges(const Problem& problem, Method method, const SolveOptions&
     result.reason = std::move(*why);
     return finish(result);
   }
-  const GraspModel model = build_grasp_model(problem);
-  if (forces_span_plane(model) != Closure::fc) {
+  // The model makes nothing on construction but the span of the forces
+  // (forces_span_plane), read here.
+  const ClosureModel closure(build_grasp_model(problem));
+  if (closure.forces_span() != Closure::fc) {
     result.reason = "no grasp on these edges is FC: the finger forces cannot positively span the plane";
     return finish(result);
   }
@@ -130,7 +132,6 @@ Result solve_on_edges(const Problem& problem, Method method, const SolveOptions&
     result.refusal = std::move(why);
     return finish(result);
   }
-  const ClosureModel closure(model);
   // With annulus holes or distance limits, the method runs once per
   // combination of pieces and its box comes back grown and fitted.
   const bool kinematic = hand_limits::active(problem);
