@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <limits>
 #include <optional>
+#include <utility>
 
 #include "closure/deciding_sets.hpp"
 #include "model/dependent_sets.hpp"
@@ -100,11 +101,11 @@ double TorqueRow::coefficient(std::size_t i) const {
   return c;
 }
 
-ClosureModel::ClosureModel(const GraspModel& model)
-    : model_(model),
+ClosureModel::ClosureModel(GraspModel model)
+    : model_(std::move(model)),
       made_(std::make_shared<Made>()),
-      span_(forces_span_plane(model)),
-      tolerance_(tol::kMargin * model.length_scale) {}
+      span_(forces_span_plane(model_)),
+      tolerance_(tol::kMargin * model_.length_scale) {}
 
 const DependentRows& ClosureModel::rows() const {
   return made_->rows.get([this] {

@@ -47,7 +47,7 @@ class SetFinder;
 // one grasp (reaching, top_set) are found without them (model/set_finder.hpp).
 class ClosureModel {
  public:
-  explicit ClosureModel(const GraspModel& model);
+  explicit ClosureModel(GraspModel model);
   // Out of line: the sets' types are internal.
   ClosureModel(const ClosureModel&);
   ClosureModel(ClosureModel&&) noexcept;

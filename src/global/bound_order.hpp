@@ -92,7 +92,7 @@ class BoundOrder {
 
  private:
   BoundOrder(const PairLp& lp, std::size_t count, bool ccw, double floor)
-      : lp_(&lp), count_(count), ccw_(ccw), floor_(floor), best_(std::min(2 * kPopsBeforeSort, count)), cut_{0, floor} {}
+      : lp_(&lp), count_(count), ccw_(ccw), floor_(floor), best_(2 * kPopsBeforeSort), cut_{0, floor} {}
 
   // A strict total order: a lower bound, or an equal one and a later set.
   // Function objects, which the heap algorithms inline (a function passed

@@ -24,6 +24,7 @@ GraspModel build_grasp_model(const Problem& problem) {
   model.length_scale = problem.length_scale();
   model.orientation = problem.polygon.orientation();
   const int o = model.orientation;
+  model.primitives.reserve(2 * problem.fingers.size());
   for (std::size_t i = 0; i < problem.fingers.size(); ++i) {
     const Edge& e = problem.polygon.edge(problem.fingers[i].edge);
     const Vec2 arm = e.start - problem.center_of_mass;

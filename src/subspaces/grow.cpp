@@ -180,18 +180,24 @@ std::vector<Interval> grow_regions(const Problem& problem, const ClosureModel& c
                                    std::vector<Interval> box) {
   if (closure.forces_span() != Closure::fc) return box;
   const int o = closure.model().orientation;
-  CornerTorques low(closure, closure.low_corner(box), +1), high(closure, closure.high_corner(box), -1);
+  // The corners as the ends move: an end's move changes its own coordinate
+  // of one corner (the same number low_corner(box) or high_corner(box)
+  // would read), not made again for every end.
+  std::vector<double> corner[2] = {closure.low_corner(box), closure.high_corner(box)};
+  CornerTorques low(closure, corner[0], +1), high(closure, corner[1], -1);
   for (std::size_t i = 0; i < box.size(); ++i) {
     // The low corner holds finger i's lower end when o = +1, its upper end otherwise.
     for (int need : {+1, -1}) {
       const int direction = need * -o;  // outwards from the box at that end
       CornerTorques& torques = need > 0 ? low : high;
+      std::vector<double>& at = corner[need > 0 ? 0 : 1];
       // An end at its limit stays (room is never negative): its sets are not read.
       const double limit = room(problem, box, i, direction);
       if (!(limit > 0)) continue;
-      const double step =
-          std::min(limit, torques.room(i, need > 0 ? closure.low_corner(box) : closure.high_corner(box)));
-      (direction < 0 ? box[i].lo : box[i].hi) += direction * step;
+      const double step = std::min(limit, torques.room(i, at));
+      double& end = direction < 0 ? box[i].lo : box[i].hi;
+      end += direction * step;
+      at[i] = end;
     }
   }
   return box;
