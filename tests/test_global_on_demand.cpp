@@ -273,7 +273,12 @@ TEST_CASE("the bound order is every candidate sorted", "[global]") {
       std::sort(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) {
         return a.bound > b.bound || (a.bound == b.bound && a.set < b.set);
       });
-      for (double floor : {0.0, all[std::min<std::size_t>(all.size() - 1, 300)].bound}) {
+      // Floors that leave every set, and about 256 (kPopsBeforeSort: the
+      // heap's size, each side of it), 300, and 512 (the buffer's) above them.
+      std::vector<double> floors{0.0};
+      for (std::size_t at : {255, 256, 257, 300, 511, 512, 513})
+        floors.push_back(all[std::min<std::size_t>(all.size() - 1, at)].bound);
+      for (double floor : floors) {
         CAPTURE(ccw, floor);
         auto orders = BoundOrder::of(lp, count, floor);
         BoundOrder& order = ccw ? orders.first : orders.second;
