@@ -58,6 +58,13 @@ struct ClosureModel::Made {
   Lazy<std::vector<std::size_t>> order;
 };
 
+// The primitives' angular order: their forces' alone, the same at every
+// grasp (the surfaces' wrap and the finder read it; an atan2 a primitive and
+// a sort, made once).
+const std::vector<std::size_t>& ClosureModel::angular() const {
+  return made_->order.get([this] { return angular_order(wrenches(model_, std::vector<double>(model_.finger_count, 0.0))); });
+}
+
 std::optional<double> ClosureModel::envelope_bound(const std::vector<double>& t, double sign, double& value,
                                                    SetMembers* members) const {
   std::vector<Eigen::Vector3d> w = wrenches(model_, t);
@@ -66,8 +73,7 @@ std::optional<double> ClosureModel::envelope_bound(const std::vector<double>& t,
     x.z() *= sign;
     size = std::max(size, std::abs(x.z()));
   }
-  const std::vector<std::size_t>& order = made_->order.get([&] { return angular_order(w); });  // the forces' alone
-  const std::optional<Triple> above = surface_above_origin(w, order, true);
+  const std::optional<Triple> above = surface_above_origin(w, angular(), true);
   if (!above) return std::nullopt;
   const std::optional<SetRow> set = triangle_set(model_, *above, t, sign);
   if (!set) return std::nullopt;
@@ -91,7 +97,7 @@ std::optional<double> ClosureModel::envelope_bound(const std::vector<double>& t,
 }
 
 const SetFinder& ClosureModel::finder() const {
-  return made_->finder.get([this] { return SetFinder(model_); });
+  return made_->finder.get([this] { return SetFinder(model_, angular()); });
 }
 
 double TorqueRow::coefficient(std::size_t i) const {

@@ -142,6 +142,7 @@ class ClosureModel {
   struct Made;
 
   const SetFinder& finder() const;
+  const std::vector<std::size_t>& angular() const;
   std::size_t reaching_limit() const;
   // With sign +1: a bound on max_v T_v(t), and in `value` the T of one set
   // (so the best is in [value, bound]), whose members go to `set` when

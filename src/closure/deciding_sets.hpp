@@ -36,7 +36,10 @@ struct CertificateRuns {
 // than a problem made for the set's rows (whole solves, minima of 4 000:
 // alternate-mu0 at N = 4, 4 wrenches, 12.4 us on every row against 13.0 on
 // the set's; alternate-mu0.1 at N = 3, 6, 13.9 against 14.3; at 8 the
-// set's rows win, alternate-mu0 at N = 8 16.1 against 17.2).
+// set's rows win, alternate-mu0 at N = 8 16.1 against 17.2). Since every LP
+// of a certificate shares one problem (closure.cpp, shape_for), the two are
+// within the noise below 8 (3 instead: 0.4 us less at N = 3, 0.4 more at
+// alternate-mu0.1's N = 4, which takes the set's rows either way).
 inline constexpr std::size_t kSetRowsFrom = 8;
 
 // certify_box (fcregions/closure.hpp), each LP solved on the rows of its

@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <utility>
 
 #include "base/fma_clones.hpp"
 #include "base/tolerance.hpp"
 #include "model/set_numbers.hpp"
+#include "model/wrench_vectors.hpp"
 
 namespace fcregions {
 namespace {
@@ -70,9 +72,10 @@ std::size_t third_ranks_end(const std::vector<double>& depth, std::size_t i, std
 }  // namespace
 
 SetFinder::SetFinder(const GraspModel& model)
-    : model_(model),
-      sides_(model.primitives),
-      order_(angular_order(lifted(std::vector<double>(model.finger_count, 0.0), 1.0))) {}
+    : SetFinder(model, angular_order(wrenches(model, std::vector<double>(model.finger_count, 0.0)))) {}
+
+SetFinder::SetFinder(const GraspModel& model, std::vector<std::size_t> angular)
+    : model_(model), sides_(model.primitives), order_(std::move(angular)) {}
 
 // The triples that pass the side screen are the cyclic triples of the
 // sides (side(a, b) = side(b, c) = side(c, a) != 0), counted without

@@ -48,8 +48,11 @@ std::optional<SetRow> triangle_set(const GraspModel& model, const Triple& triang
 
 class SetFinder {
  public:
-  // O(P^2) for P primitives: the side table.
+  // O(P^2) for P primitives: the side table. `angular` is the primitives'
+  // angular order (angular_order of their forces: ClosureModel has it),
+  // found here when not given.
   explicit SetFinder(const GraspModel& model);
+  SetFinder(const GraspModel& model, std::vector<std::size_t> angular);
 
   // The number of sets dependent_rows makes (the same test, counted from
   // the side table's bit rows without visiting the triples: O(P^2 / 64)
