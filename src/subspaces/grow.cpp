@@ -73,8 +73,14 @@ class CornerTorques {
       return;
     }
     cursor_.emplace(closure.cursor());
-    found_.reserve(kCursorRows);
-    live_.reserve(kCursorRows);
+    // No more than there are sets (counted, not made; one more for the top set):
+    // 4 096 rows are 196 KB, which malloc took from the top of the heap and
+    // gave back to the system at every solve (brk, page faults, a TLB
+    // flush: 70 % of a solve of the regular 12-gon with 12 fingers at
+    // mu = 0.3, whose 452 sets need 22 KB).
+    const std::size_t rows = std::min(kCursorRows, closure.set_count() + 1);
+    found_.reserve(rows);
+    live_.reserve(rows);
     // The surface's set at the corner first, when it counts: room(i) is
     // infinite as soon as a set that counts does not use finger i, which
     // this one settles for all but its own fingers at once (room is a
