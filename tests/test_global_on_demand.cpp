@@ -275,6 +275,7 @@ TEST_CASE("the bound order is every candidate sorted", "[global]") {
       });
       // Floors that leave every set, and about 256 (kPopsBeforeSort: the
       // heap's size, each side of it), 300, and 512 (the buffer's) above them.
+      REQUIRE_FALSE(all.empty());
       std::vector<double> floors{0.0};
       for (std::size_t at : {255, 256, 257, 300, 511, 512, 513})
         floors.push_back(all[std::min<std::size_t>(all.size() - 1, at)].bound);

@@ -158,7 +158,7 @@ TEST_CASE("a problem survives a round trip through its JSON form") {
 }
 
 TEST_CASE("problem text that is not JSON, or not a problem, names what is wrong as a file would") {
-  CHECK_THROWS_WITH(parse_problem_text("{", "t"), Catch::Contains("is not valid JSON: "));
+  CHECK_THROWS_WITH(parse_problem_text("{", "t"), Catch::StartsWith("is not valid JSON: "));
   try {
     parse_problem_text(R"({"polygon": [[0, 0], [1, 0], [0, 0]], "fingers": [{"edge": 0}]})", "t");
     FAIL("accepted a polygon with a repeated vertex");
@@ -227,10 +227,10 @@ TEST_CASE("a problem built in code is validated as its file would be, and solve 
   // still names its own finger and field.
   p = parse_problem(square(), "t");
   p.fingers[1].reach = Interval{nan, 0.5};
-  CHECK_THROWS_WITH(validate(p), Catch::Contains("[0]: must be finite"));
+  CHECK_THROWS_WITH(validate(p), Catch::Contains("fingers[1].reach[0]: must be finite"));
   p = parse_problem(square(), "t");
   p.fingers[1].reach = Interval{0.5, nan};
-  CHECK_THROWS_WITH(validate(p), Catch::Contains("[1]: must be finite"));
+  CHECK_THROWS_WITH(validate(p), Catch::Contains("fingers[1].reach[1]: must be finite"));
   p = parse_problem(square(), "t");
   p.fingers[1].friction = nan;
   CHECK_THROWS_WITH(validate(p), Catch::Contains("fingers[1].friction: must be finite"));

@@ -67,10 +67,12 @@ ConstraintCheck::ConstraintCheck(const Problem& problem)
   const std::size_t n = problem.fingers.size();
   allowed_.reserve(n);
   pieces_.resize(n);
+  pieces_made_.reserve(n);
   edges_.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     allowed_.push_back(problem.allowed(i));
-    if (problem.fingers[i].workspace) pieces_[i] = problem.allowed_pieces(i);
+    pieces_made_.push_back(problem.fingers[i].workspace.has_value());
+    if (pieces_made_.back()) pieces_[i] = problem.allowed_pieces(i);
     edges_.push_back(problem.fingers[i].edge);
   }
   std::vector<std::size_t> sorted = edges_;
@@ -80,7 +82,7 @@ ConstraintCheck::ConstraintCheck(const Problem& problem)
 
 std::optional<std::string> ConstraintCheck::hand_violation(const std::vector<Interval>& box) const {
   for (std::size_t i = 0; i < pieces_.size(); ++i) {
-    if (!problem_->fingers[i].workspace) continue;  // one piece: the allowed interval, checked
+    if (!pieces_made_[i]) continue;  // one piece: the allowed interval, checked
     const std::vector<Interval>& pieces = pieces_[i];
     const auto holds = [&](const Interval& piece) {
       return box[i].lo >= piece.lo - slack_ && box[i].hi <= piece.hi + slack_;
@@ -130,7 +132,7 @@ std::optional<std::string> ConstraintCheck::violation(const std::vector<Interval
       const double gap = std::max(box[j].lo - box[i].hi, box[i].lo - box[j].hi);
       if (gap < problem.min_gap - slack)
         return "fingers " + std::to_string(i) + " and " + std::to_string(j) + " share edge " +
-               std::to_string(problem.fingers[i].edge) + " and their regions are " +
+               std::to_string(edges_[i]) + " and their regions are " +
                (gap < 0 ? "overlapping" : "closer than min_gap");
     }
   return hand_violation(box);  // annulus pieces and distance limits

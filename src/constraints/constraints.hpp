@@ -37,7 +37,8 @@ class ConstraintCheck {
   const Problem* problem_;
   double slack_;  // tol::kConstraint * L
   std::vector<std::optional<Interval>> allowed_;
-  std::vector<std::vector<Interval>> pieces_;  // of the fingers with a workspace
+  std::vector<std::vector<Interval>> pieces_;  // of the fingers with a workspace (pieces_made_)
+  std::vector<bool> pieces_made_;
   std::vector<std::size_t> edges_;             // each finger's edge
   bool shared_edge_ = false;                   // whether two fingers share one
 };
