@@ -60,6 +60,32 @@ TEST_CASE("LargeArray reuses a big block its thread freed, and only of the same 
   CHECK(large_blocks().kept() == 0);
 }
 
+TEST_CASE("LargeArray keeps its middle-sized blocks apart from the big ones, in whole 64 KiB", "[large_array]") {
+  if (!kKeepsLargeBlocks) return;
+  kept_blocks().release();
+  large_blocks().release();
+  // 100 000 bytes: between kKeptFromBytes and kLargeArrayBytes, a block of 128 KiB.
+  const std::size_t n = 100000 / sizeof(double);
+  const void* first = nullptr;
+  {
+    LargeArray<double> a(n, 1.0);
+    first = a.data();
+  }
+  CHECK(kept_blocks().kept() == 1);
+  CHECK(large_blocks().kept() == 0);
+  {
+    LargeArray<double> b(n + 100, 2.0);  // the same 128 KiB: the block just freed, written afresh
+    CHECK(b.data() == first);
+    CHECK(b.back() == 2.0);
+    LargeArray<double> c(n, 3.0);  // taken: another one
+    CHECK(c.data() != first);
+    LargeArray<double> other(kKeptFromBytes / sizeof(double) - 1, 4.0);  // below 64 KiB: not kept
+  }
+  CHECK(kept_blocks().kept() == 2);
+  kept_blocks().release();
+  CHECK(kept_blocks().kept() == 0);
+}
+
 TEST_CASE("LargeBlocks keeps the last blocks freed, the oldest freed for a new one", "[large_array]") {
   if (!kKeepsLargeBlocks) return;
   LargeBlocks blocks;

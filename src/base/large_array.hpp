@@ -43,6 +43,18 @@ inline std::size_t huge_pages_for(std::size_t bytes) {
   return (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
 }
 
+// Blocks from kKeptFromBytes up to kLargeArrayBytes are ordinary memory,
+// in whole kKeptFromBytes, and are kept too (kept_blocks): malloc gives a
+// block that large from the top of the heap or its own mapping and returns
+// it to the system when freed, so a solve that made its arrays afresh paid
+// their pages' faults every time (41 % of a solve of the regular 24-gon with
+// a finger on every edge at mu = tan(pi / 24), whose three arrays of rows
+// take 74 to 223 KB: 708 us).
+inline constexpr std::size_t kKeptFromBytes = std::size_t{1} << 16;
+inline std::size_t kept_blocks_for(std::size_t bytes) {
+  return (bytes + kKeptFromBytes - 1) / kKeptFromBytes * kKeptFromBytes;
+}
+
 // The large blocks a thread freed last, kept for its next arrays of the
 // same size: a solve makes its arrays afresh, and a fresh block costs its
 // pages' faults and zeroing again (a third of global's CPU on the
@@ -80,7 +92,8 @@ class LargeBlocks {
     dead_ = true;
   }
 
-  // The kept block of exactly `bytes` (whole huge pages) freed last, or null.
+  // The kept block of exactly `bytes` (whole huge pages, or whole
+  // kKeptFromBytes below kLargeArrayBytes) freed last, or null.
   void* take(std::size_t bytes) {
     for (std::size_t k = count_; k-- > 0;)
       if (blocks_[k].bytes == bytes) {
@@ -125,6 +138,14 @@ inline LargeBlocks& large_blocks() {
   return blocks;
 }
 
+// The blocks from kKeptFromBytes up to kLargeArrayBytes a thread freed
+// last, kept apart from the large ones so that neither pushes the other
+// out (a solve makes a few of each).
+inline LargeBlocks& kept_blocks() {
+  thread_local LargeBlocks blocks;
+  return blocks;
+}
+
 template <class T>
 struct LargeArrayAllocator {
   using value_type = T;
@@ -136,7 +157,14 @@ struct LargeArrayAllocator {
   T* allocate(std::size_t n) {
     if (n > (SIZE_MAX - kHugePageBytes) / sizeof(T)) throw std::bad_alloc();
     const std::size_t bytes = n * sizeof(T);
-    if (bytes < kLargeArrayBytes) return static_cast<T*>(::operator new(bytes));
+    if (bytes < kKeptFromBytes) return static_cast<T*>(::operator new(bytes));
+    if (bytes < kLargeArrayBytes) {
+      const std::size_t rounded = kept_blocks_for(bytes);
+      if (void* kept = kept_blocks().take(rounded)) return static_cast<T*>(kept);
+      void* block = std::malloc(rounded);
+      if (!block) throw std::bad_alloc();
+      return static_cast<T*>(block);
+    }
     const std::size_t rounded = huge_pages_for(bytes);
     if (void* kept = large_blocks().take(rounded)) return static_cast<T*>(kept);
     void* block = std::aligned_alloc(kHugePageBytes, rounded);
@@ -149,9 +177,10 @@ struct LargeArrayAllocator {
 
   void deallocate(T* p, std::size_t n) noexcept {
     const std::size_t bytes = n * sizeof(T);
-    if (bytes < kLargeArrayBytes)
+    if (bytes < kKeptFromBytes)
       ::operator delete(p);
-    else if (!large_blocks().keep(p, huge_pages_for(bytes)))
+    else if (bytes < kLargeArrayBytes ? !kept_blocks().keep(p, kept_blocks_for(bytes))
+                                      : !large_blocks().keep(p, huge_pages_for(bytes)))
       std::free(p);
   }
 

@@ -4,6 +4,7 @@
 #include <limits>
 #include <vector>
 
+#include "base/large_array.hpp"
 #include "fcregions/error.hpp"
 #include "solvers/glpk_simplex.hpp"
 
@@ -36,7 +37,8 @@ class Tableau {
  public:
   Tableau(const Eigen::MatrixXd& A, const Eigen::VectorXd& b)
       : m_(A.rows()), n_(A.cols()), a_((b.array() < 0).count()),
-        t_(Eigen::MatrixXd::Zero(m_ + 1, n_ + m_ + a_ + 1)), basis_(m_) {
+        storage_(static_cast<std::size_t>((m_ + 1) * (n_ + m_ + a_ + 1)), 0.0),
+        t_(storage_.data(), m_ + 1, n_ + m_ + a_ + 1), basis_(m_) {
     Eigen::Index artificial = n_ + m_;
     for (Eigen::Index i = 0; i < m_; ++i) {
       // Row i: A_i x + s_i = b_i; negated when b_i < 0 so that the right-hand
@@ -162,7 +164,12 @@ class Tableau {
   }
 
   Eigen::Index m_, n_, a_;
-  Eigen::MatrixXd t_;
+  // The entries, column-major, in a LargeArray: 150 KB for a pair of a
+  // 64-finger hand with shared edges, which malloc took from the top of
+  // the heap and gave back to the system at every pair solved (brk, page
+  // faults, a TLB flush); a kept block instead (base/large_array.hpp).
+  LargeArray<double> storage_;
+  Eigen::Map<Eigen::MatrixXd> t_;
   std::vector<Eigen::Index> basis_;
 };
 
