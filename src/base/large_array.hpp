@@ -11,9 +11,10 @@
 // block of kLargeArrayBytes or more is therefore rounded up to whole huge
 // pages, aligned to one and marked MADV_HUGEPAGE (Linux), so that it faults
 // in 2 MiB at a time. The hint changes no value: where it is refused or
-// unknown, the block is ordinary memory. Smaller blocks are plain
-// operator new. A thread keeps the last few big blocks it freed for its
-// next arrays of the same size (LargeBlocks, below).
+// unknown, the block is ordinary memory. Blocks from kKeptFromBytes are
+// ordinary memory, below it plain operator new. A thread keeps the last
+// few big blocks it freed, and apart from them the last few middle-sized
+// ones, for its next arrays of the same size (LargeBlocks, below).
 
 #include <algorithm>
 #include <cstddef>
