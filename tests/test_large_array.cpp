@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <cstdint>
 #include <cstdlib>
+#include <thread>
 #include <vector>
 
 #include "base/large_array.hpp"
@@ -36,14 +37,14 @@ TEST_CASE("LargeArray's small blocks are ordinary and its copies equal", "[large
 
 TEST_CASE("LargeArray reuses a big block its thread freed, and only of the same size", "[large_array]") {
   if (!kKeepsLargeBlocks) return;  // AddressSanitizer: nothing is kept
-  large_blocks().release();
+  large_blocks()->release();
   const std::size_t n = 3 * kHugePageBytes / sizeof(double);  // 6 MiB: kept when freed
   const void* first = nullptr;
   {
     LargeArray<double> a(n, 1.0);
     first = a.data();
   }
-  CHECK(large_blocks().kept() == 1);
+  CHECK(large_blocks()->kept() == 1);
   {
     LargeArray<double> b(n, 2.0);  // the same size: the block just freed, written afresh
     CHECK(b.data() == first);
@@ -55,15 +56,15 @@ TEST_CASE("LargeArray reuses a big block its thread freed, and only of the same 
     LargeArray<double> other(2 * kHugePageBytes / sizeof(double), 4.0);  // 4 MiB: another size never gets it
     CHECK(other.data() != first);
   }
-  CHECK(large_blocks().kept() == 3);
-  large_blocks().release();
-  CHECK(large_blocks().kept() == 0);
+  CHECK(large_blocks()->kept() == 3);
+  large_blocks()->release();
+  CHECK(large_blocks()->kept() == 0);
 }
 
 TEST_CASE("LargeArray keeps its middle-sized blocks apart from the big ones, in whole 64 KiB", "[large_array]") {
   if (!kKeepsLargeBlocks) return;
-  kept_blocks().release();
-  large_blocks().release();
+  kept_blocks()->release();
+  large_blocks()->release();
   // 100 000 bytes: between kKeptFromBytes and kLargeArrayBytes, a block of 128 KiB.
   const std::size_t n = 100000 / sizeof(double);
   const void* first = nullptr;
@@ -71,8 +72,8 @@ TEST_CASE("LargeArray keeps its middle-sized blocks apart from the big ones, in 
     LargeArray<double> a(n, 1.0);
     first = a.data();
   }
-  CHECK(kept_blocks().kept() == 1);
-  CHECK(large_blocks().kept() == 0);
+  CHECK(kept_blocks()->kept() == 1);
+  CHECK(large_blocks()->kept() == 0);
   {
     LargeArray<double> b(n + 100, 2.0);  // the same 128 KiB: the block just freed, written afresh
     CHECK(b.data() == first);
@@ -81,9 +82,9 @@ TEST_CASE("LargeArray keeps its middle-sized blocks apart from the big ones, in 
     CHECK(c.data() != first);
     LargeArray<double> other(kKeptFromBytes / sizeof(double) - 1, 4.0);  // below 64 KiB: not kept
   }
-  CHECK(kept_blocks().kept() == 2);
-  kept_blocks().release();
-  CHECK(kept_blocks().kept() == 0);
+  CHECK(kept_blocks()->kept() == 2);
+  kept_blocks()->release();
+  CHECK(kept_blocks()->kept() == 0);
 }
 
 TEST_CASE("LargeBlocks keeps the last blocks freed, the oldest freed for a new one", "[large_array]") {
@@ -106,4 +107,32 @@ TEST_CASE("LargeBlocks keeps the last blocks freed, the oldest freed for a new o
   std::free(made[LargeBlocks::kKeptBlocks]);
   std::free(made[LargeBlocks::kKeptBlocks - 1]);
   CHECK(blocks.kept() == LargeBlocks::kKeptBlocks - 3);  // the rest freed with `blocks`
+}
+
+TEST_CASE("arrays freed after their thread's caches are gone go back to the system", "[large_array]") {
+  // At a thread's end its caches are destroyed before the thread_local
+  // objects made before them, whose arrays are then freed: into no cache.
+  // A cache's own count and flag, stores the compiler dropped from its
+  // destructor, had let such an array into the dead, full cache, which then
+  // freed a block it had freed already (this crashed so; bench_global's
+  // exit did).
+  std::thread([] {
+    struct Holder {
+      std::vector<LargeArray<double>> arrays;
+    };
+    thread_local Holder holder;  // made before the caches: destroyed after them
+    holder.arrays.reserve(2);
+    {
+      std::vector<LargeArray<double>> full;  // both caches full when these are freed
+      for (std::size_t k = 0; k < LargeBlocks::kKeptBlocks; ++k) {
+        full.emplace_back(200000 / sizeof(double), 1.0);
+        full.emplace_back(3 * kHugePageBytes / sizeof(double), 1.0);
+      }
+    }
+    CHECK(kept_blocks() != nullptr);
+    CHECK(large_blocks() != nullptr);
+    holder.arrays.emplace_back(70000 / sizeof(double), 2.0);  // other sizes: none taken from the caches
+    holder.arrays.emplace_back(kHugePageBytes / sizeof(double), 2.0);
+  }).join();
+  SUCCEED("no block freed twice");
 }

@@ -84,13 +84,19 @@ class LargeBlocks {
   static constexpr std::size_t kKeptBlockBytes = std::size_t{8} << 20;
 
   LargeBlocks() = default;
+  // A thread's cache: `*gone` is set when it is destroyed.
+  explicit LargeBlocks(bool* gone) : gone_(gone) {}
   LargeBlocks(const LargeBlocks&) = delete;
   LargeBlocks& operator=(const LargeBlocks&) = delete;
-  // Frees what is kept; a block freed after this (by an array that
-  // outlives the thread's cache) goes straight back to the system.
+  // Frees what is kept. The flag is another object's, a plain bool that
+  // outlives this one: a store to this object's own members here is one
+  // the compiler may drop (the object is dead after it), and a flag of its
+  // own had so been lost: an array freed after the thread's cache (a
+  // static's, at exit) was kept in the dead cache, which freed a block it
+  // had already freed (a double free at the exit of bench_global).
   ~LargeBlocks() {
     release();
-    dead_ = true;
+    if (gone_) *gone_ = true;
   }
 
   // The kept block of exactly `bytes` (whole huge pages, or whole
@@ -108,7 +114,7 @@ class LargeBlocks {
   // Whether the block is kept (else the caller frees it); when kKeptBlocks
   // are, the oldest is freed for it.
   bool keep(void* data, std::size_t bytes) {
-    if (!kKeepsLargeBlocks || dead_ || bytes > kKeptBlockBytes) return false;
+    if (!kKeepsLargeBlocks || bytes > kKeptBlockBytes) return false;
     if (count_ == kKeptBlocks) {
       std::free(blocks_[0].data);
       std::copy(blocks_ + 1, blocks_ + count_, blocks_);
@@ -131,20 +137,24 @@ class LargeBlocks {
   };
   Block blocks_[kKeptBlocks] = {};
   std::size_t count_ = 0;
-  bool dead_ = false;
+  bool* gone_ = nullptr;
 };
 
-inline LargeBlocks& large_blocks() {
-  thread_local LargeBlocks blocks;
-  return blocks;
+// This thread's cache of big blocks; null once it is destroyed (the
+// thread is ending): a block freed then goes straight back to the system.
+inline LargeBlocks* large_blocks() {
+  thread_local bool gone = false;
+  thread_local LargeBlocks blocks(&gone);
+  return gone ? nullptr : &blocks;
 }
 
 // The blocks from kKeptFromBytes up to kLargeArrayBytes a thread freed
 // last, kept apart from the large ones so that neither pushes the other
-// out (a solve makes a few of each).
-inline LargeBlocks& kept_blocks() {
-  thread_local LargeBlocks blocks;
-  return blocks;
+// out (a solve makes a few of each); null likewise.
+inline LargeBlocks* kept_blocks() {
+  thread_local bool gone = false;
+  thread_local LargeBlocks blocks(&gone);
+  return gone ? nullptr : &blocks;
 }
 
 template <class T>
@@ -161,13 +171,15 @@ struct LargeArrayAllocator {
     if (bytes < kKeptFromBytes) return static_cast<T*>(::operator new(bytes));
     if (bytes < kLargeArrayBytes) {
       const std::size_t rounded = kept_blocks_for(bytes);
-      if (void* kept = kept_blocks().take(rounded)) return static_cast<T*>(kept);
+      LargeBlocks* cache = kept_blocks();
+      if (void* kept = cache ? cache->take(rounded) : nullptr) return static_cast<T*>(kept);
       void* block = std::malloc(rounded);
       if (!block) throw std::bad_alloc();
       return static_cast<T*>(block);
     }
     const std::size_t rounded = huge_pages_for(bytes);
-    if (void* kept = large_blocks().take(rounded)) return static_cast<T*>(kept);
+    LargeBlocks* cache = large_blocks();
+    if (void* kept = cache ? cache->take(rounded) : nullptr) return static_cast<T*>(kept);
     void* block = std::aligned_alloc(kHugePageBytes, rounded);
     if (!block) throw std::bad_alloc();
 #if defined(MADV_HUGEPAGE)
@@ -178,11 +190,13 @@ struct LargeArrayAllocator {
 
   void deallocate(T* p, std::size_t n) noexcept {
     const std::size_t bytes = n * sizeof(T);
-    if (bytes < kKeptFromBytes)
+    if (bytes < kKeptFromBytes) {
       ::operator delete(p);
-    else if (bytes < kLargeArrayBytes ? !kept_blocks().keep(p, kept_blocks_for(bytes))
-                                      : !large_blocks().keep(p, huge_pages_for(bytes)))
-      std::free(p);
+      return;
+    }
+    const bool middle = bytes < kLargeArrayBytes;
+    LargeBlocks* cache = middle ? kept_blocks() : large_blocks();
+    if (!cache || !cache->keep(p, middle ? kept_blocks_for(bytes) : huge_pages_for(bytes))) std::free(p);
   }
 
   friend bool operator==(const LargeArrayAllocator&, const LargeArrayAllocator&) { return true; }
