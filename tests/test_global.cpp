@@ -577,6 +577,38 @@ std::vector<Interval> grown_by_fresh_passes(const Problem& p, const ClosureModel
 
 }  // namespace
 
+namespace {
+
+// grow_regions from global's optimum of p against the reference, to the
+// bit: on the model as the search left it, and on one whose every row was
+// made first (then a corner's sets come from the surface when it is
+// selective, else from the rows, read from the last, and a long read asks
+// the surface again). False when global finds nothing.
+bool grows_as_fresh_passes(const Problem& p) {
+  std::vector<Interval> allowed;
+  for (std::size_t i = 0; i < p.fingers.size() && p.allowed(i); ++i) allowed.push_back(*p.allowed(i));
+  if (allowed.size() < p.fingers.size()) return false;  // a finger with nowhere to go: solve() answers none
+  const GraspModel model = build_grasp_model(p);
+  const ClosureModel searched(model), every(model);
+  const std::optional<GlobalOptimum> optimum = global_optimum(p, searched, allowed);
+  if (!optimum) return false;
+  every.rows();
+  const std::vector<Interval> reference = grown_by_fresh_passes(p, every, optimum->best.box);
+  for (const ClosureModel* closure : {&searched, &every}) {
+    const std::vector<Interval> fast = grow_regions(p, *closure, optimum->best.box);
+    INFO((closure == &every ? "every row made first" : "the model as the search left it"));
+    REQUIRE(fast.size() == reference.size());
+    for (std::size_t i = 0; i < fast.size(); ++i) {
+      CAPTURE(i);
+      CHECK(fast[i].lo == reference[i].lo);
+      CHECK(fast[i].hi == reference[i].hi);
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 TEST_CASE("growing the regions gives what fresh passes over every set give, to the last bit") {
   // grow_regions reads, per end, only the sets that counted when last read,
   // until one that does not use the finger; the reference reads every set
@@ -584,49 +616,69 @@ TEST_CASE("growing the regions gives what fresh passes over every set give, to t
   // corner most sets count, on nearregular's a dozen; where the search made
   // no rows (sets on demand, from 24 primitives: star at N = 16 to 64, the
   // easy instance) grow_regions reads a corner where most sets count from
-  // the cursor, starting with the surface's set there.
+  // the cursor, starting with the surface's set there; alternate-mu0 at
+  // N = 32 and 64 (every row made by the search) has one set counting at
+  // its low corner and most at its high one, until a long read.
   for (const char* name : {"star-mu0.02-N16", "star-mu0.02-N32", "nearregular-mu0.01-N32", "alternate-mu0-N16",
-                           "star-mu0.02-N64", "easy-alternate-mu0.1-N64", "nearregular-mu0.01-N64"}) {
-    const Problem p = load_problem(test::source_dir() + "/problems/bench/" + name + ".json");
-    std::vector<Interval> allowed;
-    for (std::size_t i = 0; i < p.fingers.size(); ++i) allowed.push_back(*p.allowed(i));
-    const ClosureModel closure(build_grasp_model(p));
-    const std::optional<GlobalOptimum> optimum = global_optimum(p, closure, allowed);
-    REQUIRE(optimum);
-    const std::vector<Interval> fast = grow_regions(p, closure, optimum->best.box);
-    const std::vector<Interval> reference = grown_by_fresh_passes(p, closure, optimum->best.box);
+                           "alternate-mu0-N32", "alternate-mu0-N64", "star-mu0.02-N64", "easy-alternate-mu0.1-N64",
+                           "nearregular-mu0.01-N64"}) {
     INFO(name);
-    REQUIRE(fast.size() == reference.size());
-    for (std::size_t i = 0; i < fast.size(); ++i) {
-      CAPTURE(i);
-      CHECK(fast[i].lo == reference[i].lo);
-      CHECK(fast[i].hi == reference[i].hi);
-    }
+    CHECK(grows_as_fresh_passes(load_problem(test::source_dir() + "/problems/bench/" + name + ".json")));
   }
   Rng rng(1415);
   int grown = 0;
   for (int k = 0; k < sample_cases(150); ++k) {
     const Problem p = method_sweep_problem(rng, k);
+    INFO(describe(p, {}));
     std::vector<Interval> allowed;
     for (std::size_t i = 0; i < p.fingers.size() && p.allowed(i); ++i) allowed.push_back(*p.allowed(i));
-    if (allowed.size() < p.fingers.size()) continue;  // a finger with nowhere to go: solve() answers none
+    if (allowed.size() < p.fingers.size()) continue;
     const ClosureModel closure(build_grasp_model(p));
     const std::optional<GlobalOptimum> optimum = global_optimum(p, closure, allowed);
-    if (!optimum) continue;
-    INFO(describe(p, {}));
+    if (!optimum || !grows_as_fresh_passes(p)) continue;
     const std::vector<Interval> fast = grow_regions(p, closure, optimum->best.box);
-    const std::vector<Interval> reference = grown_by_fresh_passes(p, closure, optimum->best.box);
-    REQUIRE(fast.size() == reference.size());
-    for (std::size_t i = 0; i < fast.size(); ++i) {
-      CAPTURE(i);
-      CHECK(fast[i].lo == reference[i].lo);
-      CHECK(fast[i].hi == reference[i].hi);
-    }
     for (std::size_t i = 0; i < fast.size(); ++i)
       grown += fast[i].lo != optimum->best.box[i].lo || fast[i].hi != optimum->best.box[i].hi;
   }
   WARN(grown << " regions grown");
   CHECK(grown > sample_cases(150));  // about two regions grown a problem
+}
+
+TEST_CASE("growing the regions from hundreds of sets gives what fresh passes give, to the last bit") {
+  // From 512 sets a corner asks the surface even where every row is made:
+  // random problems of 24 to 44 fingers without friction and 12 to 20 with
+  // (shared edges, min_gap and kinematic limits among them), and regular
+  // polygons with a finger on every other edge (every bound tied in exact
+  // arithmetic) and on every edge.
+  Rng rng(3131);
+  int found = 0, asked = 0;
+  for (int k = 0; k < sample_cases(24); ++k) {
+    RandomProblemOptions o;
+    const bool friction = k % 3 == 2;
+    o.fingers = friction ? 12 + 4 * static_cast<std::size_t>(k % 3) : 24 + 10 * static_cast<std::size_t>(k % 3);
+    o.friction = friction ? 0.02 : 0.0;
+    o.convex = k % 2 == 0;
+    o.min_vertices = o.fingers;
+    o.max_vertices = o.fingers + 8;
+    o.kinematic_limits = k % 4 == 1;
+    o.shared_edges = k % 6 == 3;
+    const Problem p = random_problem(rng, o);
+    INFO(describe(p, {}));
+    found += grows_as_fresh_passes(p);
+    ++asked;
+  }
+  for (std::size_t n : {48, 64, 80}) {
+    for (std::size_t step : {1, 2}) {
+      std::vector<Finger> f;
+      for (std::size_t e = 0; e < n; e += step) f.push_back(Finger{e, {}, {}, {}, {}});
+      const Problem p{"regular", Polygon(regular_polygon(n, 0.1)), Vec2(0.003, -0.002), 0.0, f, 0.0, std::nullopt};
+      INFO(n << "-gon, a finger on every " << (step == 1 ? "edge" : "other edge"));
+      found += grows_as_fresh_passes(p);
+      ++asked;
+    }
+  }
+  INFO("asked " << asked << ", found " << found);
+  CHECK(found >= asked / 2);
 }
 
 TEST_CASE("a clockwise polygon gets the same optimum as its counter-clockwise twin") {

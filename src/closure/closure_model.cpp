@@ -48,6 +48,11 @@ constexpr std::size_t kSetsPerWrench = 64;
 // cheaper.
 constexpr std::size_t kReachingShare = 4 * 24;
 
+// Once every set's row is made, reading one costs about 3 ns (a row at a
+// grasp, growth's read), a set found on demand about 100 ns: the surface is
+// asked only while the candidates number at most this share of the sets.
+constexpr std::size_t kMadeRowsShare = 32;
+
 }  // namespace
 
 struct ClosureModel::Made {
@@ -133,8 +138,10 @@ const LargeArray<TorqueRow>& ClosureModel::torques() const { return rows().torqu
 const LargeArray<TorqueRow>& ClosureModel::cone_torques() const { return rows().cone; }
 
 std::optional<DependentRows> ClosureModel::reaching(const std::vector<double>& t, double sign, double floor) const {
-  if (made_->rows.made()) return std::nullopt;
-  return finder().reaching(t, sign, floor, reaching_limit());
+  if (!made_->rows.made()) return finder().reaching(t, sign, floor, reaching_limit());
+  // Below kEnvelopeFromSets sets, reading them costs less than the surface.
+  if (set_count() < kEnvelopeFromSets) return std::nullopt;
+  return finder().reaching(t, sign, floor, set_count() / kMadeRowsShare);
 }
 
 bool ClosureModel::each_reaching(const std::vector<double>& t, double sign, double floor,

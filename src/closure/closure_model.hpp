@@ -104,9 +104,10 @@ class ClosureModel {
   const SetMembers& members(std::size_t k) const;
   // Every set with sign * T_v(t) >= floor by its torque row, in the order of
   // rows(), the rows the same to the bit, found on demand (set_finder.hpp);
-  // nothing when rows() has been made already, or the surface is not
-  // selective there (the candidates would number more than an eighth of
-  // the sets): then reading rows() is as cheap.
+  // nothing when the surface is not selective there (the candidates would
+  // number more than about a quarter of the sets, or, once rows() has been
+  // made, more than a thirty-second of them): then reading rows() is as
+  // cheap.
   std::optional<DependentRows> reaching(const std::vector<double>& t, double sign, double floor) const;
   // The same sets handed to `found` as they are made, in no set order;
   // false (no set made) where reaching gives nothing: also once rows() has

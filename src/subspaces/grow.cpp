@@ -40,36 +40,37 @@ double room(const Problem& problem, const std::vector<Interval>& box, std::size_
 // read at the corner as it is when asked (T_v reads only its own fingers'
 // ends, so that is the number a fresh pass gives), not kept up to date as
 // the ends move: finger i is unbounded as soon as one set that counts does
-// not use it, and the sets are asked in index order until one is found.
-// So an end reads the sets that count and use that finger ahead of the
-// first that does not (on the star family's high corner most of the 81 440
-// sets count at N = 64: updating each on every move of its fingers was a
-// third of a solve), and a whole read only where every set that counts
-// uses the finger (at an optimum few sets count at a corner: on
+// not use it, and the sets read so far are asked first, oldest first. So
+// an end reads the sets that count and use that finger ahead of the first
+// that does not, and a whole read only where every set that counts uses
+// the finger (at an optimum few sets count at a corner: on
 // nearregular-mu0.01 at N = 64, 13 of the 87 360 sets have a ccw bound
-// that reaches the optimum, which one counting there must).
+// that reaches the optimum, which one counting there must). The answer
+// does not depend on the order of the reads (an end is unbounded when
+// some set that counts does not use its finger, else it moves to the
+// largest root), only the number of reads does.
 // The sets come from ClosureModel::reaching when it finds them on demand
-// (few count at an optimum's corners); else, in index order as far as the
-// reads go, from the model's cursor while its sets have not all been made,
-// or from its rows (a set read at the corner as it is then counts exactly
-// when it would still be in a list made at the start: a set that stops
-// counting never counts again). A read of every set at the start had been
-// most of the growth where the rows were made and most sets count: on
-// alternate-mu0 at N = 64 all 10 416 at both corners.
+// (few count at an optimum's corners); else from the model's rows when
+// they are made, read from the last: a set of late fingers, which the
+// pass reaches last, stays the one that frees the ends before it (on
+// alternate-mu0 at N = 64, where 8 614 of the 9 952 sets count at the
+// high corner, reading from the first had read every row and 8 673 again,
+// the first set not using finger i being one of finger i + 1); else in
+// index order as far as the reads go from the model's cursor (a set read
+// at the corner as it is then counts exactly when it would still be in a
+// list made at the start: a set that stops counting never counts again).
+// A whole read with many sets unread asks the surface again, at the
+// corner as it is then: the sets that count there, all of them, are
+// often few by then, and reading the rest would cost every one of them.
 class CornerTorques {
  public:
   CornerTorques(const ClosureModel& closure, const std::vector<double>& corner, int need)
-      : need_(need), band_(closure.tolerance()) {
+      : closure_(&closure), need_(need), band_(closure.tolerance()) {
     rows_ = &found_;
-    if (std::optional<DependentRows> found = closure.reaching(corner, need, -band_)) {
-      found_ = std::move(found->torque);
-      live_.resize(found_.size());
-      for (std::size_t k = 0; k < found_.size(); ++k) live_[k] = static_cast<std::uint32_t>(k);
-      return;
-    }
+    if (adopt(corner)) return;
     if (closure.has_rows()) {
       rows_ = &closure.torques();
-      unread_end_ = rows_->size();
+      unread_ = rows_->size();
       return;
     }
     cursor_.emplace(closure.cursor());
@@ -110,12 +111,19 @@ class CornerTorques {
       if (slope == 0) return kInf;
       best = std::max(best, std::max(value, 0.0) / std::abs(slope));
     }
-    // Past the sets read so far: the next ones that count now.
-    while (read_on(corner)) {
-      const TorqueRow& row = (*rows_)[live_.back()];
-      const double slope = row.coefficient(i);
-      if (slope == 0) return kInf;
-      best = std::max(best, std::max(need_ * row.at(corner), 0.0) / std::abs(slope));
+    // Past the sets read so far: the next ones that count now; the
+    // surface asked instead once a long read is under way.
+    read_now_ = 0;
+    for (;;) {
+      while (read_on(corner)) {
+        const TorqueRow& row = (*rows_)[live_.back()];
+        const double slope = row.coefficient(i);
+        if (slope == 0) return kInf;
+        best = std::max(best, std::max(need_ * row.at(corner), 0.0) / std::abs(slope));
+      }
+      if (!ask_now_) break;
+      ask_now_ = false;
+      if (adopt(corner)) return room(i, corner);
     }
     compact();  // a whole read: the dropped go
     return best;
@@ -126,20 +134,60 @@ class CornerTorques {
   // thousand on the star family's high corner, 3 014 at N = 64: grown by
   // doubling, each move a fresh block and its page faults).
   static constexpr std::size_t kCursorRows = 4096;
+  // An end's read that has gone on for this many sets (about what the
+  // surface costs in reads of made rows), with as many left, stops to ask
+  // the surface at the corner as it is then; once a corner (a second
+  // question that declines would be the last's cost again).
+  static constexpr std::size_t kAskAgainFrom = 512;
   static constexpr std::uint32_t kDropped = std::numeric_limits<std::uint32_t>::max();
 
   bool counts(double value) const { return !(value < -band_); }
 
+  // Whether the read of one end has gone on for kAskAgainFrom sets with
+  // at least as many left, the first time at this corner: then ask_now_,
+  // and the read stops for the surface to be asked.
+  bool long_read() {
+    if (asked_again_ || ++read_now_ < kAskAgainFrom || unread() < kAskAgainFrom) return false;
+    asked_again_ = ask_now_ = true;
+    return true;
+  }
+
+  // The sets not read yet: the made rows', or the cursor's (counted).
+  std::size_t unread() const {
+    if (cursor_) return closure_->set_count() - std::min(closure_->set_count(), cursor_->made());
+    return unread_;
+  }
+
+  // Every set that counts at `corner` as the surface finds them, in place
+  // of those read and unread (the sets read that still count are among
+  // them); false, and nothing changed, where it declines.
+  bool adopt(const std::vector<double>& corner) {
+    std::optional<DependentRows> found = closure_->reaching(corner, need_, -band_);
+    if (!found) return false;
+    found_ = std::move(found->torque);
+    rows_ = &found_;
+    live_.clear();
+    live_.resize(found_.size());
+    for (std::size_t k = 0; k < found_.size(); ++k) live_[k] = static_cast<std::uint32_t>(k);
+    first_ = 0;
+    unread_ = 0;
+    cursor_.reset();
+    return true;
+  }
+
   // The next set not read yet that counts at `corner`, appended to live_
-  // (from the cursor, into found_, or from the model's rows); false past
-  // the last.
+  // (from the model's rows, the last first, or from the cursor, into
+  // found_); false past the last.
   bool read_on(const std::vector<double>& corner) {
-    for (; next_row_ < unread_end_; ++next_row_)
-      if (counts(need_ * (*rows_)[next_row_].at(corner))) {
-        live_.push_back(static_cast<std::uint32_t>(next_row_++));
+    if (long_read()) return false;
+    while (unread_ > 0)
+      if (long_read()) return false;
+      else if (counts(need_ * (*rows_)[--unread_].at(corner))) {
+        live_.push_back(static_cast<std::uint32_t>(unread_));
         return true;
       }
     while (cursor_) {
+      if (long_read()) return false;
       const std::optional<SetRow> set = cursor_->next();
       if (!set) {
         cursor_.reset();
@@ -170,13 +218,17 @@ class CornerTorques {
   // In a LargeArray: on the star family's high corner most of the 81 440
   // sets count, and ordinary pages doubled a CLI solve's page faults
   // (553 -> 1 346 at N = 64).
+  const ClosureModel* closure_;
   const LargeArray<TorqueRow>* rows_;  // found_, or every set's
   LargeArray<TorqueRow> found_;        // the sets found on demand, or made by the cursor so far
   std::optional<SetCursor> cursor_;    // while it has sets left
-  std::size_t next_row_ = 0, unread_end_ = 0;  // the model's rows [next_row_, unread_end_) are unread
+  std::size_t unread_ = 0;             // the model's rows [0, unread_) are unread (read from the last)
+  bool asked_again_ = false;           // by a long read
+  bool ask_now_ = false;               // a long read stopped for it
+  std::size_t read_now_ = 0;           // the sets read for the end being read
   int need_;
   double band_;                      // tol::kMargin * L
-  LargeArray<std::uint32_t> live_;   // the sets that counted when last read, by increasing index
+  LargeArray<std::uint32_t> live_;   // the sets that counted when last read, in the order read
   std::size_t first_ = 0;            // live_ before it holds only dropped sets
 };
 
