@@ -62,10 +62,9 @@ class BoundOrder {
   static std::pair<BoundOrder, BoundOrder> of(const PairLp& lp, std::size_t count, double floor) {
     std::pair<BoundOrder, BoundOrder> out{BoundOrder(lp, count, true, floor), BoundOrder(lp, count, false, floor)};
     for (std::size_t k = 0; k < count; ++k) {
-      double ccw, cw;
-      lp.bounds(k, ccw, cw);
-      out.first.offer({k, ccw});
-      out.second.offer({k, cw});
+      const PairLp::BoundTerms t = lp.bound_terms(k);
+      if (!out.first.below_cut(t.at_hi, t.slope)) out.first.offer({k, lp.ccw_bound(t)});
+      if (!out.second.below_cut(-t.at_lo, t.slope)) out.second.offer({k, lp.cw_bound(t)});
     }
     out.first.serve();
     out.second.serve();
@@ -92,7 +91,13 @@ class BoundOrder {
 
  private:
   BoundOrder(const PairLp& lp, std::size_t count, bool ccw, double floor)
-      : lp_(&lp), count_(count), ccw_(ccw), floor_(floor), best_(2 * kPopsBeforeSort), cut_{0, floor} {}
+      : lp_(&lp),
+        count_(count),
+        ccw_(ccw),
+        floor_(floor),
+        best_(2 * kPopsBeforeSort),
+        cut_{0, floor},
+        skip_factor_(skip_factor(floor)) {}
 
   // A strict total order: a lower bound, or an equal one and a later set.
   // Function objects, which the heap algorithms inline (a function passed
@@ -128,13 +133,38 @@ class BoundOrder {
     if (kept_ == 2 * kPopsBeforeSort) cut();
   }
 
+  // Whether the bound min(cap, num / den) of a set offered next (den >= 0,
+  // the set's slope) is sure not to beat cut_, without the division: where
+  // thousands of sets tie within rounding (alternate-mu0), most are below
+  // the cut and the two divisions a set were a third of the orders' read.
+  // A later set with an equal bound is worse, so it is kept exactly when
+  // its bound is above cut_'s. With cut_'s bound c a normal double >= 0 and
+  // p the rounded product of skip_factor_ = c (1 - 4u) (rounded) and den,
+  // p < c den exactly when p is normal (each rounding gains at most a
+  // factor 1 + u there, and (1 - 4u)(1 + u)^2 < 1) or infinite (c den
+  // overflows), so num < p means num / den < c and its rounded quotient
+  // is at most c: not kept. A negative or subnormal c, a product below the
+  // normal range (den = 0 among them) and a NaN never skip.
+  bool below_cut(double num, double den) const {
+    const double p = skip_factor_ * den;
+    return num < p && p >= std::numeric_limits<double>::min();
+  }
+
   // The buffer back to its kPopsBeforeSort best; cut_ the worst of them.
   void cut() {
     const auto last = best_.begin() + static_cast<std::ptrdiff_t>(kPopsBeforeSort) - 1;
     std::nth_element(best_.begin(), last, best_.begin() + static_cast<std::ptrdiff_t>(kept_), better);
     cut_ = *last;
+    skip_factor_ = skip_factor(cut_.bound);
     kept_ = kPopsBeforeSort;
     has_rest_ = true;
+  }
+
+  // below_cut's factor for a cut at c: c (1 - 4u), or -inf, which skips
+  // nothing, for a c that is not a normal double >= 0 (or +inf).
+  static double skip_factor(double c) {
+    constexpr double kOneLessFourUlps = 1.0 - 2 * std::numeric_limits<double>::epsilon();  // 1 - 4u, exact
+    return c >= std::numeric_limits<double>::min() ? c * kOneLessFourUlps : -std::numeric_limits<double>::infinity();
   }
 
   // After the last offer: best_ becomes a heap of `worse`, for popping.
@@ -186,6 +216,7 @@ class BoundOrder {
   std::vector<Candidate> best_;    // while offered, the buffer; then a heap of the kPopsBeforeSort best not yet popped
   std::size_t kept_ = 0;           // while offered, the buffer's candidates
   Candidate cut_;                  // what a candidate must beat to be kept (see offer)
+  double skip_factor_;             // below_cut's, for cut_
   std::vector<Candidate> popped_;  // the best popped, best first
   bool has_rest_ = false;          // more than kPopsBeforeSort beat the floor
   Candidate worst_kept_{0, 0.0};   // then the worst of the best

@@ -12,12 +12,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// The largest z with num - den * z >= 0, for den >= 0.
-double largest_root(double num, double den) {
-  if (den > 0) return num / den;
-  return num >= 0 ? kInf : -kInf;
-}
-
 }  // namespace
 
 PairLp::PairLp(const ClosureModel& closure, const std::vector<Interval>& allowed, EdgeOrder order, double min_gap)
@@ -55,24 +49,6 @@ double PairLp::cw_bound(std::size_t w) const {
   double ccw, cw;
   bounds(w, ccw, cw);
   return cw;
-}
-
-// frame_row's numbers, summed in its order (so the bounds are the same to
-// the bit), without making the row: global reads every set's bounds, and
-// a FrameRow returned by value and read back was a fifth of a solve at
-// N = 64 (perf).
-void PairLp::bounds(std::size_t k, double& ccw, double& cw) const { bounds(sets_->cone[k], ccw, cw); }
-
-void PairLp::bounds(const TorqueRow& row, double& ccw, double& cw) const {
-  const double c0 = frame(row.coef[0]), c1 = frame(row.coef[1]), c2 = frame(row.coef[2]);
-  double slope = 0.0;
-  slope += c0;
-  slope += c1;
-  slope += c2;
-  const double at_hi = row.constant + c0 * hi_[row.finger[0]] + c1 * hi_[row.finger[1]] + c2 * hi_[row.finger[2]];
-  const double at_lo = row.constant + c0 * lo_[row.finger[0]] + c1 * lo_[row.finger[1]] + c2 * lo_[row.finger[2]];
-  ccw = std::min(cap_, largest_root(at_hi, slope));
-  cw = std::min(cap_, largest_root(-at_lo, slope));
 }
 
 PairLp::FrameRow PairLp::frame_row(std::size_t k) const {

@@ -26,6 +26,7 @@
 // optimum comes from a small simplex (simplex.hpp).
 
 #include <algorithm>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -71,8 +72,37 @@ class PairLp {
   double ccw_bound(std::size_t v) const;
   double cw_bound(std::size_t w) const;
   // Both bounds of set k at once, and of a set given by its cone row.
-  void bounds(std::size_t k, double& ccw, double& cw) const;
-  void bounds(const TorqueRow& cone, double& ccw, double& cw) const;
+  void bounds(std::size_t k, double& ccw, double& cw) const { bounds(bound_terms(sets_->cone[k]), ccw, cw); }
+  void bounds(const TorqueRow& cone, double& ccw, double& cw) const { bounds(bound_terms(cone), ccw, cw); }
+  // The numbers the bounds divide: the ccw bound is min(cap, at_hi / slope),
+  // the cw one min(cap, -at_lo / slope) (infinite roots for slope 0), so a
+  // reader can tell that a bound does not beat a value without dividing
+  // (BoundOrder). Inline: global reads every set's, in one loop.
+  struct BoundTerms {
+    double at_hi, at_lo, slope;
+  };
+  BoundTerms bound_terms(std::size_t k) const { return bound_terms(sets_->cone[k]); }
+  BoundTerms bound_terms(const TorqueRow& cone) const {
+    const double c0 = frame(cone.coef[0]), c1 = frame(cone.coef[1]), c2 = frame(cone.coef[2]);
+    double slope = 0.0;
+    slope += c0;
+    slope += c1;
+    slope += c2;
+    const auto& f = cone.finger;
+    return {cone.constant + c0 * hi_[f[0]] + c1 * hi_[f[1]] + c2 * hi_[f[2]],
+            cone.constant + c0 * lo_[f[0]] + c1 * lo_[f[1]] + c2 * lo_[f[2]], slope};
+  }
+  double ccw_bound(const BoundTerms& t) const { return std::min(cap_, largest_root(t.at_hi, t.slope)); }
+  double cw_bound(const BoundTerms& t) const { return std::min(cap_, largest_root(-t.at_lo, t.slope)); }
+  void bounds(const BoundTerms& t, double& ccw, double& cw) const {
+    ccw = ccw_bound(t);
+    cw = cw_bound(t);
+  }
+  // The largest z with num - den * z >= 0, for den >= 0.
+  static double largest_root(double num, double den) {
+    if (den > 0) return num / den;
+    return num >= 0 ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+  }
   // The allowed intervals in the frame (lower and upper ends).
   const std::vector<double>& frame_lo() const { return lo_; }
   const std::vector<double>& frame_hi() const { return hi_; }
