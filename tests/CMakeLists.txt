@@ -85,6 +85,7 @@ add_executable(fcregions_tests
   test_certificate_envelope.cpp
   test_set_finder.cpp
   test_global_on_demand.cpp
+  test_bound_order.cpp
   test_constraint_results.cpp
   test_exact_frictionless.cpp
   test_ball_bound.cpp

@@ -29,6 +29,26 @@ struct Candidate {
   double bound;
 };
 
+// Whether num / den (den >= 0) is sure to be at most c, rounded or not,
+// told without the division from factor = quotient_skip_factor(c): true
+// when num < p, p the rounded product of factor and den, and p is normal
+// or infinite. With c a normal double >= 0, factor is c (1 - 4u) rounded
+// (u the unit roundoff), and each rounding of a normal result gains at
+// most a factor 1 + u, so p <= c den (1 - 4u)(1 + u)^2 < c den, and an
+// infinite p means c den overflows: either way num < c den exactly, so
+// num / den < c, and its rounded quotient is at most c (rounding is
+// monotone and c is a double). min(cap, num / den) is then at most c too.
+// A negative or subnormal c (factor -inf), a product below the normal
+// range (den = 0 among them) and a NaN are never sure.
+inline double quotient_skip_factor(double c) {
+  constexpr double kOneLessFourUlps = 1.0 - 2 * std::numeric_limits<double>::epsilon();  // 1 - 4u, exact
+  return c >= std::numeric_limits<double>::min() ? c * kOneLessFourUlps : -std::numeric_limits<double>::infinity();
+}
+inline bool quotient_surely_at_most(double num, double den, double factor) {
+  const double p = factor * den;
+  return num < p && p >= std::numeric_limits<double>::min();
+}
+
 
 // The sets whose bound beats `floor`, best first (equal bounds by index),
 // made on demand. The loops of search_order stop at the first bound that
@@ -97,7 +117,7 @@ class BoundOrder {
         floor_(floor),
         best_(2 * kPopsBeforeSort),
         cut_{0, floor},
-        skip_factor_(skip_factor(floor)) {}
+        skip_factor_(quotient_skip_factor(floor)) {}
 
   // A strict total order: a lower bound, or an equal one and a later set.
   // Function objects, which the heap algorithms inline (a function passed
@@ -134,37 +154,21 @@ class BoundOrder {
   }
 
   // Whether the bound min(cap, num / den) of a set offered next (den >= 0,
-  // the set's slope) is sure not to beat cut_, without the division: where
-  // thousands of sets tie within rounding (alternate-mu0), most are below
-  // the cut and the two divisions a set were a third of the orders' read.
-  // A later set with an equal bound is worse, so it is kept exactly when
-  // its bound is above cut_'s. With cut_'s bound c a normal double >= 0 and
-  // p the rounded product of skip_factor_ = c (1 - 4u) (rounded) and den,
-  // p < c den exactly when p is normal (each rounding gains at most a
-  // factor 1 + u there, and (1 - 4u)(1 + u)^2 < 1) or infinite (c den
-  // overflows), so num < p means num / den < c and its rounded quotient
-  // is at most c: not kept. A negative or subnormal c, a product below the
-  // normal range (den = 0 among them) and a NaN never skip.
-  bool below_cut(double num, double den) const {
-    const double p = skip_factor_ * den;
-    return num < p && p >= std::numeric_limits<double>::min();
-  }
+  // the set's slope) is sure not to beat cut_, without the division
+  // (quotient_surely_at_most): where thousands of sets tie within rounding
+  // (alternate-mu0), most are below the cut and the two divisions a set
+  // were a third of the orders' read. A later set with an equal bound is
+  // worse, so it is kept exactly when its bound is above cut_'s.
+  bool below_cut(double num, double den) const { return quotient_surely_at_most(num, den, skip_factor_); }
 
   // The buffer back to its kPopsBeforeSort best; cut_ the worst of them.
   void cut() {
     const auto last = best_.begin() + static_cast<std::ptrdiff_t>(kPopsBeforeSort) - 1;
     std::nth_element(best_.begin(), last, best_.begin() + static_cast<std::ptrdiff_t>(kept_), better);
     cut_ = *last;
-    skip_factor_ = skip_factor(cut_.bound);
+    skip_factor_ = quotient_skip_factor(cut_.bound);
     kept_ = kPopsBeforeSort;
     has_rest_ = true;
-  }
-
-  // below_cut's factor for a cut at c: c (1 - 4u), or -inf, which skips
-  // nothing, for a c that is not a normal double >= 0 (or +inf).
-  static double skip_factor(double c) {
-    constexpr double kOneLessFourUlps = 1.0 - 2 * std::numeric_limits<double>::epsilon();  // 1 - 4u, exact
-    return c >= std::numeric_limits<double>::min() ? c * kOneLessFourUlps : -std::numeric_limits<double>::infinity();
   }
 
   // After the last offer: best_ becomes a heap of `worse`, for popping.
