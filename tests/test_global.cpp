@@ -579,32 +579,43 @@ std::vector<Interval> grown_by_fresh_passes(const Problem& p, const ClosureModel
 
 namespace {
 
+// What grows_as_fresh_passes saw: the optimum's box, the regions grown from
+// it on the model as the search left it, and how growth read its sets on
+// the model whose every row was made first.
+struct GrownTwice {
+  std::vector<Interval> optimum, grown;
+  GrowthReads every_row_made;
+};
+
 // grow_regions from global's optimum of p against the reference, to the
 // bit: on the model as the search left it, and on one whose every row was
 // made first (then a corner's sets come from the surface when it is
 // selective, else from the rows, read from the last, and a long read asks
-// the surface again). False when global finds nothing.
-bool grows_as_fresh_passes(const Problem& p) {
+// the surface again). Nothing when global finds nothing.
+std::optional<GrownTwice> grows_as_fresh_passes(const Problem& p) {
   std::vector<Interval> allowed;
   for (std::size_t i = 0; i < p.fingers.size() && p.allowed(i); ++i) allowed.push_back(*p.allowed(i));
-  if (allowed.size() < p.fingers.size()) return false;  // a finger with nowhere to go: solve() answers none
+  if (allowed.size() < p.fingers.size()) return std::nullopt;  // a finger with nowhere to go: solve() answers none
   const GraspModel model = build_grasp_model(p);
   const ClosureModel searched(model), every(model);
   const std::optional<GlobalOptimum> optimum = global_optimum(p, searched, allowed);
-  if (!optimum) return false;
+  if (!optimum) return std::nullopt;
   every.rows();
+  GrownTwice out{optimum->best.box, {}, {}};
   const std::vector<Interval> reference = grown_by_fresh_passes(p, every, optimum->best.box);
   for (const ClosureModel* closure : {&searched, &every}) {
-    const std::vector<Interval> fast = grow_regions(p, *closure, optimum->best.box);
-    INFO((closure == &every ? "every row made first" : "the model as the search left it"));
+    const bool made = closure == &every;
+    std::vector<Interval> fast = grow_regions(p, *closure, optimum->best.box, made ? &out.every_row_made : nullptr);
+    INFO((made ? "every row made first" : "the model as the search left it"));
     REQUIRE(fast.size() == reference.size());
     for (std::size_t i = 0; i < fast.size(); ++i) {
       CAPTURE(i);
       CHECK(fast[i].lo == reference[i].lo);
       CHECK(fast[i].hi == reference[i].hi);
     }
+    if (!made) out.grown = std::move(fast);
   }
-  return true;
+  return out;
 }
 
 }  // namespace
@@ -618,27 +629,33 @@ TEST_CASE("growing the regions gives what fresh passes over every set give, to t
   // easy instance) grow_regions reads a corner where most sets count from
   // the cursor, starting with the surface's set there; alternate-mu0 at
   // N = 32 and 64 (every row made by the search) has one set counting at
-  // its low corner and most at its high one, until a long read.
+  // its low corner, which the surface finds, and most at its high one,
+  // read from the last rows until a long read asks the surface again.
   for (const char* name : {"star-mu0.02-N16", "star-mu0.02-N32", "nearregular-mu0.01-N32", "alternate-mu0-N16",
                            "alternate-mu0-N32", "alternate-mu0-N64", "star-mu0.02-N64", "easy-alternate-mu0.1-N64",
                            "nearregular-mu0.01-N64"}) {
     INFO(name);
-    CHECK(grows_as_fresh_passes(load_problem(test::source_dir() + "/problems/bench/" + name + ".json")));
+    const std::optional<GrownTwice> g =
+        grows_as_fresh_passes(load_problem(test::source_dir() + "/problems/bench/" + name + ".json"));
+    REQUIRE(g);
+    if (std::string(name).rfind("alternate-mu0-N", 0) == 0 && std::string(name) != "alternate-mu0-N16") {
+      const GrowthReads& r = g->every_row_made;
+      CHECK(r.surface_found[0] == 1);       // the low corner's one set
+      CHECK(r.surface_declined[1] == 1);    // most count at the high corner
+      CHECK(r.long_reads_found[1] == 1);    // until the ends have moved
+      CHECK(r.rows_read[1] < 1024);         // of 1 136 and 9 952 sets
+      CHECK(r.cursor_read[0] + r.cursor_read[1] == 0);
+    }
   }
   Rng rng(1415);
   int grown = 0;
   for (int k = 0; k < sample_cases(150); ++k) {
     const Problem p = method_sweep_problem(rng, k);
     INFO(describe(p, {}));
-    std::vector<Interval> allowed;
-    for (std::size_t i = 0; i < p.fingers.size() && p.allowed(i); ++i) allowed.push_back(*p.allowed(i));
-    if (allowed.size() < p.fingers.size()) continue;
-    const ClosureModel closure(build_grasp_model(p));
-    const std::optional<GlobalOptimum> optimum = global_optimum(p, closure, allowed);
-    if (!optimum || !grows_as_fresh_passes(p)) continue;
-    const std::vector<Interval> fast = grow_regions(p, closure, optimum->best.box);
-    for (std::size_t i = 0; i < fast.size(); ++i)
-      grown += fast[i].lo != optimum->best.box[i].lo || fast[i].hi != optimum->best.box[i].hi;
+    const std::optional<GrownTwice> g = grows_as_fresh_passes(p);
+    if (!g) continue;
+    for (std::size_t i = 0; i < g->grown.size(); ++i)
+      grown += g->grown[i].lo != g->optimum[i].lo || g->grown[i].hi != g->optimum[i].hi;
   }
   WARN(grown << " regions grown");
   CHECK(grown > sample_cases(150));  // about two regions grown a problem
@@ -646,16 +663,26 @@ TEST_CASE("growing the regions gives what fresh passes over every set give, to t
 
 TEST_CASE("growing the regions from hundreds of sets gives what fresh passes give, to the last bit") {
   // From 512 sets a corner asks the surface even where every row is made:
-  // random problems of 24 to 44 fingers without friction and 12 to 20 with
-  // (shared edges, min_gap and kinematic limits among them), and regular
-  // polygons with a finger on every other edge (every bound tied in exact
-  // arithmetic) and on every edge.
+  // random problems of 24, 34 and 44 fingers without friction and 12, 16
+  // and 20 with (shared edges, min_gap and kinematic limits among them),
+  // and regular polygons with a finger on every other edge (every bound
+  // tied in exact arithmetic) and on every edge.
   Rng rng(3131);
-  int found = 0, asked = 0;
+  int found = 0, asked = 0, surface = 0, long_reads = 0;
+  const auto tally = [&](const std::optional<GrownTwice>& g) {
+    ++asked;
+    if (!g) return;
+    ++found;
+    for (int c : {0, 1}) {
+      surface += g->every_row_made.surface_found[c];
+      long_reads += g->every_row_made.long_reads_found[c] + g->every_row_made.long_reads_declined[c];
+    }
+  };
   for (int k = 0; k < sample_cases(24); ++k) {
     RandomProblemOptions o;
     const bool friction = k % 3 == 2;
-    o.fingers = friction ? 12 + 4 * static_cast<std::size_t>(k % 3) : 24 + 10 * static_cast<std::size_t>(k % 3);
+    const std::size_t size = static_cast<std::size_t>(k / 3 % 3);
+    o.fingers = friction ? 12 + 4 * size : 24 + 10 * size;
     o.friction = friction ? 0.02 : 0.0;
     o.convex = k % 2 == 0;
     o.min_vertices = o.fingers;
@@ -664,8 +691,7 @@ TEST_CASE("growing the regions from hundreds of sets gives what fresh passes giv
     o.shared_edges = k % 6 == 3;
     const Problem p = random_problem(rng, o);
     INFO(describe(p, {}));
-    found += grows_as_fresh_passes(p);
-    ++asked;
+    tally(grows_as_fresh_passes(p));
   }
   for (std::size_t n : {48, 64, 80}) {
     for (std::size_t step : {1, 2}) {
@@ -673,12 +699,14 @@ TEST_CASE("growing the regions from hundreds of sets gives what fresh passes giv
       for (std::size_t e = 0; e < n; e += step) f.push_back(Finger{e, {}, {}, {}, {}});
       const Problem p{"regular", Polygon(regular_polygon(n, 0.1)), Vec2(0.003, -0.002), 0.0, f, 0.0, std::nullopt};
       INFO(n << "-gon, a finger on every " << (step == 1 ? "edge" : "other edge"));
-      found += grows_as_fresh_passes(p);
-      ++asked;
+      tally(grows_as_fresh_passes(p));
     }
   }
-  INFO("asked " << asked << ", found " << found);
+  INFO("asked " << asked << ", found " << found << ", corners found by the surface " << surface
+                << ", long reads " << long_reads);
   CHECK(found >= asked / 2);
+  CHECK(surface >= 1);     // the surface answers at a corner where every row is made (5 of the 58 here)
+  CHECK(long_reads >= 1);  // and a long read asks it again (9)
 }
 
 TEST_CASE("a clockwise polygon gets the same optimum as its counter-clockwise twin") {

@@ -104,14 +104,16 @@ class ClosureModel {
   const SetMembers& members(std::size_t k) const;
   // Every set with sign * T_v(t) >= floor by its torque row, in the order of
   // rows(), the rows the same to the bit, found on demand (set_finder.hpp);
-  // nothing when the surface is not selective there (the candidates would
-  // number more than about a quarter of the sets, or, once rows() has been
-  // made, more than a thirty-second of them): then reading rows() is as
-  // cheap.
+  // nothing when the surface is not selective there (the triples its pairs
+  // close, each counted from up to three of them, would number more than
+  // about a quarter of the sets, or, once rows() has been made, more than
+  // a thirty-second of them), or, once rows() has been made, below 512
+  // sets: then reading rows() is as cheap.
   std::optional<DependentRows> reaching(const std::vector<double>& t, double sign, double floor) const;
   // The same sets handed to `found` as they are made, in no set order;
-  // false (no set made) where reaching gives nothing: also once rows() has
-  // been made, when the caller reads those instead.
+  // false (no set made) where reaching declines with rows() not made, and
+  // always once rows() has been made (its caller, a band of the bound
+  // order, then reads those instead).
   bool each_reaching(const std::vector<double>& t, double sign, double floor,
                      const std::function<void(const SetRow&)>& found) const;
   // The set of the triangle of the hull's surface above (sign +1) or below

@@ -37,9 +37,12 @@ struct Candidate {
 // most a factor 1 + u, so p <= c den (1 - 4u)(1 + u)^2 < c den, and an
 // infinite p means c den overflows: either way num < c den exactly, so
 // num / den < c, and its rounded quotient is at most c (rounding is
-// monotone and c is a double). min(cap, num / den) is then at most c too.
-// A negative or subnormal c (factor -inf), a product below the normal
-// range (den = 0 among them) and a NaN are never sure.
+// monotone and c is a double). min(cap, num / den) is then at most c too
+// (for finite num and den: -inf / +inf would be a NaN, which min() turns
+// into the cap). A negative or subnormal c (factor -inf), a product below
+// the normal range (den = 0 among them) and a NaN are never sure. (For c
+// within a few ulps of the smallest normal, c (1 - 4u) is subnormal, its
+// absolute error below 3u c: the inequality still holds.)
 inline double quotient_skip_factor(double c) {
   constexpr double kOneLessFourUlps = 1.0 - 2 * std::numeric_limits<double>::epsilon();  // 1 - 4u, exact
   return c >= std::numeric_limits<double>::min() ? c * kOneLessFourUlps : -std::numeric_limits<double>::infinity();

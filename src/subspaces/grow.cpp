@@ -59,15 +59,18 @@ double room(const Problem& problem, const std::vector<Interval>& box, std::size_
 // index order as far as the reads go from the model's cursor (a set read
 // at the corner as it is then counts exactly when it would still be in a
 // list made at the start: a set that stops counting never counts again).
-// A whole read with many sets unread asks the surface again, at the
-// corner as it is then: the sets that count there, all of them, are
-// often few by then, and reading the rest would cost every one of them.
+// An end's read that has gone on for kAskAgainFrom sets with as many
+// unread asks the surface again (once a corner), at the corner as it is
+// then: the sets that count there, all of them, are often few by then,
+// and reading the rest would cost every one of them.
 class CornerTorques {
  public:
-  CornerTorques(const ClosureModel& closure, const std::vector<double>& corner, int need)
-      : closure_(&closure), need_(need), band_(closure.tolerance()) {
+  CornerTorques(const ClosureModel& closure, const std::vector<double>& corner, int need, GrowthReads& reads)
+      : closure_(&closure), need_(need), band_(closure.tolerance()), reads_(&reads), side_(need > 0 ? 0 : 1) {
     rows_ = &found_;
-    if (adopt(corner)) return;
+    const bool found = adopt(corner);
+    ++(found ? reads.surface_found : reads.surface_declined)[side_];
+    if (found) return;
     if (closure.has_rows()) {
       rows_ = &closure.torques();
       unread_ = rows_->size();
@@ -123,7 +126,9 @@ class CornerTorques {
       }
       if (!ask_now_) break;
       ask_now_ = false;
-      if (adopt(corner)) return room(i, corner);
+      const bool found = adopt(corner);
+      ++(found ? reads_->long_reads_found : reads_->long_reads_declined)[side_];
+      if (found) return room(i, corner);
     }
     compact();  // a whole read: the dropped go
     return best;
@@ -143,7 +148,7 @@ class CornerTorques {
 
   bool counts(double value) const { return !(value < -band_); }
 
-  // Whether the read of one end has gone on for kAskAgainFrom sets with
+  // Whether the read of one end has gone on for about kAskAgainFrom sets with
   // at least as many left, the first time at this corner: then ask_now_,
   // and the read stops for the surface to be asked.
   bool long_read() {
@@ -182,12 +187,13 @@ class CornerTorques {
     if (long_read()) return false;
     while (unread_ > 0)
       if (long_read()) return false;
-      else if (counts(need_ * (*rows_)[--unread_].at(corner))) {
+      else if (++reads_->rows_read[side_], counts(need_ * (*rows_)[--unread_].at(corner))) {
         live_.push_back(static_cast<std::uint32_t>(unread_));
         return true;
       }
     while (cursor_) {
       if (long_read()) return false;
+      ++reads_->cursor_read[side_];
       const std::optional<SetRow> set = cursor_->next();
       if (!set) {
         cursor_.reset();
@@ -228,6 +234,8 @@ class CornerTorques {
   std::size_t read_now_ = 0;           // the sets read for the end being read
   int need_;
   double band_;                      // tol::kMargin * L
+  GrowthReads* reads_;               // counted
+  int side_;                         // the corner's index in reads_
   LargeArray<std::uint32_t> live_;   // the sets that counted when last read, in the order read
   std::size_t first_ = 0;            // live_ before it holds only dropped sets
 };
@@ -235,14 +243,16 @@ class CornerTorques {
 }  // namespace
 
 std::vector<Interval> grow_regions(const Problem& problem, const ClosureModel& closure,
-                                   std::vector<Interval> box) {
+                                   std::vector<Interval> box, GrowthReads* reads) {
+  GrowthReads unused;
   if (closure.forces_span() != Closure::fc) return box;
   const int o = closure.model().orientation;
   // The corners as the ends move: an end's move changes its own coordinate
   // of one corner (the same number low_corner(box) or high_corner(box)
   // would read), not made again for every end.
   std::vector<double> corner[2] = {closure.low_corner(box), closure.high_corner(box)};
-  CornerTorques low(closure, corner[0], +1), high(closure, corner[1], -1);
+  GrowthReads& counted = reads ? *reads : unused;
+  CornerTorques low(closure, corner[0], +1, counted), high(closure, corner[1], -1, counted);
   for (std::size_t i = 0; i < box.size(); ++i) {
     // The low corner holds finger i's lower end when o = +1, its upper end otherwise.
     for (int need : {+1, -1}) {

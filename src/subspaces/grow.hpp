@@ -11,6 +11,7 @@
 // step. Fingers are taken in order, the low end first; the result depends on
 // that order when fingers compete for the same room.
 
+#include <cstddef>
 #include <vector>
 
 #include "closure/closure_model.hpp"
@@ -19,7 +20,17 @@
 namespace fcregions {
 
 // `box` must be independent (certified) and within the constraints.
+// How a growth read its sets, for the tests (grow.cpp says what each is):
+// per corner (0 low, 1 high), the surface's answers (found or declined), at
+// the start and by a long read, and the sets read from the made rows and
+// from the cursor.
+struct GrowthReads {
+  int surface_found[2] = {0, 0}, surface_declined[2] = {0, 0};
+  int long_reads_found[2] = {0, 0}, long_reads_declined[2] = {0, 0};
+  std::size_t rows_read[2] = {0, 0}, cursor_read[2] = {0, 0};
+};
+
 std::vector<Interval> grow_regions(const Problem& problem, const ClosureModel& closure,
-                                   std::vector<Interval> box);
+                                   std::vector<Interval> box, GrowthReads* reads = nullptr);
 
 }  // namespace fcregions
