@@ -19,7 +19,6 @@
 
 namespace fcregions {
 
-// `box` must be independent (certified) and within the constraints.
 // How a growth read its sets, for the tests (grow.cpp says what each is):
 // per corner (0 low, 1 high), the surface's answers (found or declined), at
 // the start and by a long read, and the sets read from the made rows and
@@ -30,6 +29,8 @@ struct GrowthReads {
   std::size_t rows_read[2] = {0, 0}, cursor_read[2] = {0, 0};
 };
 
+// `box` must be independent (certified) and within the constraints; `reads`,
+// when given, is added to.
 std::vector<Interval> grow_regions(const Problem& problem, const ClosureModel& closure,
                                    std::vector<Interval> box, GrowthReads* reads = nullptr);
 
