@@ -10,10 +10,13 @@
 // regular polygons (ties everywhere, mu = tan(pi / n)) and on the bench
 // instances from 24 primitive forces.
 
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 
+#include "base/tolerance.hpp"
 #include "closure/closure_model.hpp"
 #include "global/bound_order.hpp"
 #include "global/global.hpp"
@@ -294,5 +297,43 @@ TEST_CASE("the bound order is every candidate sorted", "[global]") {
         if (floor == 0.0) CHECK(k > 2 * 256);  // past the buffer (twice kPopsBeforeSort)
       }
     }
+  }
+}
+
+TEST_CASE("alternate-mu0's bounds are all half an edge, apart by rounding only: no band of them is selective",
+          "[global]") {
+  // docs/theory.md section 12.1: on a regular 2N-gon without friction, the
+  // centre of mass at the centre and fingers on alternate edges, a finger's
+  // torque is t_i - s/2 (s the edge's length) in the frame, so every set's
+  // T_v(hi - z) is s/2 - z and both its bounds are s/2 in exact arithmetic.
+  // The computed ones differ only by the input's rounding, far below the
+  // surface's allowance, so global's first band declines (every set read):
+  // what makes this family cost every set, however few pairs it solves.
+  namespace fs = std::filesystem;
+  for (const char* name : {"alternate-mu0-N32", "alternate-mu0-N64"}) {
+    INFO(name);
+    const Problem p = load_problem((fs::path(source_dir()) / "problems" / "bench" / (std::string(name) + ".json")).string());
+    const double s = p.polygon.edge(p.fingers[0].edge).length;
+    const GraspModel model = build_grasp_model(p);
+    const ClosureModel every(model), fresh(model);
+    const DependentRows& rows = every.rows();
+    const PairLp lp(every, rows, allowed_of(p), first_order(p), p.min_gap);
+    double lowest = INFINITY, highest = -INFINITY;
+    for (std::size_t k = 0; k < rows.members.size(); ++k) {
+      double ccw, cw;
+      lp.bounds(k, ccw, cw);
+      lowest = std::min({lowest, ccw, cw});
+      highest = std::max({highest, ccw, cw});
+    }
+    CAPTURE(rows.members.size(), lowest, highest, s / 2);
+    CHECK(std::abs(lowest - s / 2) < 1e-12 * s);  // the input has 15 decimals
+    CHECK(std::abs(highest - s / 2) < 1e-12 * s);
+    CHECK(highest > lowest);  // not tied as computed: the answer to the bit reads each
+    SetTable table;
+    const PairLp table_lp(fresh, table.rows(), allowed_of(p), first_order(p), p.min_gap);
+    const double floor = tol::kRegion * model.length_scale;
+    OnDemandOrder ccw(fresh, table_lp, table, true, floor), cw(fresh, table_lp, table, false, floor);
+    CHECK_FALSE((ccw.start(floor) && cw.start(floor)));
+    CHECK_FALSE(fresh.has_rows());  // declined without making a set
   }
 }
